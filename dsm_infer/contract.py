@@ -1,0 +1,108 @@
+"""The graph contract: the single source of truth shared by ``export/`` (writer) and ``dsm_infer/`` (reader).
+
+The DSM network (Zhang et al., "Learning Stereo Matchability in Disparity Regression Networks", ICPR 2020)
+is exported as three ONNX graphs. No full-resolution D x H x W volume ever crosses a graph boundary:
+
+``initial``       left, right (B, 3, H, W) raw BGR 0..255  ->  score (B, D/4, H/4, W/4)
+                  features, cost volume and 3D regularisation; the score volume is 1/64 of the
+                  full-resolution probability volume.
+``matchability``  score  ->  disparity, matchability, uncertainty (each (B, 1, H, W))
+                  trilinear x4 upsampling, softmax, soft-argmin, entropy and the uncertainty head,
+                  computed in one pass so the full-resolution volume lives only inside this graph.
+``refine``        left, disparity, matchability  ->  refined (B, 1, H, W)
+                  matchability-aware CSPN (kernel UNet + 24 propagation steps).
+
+Disparity is in pixels of the input resolution, for the left view, positive: a left pixel at column x
+matches the right pixel at column x - d. Matchability is the paper's M = sum_d P_d log P_d (<= 0, higher
+is more matchable; the negative Shannon entropy in nats). Uncertainty is the Laplacian scale b = exp(s) of
+the uncertainty head, i.e. the expected absolute error of the initial disparity in pixels.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+FORMAT_VERSION = 1
+OPSET = 17
+
+#: Input height and width must be multiples of this (five stride-2 stages in the feature UNet).
+STRIDE = 32
+#: Resolution of the feature maps and the cost volume relative to the input.
+FEATURE_STRIDE = 4
+
+#: Colour order of the images fed to the graphs, and their value range. Normalisation happens inside the
+#: graphs (as the authors' data loader did it: BGR, x/256, ImageNet mean/std in BGR order, std + 1e-8).
+COLOR_ORDER = "BGR"
+INPUT_RANGE = (0.0, 255.0)
+NORM_DIVISOR = 256.0
+NORM_MEAN_BGR = (0.406, 0.456, 0.485)
+NORM_STD_BGR = (0.225, 0.224, 0.229)
+NORM_EPS = 1e-8
+
+#: Refined disparity is clamped to this range (the authors' code clamps to [0, 256]).
+REFINED_CLAMP = (0.0, 256.0)
+
+# Tensor names.
+LEFT = "left"
+RIGHT = "right"
+SCORE = "score"
+DISPARITY = "disparity"
+MATCHABILITY = "matchability"
+UNCERTAINTY = "uncertainty"
+REFINED = "refined"
+
+
+@dataclass(frozen=True)
+class GraphSpec:
+    """Names and ranks of one graph's inputs and outputs."""
+
+    name: str
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+
+    @property
+    def filename(self) -> str:
+        return f"{self.name}.onnx"
+
+
+INITIAL = GraphSpec("initial", (LEFT, RIGHT), (SCORE,))
+MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINTY))
+REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,))
+GRAPHS: tuple[GraphSpec, ...] = (INITIAL, MATCH, REFINE)
+
+#: Rank of every tensor; all are float32 with dims (batch, channels, [depth,] height, width).
+RANKS = {LEFT: 4, RIGHT: 4, SCORE: 4, DISPARITY: 4, MATCHABILITY: 4, UNCERTAINTY: 4, REFINED: 4}
+#: Static channel counts (the score volume's channel dim is max_disparity / FEATURE_STRIDE).
+CHANNELS = {LEFT: 3, RIGHT: 3, DISPARITY: 1, MATCHABILITY: 1, UNCERTAINTY: 1, REFINED: 1}
+#: Spatial stride of each tensor relative to the input image.
+SPATIAL_STRIDE = {LEFT: 1, RIGHT: 1, SCORE: FEATURE_STRIDE, DISPARITY: 1, MATCHABILITY: 1,
+                  UNCERTAINTY: 1, REFINED: 1}
+
+# Metadata keys stored in every graph's ``metadata_props``.
+META_FORMAT_VERSION = "dsm.format_version"
+META_GRAPH = "dsm.graph"
+META_VARIANT = "dsm.variant"
+META_MAX_DISPARITY = "dsm.max_disparity"
+META_STRIDE = "dsm.stride"
+META_COLOR_ORDER = "dsm.color_order"
+META_INPUT_RANGE = "dsm.input_range"
+META_NORMALISATION = "dsm.normalisation"
+META_REFINE_ITERATIONS = "dsm.refine_iterations"
+REQUIRED_META = (META_FORMAT_VERSION, META_GRAPH, META_VARIANT, META_MAX_DISPARITY, META_STRIDE,
+                 META_COLOR_ORDER)
+
+
+def normalisation_string() -> str:
+    """Human-readable record of the in-graph normalisation, stored as metadata."""
+    return (f"(x/{NORM_DIVISOR:g} - mean_bgr{NORM_MEAN_BGR}) / (std_bgr{NORM_STD_BGR} + {NORM_EPS:g})")
+
+
+def max_entropy(max_disparity: int) -> float:
+    """Largest possible entropy (uniform distribution over ``max_disparity`` bins), in nats."""
+    return math.log(max_disparity)
+
+
+def refine_reach(iterations: int) -> int:
+    """Pixels a refined value can depend on beyond the kernel net's own field: one per CSPN step."""
+    return iterations

@@ -1,0 +1,29 @@
+"""Typed errors of the engine. ``cli.py`` is the only place that turns them into click errors."""
+
+
+class DsmError(Exception):
+    """Base class of every error the engine raises on bad input or a bad model."""
+
+
+class ContractError(DsmError):
+    """An ONNX graph does not match the graph contract (names, ranks, metadata)."""
+
+
+class ModelNotFoundError(DsmError):
+    """No model directory, or one without the three graphs."""
+
+
+class ImageError(DsmError):
+    """An input image is missing, unreadable, truncated or of an unusable size."""
+
+
+class InputMismatchError(DsmError):
+    """A left/right pair whose images do not fit together (e.g. different sizes)."""
+
+
+class OutputError(DsmError):
+    """An output cannot be written (unwritable folder, bad name)."""
+
+
+class DatasetError(DsmError):
+    """A dataset root that is missing files or is laid out in an unexpected way."""
