@@ -1,0 +1,191 @@
+"""Export a DSM network to the three ONNX graphs, then check them: ONNX checker (full) and an
+onnxruntime-vs-PyTorch parity run on a seeded random pair at several sizes.
+
+``onnx`` and ``onnxruntime`` are imported lazily so ``models`` stays usable without them.
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+import time
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from dsm_infer import contract as C
+from dsm_infer.atomic import atomic_path
+from dsm_infer.errors import DsmError
+from models.net import DSMNet
+from models.registry import variant_of
+
+from .graphs import InitialGraph, MatchabilityGraph, RefineGraph
+
+logger = logging.getLogger(__name__)
+
+#: Sizes of the parity check: a small one and the KITTI size padded to the stride.
+PARITY_SIZES: tuple[tuple[int, int], ...] = ((128, 320), (384, 1248))
+#: Tolerance on the refined disparity, px. fp32 with different conv kernels in PyTorch and onnxruntime.
+PARITY_ATOL_PX = 1e-3
+
+
+class ParityError(DsmError):
+    """onnxruntime and PyTorch disagree beyond the stated tolerance."""
+
+
+@dataclass
+class ParityReport:
+    """Largest absolute difference per output and size, and the export time."""
+
+    max_abs: dict[str, dict[str, float]] = field(default_factory=dict)
+    export_seconds: float = 0.0
+    ok: bool = True
+
+    def lines(self) -> list[str]:
+        out = [f"export {self.export_seconds:.1f} s"]
+        for size, d in self.max_abs.items():
+            out.append(f"{size}: " + ", ".join(f"{k} {v:.2e}" for k, v in d.items()))
+        return out
+
+
+def _dynamic(names: tuple[str, ...]) -> dict[str, dict[int, str]]:
+    return {n: {0: "batch", 2: "height", 3: "width"} for n in names}
+
+
+def _to_onnx(module: torch.nn.Module, args: tuple, spec: C.GraphSpec):
+    import onnx
+
+    buf = io.BytesIO()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        torch.onnx.export(module, args, buf, input_names=list(spec.inputs), output_names=list(spec.outputs),
+                          dynamic_axes=_dynamic(spec.inputs + spec.outputs), opset_version=C.OPSET,
+                          do_constant_folding=True, dynamo=False)
+    return onnx.load_from_string(buf.getvalue())
+
+
+def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
+    return {
+        C.META_FORMAT_VERSION: str(C.FORMAT_VERSION),
+        C.META_GRAPH: spec.name,
+        C.META_VARIANT: variant,
+        C.META_MAX_DISPARITY: str(net.cfg.max_disparity),
+        C.META_STRIDE: str(C.STRIDE),
+        C.META_COLOR_ORDER: C.COLOR_ORDER,
+        C.META_INPUT_RANGE: f"{C.INPUT_RANGE[0]:g}..{C.INPUT_RANGE[1]:g}",
+        C.META_NORMALISATION: C.normalisation_string(),
+        C.META_REFINE_ITERATIONS: str(net.cfg.refine_iterations if net.cfg.refine else 0),
+    }
+
+
+def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = None,
+                  check: bool = True, parity_sizes=PARITY_SIZES, seed: int = 0) -> ParityReport:
+    """Write ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx`` to ``out_dir`` and check them.
+
+    Args:
+        net: the network (put in eval mode here).
+        out_dir: created if missing.
+        variant: name stored in the metadata (default: the registered variant equal to ``net.cfg``).
+        check: raise ParityError when onnxruntime and PyTorch disagree beyond ``PARITY_ATOL_PX``.
+        parity_sizes: (H, W) sizes of the parity run (multiples of 32); empty to skip it.
+        seed: seed of the random parity pair.
+
+    Returns:
+        The parity report (max |difference| per output and size).
+    """
+    import onnx
+
+    net = net.eval().float()
+    variant = variant or variant_of(net.cfg)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    h, w = 64, 128
+    # Distinct example tensors: the tracer would merge two graph inputs fed the same tensor.
+    left, right = torch.rand(1, 3, h, w) * 255, torch.rand(1, 3, h, w) * 255
+    with torch.no_grad():
+        score = net.score(left, right)
+        disp, m, _ = net.matchability(score)
+    examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
+                C.MATCH.name: (MatchabilityGraph(net), (score,)),
+                C.REFINE.name: (RefineGraph(net), (left, disp, m))}
+    for spec in C.GRAPHS:
+        module, args = examples[spec.name]
+        # A fresh wrapper starts in training mode, and the exporter restores that mode on the whole
+        # tree afterwards: put it in eval mode first so BatchNorm keeps using running statistics.
+        model = _to_onnx(module.eval(), args, spec)
+        for k, v in _metadata(net, spec, variant).items():
+            entry = model.metadata_props.add()
+            entry.key, entry.value = k, v
+        onnx.checker.check_model(model, full_check=True)
+        with atomic_path(out_dir / spec.filename) as tmp:
+            onnx.save(model, str(tmp))
+    report = ParityReport(export_seconds=time.perf_counter() - t0)
+    for hw in parity_sizes:
+        diffs = parity(net, out_dir, hw, seed=seed)
+        report.max_abs[f"{hw[0]}x{hw[1]}"] = diffs
+        if diffs[C.REFINED] > PARITY_ATOL_PX or diffs[C.DISPARITY] > PARITY_ATOL_PX:
+            report.ok = False
+    for line in report.lines():
+        logger.info(line)
+    if check and not report.ok:
+        raise ParityError("onnxruntime vs PyTorch disparity differs by more than "
+                          f"{PARITY_ATOL_PX} px: " + "; ".join(report.lines()[1:]))
+    return report
+
+
+def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> dict[str, float]:
+    """Run PyTorch and onnxruntime on one seeded random pair; max |difference| per output.
+
+    The pair is a random texture and its copy shifted by a few pixels, so the disparity is meaningful.
+    """
+    import onnxruntime as ort
+
+    net = net.eval()
+    rng = np.random.default_rng(seed)
+    h, w = hw
+    base = rng.uniform(0, 255, (1, 3, h, w + 8)).astype(np.float32)
+    left = np.ascontiguousarray(base[..., 8:])  # right(x) = left(x + 8): disparity 8
+    right = np.ascontiguousarray(base[..., :-8])
+    sess = {s.name: ort.InferenceSession(str(model_dir / s.filename), providers=["CPUExecutionProvider"])
+            for s in C.GRAPHS}
+    (score,) = sess[C.INITIAL.name].run(None, {C.LEFT: left, C.RIGHT: right})
+    disp, m, unc = sess[C.MATCH.name].run(None, {C.SCORE: score})
+    (ref,) = sess[C.REFINE.name].run(None, {C.LEFT: left, C.DISPARITY: disp, C.MATCHABILITY: m})
+    with torch.no_grad():
+        tl, tr = torch.from_numpy(left), torch.from_numpy(right)
+        t_score = net.score(tl, tr)
+        t_disp, t_m, t_s = net.matchability(t_score)
+        t_ref = net.refine(tl, t_disp, t_m)
+        # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
+        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m))
+    return {
+        C.SCORE: float(np.abs(score - t_score.numpy()).max()),
+        C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),
+        C.MATCHABILITY: float(np.abs(m - t_m.numpy()).max()),
+        C.UNCERTAINTY: float(np.abs(unc - t_s.exp().numpy()).max()),
+        C.REFINED: float(np.abs(ref - t_ref.numpy()).max()),
+        "refine_graph_only": float(np.abs(ref - t_ref_ort_in.numpy()).max()),
+    }
+
+
+def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, check: bool = True,
+                       parity_sizes=((64, 128),), **overrides) -> ParityReport:
+    """Export a variant with seeded random weights (for tests and benchmarks)."""
+    from models.init import randomize
+    from models.registry import build_model
+
+    torch.manual_seed(seed)
+    net = randomize(build_model(variant, **overrides), seed=seed)
+    return export_graphs(net, out_dir, variant=variant, check=check, parity_sizes=parity_sizes, seed=seed)
+
+
+def export_checkpoint(checkpoint: str | Path, out_dir: str | Path, *, check: bool = True,
+                      parity_sizes=PARITY_SIZES) -> ParityReport:
+    """Export the network stored in one of our checkpoints."""
+    from models.checkpoint import load_model
+
+    return export_graphs(load_model(checkpoint), out_dir, check=check, parity_sizes=parity_sizes)

@@ -1,0 +1,1 @@
+"""Training side of dsm (PyTorch): the DSM network, its variants, losses, data and training loop."""

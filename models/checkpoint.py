@@ -1,0 +1,75 @@
+"""Our checkpoint format: ``{'format': 'dsm-checkpoint', 'variant', 'config', 'model', ...}``.
+
+Training checkpoints add optimizer/scheduler state; :func:`load_model` reads only what inference needs.
+``module.`` and ``_orig_mod.`` prefixes are stripped so DataParallel / torch.compile states load too.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from dsm_infer.atomic import atomic_path
+
+from .config import DSMConfig
+from .net import DSMNet
+from .official import CheckpointError
+from .registry import variant_of
+
+FORMAT = "dsm-checkpoint"
+
+
+def clean_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    out = {}
+    for k, v in sd.items():
+        for p in ("module.", "_orig_mod."):
+            if k.startswith(p):
+                k = k[len(p):]
+        out[k] = v
+    return out
+
+
+def save_checkpoint(path: str | os.PathLike, model: DSMNet, **extra: Any) -> None:
+    """Write ``model`` (and any extra entries, e.g. optimizer state) atomically."""
+    obj = {"format": FORMAT, "variant": variant_of(model.cfg), "config": model.cfg.to_dict(),
+           "model": model.state_dict(), **extra}
+    with atomic_path(path) as tmp:
+        torch.save(obj, tmp)
+
+
+def read_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
+    """Load a checkpoint dict (weights_only).
+
+    Raises:
+        CheckpointError: missing, unreadable, or not one of ours.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises many types for a corrupt or foreign file
+        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
+    if not isinstance(obj, dict) or obj.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: not a dsm checkpoint (for the authors' checkpoint use "
+                              "'dsm convert-official' first)")
+    return obj
+
+
+def load_model(path: str | os.PathLike) -> DSMNet:
+    """Rebuild the network stored in a checkpoint, in eval mode.
+
+    Raises:
+        CheckpointError: as :func:`read_checkpoint`, or weights that do not fit the stored config.
+    """
+    obj = read_checkpoint(path)
+    model = DSMNet(DSMConfig.from_dict(obj["config"]))
+    try:
+        model.load_state_dict(clean_state_dict(obj["model"]), strict=True)
+    except RuntimeError as exc:
+        first = str(exc).splitlines()[1].strip() if len(str(exc).splitlines()) > 1 else str(exc)
+        raise CheckpointError(f"{path}: weights do not fit the stored config: {first}") from exc
+    return model.eval()

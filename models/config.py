@@ -1,0 +1,122 @@
+"""Frozen configuration dataclasses of the DSM network and its losses.
+
+The defaults are the authors' base ("unet") model as documented in shared/OFFICIAL_ARCH.md.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, asdict, fields
+from typing import Any
+
+from dsm_infer.contract import FEATURE_STRIDE, STRIDE
+
+
+@dataclass(frozen=True)
+class UNetConfig:
+    """The generic residual UNet (OFFICIAL_ARCH §2.3).
+
+    Attributes:
+        enc: residual blocks per bottom and encoder stage.
+        dec: residual blocks per decoder stage.
+        bottom: widths of the stages before the encoder (their outputs are not skips).
+        filters: encoder stage widths; every encoder output is a skip, the last is the deepest.
+        initial_scale: start of the naming counter (only used to reproduce the authors' stage names).
+        prefix: stage-name prefix ('2d', '3d', 'refine'), only used for the authors' names.
+    """
+
+    enc: int
+    dec: int
+    bottom: tuple[int, ...]
+    filters: tuple[int, ...]
+    initial_scale: int
+    prefix: str
+
+    @property
+    def num_downsamples(self) -> int:
+        """Stride-2 stages: every stage but the very first."""
+        return len(self.bottom) + len(self.filters) - 1
+
+
+@dataclass(frozen=True)
+class DSMConfig:
+    """The whole network. Defaults reproduce the authors' base model layer for layer.
+
+    Attributes:
+        max_disparity: D; disparities [0, D-1] at full resolution, D/4 levels in the cost volume.
+        volume: 'concat' (features of both views, the base model) or 'absdiff' (the lightweight model).
+        feature_stem: width of the feature net's first conv.
+        feature_unet: the 2D feature UNet; its output width is ``feature_unet.filters[0]``.
+        reg_stem: width of the 3D regulariser's first conv.
+        reg_unet: the 3D UNet.
+        uncert_width: width of the uncertainty head.
+        refine: run the CSPN refinement (Table 2 ablation switch).
+        refine_matchability: feed matchability to the refinement's kernel net (Table 2 switch).
+        refine_stem: width of the kernel net's first (stride-2) conv.
+        refine_unet: the kernel net's UNet.
+        refine_iterations: CSPN propagation steps.
+    """
+
+    max_disparity: int = 192
+    volume: str = "concat"
+    feature_stem: int = 16
+    feature_unet: UNetConfig = UNetConfig(4, 2, (16, 32), (32, 32, 64, 128), 1, "2d")
+    reg_stem: int = 32
+    reg_unet: UNetConfig = UNetConfig(3, 1, (), (32, 32, 64, 128), 4, "3d")
+    uncert_width: int = 32
+    refine: bool = True
+    refine_matchability: bool = True
+    refine_stem: int = 32
+    refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
+    refine_iterations: int = 24
+
+    def __post_init__(self) -> None:
+        if self.volume not in ("concat", "absdiff"):
+            raise ValueError(f"volume must be 'concat' or 'absdiff', got {self.volume!r}")
+        if 2 ** self.feature_unet.num_downsamples != STRIDE:
+            raise ValueError(f"the feature UNet must downsample to 1/{STRIDE}")
+        if 2 ** len(self.feature_unet.bottom) != FEATURE_STRIDE:
+            raise ValueError(f"the feature UNet must output at 1/{FEATURE_STRIDE}")
+        levels = self.max_disparity // FEATURE_STRIDE
+        reg_div = 2 ** self.reg_unet.num_downsamples
+        if self.max_disparity % FEATURE_STRIDE or levels % reg_div:
+            raise ValueError(f"max_disparity must be a multiple of {FEATURE_STRIDE * reg_div} "
+                             f"for this 3D UNet, got {self.max_disparity}")
+
+    @property
+    def feature_dim(self) -> int:
+        return self.feature_unet.filters[0]
+
+    @property
+    def volume_channels(self) -> int:
+        return 2 * self.feature_dim if self.volume == "concat" else self.feature_dim
+
+    @property
+    def volume_levels(self) -> int:
+        return self.max_disparity // FEATURE_STRIDE
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "DSMConfig":
+        kw = dict(d)
+        for f in fields(cls):
+            if f.name.endswith("_unet") and isinstance(kw.get(f.name), dict):
+                u = dict(kw[f.name])
+                u["bottom"], u["filters"] = tuple(u["bottom"]), tuple(u["filters"])
+                kw[f.name] = UNetConfig(**u)
+        return cls(**kw)
+
+
+@dataclass(frozen=True)
+class LossConfig:
+    """L = w_i * L1(initial) + w_j * L_joint + w_r * L1(refined) (paper Eq. 4, each weight 1).
+
+    A weight of 0 switches a term off (Table 2 ablation rows: initial loss, matchability loss).
+    L_joint is the Laplacian negative log-likelihood |d - d_gt| * exp(-s) + s with s = log b
+    (the paper's Eq. 3 drops the minus sign in the exponent).
+    """
+
+    initial: float = 1.0
+    joint: float = 1.0
+    refined: float = 1.0

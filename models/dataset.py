@@ -1,0 +1,192 @@
+"""Torch training datasets: procedural pairs and real stereo datasets, randomly cropped.
+
+Both datasets are indexed by a *stream position* ``p`` (0, 1, 2, ... over the whole run, across epochs),
+not by a file index, and everything random about item ``p`` (which pair, which crop window) is derived
+from ``p`` alone. Items are therefore identical in any DataLoader worker and after a resume, with no
+global random state involved. ``len(dataset)`` is the size of one epoch.
+
+The only augmentation is a random crop with the same window for left, right and disparity, as in the
+authors' training code (OFFICIAL_ARCH §8).
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any, Callable
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from dsm_infer.contract import STRIDE
+from dsm_infer.data.sample import StereoSample
+
+logger = logging.getLogger(__name__)
+
+#: Procedural seeds from here on are the fixed validation split; training never uses them.
+VAL_SEED_BASE = 1_000_000
+
+
+def check_crop(crop_hw: tuple[int, int]) -> tuple[int, int]:
+    """Validate a training crop size: positive multiples of ``STRIDE``.
+
+    Raises:
+        ValueError: a side is not a positive multiple of ``STRIDE``.
+    """
+    h, w = (int(v) for v in crop_hw)
+    if h <= 0 or w <= 0 or h % STRIDE or w % STRIDE:
+        raise ValueError(f"crop {h}x{w} must be positive multiples of {STRIDE}")
+    return h, w
+
+
+def crop_window(hw: tuple[int, int], crop_hw: tuple[int, int], rng: np.random.Generator | None
+                ) -> tuple[int, int]:
+    """Top-left corner of a crop: uniform at random, or centred when ``rng`` is None.
+
+    Raises:
+        ValueError: the image is smaller than the crop.
+    """
+    (h, w), (ch, cw) = hw, crop_hw
+    if h < ch or w < cw:
+        raise ValueError(f"image {h}x{w} is smaller than the crop {ch}x{cw}")
+    if rng is None:
+        return (h - ch) // 2, (w - cw) // 2
+    return int(rng.integers(0, h - ch + 1)), int(rng.integers(0, w - cw + 1))
+
+
+def sample_to_tensors(sample: StereoSample, crop_hw: tuple[int, int],
+                      rng: np.random.Generator | None) -> dict[str, torch.Tensor]:
+    """Crop a sample (same window for every map) and convert it to training tensors.
+
+    Args:
+        sample: a pair with ground truth (``disparity`` must be set).
+        crop_hw: crop height and width, multiples of ``STRIDE``.
+        rng: picks the window; None takes the centre window (validation).
+
+    Returns:
+        ``left``/``right`` (3, H, W) float32 BGR 0..255, ``disparity`` (1, H, W) float32 with 0 where
+        not valid, ``valid`` (1, H, W) float32 0/1.
+
+    Raises:
+        ValueError: no ground truth, or the sample is smaller than the crop.
+    """
+    if sample.disparity is None:
+        raise ValueError(f"sample {sample.name!r} has no ground-truth disparity")
+    y, x = crop_window(sample.left.shape[:2], crop_hw, rng)
+    win = (slice(y, y + crop_hw[0]), slice(x, x + crop_hw[1]))
+    disp = np.asarray(sample.disparity[win], dtype=np.float32)
+    valid = np.isfinite(disp) & (disp > 0)
+    if sample.valid is not None:
+        valid &= sample.valid[win].astype(bool)
+    # 0 marks invalid pixels for the loss mask (KITTI convention), so no NaN/inf reaches the loss.
+    disp = np.where(valid, disp, 0.0).astype(np.float32)
+
+    def image(a: np.ndarray) -> torch.Tensor:
+        return torch.from_numpy(np.ascontiguousarray(a[win].transpose(2, 0, 1), dtype=np.float32))
+
+    return {
+        "left": image(sample.left),
+        "right": image(sample.right),
+        "disparity": torch.from_numpy(disp[None]),
+        "valid": torch.from_numpy(valid[None].astype(np.float32)),
+    }
+
+
+def _item_rng(*key: int) -> np.random.Generator:
+    return np.random.default_rng([int(k) for k in key])
+
+
+class ProceduralTrainSet(Dataset):
+    """Procedural stereo pairs: stream position ``p`` is the pair of seed ``seed_offset + p % length``.
+
+    Args:
+        length: distinct training pairs (one epoch); the seeds are ``seed_offset .. seed_offset+length-1``.
+        crop_hw: crop height and width (multiples of ``STRIDE``); the generated pair must be at least
+            this large. The window is drawn from the pair's seed.
+        seed_offset: first training seed.
+        procedural_cfg: ``ProceduralConfig`` of the generator; None uses its defaults.
+        generate: the generator ``(seed, cfg) -> StereoSample``; None uses
+            ``dsm_infer.data.procedural.generate_pair`` (tests pass a stand-in).
+
+    Raises:
+        ValueError: the seed range reaches the validation seeds, or a bad crop.
+    """
+
+    def __init__(self, length: int, crop_hw: tuple[int, int], seed_offset: int = 0,
+                 procedural_cfg: Any = None,
+                 generate: Callable[[int, Any], StereoSample] | None = None):
+        if length <= 0 or seed_offset < 0 or seed_offset + length > VAL_SEED_BASE:
+            raise ValueError(f"training seeds {seed_offset}..{seed_offset + length - 1} must lie in "
+                             f"[0, {VAL_SEED_BASE}): seeds from {VAL_SEED_BASE} on are the validation split")
+        self.length, self.crop_hw, self.seed_offset = length, check_crop(crop_hw), seed_offset
+        self.procedural_cfg, self._generate = procedural_cfg, generate
+
+    def __len__(self) -> int:
+        return self.length
+
+    def seed_of(self, p: int) -> int:
+        return self.seed_offset + p % self.length
+
+    def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
+        seed = self.seed_of(p)
+        sample = generate_procedural(seed, self.procedural_cfg, self._generate)
+        return sample_to_tensors(sample, self.crop_hw, _item_rng(seed, 1))
+
+
+def generate_procedural(seed: int, cfg: Any = None,
+                        generate: Callable[[int, Any], StereoSample] | None = None) -> StereoSample:
+    """One procedural pair, through ``generate`` or the project's generator."""
+    if generate is None:
+        from dsm_infer.data.procedural import generate_pair as generate  # noqa: PLC0415 (optional dep)
+    return generate(seed, cfg) if cfg is not None else generate(seed)
+
+
+class RealTrainSet(Dataset):
+    """A real stereo dataset (``dsm_infer.data.readers.open_dataset``), shuffled per epoch, cropped.
+
+    Stream position ``p`` is in epoch ``p // len``; each epoch visits every pair once in an order drawn
+    from ``(seed, epoch)``, and the crop window is drawn from ``(seed, p)``.
+
+    Args:
+        root: dataset folder.
+        kind: reader kind for ``open_dataset`` ("auto", "sceneflow", "kitti", ...).
+        crop_hw: crop height and width, multiples of ``STRIDE``.
+        seed: shuffling and cropping seed.
+        dataset: an already opened sequence of StereoSample (tests); overrides ``root``/``kind``.
+
+    Raises:
+        ValueError: an empty dataset or a bad crop.
+    """
+
+    def __init__(self, root: Any, kind: str = "auto", crop_hw: tuple[int, int] = (256, 512), seed: int = 0,
+                 dataset: Any = None):
+        if dataset is None:
+            from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
+            dataset = open_dataset(root, kind=kind)
+        if len(dataset) == 0:
+            raise ValueError(f"dataset {root} has no samples")
+        self.dataset, self.crop_hw, self.seed = dataset, check_crop(crop_hw), seed
+        self._perm: tuple[int, np.ndarray] | None = None
+
+    def __len__(self) -> int:
+        return len(self.dataset)
+
+    def index_of(self, p: int) -> int:
+        epoch, pos = divmod(p, len(self.dataset))
+        if self._perm is None or self._perm[0] != epoch:  # one permutation per epoch, cached per worker
+            self._perm = (epoch, _item_rng(self.seed, epoch).permutation(len(self.dataset)))
+        return int(self._perm[1][pos])
+
+    def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
+        return sample_to_tensors(self.dataset[self.index_of(p)], self.crop_hw, _item_rng(self.seed, p, 2))
+
+
+def procedural_val_batch(count: int, crop_hw: tuple[int, int], procedural_cfg: Any = None,
+                         generate: Callable[[int, Any], StereoSample] | None = None
+                         ) -> list[dict[str, torch.Tensor]]:
+    """The fixed validation pairs (seeds ``VAL_SEED_BASE + i``), centre-cropped, each with a batch dim."""
+    out = []
+    for i in range(count):
+        t = sample_to_tensors(generate_procedural(VAL_SEED_BASE + i, procedural_cfg, generate), crop_hw, None)
+        out.append({k: v[None] for k, v in t.items()})
+    return out

@@ -1,0 +1,55 @@
+"""DSM losses (paper Eq. 4): L = L1(initial) + L_joint + L1(refined), masked to 0 < d_gt < D.
+
+L_joint is the Laplacian negative log-likelihood |d_hat - d_gt| * exp(-s) + s, s = log b (the paper's
+Eq. 3 drops the minus sign; log 2 is dropped). The error inside it is not detached, as in the authors' code.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from .config import LossConfig
+from .net import DSMOutput
+
+
+def gt_mask(gt: torch.Tensor, max_disparity: int, valid: torch.Tensor | None = None) -> torch.Tensor:
+    """Pixels that count: 0 < gt < max_disparity, and ``valid`` where given."""
+    mask = (gt > 0) & (gt < max_disparity)
+    return mask if valid is None else mask & valid.bool()
+
+
+def laplacian_nll(error: torch.Tensor, log_scale: torch.Tensor) -> torch.Tensor:
+    """Elementwise |e| * exp(-s) + s: minimal at s = log|e|."""
+    return error.abs() * torch.exp(-log_scale) + log_scale
+
+
+def dsm_loss(out: DSMOutput, gt: torch.Tensor, valid: torch.Tensor | None, max_disparity: int,
+             cfg: LossConfig = LossConfig()) -> dict[str, torch.Tensor]:
+    """Loss terms, means over the masked pixels (zero when no pixel is masked in).
+
+    Args:
+        out: network output (each (B, 1, H, W)).
+        gt: (B, 1, H, W) ground-truth disparity.
+        valid: (B, 1, H, W) bool or None.
+        max_disparity: D.
+        cfg: term weights.
+
+    Returns:
+        ``total``, ``initial``, ``joint``, ``refined`` and ``epe`` (refined, no gradient).
+    """
+    mask = gt_mask(gt, max_disparity, valid)
+    n = mask.sum().clamp(min=1)
+
+    def masked_mean(x):
+        return torch.where(mask, x, torch.zeros_like(x)).sum() / n
+
+    gt0 = torch.where(mask, gt, torch.zeros_like(gt))
+    e_init = (out.initial.float() - gt0).abs()
+    e_ref = (out.refined.float() - gt0).abs()
+    terms = {
+        "initial": masked_mean(e_init),
+        "joint": masked_mean(laplacian_nll(e_init, out.log_scale.float())),
+        "refined": masked_mean(e_ref),
+    }
+    total = cfg.initial * terms["initial"] + cfg.joint * terms["joint"] + cfg.refined * terms["refined"]
+    return {"total": total, **terms, "epe": terms["refined"].detach()}

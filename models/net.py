@@ -1,0 +1,66 @@
+"""The DSM network (Zhang et al., "Learning Stereo Matchability in Disparity Regression Networks",
+ICPR 2020): siamese features -> cost volume -> 3D UNet -> probability volume -> soft-argmin disparity,
+entropy matchability -> uncertainty head, and matchability-aware CSPN refinement.
+
+Implemented from the architecture facts in shared/OFFICIAL_ARCH.md; no code of the authors is used.
+The forward is split into the three stages that become the three ONNX graphs (see dsm_infer.contract).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from .config import DSMConfig
+from .cost_volume import build_volume
+from .features import FeatureNet
+from .normalize import Normalize
+from .refine import Refinement
+from .regularizer import Regularizer
+from .uncertainty import UncertaintyNet
+from .volume_ops import softargmin_and_matchability, upsample_score
+
+
+@dataclass
+class DSMOutput:
+    """Each (B, 1, H, W): initial and refined disparity (px), log_scale s = log b, matchability M <= 0."""
+
+    initial: torch.Tensor
+    log_scale: torch.Tensor
+    refined: torch.Tensor
+    matchability: torch.Tensor
+
+
+class DSMNet(nn.Module):
+    def __init__(self, cfg: DSMConfig):
+        super().__init__()
+        self.cfg = cfg
+        self.normalize = Normalize()
+        self.features = FeatureNet(cfg)
+        self.regularizer = Regularizer(cfg)
+        self.uncertainty = UncertaintyNet(cfg)
+        self.refinement = Refinement(cfg) if cfg.refine else None
+
+    def score(self, left, right):
+        """Stage 1. Args: left, right (B, 3, H, W) raw BGR 0..255. Returns (B, D/4, H/4, W/4)."""
+        f = self.features(torch.cat([self.normalize(left), self.normalize(right)], dim=0))
+        fl, fr = f.chunk(2, dim=0)
+        return self.regularizer(build_volume(self.cfg.volume, fl, fr, self.cfg.volume_levels))
+
+    def matchability(self, score):
+        """Stage 2. Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
+        disparity, m = softargmin_and_matchability(upsample_score(score))
+        return disparity, m, self.uncertainty(-m)
+
+    def refine(self, left, disparity, matchability):
+        """Stage 3. Returns the refined disparity (B, 1, H, W); the input when refinement is off."""
+        if self.refinement is None:
+            return disparity
+        return self.refinement(self.normalize(left), disparity, -matchability)
+
+    def forward(self, left, right) -> DSMOutput:
+        disparity, m, s = self.matchability(self.score(left, right))
+        return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m),
+                         matchability=m)

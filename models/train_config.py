@@ -1,0 +1,147 @@
+"""The training run's configuration. Torch-free, so ``cli.py`` can read its defaults without torch.
+
+Paper / authors' recipe (OFFICIAL_ARCH §8): Adam (0.9, 0.999), weight decay 0, lr 1e-3 halved at 62.5 %,
+75 % and 87.5 % of the steps (epochs 10/12/14 of 16), 256x512 crops, batch 16, no warm-up, no clipping.
+The defaults here keep that recipe but size the run for two CPU cores: a smaller crop and batch, bf16
+autocast, and a procedural data stream.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+#: Fields that only steer the process (budget, threads, logging); they may change on ``--resume``.
+#: Every other field changes the optimisation and is taken from the checkpoint when resuming.
+RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "log_every", "val_every",
+                      "checkpoint_every", "keep_checkpoints", "out_dir", "progress")
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything a training run needs; stored in every checkpoint.
+
+    Attributes:
+        variant: model name in ``models.registry.VARIANTS``.
+        data_root: folder of a real dataset; None trains on the procedural generator.
+        data_kind: reader kind for ``open_dataset`` (only with ``data_root``).
+        procedural_length: distinct procedural training pairs (seeds ``seed_offset ..``); one epoch.
+        seed_offset: first procedural training seed.
+        crop_height: training crop height (multiple of 32; the paper uses 256).
+        crop_width: training crop width (multiple of 32; the paper uses 512).
+        batch_size: pairs per forward pass.
+        accum_steps: forward passes accumulated into one optimiser step (effective batch
+            ``batch_size * accum_steps``).
+        steps: optimiser steps of the whole run (ignored when ``epochs`` is set).
+        epochs: if set, the run is ``epochs`` passes over the data, dropping the last partial step.
+        lr: initial learning rate.
+        lr_decay: factor applied at each boundary (0.5 for the Scene Flow recipe, 0.1 for KITTI).
+        lr_boundaries: boundaries as fractions of the total steps (the authors' ``--boundaries``).
+        lr_boundary_epochs: boundaries in epochs instead (e.g. 10, 12, 14); overrides ``lr_boundaries``.
+        beta1: Adam beta 1.
+        beta2: Adam beta 2.
+        weight_decay: Adam weight decay (L2, as ``torch.optim.Adam``).
+        grad_clip: clip the global gradient norm to this; None does not clip (the authors' choice).
+        loss_initial: weight of the initial-disparity L1 (0 disables it).
+        loss_joint: weight of the Laplacian NLL uncertainty loss.
+        loss_refined: weight of the refined-disparity L1.
+        bf16: run forward and backward under bf16 autocast (the loss stays fp32).
+        seed: seed of the weight initialisation and of the real-data shuffle.
+        finetune_from: initialise the weights (strictly) from this state dict or checkpoint.
+        val_pairs: fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation.
+        val_every: validate every this many steps (and at the end).
+        log_every: write a CSV row, redraw the plot, log a line every this many steps.
+        checkpoint_every: write ``step_N.pt`` (and ``last.pt``) every this many steps.
+        keep_checkpoints: how many ``step_N.pt`` files to keep (``last.pt`` is always kept).
+        max_minutes: stop cleanly, with a checkpoint, before this wall-clock budget of one process runs out.
+        num_threads: torch intra-op threads.
+        num_workers: DataLoader worker processes (0 loads in the training process).
+        out_dir: run folder: checkpoints, ``log.csv``, ``curves.png``, ``config.json``.
+        progress: progress line on stderr when it is a terminal.
+    """
+
+    variant: str = "dsm-small"
+    data_root: str | None = None
+    data_kind: str = "auto"
+    procedural_length: int = 200_000
+    seed_offset: int = 0
+    crop_height: int = 192
+    crop_width: int = 384
+    batch_size: int = 4
+    accum_steps: int = 1
+    steps: int = 3000
+    epochs: int | None = None
+    lr: float = 1e-3
+    lr_decay: float = 0.5
+    lr_boundaries: tuple[float, ...] = (0.625, 0.75, 0.875)
+    lr_boundary_epochs: tuple[int, ...] | None = None
+    beta1: float = 0.9
+    beta2: float = 0.999
+    weight_decay: float = 0.0
+    grad_clip: float | None = None
+    loss_initial: float = 1.0
+    loss_joint: float = 1.0
+    loss_refined: float = 1.0
+    bf16: bool = True
+    seed: int = 0
+    finetune_from: str | None = None
+    val_pairs: int = 8
+    val_every: int = 250
+    log_every: int = 20
+    checkpoint_every: int = 250
+    keep_checkpoints: int = 3
+    max_minutes: float | None = None
+    num_threads: int = 2
+    num_workers: int = 1
+    out_dir: str = "runs/train"
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        for name in ("batch_size", "accum_steps", "steps", "log_every", "val_every", "checkpoint_every",
+                     "num_threads", "procedural_length"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.epochs is not None and self.epochs < 1:
+            raise ValueError(f"epochs must be >= 1, got {self.epochs}")
+        if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):
+            raise ValueError(f"lr_boundaries are fractions of the run in (0, 1), got {self.lr_boundaries}")
+        if self.max_minutes is not None and self.max_minutes <= 0:
+            raise ValueError(f"max_minutes must be > 0, got {self.max_minutes}")
+
+    @property
+    def crop_hw(self) -> tuple[int, int]:
+        return self.crop_height, self.crop_width
+
+    @property
+    def samples_per_step(self) -> int:
+        return self.batch_size * self.accum_steps
+
+    def steps_per_epoch(self, dataset_len: int) -> int:
+        """Optimiser steps in one pass over ``dataset_len`` pairs (the last partial step is dropped)."""
+        return max(1, dataset_len // self.samples_per_step)
+
+    def total_steps(self, dataset_len: int) -> int:
+        return self.epochs * self.steps_per_epoch(dataset_len) if self.epochs else self.steps
+
+    def lr_milestones(self, dataset_len: int) -> list[int]:
+        """Steps at which the learning rate is multiplied by ``lr_decay`` (authors: int(total * f))."""
+        if self.lr_boundary_epochs:
+            return [e * self.steps_per_epoch(dataset_len) for e in self.lr_boundary_epochs]
+        return [int(self.total_steps(dataset_len) * f) for f in self.lr_boundaries]
+
+    def lr_at(self, step: int, dataset_len: int) -> float:
+        """Piecewise-constant rate: ``lr * lr_decay ** (number of milestones <= step)``."""
+        passed = sum(step >= m for m in self.lr_milestones(dataset_len))
+        return self.lr * self.lr_decay ** passed
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "TrainConfig":
+        """Inverse of ``to_dict``, tolerant of JSON lists for tuples; unknown keys are an error."""
+        kw = dict(d)
+        for f in fields(cls):
+            if isinstance(kw.get(f.name), list):
+                kw[f.name] = tuple(kw[f.name])
+        return cls(**kw)

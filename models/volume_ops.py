@@ -1,0 +1,40 @@
+"""Probability-volume operations: upsampling, softmax, soft-argmin and entropy (OFFICIAL_ARCH §4.5-4.7).
+
+Softmax is never materialised as its own op: with e = exp(x - max) and Z = sum(e),
+d_hat = sum(d e) / Z and M = sum(P log P) = sum(e x) / Z - max - log Z. This is mathematically the
+authors' softmax + soft-argmin + entropy (they clamp P >= 1e-9 inside the log, which changes M by
+less than 2e-6 nats), and it avoids onnxruntime's slow Softmax over a non-last axis.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from dsm_infer.contract import FEATURE_STRIDE
+
+
+def upsample_score(score: torch.Tensor) -> torch.Tensor:
+    """(B, D/4, H/4, W/4) -> (B, D, H, W): trilinear x4 in disparity, height and width, align_corners=False."""
+    up = F.interpolate(score.unsqueeze(1), scale_factor=float(FEATURE_STRIDE), mode="trilinear",
+                       align_corners=False)
+    return up.squeeze(1)
+
+
+def softargmin_and_matchability(score: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Soft-argmin disparity and matchability from a full-resolution score volume.
+
+    Args:
+        score: (B, D, H, W) scores over candidates d = 0 .. D-1 (softmax of +score, no negation).
+
+    Returns:
+        disparity (B, 1, H, W) in px and matchability M = sum P log P (B, 1, H, W), in [-log D, 0].
+    """
+    d = torch.arange(score.shape[1], dtype=score.dtype, device=score.device).view(1, -1, 1, 1)
+    m = score.amax(dim=1, keepdim=True)
+    shifted = score - m
+    e = torch.exp(shifted)
+    z = e.sum(dim=1, keepdim=True)
+    disparity = (e * d).sum(dim=1, keepdim=True) / z
+    matchability = (e * shifted).sum(dim=1, keepdim=True) / z - torch.log(z)
+    return disparity, matchability
