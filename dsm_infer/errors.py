@@ -27,3 +27,7 @@ class OutputError(DsmError):
 
 class DatasetError(DsmError):
     """A dataset root that is missing files or is laid out in an unexpected way."""
+
+
+class KittiError(DsmError):
+    """A KITTI tree, submission or evaluation that is incomplete, mislaid or malformed."""
