@@ -1,0 +1,66 @@
+"""Engine configuration: one frozen dataclass, the single place where the engine's defaults live.
+
+``cli.py`` reads its option defaults from :class:`EngineConfig` (``dataclasses.fields``), so a default is
+changed here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
+#: Where a packaged model lives when ``model_dir`` is left at None.
+DEFAULT_MODEL_DIR = Path(__file__).resolve().parent / "weights"
+
+
+@dataclass(frozen=True)
+class EngineConfig:
+    """How the engine loads and runs the three graphs.
+
+    Attributes:
+        model_dir: folder with ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx``; None means the
+            packaged ``dsm_infer/weights/``.
+        refine: run the CSPN refinement graph; off, the final disparity is the initial soft-argmin one.
+        threads: onnxruntime intra-op threads; 0 lets onnxruntime choose, and then ``OMP_NUM_THREADS`` is
+            honoured when it is set.
+        providers: onnxruntime execution providers in order of preference; None picks the available ones
+            in the order of ``session.PREFERRED_PROVIDERS``.
+        tile_pixels: images whose padded area exceeds this many pixels are processed in equal-shape tiles of
+            at most this area, which bounds peak memory (the matchability graph holds a D x H x W
+            volume). About 1 MPix keeps the dsm-light engine under ~2 GB; see the README for measurements.
+        tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
+            reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
+        tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
+    """
+
+    model_dir: Path | None = None
+    refine: bool = True
+    threads: int = 0
+    providers: tuple[str, ...] | None = None
+    tile_pixels: int = 1_048_576
+    tile_margin: int = 64
+    tile_ramp: int = 32
+
+    def __post_init__(self) -> None:
+        if self.threads < 0:
+            raise ValueError(f"threads must be >= 0, got {self.threads}")
+        if self.tile_pixels <= 0:
+            raise ValueError(f"tile_pixels must be positive, got {self.tile_pixels}")
+        if self.tile_margin < 0 or self.tile_ramp < 1:
+            raise ValueError("tile_margin must be >= 0 and tile_ramp >= 1")
+        if self.model_dir is not None and not isinstance(self.model_dir, Path):
+            object.__setattr__(self, "model_dir", Path(self.model_dir))
+
+    @property
+    def resolved_model_dir(self) -> Path:
+        """The model folder actually used (the packaged one when ``model_dir`` is None)."""
+        return DEFAULT_MODEL_DIR if self.model_dir is None else self.model_dir
+
+    @classmethod
+    def default(cls, name: str):
+        """Default value of field ``name`` (what the CLI shows and uses when an option is left out)."""
+        for f in dataclasses.fields(cls):
+            if f.name == name:
+                return f.default
+        raise KeyError(name)

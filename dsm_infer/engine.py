@@ -1,0 +1,164 @@
+"""The DSM stereo engine: three onnxruntime graphs, padding and tiling, in numpy (no torch).
+
+Implements inference for "Learning Stereo Matchability in Disparity Regression Networks" (Zhang et al.,
+ICPR 2020) from the exported graph trio described in :mod:`dsm_infer.contract`:
+initial (features, cost volume, 3D regularisation) -> matchability (soft-argmin, M = sum P log P,
+uncertainty) -> refine (matchability-aware CSPN). The engine keeps only its sessions and config; every
+result is returned as a :class:`~dsm_infer.types.StereoResult`.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from . import contract as C
+from .config import EngineConfig
+from .errors import ImageError, InputMismatchError
+from .padding import Padder
+from .session import ModelInfo, load_model
+from .tiling import Blender, Tile, choose_tile_shape, plan_tiles
+from .types import StereoResult
+
+logger = logging.getLogger(__name__)
+
+#: Smallest accepted image side (one stride: the feature net's coarsest level must have one cell).
+MIN_SIDE = C.STRIDE
+
+_MAPS = ("disparity", "initial", "matchability", "uncertainty")
+
+
+def check_pair(left: np.ndarray, right: np.ndarray) -> tuple[int, int]:
+    """Validate a stereo pair before inference.
+
+    Args:
+        left: (H, W, 3) uint8 BGR left image.
+        right: (H, W, 3) uint8 BGR right image.
+
+    Returns:
+        (H, W).
+
+    Raises:
+        ImageError: an image is not (H, W, 3) uint8, or smaller than 32 px in a dimension.
+        InputMismatchError: the two images differ in size.
+    """
+    for name, img in (("left", left), ("right", right)):
+        if not isinstance(img, np.ndarray) or img.ndim != 3 or img.shape[2] != 3 or img.dtype != np.uint8:
+            desc = f"{img.dtype} {img.shape}" if isinstance(img, np.ndarray) else type(img).__name__
+            raise ImageError(f"{name} image must be (H, W, 3) uint8 BGR, got {desc}")
+    if left.shape != right.shape:
+        raise InputMismatchError(f"left image is {left.shape[1]}x{left.shape[0]} but right image is "
+                                 f"{right.shape[1]}x{right.shape[0]} (width x height); a rectified pair "
+                                 "has one size")
+    h, w = left.shape[:2]
+    if h < MIN_SIDE or w < MIN_SIDE:
+        raise ImageError(f"images are {w}x{h}; the model needs at least {MIN_SIDE} px in each dimension")
+    return h, w
+
+
+def _nchw(img: np.ndarray) -> np.ndarray:
+    """(H, W, 3) uint8 -> (1, 3, H, W) float32 0..255."""
+    return np.ascontiguousarray(img.transpose(2, 0, 1)[None], dtype=np.float32)
+
+
+class StereoEngine:
+    """Disparity, matchability and uncertainty for rectified stereo pairs.
+
+    Args:
+        config: engine settings; None uses ``EngineConfig()`` (the packaged model).
+
+    Raises:
+        ModelNotFoundError: the model folder or one of its graphs is missing.
+        ContractError: a graph is corrupt or does not match the contract.
+    """
+
+    def __init__(self, config: EngineConfig | None = None) -> None:
+        self.config = config or EngineConfig()
+        self._sessions, self._info = load_model(
+            self.config.resolved_model_dir, providers=self.config.providers,
+            intra_op_threads=self.config.threads, need_refine=self.config.refine)
+
+    @property
+    def info(self) -> ModelInfo:
+        """Metadata of the loaded model."""
+        return self._info
+
+    @property
+    def max_disparity(self) -> int:
+        """Largest disparity the model can output, in px (from the graphs' metadata)."""
+        return self._info.max_disparity
+
+    @property
+    def variant(self) -> str:
+        """Model variant name (from the graphs' metadata)."""
+        return self._info.variant
+
+    def tile_plan(self, hw: tuple[int, int]) -> list[Tile]:
+        """The tiles :meth:`predict` uses for an (H, W) image (one tile when it fits ``tile_pixels``)."""
+        padded = Padder(hw).padded_hw
+        cfg = self.config
+        context_left = self.max_disparity + cfg.tile_margin
+        shape = choose_tile_shape(padded, cfg.tile_pixels, context_left=context_left, margin=cfg.tile_margin,
+                                  ramp=cfg.tile_ramp)
+        return plan_tiles(padded, shape, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
+
+    def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float]) -> dict[str, np.ndarray]:
+        """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps."""
+        lt, rt = _nchw(left), _nchw(right)
+        t0 = time.perf_counter()
+        (score,) = self._sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
+        t1 = time.perf_counter()
+        disp, match, unc = self._sessions[C.MATCH.name].run(
+            [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY], {C.SCORE: score})
+        del score
+        t2 = time.perf_counter()
+        timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
+        timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
+        final = disp
+        if self.config.refine:
+            (final,) = self._sessions[C.REFINE.name].run(
+                [C.REFINED], {C.LEFT: lt, C.DISPARITY: disp, C.MATCHABILITY: match})
+            timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
+        return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
+                "uncertainty": unc[0, 0]}
+
+    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
+        """Disparity and matchability of one rectified pair.
+
+        Args:
+            left: (H, W, 3) uint8 BGR left image.
+            right: (H, W, 3) uint8 BGR right image, same size.
+
+        Returns:
+            The maps at (H, W), and seconds per stage in ``timings``.
+
+        Raises:
+            ImageError: an image of the wrong layout or smaller than 32 px.
+            InputMismatchError: the images differ in size.
+        """
+        t_start = time.perf_counter()
+        hw = check_pair(left, right)
+        padder = Padder(hw, multiple=C.STRIDE, mode="edge")
+        lp, rp = padder.pad(left, right)
+        timings: dict[str, float] = {}
+        tiles = self.tile_plan(hw)
+        if len(tiles) == 1:
+            maps = self._run(lp, rp, timings)
+        else:
+            logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
+                         tiles[0].shape[0])
+            blender = Blender(padder.padded_hw, _MAPS)
+            for tile in tiles:
+                win = tile.window
+                blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]),
+                                            timings))
+            maps = blender.result()
+        out = {k: np.ascontiguousarray(padder.unpad(v), dtype=np.float32) for k, v in maps.items()}
+        timings["total"] = time.perf_counter() - t_start
+        return StereoResult(disparity=out["disparity"], initial=out["initial"],
+                            matchability=out["matchability"], uncertainty=out["uncertainty"],
+                            refined=self.config.refine, timings=timings)
+
+    __call__ = predict

@@ -1,0 +1,144 @@
+"""The files ``dsm infer`` writes for one pair, all atomically (temporary name, then rename).
+
+For the left image ``S.png`` and output folder OUT:
+
+==========================  ==================================================================
+``S_disparity.png``         uint16, KITTI convention round(d * 256), 0 only for invalid pixels
+``S_disparity.pfm``         float32 disparity in px (standard PFM, ``cv2.imread`` reads it back)
+``S_disparity_color.png``   8-bit colour view, fixed range 0..max disparity (see ``colormap``)
+``S_matchability.pfm``      float32 M = sum P log P (<= 0, higher = more matchable)
+``S_matchability.png``      8-bit gray on the fixed scale 255 * (1 + M / log D)
+``S_uncertainty.pfm``       float32 expected |error| of the initial disparity in px
+``S_panel.png``             optional: left | disparity colour | matchability, side by side
+==========================  ==================================================================
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from .atomic import write_bytes
+from .colormap import disparity_color, matchability_gray
+from .disparity_png import write_disparity_png
+from .errors import OutputError
+from .pfm import write_pfm
+from .types import StereoResult
+
+logger = logging.getLogger(__name__)
+
+SUFFIXES = {
+    "disparity_png": "_disparity.png",
+    "disparity_pfm": "_disparity.pfm",
+    "disparity_color": "_disparity_color.png",
+    "matchability_pfm": "_matchability.pfm",
+    "matchability_png": "_matchability.png",
+    "uncertainty_pfm": "_uncertainty.pfm",
+}
+PANEL_SUFFIX = "_panel.png"
+
+
+def output_paths(out_dir: Path, stem: str, panel: bool = False) -> dict[str, Path]:
+    """The files written for left image stem ``stem``, keyed by kind."""
+    paths = {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in SUFFIXES.items()}
+    if panel:
+        paths["panel"] = Path(out_dir) / f"{stem}{PANEL_SUFFIX}"
+    return paths
+
+
+def _write_png(path: Path, img: np.ndarray) -> None:
+    try:
+        ok, buf = cv2.imencode(".png", img)
+    except cv2.error as exc:
+        raise OutputError(f"cannot encode {path}: {str(exc).strip().splitlines()[-1]}") from exc
+    if not ok:
+        raise OutputError(f"cannot encode {path}")
+    write_bytes(path, buf.tobytes())
+
+
+def make_panel(left: np.ndarray, result: StereoResult, max_disparity: int,
+               color_max: float | None = None) -> np.ndarray:
+    """Side-by-side view: left | disparity colour | matchability.
+
+    Args:
+        left: (H, W, 3) uint8 BGR left image.
+        result: the engine's result for the pair.
+        max_disparity: the model's max disparity (matchability scale, default colour range).
+        color_max: top of the disparity colour range; None uses ``max_disparity``.
+
+    Returns:
+        (H, 3W, 3) uint8 BGR.
+    """
+    color = disparity_color(result.disparity, color_max or max_disparity)
+    match = cv2.cvtColor(matchability_gray(result.matchability, max_disparity), cv2.COLOR_GRAY2BGR)
+    return np.concatenate([left, color, match], axis=1)
+
+
+def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_disparity: int,
+                  left: np.ndarray | None = None, panel: bool = False,
+                  color_max: float | None = None) -> list[Path]:
+    """Write every output file of one pair; on failure remove the ones already written by this call.
+
+    Args:
+        result: the engine's result.
+        out_dir: existing output folder.
+        stem: the left image's file name without suffix.
+        max_disparity: the model's max disparity (fixed visualisation scales).
+        left: (H, W, 3) uint8 BGR left image; needed when ``panel`` is set.
+        panel: also write ``S_panel.png``.
+        color_max: top of the disparity colour range; None uses ``max_disparity``.
+
+    Returns:
+        The paths written.
+
+    Raises:
+        OutputError: a file cannot be written.
+    """
+    paths = output_paths(out_dir, stem, panel)
+    if panel and left is None:
+        raise ValueError("panel needs the left image")
+    vmax = color_max or max_disparity
+    writers = {
+        "disparity_png": lambda p: write_disparity_png(p, result.disparity),
+        "disparity_pfm": lambda p: write_pfm(p, result.disparity),
+        "disparity_color": lambda p: _write_png(p, disparity_color(result.disparity, vmax)),
+        "matchability_pfm": lambda p: write_pfm(p, result.matchability),
+        "matchability_png": lambda p: _write_png(p, matchability_gray(result.matchability, max_disparity)),
+        "uncertainty_pfm": lambda p: write_pfm(p, result.uncertainty),
+        "panel": lambda p: _write_png(p, make_panel(left, result, max_disparity, color_max)),
+    }
+    written: list[Path] = []
+    try:
+        for kind, path in paths.items():
+            writers[kind](path)
+            written.append(path)
+    except BaseException:
+        for p in written:
+            with contextlib.suppress(OSError):
+                p.unlink()
+        raise
+    logger.debug("wrote %d files for %s", len(written), stem)
+    return written
+
+
+def prepare_output_dir(out_dir: Path) -> Path:
+    """Create ``out_dir`` if needed and check that files can be created in it.
+
+    Raises:
+        OutputError: it exists as a file, or cannot be created or written.
+    """
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise OutputError(f"output {out_dir} exists and is not a folder")
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot create output folder {out_dir}: {exc.strerror or exc}") from exc
+    write_bytes(out_dir / ".dsm-write-test", b"")
+    with contextlib.suppress(OSError):
+        (out_dir / ".dsm-write-test").unlink()
+    return out_dir

@@ -1,0 +1,237 @@
+"""Folder mode: every left/right pair of two folders, paired by identical file name.
+
+Decoding and encoding overlap with inference: a reader thread decodes the next pair while the engine runs
+the current one, and a writer thread encodes and writes the previous result (OpenCV and onnxruntime release
+the GIL). Queues of length 2 bound memory to a few pairs. A pair that fails (unreadable image, size
+mismatch, unwritable output) is reported and the others go on; the caller decides the exit status from the
+returned :class:`FolderSummary`.
+"""
+
+from __future__ import annotations
+
+import logging
+import queue
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Iterable
+
+import numpy as np
+
+from .engine import StereoEngine
+from .errors import DsmError, ImageError
+from .imageio import IMAGE_SUFFIXES, read_image
+from .outputs import output_paths, write_outputs
+
+logger = logging.getLogger(__name__)
+
+_QUEUE = 2
+_DONE = object()
+
+
+@dataclass(frozen=True)
+class PairJob:
+    """One pair to process: its file name, the two image paths and the output stem."""
+
+    name: str
+    left: Path
+    right: Path
+
+    @property
+    def stem(self) -> str:
+        return Path(self.name).stem
+
+
+@dataclass(frozen=True)
+class PairOutcome:
+    """What happened to one pair: ``status`` is ``"done"``, ``"skipped"`` or ``"failed"``."""
+
+    name: str
+    status: str
+    error: str | None = None
+    seconds: float = 0.0
+
+
+@dataclass
+class FolderSummary:
+    """Counts and failures of a folder run."""
+
+    done: int = 0
+    skipped: int = 0
+    failed: list[tuple[str, str]] = field(default_factory=list)
+    unpaired_left: list[str] = field(default_factory=list)
+    unpaired_right: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+    inference_seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return not self.failed
+
+
+def _images(folder: Path) -> dict[str, Path]:
+    return {p.name: p for p in sorted(folder.iterdir())
+            if p.is_file() and not p.name.startswith(".") and p.suffix.lower() in IMAGE_SUFFIXES}
+
+
+def pair_folders(left_dir: Path, right_dir: Path) -> tuple[list[PairJob], list[str], list[str]]:
+    """Pair the images of two folders by identical file name (not recursive).
+
+    Args:
+        left_dir: folder of left images.
+        right_dir: folder of right images.
+
+    Returns:
+        (pairs sorted by name, left names without a right image, right names without a left image).
+
+    Raises:
+        ImageError: a folder is missing.
+    """
+    for d in (left_dir, right_dir):
+        if not Path(d).is_dir():
+            raise ImageError(f"{d}: no such folder")
+    left, right = _images(Path(left_dir)), _images(Path(right_dir))
+    pairs = [PairJob(n, left[n], right[n]) for n in sorted(left) if n in right]
+    return pairs, sorted(set(left) - set(right)), sorted(set(right) - set(left))
+
+
+def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, panel: bool = False,
+              skip_existing: bool = False, on_outcome: Callable[[PairOutcome], None] | None = None,
+              summary: FolderSummary | None = None) -> FolderSummary:
+    """Run the engine on every pair and write its outputs into ``out_dir`` (which must exist).
+
+    Args:
+        engine: the loaded engine.
+        pairs: the pairs, e.g. from :func:`pair_folders`.
+        out_dir: output folder (see :mod:`dsm_infer.outputs` for the file names).
+        panel: also write the side-by-side panel.
+        skip_existing: skip pairs whose output files all exist already.
+        on_outcome: called once per pair, from one (the writer) thread, e.g. to advance a progress bar.
+        summary: a summary to fill in (e.g. one already holding the unpaired names).
+
+    Returns:
+        The summary. Errors of single pairs are in ``summary.failed``, never raised.
+    """
+    summary = summary or FolderSummary()
+    t_start = time.perf_counter()
+    stop = threading.Event()
+    read_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
+    write_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
+    crashed: list[BaseException] = []
+    stems: dict[str, str] = {}
+
+    def put(q: queue.Queue, item) -> bool:
+        while not stop.is_set():
+            try:
+                q.put(item, timeout=0.1)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def reader() -> None:
+        try:
+            for job in pairs:
+                if stop.is_set():
+                    break
+                if job.stem in stems:
+                    put(write_q, PairOutcome(job.name, "failed", f"outputs would overwrite those of "
+                                                                 f"{stems[job.stem]} (same stem)"))
+                    continue
+                stems[job.stem] = job.name
+                if skip_existing and all(p.is_file() for p in output_paths(out_dir, job.stem, panel).values()):
+                    put(write_q, PairOutcome(job.name, "skipped"))
+                    continue
+                try:
+                    item = (job, read_image(job.left), read_image(job.right))
+                except DsmError as exc:
+                    item = PairOutcome(job.name, "failed", str(exc))
+                if not put(read_q, item):
+                    break
+        except BaseException as exc:  # noqa: BLE001 - re-raised in the calling thread
+            crashed.append(exc)
+            stop.set()
+        finally:
+            put(read_q, _DONE)
+
+    def writer() -> None:
+        try:
+            while True:
+                item = write_q.get()
+                if item is _DONE:
+                    break
+                if isinstance(item, PairOutcome):
+                    outcome = item
+                else:
+                    job, left, result, seconds = item
+                    try:
+                        write_outputs(result, out_dir, job.stem, max_disparity=engine.max_disparity,
+                                      left=left, panel=panel)
+                        outcome = PairOutcome(job.name, "done", seconds=seconds)
+                    except DsmError as exc:
+                        outcome = PairOutcome(job.name, "failed", str(exc))
+                _record(summary, outcome)
+                if on_outcome is not None:
+                    on_outcome(outcome)
+        except BaseException as exc:  # noqa: BLE001 - re-raised in the calling thread
+            crashed.append(exc)
+            stop.set()
+
+    threads = [threading.Thread(target=reader, name="dsm-reader", daemon=True),
+               threading.Thread(target=writer, name="dsm-writer", daemon=True)]
+    for t in threads:
+        t.start()
+    try:
+        while not stop.is_set():
+            try:
+                item = read_q.get(timeout=0.1)
+            except queue.Empty:
+                continue
+            if item is _DONE:
+                break
+            if isinstance(item, PairOutcome):
+                put(write_q, item)
+                continue
+            job, left, right = item
+            t0 = time.perf_counter()
+            try:
+                result = engine.predict(left, right)
+            except DsmError as exc:
+                put(write_q, PairOutcome(job.name, "failed", str(exc)))
+                continue
+            seconds = time.perf_counter() - t0
+            summary.inference_seconds += seconds
+            del right
+            put(write_q, (job, left, result, seconds))
+    except BaseException:
+        stop.set()
+        raise
+    finally:
+        if not stop.is_set():
+            put(write_q, _DONE)
+        else:
+            stop.set()
+        for t in threads:
+            t.join(timeout=None if not stop.is_set() else 5.0)
+    if crashed:
+        raise crashed[0]
+    summary.seconds = time.perf_counter() - t_start
+    return summary
+
+
+def _record(summary: FolderSummary, outcome: PairOutcome) -> None:
+    if outcome.status == "done":
+        summary.done += 1
+    elif outcome.status == "skipped":
+        summary.skipped += 1
+    else:
+        summary.failed.append((outcome.name, outcome.error or "failed"))
+        logger.info("%s failed: %s", outcome.name, outcome.error)
+
+
+def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_dir: Path, stem: str, *,
+               panel: bool = False) -> list[Path]:
+    """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``)."""
+    result = engine.predict(left, right)
+    return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel)

@@ -1,0 +1,219 @@
+"""onnxruntime sessions for the three DSM graphs, checked against the graph contract when they load.
+
+``make_session`` follows rembg's session factory (provider order, ``OMP_NUM_THREADS`` only when the caller
+left the thread count at its default); ``load_model`` follows insightface/timm in reading names, ranks and
+static dims from the session and refusing a graph that does not match :mod:`dsm_infer.contract`.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+import onnxruntime as ort
+
+from . import contract as C
+from .config import DEFAULT_MODEL_DIR
+from .errors import ContractError, ModelNotFoundError
+
+logger = logging.getLogger(__name__)
+
+#: Providers tried in this order when the caller names none; only the available ones are used.
+PREFERRED_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "ROCMExecutionProvider",
+                       "CoreMLExecutionProvider", "DmlExecutionProvider", "CPUExecutionProvider")
+
+_ORT_TYPE = "tensor(float)"
+
+
+def _ort_errors() -> tuple[type[BaseException], ...]:
+    """The exception classes onnxruntime raises on a bad or unreadable model file."""
+    from onnxruntime.capi import onnxruntime_pybind11_state as state
+
+    names = ("Fail", "InvalidProtobuf", "InvalidGraph", "NoSuchFile", "InvalidArgument", "NotImplemented",
+             "RuntimeException", "ModelLoaded", "NoModel", "EngineError", "EPFail")
+    return tuple(getattr(state, n) for n in names if hasattr(state, n)) + (RuntimeError, OSError)
+
+
+def default_providers() -> list[str]:
+    """Available providers, best first (see ``PREFERRED_PROVIDERS``)."""
+    available = ort.get_available_providers()
+    chosen = [p for p in PREFERRED_PROVIDERS if p in available]
+    return chosen or list(available)
+
+
+def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
+                 opt_level: ort.GraphOptimizationLevel = ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
+                 optimized_model_filepath: str | os.PathLike | None = None) -> ort.InferenceSession:
+    """Create an onnxruntime session for one graph file.
+
+    Args:
+        path: the ``.onnx`` file.
+        providers: execution providers in order of preference; None picks ``default_providers()``.
+        intra_op_threads: 0 leaves the choice to onnxruntime, or to ``OMP_NUM_THREADS`` when that is set.
+        opt_level: graph optimisation level.
+        optimized_model_filepath: if given, onnxruntime writes the optimised graph there (for debugging).
+
+    Returns:
+        The session.
+
+    Raises:
+        ContractError: onnxruntime cannot load the file (corrupt, truncated, not ONNX).
+    """
+    opts = ort.SessionOptions()
+    opts.graph_optimization_level = opt_level
+    threads = intra_op_threads
+    if threads == 0 and os.environ.get("OMP_NUM_THREADS", "").strip().isdigit():
+        threads = int(os.environ["OMP_NUM_THREADS"])
+    if threads > 0:
+        opts.intra_op_num_threads = threads
+    opts.inter_op_num_threads = 1
+    if optimized_model_filepath is not None:
+        opts.optimized_model_filepath = str(optimized_model_filepath)
+    providers = list(providers) if providers is not None else default_providers()
+    try:
+        session = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
+    except _ort_errors() as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise ContractError(f"cannot load graph {path}: {first}") from exc
+    logger.debug("%s: providers %s, intra-op threads %s", path, session.get_providers(), threads or "default")
+    return session
+
+
+@dataclass(frozen=True)
+class ModelInfo:
+    """What the metadata of a checked model folder says.
+
+    Attributes:
+        variant: the model variant name (e.g. ``dsm-light``).
+        max_disparity: number of disparity bins D at full resolution.
+        refine_iterations: CSPN steps in the refine graph (None if the metadata does not say).
+        model_dir: the folder the graphs came from.
+    """
+
+    variant: str
+    max_disparity: int
+    refine_iterations: int | None
+    model_dir: Path
+
+
+def _check_dim(graph: str, kind: str, name: str, axis: str, dim, expected: int | None, multiple: int | None):
+    """Check one dimension of one tensor; symbolic (None/str) dims pass unless a fixed value is required."""
+    if isinstance(dim, int):
+        if expected is not None and dim != expected:
+            raise ContractError(f"graph '{graph}' {kind} '{name}' has {axis} {dim}, engine expects {expected}")
+        if multiple is not None and dim % multiple:
+            raise ContractError(f"graph '{graph}' {kind} '{name}' has {axis} {dim}, "
+                                f"engine expects a multiple of {multiple}")
+    elif expected is not None and axis == "channels":
+        raise ContractError(f"graph '{graph}' {kind} '{name}' has a dynamic channel count, "
+                            f"engine expects {expected}")
+
+
+def _check_tensors(session: ort.InferenceSession, spec: C.GraphSpec, max_disparity: int) -> None:
+    """Check names, dtypes, ranks and static dims of one session against ``spec``."""
+    for kind, args, expected_names in (("input", session.get_inputs(), spec.inputs),
+                                       ("output", session.get_outputs(), spec.outputs)):
+        names = [a.name for a in args]
+        missing = [n for n in expected_names if n not in names]
+        extra = [n for n in names if n not in expected_names]
+        if missing:
+            raise ContractError(f"graph '{spec.name}' has no {kind} '{missing[0]}' (its {kind}s: "
+                                f"{', '.join(names) or 'none'}; engine expects {', '.join(expected_names)})")
+        if extra and kind == "input":
+            raise ContractError(f"graph '{spec.name}' has an unexpected input '{extra[0]}'")
+        for a in args:
+            if a.name not in expected_names:
+                continue
+            if a.type != _ORT_TYPE:
+                raise ContractError(f"graph '{spec.name}' {kind} '{a.name}' has type {a.type}, "
+                                    f"engine expects {_ORT_TYPE}")
+            rank = C.RANKS[a.name]
+            if len(a.shape) != rank:
+                raise ContractError(f"graph '{spec.name}' {kind} '{a.name}' has rank {len(a.shape)}, "
+                                    f"engine expects {rank}")
+            channels = (max_disparity // C.FEATURE_STRIDE) if a.name == C.SCORE else C.CHANNELS[a.name]
+            _check_dim(spec.name, kind, a.name, "channels", a.shape[1], channels, None)
+            mult = C.STRIDE // C.SPATIAL_STRIDE[a.name]
+            _check_dim(spec.name, kind, a.name, "height", a.shape[2], None, mult)
+            _check_dim(spec.name, kind, a.name, "width", a.shape[3], None, mult)
+
+
+def _metadata(session: ort.InferenceSession, spec: C.GraphSpec) -> dict[str, str]:
+    """The graph's metadata_props, with the contract's required keys and fixed values checked."""
+    meta = dict(session.get_modelmeta().custom_metadata_map)
+    for key in C.REQUIRED_META:
+        if key not in meta:
+            raise ContractError(f"graph '{spec.name}' has no metadata '{key}' (not exported by dsm export?)")
+    checks = ((C.META_FORMAT_VERSION, str(C.FORMAT_VERSION)), (C.META_GRAPH, spec.name),
+              (C.META_STRIDE, str(C.STRIDE)), (C.META_COLOR_ORDER, C.COLOR_ORDER))
+    for key, want in checks:
+        if meta[key].strip() != want:
+            raise ContractError(f"graph '{spec.name}' metadata '{key}' is '{meta[key]}', engine expects '{want}'")
+    try:
+        d = int(meta[C.META_MAX_DISPARITY])
+    except ValueError:
+        d = -1
+    if d <= 0 or d % C.FEATURE_STRIDE:
+        raise ContractError(f"graph '{spec.name}' metadata '{C.META_MAX_DISPARITY}' is "
+                            f"'{meta[C.META_MAX_DISPARITY]}', engine expects a positive multiple of "
+                            f"{C.FEATURE_STRIDE}")
+    return meta
+
+
+def _missing_message(model_dir: Path, missing: list[str]) -> str:
+    hint = "export one with `dsm export --checkpoint CKPT -o DIR` and pass `--model DIR`"
+    if model_dir.resolve() == DEFAULT_MODEL_DIR.resolve():
+        return f"no default model is installed (nothing in {model_dir}); {hint}"
+    if not model_dir.is_dir():
+        return f"model folder {model_dir} does not exist; {hint}"
+    return f"model folder {model_dir} lacks {', '.join(missing)}; {hint}"
+
+
+def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
+               need_refine: bool = True) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:
+    """Load and check the three graphs of a model folder.
+
+    Args:
+        model_dir: folder holding ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx``.
+        providers: passed to :func:`make_session`.
+        intra_op_threads: passed to :func:`make_session`.
+        need_refine: load ``refine.onnx`` too (it must exist either way, so a model folder is always whole).
+
+    Returns:
+        Sessions keyed by graph name, and the model's metadata.
+
+    Raises:
+        ModelNotFoundError: the folder or one of the three files is missing.
+        ContractError: a graph is corrupt or does not match the contract, or the graphs disagree.
+    """
+    model_dir = Path(model_dir)
+    missing = [g.filename for g in C.GRAPHS if not (model_dir / g.filename).is_file()]
+    if missing:
+        raise ModelNotFoundError(_missing_message(model_dir, missing))
+    sessions: dict[str, ort.InferenceSession] = {}
+    metas: dict[str, dict[str, str]] = {}
+    for spec in C.GRAPHS:
+        if spec is C.REFINE and not need_refine:
+            continue
+        sess = make_session(model_dir / spec.filename, providers=providers, intra_op_threads=intra_op_threads)
+        metas[spec.name] = _metadata(sess, spec)
+        sessions[spec.name] = sess
+    first = metas[C.INITIAL.name]
+    for name, meta in metas.items():
+        for key in (C.META_VARIANT, C.META_MAX_DISPARITY):
+            if meta[key] != first[key]:
+                raise ContractError(f"graph '{name}' metadata '{key}' is '{meta[key]}' but graph 'initial' "
+                                    f"says '{first[key]}': the three graphs come from different models")
+    max_disparity = int(first[C.META_MAX_DISPARITY])
+    for spec in C.GRAPHS:
+        if spec.name in sessions:
+            _check_tensors(sessions[spec.name], spec, max_disparity)
+    iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
+    info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,
+                     refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
+                     model_dir=model_dir)
+    logger.debug("loaded %s (max disparity %d) from %s", info.variant, info.max_disparity, model_dir)
+    return sessions, info
