@@ -276,8 +276,193 @@ def train(resume: bool, **options) -> None:
                + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
 
 
+def _make_predictor(config):
+    """The engine behind ``dsm eval`` and ``dsm kitti`` (a seam: tests substitute a fake predictor)."""
+    from dsm_infer.engine import StereoEngine  # noqa: PLC0415
+
+    return StereoEngine(config)
+
+
+def _fingerprint(config) -> str:
+    """What makes two runs' outputs interchangeable (for resuming a KITTI submission)."""
+    return (f"model={config.resolved_model_dir.resolve()} refine={config.refine} tile_pixels={config.tile_pixels} "
+            f"tile_margin={config.tile_margin} tile_ramp={config.tile_ramp}")
+
+
+@main.command("eval")
+@click.argument("root", type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click.option("--kind", type=click.Choice(["auto", "procedural", "sceneflow", "kitti2015", "kitti2012",
+                                           "middlebury"]), default="auto", show_default=True,
+              help="Dataset layout of ROOT.")
+@click.option("--split", default="training", show_default=True, help="Dataset split to read.")
+@click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
+              help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]")
+@click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
+              help="Run the CSPN refinement (off: the initial soft-argmin disparity).")
+@click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
+              help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
+@click.option("--limit", type=click.IntRange(min=1), default=None, help="Evaluate the first N samples only.")
+@click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=0.5, show_default=True,
+              help="Quantile split: this share of each image's GT pixels, ranked by matchability, is "
+                   "'most matchable'.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Also write every group's pixel-weighted and per-image-mean metrics as JSON.")
+@_domain_errors
+def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: bool, threads: int,
+             limit: int | None, matchable_fraction: float, json_path: Path | None) -> None:
+    """EPE, >1px, >3px and D1 over a dataset, split into matchable/unmatchable pixels (paper Table 3).
+
+    Matchable, as in the paper: attenuation weight 1/B > 1, i.e. predicted uncertainty B < 1 px. Also
+    reported: the most matchable share of pixels by matchability M vs the rest. The table is
+    pixel-weighted; the JSON also has the mean over images.
+    """
+    from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
+    from dsm_infer.errors import DatasetError  # noqa: PLC0415
+    from dsm_infer.metrics import MetricAccumulator, format_metrics_table, group_counts  # noqa: PLC0415
+
+    _check_json_target(json_path)
+    dataset = open_dataset(root, kind=kind, split=split)
+    n = len(dataset) if limit is None else min(limit, len(dataset))
+    if n == 0:
+        raise DatasetError(f"{root}: no samples in the {split} split")
+    predictor = _make_predictor(_EngineConfig(model_dir=model_dir, refine=refine, threads=threads))
+    acc = MetricAccumulator()
+    with _progressbar(n, "eval") as bar:
+        for i in range(n):
+            sample = dataset[i]
+            if sample.disparity is None or sample.valid is None:
+                raise DatasetError(f"{sample.name}: no ground truth to evaluate against")
+            result = predictor.predict(sample.left, sample.right)
+            for group, counts in group_counts(result.disparity, sample.disparity, sample.valid, noc=sample.noc,
+                                              uncertainty=result.uncertainty, matchability=result.matchability,
+                                              fraction=matchable_fraction).items():
+                acc.add(group, counts)
+            bar.update(1)
+    click.echo(f"{n} samples from {root} ({kind}, {split})")
+    click.echo(format_metrics_table(acc, matchable_fraction))
+    if json_path is not None:
+        _write_json(json_path, {"root": str(root), "kind": kind, "split": split, "samples": n,
+                                "matchable_rule": "uncertainty B < 1 px (paper Table 3: 1/B > 1)",
+                                "matchable_fraction": matchable_fraction, "groups": acc.summary()})
+
 
 # ---- KITTI ----------------------------------------------------------------------------------------
+
+
+def _write_json(path: Path, data: dict) -> None:
+    """Write ``data`` as indented JSON, atomically (no partial file on failure)."""
+    import json  # noqa: PLC0415
+
+    from dsm_infer.atomic import write_bytes  # noqa: PLC0415
+
+    write_bytes(path, (json.dumps(data, indent=2) + "\n").encode())
+
+
+def _check_json_target(path: Path | None) -> None:
+    """Fail before a long run, not after it, when --json cannot be written."""
+    from dsm_infer.errors import OutputError  # noqa: PLC0415
+
+    if path is not None and not path.parent.is_dir():
+        raise OutputError(f"{path.parent}: no such folder (for --json)")
+
+
+def _progressbar(length: int, label: str):
+    """A click progress bar on stderr, hidden when stderr is not a terminal."""
+    import sys  # noqa: PLC0415
+
+    return click.progressbar(length=length, label=label, file=sys.stderr, hidden=not sys.stderr.isatty())
+
+
+_BENCHMARK = click.Choice(["2015", "2012"])
+
+
+@main.command("kitti")
+@click.argument("root", type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click.option("--benchmark", type=_BENCHMARK, required=True, help="KITTI Stereo 2015 or 2012.")
+@click.option("--split", type=click.Choice(["testing", "training"]), default="testing", show_default=True,
+              help="testing: write the submission zip; training: evaluate against the GT as the devkit does.")
+@click.option("-o", "--out", "zip_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Submission zip to write (needed for --split testing).")
+@click.option("--allow-partial", is_flag=True,
+              help="Go on when frames are missing (the server would reject such a zip).")
+@click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
+              help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]")
+@click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
+              help="Run the CSPN refinement (off: the initial soft-argmin disparity).")
+@click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
+              help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
+@click.option("--keep-outputs", "keep_dir", type=click.Path(file_okay=False, path_type=Path),
+              help="Also keep disparity PNGs and matchability/uncertainty PFMs in this folder.")
+@click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),
+              help="Also write the result (evaluation numbers, or what was zipped) as JSON.")
+@click.option("--limit", type=click.IntRange(min=1), default=None,
+              help="Training only: evaluate the first N frames (a partial set).")
+@_domain_errors
+def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, allow_partial: bool,
+              model_dir: Path | None, refine: bool, threads: int, keep_dir: Path | None, json_path: Path | None,
+              limit: int | None) -> None:
+    """Run the engine over a KITTI tree: a submission zip (testing) or the devkit's numbers (training).
+
+    ROOT holds testing/ and training/ (data_scene_flow for 2015, data_stereo_flow for 2012). An interrupted
+    testing run resumes from OUT.parts/ when started again with the same model.
+    """
+    from dsm_infer.kitti.layout import find_kitti  # noqa: PLC0415
+
+    if split == "testing" and zip_path is None:
+        raise click.UsageError("--split testing writes a submission: give -o/--out submission.zip")
+    if split == "testing" and limit is not None:
+        raise click.UsageError("--limit is for --split training; use --allow-partial on a smaller tree")
+    _check_json_target(json_path)
+    layout = find_kitti(root, benchmark, split)
+    # Check completeness before the (slow) model load.
+    layout.require_complete(allow_partial or (split == "training" and limit is not None))
+    config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads)
+    predictor = _make_predictor(config)
+    n = len(layout.pairs) if limit is None else min(limit, len(layout.pairs))
+    with _progressbar(n, f"KITTI {benchmark} {split}") as bar:
+        def progress(_name: str, _resumed: bool) -> None:
+            bar.update(1)
+
+        if split == "testing":
+            from dsm_infer.kitti.submission import write_submission  # noqa: PLC0415
+
+            report = write_submission(predictor, layout, zip_path, allow_partial=allow_partial,
+                                      fingerprint=_fingerprint(config), keep_dir=keep_dir, progress=progress)
+        else:
+            from dsm_infer.kitti.evaluate import evaluate_training  # noqa: PLC0415
+
+            evaluation = evaluate_training(predictor, layout, keep_dir=keep_dir, allow_partial=allow_partial,
+                                           limit=limit, progress=progress)
+    if split == "testing":
+        click.echo(f"wrote {report.zip_path}: {report.count}/{report.expected} frames "
+                   f"({report.written} predicted, {report.resumed} resumed) in {report.seconds:.1f} s")
+        result = {"zip": str(report.zip_path), "benchmark": benchmark, "frames": report.count,
+                  "expected": report.expected, "predicted": report.written, "resumed": report.resumed,
+                  "missing": list(report.missing), "seconds": report.seconds}
+    else:
+        click.echo(evaluation.table())
+        result = evaluation.summary()
+    if json_path is not None:
+        _write_json(json_path, result)
+
+
+@main.command("kitti-check")
+@click.argument("zip_path", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option("--benchmark", type=_BENCHMARK, required=True, help="KITTI Stereo 2015 or 2012.")
+@click.option("--images", "images_root", type=click.Path(exists=True, file_okay=False, path_type=Path),
+              help="KITTI tree whose testing images give each result's expected size.")
+@_domain_errors
+def kitti_check_cmd(zip_path: Path, benchmark: str, images_root: Path | None) -> None:
+    """Check a submission zip as the KITTI server reads it; print every problem, exit 1 if any."""
+    from dsm_infer.kitti.check import check_submission  # noqa: PLC0415
+
+    problems = check_submission(zip_path, benchmark, images_root)
+    for p in problems:
+        click.echo(p)
+    if problems:
+        raise click.ClickException(f"{zip_path}: {len(problems)} problem{'s' if len(problems) > 1 else ''}")
+    sized = "" if images_root is not None else " (sizes not checked: give --images)"
+    click.echo(f"{zip_path}: ok for KITTI {benchmark}{sized}")
 
 
 if __name__ == "__main__":

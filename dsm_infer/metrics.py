@@ -373,3 +373,74 @@ def split_counts(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray,
     if m.shape != v.shape:
         raise InputMismatchError(f"matchable mask {m.shape} and valid mask {v.shape} differ in shape")
     return {MATCHABLE: error_counts(pred, gt, v & m), UNMATCHABLE: error_counts(pred, gt, v & ~m)}
+
+
+# ---- per-image groups and the Table-3 style report ------------------------------------------------
+
+#: Default fraction for the quantile split ("the most matchable 50 % vs the rest").
+DEFAULT_MATCHABLE_FRACTION = 0.5
+
+
+def group_counts(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray, *, noc: np.ndarray | None = None,
+                 uncertainty: np.ndarray | None = None, matchability: np.ndarray | None = None,
+                 fraction: float = DEFAULT_MATCHABLE_FRACTION) -> dict[str, ErrorCounts]:
+    """All the groups ``dsm eval`` reports for one image.
+
+    Groups: ``all`` (``valid``); ``noc`` (``valid & noc``, when ``noc`` is given); ``matchable`` /
+    ``unmatchable`` by the paper's rule B < 1 px (when ``uncertainty`` is given); ``top_matchability`` /
+    ``rest_matchability``: the ``fraction`` most matchable valid pixels by M and the rest (when
+    ``matchability`` is given).
+
+    Args:
+        pred: (H, W) predicted disparity in px.
+        gt: (H, W) GT disparity in px.
+        valid: (H, W) bool GT mask.
+        noc: (H, W) bool non-occluded mask, or None.
+        uncertainty: (H, W) Laplacian scale B in px, or None.
+        matchability: (H, W) M = sum P log P, or None.
+        fraction: share of valid pixels in ``top_matchability``.
+
+    Returns:
+        Group name -> counts, in the order above.
+    """
+    valid = np.asarray(valid, dtype=bool) & np.isfinite(np.asarray(gt, dtype=np.float64))
+    out = {"all": error_counts(pred, gt, valid)}
+    if noc is not None:
+        out["noc"] = error_counts(pred, gt, valid & np.asarray(noc, dtype=bool))
+    if uncertainty is not None:
+        out.update(split_counts(pred, gt, valid, paper_split(uncertainty)))
+    if matchability is not None:
+        top = split_counts(pred, gt, valid, quantile_split(matchability, valid, fraction))
+        out["top_matchability"], out["rest_matchability"] = top[MATCHABLE], top[UNMATCHABLE]
+    return out
+
+
+_GROUP_LABELS = {"all": "all", "noc": "non-occluded", MATCHABLE: "matchable (B < 1 px)",
+                 UNMATCHABLE: "unmatchable (B >= 1 px)"}
+
+
+def format_metrics_table(acc: MetricAccumulator, fraction: float = DEFAULT_MATCHABLE_FRACTION) -> str:
+    """Plain-text table of an accumulator filled with :func:`group_counts`: pixel-weighted rates per group.
+
+    The last line gives the per-image mean of the ``all`` group, the other common aggregation.
+    """
+    labels = dict(_GROUP_LABELS)
+    labels["top_matchability"] = f"most matchable {100 * fraction:.0f} % (M)"
+    labels["rest_matchability"] = f"least matchable {100 * (1 - fraction):.0f} % (M)"
+    total = acc.pixel_weighted("all").n_pixels if "all" in acc.groups else 0
+
+    def num(v: float, fmt: str) -> str:
+        return "-" if math.isnan(v) else format(v, fmt)
+
+    head = f"{'pixels':34s}{'share':>8s}{'EPE px':>9s}{'>1px %':>9s}{'>3px %':>9s}{'D1 %':>9s}"
+    lines = [head]
+    for g in acc.groups:
+        m = acc.pixel_weighted(g)
+        share = 100.0 * m.n_pixels / total if total else math.nan
+        lines.append(f"{labels.get(g, g):34s}{num(share, '.1f'):>8s}{num(m.epe, '.3f'):>9s}"
+                     f"{num(m.bad1, '.2f'):>9s}{num(m.bad3, '.2f'):>9s}{num(m.d1, '.2f'):>9s}")
+    if "all" in acc.groups:
+        m = acc.per_image_mean("all")
+        lines.append(f"{'all, mean over images':34s}{'':>8s}{num(m.epe, '.3f'):>9s}"
+                     f"{num(m.bad1, '.2f'):>9s}{num(m.bad3, '.2f'):>9s}{num(m.d1, '.2f'):>9s}")
+    return "\n".join(lines)

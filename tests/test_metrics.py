@@ -128,3 +128,47 @@ def test_split_counts_partition_and_accumulator() -> None:
     assert s["all"]["pixel_weighted"]["d1"] == 50.0
     assert s[UNMATCHABLE]["per_image_mean"]["epe"] == pytest.approx(10.0)
     assert s[MATCHABLE]["images"] == 1
+
+
+def test_cli_eval_prints_table3_split(tmp_path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``dsm eval`` over a fake dataset with a fake predictor: errors only where B >= 1."""
+    import json
+    import sys
+    import types
+
+    from click.testing import CliRunner
+
+    import cli
+    from dsm_infer.data.sample import StereoSample
+    from dsm_infer.types import StereoResult
+
+    gt = np.full((4, 8), 40.0, np.float32)
+    unc = np.where(np.arange(8) < 6, 0.5, 2.0)[None, :].repeat(4, 0).astype(np.float32)  # last 2 columns uncertain
+
+    class FakeDataset:
+        def __len__(self) -> int:
+            return 3
+
+        def __getitem__(self, i: int) -> StereoSample:
+            img = np.zeros((4, 8, 3), np.uint8)
+            return StereoSample(name=f"s{i}", left=img, right=img, disparity=gt, valid=np.ones((4, 8), bool))
+
+    class FakePredictor:
+        def predict(self, left, right) -> StereoResult:
+            d = gt + np.where(unc >= 1, 10.0, 0.0).astype(np.float32)
+            return StereoResult(disparity=d, initial=d, matchability=-unc, uncertainty=unc, refined=False)
+
+    readers = types.ModuleType("dsm_infer.data.readers")
+    readers.open_dataset = lambda root, kind="auto", split="training": FakeDataset()
+    monkeypatch.setitem(sys.modules, "dsm_infer.data.readers", readers)
+    monkeypatch.setattr(cli, "_make_predictor", lambda config: FakePredictor())
+    js = tmp_path / "eval.json"
+    res = CliRunner().invoke(cli.main, ["eval", str(tmp_path), "--limit", "2", "--json", str(js)])
+    assert res.exit_code == 0, res.output
+    assert "matchable (B < 1 px)" in res.output and "unmatchable (B >= 1 px)" in res.output
+    groups = json.loads(js.read_text())["groups"]
+    assert groups["all"]["images"] == 2
+    assert groups["all"]["pixel_weighted"]["d1"] == pytest.approx(25.0)
+    assert groups["matchable"]["pixel_weighted"]["epe"] == 0.0
+    assert groups["unmatchable"]["pixel_weighted"]["d1"] == 100.0
+    assert groups["top_matchability"]["pixel_weighted"]["d1"] == 0.0
