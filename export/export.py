@@ -166,7 +166,8 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
         C.SCORE: float(np.abs(score - t_score.numpy()).max()),
         C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),
         C.MATCHABILITY: float(np.abs(m - t_m.numpy()).max()),
-        C.UNCERTAINTY: float(np.abs(unc - t_s.exp().numpy()).max()),
+        # Relative for the uncertainty: exp() of an untrained head spans orders of magnitude.
+        C.UNCERTAINTY: float((np.abs(unc - t_s.exp().numpy()) / (1.0 + t_s.exp().numpy())).max()),
         C.REFINED: float(np.abs(ref - t_ref.numpy()).max()),
         "refine_graph_only": float(np.abs(ref - t_ref_ort_in.numpy()).max()),
     }

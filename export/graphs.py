@@ -38,4 +38,7 @@ class RefineGraph(nn.Module):
         self.net = net
 
     def forward(self, left, disparity, matchability):
+        if self.net.refinement is None:
+            # Keep every contract input in the graph (the exporter drops unused ones): an identity.
+            return disparity + 0.0 * (left[:, :1] + matchability)
         return self.net.refine(left, disparity, matchability)

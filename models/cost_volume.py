@@ -1,13 +1,27 @@
 """Cost volumes over quarter-resolution shifts 0 .. D/4 - 1 (OFFICIAL_ARCH §4.3, §9.1).
 
-Written with static slices and zero padding only, so it exports to ONNX with dynamic H and W.
-Columns x < i of shift i are zero in every channel.
+Columns x < i of shift i are zero in every channel. Written with zero padding, static slices and a
+shift mask built from the dynamic width, so it exports to ONNX with dynamic H and W and also works for
+images narrower than the disparity range.
 """
 
 from __future__ import annotations
 
 import torch
 import torch.nn.functional as F
+
+
+def _shifted(right: torch.Tensor, levels: int) -> torch.Tensor:
+    """(B, C, H, W) -> (B, C, levels, H, W) holding right(x - i), zero where x < i."""
+    slices = [right] + [F.pad(right, (i, 0))[..., :-i] for i in range(1, levels)]
+    return torch.stack(slices, dim=2)
+
+
+def _mask(ref: torch.Tensor, levels: int) -> torch.Tensor:
+    """(1, 1, levels, 1, W) float mask of x >= i."""
+    x = torch.arange(ref.shape[-1], device=ref.device)
+    i = torch.arange(levels, device=ref.device)
+    return (x.view(1, -1) >= i.view(-1, 1)).to(ref.dtype).view(1, 1, levels, 1, -1)
 
 
 def concat_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:
@@ -21,19 +35,14 @@ def concat_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch
     Returns:
         (B, 2C, levels, H, W): channels [0, C) = left(x), [C, 2C) = right(x - i), zero where x < i.
     """
-    slices = [torch.cat([left, right], dim=1)]
-    for i in range(1, levels):
-        pair = torch.cat([left[..., i:], right[..., :-i]], dim=1)
-        slices.append(F.pad(pair, (i, 0)))
-    return torch.stack(slices, dim=2)
+    mask = _mask(left, levels)
+    lv = left.unsqueeze(2) * mask
+    return torch.cat([lv, _shifted(right, levels) * mask], dim=1)
 
 
 def absdiff_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:
     """Absolute-difference volume (B, C, levels, H, W): |right(x - i) - left(x)|, zero where x < i."""
-    slices = [(left - right).abs()]
-    for i in range(1, levels):
-        slices.append(F.pad((left[..., i:] - right[..., :-i]).abs(), (i, 0)))
-    return torch.stack(slices, dim=2)
+    return (_shifted(right, levels) - left.unsqueeze(2)).abs() * _mask(left, levels)
 
 
 def build_volume(kind: str, left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:

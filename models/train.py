@@ -43,7 +43,7 @@ from .config import DSMConfig, LossConfig
 from .dataset import ProceduralTrainSet, RealTrainSet, procedural_val_batch
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
-from .train_config import RUN_CONTROL_FIELDS, TrainConfig
+from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
 __all__ = ["TrainConfig", "TrainResult", "train", "evaluate", "load_weights", "clean_state_dict",
            "save_checkpoint", "CSV_FIELDS"]
@@ -328,7 +328,8 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
         TrainResult.
 
     Raises:
-        ValueError: a bad configuration or an unusable checkpoint.
+        TrainConfigError: a bad configuration, an unusable checkpoint, or ``out_dir`` already holds a run
+            and ``resume`` is off.
         FileNotFoundError: ``finetune_from`` does not exist.
     """
     t_process = time.monotonic()
@@ -339,10 +340,10 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
     if resume and last_path.exists():
         ckpt = torch.load(last_path, map_location="cpu", weights_only=True)
         if ckpt.get("format") != CHECKPOINT_FORMAT:
-            raise ValueError(f"{last_path} is not a dsm training checkpoint")
+            raise TrainConfigError(f"{last_path} is not a dsm training checkpoint")
         cfg = _resolve_resume(cfg, ckpt)
     elif last_path.exists():
-        raise ValueError(f"{out} already holds a run ({last_path.name}): resume it or pick another out_dir")
+        raise TrainConfigError(f"{out} already holds a run ({last_path.name}): resume it or pick another out_dir")
     torch.set_num_threads(cfg.num_threads)
     with atomic_path(out / "config.json") as tmp:
         tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")

@@ -11,6 +11,12 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, fields
 from typing import Any
 
+from dsm_infer.errors import DsmError
+
+
+class TrainConfigError(DsmError, ValueError):
+    """A training configuration or run folder that cannot be used (the CLI shows it as one line)."""
+
 #: Fields that only steer the process (budget, threads, logging); they may change on ``--resume``.
 #: Every other field changes the optimisation and is taken from the checkpoint when resuming.
 RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "log_every", "val_every",
@@ -100,13 +106,13 @@ class TrainConfig:
         for name in ("batch_size", "accum_steps", "steps", "log_every", "val_every", "checkpoint_every",
                      "num_threads", "procedural_length"):
             if getattr(self, name) < 1:
-                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+                raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.epochs is not None and self.epochs < 1:
-            raise ValueError(f"epochs must be >= 1, got {self.epochs}")
+            raise TrainConfigError(f"epochs must be >= 1, got {self.epochs}")
         if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):
-            raise ValueError(f"lr_boundaries are fractions of the run in (0, 1), got {self.lr_boundaries}")
+            raise TrainConfigError(f"lr_boundaries are fractions of the run in (0, 1), got {self.lr_boundaries}")
         if self.max_minutes is not None and self.max_minutes <= 0:
-            raise ValueError(f"max_minutes must be > 0, got {self.max_minutes}")
+            raise TrainConfigError(f"max_minutes must be > 0, got {self.max_minutes}")
 
     @property
     def crop_hw(self) -> tuple[int, int]:

@@ -1,0 +1,69 @@
+"""Export: three graphs that follow the contract and match PyTorch at a size other than the traced one."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+onnx = pytest.importorskip("onnx")
+
+from click.testing import CliRunner  # noqa: E402
+
+from cli import main  # noqa: E402
+from dsm_infer import contract as C  # noqa: E402
+from export.export import PARITY_ATOL_PX, export_random_init, parity  # noqa: E402
+from models.init import randomize  # noqa: E402
+from models.registry import build_model  # noqa: E402
+
+pytestmark = pytest.mark.torch
+
+
+def test_graphs_follow_contract(onnx_model_dir):
+    for spec in C.GRAPHS:
+        model = onnx.load(str(onnx_model_dir / spec.filename))
+        assert [i.name for i in model.graph.input] == list(spec.inputs)
+        assert [o.name for o in model.graph.output] == list(spec.outputs)
+        meta = {p.key: p.value for p in model.metadata_props}
+        assert meta[C.META_GRAPH] == spec.name and meta[C.META_VARIANT] == "dsm-test"
+        assert meta[C.META_MAX_DISPARITY] == "64" and meta[C.META_STRIDE] == str(C.STRIDE)
+        assert meta[C.META_COLOR_ORDER] == "BGR"
+        for inp in model.graph.input:
+            dims = inp.type.tensor_type.shape.dim
+            assert dims[2].dim_param == "height" and dims[3].dim_param == "width"
+
+
+@pytest.mark.parametrize("hw", [(96, 160), (32, 32)])
+def test_parity_at_untraced_sizes(onnx_model_dir, hw):
+    net = randomize(build_model("dsm-test"), seed=0)
+    diffs = parity(net, onnx_model_dir, hw)
+    assert diffs[C.REFINED] < PARITY_ATOL_PX and diffs[C.DISPARITY] < PARITY_ATOL_PX
+
+
+def test_parity_detects_a_wrong_model(onnx_model_dir):
+    other = randomize(build_model("dsm-test"), seed=1)
+    assert parity(other, onnx_model_dir, (64, 128))[C.DISPARITY] > PARITY_ATOL_PX
+
+
+def test_export_cli_random_init(tmp_path):
+    res = CliRunner().invoke(main, ["export", "--random-init", "--variant", "dsm-test", "-o", str(tmp_path),
+                                    "--check", "--parity-size", "64x128"])
+    assert res.exit_code == 0, res.output
+    assert "parity ok" in res.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(s.filename for s in C.GRAPHS)
+
+
+def test_export_cli_bad_variant(tmp_path):
+    res = CliRunner().invoke(main, ["export", "--random-init", "--variant", "nope", "-o", str(tmp_path)])
+    assert res.exit_code != 0 and "choose one of" in res.output
+
+
+def test_no_refine_export_passes_disparity_through(tmp_path):
+    export_random_init("dsm-test", tmp_path, refine=False, parity_sizes=())
+    import onnxruntime as ort
+
+    sess = ort.InferenceSession(str(tmp_path / C.REFINE.filename))
+    d = np.random.rand(1, 1, 32, 64).astype(np.float32)
+    out = sess.run(None, {C.LEFT: np.zeros((1, 3, 32, 64), np.float32), C.DISPARITY: d,
+                          C.MATCHABILITY: np.zeros_like(d)})[0]
+    assert np.array_equal(out, d)

@@ -1,0 +1,179 @@
+"""The DSM network, its variants, losses and the official checkpoint mapping."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from click.testing import CliRunner  # noqa: E402
+
+from cli import main  # noqa: E402
+from models.checkpoint import load_model  # noqa: E402
+from models.config import LossConfig  # noqa: E402
+from models.cost_volume import absdiff_volume, concat_volume  # noqa: E402
+from models.init import randomize  # noqa: E402
+from models.losses import dsm_loss, laplacian_nll  # noqa: E402
+from models.net import DSMOutput  # noqa: E402
+from models.official import CheckpointError, load_official_state_dict, official_key_map  # noqa: E402
+from models.refine import NEIGHBOURS, propagate  # noqa: E402
+from models.registry import build_model, get_config  # noqa: E402
+from models.volume_ops import softargmin_and_matchability  # noqa: E402
+
+pytestmark = pytest.mark.torch
+DOC_TABLE = Path(__file__).parent / "data" / "official_unet_keys.tsv"
+
+
+def documented_keys() -> list[tuple[str, tuple[int, ...]]]:
+    rows = []
+    for line in DOC_TABLE.read_text().splitlines():
+        if line.startswith("#"):
+            continue
+        key, shape, _ = line.split("\t")
+        rows.append((key, tuple(int(v) for v in shape.strip("()").split(",") if v)))
+    return rows
+
+
+@pytest.mark.parametrize("name,params,keys", [("dsm", 6_850_488, 744), ("dsm-light", 4_220_776, 648)])
+def test_official_variant_sizes(name, params, keys):
+    m = build_model(name)
+    assert sum(p.numel() for p in m.parameters()) == params
+    assert len(m.state_dict()) == keys
+
+
+def test_key_map_is_the_documented_table_in_order():
+    m = build_model("dsm")
+    mapping = official_key_map(m)
+    doc = documented_keys()
+    assert list(mapping.values()) == [k for k, _ in doc]
+    sd = m.state_dict()
+    shapes = dict(doc)
+    for ours, theirs in mapping.items():
+        assert tuple(sd[ours].shape) == shapes[theirs], theirs
+
+
+def _synthetic_official(seed: int = 0) -> dict[str, torch.Tensor]:
+    g = torch.Generator().manual_seed(seed)
+    sd = {}
+    for key, shape in documented_keys():
+        if key.endswith("num_batches_tracked"):
+            sd[key] = torch.tensor(7, dtype=torch.int64)
+        elif key.endswith("running_var"):
+            sd[key] = 0.5 + torch.rand(shape, generator=g)
+        else:
+            sd[key] = 0.1 * torch.randn(shape, generator=g)
+    return sd
+
+
+def test_convert_official_equals_direct_load(tmp_path):
+    official = _synthetic_official()
+    ckpt = tmp_path / "35040.tar"
+    torch.save({"global_step": 35040, "state_dict": official}, ckpt)
+    (tmp_path / "record").write_text("[35040]")
+    out = tmp_path / "converted.pt"
+    res = CliRunner().invoke(main, ["convert-official", str(tmp_path), "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    converted = load_model(out)
+    # Same random weights loaded directly under our names, by position in the documented order.
+    direct = build_model("dsm").eval()
+    ours = list(direct.state_dict())
+    direct.load_state_dict({k: official[v] for k, v in zip(ours, official_key_map(direct).values())})
+    left, right = torch.rand(1, 3, 64, 256) * 255, torch.rand(1, 3, 64, 256) * 255
+    with torch.no_grad():
+        a, b = converted(left, right), direct(left, right)
+    for field in ("initial", "log_scale", "refined", "matchability"):
+        assert torch.equal(getattr(a, field), getattr(b, field)), field
+
+
+def test_convert_official_names_first_mismatch(tmp_path):
+    official = _synthetic_official()
+    key = "module.reg_net.unet.enc_blocks.3d8_1.0.conv1.weight"
+    official[key] = torch.zeros(1, 2, 3)
+    m = build_model("dsm")
+    with pytest.raises(CheckpointError, match="3d8_1.0.conv1.weight"):
+        load_official_state_dict(m, official)
+    del official[key]
+    with pytest.raises(CheckpointError, match="lacks 'module.reg_net.unet.enc_blocks.3d8_1.0.conv1"):
+        load_official_state_dict(m, official)
+    bad = tmp_path / "bad.tar"
+    bad.write_bytes(b"not a checkpoint")
+    res = CliRunner().invoke(main, ["convert-official", str(bad), "-o", str(tmp_path / "x.pt")])
+    assert res.exit_code != 0 and "not a readable PyTorch checkpoint" in res.output
+    assert "Traceback" not in res.output and not (tmp_path / "x.pt").exists()
+
+
+def test_cost_volumes_shift_and_zero_fill():
+    left, right = torch.randn(1, 3, 2, 10), torch.randn(1, 3, 2, 10)
+    cv, ad = concat_volume(left, right, 12), absdiff_volume(left, right, 12)  # more shifts than columns
+    assert cv.shape == (1, 6, 12, 2, 10) and ad.shape == (1, 3, 12, 2, 10)
+    assert torch.equal(cv[:, 3:, 4, :, 6], right[..., 2]) and torch.equal(cv[:, :3, 4, :, 6], left[..., 6])
+    assert torch.allclose(ad[:, :, 4, :, 6], (right[..., 2] - left[..., 6]).abs())
+    assert (cv[:, :, 4, :, :4] == 0).all() and (ad[:, :, 11] == 0).all()
+
+
+def test_softargmin_and_matchability():
+    score = torch.full((1, 64, 1, 1), -1e4)
+    score[0, 17] = 0.0
+    d, m = softargmin_and_matchability(score)
+    assert d.item() == pytest.approx(17.0, abs=1e-4) and m.item() == pytest.approx(0.0, abs=1e-4)
+    d, m = softargmin_and_matchability(torch.zeros(1, 64, 1, 1))
+    assert d.item() == pytest.approx(31.5) and m.item() == pytest.approx(-math.log(64), rel=1e-5)
+
+
+def test_cspn_identity_and_neighbour_order():
+    d = torch.arange(20.0).view(1, 1, 4, 5)
+    ident = torch.zeros(1, 9, 4, 5)
+    ident[:, 0] = 1
+    assert torch.equal(propagate(ident, d, 24), d)
+    for k, (dy, dx) in enumerate(NEIGHBOURS, start=1):
+        kern = torch.zeros(1, 9, 4, 5)
+        kern[:, k] = 1
+        out = propagate(kern, d, 1)
+        assert out[0, 0, 2, 2] == d[0, 0, 2 - dy, 2 - dx], (k, dy, dx)
+    up = torch.zeros(1, 9, 4, 5)
+    up[:, 2] = 1  # channel 2 reads (y - 1, x): row 0 reads outside the image, which is zero
+    assert (propagate(up, d, 1)[0, 0, 0] == 0).all()
+
+
+def test_laplacian_nll_minimum_at_log_error():
+    e = torch.tensor(2.5)
+    s = torch.linspace(-2, 3, 501)
+    assert s[laplacian_nll(e, s).argmin()].item() == pytest.approx(math.log(2.5), abs=0.01)
+    assert laplacian_nll(torch.tensor(0.0), torch.tensor(0.0)).item() == 0.0
+
+
+def test_loss_mask_and_switches():
+    gt = torch.tensor([[[[0.0, 10.0, 70.0, 20.0]]]])  # 0 invalid, 70 >= D=64 masked out
+    out = DSMOutput(initial=torch.tensor([[[[5.0, 12.0, 0.0, 20.0]]]]), log_scale=torch.zeros(1, 1, 1, 4),
+                    refined=torch.tensor([[[[9.0, 11.0, 0.0, 21.0]]]]), matchability=torch.zeros(1, 1, 1, 4))
+    t = dsm_loss(out, gt, None, 64)
+    assert t["initial"].item() == pytest.approx(1.0)  # (2 + 0) / 2
+    assert t["refined"].item() == pytest.approx(1.0)  # (1 + 1) / 2
+    assert t["joint"].item() == pytest.approx(1.0)    # s = 0: mean |e|
+    assert t["total"].item() == pytest.approx(3.0)
+    t = dsm_loss(out, gt, None, 64, LossConfig(initial=0.0, joint=0.0))
+    assert t["total"].item() == pytest.approx(1.0)
+    valid = torch.tensor([[[[True, False, True, True]]]])
+    assert dsm_loss(out, gt, valid, 64)["refined"].item() == pytest.approx(1.0)
+
+
+def test_ablation_switches():
+    torch.manual_seed(0)
+    left, right = torch.rand(1, 3, 64, 128) * 255, torch.rand(1, 3, 64, 128) * 255
+    no_ref = randomize(build_model("dsm-test", refine=False)).eval()
+    with torch.no_grad():
+        o = no_ref(left, right)
+    assert torch.equal(o.refined, o.initial)
+    no_m = build_model("dsm-test", refine_matchability=False)
+    assert no_m.refinement.kernel.stem.conv.in_channels == 4
+    assert get_config("dsm-test").refine_matchability
+
+
+def test_refinement_starts_as_identity():
+    m = build_model("dsm-test").eval()  # the authors' init zeroes the CSPN kernel head
+    with torch.no_grad():
+        o = m(torch.rand(1, 3, 64, 128) * 255, torch.rand(1, 3, 64, 128) * 255)
+    assert torch.allclose(o.refined, o.initial.clamp(0, 256))
