@@ -238,7 +238,7 @@ def _train_options(fn):
              "finetune_from": click.Path(exists=True, dir_okay=False), "out_dir": click.Path(file_okay=False)}
     for f in reversed(fields(TrainConfig)):
         flag = "--" + f.name.replace("_", "-")
-        kw = dict(default=f.default, show_default=True, help=doc.get(f.name, ""))
+        kw = dict(default=f.default, show_default=True, help=doc.get(f.name, "").replace("``", ""))
         if f.default is True or f.default is False:
             decl = [f"{flag}/--no-{flag[2:]}"]
         elif "tuple" in str(f.type):  # comma-separated on the command line
@@ -316,10 +316,15 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     reported: the most matchable share of pixels by matchability M vs the rest. The table is
     pixel-weighted; the JSON also has the mean over images.
     """
-    from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
     from dsm_infer.errors import DatasetError  # noqa: PLC0415
     from dsm_infer.metrics import MetricAccumulator, format_metrics_table, group_counts  # noqa: PLC0415
 
+    try:
+        from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
+    except ModuleNotFoundError as exc:
+        if exc.name != "dsm_infer.data.readers":
+            raise
+        raise DatasetError("this build has no dataset readers (dsm_infer.data.readers)") from exc
     _check_json_target(json_path)
     dataset = open_dataset(root, kind=kind, split=split)
     n = len(dataset) if limit is None else min(limit, len(dataset))
@@ -412,13 +417,16 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
         raise click.UsageError("--split testing writes a submission: give -o/--out submission.zip")
     if split == "testing" and limit is not None:
         raise click.UsageError("--limit is for --split training; use --allow-partial on a smaller tree")
+    if split == "training" and zip_path is not None:
+        raise click.UsageError("-o/--out is for --split testing; training prints the evaluation (see --json)")
     _check_json_target(json_path)
     layout = find_kitti(root, benchmark, split)
-    # Check completeness before the (slow) model load.
-    layout.require_complete(allow_partial or (split == "training" and limit is not None))
+    # Check completeness before the (slow) model load; the library warns about a partial set itself.
+    if layout.missing and not (allow_partial or (split == "training" and limit is not None)):
+        layout.require_complete(False)
     config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads)
     predictor = _make_predictor(config)
-    n = len(layout.pairs) if limit is None else min(limit, len(layout.pairs))
+    n = len(layout.pairs) - len(layout.extra) if limit is None else min(limit, len(layout.pairs))
     with _progressbar(n, f"KITTI {benchmark} {split}") as bar:
         def progress(_name: str, _resumed: bool) -> None:
             bar.update(1)

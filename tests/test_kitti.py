@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from dsm_infer.disparity_png import decode_disparity, encode_disparity
-from dsm_infer.errors import KittiError
+from dsm_infer.errors import ImageError, KittiError
 from dsm_infer.kitti.check import check_submission
 from dsm_infer.kitti.devkit import DevkitReport, as_submitted, d1_counts_2015, interpolate_background
 from dsm_infer.kitti.evaluate import evaluate_training
@@ -236,6 +236,15 @@ def test_resume_skips_finished_frames(tmp_path: Path) -> None:
     report = write_submission(pred, layout, out, fingerprint="model-a")
     assert (report.resumed, report.written, pred.calls) == (39, 156, 156)
     assert check_submission(out, "2012", tmp_path) == []
+
+
+def test_unreadable_image_leaves_no_work_folder(tmp_path: Path) -> None:
+    make_tree(tmp_path, "2015", "testing")
+    (tmp_path / "testing" / "image_2" / "000000_10.png").write_bytes(b"\x89PNG broken")
+    out = tmp_path / "sub.zip"
+    with pytest.raises(ImageError, match="000000_10.png"):
+        write_submission(ConstantPredictor(), find_kitti(tmp_path, "2015", "testing"), out)
+    assert not out.exists() and not parts_dir_for(out).exists()
 
 
 def test_wrong_size_prediction_is_refused(tmp_path: Path) -> None:
@@ -519,3 +528,32 @@ def test_cli_usage_errors(tmp_path: Path, fake_engine) -> None:
     assert res.exit_code == 1 and "not a readable zip" in res.output and "1 problem" in res.output
     for cmd in ("kitti", "kitti-check"):
         assert _run([cmd, "--help"]).exit_code == 0
+
+
+def test_kitti_modules_import_without_torch() -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['torch'] = None; "
+            "import dsm_infer.kitti, dsm_infer.kitti.evaluate, dsm_infer.metrics, cli")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).resolve().parents[1])
+
+
+@pytest.mark.torch
+@pytest.mark.slow
+def test_real_engine_submission(tmp_path: Path, onnx_model_dir: Path) -> None:
+    """The real engine satisfies the Predictor protocol and keeps each frame's original size."""
+    from dsm_infer.config import EngineConfig
+    from dsm_infer.engine import StereoEngine
+
+    rng = np.random.default_rng(0)
+    for i, w in enumerate((97, 130)):
+        left = rng.integers(0, 255, (41, w, 3), dtype=np.uint8)
+        for folder, img in (("image_2", left), ("image_3", np.roll(left, -3, axis=1))):
+            (tmp_path / "testing" / folder).mkdir(parents=True, exist_ok=True)
+            cv2.imwrite(str(tmp_path / "testing" / folder / f"{i:06d}_10.png"), img)
+    out = tmp_path / "sub.zip"
+    engine = StereoEngine(EngineConfig(model_dir=onnx_model_dir))
+    write_submission(engine, find_kitti(tmp_path, "2015", "testing"), out, allow_partial=True)
+    problems = check_submission(out, "2015", tmp_path)
+    assert len(problems) == 1 and "found 2/200" in problems[0]

@@ -197,7 +197,30 @@ def write_submission(predictor: Predictor, layout: KittiLayout, zip_path: str | 
     keep = Path(keep_dir) if keep_dir is not None else None
 
     parts = parts_dir_for(zip_path)
+    fresh = not parts.exists()
     _open_parts_dir(parts, layout.benchmark, fingerprint)
+    try:
+        written, resumed = _predict_parts(predictor, pairs, parts, keep, progress)
+    except BaseException:
+        # Keep finished frames for a resume; but a work folder this run created and never filled is
+        # just litter (e.g. the first image was unreadable).
+        if fresh and not any(parts.glob("*_10.png")):
+            shutil.rmtree(parts, ignore_errors=True)
+        raise
+    _write_zip(zip_path, parts, layout, pairs, allow_partial)
+    if not keep_parts:
+        shutil.rmtree(parts, ignore_errors=True)
+    report = SubmissionReport(zip_path=zip_path, benchmark=layout.benchmark, written=written, resumed=resumed,
+                              expected=layout.expected_count, missing=layout.missing,
+                              seconds=time.perf_counter() - t0)
+    logger.info("wrote %s: %d frames (%d predicted, %d resumed) in %.1f s", zip_path, report.count,
+                written, resumed, report.seconds)
+    return report
+
+
+def _predict_parts(predictor: Predictor, pairs: list[KittiPair], parts: Path, keep: Path | None,
+                   progress: ProgressFn | None) -> tuple[int, int]:
+    """Predict the frames whose part is not finished yet; returns (predicted, resumed) counts."""
     written = resumed = 0
     for pair in pairs:
         part = parts / pair.filename
@@ -215,15 +238,7 @@ def write_submission(predictor: Predictor, layout: KittiLayout, zip_path: str | 
             written += 1
         if progress is not None:
             progress(pair.name, was_resumed)
-    _write_zip(zip_path, parts, layout, pairs, allow_partial)
-    if not keep_parts:
-        shutil.rmtree(parts, ignore_errors=True)
-    report = SubmissionReport(zip_path=zip_path, benchmark=layout.benchmark, written=written, resumed=resumed,
-                              expected=layout.expected_count, missing=layout.missing,
-                              seconds=time.perf_counter() - t0)
-    logger.info("wrote %s: %d frames (%d predicted, %d resumed) in %.1f s", zip_path, report.count,
-                written, resumed, report.seconds)
-    return report
+    return written, resumed
 
 
 def _write_zip(zip_path: Path, parts: Path, layout: KittiLayout, pairs: list[KittiPair],
