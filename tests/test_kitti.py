@@ -444,6 +444,24 @@ def test_2012_training_mean_over_images(tmp_path: Path) -> None:
     assert "Out-Noc" in table and "Avg-All" in table and "16.67 %" in table
 
 
+def test_result_pngs_score_like_the_predictor_run(tmp_path: Path) -> None:
+    from dsm_infer.disparity_png import write_disparity_png
+    from dsm_infer.kitti.evaluate import evaluate_result_pngs
+
+    make_tree(tmp_path, "2015", "training", n=6)
+    layout = find_kitti(tmp_path, "2015", "training")
+    res = tmp_path / "res" / "disp_0"
+    res.mkdir(parents=True)
+    pred = GtPlusOffset(4.0)
+    for i in range(6):
+        write_disparity_png(res / f"{i:06d}_10.png", pred.predict(_left(i), _left(i)).disparity)
+    from_pngs = evaluate_result_pngs(layout, tmp_path / "res", allow_partial=True).summary()
+    assert from_pngs == evaluate_training(pred, layout, allow_partial=True).summary()
+    cv2.imwrite(str(res / "000002_10.png"), np.zeros((H, _width(2)), np.uint8))
+    with pytest.raises(KittiError, match="1 channel, 16 bit"):
+        evaluate_result_pngs(layout, tmp_path / "res", allow_partial=True)
+
+
 def test_evaluation_needs_training_and_complete_set(tmp_path: Path) -> None:
     make_tree(tmp_path, "2012", "training", n=5)
     layout = find_kitti(tmp_path, "2012", "training")

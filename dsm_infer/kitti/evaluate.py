@@ -1,4 +1,4 @@
-"""Run a predictor over a KITTI training split and score it with the devkit's rules.
+"""Run a predictor over a KITTI training split (or read existing result PNGs) and score it with the devkit's rules.
 
 Each prediction is first encoded as the submission PNG would be and decoded again
 (:func:`dsm_infer.kitti.devkit.as_submitted`), so the numbers are those the official evaluator would give
@@ -15,6 +15,7 @@ from ..disparity_png import read_disparity_png
 from ..errors import KittiError
 from .devkit import DevkitReport, as_submitted
 from .layout import KittiLayout, read_obj_map
+from .pngheader import read_png_header
 from .submission import Predictor, ProgressFn, keep_outputs, predict_frame
 
 logger = logging.getLogger(__name__)
@@ -63,4 +64,54 @@ def evaluate_training(predictor: Predictor, layout: KittiLayout, *, keep_dir: st
         if progress is not None:
             progress(pair.name, False)
     logger.info("evaluated %d KITTI %s training frames", report.num_images, layout.benchmark)
+    return report
+
+
+def evaluate_result_pngs(layout: KittiLayout, results_dir: str | Path, *, allow_partial: bool = False,
+                         progress: ProgressFn | None = None) -> DevkitReport:
+    """Score existing result PNGs (e.g. another method's, or an unzipped submission) on the training GT.
+
+    Reads ``results_dir/NNNNNN_10.png``, or ``results_dir/disp_0/NNNNNN_10.png`` for 2015 when that folder
+    exists, and, like the devkit, stops at the first file that is not 1-channel 16-bit of the GT's size.
+
+    Args:
+        layout: a ``training`` layout.
+        results_dir: folder with the result PNGs.
+        allow_partial: score only the frames that have a result (otherwise every frame needs one).
+        progress: called after each frame with (name, False).
+
+    Raises:
+        KittiError: not a training layout, results missing, or a result in the wrong format/size.
+    """
+    if layout.split != "training":
+        raise KittiError(f"evaluation needs the training split (ground truth), got {layout.split}")
+    results = Path(results_dir)
+    if layout.benchmark == "2015" and (results / "disp_0").is_dir():
+        results = results / "disp_0"
+    if not results.is_dir():
+        raise KittiError(f"{results}: no such folder")
+    layout.require_complete(allow_partial)
+    have = [p for p in layout.pairs if (results / p.filename).is_file()]
+    lacking = [p.name for p in layout.pairs if not (results / p.filename).is_file()]
+    if lacking and not allow_partial:
+        raise KittiError(f"{results}: found {len(have)}/{len(layout.pairs)} result PNGs; missing "
+                         f"{', '.join(lacking[:5])}{', ...' if len(lacking) > 5 else ''}")
+    if not have:
+        raise KittiError(f"{results}: no result PNGs")
+    report = DevkitReport(layout.benchmark)
+    for pair in have:
+        path = results / pair.filename
+        info = read_png_header(path)
+        h, w = pair.image_size()
+        if not info.is_kitti_disparity or (info.height, info.width) != (h, w):
+            raise KittiError(f"{path}: input must be png, 1 channel, 16 bit, {w} x {h} px (it is "
+                             f"{info.color_name}, {info.bit_depth} bit, {info.width} x {info.height} px)")
+        est, est_valid = read_disparity_png(path)
+        if pair.disp_noc is None or pair.disp_occ is None:
+            raise KittiError(f"{pair.name}: no ground truth (not a training layout)")
+        obj = read_obj_map(pair.obj_map) if pair.obj_map is not None else None
+        report.add(pair.name, est, est_valid, read_disparity_png(pair.disp_noc), read_disparity_png(pair.disp_occ),
+                   obj)
+        if progress is not None:
+            progress(pair.name, False)
     return report
