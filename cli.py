@@ -276,6 +276,9 @@ def train(resume: bool, **options) -> None:
                + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
 
 
+from dsm_infer.metrics import DEFAULT_MATCHABLE_FRACTION as _DEFAULT_MATCHABLE_FRACTION  # noqa: E402
+
+
 def _make_predictor(config):
     """The engine behind ``dsm eval`` and ``dsm kitti`` (a seam: tests substitute a fake predictor)."""
     from dsm_infer.engine import StereoEngine  # noqa: PLC0415
@@ -302,7 +305,8 @@ def _fingerprint(config) -> str:
 @click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
               help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
 @click.option("--limit", type=click.IntRange(min=1), default=None, help="Evaluate the first N samples only.")
-@click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=0.5, show_default=True,
+@click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=_DEFAULT_MATCHABLE_FRACTION,
+              show_default=True,
               help="Quantile split: this share of each image's GT pixels, ranked by matchability, is "
                    "'most matchable'.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),

@@ -106,7 +106,7 @@ class ErrorCounts:
     d1: int = 0
 
     def __add__(self, other: ErrorCounts) -> ErrorCounts:
-        return ErrorCounts(*(a + b for a, b in zip(astuple_counts(self), astuple_counts(other))))
+        return ErrorCounts(*(a + b for a, b in zip(_as_tuple(self), _as_tuple(other))))
 
     def to_metrics(self) -> DisparityMetrics:
         """Rates of these counts (NaN where no pixel was counted)."""
@@ -121,7 +121,7 @@ class ErrorCounts:
             bad1=pct(self.bad1), bad2=pct(self.bad2), bad3=pct(self.bad3), d1=pct(self.d1))
 
 
-def astuple_counts(c: ErrorCounts) -> tuple:
+def _as_tuple(c: ErrorCounts) -> tuple:
     """The fields of ``c`` in declaration order (cheaper than ``dataclasses.astuple``)."""
     return (c.n, c.n_invalid_pred, c.abs_err_sum, c.bad1, c.bad2, c.bad3, c.d1)
 

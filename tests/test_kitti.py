@@ -162,6 +162,8 @@ def test_layout_errors(tmp_path: Path) -> None:
         find_kitti(tmp_path, "2015", "training")
     with pytest.raises(KittiError, match="benchmark"):
         find_kitti(tmp_path, "2014", "training")
+    with pytest.raises(KittiError, match="is the training split"):
+        find_kitti(tmp_path / "training", "2015", "testing")
 
 
 # ---- submission ------------------------------------------------------------------------------------

@@ -7,8 +7,10 @@ devkits, as collected in the project's FORMATS reference, parts 1-3.
 
 from .check import check_submission
 from .devkit import DevkitReport, interpolate_background
+from .evaluate import evaluate_result_pngs, evaluate_training
 from .layout import BENCHMARKS, EXPECTED_COUNTS, KittiLayout, KittiPair, find_kitti
 from .submission import Predictor, SubmissionReport, write_submission
 
 __all__ = ["BENCHMARKS", "EXPECTED_COUNTS", "DevkitReport", "KittiLayout", "KittiPair", "Predictor",
-           "SubmissionReport", "check_submission", "find_kitti", "interpolate_background", "write_submission"]
+           "SubmissionReport", "check_submission", "evaluate_result_pngs", "evaluate_training", "find_kitti",
+           "interpolate_background", "write_submission"]

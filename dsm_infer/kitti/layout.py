@@ -157,6 +157,10 @@ class KittiLayout:
 
 
 def _resolve_split_dir(root: Path, benchmark: str, split: str) -> Path:
+    other = next(s for s in SPLITS if s != split)
+    if root.name == other:
+        # e.g. ".../training" given with split "testing": never submit training images by mistake.
+        raise KittiError(f"{root} is the {other} split; give the dataset root or its {split}/ folder")
     candidates = [root / split, root]
     for cand in candidates:
         if any((cand / left).is_dir() for left, _ in IMAGE_DIRS[benchmark]):
