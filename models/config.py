@@ -54,6 +54,10 @@ class DSMConfig:
         refine_stem: width of the kernel net's first (stride-2) conv.
         refine_unet: the kernel net's UNet.
         refine_iterations: CSPN propagation steps.
+        upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
+            then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
+            along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
+            16x less volume work (a CPU choice, measured in the README).
     """
 
     max_disparity: int = 192
@@ -68,8 +72,11 @@ class DSMConfig:
     refine_stem: int = 32
     refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
     refine_iterations: int = 24
+    upsample: str = "volume"
 
     def __post_init__(self) -> None:
+        if self.upsample not in ("volume", "maps"):
+            raise ValueError(f"upsample must be 'volume' or 'maps', got {self.upsample!r}")
         if self.volume not in ("concat", "absdiff"):
             raise ValueError(f"volume must be 'concat' or 'absdiff', got {self.volume!r}")
         if 2 ** self.feature_unet.num_downsamples != STRIDE:

@@ -19,12 +19,10 @@ import torch
 from torch.utils.data import Dataset
 
 from dsm_infer.contract import STRIDE
+from dsm_infer.data.procedural import VAL_SEED_OFFSET, ProceduralConfig, generate_pair
 from dsm_infer.data.sample import StereoSample
 
 logger = logging.getLogger(__name__)
-
-#: Procedural seeds from here on are the fixed validation split; training never uses them.
-VAL_SEED_BASE = 1_000_000
 
 
 def check_crop(crop_hw: tuple[int, int]) -> tuple[int, int]:
@@ -102,22 +100,21 @@ class ProceduralTrainSet(Dataset):
     Args:
         length: distinct training pairs (one epoch); the seeds are ``seed_offset .. seed_offset+length-1``.
         crop_hw: crop height and width (multiples of ``STRIDE``); the generated pair must be at least
-            this large. The window is drawn from the pair's seed.
+            this large (generating at the crop size wastes nothing). The window is drawn from the seed.
         seed_offset: first training seed.
-        procedural_cfg: ``ProceduralConfig`` of the generator; None uses its defaults.
-        generate: the generator ``(seed, cfg) -> StereoSample``; None uses
-            ``dsm_infer.data.procedural.generate_pair`` (tests pass a stand-in).
+        procedural_cfg: configuration of the generator.
+        generate: the generator ``(seed, cfg) -> StereoSample`` (tests pass a stand-in).
 
     Raises:
         ValueError: the seed range reaches the validation seeds, or a bad crop.
     """
 
     def __init__(self, length: int, crop_hw: tuple[int, int], seed_offset: int = 0,
-                 procedural_cfg: Any = None,
-                 generate: Callable[[int, Any], StereoSample] | None = None):
-        if length <= 0 or seed_offset < 0 or seed_offset + length > VAL_SEED_BASE:
+                 procedural_cfg: ProceduralConfig = ProceduralConfig(),
+                 generate: Callable[[int, Any], StereoSample] = generate_pair):
+        if length <= 0 or seed_offset < 0 or seed_offset + length > VAL_SEED_OFFSET:
             raise ValueError(f"training seeds {seed_offset}..{seed_offset + length - 1} must lie in "
-                             f"[0, {VAL_SEED_BASE}): seeds from {VAL_SEED_BASE} on are the validation split")
+                             f"[0, {VAL_SEED_OFFSET}): seeds from {VAL_SEED_OFFSET} on are the validation split")
         self.length, self.crop_hw, self.seed_offset = length, check_crop(crop_hw), seed_offset
         self.procedural_cfg, self._generate = procedural_cfg, generate
 
@@ -129,16 +126,8 @@ class ProceduralTrainSet(Dataset):
 
     def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
         seed = self.seed_of(p)
-        sample = generate_procedural(seed, self.procedural_cfg, self._generate)
+        sample = self._generate(seed, self.procedural_cfg)
         return sample_to_tensors(sample, self.crop_hw, _item_rng(seed, 1))
-
-
-def generate_procedural(seed: int, cfg: Any = None,
-                        generate: Callable[[int, Any], StereoSample] | None = None) -> StereoSample:
-    """One procedural pair, through ``generate`` or the project's generator."""
-    if generate is None:
-        from dsm_infer.data.procedural import generate_pair as generate  # noqa: PLC0415 (optional dep)
-    return generate(seed, cfg) if cfg is not None else generate(seed)
 
 
 class RealTrainSet(Dataset):
@@ -181,12 +170,11 @@ class RealTrainSet(Dataset):
         return sample_to_tensors(self.dataset[self.index_of(p)], self.crop_hw, _item_rng(self.seed, p, 2))
 
 
-def procedural_val_batch(count: int, crop_hw: tuple[int, int], procedural_cfg: Any = None,
-                         generate: Callable[[int, Any], StereoSample] | None = None
-                         ) -> list[dict[str, torch.Tensor]]:
-    """The fixed validation pairs (seeds ``VAL_SEED_BASE + i``), centre-cropped, each with a batch dim."""
+def procedural_val_batch(count: int, crop_hw: tuple[int, int],
+                         procedural_cfg: ProceduralConfig = ProceduralConfig()) -> list[dict[str, torch.Tensor]]:
+    """The fixed validation pairs (seeds ``VAL_SEED_OFFSET + i``), centre-cropped, each with a batch dim."""
     out = []
     for i in range(count):
-        t = sample_to_tensors(generate_procedural(VAL_SEED_BASE + i, procedural_cfg, generate), crop_hw, None)
+        t = sample_to_tensors(generate_pair(VAL_SEED_OFFSET + i, procedural_cfg), crop_hw, None)
         out.append({k: v[None] for k, v in t.items()})
     return out

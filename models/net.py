@@ -20,7 +20,8 @@ from .normalize import Normalize
 from .refine import Refinement
 from .regularizer import Regularizer
 from .uncertainty import UncertaintyNet
-from .volume_ops import softargmin_and_matchability, upsample_score
+from .volume_ops import (softargmin_and_matchability, upsample_disparity_axis, upsample_map,
+                         upsample_score)
 
 
 @dataclass
@@ -51,7 +52,11 @@ class DSMNet(nn.Module):
 
     def matchability(self, score):
         """Stage 2. Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
-        disparity, m = softargmin_and_matchability(upsample_score(score))
+        if self.cfg.upsample == "volume":
+            disparity, m = softargmin_and_matchability(upsample_score(score))
+        else:
+            disparity, m = softargmin_and_matchability(upsample_disparity_axis(score))
+            disparity, m = upsample_map(disparity), upsample_map(m)
         return disparity, m, self.uncertainty(-m)
 
     def refine(self, left, disparity, matchability):

@@ -16,12 +16,13 @@ dsm = DSMConfig()
 dsm_light = dataclasses.replace(
     dsm, volume="absdiff", reg_stem=16, reg_unet=UNetConfig(1, 1, (), (16, 32, 64, 128), 4, "3d"))
 
-#: CPU-sized model for the shipped default: the same architecture (every DSM component, absdiff volume,
-#: 192 disparities) with narrower layers and one block per stage, so it trains in CPU-hours and runs a
-#: KITTI-sized pair in about a second on 2 cores.
+#: CPU-sized model for the shipped default: every DSM component (absdiff volume as the lightweight model,
+#: 192 disparities, entropy matchability, uncertainty head, CSPN) with narrower layers, one block per
+#: stage, and the volume ops at 1/4 resolution ('maps'), so it trains in CPU-hours and runs a KITTI-sized
+#: pair in seconds on 2 cores.
 dsm_small = DSMConfig(
-    volume="absdiff",
-    feature_stem=8, feature_unet=UNetConfig(1, 1, (8, 16), (24, 32, 48, 64), 1, "2d"),
+    volume="absdiff", upsample="maps",
+    feature_stem=8, feature_unet=UNetConfig(1, 1, (8, 16), (16, 32, 48, 64), 1, "2d"),
     reg_stem=8, reg_unet=UNetConfig(1, 1, (), (8, 16, 32, 48), 4, "3d"),
     uncert_width=16,
     refine_stem=16, refine_unet=UNetConfig(1, 1, (), (16, 32), 2, "refine"))

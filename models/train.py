@@ -38,11 +38,12 @@ import torch
 from torch.utils.data import DataLoader, Dataset
 
 from dsm_infer.atomic import atomic_path
+from dsm_infer.data.procedural import ProceduralConfig
 
 from .config import DSMConfig, LossConfig
 from .dataset import ProceduralTrainSet, RealTrainSet, procedural_val_batch
 from .losses import dsm_loss, gt_mask
-from .registry import build_model
+from .registry import build_model, get_config
 from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
 __all__ = ["TrainConfig", "TrainResult", "train", "evaluate", "load_weights", "clean_state_dict",
@@ -285,11 +286,18 @@ class _StopFlag:
 
 # ---- the loop -------------------------------------------------------------------------------------
 
+def procedural_config(cfg: TrainConfig) -> ProceduralConfig:
+    """Generator settings of a run: pairs of exactly the crop size, disparities within the model's range."""
+    return ProceduralConfig(height=cfg.crop_height, width=cfg.crop_width,
+                            max_disparity=float(get_config(cfg.variant).max_disparity))
+
+
 def make_train_set(cfg: TrainConfig) -> Dataset:
     """The training stream: a real dataset when ``data_root`` is set, else procedural pairs."""
     if cfg.data_root:
         return RealTrainSet(cfg.data_root, cfg.data_kind, cfg.crop_hw, seed=cfg.seed)
-    return ProceduralTrainSet(cfg.procedural_length, cfg.crop_hw, seed_offset=cfg.seed_offset)
+    return ProceduralTrainSet(cfg.procedural_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
+                              procedural_cfg=procedural_config(cfg))
 
 
 def _worker_init(_: int) -> None:
@@ -370,7 +378,7 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
     model.train()
 
     if val_batches is None and cfg.val_pairs > 0:
-        val_batches = procedural_val_batch(cfg.val_pairs, cfg.crop_hw)
+        val_batches = procedural_val_batch(cfg.val_pairs, cfg.crop_hw, procedural_config(cfg))
     log = _RunLog(out / "log.csv", step if ckpt is not None else None)
     sps = cfg.samples_per_step
     loader = DataLoader(dataset, batch_size=cfg.batch_size, sampler=range(step * sps, total * sps),

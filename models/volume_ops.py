@@ -21,6 +21,19 @@ def upsample_score(score: torch.Tensor) -> torch.Tensor:
     return up.squeeze(1)
 
 
+def upsample_disparity_axis(score: torch.Tensor) -> torch.Tensor:
+    """(B, D/4, h, w) -> (B, D, h, w): linear x4 along disparity only, align_corners=False."""
+    up = F.interpolate(score.unsqueeze(1), scale_factor=(float(FEATURE_STRIDE), 1.0, 1.0),
+                       mode="trilinear", align_corners=False)
+    return up.squeeze(1)
+
+
+def upsample_map(x: torch.Tensor) -> torch.Tensor:
+    """(B, 1, H/4, W/4) -> (B, 1, H, W), bilinear, align_corners=False (values unchanged: disparities are
+    already in full-resolution pixels)."""
+    return F.interpolate(x, scale_factor=float(FEATURE_STRIDE), mode="bilinear", align_corners=False)
+
+
 def softargmin_and_matchability(score: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """Soft-argmin disparity and matchability from a full-resolution score volume.
 
