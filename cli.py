@@ -318,7 +318,8 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
 
     Matchable, as in the paper: attenuation weight 1/B > 1, i.e. predicted uncertainty B < 1 px. Also
     reported: the most matchable share of pixels by matchability M vs the rest. The table is
-    pixel-weighted; the JSON also has the mean over images.
+    pixel-weighted; the JSON also has the mean over images. The paper's Table 3 scores a network without
+    refinement; --no-refine reproduces that (B always describes the initial disparity).
     """
     from dsm_infer.errors import DatasetError  # noqa: PLC0415
     from dsm_infer.metrics import MetricAccumulator, format_metrics_table, group_counts  # noqa: PLC0415
