@@ -475,6 +475,12 @@ def render_layers(layers: Sequence[Layer], height: int, width: int, *, iters: in
         x_l = layer.surface.left_x(xr, ys, iters)
         d = layer.surface(x_l, ys)
         win = layer.shape.contains(x_l, ys) & (x_l >= bx0) & (x_l <= bx1) & (d > best_r[ya:yb, ra:rb])
+        if layer.surface.curved:
+            # Never render an unconverged correspondence (cannot happen while |dd/dx| <= max_slope).
+            converged = np.abs(x_l - d - xr) <= np.float32(1e-2)
+            if not converged[win].all():
+                logger.debug("layer %d: %d right-view pixels did not converge", k, int((win & ~converged).sum()))
+                win &= converged
         if not win.any():
             continue
         np.copyto(best_r[ya:yb, ra:rb], d, where=win)
@@ -833,8 +839,9 @@ def _object(rng: np.random.Generator, cfg: ProceduralConfig, bg: Surface, pad: i
     d_bg = float(bg(np.float32(np.clip(cx, 0, w - 1)), np.float32(np.clip(cy, 0, h - 1))))
     d_c = d_bg + max(0.3, rng.uniform() ** 1.7 * (hi - d_bg))
     d_c = float(np.clip(d_c, lo, hi))
-    # Half extent of the box plus a margin: slopes are bounded on all of it.
-    ext = max(bx1 - bx0, by1 - by0) / 2 + 4
+    # Largest offset from the surface origin (cx, cy) within the box, plus a margin: the slope bound
+    # below holds on all of it (polygon boxes need not be centred on cx, cy).
+    ext = max(abs(bx0 - cx), abs(bx1 - cx), abs(by0 - cy), abs(by1 - cy)) + 4
     budget = cfg.max_slope * rng.uniform(0.0, 1.0)
     quad = rng.uniform(0.3, 0.8) if rng.uniform() < cfg.curved_prob else 0.0
     lin = min(budget * (1 - quad), 0.5 * d_c / ext)  # relative variation stays plausible for far objects
