@@ -189,13 +189,17 @@ def test_augmentation_is_deterministic_and_asymmetric():
 def test_photo_texture_uses_skimage_when_importable(monkeypatch):
     fake = types.ModuleType("skimage.data")
     picture = np.tile(np.arange(64, dtype=np.uint8)[None, :, None] * 4, (48, 1, 3))
-    for name in ("astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry", "hubble_deep_field"):
+    from dsm_infer.data import procedural
+
+    for name in procedural._SKIMAGE_IMAGES:
         setattr(fake, name, lambda p=picture: p)
+    procedural._skimage_photo.cache_clear()
     parent = types.ModuleType("skimage")
     parent.data = fake
     monkeypatch.setitem(sys.modules, "skimage", parent)
     monkeypatch.setitem(sys.modules, "skimage.data", fake)
     tex, weak = make_texture("photo", 40, 50, np.random.default_rng(0), blur=0)
+    procedural._skimage_photo.cache_clear()
     assert tex.shape == (40, 50, 3) and not weak.any()
     assert np.ptp(tex[:, :, 0]) > 0 and np.allclose(tex[:, :, 0], tex[:, :, 1])
 

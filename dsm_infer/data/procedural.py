@@ -31,6 +31,7 @@ may use any seed below ``VAL_SEED_OFFSET``.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import json
 import logging
@@ -60,7 +61,10 @@ FORMAT_TAG = "dsm-procedural"
 TEXTURE_KINDS = ("noise", "stripes", "periodic", "checkers", "shapes", "gradient", "flat", "photo")
 #: Kinds that are weakly matchable everywhere (no x-structure, or ambiguous period).
 WEAK_KINDS = frozenset({"periodic", "gradient", "flat"})
-_SKIMAGE_IMAGES = ("astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry", "hubble_deep_field")
+#: scikit-image's bundled colour/grey photographs used as textures. Its Middlebury "motorcycle" stereo pair
+#: is deliberately absent: it is our held-out real-image check.
+_SKIMAGE_IMAGES = ("astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry", "hubble_deep_field",
+                   "brick", "grass", "gravel", "camera", "retina", "colorwheel")
 
 
 @dataclass(frozen=True)
@@ -666,15 +670,28 @@ def _tex_flat(h: int, w: int, rng: np.random.Generator) -> tuple[np.ndarray, boo
     return tex, True
 
 
+@functools.lru_cache(maxsize=None)
+def _skimage_photo(name: str) -> np.ndarray | None:
+    """One bundled photograph (decoded once per process), or None without scikit-image."""
+    try:
+        data = importlib.import_module("skimage.data")
+        return np.asarray(getattr(data, name)())
+    except (ImportError, AttributeError, OSError) as exc:
+        logger.debug("no scikit-image photo %r (%s)", name, exc)
+        return None
+
+
+def photos_available() -> bool:
+    """Whether scikit-image's photographs can be used as textures."""
+    return _skimage_photo(_SKIMAGE_IMAGES[0]) is not None
+
+
 def _tex_photo(h: int, w: int, rng: np.random.Generator) -> tuple[np.ndarray, bool]:
     """A crop of one of scikit-image's bundled photographs, if scikit-image is importable."""
     name = _SKIMAGE_IMAGES[int(rng.integers(0, len(_SKIMAGE_IMAGES)))]
-    try:
-        data = importlib.import_module("skimage.data")
-        img = np.asarray(getattr(data, name)())
-    except (ImportError, AttributeError, OSError) as exc:
+    img = _skimage_photo(name)
+    if img is None:
         # Optional dependency: fall back to noise so a config asking for photos still works.
-        logger.debug("no scikit-image photo %r (%s); using noise", name, exc)
         return _tex_noise(h, w, rng)
     if img.ndim == 2:
         img = np.repeat(img[..., None], 3, axis=2)
