@@ -39,7 +39,10 @@ def atomic_path(target: str | os.PathLike, suffix: str | None = None) -> Iterato
     try:
         os.chmod(tmp_path, _FILE_MODE)
         yield tmp_path
-        os.replace(tmp_path, target)
+        try:
+            os.replace(tmp_path, target)
+        except OSError as exc:
+            raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from exc
     except BaseException:
         with contextlib.suppress(OSError):
             tmp_path.unlink()

@@ -1,0 +1,175 @@
+"""StereoEngine on the tiny random-weight trio: shapes, validation, tiling, contract checks."""
+
+from __future__ import annotations
+
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dsm_infer import contract as C
+from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
+from dsm_infer.engine import StereoEngine
+from dsm_infer.errors import ContractError, ImageError, InputMismatchError, ModelNotFoundError
+from dsm_infer.session import load_model, make_session
+
+onnx = pytest.importorskip("onnx")
+
+
+def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """A random-texture pair whose right view is the left shifted by ``shift`` px (disparity +shift)."""
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
+    base = cv2.GaussianBlur(base, (5, 5), 0)
+    return np.ascontiguousarray(base[:, shift:]), np.ascontiguousarray(base[:, :w])
+
+
+@pytest.fixture(scope="module")
+def engine(onnx_model_dir) -> StereoEngine:
+    return StereoEngine(EngineConfig(model_dir=onnx_model_dir))
+
+
+@pytest.mark.parametrize("hw", [(32, 32), (33, 65), (70, 100)])
+def test_predict_shapes_and_ranges(engine, hw):
+    left, right = textured_pair(*hw)
+    res = engine.predict(left, right)
+    for name in ("disparity", "initial", "matchability", "uncertainty"):
+        a = getattr(res, name)
+        assert a.shape == hw and a.dtype == np.float32 and np.all(np.isfinite(a)), name
+    assert res.refined
+    assert res.matchability.max() <= 1e-5
+    assert res.matchability.min() >= -math.log(engine.max_disparity) - 1e-3
+    assert res.uncertainty.min() > 0
+    assert 0 <= res.initial.min() and res.initial.max() <= engine.max_disparity
+    assert {"initial", "matchability", "refine", "total"} <= set(res.timings)
+
+
+def test_metadata_exposed(engine):
+    assert engine.variant == "dsm-test"
+    assert engine.max_disparity == 64
+    assert engine.info.refine_iterations == 24
+
+
+def test_no_refine_returns_initial(onnx_model_dir):
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, refine=False))
+    left, right = textured_pair(64, 96)
+    res = eng.predict(left, right)
+    assert not res.refined and "refine" not in res.timings
+    np.testing.assert_array_equal(res.disparity, res.initial)
+
+
+def test_engine_keeps_no_results(engine):
+    before = dict(vars(engine))
+    left, right = textured_pair(40, 64)
+    engine.predict(left, right)
+    assert dict(vars(engine)).keys() == before.keys()
+    assert all(vars(engine)[k] is v for k, v in before.items())
+
+
+def test_input_validation(engine):
+    left, right = textured_pair(64, 96)
+    with pytest.raises(InputMismatchError, match="96x64"):
+        engine.predict(left, right[:, :90])
+    small_l, small_r = textured_pair(31, 96)
+    with pytest.raises(ImageError, match="at least 32"):
+        engine.predict(small_l, small_r)
+    with pytest.raises(ImageError, match="uint8"):
+        engine.predict(left.astype(np.float32), right)
+    with pytest.raises(ImageError):
+        engine.predict(left[..., 0], right[..., 0])
+
+
+def test_tiled_matches_untiled(onnx_model_dir):
+    left, right = textured_pair(200, 560, shift=8, seed=3)
+    whole = StereoEngine(EngineConfig(model_dir=onnx_model_dir))
+    tiled = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320))
+    assert len(whole.tile_plan(left.shape[:2])) == 1
+    plan = tiled.tile_plan(left.shape[:2])
+    assert len(plan) >= 3 and len({t.shape for t in plan}) == 1
+    a, b = whole.predict(left, right), tiled.predict(left, right)
+    for name, tol in (("disparity", 0.5), ("initial", 0.5), ("uncertainty", 0.1), ("matchability", 0.05)):
+        err = np.abs(getattr(a, name) - getattr(b, name))
+        assert np.mean(err <= tol) >= 0.99, f"{name}: {np.mean(err <= tol):.4f} within {tol}"
+
+
+# ---- contract checks -------------------------------------------------------------------------------
+
+
+def _copy(src: Path, dst: Path) -> Path:
+    shutil.copytree(src, dst)
+    return dst
+
+
+def _edit(path: Path, fn) -> None:
+    model = onnx.load(str(path))
+    fn(model)
+    onnx.save(model, str(path))
+
+
+def test_renamed_output_is_contract_error(onnx_model_dir, tmp_path):
+    d = _copy(onnx_model_dir, tmp_path / "m")
+
+    def rename(model):
+        for node in model.graph.node:
+            node.output[:] = ["scores" if o == C.SCORE else o for o in node.output]
+        model.graph.output[0].name = "scores"
+
+    _edit(d / "initial.onnx", rename)
+    with pytest.raises(ContractError, match="graph 'initial' has no output 'score'"):
+        load_model(d)
+
+
+def test_metadata_mismatch_is_contract_error(onnx_model_dir, tmp_path):
+    d = _copy(onnx_model_dir, tmp_path / "m")
+
+    def set_meta(key, value):
+        def fn(model):
+            for p in model.metadata_props:
+                if p.key == key:
+                    p.value = value
+        return fn
+
+    _edit(d / "refine.onnx", set_meta(C.META_VARIANT, "dsm-light"))
+    with pytest.raises(ContractError, match="different models"):
+        load_model(d)
+    _edit(d / "refine.onnx", set_meta(C.META_VARIANT, "dsm-test"))
+    _edit(d / "matchability.onnx", set_meta(C.META_FORMAT_VERSION, "99"))
+    with pytest.raises(ContractError, match="format_version"):
+        load_model(d)
+
+
+def test_truncated_graph_is_contract_error(onnx_model_dir, tmp_path):
+    d = _copy(onnx_model_dir, tmp_path / "m")
+    data = (d / "refine.onnx").read_bytes()
+    (d / "refine.onnx").write_bytes(data[: len(data) // 3])
+    with pytest.raises(ContractError, match="refine.onnx") as info:
+        StereoEngine(EngineConfig(model_dir=d))
+    assert "\n" not in str(info.value)
+
+
+def test_missing_model(tmp_path, onnx_model_dir):
+    with pytest.raises(ModelNotFoundError, match="does not exist"):
+        load_model(tmp_path / "nope")
+    d = _copy(onnx_model_dir, tmp_path / "m")
+    (d / "matchability.onnx").unlink()
+    with pytest.raises(ModelNotFoundError, match="matchability.onnx"):
+        load_model(d)
+
+
+@pytest.mark.skipif(any(DEFAULT_MODEL_DIR.glob("*.onnx")), reason="a default model is installed")
+def test_missing_default_model_says_how_to_export():
+    with pytest.raises(ModelNotFoundError, match="no default model is installed.*dsm export"):
+        StereoEngine()
+
+
+def test_make_session_threads(onnx_model_dir, monkeypatch):
+    monkeypatch.setenv("OMP_NUM_THREADS", "1")
+    sess = make_session(onnx_model_dir / "matchability.onnx", intra_op_threads=0)
+    assert sess.get_providers()[-1] == "CPUExecutionProvider"
+    sess = make_session(onnx_model_dir / "matchability.onnx", providers=["CPUExecutionProvider"],
+                        intra_op_threads=2)
+    assert sess.get_providers() == ["CPUExecutionProvider"]
