@@ -27,6 +27,10 @@ from .contract import STRIDE
 
 logger = logging.getLogger(__name__)
 
+#: Fixed cost of one tile (session call, copies) expressed in pixels of work, so that among shapes of equal
+#: total area the plan with fewer tiles wins.
+_TILE_OVERHEAD_PX = 16384
+
 
 @dataclass(frozen=True)
 class Span:
@@ -190,7 +194,7 @@ def choose_tile_shape(hw: tuple[int, int], budget: int, *, context_left: int, ma
             if nx is None:
                 continue
             area = th * tw
-            key = (ny * nx * area, ny * nx, abs(th - tw))
+            key = (ny * nx * (area + _TILE_OVERHEAD_PX), ny * nx, abs(th - tw))
             if area <= budget and (best is None or key < best[0]):
                 best = (key, (th, tw))
             if fallback is None or area < fallback[0]:
