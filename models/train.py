@@ -198,9 +198,9 @@ def _series(rows: list[dict[str, Any]], key: str) -> tuple[np.ndarray, np.ndarra
 
 
 def draw_curves(rows: list[dict[str, Any]], path: Path, title: str = "") -> None:
-    """Two log-scale panels: training losses, and train/val EPE, against the step. Written atomically."""
-    panels = [("loss", [("total", (40, 40, 200)), ("initial", (200, 120, 40)), ("joint", (60, 160, 60)),
-                        ("refined", (160, 60, 160))]),
+    """Two log-scale panels, training losses and train/val EPE against the step, written atomically."""
+    # The joint (Laplacian NLL) term goes negative once errors are small, so it has no log-scale curve.
+    panels = [("loss", [("total", (40, 40, 200)), ("initial", (200, 120, 40)), ("refined", (160, 60, 160))]),
               ("EPE (px)", [("epe", (200, 120, 40)), ("val_epe", (40, 40, 200)), ("val_bad3", (60, 160, 60))])]
     pw, ph, m = 560, 360, 56
     img = np.full((ph + 30, pw * len(panels), 3), 255, np.uint8)
@@ -301,9 +301,11 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
 
 
 def _worker_init(_: int) -> None:
-    # Workers share two cores with the training process: keep each single-threaded.
+    # Workers share two cores with the training process: keep each single-threaded. Ctrl-C reaches the
+    # whole process group; only the training process should react (it finishes the step, checkpoints).
     torch.set_num_threads(1)
     cv2.setNumThreads(1)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _resolve_resume(cfg: TrainConfig, ckpt: dict[str, Any]) -> TrainConfig:
@@ -381,10 +383,13 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
         val_batches = procedural_val_batch(cfg.val_pairs, cfg.crop_hw, procedural_config(cfg))
     log = _RunLog(out / "log.csv", step if ckpt is not None else None)
     sps = cfg.samples_per_step
+    # "spawn": a forked worker inherits the locks of the parent's OpenCV/OpenMP thread pools and can
+    # deadlock on its first cv2 call (seen here after the validation pairs were generated).
+    workers = dict(num_workers=cfg.num_workers, worker_init_fn=_worker_init, multiprocessing_context="spawn",
+                   persistent_workers=True) if cfg.num_workers else {}
     loader = DataLoader(dataset, batch_size=cfg.batch_size, sampler=range(step * sps, total * sps),
-                        num_workers=cfg.num_workers, worker_init_fn=_worker_init if cfg.num_workers else None,
-                        drop_last=True)
-    batches = iter(loader)
+                        drop_last=True, **workers)
+    batches = iter(loader) if step < total else iter(())  # a finished run starts no worker
 
     def state(with_optimizer: bool = True) -> dict[str, Any]:
         s = {"format": CHECKPOINT_FORMAT, "step": step, "variant": cfg.variant, "model": model.state_dict(),

@@ -1,0 +1,179 @@
+"""Training side: datasets, the training loop (overfit, exact resume, budget, logs) and ``dsm train``."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+
+import cv2
+import numpy as np
+import pytest
+
+torch = pytest.importorskip("torch")
+
+from dsm_infer.data.sample import StereoSample  # noqa: E402
+from dsm_infer.data.procedural import VAL_SEED_OFFSET  # noqa: E402
+from models.dataset import ProceduralTrainSet, RealTrainSet, sample_to_tensors  # noqa: E402
+from models.train import CSV_FIELDS, TrainConfig, train  # noqa: E402
+
+pytestmark = pytest.mark.torch
+
+HW = (64, 128)
+
+
+def shifted_pair(seed: int, hw=HW, shift: int = 6) -> StereoSample:
+    """Stand-in generator: smooth random texture, right view = left shifted by ``shift`` px."""
+    rng = np.random.default_rng(seed)
+    h, w = hw
+    tex = cv2.GaussianBlur(rng.uniform(0, 255, (h, w + shift, 3)).astype(np.float32), (5, 5), 1.0)
+    tex = tex.clip(0, 255).astype(np.uint8)
+    left, right = tex[:, :w], tex[:, shift:shift + w]  # right(x - shift) == left(x)
+    disp = np.full(hw, shift, np.float32)
+    valid = np.zeros(hw, bool)
+    valid[:, shift:] = True
+    return StereoSample(f"shift{seed}", np.ascontiguousarray(left), np.ascontiguousarray(right), disp, valid)
+
+
+class ShiftSet(torch.utils.data.Dataset):
+    """Stream-indexed stand-in training set of ``n`` distinct pairs."""
+
+    def __init__(self, n: int = 4):
+        self.n = n
+
+    def __len__(self):
+        return self.n
+
+    def __getitem__(self, p):
+        return sample_to_tensors(shifted_pair(p % self.n), HW, None)
+
+
+def tiny_cfg(tmp_path, **kw) -> TrainConfig:
+    # One thread: on a shared 2-core machine two spinning OpenMP threads can be several times slower.
+    base = dict(variant="dsm-test", crop_height=HW[0], crop_width=HW[1], batch_size=2, steps=4,
+                num_threads=1, num_workers=0, val_pairs=0, log_every=2, checkpoint_every=2, out_dir=str(tmp_path / "run"),
+                progress=False)
+    return TrainConfig(**(base | kw))
+
+
+def val_batches(n: int = 1):
+    return [{k: v[None] for k, v in sample_to_tensors(shifted_pair(100 + i), HW, None).items()}
+            for i in range(n)]
+
+
+# ---- datasets -------------------------------------------------------------------------------------
+
+def test_procedural_set_is_seeded_per_item_and_keeps_off_val_seeds():
+    ds = ProceduralTrainSet(10, (32, 64), seed_offset=5, generate=lambda seed, cfg: shifted_pair(seed))
+    a, b = ds[3], ds[13]  # same seed (5 + 3) one epoch later
+    assert ds.seed_of(3) == 8
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    assert a["left"].shape == (3, 32, 64) and a["disparity"].shape == a["valid"].shape == (1, 32, 64)
+    assert a["left"].dtype == torch.float32 and float(a["left"].max()) > 1.0  # 0..255, not normalised
+    with pytest.raises(ValueError, match="validation"):
+        ProceduralTrainSet(10, (32, 64), seed_offset=VAL_SEED_OFFSET - 5)
+    with pytest.raises(ValueError, match="multiples of 32"):
+        ProceduralTrainSet(10, (40, 64))
+
+
+def test_real_set_crops_one_window_and_visits_each_pair_per_epoch():
+    samples = []
+    for i in range(3):
+        s = shifted_pair(i, hw=(96, 160))
+        # A disparity ramp that encodes the column, to check the maps share the crop window.
+        s.disparity = np.tile(np.arange(160, dtype=np.float32), (96, 1)) + 1
+        s.left = np.repeat(s.disparity[..., None], 3, 2).astype(np.uint8)
+        samples.append(s)
+    ds = RealTrainSet(None, crop_hw=(64, 128), seed=1, dataset=samples)
+    assert sorted(ds.index_of(p) for p in range(3)) == [0, 1, 2]
+    assert sorted(ds.index_of(p) for p in range(3, 6)) == [0, 1, 2]
+    item = ds[4]
+    assert torch.equal(item["left"][0], item["disparity"][0])
+    assert torch.equal(ds[4]["disparity"], item["disparity"])
+
+
+# ---- the loop -------------------------------------------------------------------------------------
+
+def test_overfits_a_fixed_batch(tmp_path):
+    cfg = tiny_cfg(tmp_path, steps=16, batch_size=1, log_every=1, checkpoint_every=100)
+    res = train(cfg, train_set=ShiftSet(n=1))
+    totals = [float(r["total"]) for r in res.rows]
+    assert np.isfinite(totals).all()
+    assert np.mean(totals[-4:]) < 0.7 * np.mean(totals[:4]), totals
+
+
+def test_resume_continues_exactly(tmp_path):
+    data = ShiftSet(n=6)
+    straight = train(tiny_cfg(tmp_path / "a"), train_set=data)
+    first = train(tiny_cfg(tmp_path / "b"), train_set=data, max_new_steps=3)
+    assert (first.stopped, first.step) == ("max_new_steps", 3)
+    second = train(tiny_cfg(tmp_path / "b"), train_set=data, resume=True)
+    assert second.step == straight.step == 4
+    a = torch.load(straight.checkpoint, weights_only=True)
+    b = torch.load(second.checkpoint, weights_only=True)
+    for k, v in a["model"].items():
+        assert torch.equal(v, b["model"][k]), k
+    for i, s in a["optimizer"]["state"].items():
+        assert torch.equal(s["exp_avg_sq"], b["optimizer"]["state"][i]["exp_avg_sq"])
+    with open(tmp_path / "b" / "run" / "log.csv") as f:
+        assert [int(r["step"]) for r in csv.DictReader(f)] == [2, 3, 4]  # 3 = the interrupted end
+
+
+def test_writes_log_plot_and_checkpoints(tmp_path):
+    cfg = tiny_cfg(tmp_path, val_every=2, keep_checkpoints=1)
+    res = train(cfg, train_set=ShiftSet(), val_batches=val_batches())
+    run = tmp_path / "run"
+    with open(run / "log.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert tuple(rows[0]) == CSV_FIELDS and [r["step"] for r in rows] == ["2", "4"]
+    assert all(float(r["val_epe"]) >= 0 for r in rows) and res.val.keys() == {"epe", "bad3", "d1"}
+    img = cv2.imread(str(run / "curves.png"))
+    assert img is not None and img.shape[0] > 100
+    assert sorted(p.name for p in run.glob("*.pt")) == ["best.pt", "last.pt", "step_4.pt"]
+    assert (run / "config.json").exists()
+    with pytest.raises(ValueError, match="already holds a run"):
+        train(cfg, train_set=ShiftSet())
+
+
+def test_time_budget_stops_with_a_checkpoint(tmp_path):
+    res = train(tiny_cfg(tmp_path, steps=1000, max_minutes=0.001), train_set=ShiftSet())
+    assert res.stopped == "time budget" and 1 <= res.step < 1000
+    ckpt = torch.load(res.checkpoint, weights_only=True)
+    assert ckpt["step"] == res.step and ckpt["config"]["steps"] == 1000
+
+
+def test_finetune_loads_weights_strictly(tmp_path):
+    res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
+    trained = torch.load(res.checkpoint, weights_only=True)["model"]
+    bare = tmp_path / "bare.pt"
+    torch.save({f"module.{k}": v for k, v in trained.items()}, bare)  # DataParallel-style prefix
+    cfg = tiny_cfg(tmp_path / "b", steps=1, lr=0.0, finetune_from=str(bare))
+    res = train(cfg, train_set=ShiftSet())
+    tuned = torch.load(res.checkpoint, weights_only=True)["model"]
+    conv = next(k for k in trained if k.endswith("conv.weight"))
+    assert torch.equal(trained[conv], tuned[conv])  # lr 0: only BN statistics move
+    with pytest.raises(RuntimeError):
+        train(dataclasses.replace(cfg, variant="dsm-small", out_dir=str(tmp_path / "c")), train_set=ShiftSet())
+
+
+# ---- CLI ------------------------------------------------------------------------------------------
+
+def test_cli_train_help_and_two_steps(tmp_path):
+    from click.testing import CliRunner
+
+    import cli
+
+    runner = CliRunner()
+    res = runner.invoke(cli.main, ["train", "--help"])
+    assert res.exit_code == 0 and "--max-minutes" in res.output and "dsm-small" in res.output
+    out = tmp_path / "cli"  # the real default data path: procedural pairs, one worker, one val pair
+    args = ["train", "--variant", "dsm-test", "--crop-height", "64", "--crop-width", "128", "--batch-size", "1",
+            "--steps", "2", "--val-pairs", "1", "--num-workers", "1", "--num-threads", "1", "--out-dir", str(out)]
+    res = runner.invoke(cli.main, args)
+    assert res.exit_code == 0, res.output
+    assert (out / "last.pt").exists() and (out / "log.csv").exists()
+    res = runner.invoke(cli.main, args)  # same folder without --resume: a clear error, exit 1
+    assert res.exit_code == 1 and "already holds a run" in res.output
+    res = runner.invoke(cli.main, [*args, "--resume"])  # finished run: resumes and stops at once
+    assert res.exit_code == 0, res.output
+    res = runner.invoke(cli.main, ["train", "--variant", "nope"])
+    assert res.exit_code == 2 and "nope" in res.output
