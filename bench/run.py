@@ -1,0 +1,412 @@
+"""Speed benchmark of the DSM engine (issue "Performance"): onnxruntime vs PyTorch eager vs OpenCV SGBM.
+
+DSM is "Learning Stereo Matchability in Disparity Regression Networks" (Zhang et al., ICPR 2020). For every
+variant and size this measures, side by side in one run:
+
+* the onnxruntime engine (``dsm_infer.engine.StereoEngine``, refinement on) and PyTorch eager on
+  *identical* weights: the same randomised (or ``--checkpoint``-loaded) network is exported to a
+  temporary folder, and the two outputs are compared (``parity_max_abs_px``, expected <= 1e-3 px);
+* OpenCV StereoSGBM (192 disparities, 3-way, block 5, P1/P2 = 8/32 * 3 * 5^2; ``sgbm_ref.py``);
+* per-graph times of the engine (``StereoResult.timings``), medians over ``--repeats`` runs after
+  ``--warmup`` runs;
+* conv GFLOPs per pair (2 x MACs of every Conv/ConvTranspose, counted with forward hooks in PyTorch) and the
+  achieved GFLOP/s against this machine's fp32 matmul rate (2048^3, numpy and torch, measured in the same
+  run);
+* peak RSS of every configuration, each measured in a fresh subprocess (``bench_worker.py``, ``VmHWM``)
+  so the figures do not mix;
+* folder-mode throughput (``dsm_infer.pipeline`` over ``--folder-pairs`` PNG pairs, decode and encode
+  included) against pure inference;
+* with ``--big``, a 3840x2160 pair through the engine's tiling (time and peak RSS).
+
+Usage::
+
+    python bench/run.py                                   # dsm-small and dsm at 375x1242 and 540x960
+    python bench/run.py --variants dsm-small --big --json bench.json
+    python bench/run.py --quick --json /tmp/q.json        # seconds; what tests/test_bench.py runs
+
+The machine must be quiet for figures worth quoting: every backend uses ``--threads`` threads (default: all
+usable cores), and the load average at the start and end is recorded in the JSON.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from machine import loadavg, machine_info, matmul_gflops
+
+logger = logging.getLogger("bench.run")
+
+HERE = Path(__file__).resolve().parent
+WORKER = HERE / "bench_worker.py"
+DEFAULT_SIZES = ((375, 1242), (540, 960))
+DEFAULT_VARIANTS = ("dsm-small", "dsm")
+BIG_SIZE = (2160, 3840)
+QUICK_SIZE = (128, 256)
+QUICK_VARIANT = "dsm-test"
+#: The export's own parity tolerance (export.export.PARITY_ATOL_PX), restated for the report.
+PARITY_TOL_PX = 1e-3
+#: Size at which conv FLOPs per pixel are counted for the tiled run (FLOPs scale exactly with H*W for
+#: sizes that are multiples of the stride).
+FLOPS_REF_HW = (128, 256)
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"375x1242"`` -> (375, 1242), i.e. HEIGHTxWIDTH."""
+    try:
+        h, w = (int(v) for v in text.lower().split("x"))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"size must be HEIGHTxWIDTH, e.g. 375x1242, got {text!r}") from exc
+    if h < 32 or w < 32:
+        raise argparse.ArgumentTypeError(f"size {text} is below the model's 32 px minimum")
+    return h, w
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (see the module docstring)."""
+    from models.registry import VARIANTS
+
+    p = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--sizes", nargs="+", type=parse_size, default=list(DEFAULT_SIZES), metavar="HxW",
+                   help="image sizes, HEIGHTxWIDTH")
+    p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(DEFAULT_VARIANTS),
+                   help="model variants")
+    p.add_argument("--repeats", type=int, default=5, help="timed runs per configuration (medians reported)")
+    p.add_argument("--warmup", type=int, default=1, help="untimed runs before the timed ones")
+    p.add_argument("--threads", type=int, default=0,
+                   help="threads for every backend (onnxruntime, torch, OpenCV); 0 = all usable cores")
+    p.add_argument("--checkpoint", type=Path, default=None,
+                   help="trained PyTorch checkpoint to benchmark (its variant replaces --variants); "
+                        "default: seeded random weights of each variant")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random weights")
+    p.add_argument("--folder-pairs", type=int, default=4,
+                   help="pairs in the folder-mode throughput run per configuration (0: skip)")
+    p.add_argument("--big", action="store_true", help="also run one big pair (--big-size) through the tiling")
+    p.add_argument("--big-size", type=parse_size, default=BIG_SIZE, metavar="HxW", help="size of the --big pair")
+    p.add_argument("--big-repeats", type=int, default=1, help="timed runs of the big pair (no warm-up)")
+    p.add_argument("--tile-pixels", type=int, default=None,
+                   help="engine tile budget in pixels (default: EngineConfig's)")
+    p.add_argument("--no-torch", action="store_true", help="skip PyTorch eager (and so the parity check)")
+    p.add_argument("--timeout", type=float, default=3600.0, help="seconds allowed per measurement subprocess")
+    p.add_argument("--json", type=Path, default=None, metavar="PATH", help="write the results as JSON")
+    p.add_argument("--quick", action="store_true",
+                   help=f"smoke run: {QUICK_VARIANT} at {QUICK_SIZE[0]}x{QUICK_SIZE[1]}, 1 repeat, 2 folder pairs")
+    p.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
+    return p
+
+
+# ---- helpers --------------------------------------------------------------------------------------
+
+
+def median(values: list[float] | None) -> float | None:
+    """Median, None for no values."""
+    return float(statistics.median(values)) if values else None
+
+
+def _r(v: float | None, nd: int = 4) -> float | None:
+    return None if v is None or (isinstance(v, float) and math.isnan(v)) else round(float(v), nd)
+
+
+def run_worker(kind: str, spec: dict, work: Path, timeout: float) -> dict:
+    """Measure one configuration in a fresh Python process (see ``bench_worker.py``).
+
+    Args:
+        kind: ``engine``, ``torch``, ``sgbm`` or ``folder``.
+        spec: the configuration (paths, threads, repeats, ...).
+        work: scratch folder for the spec and result files.
+        timeout: seconds before the subprocess is killed.
+
+    Returns:
+        The worker's findings.
+
+    Raises:
+        RuntimeError: the subprocess failed (its stderr tail is in the message).
+    """
+    tag = f"{kind}-{len(list(work.glob('spec-*.json')))}"
+    spec = {**spec, "kind": kind, "result": str(work / f"result-{tag}.json")}
+    spec_path = work / f"spec-{tag}.json"
+    spec_path.write_text(json.dumps(spec))
+    logger.info("measuring %s (%s)", kind, Path(spec.get("pair", spec.get("pairs_dir", ""))).name)
+    proc = subprocess.run([sys.executable, str(WORKER), str(spec_path)], cwd=str(HERE), capture_output=True,
+                          text=True, timeout=timeout, check=False)
+    if proc.returncode != 0:
+        tail = "\n".join(proc.stderr.strip().splitlines()[-15:])
+        raise RuntimeError(f"{kind} measurement failed (exit {proc.returncode}):\n{tail}")
+    return json.loads(Path(spec["result"]).read_text())
+
+
+def make_pair(hw: tuple[int, int], path: Path, max_disparity: float = 192.0) -> Path:
+    """Write one procedural validation pair of size ``hw`` (seed 1_000_000) to ``path`` (.npz)."""
+    from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+
+    s = generate_pair(split_seeds("val", 1)[0], ProceduralConfig(height=hw[0], width=hw[1],
+                                                                  max_disparity=max_disparity))
+    np.savez(path, left=s.left, right=s.right)
+    return path
+
+
+def make_folder(hw: tuple[int, int], n: int, root: Path, max_disparity: float = 192.0) -> Path:
+    """Write ``n`` procedural validation pairs as PNG into ``root/left`` and ``root/right``."""
+    from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+
+    (root / "left").mkdir(parents=True, exist_ok=True)
+    (root / "right").mkdir(parents=True, exist_ok=True)
+    cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=max_disparity)
+    for seed in split_seeds("val", n):
+        s = generate_pair(seed, cfg)
+        cv2.imwrite(str(root / "left" / f"{seed}.png"), s.left)
+        cv2.imwrite(str(root / "right" / f"{seed}.png"), s.right)
+    return root
+
+
+def prepare_model(variant: str, checkpoint: Path | None, seed: int, out: Path) -> dict:
+    """The network to benchmark, stored both ways: a checkpoint (for PyTorch) and its ONNX export.
+
+    Args:
+        variant: registered variant (ignored when ``checkpoint`` is given).
+        checkpoint: trained checkpoint, or None for seeded random weights.
+        seed: seed of the random weights.
+        out: folder to write ``model.pt`` and ``onnx/`` into.
+
+    Returns:
+        ``{"variant", "weights", "checkpoint", "model_dir", "params", "flops_per_px", "max_disparity"}``.
+    """
+    import torch
+
+    from conv_flops import count_conv_flops
+    from export.export import export_graphs
+    from models.checkpoint import load_model, save_checkpoint
+    from models.init import randomize
+    from models.registry import build_model, variant_of
+
+    out.mkdir(parents=True, exist_ok=True)
+    if checkpoint is not None:
+        net = load_model(checkpoint)
+        variant, weights, ckpt = variant_of(net.cfg), f"checkpoint {checkpoint}", checkpoint
+    else:
+        torch.manual_seed(seed)
+        net = randomize(build_model(variant), seed=seed).eval()
+        weights, ckpt = f"random-init (seed {seed})", out / "model.pt"
+        save_checkpoint(ckpt, net)
+    t0 = time.perf_counter()
+    export_graphs(net, out / "onnx", variant=variant, check=False, parity_sizes=())
+    logger.info("%s: exported in %.1f s", variant, time.perf_counter() - t0)
+    h, w = FLOPS_REF_HW
+    with torch.inference_mode(), count_conv_flops(net) as counter:
+        net(torch.rand(1, 3, h, w) * 255, torch.rand(1, 3, h, w) * 255)
+    return {"variant": variant, "weights": weights, "checkpoint": str(ckpt), "model_dir": str(out / "onnx"),
+            "params": int(sum(p.numel() for p in net.parameters())), "flops_per_px": counter["flops"] / (h * w),
+            "max_disparity": int(net.cfg.max_disparity)}
+
+
+def parity(engine_npz: Path, torch_npz: Path) -> tuple[float, float]:
+    """Max |engine - torch| of the final and of the initial disparity, px."""
+    with np.load(engine_npz) as e, np.load(torch_npz) as t:
+        return (float(np.abs(e["disparity"] - t["disparity"]).max()),
+                float(np.abs(e["initial"] - t["initial"]).max()))
+
+
+# ---- one result row -------------------------------------------------------------------------------
+
+
+def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work: Path, *,
+            big: bool = False) -> dict:
+    """All measurements of one (variant, size); returns the JSON result row.
+
+    Args:
+        model: from :func:`prepare_model`.
+        hw: (H, W).
+        pair: the .npz input pair.
+        sgbm: the SGBM worker's findings for this size (shared by the variants).
+        args: parsed command line.
+        work: scratch folder.
+        big: the tiled big-image run (engine and SGBM only, ``--big-repeats`` runs, no warm-up).
+    """
+    from dsm_infer.config import EngineConfig
+
+    tile_pixels = args.tile_pixels or EngineConfig.default("tile_pixels")
+    base = {"pair": str(pair), "model_dir": model["model_dir"], "checkpoint": model["checkpoint"],
+            "threads": args.threads, "tile_pixels": tile_pixels,
+            "warmup": 0 if big else args.warmup, "repeats": args.big_repeats if big else args.repeats}
+    tag = f"{model['variant']}-{hw[0]}x{hw[1]}"
+    eng = run_worker("engine", {**base, "save": None if big else str(work / f"eng-{tag}.npz")}, work, args.timeout)
+    tor = None
+    if not big and not args.no_torch:
+        tor = run_worker("torch", {**base, "save": str(work / f"torch-{tag}.npz")}, work, args.timeout)
+    folder = None
+    if not big and args.folder_pairs > 0:
+        root = work / f"pairs-{hw[0]}x{hw[1]}"
+        if not root.exists():
+            make_folder(hw, args.folder_pairs, root)
+        folder = run_worker("folder", {**base, "pairs_dir": str(root), "out_dir": str(work / f"out-{tag}")},
+                            work, args.timeout)
+
+    engine_s = median(eng["times"])
+    torch_s = median(tor["times"]) if tor else None
+    sgbm_s = median(sgbm["times"])
+    tile_h, tile_w = eng["tile_hw"]
+    if tor:
+        gflops = tor["conv_flops"] / 1e9
+    else:  # FLOPs per pixel x the pixels the tiles actually compute (overlaps recomputed)
+        gflops = model["flops_per_px"] * tile_h * tile_w * eng["tiles"] / 1e9
+    row = {
+        "size": [hw[0], hw[1]], "variant": model["variant"], "weights": model["weights"],
+        "params": model["params"], "max_disparity": model["max_disparity"],
+        "threads": args.threads, "repeats": base["repeats"], "warmup": base["warmup"],
+        "tiles": eng["tiles"], "tile_hw": [tile_h, tile_w], "tiled": eng["tiles"] > 1,
+        "engine_s": _r(engine_s), "torch_s": _r(torch_s), "sgbm_s": _r(sgbm_s),
+        "engine_runs_s": [_r(t) for t in eng["times"]],
+        "torch_runs_s": [_r(t) for t in tor["times"]] if tor else None,
+        "sgbm_runs_s": [_r(t) for t in sgbm["times"]],
+        "sgbm_fill_s": _r(median(sgbm["fill_times"])), "sgbm_density": _r(sgbm["density"]),
+        "per_graph_s": {k: _r(median(v)) for k, v in eng["stages"].items()},
+        "torch_per_stage_s": {k: _r(median(v)) for k, v in tor["stages"].items()} if tor else None,
+        "gflops": _r(gflops, 2),
+        "gflops_source": "counted in PyTorch at the padded size" if tor else
+                         "conv FLOPs per pixel x pixels of all tiles (overlap included)",
+        "engine_gflops_per_s": _r(gflops / engine_s, 1) if engine_s else None,
+        "torch_gflops_per_s": _r(gflops / torch_s, 1) if torch_s else None,
+        "engine_fraction_of_matmul": _r(gflops / engine_s / args.matmul_ref, 3) if engine_s else None,
+        "parity_max_abs_px": None, "parity_initial_max_abs_px": None, "parity_ok": None,
+        "peak_rss_mb": eng["peak_rss_mb"], "engine_rss_after_import_mb": eng["rss_import_mb"],
+        "engine_rss_after_load_mb": eng["rss_model_mb"],
+        "torch_peak_rss_mb": tor["peak_rss_mb"] if tor else None,
+        "torch_rss_after_import_mb": tor["rss_import_mb"] if tor else None,
+        "sgbm_peak_rss_mb": sgbm["peak_rss_mb"],
+        "engine_pairs_per_s": _r(1.0 / engine_s, 4) if engine_s else None,
+        "folder_pairs": None, "folder_s_per_pair": None, "folder_pairs_per_s": None,
+        "folder_inference_s_per_pair": None, "folder_peak_rss_mb": None,
+    }
+    if tor:
+        d, d0 = parity(work / f"eng-{tag}.npz", work / f"torch-{tag}.npz")
+        row.update(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX))
+    if folder and folder["done"]:
+        row.update(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["seconds"] / folder["done"]),
+                   folder_pairs_per_s=_r(folder["done"] / folder["seconds"]),
+                   folder_inference_s_per_pair=_r(folder["inference_seconds"] / folder["done"]),
+                   folder_peak_rss_mb=folder["peak_rss_mb"])
+    return row
+
+
+# ---- report ---------------------------------------------------------------------------------------
+
+
+def _fmt(v, spec: str = ".3f", none: str = "-") -> str:
+    return none if v is None else format(v, spec)
+
+
+def format_tables(machine: dict, results: list[dict]) -> str:
+    """Plain-text tables: speed and memory, per-graph times, folder throughput."""
+    mm = machine["matmul_gflops_per_s"]
+    lines = [f"{machine['cpu_model']}, {machine['usable_cores']} usable cores, {machine['threads']} threads; "
+             f"onnxruntime {machine['onnxruntime']}, torch {machine['torch']}, OpenCV {machine['opencv']}",
+             f"fp32 matmul {machine['matmul']['n']}^3: numpy {machine['matmul']['numpy_best']}, torch "
+             f"{machine['matmul']['torch_best']} GFLOP/s (best run; reference {mm}); load average "
+             f"{machine['loadavg_start']} -> {machine['loadavg_end']}", ""]
+    head = (f"{'size':>10s} {'variant':10s} {'tiles':>5s} {'engine s':>9s} {'torch s':>8s} {'sgbm s':>7s} "
+            f"{'GFLOPs':>8s} {'GFLOP/s':>8s} {'%mm':>5s} {'RSS eng':>8s} {'RSS pt':>7s} {'RSS sgbm':>8s} "
+            f"{'parity px':>9s}")
+    lines += ["speed (medians) and peak RSS (MiB, each in its own process)", head]
+    for r in results:
+        frac = r["engine_fraction_of_matmul"]
+        lines.append(
+            f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} {r['tiles']:>5d} {_fmt(r['engine_s']):>9s} "
+            f"{_fmt(r['torch_s']):>8s} {_fmt(r['sgbm_s']):>7s} {_fmt(r['gflops'], '.1f'):>8s} "
+            f"{_fmt(r['engine_gflops_per_s'], '.1f'):>8s} {_fmt(None if frac is None else 100 * frac, '.1f'):>5s} "
+            f"{_fmt(r['peak_rss_mb'], '.0f'):>8s} {_fmt(r['torch_peak_rss_mb'], '.0f'):>7s} "
+            f"{_fmt(r['sgbm_peak_rss_mb'], '.0f'):>8s} {_fmt(r['parity_max_abs_px'], '.1e'):>9s}")
+    stages = sorted({k for r in results for k in r["per_graph_s"]}, key=lambda k: (k == "total", k))
+    lines += ["", "engine per graph (s, medians)   |   PyTorch eager per stage (s)",
+              f"{'size':>10s} {'variant':10s} " + " ".join(f"{s:>12s}" for s in stages) + " | score  match  refine"]
+    for r in results:
+        ts = r["torch_per_stage_s"] or {}
+        lines.append(f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} "
+                     + " ".join(f"{_fmt(r['per_graph_s'].get(s)):>12s}" for s in stages)
+                     + " | " + " ".join(_fmt(ts.get(k)) for k in ("score", "matchability", "refine")))
+    if any(r["folder_pairs"] for r in results):
+        lines += ["", "folder mode (dsm_infer.pipeline, PNG decode/encode included) vs pure inference",
+                  f"{'size':>10s} {'variant':10s} {'pairs':>5s} {'folder s/pair':>13s} {'of which infer':>14s} "
+                  f"{'pure infer s':>12s} {'folder pairs/s':>14s} {'RSS':>6s}"]
+        for r in results:
+            if r["folder_pairs"]:
+                lines.append(f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} {r['folder_pairs']:>5d} "
+                             f"{_fmt(r['folder_s_per_pair']):>13s} {_fmt(r['folder_inference_s_per_pair']):>14s} "
+                             f"{_fmt(r['engine_s']):>12s} {_fmt(r['folder_pairs_per_s']):>14s} "
+                             f"{_fmt(r['folder_peak_rss_mb'], '.0f'):>6s}")
+    weights = sorted({r["weights"] for r in results})
+    lines += ["", "weights: " + "; ".join(weights)
+              + ". GFLOPs count Conv/ConvTranspose only (2 x MACs); %mm = engine GFLOP/s / matmul reference."]
+    return "\n".join(lines)
+
+
+# ---- main -----------------------------------------------------------------------------------------
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the benchmark; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s",
+                        stream=sys.stderr)
+    if args.quick:
+        args.sizes, args.variants, args.repeats, args.warmup = [QUICK_SIZE], [QUICK_VARIANT], 1, 1
+        args.folder_pairs = min(args.folder_pairs, 2)
+        args.big = False
+    if args.repeats < 1 or args.warmup < 0 or args.folder_pairs < 0 or args.big_repeats < 1:
+        print("error: --repeats and --big-repeats must be >= 1, --warmup and --folder-pairs >= 0", file=sys.stderr)
+        return 2
+    import os
+
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except AttributeError:
+        usable = os.cpu_count() or 1
+    args.threads = args.threads or usable
+    machine = machine_info(args.threads)
+    mm = matmul_gflops(2048, repeats=2 if args.quick else 5, threads=args.threads)
+    machine["matmul"] = mm
+    machine["matmul_gflops_per_s"] = max(v for v in (mm["numpy_best"], mm["torch_best"]) if v is not None)
+    args.matmul_ref = machine["matmul_gflops_per_s"]
+    variants = [None] if args.checkpoint else args.variants
+    results: list[dict] = []
+    with tempfile.TemporaryDirectory(prefix="dsm-bench-") as tmp:
+        work = Path(tmp)
+        pairs: dict[tuple[int, int], Path] = {}
+        sgbm: dict[tuple[int, int], dict] = {}
+        sizes = list(args.sizes) + ([args.big_size] if args.big and args.big_size not in args.sizes else [])
+        for i, variant in enumerate(variants):
+            model = prepare_model(variant, args.checkpoint, args.seed, work / f"model-{i}")
+            for hw in sizes:
+                if hw not in pairs:
+                    pairs[hw] = make_pair(hw, work / f"pair-{hw[0]}x{hw[1]}.npz")
+                big = args.big and hw == args.big_size
+                if hw not in sgbm:
+                    n = args.big_repeats if big else args.repeats
+                    sgbm[hw] = run_worker("sgbm", {"pair": str(pairs[hw]), "threads": args.threads,
+                                                   "warmup": 0 if big else args.warmup, "repeats": n},
+                                          work, args.timeout)
+                row = measure(model, hw, pairs[hw], sgbm[hw], args, work, big=big)
+                results.append(row)
+                logger.info("%s %dx%d: engine %.3f s, torch %s s, sgbm %.3f s", row["variant"], hw[0], hw[1],
+                            row["engine_s"], row["torch_s"], row["sgbm_s"])
+    machine["loadavg_end"] = loadavg()
+    print(format_tables(machine, results))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({"machine": machine, "results": results}, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,142 @@
+"""Smoke tests of the benchmark scripts (bench/run.py, bench/accuracy.py): they run, and their JSON has the
+documented schema. No timing is asserted: figures from a shared CI machine mean nothing."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import numbers
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+BENCH = ROOT / "bench"
+#: The export's parity tolerance on the disparity, px (export.export.PARITY_ATOL_PX).
+PARITY_ATOL_PX = 1e-3
+
+
+def _run(args: list[str], timeout: float = 120) -> subprocess.CompletedProcess:
+    proc = subprocess.run([sys.executable, *args], cwd=str(ROOT), capture_output=True, text=True, timeout=timeout,
+                          check=False)
+    assert proc.returncode == 0, f"{args[0]} failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
+    return proc
+
+
+def _is_num(v) -> bool:
+    return isinstance(v, numbers.Real) and not isinstance(v, bool)
+
+
+def _check_metrics(m: dict) -> None:
+    assert set(m) >= {"n_pixels", "epe", "bad1", "bad2", "bad3", "d1"}
+    assert isinstance(m["n_pixels"], int)
+    for k in ("epe", "bad1", "bad3", "d1"):
+        assert m[k] is None or _is_num(m[k]), (k, m[k])
+
+
+def _load_module(name: str):
+    spec = importlib.util.spec_from_file_location(name, BENCH / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.torch
+def test_conv_flop_counter_counts_macs():
+    torch = pytest.importorskip("torch")
+    from torch import nn
+
+    flops = _load_module("conv_flops")
+    net = nn.Sequential(nn.Conv2d(3, 8, 3, padding=1), nn.ReLU(),
+                        nn.ConvTranspose2d(8, 4, 4, stride=2, padding=1), nn.Conv3d(1, 2, 3, padding=1, groups=1))
+    with flops.count_conv_flops(net[:3]) as c:
+        net[:3](torch.zeros(1, 3, 16, 16))
+    # conv: every output element 3*3*3 MACs; deconv: every *input* element scatters into 4*4*4.
+    assert c["flops"] == 2 * (16 * 16 * 8 * 27 + 16 * 16 * 8 * 4 * 16)
+    assert c["calls"] == 2
+    with flops.count_conv_flops(net) as c2:
+        pass
+    assert c2["flops"] == 0  # hooks are removed on exit, and only calls inside count
+
+
+@pytest.mark.torch
+@pytest.mark.slow
+def test_run_quick_json_schema(tmp_path):
+    pytest.importorskip("torch")
+    pytest.importorskip("onnx")
+    out = tmp_path / "bench.json"
+    proc = _run([str(BENCH / "run.py"), "--quick", "--json", str(out)], timeout=180)
+    assert "engine" in proc.stdout and "folder mode" in proc.stdout
+    data = json.loads(out.read_text())
+    assert set(data) == {"machine", "results"}
+    machine = data["machine"]
+    for k in ("cpu_model", "onnxruntime", "torch", "opencv", "numpy", "python"):
+        assert isinstance(machine[k], str), k
+    assert isinstance(machine["cores"], int) and machine["cores"] >= 1
+    assert isinstance(machine["threads"], int) and machine["threads"] >= 1
+    assert _is_num(machine["matmul_gflops_per_s"]) and machine["matmul_gflops_per_s"] > 0
+    assert machine["matmul"]["n"] == 2048
+    assert len(data["results"]) == 1
+    r = data["results"][0]
+    assert r["size"] == [128, 256] and r["variant"] == "dsm-test"
+    assert "random-init" in r["weights"]
+    for k in ("engine_s", "torch_s", "sgbm_s", "peak_rss_mb", "torch_peak_rss_mb", "sgbm_peak_rss_mb", "gflops",
+              "engine_gflops_per_s", "engine_fraction_of_matmul", "parity_max_abs_px", "folder_s_per_pair",
+              "folder_inference_s_per_pair", "folder_pairs_per_s", "engine_pairs_per_s", "folder_peak_rss_mb"):
+        assert _is_num(r[k]), (k, r[k])
+    assert r["gflops"] > 0 and r["peak_rss_mb"] > 0
+    assert set(r["per_graph_s"]) == {"initial", "matchability", "refine", "total"}
+    assert all(_is_num(v) for v in r["per_graph_s"].values())
+    assert set(r["torch_per_stage_s"]) == {"score", "matchability", "refine"}
+    assert len(r["engine_runs_s"]) == r["repeats"] == 1
+    assert r["tiles"] == 1 and r["tiled"] is False
+    assert r["folder_pairs"] == 2
+    # Same weights in both runtimes: the export's own tolerance holds (a correctness check, not timing).
+    assert r["parity_ok"] is True and r["parity_max_abs_px"] <= PARITY_ATOL_PX
+
+
+def test_run_help():
+    proc = _run([str(BENCH / "run.py"), "--help"], timeout=60)
+    for opt in ("--sizes", "--variants", "--repeats", "--json", "--quick", "--big"):
+        assert opt in proc.stdout
+
+
+@pytest.mark.torch
+@pytest.mark.slow
+def test_accuracy_quick_json_schema(tmp_path, onnx_model_dir):
+    out = tmp_path / "acc.json"
+    img_dir = tmp_path / "img"
+    has_skimage = importlib.util.find_spec("skimage") is not None
+    proc = _run([str(BENCH / "accuracy.py"), "--quick", "--model", str(onnx_model_dir), "--real", "--out-dir",
+                 str(img_dir), "--json", str(out)], timeout=180)
+    assert "SGBM" in proc.stdout and "paper: matchable" in proc.stdout
+    data = json.loads(out.read_text())
+    assert set(data) == {"machine", "model", "sgbm", "rules", "procedural", "real"}
+    assert data["model"]["variant"] == "dsm-test" and data["model"]["max_disparity"] == 64
+    assert data["sgbm"]["num_disparities"] == 192 and data["sgbm"]["P1"] == 600 and data["sgbm"]["P2"] == 2400
+    assert set(data["rules"]) >= {"paper", "quantile"}
+    proc_sec = data["procedural"]
+    assert proc_sec["pairs"] == 2 and proc_sec["size"] == [128, 256]
+    met = proc_sec["metrics"]
+    assert set(met) == {"dsm", "dsm_initial", "sgbm", "sgbm_estimated"}
+    assert set(met["dsm"]) >= {"all", "noc", "matchable", "unmatchable", "top_matchability", "rest_matchability"}
+    assert set(met["sgbm"]) >= {"all", "noc", "matchable", "unmatchable"}
+    for method in met.values():
+        for group in method.values():
+            assert isinstance(group["images"], int)
+            _check_metrics(group["pixel_weighted"])
+            _check_metrics(group["per_image_mean"])
+    # The split partitions the GT pixels.
+    d = met["dsm"]
+    assert (d["matchable"]["pixel_weighted"]["n_pixels"] + d["unmatchable"]["pixel_weighted"]["n_pixels"]
+            == d["all"]["pixel_weighted"]["n_pixels"])
+    assert (img_dir / "procedural_1000000_model_vs_sgbm.png").is_file()
+    if has_skimage:
+        real = data["real"]
+        assert real is not None and "dsm" in real["metrics"] and "noc" not in real["metrics"]["dsm"]
+        _check_metrics(real["metrics"]["sgbm"]["all"]["pixel_weighted"])
+        assert all(Path(p).is_file() for p in real["images"])
+    else:
+        assert data["real"] is None
