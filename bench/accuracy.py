@@ -2,7 +2,8 @@
 
 DSM is "Learning Stereo Matchability in Disparity Regression Networks" (Zhang et al., ICPR 2020). In one
 process, on the same procedural validation pairs (seeds 1_000_000 + i, never trained on; generated at
-``--size`` with disparities inside the model's range, as training validates), this runs
+``--size`` with disparities inside the model's range and the per-view photometric augmentation, as
+training validates; ``--no-augment`` turns the augmentation off), this runs
 
 * the model through the onnxruntime engine (``--model DIR``; default the shipped ``dsm_infer/weights/``,
   or, while none is shipped, seeded random weights of the default variant, labelled as such), and
@@ -99,6 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--n", type=int, default=50, help="procedural validation pairs")
     p.add_argument("--size", type=parse_size, default=(384, 768), metavar="HxW", help="pair size, HEIGHTxWIDTH")
     p.add_argument("--start", type=int, default=0, help="index of the first validation seed (1_000_000 + start)")
+    p.add_argument("--no-augment", action="store_true",
+                   help="generate the pairs without the per-view photometric augmentation (identical views up "
+                        "to rounding; SGBM's intensity cost suffers most from the asymmetric gain/bias/noise)")
     p.add_argument("--model", type=Path, default=None, metavar="DIR",
                    help="model folder (three ONNX graphs); default: the shipped dsm_infer/weights/, or random "
                         f"weights of {FALLBACK_VARIANT} while none is shipped")
@@ -205,9 +209,9 @@ def new_accumulators() -> dict[str, MetricAccumulator]:
 
 
 def evaluate_procedural(engine: StereoEngine, matcher, n: int, hw: tuple[int, int], start: int, refine: bool,
-                        out_dir: Path | None) -> dict:
+                        out_dir: Path | None, augment: bool = True) -> dict:
     """Model and SGBM on ``n`` procedural validation pairs; returns the JSON section."""
-    cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=float(engine.max_disparity))
+    cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=float(engine.max_disparity), augment=augment)
     seeds = split_seeds("val", n, start=start)
     accs = new_accumulators()
     t_model = t_sgbm = 0.0
@@ -227,7 +231,7 @@ def evaluate_procedural(engine: StereoEngine, matcher, n: int, hw: tuple[int, in
                         vmax=float(engine.max_disparity), max_disparity=engine.max_disparity, refine=refine)
         logger.info("pair %d/%d (seed %d): model %.2f s, SGBM %.2f s", i + 1, n, seed, t1 - t0, t2 - t1)
     return {"pairs": n, "size": list(hw), "seeds": [seeds[0], seeds[-1]] if seeds else [],
-            "generated_disparity_range": list(cfg.disparity_range),
+            "generated_disparity_range": list(cfg.disparity_range), "augment": augment,
             "sgbm_density": float(np.mean(density)) if density else None,
             "seconds_per_pair": {"model": t_model / max(n, 1), "sgbm": t_sgbm / max(n, 1)},
             "metrics": {k: a.summary() for k, a in accs.items()}}
@@ -384,12 +388,14 @@ def main(argv: list[str] | None = None) -> int:
         engine = StereoEngine(EngineConfig(model_dir=model_dir, refine=refine, threads=args.threads))
         sgbm_cfg = SGBMConfig()
         matcher = make_sgbm(sgbm_cfg)
-        proc = evaluate_procedural(engine, matcher, args.n, args.size, args.start, refine, args.out_dir)
+        proc = evaluate_procedural(engine, matcher, args.n, args.size, args.start, refine, args.out_dir,
+                                   augment=not args.no_augment)
         real = evaluate_real(engine, matcher, refine, args.out_dir) if args.real else None
     label = f"{label}; variant {engine.variant}, max disparity {engine.max_disparity}"
     print(format_section(f"procedural validation: {args.n} pairs at {args.size[0]}x{args.size[1]}, seeds "
                          f"{proc['seeds'][0] if proc['seeds'] else '-'}..{proc['seeds'][-1] if proc['seeds'] else '-'}"
-                         f" (pixel-weighted over the set)", proc, label, refine))
+                         f"{'' if proc['augment'] else ', no augmentation'} (pixel-weighted over the set)", proc, label,
+                         refine))
     if real is not None:
         print()
         print(format_section(f"real: {real['pair']}, {real['size'][1]}x{real['size'][0]}, GT on "
