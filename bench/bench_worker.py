@@ -25,6 +25,14 @@ import numpy as np
 from machine import rss_mb
 
 
+def _config_dict(cfg) -> dict:
+    """JSON-able EngineConfig (every field, whatever this checkout's EngineConfig has)."""
+    import dataclasses
+
+    return {f.name: (str(v) if isinstance(v, Path) else list(v) if isinstance(v, tuple) else v)
+            for f in dataclasses.fields(cfg) for v in [getattr(cfg, f.name)]}
+
+
 def _load_pair(path: str) -> tuple[np.ndarray, np.ndarray]:
     with np.load(path) as z:
         return np.ascontiguousarray(z["left"]), np.ascontiguousarray(z["right"])
@@ -54,6 +62,7 @@ def run_engine(spec: dict) -> dict:
     tiles = engine.tile_plan(left.shape[:2])
     return {"times": times, "stages": stages, "tiles": len(tiles), "tile_hw": list(tiles[0].shape),
             "variant": engine.variant, "max_disparity": engine.max_disparity,
+            "engine_config": _config_dict(engine.config),
             "rss_import_mb": rss_import, "rss_model_mb": rss_model, **rss_mb()}
 
 

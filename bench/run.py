@@ -266,6 +266,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
         "params": model["params"], "max_disparity": model["max_disparity"],
         "threads": args.threads, "repeats": base["repeats"], "warmup": base["warmup"],
         "tiles": eng["tiles"], "tile_hw": [tile_h, tile_w], "tiled": eng["tiles"] > 1,
+        "engine_config": eng["engine_config"],
         "engine_s": _r(engine_s), "torch_s": _r(torch_s), "sgbm_s": _r(sgbm_s),
         "engine_runs_s": [_r(t) for t in eng["times"]],
         "torch_runs_s": [_r(t) for t in tor["times"]] if tor else None,

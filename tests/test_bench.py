@@ -92,6 +92,7 @@ def test_run_quick_json_schema(tmp_path):
     assert set(r["torch_per_stage_s"]) == {"score", "matchability", "refine"}
     assert len(r["engine_runs_s"]) == r["repeats"] == 1
     assert r["tiles"] == 1 and r["tiled"] is False
+    assert isinstance(r["engine_config"], dict) and r["engine_config"]["refine"] is True
     assert r["folder_pairs"] == 2
     # Same weights in both runtimes: the export's own tolerance holds (a correctness check, not timing).
     assert r["parity_ok"] is True and r["parity_max_abs_px"] <= PARITY_ATOL_PX
