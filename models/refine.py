@@ -42,6 +42,11 @@ class KernelNet(nn.Module):
         return torch.cat([centre, a], dim=1)
 
 
+#: Kernel channel -> position in ``F.unfold``'s raster order of the 3x3 neighbourhood (row-major over
+#: (y-1..y+1, x-1..x+1)); channel k reads (y - dy, x - dx), i.e. raster index (1 - dy) * 3 + (1 - dx).
+_RASTER = [4] + [(1 - dy) * 3 + (1 - dx) for dy, dx in NEIGHBOURS]
+
+
 def propagate(kernel: torch.Tensor, disparity: torch.Tensor, iterations: int) -> torch.Tensor:
     """CSPN diffusion: d <- sum_k kernel_k * d(y - dy_k, x - dx_k), zero outside the image.
 
@@ -53,6 +58,25 @@ def propagate(kernel: torch.Tensor, disparity: torch.Tensor, iterations: int) ->
     Returns:
         (B, 1, H, W) diffused disparity (not clamped).
     """
+    if torch.jit.is_tracing() or torch.onnx.is_in_onnx_export():
+        return _propagate_slices(kernel, disparity, iterations)
+    return _propagate_unfold(kernel, disparity, iterations)
+
+
+def _propagate_unfold(kernel: torch.Tensor, disparity: torch.Tensor, iterations: int) -> torch.Tensor:
+    """Training path: one unfold + multiply + sum per step (3 autograd nodes instead of ~28)."""
+    b, _, h, w = disparity.shape
+    order = torch.empty(9, dtype=torch.long, device=kernel.device)
+    order[torch.tensor(_RASTER, device=kernel.device)] = torch.arange(9, device=kernel.device)
+    k = kernel.index_select(1, order).reshape(b, 9, h * w)
+    d = disparity
+    for _ in range(iterations):
+        d = (F.unfold(d, 3, padding=1) * k).sum(dim=1, keepdim=True).view(b, 1, h, w)
+    return d
+
+
+def _propagate_slices(kernel: torch.Tensor, disparity: torch.Tensor, iterations: int) -> torch.Tensor:
+    """Export path: zero padding and static slices only (ONNX has no im2col before opset 18)."""
     d = disparity
     for _ in range(iterations):
         p = F.pad(d, (1, 1, 1, 1))

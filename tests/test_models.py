@@ -138,6 +138,16 @@ def test_cspn_identity_and_neighbour_order():
     assert (propagate(up, d, 1)[0, 0, 0] == 0).all()
 
 
+def test_cspn_training_and_export_paths_agree():
+    from models.refine import _propagate_slices, _propagate_unfold
+
+    g = torch.Generator().manual_seed(0)
+    k = torch.randn(2, 9, 7, 11, generator=g)
+    k = k / k.abs().sum(dim=1, keepdim=True)
+    d = 40 * torch.rand(2, 1, 7, 11, generator=g)
+    assert torch.allclose(_propagate_unfold(k, d, 6), _propagate_slices(k, d, 6), atol=1e-4)
+
+
 def test_laplacian_nll_minimum_at_log_error():
     e = torch.tensor(2.5)
     s = torch.linspace(-2, 3, 501)
