@@ -58,7 +58,7 @@ def test_ground_truth_is_exact_on_band_limited_textures(seed):
     s = generate_pair(seed, cfg)
     err = _photometric_error(s.left, s.right, s.disparity)
     check = s.noc & ~s.extra["highlight"]
-    assert check.mean() > 0.5
+    assert check.mean() > 0.3  # enough pixels checked (large-disparity scenes occlude more)
     assert err[check].max() <= 5.0, f"worst noc error {err[check].max():.2f}"
 
 

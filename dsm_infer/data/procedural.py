@@ -113,7 +113,7 @@ class ProceduralConfig:
     curved_prob: float = 0.35
     texture_mix: tuple[tuple[str, float], ...] = (
         ("noise", 4.0), ("shapes", 2.5), ("stripes", 1.0), ("checkers", 1.0),
-        ("periodic", 0.4), ("gradient", 0.5), ("flat", 0.6), ("photo", 0.0))
+        ("periodic", 0.4), ("gradient", 0.5), ("flat", 0.6), ("photo", 1.5))
     background_weak_scale: float = 0.3
     weak_patch_prob: float = 0.3
     highlight_prob: float = 0.3
