@@ -54,7 +54,7 @@ logger = logging.getLogger(__name__)
 CHECKPOINT_FORMAT = "dsm-train-1"
 LOSS_KEYS = ("total", "initial", "joint", "refined", "epe")
 CSV_FIELDS = ("step", "epoch", "lr", *LOSS_KEYS, "grad_norm", "skipped", "val_epe", "val_bad3", "val_d1",
-              "step_s", "seconds")
+              "step_s", "train_s", "seconds")
 
 
 @dataclasses.dataclass
@@ -64,8 +64,8 @@ class TrainResult:
     Attributes:
         step: optimiser steps done so far in the run (including earlier processes).
         total_steps: steps of the whole run.
-        stopped: why it returned: "done", "time budget", "signal" or
-            "max_new_steps".
+        stopped: why it returned: "done" (all steps, or ``budget_minutes`` spent), "time budget"
+            (``max_minutes``), "signal" (SIGINT/SIGTERM) or "max_new_steps".
         checkpoint: the ``last.pt`` written at the end.
         val: the latest validation metrics (``epe``, ``bad3``, ``d1``), empty without validation.
         rows: the log rows written by this process.
@@ -367,11 +367,12 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
     params = [p for p in model.parameters() if p.requires_grad]
     opt = torch.optim.Adam(params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2), weight_decay=cfg.weight_decay)
 
-    step, elapsed_before, best_epe = 0, 0.0, math.inf
+    step, train_s, elapsed_before, best_epe = 0, 0.0, 0.0, math.inf
     if ckpt is not None:
         model.load_state_dict(ckpt["model"])
         opt.load_state_dict(ckpt["optimizer"])
-        step, elapsed_before, best_epe = ckpt["step"], ckpt["elapsed_s"], ckpt["best_val_epe"]
+        step, train_s, elapsed_before = ckpt["step"], ckpt["train_s"], ckpt["elapsed_s"]
+        best_epe = ckpt["best_val_epe"]
         _set_rng_state(ckpt["rng"])
         logger.info("resumed %s at step %d/%d", last_path, step, total)
     elif cfg.finetune_from:
@@ -389,12 +390,13 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
                    persistent_workers=True) if cfg.num_workers else {}
     loader = DataLoader(dataset, batch_size=cfg.batch_size, sampler=range(step * sps, total * sps),
                         drop_last=True, **workers)
-    batches = iter(loader) if step < total else iter(())  # a finished run starts no worker
+    finished = step >= total or train_s >= cfg.budget_s
+    batches = iter(()) if finished else iter(loader)  # a finished run starts no worker
 
     def state(with_optimizer: bool = True) -> dict[str, Any]:
         s = {"format": CHECKPOINT_FORMAT, "step": step, "variant": cfg.variant, "model": model.state_dict(),
              "model_config": model_cfg.to_dict(), "config": cfg.to_dict(), "best_val_epe": best_epe,
-             "elapsed_s": elapsed_before + time.monotonic() - t_process}
+             "train_s": train_s, "elapsed_s": elapsed_before + time.monotonic() - t_process}
         if with_optimizer:
             s |= {"optimizer": opt.state_dict(), "rng": _rng_state()}
         return s
@@ -407,17 +409,18 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
             for p in olds[:max(0, len(olds) - cfg.keep_checkpoints)]:
                 p.unlink(missing_ok=True)
 
-    budget_s = cfg.max_minutes * 60.0 if cfg.max_minutes else math.inf
+    wall_limit_s = cfg.max_minutes * 60.0 if cfg.max_minutes else math.inf
     sums: dict[str, float] = defaultdict(float)
     n_sum, skipped, step_ema, t_interval = 0, 0, None, time.monotonic()
     val: dict[str, float] = {}
+    val_s = ckpt_s = 0.0  # durations of the last validation and checkpoint, reserved before a deadline
     rows_before = len(log.rows)
     progress = _Progress(cfg.progress)
     stopped, first_step = "done", step
     with _StopFlag() as stop:
-        while step < total:
+        while step < total and train_s < cfg.budget_s:
             t0 = time.monotonic()
-            lr = cfg.lr_at(step, len(dataset))
+            lr = cfg.lr_at(step, len(dataset), train_s)
             for g in opt.param_groups:
                 g["lr"] = lr
             opt.zero_grad(set_to_none=True)
@@ -450,32 +453,35 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
                 logger.warning("step %d: non-finite loss or gradient, step skipped", step)
             step += 1
             dt = time.monotonic() - t0
+            train_s += dt
             step_ema = dt if step_ema is None else 0.9 * step_ema + 0.1 * dt
             run_s = time.monotonic() - t_process
-            eta = (total - step) * step_ema
+            eta = min((total - step) * step_ema, cfg.budget_s - train_s)
             progress.update(f"step {step}/{total} loss {terms.get('total', math.nan):.3f} "
                             f"epe {terms.get('epe', math.nan):.3f} {step_ema:.2f} s/step eta {eta / 60:.0f} min")
 
-            # Stop before the budget, leaving room for one more step, validation and the checkpoint.
-            if stop.reason is None and run_s + 2.0 * step_ema + 5.0 > budget_s:
+            # Stop before the wall-clock limit, leaving room for one more step, validation and checkpoint.
+            if stop.reason is None and run_s + 2.0 * step_ema + val_s + ckpt_s + 2.0 > wall_limit_s:
                 stop.reason = "time budget"
             if stop.reason is None and max_new_steps is not None and step - first_step >= max_new_steps:
                 stop.reason = "max_new_steps"
-            last = step == total or stop.reason is not None
+            last = step == total or train_s >= cfg.budget_s or stop.reason is not None
             do_val = bool(val_batches) and (step % cfg.val_every == 0 or last)
             if step % cfg.log_every == 0 or do_val or last:
                 row: dict[str, Any] = {"step": step, "epoch": step * sps / len(dataset), "lr": lr,
                                        "skipped": skipped, "step_s": (time.monotonic() - t_interval) / max(
                                            1, n_sum + skipped),
-                                       "seconds": elapsed_before + run_s}
+                                       "train_s": train_s, "seconds": elapsed_before + run_s}
                 if n_sum:
                     row |= {k: sums[k] / n_sum for k in (*LOSS_KEYS, "grad_norm")}
                 if do_val:
+                    t_val = time.monotonic()
                     val = evaluate(model, val_batches, model_cfg.max_disparity, cfg.bf16)
                     row |= {f"val_{k}": v for k, v in val.items()}
                     if val.get("epe", math.inf) < best_epe:
                         best_epe = val["epe"]
                         save_checkpoint(out / "best.pt", state(with_optimizer=False))
+                    val_s = time.monotonic() - t_val
                 log.append(row)
                 draw_curves(log.rows, out / "curves.png", title=f"{cfg.variant}  {out}")
                 logger.info("step %d/%d lr %.3g loss %s epe %s val_epe %s (%.2f s/step)", step, total, lr,
@@ -483,7 +489,9 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
                 sums.clear()
                 n_sum, skipped, t_interval = 0, 0, time.monotonic()
             if step % cfg.checkpoint_every == 0 or last:
+                t_ckpt = time.monotonic()
                 checkpoint(periodic=step % cfg.checkpoint_every == 0)
+                ckpt_s = time.monotonic() - t_ckpt
             if stop.reason is not None:
                 stopped = stop.reason
                 break

@@ -8,9 +8,11 @@ autocast, and a procedural data stream.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields
 from typing import Any
 
+from dsm_infer.contract import STRIDE
 from dsm_infer.errors import DsmError
 
 
@@ -38,11 +40,13 @@ class TrainConfig:
         batch_size: pairs per forward pass.
         accum_steps: forward passes accumulated into one optimiser step (effective batch
             ``batch_size * accum_steps``).
-        steps: optimiser steps of the whole run (ignored when ``epochs`` is set).
+        steps: optimiser steps of the whole run (ignored when ``epochs`` is set); with
+            ``budget_minutes`` an upper bound.
         epochs: if set, the run is ``epochs`` passes over the data, dropping the last partial step.
         lr: initial learning rate.
         lr_decay: factor applied at each boundary (0.5 for the Scene Flow recipe, 0.1 for KITTI).
-        lr_boundaries: boundaries as fractions of the total steps (the authors' ``--boundaries``).
+        lr_boundaries: boundaries as fractions of the run (the authors' ``--boundaries``): of the total
+            steps, or of ``budget_minutes`` of training time, whichever is reached first.
         lr_boundary_epochs: boundaries in epochs instead (e.g. 10, 12, 14); overrides ``lr_boundaries``.
         beta1: Adam beta 1.
         beta2: Adam beta 2.
@@ -59,7 +63,12 @@ class TrainConfig:
         log_every: write a CSV row, redraw the plot, log a line every this many steps.
         checkpoint_every: write ``step_N.pt`` (and ``last.pt``) every this many steps.
         keep_checkpoints: how many ``step_N.pt`` files to keep (``last.pt`` is always kept).
-        max_minutes: stop cleanly, with a checkpoint, before this wall-clock budget of one process runs out.
+        budget_minutes: the run's training-time budget, summed over resumes (time inside optimiser steps,
+            so start-up and validation do not count). The run ends when it is spent, and the lr boundaries
+            fall at their fractions of it: a fixed-CPU-time recipe that still decays the rate when the
+            machine is slower than planned. None: the run is ``steps`` long.
+        max_minutes: stop cleanly, with a checkpoint, before this process has run this long (wall clock);
+            a later ``--resume`` continues the run.
         num_threads: torch intra-op threads.
         num_workers: DataLoader worker processes (0 loads in the training process).
         out_dir: run folder: checkpoints, ``log.csv``, ``curves.png``, ``config.json``.
@@ -96,6 +105,7 @@ class TrainConfig:
     log_every: int = 20
     checkpoint_every: int = 250
     keep_checkpoints: int = 3
+    budget_minutes: float | None = None
     max_minutes: float | None = None
     num_threads: int = 2
     num_workers: int = 1
@@ -111,8 +121,14 @@ class TrainConfig:
             raise TrainConfigError(f"epochs must be >= 1, got {self.epochs}")
         if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):
             raise TrainConfigError(f"lr_boundaries are fractions of the run in (0, 1), got {self.lr_boundaries}")
-        if self.max_minutes is not None and self.max_minutes <= 0:
-            raise TrainConfigError(f"max_minutes must be > 0, got {self.max_minutes}")
+        for name in ("max_minutes", "budget_minutes"):
+            if getattr(self, name) is not None and getattr(self, name) <= 0:
+                raise TrainConfigError(f"{name} must be > 0, got {getattr(self, name)}")
+        if self.budget_minutes and self.lr_boundary_epochs:
+            raise TrainConfigError("lr_boundary_epochs cannot be combined with budget_minutes")
+        if self.crop_height <= 0 or self.crop_width <= 0 or self.crop_height % STRIDE or self.crop_width % STRIDE:
+            raise TrainConfigError(f"crop {self.crop_height}x{self.crop_width} must be positive multiples "
+                                   f"of {STRIDE}")
 
     @property
     def crop_hw(self) -> tuple[int, int]:
@@ -129,15 +145,26 @@ class TrainConfig:
     def total_steps(self, dataset_len: int) -> int:
         return self.epochs * self.steps_per_epoch(dataset_len) if self.epochs else self.steps
 
+    @property
+    def budget_s(self) -> float:
+        return self.budget_minutes * 60.0 if self.budget_minutes else math.inf
+
     def lr_milestones(self, dataset_len: int) -> list[int]:
         """Steps at which the learning rate is multiplied by ``lr_decay`` (authors: int(total * f))."""
         if self.lr_boundary_epochs:
             return [e * self.steps_per_epoch(dataset_len) for e in self.lr_boundary_epochs]
-        return [int(self.total_steps(dataset_len) * f) for f in self.lr_boundaries]
+        # The authors place the boundaries on the nominal length ceil(N / batch) * epochs, although their
+        # loader drops the last partial batch and runs fewer steps (OFFICIAL_ARCH §8); kept for parity.
+        nominal = self.epochs * -(-dataset_len // self.samples_per_step) if self.epochs else self.steps
+        return [int(nominal * f) for f in self.lr_boundaries]
 
-    def lr_at(self, step: int, dataset_len: int) -> float:
-        """Piecewise-constant rate: ``lr * lr_decay ** (number of milestones <= step)``."""
-        passed = sum(step >= m for m in self.lr_milestones(dataset_len))
+    def lr_at(self, step: int, dataset_len: int, train_s: float = 0.0) -> float:
+        """Piecewise-constant rate ``lr * lr_decay ** k``; k counts the boundaries passed, in steps or, with
+        ``budget_minutes``, in training seconds ``train_s``, whichever comes first."""
+        steps = self.lr_milestones(dataset_len)
+        seconds = [f * self.budget_s for f in self.lr_boundaries] if self.budget_minutes else []
+        passed = sum(step >= m for m in steps) if not seconds else \
+            sum(step >= m or train_s >= t for m, t in zip(steps, seconds))
         return self.lr * self.lr_decay ** passed
 
     def to_dict(self) -> dict[str, Any]:

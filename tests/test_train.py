@@ -91,6 +91,21 @@ def test_real_set_crops_one_window_and_visits_each_pair_per_epoch():
     assert torch.equal(ds[4]["disparity"], item["disparity"])
 
 
+def test_lr_schedule_matches_the_authors_and_follows_a_time_budget():
+    # The authors' Scene Flow and KITTI recipes (OFFICIAL_ARCH §8): steps run and boundaries.
+    sf = TrainConfig(epochs=16, batch_size=16)
+    assert sf.total_steps(35_042) == 35_040 and sf.lr_milestones(35_042) == [21_910, 26_292, 30_674]
+    assert [sf.lr_at(s, 35_042) for s in (0, 21_909, 21_910, 30_674)] == [1e-3, 1e-3, 5e-4, 1.25e-4]
+    kitti = TrainConfig(epochs=600, batch_size=16, lr_decay=0.1, lr_boundaries=(0.33, 0.67))
+    assert kitti.total_steps(199) == 7_200 and kitti.lr_milestones(199) == [2_574, 5_226]
+    timed = TrainConfig(steps=1000, budget_minutes=10)  # whichever comes first: steps or training time
+    assert timed.lr_at(10, 1, train_s=0.0) == 1e-3
+    assert timed.lr_at(10, 1, train_s=0.75 * 600) == 2.5e-4
+    assert timed.lr_at(625, 1, train_s=1.0) == 5e-4
+    with pytest.raises(ValueError, match="multiples of 32"):
+        TrainConfig(crop_height=100)
+
+
 # ---- the loop -------------------------------------------------------------------------------------
 
 def test_overfits_a_fixed_batch(tmp_path):
@@ -141,6 +156,13 @@ def test_time_budget_stops_with_a_checkpoint(tmp_path):
     assert ckpt["step"] == res.step and ckpt["config"]["steps"] == 1000
 
 
+def test_training_time_budget_ends_the_run(tmp_path):
+    res = train(tiny_cfg(tmp_path, steps=1000, budget_minutes=1e-4), train_set=ShiftSet())
+    assert res.stopped == "done" and res.step == 1  # 6 ms of training: one step spends it
+    again = train(tiny_cfg(tmp_path, steps=1000, budget_minutes=1e-4), train_set=ShiftSet(), resume=True)
+    assert again.step == 1 and again.rows == []
+
+
 def test_finetune_loads_weights_strictly(tmp_path):
     res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
     trained = torch.load(res.checkpoint, weights_only=True)["model"]
@@ -177,3 +199,15 @@ def test_cli_train_help_and_two_steps(tmp_path):
     assert res.exit_code == 0, res.output
     res = runner.invoke(cli.main, ["train", "--variant", "nope"])
     assert res.exit_code == 2 and "nope" in res.output
+
+
+def test_cli_train_without_torch_is_one_clear_error():
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from click.testing import CliRunner\nimport cli\n"
+            "r = CliRunner().invoke(cli.main, ['train', '--steps', '1'])\n"
+            "print(r.exit_code, r.output)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.startswith("1 ") and "training extra" in out
