@@ -2,8 +2,8 @@
 
 Paper / authors' recipe (OFFICIAL_ARCH §8): Adam (0.9, 0.999), weight decay 0, lr 1e-3 halved at 62.5 %,
 75 % and 87.5 % of the steps (epochs 10/12/14 of 16), 256x512 crops, batch 16, no warm-up, no clipping.
-The defaults here keep that recipe but size the run for two CPU cores: a smaller crop and batch, bf16
-autocast, and a procedural data stream.
+The defaults here keep that recipe but size the run for two CPU cores (a smaller crop and batch, bf16
+autocast, a procedural data stream) and clip the gradient norm (see ``grad_clip``).
 """
 
 from __future__ import annotations
@@ -52,6 +52,10 @@ class TrainConfig:
         beta2: Adam beta 2.
         weight_decay: Adam weight decay (L2, as ``torch.optim.Adam``).
         grad_clip: clip the global gradient norm to this; None does not clip (the authors' choice).
+            On by default: the zero-initialised CSPN kernel head sits where the kernel normaliser
+            a / (sum|a| + 1e-9) has a ~1e12 gradient, so an unclipped first step leaves Adam's second
+            moment of that layer ~1e20 and freezes it for tens of thousands of steps. Typical norms after
+            the first step are 1e2-1e3.
         loss_initial: weight of the initial-disparity L1 (0 disables it).
         loss_joint: weight of the Laplacian NLL uncertainty loss.
         loss_refined: weight of the refined-disparity L1.
@@ -93,7 +97,7 @@ class TrainConfig:
     beta1: float = 0.9
     beta2: float = 0.999
     weight_decay: float = 0.0
-    grad_clip: float | None = None
+    grad_clip: float | None = 1000.0
     loss_initial: float = 1.0
     loss_joint: float = 1.0
     loss_refined: float = 1.0

@@ -163,6 +163,13 @@ def test_training_time_budget_ends_the_run(tmp_path):
     assert again.step == 1 and again.rows == []
 
 
+def test_default_clipping_keeps_adam_from_freezing_the_cspn_head(tmp_path):
+    # Unclipped, the zero-initialised kernel head's first gradient is ~1e12 and Adam's second moment ~1e20.
+    res = train(tiny_cfg(tmp_path, steps=1), train_set=ShiftSet())
+    state = torch.load(res.checkpoint, weights_only=True)["optimizer"]["state"]
+    assert max(s["exp_avg_sq"].max().item() for s in state.values()) < 1e4
+
+
 def test_finetune_loads_weights_strictly(tmp_path):
     res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
     trained = torch.load(res.checkpoint, weights_only=True)["model"]
