@@ -380,6 +380,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.n < 0:
         print("error: --n must be >= 0", file=sys.stderr)
         return 2
+    if args.size[1] <= SGBMConfig().num_disparities:
+        print(f"error: --size width must exceed SGBM's {SGBMConfig().num_disparities} disparities", file=sys.stderr)
+        return 2
     if args.threads:
         cv2.setNumThreads(args.threads)
     refine = not args.no_refine

@@ -45,6 +45,7 @@ import cv2
 import numpy as np
 
 from machine import loadavg, machine_info, matmul_gflops
+from sgbm_ref import SGBMConfig
 
 logger = logging.getLogger("bench.run")
 
@@ -75,8 +76,10 @@ def parse_size(text: str) -> tuple[int, int]:
 
 def build_parser() -> argparse.ArgumentParser:
     """The command line (see the module docstring)."""
-    from models.registry import VARIANTS
-
+    try:
+        from models.registry import VARIANTS
+    except ImportError:  # no torch: --help still works; a run then stops at the export
+        VARIANTS = {"dsm": None, "dsm-light": None, "dsm-small": None, "dsm-test": None}
     p = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--sizes", nargs="+", type=parse_size, default=list(DEFAULT_SIZES), metavar="HxW",
@@ -221,7 +224,7 @@ def parity(engine_npz: Path, torch_npz: Path) -> tuple[float, float]:
 # ---- one result row -------------------------------------------------------------------------------
 
 
-def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work: Path, *,
+def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, args, work: Path, *,
             big: bool = False) -> dict:
     """All measurements of one (variant, size); returns the JSON result row.
 
@@ -229,7 +232,8 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
         model: from :func:`prepare_model`.
         hw: (H, W).
         pair: the .npz input pair.
-        sgbm: the SGBM worker's findings for this size (shared by the variants).
+        sgbm: the SGBM worker's findings for this size (shared by the variants); None when SGBM cannot run
+            (images not wider than its disparity range).
         args: parsed command line.
         work: scratch folder.
         big: the tiled big-image run (engine and SGBM only, ``--big-repeats`` runs, no warm-up).
@@ -255,7 +259,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
 
     engine_s = median(eng["times"])
     torch_s = median(tor["times"]) if tor else None
-    sgbm_s = median(sgbm["times"])
+    sgbm_s = median(sgbm["times"]) if sgbm else None
     tile_h, tile_w = eng["tile_hw"]
     if tor:
         gflops = tor["conv_flops"] / 1e9
@@ -270,8 +274,9 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
         "engine_s": _r(engine_s), "torch_s": _r(torch_s), "sgbm_s": _r(sgbm_s),
         "engine_runs_s": [_r(t) for t in eng["times"]],
         "torch_runs_s": [_r(t) for t in tor["times"]] if tor else None,
-        "sgbm_runs_s": [_r(t) for t in sgbm["times"]],
-        "sgbm_fill_s": _r(median(sgbm["fill_times"])), "sgbm_density": _r(sgbm["density"]),
+        "sgbm_runs_s": [_r(t) for t in sgbm["times"]] if sgbm else None,
+        "sgbm_fill_s": _r(median(sgbm["fill_times"])) if sgbm else None,
+        "sgbm_density": _r(sgbm["density"]) if sgbm else None,
         "per_graph_s": {k: _r(median(v)) for k, v in eng["stages"].items()},
         "torch_per_stage_s": {k: _r(median(v)) for k, v in tor["stages"].items()} if tor else None,
         "gflops": _r(gflops, 2),
@@ -285,7 +290,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
         "engine_rss_after_load_mb": eng["rss_model_mb"],
         "torch_peak_rss_mb": tor["peak_rss_mb"] if tor else None,
         "torch_rss_after_import_mb": tor["rss_import_mb"] if tor else None,
-        "sgbm_peak_rss_mb": sgbm["peak_rss_mb"],
+        "sgbm_peak_rss_mb": sgbm["peak_rss_mb"] if sgbm else None,
         "engine_pairs_per_s": _r(1.0 / engine_s, 4) if engine_s else None,
         "folder_pairs": None, "folder_s_per_pair": None, "folder_pairs_per_s": None,
         "folder_inference_s_per_pair": None, "folder_peak_rss_mb": None,
@@ -302,6 +307,10 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict, args, work
 
 
 # ---- report ---------------------------------------------------------------------------------------
+
+
+def _size(r: dict) -> str:
+    return f"{r['size'][0]}x{r['size'][1]}"
 
 
 def _fmt(v, spec: str = ".3f", none: str = "-") -> str:
@@ -323,7 +332,7 @@ def format_tables(machine: dict, results: list[dict]) -> str:
     for r in results:
         frac = r["engine_fraction_of_matmul"]
         lines.append(
-            f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} {r['tiles']:>5d} {_fmt(r['engine_s']):>9s} "
+            f"{_size(r):>10s} {r['variant']:10s} {r['tiles']:>5d} {_fmt(r['engine_s']):>9s} "
             f"{_fmt(r['torch_s']):>8s} {_fmt(r['sgbm_s']):>7s} {_fmt(r['gflops'], '.1f'):>8s} "
             f"{_fmt(r['engine_gflops_per_s'], '.1f'):>8s} {_fmt(None if frac is None else 100 * frac, '.1f'):>5s} "
             f"{_fmt(r['peak_rss_mb'], '.0f'):>8s} {_fmt(r['torch_peak_rss_mb'], '.0f'):>7s} "
@@ -333,7 +342,7 @@ def format_tables(machine: dict, results: list[dict]) -> str:
               f"{'size':>10s} {'variant':10s} " + " ".join(f"{s:>12s}" for s in stages) + " | score  match  refine"]
     for r in results:
         ts = r["torch_per_stage_s"] or {}
-        lines.append(f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} "
+        lines.append(f"{_size(r):>10s} {r['variant']:10s} "
                      + " ".join(f"{_fmt(r['per_graph_s'].get(s)):>12s}" for s in stages)
                      + " | " + " ".join(_fmt(ts.get(k)) for k in ("score", "matchability", "refine")))
     if any(r["folder_pairs"] for r in results):
@@ -342,7 +351,7 @@ def format_tables(machine: dict, results: list[dict]) -> str:
                   f"{'pure infer s':>12s} {'folder pairs/s':>14s} {'RSS':>6s}"]
         for r in results:
             if r["folder_pairs"]:
-                lines.append(f"{r['size'][0]:>4d}x{r['size'][1]:<5d} {r['variant']:10s} {r['folder_pairs']:>5d} "
+                lines.append(f"{_size(r):>10s} {r['variant']:10s} {r['folder_pairs']:>5d} "
                              f"{_fmt(r['folder_s_per_pair']):>13s} {_fmt(r['folder_inference_s_per_pair']):>14s} "
                              f"{_fmt(r['engine_s']):>12s} {_fmt(r['folder_pairs_per_s']):>14s} "
                              f"{_fmt(r['folder_peak_rss_mb'], '.0f'):>6s}")
@@ -384,7 +393,7 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory(prefix="dsm-bench-") as tmp:
         work = Path(tmp)
         pairs: dict[tuple[int, int], Path] = {}
-        sgbm: dict[tuple[int, int], dict] = {}
+        sgbm: dict[tuple[int, int], dict | None] = {}
         sizes = list(args.sizes) + ([args.big_size] if args.big and args.big_size not in args.sizes else [])
         for i, variant in enumerate(variants):
             model = prepare_model(variant, args.checkpoint, args.seed, work / f"model-{i}")
@@ -394,12 +403,17 @@ def main(argv: list[str] | None = None) -> int:
                 big = args.big and hw == args.big_size
                 if hw not in sgbm:
                     n = args.big_repeats if big else args.repeats
-                    sgbm[hw] = run_worker("sgbm", {"pair": str(pairs[hw]), "threads": args.threads,
-                                                   "warmup": 0 if big else args.warmup, "repeats": n},
-                                          work, args.timeout)
+                    if hw[1] > SGBMConfig().num_disparities:
+                        sgbm[hw] = run_worker("sgbm", {"pair": str(pairs[hw]), "threads": args.threads,
+                                                       "warmup": 0 if big else args.warmup, "repeats": n},
+                                              work, args.timeout)
+                    else:
+                        logger.warning("%dx%d: SGBM skipped (needs a width above its %d disparities)", hw[0],
+                                       hw[1], SGBMConfig().num_disparities)
+                        sgbm[hw] = None
                 row = measure(model, hw, pairs[hw], sgbm[hw], args, work, big=big)
                 results.append(row)
-                logger.info("%s %dx%d: engine %.3f s, torch %s s, sgbm %.3f s", row["variant"], hw[0], hw[1],
+                logger.info("%s %dx%d: engine %.3f s, torch %s s, sgbm %s s", row["variant"], hw[0], hw[1],
                             row["engine_s"], row["torch_s"], row["sgbm_s"])
     machine["loadavg_end"] = loadavg()
     print(format_tables(machine, results))

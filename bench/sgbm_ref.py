@@ -95,7 +95,15 @@ def sgbm_disparity(matcher: cv2.StereoSGBM, left: np.ndarray, right: np.ndarray)
     Returns:
         (disparity (H, W) float32 px, valid (H, W) bool). OpenCV returns fixed-point disparity x16 and
         marks a missing estimate with (minDisparity - 1) x 16; those pixels are invalid.
+
+    Raises:
+        ValueError: the images are not wider than minDisparity + numDisparities.
     """
+    w = left.shape[1]
+    if w <= matcher.getMinDisparity() + matcher.getNumDisparities():
+        # OpenCV then fails with a nonsensical allocation error (a negative size).
+        raise ValueError(f"StereoSGBM needs images wider than its {matcher.getNumDisparities()} disparities "
+                         f"(+ minDisparity), got width {w}")
     raw = matcher.compute(left, right)
     valid = raw > (matcher.getMinDisparity() - 1) * 16
     return raw.astype(np.float32) / 16.0, valid
