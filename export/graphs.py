@@ -38,7 +38,11 @@ class RefineGraph(nn.Module):
         self.net = net
 
     def forward(self, left, disparity, matchability):
+        out = self.net.refine(left, disparity, matchability)
+        # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
+        # variants whose refinement ignores some of them.
         if self.net.refinement is None:
-            # Keep every contract input in the graph (the exporter drops unused ones): an identity.
-            return disparity + 0.0 * (left[:, :1] + matchability)
-        return self.net.refine(left, disparity, matchability)
+            out = out + 0.0 * left[:, :1]
+        if self.net.refinement is None or not self.net.cfg.refine_matchability:
+            out = out + 0.0 * matchability
+        return out

@@ -20,6 +20,9 @@ from .official import CheckpointError
 from .registry import variant_of
 
 FORMAT = "dsm-checkpoint"
+#: Training checkpoints (models/train.py) hold the model config under ``model_config`` and the
+#: training config under ``config``.
+TRAIN_FORMAT = "dsm-train-1"
 
 
 def clean_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
@@ -53,7 +56,7 @@ def read_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
         obj = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many types for a corrupt or foreign file
         raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
-    if not isinstance(obj, dict) or obj.get("format") != FORMAT:
+    if not isinstance(obj, dict) or obj.get("format") not in (FORMAT, TRAIN_FORMAT):
         raise CheckpointError(f"{path}: not a dsm checkpoint (for the authors' checkpoint use "
                               "'dsm convert-official' first)")
     return obj
@@ -66,7 +69,7 @@ def load_model(path: str | os.PathLike) -> DSMNet:
         CheckpointError: as :func:`read_checkpoint`, or weights that do not fit the stored config.
     """
     obj = read_checkpoint(path)
-    model = DSMNet(DSMConfig.from_dict(obj["config"]))
+    model = DSMNet(DSMConfig.from_dict(obj["model_config" if obj["format"] == TRAIN_FORMAT else "config"]))
     try:
         model.load_state_dict(clean_state_dict(obj["model"]), strict=True)
     except RuntimeError as exc:

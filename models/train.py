@@ -361,7 +361,7 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
     dataset = train_set if train_set is not None else make_train_set(cfg)
     total = cfg.total_steps(len(dataset))
     torch.manual_seed(cfg.seed)
-    model = build_model(cfg.variant)
+    model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability)
     model_cfg: DSMConfig = model.cfg
     loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined)
     params = [p for p in model.parameters() if p.requires_grad]

@@ -56,6 +56,8 @@ class TrainConfig:
             a / (sum|a| + 1e-9) has a ~1e12 gradient, so an unclipped first step leaves Adam's second
             moment of that layer ~1e20 and freezes it for tens of thousands of steps. Typical norms after
             the first step are 1e2-1e3.
+        refine: build the variant with the CSPN refinement (Table 2 ablation switch).
+        refine_matchability: feed matchability to the refinement's kernel net (Table 2 ablation switch).
         loss_initial: weight of the initial-disparity L1 (0 disables it).
         loss_joint: weight of the Laplacian NLL uncertainty loss.
         loss_refined: weight of the refined-disparity L1.
@@ -98,6 +100,8 @@ class TrainConfig:
     beta2: float = 0.999
     weight_decay: float = 0.0
     grad_clip: float | None = 1000.0
+    refine: bool = True
+    refine_matchability: bool = True
     loss_initial: float = 1.0
     loss_joint: float = 1.0
     loss_refined: float = 1.0

@@ -67,3 +67,18 @@ def test_no_refine_export_passes_disparity_through(tmp_path):
     out = sess.run(None, {C.LEFT: np.zeros((1, 3, 32, 64), np.float32), C.DISPARITY: d,
                           C.MATCHABILITY: np.zeros_like(d)})[0]
     assert np.array_equal(out, d)
+
+
+def test_export_from_training_checkpoint(tmp_path):
+    """A checkpoint written by the training loop exports, with the ablation switches it was built with."""
+    from models.checkpoint import TRAIN_FORMAT
+
+    net = randomize(build_model("dsm-test", refine_matchability=False), seed=3)
+    ckpt = tmp_path / "last.pt"
+    torch.save({"format": TRAIN_FORMAT, "step": 5, "variant": "dsm-test", "model": net.state_dict(),
+                "model_config": net.cfg.to_dict(), "config": {"variant": "dsm-test"}}, ckpt)
+    res = CliRunner().invoke(main, ["export", "--checkpoint", str(ckpt), "-o", str(tmp_path / "m"), "--check",
+                                    "--parity-size", "64x128"])
+    assert res.exit_code == 0, res.output
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / "m" / C.REFINE.filename)).metadata_props}
+    assert meta[C.META_VARIANT] == "custom"  # dsm-test without matchability input is not a named variant
