@@ -81,4 +81,4 @@ def test_export_from_training_checkpoint(tmp_path):
                                     "--parity-size", "64x128"])
     assert res.exit_code == 0, res.output
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / "m" / C.REFINE.filename)).metadata_props}
-    assert meta[C.META_VARIANT] == "custom"  # dsm-test without matchability input is not a named variant
+    assert meta[C.META_VARIANT] == "dsm-test"  # the base variant; the ablation switch is in the weights
