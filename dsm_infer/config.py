@@ -28,10 +28,15 @@ class EngineConfig:
             in the order of ``session.PREFERRED_PROVIDERS``.
         tile_pixels: images whose padded area exceeds this many pixels are processed in equal-shape tiles of
             at most this area, which bounds peak memory (the matchability graph holds a D x H x W
-            volume). About 1 MPix keeps the dsm-light engine under ~2 GB; see the README for measurements.
+            volume). Measured with dsm-light (D = 192): peak RSS 1.7 GB for an untiled 384x1248 window
+            (KITTI), 3.8 GB with 1 MPix tiles (a 3840x2160 pair in 12 tiles of 672x1536); lower it to
+            bound memory further, at the cost of more overlap work (1.5x the pixels at 4K with 1 MPix,
+            2x with 0.5 MPix).
         tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
             reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
         tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
+        cpu_mem_arena: onnxruntime's CPU memory arena; off because it grows over repeated calls
+            (see ``session.make_session``), at a cost of a few % to ~20 % of the initial graph's time.
     """
 
     model_dir: Path | None = None
@@ -41,6 +46,7 @@ class EngineConfig:
     tile_pixels: int = 1_048_576
     tile_margin: int = 64
     tile_ramp: int = 32
+    cpu_mem_arena: bool = False
 
     def __post_init__(self) -> None:
         if self.threads < 0:

@@ -78,7 +78,8 @@ class StereoEngine:
         self.config = config or EngineConfig()
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
-            intra_op_threads=self.config.threads, need_refine=self.config.refine)
+            intra_op_threads=self.config.threads, need_refine=self.config.refine,
+            cpu_mem_arena=self.config.cpu_mem_arena)
 
     @property
     def info(self) -> ModelInfo:

@@ -46,7 +46,8 @@ def default_providers() -> list[str]:
 
 def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
                  opt_level: ort.GraphOptimizationLevel = ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
-                 optimized_model_filepath: str | os.PathLike | None = None) -> ort.InferenceSession:
+                 optimized_model_filepath: str | os.PathLike | None = None,
+                 cpu_mem_arena: bool = False) -> ort.InferenceSession:
     """Create an onnxruntime session for one graph file.
 
     Args:
@@ -55,6 +56,9 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
         intra_op_threads: 0 leaves the choice to onnxruntime, or to ``OMP_NUM_THREADS`` when that is set.
         opt_level: graph optimisation level.
         optimized_model_filepath: if given, onnxruntime writes the optimised graph there (for debugging).
+        cpu_mem_arena: use onnxruntime's CPU memory arena. Off by default: the arena keeps the largest
+            tensors ever allocated and grows over repeated calls (dsm-light at 384x1248: peak RSS 2.7 GB
+            after one pair, 4.8 GB after two with the arena; 1.7 GB stable without).
 
     Returns:
         The session.
@@ -64,6 +68,7 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
     """
     opts = ort.SessionOptions()
     opts.graph_optimization_level = opt_level
+    opts.enable_cpu_mem_arena = cpu_mem_arena
     threads = intra_op_threads
     if threads == 0 and os.environ.get("OMP_NUM_THREADS", "").strip().isdigit():
         threads = int(os.environ["OMP_NUM_THREADS"])
@@ -173,7 +178,8 @@ def _missing_message(model_dir: Path, missing: list[str]) -> str:
 
 
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
-               need_refine: bool = True) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:
+               need_refine: bool = True, cpu_mem_arena: bool = False,
+               ) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:
     """Load and check the three graphs of a model folder.
 
     Args:
@@ -181,6 +187,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         providers: passed to :func:`make_session`.
         intra_op_threads: passed to :func:`make_session`.
         need_refine: load ``refine.onnx`` too (it must exist either way, so a model folder is always whole).
+        cpu_mem_arena: passed to :func:`make_session`.
 
     Returns:
         Sessions keyed by graph name, and the model's metadata.
@@ -198,7 +205,8 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     for spec in C.GRAPHS:
         if spec is C.REFINE and not need_refine:
             continue
-        sess = make_session(model_dir / spec.filename, providers=providers, intra_op_threads=intra_op_threads)
+        sess = make_session(model_dir / spec.filename, providers=providers, intra_op_threads=intra_op_threads,
+                            cpu_mem_arena=cpu_mem_arena)
         metas[spec.name] = _metadata(sess, spec)
         sessions[spec.name] = sess
     first = metas[C.INITIAL.name]
