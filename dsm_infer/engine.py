@@ -16,9 +16,9 @@ import numpy as np
 
 from . import contract as C
 from .config import EngineConfig
-from .errors import ImageError, InputMismatchError
+from .errors import ImageError, InferenceError, InputMismatchError
 from .padding import Padder
-from .session import ModelInfo, load_model
+from .session import ModelInfo, load_model, ort_errors
 from .tiling import Blender, Tile, choose_tile_shape, plan_tiles
 from .types import StereoResult
 
@@ -106,6 +106,17 @@ class StereoEngine:
         return plan_tiles(padded, shape, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
 
     def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float]) -> dict[str, np.ndarray]:
+        """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors."""
+        try:
+            return self._run_graphs(left, right, timings)
+        except ort_errors() as exc:
+            msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            hint = "; lower --tile-pixels" if "alloc" in msg.lower() else ""
+            raise InferenceError(f"inference failed on a {left.shape[1]}x{left.shape[0]} window: {msg}{hint}") \
+                from exc
+
+    def _run_graphs(self, left: np.ndarray, right: np.ndarray,
+                    timings: dict[str, float]) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps."""
         lt, rt = _nchw(left), _nchw(right)
         t0 = time.perf_counter()

@@ -31,3 +31,7 @@ class DatasetError(DsmError):
 
 class KittiError(DsmError):
     """A KITTI tree, submission or evaluation that is incomplete, mislaid or malformed."""
+
+
+class InferenceError(DsmError):
+    """onnxruntime failed while running a graph on valid inputs (e.g. it ran out of memory)."""

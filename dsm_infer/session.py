@@ -28,8 +28,8 @@ PREFERRED_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "RO
 _ORT_TYPE = "tensor(float)"
 
 
-def _ort_errors() -> tuple[type[BaseException], ...]:
-    """The exception classes onnxruntime raises on a bad or unreadable model file."""
+def ort_errors() -> tuple[type[BaseException], ...]:
+    """The exception classes onnxruntime raises on a bad model file or a failed run."""
     from onnxruntime.capi import onnxruntime_pybind11_state as state
 
     names = ("Fail", "InvalidProtobuf", "InvalidGraph", "NoSuchFile", "InvalidArgument", "NotImplemented",
@@ -80,7 +80,7 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
     providers = list(providers) if providers is not None else default_providers()
     try:
         session = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
-    except _ort_errors() as exc:
+    except ort_errors() as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise ContractError(f"cannot load graph {path}: {first}") from exc
     logger.debug("%s: providers %s, intra-op threads %s", path, session.get_providers(), threads or "default")

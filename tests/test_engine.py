@@ -173,3 +173,26 @@ def test_make_session_threads(onnx_model_dir, monkeypatch):
     sess = make_session(onnx_model_dir / "matchability.onnx", providers=["CPUExecutionProvider"],
                         intra_op_threads=2)
     assert sess.get_providers() == ["CPUExecutionProvider"]
+
+
+def test_onnxruntime_failure_is_one_line_inference_error(onnx_model_dir):
+    from onnxruntime.capi import onnxruntime_pybind11_state as state
+
+    from dsm_infer.errors import InferenceError
+
+    class Failing:
+        def run(self, *args, **kwargs):
+            raise state.RuntimeException("[ONNXRuntimeError] : 6 : Failed to allocate memory\nstack...")
+
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir))
+    eng._sessions[C.INITIAL.name] = Failing()
+    left, right = textured_pair(40, 64)
+    with pytest.raises(InferenceError, match="lower --tile-pixels") as info:
+        eng.predict(left, right)
+    assert "\n" not in str(info.value)
+
+
+def test_public_api():
+    import dsm_infer
+
+    assert dsm_infer.StereoEngine is StereoEngine and dsm_infer.EngineConfig is EngineConfig
