@@ -143,6 +143,7 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
     S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm.
     """
+    import contextlib
     import sys
 
     from dsm_infer.engine import StereoEngine, check_pair
@@ -164,12 +165,15 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
         engine = StereoEngine(config)
         prepare_output_dir(out)
         summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
-        with click.progressbar(length=len(pairs), label="infer", file=sys.stderr,
-                               hidden=not sys.stderr.isatty()) as bar:
+        tty = sys.stderr.isatty()
+        bar_cm = (click.progressbar(length=len(pairs), label="infer", file=sys.stderr) if tty
+                  else contextlib.nullcontext(None))
+        with bar_cm as bar:
             def on_outcome(outcome):
                 if outcome.status == "failed":
-                    click.echo(f"\nfailed: {outcome.name}: {outcome.error}", err=True)
-                bar.update(1)
+                    click.echo(f"{chr(10) if tty else ''}failed: {outcome.name}: {outcome.error}", err=True)
+                if bar is not None:
+                    bar.update(1)
 
             run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
                       summary=summary)
