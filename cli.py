@@ -143,49 +143,21 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
     S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm.
     """
-    import contextlib
-    import sys
+    config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
+    if left.is_dir() and right.is_dir():
+        _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing)
+    else:
+        _infer_pair(config, left, right, out, panel=panel)
 
+
+def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> None:
+    """File mode: every input is checked before the model loads and before OUT is created."""
     from dsm_infer.engine import StereoEngine, check_pair
     from dsm_infer.errors import ImageError
     from dsm_infer.imageio import read_image
     from dsm_infer.outputs import prepare_output_dir
-    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs, run_single
+    from dsm_infer.pipeline import run_single
 
-    config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
-    report = logger.isEnabledFor(logging.WARNING)
-    if left.is_dir() and right.is_dir():
-        pairs, only_left, only_right = pair_folders(left, right)
-        for name in only_left:
-            click.echo(f"warning: {name} has no right image in {right}", err=True)
-        for name in only_right:
-            click.echo(f"warning: {name} has no left image in {left}", err=True)
-        if not pairs:
-            raise ImageError(f"no image pairs with the same file name in {left} and {right}")
-        engine = StereoEngine(config)
-        prepare_output_dir(out)
-        summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
-        tty = sys.stderr.isatty()
-        bar_cm = (click.progressbar(length=len(pairs), label="infer", file=sys.stderr) if tty
-                  else contextlib.nullcontext(None))
-        with bar_cm as bar:
-            def on_outcome(outcome):
-                if outcome.status == "failed":
-                    click.echo(f"{chr(10) if tty else ''}failed: {outcome.name}: {outcome.error}", err=True)
-                if bar is not None:
-                    bar.update(1)
-
-            run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                      summary=summary)
-        if report:
-            per_pair = summary.inference_seconds / max(summary.done + len(summary.failed), 1)
-            click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "
-                       f"{len(summary.failed)} failed, {summary.seconds:.1f} s "
-                       f"({per_pair:.2f} s inference per pair) -> {out}", err=True)
-        if summary.failed:
-            raise click.ClickException(f"{len(summary.failed)} of {len(pairs)} pairs failed "
-                                       f"(first: {summary.failed[0][0]}: {summary.failed[0][1]})")
-        return
     for p in (left, right):
         if p.is_dir():
             raise ImageError(f"{p} is a folder but the other input is not: give two files or two folders")
@@ -194,9 +166,50 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     engine = StereoEngine(config)
     prepare_output_dir(out)
     written = run_single(engine, left_img, right_img, out, left.stem, panel=panel)
-    if report:
+    if logger.isEnabledFor(logging.WARNING):
         click.echo(f"wrote {len(written)} files for {left.name} to {out}", err=True)
 
+
+def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool) -> None:
+    """Folder mode: progress on stderr (a tty only), failed pairs reported, exit 1 if any failed."""
+    import contextlib
+    import sys
+
+    from dsm_infer.engine import StereoEngine
+    from dsm_infer.errors import ImageError
+    from dsm_infer.outputs import prepare_output_dir
+    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs
+
+    pairs, only_left, only_right = pair_folders(left, right)
+    for name in only_left:
+        click.echo(f"warning: {name} has no right image in {right}", err=True)
+    for name in only_right:
+        click.echo(f"warning: {name} has no left image in {left}", err=True)
+    if not pairs:
+        raise ImageError(f"no image pairs with the same file name in {left} and {right}")
+    engine = StereoEngine(config)
+    prepare_output_dir(out)
+    summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
+    tty = sys.stderr.isatty()
+    bar_cm = (click.progressbar(length=len(pairs), label="infer", file=sys.stderr) if tty
+              else contextlib.nullcontext(None))
+    with bar_cm as bar:
+        def on_outcome(outcome):
+            if outcome.status == "failed":
+                click.echo(f"{chr(10) if tty else ''}failed: {outcome.name}: {outcome.error}", err=True)
+            if bar is not None:
+                bar.update(1)
+
+        run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
+                  summary=summary)
+    if logger.isEnabledFor(logging.WARNING):
+        per_pair = summary.inference_seconds / max(summary.inferred, 1)
+        click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "
+                   f"{len(summary.failed)} failed, {summary.seconds:.1f} s "
+                   f"({per_pair:.2f} s inference per pair) -> {out}", err=True)
+    if summary.failed:
+        raise click.ClickException(f"{len(summary.failed)} of {len(pairs)} pairs failed "
+                                   f"(first: {summary.failed[0][0]}: {summary.failed[0][1]})")
 
 
 # ---- training and evaluation ----------------------------------------------------------------------

@@ -55,7 +55,8 @@ class PairOutcome:
 
 @dataclass
 class FolderSummary:
-    """Counts and failures of a folder run."""
+    """Counts and failures of a folder run (``seconds`` wall time, ``inference_seconds`` inside the engine
+    over ``inferred`` pairs: their ratio is the pipeline's overhead over pure inference)."""
 
     done: int = 0
     skipped: int = 0
@@ -64,6 +65,7 @@ class FolderSummary:
     unpaired_right: list[str] = field(default_factory=list)
     seconds: float = 0.0
     inference_seconds: float = 0.0
+    inferred: int = 0
 
     @property
     def ok(self) -> bool:
@@ -202,6 +204,7 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
                 continue
             seconds = time.perf_counter() - t0
             summary.inference_seconds += seconds
+            summary.inferred += 1
             del right
             put(write_q, (job, left, result, seconds))
     except BaseException:
