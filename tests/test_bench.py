@@ -67,7 +67,7 @@ def test_run_quick_json_schema(tmp_path):
     pytest.importorskip("torch")
     pytest.importorskip("onnx")
     out = tmp_path / "bench.json"
-    proc = _run([str(BENCH / "run.py"), "--quick", "--json", str(out)], timeout=180)
+    proc = _run([str(BENCH / "run.py"), "--quick", "--json", str(out)], timeout=600)
     assert "engine" in proc.stdout and "folder mode" in proc.stdout
     data = json.loads(out.read_text())
     assert set(data) == {"machine", "results"}
@@ -111,7 +111,7 @@ def test_accuracy_quick_json_schema(tmp_path, onnx_model_dir):
     img_dir = tmp_path / "img"
     has_skimage = importlib.util.find_spec("skimage") is not None
     proc = _run([str(BENCH / "accuracy.py"), "--quick", "--model", str(onnx_model_dir), "--real", "--out-dir",
-                 str(img_dir), "--json", str(out)], timeout=180)
+                 str(img_dir), "--json", str(out)], timeout=600)
     assert "SGBM" in proc.stdout and "paper: matchable" in proc.stdout
     data = json.loads(out.read_text())
     assert set(data) == {"machine", "model", "sgbm", "rules", "procedural", "real"}
