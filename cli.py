@@ -152,6 +152,8 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
 
 def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> None:
     """File mode: every input is checked before the model loads and before OUT is created."""
+    import sys
+
     from dsm_infer.engine import StereoEngine, check_pair
     from dsm_infer.errors import ImageError
     from dsm_infer.imageio import read_image
@@ -165,7 +167,13 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> N
     check_pair(left_img, right_img)
     engine = StereoEngine(config)
     prepare_output_dir(out)
-    written = run_single(engine, left_img, right_img, out, left.stem, panel=panel)
+    n_tiles = len(engine.tile_plan(left_img.shape[:2]))
+    if n_tiles > 1 and sys.stderr.isatty():
+        with click.progressbar(length=n_tiles, label=f"{left.name}: {n_tiles} tiles", file=sys.stderr) as bar:
+            written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
+                                 on_tile=lambda done, total: bar.update(1))
+    else:
+        written = run_single(engine, left_img, right_img, out, left.stem, panel=panel)
     if logger.isEnabledFor(logging.WARNING):
         click.echo(f"wrote {len(written)} files for {left.name} to {out}", err=True)
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import logging
 import time
+from typing import Callable
 
 import numpy as np
 
@@ -136,12 +137,14 @@ class StereoEngine:
         return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}
 
-    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
+    def predict(self, left: np.ndarray, right: np.ndarray, *,
+                on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
         """Disparity and matchability of one rectified pair.
 
         Args:
             left: (H, W, 3) uint8 BGR left image.
             right: (H, W, 3) uint8 BGR right image, same size.
+            on_tile: called as ``on_tile(done, total)`` after each tile (e.g. for a progress bar).
 
         Returns:
             The maps at (H, W), and seconds per stage in ``timings``.
@@ -162,11 +165,15 @@ class StereoEngine:
             logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
                          tiles[0].shape[0])
             blender = Blender(padder.padded_hw, _MAPS)
-            for tile in tiles:
+            for i, tile in enumerate(tiles):
                 win = tile.window
                 blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]),
                                             timings))
+                if on_tile is not None:
+                    on_tile(i + 1, len(tiles))
             maps = blender.result()
+        if len(tiles) == 1 and on_tile is not None:
+            on_tile(1, 1)
         out = {k: np.ascontiguousarray(padder.unpad(v), dtype=np.float32) for k, v in maps.items()}
         timings["total"] = time.perf_counter() - t_start
         return StereoResult(disparity=out["disparity"], initial=out["initial"],

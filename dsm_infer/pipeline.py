@@ -234,7 +234,7 @@ def _record(summary: FolderSummary, outcome: PairOutcome) -> None:
 
 
 def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_dir: Path, stem: str, *,
-               panel: bool = False) -> list[Path]:
+               panel: bool = False, on_tile: Callable[[int, int], None] | None = None) -> list[Path]:
     """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``)."""
-    result = engine.predict(left, right)
+    result = engine.predict(left, right, on_tile=on_tile)
     return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel)

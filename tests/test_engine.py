@@ -196,3 +196,12 @@ def test_public_api():
     import dsm_infer
 
     assert dsm_infer.StereoEngine is StereoEngine and dsm_infer.EngineConfig is EngineConfig
+
+
+def test_on_tile_progress(onnx_model_dir):
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320))
+    left, right = textured_pair(64, 1184)
+    calls = []
+    eng.predict(left, right, on_tile=lambda done, total: calls.append((done, total)))
+    n = len(eng.tile_plan((64, 1184)))
+    assert n > 1 and calls == [(i + 1, n) for i in range(n)]
