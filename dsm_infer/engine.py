@@ -152,6 +152,7 @@ class StereoEngine:
         Raises:
             ImageError: an image of the wrong layout or smaller than 32 px.
             InputMismatchError: the images differ in size.
+            InferenceError: onnxruntime failed while running a graph (e.g. out of memory).
         """
         t_start = time.perf_counter()
         hw = check_pair(left, right)

@@ -157,6 +157,7 @@ def plan_tiles(hw: tuple[int, int], tile_hw: tuple[int, int], *, context_left: i
     return [Tile(y, x) for y in ys for x in xs]
 
 
+@lru_cache(maxsize=256)
 def choose_tile_shape(hw: tuple[int, int], budget: int, *, context_left: int, margin: int, ramp: int,
                       multiple: int = STRIDE) -> tuple[int, int]:
     """The window shape of at most ``budget`` pixels that needs the least total computation.
