@@ -16,7 +16,7 @@ from dsm_infer.atomic import atomic_path
 
 from .config import DSMConfig
 from .net import DSMNet
-from .official import CheckpointError
+from .official import CheckpointError, torch_load
 from .registry import variant_of
 
 FORMAT = "dsm-checkpoint"
@@ -49,13 +49,7 @@ def read_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
     Raises:
         CheckpointError: missing, unreadable, or not one of ours.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise CheckpointError(f"{path}: no such checkpoint file")
-    try:
-        obj = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises many types for a corrupt or foreign file
-        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
+    obj = torch_load(path)
     if not isinstance(obj, dict) or obj.get("format") not in (FORMAT, TRAIN_FORMAT):
         raise CheckpointError(f"{path}: not a dsm checkpoint (for the authors' checkpoint use "
                               "'dsm convert-official' first)")

@@ -52,11 +52,15 @@ class DSMNet(nn.Module):
 
     def matchability(self, score):
         """Stage 2. Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
-        if self.cfg.upsample == "volume":
-            disparity, m = softargmin_and_matchability(upsample_score(score))
-        else:
-            disparity, m = softargmin_and_matchability(upsample_disparity_axis(score))
-            disparity, m = upsample_map(disparity), upsample_map(m)
+        # fp32 even under bf16 autocast: an 8-bit mantissa cannot hold a soft-argmin over 192 bins
+        # (0.5 px steps at d = 100) nor the small per-bin probabilities its gradient needs.
+        with torch.autocast(device_type=score.device.type, enabled=False):
+            score = score.float()
+            if self.cfg.upsample == "volume":
+                disparity, m = softargmin_and_matchability(upsample_score(score))
+            else:
+                disparity, m = softargmin_and_matchability(upsample_disparity_axis(score))
+                disparity, m = upsample_map(disparity), upsample_map(m)
         return disparity, m, self.uncertainty(-m)
 
     def refine(self, left, disparity, matchability):

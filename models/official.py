@@ -89,6 +89,21 @@ def official_key_map(model: DSMNet) -> dict[str, str]:
     return {k: official_key(model.cfg, k) for k in model.state_dict()}
 
 
+def torch_load(path: str | os.PathLike):
+    """``torch.load`` on the CPU with ``weights_only=True``.
+
+    Raises:
+        CheckpointError: missing, or not a readable PyTorch file.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file")
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises many types for a corrupt or foreign file
+        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
+
+
 def read_official_checkpoint(path: str | os.PathLike) -> dict[str, torch.Tensor]:
     """Read the authors' checkpoint: a file, or their save directory (``record`` JSON + ``<step>.tar``).
 
@@ -109,12 +124,7 @@ def read_official_checkpoint(path: str | os.PathLike) -> dict[str, torch.Tensor]
             if len(tars) != 1:
                 raise CheckpointError(f"{path}: expected a 'record' file or exactly one <step>.tar")
             path = tars[0]
-    if not path.is_file():
-        raise CheckpointError(f"{path}: no such checkpoint file")
-    try:
-        obj = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises many types for a corrupt or foreign file
-        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
+    obj = torch_load(path)
     sd = obj.get("state_dict", obj) if isinstance(obj, dict) else None
     if not isinstance(sd, dict) or not all(isinstance(v, torch.Tensor) for v in sd.values()):
         raise CheckpointError(f"{path}: no state_dict of tensors in the checkpoint")

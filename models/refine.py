@@ -102,4 +102,8 @@ class Refinement(nn.Module):
         Returns refined disparity (B, 1, H, W) clamped to [0, 256]."""
         parts = [left_norm, disparity] + ([entropy] if self.use_matchability else [])
         kernel = self.kernel(torch.cat(parts, dim=1))
-        return propagate(kernel, disparity, self.iterations).clamp(*REFINED_CLAMP)
+        # fp32 diffusion even under bf16 autocast: 24 steps rounded to an 8-bit mantissa would add
+        # ~0.5 px of noise at d = 100.
+        with torch.autocast(device_type=disparity.device.type, enabled=False):
+            out = propagate(kernel.float(), disparity.float(), self.iterations)
+        return out.clamp(*REFINED_CLAMP)

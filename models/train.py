@@ -43,6 +43,7 @@ from dsm_infer.data.procedural import ProceduralConfig
 from .config import DSMConfig, LossConfig
 from .dataset import ProceduralTrainSet, RealTrainSet, procedural_val_batch
 from .losses import dsm_loss, gt_mask
+from .checkpoint import clean_state_dict
 from .registry import build_model, get_config
 from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
@@ -80,17 +81,6 @@ class TrainResult:
 
 
 # ---- weights and checkpoints ----------------------------------------------------------------------
-
-def clean_state_dict(state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-    """Strip DataParallel's ``module.`` and torch.compile's ``_orig_mod.`` prefixes."""
-    out = {}
-    for k, v in state.items():
-        for prefix in ("module.", "_orig_mod."):
-            if k.startswith(prefix):
-                k = k[len(prefix):]
-        out[k] = v
-    return out
-
 
 def load_weights(model: torch.nn.Module, path: str | os.PathLike) -> None:
     """Load weights strictly from a bare state dict, one of our checkpoints, or a ``{'state_dict': ..}``.
