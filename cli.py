@@ -119,19 +119,36 @@ def _engine_default(name: str):
     return _EngineConfig.default(name)
 
 
+def _engine_options(*, tile_pixels: bool = False):
+    """The engine options ``--model``, ``--refine/--no-refine``, ``--threads`` (and, with ``tile_pixels``,
+    ``--tile-pixels``), defaulting to EngineConfig's; one decorator for every command that runs the engine."""
+    options = [
+        click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
+                     help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]"),
+        click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
+                     help="Run the CSPN refinement (off: the initial soft-argmin disparity)."),
+        click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"),
+                     show_default=True, help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS)."),
+    ]
+    if tile_pixels:
+        options.append(click.option("--tile-pixels", type=click.IntRange(min=1),
+                                    default=_engine_default("tile_pixels"), show_default=True,
+                                    help="Tile images larger than this many pixels (bounds memory)."))
+
+    def decorate(fn):
+        for option in reversed(options):  # as stacked decorators: the first option ends up first in --help
+            fn = option(fn)
+        return fn
+
+    return decorate
+
+
 @main.command("infer")
 @click.argument("left", type=click.Path(path_type=Path))
 @click.argument("right", type=click.Path(path_type=Path))
 @click.option("-o", "--output", "out", required=True, type=click.Path(path_type=Path),
               help="Output folder (created if needed).")
-@click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
-              help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]")
-@click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
-              help="Run the CSPN refinement (off: the initial soft-argmin disparity).")
-@click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
-              help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
-@click.option("--tile-pixels", type=click.IntRange(min=1), default=_engine_default("tile_pixels"),
-              show_default=True, help="Tile images larger than this many pixels (bounds memory).")
+@_engine_options(tile_pixels=True)
 @click.option("--panel", is_flag=True, help="Also write S_panel.png: left | disparity | matchability.")
 @click.option("--skip-existing", is_flag=True, help="Folder mode: skip pairs whose outputs all exist.")
 @_domain_errors
@@ -323,12 +340,7 @@ def _fingerprint(config) -> str:
                                            "middlebury"]), default="auto", show_default=True,
               help="Dataset layout of ROOT.")
 @click.option("--split", default="training", show_default=True, help="Dataset split to read.")
-@click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
-              help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]")
-@click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
-              help="Run the CSPN refinement (off: the initial soft-argmin disparity).")
-@click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
-              help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
+@_engine_options()
 @click.option("--limit", type=click.IntRange(min=1), default=None, help="Evaluate the first N samples only.")
 @click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=_DEFAULT_MATCHABLE_FRACTION,
               show_default=True,
@@ -420,12 +432,7 @@ _BENCHMARK = click.Choice(["2015", "2012"])
               help="Submission zip to write (needed for --split testing).")
 @click.option("--allow-partial", is_flag=True,
               help="Go on when frames are missing (the server would reject such a zip).")
-@click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
-              help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]")
-@click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
-              help="Run the CSPN refinement (off: the initial soft-argmin disparity).")
-@click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"), show_default=True,
-              help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS).")
+@_engine_options()
 @click.option("--keep-outputs", "keep_dir", type=click.Path(file_okay=False, path_type=Path),
               help="Also keep disparity PNGs and matchability/uncertainty PFMs in this folder.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),

@@ -53,6 +53,7 @@ from dsm_infer.kitti.devkit import interpolate_background
 from dsm_infer.metrics import (DEFAULT_MATCHABLE_FRACTION, MATCHABLE, PAPER_UNCERTAINTY_THRESHOLD, UNMATCHABLE,
                                MetricAccumulator, error_counts, group_counts, paper_split, quantile_split,
                                split_counts)
+from cli_args import setup_logging, size_type
 from machine import machine_info
 from sgbm_ref import SGBMConfig, make_sgbm, sgbm_disparity
 
@@ -82,15 +83,7 @@ SPLIT_ROWS = (("matchable", "paper: matchable (B < 1 px)"), ("unmatchable", "pap
               ("weak", "generator's weak regions"))
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """``"384x768"`` -> (384, 768), i.e. HEIGHTxWIDTH."""
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"size must be HEIGHTxWIDTH, e.g. 384x768, got {text!r}") from exc
-    if h < 32 or w < 32:
-        raise argparse.ArgumentTypeError(f"size {text} is below the model's 32 px minimum")
-    return h, w
+parse_size = size_type("384x768")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -373,8 +366,7 @@ def format_section(title: str, section: dict, model_label: str, refine: bool) ->
 def main(argv: list[str] | None = None) -> int:
     """Run the comparison; returns the exit status."""
     args = build_parser().parse_args(argv)
-    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s",
-                        stream=sys.stderr)
+    setup_logging(args.verbose)
     if args.quick:
         args.n, args.size = QUICK_N, QUICK_SIZE
     if args.n < 0:

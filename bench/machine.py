@@ -64,6 +64,14 @@ def git_commit(repo: Path) -> str | None:
     return out.stdout.strip() or None
 
 
+def usable_cores() -> int | None:
+    """Cores this process may run on (its CPU affinity; ``os.cpu_count()`` where that is unknown)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count()
+
+
 def machine_info(threads: int) -> dict:
     """Static description of the machine and the software versions (no timing).
 
@@ -73,10 +81,7 @@ def machine_info(threads: int) -> dict:
     Returns:
         JSON-able dict.
     """
-    try:
-        usable = len(os.sched_getaffinity(0))
-    except AttributeError:
-        usable = os.cpu_count()
+    usable = usable_cores()
     return {
         "cpu_model": cpu_model(), "cpu_flags": cpu_flags(), "cores": os.cpu_count(), "usable_cores": usable,
         "threads": threads, "memory_mb": _total_memory_mb(), "platform": platform.platform(),

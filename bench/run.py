@@ -44,7 +44,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from machine import loadavg, machine_info, matmul_gflops
+from cli_args import setup_logging, size_type
+from machine import loadavg, machine_info, matmul_gflops, usable_cores
 from sgbm_ref import SGBMConfig
 
 logger = logging.getLogger("bench.run")
@@ -63,15 +64,7 @@ PARITY_TOL_PX = 1e-3
 FLOPS_REF_HW = (128, 256)
 
 
-def parse_size(text: str) -> tuple[int, int]:
-    """``"375x1242"`` -> (375, 1242), i.e. HEIGHTxWIDTH."""
-    try:
-        h, w = (int(v) for v in text.lower().split("x"))
-    except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"size must be HEIGHTxWIDTH, e.g. 375x1242, got {text!r}") from exc
-    if h < 32 or w < 32:
-        raise argparse.ArgumentTypeError(f"size {text} is below the model's 32 px minimum")
-    return h, w
+parse_size = size_type("375x1242")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -367,8 +360,7 @@ def format_tables(machine: dict, results: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the benchmark; returns the exit status."""
     args = build_parser().parse_args(argv)
-    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s",
-                        stream=sys.stderr)
+    setup_logging(args.verbose)
     if args.quick:
         args.sizes, args.variants, args.repeats, args.warmup = [QUICK_SIZE], [QUICK_VARIANT], 1, 1
         args.folder_pairs = min(args.folder_pairs, 2)
@@ -376,13 +368,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.repeats < 1 or args.warmup < 0 or args.folder_pairs < 0 or args.big_repeats < 1:
         print("error: --repeats and --big-repeats must be >= 1, --warmup and --folder-pairs >= 0", file=sys.stderr)
         return 2
-    import os
-
-    try:
-        usable = len(os.sched_getaffinity(0))
-    except AttributeError:
-        usable = os.cpu_count() or 1
-    args.threads = args.threads or usable
+    args.threads = args.threads or usable_cores() or 1
     machine = machine_info(args.threads)
     mm = matmul_gflops(2048, repeats=2 if args.quick else 5, threads=args.threads)
     machine["matmul"] = mm

@@ -367,16 +367,24 @@ def _kitti_pairs(base: Path, left_dir: str, right_dir: str, gt_dir: str | None, 
     return pairs
 
 
-def _load_kitti(f: PairFiles) -> StereoSample:
+def _read_images_and_gt(f: PairFiles, read_disparity, read_noc):
+    """Left, right, GT disparity and its valid mask, non-occluded mask (within valid) of ``f``; GT parts None
+    where ``f`` has none. ``read_disparity(path) -> (disp, valid)``; ``read_noc(path) -> bool mask``."""
     left, right = read_image(f.left), read_image(f.right)
     disp = valid = noc = None
-    extra: dict[str, Any] = {}
     if f.disparity is not None:
-        disp, valid = read_disparity_png(f.disparity)
+        disp, valid = read_disparity(f.disparity)
     if f.noc is not None:
-        _, noc = read_disparity_png(f.noc)
+        noc = read_noc(f.noc)
         if valid is not None:
             noc &= valid
+    return left, right, disp, valid, noc
+
+
+def _load_kitti(f: PairFiles) -> StereoSample:
+    left, right, disp, valid, noc = _read_images_and_gt(f, read_disparity_png,
+                                                        lambda p: read_disparity_png(p)[1])
+    extra: dict[str, Any] = {}
     if "obj_map" in f.extra:
         extra["obj_map"] = _read_mask(f.extra["obj_map"])
     _check_shapes(f.name, left, right, disp, noc, extra.get("obj_map"))
@@ -518,16 +526,8 @@ def _middlebury_scene_dirs(root: Path, split: str) -> list[Path]:
 
 
 def _load_middlebury(f: PairFiles) -> StereoSample:
-    left, right = read_image(f.left), read_image(f.right)
-    disp = valid = noc = None
+    left, right, disp, valid, noc = _read_images_and_gt(f, _read_pfm_disparity, lambda p: _read_mask(p) == 255)
     extra: dict[str, Any] = {}
-    if f.disparity is not None:
-        disp, valid = _read_pfm_disparity(f.disparity)
-    if f.noc is not None:
-        mask = _read_mask(f.noc)
-        noc = mask == 255
-        if valid is not None:
-            noc &= valid
     if "calib" in f.extra:
         extra["calib"] = parse_middlebury_calib(f.extra["calib"])
     _check_shapes(f.name, left, right, disp, noc)

@@ -240,18 +240,23 @@ def find_kitti(root: str | os.PathLike, benchmark: str, split: str = "testing") 
     return layout
 
 
+def _imread(path: Path, flags: int) -> np.ndarray:
+    """``cv2.imread(path, flags)``, raising ImageError for a missing or unreadable file."""
+    if not path.is_file():
+        raise ImageError(f"{path}: no such file")
+    img = cv2.imread(str(path), flags)
+    if img is None:
+        raise ImageError(f"{path}: not a readable image")
+    return img
+
+
 def read_image(path: Path) -> np.ndarray:
     """Read a KITTI image as (H, W, 3) uint8 BGR (grayscale 2012 images are replicated to 3 channels).
 
     Raises:
         ImageError: missing or unreadable.
     """
-    if not path.is_file():
-        raise ImageError(f"{path}: no such file")
-    img = cv2.imread(str(path), cv2.IMREAD_COLOR)
-    if img is None:
-        raise ImageError(f"{path}: not a readable image")
-    return img
+    return _imread(path, cv2.IMREAD_COLOR)
 
 
 def read_pair(pair: KittiPair) -> tuple[np.ndarray, np.ndarray]:
@@ -273,9 +278,5 @@ def read_obj_map(path: Path) -> np.ndarray:
     Raises:
         ImageError: missing or unreadable.
     """
-    if not path.is_file():
-        raise ImageError(f"{path}: no such file")
-    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
-    if img is None:
-        raise ImageError(f"{path}: not a readable image")
+    img = _imread(path, cv2.IMREAD_UNCHANGED)
     return img.any(axis=2) if img.ndim == 3 else img > 0
