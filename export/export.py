@@ -148,8 +148,8 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     rng = np.random.default_rng(seed)
     h, w = hw
     base = rng.uniform(0, 255, (1, 3, h, w + 8)).astype(np.float32)
-    left = np.ascontiguousarray(base[..., 8:])  # right(x) = left(x + 8): disparity 8
-    right = np.ascontiguousarray(base[..., :-8])
+    left = np.ascontiguousarray(base[..., :-8])  # right(x) = left(x + 8): disparity +8
+    right = np.ascontiguousarray(base[..., 8:])
     sess = {s.name: ort.InferenceSession(str(model_dir / s.filename), providers=["CPUExecutionProvider"])
             for s in C.GRAPHS}
     (score,) = sess[C.INITIAL.name].run(None, {C.LEFT: left, C.RIGHT: right})

@@ -18,11 +18,12 @@ pytestmark = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / C.INITIAL.filename).is_
 
 
 def shifted_pair(h: int, w: int, shift: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Smooth random texture; the right view is the left moved left by ``shift`` px: disparity +shift."""
+    """Smooth random texture with right(x) = left(x + shift): a left pixel at x matches the right pixel at
+    x - shift, i.e. disparity +shift (the left view sees every point further right)."""
     rng = np.random.default_rng(seed)
     base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
     base = cv2.GaussianBlur(base, (5, 5), 0)
-    return np.ascontiguousarray(base[:, shift:]), np.ascontiguousarray(base[:, :w])
+    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
 
 
 @pytest.fixture(scope="module")

@@ -25,7 +25,7 @@ def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.nda
     rng = np.random.default_rng(seed)
     base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
     base = cv2.GaussianBlur(base, (5, 5), 0)
-    return np.ascontiguousarray(base[:, shift:]), np.ascontiguousarray(base[:, :w])
+    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
 
 
 @pytest.fixture(scope="module")
