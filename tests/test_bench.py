@@ -141,3 +141,22 @@ def test_accuracy_quick_json_schema(tmp_path, onnx_model_dir):
         assert all(Path(p).is_file() for p in real["images"])
     else:
         assert data["real"] is None
+
+
+@pytest.mark.torch
+def test_ablation_scores_checkpoints(tmp_path):
+    pytest.importorskip("torch")
+    from models.checkpoint import save_checkpoint
+    from models.registry import build_model
+
+    ckpt = tmp_path / "a.pt"
+    save_checkpoint(ckpt, build_model("dsm-test", refine=False))
+    out = tmp_path / "ablation.json"
+    _run([str(BENCH / "ablation.py"), "--run", f"base={ckpt}", "--run", f"again={ckpt}", "--n", "1",
+          "--size", "64x128", "--json", str(out)], timeout=600)
+    runs = json.loads(out.read_text())["runs"]
+    assert set(runs) == {"base", "again"} and runs["base"]["refine"] is False
+    for r in runs.values():
+        _check_metrics(r["final"])
+        _check_metrics(r["initial"])
+    assert runs["base"]["final"] == runs["again"]["final"]  # same weights, same pairs
