@@ -360,6 +360,8 @@ def format_tables(machine: dict, results: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Run the benchmark; returns the exit status."""
     args = build_parser().parse_args(argv)
+    if args.checkpoint:  # the measurement workers run in another folder
+        args.checkpoint = str(Path(args.checkpoint).resolve())
     setup_logging(args.verbose)
     if args.quick:
         args.sizes, args.variants, args.repeats, args.warmup = [QUICK_SIZE], [QUICK_VARIANT], 1, 1
