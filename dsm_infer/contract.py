@@ -101,8 +101,3 @@ def normalisation_string() -> str:
 def max_entropy(max_disparity: int) -> float:
     """Largest possible entropy (uniform distribution over ``max_disparity`` bins), in nats."""
     return math.log(max_disparity)
-
-
-def refine_reach(iterations: int) -> int:
-    """Pixels a refined value can depend on beyond the kernel net's own field: one per CSPN step."""
-    return iterations
