@@ -28,9 +28,10 @@ class ConvBN(nn.Module):
     """conv -> BatchNorm (-> ReLU): the authors' ``Sequential(conv, bn, relu)`` stems."""
 
     def __init__(self, dim: int, cin: int, cout: int, *, stride: int = 1, relu: bool = True,
-                 transposed: bool = False):
+                 transposed: bool = False, kernel: int = 3):
         super().__init__()
-        self.conv = deconv(dim, cin, cout) if transposed else conv(dim, cin, cout, stride=stride)
+        self.conv = deconv(dim, cin, cout) if transposed else conv(dim, cin, cout, kernel=kernel,
+                                                                   stride=stride)
         self.bn = bn(dim, cout)
         self.relu = nn.ReLU(inplace=True) if relu else nn.Identity()
 

@@ -48,6 +48,12 @@ class DSMConfig:
         feature_unet: the 2D feature UNet; its output width is ``feature_unet.filters[0]``.
         reg_stem: width of the 3D regulariser's first conv.
         reg_unet: the 3D UNet.
+        reg_stride: 1 (the paper): the 3D UNet runs on the 1/4-resolution volume. 2 (a CPU choice): the
+            stem halves the volume (1/8 in space, 8 px per level), the UNet runs from there, the head
+            predicts the 1/4 score by sub-voxel shuffling (a 3x3x3 conv to 8 channels = the 2x2x2
+            children of each coarse voxel), and a per-voxel branch on the 1/4 volume (two 1x1x1 convs)
+            adds the fine matching cost. 8x less 3D work at the same disparity range.
+        reg_fine: hidden width of that per-voxel branch (only with ``reg_stride`` 2).
         uncert_width: width of the uncertainty head.
         refine: run the CSPN refinement (Table 2 ablation switch).
         refine_matchability: feed matchability to the refinement's kernel net (Table 2 switch).
@@ -66,6 +72,8 @@ class DSMConfig:
     feature_unet: UNetConfig = UNetConfig(4, 2, (16, 32), (32, 32, 64, 128), 1, "2d")
     reg_stem: int = 32
     reg_unet: UNetConfig = UNetConfig(3, 1, (), (32, 32, 64, 128), 4, "3d")
+    reg_stride: int = 1
+    reg_fine: int = 8
     uncert_width: int = 32
     refine: bool = True
     refine_matchability: bool = True
@@ -83,8 +91,12 @@ class DSMConfig:
             raise ValueError(f"the feature UNet must downsample to 1/{STRIDE}")
         if 2 ** len(self.feature_unet.bottom) != FEATURE_STRIDE:
             raise ValueError(f"the feature UNet must output at 1/{FEATURE_STRIDE}")
+        if self.reg_stride not in (1, 2):
+            raise ValueError(f"reg_stride must be 1 or 2, got {self.reg_stride}")
         levels = self.max_disparity // FEATURE_STRIDE
-        reg_div = 2 ** self.reg_unet.num_downsamples
+        reg_div = self.reg_stride * 2 ** self.reg_unet.num_downsamples
+        if FEATURE_STRIDE * reg_div > STRIDE:
+            raise ValueError(f"the 3D UNet must not downsample below 1/{STRIDE}")
         if self.max_disparity % FEATURE_STRIDE or levels % reg_div:
             raise ValueError(f"max_disparity must be a multiple of {FEATURE_STRIDE * reg_div} "
                              f"for this 3D UNet, got {self.max_disparity}")

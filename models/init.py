@@ -15,6 +15,8 @@ def init_weights(model: nn.Module) -> None:
     kernel head at zero (refinement starts as the identity)."""
     feats, reg = model.features, model.regularizer
     xavier = [feats.stem.conv, feats.head, reg.stem.conv, reg.head]
+    if reg.fine is not None:
+        xavier += [reg.fine.hidden.conv, reg.fine.out]
     for m in model.modules():
         if isinstance(m, ResBlock):
             xavier += [m.conv1, m.conv2]

@@ -27,6 +27,12 @@ dsm_small = DSMConfig(
     uncert_width=16,
     refine_stem=16, refine_unet=UNetConfig(1, 1, (), (16, 32), 2, "refine"))
 
+#: Faster CPU model: dsm-small's features and 2D parts; the 3D UNet runs from 1/8 (stride-2 stem,
+#: widths 16/32/48), a sub-voxel head gives the 1/4 score and a per-voxel branch adds the fine cost
+#: (``reg_stride`` 2): ~8x less 3D work than dsm-small, the part onnxruntime runs slowest.
+dsm_fast = dataclasses.replace(
+    dsm_small, reg_stem=16, reg_unet=UNetConfig(1, 1, (), (16, 32, 48), 4, "3d"), reg_stride=2)
+
 #: Tiny model for tests: 64 disparities.
 dsm_test = DSMConfig(
     max_disparity=64, volume="absdiff",
@@ -39,6 +45,7 @@ VARIANTS: dict[str, DSMConfig] = {
     "dsm": dsm,
     "dsm-light": dsm_light,
     "dsm-small": dsm_small,
+    "dsm-fast": dsm_fast,
     "dsm-test": dsm_test,
 }
 

@@ -82,19 +82,36 @@ class TrainResult:
 
 # ---- weights and checkpoints ----------------------------------------------------------------------
 
-def load_weights(model: torch.nn.Module, path: str | os.PathLike) -> None:
-    """Load weights strictly from a bare state dict, one of our checkpoints, or a ``{'state_dict': ..}``.
+def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bool = False) -> tuple[int, int]:
+    """Load weights from a bare state dict, one of our checkpoints, or a ``{'state_dict': ..}``.
+
+    Args:
+        partial: load only the entries whose name and shape match the model (warm start of another
+            variant); the rest keep their initialisation. Otherwise every key and shape must match.
+
+    Returns:
+        (entries loaded, model entries left as initialised).
 
     Raises:
         FileNotFoundError: no such file.
-        RuntimeError: the keys or shapes do not match the model (``load_state_dict(strict=True)``).
+        RuntimeError: the keys or shapes do not match the model (``load_state_dict(strict=True)``), or,
+            with ``partial``, no entry matches at all.
     """
     obj = torch.load(Path(path), map_location="cpu", weights_only=True)
     if isinstance(obj, dict) and isinstance(obj.get("model"), dict):
         obj = obj["model"]
     elif isinstance(obj, dict) and isinstance(obj.get("state_dict"), dict):
         obj = obj["state_dict"]
-    model.load_state_dict(clean_state_dict(obj), strict=True)
+    state = clean_state_dict(obj)
+    if not partial:
+        model.load_state_dict(state, strict=True)
+        return len(state), 0
+    own = model.state_dict()
+    match = {k: v for k, v in state.items() if k in own and own[k].shape == v.shape}
+    if not match:
+        raise RuntimeError(f"no entry of {path} matches the model by name and shape")
+    model.load_state_dict(match, strict=False)
+    return len(match), len(own) - len(match)
 
 
 def _rng_state() -> dict[str, Any]:
@@ -366,8 +383,9 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
         _set_rng_state(ckpt["rng"])
         logger.info("resumed %s at step %d/%d", last_path, step, total)
     elif cfg.finetune_from:
-        load_weights(model, cfg.finetune_from)
-        logger.info("initialised from %s", cfg.finetune_from)
+        loaded, left = load_weights(model, cfg.finetune_from, partial=cfg.finetune_partial)
+        logger.info("initialised from %s (%d entries loaded, %d left as initialised)",
+                    cfg.finetune_from, loaded, left)
     model.train()
 
     if val_batches is None and cfg.val_pairs > 0:

@@ -64,6 +64,8 @@ class TrainConfig:
         bf16: run forward and backward under bf16 autocast (the loss stays fp32).
         seed: seed of the weight initialisation and of the real-data shuffle.
         finetune_from: initialise the weights (strictly) from this state dict or checkpoint.
+        finetune_partial: with ``finetune_from``, load only the entries whose name and shape match
+            (warm start of another variant, e.g. dsm-fast from dsm-small's features and refinement).
         val_pairs: fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation.
         val_every: validate every this many steps (and at the end).
         log_every: write a CSV row, redraw the plot, log a line every this many steps.
@@ -108,6 +110,7 @@ class TrainConfig:
     bf16: bool = True
     seed: int = 0
     finetune_from: str | None = None
+    finetune_partial: bool = False
     val_pairs: int = 8
     val_every: int = 250
     log_every: int = 20
