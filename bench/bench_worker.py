@@ -46,7 +46,8 @@ def run_engine(spec: dict) -> dict:
     rss_import = rss_mb()["rss_mb"]
     left, right = _load_pair(spec["pair"])
     engine = StereoEngine(EngineConfig(model_dir=Path(spec["model_dir"]), refine=True, threads=spec["threads"],
-                                       tile_pixels=spec["tile_pixels"]))
+                                       tile_pixels=spec["tile_pixels"],
+                                       cpu_mem_arena=spec.get("cpu_mem_arena", False)))
     rss_model = rss_mb()["rss_mb"]
     for _ in range(spec["warmup"]):
         engine.predict(left, right)
@@ -154,7 +155,8 @@ def run_folder(spec: dict) -> dict:
     rss_import = rss_mb()["rss_mb"]
     root = Path(spec["pairs_dir"])
     engine = StereoEngine(EngineConfig(model_dir=Path(spec["model_dir"]), refine=True, threads=spec["threads"],
-                                       tile_pixels=spec["tile_pixels"]))
+                                       tile_pixels=spec["tile_pixels"],
+                                       cpu_mem_arena=spec.get("cpu_mem_arena", False)))
     rss_model = rss_mb()["rss_mb"]
     pairs, _, _ = pair_folders(root / "left", root / "right")
     # Warm the sessions up on the first pair (untimed), as the pure-inference runs are warmed up.

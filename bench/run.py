@@ -77,6 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--sizes", nargs="+", type=parse_size, default=list(DEFAULT_SIZES), metavar="HxW",
                    help="image sizes, HEIGHTxWIDTH")
+    p.add_argument("--cpu-mem-arena", action="store_true",
+                   help="turn onnxruntime's CPU memory arena on in the engine (EngineConfig.cpu_mem_arena)")
     p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=list(DEFAULT_VARIANTS),
                    help="model variants")
     p.add_argument("--repeats", type=int, default=5, help="timed runs per configuration (medians reported)")
@@ -235,7 +237,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
 
     tile_pixels = args.tile_pixels or EngineConfig.default("tile_pixels")
     base = {"pair": str(pair), "model_dir": model["model_dir"], "checkpoint": model["checkpoint"],
-            "threads": args.threads, "tile_pixels": tile_pixels,
+            "threads": args.threads, "tile_pixels": tile_pixels, "cpu_mem_arena": args.cpu_mem_arena,
             "warmup": 0 if big else args.warmup, "repeats": args.big_repeats if big else args.repeats}
     tag = f"{model['variant']}-{hw[0]}x{hw[1]}"
     eng = run_worker("engine", {**base, "save": None if big else str(work / f"eng-{tag}.npz")}, work, args.timeout)

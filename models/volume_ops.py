@@ -21,11 +21,21 @@ def upsample_score(score: torch.Tensor) -> torch.Tensor:
     return up.squeeze(1)
 
 
+def disparity_upsampling_matrix(levels: int, dtype=torch.float32, device=None) -> torch.Tensor:
+    """(FEATURE_STRIDE * levels, levels) matrix U of linear x4 interpolation (align_corners=False, edges
+    clamped): column j is the upsampled unit vector e_j, as ``F.interpolate`` computes it."""
+    eye = torch.eye(levels, dtype=dtype, device=device).unsqueeze(0)
+    return F.interpolate(eye, scale_factor=float(FEATURE_STRIDE), mode="linear", align_corners=False)[0].T
+
+
 def upsample_disparity_axis(score: torch.Tensor) -> torch.Tensor:
-    """(B, D/4, h, w) -> (B, D, h, w): linear x4 along disparity only, align_corners=False."""
-    up = F.interpolate(score.unsqueeze(1), scale_factor=(float(FEATURE_STRIDE), 1.0, 1.0),
-                       mode="trilinear", align_corners=False)
-    return up.squeeze(1)
+    """(B, D/4, h, w) -> (B, D, h, w): linear x4 along disparity only, align_corners=False.
+
+    Written as one matrix product with the constant interpolation matrix: onnxruntime runs it as a GEMM,
+    ~10x faster than its Resize along a non-last axis (same values up to float rounding)."""
+    b, levels, h, w = score.shape
+    u = disparity_upsampling_matrix(levels, score.dtype, score.device)
+    return torch.matmul(u, score.reshape(b, levels, h * w)).reshape(b, u.shape[0], h, w)
 
 
 def upsample_map(x: torch.Tensor) -> torch.Tensor:

@@ -159,4 +159,5 @@ def test_ablation_scores_checkpoints(tmp_path):
     for r in runs.values():
         _check_metrics(r["final"])
         _check_metrics(r["initial"])
-    assert runs["base"]["final"] == runs["again"]["final"]  # same weights, same pairs
+    # Same weights, same pairs: the same scores (up to float reductions split differently by threads).
+    assert runs["base"]["final"] == pytest.approx(runs["again"]["final"], rel=1e-5, abs=1e-6)

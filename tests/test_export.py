@@ -82,3 +82,11 @@ def test_export_from_training_checkpoint(tmp_path):
     assert res.exit_code == 0, res.output
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / "m" / C.REFINE.filename)).metadata_props}
     assert meta[C.META_VARIANT] == "dsm-test"  # the base variant; the ablation switch is in the weights
+
+
+def test_stride_two_regularizer_exports_with_parity(tmp_path):
+    from models.config import UNetConfig
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+                                reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
+    assert report.ok

@@ -187,3 +187,54 @@ def test_refinement_starts_as_identity():
     with torch.no_grad():
         o = m(torch.rand(1, 3, 64, 128) * 255, torch.rand(1, 3, 64, 128) * 255)
     assert torch.allclose(o.refined, o.initial.clamp(0, 256))
+
+
+@pytest.mark.parametrize("width", [40, 7])  # 7 < 12 shifts: every row of the far shifts reads left itself
+def test_absdiff_export_form_equals_training_form(width):
+    from models.cost_volume import _absdiff_slices
+
+    g = torch.Generator().manual_seed(0)
+    left, right = torch.randn(2, 3, 5, width, generator=g), torch.randn(2, 3, 5, width, generator=g)
+    assert torch.equal(_absdiff_slices(left, right, 12), absdiff_volume(left, right, 12))
+
+
+def test_disparity_axis_upsampling_is_linear_interpolation():
+    import torch.nn.functional as F
+
+    from models.volume_ops import disparity_upsampling_matrix, upsample_disparity_axis
+
+    score = torch.randn(2, 12, 3, 5, generator=torch.Generator().manual_seed(1))
+    ref = F.interpolate(score.unsqueeze(1), scale_factor=(4.0, 1.0, 1.0), mode="trilinear",
+                        align_corners=False).squeeze(1)
+    assert torch.allclose(upsample_disparity_axis(score), ref, atol=1e-6)
+    u = disparity_upsampling_matrix(12)
+    assert u.shape == (48, 12) and torch.allclose(u.sum(dim=1), torch.ones(48))
+    # output j samples level (j + 0.5) / 4 - 0.5, clamped at the ends
+    assert u[0, 0] == u[1, 0] == 1 and u[5, 1] == pytest.approx(0.875) and u[5, 0] == pytest.approx(0.125)
+
+
+def test_shuffle_up3d_places_each_child():
+    from models.regularizer import shuffle_up3d
+
+    x = torch.zeros(1, 8, 2, 3, 4)
+    x[0, 4 * 1 + 2 * 0 + 1, 1, 2, 3] = 7.0  # child (1, 0, 1) of coarse voxel (1, 2, 3)
+    y = shuffle_up3d(x)
+    assert y.shape == (1, 4, 6, 8)
+    assert y[0, 3, 4, 7] == 7.0 and y.abs().sum() == 7.0
+
+
+def test_stride_two_regularizer_variant():
+    from models.config import DSMConfig, UNetConfig
+
+    cfg = get_config("dsm-fast")
+    assert cfg.reg_stride == 2
+    net = randomize(build_model("dsm-fast")).eval()
+    with torch.no_grad():
+        score = net.score(torch.rand(1, 3, 64, 96) * 255, torch.rand(1, 3, 64, 96) * 255)
+    assert score.shape == (1, 48, 16, 24) and torch.isfinite(score).all()
+    with pytest.raises(ValueError, match="reg_stride"):
+        DSMConfig(reg_stride=3)
+    with pytest.raises(ValueError, match="below 1/32"):  # stride 2 + three more halvings = 1/64
+        get_config("dsm-test", reg_stride=2)
+    assert get_config("dsm-test", reg_stride=2,
+                      reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d")).reg_stride == 2

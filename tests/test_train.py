@@ -184,6 +184,27 @@ def test_finetune_loads_weights_strictly(tmp_path):
         train(dataclasses.replace(cfg, variant="dsm-small", out_dir=str(tmp_path / "c")), train_set=ShiftSet())
 
 
+def test_partial_finetune_warm_starts_another_variant(tmp_path):
+    from models.config import UNetConfig
+    from models.registry import VARIANTS, build_model
+    from models.train import load_weights
+
+    src = build_model("dsm-test")
+    path = tmp_path / "src.pt"
+    torch.save(src.state_dict(), path)
+    other = build_model(dataclasses.replace(VARIANTS["dsm-test"], reg_stride=2,
+                                            reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d")))
+    with pytest.raises(RuntimeError):
+        load_weights(other, path)  # strict by default
+    loaded, left = load_weights(other, path, partial=True)
+    own = other.state_dict()
+    assert loaded + left == len(own) and left > 0 and loaded > 0
+    ref = src.state_dict()
+    assert all(torch.equal(own[k], ref[k]) for k in own if k.startswith(("features.", "refinement.")))
+    mismatched = [k for k in own if k not in ref or ref[k].shape != own[k].shape]
+    assert left == len(mismatched) and "regularizer.head.weight" in mismatched
+
+
 # ---- CLI ------------------------------------------------------------------------------------------
 
 def test_cli_train_help_and_two_steps(tmp_path):
