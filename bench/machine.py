@@ -54,6 +54,25 @@ def loadavg() -> list[float] | None:
         return None
 
 
+def cpu_ticks() -> dict[str, int] | None:
+    """Aggregate CPU time counters of /proc/stat (Linux), for :func:`steal_fraction`."""
+    try:
+        fields = Path("/proc/stat").read_text().splitlines()[0].split()[1:]
+    except (OSError, IndexError):
+        return None
+    names = ("user", "nice", "system", "idle", "iowait", "irq", "softirq", "steal")
+    return {n: int(v) for n, v in zip(names, fields)}
+
+
+def steal_fraction(start: dict[str, int] | None, end: dict[str, int] | None) -> float | None:
+    """Share of CPU time the hypervisor gave to other guests between two :func:`cpu_ticks` readings: on a
+    shared VM this slows every backend unevenly, so timings taken at a high steal are not comparable."""
+    if not start or not end or "steal" not in start or "steal" not in end:
+        return None
+    total = sum(end.values()) - sum(start.values())
+    return round((end["steal"] - start["steal"]) / total, 3) if total > 0 else None
+
+
 def git_commit(repo: Path) -> str | None:
     """HEAD of the checkout the benchmark ran from (None outside git)."""
     try:

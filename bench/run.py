@@ -45,7 +45,7 @@ import cv2
 import numpy as np
 
 from cli_args import setup_logging, size_type
-from machine import loadavg, machine_info, matmul_gflops, usable_cores
+from machine import cpu_ticks, loadavg, machine_info, matmul_gflops, steal_fraction, usable_cores
 from sgbm_ref import SGBMConfig
 
 logger = logging.getLogger("bench.run")
@@ -319,7 +319,7 @@ def format_tables(machine: dict, results: list[dict]) -> str:
              f"onnxruntime {machine['onnxruntime']}, torch {machine['torch']}, OpenCV {machine['opencv']}",
              f"fp32 matmul {machine['matmul']['n']}^3: numpy {machine['matmul']['numpy_best']}, torch "
              f"{machine['matmul']['torch_best']} GFLOP/s (best run; reference {mm}); load average "
-             f"{machine['loadavg_start']} -> {machine['loadavg_end']}", ""]
+             f"{machine['loadavg_start']} -> {machine['loadavg_end']}, CPU steal {machine.get('cpu_steal')}", ""]
     head = (f"{'size':>10s} {'variant':10s} {'tiles':>5s} {'engine s':>9s} {'torch s':>8s} {'sgbm s':>7s} "
             f"{'GFLOPs':>8s} {'GFLOP/s':>8s} {'%mm':>5s} {'RSS eng':>8s} {'RSS pt':>7s} {'RSS sgbm':>8s} "
             f"{'parity px':>9s}")
@@ -373,6 +373,7 @@ def main(argv: list[str] | None = None) -> int:
         print("error: --repeats and --big-repeats must be >= 1, --warmup and --folder-pairs >= 0", file=sys.stderr)
         return 2
     args.threads = args.threads or usable_cores() or 1
+    ticks = cpu_ticks()
     machine = machine_info(args.threads)
     mm = matmul_gflops(2048, repeats=2 if args.quick else 5, threads=args.threads)
     machine["matmul"] = mm
@@ -406,6 +407,7 @@ def main(argv: list[str] | None = None) -> int:
                 logger.info("%s %dx%d: engine %.3f s, torch %s s, sgbm %s s", row["variant"], hw[0], hw[1],
                             row["engine_s"], row["torch_s"], row["sgbm_s"])
     machine["loadavg_end"] = loadavg()
+    machine["cpu_steal"] = steal_fraction(ticks, cpu_ticks())
     print(format_tables(machine, results))
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)

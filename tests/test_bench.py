@@ -78,6 +78,7 @@ def test_run_quick_json_schema(tmp_path):
     assert isinstance(machine["threads"], int) and machine["threads"] >= 1
     assert _is_num(machine["matmul_gflops_per_s"]) and machine["matmul_gflops_per_s"] > 0
     assert machine["matmul"]["n"] == 2048
+    assert machine["cpu_steal"] is None or 0.0 <= machine["cpu_steal"] <= 1.0
     assert len(data["results"]) == 1
     r = data["results"][0]
     assert r["size"] == [128, 256] and r["variant"] == "dsm-test"
@@ -161,3 +162,10 @@ def test_ablation_scores_checkpoints(tmp_path):
         _check_metrics(r["initial"])
     # Same weights, same pairs: the same scores (up to float reductions split differently by threads).
     assert runs["base"]["final"] == pytest.approx(runs["again"]["final"], rel=1e-5, abs=1e-6)
+
+
+def test_steal_fraction_reads_the_counters():
+    steal_fraction = _load_module("machine").steal_fraction
+    a = {"user": 100, "idle": 100, "steal": 0}
+    assert steal_fraction(a, {"user": 160, "idle": 120, "steal": 20}) == 0.2
+    assert steal_fraction(None, a) is None and steal_fraction(a, a) is None
