@@ -60,7 +60,7 @@ from sgbm_ref import SGBMConfig, make_sgbm, sgbm_disparity
 logger = logging.getLogger("bench.accuracy")
 
 #: Variant exported with random weights when no model is shipped (models.registry.DEFAULT_VARIANT).
-FALLBACK_VARIANT = "dsm-small"
+FALLBACK_VARIANT = "dsm-fast"
 QUICK_VARIANT = "dsm-test"
 QUICK_N = 2
 QUICK_SIZE = (128, 256)

@@ -53,7 +53,7 @@ logger = logging.getLogger("bench.run")
 HERE = Path(__file__).resolve().parent
 WORKER = HERE / "bench_worker.py"
 DEFAULT_SIZES = ((375, 1242), (540, 960))
-DEFAULT_VARIANTS = ("dsm-small", "dsm")
+DEFAULT_VARIANTS = ("dsm-fast", "dsm")
 BIG_SIZE = (2160, 3840)
 QUICK_SIZE = (128, 256)
 QUICK_VARIANT = "dsm-test"
@@ -72,7 +72,7 @@ def build_parser() -> argparse.ArgumentParser:
     try:
         from models.registry import VARIANTS
     except ImportError:  # no torch: --help still works; a run then stops at the export
-        VARIANTS = {"dsm": None, "dsm-light": None, "dsm-small": None, "dsm-test": None}
+        VARIANTS = {"dsm": None, "dsm-light": None, "dsm-small": None, "dsm-fast": None, "dsm-test": None}
     p = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--sizes", nargs="+", type=parse_size, default=list(DEFAULT_SIZES), metavar="HxW",

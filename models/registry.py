@@ -50,7 +50,7 @@ VARIANTS: dict[str, DSMConfig] = {
 }
 
 #: The variant the shipped default model uses.
-DEFAULT_VARIANT = "dsm-small"
+DEFAULT_VARIANT = "dsm-fast"
 
 
 def get_config(name: str, **overrides) -> DSMConfig:

@@ -32,7 +32,7 @@ def engine() -> StereoEngine:
 
 
 def test_default_model_metadata(engine):
-    assert engine.variant == "dsm-small" and engine.max_disparity == 192
+    assert engine.variant == "dsm-fast" and engine.max_disparity == 192
 
 
 @pytest.mark.parametrize("shift", [5, 17, 40])
