@@ -58,7 +58,7 @@ def _variant_names() -> list[str]:
 @click.option("--checkpoint", type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="One of our checkpoints (from 'dsm train' or 'dsm convert-official').")
 @click.option("--random-init", is_flag=True, help="Seeded random weights (for tests and benchmarks).")
-@click.option("--variant", default=None, help="Variant for --random-init (dsm, dsm-light, dsm-small, dsm-test).")
+@click.option("--variant", default=None, help="Variant for --random-init (dsm, dsm-light, dsm-small, dsm-fast, dsm-test).")
 @click.option("--seed", default=0, show_default=True, help="Seed for --random-init.")
 @click.option("-o", "--out", "out_dir", required=True, type=click.Path(file_okay=False, path_type=Path),
               help="Folder for initial.onnx, matchability.onnx, refine.onnx.")

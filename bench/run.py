@@ -20,8 +20,8 @@ variant and size this measures, side by side in one run:
 
 Usage::
 
-    python bench/run.py                                   # dsm-small and dsm at 375x1242 and 540x960
-    python bench/run.py --variants dsm-small --big --json bench.json
+    python bench/run.py                                   # dsm-fast and dsm at 375x1242 and 540x960
+    python bench/run.py --variants dsm-fast --big --json bench.json
     python bench/run.py --quick --json /tmp/q.json        # seconds; what tests/test_bench.py runs
 
 The machine must be quiet for figures worth quoting: every backend uses ``--threads`` threads (default: all

@@ -29,14 +29,16 @@ class EngineConfig:
         tile_pixels: images whose padded area exceeds this many pixels are processed in equal-shape tiles of
             at most this area, which bounds peak memory (the matchability graph holds a D x H x W
             volume). Measured with dsm-light (D = 192): peak RSS 1.7 GB for an untiled 384x1248 window
-            (KITTI), 3.8 GB with 1 MPix tiles (a 3840x2160 pair in 12 tiles of 672x1536); lower it to
+            (KITTI), 3.8 GB with 1 MPix tiles (a 3840x2160 pair in 12 tiles of 672x1536); with the
+            default dsm-fast 0.5 GB and 1.1 GB (``bench/results/speed_default.json``); lower it to
             bound memory further, at the cost of more overlap work (1.5x the pixels at 4K with 1 MPix,
             2x with 0.5 MPix).
         tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
             reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
         tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
         cpu_mem_arena: onnxruntime's CPU memory arena; off because it grows over repeated calls
-            (see ``session.make_session``), at a cost of a few % to ~20 % of the initial graph's time.
+            (see ``session.make_session``), at a cost of a few % to ~20 % of the initial graph's time
+            (dsm-fast at 375x1242: 1.18 s and 1.1 GB peak with it, 1.38 s and 0.5 GB without).
     """
 
     model_dir: Path | None = None

@@ -83,7 +83,7 @@ class TrainConfig:
         progress: progress line on stderr when it is a terminal.
     """
 
-    variant: str = "dsm-small"
+    variant: str = "dsm-fast"
     data_root: str | None = None
     data_kind: str = "auto"
     procedural_length: int = 200_000

@@ -214,7 +214,7 @@ def test_cli_train_help_and_two_steps(tmp_path):
 
     runner = CliRunner()
     res = runner.invoke(cli.main, ["train", "--help"])
-    assert res.exit_code == 0 and "--max-minutes" in res.output and "dsm-small" in res.output
+    assert res.exit_code == 0 and "--max-minutes" in res.output and "dsm-fast" in res.output
     out = tmp_path / "cli"  # the real default data path: procedural pairs, one worker, one val pair
     args = ["train", "--variant", "dsm-test", "--crop-height", "64", "--crop-width", "128", "--batch-size", "1",
             "--steps", "2", "--val-pairs", "1", "--num-workers", "1", "--num-threads", "1", "--out-dir", str(out)]
