@@ -16,6 +16,7 @@ caller takes medians), the memory after imports, after loading, and the process'
 from __future__ import annotations
 
 import json
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -159,14 +160,29 @@ def run_folder(spec: dict) -> dict:
                                        cpu_mem_arena=spec.get("cpu_mem_arena", False)))
     rss_model = rss_mb()["rss_mb"]
     pairs, _, _ = pair_folders(root / "left", root / "right")
+    images = [(read_image(p.left), read_image(p.right)) for p in pairs]
     # Warm the sessions up on the first pair (untimed), as the pure-inference runs are warmed up.
-    engine.predict(read_image(pairs[0].left), read_image(pairs[0].right))
-    out = Path(spec["out_dir"])
-    out.mkdir(parents=True, exist_ok=True)
-    summary = run_pairs(engine, pairs, out)
-    return {"pairs": len(pairs), "done": summary.done, "failed": len(summary.failed), "seconds": summary.seconds,
-            "inference_seconds": summary.inference_seconds, "rss_import_mb": rss_import,
-            "rss_model_mb": rss_model, **rss_mb()}
+    engine.predict(*images[0])
+    # Rounds alternate pure inference over the same pairs (decoded beforehand, nothing written) with the
+    # folder run, so that both see the same machine: on a shared VM the load moves within minutes.
+    folder_s, pure_s, infer_s, done = [], [], [], 0
+    for k in range(spec.get("rounds", 2)):
+        t0 = time.perf_counter()
+        for left, right in images:
+            engine.predict(left, right)
+        pure_s.append((time.perf_counter() - t0) / len(images))
+        out = Path(spec["out_dir"]) / f"round{k}"
+        out.mkdir(parents=True, exist_ok=True)
+        summary = run_pairs(engine, pairs, out)
+        done = summary.done
+        if done:
+            folder_s.append(summary.seconds / done)
+            infer_s.append(summary.inference_seconds / done)
+    return {"pairs": len(pairs), "done": done, "failed": len(summary.failed),
+            "s_per_pair": statistics.median(folder_s) if folder_s else None,
+            "inference_s_per_pair": statistics.median(infer_s) if infer_s else None,
+            "pure_s_per_pair": statistics.median(pure_s), "rounds": len(pure_s),
+            "rss_import_mb": rss_import, "rss_model_mb": rss_model, **rss_mb()}
 
 
 KINDS = {"engine": run_engine, "torch": run_torch, "sgbm": run_sgbm, "folder": run_folder}

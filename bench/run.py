@@ -288,16 +288,19 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "sgbm_peak_rss_mb": sgbm["peak_rss_mb"] if sgbm else None,
         "engine_pairs_per_s": _r(1.0 / engine_s, 4) if engine_s else None,
         "folder_pairs": None, "folder_s_per_pair": None, "folder_pairs_per_s": None,
-        "folder_inference_s_per_pair": None, "folder_peak_rss_mb": None,
+        "folder_inference_s_per_pair": None, "folder_pure_s_per_pair": None, "folder_vs_pure": None,
+        "folder_rounds": None, "folder_peak_rss_mb": None,
     }
     if tor:
         d, d0 = parity(work / f"eng-{tag}.npz", work / f"torch-{tag}.npz")
         row.update(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX))
     if folder and folder["done"]:
-        row.update(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["seconds"] / folder["done"]),
-                   folder_pairs_per_s=_r(folder["done"] / folder["seconds"]),
-                   folder_inference_s_per_pair=_r(folder["inference_seconds"] / folder["done"]),
-                   folder_peak_rss_mb=folder["peak_rss_mb"])
+        row.update(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["s_per_pair"]),
+                   folder_pairs_per_s=_r(1.0 / folder["s_per_pair"]),
+                   folder_inference_s_per_pair=_r(folder["inference_s_per_pair"]),
+                   folder_pure_s_per_pair=_r(folder["pure_s_per_pair"]),
+                   folder_vs_pure=_r(folder["pure_s_per_pair"] / folder["s_per_pair"], 3),
+                   folder_rounds=folder["rounds"], folder_peak_rss_mb=folder["peak_rss_mb"])
     return row
 
 
@@ -341,15 +344,16 @@ def format_tables(machine: dict, results: list[dict]) -> str:
                      + " ".join(f"{_fmt(r['per_graph_s'].get(s)):>12s}" for s in stages)
                      + " | " + " ".join(_fmt(ts.get(k)) for k in ("score", "matchability", "refine")))
     if any(r["folder_pairs"] for r in results):
-        lines += ["", "folder mode (dsm_infer.pipeline, PNG decode/encode included) vs pure inference",
+        lines += ["", "folder mode (dsm_infer.pipeline, PNG decode/encode included) vs pure inference on the same "
+                      "pairs, alternating in one process (medians over rounds)",
                   f"{'size':>10s} {'variant':10s} {'pairs':>5s} {'folder s/pair':>13s} {'of which infer':>14s} "
-                  f"{'pure infer s':>12s} {'folder pairs/s':>14s} {'RSS':>6s}"]
+                  f"{'pure infer s':>12s} {'folder/pure':>11s} {'folder pairs/s':>14s} {'RSS':>6s}"]
         for r in results:
             if r["folder_pairs"]:
                 lines.append(f"{_size(r):>10s} {r['variant']:10s} {r['folder_pairs']:>5d} "
                              f"{_fmt(r['folder_s_per_pair']):>13s} {_fmt(r['folder_inference_s_per_pair']):>14s} "
-                             f"{_fmt(r['engine_s']):>12s} {_fmt(r['folder_pairs_per_s']):>14s} "
-                             f"{_fmt(r['folder_peak_rss_mb'], '.0f'):>6s}")
+                             f"{_fmt(r['folder_pure_s_per_pair']):>12s} {_fmt(r['folder_vs_pure']):>11s} "
+                             f"{_fmt(r['folder_pairs_per_s']):>14s} {_fmt(r['folder_peak_rss_mb'], '.0f'):>6s}")
     weights = sorted({r["weights"] for r in results})
     lines += ["", "weights: " + "; ".join(weights)
               + ". GFLOPs count Conv/ConvTranspose only (2 x MACs); %mm = engine GFLOP/s / matmul reference."]

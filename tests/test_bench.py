@@ -85,7 +85,8 @@ def test_run_quick_json_schema(tmp_path):
     assert "random-init" in r["weights"]
     for k in ("engine_s", "torch_s", "sgbm_s", "peak_rss_mb", "torch_peak_rss_mb", "sgbm_peak_rss_mb", "gflops",
               "engine_gflops_per_s", "engine_fraction_of_matmul", "parity_max_abs_px", "folder_s_per_pair",
-              "folder_inference_s_per_pair", "folder_pairs_per_s", "engine_pairs_per_s", "folder_peak_rss_mb"):
+              "folder_inference_s_per_pair", "folder_pairs_per_s", "engine_pairs_per_s", "folder_peak_rss_mb",
+              "folder_pure_s_per_pair", "folder_vs_pure"):
         assert _is_num(r[k]), (k, r[k])
     assert r["gflops"] > 0 and r["peak_rss_mb"] > 0
     assert set(r["per_graph_s"]) == {"initial", "matchability", "refine", "total"}
@@ -94,7 +95,8 @@ def test_run_quick_json_schema(tmp_path):
     assert len(r["engine_runs_s"]) == r["repeats"] == 1
     assert r["tiles"] == 1 and r["tiled"] is False
     assert isinstance(r["engine_config"], dict) and r["engine_config"]["refine"] is True
-    assert r["folder_pairs"] == 2
+    assert r["folder_pairs"] == 2 and r["folder_rounds"] == 2
+    assert r["folder_vs_pure"] == pytest.approx(r["folder_pure_s_per_pair"] / r["folder_s_per_pair"], rel=1e-2)
     # Same weights in both runtimes: the export's own tolerance holds (a correctness check, not timing).
     assert r["parity_ok"] is True and r["parity_max_abs_px"] <= PARITY_ATOL_PX
 
