@@ -10,6 +10,8 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
+from .tracing import exporting
+
 
 def _shifted(right: torch.Tensor, levels: int) -> torch.Tensor:
     """(B, C, H, W) -> (B, C, levels, H, W) holding right(x - i), zero where x < i."""
@@ -42,7 +44,7 @@ def concat_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch
 
 def absdiff_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:
     """Absolute-difference volume (B, C, levels, H, W): |right(x - i) - left(x)|, zero where x < i."""
-    if torch.jit.is_tracing() or torch.onnx.is_in_onnx_export():
+    if exporting():
         return _absdiff_slices(left, right, levels)
     return (_shifted(right, levels) - left.unsqueeze(2)).abs() * _mask(left, levels)
 
@@ -50,7 +52,8 @@ def absdiff_volume(left: torch.Tensor, right: torch.Tensor, levels: int) -> torc
 def _absdiff_slices(left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:
     """Export form of :func:`absdiff_volume`, same values: one cache-sized slice per shift, and the
     columns x < i read ``left`` itself (|l - l| = 0) instead of a mask, so the full volume is written
-    once (by the final concat) rather than four times (stack, sub, abs, mask); 2-3x faster in onnxruntime.
+    once (by the final concat) rather than four times (stack, sub, abs, mask): ~0.06 s less of
+    onnxruntime's initial graph at 384x1248 (dsm-fast).
     Narrow images work: for i >= W the whole row reads ``left``."""
     slices = [(right - left).abs()]
     for i in range(1, levels):

@@ -16,6 +16,7 @@ from dsm_infer.contract import REFINED_CLAMP
 
 from .blocks import ConvBN, conv
 from .config import DSMConfig
+from .tracing import exporting
 from .unet import UNet
 
 #: (dy, dx) of kernel channels 1..8: channel k reads the value at (y - dy, x - dx); centre first, then
@@ -58,7 +59,7 @@ def propagate(kernel: torch.Tensor, disparity: torch.Tensor, iterations: int) ->
     Returns:
         (B, 1, H, W) diffused disparity (not clamped).
     """
-    if torch.jit.is_tracing() or torch.onnx.is_in_onnx_export():
+    if exporting():
         return _propagate_slices(kernel, disparity, iterations)
     return _propagate_unfold(kernel, disparity, iterations)
 

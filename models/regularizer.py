@@ -11,12 +11,12 @@ from torch import nn
 
 from .blocks import ConvBN, conv
 from .config import DSMConfig
+from .tracing import exporting
 from .unet import UNet
 
 
 def shuffle_up3d(x: torch.Tensor) -> torch.Tensor:
     """(B, 8, D, H, W) -> (B, 2D, 2H, 2W): channel 4i + 2j + k becomes child (i, j, k) of each voxel."""
-    b, _, d, h, w = x.shape
     x = x.unflatten(1, (2, 2, 2)).permute(0, 4, 1, 5, 2, 6, 3)  # (B, D, 2, H, 2, W, 2)
     return x.flatten(5, 6).flatten(3, 4).flatten(1, 2)
 
@@ -36,7 +36,6 @@ class FineCost(nn.Module):
 class Regularizer(nn.Module):
     def __init__(self, cfg: DSMConfig):
         super().__init__()
-        self.stride = cfg.reg_stride
         self.stem = ConvBN(3, cfg.volume_channels, cfg.reg_stem, stride=cfg.reg_stride)
         self.unet = UNet(3, cfg.reg_stem, cfg.reg_unet)
         self.head = conv(3, cfg.reg_unet.filters[0], cfg.reg_stride ** 3)
@@ -44,7 +43,7 @@ class Regularizer(nn.Module):
 
     def forward(self, volume):
         """Args: volume: (B, C, D/4, H/4, W/4). Returns the score (B, D/4, H/4, W/4) (higher = likelier)."""
-        if not torch.jit.is_tracing() and not torch.onnx.is_in_onnx_export():
+        if not exporting():
             # oneDNN's 3D convolutions with few channels are ~5-10x faster (backward especially) in
             # channels-last layout on CPU. Layout only: the values are identical.
             volume = volume.contiguous(memory_format=torch.channels_last_3d)
