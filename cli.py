@@ -362,11 +362,11 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     from dsm_infer.metrics import MetricAccumulator, format_metrics_table, group_counts  # noqa: PLC0415
 
     try:
-        from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
+        from dsm_data.readers import open_dataset  # noqa: PLC0415
     except ModuleNotFoundError as exc:
-        if exc.name != "dsm_infer.data.readers":
+        if exc.name != "dsm_data.readers":
             raise
-        raise DatasetError("this build has no dataset readers (dsm_infer.data.readers)") from exc
+        raise DatasetError("this build has no dataset readers (dsm_data.readers)") from exc
     _check_json_target(json_path)
     dataset = open_dataset(root, kind=kind, split=split)
     n = len(dataset) if limit is None else min(limit, len(dataset))

@@ -30,7 +30,7 @@ def main(argv: list[str] | None = None) -> int:
 
     import torch
 
-    from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+    from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
     from dsm_infer.metrics import error_counts, pixel_weighted
     from models.checkpoint import load_model, read_checkpoint
 

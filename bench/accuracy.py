@@ -47,7 +47,7 @@ import numpy as np
 from dsm_infer.colormap import disparity_color, matchability_gray
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
 from dsm_infer.contract import GRAPHS
-from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
 from dsm_infer.engine import StereoEngine
 from dsm_infer.kitti.devkit import interpolate_background
 from dsm_infer.metrics import (DEFAULT_MATCHABLE_FRACTION, MATCHABLE, PAPER_UNCERTAINTY_THRESHOLD, UNMATCHABLE,

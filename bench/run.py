@@ -147,7 +147,7 @@ def run_worker(kind: str, spec: dict, work: Path, timeout: float) -> dict:
 
 def make_pair(hw: tuple[int, int], path: Path, max_disparity: float = 192.0) -> Path:
     """Write one procedural validation pair of size ``hw`` (seed 1_000_000) to ``path`` (.npz)."""
-    from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+    from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
 
     s = generate_pair(split_seeds("val", 1)[0], ProceduralConfig(height=hw[0], width=hw[1],
                                                                   max_disparity=max_disparity))
@@ -157,7 +157,7 @@ def make_pair(hw: tuple[int, int], path: Path, max_disparity: float = 192.0) -> 
 
 def make_folder(hw: tuple[int, int], n: int, root: Path, max_disparity: float = 192.0) -> Path:
     """Write ``n`` procedural validation pairs as PNG into ``root/left`` and ``root/right``."""
-    from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds
+    from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
 
     (root / "left").mkdir(parents=True, exist_ok=True)
     (root / "right").mkdir(parents=True, exist_ok=True)

@@ -13,7 +13,7 @@ import time
 
 import torch
 
-from dsm_infer.data.procedural import ProceduralConfig, generate_pair
+from dsm_data.procedural import ProceduralConfig, generate_pair
 from models.losses import dsm_loss
 from models.registry import build_model
 

@@ -19,8 +19,8 @@ import torch
 from torch.utils.data import Dataset
 
 from dsm_infer.contract import STRIDE
-from dsm_infer.data.procedural import VAL_SEED_OFFSET, ProceduralConfig, generate_pair
-from dsm_infer.data.sample import StereoSample
+from dsm_data.procedural import VAL_SEED_OFFSET, ProceduralConfig, generate_pair
+from dsm_data.sample import StereoSample
 
 logger = logging.getLogger(__name__)
 
@@ -150,7 +150,7 @@ class RealTrainSet(Dataset):
     def __init__(self, root: Any, kind: str = "auto", crop_hw: tuple[int, int] = (256, 512), seed: int = 0,
                  dataset: Any = None):
         if dataset is None:
-            from dsm_infer.data.readers import open_dataset  # noqa: PLC0415
+            from dsm_data.readers import open_dataset  # noqa: PLC0415
             dataset = open_dataset(root, kind=kind)
         if len(dataset) == 0:
             raise ValueError(f"dataset {root} has no samples")

@@ -38,7 +38,7 @@ import torch
 from torch.utils.data import DataLoader, Dataset
 
 from dsm_infer.atomic import atomic_path
-from dsm_infer.data.procedural import ProceduralConfig
+from dsm_data.procedural import ProceduralConfig
 
 from .config import DSMConfig, LossConfig
 from .dataset import ProceduralTrainSet, RealTrainSet, procedural_val_batch

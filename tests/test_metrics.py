@@ -139,7 +139,7 @@ def test_cli_eval_prints_table3_split(tmp_path, monkeypatch: pytest.MonkeyPatch)
     from click.testing import CliRunner
 
     import cli
-    from dsm_infer.data.sample import StereoSample
+    from dsm_data.sample import StereoSample
     from dsm_infer.types import StereoResult
 
     gt = np.full((4, 8), 40.0, np.float32)
@@ -158,9 +158,9 @@ def test_cli_eval_prints_table3_split(tmp_path, monkeypatch: pytest.MonkeyPatch)
             d = gt + np.where(unc >= 1, 10.0, 0.0).astype(np.float32)
             return StereoResult(disparity=d, initial=d, matchability=-unc, uncertainty=unc, refined=False)
 
-    readers = types.ModuleType("dsm_infer.data.readers")
+    readers = types.ModuleType("dsm_data.readers")
     readers.open_dataset = lambda root, kind="auto", split="training": FakeDataset()
-    monkeypatch.setitem(sys.modules, "dsm_infer.data.readers", readers)
+    monkeypatch.setitem(sys.modules, "dsm_data.readers", readers)
     monkeypatch.setattr(cli, "_make_predictor", lambda config: FakePredictor())
     js = tmp_path / "eval.json"
     res = CliRunner().invoke(cli.main, ["eval", str(tmp_path), "--limit", "2", "--json", str(js)])

@@ -12,8 +12,8 @@ import cv2
 import numpy as np
 import pytest
 
-from dsm_infer.data.augment import AugmentConfig, augment_pair
-from dsm_infer.data.procedural import (VAL_SEED_OFFSET, ConvexPolygon, Ellipse, FullFrame, Layer, ProceduralConfig,
+from dsm_data.augment import AugmentConfig, augment_pair
+from dsm_data.procedural import (VAL_SEED_OFFSET, ConvexPolygon, Ellipse, FullFrame, Layer, ProceduralConfig,
                                        ProceduralSplit, Surface, generate_pair, is_validation_seed, make_texture,
                                        render_layers, split_seeds, write_procedural_split)
 from dsm_infer.pfm import read_pfm
@@ -189,7 +189,7 @@ def test_augmentation_is_deterministic_and_asymmetric():
 def test_photo_texture_uses_skimage_when_importable(monkeypatch):
     fake = types.ModuleType("skimage.data")
     picture = np.tile(np.arange(64, dtype=np.uint8)[None, :, None] * 4, (48, 1, 3))
-    from dsm_infer.data import procedural
+    from dsm_data import procedural
 
     for name in procedural._SKIMAGE_IMAGES:
         setattr(fake, name, lambda p=picture: p)
@@ -215,6 +215,6 @@ def test_ellipse_bbox_contains_shape():
 
 def test_generator_is_torch_free():
     code = ("import sys; sys.modules['torch'] = None; "
-            "from dsm_infer.data.procedural import generate_pair, ProceduralConfig; "
+            "from dsm_data.procedural import generate_pair, ProceduralConfig; "
             "generate_pair(0, ProceduralConfig(height=32, width=64))")
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -9,8 +9,8 @@ import cv2
 import numpy as np
 import pytest
 
-from dsm_infer.data.procedural import ProceduralConfig, generate_pair, split_seeds, write_procedural_split
-from dsm_infer.data.readers import detect_kind, open_dataset, open_sceneflow, parse_middlebury_calib
+from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds, write_procedural_split
+from dsm_data.readers import detect_kind, open_dataset, open_sceneflow, parse_middlebury_calib
 from dsm_infer.errors import DatasetError, InputMismatchError
 
 H, W = 12, 20

@@ -11,8 +11,8 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
-from dsm_infer.data.sample import StereoSample  # noqa: E402
-from dsm_infer.data.procedural import VAL_SEED_OFFSET  # noqa: E402
+from dsm_data.sample import StereoSample  # noqa: E402
+from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
 from models.dataset import ProceduralTrainSet, RealTrainSet, sample_to_tensors  # noqa: E402
 from models.train import CSV_FIELDS, TrainConfig, train  # noqa: E402
 

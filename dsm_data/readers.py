@@ -17,7 +17,7 @@ Supported layouts (see ``FORMATS.md`` sections 1, 2, 4 and 6):
 ``middlebury``  2014 scenes ``<Scene>-{perfect,imperfect}/im0.png, im1.png, disp0.pfm, calib.txt`` and
                 MiddEval3 ``{training,test}{F,H,Q}/<Scene>/im0.png, im1.png, disp0GT.pfm, mask0nocc.png,
                 calib.txt``. +INF (and values <= 0) mean no GT; ``mask0nocc.png == 255`` is non-occluded.
-``procedural``  a folder written by :func:`dsm_infer.data.procedural.write_procedural_split`.
+``procedural``  a folder written by :func:`dsm_data.procedural.write_procedural_split`.
 
 Every dataset lists its files once, when opened, in a sorted deterministic order, and checks that each
 left image has its right image and (for splits with ground truth) its disparity, so a broken tree fails
@@ -37,10 +37,10 @@ from typing import Any, Callable, Iterator
 import cv2
 import numpy as np
 
-from ..disparity_png import read_disparity_png
-from ..errors import DatasetError, ImageError, InputMismatchError
-from ..imageio import read_image, to_bgr8
-from ..pfm import read_pfm
+from dsm_infer.disparity_png import read_disparity_png
+from dsm_infer.errors import DatasetError, ImageError, InputMismatchError
+from dsm_infer.imageio import read_image, to_bgr8
+from dsm_infer.pfm import read_pfm
 from .procedural import FORMAT_TAG as PROCEDURAL_FORMAT_TAG
 from .procedural import META_FILE as PROCEDURAL_META_FILE
 from .sample import StereoSample
@@ -597,7 +597,7 @@ def _load_procedural(f: PairFiles) -> StereoSample:
 
 
 def open_procedural(root: str | os.PathLike, split: str = "training") -> StereoDataset:
-    """Open a folder written by :func:`~dsm_infer.data.procedural.write_procedural_split`.
+    """Open a folder written by :func:`~dsm_data.procedural.write_procedural_split`.
 
     Args:
         root: folder with ``left/``, ``right/``, ``disparity/`` (and ``noc/``, ``weak/``,

@@ -43,9 +43,9 @@ from typing import Any, Protocol, Sequence
 import cv2
 import numpy as np
 
-from ..atomic import atomic_path, write_bytes
-from ..errors import OutputError
-from ..pfm import write_pfm
+from dsm_infer.atomic import atomic_path, write_bytes
+from dsm_infer.errors import OutputError
+from dsm_infer.pfm import write_pfm
 from .augment import AugmentConfig, augment_pair, to_uint8
 from .sample import StereoSample
 
