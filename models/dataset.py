@@ -11,6 +11,7 @@ authors' training code (OFFICIAL_ARCH §8).
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from typing import Any, Callable
 
@@ -21,6 +22,8 @@ from torch.utils.data import Dataset
 from dsm_infer.contract import STRIDE
 from dsm_data.procedural import VAL_SEED_OFFSET, ProceduralConfig, generate_pair
 from dsm_data.sample import StereoSample
+from dsm_data.stereo_augment import OFF as RIGHT_AUG_OFF
+from dsm_data.stereo_augment import RightViewAugmentConfig, augment_right
 
 logger = logging.getLogger(__name__)
 
@@ -124,10 +127,90 @@ class ProceduralTrainSet(Dataset):
     def seed_of(self, p: int) -> int:
         return self.seed_offset + p % self.length
 
+    def sample(self, p: int) -> StereoSample:
+        return self._generate(self.seed_of(p), self.procedural_cfg)
+
     def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
-        seed = self.seed_of(p)
-        sample = self._generate(seed, self.procedural_cfg)
-        return sample_to_tensors(sample, self.crop_hw, _item_rng(seed, 1))
+        return sample_to_tensors(self.sample(p), self.crop_hw, _item_rng(self.seed_of(p), 1))
+
+
+class PhotoTrainSet(Dataset):
+    """Pairs made from single photographs (``dsm_data.photo``): position ``p`` is the pair of seed
+    ``seed_offset + p % length``, generated at exactly the crop size.
+
+    Args:
+        length: distinct training pairs (one epoch).
+        crop_hw: crop height and width (multiples of ``STRIDE``).
+        seed_offset: first training seed.
+        photo_cfg: generator configuration (its height/width are replaced by the crop).
+        cache: photograph cache folder (None: ``$DSM_PHOTO_CACHE`` or ``~/.cache/dsm/photos``).
+        split: ``"train"`` or ``"val"`` photographs.
+
+    Raises:
+        PhotoLibraryError: the photographs are not in the cache (never a silent fallback).
+        ValueError: the seed range reaches the validation seeds, or a bad crop.
+    """
+
+    def __init__(self, length: int, crop_hw: tuple[int, int], seed_offset: int = 0,
+                 photo_cfg: Any = None, cache: str | None = None, split: str = "train"):
+        from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+        from dsm_data.photo.library import PhotoLibrary  # noqa: PLC0415
+
+        if split == "train" and (length <= 0 or seed_offset < 0 or seed_offset + length > VAL_SEED_OFFSET):
+            raise ValueError(f"training seeds {seed_offset}..{seed_offset + length - 1} must lie in "
+                             f"[0, {VAL_SEED_OFFSET})")
+        self.length, self.crop_hw, self.seed_offset = length, check_crop(crop_hw), seed_offset
+        cfg = photo_cfg if photo_cfg is not None else PhotoPairConfig()
+        self.photo_cfg = dataclasses.replace(cfg, height=self.crop_hw[0], width=self.crop_hw[1])
+        self.library = PhotoLibrary(cache, split)
+
+    def __len__(self) -> int:
+        return self.length
+
+    def sample(self, p: int) -> StereoSample:
+        from dsm_data.photo.generator import generate_photo_pair  # noqa: PLC0415
+
+        return generate_photo_pair(self.seed_offset + p % self.length, self.photo_cfg, self.library)
+
+    def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
+        return sample_to_tensors(self.sample(p), self.crop_hw, None)
+
+
+class MixedTrainSet(Dataset):
+    """A stream drawing each position from one of several sources, then augmenting the right view.
+
+    Position ``p`` picks source ``k`` with probability ``weights[k]`` from ``(seed, p)`` and takes that
+    source's sample at ``p``; the right-view augmentation (eraser, vertical jitter) is drawn from
+    ``(seed, p)`` too, so the stream is identical in every worker and after a resume.
+
+    Args:
+        sources: datasets with ``sample(p) -> StereoSample`` and ``crop_hw``.
+        weights: relative share of each source.
+        seed: seed of the choice and of the augmentation.
+        right_aug: right-view augmentation.
+    """
+
+    def __init__(self, sources: list[Any], weights: list[float], seed: int = 0,
+                 right_aug: RightViewAugmentConfig = RIGHT_AUG_OFF):
+        if len(sources) != len(weights) or not sources or min(weights) < 0 or sum(weights) <= 0:
+            raise ValueError("MixedTrainSet needs one non-negative weight per source, not all zero")
+        self.sources, self.seed, self.right_aug = sources, seed, right_aug
+        self.cum = np.cumsum(np.asarray(weights, np.float64) / float(sum(weights)))
+        self.crop_hw = sources[0].crop_hw
+
+    def __len__(self) -> int:
+        return max(len(s) for s in self.sources)
+
+    def source_of(self, p: int) -> int:
+        return int(min(np.searchsorted(self.cum, _item_rng(self.seed, p, 7).uniform(), side="right"),
+                       len(self.sources) - 1))
+
+    def __getitem__(self, p: int) -> dict[str, torch.Tensor]:
+        sample = self.sources[self.source_of(p)].sample(p)
+        rng = _item_rng(self.seed, p, 8)
+        if self.right_aug is not RIGHT_AUG_OFF:
+            sample = dataclasses.replace(sample, right=augment_right(sample.right, rng, self.right_aug))
+        return sample_to_tensors(sample, self.crop_hw, rng)
 
 
 class RealTrainSet(Dataset):
@@ -177,4 +260,14 @@ def procedural_val_batch(count: int, crop_hw: tuple[int, int],
     for i in range(count):
         t = sample_to_tensors(generate_pair(VAL_SEED_OFFSET + i, procedural_cfg), crop_hw, None)
         out.append({k: v[None] for k, v in t.items()})
+    return out
+
+
+def photo_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
+                    ) -> list[dict[str, torch.Tensor]]:
+    """Fixed photo-based validation pairs: seeds ``VAL_SEED_OFFSET + i`` on the held-out photographs."""
+    val = PhotoTrainSet(count, crop_hw, seed_offset=VAL_SEED_OFFSET, cache=cache, split="val")
+    out = []
+    for i in range(count):
+        out.append({k: v[None] for k, v in val[i].items()})
     return out

@@ -41,7 +41,8 @@ from dsm_infer.atomic import atomic_path
 from dsm_data.procedural import ProceduralConfig
 
 from .config import DSMConfig, LossConfig
-from .dataset import ProceduralTrainSet, RealTrainSet, procedural_val_batch
+from .dataset import (MixedTrainSet, PhotoTrainSet, ProceduralTrainSet, RealTrainSet, photo_val_batch,
+                      procedural_val_batch)
 from .losses import dsm_loss, gt_mask
 from .checkpoint import clean_state_dict
 from .registry import build_model, get_config
@@ -55,7 +56,7 @@ logger = logging.getLogger(__name__)
 CHECKPOINT_FORMAT = "dsm-train-1"
 LOSS_KEYS = ("total", "initial", "joint", "refined", "epe")
 CSV_FIELDS = ("step", "epoch", "lr", *LOSS_KEYS, "grad_norm", "skipped", "val_epe", "val_bad3", "val_d1",
-              "step_s", "train_s", "seconds")
+              "photo_epe", "photo_bad2", "photo_bad3", "step_s", "train_s", "seconds")
 
 
 @dataclasses.dataclass
@@ -157,6 +158,7 @@ def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]],
                     continue
                 err = (out.refined[i].float() - gt[i])[mask].abs()
                 per_image["epe"].append(err.mean().item())
+                per_image["bad2"].append(100.0 * (err > 2).float().mean().item())
                 per_image["bad3"].append(100.0 * (err > 3).float().mean().item())
                 per_image["d1"].append(100.0 * ((err > 3) & (err > 0.05 * gt[i][mask])).float().mean().item())
     finally:
@@ -300,11 +302,28 @@ def procedural_config(cfg: TrainConfig) -> ProceduralConfig:
 
 
 def make_train_set(cfg: TrainConfig) -> Dataset:
-    """The training stream: a real dataset when ``data_root`` is set, else procedural pairs."""
+    """The training stream: a real dataset when ``data_root`` is set, else procedural pairs mixed with
+    photo-based ones (``photo_fraction``), the right view augmented (``eraser_prob``, ``jitter_prob``)."""
     if cfg.data_root:
         return RealTrainSet(cfg.data_root, cfg.data_kind, cfg.crop_hw, seed=cfg.seed)
-    return ProceduralTrainSet(cfg.procedural_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
-                              procedural_cfg=procedural_config(cfg))
+    procedural = ProceduralTrainSet(cfg.procedural_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
+                                    procedural_cfg=procedural_config(cfg))
+    if cfg.photo_fraction == 0.0 and cfg.eraser_prob == 0.0 and cfg.jitter_prob == 0.0:
+        return procedural
+    from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+    from dsm_data.photo.scene import SceneConfig  # noqa: PLC0415
+    from dsm_data.stereo_augment import RightViewAugmentConfig  # noqa: PLC0415
+
+    sources, weights = [procedural], [1.0 - cfg.photo_fraction]
+    if cfg.photo_fraction > 0:
+        top = min(cfg.photo_max_disparity, float(get_config(cfg.variant).max_disparity) - 1.0)
+        scene = SceneConfig(max_disparity=(min(SceneConfig.max_disparity[0], top), top))
+        sources.append(PhotoTrainSet(cfg.photo_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
+                                     photo_cfg=PhotoPairConfig(scene=scene), cache=cfg.photo_cache))
+        weights.append(cfg.photo_fraction)
+    right_aug = RightViewAugmentConfig(eraser_prob=cfg.eraser_prob, jitter_prob=cfg.jitter_prob,
+                                       jitter_max=cfg.jitter_max)
+    return MixedTrainSet(sources, weights, seed=cfg.seed, right_aug=right_aug)
 
 
 def _worker_init(_: int) -> None:
@@ -390,6 +409,7 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
 
     if val_batches is None and cfg.val_pairs > 0:
         val_batches = procedural_val_batch(cfg.val_pairs, cfg.crop_hw, procedural_config(cfg))
+    photo_val = photo_val_batch(cfg.photo_val_pairs, cfg.crop_hw, cfg.photo_cache) if cfg.photo_val_pairs else []
     log = _RunLog(out / "log.csv", step if ckpt is not None else None)
     sps = cfg.samples_per_step
     # "spawn": a forked worker inherits the locks of the parent's OpenCV/OpenMP thread pools and can
@@ -486,8 +506,14 @@ def train(cfg: TrainConfig, *, resume: bool = False, train_set: Dataset | None =
                     t_val = time.monotonic()
                     val = evaluate(model, val_batches, model_cfg.max_disparity, cfg.bf16)
                     row |= {f"val_{k}": v for k, v in val.items()}
-                    if val.get("epe", math.inf) < best_epe:
-                        best_epe = val["epe"]
+                    score = val.get("epe", math.inf)
+                    if photo_val:
+                        pv = evaluate(model, photo_val, model_cfg.max_disparity, cfg.bf16)
+                        row |= {f"photo_{k}": v for k, v in pv.items()}
+                        val |= {f"photo_{k}": v for k, v in pv.items()}
+                        score = pv.get("epe", math.inf)
+                    if score < best_epe:
+                        best_epe = score
                         save_checkpoint(out / "best.pt", state(with_optimizer=False))
                     val_s = time.monotonic() - t_val
                 log.append(row)

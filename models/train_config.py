@@ -66,6 +66,18 @@ class TrainConfig:
         finetune_from: initialise the weights (strictly) from this state dict or checkpoint.
         finetune_partial: with ``finetune_from``, load only the entries whose name and shape match
             (warm start of another variant, e.g. dsm-fast from dsm-small's features and refinement).
+        photo_fraction: share of the training stream made from single photographs (``dsm_data.photo``;
+            the rest is procedural). 0 trains on procedural pairs only; > 0 needs the photograph cache
+            (``python -m dsm_data.photo.fetch``) and fails without it.
+        photo_length: distinct photo-based training pairs (seeds ``seed_offset ..``).
+        photo_cache: photograph cache folder; None uses ``$DSM_PHOTO_CACHE`` or ``~/.cache/dsm/photos``.
+        photo_max_disparity: largest disparity drawn for photo-based pairs (at most the model's range).
+        eraser_prob: probability of erased rectangles on the right view (RAFT-Stereo's eraser).
+        jitter_prob: probability of a vertical shift of the right view by up to ``jitter_max`` px.
+        jitter_max: largest vertical shift in px.
+        photo_val_pairs: fixed photo-based validation pairs on held-out photographs; 0 disables them.
+            With them, ``best.pt`` follows the photo validation EPE (procedural validation alone picked
+            the wrong run in the photo probe of shared/MEASURED.md).
         val_pairs: fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation.
         val_every: validate every this many steps (and at the end).
         log_every: write a CSV row, redraw the plot, log a line every this many steps.
@@ -111,6 +123,14 @@ class TrainConfig:
     seed: int = 0
     finetune_from: str | None = None
     finetune_partial: bool = False
+    photo_fraction: float = 0.0
+    photo_length: int = 200_000
+    photo_cache: str | None = None
+    photo_max_disparity: float = 176.0
+    eraser_prob: float = 0.0
+    jitter_prob: float = 0.0
+    jitter_max: float = 1.5
+    photo_val_pairs: int = 0
     val_pairs: int = 8
     val_every: int = 250
     log_every: int = 20
@@ -128,6 +148,8 @@ class TrainConfig:
                      "num_threads", "procedural_length"):
             if getattr(self, name) < 1:
                 raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if not 0.0 <= self.photo_fraction <= 1.0:
+            raise TrainConfigError(f"photo_fraction must lie in [0, 1], got {self.photo_fraction}")
         if self.epochs is not None and self.epochs < 1:
             raise TrainConfigError(f"epochs must be >= 1, got {self.epochs}")
         if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):

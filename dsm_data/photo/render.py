@@ -1,0 +1,111 @@
+"""The right view of a planar scene: exact inverse mapping per plane, nearest surface wins.
+
+For a plane ``d = a + bx * x + by * y`` a right pixel ``(xr, y)`` shows the left point with
+``x - d(x, y) = xr``, i.e. ``x = (xr + a + by * y) / (1 - bx)``. Each segment's plane is inverted over the
+right image, kept where the source point falls inside the segment, and a z-buffer keeps the largest
+disparity (the nearest surface), so occlusions are exact. Right pixels that no segment reaches are seen
+only by the right camera (disocclusions and the band entering from the right edge); they are filled from
+another photograph, colour-matched to the scene, as Watson et al. do.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from .scene import PlanarScene
+
+#: Slopes bx are kept below this so the mapping x -> x - d stays monotonic (bx < 1 always holds for
+#: the scene generator's slopes, |bx| <= 0.12).
+MAX_BX = 0.9
+#: A left pixel counts as visible in the right view when the nearest surface there is at most this much
+#: nearer (px of disparity) than the pixel itself.
+OCCLUSION_TOLERANCE = 0.5
+
+
+@dataclass(frozen=True)
+class RenderedRight:
+    """The right view and what is known about it.
+
+    Attributes:
+        right: (H, W, 3) uint8 right view.
+        zbuffer: (H, W) float32 disparity of the surface seen at each right pixel, -1 where none.
+        filled: (H, W) bool, right pixels filled from the other photograph.
+        noc: (H, W) bool, left pixels visible in the right view (inside it and not occluded).
+    """
+
+    right: np.ndarray
+    zbuffer: np.ndarray
+    filled: np.ndarray
+    noc: np.ndarray
+
+
+def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> RenderedRight:
+    """Render the right view of ``scene`` whose left view is ``left``.
+
+    Args:
+        left: (H, W, 3) uint8 left view.
+        scene: labels and planes of the left view.
+        fill: (H, W, 3) uint8 image for right-only pixels.
+
+    Raises:
+        ValueError: shapes differ, or a plane's x slope is too steep to invert.
+    """
+    h, w = scene.labels.shape
+    if left.shape[:2] != (h, w) or fill.shape[:2] != (h, w):
+        raise ValueError(f"left {left.shape}, fill {fill.shape} and labels {scene.labels.shape} differ")
+    if np.any(scene.planes[:, 1] >= MAX_BX):
+        raise ValueError(f"plane x slopes must stay below {MAX_BX}")
+    labels = scene.labels
+    zbuf = np.full((h, w), -1.0, np.float32)
+    src_x = np.zeros((h, w), np.float32)
+    ys_full = np.arange(h, dtype=np.float64)[:, None]
+    xr_full = np.arange(w, dtype=np.float64)[None, :]
+    n = len(scene.planes)
+    # Rows each segment spans, so a plane is inverted only over its own band of rows.
+    row_ids = np.broadcast_to(np.arange(h)[:, None], (h, w)).ravel()
+    y_lo = np.full(n, h, np.int64)
+    y_hi = np.full(n, -1, np.int64)
+    np.minimum.at(y_lo, labels.ravel(), row_ids)
+    np.maximum.at(y_hi, labels.ravel(), row_ids)
+    for i, (a, bx, by) in enumerate(scene.planes):
+        if y_hi[i] < 0:
+            continue
+        y0, y1 = int(y_lo[i]), int(y_hi[i]) + 1
+        ys = ys_full[y0:y1]
+        x = (xr_full + a + by * ys) / (1.0 - bx)  # source column in the left view, (y1-y0, W)
+        xi = np.rint(x).astype(np.int64)
+        inside = (xi >= 0) & (xi < w)
+        xi_c = np.clip(xi, 0, w - 1)
+        hit = inside & (labels[np.arange(y0, y1)[:, None], xi_c] == i)
+        d = (a + bx * x + by * ys).astype(np.float32)
+        win = hit & (d > zbuf[y0:y1])
+        zbuf[y0:y1][win] = d[win]
+        src_x[y0:y1][win] = x[win].astype(np.float32)
+    covered = zbuf >= 0
+    map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
+    right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    right[~covered] = fill[~covered]
+    noc = visible_in_right(scene.disparity(), zbuf)
+    return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=noc)
+
+
+def visible_in_right(disparity: np.ndarray, zbuffer: np.ndarray) -> np.ndarray:
+    """Left pixels whose match ``x - d`` lies inside the right view and shows their own surface."""
+    h, w = disparity.shape
+    xr = np.arange(w, dtype=np.float32)[None, :] - disparity
+    xi = np.rint(xr).astype(np.int64)
+    inside = (xi >= 0) & (xi < w)
+    seen = zbuffer[np.arange(h)[:, None], np.clip(xi, 0, w - 1)]
+    return inside & (seen <= disparity + OCCLUSION_TOLERANCE)
+
+
+def colour_matched(fill: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``fill`` with each channel's mean and standard deviation moved to those of ``reference``."""
+    f = fill.astype(np.float32)
+    r = reference.astype(np.float32)
+    fm, fs = f.mean(axis=(0, 1)), f.std(axis=(0, 1)) + 1e-3
+    rm, rs = r.mean(axis=(0, 1)), r.std(axis=(0, 1))
+    return np.clip((f - fm) / fs * rs + rm, 0, 255).astype(np.uint8)
