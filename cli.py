@@ -1,38 +1,102 @@
 """The ``dsm`` command line. Thin: it parses options, builds config dataclasses, calls the library and
-turns the library's typed errors into one-line click errors. The torch side (``models``, ``export``) is
-imported inside the commands that need it, so ``dsm infer`` works without torch installed.
+prints; the library's typed errors become one-line click errors (``dsm_infer.cli_errors``). Options of
+the config dataclasses are built from their type hints and field metadata (:func:`dataclass_options`).
+The torch side (``models``, ``export``) is imported inside the commands that need it, so ``dsm infer``
+works without torch installed (``models.variants`` and ``export.command`` are torch-free).
 """
 
 from __future__ import annotations
 
-import functools
+import dataclasses
 import logging
+import types
+import typing
 from pathlib import Path
 
 import click
 
-from dsm_infer.errors import DsmError
+from dsm_infer.cli_errors import click_errors
+from dsm_infer.config import EngineConfig
+from dsm_eval.metrics import DEFAULT_MATCHABLE_FRACTION
+from export.command import export_command
+from models.variants import VARIANTS
 
 logger = logging.getLogger("dsm")
 
 
-def _domain_errors(fn):
-    """Convert the library's typed errors (and a missing torch) into click errors: one line, exit 1."""
+# ---- options from config dataclasses --------------------------------------------------------------
 
-    @functools.wraps(fn)
-    def wrapper(*args, **kwargs):
+
+def _hint_parts(hint) -> tuple[type, tuple]:
+    """``int | None`` -> ``(int, ())``; ``tuple[float, ...]`` -> ``(tuple, (float, ...))``."""
+    if isinstance(hint, types.UnionType) or typing.get_origin(hint) is typing.Union:
+        hint = next(a for a in typing.get_args(hint) if a is not type(None))
+    origin = typing.get_origin(hint)
+    return (origin, typing.get_args(hint)) if origin is not None else (hint, ())
+
+
+def _comma_tuple(kind: type):
+    """Click callback: ``"1,2,3"`` -> ``(1, 2, 3)`` of ``kind``; None stays None."""
+
+    def convert(ctx, param, value):
+        if value is None or isinstance(value, tuple):
+            return value
         try:
-            return fn(*args, **kwargs)
-        except DsmError as exc:
-            raise click.ClickException(str(exc)) from exc
-        except ModuleNotFoundError as exc:
-            if exc.name in ("torch", "onnx"):
-                raise click.ClickException(
-                    f"this command needs the training extra ({exc.name} is not installed): "
-                    "pip install 'dsm[train]'") from exc
-            raise
+            return tuple(kind(v) for v in value.split(",") if v.strip())
+        except ValueError:
+            raise click.BadParameter(f"expected comma-separated numbers, got {value!r}") from None
 
-    return wrapper
+    return convert
+
+
+def _click_type(base: type, meta: typing.Mapping[str, typing.Any]):
+    if "choices" in meta:
+        return click.Choice(list(meta["choices"]))
+    if base is Path or "path" in meta:
+        return click.Path(path_type=Path if base is Path else None, **meta.get("path", {}))
+    if base in (int, float) and "min" in meta:
+        return (click.IntRange if base is int else click.FloatRange)(min=meta["min"])
+    return base if base in (int, float) else str
+
+
+def dataclass_options(cls, names: tuple[str, ...] | None = None):
+    """A decorator adding one click option per field of ``cls`` that has ``help`` metadata (or per field in
+    ``names``): the type from the type hint, the default from the field, the help, the flag name
+    (``flag``), a range (``min``), choices (``choices``), path checks (``path``: ``click.Path`` keywords)
+    and the default's description (``default_text``) from the field's metadata. A bool is an on/off flag;
+    a tuple is comma-separated on the command line."""
+    hints = typing.get_type_hints(cls)
+    options = []
+    for f in dataclasses.fields(cls):
+        meta = f.metadata
+        if (names is None and "help" not in meta) or (names is not None and f.name not in names):
+            continue
+        flag = meta.get("flag", "--" + f.name.replace("_", "-"))
+        base, args = _hint_parts(hints[f.name])
+        kw: dict[str, typing.Any] = {"default": f.default, "help": meta.get("help", "")}
+        if "default_text" in meta:
+            kw["help"] += f"  [default: {meta['default_text']}]"
+        else:
+            kw["show_default"] = True
+        if base is bool:
+            decl = f"{flag}/--no-{flag[2:]}"
+        elif base is tuple:
+            decl, kw["type"], kw["callback"] = flag, str, _comma_tuple(args[0])
+            kw["default"] = None if f.default is None else ",".join(str(v) for v in f.default)
+        else:
+            decl, kw["type"] = flag, _click_type(base, meta)
+        options.append(click.option(decl, f.name, **kw))
+
+    def decorate(fn):
+        for option in reversed(options):  # as stacked decorators: the first field ends up first in --help
+            fn = option(fn)
+        return fn
+
+    return decorate
+
+
+#: The engine options of every command that runs the engine (``--tile-pixels`` only where tiling applies).
+_ENGINE_OPTIONS = ("model_dir", "refine", "threads")
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -44,58 +108,17 @@ def main(verbose: int, quiet: bool) -> None:
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
 
 
-# ---- model side: export, convert-official (torch) -------------------------------------------------
+main.add_command(export_command)
 
 
-def _variant_names() -> list[str]:
-    """Variant names without importing torch (the registry is torch-side)."""
-    from models.registry import VARIANTS
-
-    return list(VARIANTS)
-
-
-@main.command("export")
-@click.option("--checkpoint", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-              help="One of our checkpoints (from 'dsm train' or 'dsm convert-official').")
-@click.option("--random-init", is_flag=True, help="Seeded random weights (for tests and benchmarks).")
-@click.option("--variant", default=None, help="Variant for --random-init (dsm, dsm-light, dsm-small, dsm-fast, dsm-test).")
-@click.option("--seed", default=0, show_default=True, help="Seed for --random-init.")
-@click.option("-o", "--out", "out_dir", required=True, type=click.Path(file_okay=False, path_type=Path),
-              help="Folder for initial.onnx, matchability.onnx, refine.onnx.")
-@click.option("--check/--no-check", default=False, show_default=True,
-              help="Fail when onnxruntime and PyTorch disagree beyond the parity tolerance.")
-@click.option("--parity-size", "parity_sizes", multiple=True, default=None,
-              help="HxW of a parity run (repeatable; multiples of 32). Default: 128x320 and 384x1248.")
-@_domain_errors
-def export_cmd(checkpoint, random_init, variant, seed, out_dir, check, parity_sizes):
-    """Export a model to the three ONNX graphs and check them against PyTorch."""
-    from export.export import PARITY_SIZES, export_checkpoint, export_random_init
-
-    if bool(checkpoint) == bool(random_init):
-        raise click.UsageError("give exactly one of --checkpoint and --random-init")
-    sizes = PARITY_SIZES
-    if parity_sizes:
-        try:
-            sizes = tuple(tuple(int(v) for v in s.lower().split("x")) for s in parity_sizes)
-        except ValueError:
-            raise click.BadParameter("use HxW, e.g. 384x1248", param_hint="--parity-size") from None
-    if random_init:
-        names = _variant_names()
-        if variant not in names:
-            raise click.BadParameter(f"choose one of {', '.join(names)}", param_hint="--variant")
-        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes)
-    else:
-        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes)
-    for line in report.lines():
-        click.echo(line)
-    click.echo(f"parity {'ok' if report.ok else 'MISMATCH'}; graphs in {out_dir}")
+# ---- model side: convert-official (torch) ---------------------------------------------------------
 
 
 @main.command("convert-official")
 @click.argument("checkpoint", type=click.Path(exists=True, path_type=Path))
 @click.option("-o", "--out", "out_path", required=True, type=click.Path(dir_okay=False, path_type=Path),
               help="Our checkpoint (.pt) to write.")
-@_domain_errors
+@click_errors
 def convert_official_cmd(checkpoint, out_path):
     """Load the authors' SceneFlow checkpoint (file or save folder) into the 'dsm' variant."""
     from models.checkpoint import save_checkpoint
@@ -110,37 +133,6 @@ def convert_official_cmd(checkpoint, out_path):
 
 
 # ---- engine side: infer ---------------------------------------------------------------------------
-# dsm_infer.config is cheap (no onnxruntime); the engine itself is imported inside the command.
-from dsm_infer.config import EngineConfig as _EngineConfig  # noqa: E402
-
-
-def _engine_default(name: str):
-    """Default of an EngineConfig field, so options never restate the engine's defaults."""
-    return _EngineConfig.default(name)
-
-
-def _engine_options(*, tile_pixels: bool = False):
-    """The engine options ``--model``, ``--refine/--no-refine``, ``--threads`` (and, with ``tile_pixels``,
-    ``--tile-pixels``), defaulting to EngineConfig's; one decorator for every command that runs the engine."""
-    options = [
-        click.option("--model", "model_dir", type=click.Path(path_type=Path), default=_engine_default("model_dir"),
-                     help="Model folder with initial/matchability/refine.onnx  [default: the packaged model]"),
-        click.option("--refine/--no-refine", default=_engine_default("refine"), show_default=True,
-                     help="Run the CSPN refinement (off: the initial soft-argmin disparity)."),
-        click.option("--threads", type=click.IntRange(min=0), default=_engine_default("threads"),
-                     show_default=True, help="onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS)."),
-    ]
-    if tile_pixels:
-        options.append(click.option("--tile-pixels", type=click.IntRange(min=1),
-                                    default=_engine_default("tile_pixels"), show_default=True,
-                                    help="Tile images larger than this many pixels (bounds memory)."))
-
-    def decorate(fn):
-        for option in reversed(options):  # as stacked decorators: the first option ends up first in --help
-            fn = option(fn)
-        return fn
-
-    return decorate
 
 
 @main.command("infer")
@@ -148,10 +140,10 @@ def _engine_options(*, tile_pixels: bool = False):
 @click.argument("right", type=click.Path(path_type=Path))
 @click.option("-o", "--output", "out", required=True, type=click.Path(path_type=Path),
               help="Output folder (created if needed).")
-@_engine_options(tile_pixels=True)
+@dataclass_options(EngineConfig, (*_ENGINE_OPTIONS, "tile_pixels"))
 @click.option("--panel", is_flag=True, help="Also write S_panel.png: left | disparity | matchability.")
 @click.option("--skip-existing", is_flag=True, help="Folder mode: skip pairs whose outputs all exist.")
-@_domain_errors
+@click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
           tile_pixels: int, panel: bool, skip_existing: bool) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
@@ -160,7 +152,7 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
     S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm.
     """
-    config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
+    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
     if left.is_dir() and right.is_dir():
         _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing)
     else:
@@ -239,30 +231,6 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
 
 # ---- training and evaluation ----------------------------------------------------------------------
 
-class _VariantChoice(click.Choice):
-    """``click.Choice`` over ``models.registry.VARIANTS``, read only when an option is parsed or shown,
-    because the registry imports torch and ``cli`` must import without it. Without torch it accepts any
-    name, so the command itself can fail with the "needs the training extra" message."""
-
-    def __init__(self) -> None:
-        super().__init__([])
-
-    @property
-    def choices(self):
-        try:
-            from models.registry import VARIANTS  # noqa: PLC0415 (torch side)
-        except ModuleNotFoundError:
-            return ()
-        return tuple(VARIANTS)
-
-    @choices.setter
-    def choices(self, _value) -> None:
-        pass
-
-    def convert(self, value, param, ctx):
-        return super().convert(value, param, ctx) if self.choices else value
-
-
 def _train_options(fn):
     """One ``dsm train`` option per ``TrainConfig`` field: default and help come from the dataclass."""
     from dataclasses import fields  # noqa: PLC0415
@@ -276,7 +244,7 @@ def _train_options(fn):
             name, doc[head] = head, text
         elif name and line.strip():
             doc[name] += " " + line.strip()
-    types = {"variant": _VariantChoice(), "data_kind": str, "data_root": click.Path(file_okay=False),
+    types = {"variant": click.Choice(list(VARIANTS)), "data_kind": str, "data_root": click.Path(file_okay=False),
              "finetune_from": click.Path(exists=True, dir_okay=False), "out_dir": click.Path(file_okay=False)}
     for f in reversed(fields(TrainConfig)):
         flag = "--" + f.name.replace("_", "-")
@@ -298,7 +266,7 @@ def _train_options(fn):
 @click.option("--resume", is_flag=True,
               help="Continue OUT_DIR/last.pt if it exists (else start): the same command starts and restarts "
                    "a run. The recipe comes from the checkpoint; budget, threads and logging from the options.")
-@_domain_errors
+@click_errors
 def train(resume: bool, **options) -> None:
     """Train a DSM variant (procedural pairs by default, or a real dataset with --data-root)."""
     from dataclasses import fields  # noqa: PLC0415
@@ -318,20 +286,11 @@ def train(resume: bool, **options) -> None:
                + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
 
 
-from dsm_infer.metrics import DEFAULT_MATCHABLE_FRACTION as _DEFAULT_MATCHABLE_FRACTION  # noqa: E402
-
-
 def _make_predictor(config):
     """The engine behind ``dsm eval`` and ``dsm kitti`` (a seam: tests substitute a fake predictor)."""
     from dsm_infer.engine import StereoEngine  # noqa: PLC0415
 
     return StereoEngine(config)
-
-
-def _fingerprint(config) -> str:
-    """What makes two runs' outputs interchangeable (for resuming a KITTI submission)."""
-    return (f"model={config.resolved_model_dir.resolve()} refine={config.refine} tile_pixels={config.tile_pixels} "
-            f"tile_margin={config.tile_margin} tile_ramp={config.tile_ramp}")
 
 
 @main.command("eval")
@@ -340,15 +299,15 @@ def _fingerprint(config) -> str:
                                            "middlebury"]), default="auto", show_default=True,
               help="Dataset layout of ROOT.")
 @click.option("--split", default="training", show_default=True, help="Dataset split to read.")
-@_engine_options()
+@dataclass_options(EngineConfig, _ENGINE_OPTIONS)
 @click.option("--limit", type=click.IntRange(min=1), default=None, help="Evaluate the first N samples only.")
-@click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=_DEFAULT_MATCHABLE_FRACTION,
+@click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=DEFAULT_MATCHABLE_FRACTION,
               show_default=True,
               help="Quantile split: this share of each image's GT pixels, ranked by matchability, is "
                    "'most matchable'.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),
               help="Also write every group's pixel-weighted and per-image-mean metrics as JSON.")
-@_domain_errors
+@click_errors
 def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: bool, threads: int,
              limit: int | None, matchable_fraction: float, json_path: Path | None) -> None:
     """EPE, >1px, >3px and D1 over a dataset, split into matchable/unmatchable pixels (paper Table 3).
@@ -358,39 +317,25 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     pixel-weighted; the JSON also has the mean over images. The paper's Table 3 scores a network without
     refinement; --no-refine reproduces that (B always describes the initial disparity).
     """
+    from dsm_data.readers import open_dataset  # noqa: PLC0415
+    from dsm_eval.evaluate import KITTI_REFERENCE_NOTE, evaluate  # noqa: PLC0415
     from dsm_infer.errors import DatasetError  # noqa: PLC0415
-    from dsm_infer.metrics import MetricAccumulator, format_metrics_table, group_counts  # noqa: PLC0415
 
-    try:
-        from dsm_data.readers import open_dataset  # noqa: PLC0415
-    except ModuleNotFoundError as exc:
-        if exc.name != "dsm_data.readers":
-            raise
-        raise DatasetError("this build has no dataset readers (dsm_data.readers)") from exc
     _check_json_target(json_path)
     dataset = open_dataset(root, kind=kind, split=split)
     n = len(dataset) if limit is None else min(limit, len(dataset))
-    if n == 0:
+    if n == 0:  # before the (slow) model load
         raise DatasetError(f"{root}: no samples in the {split} split")
-    predictor = _make_predictor(_EngineConfig(model_dir=model_dir, refine=refine, threads=threads))
-    acc = MetricAccumulator()
+    predictor = _make_predictor(EngineConfig(model_dir=model_dir, refine=refine, threads=threads))
     with _progressbar(n, "eval") as bar:
-        for i in range(n):
-            sample = dataset[i]
-            if sample.disparity is None or sample.valid is None:
-                raise DatasetError(f"{sample.name}: no ground truth to evaluate against")
-            result = predictor.predict(sample.left, sample.right)
-            for group, counts in group_counts(result.disparity, sample.disparity, sample.valid, noc=sample.noc,
-                                              uncertainty=result.uncertainty, matchability=result.matchability,
-                                              fraction=matchable_fraction).items():
-                acc.add(group, counts)
-            bar.update(1)
+        report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,
+                          progress=lambda _sample: bar.update(1))
     click.echo(f"{n} samples from {root} ({kind}, {split})")
-    click.echo(format_metrics_table(acc, matchable_fraction))
+    click.echo(report.table())
+    if str(getattr(dataset, "kind", "")).startswith("kitti"):
+        click.echo(KITTI_REFERENCE_NOTE)
     if json_path is not None:
-        _write_json(json_path, {"root": str(root), "kind": kind, "split": split, "samples": n,
-                                "matchable_rule": "uncertainty B < 1 px (paper Table 3: 1/B > 1)",
-                                "matchable_fraction": matchable_fraction, "groups": acc.summary()})
+        _write_json(json_path, {"root": str(root), "kind": kind, "split": split, **report.summary()})
 
 
 # ---- KITTI ----------------------------------------------------------------------------------------
@@ -432,14 +377,14 @@ _BENCHMARK = click.Choice(["2015", "2012"])
               help="Submission zip to write (needed for --split testing).")
 @click.option("--allow-partial", is_flag=True,
               help="Go on when frames are missing (the server would reject such a zip).")
-@_engine_options()
+@dataclass_options(EngineConfig, _ENGINE_OPTIONS)
 @click.option("--keep-outputs", "keep_dir", type=click.Path(file_okay=False, path_type=Path),
               help="Also keep disparity PNGs and matchability/uncertainty PFMs in this folder.")
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path),
               help="Also write the result (evaluation numbers, or what was zipped) as JSON.")
 @click.option("--limit", type=click.IntRange(min=1), default=None,
               help="Training only: evaluate the first N frames (a partial set).")
-@_domain_errors
+@click_errors
 def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, allow_partial: bool,
               model_dir: Path | None, refine: bool, threads: int, keep_dir: Path | None, json_path: Path | None,
               limit: int | None) -> None:
@@ -448,7 +393,7 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
     ROOT holds testing/ and training/ (data_scene_flow for 2015, data_stereo_flow for 2012). An interrupted
     testing run resumes from OUT.parts/ when started again with the same model.
     """
-    from dsm_infer.kitti.layout import find_kitti  # noqa: PLC0415
+    from dsm_data.readers.kitti_layout import find_kitti  # noqa: PLC0415
 
     if split == "testing" and zip_path is None:
         raise click.UsageError("--split testing writes a submission: give -o/--out submission.zip")
@@ -458,37 +403,26 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
         raise click.UsageError("-o/--out is for --split testing; training prints the evaluation (see --json)")
     _check_json_target(json_path)
     layout = find_kitti(root, benchmark, split)
-    # Check completeness before the (slow) model load; the library warns about a partial set itself.
-    if layout.missing and not (allow_partial or (split == "training" and limit is not None)):
-        layout.require_complete(False)
-    config = _EngineConfig(model_dir=model_dir, refine=refine, threads=threads)
+    layout.check_complete(allow_partial, limit)  # before the (slow) model load
+    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads)
     predictor = _make_predictor(config)
-    n = len(layout.pairs) - len(layout.extra) if limit is None else min(limit, len(layout.pairs))
-    with _progressbar(n, f"KITTI {benchmark} {split}") as bar:
+    with _progressbar(len(layout.frames_to_run(limit)), f"KITTI {benchmark} {split}") as bar:
         def progress(_name: str, _resumed: bool) -> None:
             bar.update(1)
 
         if split == "testing":
-            from dsm_infer.kitti.submission import write_submission  # noqa: PLC0415
+            from dsm_eval.kitti.submission import write_submission  # noqa: PLC0415
 
             report = write_submission(predictor, layout, zip_path, allow_partial=allow_partial,
-                                      fingerprint=_fingerprint(config), keep_dir=keep_dir, progress=progress)
+                                      fingerprint=config.fingerprint(), keep_dir=keep_dir, progress=progress)
         else:
-            from dsm_infer.kitti.evaluate import evaluate_training  # noqa: PLC0415
+            from dsm_eval.kitti.evaluate import evaluate_training  # noqa: PLC0415
 
-            evaluation = evaluate_training(predictor, layout, keep_dir=keep_dir, allow_partial=allow_partial,
-                                           limit=limit, progress=progress)
-    if split == "testing":
-        click.echo(f"wrote {report.zip_path}: {report.count}/{report.expected} frames "
-                   f"({report.written} predicted, {report.resumed} resumed) in {report.seconds:.1f} s")
-        result = {"zip": str(report.zip_path), "benchmark": benchmark, "frames": report.count,
-                  "expected": report.expected, "predicted": report.written, "resumed": report.resumed,
-                  "missing": list(report.missing), "seconds": report.seconds}
-    else:
-        click.echo(evaluation.table())
-        result = evaluation.summary()
+            report = evaluate_training(predictor, layout, keep_dir=keep_dir, allow_partial=allow_partial,
+                                       limit=limit, progress=progress)
+    click.echo(report.line() if split == "testing" else report.table())
     if json_path is not None:
-        _write_json(json_path, result)
+        _write_json(json_path, report.summary())
 
 
 @main.command("kitti-check")
@@ -496,10 +430,10 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
 @click.option("--benchmark", type=_BENCHMARK, required=True, help="KITTI Stereo 2015 or 2012.")
 @click.option("--images", "images_root", type=click.Path(exists=True, file_okay=False, path_type=Path),
               help="KITTI tree whose testing images give each result's expected size.")
-@_domain_errors
+@click_errors
 def kitti_check_cmd(zip_path: Path, benchmark: str, images_root: Path | None) -> None:
     """Check a submission zip as the KITTI server reads it; print every problem, exit 1 if any."""
-    from dsm_infer.kitti.check import check_submission  # noqa: PLC0415
+    from dsm_eval.kitti.check import check_submission  # noqa: PLC0415
 
     problems = check_submission(zip_path, benchmark, images_root)
     for p in problems:

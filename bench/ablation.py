@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
-    from dsm_infer.metrics import error_counts, pixel_weighted
+    from dsm_eval.metrics import error_counts, pixel_weighted
     from models.checkpoint import load_model, read_checkpoint
 
     torch.set_num_threads(2)

@@ -5,13 +5,14 @@ process, on the same procedural validation pairs (seeds 1_000_000 + i, never tra
 ``--size`` with disparities inside the model's range and the per-view photometric augmentation, as
 training validates; ``--no-augment`` turns the augmentation off), this runs
 
-* the model through the onnxruntime engine (``--model DIR``; default the shipped ``dsm_infer/weights/``,
-  or, while none is shipped, seeded random weights of the default variant, labelled as such), and
+* the model through the onnxruntime engine (``--model DIR``; default the shipped default model in
+  ``dsm_infer/weights/``; ``--quick`` exports seeded random ``dsm-test`` weights, labelled as such), and
 * OpenCV StereoSGBM (192 disparities, block 5, P1 = 8*3*b^2, P2 = 32*3*b^2, uniqueness 10, speckle
   filtering, 3-way; ``sgbm_ref.py``) with its holes filled as the KITTI devkit fills a submission
   (``interpolate_background``, FORMATS §1.4),
 
-and prints EPE, > 1 px, > 3 px and KITTI D1 (> 3 px and > 5 %, FORMATS §1.5) on all GT pixels and on the
+scored by :func:`dsm_eval.evaluate.evaluate` (the loop ``dsm eval`` runs), and prints EPE, > 1 px, > 3 px
+and KITTI D1 (> 3 px and > 5 %, FORMATS §1.5) on all GT pixels and on the
 non-occluded ones, aggregated pixel-weighted over the set (the KITTI 2015 devkit's way; the JSON also has
 the mean of per-image rates). For the model it adds the matchable/unmatchable split:
 
@@ -47,19 +48,23 @@ import numpy as np
 from dsm_infer.colormap import disparity_color, matchability_gray
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
 from dsm_infer.contract import GRAPHS
-from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
+from dsm_data.procedural import ProceduralConfig, ProceduralSplit
+from dsm_data.sample import StereoSample
+from dsm_eval.evaluate import evaluate
+from dsm_eval.kitti.devkit import interpolate_background
+from dsm_eval.metrics import (DEFAULT_MATCHABLE_FRACTION, MATCHABLE, PAPER_UNCERTAINTY_THRESHOLD, UNMATCHABLE,
+                              ErrorCounts, MetricAccumulator, error_counts, group_counts, paper_split,
+                              quantile_split, split_counts)
 from dsm_infer.engine import StereoEngine
-from dsm_infer.kitti.devkit import interpolate_background
-from dsm_infer.metrics import (DEFAULT_MATCHABLE_FRACTION, MATCHABLE, PAPER_UNCERTAINTY_THRESHOLD, UNMATCHABLE,
-                               MetricAccumulator, error_counts, group_counts, paper_split, quantile_split,
-                               split_counts)
+from dsm_infer.types import StereoResult
 from cli_args import setup_logging, size_type
 from machine import machine_info
 from sgbm_ref import SGBMConfig, make_sgbm, sgbm_disparity
 
 logger = logging.getLogger("bench.accuracy")
 
-#: Variant exported with random weights when no model is shipped (models.registry.DEFAULT_VARIANT).
+#: Variant exported with random weights if ``dsm_infer/weights/`` holds no model (a source checkout
+#: without weights; the package ships the default model, models.variants.DEFAULT_VARIANT).
 FALLBACK_VARIANT = "dsm-fast"
 QUICK_VARIANT = "dsm-test"
 QUICK_N = 2
@@ -97,8 +102,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="generate the pairs without the per-view photometric augmentation (identical views up "
                         "to rounding; SGBM's intensity cost suffers most from the asymmetric gain/bias/noise)")
     p.add_argument("--model", type=Path, default=None, metavar="DIR",
-                   help="model folder (three ONNX graphs); default: the shipped dsm_infer/weights/, or random "
-                        f"weights of {FALLBACK_VARIANT} while none is shipped")
+                   help="model folder (three ONNX graphs); default: the shipped dsm_infer/weights/ (random "
+                        f"{FALLBACK_VARIANT} weights if it is empty)")
     p.add_argument("--no-refine", action="store_true", help="score the initial disparity as the model's output")
     p.add_argument("--threads", type=int, default=0, help="threads for onnxruntime and OpenCV (0: their default)")
     p.add_argument("--real", action="store_true", help="also evaluate the Middlebury Motorcycle pair of scikit-image")
@@ -159,75 +164,91 @@ def sgbm_filled(matcher, left: np.ndarray, right: np.ndarray) -> tuple[np.ndarra
     return interpolate_background(disp, valid), valid
 
 
-def add_pair(accs: dict[str, MetricAccumulator], res, sgbm: np.ndarray, sgbm_valid: np.ndarray, gt: np.ndarray,
-             valid: np.ndarray, noc: np.ndarray | None, weak: np.ndarray | None, refine: bool) -> None:
-    """Score one pair into the accumulators ``dsm``, ``dsm_initial``, ``sgbm`` and ``sgbm_estimated``.
+class SgbmComparison:
+    """A :class:`dsm_eval.evaluate.Scorer`: per pair, SGBM (devkit-filled, and on its own estimates only) and
+    the model's initial disparity, scored on the same pixels as the model, including the model's
+    matchable/unmatchable split.
 
-    Args:
-        accs: accumulators keyed by method.
-        res: the engine's StereoResult.
-        sgbm: (H, W) devkit-filled SGBM disparity.
-        sgbm_valid: (H, W) bool, pixels SGBM estimated itself.
-        gt: (H, W) GT disparity.
-        valid: (H, W) bool GT mask.
-        noc: (H, W) bool non-occluded mask, or None.
-        weak: (H, W) bool deliberately weak regions (procedural), or None.
-        refine: whether ``res.disparity`` is the refined output (else ``res.initial`` is scored).
+    Attributes:
+        accs: accumulators ``dsm_initial``, ``sgbm`` and ``sgbm_estimated``.
+        density: per pair, the share of pixels SGBM estimated itself.
+        seconds: SGBM wall time, summed.
+        first: (sample, result, devkit-filled SGBM disparity) of the first pair, for the panel.
     """
-    valid = valid & np.isfinite(gt)
-    pred = res.disparity if refine else res.initial
-    model_groups = group_counts(pred, gt, valid, noc=noc, uncertainty=res.uncertainty,
-                                matchability=res.matchability)
-    # SGBM on exactly the pixels the model calls matchable / unmatchable.
-    sg_groups = group_counts(sgbm, gt, valid, noc=noc)
-    sg_groups.update(split_counts(sgbm, gt, valid, paper_split(res.uncertainty)))
-    top = split_counts(sgbm, gt, valid, quantile_split(res.matchability, valid, DEFAULT_MATCHABLE_FRACTION))
-    sg_groups["top_matchability"], sg_groups["rest_matchability"] = top[MATCHABLE], top[UNMATCHABLE]
-    init_groups = group_counts(res.initial, gt, valid, noc=noc)
-    if weak is not None:
-        model_groups["weak"] = error_counts(pred, gt, valid & weak)
-        sg_groups["weak"] = error_counts(sgbm, gt, valid & weak)
-    for name, groups in (("dsm", model_groups), ("sgbm", sg_groups), ("dsm_initial", init_groups)):
-        for g, c in groups.items():
-            accs[name].add(g, c)
-    est = valid & sgbm_valid
-    accs["sgbm_estimated"].add("all", error_counts(sgbm, gt, est))
-    if noc is not None:
-        accs["sgbm_estimated"].add("noc", error_counts(sgbm, gt, est & noc))
+
+    def __init__(self, matcher) -> None:
+        self.matcher = matcher
+        self.accs = {k: MetricAccumulator() for k in ("dsm_initial", "sgbm", "sgbm_estimated")}
+        self.density: list[float] = []
+        self.seconds = 0.0
+        self.first: tuple[StereoSample, StereoResult, np.ndarray] | None = None
+
+    def add(self, sample: StereoSample, res: StereoResult) -> None:
+        """Run SGBM on the pair and score it (and the model's initial disparity) into the accumulators."""
+        t0 = time.perf_counter()
+        sgbm, sgbm_valid = sgbm_filled(self.matcher, sample.left, sample.right)
+        self.seconds += time.perf_counter() - t0
+        self.density.append(float(sgbm_valid.mean()))
+        if self.first is None:
+            self.first = (sample, res, sgbm)
+        gt, noc, weak = sample.disparity, sample.noc, sample.extra.get("weak")
+        valid = sample.valid & np.isfinite(gt)
+        # SGBM on exactly the pixels the model calls matchable / unmatchable.
+        sg_groups = group_counts(sgbm, gt, valid, noc=noc)
+        sg_groups.update(split_counts(sgbm, gt, valid, paper_split(res.uncertainty)))
+        top = split_counts(sgbm, gt, valid, quantile_split(res.matchability, valid, DEFAULT_MATCHABLE_FRACTION))
+        sg_groups["top_matchability"], sg_groups["rest_matchability"] = top[MATCHABLE], top[UNMATCHABLE]
+        if weak is not None:
+            sg_groups["weak"] = error_counts(sgbm, gt, valid & weak)
+        for name, groups in (("sgbm", sg_groups), ("dsm_initial", group_counts(res.initial, gt, valid, noc=noc))):
+            for g, c in groups.items():
+                self.accs[name].add(g, c)
+        est = valid & sgbm_valid
+        self.accs["sgbm_estimated"].add("all", error_counts(sgbm, gt, est))
+        if noc is not None:
+            self.accs["sgbm_estimated"].add("noc", error_counts(sgbm, gt, est & noc))
+        logger.info("%s: model %.2f s, SGBM %.2f s", sample.name, res.timings.get("total", math.nan),
+                    time.perf_counter() - t0)
 
 
-def new_accumulators() -> dict[str, MetricAccumulator]:
-    """One accumulator per method."""
-    return {k: MetricAccumulator() for k in ("dsm", "dsm_initial", "sgbm", "sgbm_estimated")}
+def weak_group(sample: StereoSample, res: StereoResult) -> dict[str, ErrorCounts]:
+    """The generator's deliberately weak regions as a group of the model's table (procedural pairs only)."""
+    weak = sample.extra.get("weak")
+    if weak is None:
+        return {}
+    return {"weak": error_counts(res.disparity, sample.disparity, sample.valid & np.isfinite(sample.disparity) & weak)}
+
+
+def compare(engine: StereoEngine, matcher, samples) -> tuple[dict[str, dict], SgbmComparison, float]:
+    """Model (through :func:`dsm_eval.evaluate.evaluate`) and SGBM on ``samples``.
+
+    Returns:
+        (``metrics`` section: method -> accumulator summary, the SGBM scorer, model seconds per pair).
+    """
+    sgbm = SgbmComparison(matcher)
+    report = evaluate(engine, samples, scorers=[sgbm], extra_groups=weak_group)
+    metrics = {"dsm": report.metrics.summary(), **{k: a.summary() for k, a in sgbm.accs.items()}}
+    return metrics, sgbm, report.predict_seconds / report.samples
 
 
 def evaluate_procedural(engine: StereoEngine, matcher, n: int, hw: tuple[int, int], start: int, refine: bool,
                         out_dir: Path | None, augment: bool = True) -> dict:
     """Model and SGBM on ``n`` procedural validation pairs; returns the JSON section."""
     cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=float(engine.max_disparity), augment=augment)
-    seeds = split_seeds("val", n, start=start)
-    accs = new_accumulators()
-    t_model = t_sgbm = 0.0
-    density = []
-    for i, seed in enumerate(seeds):
-        s = generate_pair(seed, cfg)
-        t0 = time.perf_counter()
-        res = engine.predict(s.left, s.right)
-        t1 = time.perf_counter()
-        sg, sg_valid = sgbm_filled(matcher, s.left, s.right)
-        t2 = time.perf_counter()
-        t_model, t_sgbm = t_model + t1 - t0, t_sgbm + t2 - t1
-        density.append(float(sg_valid.mean()))
-        add_pair(accs, res, sg, sg_valid, s.disparity, s.valid, s.noc, s.extra.get("weak"), refine)
-        if out_dir is not None and i == 0:
-            write_panel(out_dir / f"{s.name}_model_vs_sgbm.png", s.left, s.disparity, res, sg,
-                        vmax=float(engine.max_disparity), max_disparity=engine.max_disparity, refine=refine)
-        logger.info("pair %d/%d (seed %d): model %.2f s, SGBM %.2f s", i + 1, n, seed, t1 - t0, t2 - t1)
-    return {"pairs": n, "size": list(hw), "seeds": [seeds[0], seeds[-1]] if seeds else [],
-            "generated_disparity_range": list(cfg.disparity_range), "augment": augment,
-            "sgbm_density": float(np.mean(density)) if density else None,
-            "seconds_per_pair": {"model": t_model / max(n, 1), "sgbm": t_sgbm / max(n, 1)},
-            "metrics": {k: a.summary() for k, a in accs.items()}}
+    pairs = ProceduralSplit("val", n, cfg, start)
+    seeds = pairs.seeds
+    section = {"pairs": n, "size": list(hw), "seeds": [seeds[0], seeds[-1]] if seeds else [],
+               "generated_disparity_range": list(cfg.disparity_range), "augment": augment}
+    if not seeds:
+        return {**section, "sgbm_density": None, "seconds_per_pair": {"model": 0.0, "sgbm": 0.0},
+                "metrics": {k: {} for k in ("dsm", "dsm_initial", "sgbm", "sgbm_estimated")}}
+    metrics, sgbm, model_s = compare(engine, matcher, pairs)
+    if out_dir is not None:
+        s, res, sg = sgbm.first
+        write_panel(out_dir / f"procedural_{s.extra['seed']}_model_vs_sgbm.png", s.left, s.disparity, res, sg,
+                    vmax=float(engine.max_disparity), max_disparity=engine.max_disparity, refine=refine)
+    return {**section, "sgbm_density": float(np.mean(sgbm.density)),
+            "seconds_per_pair": {"model": model_s, "sgbm": sgbm.seconds / n}, "metrics": metrics}
 
 
 def motorcycle_paths() -> dict[str, Path] | None:
@@ -251,10 +272,9 @@ def evaluate_real(engine: StereoEngine, matcher, refine: bool, out_dir: Path | N
     with np.load(paths["gt"]) as z:
         gt = z["arr_0"].astype(np.float32)
     valid = np.isfinite(gt) & (gt > 0)
-    res = engine.predict(left, right)
-    sg, sg_valid = sgbm_filled(matcher, left, right)
-    accs = new_accumulators()
-    add_pair(accs, res, sg, sg_valid, gt, valid, None, None, refine)
+    sample = StereoSample("motorcycle", left, right, np.where(valid, gt, 0.0).astype(np.float32), valid)
+    metrics, sgbm, _ = compare(engine, matcher, [sample])
+    _, res, sg = sgbm.first
     files = []
     if out_dir is not None:
         vmax = float(np.ceil(1.1 * gt[valid].max())) if valid.any() else float(engine.max_disparity)
@@ -262,8 +282,7 @@ def evaluate_real(engine: StereoEngine, matcher, refine: bool, out_dir: Path | N
                             max_disparity=engine.max_disparity, refine=refine, singles="motorcycle")
     return {"pair": "Middlebury 2014 Motorcycle (scikit-image copy)", "size": list(left.shape[:2]),
             "gt_valid_fraction": float(valid.mean()), "gt_range": [float(gt[valid].min()), float(gt[valid].max())],
-            "sgbm_density": float(sg_valid.mean()), "images": [str(f) for f in files],
-            "metrics": {k: a.summary() for k, a in accs.items()}}
+            "sgbm_density": sgbm.density[0], "images": [str(f) for f in files], "metrics": metrics}
 
 
 # ---- images ---------------------------------------------------------------------------------------
@@ -346,7 +365,7 @@ def format_section(title: str, section: dict, model_label: str, refine: bool) ->
     for method, label in rows:
         lines.append(f"{label:38s}{_cells(pw(method, 'all'))}" + (f"  |{_cells(pw(method, 'noc'))}" if has_noc else ""))
     total = pw("dsm", "all")["n_pixels"] if pw("dsm", "all") else 0
-    lines += ["", f"model's matchable/unmatchable split (all GT pixels); SGBM scored on the same pixels",
+    lines += ["", "model's matchable/unmatchable split (all GT pixels); SGBM scored on the same pixels",
               f"{'pixels':38s}{'share':>7s}{'EPE px':>8s}{'>1px %':>8s}{'>3px %':>8s}{'D1 %':>8s}  |  SGBM:"
               f"{'EPE':>6s}{'>1px':>7s}{'>3px':>7s}{'D1':>7s}"]
     for group, label in SPLIT_ROWS:

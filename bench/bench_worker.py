@@ -123,7 +123,7 @@ def run_sgbm(spec: dict) -> dict:
     """Time StereoSGBM (raw compute) and, separately, the devkit hole filling."""
     import cv2
 
-    from dsm_infer.kitti.devkit import interpolate_background
+    from dsm_eval.kitti.devkit import interpolate_background
     from sgbm_ref import SGBMConfig, make_sgbm, sgbm_disparity
 
     cv2.setNumThreads(spec["threads"])

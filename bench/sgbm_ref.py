@@ -7,7 +7,7 @@ uniqueness ratio 10, speckle filtering (window 100 px, range 2 px), left-right c
 
 SGBM leaves pixels without an estimate (no match, failed uniqueness or left-right check, speckles, and the
 left band x < numDisparities where the search range leaves the image). For scoring, these holes are filled
-as the KITTI devkit does (:func:`dsm_infer.kitti.devkit.interpolate_background`, FORMATS §1.4), so SGBM is
+as the KITTI devkit does (:func:`dsm_eval.kitti.devkit.interpolate_background`, FORMATS §1.4), so SGBM is
 scored densely on every GT pixel, like a KITTI submission.
 """
 
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from dsm_infer.kitti.devkit import interpolate_background
+from dsm_eval.kitti.devkit import interpolate_background
 
 
 @dataclass(frozen=True)

@@ -1,13 +1,14 @@
 """Engine configuration: one frozen dataclass, the single place where the engine's defaults live.
 
-``cli.py`` reads its option defaults from :class:`EngineConfig` (``dataclasses.fields``), so a default is
-changed here and nowhere else.
+``cli.py`` builds its engine options from :class:`EngineConfig`: type from the type hint, default from the
+field, help (and the option's name where it differs) from the field's ``metadata``, so a default is
+changed here and nowhere else. Fields without ``help`` metadata are not command-line options.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 #: Where a packaged model lives when ``model_dir`` is left at None.
@@ -41,11 +42,16 @@ class EngineConfig:
             (dsm-fast at 375x1242: 1.18 s and 1.1 GB peak with it, 1.38 s and 0.5 GB without).
     """
 
-    model_dir: Path | None = None
-    refine: bool = True
-    threads: int = 0
+    model_dir: Path | None = field(default=None, metadata={
+        "flag": "--model", "default_text": "the packaged model",
+        "help": "Model folder with initial/matchability/refine.onnx."})
+    refine: bool = field(default=True, metadata={
+        "help": "Run the CSPN refinement (off: the initial soft-argmin disparity)."})
+    threads: int = field(default=0, metadata={
+        "min": 0, "help": "onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS)."})
     providers: tuple[str, ...] | None = None
-    tile_pixels: int = 1_048_576
+    tile_pixels: int = field(default=1_048_576, metadata={
+        "min": 1, "help": "Tile images larger than this many pixels (bounds memory)."})
     tile_margin: int = 64
     tile_ramp: int = 32
     cpu_mem_arena: bool = False
@@ -64,6 +70,11 @@ class EngineConfig:
     def resolved_model_dir(self) -> Path:
         """The model folder actually used (the packaged one when ``model_dir`` is None)."""
         return DEFAULT_MODEL_DIR if self.model_dir is None else self.model_dir
+
+    def fingerprint(self) -> str:
+        """What makes two runs' outputs interchangeable (e.g. for resuming a KITTI submission)."""
+        return (f"model={self.resolved_model_dir.resolve()} refine={self.refine} tile_pixels={self.tile_pixels} "
+                f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}")
 
     @classmethod
     def default(cls, name: str):

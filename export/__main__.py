@@ -1,6 +1,6 @@
-"""``python -m export`` is ``dsm export``."""
+"""``python -m export`` is ``dsm export`` (the same command, without the rest of the CLI)."""
 
-from cli import main
+from export.command import export_command
 
 if __name__ == "__main__":
-    main(["export", *__import__("sys").argv[1:]])
+    export_command()

@@ -22,12 +22,11 @@ from dsm_infer.errors import DsmError
 from models.net import DSMNet
 from models.registry import variant_of
 
+from . import PARITY_SIZES
 from .graphs import InitialGraph, MatchabilityGraph, RefineGraph
 
 logger = logging.getLogger(__name__)
 
-#: Sizes of the parity check: a small one and the KITTI size padded to the stride.
-PARITY_SIZES: tuple[tuple[int, int], ...] = ((128, 320), (384, 1248))
 #: Tolerance on the refined disparity, px. fp32 with different conv kernels in PyTorch and onnxruntime.
 PARITY_ATOL_PX = 1e-3
 

@@ -55,7 +55,7 @@ def test_export_cli_random_init(tmp_path):
 
 def test_export_cli_bad_variant(tmp_path):
     res = CliRunner().invoke(main, ["export", "--random-init", "--variant", "nope", "-o", str(tmp_path)])
-    assert res.exit_code != 0 and "choose one of" in res.output
+    assert res.exit_code != 0 and "is not one of" in res.output
 
 
 def test_no_refine_export_passes_disparity_through(tmp_path):

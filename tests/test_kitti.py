@@ -11,11 +11,11 @@ import pytest
 
 from dsm_infer.disparity_png import decode_disparity, encode_disparity
 from dsm_infer.errors import ImageError, KittiError
-from dsm_infer.kitti.check import check_submission
-from dsm_infer.kitti.devkit import DevkitReport, as_submitted, d1_counts_2015, interpolate_background
-from dsm_infer.kitti.evaluate import evaluate_training
-from dsm_infer.kitti.layout import EXPECTED_COUNTS, find_kitti
-from dsm_infer.kitti.submission import parts_dir_for, write_submission
+from dsm_eval.kitti.check import check_submission
+from dsm_eval.kitti.devkit import DevkitReport, as_submitted, d1_counts_2015, interpolate_background
+from dsm_eval.kitti.evaluate import evaluate_training
+from dsm_data.readers.kitti_layout import EXPECTED_COUNTS, find_kitti
+from dsm_eval.kitti.submission import parts_dir_for, write_submission
 from dsm_infer.types import StereoResult
 
 H = 6
@@ -448,7 +448,7 @@ def test_2012_training_mean_over_images(tmp_path: Path) -> None:
 
 def test_result_pngs_score_like_the_predictor_run(tmp_path: Path) -> None:
     from dsm_infer.disparity_png import write_disparity_png
-    from dsm_infer.kitti.evaluate import evaluate_result_pngs
+    from dsm_eval.kitti.evaluate import evaluate_result_pngs
 
     make_tree(tmp_path, "2015", "training", n=6)
     layout = find_kitti(tmp_path, "2015", "training")
@@ -555,7 +555,7 @@ def test_kitti_modules_import_without_torch() -> None:
     import sys
 
     code = ("import sys; sys.modules['torch'] = None; "
-            "import dsm_infer.kitti, dsm_infer.kitti.evaluate, dsm_infer.metrics, cli")
+            "import dsm_eval.kitti, dsm_eval.kitti.evaluate, dsm_eval.metrics, cli")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).resolve().parents[1])
 
 

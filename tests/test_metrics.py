@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from dsm_infer.errors import InputMismatchError
-from dsm_infer.metrics import (MATCHABLE, UNMATCHABLE, ErrorCounts, MetricAccumulator, bad_pixel_rate,
+from dsm_eval.metrics import (MATCHABLE, UNMATCHABLE, ErrorCounts, MetricAccumulator, bad_pixel_rate,
                                compute_metrics, d1_outliers, error_counts, paper_split, per_image_mean,
                                pixel_weighted, quantile_split, split_counts, threshold_split)
 

@@ -27,8 +27,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..disparity_png import decode_disparity, encode_disparity
-from ..errors import KittiError
+from dsm_infer.disparity_png import decode_disparity, encode_disparity
+from dsm_infer.errors import KittiError
 from ..metrics import abs_error, d1_outliers
 
 logger = logging.getLogger(__name__)

@@ -11,7 +11,7 @@ import os
 import struct
 from dataclasses import dataclass
 
-from ..errors import ImageError
+from dsm_infer.errors import ImageError
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 #: PNG colour types (IHDR byte 9) by name.
@@ -76,3 +76,13 @@ def read_png_header(path: str | os.PathLike) -> PngInfo:
     except OSError as exc:
         raise ImageError(f"{path}: {exc.strerror or exc}") from exc
     return parse_png_header(data, str(path))
+
+
+def png_size(path: str | os.PathLike) -> tuple[int, int]:
+    """(height, width) of a PNG file, from its header (no decoding).
+
+    Raises:
+        ImageError: missing, or not a PNG.
+    """
+    info = read_png_header(path)
+    return info.height, info.width

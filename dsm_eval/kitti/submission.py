@@ -9,7 +9,7 @@ Resuming: each finished frame is written (atomically) to a work folder next to t
 ``<zip>.parts/NNNNNN_10.png``. A rerun skips the frames already there, after checking their header (16-bit
 gray, the input's size). The work folder records a fingerprint of the predictor (e.g. the model folder),
 and a rerun with a different one refuses to mix results. The zip itself is written to a temporary name,
-checked with :func:`dsm_infer.kitti.check.check_submission`, renamed into place, and then the work folder
+checked with :func:`dsm_eval.kitti.check.check_submission`, renamed into place, and then the work folder
 is removed.
 """
 
@@ -22,40 +22,29 @@ import time
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Protocol
+from typing import Callable
 
 import numpy as np
 
-from ..atomic import atomic_path, write_bytes
-from ..disparity_png import write_disparity_png
-from ..errors import ImageError, KittiError, OutputError
-from ..pfm import write_pfm
-from ..types import StereoResult
-from .layout import KittiLayout, KittiPair, read_pair, summarize_names
-from .pngheader import read_png_header
+from dsm_data.readers.kitti_layout import KittiLayout, KittiPair, summarize_names
+from dsm_infer.atomic import atomic_path, write_bytes
+from dsm_infer.disparity_png import write_disparity_png
+from dsm_infer.errors import ImageError, InputMismatchError, KittiError, OutputError
+from dsm_infer.imageio import read_image
+from dsm_infer.pfm import write_pfm
+from dsm_infer.types import StereoResult
+
+from ..evaluate import Predictor
+from .check import DISP_0, check_submission, zip_member
+from .pngheader import png_size, read_png_header
 
 logger = logging.getLogger(__name__)
 
-#: Name of the folder (inside the 2015 zip) holding the left-view disparities.
-DISP_0 = "disp_0"
 _MANIFEST = "manifest.json"
-
-
-class Predictor(Protocol):
-    """Anything with the engine's ``predict``: (H, W, 3) uint8 BGR left and right -> :class:`StereoResult`."""
-
-    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
-        """Predict the left-view disparity (and matchability) of one rectified pair."""
-        ...
 
 
 #: Called once per frame with (frame name, True if it was resumed from the work folder).
 ProgressFn = Callable[[str, bool], None]
-
-
-def zip_member(benchmark: str, name: str) -> str:
-    """The zip entry of frame ``name`` (``NNNNNN_10``) for ``benchmark``."""
-    return f"{DISP_0}/{name}.png" if benchmark == "2015" else f"{name}.png"
 
 
 def parts_dir_for(zip_path: Path) -> Path:
@@ -90,6 +79,17 @@ class SubmissionReport:
         """Frames in the zip."""
         return self.written + self.resumed
 
+    def summary(self) -> dict:
+        """JSON-able record of what was zipped."""
+        return {"zip": str(self.zip_path), "benchmark": self.benchmark, "frames": self.count,
+                "expected": self.expected, "predicted": self.written, "resumed": self.resumed,
+                "missing": list(self.missing), "seconds": self.seconds}
+
+    def line(self) -> str:
+        """One line for the terminal."""
+        return (f"wrote {self.zip_path}: {self.count}/{self.expected} frames "
+                f"({self.written} predicted, {self.resumed} resumed) in {self.seconds:.1f} s")
+
 
 def _part_is_done(part: Path, pair: KittiPair) -> bool:
     """A finished part is a 16-bit gray PNG of the input's size (atomic writes leave nothing half-done)."""
@@ -97,7 +97,7 @@ def _part_is_done(part: Path, pair: KittiPair) -> bool:
         return False
     try:
         info = read_png_header(part)
-        h, w = pair.image_size()
+        h, w = png_size(pair.left)
     except ImageError as exc:
         logger.warning("redoing %s: %s", part.name, exc)
         return False
@@ -136,7 +136,9 @@ def predict_frame(predictor: Predictor, pair: KittiPair) -> StereoResult:
         InputMismatchError: left and right differ in size.
         KittiError: the predictor returned a disparity of another size.
     """
-    left, right = read_pair(pair)
+    left, right = read_image(pair.left), read_image(pair.right)
+    if left.shape != right.shape:
+        raise InputMismatchError(f"{pair.name}: left {left.shape[:2]} and right {right.shape[:2]} differ in size")
     result = predictor.predict(left, right)
     if result.disparity.shape != left.shape[:2]:
         raise KittiError(f"{pair.name}: the predictor returned {result.disparity.shape}, input is "
@@ -155,20 +157,19 @@ def keep_outputs(keep_dir: Path, name: str, result: StereoResult) -> None:
 
 def write_submission(predictor: Predictor, layout: KittiLayout, zip_path: str | Path, *,
                      allow_partial: bool = False, fingerprint: str | None = None,
-                     keep_dir: str | Path | None = None, keep_parts: bool = False,
+                     keep_dir: str | Path | None = None,
                      progress: ProgressFn | None = None) -> SubmissionReport:
     """Predict every test frame of ``layout`` and write the submission zip.
 
     Args:
         predictor: e.g. a :class:`dsm_infer.engine.StereoEngine`.
-        layout: from :func:`dsm_infer.kitti.layout.find_kitti` (normally the ``testing`` split).
+        layout: from :func:`dsm_data.readers.kitti_layout.find_kitti` (normally the ``testing`` split).
         zip_path: the zip to write; its work folder is ``<zip_path>.parts``.
         allow_partial: write a zip even if frames are missing from the tree (the evaluator will reject
             it; useful for a dry run on a subset).
         fingerprint: identifies the predictor (model folder, config); a resumed run must match it.
         keep_dir: also keep disparity PNGs and matchability/uncertainty PFMs there (frames resumed from
             the work folder are predicted again if their kept files are missing).
-        keep_parts: keep the work folder after the zip is written.
         progress: called after each frame.
 
     Returns:
@@ -187,11 +188,10 @@ def write_submission(predictor: Predictor, layout: KittiLayout, zip_path: str | 
     if not zip_path.parent.is_dir():
         raise OutputError(f"{zip_path.parent}: no such folder")
     layout.require_complete(allow_partial)
-    extra = set(layout.extra)
-    if extra:
-        logger.warning("skipping %d frames outside the evaluator's range: %s", len(extra),
-                       summarize_names(sorted(extra)))
-    pairs = [p for p in layout.pairs if p.name not in extra]
+    if layout.extra:
+        logger.warning("skipping %d frames outside the evaluator's range: %s", len(layout.extra),
+                       summarize_names(sorted(layout.extra)))
+    pairs = list(layout.frames_to_run())
     if not pairs:
         raise KittiError(f"{layout.left_dir}: no frames to submit")
     keep = Path(keep_dir) if keep_dir is not None else None
@@ -208,8 +208,7 @@ def write_submission(predictor: Predictor, layout: KittiLayout, zip_path: str | 
             shutil.rmtree(parts, ignore_errors=True)
         raise
     _write_zip(zip_path, parts, layout, pairs, allow_partial)
-    if not keep_parts:
-        shutil.rmtree(parts, ignore_errors=True)
+    shutil.rmtree(parts, ignore_errors=True)
     report = SubmissionReport(zip_path=zip_path, benchmark=layout.benchmark, written=written, resumed=resumed,
                               expected=layout.expected_count, missing=layout.missing,
                               seconds=time.perf_counter() - t0)
@@ -244,8 +243,6 @@ def _predict_parts(predictor: Predictor, pairs: list[KittiPair], parts: Path, ke
 def _write_zip(zip_path: Path, parts: Path, layout: KittiLayout, pairs: list[KittiPair],
                allow_partial: bool) -> None:
     """Zip the parts under a temporary name, check the result, and rename it to ``zip_path``."""
-    from .check import check_submission  # check imports this module's helpers
-
     with atomic_path(zip_path, suffix=".zip") as tmp:
         try:
             # PNGs are already deflated; storing them keeps the zip fast to write and universally readable.

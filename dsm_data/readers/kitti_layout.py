@@ -1,4 +1,6 @@
-"""Find the image pairs (and training ground truth) of a KITTI Stereo 2015 or 2012 tree.
+"""The KITTI Stereo 2015 / 2012 folder layout: the one place that knows its folder names, frame names and
+counts. The dataset reader (:mod:`dsm_data.readers.kitti`) and the KITTI packaging and scoring
+(:mod:`dsm_eval.kitti`) both use it.
 
 Layouts (FORMATS §1.1, §2.1, §9)::
 
@@ -25,8 +27,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..errors import ImageError, InputMismatchError, KittiError
-from .pngheader import read_png_header
+from dsm_infer.errors import ImageError, KittiError
 
 logger = logging.getLogger(__name__)
 
@@ -41,7 +42,11 @@ IMAGE_DIRS = {"2015": (("image_2", "image_3"),),
 #: Training GT folders: (all pixels "occ", non-occluded "noc", object map or None).
 GT_DIRS = {"2015": ("disp_occ_0", "disp_noc_0", "obj_map"), "2012": ("disp_occ", "disp_noc", None)}
 
+#: The reference frame of a pair (``_11`` is the next frame, not used for stereo).
+FRAME_SUFFIX = "_10.png"
 _NAME = re.compile(r"^\d{6}_10\.png$")
+#: How many names an error message lists before "... (N in all)".
+SHOWN_NAMES = 5
 
 
 def expected_names(benchmark: str, split: str) -> list[str]:
@@ -57,7 +62,7 @@ def _check_args(benchmark: str, split: str) -> None:
         raise KittiError(f"unknown KITTI split {split!r}; expected one of {', '.join(SPLITS)}")
 
 
-def summarize_names(names: list[str] | tuple[str, ...], limit: int = 5) -> str:
+def summarize_names(names: list[str] | tuple[str, ...], limit: int = SHOWN_NAMES) -> str:
     """``"a, b, c, ... (12 in all)"`` for error messages."""
     names = list(names)
     if len(names) <= limit:
@@ -89,15 +94,6 @@ class KittiPair:
     def filename(self) -> str:
         """``NNNNNN_10.png``, the name of this frame's result file."""
         return self.name + ".png"
-
-    def image_size(self) -> tuple[int, int]:
-        """(height, width) of the left image, read from its PNG header (no decoding).
-
-        Raises:
-            ImageError: the left image is missing or not a PNG.
-        """
-        info = read_png_header(self.left)
-        return info.height, info.width
 
 
 @dataclass(frozen=True)
@@ -139,21 +135,38 @@ class KittiLayout:
         """All expected frames are present."""
         return not self.missing
 
-    def require_complete(self, allow_partial: bool = False) -> None:
-        """Raise unless every expected frame is present (or ``allow_partial``).
+    def check_complete(self, allow_partial: bool = False, limit: int | None = None) -> None:
+        """The completeness rule of every KITTI run: all expected frames, unless ``allow_partial`` or, on the
+        training split, a ``limit`` (which asks for a partial set).
 
         Raises:
-            KittiError: frames are missing and ``allow_partial`` is False.
+            KittiError: frames are missing and neither applies.
         """
         missing = self.missing
-        if missing and not allow_partial:
+        if missing and not (allow_partial or (self.split == "training" and limit is not None)):
             raise KittiError(
                 f"found {self.expected_count - len(missing)}/{self.expected_count} KITTI {self.benchmark} "
                 f"{self.split} pairs in {self.left_dir}; missing {summarize_names(missing)} "
                 "(the evaluator needs all of them; use --allow-partial to go on anyway)")
-        if missing:
-            logger.warning("KITTI %s %s: %d of %d frames missing, going on (allow_partial)",
-                           self.benchmark, self.split, len(missing), self.expected_count)
+
+    def require_complete(self, allow_partial: bool = False, limit: int | None = None) -> None:
+        """:meth:`check_complete`, and a warning when the run goes on with a partial set.
+
+        Raises:
+            KittiError: as :meth:`check_complete`.
+        """
+        self.check_complete(allow_partial, limit)
+        if self.missing:
+            logger.warning("KITTI %s %s: %d of %d frames missing, going on (partial set)",
+                           self.benchmark, self.split, len(self.missing), self.expected_count)
+
+    def frames_to_run(self, limit: int | None = None) -> tuple[KittiPair, ...]:
+        """The frames a run processes, in order: for ``testing`` those the evaluator reads (frames outside
+        its range are skipped), for ``training`` every frame found, or its first ``limit``."""
+        if self.split == "testing":
+            extra = set(self.extra)
+            return tuple(p for p in self.pairs if p.name not in extra)
+        return self.pairs[:limit]
 
 
 def _resolve_split_dir(root: Path, benchmark: str, split: str) -> Path:
@@ -240,43 +253,15 @@ def find_kitti(root: str | os.PathLike, benchmark: str, split: str = "testing") 
     return layout
 
 
-def _imread(path: Path, flags: int) -> np.ndarray:
-    """``cv2.imread(path, flags)``, raising ImageError for a missing or unreadable file."""
-    if not path.is_file():
-        raise ImageError(f"{path}: no such file")
-    img = cv2.imread(str(path), flags)
-    if img is None:
-        raise ImageError(f"{path}: not a readable image")
-    return img
-
-
-def read_image(path: Path) -> np.ndarray:
-    """Read a KITTI image as (H, W, 3) uint8 BGR (grayscale 2012 images are replicated to 3 channels).
-
-    Raises:
-        ImageError: missing or unreadable.
-    """
-    return _imread(path, cv2.IMREAD_COLOR)
-
-
-def read_pair(pair: KittiPair) -> tuple[np.ndarray, np.ndarray]:
-    """Read the left and right images of ``pair`` as (H, W, 3) uint8 BGR.
-
-    Raises:
-        ImageError: an image is missing or unreadable.
-        InputMismatchError: the two images differ in size.
-    """
-    left, right = read_image(pair.left), read_image(pair.right)
-    if left.shape != right.shape:
-        raise InputMismatchError(f"{pair.name}: left {left.shape[:2]} and right {right.shape[:2]} differ in size")
-    return left, right
-
-
 def read_obj_map(path: Path) -> np.ndarray:
     """Read a 2015 object map as (H, W) bool, True = foreground (``obj_map > 0``, as the devkit).
 
     Raises:
         ImageError: missing or unreadable.
     """
-    img = _imread(path, cv2.IMREAD_UNCHANGED)
+    if not path.is_file():
+        raise ImageError(f"{path}: no such file")
+    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED)
+    if img is None:
+        raise ImageError(f"{path}: not a readable image")
     return img.any(axis=2) if img.ndim == 3 else img > 0

@@ -27,7 +27,7 @@ from typing import Iterable
 
 import numpy as np
 
-from .errors import InputMismatchError
+from dsm_infer.errors import InputMismatchError
 
 logger = logging.getLogger(__name__)
 

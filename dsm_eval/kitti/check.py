@@ -18,16 +18,23 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from ..errors import ImageError, KittiError
-from .layout import KittiLayout, expected_names, find_kitti
+from dsm_data.readers.kitti_layout import KittiLayout, expected_names, find_kitti, summarize_names
+from dsm_infer.errors import ImageError
+
 from .pngheader import parse_png_header, read_png_header
-from .submission import DISP_0, zip_member
 
 logger = logging.getLogger(__name__)
 
+#: Name of the folder (inside the 2015 zip) holding the left-view disparities.
+DISP_0 = "disp_0"
 _FRAME = re.compile(r"(\d{6}_10)\.png$")
 #: Folders a 2015 zip may hold besides ``disp_0/`` (scene-flow submissions); their content is not checked.
 _OTHER_2015_FOLDERS = ("disp_1/", "flow/")
+
+
+def zip_member(benchmark: str, name: str) -> str:
+    """The zip entry of frame ``name`` (``NNNNNN_10``) for ``benchmark``."""
+    return f"{DISP_0}/{name}.png" if benchmark == "2015" else f"{name}.png"
 
 
 def check_submission(zip_path: str | os.PathLike, benchmark: str, images_root: str | os.PathLike | None = None,
@@ -75,8 +82,8 @@ def check_submission(zip_path: str | os.PathLike, benchmark: str, images_root: s
         if len(present) < len(names) and not allow_partial:
             folder = f"{DISP_0} folder" if benchmark == "2015" else "zip root"
             missing = [n for n in names if zip_member(benchmark, n) not in members]
-            shown = ", ".join(missing[:5]) + (", ..." if len(missing) > 5 else "")
-            problems.append(f"found {len(present)}/{len(names)} images in the {folder}; missing {shown}")
+            problems.append(f"found {len(present)}/{len(names)} images in the {folder}; missing "
+                            f"{summarize_names(missing)}")
         for name in present:
             member = zip_member(benchmark, name)
             problems += _file_problems(member, zf.read(member), sizes.get(name) if sizes else None,
@@ -131,14 +138,3 @@ def _file_problems(member: str, data: bytes, image: Path | None, *, sized: bool)
     elif info.is_kitti_disparity and not np.any(decoded):
         problems.append(f"{member}: has no valid pixel (all 0); the evaluator would score it as -1 everywhere")
     return problems
-
-
-def check_or_raise(zip_path: str | os.PathLike, benchmark: str, images_root: str | os.PathLike | None = None) -> None:
-    """:func:`check_submission`, raising on the first problem.
-
-    Raises:
-        KittiError: the zip has problems (all listed in the message).
-    """
-    problems = check_submission(zip_path, benchmark, images_root)
-    if problems:
-        raise KittiError(f"{zip_path}: {len(problems)} problems: " + "; ".join(problems))

@@ -1,0 +1,34 @@
+"""The one place where the library's typed errors become one-line click errors (exit 1).
+
+Shared by ``cli.py`` and ``python -m export``, which runs the export command without the rest of the CLI.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import click
+
+from .errors import DsmError
+
+#: Packages of the training extra; a command that needs one says how to install it.
+TRAIN_EXTRA_MODULES = ("torch", "onnx")
+
+
+def click_errors(fn):
+    """Convert :class:`DsmError` (and a missing training extra) raised by ``fn`` into ``click.ClickException``."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except DsmError as exc:
+            raise click.ClickException(str(exc)) from exc
+        except ModuleNotFoundError as exc:
+            if exc.name in TRAIN_EXTRA_MODULES:
+                raise click.ClickException(
+                    f"this command needs the training extra ({exc.name} is not installed): "
+                    "pip install 'dsm[train]'") from exc
+            raise
+
+    return wrapper

@@ -1,0 +1,59 @@
+"""The ``dsm export`` command (click), also run on its own by ``python -m export``.
+
+Torch is imported only when the command runs, so ``cli.py`` can register it without torch installed.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from dsm_infer.cli_errors import click_errors
+from models.variants import VARIANTS
+
+from . import PARITY_SIZES
+
+_PARITY_HELP = ("HxW of a parity run (repeatable; multiples of 32). Default: "
+                + " and ".join(f"{h}x{w}" for h, w in PARITY_SIZES) + ".")
+
+
+def _parse_sizes(ctx, param, values: tuple[str, ...]):
+    """``("64x128", ...)`` -> ``((64, 128), ...)``; None when the option is not given."""
+    if not values:
+        return None
+    try:
+        return tuple(tuple(int(v) for v in s.lower().split("x")) for s in values)
+    except ValueError:
+        raise click.BadParameter("use HxW, e.g. 384x1248", param_hint="--parity-size") from None
+
+
+@click.command("export")
+@click.option("--checkpoint", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="One of our checkpoints (from 'dsm train' or 'dsm convert-official').")
+@click.option("--random-init", is_flag=True, help="Seeded random weights (for tests and benchmarks).")
+@click.option("--variant", type=click.Choice(list(VARIANTS)), default=None, help="Variant for --random-init.")
+@click.option("--seed", default=0, show_default=True, help="Seed for --random-init.")
+@click.option("-o", "--out", "out_dir", required=True, type=click.Path(file_okay=False, path_type=Path),
+              help="Folder for initial.onnx, matchability.onnx, refine.onnx.")
+@click.option("--check/--no-check", default=False, show_default=True,
+              help="Fail when onnxruntime and PyTorch disagree beyond the parity tolerance.")
+@click.option("--parity-size", "parity_sizes", multiple=True, callback=_parse_sizes, help=_PARITY_HELP)
+@click_errors
+def export_command(checkpoint: Path | None, random_init: bool, variant: str | None, seed: int, out_dir: Path,
+                   check: bool, parity_sizes: tuple[tuple[int, int], ...] | None) -> None:
+    """Export a model to the three ONNX graphs and check them against PyTorch."""
+    from .export import export_checkpoint, export_random_init  # noqa: PLC0415 (torch)
+
+    if bool(checkpoint) == bool(random_init):
+        raise click.UsageError("give exactly one of --checkpoint and --random-init")
+    sizes = PARITY_SIZES if parity_sizes is None else parity_sizes
+    if random_init:
+        if variant is None:
+            raise click.BadParameter(f"choose one of {', '.join(VARIANTS)}", param_hint="--variant")
+        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes)
+    else:
+        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes)
+    for line in report.lines():
+        click.echo(line)
+    click.echo(f"parity {'ok' if report.ok else 'MISMATCH'}; graphs in {out_dir}")
