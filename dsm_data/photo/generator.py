@@ -68,7 +68,8 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
 
     Returns:
         StereoSample with ``disparity`` (every pixel valid), ``noc`` (visible in the right view) and
-        ``extra["filled"]`` (right pixels filled from the second photograph).
+        ``extra["filled"]`` (right pixels filled from the second photograph), ``extra["zbuffer"]`` (the
+        disparity of the surface each right pixel shows, -1 where filled).
     """
     rng = np.random.default_rng([int(seed), 0x9407])
     hw = (cfg.height, cfg.width)
@@ -84,4 +85,4 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     disparity = scene.disparity()
     return StereoSample(name=f"photo_{seed}", left=left, right=right, disparity=disparity,
                         valid=np.ones(hw, bool), noc=rendered.noc,
-                        extra={"filled": rendered.filled, "photo": library.names[i]})
+                        extra={"filled": rendered.filled, "zbuffer": rendered.zbuffer, "photo": library.names[i]})

@@ -20,8 +20,8 @@ from .scene import PlanarScene
 #: Slopes bx are kept below this so the mapping x -> x - d stays monotonic (bx < 1 always holds for
 #: the scene generator's slopes, |bx| <= 0.12).
 MAX_BX = 0.9
-#: A left pixel counts as visible in the right view when the nearest surface there is at most this much
-#: nearer (px of disparity) than the pixel itself.
+#: A left pixel counts as visible in the right view when the surface shown at its match differs from its
+#: own disparity by at most this much (px).
 OCCLUSION_TOLERANCE = 0.5
 
 
@@ -93,13 +93,15 @@ def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> Rend
 
 
 def visible_in_right(disparity: np.ndarray, zbuffer: np.ndarray) -> np.ndarray:
-    """Left pixels whose match ``x - d`` lies inside the right view and shows their own surface."""
+    """Left pixels whose match ``x - d`` lies inside the right view and shows their own surface (not a
+    nearer one, which occludes them, nor a farther one, which happens at a few segment-edge pixels where
+    the rounding of the inverse mapping misses their segment)."""
     h, w = disparity.shape
     xr = np.arange(w, dtype=np.float32)[None, :] - disparity
     xi = np.rint(xr).astype(np.int64)
     inside = (xi >= 0) & (xi < w)
     seen = zbuffer[np.arange(h)[:, None], np.clip(xi, 0, w - 1)]
-    return inside & (seen <= disparity + OCCLUSION_TOLERANCE)
+    return inside & (np.abs(seen - disparity) <= OCCLUSION_TOLERANCE)
 
 
 def colour_matched(fill: np.ndarray, reference: np.ndarray) -> np.ndarray:

@@ -1,0 +1,136 @@
+"""Real-photograph check: Middlebury 2014 Motorcycle (scikit-image's copy) against StereoSGBM.
+
+The pair is a *check*, never training data. SGBM is set to the scene's disparity range (the smallest
+multiple of 16 above the largest ground-truth disparity: 64 for Motorcycle, as a user would set it), with
+the usual tuning of ``sgbm_ref.SGBMConfig``, and its holes are filled as the KITTI devkit does, so both
+methods are scored densely on every pixel with ground truth.
+
+The engine runs at one or more input scales ``s`` (both views resized by ``s``: INTER_AREA down,
+INTER_CUBIC up; the disparity resized back and divided by ``s``), which shows how far sub-pixel precision
+limits a model.
+
+    python bench/real_pairs.py [--model-dir DIR] [--scales 1 2] [--json bench/results/real_pairs.json]
+                               [--pictures DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense  # noqa: E402
+from dsm_infer.atomic import atomic_path  # noqa: E402
+from dsm_infer.colormap import disparity_color, matchability_gray  # noqa: E402
+from dsm_infer.config import EngineConfig  # noqa: E402
+from dsm_infer.engine import StereoEngine  # noqa: E402
+
+THRESHOLDS = (1.0, 2.0, 3.0)
+
+
+def load_motorcycle() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Left, right (uint8 BGR) and ground truth (float32, NaN where unknown) of scikit-image's copy."""
+    from skimage import data  # noqa: PLC0415
+
+    left, right, gt = data.stereo_motorcycle()
+    gt = np.where(np.isfinite(gt), gt, np.nan).astype(np.float32)
+    return left[..., ::-1].copy(), right[..., ::-1].copy(), gt
+
+
+def score(pred: np.ndarray, gt: np.ndarray) -> dict[str, float]:
+    """EPE and bad-k (% of ground-truth pixels with |error| > k px), over every pixel with ground truth."""
+    mask = np.isfinite(gt)
+    err = np.abs(pred[mask].astype(np.float64) - gt[mask])
+    out = {f"bad{int(t)}": float(100.0 * (err > t).mean()) for t in THRESHOLDS}
+    out["epe"] = float(err.mean())
+    return out
+
+
+def resize(img: np.ndarray, s: float) -> np.ndarray:
+    h, w = img.shape[:2]
+    size = (max(1, round(w * s)), max(1, round(h * s)))
+    return cv2.resize(img, size, interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_CUBIC)
+
+
+def engine_at_scale(engine: StereoEngine, left: np.ndarray, right: np.ndarray, s: float):
+    """The engine's disparity and matchability for the pair resized by ``s``, back at the input size."""
+    h, w = left.shape[:2]
+    t0 = time.perf_counter()
+    res = engine.predict(resize(left, s), resize(right, s)) if s != 1 else engine.predict(left, right)
+    dt = time.perf_counter() - t0
+    disp = res.disparity if s == 1 else cv2.resize(res.disparity, (w, h), interpolation=cv2.INTER_LINEAR) / s
+    match = res.matchability if s == 1 else cv2.resize(res.matchability, (w, h), interpolation=cv2.INTER_LINEAR)
+    return disp, match, dt
+
+
+def scene_range(gt: np.ndarray) -> int:
+    return int(16 * math.ceil((np.nanmax(gt) + 1) / 16))
+
+
+def write_png(path: Path, img: np.ndarray) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(path) as tmp:
+        ok, buf = cv2.imencode(".png", img)
+        if not ok:
+            raise OSError(f"cannot encode {path}")
+        tmp.write_bytes(buf.tobytes())
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--model-dir", type=Path, default=None, help="folder of the three graphs (default: packaged)")
+    ap.add_argument("--scales", type=float, nargs="+", default=[1.0, 2.0])
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--pictures", type=Path, default=None, help="write disparity/matchability/error pictures here")
+    args = ap.parse_args(argv)
+
+    left, right, gt = load_motorcycle()
+    rows = []
+    nd = scene_range(gt)
+    sgbm_cfg = SGBMConfig(num_disparities=nd)
+    t0 = time.perf_counter()
+    sgbm, density = sgbm_dense(make_sgbm(sgbm_cfg), left, right)
+    rows.append({"method": f"SGBM {nd} disparities, holes filled", "scale": 1.0,
+                 "seconds": time.perf_counter() - t0, "density": density, **score(sgbm, gt)})
+    engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads))
+    vis_max = float(np.nanmax(gt)) * 1.1
+    for s in args.scales:
+        disp, match, dt = engine_at_scale(engine, left, right, s)
+        rows.append({"method": f"dsm {engine.variant}", "scale": s, "seconds": dt, **score(disp, gt)})
+        if args.pictures:
+            tag = f"x{s:g}"
+            write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
+            write_png(args.pictures / f"motorcycle_matchability_{tag}.png",
+                      matchability_gray(match, engine.max_disparity))
+            err = np.where(np.isfinite(gt), np.abs(disp - gt), 0)
+            write_png(args.pictures / f"motorcycle_error_{tag}.png",
+                      cv2.applyColorMap(np.clip(err * 40, 0, 255).astype(np.uint8), cv2.COLORMAP_INFERNO))
+    if args.pictures:
+        write_png(args.pictures / "motorcycle_sgbm.png", disparity_color(sgbm, vis_max))
+
+    print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
+          f"({100 * np.isfinite(gt).mean():.1f} %)")
+    print(f"{'method':<34} {'scale':>5} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6}")
+    for r in rows:
+        print(f"{r['method']:<34} {r['scale']:>5g} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
+              f"{r['epe']:>6.3f} {r['seconds']:>6.2f}")
+    if args.json:
+        report = {"pair": "Middlebury 2014 Motorcycle (scikit-image copy)", "model_dir": str(args.model_dir or
+                  "packaged"), "variant": engine.variant, "sgbm": sgbm_cfg.to_dict(), "rows": rows}
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        with atomic_path(args.json) as tmp:
+            tmp.write_text(json.dumps(report, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,157 @@
+"""The photo-based pair generator (dsm_data.photo): exact ground truth, occlusions, determinism, and a
+loud failure without the photograph cache."""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import numpy as np
+import pytest
+
+from dsm_data.photo.collections import COLLECTIONS
+from dsm_data.photo.fetch import cache_name
+from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair, random_crop
+from dsm_data.photo.library import MANIFEST, PhotoLibrary, PhotoLibraryError
+from dsm_data.photo.render import render_right
+from dsm_data.photo.scene import PlanarScene, SceneConfig, random_scene
+
+pytest.importorskip("skimage")
+
+
+def _texture(h: int, w: int, seed: int) -> np.ndarray:
+    """A photo-like image: smooth colour blobs plus detail a few pixels wide (stands in for a photograph;
+    detail finer than that would be blurred by the two bilinear resamplings of the warp-back check)."""
+    rng = np.random.default_rng(seed)
+    coarse = cv2.resize(rng.uniform(0, 255, (h // 16, w // 16, 3)).astype(np.float32), (w, h),
+                        interpolation=cv2.INTER_CUBIC)
+    fine = cv2.GaussianBlur(rng.uniform(-150, 150, (h, w, 3)).astype(np.float32), (0, 0), 2.0)
+    return np.clip(coarse + fine, 0, 255).astype(np.uint8)
+
+
+@pytest.fixture(scope="module")
+def photo_cache(tmp_path_factory):
+    """A cache laid out as ``fetch`` writes it, with two small synthetic photographs per collection."""
+    root = tmp_path_factory.mktemp("photos")
+    seed = 0
+    for c in COLLECTIONS:
+        d = root / c.name
+        d.mkdir()
+        files = []
+        for k in range(2):
+            name = f"p{k}.png"
+            cv2.imwrite(str(d / name), _texture(300, 560, seed))
+            seed += 1
+            files.append({"file": name, "path": name, "sha256": ""})
+        (d / MANIFEST).write_text(json.dumps({"name": c.name, "files": files}))
+    return root
+
+
+def _sample_right(right: np.ndarray, disparity: np.ndarray) -> np.ndarray:
+    h, w = disparity.shape
+    xs = np.arange(w, dtype=np.float32)[None, :] - disparity
+    ys = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
+    return cv2.remap(right, xs.astype(np.float32), ys, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+
+
+def test_missing_cache_fails_loudly_with_the_fetch_command(tmp_path):
+    with pytest.raises(PhotoLibraryError, match="dsm_data.photo.fetch"):
+        PhotoLibrary(tmp_path / "nothing")
+
+
+def test_split_is_disjoint_and_covers_everything(photo_cache):
+    train, val, every = (PhotoLibrary(photo_cache, s) for s in ("train", "val", "all"))
+    assert set(train.names).isdisjoint(val.names)
+    assert sorted(train.names + val.names) == sorted(every.names)
+    assert len(val) >= 1
+
+
+def test_integer_fronto_parallel_plane_is_an_exact_shift():
+    left = _texture(64, 96, 1)
+    k = 7
+    scene = PlanarScene(labels=np.zeros((64, 96), np.int32), planes=np.array([[float(k), 0.0, 0.0]]))
+    r = render_right(left, scene, np.zeros_like(left))
+    np.testing.assert_array_equal(r.right[:, : 96 - k], left[:, k:])
+    assert r.filled[:, 96 - k:].all() and not r.filled[:, : 96 - k].any()
+    # Left pixels whose match falls off the right view's left edge are not visible there.
+    assert not r.noc[:, :k].any() and r.noc[:, k:].all()
+
+
+def test_near_object_occludes_the_background():
+    h, w = 40, 80
+    labels = np.zeros((h, w), np.int32)
+    labels[10:30, 40:60] = 1  # a near square at disparity 12 in front of a background at 2
+    scene = PlanarScene(labels=labels, planes=np.array([[2.0, 0, 0], [12.0, 0, 0]]))
+    left = _texture(h, w, 2)
+    r = render_right(left, scene, np.zeros_like(left))
+    # The square appears 12 px to the left in the right view, covering the background there.
+    np.testing.assert_array_equal(r.right[10:30, 28:48], left[10:30, 40:60])
+    # Background pixels just left of the square map under it in the right view: hidden (occluded).
+    assert not r.noc[15, 32:38].any()
+    assert r.noc[15, 20:26].all() and r.noc[15, 45:55].all()
+    # Right pixels uncovered when the square moved left see no left surface: filled from elsewhere.
+    assert r.filled[15, 48:58].all()
+
+
+def test_generated_pair_warps_back_to_the_left_view(photo_cache):
+    lib = PhotoLibrary(photo_cache)
+    cfg = PhotoPairConfig(height=128, width=256, augment=None)
+    for seed in range(3):
+        s = generate_photo_pair(seed, cfg, lib)
+        assert s.left.shape == s.right.shape == (128, 256, 3) and s.disparity.shape == (128, 256)
+        back = _sample_right(s.right, s.disparity)
+        # Visible pixels away from depth edges (bilinear sampling mixes colours across an edge).
+        edges = cv2.dilate((cv2.Laplacian(s.disparity, cv2.CV_32F, ksize=3) ** 2 > 1e-2).astype(np.uint8),
+                           np.ones((5, 5), np.uint8)) > 0
+        check = s.noc & ~edges
+        assert check.mean() > 0.15
+        err = np.abs(back.astype(np.float32) - s.left.astype(np.float32)).max(axis=2)[check]
+        assert np.median(err) <= 3.0 and np.percentile(err, 95) < 12.0
+        # Shifted by one pixel the views no longer agree: the ground truth is the match, not any match.
+        off = np.abs(_sample_right(s.right, s.disparity + 1.0).astype(np.float32)
+                     - s.left.astype(np.float32)).max(axis=2)[check]
+        assert np.median(off) > 3 * max(np.median(err), 0.5)
+        # Geometrically: the surface the right view shows at each visible pixel's match is that pixel's.
+        xr = np.rint(np.arange(256)[None, :] - s.disparity).astype(int)
+        rows = np.arange(128)[:, None]
+        shown = lib_free_zbuffer(s)[rows, np.clip(xr, 0, 255)]
+        assert np.abs(shown - s.disparity)[s.noc].max() < 0.5 + 0.2
+
+
+def lib_free_zbuffer(sample) -> np.ndarray:
+    """The z-buffer the generator rendered with, recovered from the sample's extra maps."""
+    return sample.extra["zbuffer"]
+
+
+def test_same_seed_same_pair_other_seed_other_pair(photo_cache):
+    lib = PhotoLibrary(photo_cache)
+    cfg = PhotoPairConfig(height=64, width=128)
+    a, b, c = (generate_photo_pair(s, cfg, lib) for s in (5, 5, 6))
+    for k in ("left", "right", "disparity"):
+        np.testing.assert_array_equal(getattr(a, k), getattr(b, k))
+    assert not np.array_equal(a.disparity, c.disparity)
+
+
+def test_disparities_stay_in_the_configured_range():
+    rng = np.random.default_rng(0)
+    cfg = SceneConfig(max_disparity=(10.0, 40.0))
+    for seed in range(5):
+        scene = random_scene(_texture(96, 160, seed), np.random.default_rng(seed), cfg)
+        d = scene.disparity()
+        assert d.min() >= -1e-3 and d.max() <= 40.0 + 1e-3
+        assert scene.labels.max() + 1 <= cfg.max_segments
+    assert rng is not None
+
+
+def test_random_crop_has_the_pair_size_and_flip_mirrors():
+    photo = _texture(300, 500, 3)
+    a = random_crop(photo, (64, 128), np.random.default_rng(1), (1.0, 3.0), flip=False)
+    b = random_crop(photo, (64, 128), np.random.default_rng(1), (1.0, 3.0), flip=True)
+    assert a.shape == (64, 128, 3)
+    np.testing.assert_array_equal(a[:, ::-1], b)
+
+
+def test_cache_names_are_unique_per_collection():
+    for c in COLLECTIONS:
+        names = [cache_name(f, c.files) for f in c.files]
+        assert len(set(names)) == len(names), c.name
