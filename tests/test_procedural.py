@@ -189,7 +189,7 @@ def test_augmentation_is_deterministic_and_asymmetric():
 def test_photo_texture_uses_skimage_when_importable(monkeypatch):
     fake = types.ModuleType("skimage.data")
     picture = np.tile(np.arange(64, dtype=np.uint8)[None, :, None] * 4, (48, 1, 3))
-    from dsm_data import procedural
+    from dsm_data.procedural import textures as procedural
 
     for name in procedural._SKIMAGE_IMAGES:
         setattr(fake, name, lambda p=picture: p)
