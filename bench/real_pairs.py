@@ -5,11 +5,11 @@ multiple of 16 above the largest ground-truth disparity: 64 for Motorcycle, as a
 the usual tuning of ``sgbm_ref.SGBMConfig``, and its holes are filled as the KITTI devkit does, so both
 methods are scored densely on every pixel with ground truth.
 
-The engine runs at one or more input scales ``s`` (both views resized by ``s``: INTER_AREA down,
-INTER_CUBIC up; the disparity resized back and divided by ``s``), which shows how far sub-pixel precision
-limits a model.
+The engine runs at one or more input scales (``EngineConfig.scale``: input px per network px, so 0.5
+runs the pair enlarged 2x; ``auto`` is the engine's default, see ``dsm_infer/scaling.py``), which shows how
+far sub-pixel precision limits a model.
 
-    python bench/real_pairs.py [--model-dir DIR] [--scales 1 2] [--json bench/results/real_pairs.json]
+    python bench/real_pairs.py [--model-dir DIR] [--scales auto 1 0.5] [--json bench/results/real_pairs.json]
                                [--pictures DIR]
 """
 
@@ -54,23 +54,6 @@ def score(pred: np.ndarray, gt: np.ndarray) -> dict[str, float]:
     return out
 
 
-def resize(img: np.ndarray, s: float) -> np.ndarray:
-    h, w = img.shape[:2]
-    size = (max(1, round(w * s)), max(1, round(h * s)))
-    return cv2.resize(img, size, interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_CUBIC)
-
-
-def engine_at_scale(engine: StereoEngine, left: np.ndarray, right: np.ndarray, s: float):
-    """The engine's disparity and matchability for the pair resized by ``s``, back at the input size."""
-    h, w = left.shape[:2]
-    t0 = time.perf_counter()
-    res = engine.predict(resize(left, s), resize(right, s)) if s != 1 else engine.predict(left, right)
-    dt = time.perf_counter() - t0
-    disp = res.disparity if s == 1 else cv2.resize(res.disparity, (w, h), interpolation=cv2.INTER_LINEAR) / s
-    match = res.matchability if s == 1 else cv2.resize(res.matchability, (w, h), interpolation=cv2.INTER_LINEAR)
-    return disp, match, dt
-
-
 def scene_range(gt: np.ndarray) -> int:
     return int(16 * math.ceil((np.nanmax(gt) + 1) / 16))
 
@@ -87,7 +70,8 @@ def write_png(path: Path, img: np.ndarray) -> None:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model-dir", type=Path, default=None, help="folder of the three graphs (default: packaged)")
-    ap.add_argument("--scales", type=float, nargs="+", default=[1.0, 2.0])
+    ap.add_argument("--scales", nargs="+", default=["auto", "1", "0.5"],
+                    help="engine scales: 'auto' or input px per network px (0.5 = enlarged 2x)")
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--pictures", type=Path, default=None, help="write disparity/matchability/error pictures here")
@@ -99,15 +83,20 @@ def main(argv: list[str] | None = None) -> int:
     sgbm_cfg = SGBMConfig(num_disparities=nd)
     t0 = time.perf_counter()
     sgbm, density = sgbm_dense(make_sgbm(sgbm_cfg), left, right)
-    rows.append({"method": f"SGBM {nd} disparities, holes filled", "scale": 1.0,
+    rows.append({"method": f"SGBM {nd} disparities, holes filled", "scale": "1", "scale_used": 1.0,
                  "seconds": time.perf_counter() - t0, "density": density, **score(sgbm, gt)})
-    engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads))
     vis_max = float(np.nanmax(gt)) * 1.1
+    engine = None
     for s in args.scales:
-        disp, match, dt = engine_at_scale(engine, left, right, s)
-        rows.append({"method": f"dsm {engine.variant}", "scale": s, "seconds": dt, **score(disp, gt)})
+        engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads, scale=s))
+        t0 = time.perf_counter()
+        res = engine.predict(left, right)
+        dt = time.perf_counter() - t0
+        disp, match = res.disparity, res.matchability
+        rows.append({"method": f"dsm {engine.variant}", "scale": s, "scale_used": res.scale, "seconds": dt,
+                     **score(disp, gt)})
         if args.pictures:
-            tag = f"x{s:g}"
+            tag = f"scale{s}"
             write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
             write_png(args.pictures / f"motorcycle_matchability_{tag}.png",
                       matchability_gray(match, engine.max_disparity))
@@ -119,9 +108,10 @@ def main(argv: list[str] | None = None) -> int:
 
     print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
           f"({100 * np.isfinite(gt).mean():.1f} %)")
-    print(f"{'method':<34} {'scale':>5} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6}")
+    print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6}")
     for r in rows:
-        print(f"{r['method']:<34} {r['scale']:>5g} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
+        scale = str(r["scale"]) + (f" ({r['scale_used']:g})" if str(r["scale"]) == "auto" else "")
+        print(f"{r['method']:<34} {scale:>9} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
               f"{r['epe']:>6.3f} {r['seconds']:>6.2f}")
     if args.json:
         report = {"pair": "Middlebury 2014 Motorcycle (scikit-image copy)", "model_dir": str(args.model_dir or

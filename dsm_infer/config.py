@@ -8,11 +8,35 @@ changed here and nowhere else. Fields without ``help`` metadata are not command-
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .errors import DsmError
+
 #: Where a packaged model lives when ``model_dir`` is left at None.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent / "weights"
+
+
+class ScaleError(DsmError, ValueError):
+    """A scale that is not ``auto`` or a positive number."""
+
+
+def parse_scale(value: str | float) -> float | None:
+    """``"auto"`` -> None, else a positive float.
+
+    Raises:
+        ScaleError: anything else.
+    """
+    if isinstance(value, str) and value.strip().lower() == "auto":
+        return None
+    try:
+        s = float(value)
+    except (TypeError, ValueError):
+        raise ScaleError(f"scale must be 'auto' or a positive number, got {value!r}") from None
+    if not math.isfinite(s) or s <= 0:
+        raise ScaleError(f"scale must be 'auto' or a positive number, got {value!r}")
+    return s
 
 
 @dataclass(frozen=True)
@@ -34,6 +58,10 @@ class EngineConfig:
             default dsm-fast 0.5 GB and 1.1 GB (``bench/results/speed_default.json``); lower it to
             bound memory further, at the cost of more overlap work (1.5x the pixels at 4K with 1 MPix,
             2x with 0.5 MPix).
+        scale: input pixels per network pixel (:mod:`dsm_infer.scaling`): "auto" or a positive number as
+            a string ("1": as given, "2": half size, "0.5": twice the size).
+        auto_max_pixels: with ``scale="auto"``, the largest network input in pixels (bounds the time of
+            the enlarged pass; a 741x500 pair enlarged 2x is 1.5 MPix).
         tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
             reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
         tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
@@ -52,6 +80,12 @@ class EngineConfig:
     providers: tuple[str, ...] | None = None
     tile_pixels: int = field(default=1_048_576, metadata={
         "min": 1, "help": "Tile images larger than this many pixels (bounds memory)."})
+    scale: str = field(default="auto", metadata={
+        "help": "Input px per network px: 'auto' (a coarse pass picks it from the scene's disparities: "
+                "small pairs run enlarged up to 2x, wide-disparity ones shrunk), 1 (as given), 2 (half size), "
+                "0.5 (twice the size)."})
+    auto_max_pixels: int = field(default=2_000_000, metadata={
+        "min": 1, "help": "With --scale auto, the network sees at most this many pixels."})
     tile_margin: int = 64
     tile_ramp: int = 32
     cpu_mem_arena: bool = False
@@ -61,6 +95,9 @@ class EngineConfig:
             raise ValueError(f"threads must be >= 0, got {self.threads}")
         if self.tile_pixels <= 0:
             raise ValueError(f"tile_pixels must be positive, got {self.tile_pixels}")
+        parse_scale(self.scale)
+        if self.auto_max_pixels <= 0:
+            raise ValueError(f"auto_max_pixels must be positive, got {self.auto_max_pixels}")
         if self.tile_margin < 0 or self.tile_ramp < 1:
             raise ValueError("tile_margin must be >= 0 and tile_ramp >= 1")
         if self.model_dir is not None and not isinstance(self.model_dir, Path):
@@ -73,7 +110,8 @@ class EngineConfig:
 
     def fingerprint(self) -> str:
         """What makes two runs' outputs interchangeable (e.g. for resuming a KITTI submission)."""
-        return (f"model={self.resolved_model_dir.resolve()} refine={self.refine} tile_pixels={self.tile_pixels} "
+        return (f"model={self.resolved_model_dir.resolve()} refine={self.refine} scale={self.scale} "
+                f"auto_max_pixels={self.auto_max_pixels} tile_pixels={self.tile_pixels} "
                 f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}")
 
     @classmethod

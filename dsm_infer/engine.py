@@ -19,6 +19,8 @@ from . import contract as C
 from .config import EngineConfig
 from .errors import ImageError, InferenceError, InputMismatchError
 from .padding import Padder
+from .scaling import (choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
+                      too_close)
 from .session import ModelInfo, load_model, ort_errors
 from .tiling import Blender, Tile, choose_tile_shape, plan_tiles
 from .types import StereoResult
@@ -141,19 +143,70 @@ class StereoEngine:
                 on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
         """Disparity and matchability of one rectified pair.
 
+        The pair runs at the configured input scale (``EngineConfig.scale``, see :mod:`dsm_infer.scaling`):
+        with ``auto`` a coarse pass reads the scene's disparities first and the pair then runs at the
+        finest scale that keeps them inside the model's range (enlarged up to 2x for small pairs).
+
         Args:
             left: (H, W, 3) uint8 BGR left image.
             right: (H, W, 3) uint8 BGR right image, same size.
             on_tile: called as ``on_tile(done, total)`` after each tile (e.g. for a progress bar).
 
         Returns:
-            The maps at (H, W), and seconds per stage in ``timings``.
+            The maps at (H, W), the scale used, and seconds per stage in ``timings``.
 
         Raises:
             ImageError: an image of the wrong layout or smaller than 32 px.
             InputMismatchError: the images differ in size.
             InferenceError: onnxruntime failed while running a graph (e.g. out of memory).
         """
+        t_start = time.perf_counter()
+        hw = check_pair(left, right)
+        fixed = parse_scale(self.config.scale)
+        if fixed is not None:
+            result = self.predict_at_scale(left, right, fixed, on_tile=on_tile)
+        else:
+            s0 = coarse_scale(hw, self.config.auto_max_pixels, MIN_SIDE)
+            coarse = self.predict_at_scale(left, right, s0)
+            # Disparities near the top of the coarse range may hide larger ones: go coarser until they fit.
+            while too_close(coarse.disparity, s0, self.max_disparity) and min(hw) / (2 * s0) >= MIN_SIDE:
+                s0 *= 2.0
+                coarse = self.predict_at_scale(left, right, s0)
+            s = choose_scale(coarse.disparity, self.max_disparity, hw, self.config.auto_max_pixels)
+            logger.debug("auto scale: coarse pass at %g, 99.5th percentile disparity %.1f px -> scale %g",
+                         s0, float(np.percentile(coarse.disparity, 99.5)), s)
+            if s == s0:
+                result = coarse
+                if on_tile is not None:
+                    on_tile(1, 1)
+            else:
+                result = self.predict_at_scale(left, right, s, on_tile=on_tile)
+                result.timings["coarse"] = coarse.timings["total"]
+        result.timings["total"] = time.perf_counter() - t_start
+        if saturated(result.disparity / result.scale, self.max_disparity):
+            logger.warning("%.1f %% of the pixels are at the top of the model's disparity range (%d px at "
+                           "scale %g): their disparity is too small; run with a larger --scale",
+                           100.0 * float((result.disparity / result.scale >= 0.95 * (self.max_disparity - 1))
+                                         .mean()), self.max_disparity, result.scale)
+        return result
+
+    def predict_at_scale(self, left: np.ndarray, right: np.ndarray, scale: float, *,
+                         on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
+        """:meth:`predict` at a fixed input scale ``scale`` (input px per network px; 1 = as given)."""
+        hw = check_pair(left, right)
+        if scale == 1.0:
+            return self._predict(left, right, on_tile=on_tile)
+        lv, rv = resize_views(left, right, scale)
+        net = self._predict(lv, rv, on_tile=on_tile)
+        return StereoResult(disparity=restore_map(net.disparity, hw, scale),
+                            initial=restore_map(net.initial, hw, scale),
+                            matchability=restore_map(net.matchability, hw, 1.0),
+                            uncertainty=restore_map(net.uncertainty, hw, scale),
+                            refined=net.refined, timings=net.timings, scale=scale)
+
+    def _predict(self, left: np.ndarray, right: np.ndarray, *,
+                 on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
+        """The three graphs on the pair as given (padded to the stride, tiled when large)."""
         t_start = time.perf_counter()
         hw = check_pair(left, right)
         padder = Padder(hw, multiple=C.STRIDE, mode="edge")

@@ -17,7 +17,9 @@ class StereoResult:
         matchability: (H, W) float32, M = sum P log P (<= 0, higher = more matchable).
         uncertainty: (H, W) float32, expected |error| of the initial disparity in px (Laplacian scale).
         refined: whether ``disparity`` went through the CSPN refinement.
-        timings: seconds per stage (e.g. ``initial``, ``matchability``, ``refine``, ``total``).
+        timings: seconds per stage (e.g. ``initial``, ``matchability``, ``refine``, ``total``; ``coarse``
+            for the coarse pass of the ``auto`` scale).
+        scale: input pixels per network pixel the maps were computed at (1: as given; 0.5: enlarged 2x).
     """
 
     disparity: np.ndarray
@@ -26,3 +28,4 @@ class StereoResult:
     uncertainty: np.ndarray
     refined: bool
     timings: dict[str, float] = field(default_factory=dict)
+    scale: float = 1.0

@@ -1,0 +1,102 @@
+"""Input scale: the network sees the pair resized by ``1 / S``, and the maps come back at the input size.
+
+``S`` is input pixels per network pixel: ``S = 2`` runs a 4K pair at half size (its disparities then fit a
+model whose range is 192), ``S = 0.5`` runs a small pair at twice its size. The disparity is scaled back
+by ``S`` (it is in pixels of the resized pair), and so is the uncertainty (pixels too); matchability is
+a property of each pixel's distribution and is only resampled.
+
+Why ``auto`` upsamples small pairs: the default models estimate disparity from a 1/4-resolution cost
+volume, and their sub-pixel precision, not their matching, limits them on real photographs (Motorcycle,
+741x500: bad-2 19.1 % at S = 1, 10.6 % at S = 0.5 for the earlier default; shared/MEASURED.md). ``auto``
+first runs a coarse pass at half size (or smaller for large pairs), reads the disparities the scene
+actually has, and picks the finest scale at
+which (a) they stay inside the model's range with a margin, (b) the network sees at most
+``max_pixels``, and (c) the pair is enlarged at most ``1 / MIN_SCALE`` times. The same rule shrinks a pair
+whose disparities exceed the range (the saturation that otherwise returns wrong, clipped values).
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from .config import ScaleError, parse_scale  # noqa: F401  (re-exported: the engine parses with it)
+
+#: Scales ``auto`` chooses from (few distinct values, so the per-shape work of a provider repeats).
+SCALE_STEPS = (0.5, 0.625, 0.75, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
+#: The finest scale ``auto`` picks: the pair enlarged at most 2x.
+MIN_SCALE = 0.5
+#: ``auto`` keeps this percentile of the coarse disparities below ``RANGE_USE`` of the model's range.
+DISPARITY_PERCENTILE = 99.5
+RANGE_USE = 0.8
+#: Scale of the coarse pass of ``auto`` for pairs up to ``max_pixels / 4`` at that scale.
+COARSE_SCALE = 2.0
+#: Share of a pair's pixels at the top of the range above which a result counts as saturated (warned).
+SATURATED_SHARE = 0.01
+
+
+def resized_hw(hw: tuple[int, int], scale: float) -> tuple[int, int]:
+    """Size of the network's input for an input of ``hw`` at scale ``scale`` (at least 32 px a side)."""
+    return max(32, round(hw[0] / scale)), max(32, round(hw[1] / scale))
+
+
+def resize_views(left: np.ndarray, right: np.ndarray, scale: float) -> tuple[np.ndarray, np.ndarray]:
+    """Both views resized by ``1 / scale`` (area averaging down, bicubic up)."""
+    if scale == 1.0:
+        return left, right
+    h, w = resized_hw(left.shape[:2], scale)
+    interp = cv2.INTER_AREA if scale > 1.0 else cv2.INTER_CUBIC
+    return (cv2.resize(left, (w, h), interpolation=interp), cv2.resize(right, (w, h), interpolation=interp))
+
+
+def restore_map(a: np.ndarray, hw: tuple[int, int], factor: float) -> np.ndarray:
+    """A network-size map back at the input size ``hw``, multiplied by ``factor``."""
+    if a.shape == tuple(hw) and factor == 1.0:
+        return a
+    out = cv2.resize(a, (hw[1], hw[0]), interpolation=cv2.INTER_LINEAR) if a.shape != tuple(hw) else a
+    return np.ascontiguousarray(out * np.float32(factor), dtype=np.float32)
+
+
+def coarse_scale(hw: tuple[int, int], max_pixels: int, min_side: int = 32) -> float:
+    """Scale of the coarse pass: half size (its range covers twice the model's), or smaller for large
+    pairs (at most ``max_pixels / 4``); the pair as it is when half size would be under ``min_side``.
+
+    The coarse pass must see the scene's largest disparities inside its range: a model asked for a
+    disparity beyond its range does not pile up at the top of the range, it finds a wrong, smaller match
+    (a 240 px shift read as ~67 px by the 192-px default at scale 1), so a pass at scale 1 cannot tell."""
+    if min(hw) / COARSE_SCALE < min_side:
+        return 1.0
+    return _snap_up(max(COARSE_SCALE, math.sqrt(hw[0] * hw[1] / (max_pixels / 4.0))))
+
+
+def too_close(disparity: np.ndarray, scale: float, max_disparity: int) -> bool:
+    """Whether a pass at ``scale`` saw disparities (input px) near the top of its range, so that larger ones
+    it could not see may exist: the coarse pass is then redone at twice the scale."""
+    return _top(disparity) / scale > RANGE_USE * max_disparity
+
+
+def saturated(disparity_net: np.ndarray, max_disparity: int) -> bool:
+    """Whether a pass ran out of range: too many pixels at the top of the model's range."""
+    return float((disparity_net >= 0.95 * (max_disparity - 1)).mean()) > SATURATED_SHARE
+
+
+def choose_scale(disparity: np.ndarray, max_disparity: int, hw: tuple[int, int], max_pixels: int) -> float:
+    """The finest scale in ``SCALE_STEPS`` that keeps the pair's disparities (in input pixels) inside
+    ``RANGE_USE`` of the range and the network input within ``max_pixels``, and is at least ``MIN_SCALE``."""
+    d_top = _top(disparity)
+    need_range = d_top / (RANGE_USE * max_disparity)
+    need_pixels = math.sqrt(hw[0] * hw[1] / max_pixels)
+    return _snap_up(max(MIN_SCALE, need_range, need_pixels))
+
+
+def _top(disparity: np.ndarray) -> float:
+    return float(np.percentile(disparity, DISPARITY_PERCENTILE)) if disparity.size else 0.0
+
+
+def _snap_up(s: float) -> float:
+    for step in SCALE_STEPS:
+        if step >= s - 1e-9:
+            return step
+    return float(math.ceil(s))

@@ -1,0 +1,78 @@
+"""Input scale (dsm_infer.scaling): the rule ``auto`` follows, and the engine giving back disparities in
+input pixels at any scale, including a shift beyond the model's range."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from dsm_infer import contract as C
+from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig, ScaleError, parse_scale
+from dsm_infer.engine import StereoEngine
+from dsm_infer.scaling import MIN_SCALE, choose_scale, coarse_scale, restore_map, saturated
+
+
+def test_parse_scale():
+    assert parse_scale("auto") is None and parse_scale(" AUTO ") is None
+    assert parse_scale("0.5") == 0.5 and parse_scale(2) == 2.0
+    for bad in ("0", "-1", "nan", "inf", "big", None):
+        with pytest.raises(ScaleError):
+            parse_scale(bad)
+    with pytest.raises(ScaleError):
+        EngineConfig(scale="fast")
+
+
+def test_auto_enlarges_small_pairs_with_small_disparities():
+    d = np.full((500, 741), 60.0, np.float32)  # Motorcycle-like: 741x500, disparities up to ~60
+    assert choose_scale(d, 192, d.shape, 2_000_000) == MIN_SCALE
+
+
+def test_auto_keeps_or_shrinks_when_the_range_or_the_pixels_demand_it():
+    d = np.full((375, 1242), 150.0, np.float32)  # KITTI-like: near disparities use most of the range
+    assert choose_scale(d, 192, d.shape, 2_000_000) == 1.0
+    d4k = np.full((2160, 3840), 300.0, np.float32)  # 4K, disparities beyond the range
+    s = choose_scale(d4k, 192, d4k.shape, 2_000_000)
+    assert 300.0 / s <= 0.8 * 192 and 2160 * 3840 / s ** 2 <= 2_000_000
+    assert coarse_scale((2160, 3840), 2_000_000) >= 4.0 and coarse_scale((500, 741), 2_000_000) == 2.0
+    assert coarse_scale((48, 64), 2_000_000) == 1.0  # half size would be under one stride
+
+
+def test_saturation_and_restore():
+    d = np.zeros((10, 10), np.float32)
+    assert not saturated(d, 192)
+    d[:2] = 190.0
+    assert saturated(d, 192)
+    up = restore_map(np.full((20, 30), 4.0, np.float32), (40, 60), 0.5)
+    assert up.shape == (40, 60) and np.allclose(up, 2.0)
+
+
+def _shifted(h: int, w: int, shift: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(3)
+    base = cv2.GaussianBlur(rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8), (7, 7), 0)
+    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
+
+
+needs_default = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / C.INITIAL.filename).is_file(),
+                                   reason="no default model shipped in dsm_infer/weights/")
+
+
+@needs_default
+@pytest.mark.parametrize("scale", ["0.5", "2"])
+def test_fixed_scale_gives_the_shift_in_input_pixels(scale):
+    left, right = _shifted(128, 256, 12)
+    res = StereoEngine(EngineConfig(scale=scale)).predict(left, right)
+    assert res.scale == float(scale) and res.disparity.shape == (128, 256)
+    assert np.median(res.disparity[16:-16, 40:-16]) == pytest.approx(12, abs=1.0)
+
+
+@needs_default
+def test_auto_recovers_a_shift_beyond_the_model_range(caplog):
+    """A uniform shift of 240 px with a model whose range is 192: at scale 1 the model returns a wrong,
+    smaller match (~67 px); auto reads the shift from its half-size coarse pass and runs the pair shrunk."""
+    shift = 240
+    left, right = _shifted(192, 768, shift)
+    res = StereoEngine(EngineConfig(scale="auto")).predict(left, right)
+    assert res.scale >= 2.0
+    interior = res.disparity[24:-24, shift + 32:-24]
+    assert np.median(interior) == pytest.approx(shift, abs=4.0)
