@@ -219,6 +219,24 @@ def parity(engine_npz: Path, torch_npz: Path) -> tuple[float, float]:
 # ---- one result row -------------------------------------------------------------------------------
 
 
+def _run_workers(base: dict, tag: str, hw: tuple[int, int], args, work: Path, *,
+                 big: bool) -> tuple[dict, dict | None, dict | None]:
+    """The engine, PyTorch and folder-mode workers of one (variant, size); (engine, torch or None, folder or
+    None) findings (the big run measures the engine only)."""
+    eng = run_worker("engine", {**base, "save": None if big else str(work / f"eng-{tag}.npz")}, work, args.timeout)
+    tor = None
+    if not big and not args.no_torch:
+        tor = run_worker("torch", {**base, "save": str(work / f"torch-{tag}.npz")}, work, args.timeout)
+    folder = None
+    if not big and args.folder_pairs > 0:
+        root = work / f"pairs-{hw[0]}x{hw[1]}"
+        if not root.exists():
+            make_folder(hw, args.folder_pairs, root)
+        folder = run_worker("folder", {**base, "pairs_dir": str(root), "out_dir": str(work / f"out-{tag}")},
+                            work, args.timeout)
+    return eng, tor, folder
+
+
 def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, args, work: Path, *,
             big: bool = False) -> dict:
     """All measurements of one (variant, size); returns the JSON result row.
@@ -240,18 +258,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
             "threads": args.threads, "tile_pixels": tile_pixels, "cpu_mem_arena": args.cpu_mem_arena,
             "warmup": 0 if big else args.warmup, "repeats": args.big_repeats if big else args.repeats}
     tag = f"{model['variant']}-{hw[0]}x{hw[1]}"
-    eng = run_worker("engine", {**base, "save": None if big else str(work / f"eng-{tag}.npz")}, work, args.timeout)
-    tor = None
-    if not big and not args.no_torch:
-        tor = run_worker("torch", {**base, "save": str(work / f"torch-{tag}.npz")}, work, args.timeout)
-    folder = None
-    if not big and args.folder_pairs > 0:
-        root = work / f"pairs-{hw[0]}x{hw[1]}"
-        if not root.exists():
-            make_folder(hw, args.folder_pairs, root)
-        folder = run_worker("folder", {**base, "pairs_dir": str(root), "out_dir": str(work / f"out-{tag}")},
-                            work, args.timeout)
-
+    eng, tor, folder = _run_workers(base, tag, hw, args, work, big=big)
     engine_s = median(eng["times"])
     torch_s = median(tor["times"]) if tor else None
     sgbm_s = median(sgbm["times"]) if sgbm else None

@@ -115,16 +115,28 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
     Returns:
         The summary. Errors of single pairs are in ``summary.failed``, never raised.
     """
-    summary = summary or FolderSummary()
-    t_start = time.perf_counter()
-    stop = threading.Event()
-    read_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
-    write_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
-    crashed: list[BaseException] = []
-    stems: dict[str, str] = {}
+    run = _FolderRun(engine, out_dir, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
+                     summary=summary or FolderSummary())
+    return run.run(pairs)
 
-    def put(q: queue.Queue, item) -> bool:
-        while not stop.is_set():
+
+class _FolderRun:
+    """One folder run of :func:`run_pairs`: a reader thread decodes, the calling thread infers, a writer
+    thread encodes, linked by bounded queues; ``stop`` ends all three when one of them fails."""
+
+    def __init__(self, engine: StereoEngine, out_dir: Path, *, panel: bool, skip_existing: bool,
+                 on_outcome: Callable[[PairOutcome], None] | None, summary: FolderSummary) -> None:
+        self.engine, self.out_dir, self.panel, self.skip_existing = engine, out_dir, panel, skip_existing
+        self.on_outcome, self.summary = on_outcome, summary
+        self.stop = threading.Event()
+        self.read_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
+        self.write_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
+        self.crashed: list[BaseException] = []
+        self.stems: dict[str, str] = {}
+
+    def put(self, q: queue.Queue, item) -> bool:
+        """Put ``item`` unless the run is stopping; returns whether it was put."""
+        while not self.stop.is_set():
             try:
                 q.put(item, timeout=0.1)
                 return True
@@ -132,35 +144,38 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
                 continue
         return False
 
-    def reader() -> None:
+    def read(self, pairs: Iterable[PairJob]) -> None:
+        """Reader thread: decode each pair (or pass on why it is skipped or failed)."""
         try:
             for job in pairs:
-                if stop.is_set():
+                if self.stop.is_set():
                     break
-                if job.stem in stems:
-                    put(write_q, PairOutcome(job.name, "failed", f"outputs would overwrite those of "
-                                                                 f"{stems[job.stem]} (same stem)"))
+                if job.stem in self.stems:
+                    self.put(self.write_q, PairOutcome(job.name, "failed", f"outputs would overwrite those of "
+                                                                           f"{self.stems[job.stem]} (same stem)"))
                     continue
-                stems[job.stem] = job.name
-                if skip_existing and all(p.is_file() for p in output_paths(out_dir, job.stem, panel).values()):
-                    put(write_q, PairOutcome(job.name, "skipped"))
+                self.stems[job.stem] = job.name
+                if self.skip_existing and all(
+                        p.is_file() for p in output_paths(self.out_dir, job.stem, self.panel).values()):
+                    self.put(self.write_q, PairOutcome(job.name, "skipped"))
                     continue
                 try:
                     item = (job, read_image(job.left), read_image(job.right))
                 except DsmError as exc:
                     item = PairOutcome(job.name, "failed", str(exc))
-                if not put(read_q, item):
+                if not self.put(self.read_q, item):
                     break
         except BaseException as exc:  # noqa: BLE001 - re-raised in the calling thread
-            crashed.append(exc)
-            stop.set()
+            self.crashed.append(exc)
+            self.stop.set()
         finally:
-            put(read_q, _DONE)
+            self.put(self.read_q, _DONE)
 
-    def writer() -> None:
+    def write(self) -> None:
+        """Writer thread: encode each result and record every outcome."""
         try:
             while True:
-                item = write_q.get()
+                item = self.write_q.get()
                 if item is _DONE:
                     break
                 if isinstance(item, PairOutcome):
@@ -168,59 +183,66 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
                 else:
                     job, left, result, seconds = item
                     try:
-                        write_outputs(result, out_dir, job.stem, max_disparity=engine.max_disparity,
-                                      left=left, panel=panel)
+                        write_outputs(result, self.out_dir, job.stem, max_disparity=self.engine.max_disparity,
+                                      left=left, panel=self.panel)
                         outcome = PairOutcome(job.name, "done", seconds=seconds)
                     except DsmError as exc:
                         outcome = PairOutcome(job.name, "failed", str(exc))
-                _record(summary, outcome)
-                if on_outcome is not None:
-                    on_outcome(outcome)
+                _record(self.summary, outcome)
+                if self.on_outcome is not None:
+                    self.on_outcome(outcome)
         except BaseException as exc:  # noqa: BLE001 - re-raised in the calling thread
-            crashed.append(exc)
-            stop.set()
+            self.crashed.append(exc)
+            self.stop.set()
 
-    threads = [threading.Thread(target=reader, name="dsm-reader", daemon=True),
-               threading.Thread(target=writer, name="dsm-writer", daemon=True)]
-    for t in threads:
-        t.start()
-    try:
-        while not stop.is_set():
+    def infer(self) -> None:
+        """The calling thread: run the engine on each decoded pair until the reader is done."""
+        while not self.stop.is_set():
             try:
-                item = read_q.get(timeout=0.1)
+                item = self.read_q.get(timeout=0.1)
             except queue.Empty:
                 continue
             if item is _DONE:
                 break
             if isinstance(item, PairOutcome):
-                put(write_q, item)
+                self.put(self.write_q, item)
                 continue
             job, left, right = item
             t0 = time.perf_counter()
             try:
-                result = engine.predict(left, right)
+                result = self.engine.predict(left, right)
             except DsmError as exc:
-                put(write_q, PairOutcome(job.name, "failed", str(exc)))
+                self.put(self.write_q, PairOutcome(job.name, "failed", str(exc)))
                 continue
             seconds = time.perf_counter() - t0
-            summary.inference_seconds += seconds
-            summary.inferred += 1
+            self.summary.inference_seconds += seconds
+            self.summary.inferred += 1
             del right
-            put(write_q, (job, left, result, seconds))
-    except BaseException:
-        stop.set()
-        raise
-    finally:
-        if not stop.is_set():
-            put(write_q, _DONE)
-        else:
-            stop.set()
+            self.put(self.write_q, (job, left, result, seconds))
+
+    def run(self, pairs: Iterable[PairJob]) -> FolderSummary:
+        """Start the threads, infer, and wait for the writer; re-raise a thread's crash."""
+        t_start = time.perf_counter()
+        threads = [threading.Thread(target=self.read, args=(pairs,), name="dsm-reader", daemon=True),
+                   threading.Thread(target=self.write, name="dsm-writer", daemon=True)]
         for t in threads:
-            t.join(timeout=None if not stop.is_set() else 5.0)
-    if crashed:
-        raise crashed[0]
-    summary.seconds = time.perf_counter() - t_start
-    return summary
+            t.start()
+        try:
+            self.infer()
+        except BaseException:
+            self.stop.set()
+            raise
+        finally:
+            if not self.stop.is_set():
+                self.put(self.write_q, _DONE)
+            else:
+                self.stop.set()
+            for t in threads:
+                t.join(timeout=None if not self.stop.is_set() else 5.0)
+        if self.crashed:
+            raise self.crashed[0]
+        self.summary.seconds = time.perf_counter() - t_start
+        return self.summary
 
 
 def _record(summary: FolderSummary, outcome: PairOutcome) -> None:

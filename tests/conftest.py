@@ -1,10 +1,43 @@
-"""Shared fixtures: a tiny seeded random-weight ONNX trio, built once per session (needs torch + onnx)."""
+"""Shared fixtures and pair-making helpers.
+
+``onnx_model_dir``: a tiny seeded random-weight ONNX trio, built once per session (needs torch + onnx).
+Helpers (import them with ``from conftest import ...``): :func:`textured_pair` makes a synthetic pair
+with a known disparity, :func:`write_pair` writes a pair as PNG files.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import cv2
+import numpy as np
 import pytest
+
+
+def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Smooth random texture with right(x) = left(x + shift): a left pixel at x matches the right pixel at
+    x - shift, i.e. disparity +shift (the left view sees every point further right).
+
+    Returns:
+        (left, right), each (h, w, 3) uint8 BGR, C-contiguous.
+    """
+    rng = np.random.default_rng(seed)
+    base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
+    base = cv2.GaussianBlur(base, (5, 5), 0)
+    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
+
+
+def write_pair(folder: Path, left: np.ndarray, right: np.ndarray, name: str = "pair.png") -> tuple[Path, Path]:
+    """Write ``left`` and ``right`` as ``folder/left/NAME`` and ``folder/right/NAME`` (folders created).
+
+    Returns:
+        The two paths.
+    """
+    paths = folder / "left" / name, folder / "right" / name
+    for path, img in zip(paths, (left, right)):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        assert cv2.imwrite(str(path), img), path
+    return paths
 
 
 @pytest.fixture(scope="session")

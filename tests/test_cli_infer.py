@@ -13,7 +13,7 @@ from click.testing import CliRunner
 from cli import main
 from dsm_infer.outputs import output_paths
 
-from test_engine import textured_pair
+from conftest import textured_pair, write_pair
 
 H, W = 48, 96
 
@@ -134,13 +134,10 @@ def test_bad_inputs(pair, tmp_path, onnx_model_dir):
 
 
 def test_folder_mode_bad_pair_continues(tmp_path, onnx_model_dir):
-    ld, rd, out = tmp_path / "L", tmp_path / "R", tmp_path / "out"
-    ld.mkdir()
-    rd.mkdir()
+    ld, rd, out = tmp_path / "left", tmp_path / "right", tmp_path / "out"
     for i in range(3):
         left, right = textured_pair(H, W, seed=i)
-        cv2.imwrite(str(ld / f"{i:06d}.png"), left)
-        cv2.imwrite(str(rd / f"{i:06d}.png"), right)
+        write_pair(tmp_path, left, right, f"{i:06d}.png")
     data = (rd / "000001.png").read_bytes()
     (rd / "000001.png").write_bytes(data[: len(data) // 2])
     cv2.imwrite(str(ld / "only_left.png"), left)

@@ -5,7 +5,6 @@ Torch-free: these run on the engine only. Skipped (with the reason) where no def
 
 from __future__ import annotations
 
-import cv2
 import numpy as np
 import pytest
 
@@ -13,17 +12,10 @@ from dsm_infer import contract as C
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
 from dsm_infer.engine import StereoEngine
 
+from conftest import textured_pair
+
 pytestmark = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / C.INITIAL.filename).is_file(),
                                 reason="no default model shipped in dsm_infer/weights/")
-
-
-def shifted_pair(h: int, w: int, shift: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """Smooth random texture with right(x) = left(x + shift): a left pixel at x matches the right pixel at
-    x - shift, i.e. disparity +shift (the left view sees every point further right)."""
-    rng = np.random.default_rng(seed)
-    base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
-    base = cv2.GaussianBlur(base, (5, 5), 0)
-    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +29,7 @@ def test_default_model_metadata(engine):
 
 @pytest.mark.parametrize("shift", [5, 17, 40])
 def test_shifted_pair_gives_the_shift_back(engine, shift):
-    left, right = shifted_pair(160, 320, shift)
+    left, right = textured_pair(160, 320, shift)
     res = engine.predict(left, right)
     interior = res.disparity[16:-16, shift + 16:-16]  # away from the left band with no match
     assert np.median(interior) == pytest.approx(shift, abs=1.0)
@@ -46,7 +38,7 @@ def test_shifted_pair_gives_the_shift_back(engine, shift):
 
 def test_matchability_lower_where_nothing_matches(engine):
     """A flat grey pair has no texture to match: its matchability is below that of a textured pair."""
-    left, right = shifted_pair(160, 320, 10)
+    left, right = textured_pair(160, 320, 10)
     flat = np.full_like(left, 128)
     textured = engine.predict(left, right).matchability[16:-16, 40:-16]
     untextured = engine.predict(flat, flat).matchability[16:-16, 40:-16]

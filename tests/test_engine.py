@@ -10,22 +10,14 @@ import numpy as np
 import pytest
 
 from dsm_infer import contract as C
-from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
+from dsm_infer.config import EngineConfig
 from dsm_infer.engine import StereoEngine
 from dsm_infer.errors import ContractError, ImageError, InputMismatchError, ModelNotFoundError
 from dsm_infer.session import load_model, make_session
 
+from conftest import textured_pair
+
 onnx = pytest.importorskip("onnx")
-
-
-def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """A random-texture pair whose right view is the left shifted by ``shift`` px (disparity +shift)."""
-    import cv2
-
-    rng = np.random.default_rng(seed)
-    base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
-    base = cv2.GaussianBlur(base, (5, 5), 0)
-    return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
 
 
 @pytest.fixture(scope="module")
@@ -160,8 +152,15 @@ def test_missing_model(tmp_path, onnx_model_dir):
         load_model(d)
 
 
-@pytest.mark.skipif(any(DEFAULT_MODEL_DIR.glob("*.onnx")), reason="a default model is installed")
-def test_missing_default_model_says_how_to_export():
+def test_missing_default_model_says_how_to_export(tmp_path, monkeypatch):
+    """As in a source checkout without weights: the default model folder is empty."""
+    import dsm_infer.config
+    import dsm_infer.session
+
+    empty = tmp_path / "weights"
+    empty.mkdir()
+    for module in (dsm_infer.config, dsm_infer.session):
+        monkeypatch.setattr(module, "DEFAULT_MODEL_DIR", empty)
     with pytest.raises(ModelNotFoundError, match="no default model is installed.*dsm export"):
         StereoEngine()
 

@@ -90,3 +90,19 @@ def test_stride_two_regularizer_exports_with_parity(tmp_path):
     report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
+
+
+def test_default_variant_code_path_parity(tmp_path):
+    """The shipped default's own export path: dsm-fast (``upsample='maps'``, ``reg_stride`` 2, absdiff volume,
+    the sub-voxel head and the per-voxel fine branch), exported and checked against PyTorch."""
+    from models.variants import DEFAULT_VARIANT, VARIANTS
+
+    cfg = VARIANTS[DEFAULT_VARIANT]
+    assert DEFAULT_VARIANT == "dsm-fast" and cfg.upsample == "maps" and cfg.reg_stride == 2
+    report = export_random_init(DEFAULT_VARIANT, tmp_path, seed=0, check=True, parity_sizes=((64, 128),))
+    assert report.ok
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / C.INITIAL.filename)).metadata_props}
+    assert meta[C.META_VARIANT] == DEFAULT_VARIANT
+    net = randomize(build_model(DEFAULT_VARIANT), seed=0)
+    diffs = parity(net, tmp_path, (96, 160))  # a size the export did not trace
+    assert diffs[C.REFINED] < PARITY_ATOL_PX and diffs[C.DISPARITY] < PARITY_ATOL_PX

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import shutil
 import zipfile
 from pathlib import Path
 
@@ -18,115 +20,7 @@ from dsm_data.readers.kitti_layout import EXPECTED_COUNTS, find_kitti
 from dsm_eval.kitti.submission import parts_dir_for, write_submission
 from dsm_infer.types import StereoResult
 
-H = 6
-
-
-def _width(i: int) -> int:
-    return 12 if i % 2 == 0 else 14  # widths vary per frame, as in KITTI
-
-
-def _gt(i: int) -> np.ndarray:
-    """A GT disparity that is unique per frame (so a fake predictor can look it up)."""
-    w = _width(i)
-    return (10.0 + i + np.arange(w, dtype=np.float32)[None, :] * 0.5 + np.zeros((H, 1), np.float32))
-
-
-def _left(i: int) -> np.ndarray:
-    img = np.zeros((H, _width(i), 3), np.uint8)
-    img[0, 0] = (i % 256, i // 256, 7)  # frame id in the first pixel
-    return img
-
-
-def _frame_id(left: np.ndarray) -> int:
-    return int(left[0, 0, 0]) + 256 * int(left[0, 0, 1])
-
-
-def make_tree(root: Path, benchmark: str, split: str, n: int | None = None, color_2012: bool = True,
-              skip: tuple[int, ...] = ()) -> Path:
-    """A KITTI tree with the real folder/file names, tiny images, and synthetic GT."""
-    n = EXPECTED_COUNTS[(benchmark, split)] if n is None else n
-    s = root / split
-    if benchmark == "2015":
-        ldir, rdir = s / "image_2", s / "image_3"
-    else:
-        ldir, rdir = (s / "colored_0", s / "colored_1") if color_2012 else (s / "image_0", s / "image_1")
-    for d in (ldir, rdir):
-        d.mkdir(parents=True, exist_ok=True)
-    gt_dirs = ({"2015": ("disp_occ_0", "disp_noc_0", "obj_map"), "2012": ("disp_occ", "disp_noc")}[benchmark]
-               if split == "training" else ())
-    for d in gt_dirs:
-        (s / d).mkdir(parents=True, exist_ok=True)
-    for i in range(n):
-        if i in skip:
-            continue
-        name = f"{i:06d}_10.png"
-        left = _left(i)
-        if benchmark == "2012" and not color_2012:
-            cv2.imwrite(str(ldir / name), left[:, :, 0])
-            cv2.imwrite(str(rdir / name), left[:, :, 0])
-        else:
-            cv2.imwrite(str(ldir / name), left)
-            cv2.imwrite(str(rdir / name), left)
-        if i < 3:
-            cv2.imwrite(str(ldir / f"{i:06d}_11.png"), left)  # next frame: must be ignored
-        if split == "training":
-            gt = _gt(i)
-            occ = encode_disparity(gt)
-            noc = occ.copy()
-            noc[:, :2] = 0  # left border "occluded"
-            cv2.imwrite(str(s / gt_dirs[0] / name), occ)
-            cv2.imwrite(str(s / gt_dirs[1] / name), noc)
-            if benchmark == "2015":
-                obj = np.zeros((H, _width(i)), np.uint8)
-                obj[:, -4:] = 1
-                cv2.imwrite(str(s / "obj_map" / name), obj)
-    return root
-
-
-class ConstantPredictor:
-    """Predicts a constant disparity; counts calls."""
-
-    def __init__(self, value: float = 12.34) -> None:
-        self.value, self.calls = value, 0
-
-    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
-        self.calls += 1
-        h, w = left.shape[:2]
-        d = np.full((h, w), self.value, np.float32)
-        return StereoResult(disparity=d, initial=d, matchability=np.zeros_like(d),
-                            uncertainty=np.ones_like(d), refined=False)
-
-
-class GtPlusOffset:
-    """Predicts the frame's GT plus an offset map (known errors)."""
-
-    def __init__(self, offset: np.ndarray | float) -> None:
-        self.offset = offset
-
-    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
-        gt = _gt(_frame_id(left))
-        off = self.offset if np.isscalar(self.offset) else np.asarray(self.offset)[:, : gt.shape[1]]
-        d = (gt + off).astype(np.float32)
-        return StereoResult(disparity=d, initial=d, matchability=np.zeros_like(d),
-                            uncertainty=np.ones_like(d), refined=False)
-
-
-class Interrupted(Exception):
-    """Stands for a Ctrl-C or a crash in the middle of a run."""
-
-
-class FailAfter(ConstantPredictor):
-    """Simulates an interrupted run."""
-
-    def __init__(self, n_ok: int) -> None:
-        super().__init__()
-        self.n_ok = n_ok
-
-    def predict(self, left: np.ndarray, right: np.ndarray) -> StereoResult:
-        if self.calls >= self.n_ok:
-            raise Interrupted
-        return super().predict(left, right)
-
+from kitti_tree import H, ConstantPredictor, gt_disparity, left_image, width, FailAfter, GtPlusOffset, Interrupted, make_tree
 
 # ---- layout ----------------------------------------------------------------------------------------
 
@@ -182,7 +76,7 @@ def test_2015_zip_layout_sizes_and_encoding(tmp_path: Path) -> None:
         assert files == [f"disp_0/{i:06d}_10.png" for i in range(200)]
         for i in (0, 1, 199):
             png = cv2.imdecode(np.frombuffer(zf.read(f"disp_0/{i:06d}_10.png"), np.uint8), cv2.IMREAD_UNCHANGED)
-            assert png.dtype == np.uint16 and png.shape == (H, _width(i))
+            assert png.dtype == np.uint16 and png.shape == (H, width(i))
             assert np.all(png == round(12.34 * 256))
     assert check_submission(out, "2015", tmp_path) == []
     assert not list(tmp_path.glob("*.tmp*"))
@@ -290,21 +184,21 @@ def _png(img: np.ndarray) -> bytes:
 
 def test_check_catches_names_depth_colour_and_size(tmp_path: Path) -> None:
     make_tree(tmp_path, "2015", "testing")
-    good = {f"disp_0/{i:06d}_10.png": _png(np.full((H, _width(i)), 300, np.uint16)) for i in range(200)}
+    good = {f"disp_0/{i:06d}_10.png": _png(np.full((H, width(i)), 300, np.uint16)) for i in range(200)}
     assert check_submission(_zip(tmp_path / "ok.zip", good), "2015", tmp_path) == []
 
     bad = dict(good)
-    bad["disp_0/000001_10.png"] = _png(np.full((H, _width(1)), 3, np.uint8))          # 8-bit
-    bad["disp_0/000002_10.png"] = _png(np.full((H, _width(2), 3), 3, np.uint16))      # RGB
-    bad["disp_0/000004_10.png"] = _png(np.full((H, _width(4) + 2), 300, np.uint16))   # padded
-    bad["disp_0/000006_10.png"] = _png(np.zeros((H, _width(6)), np.uint16))           # all invalid
+    bad["disp_0/000001_10.png"] = _png(np.full((H, width(1)), 3, np.uint8))          # 8-bit
+    bad["disp_0/000002_10.png"] = _png(np.full((H, width(2), 3), 3, np.uint16))      # RGB
+    bad["disp_0/000004_10.png"] = _png(np.full((H, width(4) + 2), 300, np.uint16))   # padded
+    bad["disp_0/000006_10.png"] = _png(np.zeros((H, width(6)), np.uint16))           # all invalid
     del bad["disp_0/000009_10.png"]
     bad["disp_0/000009.png"] = good["disp_0/000009_10.png"]                           # wrong name
     problems = check_submission(_zip(tmp_path / "bad.zip", bad), "2015", tmp_path)
     text = "\n".join(problems)
     assert "000001_10.png: 8-bit" in text
     assert "000002_10.png: colour type rgb" in text
-    assert f"000004_10.png: {_width(4) + 2} x {H} px, its input image is {_width(4)} x {H} px" in text
+    assert f"000004_10.png: {width(4) + 2} x {H} px, its input image is {width(4)} x {H} px" in text
     assert "000006_10.png: has no valid pixel" in text
     assert "disp_0/000009.png: unexpected entry" in text
     assert "found 199/200 images" in text and "000009_10" in text
@@ -418,7 +312,7 @@ def test_2015_training_pixel_weighted(tmp_path: Path) -> None:
     report = evaluate_training(GtPlusOffset(4.0), layout)
     errors = total = 0
     for i in range(200):
-        g = _gt(i)
+        g = gt_disparity(i)
         gq, _ = decode_disparity(encode_disparity(g))
         pq, _ = decode_disparity(encode_disparity(g + 4.0))
         e = np.abs(gq - pq)
@@ -456,10 +350,10 @@ def test_result_pngs_score_like_the_predictor_run(tmp_path: Path) -> None:
     res.mkdir(parents=True)
     pred = GtPlusOffset(4.0)
     for i in range(6):
-        write_disparity_png(res / f"{i:06d}_10.png", pred.predict(_left(i), _left(i)).disparity)
+        write_disparity_png(res / f"{i:06d}_10.png", pred.predict(left_image(i), left_image(i)).disparity)
     from_pngs = evaluate_result_pngs(layout, tmp_path / "res", allow_partial=True).summary()
     assert from_pngs == evaluate_training(pred, layout, allow_partial=True).summary()
-    cv2.imwrite(str(res / "000002_10.png"), np.zeros((H, _width(2)), np.uint8))
+    cv2.imwrite(str(res / "000002_10.png"), np.zeros((H, width(2)), np.uint8))
     with pytest.raises(KittiError, match="1 channel, 16 bit"):
         evaluate_result_pngs(layout, tmp_path / "res", allow_partial=True)
 
@@ -472,91 +366,22 @@ def test_evaluation_needs_training_and_complete_set(tmp_path: Path) -> None:
     assert evaluate_training(GtPlusOffset(0.0), layout, allow_partial=True).summary()["occ"]["out-3"] == 0.0
 
 
-# ---- CLI -------------------------------------------------------------------------------------------
-
-
-@pytest.fixture()
-def fake_engine(monkeypatch: pytest.MonkeyPatch):
-    """Replace the engine behind ``dsm kitti`` with a fake predictor (GT + 0.25 px)."""
-    import cli
-
-    made: list = []
-
-    def make(config):
-        made.append(config)
-        return GtPlusOffset(0.25)
-
-    monkeypatch.setattr(cli, "_make_predictor", make)
-    return made
-
-
-def _run(args: list[str]):
-    from click.testing import CliRunner
-
-    import cli
-
-    return CliRunner().invoke(cli.main, args)
-
-
-def test_cli_kitti_testing_writes_zip_and_json(tmp_path: Path, fake_engine) -> None:
-    make_tree(tmp_path / "kitti", "2015", "testing")
-    out, js = tmp_path / "sub.zip", tmp_path / "sub.json"
-    res = _run(["kitti", str(tmp_path / "kitti"), "--benchmark", "2015", "-o", str(out), "--json", str(js)])
-    assert res.exit_code == 0, res.output
-    assert "200/200 frames" in res.output
-    assert check_submission(out, "2015", tmp_path / "kitti") == []
-    import json
-    assert json.loads(js.read_text())["frames"] == 200
-    res = _run(["kitti-check", str(out), "--benchmark", "2015", "--images", str(tmp_path / "kitti")])
-    assert res.exit_code == 0 and "ok for KITTI 2015" in res.output
-
-
-def test_cli_kitti_incomplete_is_one_line_error_without_files(tmp_path: Path, fake_engine) -> None:
-    make_tree(tmp_path / "kitti", "2012", "testing", n=10)
-    out = tmp_path / "sub.zip"
-    res = _run(["kitti", str(tmp_path / "kitti"), "--benchmark", "2012", "-o", str(out)])
-    assert res.exit_code == 1
-    assert "Error: found 10/195" in res.output and "Traceback" not in res.output
-    assert not out.exists() and not parts_dir_for(out).exists() and not fake_engine  # engine never built
-    res = _run(["kitti", str(tmp_path / "kitti"), "--benchmark", "2012", "-o", str(out), "--allow-partial"])
-    assert res.exit_code == 0, res.output
-
-
-def test_cli_kitti_training_prints_table_and_json(tmp_path: Path, fake_engine) -> None:
-    make_tree(tmp_path / "kitti", "2012", "training", n=4)
-    js, keep = tmp_path / "e.json", tmp_path / "keep"
-    res = _run(["kitti", str(tmp_path / "kitti"), "--benchmark", "2012", "--split", "training", "--limit", "4",
-                "--json", str(js), "--keep-outputs", str(keep)])
-    assert res.exit_code == 0, res.output
-    assert "Out-Noc" in res.output and "Avg-All" in res.output
-    import json
-    summary = json.loads(js.read_text())
-    assert summary["images"] == 4 and summary["occ"]["out-1"] == 0.0
-    assert summary["occ"]["avg"] == pytest.approx(0.25, abs=1e-3)
-    assert len(list((keep / "matchability").glob("*.pfm"))) == 4
-
-
-def test_cli_usage_errors(tmp_path: Path, fake_engine) -> None:
-    make_tree(tmp_path / "kitti", "2015", "testing", n=1)
-    res = _run(["kitti", str(tmp_path / "kitti"), "--benchmark", "2015"])
-    assert res.exit_code == 2 and "-o/--out" in res.output
-    res = _run(["kitti", str(tmp_path), "--benchmark", "2015", "--split", "training", "--json",
-                str(tmp_path / "nowhere" / "x.json")])
-    assert res.exit_code == 1 and "Traceback" not in res.output
-    (tmp_path / "bad.zip").write_bytes(b"nope")
-    res = _run(["kitti-check", str(tmp_path / "bad.zip"), "--benchmark", "2012"])
-    assert res.exit_code == 1 and "not a readable zip" in res.output and "1 problem" in res.output
-    for cmd in ("kitti", "kitti-check"):
-        assert _run([cmd, "--help"]).exit_code == 0
-
-
-def test_kitti_modules_import_without_torch() -> None:
-    import subprocess
-    import sys
-
-    code = ("import sys; sys.modules['torch'] = None; "
-            "import dsm_eval.kitti, dsm_eval.kitti.evaluate, dsm_eval.metrics, cli")
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=Path(__file__).resolve().parents[1])
+def test_frames_to_run_counts_what_each_split_processes(tmp_path: Path) -> None:
+    """The progress total (``frames_to_run``) is the number of frames a run predicts, on both splits, also
+    with a frame outside the evaluator's range."""
+    for split in ("training", "testing"):
+        root = tmp_path / split
+        make_tree(root, "2015", split, n=3)
+        for sub in os.listdir(root / split):
+            shutil.copy(root / split / sub / "000000_10.png", root / split / sub / "000250_10.png")
+        layout = find_kitti(root, "2015", split)
+        assert layout.extra == ("000250_10",)
+        predictor = ConstantPredictor()
+        if split == "training":
+            evaluate_training(predictor, layout, allow_partial=True)
+        else:
+            write_submission(predictor, layout, tmp_path / "sub.zip", allow_partial=True)
+        assert predictor.calls == len(layout.frames_to_run()) == (4 if split == "training" else 3)
 
 
 @pytest.mark.torch
