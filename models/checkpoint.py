@@ -1,7 +1,15 @@
-"""Our checkpoint format: ``{'format': 'dsm-checkpoint', 'variant', 'config', 'model', ...}``.
+"""Checkpoints, in one place: the formats, saving (atomic), reading, rebuilding a model, loading weights.
 
-Training checkpoints add optimizer/scheduler state; :func:`load_model` reads only what inference needs.
-``module.`` and ``_orig_mod.`` prefixes are stripped so DataParallel / torch.compile states load too.
+Two formats share the ``model`` entry (a state dict):
+
+* ``FORMAT`` (``dsm-checkpoint``): a model for inference and export, ``{'format', 'variant', 'config',
+  'model', ...}`` (``dsm convert-official`` writes it);
+* ``TRAIN_FORMAT`` (``dsm-train-1``): a training state (``models.trainer``), with the model config under
+  ``model_config``, the :class:`~models.train_config.TrainConfig` under ``config``, and the optimiser, RNG
+  and clock state for an exact resume.
+
+Files are read with ``weights_only=True``; ``module.`` and ``_orig_mod.`` prefixes are stripped so
+DataParallel / torch.compile states load too.
 """
 
 from __future__ import annotations
@@ -13,45 +21,69 @@ from typing import Any
 import torch
 
 from dsm_infer.atomic import atomic_path
+from dsm_infer.errors import DsmError
 
 from .config import DSMConfig
 from .net import DSMNet
-from .official import CheckpointError, torch_load
-from .registry import variant_of
+from .variants import variant_of
 
 FORMAT = "dsm-checkpoint"
-#: Training checkpoints (models/train.py) hold the model config under ``model_config`` and the
-#: training config under ``config``.
 TRAIN_FORMAT = "dsm-train-1"
+_PREFIXES = ("module.", "_orig_mod.")
+
+
+class CheckpointError(DsmError):
+    """A checkpoint that cannot be read or does not match the architecture."""
+
+
+def torch_load(path: str | os.PathLike):
+    """``torch.load`` on the CPU with ``weights_only=True``.
+
+    Raises:
+        CheckpointError: missing, or not a readable PyTorch file.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file")
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # torch raises many types for a corrupt or foreign file
+        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
 
 
 def clean_state_dict(sd: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """``sd`` without DataParallel / torch.compile key prefixes."""
     out = {}
     for k, v in sd.items():
-        for p in ("module.", "_orig_mod."):
+        for p in _PREFIXES:
             if k.startswith(p):
                 k = k[len(p):]
         out[k] = v
     return out
 
 
-def save_checkpoint(path: str | os.PathLike, model: DSMNet, **extra: Any) -> None:
-    """Write ``model`` (and any extra entries, e.g. optimizer state) atomically."""
-    obj = {"format": FORMAT, "variant": variant_of(model.cfg), "config": model.cfg.to_dict(),
-           "model": model.state_dict(), **extra}
+def save_state(path: str | os.PathLike, obj: dict[str, Any]) -> None:
+    """``torch.save`` to a temporary file in the same folder, then rename: never a torn checkpoint."""
     with atomic_path(path) as tmp:
         torch.save(obj, tmp)
 
 
-def read_checkpoint(path: str | os.PathLike) -> dict[str, Any]:
-    """Load a checkpoint dict (weights_only).
+def save_checkpoint(path: str | os.PathLike, model: DSMNet, **extra: Any) -> None:
+    """Write ``model`` in ``FORMAT`` (and any extra entries) atomically."""
+    save_state(path, {"format": FORMAT, "variant": variant_of(model.cfg), "config": model.cfg.to_dict(),
+                      "model": model.state_dict(), **extra})
+
+
+def read_checkpoint(path: str | os.PathLike, formats: tuple[str, ...] = (FORMAT, TRAIN_FORMAT)) -> dict[str, Any]:
+    """Load a checkpoint dict (weights_only) of one of ``formats``.
 
     Raises:
         CheckpointError: missing, unreadable, or not one of ours.
     """
     obj = torch_load(path)
-    if not isinstance(obj, dict) or obj.get("format") not in (FORMAT, TRAIN_FORMAT):
-        raise CheckpointError(f"{path}: not a dsm checkpoint (for the authors' checkpoint use "
+    if not isinstance(obj, dict) or obj.get("format") not in formats:
+        what = "training checkpoint" if formats == (TRAIN_FORMAT,) else "checkpoint"
+        raise CheckpointError(f"{path}: not a dsm {what} (for the authors' checkpoint use "
                               "'dsm convert-official' first)")
     return obj
 
@@ -70,3 +102,37 @@ def load_model(path: str | os.PathLike) -> DSMNet:
         first = str(exc).splitlines()[1].strip() if len(str(exc).splitlines()) > 1 else str(exc)
         raise CheckpointError(f"{path}: weights do not fit the stored config: {first}") from exc
     return model.eval()
+
+
+def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bool = False) -> tuple[int, int]:
+    """Load weights from a bare state dict, one of our checkpoints, or a ``{'state_dict': ..}``.
+
+    Args:
+        model: the network to load into.
+        path: the file.
+        partial: load only the entries whose name and shape match the model (warm start of another
+            variant); the rest keep their initialisation. Otherwise every key and shape must match.
+
+    Returns:
+        (entries loaded, model entries left as initialised).
+
+    Raises:
+        FileNotFoundError: no such file.
+        RuntimeError: the keys or shapes do not match the model (``load_state_dict(strict=True)``), or,
+            with ``partial``, no entry matches at all.
+    """
+    obj = torch.load(Path(path), map_location="cpu", weights_only=True)
+    if isinstance(obj, dict) and isinstance(obj.get("model"), dict):
+        obj = obj["model"]
+    elif isinstance(obj, dict) and isinstance(obj.get("state_dict"), dict):
+        obj = obj["state_dict"]
+    state = clean_state_dict(obj)
+    if not partial:
+        model.load_state_dict(state, strict=True)
+        return len(state), 0
+    own = model.state_dict()
+    match = {k: v for k, v in state.items() if k in own and own[k].shape == v.shape}
+    if not match:
+        raise RuntimeError(f"no entry of {path} matches the model by name and shape")
+    model.load_state_dict(match, strict=False)
+    return len(match), len(own) - len(match)

@@ -17,14 +17,12 @@ from pathlib import Path
 
 import torch
 
-from dsm_infer.errors import DsmError
-
+from .checkpoint import CheckpointError, torch_load
 from .config import DSMConfig, UNetConfig
 from .net import DSMNet
 
-
-class CheckpointError(DsmError):
-    """A checkpoint that cannot be read or does not match the architecture."""
+__all__ = ["CheckpointError", "load_official_state_dict", "official_key", "official_key_map",
+           "read_official_checkpoint", "torch_load"]
 
 
 def stage_names(cfg: UNetConfig) -> tuple[list[str], list[str], list[str]]:
@@ -87,21 +85,6 @@ def official_key(cfg: DSMConfig, key: str) -> str:
 def official_key_map(model: DSMNet) -> dict[str, str]:
     """Our key -> the authors' key, for every entry of ``model.state_dict()``."""
     return {k: official_key(model.cfg, k) for k in model.state_dict()}
-
-
-def torch_load(path: str | os.PathLike):
-    """``torch.load`` on the CPU with ``weights_only=True``.
-
-    Raises:
-        CheckpointError: missing, or not a readable PyTorch file.
-    """
-    path = Path(path)
-    if not path.is_file():
-        raise CheckpointError(f"{path}: no such checkpoint file")
-    try:
-        return torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # torch raises many types for a corrupt or foreign file
-        raise CheckpointError(f"{path}: not a readable PyTorch checkpoint ({type(exc).__name__})") from exc
 
 
 def read_official_checkpoint(path: str | os.PathLike) -> dict[str, torch.Tensor]:
