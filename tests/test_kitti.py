@@ -20,7 +20,8 @@ from dsm_data.readers.kitti_layout import EXPECTED_COUNTS, find_kitti
 from dsm_eval.kitti.submission import parts_dir_for, write_submission
 from dsm_infer.types import StereoResult
 
-from kitti_tree import H, ConstantPredictor, gt_disparity, left_image, width, FailAfter, GtPlusOffset, Interrupted, make_tree
+from kitti_tree import (H, ConstantPredictor, FailAfter, GtPlusOffset, Interrupted, gt_disparity, left_image, make_tree,
+                        width)
 
 # ---- layout ----------------------------------------------------------------------------------------
 

@@ -1,4 +1,5 @@
-"""Middlebury 2014 scenes and MiddEval3 (``im0.png``, ``im1.png``, ``disp0[GT].pfm``, ``mask0nocc.png``, ``calib.txt``)."""
+"""Middlebury 2014 scenes and MiddEval3 (``im0.png``, ``im1.png``, ``disp0[GT].pfm``, ``mask0nocc.png``,
+``calib.txt``)."""
 
 from __future__ import annotations
 
