@@ -69,10 +69,7 @@ parse_size = size_type("375x1242")
 
 def build_parser() -> argparse.ArgumentParser:
     """The command line (see the module docstring)."""
-    try:
-        from models.registry import VARIANTS
-    except ImportError:  # no torch: --help still works; a run then stops at the export
-        VARIANTS = {"dsm": None, "dsm-light": None, "dsm-small": None, "dsm-fast": None, "dsm-test": None}
+    from models.variants import VARIANTS  # torch-free: --help works without torch
     p = argparse.ArgumentParser(prog="bench/run.py", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--sizes", nargs="+", type=parse_size, default=list(DEFAULT_SIZES), metavar="HxW",
