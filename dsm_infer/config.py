@@ -16,6 +16,9 @@ from .errors import DsmError
 
 #: Where a packaged model lives when ``model_dir`` is left at None.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent / "weights"
+#: Values of ``EngineConfig.provider`` and ``EngineConfig.precision`` (see :mod:`dsm_infer.providers`).
+PROVIDERS = ("auto", "cpu", "openvino")
+PRECISIONS = ("auto", "fp32", "bf16")
 
 
 class ScaleError(DsmError, ValueError):
@@ -51,8 +54,9 @@ class EngineConfig:
             honoured when it is set.
         providers: onnxruntime execution providers in order of preference; None picks the available ones
             in the order of ``session.PREFERRED_PROVIDERS``.
-        tile_pixels: images whose padded area exceeds this many pixels are processed in equal-shape tiles of
-            at most this area, which bounds peak memory (the matchability graph holds a D x H x W
+        tile_pixels: a cap on the tile area in pixels on top of ``max_memory`` (0: no cap; tiles are as large
+            as the memory budget allows). Images whose padded area exceeds the tile area are processed in
+            equal-shape tiles, which bounds peak memory (the matchability graph holds a D x H x W
             volume). Measured with dsm-light (D = 192): peak RSS 1.7 GB for an untiled 384x1248 window
             (KITTI), 3.8 GB with 1 MPix tiles (a 3840x2160 pair in 12 tiles of 672x1536); with the
             default dsm-fast 0.5 GB and 1.1 GB (``bench/results/speed_default.json``); lower it to
@@ -65,6 +69,12 @@ class EngineConfig:
         tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
             reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
         tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
+        provider: ``auto``, ``cpu`` or ``openvino`` (:mod:`dsm_infer.providers`; a missing provider falls
+            back to ``cpu`` with one warning line).
+        precision: ``auto``, ``fp32`` or ``bf16`` (bf16 needs ``openvino``).
+        max_memory: peak memory budget of a prediction in MB (the process's resident memory included):
+            tiles are as large as fit it, from the model's memory per padded pixel (graph metadata, or
+            measured at load); an image whose smallest tile cannot fit raises ``MemoryBudgetError``.
         cpu_mem_arena: onnxruntime's CPU memory arena; off because it grows over repeated calls
             (see ``session.make_session``), at a cost of a few % to ~20 % of the initial graph's time
             (dsm-fast at 375x1242: 1.18 s and 1.1 GB peak with it, 1.38 s and 0.5 GB without).
@@ -78,8 +88,19 @@ class EngineConfig:
     threads: int = field(default=0, metadata={
         "min": 0, "help": "onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS)."})
     providers: tuple[str, ...] | None = None
-    tile_pixels: int = field(default=1_048_576, metadata={
-        "min": 1, "help": "Tile images larger than this many pixels (bounds memory)."})
+    provider: str = field(default="auto", metadata={
+        "choices": PROVIDERS,
+        "help": "Execution provider: openvino (the onnxruntime-ep-openvino plugin), cpu (onnxruntime's own), "
+                "or auto (openvino where installed, else cpu)."})
+    precision: str = field(default="auto", metadata={
+        "choices": PRECISIONS,
+        "help": "Arithmetic: bf16 (openvino only; fast on AMX / AVX-512-BF16 CPUs), fp32, or auto (bf16 where "
+                "the CPU has bf16 instructions and the provider is openvino, else fp32)."})
+    max_memory: int = field(default=2_560, metadata={
+        "min": 256, "help": "Memory budget in MB: the tile size is derived from it and the model's measured "
+                            "memory per pixel."})
+    tile_pixels: int = field(default=0, metadata={
+        "min": 0, "help": "Largest tile in pixels (0: as large as --max-memory allows)."})
     scale: str = field(default="auto", metadata={
         "help": "Input px per network px: 'auto' (a coarse pass picks it from the scene's disparities: "
                 "small pairs run enlarged up to 2x, wide-disparity ones shrunk), 1 (as given), 2 (half size), "
@@ -93,11 +114,19 @@ class EngineConfig:
     def __post_init__(self) -> None:
         if self.threads < 0:
             raise ValueError(f"threads must be >= 0, got {self.threads}")
-        if self.tile_pixels <= 0:
-            raise ValueError(f"tile_pixels must be positive, got {self.tile_pixels}")
+        if self.tile_pixels < 0:
+            raise ValueError(f"tile_pixels must be >= 0 (0: from max_memory), got {self.tile_pixels}")
         parse_scale(self.scale)
         if self.auto_max_pixels <= 0:
             raise ValueError(f"auto_max_pixels must be positive, got {self.auto_max_pixels}")
+        if self.provider not in PROVIDERS:
+            raise ValueError(f"provider must be one of {', '.join(PROVIDERS)}, got {self.provider!r}")
+        if self.precision not in PRECISIONS:
+            raise ValueError(f"precision must be one of {', '.join(PRECISIONS)}, got {self.precision!r}")
+        if self.provider == "cpu" and self.precision == "bf16":
+            raise ValueError("precision bf16 needs provider openvino (onnxruntime's CPU provider is fp32)")
+        if self.max_memory <= 0:
+            raise ValueError(f"max_memory must be positive (MB), got {self.max_memory}")
         if self.tile_margin < 0 or self.tile_ramp < 1:
             raise ValueError("tile_margin must be >= 0 and tile_ramp >= 1")
         if self.model_dir is not None and not isinstance(self.model_dir, Path):
@@ -112,6 +141,7 @@ class EngineConfig:
         """What makes two runs' outputs interchangeable (e.g. for resuming a KITTI submission)."""
         return (f"model={self.resolved_model_dir.resolve()} refine={self.refine} scale={self.scale} "
                 f"auto_max_pixels={self.auto_max_pixels} tile_pixels={self.tile_pixels} "
+                f"provider={self.provider} precision={self.precision} max_memory={self.max_memory} "
                 f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}")
 
     @classmethod

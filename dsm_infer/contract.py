@@ -89,6 +89,10 @@ META_COLOR_ORDER = "dsm.color_order"
 META_INPUT_RANGE = "dsm.input_range"
 META_NORMALISATION = "dsm.normalisation"
 META_REFINE_ITERATIONS = "dsm.refine_iterations"
+#: Optional (written by ``export/`` on the initial graph): JSON ``{backend label: {"bytes_per_px", "fixed_bytes"}}``,
+#: the peak memory of one run of the three graphs on a window of h x w padded pixels is about
+#: ``fixed_bytes + bytes_per_px * h * w`` (measured at export, see ``dsm_infer.memory``).
+META_MEMORY = "dsm.memory"
 REQUIRED_META = (META_FORMAT_VERSION, META_GRAPH, META_VARIANT, META_MAX_DISPARITY, META_STRIDE,
                  META_COLOR_ORDER)
 

@@ -17,12 +17,14 @@ import numpy as np
 
 from . import contract as C
 from .config import EngineConfig
-from .errors import ImageError, InferenceError, InputMismatchError
+from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
+from .memory import IMAGE_BYTES_PER_PX, MB, MemoryProfile, measure, rss_bytes, window_budget_px
 from .padding import Padder
 from .scaling import (choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
                       too_close)
+from .providers import CPU_FP32, Backend, resolve_backend, say_once
 from .session import ModelInfo, load_model, ort_errors
-from .tiling import Blender, Tile, choose_tile_shape, plan_tiles
+from .tiling import Blender, Tile, choose_tile_shape, plan_tiles, smallest_tile
 from .types import StereoResult
 
 logger = logging.getLogger(__name__)
@@ -31,6 +33,8 @@ logger = logging.getLogger(__name__)
 MIN_SIDE = C.STRIDE
 
 _MAPS = ("disparity", "initial", "matchability", "uncertainty")
+#: Tile area where peak memory cannot be measured (not Linux) and ``tile_pixels`` is 0.
+FALLBACK_TILE_PIXELS = 1_048_576
 
 
 def check_pair(left: np.ndarray, right: np.ndarray) -> tuple[int, int]:
@@ -72,6 +76,10 @@ class StereoEngine:
     Args:
         config: engine settings; None uses ``EngineConfig()`` (the packaged model).
 
+    The backend (``EngineConfig.provider`` / ``precision``, :mod:`dsm_infer.providers`) is chosen once and
+    logged once; if OpenVINO cannot load a graph, or fails or returns non-finite values while running one,
+    the engine says so in one warning line and continues on onnxruntime's CPU provider.
+
     Raises:
         ModelNotFoundError: the model folder or one of its graphs is missing.
         ContractError: a graph is corrupt or does not match the contract.
@@ -79,10 +87,56 @@ class StereoEngine:
 
     def __init__(self, config: EngineConfig | None = None) -> None:
         self.config = config or EngineConfig()
+        backend = resolve_backend(self.config.provider, self.config.precision)
+        try:
+            self._load(backend)
+        except ContractError as exc:
+            if backend == CPU_FP32:
+                raise
+            self._load(CPU_FP32)  # a graph that is bad for onnxruntime too raises here
+            self._warn_fallback(backend, f"it cannot load the model: {exc}")
+        say_once(logging.INFO, f"backend: {self._backend.label} (provider {self.config.provider}, precision "
+                               f"{self.config.precision})")
+
+    def _load(self, backend: Backend) -> None:
+        """(Re)create the sessions on ``backend``; the memory profile then belongs to it."""
+        self._sessions = {}  # release the old sessions (and OpenVINO's working memory) first
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
-            cpu_mem_arena=self.config.cpu_mem_arena)
+            cpu_mem_arena=self.config.cpu_mem_arena, backend=backend)
+        self._backend = backend
+        self._baseline = rss_bytes() or 0
+        meta = self._info.memory.get(backend.label)
+        self._memory: MemoryProfile | None = (MemoryProfile(meta["bytes_per_px"], meta["fixed_bytes"])
+                                              if meta else None)
+
+    def _warn_fallback(self, failed: Backend, why: str) -> None:
+        say_once(logging.WARNING, f"OpenVINO ({failed.label}) is not used: {why}; running on onnxruntime's CPU "
+                                  "provider (fp32)")
+
+    @property
+    def backend(self) -> Backend:
+        """What runs the graphs (after any fallback); ``backend.label`` is e.g. ``openvino-bf16``."""
+        return self._backend
+
+    def measure_memory(self) -> MemoryProfile | None:
+        """Measure this model's memory on the current backend (two small windows; see :mod:`dsm_infer.memory`)."""
+        rng = np.random.default_rng(0)
+
+        def run(h: int, w: int) -> None:
+            img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
+            self._run(img, img, {})
+
+        profile = measure(run, self._baseline)
+        logger.debug("%s on %s: %s", self.variant, self._backend.label, profile)
+        return profile
+
+    def memory_profile(self) -> MemoryProfile | None:
+        """The model's memory on the current backend: from the graphs' metadata, else measured once now."""
+        if self._memory is None:
+            self._memory = self.measure_memory()
+        return self._memory
 
     @property
     def info(self) -> ModelInfo:
@@ -99,24 +153,62 @@ class StereoEngine:
         """Model variant name (from the graphs' metadata)."""
         return self._info.variant
 
+    def tile_budget_px(self, hw: tuple[int, int]) -> int:
+        """Largest window area for an (H, W) image: what fits ``max_memory``, capped by ``tile_pixels``."""
+        cap = self.config.tile_pixels or FALLBACK_TILE_PIXELS
+        profile = self.memory_profile()
+        if profile is None:  # peak memory unreadable here (not Linux)
+            return cap
+        padded = Padder(hw).padded_hw
+        fits = window_budget_px(profile, self.config.max_memory, self._baseline, padded[0] * padded[1])
+        return min(self.config.tile_pixels, fits) if self.config.tile_pixels else fits
+
     def tile_plan(self, hw: tuple[int, int]) -> list[Tile]:
-        """The tiles :meth:`predict` uses for an (H, W) image (one tile when it fits ``tile_pixels``)."""
+        """The tiles :meth:`predict` uses for an (H, W) image (one tile when it fits the tile budget).
+
+        Raises:
+            MemoryBudgetError: not even the smallest tile fits ``max_memory``.
+        """
         padded = Padder(hw).padded_hw
         cfg = self.config
         context_left = self.max_disparity + cfg.tile_margin
-        shape = choose_tile_shape(padded, cfg.tile_pixels, context_left=context_left, margin=cfg.tile_margin,
+        budget = self.tile_budget_px(hw)
+        smallest = smallest_tile(padded, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
+        if budget < smallest[0] * smallest[1]:
+            profile = self.memory_profile()
+            need = (self._baseline + IMAGE_BYTES_PER_PX * padded[0] * padded[1]
+                    + profile.window_bytes(smallest[0] * smallest[1])) / MB if profile else float("nan")
+            raise MemoryBudgetError(
+                f"a {hw[1]}x{hw[0]} image needs about {need:,.0f} MB with its smallest tile "
+                f"({smallest[1]}x{smallest[0]}, {self.variant} on {self._backend.label}), more than the "
+                f"memory budget of {cfg.max_memory:,} MB: raise --max-memory")
+        shape = choose_tile_shape(padded, budget, context_left=context_left, margin=cfg.tile_margin,
                                   ramp=cfg.tile_ramp)
         return plan_tiles(padded, shape, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
 
     def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float]) -> dict[str, np.ndarray]:
-        """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors."""
+        """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
+
+        On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
+        (one warning line) and reruns the window there.
+        """
         try:
-            return self._run_graphs(left, right, timings)
+            maps = self._run_graphs(left, right, timings)
+            if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
+                return maps
+            why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
         except ort_errors() as exc:
             msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            hint = "; lower --tile-pixels" if "alloc" in msg.lower() else ""
-            raise InferenceError(f"inference failed on a {left.shape[1]}x{left.shape[0]} window: {msg}{hint}") \
-                from exc
+            if self._backend.provider != "cpu":
+                why = f"it failed on a {left.shape[1]}x{left.shape[0]} window: {msg}"
+            else:
+                hint = "; lower --max-memory" if "alloc" in msg.lower() else ""
+                raise InferenceError(f"inference failed on a {left.shape[1]}x{left.shape[0]} window: "
+                                     f"{msg}{hint}") from exc
+        failed = self._backend
+        self._load(CPU_FP32)
+        self._warn_fallback(failed, why)
+        return self._run(left, right, timings)
 
     def _run_graphs(self, left: np.ndarray, right: np.ndarray,
                     timings: dict[str, float]) -> dict[str, np.ndarray]:

@@ -35,3 +35,7 @@ class KittiError(DsmError):
 
 class InferenceError(DsmError):
     """onnxruntime failed while running a graph on valid inputs (e.g. it ran out of memory)."""
+
+
+class MemoryBudgetError(InferenceError):
+    """An image whose smallest tile cannot run within the memory budget (``EngineConfig.max_memory``)."""

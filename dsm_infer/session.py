@@ -7,9 +7,10 @@ static dims from the session and refusing a graph that does not match :mod:`dsm_
 
 from __future__ import annotations
 
+import json
 import logging
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence
 
@@ -18,6 +19,7 @@ import onnxruntime as ort
 from . import contract as C
 from .config import DEFAULT_MODEL_DIR
 from .errors import ContractError, ModelNotFoundError
+from .providers import CPU_FP32, Backend, add_openvino
 
 logger = logging.getLogger(__name__)
 
@@ -47,7 +49,7 @@ def default_providers() -> list[str]:
 def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
                  opt_level: ort.GraphOptimizationLevel = ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
                  optimized_model_filepath: str | os.PathLike | None = None,
-                 cpu_mem_arena: bool = False) -> ort.InferenceSession:
+                 cpu_mem_arena: bool = False, backend: Backend = CPU_FP32) -> ort.InferenceSession:
     """Create an onnxruntime session for one graph file.
 
     Args:
@@ -59,6 +61,8 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
         cpu_mem_arena: use onnxruntime's CPU memory arena. Off by default: the arena keeps the largest
             tensors ever allocated and grows over repeated calls (dsm-light at 384x1248: peak RSS 2.7 GB
             after one pair, 4.8 GB after two with the arena; 1.7 GB stable without).
+        backend: ``cpu`` runs on ``providers``; ``openvino`` puts the OpenVINO plugin first (in the
+            backend's precision, with ``intra_op_threads`` as its thread count) and ignores ``providers``.
 
     Returns:
         The session.
@@ -79,11 +83,15 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
         opts.optimized_model_filepath = str(optimized_model_filepath)
     providers = list(providers) if providers is not None else default_providers()
     try:
+        if backend.provider == "openvino":
+            add_openvino(opts, backend, threads)
+            providers = None  # the plugin and onnxruntime's CPU provider, as registered in opts
         session = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
     except ort_errors() as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise ContractError(f"cannot load graph {path}: {first}") from exc
-    logger.debug("%s: providers %s, intra-op threads %s", path, session.get_providers(), threads or "default")
+    logger.debug("%s: providers %s (%s), intra-op threads %s", path, session.get_providers(), backend.label,
+                 threads or "default")
     return session
 
 
@@ -96,12 +104,16 @@ class ModelInfo:
         max_disparity: number of disparity bins D at full resolution.
         refine_iterations: CSPN steps in the refine graph (None if the metadata does not say).
         model_dir: the folder the graphs came from.
+        memory: the export's measured memory per backend label (``cpu-fp32``, ...): ``{"bytes_per_px": ..,
+            "fixed_bytes": ..}`` of one window's run; empty when the graphs do not say (then the engine
+            measures at load, see :mod:`dsm_infer.memory`).
     """
 
     variant: str
     max_disparity: int
     refine_iterations: int | None
     model_dir: Path
+    memory: dict[str, dict[str, float]] = field(default_factory=dict)
 
 
 def _check_dim(graph: str, kind: str, name: str, axis: str, dim, expected: int | None, multiple: int | None):
@@ -168,6 +180,20 @@ def _metadata(session: ort.InferenceSession, spec: C.GraphSpec) -> dict[str, str
     return meta
 
 
+def _memory_meta(meta: dict[str, str]) -> dict[str, dict[str, float]]:
+    """The export's memory measurement (``contract.META_MEMORY``); empty when absent or unreadable."""
+    text = meta.get(C.META_MEMORY)
+    if not text:
+        return {}
+    try:
+        raw = json.loads(text)
+        return {str(k): {"bytes_per_px": float(v["bytes_per_px"]), "fixed_bytes": float(v["fixed_bytes"])}
+                for k, v in raw.items()}
+    except (ValueError, TypeError, KeyError, AttributeError):
+        logger.debug("ignoring unreadable %s metadata: %r", C.META_MEMORY, text[:80])
+        return {}
+
+
 def _missing_message(model_dir: Path, missing: list[str]) -> str:
     hint = "export one with `dsm export --checkpoint CKPT -o DIR` and pass `--model DIR`"
     if model_dir.resolve() == DEFAULT_MODEL_DIR.resolve():
@@ -178,7 +204,7 @@ def _missing_message(model_dir: Path, missing: list[str]) -> str:
 
 
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
-               need_refine: bool = True, cpu_mem_arena: bool = False,
+               need_refine: bool = True, cpu_mem_arena: bool = False, backend: Backend = CPU_FP32,
                ) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:
     """Load and check the three graphs of a model folder.
 
@@ -188,6 +214,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         intra_op_threads: passed to :func:`make_session`.
         need_refine: load ``refine.onnx`` too (it must exist either way, so a model folder is always whole).
         cpu_mem_arena: passed to :func:`make_session`.
+        backend: passed to :func:`make_session`.
 
     Returns:
         Sessions keyed by graph name, and the model's metadata.
@@ -206,7 +233,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         if spec is C.REFINE and not need_refine:
             continue
         sess = make_session(model_dir / spec.filename, providers=providers, intra_op_threads=intra_op_threads,
-                            cpu_mem_arena=cpu_mem_arena)
+                            cpu_mem_arena=cpu_mem_arena, backend=backend)
         metas[spec.name] = _metadata(sess, spec)
         sessions[spec.name] = sess
     first = metas[C.INITIAL.name]
@@ -222,6 +249,6 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
     info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,
                      refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
-                     model_dir=model_dir)
+                     model_dir=model_dir, memory=_memory_meta(first))
     logger.debug("loaded %s (max disparity %d) from %s", info.variant, info.max_disparity, model_dir)
     return sessions, info

@@ -157,6 +157,19 @@ def plan_tiles(hw: tuple[int, int], tile_hw: tuple[int, int], *, context_left: i
     return [Tile(y, x) for y in ys for x in xs]
 
 
+def smallest_window(length: int, before: int, after: int, ramp: int, multiple: int = STRIDE) -> int:
+    """The shortest window :func:`plan_axis` accepts on an axis of ``length`` (``length`` if it is shorter)."""
+    need = (before + after + ramp) // multiple * multiple + multiple  # usable = window - context - ramp > 0
+    return min(length, need)
+
+
+def smallest_tile(hw: tuple[int, int], *, context_left: int, margin: int, ramp: int,
+                  multiple: int = STRIDE) -> tuple[int, int]:
+    """The smallest (h, w) window that holds the tiling context of :func:`plan_tiles` on an (H, W) image."""
+    return (smallest_window(hw[0], margin, margin, ramp, multiple),
+            smallest_window(hw[1], context_left, margin, ramp, multiple))
+
+
 @lru_cache(maxsize=256)
 def choose_tile_shape(hw: tuple[int, int], budget: int, *, context_left: int, margin: int, ramp: int,
                       multiple: int = STRIDE) -> tuple[int, int]:

@@ -81,7 +81,8 @@ def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
 
 
 def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = None,
-                  check: bool = True, parity_sizes=PARITY_SIZES, seed: int = 0) -> ParityReport:
+                  check: bool = True, parity_sizes=PARITY_SIZES, seed: int = 0,
+                  measure_memory: bool = True) -> ParityReport:
     """Write ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx`` to ``out_dir`` and check them.
 
     Args:
@@ -90,6 +91,9 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         variant: name stored in the metadata (default: the registered variant equal to ``net.cfg``).
         check: raise ParityError when onnxruntime and PyTorch disagree beyond ``PARITY_ATOL_PX``.
         parity_sizes: (H, W) sizes of the parity run (multiples of 32); empty to skip it.
+        measure_memory: measure the graphs' memory per padded pixel on every available backend (in a
+            subprocess, :mod:`dsm_infer.memory`) and store it in ``initial.onnx``'s metadata, so the engine
+            sizes its tiles without measuring at load.
         seed: seed of the random parity pair.
 
     Returns:
@@ -122,6 +126,8 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         onnx.checker.check_model(model, full_check=True)
         with atomic_path(out_dir / spec.filename) as tmp:
             onnx.save(model, str(tmp))
+    if measure_memory:
+        store_memory_profile(out_dir)
     report = ParityReport(export_seconds=time.perf_counter() - t0)
     for hw in parity_sizes:
         diffs = parity(net, out_dir, hw, seed=seed)
@@ -134,6 +140,40 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         raise ParityError("onnxruntime vs PyTorch disparity differs by more than "
                           f"{PARITY_ATOL_PX} px: " + "; ".join(report.lines()[1:]))
     return report
+
+
+def store_memory_profile(model_dir: Path) -> dict:
+    """Measure the exported graphs' memory (``python -m dsm_infer.memory``, a fresh process without torch)
+    and write it into ``initial.onnx`` as ``contract.META_MEMORY``; a failed measurement only logs a warning
+    (the engine then measures at load)."""
+    import json
+    import subprocess
+    import sys
+
+    import onnx
+
+    proc = subprocess.run([sys.executable, "-m", "dsm_infer.memory", str(model_dir)], capture_output=True,
+                          text=True, check=False)
+    try:
+        profile = json.loads(proc.stdout.strip().splitlines()[-1]) if proc.returncode == 0 else None
+    except (ValueError, IndexError):
+        profile = None
+    if not profile:
+        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+        logger.warning("memory per pixel not measured (%s); the engine will measure it at load", tail)
+        return {}
+    path = model_dir / C.INITIAL.filename
+    model = onnx.load(str(path))
+    for entry in list(model.metadata_props):
+        if entry.key == C.META_MEMORY:
+            model.metadata_props.remove(entry)
+    entry = model.metadata_props.add()
+    entry.key, entry.value = C.META_MEMORY, json.dumps(profile, sort_keys=True)
+    with atomic_path(path) as tmp:
+        onnx.save(model, str(tmp))
+    logger.info("memory per padded pixel: %s", ", ".join(f"{k} {v['bytes_per_px']:.0f} B" for k, v in
+                                                         profile.items()))
+    return profile
 
 
 def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> dict[str, float]:

@@ -183,10 +183,10 @@ def test_onnxruntime_failure_is_one_line_inference_error(onnx_model_dir):
         def run(self, *args, **kwargs):
             raise state.RuntimeException("[ONNXRuntimeError] : 6 : Failed to allocate memory\nstack...")
 
-    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir))
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, provider="cpu"))
     eng._sessions[C.INITIAL.name] = Failing()
     left, right = textured_pair(40, 64)
-    with pytest.raises(InferenceError, match="lower --tile-pixels") as info:
+    with pytest.raises(InferenceError, match="lower --max-memory") as info:
         eng.predict(left, right)
     assert "\n" not in str(info.value)
 
