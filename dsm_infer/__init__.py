@@ -3,12 +3,13 @@
 from .errors import (ContractError, DatasetError, DsmError, ImageError, InferenceError, InputMismatchError,
                      ModelNotFoundError, OutputError)
 
-__all__ = ["ContractError", "DatasetError", "DsmError", "EngineConfig", "ImageError", "InferenceError",
-           "InputMismatchError", "ModelNotFoundError", "OutputError", "StereoEngine", "StereoResult",
-           "read_image"]
+__all__ = ["Calibration", "ContractError", "DatasetError", "DsmError", "EngineConfig", "ImageError",
+           "InferenceError", "InputMismatchError", "ModelNotFoundError", "OutputError", "StereoEngine",
+           "StereoResult", "ValidityConfig", "read_calibration", "read_image"]
 
 # The engine API, imported on first use so that ``import dsm_infer`` stays cheap (no onnxruntime).
-_LAZY = {"EngineConfig": ".config", "StereoEngine": ".engine", "StereoResult": ".types", "read_image": ".imageio"}
+_LAZY = {"EngineConfig": ".config", "StereoEngine": ".engine", "StereoResult": ".types", "read_image": ".imageio",
+         "Calibration": ".calibration", "read_calibration": ".calibration", "ValidityConfig": ".validity"}
 
 
 def __getattr__(name: str):

@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .calibration import Calibration
+    from .validity import ValidityConfig
 
 
 @dataclass(frozen=True)
@@ -20,6 +25,9 @@ class StereoResult:
         timings: seconds per stage (e.g. ``initial``, ``matchability``, ``refine``, ``total``; ``coarse``
             for the coarse pass of the ``auto`` scale).
         scale: input pixels per network pixel the maps were computed at (1: as given; 0.5: enlarged 2x).
+
+    With a calibration the result also gives what ``dsm infer --calib ... --ply`` writes:
+    :meth:`validity` (``S_valid.png``), :meth:`depth` (``S_depth.pfm``) and :meth:`points` (``S_points.ply``).
     """
 
     disparity: np.ndarray
@@ -29,3 +37,25 @@ class StereoResult:
     refined: bool
     timings: dict[str, float] = field(default_factory=dict)
     scale: float = 1.0
+
+    def validity(self, config: "ValidityConfig | None" = None) -> np.ndarray:
+        """(H, W) bool, the trusted pixels (criteria and default thresholds: :mod:`dsm_infer.validity`)."""
+        from .validity import ValidityConfig, validity_mask
+
+        return validity_mask(self.disparity, self.matchability, self.uncertainty, config or ValidityConfig())
+
+    def depth(self, calibration: "Calibration", validity: "ValidityConfig | None" = None,
+              trusted_only: bool = True) -> np.ndarray:
+        """(H, W) float32 depth in metres, 0 where not trusted (or everywhere finite with ``trusted_only``
+        off); the calibration is scaled to the image when it states another size (:mod:`.calibration`)."""
+        from .depth import depth_from_disparity
+
+        return depth_from_disparity(self.disparity, calibration, self.validity(validity) if trusted_only else None)
+
+    def points(self, left: np.ndarray, calibration: "Calibration", validity: "ValidityConfig | None" = None,
+               max_depth: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The trusted pixels as 3D points: xyz (N, 3) float32 metres in the left camera frame (x right,
+        y down, z forward) and rgb (N, 3) uint8, from ``left`` (H, W, 3) uint8 BGR."""
+        from .depth import point_cloud
+
+        return point_cloud(self.depth(calibration, validity), left, calibration, max_depth)

@@ -1,0 +1,319 @@
+"""``OUT/index.html``: one sortable row per pair of an output folder, with thumbnails and statistics.
+
+Self-contained and offline: no CDN, no network; the script and style are inline, every image is a relative
+file (thumbnails in ``OUT/thumbs/``, links to the full-size outputs next to ``index.html``), so the page
+works from ``file://`` and keeps working when OUT is copied elsewhere. Sorting: click a column head; the
+order is kept in the address (``index.html#sort=trusted-desc``), so a sorted view can be bookmarked.
+
+Statistics come from the files of each pair (``S_disparity.pfm``, ``S_valid.png``, ``S_depth.pfm``) and
+its ``S_info.json`` (input paths, inference time, calibration), so ``dsm report OUT`` rebuilds the page of
+any output folder. Thumbnails are rebuilt only when their source is newer.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from dataclasses import dataclass
+from html import escape
+from pathlib import Path
+from urllib.parse import quote
+
+import cv2
+import numpy as np
+
+from ..atomic import write_bytes
+from ..errors import DsmError, OutputError
+from ..pfm import read_pfm
+from .histogram import DEPTH_EDGES, DISPARITY_EDGES, Histogram, histogram_svg
+
+logger = logging.getLogger(__name__)
+
+#: Width in px of the thumbnails.
+THUMB_WIDTH = 240
+THUMB_DIR = "thumbs"
+REPORT_FILE = "index.html"
+
+
+class ReportError(DsmError):
+    """An output folder with nothing to report on."""
+
+
+@dataclass(frozen=True)
+class PairRow:
+    """One row of the report.
+
+    Attributes:
+        stem: the left image's name without suffix.
+        name: the left image's file name (from ``S_info.json``; else the stem).
+        thumbs: thumbnail path relative to OUT per kind (``left``, ``disparity``, ``matchability``, ``valid``),
+            None where the source is missing.
+        links: full-size file relative to OUT per kind, None where missing.
+        median_disparity: px, over the trusted pixels (all finite ones without ``S_valid.png``).
+        median_depth: m, over the trusted pixels with a depth; None without ``S_depth.pfm``.
+        trusted: share of trusted pixels in %, None without ``S_valid.png``.
+        seconds: inference time, None when unknown.
+        size: (width, height).
+    """
+
+    stem: str
+    name: str
+    thumbs: dict[str, str | None]
+    links: dict[str, str | None]
+    median_disparity: float | None
+    median_depth: float | None
+    trusted: float | None
+    seconds: float | None
+    size: tuple[int, int]
+
+
+def _files(out: Path, stem: str) -> dict[str, Path]:
+    suffixes = {"disparity_pfm": "_disparity.pfm", "disparity_color": "_disparity_color.png",
+                "matchability_png": "_matchability.png", "valid": "_valid.png", "depth_pfm": "_depth.pfm",
+                "info": "_info.json"}
+    return {kind: Path(out) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
+
+
+def find_stems(out: Path) -> list[str]:
+    """Stems of the pairs in ``out`` (one per ``S_disparity.pfm``), sorted."""
+    return sorted(p.name[: -len("_disparity.pfm")] for p in Path(out).glob("*_disparity.pfm")
+                  if not p.name.startswith("."))
+
+
+def _read_info(path: Path) -> dict:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+
+
+def _write_image(path: Path, img: np.ndarray) -> None:
+    ok, buf = cv2.imencode(path.suffix, img, [cv2.IMWRITE_JPEG_QUALITY, 85] if path.suffix == ".jpg" else [])
+    if not ok:
+        raise OutputError(f"cannot encode {path}")
+    write_bytes(path, buf.tobytes())
+
+
+def _thumbnail(src: Path | None, dst: Path, overlay: Path | None = None) -> bool:
+    """Write a THUMB_WIDTH-wide copy of ``src`` to ``dst`` unless it is up to date; False if ``src`` is missing
+    or unreadable. With ``overlay`` (the left image), ``src`` is a mask: the thumbnail shows the left image
+    where the mask is set and a dark red tint where it is not."""
+    if src is None or not src.is_file():
+        return False
+    if dst.is_file() and dst.stat().st_mtime >= src.stat().st_mtime:
+        return True
+    img = cv2.imread(str(src), cv2.IMREAD_COLOR)
+    if img is None:
+        logger.warning("report: cannot read %s", src)
+        return False
+    h, w = img.shape[:2]
+    tw = min(THUMB_WIDTH, w)
+    size = (tw, max(1, round(h * tw / w)))
+    thumb = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
+    base = cv2.imread(str(overlay), cv2.IMREAD_COLOR) if overlay is not None and overlay.is_file() else None
+    if base is not None and base.shape[:2] == (h, w):
+        base = cv2.resize(base, size, interpolation=cv2.INTER_AREA).astype(np.float32)
+        a = thumb[..., :1].astype(np.float32) / 255.0
+        thumb = (a * base + (1 - a) * (0.3 * base + np.float32([0, 0, 140]))).clip(0, 255).astype(np.uint8)
+    _write_image(dst, thumb)
+    return True
+
+
+def _pair_row(out: Path, stem: str, disparity_hist: Histogram, depth_hist: Histogram | None) -> tuple[PairRow, bool]:
+    """The row of one pair; also adds its trusted values to the histograms. Returns (row, has depth)."""
+    files = _files(out, stem)
+    info = _read_info(files["info"])
+    disparity = read_pfm(files["disparity_pfm"])
+    trusted = None
+    if files["valid"].is_file():
+        mask = cv2.imread(str(files["valid"]), cv2.IMREAD_GRAYSCALE)
+        valid = (mask > 127) if mask is not None and mask.shape == disparity.shape else np.isfinite(disparity)
+        trusted = 100.0 * float(valid.mean())
+    else:
+        valid = np.isfinite(disparity)
+    valid &= np.isfinite(disparity)
+    d = disparity[valid]
+    disparity_hist.add(d)
+    median_depth, has_depth = None, files["depth_pfm"].is_file()
+    if has_depth:
+        depth = read_pfm(files["depth_pfm"])
+        z = depth[valid & (depth > 0)] if depth.shape == disparity.shape else depth[depth > 0]
+        median_depth = float(np.median(z)) if z.size else None
+        if depth_hist is not None:
+            depth_hist.add(z)
+    thumb_dir = out / THUMB_DIR
+    left = Path(info["left"]) if info.get("left") else None
+    sources = {"left": left, "disparity": files["disparity_color"], "matchability": files["matchability_png"],
+               "valid": files["valid"]}
+    thumbs: dict[str, str | None] = {}
+    for kind, src in sources.items():
+        dst = thumb_dir / f"{stem}_{kind}.jpg"
+        ok = _thumbnail(src, dst, overlay=left if kind == "valid" else None)
+        thumbs[kind] = f"{THUMB_DIR}/{dst.name}" if ok else None
+    links = {kind: (src.name if kind != "left" and src is not None and src.is_file() else None)
+             for kind, src in sources.items()}
+    seconds = info.get("seconds")
+    row = PairRow(stem=stem, name=str(info.get("name", stem)), thumbs=thumbs, links=links,
+                  median_disparity=float(np.median(d)) if d.size else None, median_depth=median_depth,
+                  trusted=trusted, seconds=float(seconds) if isinstance(seconds, (int, float)) else None,
+                  size=(disparity.shape[1], disparity.shape[0]))
+    return row, has_depth
+
+
+def build_report(out: str | Path) -> Path:
+    """Write ``OUT/index.html`` (and ``OUT/thumbs/``) for the pairs in the output folder ``out``.
+
+    Returns:
+        The path of ``index.html``.
+
+    Raises:
+        ReportError: ``out`` is not a folder or holds no ``S_disparity.pfm``.
+        OutputError: a file cannot be written.
+    """
+    out = Path(out)
+    if not out.is_dir():
+        raise ReportError(f"{out}: no such output folder")
+    stems = find_stems(out)
+    if not stems:
+        raise ReportError(f"{out}: no dsm outputs (*_disparity.pfm) to report on")
+    (out / THUMB_DIR).mkdir(exist_ok=True)
+    disparity_hist = Histogram(DISPARITY_EDGES, "disparity (px)")
+    depth_hist = Histogram(DEPTH_EDGES, "depth (m)", log_x=True)
+    rows, all_depth = [], True
+    for stem in stems:
+        try:
+            row, has_depth = _pair_row(out, stem, disparity_hist, depth_hist)
+        except DsmError as exc:
+            logger.warning("report: %s left out: %s", stem, exc)
+            continue
+        rows.append(row)
+        all_depth &= has_depth
+    figures = [("histogram_disparity.svg", disparity_hist, "Disparity of the trusted pixels, all pairs")]
+    if all_depth and depth_hist.total:
+        figures.append(("histogram_depth.svg", depth_hist, "Depth of the trusted pixels, all pairs"))
+    for name, hist, title in figures:
+        write_bytes(out / THUMB_DIR / name, histogram_svg(hist, title).encode())
+    info = _read_info(_files(out, stems[0])["info"])
+    page = render_page(rows, [f"{THUMB_DIR}/{name}" for name, _, _ in figures], info, out.name)
+    target = out / REPORT_FILE
+    write_bytes(target, page.encode("utf-8"))
+    logger.info("report: %d pairs -> %s", len(rows), target)
+    return target
+
+
+def _num(v: float | None, fmt: str) -> tuple[str, str]:
+    """(cell text, sort value) of a number that may be missing (missing sorts last)."""
+    return ("–", "") if v is None else (format(v, fmt), repr(float(v)))
+
+
+def _img_cell(row: PairRow, kind: str) -> str:
+    src = row.thumbs.get(kind)
+    if src is None:
+        return '<td class="img">–</td>'
+    img = f'<img src="{quote(src)}" alt="{escape(kind)} of {escape(row.name)}" loading="eager">'
+    link = row.links.get(kind)
+    return f'<td class="img">{f"<a href={chr(34)}{quote(link)}{chr(34)}>{img}</a>" if link else img}</td>'
+
+
+_COLUMNS = [("name", "pair", "text"), (None, "left", None), (None, "disparity", None),
+            (None, "matchability", None), (None, "trusted pixels", None),
+            ("disparity", "median disparity (px)", "num"), ("depth", "median depth (m)", "num"),
+            ("trusted", "trusted (%)", "num"), ("time", "time (s)", "num"), ("size", "size", "num")]
+
+_STYLE = """
+body { font-family: sans-serif; margin: 1.2em; color: #222; }
+table { border-collapse: collapse; }
+th, td { border-bottom: 1px solid #ddd; padding: 4px 8px; text-align: right; vertical-align: middle; }
+td.img, th.img { text-align: center; }
+td.text, th.text { text-align: left; }
+th[data-key] { cursor: pointer; user-select: none; background: #f2f2f2; }
+th[data-key]:hover { background: #e0e8f5; }
+th.asc::after { content: " \\25B2"; } th.desc::after { content: " \\25BC"; }
+td.img img { max-width: 240px; display: block; border: 1px solid #ccc; }
+.meta { color: #555; }
+figure { display: inline-block; margin: 0 1em 1em 0; }
+#image-status.bad { color: #b00; font-weight: bold; }
+"""
+
+_SCRIPT = """
+(function () {
+  const table = document.getElementById('pairs');
+  const body = table.tBodies[0];
+  function sortBy(key, dir) {
+    const th = table.querySelector('th[data-key="' + key + '"]');
+    if (!th) return;
+    const num = th.dataset.type === 'num';
+    const col = th.cellIndex;
+    const rows = Array.from(body.rows);
+    rows.sort(function (a, b) {
+      const va = a.cells[col].dataset.v, vb = b.cells[col].dataset.v;
+      if (va === '' || vb === '') return (va === '') - (vb === '');  // missing values last
+      const c = num ? parseFloat(va) - parseFloat(vb) : va.localeCompare(vb);
+      return dir === 'desc' ? -c : c;
+    });
+    rows.forEach(function (r) { body.appendChild(r); });
+    table.querySelectorAll('th').forEach(function (h) { h.classList.remove('asc', 'desc'); });
+    th.classList.add(dir);
+  }
+  table.querySelectorAll('th[data-key]').forEach(function (th) {
+    th.addEventListener('click', function () {
+      const dir = th.classList.contains('asc') ? 'desc' : 'asc';
+      history.replaceState(null, '', '#sort=' + th.dataset.key + '-' + dir);
+      sortBy(th.dataset.key, dir);
+    });
+  });
+  const m = /#sort=([a-z]+)-(asc|desc)/.exec(location.hash);
+  if (m) sortBy(m[1], m[2]);
+  window.addEventListener('load', function () {
+    const imgs = Array.from(document.images);
+    const broken = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });
+    const status = document.getElementById('image-status');
+    document.body.dataset.imagesTotal = imgs.length;
+    document.body.dataset.imagesLoaded = imgs.length - broken.length;
+    status.textContent = broken.length ? broken.length + ' of ' + imgs.length + ' images did not load: ' +
+      broken.map(function (i) { return i.getAttribute('src'); }).join(', ') : 'all ' + imgs.length + ' images loaded';
+    if (broken.length) status.classList.add('bad');
+  });
+})();
+"""
+
+
+def render_page(rows: list[PairRow], figures: list[str], info: dict, title: str) -> str:
+    """The HTML of the report (see the module docstring)."""
+    head = "".join(
+        f'<th class="{kind or "img"}"' + (f' data-key="{key}" data-type="{kind}"' if key else "") +
+        f">{escape(label)}</th>" for key, label, kind in _COLUMNS)
+    body = []
+    for r in rows:
+        cells = [f'<td class="text" data-v="{escape(r.name)}">{escape(r.name)}</td>']
+        cells += [_img_cell(r, k) for k in ("left", "disparity", "matchability", "valid")]
+        for v, fmt in ((r.median_disparity, ".2f"), (r.median_depth, ".3f"), (r.trusted, ".1f"),
+                       (r.seconds, ".2f")):
+            text, key = _num(v, fmt)
+            cells.append(f'<td data-v="{key}">{text}</td>')
+        cells.append(f'<td data-v="{r.size[0] * r.size[1]}">{r.size[0]}×{r.size[1]}</td>')
+        body.append(f'<tr data-pair="{escape(r.stem)}">{"".join(cells)}</tr>')
+    times = [r.seconds for r in rows if r.seconds is not None]
+    meta = [f"{len(rows)} pairs", f"generated {time.strftime('%Y-%m-%d %H:%M')}"]
+    if times:
+        meta.append(f"inference {sum(times):.1f} s in all, {np.mean(times):.2f} s per pair")
+    for key, label in (("calibration", "calibration"), ("validity", "trusted pixels"), ("model", "model")):
+        if info.get(key):
+            meta.append(f"{label}: {info[key]}")
+    figs = "".join(f'<figure><img src="{quote(f)}" alt="histogram"></figure>' for f in figures)
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>dsm report: {escape(title)}</title>
+<style>{_STYLE}</style></head>
+<body>
+<h1>dsm report: {escape(title)}</h1>
+<p class="meta">{' · '.join(escape(m) for m in meta)}</p>
+{figs}
+<table id="pairs"><thead><tr>{head}</tr></thead>
+<tbody>
+{chr(10).join(body)}
+</tbody></table>
+<p id="image-status" class="meta">checking images…</p>
+<script>{_SCRIPT}</script>
+</body></html>
+"""
