@@ -79,3 +79,22 @@ def test_validity_criteria():
 def test_validity_config_rejects_bad_thresholds(kw):
     with pytest.raises(ValueError):
         ValidityConfig(**kw)
+
+
+def test_stereo_result_api_mirrors_the_cli():
+    from dsm_infer import StereoResult
+
+    h, w = 20, 32
+    disp = np.full((h, w), 31.0, np.float32)
+    match = np.full((h, w), -0.5, np.float32)
+    match[5] = -4.0                                   # an unmatchable row
+    res = StereoResult(disparity=disp, initial=disp, matchability=match, uncertainty=np.ones((h, w), np.float32),
+                       refined=True)
+    valid = res.validity()
+    assert not valid[:, :31].any() and valid[:, 31].sum() == h - 1  # x - d >= 0 only at x = 31; row 5 untrusted
+    assert res.validity(ValidityConfig(min_matchability=None)).sum() == h
+    depth = res.depth(CAL)
+    assert depth[0, 31] == pytest.approx(10.0) and depth[0, 0] == 0 and depth[5, 31] == 0
+    assert res.depth(CAL, trusted_only=False)[0, 0] == pytest.approx(10.0)
+    xyz, rgb = res.points(np.zeros((h, w, 3), np.uint8), CAL)
+    assert xyz.shape == (h - 1, 3) and rgb.shape == (h - 1, 3)
