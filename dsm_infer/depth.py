@@ -38,9 +38,10 @@ class DepthConfig:
     """
 
     calib: Path | None = field(default=None, metadata={
-        "path": {"exists": True, "dir_okay": False}, "default_text": "none",
+        "path": {"exists": True}, "default_text": "none",
         "help": "Calibration file for depth: KITTI calib_cam_to_cam.txt or calib/NNNNNN.txt, Middlebury "
-                "calib.txt, OpenCV stereoRectify YAML/XML (P1/P2 or Q), or JSON {fx, baseline_m, doffs}."})
+                "calib.txt, OpenCV stereoRectify YAML/XML (P1/P2 or Q), or JSON {fx, baseline_m, doffs}; or a "
+                "folder of per-pair files (S.txt or, for KITTI's 000010_10.png, 000010.txt)."})
     focal: float | None = field(default=None, metadata={
         "default_text": "none", "help": "Focal length in px (with --baseline, instead of --calib)."})
     baseline: float | None = field(default=None, metadata={
@@ -52,25 +53,57 @@ class DepthConfig:
     max_depth: float | None = field(default=None, metadata={
         "min": 0.0, "default_text": "no limit", "help": "Point cloud: leave out points beyond this depth (m)."})
 
-    def calibration(self) -> Calibration | None:
-        """The calibration these options give, or None when none is given.
+    @property
+    def enabled(self) -> bool:
+        """Whether a calibration is given (then depth is written)."""
+        return self.calib is not None or self.focal is not None or self.baseline is not None or bool(self.doffs)
+
+    def check(self) -> None:
+        """Check the options before any work: a single calibration file is read, a folder must be one.
 
         Raises:
-            CalibrationError: a calibration is both a file and values, is incomplete, or the point-cloud
-                options are asked for without one.
+            CalibrationError: a calibration is both a file and values, is incomplete or unreadable, or the
+                point-cloud options are asked for without one.
         """
-        values = self.focal is not None or self.baseline is not None or self.doffs
+        values = self.focal is not None or self.baseline is not None or bool(self.doffs)
         if self.calib is not None and values:
             raise CalibrationError("give a calibration either as --calib FILE or as --focal/--baseline/--doffs, "
                                    "not both")
-        if self.calib is not None:
-            return read_calibration(self.calib)
-        if values:
-            return calibration_from_values(self.focal, self.baseline, self.doffs)
-        if self.ply or self.max_depth is not None:
+        if not self.enabled and (self.ply or self.max_depth is not None):
             asked = "--ply" if self.ply else "--max-depth"
             raise CalibrationError(f"{asked} needs a calibration: --calib FILE, or --focal PX --baseline M")
+        if self.calib is None or not Path(self.calib).is_dir():
+            self.calibration_for("")
+
+    def calibration_for(self, stem: str) -> Calibration | None:
+        """The calibration of the pair whose left image has stem ``stem``; None without a calibration.
+
+        Raises:
+            CalibrationError: as :meth:`check`, or no file for ``stem`` in a calibration folder.
+        """
+        if self.calib is not None:
+            return read_calibration(calibration_file(Path(self.calib), stem))
+        if self.enabled:
+            return calibration_from_values(self.focal, self.baseline, self.doffs)
         return None
+
+
+def calibration_file(calib: Path, stem: str) -> Path:
+    """``calib`` itself, or in a folder the file of ``stem``: ``stem.*``, else (KITTI: ``000010_10`` ->
+    ``000010``) ``stem-up-to-the-last-underscore.*``.
+
+    Raises:
+        CalibrationError: a folder without such a file.
+    """
+    if not calib.is_dir():
+        return calib
+    names = [stem] + ([stem.rsplit("_", 1)[0]] if "_" in stem else [])
+    for name in names:
+        found = sorted(p for p in calib.glob(f"{name}.*") if p.is_file())
+        if found:
+            return found[0]
+    raise CalibrationError(f"{calib}: no calibration file for {stem} (looked for "
+                           f"{', '.join(n + '.*' for n in names)})")
 
 
 def depth_from_disparity(disparity: np.ndarray, calibration: Calibration,

@@ -169,9 +169,26 @@ def test_values_and_config_rules(tmp_path):
     with pytest.raises(CalibrationError, match=r"--baseline M is missing"):
         calibration_from_values(700, None)
     with pytest.raises(CalibrationError, match=r"--ply needs a calibration"):
-        DepthConfig(ply=True).calibration()
+        DepthConfig(ply=True).check()
     with pytest.raises(CalibrationError, match="not both"):
-        DepthConfig(calib=_write(tmp_path, "c.txt", MIDDLEBURY), focal=700.0).calibration()
-    assert DepthConfig().calibration() is None
+        DepthConfig(calib=_write(tmp_path, "c.txt", MIDDLEBURY), focal=700.0).check()
+    with pytest.raises(CalibrationError, match=r"--focal PX is missing"):
+        DepthConfig(baseline=0.5).check()
+    assert DepthConfig().calibration_for("x") is None and not DepthConfig().enabled
+    assert DepthConfig(focal=700.0, baseline=0.5).calibration_for("x").fx == 700.0
     with pytest.raises(CalibrationError, match="baseline must be positive"):
         Calibration(fx=700, baseline=-1)
+
+
+def test_per_pair_calibration_folder(tmp_path):
+    folder = tmp_path / "calib"
+    folder.mkdir()
+    _write(folder, "000010.txt", KITTI_FRAME)
+    _write(folder, "scene.json", json.dumps({"fx": 100.0, "baseline_m": 1.0}))
+    cfg = DepthConfig(calib=folder)
+    cfg.check()
+    assert cfg.calibration_for("000010_10").baseline == pytest.approx(KITTI_B)
+    assert cfg.calibration_for("scene").fx == 100.0
+    with pytest.raises(CalibrationError, match=r"calib: no calibration file for 000011_10 \(looked for "
+                                               r"000011_10.\*, 000011.\*\)"):
+        cfg.calibration_for("000011_10")
