@@ -19,7 +19,6 @@ from dsm_infer.cli_errors import click_errors
 from dsm_infer.config import EngineConfig
 from dsm_eval.metrics import DEFAULT_MATCHABLE_FRACTION
 from export.command import export_command
-from models.variants import VARIANTS
 
 logger = logging.getLogger("dsm")
 
@@ -231,57 +230,33 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
 
 # ---- training and evaluation ----------------------------------------------------------------------
 
-def _train_options(fn):
-    """One ``dsm train`` option per ``TrainConfig`` field: default and help come from the dataclass."""
-    from dataclasses import fields  # noqa: PLC0415
+from models.train_config import TrainConfig  # noqa: E402 (torch-free: the fields and their help)
 
-    from models.train_config import TrainConfig  # torch-free (see its module docstring)
 
-    doc, name = {}, None
-    for line in TrainConfig.__doc__.split("Attributes:")[1].splitlines():
-        head, sep, text = line.strip().partition(": ")
-        if sep and head.isidentifier():
-            name, doc[head] = head, text
-        elif name and line.strip():
-            doc[name] += " " + line.strip()
-    types = {"variant": click.Choice(list(VARIANTS)), "data_kind": str, "data_root": click.Path(file_okay=False),
-             "finetune_from": click.Path(exists=True, dir_okay=False), "out_dir": click.Path(file_okay=False)}
-    for f in reversed(fields(TrainConfig)):
-        flag = "--" + f.name.replace("_", "-")
-        kw = dict(default=f.default, show_default=True, help=doc.get(f.name, "").replace("``", ""))
-        if f.default is True or f.default is False:
-            decl = [f"{flag}/--no-{flag[2:]}"]
-        elif "tuple" in str(f.type):  # comma-separated on the command line
-            decl, kw["type"] = [flag], str
-            kw["default"] = None if f.default is None else ",".join(str(v) for v in f.default)
-        else:
-            decl = [flag]
-            kw["type"] = types.get(f.name) or {"int": int, "float": float}.get(str(f.type).split(" ")[0], str)
-        fn = click.option(*decl, f.name, **kw)(fn)
-    return fn
+def _run_training(cfg, resume: bool):
+    """Run ``models.train.train`` (a seam: tests substitute it)."""
+    from models.train import train as run_training  # noqa: PLC0415 (torch side)
+
+    return run_training(cfg, resume=resume)
 
 
 @main.command()
-@_train_options
+@click.option("--recipe", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="TOML file of TrainConfig settings (keys = the option names with _, e.g. "
+                   "models/recipes/stage1_photo.toml); options given on the command line override it.")
+@dataclass_options(TrainConfig, tuple(f.name for f in dataclasses.fields(TrainConfig)))
 @click.option("--resume", is_flag=True,
               help="Continue OUT_DIR/last.pt if it exists (else start): the same command starts and restarts "
                    "a run. The recipe comes from the checkpoint; budget, threads and logging from the options.")
+@click.pass_context
 @click_errors
-def train(resume: bool, **options) -> None:
+def train(ctx: click.Context, recipe: Path | None, resume: bool, **options) -> None:
     """Train a DSM variant (procedural pairs by default, or a real dataset with --data-root)."""
-    from dataclasses import fields  # noqa: PLC0415
+    from models.recipe import train_config  # noqa: PLC0415
 
-    from models.train import TrainConfig, train as run_training  # noqa: PLC0415 (torch side)
-
-    for f in fields(TrainConfig):
-        if "tuple" in str(f.type) and options[f.name] is not None:
-            kind = int if "int" in str(f.type) else float
-            try:
-                options[f.name] = tuple(kind(v) for v in options[f.name].split(",") if v.strip())
-            except ValueError as exc:
-                raise click.BadParameter(f"expected comma-separated numbers, got {options[f.name]!r}",
-                                         param_hint="--" + f.name.replace("_", "-")) from exc
-    result = run_training(TrainConfig(**options), resume=resume)
+    given = {name: value for name, value in options.items()
+             if ctx.get_parameter_source(name) is not click.core.ParameterSource.DEFAULT}
+    result = _run_training(train_config(recipe, **given), resume)
     click.echo(f"{result.stopped} at step {result.step}/{result.total_steps}; checkpoint {result.checkpoint}"
                + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
 

@@ -5,7 +5,7 @@ The defaults are the authors' base ("unet") model as documented in shared/OFFICI
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, asdict, fields
+from dataclasses import dataclass, asdict, fields
 from typing import Any
 
 from dsm_infer.contract import FEATURE_STRIDE, STRIDE

@@ -9,11 +9,13 @@ autocast, a procedural data stream) and clip the gradient norm (see ``grad_clip`
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from dsm_infer.contract import STRIDE
 from dsm_infer.errors import DsmError
+
+from .variants import VARIANTS
 
 
 class TrainConfigError(DsmError, ValueError):
@@ -29,119 +31,100 @@ RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "log_every", 
 class TrainConfig:
     """Everything a training run needs; stored in every checkpoint.
 
-    Attributes:
-        variant: model name in ``models.registry.VARIANTS``.
-        data_root: folder of a real dataset; None trains on the procedural generator.
-        data_kind: reader kind for ``open_dataset`` (only with ``data_root``).
-        procedural_length: distinct procedural training pairs (seeds ``seed_offset ..``); one epoch.
-        seed_offset: first procedural training seed.
-        crop_height: training crop height (multiple of 32; the paper uses 256).
-        crop_width: training crop width (multiple of 32; the paper uses 512).
-        batch_size: pairs per forward pass.
-        accum_steps: forward passes accumulated into one optimiser step (effective batch
-            ``batch_size * accum_steps``).
-        steps: optimiser steps of the whole run (ignored when ``epochs`` is set); with
-            ``budget_minutes`` an upper bound.
-        epochs: if set, the run is ``epochs`` passes over the data, dropping the last partial step.
-        lr: initial learning rate.
-        lr_decay: factor applied at each boundary (0.5 for the Scene Flow recipe, 0.1 for KITTI).
-        lr_boundaries: boundaries as fractions of the run (the authors' ``--boundaries``): of the total
-            steps, or of ``budget_minutes`` of training time, whichever is reached first.
-        lr_boundary_epochs: boundaries in epochs instead (e.g. 10, 12, 14); overrides ``lr_boundaries``.
-        beta1: Adam beta 1.
-        beta2: Adam beta 2.
-        weight_decay: Adam weight decay (L2, as ``torch.optim.Adam``).
-        grad_clip: clip the global gradient norm to this; None does not clip (the authors' choice).
-            On by default: the zero-initialised CSPN kernel head sits where the kernel normaliser
-            a / (sum|a| + 1e-9) has a ~1e12 gradient, so an unclipped first step leaves Adam's second
-            moment of that layer ~1e20 and freezes it for tens of thousands of steps. Typical norms after
-            the first step are 1e2-1e3.
-        refine: build the variant with the CSPN refinement (Table 2 ablation switch).
-        refine_matchability: feed matchability to the refinement's kernel net (Table 2 ablation switch).
-        loss_initial: weight of the initial-disparity L1 (0 disables it).
-        loss_joint: weight of the Laplacian NLL uncertainty loss.
-        loss_refined: weight of the refined-disparity L1.
-        bf16: run forward and backward under bf16 autocast (the loss stays fp32).
-        seed: seed of the weight initialisation and of the real-data shuffle.
-        finetune_from: initialise the weights (strictly) from this state dict or checkpoint.
-        finetune_partial: with ``finetune_from``, load only the entries whose name and shape match
-            (warm start of another variant, e.g. dsm-fast from dsm-small's features and refinement).
-        photo_fraction: share of the training stream made from single photographs (``dsm_data.photo``;
-            the rest is procedural). 0 trains on procedural pairs only; > 0 needs the photograph cache
-            (``python -m dsm_data.photo.fetch``) and fails without it.
-        photo_length: distinct photo-based training pairs (seeds ``seed_offset ..``).
-        photo_cache: photograph cache folder; None uses ``$DSM_PHOTO_CACHE`` or ``~/.cache/dsm/photos``.
-        photo_max_disparity: largest disparity drawn for photo-based pairs (at most the model's range).
-        eraser_prob: probability of erased rectangles on the right view (RAFT-Stereo's eraser).
-        jitter_prob: probability of a vertical shift of the right view by up to ``jitter_max`` px.
-        jitter_max: largest vertical shift in px.
-        photo_val_pairs: fixed photo-based validation pairs on held-out photographs; 0 disables them.
-            With them, ``best.pt`` follows the photo validation EPE (procedural validation alone picked
-            the wrong run in the photo probe of shared/MEASURED.md).
-        val_pairs: fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation.
-        val_every: validate every this many steps (and at the end).
-        log_every: write a CSV row, redraw the plot, log a line every this many steps.
-        checkpoint_every: write ``step_N.pt`` (and ``last.pt``) every this many steps.
-        keep_checkpoints: how many ``step_N.pt`` files to keep (``last.pt`` is always kept).
-        budget_minutes: the run's training-time budget, summed over resumes (time inside optimiser steps,
-            so start-up and validation do not count). The run ends when it is spent, and the lr boundaries
-            fall at their fractions of it: a fixed-CPU-time recipe that still decays the rate when the
-            machine is slower than planned. None: the run is ``steps`` long.
-        max_minutes: stop cleanly, with a checkpoint, before this process has run this long (wall clock);
-            a later ``--resume`` continues the run.
-        num_threads: torch intra-op threads.
-        num_workers: DataLoader worker processes (0 loads in the training process).
-        out_dir: run folder: checkpoints, ``log.csv``, ``curves.png``, ``config.json``.
-        progress: progress line on stderr when it is a terminal.
+    Every field's meaning is its ``help`` metadata, which ``dsm train --help`` shows.
     """
 
-    variant: str = "dsm-fast"
-    data_root: str | None = None
-    data_kind: str = "auto"
-    procedural_length: int = 200_000
-    seed_offset: int = 0
-    crop_height: int = 192
-    crop_width: int = 384
-    batch_size: int = 4
-    accum_steps: int = 1
-    steps: int = 3000
-    epochs: int | None = None
-    lr: float = 1e-3
-    lr_decay: float = 0.5
-    lr_boundaries: tuple[float, ...] = (0.625, 0.75, 0.875)
-    lr_boundary_epochs: tuple[int, ...] | None = None
-    beta1: float = 0.9
-    beta2: float = 0.999
-    weight_decay: float = 0.0
-    grad_clip: float | None = 1000.0
-    refine: bool = True
-    refine_matchability: bool = True
-    loss_initial: float = 1.0
-    loss_joint: float = 1.0
-    loss_refined: float = 1.0
-    bf16: bool = True
-    seed: int = 0
-    finetune_from: str | None = None
-    finetune_partial: bool = False
-    photo_fraction: float = 0.0
-    photo_length: int = 200_000
-    photo_cache: str | None = None
-    photo_max_disparity: float = 176.0
-    eraser_prob: float = 0.0
-    jitter_prob: float = 0.0
-    jitter_max: float = 1.5
-    photo_val_pairs: int = 0
-    val_pairs: int = 8
-    val_every: int = 250
-    log_every: int = 20
-    checkpoint_every: int = 250
-    keep_checkpoints: int = 3
-    budget_minutes: float | None = None
-    max_minutes: float | None = None
-    num_threads: int = 2
-    num_workers: int = 1
-    out_dir: str = "runs/train"
-    progress: bool = True
+    variant: str = field(default="dsm-fast", metadata={"choices": tuple(VARIANTS),
+        "help": "model variant (models.variants)."})
+    data_root: str | None = field(default=None, metadata={"path": {"file_okay": False},
+        "help": "folder of a real dataset; None trains on the procedural generator."})
+    data_kind: str = field(default="auto", metadata={"help": "reader kind for open_dataset (only with data_root)."})
+    procedural_length: int = field(default=200_000, metadata={
+        "help": "distinct procedural training pairs (seeds seed_offset ..); one epoch."})
+    seed_offset: int = field(default=0, metadata={"help": "first procedural training seed."})
+    crop_height: int = field(default=192, metadata={
+        "help": "training crop height (multiple of 32; the paper uses 256)."})
+    crop_width: int = field(default=384, metadata={"help": "training crop width (multiple of 32; the paper uses 512)."})
+    batch_size: int = field(default=4, metadata={"help": "pairs per forward pass."})
+    accum_steps: int = field(default=1, metadata={
+        "help": "forward passes accumulated into one optimiser step (effective batch batch_size * accum_steps)."})
+    steps: int = field(default=3000, metadata={
+        "help": "optimiser steps of the whole run (ignored when epochs is set); with budget_minutes an upper bound."})
+    epochs: int | None = field(default=None, metadata={
+        "help": "if set, the run is epochs passes over the data, dropping the last partial step."})
+    lr: float = field(default=1e-3, metadata={"help": "initial learning rate."})
+    lr_decay: float = field(default=0.5, metadata={
+        "help": "factor applied at each boundary (0.5 for the Scene Flow recipe, 0.1 for KITTI)."})
+    lr_boundaries: tuple[float, ...] = field(default=(0.625, 0.75, 0.875), metadata={
+        "help": "boundaries as fractions of the run (the authors' --boundaries): of the total steps, or of "
+                "budget_minutes of training time, whichever is reached first."})
+    lr_boundary_epochs: tuple[int, ...] | None = field(default=None, metadata={
+        "help": "boundaries in epochs instead (e.g. 10, 12, 14); overrides lr_boundaries."})
+    beta1: float = field(default=0.9, metadata={"help": "Adam beta 1."})
+    beta2: float = field(default=0.999, metadata={"help": "Adam beta 2."})
+    weight_decay: float = field(default=0.0, metadata={"help": "Adam weight decay (L2, as torch.optim.Adam)."})
+    grad_clip: float | None = field(default=1000.0, metadata={
+        "help": "clip the global gradient norm to this; None does not clip (the authors' choice). On by default: "
+                "the zero-initialised CSPN kernel head sits where the kernel normaliser a / (sum|a| + 1e-9) has a "
+                "~1e12 gradient, so an unclipped first step leaves Adam's second moment of that layer ~1e20 and "
+                "freezes it for tens of thousands of steps. Typical norms after the first step are 1e2-1e3."})
+    refine: bool = field(default=True, metadata={
+        "help": "build the variant with the CSPN refinement (Table 2 ablation switch)."})
+    refine_matchability: bool = field(default=True, metadata={
+        "help": "feed matchability to the refinement's kernel net (Table 2 ablation switch)."})
+    loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
+    loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
+    loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})
+    bf16: bool = field(default=True, metadata={
+        "help": "run forward and backward under bf16 autocast (the loss stays fp32)."})
+    seed: int = field(default=0, metadata={"help": "seed of the weight initialisation and of the real-data shuffle."})
+    finetune_from: str | None = field(default=None, metadata={"path": {"exists": True, "dir_okay": False},
+        "help": "initialise the weights (strictly) from this state dict or checkpoint."})
+    finetune_partial: bool = field(default=False, metadata={
+        "help": "with finetune_from, load only the entries whose name and shape match (warm start of another "
+                "variant, e.g. dsm-fast from dsm-small's features and refinement)."})
+    photo_fraction: float = field(default=0.0, metadata={
+        "help": "share of the training stream made from single photographs (dsm_data.photo; the rest is "
+                "procedural). 0 trains on procedural pairs only; > 0 needs the photograph cache (python -m "
+                "dsm_data.photo.fetch) and fails without it."})
+    photo_length: int = field(default=200_000, metadata={
+        "help": "distinct photo-based training pairs (seeds seed_offset ..)."})
+    photo_cache: str | None = field(default=None, metadata={
+        "help": "photograph cache folder; None uses $DSM_PHOTO_CACHE or ~/.cache/dsm/photos."})
+    photo_max_disparity: float = field(default=176.0, metadata={
+        "help": "largest disparity drawn for photo-based pairs (at most the model's range)."})
+    eraser_prob: float = field(default=0.0, metadata={
+        "help": "probability of erased rectangles on the right view (RAFT-Stereo's eraser)."})
+    jitter_prob: float = field(default=0.0, metadata={
+        "help": "probability of a vertical shift of the right view by up to jitter_max px."})
+    jitter_max: float = field(default=1.5, metadata={"help": "largest vertical shift in px."})
+    photo_val_pairs: int = field(default=0, metadata={
+        "help": "fixed photo-based validation pairs on held-out photographs; 0 disables them. With them, best.pt "
+                "follows the photo validation EPE (procedural validation alone picked the wrong run in the photo "
+                "probe of shared/MEASURED.md)."})
+    val_pairs: int = field(default=8, metadata={
+        "help": "fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation."})
+    val_every: int = field(default=250, metadata={"help": "validate every this many steps (and at the end)."})
+    log_every: int = field(default=20, metadata={
+        "help": "write a CSV row, redraw the plot, log a line every this many steps."})
+    checkpoint_every: int = field(default=250, metadata={
+        "help": "write step_N.pt (and last.pt) every this many steps."})
+    keep_checkpoints: int = field(default=3, metadata={
+        "help": "how many step_N.pt files to keep (last.pt is always kept)."})
+    budget_minutes: float | None = field(default=None, metadata={
+        "help": "the run's training-time budget, summed over resumes (time inside optimiser steps, so start-up and "
+                "validation do not count). The run ends when it is spent, and the lr boundaries fall at their "
+                "fractions of it: a fixed-CPU-time recipe that still decays the rate when the machine is slower "
+                "than planned. None: the run is steps long."})
+    max_minutes: float | None = field(default=None, metadata={
+        "help": "stop cleanly, with a checkpoint, before this process has run this long (wall clock); a later "
+                "--resume continues the run."})
+    num_threads: int = field(default=2, metadata={"help": "torch intra-op threads."})
+    num_workers: int = field(default=1, metadata={
+        "help": "DataLoader worker processes (0 loads in the training process)."})
+    out_dir: str = field(default="runs/train", metadata={"path": {"file_okay": False},
+        "help": "run folder: checkpoints, log.csv, curves.png, config.json."})
+    progress: bool = field(default=True, metadata={"help": "progress line on stderr when it is a terminal."})
 
     def __post_init__(self) -> None:
         for name in ("batch_size", "accum_steps", "steps", "log_every", "val_every", "checkpoint_every",

@@ -140,7 +140,7 @@ def test_writes_log_plot_and_checkpoints(tmp_path):
     with open(run / "log.csv") as f:
         rows = list(csv.DictReader(f))
     assert tuple(rows[0]) == CSV_FIELDS and [r["step"] for r in rows] == ["2", "4"]
-    assert all(float(r["val_epe"]) >= 0 for r in rows) and res.val.keys() == {"epe", "bad3", "d1"}
+    assert all(float(r["val_epe"]) >= 0 for r in rows) and res.val.keys() == {"epe", "bad2", "bad3", "d1"}
     img = cv2.imread(str(run / "curves.png"))
     assert img is not None and img.shape[0] > 100
     assert sorted(p.name for p in run.glob("*.pt")) == ["best.pt", "last.pt", "step_4.pt"]
