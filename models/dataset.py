@@ -214,7 +214,7 @@ class MixedTrainSet(Dataset):
 
 
 class RealTrainSet(Dataset):
-    """A real stereo dataset (``dsm_infer.data.readers.open_dataset``), shuffled per epoch, cropped.
+    """A real stereo dataset (``dsm_data.readers.open_dataset``), shuffled per epoch, cropped.
 
     Stream position ``p`` is in epoch ``p // len``; each epoch visits every pair once in an order drawn
     from ``(seed, epoch)``, and the crop window is drawn from ``(seed, p)``.
