@@ -144,6 +144,21 @@ def test_unreadable_image_leaves_no_work_folder(tmp_path: Path) -> None:
     assert not out.exists() and not parts_dir_for(out).exists()
 
 
+@pytest.mark.parametrize("split", ["testing", "training"])
+def test_truncated_image_is_refused_as_by_dsm_infer(tmp_path: Path, split: str) -> None:
+    """KITTI frames are read with the engine's read_image, which refuses a PNG cut short (libpng alone would
+    decode what it can)."""
+    make_tree(tmp_path, "2015", split, n=2)
+    image = tmp_path / split / "image_3" / "000001_10.png"
+    image.write_bytes(image.read_bytes()[:-12])  # the IEND chunk is gone
+    layout = find_kitti(tmp_path, "2015", split)
+    with pytest.raises(ImageError, match="000001_10.png: truncated PNG"):
+        if split == "testing":
+            write_submission(ConstantPredictor(), layout, tmp_path / "sub.zip", allow_partial=True)
+        else:
+            evaluate_training(ConstantPredictor(), layout, allow_partial=True)
+
+
 def test_wrong_size_prediction_is_refused(tmp_path: Path) -> None:
     make_tree(tmp_path, "2015", "testing")
 
