@@ -34,6 +34,17 @@ def _config_dict(cfg) -> dict:
             for f in dataclasses.fields(cfg) for v in [getattr(cfg, f.name)]}
 
 
+def _engine_config(spec: dict):
+    """The EngineConfig of an ``engine`` or ``folder`` spec (backend, scale and tiling as the spec says)."""
+    from dsm_infer.config import EngineConfig
+
+    extra = {k: spec[k] for k in ("provider", "precision", "scale", "max_memory") if spec.get(k) is not None}
+    if spec.get("tile_pixels") is not None:
+        extra["tile_pixels"] = spec["tile_pixels"]
+    return EngineConfig(model_dir=Path(spec["model_dir"]), refine=True, threads=spec["threads"],
+                        cpu_mem_arena=spec.get("cpu_mem_arena", False), **extra)
+
+
 def _load_pair(path: str) -> tuple[np.ndarray, np.ndarray]:
     with np.load(path) as z:
         return np.ascontiguousarray(z["left"]), np.ascontiguousarray(z["right"])
@@ -41,17 +52,19 @@ def _load_pair(path: str) -> tuple[np.ndarray, np.ndarray]:
 
 def run_engine(spec: dict) -> dict:
     """Time ``StereoEngine.predict``; optionally save its maps for the parity check."""
-    from dsm_infer.config import EngineConfig
     from dsm_infer.engine import StereoEngine
 
     rss_import = rss_mb()["rss_mb"]
     left, right = _load_pair(spec["pair"])
-    engine = StereoEngine(EngineConfig(model_dir=Path(spec["model_dir"]), refine=True, threads=spec["threads"],
-                                       tile_pixels=spec["tile_pixels"],
-                                       cpu_mem_arena=spec.get("cpu_mem_arena", False)))
+    engine = StereoEngine(_engine_config(spec))
     rss_model = rss_mb()["rss_mb"]
-    for _ in range(spec["warmup"]):
+    tiles = engine.tile_plan(left.shape[:2])  # (measures the model's memory first where the graphs lack it)
+    first_s = None
+    for k in range(spec["warmup"]):
+        t0 = time.perf_counter()
         engine.predict(left, right)
+        if k == 0:
+            first_s = time.perf_counter() - t0
     times, stages, res = [], {}, None
     for _ in range(spec["repeats"]):
         t0 = time.perf_counter()
@@ -61,8 +74,8 @@ def run_engine(spec: dict) -> dict:
             stages.setdefault(k, []).append(v)
     if spec.get("save") and res is not None:
         np.savez(spec["save"], disparity=res.disparity, initial=res.initial)
-    tiles = engine.tile_plan(left.shape[:2])
     return {"times": times, "stages": stages, "tiles": len(tiles), "tile_hw": list(tiles[0].shape),
+            "backend": engine.backend.label, "first_run_s": first_s,
             "variant": engine.variant, "max_disparity": engine.max_disparity,
             "engine_config": _config_dict(engine.config),
             "rss_import_mb": rss_import, "rss_model_mb": rss_model, **rss_mb()}
@@ -148,16 +161,13 @@ def run_sgbm(spec: dict) -> dict:
 
 def run_folder(spec: dict) -> dict:
     """Folder mode over ``pairs_dir/{left,right}``: wall time including decode/encode, and inference alone."""
-    from dsm_infer.config import EngineConfig
     from dsm_infer.engine import StereoEngine
     from dsm_infer.imageio import read_image
     from dsm_infer.pipeline import pair_folders, run_pairs
 
     rss_import = rss_mb()["rss_mb"]
     root = Path(spec["pairs_dir"])
-    engine = StereoEngine(EngineConfig(model_dir=Path(spec["model_dir"]), refine=True, threads=spec["threads"],
-                                       tile_pixels=spec["tile_pixels"],
-                                       cpu_mem_arena=spec.get("cpu_mem_arena", False)))
+    engine = StereoEngine(_engine_config(spec))
     rss_model = rss_mb()["rss_mb"]
     pairs, _, _ = pair_folders(root / "left", root / "right")
     images = [(read_image(p.left), read_image(p.right)) for p in pairs]

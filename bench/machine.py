@@ -133,8 +133,8 @@ def matmul_gflops(n: int = 2048, repeats: int = 5, threads: int | None = None) -
         threads: torch intra-op threads (None: leave torch's default). numpy uses its BLAS's own setting.
 
     Returns:
-        ``{"numpy_best", "numpy_median", "torch_best", "torch_median"}`` in GFLOP/s (torch entries None when
-        torch is not installed), and ``"n"``.
+        ``{"numpy_best", "numpy_median", "torch_best", "torch_median", "torch_bf16_best",
+        "torch_bf16_median"}`` in GFLOP/s (torch entries None when torch is not installed), and ``"n"``.
     """
     flops = 2.0 * n ** 3
     rng = np.random.default_rng(0)
@@ -156,13 +156,17 @@ def matmul_gflops(n: int = 2048, repeats: int = 5, threads: int | None = None) -
     try:
         import torch
     except ImportError:
-        res["torch_best"] = res["torch_median"] = None
+        res["torch_best"] = res["torch_median"] = res["torch_bf16_best"] = res["torch_bf16_median"] = None
         return res
     if threads:
         torch.set_num_threads(threads)
     ta, tb = torch.from_numpy(a), torch.from_numpy(b)
     r = rates(lambda: torch.mm(ta, tb))
     res["torch_best"], res["torch_median"] = round(max(r), 1), round(float(np.median(r)), 1)
+    # bf16 (AMX where the CPU has it): the reference for the OpenVINO bf16 backend
+    ha, hb = ta.to(torch.bfloat16), tb.to(torch.bfloat16)
+    r = rates(lambda: torch.mm(ha, hb))
+    res["torch_bf16_best"], res["torch_bf16_median"] = round(max(r), 1), round(float(np.median(r)), 1)
     return res
 
 

@@ -7,10 +7,14 @@ methods are scored densely on every pixel with ground truth.
 
 The engine runs at one or more input scales (``EngineConfig.scale``: input px per network px, so 0.5
 runs the pair enlarged 2x; ``auto`` is the engine's default, see ``dsm_infer/scaling.py``), which shows how
-far sub-pixel precision limits a model.
+far sub-pixel precision limits a model, and on one or more backends (``--provider`` x ``--precision``,
+e.g. ``--provider cpu openvino --precision fp32 bf16``: the CPU provider, OpenVINO fp32 and bf16 side by
+side in one process), which shows what bf16 costs: every row after the first backend's also reports its
+difference to that backend's disparity at the same scale. Times are medians of ``--repeats`` runs after one
+warm-up run (OpenVINO compiles at the first run of a shape).
 
     python bench/real_pairs.py [--model-dir DIR] [--scales auto 1 0.5] [--json bench/results/real_pairs.json]
-                               [--pictures DIR]
+                               [--pictures DIR] [--provider cpu openvino] [--precision fp32 bf16] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -18,6 +22,8 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -30,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense  # noqa: E402
 from dsm_infer.atomic import atomic_path  # noqa: E402
 from dsm_infer.colormap import disparity_color, matchability_gray  # noqa: E402
-from dsm_infer.config import EngineConfig  # noqa: E402
+from dsm_infer.config import PRECISIONS, PROVIDERS, EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 
 THRESHOLDS = (1.0, 2.0, 3.0)
@@ -75,28 +81,52 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--pictures", type=Path, default=None, help="write disparity/matchability/error pictures here")
+    ap.add_argument("--provider", nargs="+", choices=PROVIDERS, default=[EngineConfig.default("provider")],
+                    help="execution providers (EngineConfig.provider); every provider x precision is run")
+    ap.add_argument("--precision", nargs="+", choices=PRECISIONS, default=[EngineConfig.default("precision")],
+                    help="arithmetic (EngineConfig.precision); cpu x bf16 is skipped")
+    ap.add_argument("--repeats", type=int, default=1, help="timed runs per row after one warm-up (median)")
     args = ap.parse_args(argv)
+    backends = [(pv, pc) for pv in args.provider for pc in args.precision if not (pv == "cpu" and pc == "bf16")]
 
     left, right, gt = load_motorcycle()
+    load_start = os.getloadavg()
     rows = []
     nd = scene_range(gt)
     sgbm_cfg = SGBMConfig(num_disparities=nd)
-    t0 = time.perf_counter()
-    sgbm, density = sgbm_dense(make_sgbm(sgbm_cfg), left, right)
+    sgbm_s = []
+    for _ in range(args.repeats):
+        t0 = time.perf_counter()
+        sgbm, density = sgbm_dense(make_sgbm(sgbm_cfg), left, right)
+        sgbm_s.append(time.perf_counter() - t0)
     rows.append({"method": f"SGBM {nd} disparities, holes filled", "scale": "1", "scale_used": 1.0,
-                 "seconds": time.perf_counter() - t0, "density": density, **score(sgbm, gt)})
+                 "backend": "opencv", "seconds": statistics.median(sgbm_s), "density": density,
+                 **score(sgbm, gt)})
     vis_max = float(np.nanmax(gt)) * 1.1
     engine = None
-    for s in args.scales:
-        engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads, scale=s))
-        t0 = time.perf_counter()
-        res = engine.predict(left, right)
-        dt = time.perf_counter() - t0
+    first: dict[str, np.ndarray] = {}
+    for (provider, precision), s in ((b, s) for b in backends for s in args.scales):
+        engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads, scale=s,
+                                           provider=provider, precision=precision))
+        times = []
+        for k in range(args.repeats + (args.repeats > 1)):
+            t0 = time.perf_counter()
+            res = engine.predict(left, right)
+            times.append(time.perf_counter() - t0)
+        dt = statistics.median(times[1:] if len(times) > 1 else times)
         disp, match = res.disparity, res.matchability
-        rows.append({"method": f"dsm {engine.variant}", "scale": s, "scale_used": res.scale, "seconds": dt,
-                     **score(disp, gt)})
+        row = {"method": f"dsm {engine.variant} {engine.backend.label}", "scale": s, "scale_used": res.scale,
+               "backend": engine.backend.label, "provider": provider, "precision": precision,
+               "seconds": dt, "first_run_s": times[0], **score(disp, gt)}
+        if s in first:  # the same scale on the first backend: what this backend changes
+            diff = np.abs(disp.astype(np.float64) - first[s])
+            row.update(vs_first_backend_mean_abs_px=float(diff.mean()),
+                       vs_first_backend_over_1px_pct=float(100.0 * (diff > 1.0).mean()))
+        else:
+            first[s] = disp.astype(np.float64)
+        rows.append(row)
         if args.pictures:
-            tag = f"scale{s}"
+            tag = f"scale{s}" + (f"_{engine.backend.label}" if len(backends) > 1 else "")
             write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
             write_png(args.pictures / f"motorcycle_matchability_{tag}.png",
                       matchability_gray(match, engine.max_disparity))
@@ -108,14 +138,18 @@ def main(argv: list[str] | None = None) -> int:
 
     print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
           f"({100 * np.isfinite(gt).mean():.1f} %)")
-    print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6}")
+    print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6} "
+          f"{'vs first backend':>16}")
     for r in rows:
         scale = str(r["scale"]) + (f" ({r['scale_used']:g})" if str(r["scale"]) == "auto" else "")
+        vs = (f"{r['vs_first_backend_mean_abs_px']:.3f} px, {r['vs_first_backend_over_1px_pct']:.2f}% >1"
+              if "vs_first_backend_mean_abs_px" in r else "")
         print(f"{r['method']:<34} {scale:>9} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
-              f"{r['epe']:>6.3f} {r['seconds']:>6.2f}")
+              f"{r['epe']:>6.3f} {r['seconds']:>6.2f} {vs:>16}")
     if args.json:
         report = {"pair": "Middlebury 2014 Motorcycle (scikit-image copy)", "model_dir": str(args.model_dir or
-                  "packaged"), "variant": engine.variant, "sgbm": sgbm_cfg.to_dict(), "rows": rows}
+                  "packaged"), "variant": engine.variant, "sgbm": sgbm_cfg.to_dict(), "repeats": args.repeats,
+                  "loadavg_start": load_start, "loadavg_end": os.getloadavg(), "rows": rows}
         args.json.parent.mkdir(parents=True, exist_ok=True)
         with atomic_path(args.json) as tmp:
             tmp.write_text(json.dumps(report, indent=2) + "\n")

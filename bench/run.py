@@ -3,15 +3,17 @@
 DSM is "Learning Stereo Matchability in Disparity Regression Networks" (Zhang et al., ICPR 2020). For every
 variant and size this measures, side by side in one run:
 
-* the onnxruntime engine (``dsm_infer.engine.StereoEngine``, refinement on) and PyTorch eager on
+* the onnxruntime engine (``dsm_infer.engine.StereoEngine``, refinement on) on every backend
+  (``--backends``: onnxruntime's CPU provider, OpenVINO fp32, OpenVINO bf16; each row's ``engine_s`` is the
+  backend ``auto`` picks, named in ``backend``, and ``engine_s_by_backend`` has them all) and PyTorch eager on
   *identical* weights: the same randomised (or ``--checkpoint``-loaded) network is exported to a
   temporary folder, and the two outputs are compared (``parity_max_abs_px``, expected <= 1e-3 px);
 * OpenCV StereoSGBM (192 disparities, 3-way, block 5, P1/P2 = 8/32 * 3 * 5^2; ``sgbm_ref.py``);
 * per-graph times of the engine (``StereoResult.timings``), medians over ``--repeats`` runs after
   ``--warmup`` runs;
 * conv GFLOPs per pair (2 x MACs of every Conv/ConvTranspose, counted with forward hooks in PyTorch) and the
-  achieved GFLOP/s against this machine's fp32 matmul rate (2048^3, numpy and torch, measured in the same
-  run);
+  achieved GFLOP/s against this machine's fp32 matmul rate and its bf16 matmul rate (2048^3, numpy and
+  torch, measured in the same run);
 * peak RSS of every configuration, each measured in a fresh subprocess (``bench_worker.py``, ``VmHWM``)
   so the figures do not mix;
 * folder-mode throughput (``dsm_infer.pipeline`` over ``--folder-pairs`` PNG pairs, decode and encode
@@ -57,6 +59,7 @@ DEFAULT_VARIANTS = ("dsm-fast", "dsm")
 BIG_SIZE = (2160, 3840)
 QUICK_SIZE = (128, 256)
 QUICK_VARIANT = "dsm-test"
+BACKEND_LABELS = ("cpu-fp32", "openvino-fp32", "openvino-bf16")
 #: The export's own parity tolerance (export.export.PARITY_ATOL_PX), restated for the report.
 PARITY_TOL_PX = 1e-3
 #: Size at which conv FLOPs per pixel are counted for the tiled run (FLOPs scale exactly with H*W for
@@ -92,7 +95,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--big-size", type=parse_size, default=BIG_SIZE, metavar="HxW", help="size of the --big pair")
     p.add_argument("--big-repeats", type=int, default=1, help="timed runs of the big pair (no warm-up)")
     p.add_argument("--tile-pixels", type=int, default=None,
-                   help="engine tile budget in pixels (default: EngineConfig's)")
+                   help="engine tile cap in pixels (default: EngineConfig's)")
+    p.add_argument("--max-memory", type=int, default=None, help="engine memory budget, MB (default: EngineConfig's)")
+    p.add_argument("--backends", nargs="+", choices=BACKEND_LABELS, default=None,
+                   help="engine backends measured side by side (default: every one available here)")
+    p.add_argument("--scale", default="1",
+                   help="EngineConfig.scale of the engine (1: the pair as given, as PyTorch runs it)")
     p.add_argument("--no-torch", action="store_true", help="skip PyTorch eager (and so the parity check)")
     p.add_argument("--timeout", type=float, default=3600.0, help="seconds allowed per measurement subprocess")
     p.add_argument("--json", type=Path, default=None, metavar="PATH", help="write the results as JSON")
@@ -140,6 +148,20 @@ def run_worker(kind: str, spec: dict, work: Path, timeout: float) -> dict:
         tail = "\n".join(proc.stderr.strip().splitlines()[-15:])
         raise RuntimeError(f"{kind} measurement failed (exit {proc.returncode}):\n{tail}")
     return json.loads(Path(spec["result"]).read_text())
+
+
+def choose_backends(args) -> None:
+    """``args.default_backend`` (what ``auto`` picks here) and ``args.backends`` (every available one unless
+    ``--backends`` says; the default one always included)."""
+    from dsm_infer.providers import cpu_has_bf16, openvino_devices, resolve_backend
+
+    args.default_backend = resolve_backend().label
+    if args.backends is None:
+        have_ov = bool(openvino_devices()[0])
+        args.backends = [b for b in BACKEND_LABELS
+                         if b == "cpu-fp32" or (have_ov and (b == "openvino-fp32" or cpu_has_bf16()))]
+    if args.default_backend not in args.backends:
+        args.backends = [*args.backends, args.default_backend]
 
 
 def make_pair(hw: tuple[int, int], path: Path, max_disparity: float = 192.0) -> Path:
@@ -217,10 +239,16 @@ def parity(engine_npz: Path, torch_npz: Path) -> tuple[float, float]:
 
 
 def _run_workers(base: dict, tag: str, hw: tuple[int, int], args, work: Path, *,
-                 big: bool) -> tuple[dict, dict | None, dict | None]:
-    """The engine, PyTorch and folder-mode workers of one (variant, size); (engine, torch or None, folder or
-    None) findings (the big run measures the engine only)."""
-    eng = run_worker("engine", {**base, "save": None if big else str(work / f"eng-{tag}.npz")}, work, args.timeout)
+                 big: bool) -> tuple[dict[str, dict], dict | None, dict | None]:
+    """The engine, PyTorch and folder-mode workers of one (variant, size); ({backend: engine}, torch or None,
+    folder or None) findings (the big run measures the engine only, on the default backend: minutes per 4K
+    pair; folder mode runs the default backend)."""
+    eng = {}
+    for label in [args.default_backend] if big else args.backends:
+        provider, precision = label.split("-")
+        eng[label] = run_worker("engine", {**base, "provider": provider, "precision": precision,
+                                           "save": None if big else str(work / f"eng-{tag}-{label}.npz")},
+                                work, args.timeout)
     tor = None
     if not big and not args.no_torch:
         tor = run_worker("torch", {**base, "save": str(work / f"torch-{tag}.npz")}, work, args.timeout)
@@ -250,12 +278,14 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
     """
     from dsm_infer.config import EngineConfig
 
-    tile_pixels = args.tile_pixels or EngineConfig.default("tile_pixels")
+    tile_pixels = args.tile_pixels if args.tile_pixels is not None else EngineConfig.default("tile_pixels")
     base = {"pair": str(pair), "model_dir": model["model_dir"], "checkpoint": model["checkpoint"],
             "threads": args.threads, "tile_pixels": tile_pixels, "cpu_mem_arena": args.cpu_mem_arena,
+            "scale": args.scale, "max_memory": args.max_memory,
             "warmup": 0 if big else args.warmup, "repeats": args.big_repeats if big else args.repeats}
     tag = f"{model['variant']}-{hw[0]}x{hw[1]}"
-    eng, tor, folder = _run_workers(base, tag, hw, args, work, big=big)
+    eng_by, tor, folder = _run_workers(base, tag, hw, args, work, big=big)
+    eng = eng_by[args.default_backend]
     engine_s = median(eng["times"])
     torch_s = median(tor["times"]) if tor else None
     sgbm_s = median(sgbm["times"]) if sgbm else None
@@ -269,8 +299,14 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "params": model["params"], "max_disparity": model["max_disparity"],
         "threads": args.threads, "repeats": base["repeats"], "warmup": base["warmup"],
         "tiles": eng["tiles"], "tile_hw": [tile_h, tile_w], "tiled": eng["tiles"] > 1,
-        "engine_config": eng["engine_config"],
+        "engine_config": eng["engine_config"], "backend": eng["backend"],
+        "engine_s_by_backend": {k: _r(median(v["times"])) for k, v in eng_by.items()},
+        "engine_first_run_s_by_backend": {k: _r(v["first_run_s"]) for k, v in eng_by.items()},
+        "peak_rss_mb_by_backend": {k: v["peak_rss_mb"] for k, v in eng_by.items()},
+        "parity_max_abs_px_by_backend": None,
         "engine_s": _r(engine_s), "torch_s": _r(torch_s), "sgbm_s": _r(sgbm_s),
+        "engine_vs_sgbm": _r(engine_s / sgbm_s, 2) if engine_s and sgbm_s else None,
+        "torch_vs_engine": _r(torch_s / engine_s, 2) if engine_s and torch_s else None,
         "engine_runs_s": [_r(t) for t in eng["times"]],
         "torch_runs_s": [_r(t) for t in tor["times"]] if tor else None,
         "sgbm_runs_s": [_r(t) for t in sgbm["times"]] if sgbm else None,
@@ -284,6 +320,8 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "engine_gflops_per_s": _r(gflops / engine_s, 1) if engine_s else None,
         "torch_gflops_per_s": _r(gflops / torch_s, 1) if torch_s else None,
         "engine_fraction_of_matmul": _r(gflops / engine_s / args.matmul_ref, 3) if engine_s else None,
+        "engine_fraction_of_bf16_matmul": _r(gflops / engine_s / args.matmul_bf16_ref, 3)
+        if engine_s and args.matmul_bf16_ref else None,
         "parity_max_abs_px": None, "parity_initial_max_abs_px": None, "parity_ok": None,
         "peak_rss_mb": eng["peak_rss_mb"], "engine_rss_after_import_mb": eng["rss_import_mb"],
         "engine_rss_after_load_mb": eng["rss_model_mb"],
@@ -296,8 +334,12 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "folder_rounds": None, "folder_peak_rss_mb": None,
     }
     if tor:
-        d, d0 = parity(work / f"eng-{tag}.npz", work / f"torch-{tag}.npz")
-        row.update(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX))
+        by = {k: parity(work / f"eng-{tag}-{k}.npz", work / f"torch-{tag}.npz") for k in eng_by}
+        # The parity claim is about the fp32 backends (the worst of them); bf16's difference is in the dict.
+        fp32 = [v for k, v in by.items() if k.endswith("fp32")]
+        d, d0 = max(v[0] for v in fp32), max(v[1] for v in fp32)
+        row.update(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX),
+                   parity_max_abs_px_by_backend={k: _r(v[0], 6) for k, v in by.items()})
     if folder and folder["done"]:
         row.update(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["s_per_pair"]),
                    folder_pairs_per_s=_r(1.0 / folder["s_per_pair"]),
@@ -339,6 +381,17 @@ def format_tables(machine: dict, results: list[dict]) -> str:
             f"{_fmt(r['engine_gflops_per_s'], '.1f'):>8s} {_fmt(None if frac is None else 100 * frac, '.1f'):>5s} "
             f"{_fmt(r['peak_rss_mb'], '.0f'):>8s} {_fmt(r['torch_peak_rss_mb'], '.0f'):>7s} "
             f"{_fmt(r['sgbm_peak_rss_mb'], '.0f'):>8s} {_fmt(r['parity_max_abs_px'], '.1e'):>9s}")
+    labels = [b for b in BACKEND_LABELS if any(b in r["engine_s_by_backend"] for r in results)]
+    lines += ["", f"engine by backend (s, medians; 'auto' picks {machine.get('default_backend')}; bf16 matmul "
+                  f"{machine['matmul'].get('torch_bf16_best')} GFLOP/s), x = time / SGBM's",
+              f"{'size':>10s} {'variant':10s} " + " ".join(f"{b:>15s}" for b in labels)
+              + " " + " ".join(f"{'x ' + b:>17s}" for b in labels)]
+    for r in results:
+        by = r["engine_s_by_backend"]
+        sg = r["sgbm_s"]
+        lines.append(f"{_size(r):>10s} {r['variant']:10s} " + " ".join(f"{_fmt(by.get(b)):>15s}" for b in labels)
+                     + " " + " ".join(f"{_fmt(by[b] / sg if sg and by.get(b) else None, '.1f'):>17s}"
+                                      for b in labels))
     stages = sorted({k for r in results for k in r["per_graph_s"]}, key=lambda k: (k == "total", k))
     lines += ["", "engine per graph (s, medians)   |   PyTorch eager per stage (s)",
               f"{'size':>10s} {'variant':10s} " + " ".join(f"{s:>12s}" for s in stages) + " | score  match  refine"]
@@ -387,6 +440,9 @@ def main(argv: list[str] | None = None) -> int:
     machine["matmul"] = mm
     machine["matmul_gflops_per_s"] = max(v for v in (mm["numpy_best"], mm["torch_best"]) if v is not None)
     args.matmul_ref = machine["matmul_gflops_per_s"]
+    args.matmul_bf16_ref = mm.get("torch_bf16_best")
+    choose_backends(args)
+    machine["default_backend"] = args.default_backend
     variants = [None] if args.checkpoint else args.variants
     results: list[dict] = []
     with tempfile.TemporaryDirectory(prefix="dsm-bench-") as tmp:

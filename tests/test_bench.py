@@ -99,6 +99,10 @@ def test_run_quick_json_schema(tmp_path):
     assert r["folder_vs_pure"] == pytest.approx(r["folder_pure_s_per_pair"] / r["folder_s_per_pair"], rel=1e-2)
     # Same weights in both runtimes: the export's own tolerance holds (a correctness check, not timing).
     assert r["parity_ok"] is True and r["parity_max_abs_px"] <= PARITY_ATOL_PX
+    # Every backend side by side; engine_s is the one 'auto' picked (named in the row and in machine)
+    assert r["backend"] == machine["default_backend"] and "cpu-fp32" in r["engine_s_by_backend"]
+    assert r["engine_s"] == r["engine_s_by_backend"][r["backend"]]
+    assert set(r["parity_max_abs_px_by_backend"]) == set(r["engine_s_by_backend"])
 
 
 def test_run_help():
