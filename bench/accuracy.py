@@ -46,7 +46,7 @@ import cv2
 import numpy as np
 
 from dsm_infer.colormap import disparity_color, matchability_gray
-from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
+from dsm_infer.config import DEFAULT_MODEL_DIR, PRECISIONS, PROVIDERS, EngineConfig
 from dsm_infer.contract import GRAPHS
 from dsm_data.procedural import ProceduralConfig, ProceduralSplit
 from dsm_data.sample import StereoSample
@@ -106,6 +106,11 @@ def build_parser() -> argparse.ArgumentParser:
                         f"{FALLBACK_VARIANT} weights if it is empty)")
     p.add_argument("--no-refine", action="store_true", help="score the initial disparity as the model's output")
     p.add_argument("--threads", type=int, default=0, help="threads for onnxruntime and OpenCV (0: their default)")
+    p.add_argument("--provider", choices=PROVIDERS, default=EngineConfig.default("provider"),
+                   help="engine execution provider (EngineConfig.provider)")
+    p.add_argument("--precision", choices=PRECISIONS, default=EngineConfig.default("precision"),
+                   help="engine arithmetic (EngineConfig.precision)")
+    p.add_argument("--scale", default=EngineConfig.default("scale"), help="engine input scale (EngineConfig.scale)")
     p.add_argument("--real", action="store_true", help="also evaluate the Middlebury Motorcycle pair of scikit-image")
     p.add_argument("--out-dir", type=Path, default=None, help="write colour disparity images here")
     p.add_argument("--json", type=Path, default=None, metavar="PATH", help="write the results as JSON")
@@ -399,13 +404,15 @@ def main(argv: list[str] | None = None) -> int:
     refine = not args.no_refine
     with tempfile.TemporaryDirectory(prefix="dsm-acc-") as tmp:
         model_dir, label = resolve_model(args.model, args.quick, Path(tmp))
-        engine = StereoEngine(EngineConfig(model_dir=model_dir, refine=refine, threads=args.threads))
+        engine = StereoEngine(EngineConfig(model_dir=model_dir, refine=refine, threads=args.threads,
+                                           provider=args.provider, precision=args.precision, scale=args.scale))
         sgbm_cfg = SGBMConfig()
         matcher = make_sgbm(sgbm_cfg)
         proc = evaluate_procedural(engine, matcher, args.n, args.size, args.start, refine, args.out_dir,
                                    augment=not args.no_augment)
         real = evaluate_real(engine, matcher, refine, args.out_dir) if args.real else None
-    label = f"{label}; variant {engine.variant}, max disparity {engine.max_disparity}"
+    label = (f"{label}; variant {engine.variant}, max disparity {engine.max_disparity}, backend "
+             f"{engine.backend.label}, scale {args.scale}")
     print(format_section(f"procedural validation: {args.n} pairs at {args.size[0]}x{args.size[1]}, seeds "
                          f"{proc['seeds'][0] if proc['seeds'] else '-'}..{proc['seeds'][-1] if proc['seeds'] else '-'}"
                          f"{'' if proc['augment'] else ', no augmentation'} (pixel-weighted over the set)", proc, label,
@@ -422,7 +429,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.json:
         out = {"machine": machine_info(args.threads),
                "model": {"label": label, "model_dir": str(model_dir), "variant": engine.variant,
-                         "max_disparity": engine.max_disparity, "refine": refine},
+                         "max_disparity": engine.max_disparity, "refine": refine,
+                         "backend": engine.backend.label, "scale": args.scale},
                "sgbm": sgbm_cfg.to_dict(), "rules": RULES, "procedural": proc, "real": real}
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=2, allow_nan=False, default=_json_default) + "\n")
