@@ -80,10 +80,19 @@ class AugmentConfig:
         Raises:
             ValueError: unknown keys or invalid values.
         """
-        unknown = set(data) - set(cls.__dataclass_fields__)
-        if unknown:
-            raise ValueError(f"unknown AugmentConfig keys: {sorted(unknown)}")
+        check_keys(cls, data)
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in data.items()})
+
+
+def check_keys(cls: type, data: dict[str, Any]) -> None:
+    """Refuse keys of ``data`` that are not fields of the dataclass ``cls`` (a config read back from JSON).
+
+    Raises:
+        ValueError: unknown keys.
+    """
+    unknown = set(data) - set(cls.__dataclass_fields__)
+    if unknown:
+        raise ValueError(f"unknown {cls.__name__} keys: {sorted(unknown)}")
 
 
 def to_uint8(img: np.ndarray) -> np.ndarray:

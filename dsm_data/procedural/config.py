@@ -6,7 +6,7 @@ import logging
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from ..augment import AugmentConfig
+from ..augment import AugmentConfig, check_keys
 
 logger = logging.getLogger(__name__)
 
@@ -120,9 +120,7 @@ class ProceduralConfig:
         Raises:
             ValueError: unknown keys or invalid values.
         """
-        unknown = set(data) - set(cls.__dataclass_fields__)
-        if unknown:
-            raise ValueError(f"unknown ProceduralConfig keys: {sorted(unknown)}")
+        check_keys(cls, data)
         kw: dict[str, Any] = {}
         for k, v in data.items():
             if k == "augmentation":
