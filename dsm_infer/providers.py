@@ -9,7 +9,9 @@ per process per reason), never a traceback.
 The plugin is registered once per process with ``ort.register_execution_provider_library`` and chosen per
 session with ``SessionOptions.add_provider_for_devices``; precision and threads go through its
 ``load_config`` option (plain ``precision`` / ``num_of_threads`` keys are ignored by the plugin).
-OpenVINO's CPU plugin defaults to bf16 on AMX machines, so fp32 is requested explicitly.
+OpenVINO's CPU plugin defaults to bf16 on AMX machines, so fp32 is requested explicitly. Compiled graphs
+are cached in ``$DSM_CACHE_DIR`` (default ``~/.cache/dsm/openvino``; empty to turn the cache off): loading
+the three dsm-fast graphs took ~3.2 s without and ~1.2 s with it on the 2-core test machine under load.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from __future__ import annotations
 import functools
 import json
 import logging
+import os
 import platform
 from dataclasses import dataclass
 from pathlib import Path
@@ -139,6 +142,20 @@ def resolve_backend(provider: str = "auto", precision: str = "auto") -> Backend:
     return chosen
 
 
+def openvino_cache_dir() -> Path | None:
+    """Where OpenVINO caches compiled graphs (``$DSM_CACHE_DIR``, else ``$XDG_CACHE_HOME/dsm/openvino``);
+    None when the variable is set empty or the folder cannot be created."""
+    env = os.environ.get("DSM_CACHE_DIR")
+    if env is not None and not env.strip():
+        return None
+    root = Path(env) if env else Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "dsm" / "openvino"
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return root
+
+
 def add_openvino(opts: ort.SessionOptions, backend: Backend, threads: int) -> None:
     """Put the OpenVINO plugin first in ``opts`` (nodes it cannot run stay on onnxruntime's CPU provider).
 
@@ -156,4 +173,7 @@ def add_openvino(opts: ort.SessionOptions, backend: Backend, threads: int) -> No
     cpu = {"INFERENCE_PRECISION_HINT": _OV_PRECISION[backend.precision]}
     if threads > 0:
         cpu["INFERENCE_NUM_THREADS"] = str(threads)
+    cache = openvino_cache_dir()
+    if cache is not None:
+        cpu["CACHE_DIR"] = str(cache)
     opts.add_provider_for_devices(list(devices), {"load_config": json.dumps({"CPU": cpu})})
