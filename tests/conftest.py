@@ -2,7 +2,8 @@
 
 ``onnx_model_dir``: a tiny seeded random-weight ONNX trio, built once per session (needs torch + onnx).
 Helpers (import them with ``from conftest import ...``): :func:`textured_pair` makes a synthetic pair
-with a known disparity, :func:`write_pair` writes a pair as PNG files.
+with a known disparity, :func:`shifted_sample` the same as a sample with ground truth, :func:`write_pair`
+writes a pair as PNG files.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+
+from dsm_data.sample import StereoSample
 
 
 def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -25,6 +28,20 @@ def textured_pair(h: int, w: int, shift: int = 6, seed: int = 0) -> tuple[np.nda
     base = rng.integers(0, 256, (h, w + shift, 3), dtype=np.uint8)
     base = cv2.GaussianBlur(base, (5, 5), 0)
     return np.ascontiguousarray(base[:, :w]), np.ascontiguousarray(base[:, shift:])
+
+
+def shifted_sample(seed: int, hw: tuple[int, int] = (64, 128), shift: int = 6) -> StereoSample:
+    """Stand-in for the procedural generator: a :class:`~dsm_data.sample.StereoSample` of smooth random
+    texture whose right view is the left shifted by ``shift`` px, with its GT (valid where x >= shift)."""
+    rng = np.random.default_rng(seed)
+    h, w = hw
+    tex = cv2.GaussianBlur(rng.uniform(0, 255, (h, w + shift, 3)).astype(np.float32), (5, 5), 1.0)
+    tex = tex.clip(0, 255).astype(np.uint8)
+    left, right = tex[:, :w], tex[:, shift:shift + w]  # right(x - shift) == left(x)
+    disp = np.full(hw, shift, np.float32)
+    valid = np.zeros(hw, bool)
+    valid[:, shift:] = True
+    return StereoSample(f"shift{seed}", np.ascontiguousarray(left), np.ascontiguousarray(right), disp, valid)
 
 
 def write_pair(folder: Path, left: np.ndarray, right: np.ndarray, name: str = "pair.png") -> tuple[Path, Path]:

@@ -11,27 +11,15 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
-from dsm_data.sample import StereoSample  # noqa: E402
 from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
 from models.dataset import ProceduralTrainSet, RealTrainSet, sample_to_tensors  # noqa: E402
 from models.train import CSV_FIELDS, TrainConfig, train  # noqa: E402
 
+from conftest import shifted_sample  # noqa: E402
+
 pytestmark = pytest.mark.torch
 
 HW = (64, 128)
-
-
-def shifted_pair(seed: int, hw=HW, shift: int = 6) -> StereoSample:
-    """Stand-in generator: smooth random texture, right view = left shifted by ``shift`` px."""
-    rng = np.random.default_rng(seed)
-    h, w = hw
-    tex = cv2.GaussianBlur(rng.uniform(0, 255, (h, w + shift, 3)).astype(np.float32), (5, 5), 1.0)
-    tex = tex.clip(0, 255).astype(np.uint8)
-    left, right = tex[:, :w], tex[:, shift:shift + w]  # right(x - shift) == left(x)
-    disp = np.full(hw, shift, np.float32)
-    valid = np.zeros(hw, bool)
-    valid[:, shift:] = True
-    return StereoSample(f"shift{seed}", np.ascontiguousarray(left), np.ascontiguousarray(right), disp, valid)
 
 
 class ShiftSet(torch.utils.data.Dataset):
@@ -44,7 +32,7 @@ class ShiftSet(torch.utils.data.Dataset):
         return self.n
 
     def __getitem__(self, p):
-        return sample_to_tensors(shifted_pair(p % self.n), HW, None)
+        return sample_to_tensors(shifted_sample(p % self.n), HW, None)
 
 
 def tiny_cfg(tmp_path, **kw) -> TrainConfig:
@@ -56,14 +44,14 @@ def tiny_cfg(tmp_path, **kw) -> TrainConfig:
 
 
 def val_batches(n: int = 1):
-    return [{k: v[None] for k, v in sample_to_tensors(shifted_pair(100 + i), HW, None).items()}
+    return [{k: v[None] for k, v in sample_to_tensors(shifted_sample(100 + i), HW, None).items()}
             for i in range(n)]
 
 
 # ---- datasets -------------------------------------------------------------------------------------
 
 def test_procedural_set_is_seeded_per_item_and_keeps_off_val_seeds():
-    ds = ProceduralTrainSet(10, (32, 64), seed_offset=5, generate=lambda seed, cfg: shifted_pair(seed))
+    ds = ProceduralTrainSet(10, (32, 64), seed_offset=5, generate=lambda seed, cfg: shifted_sample(seed))
     a, b = ds[3], ds[13]  # same seed (5 + 3) one epoch later
     assert ds.seed_of(3) == 8
     assert all(torch.equal(a[k], b[k]) for k in a)
@@ -78,7 +66,7 @@ def test_procedural_set_is_seeded_per_item_and_keeps_off_val_seeds():
 def test_real_set_crops_one_window_and_visits_each_pair_per_epoch():
     samples = []
     for i in range(3):
-        s = shifted_pair(i, hw=(96, 160))
+        s = shifted_sample(i, hw=(96, 160))
         # A disparity ramp that encodes the column, to check the maps share the crop window.
         s.disparity = np.tile(np.arange(160, dtype=np.float32), (96, 1)) + 1
         s.left = np.repeat(s.disparity[..., None], 3, 2).astype(np.uint8)
