@@ -73,6 +73,20 @@ def write_png(path: Path, img: np.ndarray) -> None:
         tmp.write_bytes(buf.tobytes())
 
 
+def print_table(rows: list[dict], left: np.ndarray, gt: np.ndarray) -> None:
+    """The rows as a plain-text table on stdout."""
+    print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
+          f"({100 * np.isfinite(gt).mean():.1f} %)")
+    print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6} "
+          f"{'vs first backend':>16}")
+    for r in rows:
+        scale = str(r["scale"]) + (f" ({r['scale_used']:g})" if str(r["scale"]) == "auto" else "")
+        vs = (f"{r['vs_first_backend_mean_abs_px']:.3f} px, {r['vs_first_backend_over_1px_pct']:.2f}% >1"
+              if "vs_first_backend_mean_abs_px" in r else "")
+        print(f"{r['method']:<34} {scale:>9} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
+              f"{r['epe']:>6.3f} {r['seconds']:>6.2f} {vs:>16}")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model-dir", type=Path, default=None, help="folder of the three graphs (default: packaged)")
@@ -136,16 +150,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.pictures:
         write_png(args.pictures / "motorcycle_sgbm.png", disparity_color(sgbm, vis_max))
 
-    print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
-          f"({100 * np.isfinite(gt).mean():.1f} %)")
-    print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6} "
-          f"{'vs first backend':>16}")
-    for r in rows:
-        scale = str(r["scale"]) + (f" ({r['scale_used']:g})" if str(r["scale"]) == "auto" else "")
-        vs = (f"{r['vs_first_backend_mean_abs_px']:.3f} px, {r['vs_first_backend_over_1px_pct']:.2f}% >1"
-              if "vs_first_backend_mean_abs_px" in r else "")
-        print(f"{r['method']:<34} {scale:>9} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
-              f"{r['epe']:>6.3f} {r['seconds']:>6.2f} {vs:>16}")
+    print_table(rows, left, gt)
     if args.json:
         report = {"pair": "Middlebury 2014 Motorcycle (scikit-image copy)", "model_dir": str(args.model_dir or
                   "packaged"), "variant": engine.variant, "sgbm": sgbm_cfg.to_dict(), "repeats": args.repeats,

@@ -262,6 +262,26 @@ def _run_workers(base: dict, tag: str, hw: tuple[int, int], args, work: Path, *,
     return eng, tor, folder
 
 
+def _parity_fields(work: Path, tag: str, eng_by: dict) -> dict:
+    """The row's parity entries: every backend's outputs against PyTorch's."""
+    by = {k: parity(work / f"eng-{tag}-{k}.npz", work / f"torch-{tag}.npz") for k in eng_by}
+    # The parity claim is about the fp32 backends (the worst of them); bf16's difference is in the dict.
+    fp32 = [v for k, v in by.items() if k.endswith("fp32")]
+    d, d0 = max(v[0] for v in fp32), max(v[1] for v in fp32)
+    return dict(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX),
+                parity_max_abs_px_by_backend={k: _r(v[0], 6) for k, v in by.items()})
+
+
+def _folder_fields(folder: dict) -> dict:
+    """The row's folder-mode entries."""
+    return dict(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["s_per_pair"]),
+                folder_pairs_per_s=_r(1.0 / folder["s_per_pair"]),
+                folder_inference_s_per_pair=_r(folder["inference_s_per_pair"]),
+                folder_pure_s_per_pair=_r(folder["pure_s_per_pair"]),
+                folder_vs_pure=_r(folder["pure_s_per_pair"] / folder["s_per_pair"], 3),
+                folder_rounds=folder["rounds"], folder_peak_rss_mb=folder["peak_rss_mb"])
+
+
 def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, args, work: Path, *,
             big: bool = False) -> dict:
     """All measurements of one (variant, size); returns the JSON result row.
@@ -334,19 +354,9 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "folder_rounds": None, "folder_peak_rss_mb": None,
     }
     if tor:
-        by = {k: parity(work / f"eng-{tag}-{k}.npz", work / f"torch-{tag}.npz") for k in eng_by}
-        # The parity claim is about the fp32 backends (the worst of them); bf16's difference is in the dict.
-        fp32 = [v for k, v in by.items() if k.endswith("fp32")]
-        d, d0 = max(v[0] for v in fp32), max(v[1] for v in fp32)
-        row.update(parity_max_abs_px=d, parity_initial_max_abs_px=d0, parity_ok=bool(max(d, d0) <= PARITY_TOL_PX),
-                   parity_max_abs_px_by_backend={k: _r(v[0], 6) for k, v in by.items()})
+        row.update(_parity_fields(work, tag, eng_by))
     if folder and folder["done"]:
-        row.update(folder_pairs=folder["done"], folder_s_per_pair=_r(folder["s_per_pair"]),
-                   folder_pairs_per_s=_r(1.0 / folder["s_per_pair"]),
-                   folder_inference_s_per_pair=_r(folder["inference_s_per_pair"]),
-                   folder_pure_s_per_pair=_r(folder["pure_s_per_pair"]),
-                   folder_vs_pure=_r(folder["pure_s_per_pair"] / folder["s_per_pair"], 3),
-                   folder_rounds=folder["rounds"], folder_peak_rss_mb=folder["peak_rss_mb"])
+        row.update(_folder_fields(folder))
     return row
 
 
