@@ -1,7 +1,8 @@
 """Write the golden outputs of the shipped default model (``tests/golden/default_model.npz``).
 
 A fixed tiny pair (a 64x128 crop of ``examples/``) goes through the engine with the default
-``EngineConfig``; every map is kept on a coarse grid (every ``STEP``-th pixel) plus its full-resolution
+``EngineConfig`` on onnxruntime's own CPU provider in fp32 (:data:`CONFIG`: the one backend every install
+has, so the file does not depend on which plugins this machine has); every map is kept on a coarse grid (every ``STEP``-th pixel) plus its full-resolution
 mean, so the file stays a few KB. ``tests/test_golden.py`` compares the current outputs with it. Rerun
 this script when the shipped model changes on purpose::
 
@@ -23,6 +24,8 @@ CROP = (slice(128, 192), slice(256, 384))
 #: Keep every STEP-th pixel of each map (in both directions).
 STEP = 8
 MAPS = ("disparity", "initial", "matchability", "uncertainty")
+#: The engine settings of the golden run: the defaults, on the reference backend.
+CONFIG = {"provider": "cpu", "precision": "fp32"}
 
 
 def golden_pair() -> tuple[np.ndarray, np.ndarray]:
@@ -48,7 +51,7 @@ def golden_outputs() -> dict[str, np.ndarray]:
     from dsm_infer.config import EngineConfig
     from dsm_infer.engine import StereoEngine
 
-    config = EngineConfig()
+    config = EngineConfig(**CONFIG)
     result = StereoEngine(config).predict(*golden_pair())
     out: dict[str, np.ndarray] = {"model_sha256": np.array(model_digest(config.resolved_model_dir))}
     for name in MAPS:
