@@ -63,11 +63,19 @@ def _series(rows: list[dict[str, Any]], key: str) -> tuple[np.ndarray, np.ndarra
     return arr[:, 0], arr[:, 1]
 
 
-def draw_curves(rows: list[dict[str, Any]], path: Path, title: str = "") -> None:
-    """Two log-scale panels, training losses and train/val EPE against the step, written atomically."""
-    # The joint (Laplacian NLL) term goes negative once errors are small, so it has no log-scale curve.
-    panels = [("loss", [("total", (40, 40, 200)), ("initial", (200, 120, 40)), ("refined", (160, 60, 160))]),
-              ("EPE (px)", [("epe", (200, 120, 40)), ("val_epe", (40, 40, 200)), ("val_bad3", (60, 160, 60))])]
+#: The panels of ``curves.png``: (title, [(CSV column, BGR colour), ...]). The joint (Laplacian NLL) term
+#: goes negative once errors are small, so it has no log-scale curve.
+DEFAULT_PANELS = (
+    ("loss", (("total", (40, 40, 200)), ("initial", (200, 120, 40)), ("refined", (160, 60, 160)))),
+    ("EPE (px), val_bad3 (%)", (("epe", (200, 120, 40)), ("val_epe", (40, 40, 200)), ("photo_epe", (40, 160, 220)),
+                  ("val_bad3", (60, 160, 60)))),
+)
+
+
+def draw_curves(rows: list[dict[str, Any]], path: Path, title: str = "",
+                panels: tuple = DEFAULT_PANELS) -> None:
+    """Log-scale panels of CSV columns against the step (default: training losses; train, procedural-val
+    and photo-val EPE), written atomically."""
     pw, ph, m = 560, 360, 56
     img = np.full((ph + 30, pw * len(panels), 3), 255, np.uint8)
     font = cv2.FONT_HERSHEY_SIMPLEX
@@ -77,7 +85,7 @@ def draw_curves(rows: list[dict[str, Any]], path: Path, title: str = "") -> None
         data = {k: _series(rows, k) for k, _ in series}
         data = {k: v for k, v in data.items() if v[0].size}
         cv2.rectangle(img, (x0, y0), (x1, y1), (0, 0, 0), 1)
-        cv2.putText(img, name + ("  (val_bad3 in %)" if pi else ""), (x0 + 4, y0 + 16), font, 0.45,
+        cv2.putText(img, name, (x0 + 4, y0 + 16), font, 0.45,
                     (0, 0, 0), 1, cv2.LINE_AA)
         if not data:
             continue
