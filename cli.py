@@ -175,13 +175,13 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> N
     check_pair(left_img, right_img)
     engine = StereoEngine(config)
     prepare_output_dir(out)
-    n_tiles = len(engine.tile_plan(left_img.shape[:2]))
-    if n_tiles > 1 and sys.stderr.isatty():
-        with click.progressbar(length=n_tiles, label=f"{left.name}: {n_tiles} tiles", file=sys.stderr) as bar:
-            written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
-                                 on_tile=lambda done, total: bar.update(1))
-    else:
-        written = run_single(engine, left_img, right_img, out, left.stem, panel=panel)
+    def show_tiles(done: int, total: int) -> None:
+        # The tile count is known only once the input scale is (with --scale auto, after a coarse pass).
+        if total > 1:
+            click.echo(f"\r{left.name}: tile {done}/{total}", err=True, nl=done == total)
+
+    written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
+                         on_tile=show_tiles if sys.stderr.isatty() else None)
     if logger.isEnabledFor(logging.WARNING):
         click.echo(f"wrote {len(written)} files for {left.name} to {out}", err=True)
 

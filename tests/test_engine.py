@@ -198,9 +198,15 @@ def test_public_api():
 
 
 def test_on_tile_progress(onnx_model_dir):
-    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320))
     left, right = textured_pair(64, 1184)
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320, scale="1"))
     calls = []
     eng.predict(left, right, on_tile=lambda done, total: calls.append((done, total)))
     n = len(eng.tile_plan((64, 1184)))
     assert n > 1 and calls == [(i + 1, n) for i in range(n)]
+    # With scale auto the tiles are those of the final pass (known after the coarse pass): 1..n of n.
+    auto = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320, scale="auto"))
+    calls = []
+    auto.predict(left, right, on_tile=lambda done, total: calls.append((done, total)))
+    n = calls[-1][1]
+    assert calls == [(i + 1, n) for i in range(n)]
