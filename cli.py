@@ -17,6 +17,8 @@ import click
 
 from dsm_infer.cli_errors import click_errors
 from dsm_infer.config import EngineConfig
+from dsm_infer.depth import DepthConfig
+from dsm_infer.validity import ValidityConfig
 from dsm_eval.metrics import DEFAULT_MATCHABLE_FRACTION
 from export.command import export_command
 
@@ -142,23 +144,41 @@ def convert_official_cmd(checkpoint, out_path):
 @dataclass_options(EngineConfig, (*_ENGINE_OPTIONS, "tile_pixels"))
 @click.option("--panel", is_flag=True, help="Also write S_panel.png: left | disparity | matchability.")
 @click.option("--skip-existing", is_flag=True, help="Folder mode: skip pairs whose outputs all exist.")
+@dataclass_options(DepthConfig)
+@dataclass_options(ValidityConfig)
+@click.option("--report", is_flag=True, help="Also write OUT/index.html, the batch report (see dsm report).")
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
-          tile_pixels: int, panel: bool, skip_existing: bool) -> None:
+          tile_pixels: int, panel: bool, skip_existing: bool, report: bool, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
-    S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm.
+    S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm,
+    S_valid.png (trusted pixels) and S_info.json; with a calibration (--calib, or --focal and --baseline)
+    S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
     """
     config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
+    depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig)})
+    validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
+    depth.check()  # a bad calibration fails before the model loads and before OUT exists
     if left.is_dir() and right.is_dir():
-        _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing)
+        _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing, validity=validity,
+                       depth=depth, report=report)
     else:
-        _infer_pair(config, left, right, out, panel=panel)
+        _infer_pair(config, left, right, out, panel=panel, validity=validity, depth=depth, report=report)
 
 
-def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> None:
+def _write_report(out: Path) -> None:
+    from dsm_infer.report import build_report
+
+    page = build_report(out)
+    if logger.isEnabledFor(logging.WARNING):
+        click.echo(f"report: {page}", err=True)
+
+
+def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool, validity: ValidityConfig,
+                depth: DepthConfig, report: bool) -> None:
     """File mode: every input is checked before the model loads and before OUT is created."""
     import sys
 
@@ -173,6 +193,9 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> N
             raise ImageError(f"{p} is a folder but the other input is not: give two files or two folders")
     left_img, right_img = read_image(left), read_image(right)
     check_pair(left_img, right_img)
+    calibration = depth.calibration_for(left.stem)
+    if calibration is not None:
+        calibration.for_image(*left_img.shape[:2])  # a size mismatch fails here, before any work
     engine = StereoEngine(config)
     prepare_output_dir(out)
     def show_tiles(done: int, total: int) -> None:
@@ -181,12 +204,16 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool) -> N
             click.echo(f"\r{left.name}: tile {done}/{total}", err=True, nl=done == total)
 
     written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
-                         on_tile=show_tiles if sys.stderr.isatty() else None)
+                         on_tile=show_tiles if sys.stderr.isatty() else None, validity=validity, depth=depth,
+                         paths=(left, right))
     if logger.isEnabledFor(logging.WARNING):
         click.echo(f"wrote {len(written)} files for {left.name} to {out}", err=True)
+    if report:
+        _write_report(out)
 
 
-def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool) -> None:
+def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool,
+                   validity: ValidityConfig, depth: DepthConfig, report: bool) -> None:
     """Folder mode: progress on stderr (a tty only), failed pairs reported, exit 1 if any failed."""
     import contextlib
     import sys
@@ -217,15 +244,27 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
                 bar.update(1)
 
         run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                  summary=summary)
+                  summary=summary, validity=validity, depth=depth)
     if logger.isEnabledFor(logging.WARNING):
         per_pair = summary.inference_seconds / max(summary.inferred, 1)
         click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "
                    f"{len(summary.failed)} failed, {summary.seconds:.1f} s "
                    f"({per_pair:.2f} s inference per pair) -> {out}", err=True)
+    if report and summary.done + summary.skipped:
+        _write_report(out)
     if summary.failed:
         raise click.ClickException(f"{len(summary.failed)} of {len(pairs)} pairs failed "
                                    f"(first: {summary.failed[0][0]}: {summary.failed[0][1]})")
+
+
+@main.command("report")
+@click.argument("out", type=click.Path(exists=True, file_okay=False, path_type=Path))
+@click_errors
+def report_cmd(out: Path) -> None:
+    """Write OUT/index.html for an output folder of dsm infer: one sortable row per pair with thumbnails
+    (left, disparity, matchability, trusted pixels), median disparity and depth, trusted share and time,
+    and histograms over the batch. Offline: open it from the file system, no network needed."""
+    _write_report(out)
 
 
 # ---- training and evaluation ----------------------------------------------------------------------

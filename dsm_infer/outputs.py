@@ -10,12 +10,18 @@ For the left image ``S.png`` and output folder OUT:
 ``S_matchability.png``      8-bit gray on the fixed scale 255 * (1 + M / log D)
 ``S_uncertainty.pfm``       float32 expected |error| of the initial disparity in px
 ``S_panel.png``             optional: left | disparity colour | matchability, side by side
+``S_valid.png``             uint8 mask of the trusted pixels, 255 = trusted (:mod:`.validity`)
+``S_info.json``             input paths, inference time, size, scale, calibration, thresholds (for the report)
+``S_depth.pfm``             with a calibration: float32 depth in m, 0 where not trusted (:mod:`.depth`)
+``S_depth.png``             with a calibration: uint16 depth in mm, 0 where not trusted or beyond 65.535 m
+``S_points.ply``            with ``DepthConfig.ply``: trusted pixels as binary PLY, float32 xyz m + uchar rgb
 ==========================  ==================================================================
 """
 
 from __future__ import annotations
 
 import contextlib
+import json
 import logging
 from pathlib import Path
 
@@ -24,10 +30,13 @@ import numpy as np
 
 from .atomic import write_bytes
 from .colormap import disparity_color, matchability_gray
+from .depth import DepthConfig, depth_png, point_cloud
 from .disparity_png import write_disparity_png
 from .errors import OutputError
 from .pfm import write_pfm
+from .ply import write_ply
 from .types import StereoResult
+from .validity import ValidityConfig, validity_png
 
 logger = logging.getLogger(__name__)
 
@@ -38,16 +47,24 @@ SUFFIXES = {
     "matchability_pfm": "_matchability.pfm",
     "matchability_png": "_matchability.png",
     "uncertainty_pfm": "_uncertainty.pfm",
+    "valid": "_valid.png",
+    "info": "_info.json",
 }
 PANEL_SUFFIX = "_panel.png"
+#: Files written only with a calibration (``points``: with ``DepthConfig.ply`` too).
+DEPTH_SUFFIXES = {"depth_pfm": "_depth.pfm", "depth_png": "_depth.png", "points": "_points.ply"}
 
 
-def output_paths(out_dir: Path, stem: str, panel: bool = False) -> dict[str, Path]:
-    """The files written for left image stem ``stem``, keyed by kind."""
-    paths = {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in SUFFIXES.items()}
+def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = False,
+                 ply: bool = False) -> dict[str, Path]:
+    """The files written for left image stem ``stem``, keyed by kind (``depth``: with a calibration;
+    ``ply``: the point cloud too)."""
+    suffixes = dict(SUFFIXES)
     if panel:
-        paths["panel"] = Path(out_dir) / f"{stem}{PANEL_SUFFIX}"
-    return paths
+        suffixes["panel"] = PANEL_SUFFIX
+    if depth:
+        suffixes.update({k: v for k, v in DEPTH_SUFFIXES.items() if ply or k != "points"})
+    return {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
 
 
 def _write_png(path: Path, img: np.ndarray) -> None:
@@ -80,7 +97,8 @@ def make_panel(left: np.ndarray, result: StereoResult, max_disparity: int,
 
 def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_disparity: int,
                   left: np.ndarray | None = None, panel: bool = False,
-                  color_max: float | None = None) -> list[Path]:
+                  color_max: float | None = None, validity: ValidityConfig | None = None,
+                  depth: DepthConfig | None = None, info: dict | None = None) -> list[Path]:
     """Write every output file of one pair; on failure remove the ones already written by this call.
 
     Args:
@@ -91,16 +109,30 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
         left: (H, W, 3) uint8 BGR left image; needed when ``panel`` is set.
         panel: also write ``S_panel.png``.
         color_max: top of the disparity colour range; None uses ``max_disparity``.
+        validity: thresholds of ``S_valid.png`` (and of the depth outputs); None: the defaults.
+        depth: calibration and point-cloud options; None or without a calibration: no depth files. The
+            point cloud needs ``left``.
+        info: entries for ``S_info.json`` (e.g. ``name``, ``left``, ``right``, ``seconds``).
 
     Returns:
         The paths written.
 
     Raises:
         OutputError: a file cannot be written.
+        CalibrationError: the calibration does not fit the image.
     """
-    paths = output_paths(out_dir, stem, panel)
-    if panel and left is None:
-        raise ValueError("panel needs the left image")
+    depth = depth or DepthConfig()
+    validity = validity or ValidityConfig()
+    calibration = depth.calibration_for(stem)
+    paths = output_paths(out_dir, stem, panel, depth=calibration is not None, ply=depth.ply)
+    if (panel or "points" in paths) and left is None:
+        raise ValueError("panel and point cloud need the left image")
+    valid = result.validity(validity)
+    z = None if calibration is None else result.depth(calibration, validity)
+    h, w = result.disparity.shape
+    record = {**(info or {}), "size": [w, h], "scale": result.scale, "refined": result.refined,
+              "validity": validity.describe(),
+              "calibration": None if calibration is None else calibration.for_image(h, w).describe()}
     vmax = color_max or max_disparity
     writers = {
         "disparity_png": lambda p: write_disparity_png(p, result.disparity),
@@ -110,6 +142,12 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
         "matchability_png": lambda p: _write_png(p, matchability_gray(result.matchability, max_disparity)),
         "uncertainty_pfm": lambda p: write_pfm(p, result.uncertainty),
         "panel": lambda p: _write_png(p, make_panel(left, result, max_disparity, color_max)),
+        "valid": lambda p: _write_png(p, validity_png(valid)),
+        "info": lambda p: write_bytes(p, (json.dumps(record, indent=1) + "\n").encode()),
+        "depth_pfm": lambda p: write_pfm(p, z),
+        "depth_png": lambda p: _write_png(p, depth_png(z)),
+        "points": lambda p: write_ply(p, *point_cloud(z, left, calibration, depth.max_depth),
+                                      comment=f"dsm {stem}: trusted pixels, metres, left camera frame"),
     }
     written: list[Path] = []
     try:

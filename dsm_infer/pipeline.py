@@ -19,10 +19,12 @@ from typing import Callable, Iterable
 
 import numpy as np
 
+from .depth import DepthConfig
 from .engine import StereoEngine
 from .errors import DsmError, ImageError
 from .imageio import IMAGE_SUFFIXES, read_image
 from .outputs import output_paths, write_outputs
+from .validity import ValidityConfig
 
 logger = logging.getLogger(__name__)
 
@@ -100,7 +102,8 @@ def pair_folders(left_dir: Path, right_dir: Path) -> tuple[list[PairJob], list[s
 
 def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, panel: bool = False,
               skip_existing: bool = False, on_outcome: Callable[[PairOutcome], None] | None = None,
-              summary: FolderSummary | None = None) -> FolderSummary:
+              summary: FolderSummary | None = None, validity: ValidityConfig | None = None,
+              depth: DepthConfig | None = None) -> FolderSummary:
     """Run the engine on every pair and write its outputs into ``out_dir`` (which must exist).
 
     Args:
@@ -111,12 +114,14 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
         skip_existing: skip pairs whose output files all exist already.
         on_outcome: called once per pair, from one (the writer) thread, e.g. to advance a progress bar.
         summary: a summary to fill in (e.g. one already holding the unpaired names).
+        validity: thresholds of the trusted pixels; None: the defaults.
+        depth: calibration (a file, a folder of per-pair files, or values) and point-cloud options.
 
     Returns:
         The summary. Errors of single pairs are in ``summary.failed``, never raised.
     """
     run = _FolderRun(engine, out_dir, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                     summary=summary or FolderSummary())
+                     summary=summary or FolderSummary(), validity=validity, depth=depth)
     return run.run(pairs)
 
 
@@ -125,7 +130,8 @@ class _FolderRun:
     thread encodes, linked by bounded queues; ``stop`` ends all three when one of them fails."""
 
     def __init__(self, engine: StereoEngine, out_dir: Path, *, panel: bool, skip_existing: bool,
-                 on_outcome: Callable[[PairOutcome], None] | None, summary: FolderSummary) -> None:
+                 on_outcome: Callable[[PairOutcome], None] | None, summary: FolderSummary,
+                 validity: ValidityConfig | None = None, depth: DepthConfig | None = None) -> None:
         self.engine, self.out_dir, self.panel, self.skip_existing = engine, out_dir, panel, skip_existing
         self.on_outcome, self.summary = on_outcome, summary
         self.stop = threading.Event()
@@ -133,6 +139,7 @@ class _FolderRun:
         self.write_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
         self.crashed: list[BaseException] = []
         self.stems: dict[str, str] = {}
+        self.validity, self.depth = validity, depth or DepthConfig()
 
     def put(self, q: queue.Queue, item) -> bool:
         """Put ``item`` unless the run is stopping; returns whether it was put."""
@@ -156,7 +163,8 @@ class _FolderRun:
                     continue
                 self.stems[job.stem] = job.name
                 if self.skip_existing and all(
-                        p.is_file() for p in output_paths(self.out_dir, job.stem, self.panel).values()):
+                        p.is_file() for p in output_paths(self.out_dir, job.stem, self.panel, self.depth.enabled,
+                                                          self.depth.ply).values()):
                     self.put(self.write_q, PairOutcome(job.name, "skipped"))
                     continue
                 try:
@@ -184,7 +192,8 @@ class _FolderRun:
                     job, left, result, seconds = item
                     try:
                         write_outputs(result, self.out_dir, job.stem, max_disparity=self.engine.max_disparity,
-                                      left=left, panel=self.panel)
+                                      left=left, panel=self.panel, validity=self.validity, depth=self.depth,
+                                      info=pair_info(job.name, job.left, job.right, seconds))
                         outcome = PairOutcome(job.name, "done", seconds=seconds)
                     except DsmError as exc:
                         outcome = PairOutcome(job.name, "failed", str(exc))
@@ -255,8 +264,21 @@ def _record(summary: FolderSummary, outcome: PairOutcome) -> None:
         logger.info("%s failed: %s", outcome.name, outcome.error)
 
 
+def pair_info(name: str, left: Path | None, right: Path | None, seconds: float) -> dict:
+    """The ``S_info.json`` entries the pipeline knows: file name, input paths, inference time."""
+    return {"name": name, "left": None if left is None else str(Path(left).resolve()),
+            "right": None if right is None else str(Path(right).resolve()), "seconds": round(seconds, 4)}
+
+
 def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_dir: Path, stem: str, *,
-               panel: bool = False, on_tile: Callable[[int, int], None] | None = None) -> list[Path]:
-    """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``)."""
+               panel: bool = False, on_tile: Callable[[int, int], None] | None = None,
+               validity: ValidityConfig | None = None, depth: DepthConfig | None = None,
+               paths: tuple[Path, Path] | None = None) -> list[Path]:
+    """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``); ``paths``: the
+    input files, recorded in ``S_info.json``."""
+    t0 = time.perf_counter()
     result = engine.predict(left, right, on_tile=on_tile)
-    return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel)
+    left_path, right_path = paths or (None, None)
+    info = pair_info(left_path.name if left_path else stem, left_path, right_path, time.perf_counter() - t0)
+    return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel,
+                         validity=validity, depth=depth, info=info)

@@ -22,7 +22,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .errors import DsmError
+
 logger = logging.getLogger(__name__)
+
+
+class ValidityError(DsmError, ValueError):
+    """A threshold out of its range."""
 
 
 @dataclass(frozen=True)
@@ -42,10 +48,19 @@ class ValidityConfig:
     def __post_init__(self) -> None:
         if self.min_matchability is not None and not (math.isfinite(self.min_matchability)
                                                       and self.min_matchability <= 0):
-            raise ValueError(f"min_matchability is in nats and <= 0, got {self.min_matchability}")
+            raise ValidityError(f"--min-matchability is in nats and <= 0, got {self.min_matchability}")
         if self.max_uncertainty is not None and not (math.isfinite(self.max_uncertainty)
                                                      and self.max_uncertainty > 0):
-            raise ValueError(f"max_uncertainty must be a positive number of px, got {self.max_uncertainty}")
+            raise ValidityError(f"--max-uncertainty must be a positive number of px, got {self.max_uncertainty}")
+
+    def describe(self) -> str:
+        """The criteria in one line (for ``S_info.json`` and the report)."""
+        parts = ["x - d >= 0"]
+        if self.min_matchability is not None:
+            parts.append(f"M >= {self.min_matchability:g} nats")
+        if self.max_uncertainty is not None:
+            parts.append(f"uncertainty <= {self.max_uncertainty:g} px")
+        return ", ".join(parts)
 
 
 def in_right_view(disparity: np.ndarray) -> np.ndarray:
