@@ -25,13 +25,14 @@ import numpy as np
 
 from ..atomic import write_bytes
 from ..errors import DsmError, OutputError
+from ..outputs import SUFFIXES, output_paths
 from ..pfm import read_pfm
 from .histogram import DEPTH_EDGES, DISPARITY_EDGES, Histogram, histogram_svg
 
 logger = logging.getLogger(__name__)
 
 #: Width in px of the thumbnails.
-THUMB_WIDTH = 240
+THUMB_WIDTH = 180
 THUMB_DIR = "thumbs"
 REPORT_FILE = "index.html"
 
@@ -69,16 +70,13 @@ class PairRow:
 
 
 def _files(out: Path, stem: str) -> dict[str, Path]:
-    suffixes = {"disparity_pfm": "_disparity.pfm", "disparity_color": "_disparity_color.png",
-                "matchability_png": "_matchability.png", "valid": "_valid.png", "depth_pfm": "_depth.pfm",
-                "info": "_info.json"}
-    return {kind: Path(out) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
+    return output_paths(out, stem, depth=True)
 
 
 def find_stems(out: Path) -> list[str]:
     """Stems of the pairs in ``out`` (one per ``S_disparity.pfm``), sorted."""
-    return sorted(p.name[: -len("_disparity.pfm")] for p in Path(out).glob("*_disparity.pfm")
-                  if not p.name.startswith("."))
+    suffix = SUFFIXES["disparity_pfm"]
+    return sorted(p.name[: -len(suffix)] for p in Path(out).glob("*" + suffix) if not p.name.startswith("."))
 
 
 def _read_info(path: Path) -> dict:
@@ -230,7 +228,7 @@ td.text, th.text { text-align: left; }
 th[data-key] { cursor: pointer; user-select: none; background: #f2f2f2; }
 th[data-key]:hover { background: #e0e8f5; }
 th.asc::after { content: " \\25B2"; } th.desc::after { content: " \\25BC"; }
-td.img img { max-width: 240px; display: block; border: 1px solid #ccc; }
+td.img img { max-width: 180px; display: block; border: 1px solid #ccc; }
 .meta { color: #555; }
 figure { display: inline-block; margin: 0 1em 1em 0; }
 #image-status.bad { color: #b00; font-weight: bold; }
