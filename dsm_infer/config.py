@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import DsmError
+from .errors import ConfigError, DsmError
 
 #: Where a packaged model lives when ``model_dir`` is left at None.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent / "weights"
@@ -66,8 +66,10 @@ class EngineConfig:
             a string ("1": as given, "2": half size, "0.5": twice the size).
         auto_max_pixels: with ``scale="auto"``, the largest network input in pixels (bounds the time of
             the enlarged pass; a 741x500 pair enlarged 2x is 1.5 MPix).
-        tile_margin: context in px kept on every side of the output a tile contributes (the refinement's
-            reach: 24 CSPN steps plus the kernel net's receptive field, and some of the feature net's).
+        tile_margin: context in px kept on every side of the output a tile contributes, on top of the
+            max disparity on the left: the receptive field of the 3D UNet and of the refinement. Measured on a procedural pair with disparities up to 164 px
+            (``tests/test_tiling_seams.py``): 64 px leaves seams of up to 3 px (17 px on the example pair
+            at 80 kPix tiles), 128 px stays within 0.05 px of the untiled result.
         tile_ramp: width in px of the linear blending ramps where neighbouring tiles overlap.
         provider: ``auto``, ``cpu`` or ``openvino`` (:mod:`dsm_infer.providers`; a missing provider falls
             back to ``cpu`` with one warning line).
@@ -107,7 +109,7 @@ class EngineConfig:
                 "0.5 (twice the size)."})
     auto_max_pixels: int = field(default=2_000_000, metadata={
         "min": 1, "help": "With --scale auto, the network sees at most this many pixels."})
-    tile_margin: int = 64
+    tile_margin: int = 128
     tile_ramp: int = 32
     cpu_mem_arena: bool = False
 
@@ -120,13 +122,13 @@ class EngineConfig:
         if self.auto_max_pixels <= 0:
             raise ValueError(f"auto_max_pixels must be positive, got {self.auto_max_pixels}")
         if self.provider not in PROVIDERS:
-            raise ValueError(f"provider must be one of {', '.join(PROVIDERS)}, got {self.provider!r}")
+            raise ConfigError(f"provider must be one of {', '.join(PROVIDERS)}, got {self.provider!r}")
         if self.precision not in PRECISIONS:
-            raise ValueError(f"precision must be one of {', '.join(PRECISIONS)}, got {self.precision!r}")
+            raise ConfigError(f"precision must be one of {', '.join(PRECISIONS)}, got {self.precision!r}")
         if self.provider == "cpu" and self.precision == "bf16":
-            raise ValueError("precision bf16 needs provider openvino (onnxruntime's CPU provider is fp32)")
+            raise ConfigError("precision bf16 needs provider openvino (onnxruntime's CPU provider is fp32)")
         if self.max_memory <= 0:
-            raise ValueError(f"max_memory must be positive (MB), got {self.max_memory}")
+            raise ConfigError(f"max_memory must be positive (MB), got {self.max_memory}")
         if self.tile_margin < 0 or self.tile_ramp < 1:
             raise ValueError("tile_margin must be >= 0 and tile_ramp >= 1")
         if self.model_dir is not None and not isinstance(self.model_dir, Path):

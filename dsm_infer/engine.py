@@ -155,13 +155,18 @@ class StereoEngine:
 
     def tile_budget_px(self, hw: tuple[int, int]) -> int:
         """Largest window area for an (H, W) image: what fits ``max_memory``, capped by ``tile_pixels``."""
-        cap = self.config.tile_pixels or FALLBACK_TILE_PIXELS
-        profile = self.memory_profile()
-        if profile is None:  # peak memory unreadable here (not Linux)
-            return cap
-        padded = Padder(hw).padded_hw
-        fits = window_budget_px(profile, self.config.max_memory, self._baseline, padded[0] * padded[1])
+        fits = self._memory_budget_px(hw)
+        if fits is None:  # peak memory unreadable here (not Linux)
+            return self.config.tile_pixels or FALLBACK_TILE_PIXELS
         return min(self.config.tile_pixels, fits) if self.config.tile_pixels else fits
+
+    def _memory_budget_px(self, hw: tuple[int, int]) -> int | None:
+        """Largest window area that fits ``max_memory``; None where peak memory cannot be measured."""
+        profile = self.memory_profile()
+        if profile is None:
+            return None
+        padded = Padder(hw).padded_hw
+        return window_budget_px(profile, self.config.max_memory, self._baseline, padded[0] * padded[1])
 
     def tile_plan(self, hw: tuple[int, int]) -> list[Tile]:
         """The tiles :meth:`predict` uses for an (H, W) image (one tile when it fits the tile budget).
@@ -174,6 +179,13 @@ class StereoEngine:
         context_left = self.max_disparity + cfg.tile_margin
         budget = self.tile_budget_px(hw)
         smallest = smallest_tile(padded, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
+        fits = self._memory_budget_px(hw)
+        if (budget < smallest[0] * smallest[1] and cfg.tile_pixels == budget
+                and (fits is None or fits >= smallest[0] * smallest[1])):
+            # --tile-pixels, not the memory budget, is what is too small: the tile context wins.
+            say_once(logging.WARNING, f"--tile-pixels {cfg.tile_pixels} is below the smallest tile that holds "
+                                      f"the tile context ({smallest[1]}x{smallest[0]}); using that")
+            budget = smallest[0] * smallest[1]
         if budget < smallest[0] * smallest[1]:
             profile = self.memory_profile()
             need = (self._baseline + IMAGE_BYTES_PER_PX * padded[0] * padded[1]

@@ -76,9 +76,10 @@ def test_input_validation(engine):
 
 
 def test_tiled_matches_untiled(onnx_model_dir):
-    left, right = textured_pair(200, 560, shift=8, seed=3)
-    whole = StereoEngine(EngineConfig(model_dir=onnx_model_dir))
-    tiled = StereoEngine(EngineConfig(model_dir=onnx_model_dir, tile_pixels=224 * 320))
+    # Disparities near the test model's D = 64: the tiles' left context must cover them (issue 15).
+    left, right = textured_pair(200, 960, shift=56, seed=3)
+    whole = StereoEngine(EngineConfig(model_dir=onnx_model_dir, scale="1"))
+    tiled = StereoEngine(EngineConfig(model_dir=onnx_model_dir, scale="1", tile_pixels=224 * 448))
     assert len(whole.tile_plan(left.shape[:2])) == 1
     plan = tiled.tile_plan(left.shape[:2])
     assert len(plan) >= 3 and len({t.shape for t in plan}) == 1
