@@ -59,7 +59,8 @@ def score(rows: list[dict[str, np.ndarray]], config: ValidityConfig) -> dict[str
     n_all = n_trusted = 0
     err_sum = bad3 = 0.0
     for r in rows:
-        trusted = validity_mask(r["disparity"], r["matchability"], r["uncertainty"], config) & r["valid"]
+        trusted = validity_mask(r["disparity"], r["matchability"], r["uncertainty"], config,
+                                right_disparity=r.get("right_disparity")) & r["valid"]
         err = np.abs(r["disparity"] - r["gt"])[trusted]
         n_all += int(r["valid"].sum())
         n_trusted += int(trusted.sum())

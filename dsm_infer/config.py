@@ -77,6 +77,9 @@ class EngineConfig:
         max_memory: peak memory budget of a prediction in MB (the process's resident memory included):
             tiles are as large as fit it, from the model's memory per padded pixel (graph metadata, or
             measured at load); an image whose smallest tile cannot fit raises ``MemoryBudgetError``.
+        lr_check: also run the mirrored pair (right view as the left one) for the right view's disparity,
+            ``StereoResult.right_disparity``; the trusted-pixel mask then applies the left-right check
+            (:mod:`dsm_infer.validity`). Twice the inference time.
         cpu_mem_arena: onnxruntime's CPU memory arena; off because it grows over repeated calls
             (see ``session.make_session``), at a cost of a few % to ~20 % of the initial graph's time
             (dsm-fast at 375x1242: 1.18 s and 1.1 GB peak with it, 1.38 s and 0.5 GB without).
@@ -109,6 +112,10 @@ class EngineConfig:
                 "0.5 (twice the size)."})
     auto_max_pixels: int = field(default=2_000_000, metadata={
         "min": 1, "help": "With --scale auto, the network sees at most this many pixels."})
+    lr_check: bool = field(default=False, metadata={
+        "help": "Left-right check: a second pass on the mirrored pair; pixels whose right-view disparity "
+                "disagrees (occlusions, mismatches) are not trusted (S_valid.png, depth; see "
+                "--max-lr-difference, --invalid-zero). Twice the time."})
     tile_margin: int = 128
     tile_ramp: int = 32
     cpu_mem_arena: bool = False
@@ -144,7 +151,8 @@ class EngineConfig:
         return (f"model={self.resolved_model_dir.resolve()} refine={self.refine} scale={self.scale} "
                 f"auto_max_pixels={self.auto_max_pixels} tile_pixels={self.tile_pixels} "
                 f"provider={self.provider} precision={self.precision} max_memory={self.max_memory} "
-                f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}")
+                f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}"
+                + (" lr_check" if self.lr_check else ""))
 
     @classmethod
     def default(cls, name: str):

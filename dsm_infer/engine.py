@@ -9,6 +9,7 @@ result is returned as a :class:`~dsm_infer.types.StereoResult`.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import time
 from typing import Callable
@@ -286,6 +287,8 @@ class StereoEngine:
             else:
                 result = self.predict_at_scale(left, right, s, on_tile=on_tile)
                 result.timings["coarse"] = coarse.timings["total"]
+        if self.config.lr_check:
+            result = self._with_right_view(left, right, result)
         result.timings["total"] = time.perf_counter() - t_start
         if saturated(result.disparity / result.scale, self.max_disparity):
             logger.warning("%.1f %% of the pixels are at the top of the model's disparity range (%d px at "
@@ -293,6 +296,14 @@ class StereoEngine:
                            100.0 * float((result.disparity / result.scale >= 0.95 * (self.max_disparity - 1))
                                          .mean()), self.max_disparity, result.scale)
         return result
+
+    def _with_right_view(self, left: np.ndarray, right: np.ndarray, result: StereoResult) -> StereoResult:
+        """``result`` with the right view's disparity: the mirrored pair (right view flipped as the left
+        one, left flipped as the right) at the same scale, flipped back."""
+        mirrored = self.predict_at_scale(np.ascontiguousarray(right[:, ::-1]),
+                                         np.ascontiguousarray(left[:, ::-1]), result.scale)
+        result.timings["lr_check"] = mirrored.timings["total"]
+        return dataclasses.replace(result, right_disparity=np.ascontiguousarray(mirrored.disparity[:, ::-1]))
 
     def predict_at_scale(self, left: np.ndarray, right: np.ndarray, scale: float, *,
                          on_tile: Callable[[int, int], None] | None = None) -> StereoResult:

@@ -131,12 +131,16 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
     z = None if calibration is None else result.depth(calibration, validity)
     h, w = result.disparity.shape
     record = {**(info or {}), "size": [w, h], "scale": result.scale, "refined": result.refined,
-              "validity": validity.describe(),
+              "validity": validity.describe(lr_check=result.right_disparity is not None),
+              "invalid_zero": validity.invalid_zero,
               "calibration": None if calibration is None else calibration.for_image(h, w).describe()}
     vmax = color_max or max_disparity
+    # --invalid-zero: untrusted pixels are 0 in the disparity files (the KITTI PNG's "no value").
+    disparity = np.where(valid, result.disparity, np.float32(0)) if validity.invalid_zero else result.disparity
     writers = {
-        "disparity_png": lambda p: write_disparity_png(p, result.disparity),
-        "disparity_pfm": lambda p: write_pfm(p, result.disparity),
+        "disparity_png": lambda p: write_disparity_png(p, result.disparity,
+                                                       valid if validity.invalid_zero else None),
+        "disparity_pfm": lambda p: write_pfm(p, disparity),
         "disparity_color": lambda p: _write_png(p, disparity_color(result.disparity, vmax)),
         "matchability_pfm": lambda p: write_pfm(p, result.matchability),
         "matchability_png": lambda p: _write_png(p, matchability_gray(result.matchability, max_disparity)),

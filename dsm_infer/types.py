@@ -25,6 +25,9 @@ class StereoResult:
         timings: seconds per stage (e.g. ``initial``, ``matchability``, ``refine``, ``total``; ``coarse``
             for the coarse pass of the ``auto`` scale).
         scale: input pixels per network pixel the maps were computed at (1: as given; 0.5: enlarged 2x).
+        right_disparity: (H, W) float32 disparity of the right view (right pixel x matches left pixel
+            x + d), from the mirrored pair, with ``EngineConfig.lr_check``; else None. With it,
+            :meth:`validity` applies the left-right check.
 
     With a calibration the result also gives what ``dsm infer --calib ... --ply`` writes:
     :meth:`validity` (``S_valid.png``), :meth:`depth` (``S_depth.pfm``) and :meth:`points` (``S_points.ply``).
@@ -37,12 +40,14 @@ class StereoResult:
     refined: bool
     timings: dict[str, float] = field(default_factory=dict)
     scale: float = 1.0
+    right_disparity: np.ndarray | None = None
 
     def validity(self, config: "ValidityConfig | None" = None) -> np.ndarray:
         """(H, W) bool, the trusted pixels (criteria and default thresholds: :mod:`dsm_infer.validity`)."""
         from .validity import ValidityConfig, validity_mask
 
-        return validity_mask(self.disparity, self.matchability, self.uncertainty, config or ValidityConfig())
+        return validity_mask(self.disparity, self.matchability, self.uncertainty, config or ValidityConfig(),
+                             right_disparity=self.right_disparity)
 
     def depth(self, calibration: "Calibration", validity: "ValidityConfig | None" = None,
               trusted_only: bool = True) -> np.ndarray:

@@ -7,7 +7,11 @@ A pixel of the left view is *trusted* when all of these hold:
    network extrapolates);
 2. its matchability M = sum P log P (nats, <= 0) is at least ``min_matchability`` (the disparity
    distribution is peaked enough);
-3. its uncertainty (the Laplacian scale b, px) is at most ``max_uncertainty``.
+3. its uncertainty (the Laplacian scale b, px) is at most ``max_uncertainty``;
+4. with the left-right check (``EngineConfig.lr_check``: a second pass on the mirrored pair gives the
+   right view's disparity d_R), the right view agrees: ``|d - d_R(x - d)| <= max_lr_difference`` (the
+   classical test for occlusions and mismatches: an occluded left pixel has no right pixel that maps back
+   to it).
 
 A threshold of None switches its criterion off. The defaults were chosen by measurement on procedural
 validation pairs (``python bench/validity.py``, ``bench/results/validity.json``; the figures are in the
@@ -20,6 +24,7 @@ import logging
 import math
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from .errors import DsmError
@@ -44,6 +49,11 @@ class ValidityConfig:
         "help": "Trusted pixels have matchability M (nats, <= 0; see S_matchability.pfm) at least this."})
     max_uncertainty: float | None = field(default=3.0, metadata={
         "help": "Trusted pixels have uncertainty (px, see S_uncertainty.pfm) at most this."})
+    max_lr_difference: float = field(default=1.0, metadata={
+        "min": 0.0, "help": "With --lr-check: trusted pixels differ from the right view's disparity by at "
+                            "most this (px)."})
+    invalid_zero: bool = field(default=False, metadata={
+        "help": "Write the untrusted pixels as 0 (invalid, the KITTI convention) in S_disparity.png/.pfm."})
 
     def __post_init__(self) -> None:
         if self.min_matchability is not None and not (math.isfinite(self.min_matchability)
@@ -52,14 +62,18 @@ class ValidityConfig:
         if self.max_uncertainty is not None and not (math.isfinite(self.max_uncertainty)
                                                      and self.max_uncertainty > 0):
             raise ValidityError(f"--max-uncertainty must be a positive number of px, got {self.max_uncertainty}")
+        if not (math.isfinite(self.max_lr_difference) and self.max_lr_difference >= 0):
+            raise ValidityError(f"--max-lr-difference must be >= 0 px, got {self.max_lr_difference}")
 
-    def describe(self) -> str:
-        """The criteria in one line (for ``S_info.json`` and the report)."""
+    def describe(self, lr_check: bool = False) -> str:
+        """The criteria in one line (for ``S_info.json`` and the report); ``lr_check``: it was applied."""
         parts = ["x - d >= 0"]
         if self.min_matchability is not None:
             parts.append(f"M >= {self.min_matchability:g} nats")
         if self.max_uncertainty is not None:
             parts.append(f"uncertainty <= {self.max_uncertainty:g} px")
+        if lr_check:
+            parts.append(f"|d - d_R| <= {self.max_lr_difference:g} px")
         return ", ".join(parts)
 
 
@@ -71,8 +85,31 @@ def in_right_view(disparity: np.ndarray) -> np.ndarray:
         return np.isfinite(d) & (x - d >= 0)
 
 
+def lr_consistent(disparity: np.ndarray, right_disparity: np.ndarray, max_difference: float) -> np.ndarray:
+    """(H, W) bool: the left-right check. The right view's disparity is read (linearly interpolated) where
+    each left pixel's match lands, x - d; a pixel passes when the two differ by at most ``max_difference``
+    px (and the match lies inside the right view).
+
+    Args:
+        disparity: (H, W) disparity in px of the left view.
+        right_disparity: (H, W) disparity in px of the right view (right pixel x matches left x + d_R).
+        max_difference: the tolerance in px.
+    """
+    d = np.asarray(disparity, dtype=np.float32)
+    h, w = d.shape
+    xr = np.arange(w, dtype=np.float32)[None, :] - d
+    inside = in_right_view(d) & (xr <= w - 1)
+    map_x = np.where(inside, xr, -1.0).astype(np.float32)
+    map_y = np.broadcast_to(np.arange(h, dtype=np.float32)[:, None], (h, w)).astype(np.float32)
+    d_r = cv2.remap(np.asarray(right_disparity, dtype=np.float32), map_x, map_y, cv2.INTER_LINEAR,
+                    borderMode=cv2.BORDER_REPLICATE)
+    with np.errstate(invalid="ignore"):
+        return inside & (np.abs(d - d_r) <= max_difference)
+
+
 def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: np.ndarray,
-                  config: ValidityConfig = ValidityConfig()) -> np.ndarray:
+                  config: ValidityConfig = ValidityConfig(),
+                  right_disparity: np.ndarray | None = None) -> np.ndarray:
     """The trusted pixels.
 
     Args:
@@ -80,6 +117,8 @@ def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: 
         matchability: (H, W) M = sum P log P in nats.
         uncertainty: (H, W) expected |error| in px.
         config: the thresholds.
+        right_disparity: (H, W) disparity of the right view (``StereoResult.right_disparity``); given, the
+            left-right check applies.
 
     Returns:
         (H, W) bool, True = trusted.
@@ -90,6 +129,8 @@ def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: 
             valid &= np.asarray(matchability) >= config.min_matchability
         if config.max_uncertainty is not None:
             valid &= np.asarray(uncertainty) <= config.max_uncertainty
+    if right_disparity is not None:
+        valid &= lr_consistent(disparity, right_disparity, config.max_lr_difference)
     return valid
 
 
