@@ -141,7 +141,7 @@ def convert_official_cmd(checkpoint, out_path):
 @click.argument("right", type=click.Path(path_type=Path))
 @click.option("-o", "--output", "out", required=True, type=click.Path(path_type=Path),
               help="Output folder (created if needed).")
-@dataclass_options(EngineConfig, (*_ENGINE_OPTIONS, "tile_pixels"))
+@dataclass_options(EngineConfig, (*_ENGINE_OPTIONS, "tile_pixels", "lr_check"))
 @click.option("--panel", is_flag=True, help="Also write S_panel.png: left | disparity | matchability.")
 @click.option("--skip-existing", is_flag=True, help="Folder mode: skip pairs whose outputs all exist.")
 @dataclass_options(DepthConfig)
@@ -149,7 +149,8 @@ def convert_official_cmd(checkpoint, out_path):
 @click.option("--report", is_flag=True, help="Also write OUT/index.html, the batch report (see dsm report).")
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
-          tile_pixels: int, panel: bool, skip_existing: bool, report: bool, **geometry) -> None:
+          tile_pixels: int, lr_check: bool, panel: bool, skip_existing: bool, report: bool,
+          **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
@@ -158,7 +159,8 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     S_valid.png (trusted pixels) and S_info.json; with a calibration (--calib, or --focal and --baseline)
     S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
     """
-    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels)
+    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels,
+                          lr_check=lr_check)
     depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig)})
     validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
     depth.check()  # a bad calibration fails before the model loads and before OUT exists
