@@ -20,6 +20,7 @@ from . import contract as C
 from .config import EngineConfig
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .memory import IMAGE_BYTES_PER_PX, MB, MemoryProfile, measure, rss_bytes, window_budget_px
+from .imageio import to_bgr8
 from .padding import Padder
 from .scaling import (choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
                       too_close)
@@ -253,8 +254,11 @@ class StereoEngine:
         finest scale that keeps them inside the model's range (enlarged up to 2x for small pairs).
 
         Args:
-            left: (H, W, 3) uint8 BGR left image.
-            right: (H, W, 3) uint8 BGR right image, same size.
+            left: (H, W, 3) uint8 BGR left image; also (H, W) or (H, W, 1) grayscale, (H, W, 4) BGRA,
+                uint16 (value / 257) or float (0..1, or 0..255) arrays, converted as ``read_image`` does
+                (:func:`dsm_infer.imageio.to_bgr8`). Three channels are taken as BGR (OpenCV's order:
+                pass an RGB array as ``rgb[..., ::-1]``).
+            right: the right image, same size and layout.
             on_tile: called as ``on_tile(done, total)`` after each tile (e.g. for a progress bar).
 
         Returns:
@@ -266,6 +270,8 @@ class StereoEngine:
             InferenceError: onnxruntime failed while running a graph (e.g. out of memory).
         """
         t_start = time.perf_counter()
+        left, right = (to_bgr8(img, name) if isinstance(img, np.ndarray) else img
+                       for img, name in ((left, "left image"), (right, "right image")))
         hw = check_pair(left, right)
         fixed = parse_scale(self.config.scale)
         if fixed is not None:
