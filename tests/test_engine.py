@@ -69,10 +69,24 @@ def test_input_validation(engine):
     small_l, small_r = textured_pair(31, 96)
     with pytest.raises(ImageError, match="at least 32"):
         engine.predict(small_l, small_r)
-    with pytest.raises(ImageError, match="uint8"):
-        engine.predict(left.astype(np.float32), right)
-    with pytest.raises(ImageError):
-        engine.predict(left[..., 0], right[..., 0])
+    with pytest.raises(ImageError, match="unsupported"):
+        engine.predict(left.astype(np.int32), right)
+    with pytest.raises(ImageError, match="shape"):
+        engine.predict(np.zeros((64, 96, 5), np.uint8), right)
+
+
+def test_predict_converts_gray_16bit_and_bgra(engine):
+    """predict() converts the layouts read_image converts (issue 15: the README promised it)."""
+    left, right = textured_pair(64, 96)
+    gray_l, gray_r = left[..., 0], right[..., 0]
+    want = engine.predict(np.repeat(gray_l[..., None], 3, 2), np.repeat(gray_r[..., None], 3, 2)).disparity
+    np.testing.assert_array_equal(engine.predict(gray_l, gray_r).disparity, want)
+    np.testing.assert_array_equal(engine.predict(gray_l[..., None], gray_r[..., None]).disparity, want)
+    wide_l, wide_r = (g.astype(np.uint16) * 257 for g in (gray_l, gray_r))
+    np.testing.assert_array_equal(engine.predict(wide_l, wide_r).disparity, want)
+    alpha = np.full((64, 96, 1), 255, np.uint8)
+    bgra = engine.predict(np.concatenate([left, alpha], 2), np.concatenate([right, alpha], 2))
+    np.testing.assert_array_equal(bgra.disparity, engine.predict(left, right).disparity)
 
 
 def test_tiled_matches_untiled(onnx_model_dir):
