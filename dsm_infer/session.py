@@ -198,6 +198,10 @@ def _missing_message(model_dir: Path, missing: list[str]) -> str:
     hint = "export one with `dsm export --checkpoint CKPT -o DIR` and pass `--model DIR`"
     if model_dir.resolve() == DEFAULT_MODEL_DIR.resolve():
         return f"no default model is installed (nothing in {model_dir}); {hint}"
+    if model_dir.is_file():
+        names = ", ".join(g.filename for g in C.GRAPHS)
+        parent = f": pass its folder, --model {model_dir.parent}" if model_dir.name in names.split(", ") else ""
+        return f"{model_dir} is a file; --model takes the model folder (with {names}){parent}"
     if not model_dir.is_dir():
         return f"model folder {model_dir} does not exist; {hint}"
     return f"model folder {model_dir} lacks {', '.join(missing)}; {hint}"
