@@ -38,7 +38,7 @@ class DepthConfig:
     """
 
     calib: Path | None = field(default=None, metadata={
-        "path": {"exists": True}, "default_text": "none",
+        "default_text": "none",
         "help": "Calibration file for depth: KITTI calib_cam_to_cam.txt or calib/NNNNNN.txt, Middlebury "
                 "calib.txt, OpenCV stereoRectify YAML/XML (P1/P2 or Q), or JSON {fx, baseline_m, doffs}; or a "
                 "folder of per-pair files (S.txt or, for KITTI's 000010_10.png, 000010.txt)."})

@@ -115,6 +115,8 @@ def test_calibration_file_and_size_mismatch(pair, tmp_path, onnx_model_dir):
     (("--ply",), "--ply needs a calibration: --calib FILE, or --focal PX --baseline M"),
     (("--focal", "100"), "--baseline M is missing"),
     (("--max-depth", "5"), "--max-depth needs a calibration"),
+    (("--calib", "/nonexistent/calib.txt"), "/nonexistent/calib.txt: No such file"),
+    (("--min-matchability", "0.5"), "--min-matchability is in nats and <= 0"),
 ])
 def test_missing_calibration_is_one_line(pair, tmp_path, args, fragment):
     out = tmp_path / "out"
