@@ -192,3 +192,21 @@ def test_per_pair_calibration_folder(tmp_path):
     with pytest.raises(CalibrationError, match=r"calib: no calibration file for 000011_10 \(looked for "
                                                r"000011_10.\*, 000011.\*\)"):
         cfg.calibration_for("000011_10")
+
+
+def test_opencv_yaml_by_hand_image_size_and_units(tmp_path):
+    """As a user's own YAML may look: ``image_size: [w, h]``, Q only, baseline in mm."""
+    text = """%YAML:1.0
+---
+image_size: [ 640, 480 ]
+units: mm
+Q: !!opencv-matrix
+   rows: 4
+   cols: 4
+   dt: d
+   data: [ 1., 0., 0., -320., 0., 1., 0., -240., 0., 0., 0., 500., 0., 0., 0.008333333333, 0. ]
+"""
+    cal = read_calibration(_write(tmp_path, "rig.yaml", text))
+    assert cal.size == (640, 480) and cal.baseline == pytest.approx(0.12) and cal.fx == 500.0
+    half = cal.for_image(240, 320)
+    assert half.fx == 250.0 and half.cx == pytest.approx(159.75)
