@@ -5,6 +5,10 @@ class DsmError(Exception):
     """Base class of every error the engine raises on bad input or a bad model."""
 
 
+class ConfigError(DsmError, ValueError):
+    """An engine setting that cannot work (e.g. bf16 with onnxruntime's CPU provider)."""
+
+
 class ContractError(DsmError):
     """An ONNX graph does not match the graph contract (names, ranks, metadata)."""
 
