@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import logging
+import re
 import types
 import typing
 from pathlib import Path
@@ -60,6 +61,15 @@ def _click_type(base: type, meta: typing.Mapping[str, typing.Any]):
     return base if base in (int, float) else str
 
 
+def _flags_in(text: str, flags: dict[str, str]) -> str:
+    """Help text with the field names it mentions (``budget_minutes``) as their options (``--budget-minutes``):
+    the same text serves recipes (field names) and ``--help``."""
+    if not flags:
+        return text
+    pattern = r"(?<![\w-])(" + "|".join(map(re.escape, sorted(flags, key=len, reverse=True))) + r")(?![\w-])"
+    return re.sub(pattern, lambda m: flags[m.group(1)], text)
+
+
 def dataclass_options(cls, names: tuple[str, ...] | None = None):
     """A decorator adding one click option per field of ``cls`` that has ``help`` metadata (or per field in
     ``names``): the type from the type hint, the default from the field, the help, the flag name
@@ -67,6 +77,8 @@ def dataclass_options(cls, names: tuple[str, ...] | None = None):
     and the default's description (``default_text``) from the field's metadata. A bool is an on/off flag;
     a tuple is comma-separated on the command line."""
     hints = typing.get_type_hints(cls)
+    flags = {f.name: f.metadata.get("flag", "--" + f.name.replace("_", "-")) for f in dataclasses.fields(cls)
+             if "_" in f.name}
     options = []
     for f in dataclasses.fields(cls):
         meta = f.metadata
@@ -74,7 +86,7 @@ def dataclass_options(cls, names: tuple[str, ...] | None = None):
             continue
         flag = meta.get("flag", "--" + f.name.replace("_", "-"))
         base, args = _hint_parts(hints[f.name])
-        kw: dict[str, typing.Any] = {"default": f.default, "help": meta.get("help", "")}
+        kw: dict[str, typing.Any] = {"default": f.default, "help": _flags_in(meta.get("help", ""), flags)}
         if "default_text" in meta:
             kw["help"] += f"  [default: {meta['default_text']}]"
         else:
@@ -287,7 +299,7 @@ def _run_training(cfg, resume: bool):
                    "models/recipes/stage1_photo.toml); options given on the command line override it.")
 @dataclass_options(TrainConfig, tuple(f.name for f in dataclasses.fields(TrainConfig)))
 @click.option("--resume", is_flag=True,
-              help="Continue OUT_DIR/last.pt if it exists (else start): the same command starts and restarts "
+              help="Continue the run in --out-dir (its last.pt) if there is one (else start): the same command starts and restarts "
                    "a run. The recipe comes from the checkpoint; budget, threads and logging from the options.")
 @click.pass_context
 @click_errors
