@@ -115,6 +115,27 @@ def draw_curves(rows: list[dict[str, Any]], path: Path, title: str = "",
             raise OSError(f"cannot write {path}")
 
 
+def progress_text(step: int, total: int, step_s: float, left_s: float, loss: float, epe: float) -> str:
+    """The progress line. When the time left (``budget_minutes``, ``max_minutes``) ends the run before
+    ``total``, the expected last step is shown instead ("step 56/~120 of 3000 (time)").
+
+    Args:
+        step: steps done.
+        total: steps of the whole run.
+        step_s: seconds per step (running average).
+        left_s: training or wall-clock seconds left (inf: no time limit).
+        loss: the last step's loss.
+        epe: the last step's training EPE (px).
+    """
+    by_steps = (total - step) * step_s
+    eta = max(0.0, min(by_steps, left_s))
+    of = f"{total}"
+    if left_s < by_steps:
+        of = f"~{min(total, step + int(max(left_s, 0.0) / max(step_s, 1e-9)))} of {total} (time)"
+    return (f"step {step}/{of} loss {loss:.3f} epe {epe:.3f} {step_s:.2f} s/step "
+            f"eta {eta / 60:.0f} min")
+
+
 class Progress:
     """One self-overwriting status line on stderr, only when stderr is a terminal."""
 

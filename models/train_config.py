@@ -15,6 +15,8 @@ from typing import Any
 from dsm_infer.contract import STRIDE
 from dsm_infer.errors import DsmError
 
+from dsm_data.readers import KINDS as DATA_KINDS
+
 from .variants import VARIANTS
 
 
@@ -35,10 +37,11 @@ class TrainConfig:
     """
 
     variant: str = field(default="dsm-fast", metadata={"choices": tuple(VARIANTS),
-        "help": "model variant (models.variants)."})
+        "help": "model variant (README: Variants)."})
     data_root: str | None = field(default=None, metadata={"path": {"file_okay": False},
-        "help": "folder of a real dataset; None trains on the procedural generator."})
-    data_kind: str = field(default="auto", metadata={"help": "reader kind for open_dataset (only with data_root)."})
+        "help": "folder of a real dataset (layout: data_kind); without it, training uses procedural pairs."})
+    data_kind: str = field(default="auto", metadata={"choices": ("auto", *DATA_KINDS),
+        "help": "layout of data_root (auto: detected from its files)."})
     procedural_length: int = field(default=200_000, metadata={
         "help": "distinct procedural training pairs (seeds seed_offset ..); one epoch."})
     seed_offset: int = field(default=0, metadata={"help": "first procedural training seed."})
@@ -64,7 +67,7 @@ class TrainConfig:
     beta2: float = field(default=0.999, metadata={"help": "Adam beta 2."})
     weight_decay: float = field(default=0.0, metadata={"help": "Adam weight decay (L2, as torch.optim.Adam)."})
     grad_clip: float | None = field(default=1000.0, metadata={
-        "help": "clip the global gradient norm to this; None does not clip (the authors' choice). On by default: "
+        "help": "clip the global gradient norm to this (the authors do not clip). On by default: "
                 "the zero-initialised CSPN kernel head sits where the kernel normaliser a / (sum|a| + 1e-9) has a "
                 "~1e12 gradient, so an unclipped first step leaves Adam's second moment of that layer ~1e20 and "
                 "freezes it for tens of thousands of steps. Typical norms after the first step are 1e2-1e3."})
@@ -90,7 +93,7 @@ class TrainConfig:
     photo_length: int = field(default=200_000, metadata={
         "help": "distinct photo-based training pairs (seeds seed_offset ..)."})
     photo_cache: str | None = field(default=None, metadata={
-        "help": "photograph cache folder; None uses $DSM_PHOTO_CACHE or ~/.cache/dsm/photos."})
+        "help": "photograph cache folder (default: $DSM_PHOTO_CACHE, else ~/.cache/dsm/photos)."})
     photo_max_disparity: float = field(default=176.0, metadata={
         "help": "largest disparity drawn for photo-based pairs (at most the model's range)."})
     eraser_prob: float = field(default=0.0, metadata={
@@ -115,7 +118,7 @@ class TrainConfig:
         "help": "the run's training-time budget, summed over resumes (time inside optimiser steps, so start-up and "
                 "validation do not count). The run ends when it is spent, and the lr boundaries fall at their "
                 "fractions of it: a fixed-CPU-time recipe that still decays the rate when the machine is slower "
-                "than planned. None: the run is steps long."})
+                "than planned. Without it, the run is steps long."})
     max_minutes: float | None = field(default=None, metadata={
         "help": "stop cleanly, with a checkpoint, before this process has run this long (wall clock); a later "
                 "--resume continues the run."})
@@ -131,6 +134,8 @@ class TrainConfig:
                      "num_threads", "procedural_length"):
             if getattr(self, name) < 1:
                 raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
+        if self.data_kind not in ("auto", *DATA_KINDS):
+            raise TrainConfigError(f"data_kind must be one of auto, {', '.join(DATA_KINDS)}; got {self.data_kind!r}")
         if not 0.0 <= self.photo_fraction <= 1.0:
             raise TrainConfigError(f"photo_fraction must lie in [0, 1], got {self.photo_fraction}")
         if self.epochs is not None and self.epochs < 1:

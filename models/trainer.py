@@ -32,7 +32,7 @@ from .checkpoint import TRAIN_FORMAT, CheckpointError, load_weights, read_checkp
 from .config import DSMConfig, LossConfig
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
-from .run_log import LOSS_KEYS, Progress, RunLog, draw_curves
+from .run_log import LOSS_KEYS, Progress, RunLog, draw_curves, progress_text
 from .train_data import make_train_set, photo_validation, procedural_validation
 from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
@@ -175,18 +175,18 @@ class Trainer:
                  val_batches: list[dict[str, torch.Tensor]] | None = None) -> None:
         self.t_process = time.monotonic()
         self.out = Path(cfg.out_dir)
-        self.out.mkdir(parents=True, exist_ok=True)
         self.last_path = self.out / "last.pt"
         ckpt = self._previous_run(cfg, resume)
         if ckpt is not None:
             cfg = _resolve_resume(cfg, ckpt)
         self.cfg = cfg
         torch.set_num_threads(cfg.num_threads)
-        with atomic_path(self.out / "config.json") as tmp:
-            tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
-
+        # The data first: a dataset that cannot be opened leaves no run folder behind.
         self.dataset = train_set if train_set is not None else make_train_set(cfg)
         self.total = cfg.total_steps(len(self.dataset))
+        self.out.mkdir(parents=True, exist_ok=True)
+        with atomic_path(self.out / "config.json") as tmp:
+            tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
         torch.manual_seed(cfg.seed)
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability)
         self.model_cfg: DSMConfig = self.model.cfg
@@ -211,8 +211,8 @@ class Trainer:
             except CheckpointError as exc:
                 raise TrainConfigError(f"{self.last_path} is not a dsm training checkpoint") from exc
         if self.last_path.exists():
-            raise TrainConfigError(f"{self.out} already holds a run ({self.last_path.name}): resume it or pick "
-                                   "another out_dir")
+            raise TrainConfigError(f"{self.out} already holds a run ({self.last_path.name}): add --resume to "
+                                   "continue it, or give another --out-dir")
         return None
 
     def _restore(self, ckpt: dict[str, Any] | None) -> None:
@@ -350,9 +350,9 @@ class Trainer:
                 self.train_s += dt
                 step_ema = dt if step_ema is None else (1 - _STEP_EMA) * step_ema + _STEP_EMA * dt
                 run_s = time.monotonic() - self.t_process
-                eta = min((total - self.step_count) * step_ema, cfg.budget_s - self.train_s)
-                progress.update(f"step {self.step_count}/{total} loss {terms.get('total', math.nan):.3f} "
-                                f"epe {terms.get('epe', math.nan):.3f} {step_ema:.2f} s/step eta {eta / 60:.0f} min")
+                left_s = min(cfg.budget_s - self.train_s, wall_limit_s - run_s)
+                progress.update(progress_text(self.step_count, total, step_ema, left_s,
+                                              terms.get("total", math.nan), terms.get("epe", math.nan)))
 
                 # Stop before the wall-clock limit, leaving room for one more step, validation and checkpoint.
                 reserve_s = 2.0 * step_ema + val_s + ckpt_s + _DEADLINE_SLACK_S

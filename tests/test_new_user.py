@@ -21,3 +21,49 @@ def test_model_that_is_a_file_says_so(onnx_model_dir, tmp_path):
         StereoEngine(EngineConfig(model_dir=tmp_path / "x.txt"))
     with pytest.raises(ModelNotFoundError, match=f"pass its folder, --model {onnx_model_dir}"):
         StereoEngine(EngineConfig(model_dir=onnx_model_dir / "initial.onnx"))
+
+
+# ---- dsm train ------------------------------------------------------------------------------------
+
+
+def test_train_help_speaks_options_not_python():
+    out = _invoke("train", "--help").output
+    for internal in ("None ", "None:", "models.variants", "open_dataset", "budget_minutes", "OUT_DIR", "data_root"):
+        assert internal not in out, internal
+    assert "--data-kind [auto|procedural|sceneflow|kitti2015|kitti2012|middlebury]" in out
+    assert "with --budget-minutes" in out
+
+
+def test_train_bad_data_kind_leaves_nothing(tmp_path):
+    result = _invoke("train", "--data-kind", "foo", "--out-dir", tmp_path / "rk")
+    assert result.exit_code == 2 and "'foo' is not one of" in result.output
+    assert not (tmp_path / "rk").exists()
+
+
+def test_train_unopenable_data_leaves_no_config(tmp_path):
+    pytest.importorskip("torch")
+    (tmp_path / "empty").mkdir()
+    result = _invoke("train", "--data-root", tmp_path / "empty", "--data-kind", "sceneflow",
+                     "--out-dir", tmp_path / "rk", "--val-pairs", "0")
+    assert result.exit_code == 1, result.output
+    assert not (tmp_path / "rk" / "config.json").exists()
+
+
+def test_rerun_into_a_run_folder_names_the_options(tmp_path):
+    pytest.importorskip("torch")
+    from models.train_config import TrainConfig, TrainConfigError
+    from models.trainer import Trainer
+
+    (tmp_path / "rk").mkdir()
+    (tmp_path / "rk" / "last.pt").write_bytes(b"")
+    with pytest.raises(TrainConfigError, match="add --resume to continue it, or give another --out-dir"):
+        Trainer(TrainConfig(out_dir=str(tmp_path / "rk")))
+
+
+def test_progress_line_when_the_time_budget_caps_the_run():
+    from models.run_log import progress_text
+
+    capped = progress_text(56, 3000, 1.0, 64.0, 0.5, 2.0)
+    assert capped.startswith("step 56/~120 of 3000 (time)") and capped.endswith("eta 1 min")
+    assert progress_text(56, 3000, 1.0, float("inf"), 0.5, 2.0).startswith("step 56/3000 loss")
+    assert progress_text(2999, 3000, 1.0, -0.4, 0.5, 2.0).endswith("eta 0 min")  # never "-0"
