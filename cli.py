@@ -109,7 +109,7 @@ def dataclass_options(cls, names: tuple[str, ...] | None = None):
 
 
 #: The engine options of every command that runs the engine (``--tile-pixels`` only where tiling applies).
-_ENGINE_OPTIONS = ("model_dir", "refine", "threads")
+_ENGINE_OPTIONS = ("model_dir", "refine", "threads", "provider", "precision", "max_memory")
 
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
@@ -161,8 +161,8 @@ def convert_official_cmd(checkpoint, out_path):
 @click.option("--report", is_flag=True, help="Also write OUT/index.html, the batch report (see dsm report).")
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
-          tile_pixels: int, lr_check: bool, panel: bool, skip_existing: bool, report: bool,
-          **geometry) -> None:
+          provider: str, precision: str, max_memory: int, tile_pixels: int, lr_check: bool, panel: bool,
+          skip_existing: bool, report: bool, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
@@ -171,8 +171,8 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     S_valid.png (trusted pixels) and S_info.json; with a calibration (--calib, or --focal and --baseline)
     S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
     """
-    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, tile_pixels=tile_pixels,
-                          lr_check=lr_check)
+    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
+                          precision=precision, max_memory=max_memory, tile_pixels=tile_pixels, lr_check=lr_check)
     depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig)})
     validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
     depth.check()  # a bad calibration fails before the model loads and before OUT exists
@@ -337,7 +337,8 @@ def _make_predictor(config):
               help="Also write every group's pixel-weighted and per-image-mean metrics as JSON.")
 @click_errors
 def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: bool, threads: int,
-             limit: int | None, matchable_fraction: float, json_path: Path | None) -> None:
+             provider: str, precision: str, max_memory: int, limit: int | None, matchable_fraction: float,
+             json_path: Path | None) -> None:
     """EPE, >1px, >3px and D1 over a dataset, split into matchable/unmatchable pixels (paper Table 3).
 
     Matchable, as in the paper: attenuation weight 1/B > 1, i.e. predicted uncertainty B < 1 px. Also
@@ -354,7 +355,8 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     n = len(dataset) if limit is None else min(limit, len(dataset))
     if n == 0:  # before the (slow) model load
         raise DatasetError(f"{root}: no samples in the {split} split")
-    predictor = _make_predictor(EngineConfig(model_dir=model_dir, refine=refine, threads=threads))
+    predictor = _make_predictor(EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
+                                             precision=precision, max_memory=max_memory))
     with _progressbar(n, "eval") as bar:
         report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,
                           progress=lambda _sample: bar.update(1))
@@ -414,8 +416,8 @@ _BENCHMARK = click.Choice(["2015", "2012"])
               help="Training only: evaluate the first N frames (a partial set).")
 @click_errors
 def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, allow_partial: bool,
-              model_dir: Path | None, refine: bool, threads: int, keep_dir: Path | None, json_path: Path | None,
-              limit: int | None) -> None:
+              model_dir: Path | None, refine: bool, threads: int, provider: str, precision: str, max_memory: int,
+              keep_dir: Path | None, json_path: Path | None, limit: int | None) -> None:
     """Run the engine over a KITTI tree: a submission zip (testing) or the devkit's numbers (training).
 
     ROOT holds testing/ and training/ (data_scene_flow for 2015, data_stereo_flow for 2012). An interrupted
@@ -432,7 +434,8 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
     _check_json_target(json_path)
     layout = find_kitti(root, benchmark, split)
     layout.check_complete(allow_partial, limit)  # before the (slow) model load
-    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads)
+    config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
+                          precision=precision, max_memory=max_memory)
     predictor = _make_predictor(config)
     with _progressbar(len(layout.frames_to_run(limit)), f"KITTI {benchmark} {split}") as bar:
         def progress(_name: str, _resumed: bool) -> None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import time
+from collections import OrderedDict
 from typing import Callable
 
 import numpy as np
@@ -25,7 +26,7 @@ from .padding import Padder
 from .scaling import (choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
                       too_close)
 from .providers import CPU_FP32, Backend, resolve_backend, say_once
-from .session import ModelInfo, load_model, ort_errors
+from .session import ModelInfo, load_model, load_static, ort_errors
 from .tiling import Blender, Tile, choose_tile_shape, plan_tiles, smallest_tile
 from .types import StereoResult
 
@@ -37,6 +38,10 @@ MIN_SIDE = C.STRIDE
 _MAPS = ("disparity", "initial", "matchability", "uncertainty")
 #: Tile area where peak memory cannot be measured (not Linux) and ``tile_pixels`` is 0.
 FALLBACK_TILE_PIXELS = 1_048_576
+#: OpenVINO sessions compiled for fixed window shapes kept at once (least recently used dropped first).
+#: Static shapes because OpenVINO runs the dynamic-shape graphs several times slower (refine at 384x1248:
+#: 1.9 s dynamic, 0.39 s static, bf16; onnxruntime's CPU provider 0.9 s, on the loaded 2-core machine).
+MAX_SHAPE_SESSIONS = 3
 
 
 def check_pair(left: np.ndarray, right: np.ndarray) -> tuple[int, int]:
@@ -101,12 +106,20 @@ class StereoEngine:
                                f"{self.config.precision})")
 
     def _load(self, backend: Backend) -> None:
-        """(Re)create the sessions on ``backend``; the memory profile then belongs to it."""
-        self._sessions = {}  # release the old sessions (and OpenVINO's working memory) first
+        """(Re)create the sessions on ``backend``; the memory profile then belongs to it.
+
+        OpenVINO runs sessions compiled for one window shape each, created on first use of a shape
+        (:meth:`_graphs`); the graphs are checked against the contract through onnxruntime's CPU provider,
+        whose sessions stay loaded as the fallback.
+        """
+        self._sessions, self._by_shape = {}, OrderedDict()  # release the old sessions first
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
-            cpu_mem_arena=self.config.cpu_mem_arena, backend=backend)
+            cpu_mem_arena=self.config.cpu_mem_arena, backend=CPU_FP32)
+        if backend.provider == "openvino":  # fail here, not mid-run, where the plugin cannot load our graphs
+            load_static(self.config.resolved_model_dir, (C.STRIDE, C.STRIDE), self._info.max_disparity,
+                        backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,))
         self._backend = backend
         self._baseline = rss_bytes() or 0
         meta = self._info.memory.get(backend.label)
@@ -127,8 +140,10 @@ class StereoEngine:
         rng = np.random.default_rng(0)
 
         def run(h: int, w: int) -> None:
+            self._by_shape.clear()  # one shape's sessions at a time, so each peak is that shape's alone
             img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
             self._run(img, img, {})
+            self._by_shape.clear()
 
         profile = measure(run, self._baseline)
         logger.debug("%s on %s: %s", self.variant, self._backend.label, profile)
@@ -211,6 +226,10 @@ class StereoEngine:
             if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
                 return maps
             why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
+        except ContractError as exc:  # OpenVINO could not compile a graph for this window shape
+            if self._backend.provider == "cpu":
+                raise
+            why = f"it cannot load the model: {exc}"
         except ort_errors() as exc:
             msg = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
             if self._backend.provider != "cpu":
@@ -224,14 +243,31 @@ class StereoEngine:
         self._warn_fallback(failed, why)
         return self._run(left, right, timings)
 
+    def _graphs(self, hw: tuple[int, int]) -> dict:
+        """The sessions that run an (h, w) window: onnxruntime's dynamic ones, or OpenVINO's for this shape."""
+        if self._backend.provider != "openvino":
+            return self._sessions
+        if hw in self._by_shape:
+            self._by_shape.move_to_end(hw)
+            return self._by_shape[hw]
+        while len(self._by_shape) >= MAX_SHAPE_SESSIONS:
+            self._by_shape.popitem(last=False)
+        graphs = tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
+        self._by_shape[hw] = load_static(self.config.resolved_model_dir, hw, self.max_disparity,
+                                         backend=self._backend, intra_op_threads=self.config.threads,
+                                         graphs=graphs)
+        logger.debug("OpenVINO %s sessions for %dx%d windows", self._backend.label, hw[1], hw[0])
+        return self._by_shape[hw]
+
     def _run_graphs(self, left: np.ndarray, right: np.ndarray,
                     timings: dict[str, float]) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps."""
         lt, rt = _nchw(left), _nchw(right)
+        sessions = self._graphs(left.shape[:2])
         t0 = time.perf_counter()
-        (score,) = self._sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
+        (score,) = sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
         t1 = time.perf_counter()
-        disp, match, unc = self._sessions[C.MATCH.name].run(
+        disp, match, unc = sessions[C.MATCH.name].run(
             [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY], {C.SCORE: score})
         del score
         t2 = time.perf_counter()
@@ -239,7 +275,7 @@ class StereoEngine:
         timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
         final = disp
         if self.config.refine:
-            (final,) = self._sessions[C.REFINE.name].run(
+            (final,) = sessions[C.REFINE.name].run(
                 [C.REFINED], {C.LEFT: lt, C.DISPARITY: disp, C.MATCHABILITY: match})
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
         return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],

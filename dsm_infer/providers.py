@@ -156,13 +156,16 @@ def openvino_cache_dir() -> Path | None:
     return root
 
 
-def add_openvino(opts: ort.SessionOptions, backend: Backend, threads: int) -> None:
+def add_openvino(opts: ort.SessionOptions, backend: Backend, threads: int,
+                 static_shapes: dict[str, tuple[int, ...]] | None = None) -> None:
     """Put the OpenVINO plugin first in ``opts`` (nodes it cannot run stay on onnxruntime's CPU provider).
 
     Args:
         opts: the session options to extend.
         backend: an ``openvino`` backend.
         threads: OpenVINO inference threads; 0 leaves its default (all cores).
+        static_shapes: input name -> fixed dims to compile for (the plugin's ``reshape_input``); None keeps
+            the graph's dynamic dims (several times slower in OpenVINO for our graphs).
 
     Raises:
         RuntimeError: the plugin is not available (call :func:`resolve_backend` first).
@@ -176,4 +179,7 @@ def add_openvino(opts: ort.SessionOptions, backend: Backend, threads: int) -> No
     cache = openvino_cache_dir()
     if cache is not None:
         cpu["CACHE_DIR"] = str(cache)
-    opts.add_provider_for_devices(list(devices), {"load_config": json.dumps({"CPU": cpu})})
+    options = {"load_config": json.dumps({"CPU": cpu})}
+    if static_shapes:
+        options["reshape_input"] = ",".join(f"{n}[{','.join(map(str, d))}]" for n, d in static_shapes.items())
+    opts.add_provider_for_devices(list(devices), options)

@@ -49,7 +49,8 @@ def default_providers() -> list[str]:
 def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
                  opt_level: ort.GraphOptimizationLevel = ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
                  optimized_model_filepath: str | os.PathLike | None = None,
-                 cpu_mem_arena: bool = False, backend: Backend = CPU_FP32) -> ort.InferenceSession:
+                 cpu_mem_arena: bool = False, backend: Backend = CPU_FP32,
+                 static_shapes: dict[str, tuple[int, ...]] | None = None) -> ort.InferenceSession:
     """Create an onnxruntime session for one graph file.
 
     Args:
@@ -63,6 +64,7 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
             after one pair, 4.8 GB after two with the arena; 1.7 GB stable without).
         backend: ``cpu`` runs on ``providers``; ``openvino`` puts the OpenVINO plugin first (in the
             backend's precision, with ``intra_op_threads`` as its thread count) and ignores ``providers``.
+        static_shapes: with ``openvino``, compile for these fixed input shapes (name -> dims).
 
     Returns:
         The session.
@@ -84,7 +86,7 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
     providers = list(providers) if providers is not None else default_providers()
     try:
         if backend.provider == "openvino":
-            add_openvino(opts, backend, threads)
+            add_openvino(opts, backend, threads, static_shapes)
             providers = None  # the plugin and onnxruntime's CPU provider, as registered in opts
         session = ort.InferenceSession(str(path), sess_options=opts, providers=providers)
     except ort_errors() as exc:
@@ -192,6 +194,31 @@ def _memory_meta(meta: dict[str, str]) -> dict[str, dict[str, float]]:
     except (ValueError, TypeError, KeyError, AttributeError):
         logger.debug("ignoring unreadable %s metadata: %r", C.META_MEMORY, text[:80])
         return {}
+
+
+def static_input_shapes(spec: C.GraphSpec, hw: tuple[int, int], max_disparity: int) -> dict[str, tuple[int, ...]]:
+    """The input shapes of graph ``spec`` for one (h, w) window (batch 1), from the contract."""
+    h, w = hw
+    shapes = {}
+    for name in spec.inputs:
+        s = C.SPATIAL_STRIDE[name]
+        channels = max_disparity // C.FEATURE_STRIDE if name == C.SCORE else C.CHANNELS[name]
+        shapes[name] = (1, channels, h // s, w // s)
+    return shapes
+
+
+def load_static(model_dir: Path, hw: tuple[int, int], max_disparity: int, *, backend: Backend,
+                intra_op_threads: int = 0, graphs: Sequence[C.GraphSpec] = C.GRAPHS,
+                ) -> dict[str, ort.InferenceSession]:
+    """Sessions compiled for one (h, w) window shape (OpenVINO), keyed by graph name; the graphs are
+    expected to be checked already (:func:`load_model`).
+
+    Raises:
+        ContractError: a graph cannot be compiled for this shape.
+    """
+    return {spec.name: make_session(Path(model_dir) / spec.filename, intra_op_threads=intra_op_threads,
+                                    backend=backend, static_shapes=static_input_shapes(spec, hw, max_disparity))
+            for spec in graphs}
 
 
 def _missing_message(model_dir: Path, missing: list[str]) -> str:

@@ -118,6 +118,19 @@ def test_openvino_bf16_runs_close_to_fp32(onnx_model_dir):
     assert float(np.median(np.abs(a.disparity - b.disparity))) < 1.0
 
 
+def _replace_openvino_graph(eng: StereoEngine, name: str, make) -> None:
+    """Make the engine's OpenVINO session of graph ``name`` ``make(real session)``, for every window shape."""
+    original = eng._graphs
+
+    def graphs(hw):
+        sessions = dict(original(hw))
+        if eng.backend.provider == "openvino":
+            sessions[name] = make(sessions[name])
+        return sessions
+
+    eng._graphs = graphs
+
+
 @needs_openvino
 def test_openvino_run_failure_falls_back_once(onnx_model_dir, caplog):
     from onnxruntime.capi import onnxruntime_pybind11_state as state
@@ -128,7 +141,7 @@ def test_openvino_run_failure_falls_back_once(onnx_model_dir, caplog):
 
     left, right = textured(96, 224)
     eng = _engine(onnx_model_dir, "openvino")
-    eng._sessions[C.INITIAL.name] = Failing()
+    _replace_openvino_graph(eng, C.INITIAL.name, lambda real: Failing())
     with caplog.at_level(logging.WARNING, logger="dsm_infer"):
         res = eng.predict(left, right)
         eng.predict(left, right)
@@ -142,13 +155,15 @@ def test_openvino_run_failure_falls_back_once(onnx_model_dir, caplog):
 @needs_openvino
 def test_openvino_non_finite_output_falls_back(onnx_model_dir, caplog):
     eng = _engine(onnx_model_dir, "openvino")
-    real = eng._sessions[C.MATCH.name]
 
     class NaN:
-        def run(self, names, feeds):
-            return [np.full_like(x, np.nan) for x in real.run(names, feeds)]
+        def __init__(self, real):
+            self.real = real
 
-    eng._sessions[C.MATCH.name] = NaN()
+        def run(self, names, feeds):
+            return [np.full_like(x, np.nan) for x in self.real.run(names, feeds)]
+
+    _replace_openvino_graph(eng, C.MATCH.name, NaN)
     with caplog.at_level(logging.WARNING, logger="dsm_infer"):
         res = eng.predict(*textured(96, 224))
     assert eng.backend == CPU_FP32 and np.isfinite(res.disparity).all()
@@ -159,7 +174,7 @@ def test_openvino_non_finite_output_falls_back(onnx_model_dir, caplog):
 def test_openvino_load_failure_falls_back(onnx_model_dir, monkeypatch, caplog):
     from dsm_infer import session
 
-    def broken(opts, backend, threads):
+    def broken(opts, backend, threads, static_shapes=None):
         raise RuntimeError("plugin exploded")
 
     monkeypatch.setattr(session, "add_openvino", broken)
@@ -219,3 +234,41 @@ def test_smallest_tile_that_cannot_fit_is_a_clear_error(onnx_model_dir):
     with pytest.raises(MemoryBudgetError, match=r"raise --max-memory") as info:
         eng.predict(left, left)
     assert "smallest tile" in str(info.value) and "\n" not in str(info.value)
+
+
+# ---- command line ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("command", ["infer", "eval", "kitti"])
+def test_every_engine_command_has_the_backend_options(command):
+    from click.testing import CliRunner
+
+    from cli import main
+
+    out = CliRunner().invoke(main, [command, "--help"]).output
+    for flag in ("--provider [auto|cpu|openvino]", "--precision [auto|fp32|bf16]", "--max-memory"):
+        assert flag in out, (command, flag)
+
+
+def test_cli_backend_errors_and_verbose_line(onnx_model_dir, tmp_path, caplog):
+    import cv2
+    from click.testing import CliRunner
+
+    from cli import main
+
+    left, right = textured(64, 160)
+    cv2.imwrite(str(tmp_path / "l.png"), left)
+    cv2.imwrite(str(tmp_path / "r.png"), right)
+    args = ["infer", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "-o", str(tmp_path / "out"),
+            "--model", str(onnx_model_dir)]
+    bad = CliRunner().invoke(main, [*args, "--provider", "cpu", "--precision", "bf16"])
+    assert bad.exit_code == 1 and "bf16 needs provider openvino" in bad.output and "Traceback" not in bad.output
+    big = np.zeros((4320, 7680, 3), np.uint8)
+    cv2.imwrite(str(tmp_path / "L.png"), big)
+    small = CliRunner().invoke(main, ["infer", str(tmp_path / "L.png"), str(tmp_path / "L.png"), "-o",
+                                      str(tmp_path / "out8k"), "--model", str(onnx_model_dir), "--max-memory", "256"])
+    assert small.exit_code == 1 and "raise --max-memory" in small.output and "Traceback" not in small.output
+    with caplog.at_level(logging.INFO, logger="dsm_infer"):
+        ok = CliRunner().invoke(main, ["-v", *args, "--provider", "cpu"])
+    assert ok.exit_code == 0, ok.output
+    assert any(r.getMessage().startswith("backend: cpu-fp32") for r in caplog.records)
