@@ -112,13 +112,30 @@ def dataclass_options(cls, names: tuple[str, ...] | None = None):
 _ENGINE_OPTIONS = ("model_dir", "refine", "threads", "provider", "precision", "max_memory")
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("-v", "--verbose", count=True, help="More log output (-vv for debug).")
+class _Group(click.Group):
+    """The command list shows each command's whole first sentence (click cuts it at about 45 characters)."""
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        commands = ((name, self.get_command(ctx, name)) for name in self.list_commands(ctx))
+        rows = [(name, cmd.get_short_help_str(limit=1_000)) for name, cmd in commands
+                if cmd is not None and not cmd.hidden]
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
+
+@click.group(cls=_Group, invoke_without_command=True, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="dsm", prog_name="dsm", message="%(prog)s %(version)s")
+@click.option("-v", "--verbose", count=True,
+              help="More log output: -v the model, backend, scale, stage times and trusted share; -vv debug.")
 @click.option("-q", "--quiet", is_flag=True, help="Only errors.")
-def main(verbose: int, quiet: bool) -> None:
+@click.pass_context
+def main(ctx: click.Context, verbose: int, quiet: bool) -> None:
     """DSM stereo: disparity and matchability from rectified stereo pairs."""
     level = logging.ERROR if quiet else (logging.WARNING, logging.INFO, logging.DEBUG)[min(verbose, 2)]
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+    if ctx.invoked_subcommand is None:  # bare `dsm`: the help, and exit 0 (nothing was asked that failed)
+        click.echo(ctx.get_help())
 
 
 main.add_command(export_command)
@@ -217,13 +234,28 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool, vali
         if total > 1:
             click.echo(f"\r{left.name}: tile {done}/{total}", err=True, nl=done == total)
 
+    results = []
     written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
                          on_tile=show_tiles if sys.stderr.isatty() else None, validity=validity, depth=depth,
-                         paths=(left, right))
+                         paths=(left, right), on_result=results.append)
+    _log_result(engine, results[0], validity)
     if logger.isEnabledFor(logging.WARNING):
-        click.echo(f"wrote {len(written)} files for {left.name} to {out}", err=True)
+        click.echo(f"wrote {len(written)} files for {left.name} to {out} ({results[0].timings['total']:.2f} s "
+                   f"inference, scale {results[0].scale:g})", err=True)
     if report:
         _write_report(out)
+
+
+def _log_result(engine, result, validity: ValidityConfig) -> None:
+    """What -v adds for one pair: the model, the scale, the time of each stage and the trusted share."""
+    if not logger.isEnabledFor(logging.INFO):
+        return
+    logger.info("model %s (%d disparities) from %s on %s", engine.variant, engine.max_disparity,
+                engine.config.resolved_model_dir, engine.backend.label)
+    stages = ", ".join(f"{k} {v:.2f} s" for k, v in result.timings.items() if k != "total")
+    logger.info("scale %g; %s; total %.2f s", result.scale, stages, result.timings["total"])
+    logger.info("trusted pixels: %.1f %% (%s)", 100.0 * float(result.validity(validity).mean()),
+                validity.describe(lr_check=result.right_disparity is not None))
 
 
 def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool,

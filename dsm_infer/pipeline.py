@@ -24,6 +24,7 @@ from .engine import StereoEngine
 from .errors import DsmError, ImageError
 from .imageio import IMAGE_SUFFIXES, read_image
 from .outputs import output_paths, write_outputs
+from .types import StereoResult
 from .validity import ValidityConfig
 
 logger = logging.getLogger(__name__)
@@ -273,11 +274,14 @@ def pair_info(name: str, left: Path | None, right: Path | None, seconds: float) 
 def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_dir: Path, stem: str, *,
                panel: bool = False, on_tile: Callable[[int, int], None] | None = None,
                validity: ValidityConfig | None = None, depth: DepthConfig | None = None,
-               paths: tuple[Path, Path] | None = None) -> list[Path]:
+               paths: tuple[Path, Path] | None = None,
+               on_result: Callable[[StereoResult], None] | None = None) -> list[Path]:
     """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``); ``paths``: the
-    input files, recorded in ``S_info.json``."""
+    input files, recorded in ``S_info.json``; ``on_result``: called with the engine's result (timings)."""
     t0 = time.perf_counter()
     result = engine.predict(left, right, on_tile=on_tile)
+    if on_result is not None:
+        on_result(result)
     left_path, right_path = paths or (None, None)
     info = pair_info(left_path.name if left_path else stem, left_path, right_path, time.perf_counter() - t0)
     return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel,
