@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import logging
+import re
+
 import pytest
 from click.testing import CliRunner
 
@@ -67,3 +70,38 @@ def test_progress_line_when_the_time_budget_caps_the_run():
     assert capped.startswith("step 56/~120 of 3000 (time)") and capped.endswith("eta 1 min")
     assert progress_text(56, 3000, 1.0, float("inf"), 0.5, 2.0).startswith("step 56/3000 loss")
     assert progress_text(2999, 3000, 1.0, -0.4, 0.5, 2.0).endswith("eta 0 min")  # never "-0"
+
+
+# ---- the dsm command ------------------------------------------------------------------------------
+
+
+def test_bare_dsm_shows_the_help_and_succeeds():
+    result = _invoke()
+    assert result.exit_code == 0 and "Commands:" in result.output and "infer" in result.output
+
+
+def test_version():
+    from importlib.metadata import version
+
+    result = _invoke("--version")
+    assert result.exit_code == 0 and result.output.strip() == f"dsm {version('dsm')}"
+
+
+def test_help_does_not_cut_command_descriptions():
+    out = _invoke("--help").output
+    assert "..." not in out.split("Commands:")[1]
+    assert "stereo pair, or of two folders of pairs." in " ".join(out.split())
+
+
+def test_single_pair_prints_its_time_and_v_adds_details(tmp_path, onnx_model_dir, caplog):
+    from conftest import textured_pair, write_pair
+
+    lp, rp = write_pair(tmp_path / "in", *textured_pair(48, 96))
+    with caplog.at_level(logging.INFO):
+        result = _invoke("-v", "infer", lp, rp, "-o", tmp_path / "out", "--model", onnx_model_dir,
+                         catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    assert re.search(r"wrote \d+ files for pair\.png to .* \(\d+\.\d\d s inference, scale [\d.]+\)", result.output)
+    logged = "\n".join(r.getMessage() for r in caplog.records if r.name == "dsm")
+    for fragment in ("model dsm-test (64 disparities)", "initial", "total", "trusted pixels:"):
+        assert fragment in logged, logged
