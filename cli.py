@@ -165,13 +165,28 @@ def convert_official_cmd(checkpoint, out_path):
 # ---- engine side: infer ---------------------------------------------------------------------------
 
 
+def _color_range(ctx, param, value):
+    """Click callback: ``--color-range`` checked before any work (the library parses it again)."""
+    from dsm_infer.colormap import ColorRangeError, parse_color_range  # noqa: PLC0415
+
+    try:
+        parse_color_range(value)
+    except ColorRangeError as exc:
+        raise click.BadParameter(str(exc).removeprefix("--color-range ")) from None
+    return value
+
+
 @main.command("infer")
 @click.argument("left", type=click.Path(path_type=Path))
 @click.argument("right", type=click.Path(path_type=Path))
 @click.option("-o", "--output", "out", required=True, type=click.Path(path_type=Path),
               help="Output folder (created if needed).")
 @dataclass_options(EngineConfig, (*_ENGINE_OPTIONS, "tile_pixels", "lr_check"))
-@click.option("--panel", is_flag=True, help="Also write S_panel.png: left | disparity | matchability.")
+@click.option("--panel", is_flag=True,
+              help="Also write S_panel.png: left | disparity | matchability, labelled, with colour bars.")
+@click.option("--color-range", default="fixed", show_default=True, callback=_color_range,
+              help="Disparity colour range: fixed (0..max disparity, comparable across images), auto (2nd..98th "
+                   "percentiles of each image) or LO:HI in px; written into the PNG's text chunk.")
 @click.option("--skip-existing", is_flag=True, help="Folder mode: skip pairs whose outputs all exist.")
 @dataclass_options(DepthConfig)
 @dataclass_options(ValidityConfig)
@@ -179,12 +194,12 @@ def convert_official_cmd(checkpoint, out_path):
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
           provider: str, precision: str, max_memory: int, tile_pixels: int, lr_check: bool, panel: bool,
-          skip_existing: bool, report: bool, **geometry) -> None:
+          color_range: str, skip_existing: bool, report: bool, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
-    S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm,
+    S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm and .png,
     S_valid.png (trusted pixels) and S_info.json; with a calibration (--calib, or --focal and --baseline)
     S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
     """
@@ -195,9 +210,10 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     depth.check()  # a bad calibration fails before the model loads and before OUT exists
     if left.is_dir() and right.is_dir():
         _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing, validity=validity,
-                       depth=depth, report=report)
+                       depth=depth, report=report, color_range=color_range)
     else:
-        _infer_pair(config, left, right, out, panel=panel, validity=validity, depth=depth, report=report)
+        _infer_pair(config, left, right, out, panel=panel, validity=validity, depth=depth, report=report,
+                    color_range=color_range)
 
 
 def _write_report(out: Path) -> None:
@@ -209,7 +225,7 @@ def _write_report(out: Path) -> None:
 
 
 def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool, validity: ValidityConfig,
-                depth: DepthConfig, report: bool) -> None:
+                depth: DepthConfig, report: bool, color_range: str) -> None:
     """File mode: every input is checked before the model loads and before OUT is created."""
     import sys
 
@@ -237,7 +253,7 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool, vali
     results = []
     written = run_single(engine, left_img, right_img, out, left.stem, panel=panel,
                          on_tile=show_tiles if sys.stderr.isatty() else None, validity=validity, depth=depth,
-                         paths=(left, right), on_result=results.append)
+                         paths=(left, right), on_result=results.append, color_range=color_range)
     _log_result(engine, results[0], validity)
     if logger.isEnabledFor(logging.WARNING):
         click.echo(f"wrote {len(written)} files for {left.name} to {out} ({results[0].timings['total']:.2f} s "
@@ -259,7 +275,7 @@ def _log_result(engine, result, validity: ValidityConfig) -> None:
 
 
 def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool,
-                   validity: ValidityConfig, depth: DepthConfig, report: bool) -> None:
+                   validity: ValidityConfig, depth: DepthConfig, report: bool, color_range: str) -> None:
     """Folder mode: progress on stderr (a tty only), failed pairs reported, exit 1 if any failed."""
     import contextlib
     import sys
@@ -290,7 +306,7 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
                 bar.update(1)
 
         run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                  summary=summary, validity=validity, depth=depth)
+                  summary=summary, validity=validity, depth=depth, color_range=color_range)
     if logger.isEnabledFor(logging.WARNING):
         per_pair = summary.inference_seconds / max(summary.inferred, 1)
         click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "

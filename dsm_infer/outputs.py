@@ -5,11 +5,12 @@ For the left image ``S.png`` and output folder OUT:
 ==========================  ==================================================================
 ``S_disparity.png``         uint16, KITTI convention round(d * 256), 0 only for invalid pixels
 ``S_disparity.pfm``         float32 disparity in px (standard PFM, ``cv2.imread`` reads it back)
-``S_disparity_color.png``   8-bit colour view, fixed range 0..max disparity (see ``colormap``)
+``S_disparity_color.png``   8-bit colour view, range 0..max disparity, or ``color_range``; the range in its text chunk
 ``S_matchability.pfm``      float32 M = sum P log P (<= 0, higher = more matchable)
 ``S_matchability.png``      8-bit gray on the fixed scale 255 * (1 + M / log D)
 ``S_uncertainty.pfm``       float32 expected |error| of the initial disparity in px
-``S_panel.png``             optional: left | disparity colour | matchability, side by side
+``S_uncertainty.png``       8-bit gray 255 * min(b / 8 px, 1): black = certain, white = 8 px or more
+``S_panel.png``             optional: left | disparity colour | matchability, labelled, with colour bars
 ``S_valid.png``             uint8 mask of the trusted pixels, 255 = trusted (:mod:`.validity`)
 ``S_info.json``             input paths, inference time, size, scale, calibration, thresholds (for the report)
 ``S_depth.pfm``             with a calibration: float32 depth in m, 0 where not trusted (:mod:`.depth`)
@@ -29,11 +30,13 @@ import cv2
 import numpy as np
 
 from .atomic import write_bytes
-from .colormap import disparity_color, matchability_gray
+from .colormap import color_limits, disparity_color, matchability_gray, uncertainty_gray
 from .depth import DepthConfig, depth_png, point_cloud
 from .disparity_png import write_disparity_png
 from .errors import OutputError
+from .panel import make_panel as _labelled_panel
 from .pfm import write_pfm
+from .pngtext import add_text
 from .ply import write_ply
 from .types import StereoResult
 from .validity import ValidityConfig, validity_png
@@ -47,6 +50,7 @@ SUFFIXES = {
     "matchability_pfm": "_matchability.pfm",
     "matchability_png": "_matchability.png",
     "uncertainty_pfm": "_uncertainty.pfm",
+    "uncertainty_png": "_uncertainty.png",
     "valid": "_valid.png",
     "info": "_info.json",
 }
@@ -67,19 +71,19 @@ def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = Fa
     return {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
 
 
-def _write_png(path: Path, img: np.ndarray) -> None:
+def _write_png(path: Path, img: np.ndarray, text: dict[str, str] | None = None) -> None:
     try:
         ok, buf = cv2.imencode(".png", img)
     except cv2.error as exc:
         raise OutputError(f"cannot encode {path}: {str(exc).strip().splitlines()[-1]}") from exc
     if not ok:
         raise OutputError(f"cannot encode {path}")
-    write_bytes(path, buf.tobytes())
+    write_bytes(path, add_text(buf.tobytes(), text) if text else buf.tobytes())
 
 
 def make_panel(left: np.ndarray, result: StereoResult, max_disparity: int,
                color_max: float | None = None) -> np.ndarray:
-    """Side-by-side view: left | disparity colour | matchability.
+    """Side-by-side view: left | disparity colour | matchability, labelled, with colour bars (:mod:`.panel`).
 
     Args:
         left: (H, W, 3) uint8 BGR left image.
@@ -90,15 +94,15 @@ def make_panel(left: np.ndarray, result: StereoResult, max_disparity: int,
     Returns:
         (H, 3W, 3) uint8 BGR.
     """
-    color = disparity_color(result.disparity, color_max or max_disparity)
-    match = cv2.cvtColor(matchability_gray(result.matchability, max_disparity), cv2.COLOR_GRAY2BGR)
-    return np.concatenate([left, color, match], axis=1)
+    return _labelled_panel(left, result.disparity, result.matchability, max_disparity, 0.0,
+                           color_max or max_disparity)
 
 
 def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_disparity: int,
                   left: np.ndarray | None = None, panel: bool = False,
                   color_max: float | None = None, validity: ValidityConfig | None = None,
-                  depth: DepthConfig | None = None, info: dict | None = None) -> list[Path]:
+                  depth: DepthConfig | None = None, info: dict | None = None,
+                  color_range: str | tuple[float, float] = "fixed") -> list[Path]:
     """Write every output file of one pair; on failure remove the ones already written by this call.
 
     Args:
@@ -113,6 +117,8 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
         depth: calibration and point-cloud options; None or without a calibration: no depth files. The
             point cloud needs ``left``.
         info: entries for ``S_info.json`` (e.g. ``name``, ``left``, ``right``, ``seconds``).
+        color_range: the disparity colour range, ``fixed`` (0..max disparity), ``auto`` (2nd..98th
+            percentiles) or (lo, hi) px (:func:`.colormap.color_limits`); ``color_max`` overrides it.
 
     Returns:
         The paths written.
@@ -130,22 +136,25 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
     valid = result.validity(validity)
     z = None if calibration is None else result.depth(calibration, validity)
     h, w = result.disparity.shape
+    lo, hi = (0.0, float(color_max)) if color_max else color_limits(result.disparity, color_range, max_disparity)
+    color_text = {"disparity_range": f"{lo:.2f}:{hi:.2f} px", "colormap": "TURBO (OpenCV)"}
     record = {**(info or {}), "size": [w, h], "scale": result.scale, "refined": result.refined,
               "validity": validity.describe(lr_check=result.right_disparity is not None),
-              "invalid_zero": validity.invalid_zero,
+              "invalid_zero": validity.invalid_zero, "color_range": [lo, hi],
               "calibration": None if calibration is None else calibration.for_image(h, w).describe()}
-    vmax = color_max or max_disparity
     # --invalid-zero: untrusted pixels are 0 in the disparity files (the KITTI PNG's "no value").
     disparity = np.where(valid, result.disparity, np.float32(0)) if validity.invalid_zero else result.disparity
     writers = {
         "disparity_png": lambda p: write_disparity_png(p, result.disparity,
                                                        valid if validity.invalid_zero else None),
         "disparity_pfm": lambda p: write_pfm(p, disparity),
-        "disparity_color": lambda p: _write_png(p, disparity_color(result.disparity, vmax)),
+        "disparity_color": lambda p: _write_png(p, disparity_color(result.disparity, hi, lo), color_text),
         "matchability_pfm": lambda p: write_pfm(p, result.matchability),
         "matchability_png": lambda p: _write_png(p, matchability_gray(result.matchability, max_disparity)),
         "uncertainty_pfm": lambda p: write_pfm(p, result.uncertainty),
-        "panel": lambda p: _write_png(p, make_panel(left, result, max_disparity, color_max)),
+        "uncertainty_png": lambda p: _write_png(p, uncertainty_gray(result.uncertainty)),
+        "panel": lambda p: _write_png(p, _labelled_panel(left, result.disparity, result.matchability, max_disparity,
+                                                          lo, hi), color_text),
         "valid": lambda p: _write_png(p, validity_png(valid)),
         "info": lambda p: write_bytes(p, (json.dumps(record, indent=1) + "\n").encode()),
         "depth_pfm": lambda p: write_pfm(p, z),

@@ -104,7 +104,7 @@ def pair_folders(left_dir: Path, right_dir: Path) -> tuple[list[PairJob], list[s
 def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, panel: bool = False,
               skip_existing: bool = False, on_outcome: Callable[[PairOutcome], None] | None = None,
               summary: FolderSummary | None = None, validity: ValidityConfig | None = None,
-              depth: DepthConfig | None = None) -> FolderSummary:
+              depth: DepthConfig | None = None, color_range: str = "fixed") -> FolderSummary:
     """Run the engine on every pair and write its outputs into ``out_dir`` (which must exist).
 
     Args:
@@ -117,12 +117,13 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
         summary: a summary to fill in (e.g. one already holding the unpaired names).
         validity: thresholds of the trusted pixels; None: the defaults.
         depth: calibration (a file, a folder of per-pair files, or values) and point-cloud options.
+        color_range: the disparity colour range (``fixed``, ``auto`` or ``LO:HI``; :mod:`.colormap`).
 
     Returns:
         The summary. Errors of single pairs are in ``summary.failed``, never raised.
     """
     run = _FolderRun(engine, out_dir, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                     summary=summary or FolderSummary(), validity=validity, depth=depth)
+                     summary=summary or FolderSummary(), validity=validity, depth=depth, color_range=color_range)
     return run.run(pairs)
 
 
@@ -132,7 +133,8 @@ class _FolderRun:
 
     def __init__(self, engine: StereoEngine, out_dir: Path, *, panel: bool, skip_existing: bool,
                  on_outcome: Callable[[PairOutcome], None] | None, summary: FolderSummary,
-                 validity: ValidityConfig | None = None, depth: DepthConfig | None = None) -> None:
+                 validity: ValidityConfig | None = None, depth: DepthConfig | None = None,
+                 color_range: str = "fixed") -> None:
         self.engine, self.out_dir, self.panel, self.skip_existing = engine, out_dir, panel, skip_existing
         self.on_outcome, self.summary = on_outcome, summary
         self.stop = threading.Event()
@@ -140,7 +142,7 @@ class _FolderRun:
         self.write_q: queue.Queue = queue.Queue(maxsize=_QUEUE)
         self.crashed: list[BaseException] = []
         self.stems: dict[str, str] = {}
-        self.validity, self.depth = validity, depth or DepthConfig()
+        self.validity, self.depth, self.color_range = validity, depth or DepthConfig(), color_range
 
     def put(self, q: queue.Queue, item) -> bool:
         """Put ``item`` unless the run is stopping; returns whether it was put."""
@@ -194,7 +196,8 @@ class _FolderRun:
                     try:
                         write_outputs(result, self.out_dir, job.stem, max_disparity=self.engine.max_disparity,
                                       left=left, panel=self.panel, validity=self.validity, depth=self.depth,
-                                      info=pair_info(job.name, job.left, job.right, seconds))
+                                      info=pair_info(job.name, job.left, job.right, seconds),
+                                      color_range=self.color_range)
                         outcome = PairOutcome(job.name, "done", seconds=seconds)
                     except DsmError as exc:
                         outcome = PairOutcome(job.name, "failed", str(exc))
@@ -275,7 +278,7 @@ def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_di
                panel: bool = False, on_tile: Callable[[int, int], None] | None = None,
                validity: ValidityConfig | None = None, depth: DepthConfig | None = None,
                paths: tuple[Path, Path] | None = None,
-               on_result: Callable[[StereoResult], None] | None = None) -> list[Path]:
+               on_result: Callable[[StereoResult], None] | None = None, color_range: str = "fixed") -> list[Path]:
     """Run one already decoded pair and write its outputs (the file mode of ``dsm infer``); ``paths``: the
     input files, recorded in ``S_info.json``; ``on_result``: called with the engine's result (timings)."""
     t0 = time.perf_counter()
@@ -285,4 +288,4 @@ def run_single(engine: StereoEngine, left: np.ndarray, right: np.ndarray, out_di
     left_path, right_path = paths or (None, None)
     info = pair_info(left_path.name if left_path else stem, left_path, right_path, time.perf_counter() - t0)
     return write_outputs(result, out_dir, stem, max_disparity=engine.max_disparity, left=left, panel=panel,
-                         validity=validity, depth=depth, info=info)
+                         validity=validity, depth=depth, info=info, color_range=color_range)

@@ -72,7 +72,8 @@ def test_infer_pair(pair, tmp_path, onnx_model_dir):
     pfm = cv2.imread(str(paths["disparity_pfm"]), cv2.IMREAD_UNCHANGED)
     assert pfm.dtype == np.float32 and pfm.shape == (H, W)
     np.testing.assert_allclose(disp / 256.0, pfm, atol=1 / 512 + 1e-6)
-    assert cv2.imread(str(paths["panel"])).shape == (H, 3 * W, 3)
+    panel_h, panel_w = cv2.imread(str(paths["panel"])).shape[:2]
+    assert panel_w == 3 * W and panel_h > H  # labels above, colour bars below
 
 
 def test_infer_no_refine_and_tiling_options(pair, tmp_path, onnx_model_dir):

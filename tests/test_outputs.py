@@ -49,8 +49,9 @@ def test_outputs_read_back(tmp_path):
     assert mpng.shape == (40, 70) and mpng.dtype == np.uint8
     np.testing.assert_array_equal(mpng, matchability_gray(res.matchability, D))
     panel = cv2.imread(str(paths["panel"]), cv2.IMREAD_UNCHANGED)
-    assert panel.shape == (40, 210, 3)
-    np.testing.assert_array_equal(panel[:, :70], left)
+    label_h = (panel.shape[0] - 40) // 3  # a label above, a colour bar (two label heights) below
+    assert panel.shape == (40 + 3 * label_h, 210, 3) and label_h > 0
+    np.testing.assert_array_equal(panel[label_h:label_h + 40, :70], left)
     for p in written:  # not the 0600 of a bare mkstemp file
         assert p.stat().st_mode & stat.S_IRGRP
 
