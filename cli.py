@@ -408,12 +408,46 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     with _progressbar(n, "eval") as bar:
         report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,
                           progress=lambda _sample: bar.update(1))
-    click.echo(f"{n} samples from {root} ({kind}, {split})")
+    detected = " (detected)" if kind == "auto" else ""
+    click.echo(f"{n} samples from {root} ({dataset.kind}{detected}, {dataset.split} split)")
     click.echo(report.table())
     if str(getattr(dataset, "kind", "")).startswith("kitti"):
         click.echo(KITTI_REFERENCE_NOTE)
     if json_path is not None:
         _write_json(json_path, {"root": str(root), "kind": kind, "split": split, **report.summary()})
+
+
+def _size(ctx, param, value: str) -> tuple[int, int]:
+    """Click callback: ``HxW`` -> (H, W)."""
+    try:
+        h, w = (int(v) for v in value.lower().split("x"))
+    except ValueError:
+        raise click.BadParameter(f"expected HxW in px, e.g. 256x512, got {value!r}") from None
+    if h < 32 or w < 32:
+        raise click.BadParameter(f"each side needs at least 32 px, got {value!r}")
+    return h, w
+
+
+@main.command("procedural")
+@click.argument("out", type=click.Path(file_okay=False, path_type=Path))
+@click.option("--pairs", type=click.IntRange(min=1), default=20, show_default=True, help="Number of pairs.")
+@click.option("--size", default="256x512", show_default=True, callback=_size, help="Image size HxW in px.")
+@click.option("--split", type=click.Choice(["val", "train"]), default="val", show_default=True,
+              help="val: the validation seeds (1,000,000 + i, never trained on); train: training seeds.")
+@click.option("--start", type=click.IntRange(min=0), default=0, show_default=True, help="Index of the first seed.")
+@click_errors
+def procedural_cmd(out: Path, pairs: int, size: tuple[int, int], split: str, start: int) -> None:
+    """Write procedural stereo pairs with exact ground truth to a folder (for dsm eval, or to look at).
+
+    OUT gets left/, right/ (PNG), disparity/ (PFM), noc/ and weak/ masks and procedural.json; `dsm eval OUT`
+    then scores a model on them (the validation split is the one training reports as val EPE).
+    """
+    from dsm_data.procedural import ProceduralConfig, split_seeds, write_procedural_split  # noqa: PLC0415
+
+    seeds = split_seeds(split, pairs, start)
+    write_procedural_split(out, pairs, split, ProceduralConfig(height=size[0], width=size[1]), start=start)
+    click.echo(f"wrote {pairs} procedural {split} pairs at {size[0]}x{size[1]} (seeds {seeds[0]}..{seeds[-1]}) "
+               f"to {out}; score a model with: dsm eval {out}", err=True)
 
 
 # ---- KITTI ----------------------------------------------------------------------------------------

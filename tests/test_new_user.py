@@ -105,3 +105,22 @@ def test_single_pair_prints_its_time_and_v_adds_details(tmp_path, onnx_model_dir
     logged = "\n".join(r.getMessage() for r in caplog.records if r.name == "dsm")
     for fragment in ("model dsm-test (64 disparities)", "initial", "total", "trusted pixels:"):
         assert fragment in logged, logged
+
+
+# ---- dsm procedural, dsm eval ---------------------------------------------------------------------
+
+
+def test_procedural_split_for_eval(tmp_path, onnx_model_dir):
+    out = tmp_path / "val"
+    result = _invoke("procedural", out, "--pairs", "2", "--size", "64x128", catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    assert "seeds 1000000..1000001" in result.output and f"dsm eval {out}" in result.output
+    assert sorted(p.name for p in (out / "left").iterdir()) == ["000000.png", "000001.png"]
+    result = _invoke("eval", out, "--model", onnx_model_dir, catch_exceptions=False)
+    assert result.exit_code == 0, result.output
+    assert result.output.splitlines()[0] == f"2 samples from {out} (procedural (detected), val split)"
+
+
+def test_procedural_bad_size(tmp_path):
+    result = _invoke("procedural", tmp_path / "v", "--size", "64by128")
+    assert result.exit_code == 2 and "expected HxW" in result.output

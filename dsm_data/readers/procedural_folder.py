@@ -44,7 +44,8 @@ def open_procedural(root: str | os.PathLike, split: str = "training") -> StereoD
     Args:
         root: folder with ``left/``, ``right/``, ``disparity/`` (and ``noc/``, ``weak/``,
             ``procedural.json``).
-        split: ignored (the folder holds one split, recorded in ``procedural.json``).
+        split: ignored (the folder holds one split, recorded in ``procedural.json``; the dataset's ``split``
+            is that one, ``val`` or ``train``).
 
     Returns:
         The dataset; names are the file stems (``NNNNNN``); samples carry ``extra["weak"]``.
@@ -55,6 +56,7 @@ def open_procedural(root: str | os.PathLike, split: str = "training") -> StereoD
     root = Path(root)
     meta_path = root / PROCEDURAL_META_FILE
     names: list[str] | None = None
+    recorded = split
     if meta_path.is_file():
         try:
             meta = json.loads(meta_path.read_text())
@@ -63,6 +65,7 @@ def open_procedural(root: str | os.PathLike, split: str = "training") -> StereoD
         if not isinstance(meta, dict) or meta.get("format") != PROCEDURAL_FORMAT_TAG:
             raise DatasetError(f"{meta_path}: not a procedural split (format tag {PROCEDURAL_FORMAT_TAG!r} missing)")
         names = [str(n) for n in meta.get("names", [])] or None
+        recorded = str(meta.get("split", split))
     if not (root / "left").is_dir() or not (root / "right").is_dir():
         raise DatasetError(f"{root}: not a procedural folder: expected left/, right/ and disparity/ "
                            f"(and {PROCEDURAL_META_FILE})")
@@ -81,5 +84,5 @@ def open_procedural(root: str | os.PathLike, split: str = "training") -> StereoD
         files.append(PairFiles(n, lefts[n], listings["right"][f"{n}.png"], listings["disparity"][f"{n}.pfm"],
                                listings["noc"].get(f"{n}.png"), {"weak": weak} if weak else {}))
     logger.info("procedural: %d pairs in %s", len(files), root)
-    return StereoDataset("procedural", root, split, files, _load_procedural)
+    return StereoDataset("procedural", root, recorded, files, _load_procedural)
 
