@@ -19,31 +19,16 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from dsm_data.procedural import ProceduralConfig, VAL_SEED_OFFSET, generate_pair  # noqa: E402
+from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 from dsm_infer.validity import ValidityConfig  # noqa: E402
-from validity import _size, score  # noqa: E402  (bench/validity.py)
+from validity import _size, predict_all, score  # noqa: E402  (bench/validity.py)
 
 TOLERANCES = (0.5, 1.0, 2.0, 3.0)
-
-
-def predict_all(engine: StereoEngine, n: int, hw: tuple[int, int], start: int = 0) -> list[dict[str, np.ndarray]]:
-    """The engine's maps (right view's disparity included) and the ground truth of validation pairs."""
-    cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=float(engine.max_disparity))
-    rows = []
-    for i in range(n):
-        s = generate_pair(VAL_SEED_OFFSET + start + i, cfg)
-        r = engine.predict(s.left, s.right)
-        rows.append({"gt": s.disparity, "valid": s.valid, "disparity": r.disparity, "matchability": r.matchability,
-                     "uncertainty": r.uncertainty, "right_disparity": r.right_disparity})
-        print(f"pair {i + 1}/{n}: {r.timings.get('total', 0):.2f} s", file=sys.stderr)
-    return rows
 
 
 def main() -> None:

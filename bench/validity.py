@@ -42,14 +42,16 @@ def _size(text: str) -> tuple[int, int]:
 
 
 def predict_all(engine: StereoEngine, n: int, hw: tuple[int, int], start: int = 0) -> list[dict[str, np.ndarray]]:
-    """The engine's maps and the ground truth of validation pairs start..start+n-1."""
+    """The engine's maps and the ground truth of validation pairs start..start+n-1 (with the right view's
+    disparity when the engine runs the left-right check)."""
     cfg = ProceduralConfig(height=hw[0], width=hw[1], max_disparity=float(engine.max_disparity))
     rows = []
     for i in range(n):
         s = generate_pair(VAL_SEED_OFFSET + start + i, cfg)
         r = engine.predict(s.left, s.right)
         rows.append({"gt": s.disparity, "valid": s.valid, "disparity": r.disparity,
-                     "matchability": r.matchability, "uncertainty": r.uncertainty})
+                     "matchability": r.matchability, "uncertainty": r.uncertainty,
+                     **({} if r.right_disparity is None else {"right_disparity": r.right_disparity})})
         print(f"pair {i + 1}/{n}: {r.timings.get('total', 0):.2f} s", file=sys.stderr)
     return rows
 
