@@ -409,7 +409,8 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
         report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,
                           progress=lambda _sample: bar.update(1))
     detected = " (detected)" if kind == "auto" else ""
-    click.echo(f"{n} samples from {root} ({dataset.kind}{detected}, {dataset.split} split)")
+    click.echo(f"{n} samples from {root} ({getattr(dataset, 'kind', kind)}{detected}, "
+               f"{getattr(dataset, 'split', split)} split)")
     click.echo(report.table())
     if str(getattr(dataset, "kind", "")).startswith("kitti"):
         click.echo(KITTI_REFERENCE_NOTE)
