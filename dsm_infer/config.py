@@ -101,7 +101,7 @@ class EngineConfig:
         "choices": PRECISIONS,
         "help": "Arithmetic: bf16 (openvino only; fast on AMX / AVX-512-BF16 CPUs), fp32, or auto (bf16 where "
                 "the CPU has bf16 instructions and the provider is openvino, else fp32)."})
-    max_memory: int = field(default=2_560, metadata={
+    max_memory: int = field(default=2_048, metadata={
         "min": 256, "help": "Memory budget in MB: the tile size is derived from it and the model's measured "
                             "memory per pixel."})
     tile_pixels: int = field(default=0, metadata={

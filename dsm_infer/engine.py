@@ -38,10 +38,12 @@ MIN_SIDE = C.STRIDE
 _MAPS = ("disparity", "initial", "matchability", "uncertainty")
 #: Tile area where peak memory cannot be measured (not Linux) and ``tile_pixels`` is 0.
 FALLBACK_TILE_PIXELS = 1_048_576
-#: OpenVINO sessions compiled for fixed window shapes kept at once (least recently used dropped first).
-#: Static shapes because OpenVINO runs the dynamic-shape graphs several times slower (refine at 384x1248:
-#: 1.9 s dynamic, 0.39 s static, bf16; onnxruntime's CPU provider 0.9 s, on the loaded 2-core machine).
-MAX_SHAPE_SESSIONS = 3
+#: OpenVINO sessions compiled for fixed window shapes kept at once (least recently used dropped first;
+#: fewer where their working memory would not fit ``max_memory``: each keeps about its window's
+#: ``MemoryProfile.window_bytes``). Static shapes because OpenVINO runs the dynamic-shape graphs several
+#: times slower (refine at 384x1248: 1.9 s dynamic, 0.39 s static, bf16; onnxruntime's CPU provider 0.9 s,
+#: on the loaded 2-core machine). With 3 kept, a folder cycling through 4 sizes recompiled at every pair.
+MAX_SHAPE_SESSIONS = 8
 
 
 def check_pair(left: np.ndarray, right: np.ndarray) -> tuple[int, int]:
@@ -250,7 +252,15 @@ class StereoEngine:
         if hw in self._by_shape:
             self._by_shape.move_to_end(hw)
             return self._by_shape[hw]
-        while len(self._by_shape) >= MAX_SHAPE_SESSIONS:
+        profile = self._memory
+        # what the new window needs besides the shapes kept: its own run and its image's buffers
+        free = (self.config.max_memory * MB - self._baseline
+                - (profile.window_bytes(hw[0] * hw[1]) + IMAGE_BYTES_PER_PX * hw[0] * hw[1] if profile else 0))
+
+        def held() -> float:
+            return sum(profile.window_bytes(h * w) for h, w in self._by_shape) if profile else 0.0
+
+        while self._by_shape and (len(self._by_shape) >= MAX_SHAPE_SESSIONS or held() > free):
             self._by_shape.popitem(last=False)
         graphs = tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
         self._by_shape[hw] = load_static(self.config.resolved_model_dir, hw, self.max_disparity,
