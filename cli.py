@@ -109,7 +109,8 @@ def dataclass_options(cls, names: tuple[str, ...] | None = None):
 
 
 #: The engine options of every command that runs the engine (``--tile-pixels`` only where tiling applies).
-_ENGINE_OPTIONS = ("model_dir", "refine", "threads", "provider", "precision", "max_memory")
+_ENGINE_OPTIONS = ("model_dir", "refine", "threads", "provider", "precision", "max_memory", "scale",
+                   "auto_max_pixels")
 
 
 class _Group(click.Group):
@@ -193,8 +194,8 @@ def _color_range(ctx, param, value):
 @click.option("--report", is_flag=True, help="Also write OUT/index.html, the batch report (see dsm report).")
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
-          provider: str, precision: str, max_memory: int, tile_pixels: int, lr_check: bool, panel: bool,
-          color_range: str, skip_existing: bool, report: bool, **geometry) -> None:
+          provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int, tile_pixels: int,
+          lr_check: bool, panel: bool, color_range: str, skip_existing: bool, report: bool, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
@@ -204,7 +205,8 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
     """
     config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
-                          precision=precision, max_memory=max_memory, tile_pixels=tile_pixels, lr_check=lr_check)
+                          precision=precision, max_memory=max_memory, scale=scale, auto_max_pixels=auto_max_pixels,
+                          tile_pixels=tile_pixels, lr_check=lr_check)
     depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig)})
     validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
     depth.check()  # a bad calibration fails before the model loads and before OUT exists
@@ -385,8 +387,8 @@ def _make_predictor(config):
               help="Also write every group's pixel-weighted and per-image-mean metrics as JSON.")
 @click_errors
 def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: bool, threads: int,
-             provider: str, precision: str, max_memory: int, limit: int | None, matchable_fraction: float,
-             json_path: Path | None) -> None:
+             provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int,
+             limit: int | None, matchable_fraction: float, json_path: Path | None) -> None:
     """EPE, >1px, >3px and D1 over a dataset, split into matchable/unmatchable pixels (paper Table 3).
 
     Matchable, as in the paper: attenuation weight 1/B > 1, i.e. predicted uncertainty B < 1 px. Also
@@ -404,7 +406,8 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
     if n == 0:  # before the (slow) model load
         raise DatasetError(f"{root}: no samples in the {split} split")
     predictor = _make_predictor(EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
-                                             precision=precision, max_memory=max_memory))
+                                             precision=precision, max_memory=max_memory, scale=scale,
+                                             auto_max_pixels=auto_max_pixels))
     with _progressbar(n, "eval") as bar:
         report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,
                           progress=lambda _sample: bar.update(1))
@@ -500,7 +503,8 @@ _BENCHMARK = click.Choice(["2015", "2012"])
 @click_errors
 def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, allow_partial: bool,
               model_dir: Path | None, refine: bool, threads: int, provider: str, precision: str, max_memory: int,
-              keep_dir: Path | None, json_path: Path | None, limit: int | None) -> None:
+              scale: str, auto_max_pixels: int, keep_dir: Path | None, json_path: Path | None,
+              limit: int | None) -> None:
     """Run the engine over a KITTI tree: a submission zip (testing) or the devkit's numbers (training).
 
     ROOT holds testing/ and training/ (data_scene_flow for 2015, data_stereo_flow for 2012). An interrupted
@@ -518,7 +522,7 @@ def kitti_cmd(root: Path, benchmark: str, split: str, zip_path: Path | None, all
     layout = find_kitti(root, benchmark, split)
     layout.check_complete(allow_partial, limit)  # before the (slow) model load
     config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
-                          precision=precision, max_memory=max_memory)
+                          precision=precision, max_memory=max_memory, scale=scale, auto_max_pixels=auto_max_pixels)
     predictor = _make_predictor(config)
     with _progressbar(len(layout.frames_to_run(limit)), f"KITTI {benchmark} {split}") as bar:
         def progress(_name: str, _resumed: bool) -> None:

@@ -155,3 +155,24 @@ def test_cache_names_are_unique_per_collection():
     for c in COLLECTIONS:
         names = [cache_name(f, c.files) for f in c.files]
         assert len(set(names)) == len(names), c.name
+
+
+def test_training_stream_mixes_photo_and_procedural_pairs_deterministically(photo_cache):
+    pytest.importorskip("torch")
+    import dataclasses
+
+    from models.train_config import TrainConfig
+    from models.train_data import make_train_set
+
+    cfg = TrainConfig(variant="dsm-test", crop_height=64, crop_width=128, photo_fraction=0.75,
+                      photo_cache=str(photo_cache), eraser_prob=0.5, jitter_prob=0.5, procedural_length=50,
+                      photo_length=50)
+    stream = make_train_set(cfg)
+    picks = [stream.source_of(p) for p in range(400)]
+    assert 0.65 < np.mean(picks) < 0.85  # share of photo pairs (source 1) ~ photo_fraction
+    a, b = stream[7], make_train_set(cfg)[7]
+    for k in ("left", "right", "disparity", "valid"):
+        assert a[k].shape[-2:] == (64, 128)
+        assert (a[k] == b[k]).all()
+    with pytest.raises(Exception, match="dsm_data.photo.fetch"):
+        make_train_set(dataclasses.replace(cfg, photo_cache=str(photo_cache / "missing")))

@@ -76,3 +76,17 @@ def test_auto_recovers_a_shift_beyond_the_model_range(caplog):
     assert res.scale >= 2.0
     interior = res.disparity[24:-24, shift + 32:-24]
     assert np.median(interior) == pytest.approx(shift, abs=4.0)
+
+
+def test_cli_scale_option_is_checked(tmp_path):
+    from click.testing import CliRunner
+
+    from cli import main
+
+    left, right = _shifted(64, 128, 4)
+    for name, img in (("l.png", left), ("r.png", right)):
+        cv2.imwrite(str(tmp_path / name), img)
+    res = CliRunner().invoke(main, ["infer", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "-o",
+                                    str(tmp_path / "out"), "--scale", "fast"])
+    assert res.exit_code != 0 and "scale must be 'auto' or a positive number" in res.output
+    assert "Traceback" not in res.output
