@@ -43,3 +43,12 @@ def test_matchability_lower_where_nothing_matches(engine):
     textured = engine.predict(left, right).matchability[16:-16, 40:-16]
     untextured = engine.predict(flat, flat).matchability[16:-16, 40:-16]
     assert np.median(textured) > np.median(untextured)
+
+
+def test_identical_views_give_small_disparity(engine):
+    """Zero disparity: the same image twice. Soft-argmin over [0, D-1] cannot spread below 0, so the
+    estimate is biased upwards near 0 (shipped stage-1 default: median 0.75 px on examples/left.png at
+    scale auto, 1.14 px at scale 1; the previous default 1.53 px); this pins it below 1 px."""
+    left, _ = textured_pair(160, 320)
+    res = engine.predict(left, left)
+    assert np.median(res.disparity[16:-16, 16:-16]) < 1.0

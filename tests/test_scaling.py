@@ -60,10 +60,10 @@ needs_default = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / C.INITIAL.filename).
 @needs_default
 @pytest.mark.parametrize("scale", ["0.5", "2"])
 def test_fixed_scale_gives_the_shift_in_input_pixels(scale):
-    left, right = _shifted(128, 256, 12)
+    left, right = _shifted(256, 512, 16)
     res = StereoEngine(EngineConfig(scale=scale)).predict(left, right)
-    assert res.scale == float(scale) and res.disparity.shape == (128, 256)
-    assert np.median(res.disparity[16:-16, 40:-16]) == pytest.approx(12, abs=1.0)
+    assert res.scale == float(scale) and res.disparity.shape == (256, 512)
+    assert np.median(res.disparity[32:-32, 48:-32]) == pytest.approx(16, abs=1.0)
 
 
 @needs_default
