@@ -23,7 +23,7 @@ from .errors import ContractError, ImageError, InferenceError, InputMismatchErro
 from .memory import IMAGE_BYTES_PER_PX, MB, MemoryProfile, measure, rss_bytes, window_budget_px
 from .imageio import to_bgr8
 from .padding import Padder
-from .scaling import (choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
+from .scaling import (DISPARITY_PERCENTILE, choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
                       too_close)
 from .providers import CPU_FP32, Backend, resolve_backend, say_once
 from .session import ModelInfo, load_model, load_static, ort_errors
@@ -330,8 +330,8 @@ class StereoEngine:
                 s0 *= 2.0
                 coarse = self.predict_at_scale(left, right, s0)
             s = choose_scale(coarse.disparity, self.max_disparity, hw, self.config.auto_max_pixels)
-            logger.debug("auto scale: coarse pass at %g, 99.5th percentile disparity %.1f px -> scale %g",
-                         s0, float(np.percentile(coarse.disparity, 99.5)), s)
+            logger.debug("auto scale: coarse pass at %g, %gth percentile disparity %.1f px -> scale %g", s0,
+                         DISPARITY_PERCENTILE, float(np.percentile(coarse.disparity, DISPARITY_PERCENTILE)), s)
             if s == s0:
                 result = coarse
                 if on_tile is not None:

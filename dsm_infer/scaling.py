@@ -28,8 +28,10 @@ from .config import ScaleError, parse_scale  # noqa: F401  (re-exported: the eng
 SCALE_STEPS = (0.5, 0.625, 0.75, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 #: The finest scale ``auto`` picks: the pair enlarged at most 2x.
 MIN_SCALE = 0.5
-#: ``auto`` keeps this percentile of the coarse disparities below ``RANGE_USE`` of the model's range.
-DISPARITY_PERCENTILE = 99.5
+#: ``auto`` keeps this percentile of the coarse disparities below ``RANGE_USE`` of the model's range. High,
+#: because the half-size pass under-reads small near objects (examples/: a triangle on 0.9 % of the pixels
+#: at 112 px shows on 0.15 % at > 90 px in the coarse pass, so the 99.5th percentile missed it).
+DISPARITY_PERCENTILE = 99.9
 RANGE_USE = 0.8
 #: Scale of the coarse pass of ``auto`` for pairs up to ``max_pixels / 4`` at that scale.
 COARSE_SCALE = 2.0

@@ -90,3 +90,18 @@ def test_cli_scale_option_is_checked(tmp_path):
                                     str(tmp_path / "out"), "--scale", "fast"])
     assert res.exit_code != 0 and "scale must be 'auto' or a positive number" in res.output
     assert "Traceback" not in res.output
+
+
+@needs_default
+def test_auto_keeps_a_small_near_object_inside_the_range():
+    """examples/: a near triangle (~112 px) on under 1 % of the pixels. The scale auto picks must keep it
+    inside the model's range, so its disparity agrees with the scale-1 result."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "examples"
+    left, right = cv2.imread(str(root / "left.png")), cv2.imread(str(root / "right.png"))
+    ref = StereoEngine(EngineConfig(scale="1", provider="cpu", precision="fp32")).predict(left, right)
+    auto = StereoEngine(EngineConfig(scale="auto", provider="cpu", precision="fp32")).predict(left, right)
+    near = ref.disparity > 100
+    assert near.mean() > 0.003
+    assert np.median(auto.disparity[near]) == pytest.approx(np.median(ref.disparity[near]), abs=3.0)
