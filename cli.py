@@ -21,7 +21,6 @@ from dsm_infer.config import EngineConfig
 from dsm_infer.depth import DepthConfig
 from dsm_infer.validity import ValidityConfig
 from dsm_eval.metrics import DEFAULT_MATCHABLE_FRACTION
-from export.command import export_command
 
 logger = logging.getLogger("dsm")
 
@@ -114,7 +113,17 @@ _ENGINE_OPTIONS = ("model_dir", "refine", "threads", "provider", "precision", "m
 
 
 class _Group(click.Group):
-    """The command list shows each command's whole first sentence (click cuts it at about 45 characters)."""
+    """The command list shows each command's whole first sentence (click cuts it at about 45 characters).
+    Commands of the training side (``_LAZY_COMMANDS``) are built only when looked up, so importing ``cli``
+    imports nothing from ``export/`` or ``models/``."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted({*super().list_commands(ctx), *_LAZY_COMMANDS})
+
+    def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
+        if name in _LAZY_COMMANDS and name not in self.commands:
+            self.add_command(_LAZY_COMMANDS[name](), name)
+        return super().get_command(ctx, name)
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         commands = ((name, self.get_command(ctx, name)) for name in self.list_commands(ctx))
@@ -137,9 +146,6 @@ def main(ctx: click.Context, verbose: int, quiet: bool) -> None:
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     if ctx.invoked_subcommand is None:  # bare `dsm`: the help, and exit 0 (nothing was asked that failed)
         click.echo(ctx.get_help())
-
-
-main.add_command(export_command)
 
 
 # ---- model side: convert-official (torch) ---------------------------------------------------------
@@ -333,9 +339,6 @@ def report_cmd(out: Path) -> None:
 
 # ---- training and evaluation ----------------------------------------------------------------------
 
-from models.train_config import TrainConfig  # noqa: E402 (torch-free: the fields and their help)
-
-
 def _run_training(cfg, resume: bool):
     """Run ``models.train.train`` (a seam: tests substitute it)."""
     from models.train import train as run_training  # noqa: PLC0415 (torch side)
@@ -343,25 +346,42 @@ def _run_training(cfg, resume: bool):
     return run_training(cfg, resume=resume)
 
 
-@main.command()
-@click.option("--recipe", type=click.Path(exists=True, dir_okay=False, path_type=Path),
-              help="TOML file of TrainConfig settings (keys = the option names with _, e.g. "
-                   "models/recipes/stage1_photo.toml); options given on the command line override it.")
-@dataclass_options(TrainConfig, tuple(f.name for f in dataclasses.fields(TrainConfig)))
-@click.option("--resume", is_flag=True,
-              help="Continue the run in --out-dir (its last.pt) if there is one (else start): the same command starts and restarts "
-                   "a run. The recipe comes from the checkpoint; budget, threads and logging from the options.")
-@click.pass_context
-@click_errors
-def train(ctx: click.Context, recipe: Path | None, resume: bool, **options) -> None:
-    """Train a DSM variant (procedural pairs by default, or a real dataset with --data-root)."""
-    from models.recipe import train_config  # noqa: PLC0415
+def _train_command() -> click.Command:
+    """``dsm train``, its options built from TrainConfig's fields (torch-free, imported only here)."""
+    from models.train_config import TrainConfig  # noqa: PLC0415
 
-    given = {name: value for name, value in options.items()
-             if ctx.get_parameter_source(name) is not click.core.ParameterSource.DEFAULT}
-    result = _run_training(train_config(recipe, **given), resume)
-    click.echo(f"{result.stopped} at step {result.step}/{result.total_steps}; checkpoint {result.checkpoint}"
-               + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
+    @click.command("train")
+    @click.option("--recipe", type=click.Path(exists=True, dir_okay=False, path_type=Path),
+                  help="TOML file of TrainConfig settings (keys = the option names with _, e.g. "
+                       "models/recipes/stage1_photo.toml); options given on the command line override it.")
+    @dataclass_options(TrainConfig, tuple(f.name for f in dataclasses.fields(TrainConfig)))
+    @click.option("--resume", is_flag=True,
+                  help="Continue the run in --out-dir (its last.pt) if there is one (else start): the same command "
+                       "starts and restarts a run. The recipe comes from the checkpoint; budget, threads and "
+                       "logging from the options.")
+    @click.pass_context
+    @click_errors
+    def train(ctx: click.Context, recipe: Path | None, resume: bool, **options) -> None:
+        """Train a DSM variant (procedural pairs by default, or a real dataset with --data-root)."""
+        from models.recipe import train_config  # noqa: PLC0415
+
+        given = {name: value for name, value in options.items()
+                 if ctx.get_parameter_source(name) is not click.core.ParameterSource.DEFAULT}
+        result = _run_training(train_config(recipe, **given), resume)
+        click.echo(f"{result.stopped} at step {result.step}/{result.total_steps}; checkpoint {result.checkpoint}"
+                   + (f"; val EPE {result.val['epe']:.3f} px" if result.val else ""), err=True)
+
+    return train
+
+
+def _export_command() -> click.Command:
+    from export.command import export_command  # noqa: PLC0415 (imports torch only when it runs)
+
+    return export_command
+
+
+#: Commands of the training side, built on first lookup (see ``_Group``).
+_LAZY_COMMANDS = {"export": _export_command, "train": _train_command}
 
 
 def _make_predictor(config):

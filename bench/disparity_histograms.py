@@ -25,6 +25,7 @@ from dsm_data.photo.library import PhotoLibrary  # noqa: E402
 from dsm_data.photo.scene import SceneConfig  # noqa: E402
 from dsm_data.procedural import ProceduralConfig, generate_pair  # noqa: E402
 from dsm_infer.atomic import atomic_path  # noqa: E402
+from dsm_infer.outputs import write_png  # noqa: E402
 
 BIN = 4  # px per histogram bin
 COLOURS = {"procedural": (200, 120, 40), "photo": (40, 40, 200)}
@@ -54,11 +55,7 @@ def draw(hists: dict[str, np.ndarray], max_d: int, path: Path, title: str) -> No
             pts += [(xa, y), (xb, y)]
         cv2.polylines(img, [np.array(pts, np.int32)], False, COLOURS[name], 2, cv2.LINE_AA)
         cv2.putText(img, f"{name}", (x1 - 150, y0 + 20 + 18 * li), font, 0.5, COLOURS[name], 1, cv2.LINE_AA)
-    ok, buf = cv2.imencode(".png", img)
-    if not ok:
-        raise OSError(f"cannot encode {path}")
-    with atomic_path(path) as tmp:
-        tmp.write_bytes(buf.tobytes())
+    write_png(path, img)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -38,6 +38,7 @@ from dsm_infer.atomic import atomic_path  # noqa: E402
 from dsm_infer.colormap import disparity_color, matchability_gray  # noqa: E402
 from dsm_infer.config import PRECISIONS, PROVIDERS, EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
+from dsm_infer.outputs import write_png  # noqa: E402
 
 THRESHOLDS = (1.0, 2.0, 3.0)
 
@@ -62,15 +63,6 @@ def score(pred: np.ndarray, gt: np.ndarray) -> dict[str, float]:
 
 def scene_range(gt: np.ndarray) -> int:
     return int(16 * math.ceil((np.nanmax(gt) + 1) / 16))
-
-
-def write_png(path: Path, img: np.ndarray) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with atomic_path(path) as tmp:
-        ok, buf = cv2.imencode(".png", img)
-        if not ok:
-            raise OSError(f"cannot encode {path}")
-        tmp.write_bytes(buf.tobytes())
 
 
 def print_table(rows: list[dict], left: np.ndarray, gt: np.ndarray) -> None:
@@ -140,6 +132,7 @@ def main(argv: list[str] | None = None) -> int:
             first[s] = disp.astype(np.float64)
         rows.append(row)
         if args.pictures:
+            args.pictures.mkdir(parents=True, exist_ok=True)
             tag = f"scale{s}" + (f"_{engine.backend.label}" if len(backends) > 1 else "")
             write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
             write_png(args.pictures / f"motorcycle_matchability_{tag}.png",

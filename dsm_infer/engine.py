@@ -18,12 +18,12 @@ from typing import Callable
 import numpy as np
 
 from . import contract as C
-from .config import EngineConfig
+from .config import EngineConfig, parse_scale
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .memory import IMAGE_BYTES_PER_PX, MB, MemoryProfile, measure, rss_bytes, window_budget_px
 from .imageio import to_bgr8
 from .padding import Padder
-from .scaling import (DISPARITY_PERCENTILE, choose_scale, coarse_scale, parse_scale, resize_views, restore_map, saturated,
+from .scaling import (DISPARITY_PERCENTILE, choose_scale, coarse_scale, resize_views, restore_map, saturated,
                       too_close)
 from .providers import CPU_FP32, Backend, resolve_backend, say_once
 from .session import ModelInfo, load_model, load_static, ort_errors

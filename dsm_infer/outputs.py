@@ -71,7 +71,12 @@ def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = Fa
     return {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
 
 
-def _write_png(path: Path, img: np.ndarray, text: dict[str, str] | None = None) -> None:
+def write_png(path: Path, img: np.ndarray, text: dict[str, str] | None = None) -> None:
+    """Encode ``img`` as PNG (with ``text`` chunks) and write it atomically.
+
+    Raises:
+        OutputError: the image cannot be encoded or written.
+    """
     try:
         ok, buf = cv2.imencode(".png", img)
     except cv2.error as exc:
@@ -148,17 +153,17 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
         "disparity_png": lambda p: write_disparity_png(p, result.disparity,
                                                        valid if validity.invalid_zero else None),
         "disparity_pfm": lambda p: write_pfm(p, disparity),
-        "disparity_color": lambda p: _write_png(p, disparity_color(result.disparity, hi, lo), color_text),
+        "disparity_color": lambda p: write_png(p, disparity_color(result.disparity, hi, lo), color_text),
         "matchability_pfm": lambda p: write_pfm(p, result.matchability),
-        "matchability_png": lambda p: _write_png(p, matchability_gray(result.matchability, max_disparity)),
+        "matchability_png": lambda p: write_png(p, matchability_gray(result.matchability, max_disparity)),
         "uncertainty_pfm": lambda p: write_pfm(p, result.uncertainty),
-        "uncertainty_png": lambda p: _write_png(p, uncertainty_gray(result.uncertainty)),
-        "panel": lambda p: _write_png(p, _labelled_panel(left, result.disparity, result.matchability, max_disparity,
+        "uncertainty_png": lambda p: write_png(p, uncertainty_gray(result.uncertainty)),
+        "panel": lambda p: write_png(p, _labelled_panel(left, result.disparity, result.matchability, max_disparity,
                                                           lo, hi), color_text),
-        "valid": lambda p: _write_png(p, validity_png(valid)),
+        "valid": lambda p: write_png(p, validity_png(valid)),
         "info": lambda p: write_bytes(p, (json.dumps(record, indent=1) + "\n").encode()),
         "depth_pfm": lambda p: write_pfm(p, z),
-        "depth_png": lambda p: _write_png(p, depth_png(z)),
+        "depth_png": lambda p: write_png(p, depth_png(z)),
         "points": lambda p: write_ply(p, *point_cloud(z, left, calibration, depth.max_depth),
                                       comment=f"dsm {stem}: trusted pixels, metres, left camera frame"),
     }

@@ -22,7 +22,6 @@ import math
 import cv2
 import numpy as np
 
-from .config import ScaleError, parse_scale  # noqa: F401  (re-exported: the engine parses with it)
 
 #: Scales ``auto`` chooses from (few distinct values, so the per-shape work of a provider repeats).
 SCALE_STEPS = (0.5, 0.625, 0.75, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)

@@ -82,7 +82,6 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     right = rendered.right
     if cfg.augment is not None:
         left, right = augment_pair(left, right, rng, cfg.augment)
-    disparity = scene.disparity()
-    return StereoSample(name=f"photo_{seed}", left=left, right=right, disparity=disparity,
+    return StereoSample(name=f"photo_{seed}", left=left, right=right, disparity=rendered.disparity,
                         valid=np.ones(hw, bool), noc=rendered.noc,
                         extra={"filled": rendered.filled, "zbuffer": rendered.zbuffer, "photo": library.names[i]})

@@ -34,12 +34,14 @@ class RenderedRight:
         zbuffer: (H, W) float32 disparity of the surface seen at each right pixel, -1 where none.
         filled: (H, W) bool, right pixels filled from the other photograph.
         noc: (H, W) bool, left pixels visible in the right view (inside it and not occluded).
+        disparity: (H, W) float32 left-view disparity of the scene (its ground truth).
     """
 
     right: np.ndarray
     zbuffer: np.ndarray
     filled: np.ndarray
     noc: np.ndarray
+    disparity: np.ndarray
 
 
 def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> RenderedRight:
@@ -88,8 +90,9 @@ def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> Rend
     map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
     right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
     right[~covered] = fill[~covered]
-    noc = visible_in_right(scene.disparity(), zbuf)
-    return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=noc)
+    disparity = scene.disparity()
+    return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=visible_in_right(disparity, zbuf),
+                         disparity=disparity)
 
 
 def visible_in_right(disparity: np.ndarray, zbuffer: np.ndarray) -> np.ndarray:
