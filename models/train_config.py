@@ -96,6 +96,9 @@ class TrainConfig:
         "help": "photograph cache folder (default: $DSM_PHOTO_CACHE, else ~/.cache/dsm/photos)."})
     photo_max_disparity: float = field(default=176.0, metadata={
         "help": "largest disparity drawn for photo-based pairs (at most the model's range)."})
+    photo_enlarge_prob: float = field(default=0.0, metadata={
+        "help": "probability that a photo-based training pair is cut from an enlarged photograph (0.5-1 photo "
+                "px per pair px, bicubic), like the soft views --scale auto gives the network for small pairs."})
     eraser_prob: float = field(default=0.0, metadata={
         "help": "probability of erased rectangles on the right view (RAFT-Stereo's eraser)."})
     jitter_prob: float = field(default=0.0, metadata={
@@ -136,8 +139,9 @@ class TrainConfig:
                 raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.data_kind not in ("auto", *DATA_KINDS):
             raise TrainConfigError(f"data_kind must be one of auto, {', '.join(DATA_KINDS)}; got {self.data_kind!r}")
-        if not 0.0 <= self.photo_fraction <= 1.0:
-            raise TrainConfigError(f"photo_fraction must lie in [0, 1], got {self.photo_fraction}")
+        for name in ("photo_fraction", "photo_enlarge_prob"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")
         if self.epochs is not None and self.epochs < 1:
             raise TrainConfigError(f"epochs must be >= 1, got {self.epochs}")
         if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):

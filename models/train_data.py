@@ -40,8 +40,9 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
     if cfg.photo_fraction > 0:
         top = min(cfg.photo_max_disparity, float(get_config(cfg.variant).max_disparity) - _PHOTO_RANGE_MARGIN)
         scene = SceneConfig(max_disparity=(min(SceneConfig.max_disparity[0], top), top))
+        photo_cfg = PhotoPairConfig(scene=scene, enlarge_prob=cfg.photo_enlarge_prob)
         sources.append(PhotoTrainSet(cfg.photo_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
-                                     photo_cfg=PhotoPairConfig(scene=scene), cache=cfg.photo_cache))
+                                     photo_cfg=photo_cfg, cache=cfg.photo_cache))
         weights.append(cfg.photo_fraction)
     right_aug = RightViewAugmentConfig(eraser_prob=cfg.eraser_prob, jitter_prob=cfg.jitter_prob,
                                        jitter_max=cfg.jitter_max)

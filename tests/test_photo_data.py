@@ -93,9 +93,10 @@ def test_near_object_occludes_the_background():
     assert r.filled[15, 48:58].all()
 
 
-def test_generated_pair_warps_back_to_the_left_view(photo_cache):
+@pytest.mark.parametrize("enlarge_prob", [0.0, 1.0])
+def test_generated_pair_warps_back_to_the_left_view(photo_cache, enlarge_prob):
     lib = PhotoLibrary(photo_cache)
-    cfg = PhotoPairConfig(height=128, width=256, augment=None)
+    cfg = PhotoPairConfig(height=128, width=256, augment=None, enlarge_prob=enlarge_prob)
     for seed in range(3):
         s = generate_photo_pair(seed, cfg, lib)
         assert s.left.shape == s.right.shape == (128, 256, 3) and s.disparity.shape == (128, 256)
@@ -176,3 +177,15 @@ def test_training_stream_mixes_photo_and_procedural_pairs_deterministically(phot
         assert (a[k] == b[k]).all()
     with pytest.raises(Exception, match="dsm_data.photo.fetch"):
         make_train_set(dataclasses.replace(cfg, photo_cache=str(photo_cache / "missing")))
+
+
+def test_enlarged_crop_is_soft():
+    """An enlarged crop (below 1 photo px per pair px) is bicubic, softer than the photograph's own pixels."""
+    rng = np.random.default_rng(3)
+    photo = rng.integers(0, 256, (400, 600, 3), dtype=np.uint8)
+    soft = random_crop(photo, (64, 128), np.random.default_rng(1), (1.0, 4.0), flip=False, enlarge=(0.5, 0.5001))
+    assert soft.shape == (64, 128, 3)
+    grad = lambda a: float(np.abs(np.diff(a.astype(np.float32), axis=1)).mean())  # noqa: E731
+    assert grad(soft) < 0.6 * grad(photo)
+    # 0.5 photo px per pair px: the crop spans about 64 x 32 photo pixels (neighbours repeat roughly twice).
+    assert np.corrcoef(soft[:, :-1, 0].ravel(), soft[:, 1:, 0].ravel())[0, 1] > 0.5

@@ -29,6 +29,11 @@ class PhotoPairConfig:
         zoom: the crop covers the photograph's shorter fitting side divided by a log-uniform factor in
             this range (1: the whole width or height of the photograph; 4: a quarter of it).
         flip_prob: probability of mirroring the photograph left-right before use.
+        enlarge_prob: probability that the crop is instead *enlarged*: photo pixels per pair pixel drawn
+            log-uniformly in ``enlarge`` (bicubic, as ``--scale auto`` enlarges small pairs before the
+            network sees them, so it meets soft, upsampled views; without this, crops of the large
+            photographs are always shrunk and sharp).
+        enlarge: range of photo pixels per pair pixel of an enlarged crop (below 1).
         scene: how the disparity is drawn.
         augment: per-view photometric augmentation (None: identical photometry).
     """
@@ -37,18 +42,27 @@ class PhotoPairConfig:
     width: int = 512
     zoom: tuple[float, float] = (1.0, 4.0)
     flip_prob: float = 0.5
+    enlarge_prob: float = 0.0
+    enlarge: tuple[float, float] = (0.5, 1.0)
     scene: SceneConfig = field(default_factory=SceneConfig)
     augment: AugmentConfig | None = field(default_factory=AugmentConfig)
 
 
+def _log_uniform(rng: np.random.Generator, lo_hi: tuple[float, float]) -> float:
+    return float(np.exp(rng.uniform(np.log(lo_hi[0]), np.log(lo_hi[1]))))
+
+
 def random_crop(photo: np.ndarray, hw: tuple[int, int], rng: np.random.Generator,
-                zoom: tuple[float, float], flip: bool) -> np.ndarray:
-    """A (h, w, 3) uint8 crop of ``photo`` at a random place and scale (area-resampled)."""
+                zoom: tuple[float, float], flip: bool, enlarge: tuple[float, float] | None = None) -> np.ndarray:
+    """A (h, w, 3) uint8 crop of ``photo`` at a random place and scale: ``zoom`` relative to the largest
+    fitting crop, or, with ``enlarge``, that many photo pixels per pair pixel (bicubic, below 1)."""
     h, w = hw
     ph, pw = photo.shape[:2]
     fit = min(ph / h, pw / w)  # the largest crop of the pair's aspect ratio, in photo pixels per pair px
-    z = float(np.exp(rng.uniform(np.log(zoom[0]), np.log(zoom[1]))))
-    s = max(fit / z, 1e-6)  # photo px per pair px
+    if enlarge is not None:
+        s = min(fit, _log_uniform(rng, enlarge))
+    else:
+        s = max(fit / _log_uniform(rng, zoom), 1e-6)  # photo px per pair px
     ch, cw = min(ph, h * s), min(pw, w * s)
     y0, x0 = rng.uniform(0, ph - ch), rng.uniform(0, pw - cw)
     # An affine map from pair pixels to photo pixels; INTER_AREA is not available for warps, so blur first
@@ -58,7 +72,8 @@ def random_crop(photo: np.ndarray, hw: tuple[int, int], rng: np.random.Generator
         k = s / 2.0
         src = cv2.GaussianBlur(photo, (0, 0), sigmaX=0.5 * k)
     m = np.float64([[s, 0, x0 + 0.5 * s - 0.5], [0, s, y0 + 0.5 * s - 0.5]])
-    crop = cv2.warpAffine(src, m, (w, h), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
+    interp = cv2.INTER_CUBIC if s < 1.0 else cv2.INTER_LINEAR
+    crop = cv2.warpAffine(src, m, (w, h), flags=interp | cv2.WARP_INVERSE_MAP,
                           borderMode=cv2.BORDER_REFLECT)
     return crop[:, ::-1].copy() if flip else crop
 
@@ -74,9 +89,11 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     rng = np.random.default_rng([int(seed), 0x9407])
     hw = (cfg.height, cfg.width)
     i = int(rng.integers(len(library)))
-    left = random_crop(library.image(i), hw, rng, cfg.zoom, rng.uniform() < cfg.flip_prob)
+    # The extra draw only when enlarging is on, so pairs of configs without it stay as they were.
+    enlarge = cfg.enlarge if cfg.enlarge_prob > 0 and rng.uniform() < cfg.enlarge_prob else None
+    left = random_crop(library.image(i), hw, rng, cfg.zoom, rng.uniform() < cfg.flip_prob, enlarge)
     j = (i + 1 + int(rng.integers(max(1, len(library) - 1)))) % len(library)
-    fill = colour_matched(random_crop(library.image(j), hw, rng, cfg.zoom, rng.uniform() < 0.5), left)
+    fill = colour_matched(random_crop(library.image(j), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge), left)
     scene = random_scene(left, rng, cfg.scene)
     rendered = render_right(left, scene, fill)
     right = rendered.right
