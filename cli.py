@@ -17,7 +17,7 @@ from pathlib import Path
 import click
 
 from dsm_infer.cli_errors import click_errors
-from dsm_infer.config import EngineConfig
+from dsm_infer.config import LOCAL, EngineConfig, RayConfig
 from dsm_infer.depth import DepthConfig
 from dsm_infer.validity import ValidityConfig
 from dsm_eval.metrics import DEFAULT_MATCHABLE_FRACTION
@@ -198,17 +198,24 @@ def _color_range(ctx, param, value):
 @dataclass_options(DepthConfig)
 @dataclass_options(ValidityConfig)
 @click.option("--report", is_flag=True, help="Also write OUT/index.html, the batch report (see dsm report).")
+@click.option("--ray", "ray_address", is_flag=False, flag_value=LOCAL, default=None, metavar="[ADDRESS]",
+              help="Folder mode on Ray (pip install 'dsm[ray]'; put it after the folders): alone, a local Ray "
+                   "started for the run; auto, the cluster of this machine; ray://HOST:PORT or HOST:PORT. "
+                   "OUT must be a path every node sees.")
+@dataclass_options(RayConfig, ("workers",))
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
           provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int, tile_pixels: int,
-          lr_check: bool, panel: bool, color_range: str, skip_existing: bool, report: bool, **geometry) -> None:
+          lr_check: bool, panel: bool, color_range: str, skip_existing: bool, report: bool,
+          ray_address: str | None, workers: int | None, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
     For a left image S.png it writes, into OUT: S_disparity.png (16-bit, KITTI x256), S_disparity.pfm,
     S_disparity_color.png, S_matchability.pfm, S_matchability.png (fixed scale), S_uncertainty.pfm and .png,
     S_valid.png (trusted pixels) and S_info.json; with a calibration (--calib, or --focal and --baseline)
-    S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply.
+    S_depth.pfm (m) and S_depth.png (mm), with --ply S_points.ply. Folder mode also writes OUT/failures.jsonl
+    (one {"pair", "error"} per failed pair) and exits 1 if any pair failed; --ray runs it on a Ray cluster.
     """
     config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
                           precision=precision, max_memory=max_memory, scale=scale, auto_max_pixels=auto_max_pixels,
@@ -216,9 +223,15 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig)})
     validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
     depth.check()  # a bad calibration fails before the model loads and before OUT exists
+    ray_config = None
+    if ray_address is not None or workers is not None:
+        ray_config = RayConfig(address=ray_address or LOCAL, workers=workers)
+        ray_config.check()
+        if not (left.is_dir() and right.is_dir()):
+            raise click.UsageError("--ray and --workers run folder mode: give two folders")
     if left.is_dir() and right.is_dir():
         _infer_folders(config, left, right, out, panel=panel, skip_existing=skip_existing, validity=validity,
-                       depth=depth, report=report, color_range=color_range)
+                       depth=depth, report=report, color_range=color_range, ray_config=ray_config)
     else:
         _infer_pair(config, left, right, out, panel=panel, validity=validity, depth=depth, report=report,
                     color_range=color_range)
@@ -283,15 +296,17 @@ def _log_result(engine, result, validity: ValidityConfig) -> None:
 
 
 def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool,
-                   validity: ValidityConfig, depth: DepthConfig, report: bool, color_range: str) -> None:
-    """Folder mode: progress on stderr (a tty only), failed pairs reported, exit 1 if any failed."""
+                   validity: ValidityConfig, depth: DepthConfig, report: bool, color_range: str,
+                   ray_config: RayConfig | None = None) -> None:
+    """Folder mode (here, or on Ray with ``ray_config``): progress on stderr (a tty only), failed pairs
+    reported and listed in OUT/failures.jsonl, exit 1 if any failed."""
     import contextlib
     import sys
 
     from dsm_infer.engine import StereoEngine
     from dsm_infer.errors import ImageError
     from dsm_infer.outputs import prepare_output_dir
-    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs
+    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs, write_failures
 
     pairs, only_left, only_right = pair_folders(left, right)
     for name in only_left:
@@ -300,7 +315,14 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
         click.echo(f"warning: {name} has no left image in {left}", err=True)
     if not pairs:
         raise ImageError(f"no image pairs with the same file name in {left} and {right}")
-    engine = StereoEngine(config)
+    if ray_config is None:
+        engine = StereoEngine(config)
+    else:
+        from dsm_infer.ray_batch import import_ray
+        from dsm_infer.session import check_model_dir
+
+        import_ray()  # a missing extra or model fails before OUT exists
+        check_model_dir(config.resolved_model_dir)
     prepare_output_dir(out)
     summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
     tty = sys.stderr.isatty()
@@ -313,8 +335,17 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
             if bar is not None:
                 bar.update(1)
 
-        run_pairs(engine, pairs, out, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
-                  summary=summary, validity=validity, depth=depth, color_range=color_range)
+        options = dict(panel=panel, skip_existing=skip_existing, on_outcome=on_outcome, summary=summary,
+                       validity=validity, depth=depth, color_range=color_range)
+        try:
+            if ray_config is None:
+                run_pairs(engine, pairs, out, **options)
+            else:
+                from dsm_infer.ray_batch import run_pairs_on_ray
+
+                run_pairs_on_ray(config, pairs, out, ray_config, **options)
+        finally:
+            write_failures(out, summary)  # also after an interruption: what failed so far
     if logger.isEnabledFor(logging.WARNING):
         per_pair = summary.inference_seconds / max(summary.inferred, 1)
         click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "

@@ -12,7 +12,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import ConfigError, DsmError
+from .errors import ConfigError, DistributedError, DsmError
 
 #: Where a packaged model lives when ``model_dir`` is left at None.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent / "weights"
@@ -161,3 +161,39 @@ class EngineConfig:
             if f.name == name:
                 return f.default
         raise KeyError(name)
+
+
+#: ``--ray`` without an address: a local Ray instance started for the run (and stopped after it).
+LOCAL = "local"
+
+
+@dataclass(frozen=True)
+class RayConfig:
+    """Where and how wide a Ray run goes.
+
+    Attributes:
+        address: ``local`` (start a Ray instance on this machine for the run), ``auto`` (the cluster this
+            machine belongs to, e.g. after ``ray start``), ``ray://HOST:PORT`` (Ray Client) or ``HOST:PORT``.
+        workers: actors in the pool; None: the cluster's CPUs divided by the threads per actor.
+    """
+
+    address: str = field(default=LOCAL, metadata={
+        "help": "local (a Ray started for the run), auto (the cluster of this machine), ray://HOST:PORT or "
+                "HOST:PORT."})
+    workers: int | None = field(default=None, metadata={
+        "min": 1, "default_text": "cluster CPUs / threads",
+        "help": "Ray actors, each with one model (--threads onnxruntime threads each)."})
+
+    def check(self) -> None:
+        """Raises:
+            DistributedError: the address is none of the accepted forms."""
+        a = self.address
+        if a in (LOCAL, "auto") or a.startswith("ray://") or _host_port(a):
+            return
+        raise DistributedError(f"--ray {a!r}: give local, auto, ray://HOST:PORT or HOST:PORT "
+                               "(put --ray after the two folders)")
+
+
+def _host_port(address: str) -> bool:
+    host, _, port = address.rpartition(":")
+    return bool(host) and port.isdigit()

@@ -43,3 +43,7 @@ class InferenceError(DsmError):
 
 class MemoryBudgetError(InferenceError):
     """An image whose smallest tile cannot run within the memory budget (``EngineConfig.max_memory``)."""
+
+
+class DistributedError(DsmError):
+    """A Ray run that cannot start or that the cluster ended (Ray missing, unreachable address)."""

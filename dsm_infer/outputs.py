@@ -24,6 +24,7 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+from glob import escape as glob_escape
 from pathlib import Path
 
 import cv2
@@ -69,6 +70,19 @@ def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = Fa
     if depth:
         suffixes.update({k: v for k, v in DEPTH_SUFFIXES.items() if ply or k != "points"})
     return {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
+
+
+def remove_stale_temporaries(out_dir: Path, stem: str) -> list[Path]:
+    """Delete the temporary files that a run killed while writing pair ``stem`` left in ``out_dir``
+    (:func:`.atomic.atomic_path` names them ``.S_disparity.XXXXXXXX.tmp.png``); returns them. Only one run
+    at a time may write a given stem; other stems' temporaries are never matched."""
+    removed = []
+    for target in output_paths(out_dir, stem, panel=True, depth=True, ply=True).values():
+        for path in Path(out_dir).glob(f".{glob_escape(target.stem)}.*.tmp{glob_escape(target.suffix)}"):
+            with contextlib.suppress(OSError):
+                path.unlink()
+                removed.append(path)
+    return removed
 
 
 def write_png(path: Path, img: np.ndarray, text: dict[str, str] | None = None) -> None:

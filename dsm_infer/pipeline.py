@@ -9,6 +9,7 @@ returned :class:`FolderSummary`.
 
 from __future__ import annotations
 
+import json
 import logging
 import queue
 import threading
@@ -19,11 +20,12 @@ from typing import Callable, Iterable
 
 import numpy as np
 
+from .atomic import write_bytes
 from .depth import DepthConfig
 from .engine import StereoEngine
 from .errors import DsmError, ImageError
 from .imageio import IMAGE_SUFFIXES, read_image
-from .outputs import output_paths, write_outputs
+from .outputs import output_paths, remove_stale_temporaries, write_outputs
 from .types import StereoResult
 from .validity import ValidityConfig
 
@@ -127,6 +129,19 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
     return run.run(pairs)
 
 
+def triage(job: PairJob, stems: dict[str, str], out_dir: Path, *, skip_existing: bool, panel: bool,
+           depth: DepthConfig) -> PairOutcome | None:
+    """Why ``job`` is not run (its stem already taken in ``stems``, or its outputs all there with
+    ``skip_existing``), or None when it is to be run; records its stem in ``stems``."""
+    if job.stem in stems:
+        return PairOutcome(job.name, "failed", f"outputs would overwrite those of {stems[job.stem]} (same stem)")
+    stems[job.stem] = job.name
+    if skip_existing and all(p.is_file() for p in output_paths(out_dir, job.stem, panel, depth.enabled,
+                                                              depth.ply).values()):
+        return PairOutcome(job.name, "skipped")
+    return None
+
+
 class _FolderRun:
     """One folder run of :func:`run_pairs`: a reader thread decodes, the calling thread infers, a writer
     thread encodes, linked by bounded queues; ``stop`` ends all three when one of them fails."""
@@ -160,15 +175,10 @@ class _FolderRun:
             for job in pairs:
                 if self.stop.is_set():
                     break
-                if job.stem in self.stems:
-                    self.put(self.write_q, PairOutcome(job.name, "failed", f"outputs would overwrite those of "
-                                                                           f"{self.stems[job.stem]} (same stem)"))
-                    continue
-                self.stems[job.stem] = job.name
-                if self.skip_existing and all(
-                        p.is_file() for p in output_paths(self.out_dir, job.stem, self.panel, self.depth.enabled,
-                                                          self.depth.ply).values()):
-                    self.put(self.write_q, PairOutcome(job.name, "skipped"))
+                outcome = triage(job, self.stems, self.out_dir, skip_existing=self.skip_existing,
+                                 panel=self.panel, depth=self.depth)
+                if outcome is not None:
+                    self.put(self.write_q, outcome)
                     continue
                 try:
                     item = (job, read_image(job.left), read_image(job.right))
@@ -193,15 +203,10 @@ class _FolderRun:
                     outcome = item
                 else:
                     job, left, result, seconds = item
-                    try:
-                        write_outputs(result, self.out_dir, job.stem, max_disparity=self.engine.max_disparity,
-                                      left=left, panel=self.panel, validity=self.validity, depth=self.depth,
-                                      info=pair_info(job.name, job.left, job.right, seconds),
-                                      color_range=self.color_range)
-                        outcome = PairOutcome(job.name, "done", seconds=seconds)
-                    except DsmError as exc:
-                        outcome = PairOutcome(job.name, "failed", str(exc))
-                _record(self.summary, outcome)
+                    outcome = write_pair(job, left, result, seconds, self.out_dir,
+                                         max_disparity=self.engine.max_disparity, panel=self.panel,
+                                         validity=self.validity, depth=self.depth, color_range=self.color_range)
+                record_outcome(self.summary, outcome)
                 if self.on_outcome is not None:
                     self.on_outcome(outcome)
         except BaseException as exc:  # noqa: BLE001 - re-raised in the calling thread
@@ -258,7 +263,22 @@ class _FolderRun:
         return self.summary
 
 
-def _record(summary: FolderSummary, outcome: PairOutcome) -> None:
+def write_pair(job: PairJob, left: np.ndarray, result: StereoResult, seconds: float, out_dir: Path, *,
+               max_disparity: int, panel: bool, validity: ValidityConfig | None, depth: DepthConfig,
+               color_range: str) -> PairOutcome:
+    """Write one pair's outputs (first removing temporary files a killed earlier run left for it)."""
+    try:
+        remove_stale_temporaries(out_dir, job.stem)
+        write_outputs(result, out_dir, job.stem, max_disparity=max_disparity, left=left, panel=panel,
+                      validity=validity, depth=depth, info=pair_info(job.name, job.left, job.right, seconds),
+                      color_range=color_range)
+        return PairOutcome(job.name, "done", seconds=seconds)
+    except DsmError as exc:
+        return PairOutcome(job.name, "failed", str(exc))
+
+
+def record_outcome(summary: FolderSummary, outcome: PairOutcome) -> None:
+    """Count ``outcome`` in ``summary``."""
     if outcome.status == "done":
         summary.done += 1
     elif outcome.status == "skipped":
@@ -266,6 +286,18 @@ def _record(summary: FolderSummary, outcome: PairOutcome) -> None:
     else:
         summary.failed.append((outcome.name, outcome.error or "failed"))
         logger.info("%s failed: %s", outcome.name, outcome.error)
+
+
+#: The failed pairs of the last run of a folder, one JSON object per line: ``{"pair": NAME, "error": WHY}``.
+FAILURES_FILE = "failures.jsonl"
+
+
+def write_failures(out_dir: Path, summary: FolderSummary) -> Path:
+    """Write ``OUT/failures.jsonl`` (atomically; empty when no pair failed) and return its path."""
+    path = Path(out_dir) / FAILURES_FILE
+    lines = "".join(json.dumps({"pair": name, "error": why}) + "\n" for name, why in summary.failed)
+    write_bytes(path, lines.encode())
+    return path
 
 
 def pair_info(name: str, left: Path | None, right: Path | None, seconds: float) -> dict:

@@ -234,6 +234,19 @@ def _missing_message(model_dir: Path, missing: list[str]) -> str:
     return f"model folder {model_dir} lacks {', '.join(missing)}; {hint}"
 
 
+def check_model_dir(model_dir: str | Path) -> Path:
+    """The model folder, checked to hold the three graph files (without loading them).
+
+    Raises:
+        ModelNotFoundError: the folder or one of the three files is missing.
+    """
+    model_dir = Path(model_dir)
+    missing = [g.filename for g in C.GRAPHS if not (model_dir / g.filename).is_file()]
+    if missing:
+        raise ModelNotFoundError(_missing_message(model_dir, missing))
+    return model_dir
+
+
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
                need_refine: bool = True, cpu_mem_arena: bool = False, backend: Backend = CPU_FP32,
                ) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:
@@ -254,10 +267,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         ModelNotFoundError: the folder or one of the three files is missing.
         ContractError: a graph is corrupt or does not match the contract, or the graphs disagree.
     """
-    model_dir = Path(model_dir)
-    missing = [g.filename for g in C.GRAPHS if not (model_dir / g.filename).is_file()]
-    if missing:
-        raise ModelNotFoundError(_missing_message(model_dir, missing))
+    model_dir = check_model_dir(model_dir)
     sessions: dict[str, ort.InferenceSession] = {}
     metas: dict[str, dict[str, str]] = {}
     for spec in C.GRAPHS:

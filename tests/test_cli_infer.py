@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from click.testing import CliRunner
 
 from cli import main
 from dsm_infer.outputs import output_paths
+from dsm_infer.pipeline import FAILURES_FILE
 
 from conftest import textured_pair, write_pair
 
@@ -151,15 +153,18 @@ def test_folder_mode_bad_pair_continues(tmp_path, onnx_model_dir):
     for stem in ("000000", "000002"):
         assert all(p.is_file() for p in output_paths(out, stem).values())
     assert not any(out.glob("000001_*")) and not any(out.glob(".*"))
+    failures = [json.loads(line) for line in (out / FAILURES_FILE).read_text().splitlines()]
+    assert [f["pair"] for f in failures] == ["000001.png"] and "truncated" in failures[0]["error"]
 
-    # fix the bad pair: --skip-existing only runs it
+    # fix the bad pair: --skip-existing only runs it; failures.jsonl is the new run's (empty)
     cv2.imwrite(str(rd / "000001.png"), textured_pair(H, W, seed=1)[1])
-    before = {p: p.stat().st_mtime_ns for p in out.iterdir()}
+    before = {p: p.stat().st_mtime_ns for p in out.iterdir() if p.name != FAILURES_FILE}
     result = _run(ld, rd, "-o", out, "--model", onnx_model_dir, "--skip-existing")
     assert result.exit_code == 0, result.output
     assert "1 written, 2 skipped, 0 failed" in result.output
     assert all(p.stat().st_mtime_ns == t for p, t in before.items())
     assert all(p.is_file() for p in output_paths(out, "000001").values())
+    assert (out / FAILURES_FILE).read_bytes() == b""
 
 
 def test_folder_mode_without_pairs(tmp_path, onnx_model_dir):
