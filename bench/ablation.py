@@ -1,8 +1,10 @@
-"""Ablation in the spirit of the paper's Table 2: score several training checkpoints on the same
-procedural validation pairs (PyTorch, fp32, eval mode).
+"""Ablation in the spirit of the paper's Table 2: score several training checkpoints in one table on the
+same procedural validation pairs (PyTorch, fp32, eval mode), optionally on the photo-based validation
+pairs (held-out photographs, ``--photo N``) and on Motorcycle beside the scene-range SGBM (``--real``:
+each checkpoint exported to ONNX and run by the engine at ``--scale auto``, CPU provider, fp32).
 
     python bench/ablation.py --run full=runs/abl-full/last.pt --run baseline=runs/abl-baseline/last.pt \
-        --n 20 --json bench/results/ablation.json
+        --n 20 [--photo 16] [--real] --json bench/results/ablation.json
 
 Prints EPE, >1 px, >3 px and D1 over all GT pixels (pixel-weighted), of the final output and of the
 initial soft-argmin disparity, and the training recipe each checkpoint records.
@@ -25,6 +27,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--run", action="append", required=True, help="NAME=CHECKPOINT (repeatable)")
     p.add_argument("--n", type=int, default=20, help="procedural validation pairs")
     p.add_argument("--size", type=size_type("384x768"), default=(384, 768), help="HEIGHTxWIDTH")
+    p.add_argument("--photo", type=int, default=0, help="photo-based validation pairs (256x512; 0: none)")
+    p.add_argument("--softargmin-windows", type=int, nargs="+", default=None,
+                   help="score every run with each of these soft-argmin windows (0: all candidates; the "
+                        "graphs are built so, no weight changes), as rows NAME_wK")
+    p.add_argument("--real", action="store_true", help="also Motorcycle at scale auto, beside scene-range SGBM")
     p.add_argument("--json", type=Path, help="write the results here")
     args = p.parse_args(argv)
 
@@ -37,10 +44,19 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(2)
     cfg = ProceduralConfig(height=args.size[0], width=args.size[1])
     samples = [generate_pair(s, cfg) for s in split_seeds("val", args.n)]
+    photo = []
+    if args.photo:
+        from models.dataset import photo_val_batch  # noqa: PLC0415
+
+        photo = photo_val_batch(args.photo, (256, 512))
+    sgbm = _motorcycle(None) if args.real else None
     results = {}
-    for spec in args.run:
-        name, _, path = spec.partition("=")
-        model = load_model(path)
+    runs = [(name, path, None) for name, _, path in (spec.partition("=") for spec in args.run)]
+    if args.softargmin_windows:
+        runs = [(f"{name}_w{k}", path, k) for name, path, _ in runs for k in args.softargmin_windows]
+    for name, path, window in runs:
+        overrides = {} if window is None else {"softargmin_window": window}
+        model = load_model(path, **overrides)
         ckpt = read_checkpoint(path)
         out = {"final": [], "initial": []}
         for s in samples:
@@ -49,21 +65,63 @@ def main(argv: list[str] | None = None) -> int:
                 o = model(*t)
             out["final"].append(o.refined[0, 0].numpy())
             out["initial"].append(o.initial[0, 0].numpy())
-        row = {"checkpoint": path, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
+        row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
                "refine": model.cfg.refine, "loss_joint": (ckpt.get("config") or {}).get("loss_joint")}
         for key, preds in out.items():
             m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
             row[key] = m.to_dict()
+        if photo:
+            preds = []
+            for b in photo:
+                with torch.no_grad():
+                    preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
+            row["photo"] = pixel_weighted(error_counts(d, b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5)
+                                          for d, b in zip(preds, photo)).to_dict()
+        if args.real:
+            row["motorcycle"] = _motorcycle(path, overrides)
         results[name] = row
-    print(f"{args.n} procedural validation pairs at {args.size[0]}x{args.size[1]}, all GT pixels")
-    print(f"{'run':<12}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE")
+    print(f"{args.n} procedural validation pairs at {args.size[0]}x{args.size[1]}, all GT pixels"
+          + (f"; {args.photo} photo validation pairs" if args.photo else "")
+          + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
+    print(f"{'run':<12}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
+          + ("   photo EPE / >3px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
-        print(f"{name:<12}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
-              f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:.3f}")
+        line = (f"{name:<12}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
+                f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}")
+        if "photo" in r:
+            line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f}"
+        if "motorcycle" in r:
+            line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
+        print(line)
+    if sgbm is not None:
+        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}"
+              + (f"   {'':>17}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
-        args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "runs": results}, indent=2))
+        args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
+                                         "motorcycle_sgbm": sgbm, "runs": results}, indent=2))
     return 0
+
+
+def _motorcycle(checkpoint: str | None, overrides: dict | None = None) -> dict[str, float]:
+    """Motorcycle bad-k and EPE of ``checkpoint`` exported and run by the engine at scale auto (CPU
+    provider, fp32), or of the scene-range SGBM with holes filled when ``checkpoint`` is None."""
+    import tempfile  # noqa: PLC0415
+
+    from bench.real_pairs import load_motorcycle, scene_range, score  # noqa: PLC0415
+    from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense  # noqa: PLC0415
+
+    left, right, gt = load_motorcycle()
+    if checkpoint is None:
+        return score(sgbm_dense(make_sgbm(SGBMConfig(num_disparities=scene_range(gt))), left, right)[0], gt)
+    from dsm_infer.config import EngineConfig  # noqa: PLC0415
+    from dsm_infer.engine import StereoEngine  # noqa: PLC0415
+    from export.export import export_checkpoint  # noqa: PLC0415
+
+    with tempfile.TemporaryDirectory() as tmp:
+        export_checkpoint(checkpoint, tmp, check=False, **(overrides or {}))
+        engine = StereoEngine(EngineConfig(model_dir=Path(tmp), provider="cpu", precision="fp32"))
+        return score(engine.predict(left, right).disparity, gt)
 
 
 if __name__ == "__main__":

@@ -39,21 +39,26 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
 @click.option("--check/--no-check", default=False, show_default=True,
               help="Fail when onnxruntime and PyTorch disagree beyond the parity tolerance.")
 @click.option("--parity-size", "parity_sizes", multiple=True, callback=_parse_sizes, help=_PARITY_HELP)
+@click.option("--softargmin-window", type=click.IntRange(min=0), default=None,
+              help="Soft-argmin over the candidates within K px of the most likely one (0: all, the paper); "
+                   "changes no weight.  [default: the checkpoint's]")
 @click_errors
 def export_command(checkpoint: Path | None, random_init: bool, variant: str | None, seed: int, out_dir: Path,
-                   check: bool, parity_sizes: tuple[tuple[int, int], ...] | None) -> None:
+                   check: bool, parity_sizes: tuple[tuple[int, int], ...] | None,
+                   softargmin_window: int | None) -> None:
     """Export a model to the three ONNX graphs and check them against PyTorch."""
     from .export import export_checkpoint, export_random_init  # noqa: PLC0415 (torch)
 
     if bool(checkpoint) == bool(random_init):
         raise click.UsageError("give exactly one of --checkpoint and --random-init")
     sizes = PARITY_SIZES if parity_sizes is None else parity_sizes
+    overrides = {} if softargmin_window is None else {"softargmin_window": softargmin_window}
     if random_init:
         if variant is None:
             raise click.BadParameter(f"choose one of {', '.join(VARIANTS)}", param_hint="--variant")
-        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes)
+        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes, **overrides)
     else:
-        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes)
+        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes, **overrides)
     for line in report.lines():
         click.echo(line)
     click.echo(f"parity {'ok' if report.ok else 'MISMATCH'}; graphs in {out_dir}")

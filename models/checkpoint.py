@@ -14,6 +14,8 @@ DataParallel / torch.compile states load too.
 
 from __future__ import annotations
 
+import dataclasses
+
 import os
 from pathlib import Path
 from typing import Any
@@ -88,14 +90,16 @@ def read_checkpoint(path: str | os.PathLike, formats: tuple[str, ...] = (FORMAT,
     return obj
 
 
-def load_model(path: str | os.PathLike) -> DSMNet:
-    """Rebuild the network stored in a checkpoint, in eval mode.
+def load_model(path: str | os.PathLike, **overrides) -> DSMNet:
+    """Rebuild the network stored in a checkpoint, in eval mode; ``overrides``: config fields that change
+    no weight (e.g. ``softargmin_window``).
 
     Raises:
         CheckpointError: as :func:`read_checkpoint`, or weights that do not fit the stored config.
     """
     obj = read_checkpoint(path)
-    model = DSMNet(DSMConfig.from_dict(obj["model_config" if obj["format"] == TRAIN_FORMAT else "config"]))
+    cfg = DSMConfig.from_dict(obj["model_config" if obj["format"] == TRAIN_FORMAT else "config"])
+    model = DSMNet(dataclasses.replace(cfg, **overrides) if overrides else cfg)
     try:
         model.load_state_dict(clean_state_dict(obj["model"]), strict=True)
     except RuntimeError as exc:

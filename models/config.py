@@ -46,6 +46,9 @@ class DSMConfig:
         volume: 'concat' (features of both views, the base model) or 'absdiff' (the lightweight model).
         feature_stem: width of the feature net's first conv.
         feature_unet: the 2D feature UNet; its output width is ``feature_unet.filters[0]``.
+        feature_norm: normalisation of the feature net: 'batch' (the paper), 'instance' (per image and
+            channel, as domain-normalised features; a tile then sees other statistics than the whole image)
+            or 'pixel' (per pixel over channels; independent of batch, image and tiling).
         reg_stem: width of the 3D regulariser's first conv.
         reg_unet: the 3D UNet.
         reg_stride: 1 (the paper): the 3D UNet runs on the 1/4-resolution volume. 2 (a CPU choice): the
@@ -64,12 +67,16 @@ class DSMConfig:
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
             16x less volume work (a CPU choice, measured in the README).
+        softargmin_window: 0: soft-argmin over all D candidates (the paper). k > 0: over the candidates
+            within k px of the most likely one (``volume_ops.softargmin_and_matchability``); no weights
+            change, so a checkpoint can be exported either way (``dsm export --softargmin-window``).
     """
 
     max_disparity: int = 192
     volume: str = "concat"
     feature_stem: int = 16
     feature_unet: UNetConfig = UNetConfig(4, 2, (16, 32), (32, 32, 64, 128), 1, "2d")
+    feature_norm: str = "batch"
     reg_stem: int = 32
     reg_unet: UNetConfig = UNetConfig(3, 1, (), (32, 32, 64, 128), 4, "3d")
     reg_stride: int = 1
@@ -81,10 +88,15 @@ class DSMConfig:
     refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
     refine_iterations: int = 24
     upsample: str = "volume"
+    softargmin_window: int = 0
 
     def __post_init__(self) -> None:
         if self.upsample not in ("volume", "maps"):
             raise ValueError(f"upsample must be 'volume' or 'maps', got {self.upsample!r}")
+        if self.softargmin_window < 0:
+            raise ValueError(f"softargmin_window must be >= 0, got {self.softargmin_window}")
+        if self.feature_norm not in ("batch", "instance", "pixel"):
+            raise ValueError(f"feature_norm must be 'batch', 'instance' or 'pixel', got {self.feature_norm!r}")
         if self.volume not in ("concat", "absdiff"):
             raise ValueError(f"volume must be 'concat' or 'absdiff', got {self.volume!r}")
         if 2 ** self.feature_unet.num_downsamples != STRIDE:

@@ -15,8 +15,8 @@ from .unet import UNet
 class FeatureNet(nn.Module):
     def __init__(self, cfg: DSMConfig):
         super().__init__()
-        self.stem = ConvBN(2, 3, cfg.feature_stem)
-        self.unet = UNet(2, cfg.feature_stem, cfg.feature_unet)
+        self.stem = ConvBN(2, 3, cfg.feature_stem, norm=cfg.feature_norm)
+        self.unet = UNet(2, cfg.feature_stem, cfg.feature_unet, cfg.feature_norm)
         self.head = conv(2, cfg.feature_dim, cfg.feature_dim)
 
     def forward(self, x):

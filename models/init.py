@@ -5,8 +5,10 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .blocks import ResBlock
+from .blocks import PixelNorm, ResBlock
 from .unet import DecoderStage
+
+_NORMS = (nn.BatchNorm2d, nn.BatchNorm3d, nn.InstanceNorm2d, nn.InstanceNorm3d, PixelNorm)
 
 
 def init_weights(model: nn.Module) -> None:
@@ -25,7 +27,7 @@ def init_weights(model: nn.Module) -> None:
     for c in xavier:
         nn.init.xavier_uniform_(c.weight)
     for m in model.modules():
-        if isinstance(m, (nn.BatchNorm2d, nn.BatchNorm3d)):
+        if isinstance(m, _NORMS) and m.weight is not None:
             nn.init.ones_(m.weight)
             nn.init.zeros_(m.bias)
     for m in model.modules():
@@ -46,12 +48,13 @@ def randomize(model: nn.Module, seed: int = 0) -> nn.Module:
             fan_in = m.weight[0].numel() if not isinstance(m, (nn.ConvTranspose2d, nn.ConvTranspose3d)) \
                 else m.weight.shape[0] * m.weight[0, 0].numel()
             m.weight.copy_(torch.randn(m.weight.shape, generator=g) * (1.0 / fan_in) ** 0.5)
-        elif isinstance(m, (nn.BatchNorm2d, nn.BatchNorm3d)):
-            c = m.num_features
+        elif isinstance(m, _NORMS):
+            c = m.weight.numel()
             m.weight.copy_(1.0 + 0.2 * torch.randn(c, generator=g))
             m.bias.copy_(0.1 * torch.randn(c, generator=g))
-            m.running_mean.copy_(0.1 * torch.randn(c, generator=g))
-            m.running_var.copy_(1.0 + 0.2 * torch.rand(c, generator=g))
+            if isinstance(m, (nn.BatchNorm2d, nn.BatchNorm3d)):
+                m.running_mean.copy_(0.1 * torch.randn(c, generator=g))
+                m.running_var.copy_(1.0 + 0.2 * torch.rand(c, generator=g))
     if model.refinement is not None:
         # Non-negative affinities: the kernel head reads ReLU features, disparity and entropy (all >= 0)
         # with positive weights, so every kernel is a convex combination and 24 CSPN steps stay stable.

@@ -56,10 +56,11 @@ class DSMNet(nn.Module):
         # (0.5 px steps at d = 100) nor the small per-bin probabilities its gradient needs.
         with torch.autocast(device_type=score.device.type, enabled=False):
             score = score.float()
+            window = self.cfg.softargmin_window
             if self.cfg.upsample == "volume":
-                disparity, m = softargmin_and_matchability(upsample_score(score))
+                disparity, m = softargmin_and_matchability(upsample_score(score), window)
             else:
-                disparity, m = softargmin_and_matchability(upsample_disparity_axis(score))
+                disparity, m = softargmin_and_matchability(upsample_disparity_axis(score), window)
                 disparity, m = upsample_map(disparity), upsample_map(m)
         return disparity, m, self.uncertainty(-m)
 

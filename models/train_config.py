@@ -75,6 +75,9 @@ class TrainConfig:
         "help": "build the variant with the CSPN refinement (Table 2 ablation switch)."})
     refine_matchability: bool = field(default=True, metadata={
         "help": "feed matchability to the refinement's kernel net (Table 2 ablation switch)."})
+    feature_norm: str = field(default="batch", metadata={"choices": ("batch", "instance", "pixel"),
+        "help": "normalisation of the feature net (see models/blocks.py): batch (the paper), instance or pixel; "
+                "with finetune_from a BatchNorm checkpoint, its weights warm-start the others."})
     loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
     loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
     loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})

@@ -17,11 +17,11 @@ from .config import UNetConfig
 class DecoderStage(nn.Module):
     """Upsample x2, concatenate the skip, fuse 2f -> f, then a residual stage."""
 
-    def __init__(self, dim: int, cin: int, cout: int, blocks: int):
+    def __init__(self, dim: int, cin: int, cout: int, blocks: int, norm: str = "batch"):
         super().__init__()
         self.up = deconv(dim, cin, cout)
         self.fuse = conv(dim, 2 * cout, cout)
-        self.blocks = stage(dim, cout, cout, blocks, stride=1)
+        self.blocks = stage(dim, cout, cout, blocks, stride=1, norm=norm)
 
     def forward(self, x, skip):
         return self.blocks(self.fuse(torch.cat([self.up(x), skip], dim=1)))
@@ -34,22 +34,23 @@ class UNet(nn.Module):
         dim: 2 or 3.
         inplanes: channels of the input tensor.
         cfg: stage widths and block counts.
+        norm: the normalisation of every block (``blocks.NORMS``).
     """
 
-    def __init__(self, dim: int, inplanes: int, cfg: UNetConfig):
+    def __init__(self, dim: int, inplanes: int, cfg: UNetConfig, norm: str = "batch"):
         super().__init__()
         self.bottom = nn.ModuleList()
         self.encoder = nn.ModuleList()
         prev, idx = inplanes, 0
         for f in cfg.bottom:
-            self.bottom.append(stage(dim, prev, f, cfg.enc, stride=1 if idx == 0 else 2))
+            self.bottom.append(stage(dim, prev, f, cfg.enc, stride=1 if idx == 0 else 2, norm=norm))
             prev, idx = f, idx + 1
         for f in cfg.filters:
-            self.encoder.append(stage(dim, prev, f, cfg.enc, stride=1 if idx == 0 else 2))
+            self.encoder.append(stage(dim, prev, f, cfg.enc, stride=1 if idx == 0 else 2, norm=norm))
             prev, idx = f, idx + 1
         self.decoder = nn.ModuleList()
         for f in cfg.filters[-2::-1]:
-            self.decoder.append(DecoderStage(dim, prev, f, cfg.dec))
+            self.decoder.append(DecoderStage(dim, prev, f, cfg.dec, norm))
             prev = f
 
     def forward(self, x):

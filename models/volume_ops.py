@@ -44,11 +44,15 @@ def upsample_map(x: torch.Tensor) -> torch.Tensor:
     return F.interpolate(x, scale_factor=float(FEATURE_STRIDE), mode="bilinear", align_corners=False)
 
 
-def softargmin_and_matchability(score: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+def softargmin_and_matchability(score: torch.Tensor, window: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
     """Soft-argmin disparity and matchability from a full-resolution score volume.
 
     Args:
         score: (B, D, H, W) scores over candidates d = 0 .. D-1 (softmax of +score, no negation).
+        window: 0: the disparity is the mean over all D candidates (the paper). k > 0: the mean over the
+            candidates within k of the most likely one (renormalised), so a two-mode distribution at a
+            depth edge gives its stronger mode instead of a value between foreground and background.
+            Matchability is always the entropy of the whole distribution.
 
     Returns:
         disparity (B, 1, H, W) in px and matchability M = sum P log P (B, 1, H, W), in [-log D, 0].
@@ -58,6 +62,11 @@ def softargmin_and_matchability(score: torch.Tensor) -> tuple[torch.Tensor, torc
     shifted = score - m
     e = torch.exp(shifted)
     z = e.sum(dim=1, keepdim=True)
-    disparity = (e * d).sum(dim=1, keepdim=True) / z
+    if window > 0:
+        peak = score.argmax(dim=1, keepdim=True).to(score.dtype)
+        ew = torch.where((d - peak).abs() <= window, e, torch.zeros_like(e))
+        disparity = (ew * d).sum(dim=1, keepdim=True) / ew.sum(dim=1, keepdim=True)
+    else:
+        disparity = (e * d).sum(dim=1, keepdim=True) / z
     matchability = (e * shifted).sum(dim=1, keepdim=True) / z - torch.log(z)
     return disparity, matchability

@@ -160,12 +160,16 @@ def test_ablation_scores_checkpoints(tmp_path):
     save_checkpoint(ckpt, build_model("dsm-test", refine=False))
     out = tmp_path / "ablation.json"
     _run([str(BENCH / "ablation.py"), "--run", f"base={ckpt}", "--run", f"again={ckpt}", "--n", "1",
-          "--size", "64x128", "--json", str(out)], timeout=600)
-    runs = json.loads(out.read_text())["runs"]
+          "--size", "64x128", "--real", "--json", str(out)], timeout=600)
+    data = json.loads(out.read_text())
+    runs = data["runs"]
     assert set(runs) == {"base", "again"} and runs["base"]["refine"] is False
     for r in runs.values():
         _check_metrics(r["final"])
         _check_metrics(r["initial"])
+        assert 0 <= r["motorcycle"]["bad2"] <= 100 and r["motorcycle"]["epe"] > 0
+    # SGBM set to the scene's range is a good matcher there; random weights are not.
+    assert data["motorcycle_sgbm"]["bad2"] < 20 < runs["base"]["motorcycle"]["bad2"]
     # Same weights, same pairs: the same scores (up to float reductions split differently by threads).
     assert runs["base"]["final"] == pytest.approx(runs["again"]["final"], rel=1e-5, abs=1e-6)
 

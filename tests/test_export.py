@@ -106,3 +106,14 @@ def test_default_variant_code_path_parity(tmp_path):
     net = randomize(build_model(DEFAULT_VARIANT), seed=0)
     diffs = parity(net, tmp_path, (96, 160))  # a size the export did not trace
     assert diffs[C.REFINED] < PARITY_ATOL_PX and diffs[C.DISPARITY] < PARITY_ATOL_PX
+
+
+@pytest.mark.parametrize("norm", ["pixel", "instance"])
+def test_feature_norm_variants_export_with_parity(tmp_path, norm):
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), feature_norm=norm)
+    assert report.ok
+
+
+def test_windowed_softargmin_exports_with_parity(tmp_path):
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), softargmin_window=6)
+    assert report.ok

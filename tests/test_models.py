@@ -238,3 +238,50 @@ def test_stride_two_regularizer_variant():
         get_config("dsm-test", reg_stride=2)
     assert get_config("dsm-test", reg_stride=2,
                       reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d")).reg_stride == 2
+
+
+def test_feature_norms_build_and_pixel_norm_is_per_pixel():
+    from models.blocks import PixelNorm
+    from models.registry import build_model
+
+    left = torch.rand(2, 3, 64, 128) * 255
+    for norm in ("batch", "instance", "pixel"):
+        out = build_model("dsm-test", feature_norm=norm).eval()(left, left.roll(3, dims=-1))
+        assert out.refined.shape == (2, 1, 64, 128) and torch.isfinite(out.refined).all()
+    # Pixel norm sees no statistics beyond the pixel: a crop of the input gives the crop of the output.
+    x = torch.randn(1, 8, 16, 20) * 3 + 1
+    pn = PixelNorm(8)
+    torch.testing.assert_close(pn(x)[..., 4:10, 5:12], pn(x[..., 4:10, 5:12]))
+    y = pn(x)
+    torch.testing.assert_close(y.mean(dim=1), torch.zeros(1, 16, 20), atol=1e-5, rtol=0)
+    with pytest.raises(ValueError, match="feature_norm"):
+        build_model("dsm-test", feature_norm="layer")
+
+
+def test_batchnorm_checkpoint_warm_starts_pixel_norm(tmp_path):
+    from models.checkpoint import load_weights, save_checkpoint
+    from models.registry import build_model
+
+    src = randomize(build_model("dsm-test"), seed=2)
+    save_checkpoint(tmp_path / "bn.pt", src)
+    dst = build_model("dsm-test", feature_norm="pixel")
+    loaded, left = load_weights(dst, tmp_path / "bn.pt", partial=True)
+    assert loaded > 0 and left == 0  # every parameter found its BatchNorm counterpart
+    torch.testing.assert_close(dst.features.stem.bn.weight, src.features.stem.bn.weight)
+
+
+def test_windowed_softargmin_takes_the_stronger_mode():
+    """Two modes (foreground 40 px, background 10 px, as at a depth edge): the full soft-argmin lands between
+    them, the windowed one on the stronger; matchability is the same entropy either way."""
+    from models.volume_ops import softargmin_and_matchability
+
+    d = torch.arange(64.0).view(1, -1, 1, 1)
+    score = torch.logsumexp(torch.stack([-(d - 40.3) ** 2 / 2 + 1.0, -(d - 10.0) ** 2 / 2]), dim=0)
+    full, m_full = softargmin_and_matchability(score)
+    win, m_win = softargmin_and_matchability(score, window=4)
+    assert 15 < full.item() < 35
+    assert abs(win.item() - 40.3) < 0.05
+    torch.testing.assert_close(m_full, m_win)
+    # A single mode well inside the window: the same value as over all candidates.
+    one = -(d - 21.6) ** 2 / 2
+    torch.testing.assert_close(softargmin_and_matchability(one, 8)[0], softargmin_and_matchability(one)[0])
