@@ -306,7 +306,8 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
     from dsm_infer.engine import StereoEngine
     from dsm_infer.errors import ImageError
     from dsm_infer.outputs import prepare_output_dir
-    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs, write_failures
+    from dsm_infer.failures import write_failures
+    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs
 
     pairs, only_left, only_right = pair_folders(left, right)
     for name in only_left:
@@ -345,7 +346,7 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
 
                 run_pairs_on_ray(config, pairs, out, ray_config, **options)
         finally:
-            write_failures(out, summary)  # also after an interruption: what failed so far
+            write_failures(out, summary.failed)  # also after an interruption: what failed so far
     if logger.isEnabledFor(logging.WARNING):
         per_pair = summary.inference_seconds / max(summary.inferred, 1)
         click.echo(f"{len(pairs)} pairs: {summary.done} written, {summary.skipped} skipped, "

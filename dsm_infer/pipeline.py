@@ -9,7 +9,6 @@ returned :class:`FolderSummary`.
 
 from __future__ import annotations
 
-import json
 import logging
 import queue
 import threading
@@ -20,7 +19,6 @@ from typing import Callable, Iterable
 
 import numpy as np
 
-from .atomic import write_bytes
 from .depth import DepthConfig
 from .engine import StereoEngine
 from .errors import DsmError, ImageError
@@ -286,18 +284,6 @@ def record_outcome(summary: FolderSummary, outcome: PairOutcome) -> None:
     else:
         summary.failed.append((outcome.name, outcome.error or "failed"))
         logger.info("%s failed: %s", outcome.name, outcome.error)
-
-
-#: The failed pairs of the last run of a folder, one JSON object per line: ``{"pair": NAME, "error": WHY}``.
-FAILURES_FILE = "failures.jsonl"
-
-
-def write_failures(out_dir: Path, summary: FolderSummary) -> Path:
-    """Write ``OUT/failures.jsonl`` (atomically; empty when no pair failed) and return its path."""
-    path = Path(out_dir) / FAILURES_FILE
-    lines = "".join(json.dumps({"pair": name, "error": why}) + "\n" for name, why in summary.failed)
-    write_bytes(path, lines.encode())
-    return path
 
 
 def pair_info(name: str, left: Path | None, right: Path | None, seconds: float) -> dict:

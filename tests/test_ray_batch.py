@@ -21,7 +21,7 @@ from cli import main
 from dsm_infer.config import RayConfig
 from dsm_infer.errors import DistributedError
 from dsm_infer.outputs import output_paths
-from dsm_infer.pipeline import FAILURES_FILE
+from dsm_infer.failures import FAILURES_FILE
 from dsm_infer.ray_batch import plan_pool
 
 from conftest import textured_pair, write_pair

@@ -66,6 +66,19 @@ def test_report_without_depth_has_no_depth_figure(tmp_path):
     assert "histogram_disparity.svg" in html and "histogram_depth.svg" not in html
 
 
+def test_report_lists_the_failed_pairs(tmp_path):
+    from dsm_infer.failures import write_failures
+
+    out = fake_output_folder(tmp_path / "out", n=1, depth=False)
+    assert 'id="failures"' not in build_report(out).read_text()
+    write_failures(out, [("bad.png", "left/bad.png: truncated <PNG>"), ("odd.png", "size mismatch")])
+    (out / "failures.jsonl").write_text((out / "failures.jsonl").read_text() + "not json\n")
+    html = build_report(out).read_text()
+    section = re.search(r'<section id="failures">(.*?)</section>', html).group(1)
+    assert "2 failed pairs" in section and "<b>bad.png</b>: left/bad.png: truncated &lt;PNG&gt;" in section
+    assert "odd.png" in section
+
+
 def test_report_of_empty_or_missing_folder(tmp_path):
     with pytest.raises(ReportError, match="no dsm outputs"):
         build_report(tmp_path)

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..atomic import write_bytes
 from ..errors import DsmError, OutputError
+from ..failures import read_failures
 from ..outputs import SUFFIXES, output_paths
 from ..pfm import read_pfm
 from .histogram import DEPTH_EDGES, DISPARITY_EDGES, Histogram, histogram_svg
@@ -193,7 +194,8 @@ def build_report(out: str | Path) -> Path:
     for name, hist, title in figures:
         write_bytes(out / THUMB_DIR / name, histogram_svg(hist, title).encode())
     info = _read_info(_files(out, stems[0])["info"])
-    page = render_page(rows, [f"{THUMB_DIR}/{name}" for name, _, _ in figures], info, out.name)
+    page = render_page(rows, [f"{THUMB_DIR}/{name}" for name, _, _ in figures], info, out.name,
+                       read_failures(out))
     target = out / REPORT_FILE
     write_bytes(target, page.encode("utf-8"))
     logger.info("report: %d pairs -> %s", len(rows), target)
@@ -221,6 +223,7 @@ _COLUMNS = [("name", "pair", "text"), (None, "left", None), (None, "disparity", 
 
 _STYLE = """
 body { font-family: sans-serif; margin: 1.2em; color: #222; }
+#failures { color: #a00; } #failures h2 { font-size: 1.1em; }
 table { border-collapse: collapse; }
 th, td { border-bottom: 1px solid #ddd; padding: 4px 8px; text-align: right; vertical-align: middle; }
 td.img, th.img { text-align: center; }
@@ -277,8 +280,9 @@ _SCRIPT = """
 """
 
 
-def render_page(rows: list[PairRow], figures: list[str], info: dict, title: str) -> str:
-    """The HTML of the report (see the module docstring)."""
+def render_page(rows: list[PairRow], figures: list[str], info: dict, title: str,
+                failures: list[tuple[str, str]] = ()) -> str:
+    """The HTML of the report (see the module docstring); ``failures``: (pair, reason) of the failed pairs."""
     head = "".join(
         f'<th class="{kind or "img"}"' + (f' data-key="{key}" data-type="{kind}"' if key else "") +
         f">{escape(label)}</th>" for key, label, kind in _COLUMNS)
@@ -300,12 +304,18 @@ def render_page(rows: list[PairRow], figures: list[str], info: dict, title: str)
         if info.get(key):
             meta.append(f"{label}: {info[key]}")
     figs = "".join(f'<figure><img src="{quote(f)}" alt="histogram"></figure>' for f in figures)
+    failed = ""
+    if failures:
+        items = "".join(f"<li><b>{escape(n)}</b>: {escape(why)}</li>" for n, why in failures)
+        failed = (f'<section id="failures"><h2>{len(failures)} failed pair{"s" if len(failures) > 1 else ""} '
+                  f'(failures.jsonl)</h2><ul>{items}</ul></section>')
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>dsm report: {escape(title)}</title>
 <style>{_STYLE}</style></head>
 <body>
 <h1>dsm report: {escape(title)}</h1>
 <p class="meta">{' · '.join(escape(m) for m in meta)}</p>
+{failed}
 {figs}
 <table id="pairs"><thead><tr>{head}</tr></thead>
 <tbody>
