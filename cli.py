@@ -8,6 +8,7 @@ works without torch installed (``models.variants`` and ``export.command`` are to
 from __future__ import annotations
 
 import dataclasses
+import functools
 import logging
 import re
 import types
@@ -299,15 +300,12 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
                    validity: ValidityConfig, depth: DepthConfig, report: bool, color_range: str,
                    ray_config: RayConfig | None = None) -> None:
     """Folder mode (here, or on Ray with ``ray_config``): progress on stderr (a tty only), failed pairs
-    reported and listed in OUT/failures.jsonl, exit 1 if any failed."""
+    reported and listed in OUT/failures.jsonl, exit 1 if any failed. The model (here) or the cluster (Ray)
+    is reached before OUT is created."""
     import contextlib
-    import sys
 
-    from dsm_infer.engine import StereoEngine
     from dsm_infer.errors import ImageError
-    from dsm_infer.outputs import prepare_output_dir
-    from dsm_infer.failures import write_failures
-    from dsm_infer.pipeline import FolderSummary, pair_folders, run_pairs
+    from dsm_infer.pipeline import FolderSummary, pair_folders
 
     pairs, only_left, only_right = pair_folders(left, right)
     for name in only_left:
@@ -316,16 +314,36 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
         click.echo(f"warning: {name} has no left image in {left}", err=True)
     if not pairs:
         raise ImageError(f"no image pairs with the same file name in {left} and {right}")
+    summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
+    options = dict(panel=panel, skip_existing=skip_existing, summary=summary, validity=validity, depth=depth,
+                   color_range=color_range)
     if ray_config is None:
+        from dsm_infer.engine import StereoEngine
+        from dsm_infer.pipeline import run_pairs
+
         engine = StereoEngine(config)
+        run = functools.partial(run_pairs, engine, pairs, out, **options)
+        session = contextlib.nullcontext()
     else:
-        from dsm_infer.ray_batch import import_ray
+        from dsm_infer.ray_batch import ray_session, run_pairs_on_ray
         from dsm_infer.session import check_model_dir
 
-        import_ray()  # a missing extra or model fails before OUT exists
         check_model_dir(config.resolved_model_dir)
+        run = functools.partial(run_pairs_on_ray, config, pairs, out, ray_config, **options)
+        session = ray_session(ray_config.address)
+    with session:
+        _run_folders(run, pairs, out, summary, report=report)
+
+
+def _run_folders(run, pairs, out: Path, summary, *, report: bool) -> None:
+    """Create OUT, ``run(on_outcome=...)`` the pairs with a progress bar, write failures.jsonl, report."""
+    import contextlib
+    import sys
+
+    from dsm_infer.failures import write_failures
+    from dsm_infer.outputs import prepare_output_dir
+
     prepare_output_dir(out)
-    summary = FolderSummary(unpaired_left=only_left, unpaired_right=only_right)
     tty = sys.stderr.isatty()
     bar_cm = (click.progressbar(length=len(pairs), label="infer", file=sys.stderr) if tty
               else contextlib.nullcontext(None))
@@ -336,15 +354,8 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
             if bar is not None:
                 bar.update(1)
 
-        options = dict(panel=panel, skip_existing=skip_existing, on_outcome=on_outcome, summary=summary,
-                       validity=validity, depth=depth, color_range=color_range)
         try:
-            if ray_config is None:
-                run_pairs(engine, pairs, out, **options)
-            else:
-                from dsm_infer.ray_batch import run_pairs_on_ray
-
-                run_pairs_on_ray(config, pairs, out, ray_config, **options)
+            run(on_outcome=on_outcome)
         finally:
             write_failures(out, summary.failed)  # also after an interruption: what failed so far
     if logger.isEnabledFor(logging.WARNING):

@@ -154,6 +154,23 @@ def import_ray():
     return ray
 
 
+@contextlib.contextmanager
+def ray_session(address: str):
+    """Connect to (or start, for ``local``) Ray for the block, and stop what was started after it; inside a
+    process already connected, that connection is used as it is.
+
+    Raises:
+        DistributedError: Ray is not installed or the address cannot be reached.
+    """
+    ray = import_ray()
+    started = _connect(ray, address)
+    try:
+        yield ray
+    finally:
+        if started:
+            ray.shutdown()
+
+
 def _connect(ray, address: str) -> bool:
     """Connect to (or start) Ray unless this process already is; returns whether to shut it down after."""
     if ray.is_initialized():
@@ -188,7 +205,6 @@ def run_pairs_on_ray(config: EngineConfig, pairs: Iterable[PairJob], out_dir: Pa
         DistributedError: Ray is not installed, the cluster cannot be reached, or it ended the job.
     """
     ray_config.check()
-    ray = import_ray()
     # Workers may run elsewhere: absolute paths (on the shared filesystem), the model checked here first.
     config = dataclasses.replace(config, model_dir=check_model_dir(config.resolved_model_dir).resolve())
     summary = summary or FolderSummary()
@@ -214,32 +230,35 @@ def run_pairs_on_ray(config: EngineConfig, pairs: Iterable[PairJob], out_dir: Pa
         else:
             record(outcome)
     if todo:
-        started = _connect(ray, ray_config.address)
-        try:
-            plan = plan_pool(ray.cluster_resources().get("CPU", 1.0), ray_config.workers, config.threads,
-                             len(todo))
-            logger.info("Ray: %d actors x %d threads (%.2g CPUs each) for %d pairs", plan.workers, plan.threads,
-                        plan.cpus, len(todo))
-            settings = _Settings(dataclasses.replace(config, threads=plan.threads), str(Path(out_dir).resolve()),
-                                 panel, validity, depth, color_range)
-            waiting = {job.name for job in todo}
-            with _data_context(ray):
-                for row in _dataset(ray, todo, settings, plan).iter_rows():
-                    waiting.discard(str(row["name"]))
-                    record(PairOutcome(str(row["name"]), str(row["status"]), str(row["error"]) or None,
-                                       float(row["seconds"])))
-            for name in sorted(waiting):  # its actor died on every try (e.g. killed for memory)
-                record(PairOutcome(name, "failed", f"its Ray worker died {1 + TASK_RETRIES} times on it (out of "
-                                                   "memory? try a lower --max-memory)"))
-        except DsmError:
-            raise
-        except Exception as exc:  # noqa: BLE001 - a Ray failure (lost node, killed driver) as one line
-            raise DistributedError(f"the Ray job failed: {_one_line(exc)}") from exc
-        finally:
-            if started:
-                ray.shutdown()
+        with ray_session(ray_config.address) as ray:
+            try:
+                _run_on_ray(ray, todo, config, ray_config, record,
+                            _Settings(config, str(Path(out_dir).resolve()), panel, validity, depth, color_range))
+            except DsmError:
+                raise
+            except Exception as exc:  # noqa: BLE001 - a Ray failure (lost node, killed driver) as one line
+                raise DistributedError(f"the Ray job failed: {_one_line(exc)}") from exc
     summary.seconds = time.perf_counter() - t_start
     return summary
+
+
+@contextlib.contextmanager
+def _run_on_ray(ray, todo: list[PairJob], config: EngineConfig, ray_config: RayConfig,
+                record: Callable[[PairOutcome], None], settings: _Settings) -> None:
+    """Size the pool, stream the pairs through it and record one outcome per pair."""
+    plan = plan_pool(ray.cluster_resources().get("CPU", 1.0), ray_config.workers, config.threads, len(todo))
+    logger.info("Ray: %d actors x %d threads (%.2g CPUs each) for %d pairs", plan.workers, plan.threads,
+                plan.cpus, len(todo))
+    settings = dataclasses.replace(settings, engine=dataclasses.replace(config, threads=plan.threads))
+    waiting = {job.name for job in todo}
+    with _data_context(ray):
+        for row in _dataset(ray, todo, settings, plan).iter_rows():
+            waiting.discard(str(row["name"]))
+            record(PairOutcome(str(row["name"]), str(row["status"]), str(row["error"]) or None,
+                               float(row["seconds"])))
+    for name in sorted(waiting):  # its actor died on every try (e.g. killed for memory)
+        record(PairOutcome(name, "failed", f"its Ray worker died {1 + TASK_RETRIES} times on it (out of memory? "
+                                           "try a lower --max-memory)"))
 
 
 @contextlib.contextmanager
