@@ -33,7 +33,7 @@ import numpy as np
 from .atomic import write_bytes
 from .colormap import color_limits, disparity_color, matchability_gray, uncertainty_gray
 from .depth import DepthConfig, depth_png, point_cloud
-from .disparity_png import write_disparity_png
+from .disparity_png import PNG16_PARAMS, write_disparity_png
 from .errors import OutputError
 from .panel import make_panel as _labelled_panel
 from .pfm import write_pfm
@@ -92,7 +92,7 @@ def write_png(path: Path, img: np.ndarray, text: dict[str, str] | None = None) -
         OutputError: the image cannot be encoded or written.
     """
     try:
-        ok, buf = cv2.imencode(".png", img)
+        ok, buf = cv2.imencode(".png", img, PNG16_PARAMS if img.dtype == np.uint16 else ())
     except cv2.error as exc:
         raise OutputError(f"cannot encode {path}: {str(exc).strip().splitlines()[-1]}") from exc
     if not ok:

@@ -77,6 +77,7 @@ def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
         C.META_INPUT_RANGE: f"{C.INPUT_RANGE[0]:g}..{C.INPUT_RANGE[1]:g}",
         C.META_NORMALISATION: C.normalisation_string(),
         C.META_REFINE_ITERATIONS: str(net.cfg.refine_iterations if net.cfg.refine else 0),
+        C.META_SOFTARGMIN_WINDOW: str(net.cfg.softargmin_window),
     }
 
 

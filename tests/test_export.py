@@ -115,5 +115,9 @@ def test_feature_norm_variants_export_with_parity(tmp_path, norm):
 
 
 def test_windowed_softargmin_exports_with_parity(tmp_path):
+    import onnx
+
     report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), softargmin_window=6)
     assert report.ok
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / "matchability.onnx")).metadata_props}
+    assert meta["dsm.softargmin_window"] == "6"
