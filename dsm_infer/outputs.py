@@ -182,8 +182,11 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
                                       comment=f"dsm {stem}: trusted pixels, metres, left camera frame"),
     }
     written: list[Path] = []
+    # S_info.json last: a pair whose info file exists has all its files (the report and --skip-existing
+    # can rely on it even after a run was killed mid-pair).
+    order = sorted(paths.items(), key=lambda kv: kv[0] == "info")
     try:
-        for kind, path in paths.items():
+        for kind, path in order:
             writers[kind](path)
             written.append(path)
     except BaseException:

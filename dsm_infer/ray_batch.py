@@ -287,4 +287,9 @@ def _dataset(ray, jobs: list[PairJob], settings: _Settings, plan: PoolPlan):
     ds = ds.map(_decode, num_cpus=0, compute=ray.data.TaskPoolStrategy(size=max(2, plan.workers)))
     return ds.map_batches(_actor_class(settings), batch_size=1, batch_format="numpy", num_cpus=plan.cpus,
                           compute=ray.data.ActorPoolStrategy(size=plan.workers), zero_copy_batch=True,
-                          max_restarts=-1, max_task_retries=TASK_RETRIES)
+                          ray_remote_args_fn=_actor_remote_args)
+
+
+def _actor_remote_args() -> dict[str, int]:
+    """Restart dead actors; retry a pair on a restarted actor :data:`TASK_RETRIES` times."""
+    return {"max_restarts": -1, "max_task_retries": TASK_RETRIES}

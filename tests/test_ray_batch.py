@@ -4,6 +4,7 @@ interrupted mid-batch finished by ``--skip-existing``. Skips only where the ``ra
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -111,30 +112,34 @@ def test_skip_existing_redoes_incomplete_pairs_and_clears_temporaries(local_ray,
     assert all(p.is_file() for p in output_paths(out, "000003").values())
 
 
-def test_interrupted_run_leaves_whole_files_and_resumes(tmp_path, onnx_model_dir):
-    """A separate process (its own local Ray) interrupted after its first finished pair; the rerun with
-    --skip-existing finishes the batch with the same files as an uninterrupted run."""
+def test_killed_run_leaves_whole_files_and_resumes(tmp_path, onnx_model_dir):
+    """A run in its own process group (driver, its local Ray and its workers) killed with SIGKILL after its
+    first finished pair, as a crashed machine would end it; the rerun with --skip-existing finishes the
+    batch, and every file is whole."""
     for i in range(8):
         write_pair(tmp_path, *textured_pair(192, 384, seed=i), name=f"{i:06d}.png")
     out = tmp_path / "out"
     args = [sys.executable, str(REPO / "cli.py"), "infer", str(tmp_path / "left"), str(tmp_path / "right"),
             "-o", str(out), "--model", str(onnx_model_dir), "--provider", "cpu", "--threads", "1",
             "--ray", "--workers", "1"]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=tmp_path,
-                            env={**os.environ, "PYTHONPATH": str(REPO)})
-    deadline = time.monotonic() + 240
-    while not any(out.glob("*_info.json")) and proc.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.02)
-    proc.send_signal(signal.SIGINT)
-    text = proc.communicate(timeout=120)[0].decode()
-    assert proc.returncode != 0, text
-    assert "Traceback" not in text, text
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, cwd=tmp_path, env=env,
+                            start_new_session=True)
+    try:
+        deadline = time.monotonic() + 300
+        while not any(out.glob("*_info.json")) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.01)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
+    text = proc.communicate(timeout=60)[0].decode()
+    assert proc.returncode == -signal.SIGKILL, text
     done = [s for s in (f"{i:06d}" for i in range(8)) if all(p.is_file() for p in output_paths(out, s).values())]
     assert 1 <= len(done) < 8, (done, text)
     for p in out.glob("*.p*"):  # every file there is whole: it decodes
         assert cv2.imread(str(p), cv2.IMREAD_UNCHANGED) is not None, p
-    r = subprocess.run(args + ["--skip-existing"], capture_output=True, text=True, cwd=tmp_path,
-                       env={**os.environ, "PYTHONPATH": str(REPO)}, timeout=300)
+    r = subprocess.run(args + ["--skip-existing"], capture_output=True, text=True, cwd=tmp_path, env=env,
+                       timeout=300)
     assert r.returncode == 0, r.stderr
     assert f"{8 - len(done)} written, {len(done)} skipped, 0 failed" in r.stderr
     assert not any(out.glob(".*"))
