@@ -45,6 +45,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout, not an installed copy
+
 from dsm_infer.colormap import disparity_color, matchability_gray
 from dsm_infer.config import DEFAULT_MODEL_DIR, PRECISIONS, PROVIDERS, EngineConfig
 from dsm_infer.contract import GRAPHS

@@ -26,6 +26,7 @@ import logging
 import os
 import pickle
 import time
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator
@@ -285,11 +286,10 @@ def _dataset(ray, jobs: list[PairJob], settings: _Settings, plan: PoolPlan):
     ds = ray.data.from_items(items, override_num_blocks=len(items))
     # Decoding runs ahead of the actors by a few pairs at most (Ray Data's backpressure bounds memory).
     ds = ds.map(_decode, num_cpus=0, compute=ray.data.TaskPoolStrategy(size=max(2, plan.workers)))
-    return ds.map_batches(_actor_class(settings), batch_size=1, batch_format="numpy", num_cpus=plan.cpus,
-                          compute=ray.data.ActorPoolStrategy(size=plan.workers), zero_copy_batch=True,
-                          ray_remote_args_fn=_actor_remote_args)
-
-
-def _actor_remote_args() -> dict[str, int]:
-    """Restart dead actors; retry a pair on a restarted actor :data:`TASK_RETRIES` times."""
-    return {"max_restarts": -1, "max_task_retries": TASK_RETRIES}
+    # Restart dead actors and retry a pair on a restarted one TASK_RETRIES times. Ray 2.61 marks extra remote
+    # arguments as deprecated for 2.64 without a named replacement for these two; the extra pins Ray < 2.64.
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*ray_remote_args.* is deprecated")
+        return ds.map_batches(_actor_class(settings), batch_size=1, batch_format="numpy", num_cpus=plan.cpus,
+                              compute=ray.data.ActorPoolStrategy(size=plan.workers), zero_copy_batch=True,
+                              max_restarts=-1, max_task_retries=TASK_RETRIES)

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))  # this checkout's dsm_infer and weights, not an installed copy
 GOLDEN = Path(__file__).resolve().parent / "default_model.npz"
 #: The crop of examples/left.png and examples/right.png: rows, columns (a multiple of 32 each, no padding).
 CROP = (slice(128, 192), slice(256, 384))
