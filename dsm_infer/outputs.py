@@ -24,8 +24,9 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
-from glob import escape as glob_escape
+import os
 from pathlib import Path
+from typing import Iterable
 
 import cv2
 import numpy as np
@@ -72,16 +73,21 @@ def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = Fa
     return {kind: Path(out_dir) / f"{stem}{suffix}" for kind, suffix in suffixes.items()}
 
 
-def remove_stale_temporaries(out_dir: Path, stem: str) -> list[Path]:
-    """Delete the temporary files that a run killed while writing pair ``stem`` left in ``out_dir``
-    (:func:`.atomic.atomic_path` names them ``.S_disparity.XXXXXXXX.tmp.png``); returns them. Only one run
-    at a time may write a given stem; other stems' temporaries are never matched."""
+def remove_stale_temporaries(out_dir: Path, stems: Iterable[str]) -> list[Path]:
+    """Delete the temporary files that a run killed while writing pairs ``stems`` left in ``out_dir``
+    (:func:`.atomic.atomic_path` names them ``.S_disparity.XXXXXXXX.tmp.png``), in one pass over the folder;
+    returns them. Call it before a run writes anything: other stems' temporaries are never matched."""
+    targets = {(p.stem, p.suffix) for stem in stems
+               for p in output_paths(out_dir, stem, panel=True, depth=True, ply=True).values()}
     removed = []
-    for target in output_paths(out_dir, stem, panel=True, depth=True, ply=True).values():
-        for path in Path(out_dir).glob(f".{glob_escape(target.stem)}.*.tmp{glob_escape(target.suffix)}"):
-            with contextlib.suppress(OSError):
-                path.unlink()
-                removed.append(path)
+    with os.scandir(out_dir) as entries:
+        for entry in entries:
+            base, tmp, suffix = entry.name[1:].rpartition(".tmp")
+            target, _, _ = base.rpartition(".")  # ".{target}.{random}.tmp{suffix}"; the random part has no dot
+            if entry.name.startswith(".") and tmp and (target, suffix) in targets:
+                with contextlib.suppress(OSError):
+                    os.unlink(entry.path)
+                    removed.append(Path(entry.path))
     return removed
 
 

@@ -122,6 +122,8 @@ def run_pairs(engine: StereoEngine, pairs: Iterable[PairJob], out_dir: Path, *, 
     Returns:
         The summary. Errors of single pairs are in ``summary.failed``, never raised.
     """
+    pairs = list(pairs)
+    remove_stale_temporaries(out_dir, {job.stem for job in pairs})  # what a killed earlier run left
     run = _FolderRun(engine, out_dir, panel=panel, skip_existing=skip_existing, on_outcome=on_outcome,
                      summary=summary or FolderSummary(), validity=validity, depth=depth, color_range=color_range)
     return run.run(pairs)
@@ -264,9 +266,8 @@ class _FolderRun:
 def write_pair(job: PairJob, left: np.ndarray, result: StereoResult, seconds: float, out_dir: Path, *,
                max_disparity: int, panel: bool, validity: ValidityConfig | None, depth: DepthConfig,
                color_range: str) -> PairOutcome:
-    """Write one pair's outputs (first removing temporary files a killed earlier run left for it)."""
+    """Write one pair's outputs."""
     try:
-        remove_stale_temporaries(out_dir, job.stem)
         write_outputs(result, out_dir, job.stem, max_disparity=max_disparity, left=left, panel=panel,
                       validity=validity, depth=depth, info=pair_info(job.name, job.left, job.right, seconds),
                       color_range=color_range)

@@ -33,9 +33,12 @@ from typing import Any, Callable, Iterable, Iterator
 
 from .config import EngineConfig, RayConfig
 from .depth import DepthConfig
+from .engine import StereoEngine
 from .errors import DistributedError, DsmError
-from .session import check_model_dir
+from .imageio import read_image
+from .outputs import remove_stale_temporaries
 from .pipeline import FolderSummary, PairJob, PairOutcome, record_outcome, triage, write_pair
+from .session import check_model_dir
 from .validity import ValidityConfig
 
 logger = logging.getLogger(__name__)
@@ -92,8 +95,6 @@ class _Settings:
 
 def _decode(row: dict[str, Any]) -> dict[str, Any]:
     """Ray task: read both images of a pair; the decoded pixels travel pickled (sizes differ per pair)."""
-    from .imageio import read_image  # noqa: PLC0415 - runs on a worker
-
     out = {"name": row["name"], "left": row["left"], "right": row["right"], "pixels": b"", "error": ""}
     try:
         out["pixels"] = pickle.dumps((read_image(Path(row["left"])), read_image(Path(row["right"]))),
@@ -112,8 +113,6 @@ def _actor_class(settings: _Settings) -> type:
         """One engine per actor: infers each decoded pair and writes its outputs."""
 
         def __init__(self) -> None:
-            from .engine import StereoEngine  # noqa: PLC0415 - runs on a worker
-
             self.load_error = ""
             try:
                 self.engine = StereoEngine(settings.engine)
@@ -222,6 +221,8 @@ def run_pairs_on_ray(config: EngineConfig, pairs: Iterable[PairJob], out_dir: Pa
         if on_outcome is not None:
             on_outcome(outcome)
 
+    pairs = list(pairs)
+    remove_stale_temporaries(out_dir, {job.stem for job in pairs})  # before any actor writes
     stems: dict[str, str] = {}
     todo = []
     for job in pairs:
