@@ -134,6 +134,7 @@ def test_killed_run_leaves_whole_files_and_resumes(tmp_path, onnx_model_dir):
             os.killpg(proc.pid, signal.SIGKILL)
     text = proc.communicate(timeout=60)[0].decode()
     assert proc.returncode == -signal.SIGKILL, text
+    _wait_until_quiet(out)  # a Ray worker outside the process group may finish the file it was writing
     done = [s for s in (f"{i:06d}" for i in range(8)) if all(p.is_file() for p in output_paths(out, s).values())]
     assert 1 <= len(done) < 8, (done, text)
     for p in out.glob("*.p*"):  # every file there is whole: it decodes
@@ -144,6 +145,18 @@ def test_killed_run_leaves_whole_files_and_resumes(tmp_path, onnx_model_dir):
     assert f"{8 - len(done)} written, {len(done)} skipped, 0 failed" in r.stderr
     assert not any(out.glob(".*"))
     assert all(p.is_file() for i in range(8) for p in output_paths(out, f"{i:06d}").values())
+
+
+def _wait_until_quiet(folder: Path, quiet_s: float = 3.0, limit_s: float = 60.0) -> None:
+    """Return once the names in ``folder`` have not changed for ``quiet_s`` seconds."""
+    end, last, since = time.monotonic() + limit_s, None, time.monotonic()
+    while time.monotonic() < end:
+        names = sorted(p.name for p in folder.iterdir())
+        if names != last:
+            last, since = names, time.monotonic()
+        elif time.monotonic() - since >= quiet_s:
+            return
+        time.sleep(0.1)
 
 
 def test_pool_fits_the_cluster():
