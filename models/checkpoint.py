@@ -115,7 +115,8 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
         model: the network to load into.
         path: the file.
         partial: load only the entries whose name and shape match the model (warm start of another
-            variant); the rest keep their initialisation. Otherwise every key and shape must match.
+            variant, after the model's ``adapt_state`` where it has one); the rest keep their
+            initialisation. Otherwise every key and shape must match.
 
     Returns:
         (entries loaded, model entries left as initialised).
@@ -134,6 +135,8 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
     if not partial:
         model.load_state_dict(state, strict=True)
         return len(state), 0
+    if hasattr(model, "adapt_state"):
+        state = model.adapt_state(state)
     own = model.state_dict()
     match = {k: v for k, v in state.items() if k in own and own[k].shape == v.shape}
     if not match:

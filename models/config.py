@@ -57,6 +57,13 @@ class DSMConfig:
             children of each coarse voxel), and a per-voxel branch on the 1/4 volume (two 1x1x1 convs)
             adds the fine matching cost. 8x less 3D work at the same disparity range.
         reg_fine: hidden width of that per-voxel branch (only with ``reg_stride`` 2).
+        reg_upsample: how the stride-2 regulariser reaches the 1/4 score. 'shuffle': the head predicts the
+            2x2x2 children of each coarse voxel (each child position has its own filter, so the score and
+            the matchability carry a period-2 pattern: an 8-px grid in space and stripes every 8 px of
+            disparity). 'trilinear': the head predicts one coarse score, which is trilinearly upsampled x2
+            together with the UNet's output features; the per-voxel branch sees those features beside the
+            1/4 volume (translation-invariant: no period). A 'shuffle' checkpoint warm-starts it
+            (``Regularizer.adapt_state``).
         uncert_width: width of the uncertainty head.
         refine: run the CSPN refinement (Table 2 ablation switch).
         refine_matchability: feed matchability to the refinement's kernel net (Table 2 switch).
@@ -81,6 +88,7 @@ class DSMConfig:
     reg_unet: UNetConfig = UNetConfig(3, 1, (), (32, 32, 64, 128), 4, "3d")
     reg_stride: int = 1
     reg_fine: int = 8
+    reg_upsample: str = "shuffle"
     uncert_width: int = 32
     refine: bool = True
     refine_matchability: bool = True
@@ -103,6 +111,8 @@ class DSMConfig:
             raise ValueError(f"the feature UNet must downsample to 1/{STRIDE}")
         if 2 ** len(self.feature_unet.bottom) != FEATURE_STRIDE:
             raise ValueError(f"the feature UNet must output at 1/{FEATURE_STRIDE}")
+        if self.reg_upsample not in ("shuffle", "trilinear"):
+            raise ValueError(f"reg_upsample must be 'shuffle' or 'trilinear', got {self.reg_upsample!r}")
         if self.reg_stride not in (1, 2):
             raise ValueError(f"reg_stride must be 1 or 2, got {self.reg_stride}")
         levels = self.max_disparity // FEATURE_STRIDE

@@ -44,6 +44,11 @@ class DSMNet(nn.Module):
         self.uncertainty = UncertaintyNet(cfg)
         self.refinement = Refinement(cfg) if cfg.refine else None
 
+    def adapt_state(self, state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+        """A state dict of a related config made to fit this one where a warm start is defined
+        (:meth:`Regularizer.adapt_state`); used by ``load_weights(partial=True)``."""
+        return self.regularizer.adapt_state(state, "regularizer.")
+
     def score(self, left, right):
         """Stage 1. Args: left, right (B, 3, H, W) raw BGR 0..255. Returns (B, D/4, H/4, W/4)."""
         f = self.features(torch.cat([self.normalize(left), self.normalize(right)], dim=0))

@@ -1,12 +1,14 @@
 """3D cost-volume regulariser (the authors' ``reg_net``): stem, 3D residual UNet, linear score head.
 
-With ``reg_stride`` 2 (a CPU choice, see :class:`models.config.DSMConfig`) the stem halves the volume,
-the head predicts each coarse voxel's 2x2x2 children and a per-voxel branch adds the fine cost.
+With ``reg_stride`` 2 (a CPU choice, see :class:`models.config.DSMConfig`) the stem halves the volume and
+a per-voxel branch adds the fine cost to the head's coarse prediction, brought to 1/4 either by sub-voxel
+shuffling (``reg_upsample`` 'shuffle') or trilinearly together with the UNet's features ('trilinear').
 """
 
 from __future__ import annotations
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from .blocks import ConvBN, conv
@@ -36,10 +38,31 @@ class FineCost(nn.Module):
 class Regularizer(nn.Module):
     def __init__(self, cfg: DSMConfig):
         super().__init__()
+        width = cfg.reg_unet.filters[0]
+        self.trilinear = cfg.reg_stride == 2 and cfg.reg_upsample == "trilinear"
         self.stem = ConvBN(3, cfg.volume_channels, cfg.reg_stem, stride=cfg.reg_stride)
         self.unet = UNet(3, cfg.reg_stem, cfg.reg_unet)
-        self.head = conv(3, cfg.reg_unet.filters[0], cfg.reg_stride ** 3)
-        self.fine = FineCost(cfg.volume_channels, cfg.reg_fine) if cfg.reg_stride == 2 else None
+        self.head = conv(3, width, 1 if self.trilinear else cfg.reg_stride ** 3)
+        fine_in = cfg.volume_channels + (width if self.trilinear else 0)
+        self.fine = FineCost(fine_in, cfg.reg_fine) if cfg.reg_stride == 2 else None
+
+    def adapt_state(self, state: dict[str, torch.Tensor], prefix: str = "") -> dict[str, torch.Tensor]:
+        """Warm start 'trilinear' from a 'shuffle' checkpoint: the coarse head is the mean of the eight
+        child filters (the parent's mean child score) and the fine branch's new inputs, the upsampled UNet
+        features, start at zero weight, so the warm-started net is the shuffle net's output smoothed.
+        Entries that already fit are returned unchanged."""
+        if not self.trilinear:
+            return state
+        state = dict(state)
+        head, hidden = prefix + "head.weight", prefix + "fine.hidden.conv.weight"
+        if head in state and state[head].shape[0] == 8 and self.head.weight.shape[0] == 1:
+            state[head] = state[head].mean(dim=0, keepdim=True)
+        own = self.fine.hidden.conv.weight
+        if hidden in state and state[hidden].shape[1] < own.shape[1] and state[hidden].shape[0] == own.shape[0]:
+            old = state[hidden]
+            pad = old.new_zeros(old.shape[0], own.shape[1] - old.shape[1], *old.shape[2:])
+            state[hidden] = torch.cat([old, pad], dim=1)
+        return state
 
     def forward(self, volume):
         """Args: volume: (B, C, D/4, H/4, W/4). Returns the score (B, D/4, H/4, W/4) (higher = likelier)."""
@@ -47,7 +70,12 @@ class Regularizer(nn.Module):
             # oneDNN's 3D convolutions with few channels are ~5-10x faster (backward especially) in
             # channels-last layout on CPU. Layout only: the values are identical.
             volume = volume.contiguous(memory_format=torch.channels_last_3d)
-        out = self.head(self.unet(self.stem(volume)))
+        features = self.unet(self.stem(volume))
+        out = self.head(features)
         if self.fine is None:
             return out.squeeze(1)
-        return shuffle_up3d(out) + self.fine(volume)
+        if not self.trilinear:
+            return shuffle_up3d(out) + self.fine(volume)
+        up = F.interpolate(torch.cat([out, features], dim=1), scale_factor=2.0, mode="trilinear",
+                           align_corners=False)
+        return up[:, 0] + self.fine(torch.cat([volume, up[:, 1:]], dim=1))

@@ -78,6 +78,10 @@ class TrainConfig:
     feature_norm: str = field(default="batch", metadata={"choices": ("batch", "instance", "pixel"),
         "help": "normalisation of the feature net (see models/blocks.py): batch (the paper), instance or pixel; "
                 "with finetune_from a BatchNorm checkpoint, its weights warm-start the others."})
+    reg_upsample: str = field(default="shuffle", metadata={"choices": ("shuffle", "trilinear"),
+        "help": "stride-2 regulariser's way to the 1/4 score (DSMConfig.reg_upsample): shuffle (sub-voxel "
+                "children) or trilinear (no 8-px grid); with finetune_from a shuffle checkpoint and "
+                "finetune_partial, its weights warm-start trilinear."})
     loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
     loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
     loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})

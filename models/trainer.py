@@ -189,7 +189,7 @@ class Trainer:
             tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
         torch.manual_seed(cfg.seed)
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
-                                 feature_norm=cfg.feature_norm)
+                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample)
         self.model_cfg: DSMConfig = self.model.cfg
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined)
         self.params = [p for p in self.model.parameters() if p.requires_grad]

@@ -92,6 +92,14 @@ def test_stride_two_regularizer_exports_with_parity(tmp_path):
     assert report.ok
 
 
+def test_trilinear_regularizer_exports_with_parity(tmp_path):
+    from models.config import UNetConfig
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+                                reg_upsample="trilinear", reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
+    assert report.ok
+
+
 def test_default_variant_code_path_parity(tmp_path):
     """The shipped default's own export path: dsm-fast (``upsample='maps'``, ``reg_stride`` 2, absdiff volume,
     the sub-voxel head and the per-voxel fine branch), exported and checked against PyTorch."""

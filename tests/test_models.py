@@ -240,6 +240,37 @@ def test_stride_two_regularizer_variant():
                       reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d")).reg_stride == 2
 
 
+def test_trilinear_regularizer_has_no_grid_and_warm_starts_from_shuffle(tmp_path):
+    """A volume that is the same at every pixel gets a score with an 8-px (period-2) grid from the shuffle
+    head, whose children have their own filters, and (away from the borders) none from the trilinear head.
+    A shuffle checkpoint warm-starts the trilinear net: its coarse score is the mean child score, upsampled."""
+    import torch.nn.functional as F
+
+    from models.checkpoint import load_weights, save_checkpoint
+
+    shuffle = randomize(build_model("dsm-fast"), seed=3).eval()
+    save_checkpoint(tmp_path / "shuffle.pt", shuffle)
+    tri = build_model("dsm-fast", reg_upsample="trilinear").eval()
+    loaded, left = load_weights(tri, tmp_path / "shuffle.pt", partial=True)
+    assert left == 0 and loaded == len(tri.state_dict())
+    rs, rt = shuffle.regularizer, tri.regularizer
+    torch.testing.assert_close(rt.head.weight, rs.head.weight.mean(dim=0, keepdim=True))
+
+    volume = torch.randn(1, shuffle.cfg.volume_channels, 48, 1, 1).expand(-1, -1, -1, 48, 48).contiguous()
+    with torch.no_grad():
+        s_shuffle, s_tri = rs(volume), rt(volume)
+        features = rs.unet(rs.stem(volume))
+        children_mean = rs.head(features).mean(dim=1, keepdim=True)
+        fine = rs.fine(volume)
+    inner = (0, slice(None), slice(16, 32), slice(16, 32))  # outside the UNet's zero-padding reach
+    grid = s_shuffle[inner].std(dim=(-1, -2)).mean()
+    assert grid > 0.05 and s_tri[inner].std(dim=(-1, -2)).mean() < 0.05 * grid
+    up = F.interpolate(children_mean, scale_factor=2.0, mode="trilinear", align_corners=False)[:, 0]
+    torch.testing.assert_close(s_tri, up + fine, atol=1e-4, rtol=1e-4)
+    with pytest.raises(ValueError, match="reg_upsample"):
+        get_config("dsm-fast", reg_upsample="nearest")
+
+
 def test_feature_norms_build_and_pixel_norm_is_per_pixel():
     from models.blocks import PixelNorm
     from models.registry import build_model
