@@ -7,7 +7,8 @@ each checkpoint exported to ONNX and run by the engine at ``--scale auto``, CPU 
         --n 20 [--photo 16] [--real] --json bench/results/ablation.json
 
 Prints EPE, >1 px, >3 px and D1 over all GT pixels (pixel-weighted), of the final output and of the
-initial soft-argmin disparity, and the training recipe each checkpoint records.
+initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) and initial disparity (px)
+(``dsm_eval.artefacts.grid_amplitude``, mean per pair), and the training recipe each checkpoint records.
 """
 
 from __future__ import annotations
@@ -38,6 +39,9 @@ def main(argv: list[str] | None = None) -> int:
     import torch
 
     from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds
+    import numpy as np
+
+    from dsm_eval.artefacts import grid_amplitude
     from dsm_eval.metrics import error_counts, pixel_weighted
     from models.checkpoint import load_model, read_checkpoint
 
@@ -59,17 +63,22 @@ def main(argv: list[str] | None = None) -> int:
         model = load_model(path, **overrides)
         ckpt = read_checkpoint(path)
         out = {"final": [], "initial": []}
+        grid = {"matchability": [], "initial": []}
         for s in samples:
             t = [torch.from_numpy(a).permute(2, 0, 1)[None].float() for a in (s.left, s.right)]
             with torch.no_grad():
                 o = model(*t)
             out["final"].append(o.refined[0, 0].numpy())
             out["initial"].append(o.initial[0, 0].numpy())
+            grid["matchability"].append(grid_amplitude(o.matchability[0, 0].numpy()))
+            grid["initial"].append(grid_amplitude(o.initial[0, 0].numpy()))
         row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
                "refine": model.cfg.refine, "loss_joint": (ckpt.get("config") or {}).get("loss_joint")}
         for key, preds in out.items():
             m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
             row[key] = m.to_dict()
+        # the 8-px grid (dsm_eval.artefacts) of matchability (nats) and initial disparity (px), mean per pair
+        row["grid"] = {k: float(np.mean(v)) for k, v in grid.items()}
         if photo:
             preds = []
             for b in photo:
@@ -84,18 +93,20 @@ def main(argv: list[str] | None = None) -> int:
           + (f"; {args.photo} photo validation pairs" if args.photo else "")
           + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
     print(f"{'run':<12}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
+          + "   grid M / d"
           + ("   photo EPE / >3px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
         line = (f"{name:<12}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
-                f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}")
+                f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}"
+                f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}")
         if "photo" in r:
             line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f}"
         if "motorcycle" in r:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
     if sgbm is not None:
-        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}"
+        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}"
               + (f"   {'':>17}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,

@@ -6,9 +6,10 @@ is exported as three ONNX graphs. No full-resolution D x H x W volume ever cross
 ``initial``       left, right (B, 3, H, W) raw BGR 0..255  ->  score (B, D/4, H/4, W/4)
                   features, cost volume and 3D regularisation; the score volume is 1/64 of the
                   full-resolution probability volume.
-``matchability``  score  ->  disparity, matchability, uncertainty (each (B, 1, H, W))
+``matchability``  score [, left]  ->  disparity, matchability, uncertainty (each (B, 1, H, W))
                   trilinear x4 upsampling, softmax, soft-argmin, entropy and the uncertainty head,
                   computed in one pass so the full-resolution volume lives only inside this graph.
+                  A model with learned (convex) upsampling also takes the left image, to place edges.
 ``refine``        left, disparity, matchability  ->  refined (B, 1, H, W)
                   matchability-aware CSPN (kernel UNet + 24 propagation steps).
 
@@ -55,11 +56,13 @@ REFINED = "refined"
 
 @dataclass(frozen=True)
 class GraphSpec:
-    """Names and ranks of one graph's inputs and outputs."""
+    """Names of one graph's inputs and outputs; ``optional_inputs`` are inputs a graph may declare (the
+    engine feeds them where it does)."""
 
     name: str
     inputs: tuple[str, ...]
     outputs: tuple[str, ...]
+    optional_inputs: tuple[str, ...] = ()
 
     @property
     def filename(self) -> str:
@@ -67,7 +70,7 @@ class GraphSpec:
 
 
 INITIAL = GraphSpec("initial", (LEFT, RIGHT), (SCORE,))
-MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINTY))
+MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINTY), optional_inputs=(LEFT,))
 REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,))
 GRAPHS: tuple[GraphSpec, ...] = (INITIAL, MATCH, REFINE)
 

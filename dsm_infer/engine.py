@@ -121,7 +121,8 @@ class StereoEngine:
             cpu_mem_arena=self.config.cpu_mem_arena, backend=CPU_FP32)
         if backend.provider == "openvino":  # fail here, not mid-run, where the plugin cannot load our graphs
             load_static(self.config.resolved_model_dir, (C.STRIDE, C.STRIDE), self._info.max_disparity,
-                        backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,))
+                        backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,),
+                        inputs=self._info.graph_inputs)
         self._backend = backend
         self._baseline = rss_bytes() or 0
         meta = self._info.memory.get(backend.label)
@@ -265,7 +266,7 @@ class StereoEngine:
         graphs = tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
         self._by_shape[hw] = load_static(self.config.resolved_model_dir, hw, self.max_disparity,
                                          backend=self._backend, intra_op_threads=self.config.threads,
-                                         graphs=graphs)
+                                         graphs=graphs, inputs=self._info.graph_inputs)
         logger.debug("OpenVINO %s sessions for %dx%d windows", self._backend.label, hw[1], hw[0])
         return self._by_shape[hw]
 
@@ -277,8 +278,9 @@ class StereoEngine:
         t0 = time.perf_counter()
         (score,) = sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
         t1 = time.perf_counter()
+        feeds = {C.SCORE: score, C.LEFT: lt}
         disp, match, unc = sessions[C.MATCH.name].run(
-            [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY], {C.SCORE: score})
+            [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY], {n: feeds[n] for n in self._info.inputs(C.MATCH)})
         del score
         t2 = time.perf_counter()
         timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)

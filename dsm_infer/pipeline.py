@@ -2,7 +2,9 @@
 
 Decoding and encoding overlap with inference: a reader thread decodes the next pair while the engine runs
 the current one, and a writer thread encodes and writes the previous result (OpenCV and onnxruntime release
-the GIL). Queues of length 2 bound memory to a few pairs. A pair that fails (unreadable image, size
+the GIL). Queues of length 2 bound memory to a few pairs. On Linux the reader and writer threads run at a
+lower CPU priority (``IO_NICE``), so on a machine whose cores the engine's threads fill, decoding and
+encoding take the gaps between inference steps instead of slowing inference. A pair that fails (unreadable image, size
 mismatch, unwritable output) is reported and the others go on; the caller decides the exit status from the
 returned :class:`FolderSummary`.
 """
@@ -10,6 +12,7 @@ returned :class:`FolderSummary`.
 from __future__ import annotations
 
 import logging
+import os
 import queue
 import threading
 import time
@@ -31,6 +34,21 @@ logger = logging.getLogger(__name__)
 
 _QUEUE = 2
 _DONE = object()
+#: Niceness added to the reader and writer threads (Linux: priority is per thread); 0 leaves them as is.
+IO_NICE = 10
+
+
+def lower_thread_priority(step: int | None = None) -> None:
+    """Lower the calling thread's CPU priority by ``step`` (default ``IO_NICE``) nice levels where the OS
+    allows it (Linux sets priority per thread); elsewhere, or when refused, nothing changes."""
+    step = IO_NICE if step is None else step
+    if step <= 0 or not hasattr(os, "setpriority"):
+        return
+    try:
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, min(19, os.getpriority(os.PRIO_PROCESS, tid) + step))
+    except OSError:
+        pass
 
 
 @dataclass(frozen=True)
@@ -171,6 +189,7 @@ class _FolderRun:
 
     def read(self, pairs: Iterable[PairJob]) -> None:
         """Reader thread: decode each pair (or pass on why it is skipped or failed)."""
+        lower_thread_priority()
         try:
             for job in pairs:
                 if self.stop.is_set():
@@ -194,6 +213,7 @@ class _FolderRun:
 
     def write(self) -> None:
         """Writer thread: encode each result and record every outcome."""
+        lower_thread_priority()
         try:
             while True:
                 item = self.write_q.get()

@@ -12,7 +12,7 @@ import logging
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import onnxruntime as ort
 
@@ -109,6 +109,7 @@ class ModelInfo:
         memory: the export's measured memory per backend label (``cpu-fp32``, ...): ``{"bytes_per_px": ..,
             "fixed_bytes": ..}`` of one window's run; empty when the graphs do not say (then the engine
             measures at load, see :mod:`dsm_infer.memory`).
+        graph_inputs: the input names each loaded graph declares, optional ones included.
     """
 
     variant: str
@@ -116,6 +117,11 @@ class ModelInfo:
     refine_iterations: int | None
     model_dir: Path
     memory: dict[str, dict[str, float]] = field(default_factory=dict)
+    graph_inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def inputs(self, spec: C.GraphSpec) -> tuple[str, ...]:
+        """The inputs graph ``spec`` declares: its required ones and whichever optional ones it has."""
+        return self.graph_inputs.get(spec.name, spec.inputs)
 
 
 def _check_dim(graph: str, kind: str, name: str, axis: str, dim, expected: int | None, multiple: int | None):
@@ -137,14 +143,15 @@ def _check_tensors(session: ort.InferenceSession, spec: C.GraphSpec, max_dispari
                                        ("output", session.get_outputs(), spec.outputs)):
         names = [a.name for a in args]
         missing = [n for n in expected_names if n not in names]
-        extra = [n for n in names if n not in expected_names]
+        allowed = expected_names + (spec.optional_inputs if kind == "input" else ())
+        extra = [n for n in names if n not in allowed]
         if missing:
             raise ContractError(f"graph '{spec.name}' has no {kind} '{missing[0]}' (its {kind}s: "
                                 f"{', '.join(names) or 'none'}; engine expects {', '.join(expected_names)})")
         if extra and kind == "input":
             raise ContractError(f"graph '{spec.name}' has an unexpected input '{extra[0]}'")
         for a in args:
-            if a.name not in expected_names:
+            if a.name not in allowed:
                 continue
             if a.type != _ORT_TYPE:
                 raise ContractError(f"graph '{spec.name}' {kind} '{a.name}' has type {a.type}, "
@@ -196,11 +203,13 @@ def _memory_meta(meta: dict[str, str]) -> dict[str, dict[str, float]]:
         return {}
 
 
-def static_input_shapes(spec: C.GraphSpec, hw: tuple[int, int], max_disparity: int) -> dict[str, tuple[int, ...]]:
-    """The input shapes of graph ``spec`` for one (h, w) window (batch 1), from the contract."""
+def static_input_shapes(spec: C.GraphSpec, hw: tuple[int, int], max_disparity: int,
+                        inputs: Sequence[str] | None = None) -> dict[str, tuple[int, ...]]:
+    """The input shapes of graph ``spec`` for one (h, w) window (batch 1), from the contract; ``inputs``:
+    the names the graph declares (default: its required ones)."""
     h, w = hw
     shapes = {}
-    for name in spec.inputs:
+    for name in inputs if inputs is not None else spec.inputs:
         s = C.SPATIAL_STRIDE[name]
         channels = max_disparity // C.FEATURE_STRIDE if name == C.SCORE else C.CHANNELS[name]
         shapes[name] = (1, channels, h // s, w // s)
@@ -209,15 +218,16 @@ def static_input_shapes(spec: C.GraphSpec, hw: tuple[int, int], max_disparity: i
 
 def load_static(model_dir: Path, hw: tuple[int, int], max_disparity: int, *, backend: Backend,
                 intra_op_threads: int = 0, graphs: Sequence[C.GraphSpec] = C.GRAPHS,
-                ) -> dict[str, ort.InferenceSession]:
+                inputs: Mapping[str, tuple[str, ...]] | None = None) -> dict[str, ort.InferenceSession]:
     """Sessions compiled for one (h, w) window shape (OpenVINO), keyed by graph name; the graphs are
-    expected to be checked already (:func:`load_model`).
+    expected to be checked already (:func:`load_model`); ``inputs``: ``ModelInfo.graph_inputs``.
 
     Raises:
         ContractError: a graph cannot be compiled for this shape.
     """
     return {spec.name: make_session(Path(model_dir) / spec.filename, intra_op_threads=intra_op_threads,
-                                    backend=backend, static_shapes=static_input_shapes(spec, hw, max_disparity))
+                                    backend=backend, static_shapes=static_input_shapes(
+                                        spec, hw, max_disparity, (inputs or {}).get(spec.name)))
             for spec in graphs}
 
 
@@ -290,6 +300,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
     info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,
                      refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
-                     model_dir=model_dir, memory=_memory_meta(first))
+                     model_dir=model_dir, memory=_memory_meta(first),
+                     graph_inputs={name: tuple(a.name for a in sess.get_inputs()) for name, sess in sessions.items()})
     logger.debug("loaded %s (max disparity %d) from %s", info.variant, info.max_disparity, model_dir)
     return sessions, info

@@ -51,17 +51,21 @@ class ParityReport:
 
 
 def _dynamic(names: tuple[str, ...]) -> dict[str, dict[int, str]]:
-    return {n: {0: "batch", 2: "height", 3: "width"} for n in names}
+    """Symbolic batch, height and width per tensor; a 1/4-resolution tensor's are named as such."""
+    def suffix(n: str) -> str:
+        return f"/{C.SPATIAL_STRIDE[n]}" if C.SPATIAL_STRIDE[n] > 1 else ""
+    return {n: {0: "batch", 2: "height" + suffix(n), 3: "width" + suffix(n)} for n in names}
 
 
 def _to_onnx(module: torch.nn.Module, args: tuple, spec: C.GraphSpec):
     import onnx
 
+    inputs = tuple(getattr(module, "inputs", spec.inputs))
     buf = io.BytesIO()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        torch.onnx.export(module, args, buf, input_names=list(spec.inputs), output_names=list(spec.outputs),
-                          dynamic_axes=_dynamic(spec.inputs + spec.outputs), opset_version=C.OPSET,
+        torch.onnx.export(module, args, buf, input_names=list(inputs), output_names=list(spec.outputs),
+                          dynamic_axes=_dynamic(inputs + spec.outputs), opset_version=C.OPSET,
                           do_constant_folding=True, dynamo=False)
     return onnx.load_from_string(buf.getvalue())
 
@@ -112,9 +116,10 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     left, right = torch.rand(1, 3, h, w) * 255, torch.rand(1, 3, h, w) * 255
     with torch.no_grad():
         score = net.score(left, right)
-        disp, m, _ = net.matchability(score)
+        disp, m, _ = net.matchability(score, left)
+    match = MatchabilityGraph(net)
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
-                C.MATCH.name: (MatchabilityGraph(net), (score,)),
+                C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
                 C.REFINE.name: (RefineGraph(net), (left, disp, m))}
     for spec in C.GRAPHS:
         module, args = examples[spec.name]
@@ -193,12 +198,13 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     sess = {s.name: ort.InferenceSession(str(model_dir / s.filename), providers=["CPUExecutionProvider"])
             for s in C.GRAPHS}
     (score,) = sess[C.INITIAL.name].run(None, {C.LEFT: left, C.RIGHT: right})
-    disp, m, unc = sess[C.MATCH.name].run(None, {C.SCORE: score})
+    match_inputs = [a.name for a in sess[C.MATCH.name].get_inputs()]
+    disp, m, unc = sess[C.MATCH.name].run(None, {n: {C.SCORE: score, C.LEFT: left}[n] for n in match_inputs})
     (ref,) = sess[C.REFINE.name].run(None, {C.LEFT: left, C.DISPARITY: disp, C.MATCHABILITY: m})
     with torch.no_grad():
         tl, tr = torch.from_numpy(left), torch.from_numpy(right)
         t_score = net.score(tl, tr)
-        t_disp, t_m, t_s = net.matchability(t_score)
+        t_disp, t_m, t_s = net.matchability(t_score, tl)
         t_ref = net.refine(tl, t_disp, t_m)
         # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
         t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m))

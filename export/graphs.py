@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from torch import nn
 
+from dsm_infer.contract import LEFT, SCORE
 from models.net import DSMNet
 
 
@@ -19,14 +20,19 @@ class InitialGraph(nn.Module):
 
 
 class MatchabilityGraph(nn.Module):
-    """score -> disparity, matchability, uncertainty (expected |error| px = exp(log_scale))."""
+    """score [, left] -> disparity, matchability, uncertainty (expected |error| px = exp(log_scale)); the
+    left image is an input only where the network uses it (convex upsampling)."""
 
     def __init__(self, net: DSMNet):
         super().__init__()
         self.net = net
 
-    def forward(self, score):
-        disparity, m, s = self.net.matchability(score)
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        return (SCORE, LEFT) if self.net.upsampler is not None else (SCORE,)
+
+    def forward(self, score, left=None):
+        disparity, m, s = self.net.matchability(score, left)
         return disparity, m, s.exp()
 
 

@@ -73,7 +73,11 @@ class DSMConfig:
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
-            16x less volume work (a CPU choice, measured in the README).
+            16x less volume work (a CPU choice, measured in the README). 'convex': as 'maps', but the x4 of
+            disparity and matchability is a learned convex combination of 3x3 coarse neighbours with weights
+            from the left image and the score (:mod:`models.upsample`); the matchability graph then also
+            takes the left image.
+        upsample_width: width of the convex upsampler's guide convolutions (only with 'convex').
         softargmin_window: 0: soft-argmin over all D candidates (the paper). k > 0: over the candidates
             within k px of the most likely one (``volume_ops.softargmin_and_matchability``); no weights
             change, so a checkpoint can be exported either way (``dsm export --softargmin-window``).
@@ -96,11 +100,12 @@ class DSMConfig:
     refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
     refine_iterations: int = 24
     upsample: str = "volume"
+    upsample_width: int = 32
     softargmin_window: int = 0
 
     def __post_init__(self) -> None:
-        if self.upsample not in ("volume", "maps"):
-            raise ValueError(f"upsample must be 'volume' or 'maps', got {self.upsample!r}")
+        if self.upsample not in ("volume", "maps", "convex"):
+            raise ValueError(f"upsample must be 'volume', 'maps' or 'convex', got {self.upsample!r}")
         if self.softargmin_window < 0:
             raise ValueError(f"softargmin_window must be >= 0, got {self.softargmin_window}")
         if self.feature_norm not in ("batch", "instance", "pixel"):

@@ -20,6 +20,7 @@ from .normalize import Normalize
 from .refine import Refinement
 from .regularizer import Regularizer
 from .uncertainty import UncertaintyNet
+from .upsample import ConvexUpsampler
 from .volume_ops import (softargmin_and_matchability, upsample_disparity_axis, upsample_map,
                          upsample_score)
 
@@ -43,6 +44,8 @@ class DSMNet(nn.Module):
         self.regularizer = Regularizer(cfg)
         self.uncertainty = UncertaintyNet(cfg)
         self.refinement = Refinement(cfg) if cfg.refine else None
+        self.upsampler = (ConvexUpsampler(cfg.max_disparity // 4, cfg.upsample_width)
+                          if cfg.upsample == "convex" else None)
 
     def adapt_state(self, state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         """A state dict of a related config made to fit this one where a warm start is defined
@@ -55,8 +58,11 @@ class DSMNet(nn.Module):
         fl, fr = f.chunk(2, dim=0)
         return self.regularizer(build_volume(self.cfg.volume, fl, fr, self.cfg.volume_levels))
 
-    def matchability(self, score):
-        """Stage 2. Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
+    def matchability(self, score, left=None):
+        """Stage 2. Args: score; left (B, 3, H, W) raw BGR, needed only by ``upsample='convex'``.
+        Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
+        if self.upsampler is not None and left is None:
+            raise ValueError("upsample='convex' needs the left image in the matchability stage")
         # fp32 even under bf16 autocast: an 8-bit mantissa cannot hold a soft-argmin over 192 bins
         # (0.5 px steps at d = 100) nor the small per-bin probabilities its gradient needs.
         with torch.autocast(device_type=score.device.type, enabled=False):
@@ -66,7 +72,11 @@ class DSMNet(nn.Module):
                 disparity, m = softargmin_and_matchability(upsample_score(score), window)
             else:
                 disparity, m = softargmin_and_matchability(upsample_disparity_axis(score), window)
-                disparity, m = upsample_map(disparity), upsample_map(m)
+                if self.upsampler is None:
+                    disparity, m = upsample_map(disparity), upsample_map(m)
+                else:
+                    mask = self.upsampler.mask(self.normalize(left.float()), score)
+                    disparity, m = self.upsampler(disparity, mask), self.upsampler(m, mask)
         return disparity, m, self.uncertainty(-m)
 
     def refine(self, left, disparity, matchability):
@@ -76,6 +86,6 @@ class DSMNet(nn.Module):
         return self.refinement(self.normalize(left), disparity, -matchability)
 
     def forward(self, left, right) -> DSMOutput:
-        disparity, m, s = self.matchability(self.score(left, right))
+        disparity, m, s = self.matchability(self.score(left, right), left)
         return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m),
                          matchability=m)

@@ -79,9 +79,13 @@ class TrainConfig:
         "help": "normalisation of the feature net (see models/blocks.py): batch (the paper), instance or pixel; "
                 "with finetune_from a BatchNorm checkpoint, its weights warm-start the others."})
     reg_upsample: str = field(default="shuffle", metadata={"choices": ("shuffle", "trilinear"),
-        "help": "stride-2 regulariser's way to the 1/4 score (DSMConfig.reg_upsample): shuffle (sub-voxel "
+        "help": "way of the stride-2 regulariser to the 1/4 score (models/config.py): shuffle (sub-voxel "
                 "children) or trilinear (no 8-px grid); with finetune_from a shuffle checkpoint and "
                 "finetune_partial, its weights warm-start trilinear."})
+    upsample: str = field(default="variant", metadata={"choices": ("variant", "volume", "maps", "convex"),
+        "help": "x4 upsampling (models/config.py): the variant's own, volume, maps (bilinear disparity and "
+                "matchability) or convex (learned from the left image and the score; starts as bilinear, so a "
+                "maps checkpoint warm-starts it with finetune_partial)."})
     loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
     loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
     loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})

@@ -188,8 +188,9 @@ class Trainer:
         with atomic_path(self.out / "config.json") as tmp:
             tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
         torch.manual_seed(cfg.seed)
+        upsample = {} if cfg.upsample == "variant" else {"upsample": cfg.upsample}
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
-                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample)
+                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample, **upsample)
         self.model_cfg: DSMConfig = self.model.cfg
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined)
         self.params = [p for p in self.model.parameters() if p.requires_grad]

@@ -63,9 +63,11 @@ def get_config(name: str, **overrides) -> DSMConfig:
 
 def variant_of(cfg: DSMConfig) -> str:
     """Name of the registered variant equal to ``cfg`` (ignoring the ablation switches: the refinement's,
-    the feature normalisation, the regulariser's upsampling and the soft-argmin window), or 'custom'."""
+    the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling and the
+    soft-argmin window), or 'custom'."""
     base = dataclasses.replace(cfg, refine=True, refine_matchability=True, feature_norm="batch",
-                               reg_upsample="shuffle", softargmin_window=0)
+                               reg_upsample="shuffle", softargmin_window=0,
+                               upsample="maps" if cfg.upsample == "convex" else cfg.upsample)
     for name, v in VARIANTS.items():
         if v == base:
             return name

@@ -173,3 +173,42 @@ def test_folder_mode_without_pairs(tmp_path, onnx_model_dir):
     rd.mkdir()
     _assert_clean_failure(_run(ld, rd, "-o", out, "--model", onnx_model_dir), out, "no image pairs")
     assert not out.exists()
+
+
+def test_folder_mode_reads_and_writes_at_lower_priority(tmp_path, onnx_model_dir, monkeypatch):
+    """The reader and writer threads run IO_NICE nice levels below the inference thread (Linux), so they
+    take the cores' gaps instead of slowing inference; the inference thread keeps its priority."""
+    import os
+    import threading
+
+    from dsm_infer import pipeline
+    from dsm_infer.config import EngineConfig
+    from dsm_infer.engine import StereoEngine
+
+    if not hasattr(os, "setpriority"):
+        pytest.skip("no per-thread priorities here")
+    seen: dict[str, int] = {}
+    real_read, real_write = pipeline.read_image, pipeline.write_pair
+
+    def prio() -> int:
+        return os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+
+    def read(*a, **k):
+        seen["reader"] = prio()
+        return real_read(*a, **k)
+
+    def write(*a, **k):
+        seen["writer"] = prio()
+        return real_write(*a, **k)
+
+    monkeypatch.setattr(pipeline, "read_image", read)
+    monkeypatch.setattr(pipeline, "write_pair", write)
+    left, right = textured_pair(H, W, seed=0)
+    write_pair(tmp_path, left, right, "000000.png")
+    base = prio()
+    engine = StereoEngine(EngineConfig(model_dir=onnx_model_dir, provider="cpu", scale="1"))
+    (tmp_path / "out").mkdir()
+    summary = pipeline.run_pairs(engine, pipeline.pair_folders(tmp_path / "left", tmp_path / "right")[0],
+                                 tmp_path / "out")
+    assert summary.done == 1 and prio() == base
+    assert seen == {"reader": min(19, base + pipeline.IO_NICE), "writer": min(19, base + pipeline.IO_NICE)}

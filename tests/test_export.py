@@ -28,9 +28,10 @@ def test_graphs_follow_contract(onnx_model_dir):
         assert meta[C.META_GRAPH] == spec.name and meta[C.META_VARIANT] == "dsm-test"
         assert meta[C.META_MAX_DISPARITY] == "64" and meta[C.META_STRIDE] == str(C.STRIDE)
         assert meta[C.META_COLOR_ORDER] == "BGR"
-        for inp in model.graph.input:
+        for inp in list(model.graph.input) + list(model.graph.output):
             dims = inp.type.tensor_type.shape.dim
-            assert dims[2].dim_param == "height" and dims[3].dim_param == "width"
+            suffix = "/4" if inp.name == C.SCORE else ""  # a 1/4-resolution tensor's dims say so
+            assert dims[2].dim_param == "height" + suffix and dims[3].dim_param == "width" + suffix
 
 
 @pytest.mark.parametrize("hw", [(96, 160), (32, 32)])
@@ -98,6 +99,32 @@ def test_trilinear_regularizer_exports_with_parity(tmp_path):
     report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 reg_upsample="trilinear", reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
+
+
+def test_convex_upsampling_exports_with_parity_and_runs_in_the_engine(tmp_path):
+    """The matchability graph of a convex-upsampling model also takes the left image; the engine feeds it
+    (graphs without that input, e.g. the shipped ones, keep running: the other tests)."""
+    import onnxruntime as ort
+
+    from dsm_infer.config import EngineConfig
+    from dsm_infer.engine import StereoEngine
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), upsample="convex")
+    assert report.ok
+    sess = ort.InferenceSession(str(tmp_path / C.MATCH.filename), providers=["CPUExecutionProvider"])
+    assert [a.name for a in sess.get_inputs()] == [C.SCORE, C.LEFT]
+    rng = np.random.default_rng(0)
+    base = rng.integers(0, 256, (96, 200, 3), dtype=np.uint8)
+    res = StereoEngine(EngineConfig(model_dir=tmp_path, provider="cpu", scale="1")).predict(
+        base[:, 8:], base[:, :-8])
+    assert res.disparity.shape == (96, 192) and np.isfinite(res.disparity).all()
+    from dsm_infer import providers
+
+    if providers.openvino_devices()[0]:  # OpenVINO's static sessions get the left image's shape too
+        eng = StereoEngine(EngineConfig(model_dir=tmp_path, provider="openvino", precision="fp32", scale="1"))
+        ov = eng.predict(base[:, 8:], base[:, :-8])
+        assert eng.backend.label == "openvino-fp32"  # no fallback
+        assert np.abs(ov.disparity - res.disparity).max() < PARITY_ATOL_PX
 
 
 def test_default_variant_code_path_parity(tmp_path):

@@ -172,3 +172,21 @@ def test_cli_eval_prints_table3_split(tmp_path, monkeypatch: pytest.MonkeyPatch)
     assert groups["matchable"]["pixel_weighted"]["epe"] == 0.0
     assert groups["unmatchable"]["pixel_weighted"]["d1"] == 100.0
     assert groups["top_matchability"]["pixel_weighted"]["d1"] == 0.0
+
+
+def test_grid_amplitude_finds_a_period_8_pattern_and_ignores_texture():
+    from dsm_eval.artefacts import grid_amplitude
+
+    rng = np.random.default_rng(0)
+    h, w = 256, 384
+    yy, xx = np.mgrid[0:h, 0:w]
+    scene = 3.0 * np.sin(xx / 37.0) + 2.0 * np.cos(yy / 23.0) + (xx > 200) * 4.0  # smooth parts and an edge
+    texture = rng.normal(0.0, 0.5, (h, w))
+    grid = 0.2 * np.where((xx % 8) < 4, 1.0, -1.0)  # a square wave along x, amplitude 0.2
+    clean = grid_amplitude(scene + texture)
+    gridded = grid_amplitude(scene + texture + grid)
+    assert clean < 0.03 and 0.15 < gridded < 0.25
+    assert grid_amplitude(scene + texture + grid, period=7) < 0.05  # another period does not see it
+    valid = np.ones((h, w), bool)
+    valid[:, :100] = False
+    assert abs(grid_amplitude(scene + grid, valid=valid) - gridded) < 0.05

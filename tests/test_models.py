@@ -271,6 +271,42 @@ def test_trilinear_regularizer_has_no_grid_and_warm_starts_from_shuffle(tmp_path
         get_config("dsm-fast", reg_upsample="nearest")
 
 
+def test_convex_upsampling_starts_as_bilinear_and_stays_convex():
+    """At initialisation the learned x4 is bilinear mixed with 2 % of the 3x3 average (a warm start from
+    'maps' changes little); with any weights every output lies within its 3x3 coarse neighbourhood."""
+    import torch.nn.functional as F
+
+    from models.upsample import UNIFORM_SHARE, ConvexUpsampler
+
+    up = ConvexUpsampler(levels=16, width=8).eval()
+    x = torch.randn(1, 2, 10, 12)
+    with torch.no_grad():
+        y = up(x, up.mask(torch.randn(1, 3, 40, 48), torch.randn(1, 16, 10, 12)))
+        box = F.avg_pool2d(F.pad(x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
+        expected = ((1 - UNIFORM_SHARE) * F.interpolate(x, scale_factor=4.0, mode="bilinear", align_corners=False)
+                    + UNIFORM_SHARE * F.interpolate(box, scale_factor=4.0, mode="nearest"))
+    # the interior (bilinear clamps at the border, the convex taps repeat the edge: same values inside)
+    torch.testing.assert_close(y[..., 4:-4, 4:-4], expected[..., 4:-4, 4:-4], atol=1e-5, rtol=0)
+
+    torch.manual_seed(4)
+    with torch.no_grad():
+        for param in up.parameters():
+            param.normal_(0.0, 0.5)
+        y = up(x, up.mask(torch.randn(1, 3, 40, 48) * 3, torch.randn(1, 16, 10, 12) * 3))
+        lo = -F.max_pool2d(F.pad(-x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
+        hi = F.max_pool2d(F.pad(x, (1, 1, 1, 1), mode="replicate"), 3, stride=1)
+    lo, hi = (F.interpolate(t, scale_factor=4.0, mode="nearest") for t in (lo, hi))
+    assert (y >= lo - 1e-5).all() and (y <= hi + 1e-5).all() and not torch.allclose(y, expected, atol=1e-3)
+
+    net = build_model("dsm-test", upsample="convex").eval()
+    left = torch.rand(1, 3, 64, 128) * 255
+    with torch.no_grad():
+        out = net(left, left.roll(3, dims=-1))
+        assert out.refined.shape == out.matchability.shape == (1, 1, 64, 128)
+        with pytest.raises(ValueError, match="left image"):
+            net.matchability(net.score(left, left))
+
+
 def test_feature_norms_build_and_pixel_norm_is_per_pixel():
     from models.blocks import PixelNorm
     from models.registry import build_model
