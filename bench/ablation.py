@@ -8,7 +8,8 @@ each checkpoint exported to ONNX and run by the engine at ``--scale auto``, CPU 
 
 Prints EPE, >1 px, >3 px and D1 over all GT pixels (pixel-weighted), of the final output and of the
 initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) and initial disparity (px)
-(``dsm_eval.artefacts.grid_amplitude``, mean per pair), and the training recipe each checkpoint records.
+(``dsm_eval.artefacts.grid_amplitude``, mean per pair), bad-2 within 2 px of ground-truth depth edges
+(``dsm_eval.regions.depth_edge_band``; procedural and photo), and the training recipe each checkpoint records.
 """
 
 from __future__ import annotations
@@ -42,6 +43,7 @@ def main(argv: list[str] | None = None) -> int:
     import numpy as np
 
     from dsm_eval.artefacts import grid_amplitude
+    from dsm_eval.regions import depth_edge_band
     from dsm_eval.metrics import error_counts, pixel_weighted
     from models.checkpoint import load_model, read_checkpoint
 
@@ -77,6 +79,8 @@ def main(argv: list[str] | None = None) -> int:
         for key, preds in out.items():
             m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
             row[key] = m.to_dict()
+        row["edges"] = pixel_weighted(error_counts(d, s.disparity, depth_edge_band(s.disparity, s.valid))
+                                      for d, s in zip(out["final"], samples)).to_dict()
         # the 8-px grid (dsm_eval.artefacts) of matchability (nats) and initial disparity (px), mean per pair
         row["grid"] = {k: float(np.mean(v)) for k, v in grid.items()}
         if photo:
@@ -84,8 +88,10 @@ def main(argv: list[str] | None = None) -> int:
             for b in photo:
                 with torch.no_grad():
                     preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
-            row["photo"] = pixel_weighted(error_counts(d, b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5)
-                                          for d, b in zip(preds, photo)).to_dict()
+            gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in photo]
+            row["photo"] = pixel_weighted(error_counts(d, g, v) for d, (g, v) in zip(preds, gts)).to_dict()
+            row["photo_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
+                                                for d, (g, v) in zip(preds, gts)).to_dict()
         if args.real:
             row["motorcycle"] = _motorcycle(path, overrides)
         results[name] = row
@@ -93,21 +99,21 @@ def main(argv: list[str] | None = None) -> int:
           + (f"; {args.photo} photo validation pairs" if args.photo else "")
           + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
     print(f"{'run':<12}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
-          + "   grid M / d"
-          + ("   photo EPE / >3px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
+          + "   grid M / d   edges >2px%"
+          + ("   photo EPE / >3px% / edges >2px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
         line = (f"{name:<12}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
                 f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}"
-                f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}")
+                f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}   {r['edges']['bad2']:11.2f}")
         if "photo" in r:
-            line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f}"
+            line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f} / {r['photo_edges']['bad2']:5.2f}"
         if "motorcycle" in r:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
     if sgbm is not None:
-        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}"
-              + (f"   {'':>17}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
+        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
+              + (f"   {'':>25}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
                                          "motorcycle_sgbm": sgbm, "runs": results}, indent=2))

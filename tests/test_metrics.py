@@ -190,3 +190,15 @@ def test_grid_amplitude_finds_a_period_8_pattern_and_ignores_texture():
     valid = np.ones((h, w), bool)
     valid[:, :100] = False
     assert abs(grid_amplitude(scene + grid, valid=valid) - gridded) < 0.05
+
+
+def test_depth_edge_band_is_the_strip_around_a_step():
+    from dsm_eval.regions import depth_edge_band
+
+    gt = np.full((20, 30), 10.0, np.float32)
+    gt[:, 15:] = 30.0  # a step between columns 14 and 15
+    gt[:, :5] += np.linspace(0, 0.4, 5)  # a slope below the jump threshold is no edge
+    valid = np.ones_like(gt, bool)
+    valid[0] = False
+    band = depth_edge_band(gt, valid, jump=1.0, radius=2)
+    assert band[1:, 12:18].all() and not band[:, :12].any() and not band[:, 18:].any() and not band[0].any()
