@@ -18,6 +18,7 @@ from torch import nn
 from dsm_infer.contract import FEATURE_STRIDE
 
 from .blocks import ConvBN
+from .tracing import exporting
 
 #: Share of the uniform 3x3 average in the initial weights (keeps every logit finite and learnable).
 UNIFORM_SHARE = 0.02
@@ -45,8 +46,9 @@ def bilinear_logits(factor: int = FEATURE_STRIDE, uniform: float = UNIFORM_SHARE
 class ConvexUpsampler(nn.Module):
     """Predicts the per-pixel convex weights and applies them to (B, C, H/4, W/4) maps.
 
-    Written with static channel slices, ``pixel_unshuffle`` and ``pixel_shuffle`` (ONNX SpaceToDepth /
-    DepthToSpace) rather than reshapes over dynamic sizes, so the exported graph keeps static channel counts.
+    For export it is written with static channel slices, ``pixel_unshuffle`` and ``pixel_shuffle`` (ONNX
+    SpaceToDepth / DepthToSpace) rather than reshapes over dynamic sizes, so the graph keeps static channel
+    counts; in training with ``unfold`` and one softmax (a few autograd nodes instead of ~60; same values).
     """
 
     def __init__(self, levels: int, width: int = 32, factor: int = FEATURE_STRIDE):
@@ -66,6 +68,9 @@ class ConvexUpsampler(nn.Module):
         guide = torch.cat([F.pixel_unshuffle(left_norm, self.factor), score], dim=1)
         logits = self.weights(self.guide(guide))
         n = self.factor * self.factor
+        if not exporting():  # training and eager inference: one softmax node
+            b, _, h, w = logits.shape
+            return torch.softmax(logits.view(b, 9, n, h, w), dim=1).view(b, 9 * n, h, w)
         taps = [logits[:, k * n:(k + 1) * n] for k in range(9)]
         top = taps[0]
         for t in taps[1:]:
@@ -81,6 +86,11 @@ class ConvexUpsampler(nn.Module):
         h, w = maps.shape[-2:]
         n = self.factor * self.factor
         p = F.pad(maps, (1, 1, 1, 1), mode="replicate")
+        if not exporting():  # training and eager inference: unfold, one product and one sum per map
+            b, c = maps.shape[:2]
+            taps = F.unfold(p, 3).view(b, c, 9, 1, h, w)  # raster order of the 3x3 window = _TAPS
+            out = (mask.view(b, 1, 9, n, h, w) * taps).sum(dim=2).view(b, c * n, h, w)
+            return F.pixel_shuffle(out, self.factor)
         out = []
         for c in range(maps.shape[1]):
             acc = None
