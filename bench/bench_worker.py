@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from machine import rss_mb
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout, not an installed copy
+from machine import rss_mb  # noqa: E402
 
 
 def _config_dict(cfg) -> dict:

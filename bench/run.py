@@ -46,9 +46,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cli_args import setup_logging, size_type
-from machine import cpu_ticks, loadavg, machine_info, matmul_gflops, steal_fraction, usable_cores
-from sgbm_ref import SGBMConfig
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout, not an installed copy
+from cli_args import setup_logging, size_type  # noqa: E402
+from machine import cpu_ticks, loadavg, machine_info, matmul_gflops, steal_fraction, usable_cores  # noqa: E402
+from sgbm_ref import SGBMConfig  # noqa: E402
 
 logger = logging.getLogger("bench.run")
 
