@@ -13,6 +13,8 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
+from dsm_infer.contract import FEATURE_STRIDE
+
 from .config import DSMConfig
 from .cost_volume import build_volume
 from .features import FeatureNet
@@ -44,7 +46,7 @@ class DSMNet(nn.Module):
         self.regularizer = Regularizer(cfg)
         self.uncertainty = UncertaintyNet(cfg)
         self.refinement = Refinement(cfg) if cfg.refine else None
-        self.upsampler = (ConvexUpsampler(cfg.max_disparity // 4, cfg.upsample_width)
+        self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
     def adapt_state(self, state: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
