@@ -2,9 +2,8 @@
 
 Decoding and encoding overlap with inference: a reader thread decodes the next pair while the engine runs
 the current one, and a writer thread encodes and writes the previous result (OpenCV and onnxruntime release
-the GIL). Queues of length 2 bound memory to a few pairs. On Linux the reader and writer threads run at a
-lower CPU priority (``IO_NICE``), so on a machine whose cores the engine's threads fill, decoding and
-encoding take the gaps between inference steps instead of slowing inference. A pair that fails (unreadable image, size
+the GIL). Queues of length 2 bound memory to a few pairs. ``IO_NICE`` can lower the reader's and writer's
+CPU priority (Linux); it is off, having measured no gain. A pair that fails (unreadable image, size
 mismatch, unwritable output) is reported and the others go on; the caller decides the exit status from the
 returned :class:`FolderSummary`.
 """
@@ -35,7 +34,9 @@ logger = logging.getLogger(__name__)
 _QUEUE = 2
 _DONE = object()
 #: Niceness added to the reader and writer threads (Linux: priority is per thread); 0 leaves them as is.
-IO_NICE = 10
+#: Off: measured on 2 cores (dsm-fast, 375x1242, 8 pairs, `bench/run.py --io-nice 0|10`) folder mode ran at
+#: 0.830x and 0.815x of pure inference: no gain, so the threads keep the inference thread's priority.
+IO_NICE = 0
 
 
 def lower_thread_priority(step: int | None = None) -> None:

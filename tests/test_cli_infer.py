@@ -176,8 +176,8 @@ def test_folder_mode_without_pairs(tmp_path, onnx_model_dir):
 
 
 def test_folder_mode_reads_and_writes_at_lower_priority(tmp_path, onnx_model_dir, monkeypatch):
-    """The reader and writer threads run IO_NICE nice levels below the inference thread (Linux), so they
-    take the cores' gaps instead of slowing inference; the inference thread keeps its priority."""
+    """With IO_NICE set, the reader and writer threads run that many nice levels below the inference
+    thread (Linux) and the inference thread keeps its priority (off by default: no measured gain)."""
     import os
     import threading
 
@@ -201,6 +201,7 @@ def test_folder_mode_reads_and_writes_at_lower_priority(tmp_path, onnx_model_dir
         seen["writer"] = prio()
         return real_write(*a, **k)
 
+    monkeypatch.setattr(pipeline, "IO_NICE", 10)
     monkeypatch.setattr(pipeline, "read_image", read)
     monkeypatch.setattr(pipeline, "write_pair", write)
     left, right = textured_pair(H, W, seed=0)
@@ -211,4 +212,4 @@ def test_folder_mode_reads_and_writes_at_lower_priority(tmp_path, onnx_model_dir
     summary = pipeline.run_pairs(engine, pipeline.pair_folders(tmp_path / "left", tmp_path / "right")[0],
                                  tmp_path / "out")
     assert summary.done == 1 and prio() == base
-    assert seen == {"reader": min(19, base + pipeline.IO_NICE), "writer": min(19, base + pipeline.IO_NICE)}
+    assert seen == {"reader": min(19, base + 10), "writer": min(19, base + 10)}
