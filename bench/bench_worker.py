@@ -164,11 +164,7 @@ def run_folder(spec: dict) -> dict:
     """Folder mode over ``pairs_dir/{left,right}``: wall time including decode/encode, and inference alone."""
     from dsm_infer.engine import StereoEngine
     from dsm_infer.imageio import read_image
-    from dsm_infer import pipeline
     from dsm_infer.pipeline import pair_folders, run_pairs
-
-    if "io_nice" in spec:  # A/B of the reader/writer priority
-        pipeline.IO_NICE = int(spec["io_nice"])
 
     rss_import = rss_mb()["rss_mb"]
     root = Path(spec["pairs_dir"])
@@ -197,7 +193,7 @@ def run_folder(spec: dict) -> dict:
             "s_per_pair": statistics.median(folder_s) if folder_s else None,
             "inference_s_per_pair": statistics.median(infer_s) if infer_s else None,
             "pure_s_per_pair": statistics.median(pure_s), "rounds": len(pure_s),
-            "rss_import_mb": rss_import, "rss_model_mb": rss_model, "io_nice": pipeline.IO_NICE, **rss_mb()}
+            "rss_import_mb": rss_import, "rss_model_mb": rss_model, **rss_mb()}
 
 
 KINDS = {"engine": run_engine, "torch": run_torch, "sgbm": run_sgbm, "folder": run_folder}

@@ -92,9 +92,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="seed of the random weights")
     p.add_argument("--folder-pairs", type=int, default=4,
                    help="pairs in the folder-mode throughput run per configuration (0: skip)")
-    p.add_argument("--io-nice", type=int, default=None,
-                   help="niceness added to folder mode's reader and writer threads (default: "
-                        "dsm_infer.pipeline.IO_NICE; 0: as the inference thread)")
     p.add_argument("--big", action="store_true", help="also run one big pair (--big-size) through the tiling")
     p.add_argument("--big-size", type=parse_size, default=BIG_SIZE, metavar="HxW", help="size of the --big pair")
     p.add_argument("--big-repeats", type=int, default=1, help="timed runs of the big pair (no warm-up)")
@@ -261,9 +258,8 @@ def _run_workers(base: dict, tag: str, hw: tuple[int, int], args, work: Path, *,
         root = work / f"pairs-{hw[0]}x{hw[1]}"
         if not root.exists():
             make_folder(hw, args.folder_pairs, root)
-        nice = {} if args.io_nice is None else {"io_nice": args.io_nice}
-        folder = run_worker("folder", {**base, "pairs_dir": str(root), "out_dir": str(work / f"out-{tag}"),
-                                       **nice}, work, args.timeout)
+        folder = run_worker("folder", {**base, "pairs_dir": str(root), "out_dir": str(work / f"out-{tag}")},
+                            work, args.timeout)
     return eng, tor, folder
 
 
@@ -284,8 +280,7 @@ def _folder_fields(folder: dict) -> dict:
                 folder_inference_s_per_pair=_r(folder["inference_s_per_pair"]),
                 folder_pure_s_per_pair=_r(folder["pure_s_per_pair"]),
                 folder_vs_pure=_r(folder["pure_s_per_pair"] / folder["s_per_pair"], 3),
-                folder_rounds=folder["rounds"], folder_peak_rss_mb=folder["peak_rss_mb"],
-                folder_io_nice=folder["io_nice"])
+                folder_rounds=folder["rounds"], folder_peak_rss_mb=folder["peak_rss_mb"])
 
 
 def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, args, work: Path, *,

@@ -2,8 +2,7 @@
 
 Decoding and encoding overlap with inference: a reader thread decodes the next pair while the engine runs
 the current one, and a writer thread encodes and writes the previous result (OpenCV and onnxruntime release
-the GIL). Queues of length 2 bound memory to a few pairs. ``IO_NICE`` can lower the reader's and writer's
-CPU priority (Linux); it is off, having measured no gain. A pair that fails (unreadable image, size
+the GIL). Queues of length 2 bound memory to a few pairs. A pair that fails (unreadable image, size
 mismatch, unwritable output) is reported and the others go on; the caller decides the exit status from the
 returned :class:`FolderSummary`.
 """
@@ -11,7 +10,6 @@ returned :class:`FolderSummary`.
 from __future__ import annotations
 
 import logging
-import os
 import queue
 import threading
 import time
@@ -33,23 +31,6 @@ logger = logging.getLogger(__name__)
 
 _QUEUE = 2
 _DONE = object()
-#: Niceness added to the reader and writer threads (Linux: priority is per thread); 0 leaves them as is.
-#: Off: measured on 2 cores (dsm-fast, 375x1242, 8 pairs, `bench/run.py --io-nice 0|10`) folder mode ran at
-#: 0.830x and 0.815x of pure inference: no gain, so the threads keep the inference thread's priority.
-IO_NICE = 0
-
-
-def lower_thread_priority(step: int | None = None) -> None:
-    """Lower the calling thread's CPU priority by ``step`` (default ``IO_NICE``) nice levels where the OS
-    allows it (Linux sets priority per thread); elsewhere, or when refused, nothing changes."""
-    step = IO_NICE if step is None else step
-    if step <= 0 or not hasattr(os, "setpriority"):
-        return
-    try:
-        tid = threading.get_native_id()
-        os.setpriority(os.PRIO_PROCESS, tid, min(19, os.getpriority(os.PRIO_PROCESS, tid) + step))
-    except OSError:
-        pass
 
 
 @dataclass(frozen=True)
@@ -190,7 +171,6 @@ class _FolderRun:
 
     def read(self, pairs: Iterable[PairJob]) -> None:
         """Reader thread: decode each pair (or pass on why it is skipped or failed)."""
-        lower_thread_priority()
         try:
             for job in pairs:
                 if self.stop.is_set():
@@ -214,7 +194,6 @@ class _FolderRun:
 
     def write(self) -> None:
         """Writer thread: encode each result and record every outcome."""
-        lower_thread_priority()
         try:
             while True:
                 item = self.write_q.get()
