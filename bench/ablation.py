@@ -33,6 +33,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--softargmin-windows", type=int, nargs="+", default=None,
                    help="score every run with each of these soft-argmin windows (0: all candidates; the "
                         "graphs are built so, no weight changes), as rows NAME_wK")
+    p.add_argument("--refine-iterations", type=int, nargs="+", default=None,
+                   help="score every run with each of these CSPN step counts (the export's --refine-iterations; "
+                        "no weight changes), as rows NAME_iN")
     p.add_argument("--real", action="store_true", help="also Motorcycle at scale auto, beside scene-range SGBM")
     p.add_argument("--json", type=Path, help="write the results here")
     args = p.parse_args(argv)
@@ -57,11 +60,14 @@ def main(argv: list[str] | None = None) -> int:
         photo = photo_val_batch(args.photo, (256, 512))
     sgbm = _motorcycle(None) if args.real else None
     results = {}
-    runs = [(name, path, None) for name, _, path in (spec.partition("=") for spec in args.run)]
+    runs = [(name, path, {}) for name, _, path in (spec.partition("=") for spec in args.run)]
     if args.softargmin_windows:
-        runs = [(f"{name}_w{k}", path, k) for name, path, _ in runs for k in args.softargmin_windows]
-    for name, path, window in runs:
-        overrides = {} if window is None else {"softargmin_window": window}
+        runs = [(f"{name}_w{k}", path, {**o, "softargmin_window": k}) for name, path, o in runs
+                for k in args.softargmin_windows]
+    if args.refine_iterations:
+        runs = [(f"{name}_i{n}", path, {**o, "refine_iterations": n}) for name, path, o in runs
+                for n in args.refine_iterations]
+    for name, path, overrides in runs:
         model = load_model(path, **overrides)
         ckpt = read_checkpoint(path)
         out = {"final": [], "initial": []}
@@ -74,7 +80,8 @@ def main(argv: list[str] | None = None) -> int:
             out["initial"].append(o.initial[0, 0].numpy())
             grid["matchability"].append(grid_amplitude(o.matchability[0, 0].numpy()))
             grid["initial"].append(grid_amplitude(o.initial[0, 0].numpy()))
-        row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
+        row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window,
+               "refine_iterations": model.cfg.refine_iterations, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
                "refine": model.cfg.refine, "loss_joint": (ckpt.get("config") or {}).get("loss_joint")}
         for key, preds in out.items():
             m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
@@ -98,12 +105,13 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{args.n} procedural validation pairs at {args.size[0]}x{args.size[1]}, all GT pixels"
           + (f"; {args.photo} photo validation pairs" if args.photo else "")
           + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
-    print(f"{'run':<12}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
+    width = max([12] + [len(n) + 1 for n in results])
+    print(f"{'run':<{width}}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
           + "   grid M / d   edges >2px%"
           + ("   photo EPE / >3px% / edges >2px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
-        line = (f"{name:<12}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
+        line = (f"{name:<{width}}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
                 f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}"
                 f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}   {r['edges']['bad2']:11.2f}")
         if "photo" in r:
@@ -112,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
     if sgbm is not None:
-        print(f"{'SGBM':<12}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
+        print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
               + (f"   {'':>25}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,

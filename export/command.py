@@ -42,17 +42,21 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
 @click.option("--softargmin-window", type=click.IntRange(min=0), default=None,
               help="Soft-argmin over the candidates within K px of the most likely one (0: all, the paper); "
                    "changes no weight.  [default: the checkpoint's]")
+@click.option("--refine-iterations", type=click.IntRange(min=1), default=None,
+              help="CSPN propagation steps of the refine graph (fewer: faster, the refine graph's time is about "
+                   "linear in them); changes no weight.  [default: the checkpoint's, 24 for every variant]")
 @click_errors
 def export_command(checkpoint: Path | None, random_init: bool, variant: str | None, seed: int, out_dir: Path,
                    check: bool, parity_sizes: tuple[tuple[int, int], ...] | None,
-                   softargmin_window: int | None) -> None:
+                   softargmin_window: int | None, refine_iterations: int | None) -> None:
     """Export a model to the three ONNX graphs and check them against PyTorch."""
     from .export import export_checkpoint, export_random_init  # noqa: PLC0415 (torch)
 
     if bool(checkpoint) == bool(random_init):
         raise click.UsageError("give exactly one of --checkpoint and --random-init")
     sizes = PARITY_SIZES if parity_sizes is None else parity_sizes
-    overrides = {} if softargmin_window is None else {"softargmin_window": softargmin_window}
+    overrides = {k: v for k, v in (("softargmin_window", softargmin_window),
+                                   ("refine_iterations", refine_iterations)) if v is not None}
     if random_init:
         if variant is None:
             raise click.BadParameter(f"choose one of {', '.join(VARIANTS)}", param_hint="--variant")

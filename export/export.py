@@ -233,7 +233,7 @@ def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, chec
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path, *, check: bool = True,
                       parity_sizes=PARITY_SIZES, **overrides) -> ParityReport:
     """Export the network stored in one of our checkpoints (``overrides``: weight-free config fields such
-    as ``softargmin_window``)."""
+    as ``softargmin_window`` or ``refine_iterations``)."""
     from models.checkpoint import load_model
 
     return export_graphs(load_model(checkpoint, **overrides), out_dir, check=check, parity_sizes=parity_sizes)

@@ -92,7 +92,7 @@ def read_checkpoint(path: str | os.PathLike, formats: tuple[str, ...] = (FORMAT,
 
 def load_model(path: str | os.PathLike, **overrides) -> DSMNet:
     """Rebuild the network stored in a checkpoint, in eval mode; ``overrides``: config fields that change
-    no weight (e.g. ``softargmin_window``).
+    no weight (e.g. ``softargmin_window``, ``refine_iterations``).
 
     Raises:
         CheckpointError: as :func:`read_checkpoint`, or weights that do not fit the stored config.

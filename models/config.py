@@ -106,6 +106,8 @@ class DSMConfig:
     def __post_init__(self) -> None:
         if self.upsample not in ("volume", "maps", "convex"):
             raise ValueError(f"upsample must be 'volume', 'maps' or 'convex', got {self.upsample!r}")
+        if self.refine_iterations < 1:
+            raise ValueError(f"refine_iterations must be >= 1, got {self.refine_iterations}")
         if self.softargmin_window < 0:
             raise ValueError(f"softargmin_window must be >= 0, got {self.softargmin_window}")
         if self.feature_norm not in ("batch", "instance", "pixel"):

@@ -54,11 +54,15 @@ class DSMNet(nn.Module):
         (:meth:`Regularizer.adapt_state`); used by ``load_weights(partial=True)``."""
         return self.regularizer.adapt_state(state, "regularizer.")
 
-    def score(self, left, right):
-        """Stage 1. Args: left, right (B, 3, H, W) raw BGR 0..255. Returns (B, D/4, H/4, W/4)."""
+    def volume(self, left, right):
+        """The cost volume (B, C, D/4, H/4, W/4) of a pair of raw BGR 0..255 images (B, 3, H, W)."""
         f = self.features(torch.cat([self.normalize(left), self.normalize(right)], dim=0))
         fl, fr = f.chunk(2, dim=0)
-        return self.regularizer(build_volume(self.cfg.volume, fl, fr, self.cfg.volume_levels))
+        return build_volume(self.cfg.volume, fl, fr, self.cfg.volume_levels)
+
+    def score(self, left, right):
+        """Stage 1. Args: left, right (B, 3, H, W) raw BGR 0..255. Returns (B, D/4, H/4, W/4)."""
+        return self.regularizer(self.volume(left, right))
 
     def matchability(self, score, left=None):
         """Stage 2. Args: score; left (B, 3, H, W) raw BGR, needed only by ``upsample='convex'``.

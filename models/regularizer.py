@@ -64,13 +64,17 @@ class Regularizer(nn.Module):
             state[hidden] = torch.cat([old, pad], dim=1)
         return state
 
-    def forward(self, volume):
-        """Args: volume: (B, C, D/4, H/4, W/4). Returns the score (B, D/4, H/4, W/4) (higher = likelier)."""
-        if not exporting():
-            # oneDNN's 3D convolutions with few channels are ~5-10x faster (backward especially) in
-            # channels-last layout on CPU. Layout only: the values are identical.
-            volume = volume.contiguous(memory_format=torch.channels_last_3d)
-        features = self.unet(self.stem(volume))
+    def trunk(self, volume):
+        """The stem and the 3D UNet. Args: volume (B, C, D/4, H/4, W/4). Returns the UNet's features."""
+        return self.unet(self.stem(_channels_last(volume)))
+
+    def head_parameters(self) -> list[nn.Parameter]:
+        """The parameters after the trunk (head and fine branch): what ``adapt_state`` changes."""
+        return list(self.head.parameters()) + (list(self.fine.parameters()) if self.fine is not None else [])
+
+    def head_score(self, volume, features):
+        """The score (B, D/4, H/4, W/4) (higher = likelier) from the volume and the trunk's features."""
+        volume = _channels_last(volume)
         out = self.head(features)
         if self.fine is None:
             return out.squeeze(1)
@@ -79,3 +83,13 @@ class Regularizer(nn.Module):
         up = F.interpolate(torch.cat([out, features], dim=1), scale_factor=2.0, mode="trilinear",
                            align_corners=False)
         return up[:, 0] + self.fine(torch.cat([volume, up[:, 1:]], dim=1))
+
+    def forward(self, volume):
+        """Args: volume: (B, C, D/4, H/4, W/4). Returns the score (B, D/4, H/4, W/4) (higher = likelier)."""
+        return self.head_score(volume, self.trunk(volume))
+
+
+def _channels_last(volume: torch.Tensor) -> torch.Tensor:
+    # oneDNN's 3D convolutions with few channels are ~5-10x faster (backward especially) in channels-last
+    # layout on CPU. Layout only: the values are identical (a no-op when already so, and when exporting).
+    return volume if exporting() else volume.contiguous(memory_format=torch.channels_last_3d)

@@ -97,6 +97,12 @@ class TrainConfig:
     finetune_partial: bool = field(default=False, metadata={
         "help": "with finetune_from, load only the entries whose name and shape match (warm start of another "
                 "variant, e.g. dsm-fast from dsm-small's features and refinement)."})
+    head_fit_steps: int = field(default=0, metadata={
+        "help": "before a fresh run from finetune_from trains the whole network, this many steps fit only the "
+                "regulariser's head and fine branch to the finetune_from network's disparity distributions "
+                "(models/head_fit.py; for a warm start that changed the head, e.g. reg_upsample trilinear from a "
+                "shuffle checkpoint). 0: none."})
+    head_fit_lr: float = field(default=1.0e-3, metadata={"help": "Adam learning rate of the head fit."})
     photo_fraction: float = field(default=0.0, metadata={
         "help": "share of the training stream made from single photographs (dsm_data.photo; the rest is "
                 "procedural). 0 trains on procedural pairs only; > 0 needs the photograph cache (python -m "
@@ -153,6 +159,10 @@ class TrainConfig:
         for name in ("photo_fraction", "photo_enlarge_prob"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")
+        if self.head_fit_steps < 0:
+            raise TrainConfigError(f"head_fit_steps must be >= 0, got {self.head_fit_steps}")
+        if self.head_fit_steps and not self.finetune_from:
+            raise TrainConfigError("head_fit_steps needs finetune_from (the network the head is fitted to)")
         if self.epochs is not None and self.epochs < 1:
             raise TrainConfigError(f"epochs must be >= 1, got {self.epochs}")
         if any(not 0.0 < b < 1.0 for b in self.lr_boundaries):

@@ -28,8 +28,9 @@ from torch.utils.data import DataLoader, Dataset
 from dsm_eval.metrics import BAD_THRESHOLDS, D1_ABS_THRESH, D1_REL_THRESH
 from dsm_infer.atomic import atomic_path
 
-from .checkpoint import TRAIN_FORMAT, CheckpointError, load_weights, read_checkpoint, save_state
+from .checkpoint import TRAIN_FORMAT, CheckpointError, load_model, load_weights, read_checkpoint, save_state
 from .config import DSMConfig, LossConfig
+from .head_fit import HeadFitError, fit_head
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
 from .run_log import LOSS_KEYS, Progress, RunLog, draw_curves, progress_text
@@ -197,11 +198,11 @@ class Trainer:
         self.opt = torch.optim.Adam(self.params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2),
                                     weight_decay=cfg.weight_decay)
         self.step_count, self.train_s, self.elapsed_before, self.best_epe = 0, 0.0, 0.0, math.inf
+        self.val_batches = val_batches if val_batches is not None else procedural_validation(cfg)
+        self.photo_val = photo_validation(cfg)
         self._restore(ckpt)
         self.model.train()
 
-        self.val_batches = val_batches if val_batches is not None else procedural_validation(cfg)
-        self.photo_val = photo_validation(cfg)
         self.log = RunLog(self.out / "log.csv", self.step_count if ckpt is not None else None)
         self.batches = self._stream()
 
@@ -231,6 +232,40 @@ class Trainer:
             loaded, left = load_weights(self.model, cfg.finetune_from, partial=cfg.finetune_partial)
             logger.info("initialised from %s (%d entries loaded, %d left as initialised)",
                         cfg.finetune_from, loaded, left)
+            if cfg.head_fit_steps:
+                self._fit_head()
+
+    def _fit_head(self) -> None:
+        """The head fit of a fresh warm-started run (``models.head_fit``), on the run's first training
+        batches; its KL and time go to ``head_fit.json``."""
+        cfg = self.cfg
+        try:
+            teacher = load_model(cfg.finetune_from)
+        except CheckpointError as exc:
+            raise TrainConfigError(f"head fit: {exc}") from exc
+        workers = dict(num_workers=cfg.num_workers, worker_init_fn=_worker_init,
+                       multiprocessing_context="spawn") if cfg.num_workers else {}
+        loader = DataLoader(self.dataset, batch_size=cfg.batch_size,
+                            sampler=range(0, cfg.head_fit_steps * cfg.batch_size), drop_last=True, **workers)
+        record: dict[str, Any] = {"teacher": self._val_metrics(teacher), "before": self._val_metrics(self.model)}
+        try:
+            result = fit_head(self.model, teacher, iter(loader), cfg.head_fit_steps, lr=cfg.head_fit_lr,
+                              bf16=cfg.bf16)
+        except HeadFitError as exc:
+            raise TrainConfigError(str(exc)) from exc
+        record |= {"fit": result.to_dict(), "after": self._val_metrics(self.model)}
+        logger.info("head fit: validation %s", json.dumps({k: record[k] for k in ("teacher", "before", "after")}))
+        with atomic_path(self.out / "head_fit.json") as tmp:
+            tmp.write_text(json.dumps(record, indent=2) + "\n")
+
+    def _val_metrics(self, model: torch.nn.Module) -> dict[str, float]:
+        """Validation metrics of ``model`` (procedural, and ``photo_*``), as :meth:`validate` without its
+        side effects."""
+        max_disp = self.model_cfg.max_disparity
+        out = evaluate(model, self.val_batches, max_disp, self.cfg.bf16) if self.val_batches else {}
+        if self.photo_val:
+            out |= {f"photo_{k}": v for k, v in evaluate(model, self.photo_val, max_disp, self.cfg.bf16).items()}
+        return out
 
     def _stream(self):
         """Batches from the current stream position to the end of the run (no worker for a finished run)."""

@@ -156,3 +156,13 @@ def test_windowed_softargmin_exports_with_parity(tmp_path):
     assert report.ok
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / "matchability.onnx")).metadata_props}
     assert meta["dsm.softargmin_window"] == "6"
+
+
+def test_fewer_refine_iterations_export_with_parity(tmp_path):
+    import onnx
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), refine_iterations=5)
+    assert report.ok
+    graph = onnx.load(str(tmp_path / "refine.onnx"))
+    assert {p.key: p.value for p in graph.metadata_props}["dsm.refine_iterations"] == "5"
+    assert sum(n.op_type == "Pad" for n in graph.graph.node) == 5  # one zero-padded read per CSPN step
