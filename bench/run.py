@@ -90,6 +90,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="trained PyTorch checkpoint to benchmark (its variant replaces --variants); "
                         "default: seeded random weights of each variant")
     p.add_argument("--seed", type=int, default=0, help="seed of the random weights")
+    p.add_argument("--softargmin-window", type=int, default=None,
+                   help="weight-free override of the network's soft-argmin window (dsm export --softargmin-window), "
+                        "for PyTorch and the engine alike (default: the checkpoint's)")
+    p.add_argument("--refine-iterations", type=int, default=None,
+                   help="weight-free override of the CSPN steps (dsm export --refine-iterations), for PyTorch and "
+                        "the engine alike (default: the checkpoint's)")
     p.add_argument("--folder-pairs", type=int, default=4,
                    help="pairs in the folder-mode throughput run per configuration (0: skip)")
     p.add_argument("--big", action="store_true", help="also run one big pair (--big-size) through the tiling")
@@ -189,7 +195,8 @@ def make_folder(hw: tuple[int, int], n: int, root: Path, max_disparity: float = 
     return root
 
 
-def prepare_model(variant: str, checkpoint: Path | None, seed: int, out: Path) -> dict:
+def prepare_model(variant: str, checkpoint: Path | None, seed: int, out: Path,
+                  overrides: dict | None = None) -> dict:
     """The network to benchmark, stored both ways: a checkpoint (for PyTorch) and its ONNX export.
 
     Args:
@@ -197,6 +204,7 @@ def prepare_model(variant: str, checkpoint: Path | None, seed: int, out: Path) -
         checkpoint: trained checkpoint, or None for seeded random weights.
         seed: seed of the random weights.
         out: folder to write ``model.pt`` and ``onnx/`` into.
+        overrides: weight-free config fields (``softargmin_window``, ``refine_iterations``).
 
     Returns:
         ``{"variant", "weights", "checkpoint", "model_dir", "params", "flops_per_px", "max_disparity"}``.
@@ -210,14 +218,21 @@ def prepare_model(variant: str, checkpoint: Path | None, seed: int, out: Path) -
     from models.registry import build_model, variant_of
 
     out.mkdir(parents=True, exist_ok=True)
+    overrides = overrides or {}
     if checkpoint is not None:
         net = load_model(checkpoint)
         variant, weights, ckpt = variant_of(net.cfg), f"checkpoint {checkpoint}", checkpoint
+        net = load_model(checkpoint, **overrides) if overrides else net
+        if overrides:  # PyTorch must run the same overridden network
+            ckpt = out / "model.pt"
+            save_checkpoint(ckpt, net)
     else:
         torch.manual_seed(seed)
-        net = randomize(build_model(variant), seed=seed).eval()
+        net = randomize(build_model(variant, **overrides), seed=seed).eval()
         weights, ckpt = f"random-init (seed {seed})", out / "model.pt"
         save_checkpoint(ckpt, net)
+    if overrides:
+        weights += " with " + ", ".join(f"{k}={v}" for k, v in sorted(overrides.items()))
     t0 = time.perf_counter()
     export_graphs(net, out / "onnx", variant=variant, check=False, parity_sizes=())
     logger.info("%s: exported in %.1f s", variant, time.perf_counter() - t0)
@@ -462,7 +477,9 @@ def main(argv: list[str] | None = None) -> int:
         sgbm: dict[tuple[int, int], dict | None] = {}
         sizes = list(args.sizes) + ([args.big_size] if args.big and args.big_size not in args.sizes else [])
         for i, variant in enumerate(variants):
-            model = prepare_model(variant, args.checkpoint, args.seed, work / f"model-{i}")
+            overrides = {k: v for k, v in (("softargmin_window", args.softargmin_window),
+                                           ("refine_iterations", args.refine_iterations)) if v is not None}
+            model = prepare_model(variant, args.checkpoint, args.seed, work / f"model-{i}", overrides)
             for hw in sizes:
                 if hw not in pairs:
                     pairs[hw] = make_pair(hw, work / f"pair-{hw[0]}x{hw[1]}.npz")

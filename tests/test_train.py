@@ -105,11 +105,13 @@ def test_overfits_a_fixed_batch(tmp_path):
 
 
 def test_resume_continues_exactly(tmp_path):
+    # fp32: oneDNN's bf16 kernels on a CPU without AMX / AVX-512-BF16 are not bitwise repeatable (two identical
+    # fresh runs differ in a 3D conv's weights), so bitwise equality could only pin resume in fp32.
     data = ShiftSet(n=6)
-    straight = train(tiny_cfg(tmp_path / "a"), train_set=data)
-    first = train(tiny_cfg(tmp_path / "b"), train_set=data, max_new_steps=3)
+    straight = train(tiny_cfg(tmp_path / "a", bf16=False), train_set=data)
+    first = train(tiny_cfg(tmp_path / "b", bf16=False), train_set=data, max_new_steps=3)
     assert (first.stopped, first.step) == ("max_new_steps", 3)
-    second = train(tiny_cfg(tmp_path / "b"), train_set=data, resume=True)
+    second = train(tiny_cfg(tmp_path / "b", bf16=False), train_set=data, resume=True)
     assert second.step == straight.step == 4
     a = torch.load(straight.checkpoint, weights_only=True)
     b = torch.load(second.checkpoint, weights_only=True)
