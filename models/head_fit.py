@@ -43,9 +43,8 @@ class HeadFitResult:
 
 
 def _trunk_state(net: DSMNet) -> dict[str, torch.Tensor]:
-    head = {id(p) for p in net.regularizer.head_parameters()}
-    head_names = {n for n, p in net.named_parameters() if id(p) in head}
-    prefixes = tuple(n.rsplit(".", 1)[0] + "." for n in head_names)
+    """The state (weights and buffers) outside the regulariser's head modules."""
+    prefixes = tuple(f"regularizer.{name}." for name in net.regularizer.HEAD_MODULES)
     return {k: v for k, v in net.state_dict().items() if not k.startswith(prefixes)}
 
 

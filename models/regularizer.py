@@ -68,9 +68,13 @@ class Regularizer(nn.Module):
         """The stem and the 3D UNet. Args: volume (B, C, D/4, H/4, W/4). Returns the UNet's features."""
         return self.unet(self.stem(_channels_last(volume)))
 
+    #: The submodules after the trunk: what ``adapt_state`` changes and a head fit trains.
+    HEAD_MODULES = ("head", "fine")
+
     def head_parameters(self) -> list[nn.Parameter]:
-        """The parameters after the trunk (head and fine branch): what ``adapt_state`` changes."""
-        return list(self.head.parameters()) + (list(self.fine.parameters()) if self.fine is not None else [])
+        """The parameters of :attr:`HEAD_MODULES`."""
+        return [p for name in self.HEAD_MODULES if getattr(self, name) is not None
+                for p in getattr(self, name).parameters()]
 
     def head_score(self, volume, features):
         """The score (B, D/4, H/4, W/4) (higher = likelier) from the volume and the trunk's features."""

@@ -259,8 +259,8 @@ class Trainer:
             tmp.write_text(json.dumps(record, indent=2) + "\n")
 
     def _val_metrics(self, model: torch.nn.Module) -> dict[str, float]:
-        """Validation metrics of ``model`` (procedural, and ``photo_*``), as :meth:`validate` without its
-        side effects."""
+        """Validation metrics of ``model``: procedural (``epe``, ``bad3``, ...) and, with photo validation,
+        ``photo_*``; no side effects."""
         max_disp = self.model_cfg.max_disparity
         out = evaluate(model, self.val_batches, max_disp, self.cfg.bf16) if self.val_batches else {}
         if self.photo_val:
@@ -327,15 +327,9 @@ class Trainer:
         """Validation metrics (``epe``, ``bad3``, ... and, with photo validation, ``photo_*``) and the log
         row's ``val_*``/``photo_*`` entries; writes ``best.pt`` on a new best EPE (of the photo set when
         there is one)."""
-        cfg, max_disp = self.cfg, self.model_cfg.max_disparity
-        val = evaluate(self.model, self.val_batches, max_disp, cfg.bf16)
-        row = {f"val_{k}": v for k, v in val.items()}
-        score = val.get("epe", math.inf)
-        if self.photo_val:
-            pv = evaluate(self.model, self.photo_val, max_disp, cfg.bf16)
-            row |= {f"photo_{k}": v for k, v in pv.items()}
-            val |= {f"photo_{k}": v for k, v in pv.items()}
-            score = pv.get("epe", math.inf)
+        val = self._val_metrics(self.model)
+        row = {(k if k.startswith("photo_") else f"val_{k}"): v for k, v in val.items()}
+        score = val.get("photo_epe" if self.photo_val else "epe", math.inf)
         if score < self.best_epe:
             self.best_epe = score
             save_state(self.out / "best.pt", self.state(with_optimizer=False))
