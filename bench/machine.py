@@ -13,37 +13,14 @@ from pathlib import Path
 
 import numpy as np
 
+from dsm_infer.cpu import cpu_model, simd_flags
+
 
 def _version(dist: str) -> str | None:
     try:
         return metadata.version(dist)
     except metadata.PackageNotFoundError:
         return None
-
-
-def cpu_model() -> str:
-    """The CPU's model name from ``/proc/cpuinfo`` (``platform.processor()`` elsewhere)."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
-
-
-def cpu_flags() -> list[str]:
-    """The SIMD features that matter for fp32/bf16 inference (AVX2, AVX-512, AMX), where listed."""
-    try:
-        text = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return []
-    for line in text.splitlines():
-        if line.startswith("flags"):
-            flags = set(line.split(":", 1)[1].split())
-            return sorted(f for f in flags if f in {"avx2", "fma", "avx512f", "avx512_bf16", "avx512_vnni",
-                                                     "amx_bf16", "amx_tile", "amx_int8", "avx_vnni"})
-    return []
 
 
 def loadavg() -> list[float] | None:
@@ -102,7 +79,7 @@ def machine_info(threads: int) -> dict:
     """
     usable = usable_cores()
     return {
-        "cpu_model": cpu_model(), "cpu_flags": cpu_flags(), "cores": os.cpu_count(), "usable_cores": usable,
+        "cpu_model": cpu_model(), "cpu_flags": simd_flags(), "cores": os.cpu_count(), "usable_cores": usable,
         "threads": threads, "memory_mb": _total_memory_mb(), "platform": platform.platform(),
         "python": platform.python_version(), "numpy": np.__version__, "onnxruntime": _version("onnxruntime"),
         "torch": _version("torch"), "opencv": _version("opencv-python-headless") or _version("opencv-python"),

@@ -27,6 +27,7 @@ from pathlib import Path
 import onnxruntime as ort
 
 from .config import PRECISIONS, PROVIDERS
+from .cpu import cpu_flags
 
 logger = logging.getLogger(__name__)
 
@@ -98,12 +99,7 @@ def cpu_has_bf16() -> bool:
     """Whether the CPU has native bf16 matrix instructions (AMX-BF16 or AVX-512-BF16; Linux x86-64)."""
     if platform.machine().lower() not in ("x86_64", "amd64"):
         return False
-    try:
-        text = Path("/proc/cpuinfo").read_text()
-    except OSError:
-        return False
-    flags = next((line.split(":", 1)[1].split() for line in text.splitlines() if line.startswith("flags")), [])
-    return any(f in flags for f in BF16_CPU_FLAGS)
+    return any(f in cpu_flags() for f in BF16_CPU_FLAGS)
 
 
 def resolve_backend(provider: str = "auto", precision: str = "auto") -> Backend:

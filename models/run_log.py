@@ -1,10 +1,13 @@
-"""What a training run writes besides checkpoints: ``log.csv`` rows, the ``curves.png`` plot, and one
+"""What a training run writes besides checkpoints: ``log.csv`` rows, the ``curves.png`` plot, the
+``segments.jsonl`` record of each process that trained it (machine, steps, step time), and one
 self-overwriting progress line on stderr."""
 
 from __future__ import annotations
 
 import csv
+import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -14,6 +17,7 @@ import cv2
 import numpy as np
 
 from dsm_infer.atomic import atomic_path
+from dsm_infer.cpu import cpu_model, simd_flags
 
 #: Loss terms averaged into each log row (``models.losses.dsm_loss`` keys, plus the training EPE).
 LOSS_KEYS = ("total", "initial", "joint", "refined", "epe")
@@ -46,6 +50,22 @@ class RunLog:
         self.rows.append(row)
         with self.path.open("a", newline="") as f:
             csv.DictWriter(f, fieldnames=CSV_FIELDS).writerow(row)
+
+
+def machine_record(threads: int) -> dict[str, Any]:
+    """The machine a training segment ran on: a "training-minute" buys about 4x fewer steps on a CPU without
+    AMX, so budgets and learning curves are read together with this."""
+    import torch  # noqa: PLC0415 (the training side only)
+
+    return {"cpu_model": cpu_model(), "cpu_flags": simd_flags(), "cores": os.cpu_count(), "threads": threads,
+            "torch": torch.__version__}
+
+
+def append_segment(path: Path, record: dict[str, Any]) -> None:
+    """Add one JSON line to ``path`` (rewritten whole through a temporary name, so never half-written)."""
+    old = path.read_text() if path.exists() else ""
+    with atomic_path(path) as tmp:
+        tmp.write_text(old + json.dumps(record) + "\n")
 
 
 def _fmt(v: Any) -> str:

@@ -18,6 +18,8 @@ Run folder (``TrainConfig.out_dir``):
     ``log.csv``       one row per log/validation step.
     ``curves.png``    loss and EPE curves, redrawn at each log row.
     ``config.json``   the run's TrainConfig.
+    ``segments.jsonl`` one line per process that trained the run: UTC start/end, steps, training seconds,
+                      median step time, and the machine (CPU model, SIMD flags incl. AMX, threads, torch).
 """
 
 from __future__ import annotations

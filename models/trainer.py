@@ -14,9 +14,11 @@ import logging
 import math
 import random
 import signal
+import statistics
 import threading
 import time
 from collections import defaultdict
+from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -33,7 +35,7 @@ from .config import DSMConfig, LossConfig
 from .head_fit import HeadFitError, fit_head
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
-from .run_log import LOSS_KEYS, Progress, RunLog, draw_curves, progress_text
+from .run_log import LOSS_KEYS, Progress, RunLog, append_segment, draw_curves, machine_record, progress_text
 from .train_data import make_train_set, photo_validation, procedural_validation
 from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
@@ -96,6 +98,10 @@ def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]],
     finally:
         model.train(was_training)
     return {k: float(np.mean(v)) for k, v in per_image.items()}
+
+
+def _utc_now() -> str:
+    return datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
 def _rng_state() -> dict[str, Any]:
@@ -371,7 +377,8 @@ class Trainer:
         val_s = ckpt_s = 0.0  # durations of the last validation and checkpoint, reserved before a deadline
         rows_before = len(self.log.rows)
         progress = Progress(cfg.progress)
-        stopped, first_step = "done", self.step_count
+        stopped, first_step, train_s_before = "done", self.step_count, self.train_s
+        utc_start, step_times = _utc_now(), []
         with _StopFlag() as stop:
             while not self.finished:
                 t0 = time.monotonic()
@@ -379,6 +386,7 @@ class Trainer:
                 interval.add(terms, grad_norm)
                 dt = time.monotonic() - t0
                 self.train_s += dt
+                step_times.append(dt)
                 step_ema = dt if step_ema is None else (1 - _STEP_EMA) * step_ema + _STEP_EMA * dt
                 run_s = time.monotonic() - self.t_process
                 left_s = min(cfg.budget_s - self.train_s, wall_limit_s - run_s)
@@ -412,6 +420,12 @@ class Trainer:
                     stopped = stop.reason
                     break
         progress.close()
+        if step_times:
+            append_segment(self.out / "segments.jsonl", {
+                "utc_start": utc_start, "utc_end": _utc_now(), "steps": [first_step, self.step_count],
+                "train_s": round(self.train_s - train_s_before, 1),
+                "step_s_median": round(statistics.median(step_times), 3), "stopped": stopped,
+                "bf16": cfg.bf16, "machine": machine_record(cfg.num_threads)})
         logger.info("stopped (%s) at step %d/%d; checkpoint %s", stopped, self.step_count, total,
                     self.last_path)
         return TrainResult(step=self.step_count, total_steps=total, stopped=stopped, checkpoint=self.last_path,

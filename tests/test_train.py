@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import json
 
 import cv2
 import numpy as np
@@ -121,6 +122,11 @@ def test_resume_continues_exactly(tmp_path):
         assert torch.equal(s["exp_avg_sq"], b["optimizer"]["state"][i]["exp_avg_sq"])
     with open(tmp_path / "b" / "run" / "log.csv") as f:
         assert [int(r["step"]) for r in csv.DictReader(f)] == [2, 3, 4]  # 3 = the interrupted end
+    segments = [json.loads(line) for line in (tmp_path / "b" / "run" / "segments.jsonl").read_text().splitlines()]
+    assert [s["steps"] for s in segments] == [[0, 3], [3, 4]]  # one line per process, in order
+    assert [s["stopped"] for s in segments] == ["max_new_steps", "done"]
+    assert all(s["step_s_median"] > 0 and s["machine"]["threads"] == 1 and s["machine"]["cpu_model"]
+               for s in segments)
 
 
 def test_writes_log_plot_and_checkpoints(tmp_path):
