@@ -10,6 +10,9 @@ Prints EPE, >1 px, >3 px and D1 over all GT pixels (pixel-weighted), of the fina
 initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) and initial disparity (px)
 (``dsm_eval.artefacts.grid_amplitude``, mean per pair), bad-2 within 2 px of ground-truth depth edges
 (``dsm_eval.regions.depth_edge_band``; procedural and photo), and the training recipe each checkpoint records.
+The pixel-weighted EPE of 20 procedural pairs is carried by a few gross-error pairs (stage 4b's +5.6 % over
+stage 3 came from one pair, 13.7 -> 25.5 px), so the median of the per-pair EPEs is printed beside it, and the
+JSON has each pair's EPE and the EPE per ground-truth disparity range.
 """
 
 from __future__ import annotations
@@ -86,6 +89,9 @@ def main(argv: list[str] | None = None) -> int:
         for key, preds in out.items():
             m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
             row[key] = m.to_dict()
+        row["per_pair_epe"] = [float(np.abs(d - s.disparity)[s.valid > 0].mean()) for d, s in zip(out["final"], samples)]
+        row["median_pair_epe"] = float(np.median(row["per_pair_epe"]))
+        row["epe_by_disparity"] = _epe_by_disparity(out["final"], samples)
         row["edges"] = pixel_weighted(error_counts(d, s.disparity, depth_edge_band(s.disparity, s.valid))
                                       for d, s in zip(out["final"], samples)).to_dict()
         # the 8-px grid (dsm_eval.artefacts) of matchability (nats) and initial disparity (px), mean per pair
@@ -106,12 +112,12 @@ def main(argv: list[str] | None = None) -> int:
           + (f"; {args.photo} photo validation pairs" if args.photo else "")
           + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
     width = max([12] + [len(n) + 1 for n in results])
-    print(f"{'run':<{width}}{'steps':>7}{'min':>6}  {'EPE':>7}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
+    print(f"{'run':<{width}}{'steps':>7}{'min':>6}  {'EPE':>7}{'median':>8}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
           + "   grid M / d   edges >2px%"
           + ("   photo EPE / >3px% / edges >2px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
-        line = (f"{name:<{width}}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{f['bad1']:>8.2f}"
+        line = (f"{name:<{width}}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{r['median_pair_epe']:>8.3f}{f['bad1']:>8.2f}"
                 f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}"
                 f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}   {r['edges']['bad2']:11.2f}")
         if "photo" in r:
@@ -120,12 +126,29 @@ def main(argv: list[str] | None = None) -> int:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
     if sgbm is not None:
-        print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
+        print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
               + (f"   {'':>25}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
                                          "motorcycle_sgbm": sgbm, "runs": results}, indent=2))
     return 0
+
+
+#: Ground-truth disparity ranges (px) of ``epe_by_disparity``.
+DISPARITY_RANGES = ((0, 16), (16, 32), (32, 64), (64, 96), (96, 128), (128, 192))
+
+
+def _epe_by_disparity(preds, samples) -> dict[str, dict[str, float]]:
+    """EPE over the pixels whose ground truth lies in each of :data:`DISPARITY_RANGES`, and their share."""
+    import numpy as np  # noqa: PLC0415
+
+    err = np.concatenate([np.abs(d - s.disparity)[s.valid > 0] for d, s in zip(preds, samples)])
+    gt = np.concatenate([s.disparity[s.valid > 0] for s in samples])
+    out = {}
+    for lo, hi in DISPARITY_RANGES:
+        k = (gt >= lo) & (gt < hi)
+        out[f"{lo}-{hi}"] = {"epe": float(err[k].mean()) if k.any() else None, "share": float(k.mean())}
+    return out
 
 
 def _motorcycle(checkpoint: str | None, overrides: dict | None = None) -> dict[str, float]:

@@ -168,6 +168,11 @@ def test_ablation_scores_checkpoints(tmp_path):
         _check_metrics(r["final"])
         _check_metrics(r["initial"])
         assert 0 <= r["motorcycle"]["bad2"] <= 100 and r["motorcycle"]["epe"] > 0
+        # one pair: its EPE is the pixel-weighted EPE and the median; the ranges split the same pixels
+        assert r["per_pair_epe"] == pytest.approx([r["final"]["epe"]], rel=1e-5) == [r["median_pair_epe"]]
+        parts = [v for v in r["epe_by_disparity"].values() if v["share"] > 0]
+        assert sum(v["share"] for v in parts) == pytest.approx(1.0)
+        assert sum(v["share"] * v["epe"] for v in parts) == pytest.approx(r["final"]["epe"], rel=1e-4)
     # SGBM set to the scene's range is a good matcher there; random weights are not.
     assert data["motorcycle_sgbm"]["bad2"] < 20 < runs["base"]["motorcycle"]["bad2"]
     # Same weights, same pairs: the same scores (up to float reductions split differently by threads).
