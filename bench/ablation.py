@@ -12,7 +12,7 @@ initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) an
 (``dsm_eval.regions.depth_edge_band``; procedural and photo), and the training recipe each checkpoint records.
 The pixel-weighted EPE of 20 procedural pairs is carried by a few gross-error pairs (stage 4b's +5.6 % over
 stage 3 came from one pair, 13.7 -> 25.5 px), so the median of the per-pair EPEs is printed beside it, and the
-JSON has each pair's EPE and the EPE per ground-truth disparity range.
+JSON has each pair's EPE (procedural and photo) and the procedural EPE per ground-truth disparity range.
 """
 
 from __future__ import annotations
@@ -103,6 +103,8 @@ def main(argv: list[str] | None = None) -> int:
                     preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
             gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in photo]
             row["photo"] = pixel_weighted(error_counts(d, g, v) for d, (g, v) in zip(preds, gts)).to_dict()
+            row["photo_per_pair_epe"] = [float(np.abs(d - g)[v].mean()) for d, (g, v) in zip(preds, gts)]
+            row["photo_median_pair_epe"] = float(np.median(row["photo_per_pair_epe"]))
             row["photo_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
                                                 for d, (g, v) in zip(preds, gts)).to_dict()
         if args.real:
