@@ -127,6 +127,11 @@ class TrainConfig:
                 "probe of shared/MEASURED.md)."})
     val_pairs: int = field(default=8, metadata={
         "help": "fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation."})
+    val_height: int = field(default=0, metadata={
+        "help": "procedural validation pair height (multiple of 32; 0: the crop height). bench/ablation.py scores "
+                "384x768 pairs, and on the trilinear runs validation at the crop size moved the other way."})
+    val_width: int = field(default=0, metadata={
+        "help": "procedural validation pair width (multiple of 32; 0: the crop width)."})
     val_every: int = field(default=250, metadata={"help": "validate every this many steps (and at the end)."})
     log_every: int = field(default=20, metadata={
         "help": "write a CSV row, redraw the plot, log a line every this many steps."})
@@ -176,9 +181,18 @@ class TrainConfig:
             raise TrainConfigError(f"crop {self.crop_height}x{self.crop_width} must be positive multiples "
                                    f"of {STRIDE}")
 
+        if any(v < 0 or v % STRIDE for v in (self.val_height, self.val_width)):
+            raise TrainConfigError(f"validation size {self.val_height}x{self.val_width} must be multiples of "
+                                   f"{STRIDE} (0: the crop size)")
+
     @property
     def crop_hw(self) -> tuple[int, int]:
         return self.crop_height, self.crop_width
+
+    @property
+    def val_hw(self) -> tuple[int, int]:
+        """The procedural validation pairs' size: ``val_height`` x ``val_width``, the crop's where 0."""
+        return self.val_height or self.crop_height, self.val_width or self.crop_width
 
     @property
     def samples_per_step(self) -> int:

@@ -17,10 +17,11 @@ from .variants import get_config
 _PHOTO_RANGE_MARGIN = 1.0
 
 
-def procedural_config(cfg: TrainConfig) -> ProceduralConfig:
-    """Generator settings of a run: pairs of exactly the crop size, disparities within the model's range."""
-    return ProceduralConfig(height=cfg.crop_height, width=cfg.crop_width,
-                            max_disparity=float(get_config(cfg.variant).max_disparity))
+def procedural_config(cfg: TrainConfig, hw: tuple[int, int] | None = None) -> ProceduralConfig:
+    """Generator settings of a run: pairs of exactly the crop size (or ``hw``), disparities within the
+    model's range."""
+    h, w = hw or cfg.crop_hw
+    return ProceduralConfig(height=h, width=w, max_disparity=float(get_config(cfg.variant).max_disparity))
 
 
 def make_train_set(cfg: TrainConfig) -> Dataset:
@@ -50,8 +51,11 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
 
 
 def procedural_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]] | None:
-    """The fixed procedural validation batches (seeds 1_000_000 + i), None when ``val_pairs`` is 0."""
-    return procedural_val_batch(cfg.val_pairs, cfg.crop_hw, procedural_config(cfg)) if cfg.val_pairs > 0 else None
+    """The fixed procedural validation batches (seeds 1_000_000 + i) at ``val_hw``, None when ``val_pairs``
+    is 0."""
+    if cfg.val_pairs <= 0:
+        return None
+    return procedural_val_batch(cfg.val_pairs, cfg.val_hw, procedural_config(cfg, cfg.val_hw))
 
 
 def photo_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]]:

@@ -12,7 +12,7 @@ import pytest
 
 torch = pytest.importorskip("torch")
 
-from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
+from dsm_data.procedural import VAL_SEED_OFFSET, generate_pair  # noqa: E402
 from models.dataset import ProceduralTrainSet, RealTrainSet, sample_to_tensors  # noqa: E402
 from models.train import CSV_FIELDS, TrainConfig, train  # noqa: E402
 
@@ -62,6 +62,20 @@ def test_procedural_set_is_seeded_per_item_and_keeps_off_val_seeds():
         ProceduralTrainSet(10, (32, 64), seed_offset=VAL_SEED_OFFSET - 5)
     with pytest.raises(ValueError, match="multiples of 32"):
         ProceduralTrainSet(10, (40, 64))
+
+
+def test_procedural_validation_at_its_own_size():
+    from models.train_data import procedural_config, procedural_validation
+
+    cfg = TrainConfig(variant="dsm-test", crop_height=64, crop_width=128, val_pairs=2, val_height=96, val_width=192)
+    assert TrainConfig(variant="dsm-test", crop_height=64, crop_width=128).val_hw == (64, 128)
+    batches = procedural_validation(cfg)
+    assert [tuple(b["left"].shape) for b in batches] == [(1, 3, 96, 192)] * 2
+    # the whole generated pair, not a crop of a crop-sized one (bench/ablation.py scores these pairs)
+    full = sample_to_tensors(generate_pair(VAL_SEED_OFFSET + 1, procedural_config(cfg, (96, 192))), (96, 192), None)
+    assert torch.equal(batches[1]["disparity"][0], full["disparity"])
+    with pytest.raises(ValueError, match="multiples of"):
+        TrainConfig(variant="dsm-test", val_height=100)
 
 
 def test_real_set_crops_one_window_and_visits_each_pair_per_epoch():
