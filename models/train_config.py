@@ -61,6 +61,9 @@ class TrainConfig:
     lr_boundaries: tuple[float, ...] = field(default=(0.625, 0.75, 0.875), metadata={
         "help": "boundaries as fractions of the run (the authors' --boundaries): of the total steps, or of "
                 "budget_minutes of training time, whichever is reached first."})
+    warmup_steps: int = field(default=0, metadata={
+        "help": "linear lr warm-up over this many first steps (0: none, the authors'). For warm starts with a "
+                "fresh Adam: stages 4 and 4b began with gradient norms of 190-500."})
     lr_boundary_epochs: tuple[int, ...] | None = field(default=None, metadata={
         "help": "boundaries in epochs instead (e.g. 10, 12, 14); overrides lr_boundaries."})
     beta1: float = field(default=0.9, metadata={"help": "Adam beta 1."})
@@ -181,6 +184,8 @@ class TrainConfig:
             raise TrainConfigError(f"crop {self.crop_height}x{self.crop_width} must be positive multiples "
                                    f"of {STRIDE}")
 
+        if self.warmup_steps < 0:
+            raise TrainConfigError(f"warmup_steps must be >= 0, got {self.warmup_steps}")
         if any(v < 0 or v % STRIDE for v in (self.val_height, self.val_width)):
             raise TrainConfigError(f"validation size {self.val_height}x{self.val_width} must be multiples of "
                                    f"{STRIDE} (0: the crop size)")
@@ -220,12 +225,14 @@ class TrainConfig:
 
     def lr_at(self, step: int, dataset_len: int, train_s: float = 0.0) -> float:
         """Piecewise-constant rate ``lr * lr_decay ** k``; k counts the boundaries passed, in steps or, with
-        ``budget_minutes``, in training seconds ``train_s``, whichever comes first."""
+        ``budget_minutes``, in training seconds ``train_s``, whichever comes first. Over the first
+        ``warmup_steps`` steps (0-based ``step``) it is scaled by ``(step + 1) / warmup_steps``."""
         steps = self.lr_milestones(dataset_len)
         seconds = [f * self.budget_s for f in self.lr_boundaries] if self.budget_minutes else []
         passed = sum(step >= m for m in steps) if not seconds else \
             sum(step >= m or train_s >= t for m, t in zip(steps, seconds))
-        return self.lr * self.lr_decay ** passed
+        warm = min(1.0, (step + 1) / self.warmup_steps) if self.warmup_steps else 1.0
+        return self.lr * self.lr_decay ** passed * warm
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

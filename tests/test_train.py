@@ -105,6 +105,10 @@ def test_lr_schedule_matches_the_authors_and_follows_a_time_budget():
     assert timed.lr_at(10, 1, train_s=0.0) == 1e-3
     assert timed.lr_at(10, 1, train_s=0.75 * 600) == 2.5e-4
     assert timed.lr_at(625, 1, train_s=1.0) == 5e-4
+    warm = TrainConfig(steps=1000, lr=1e-4, warmup_steps=4)  # linear from lr/4, then the schedule as before
+    assert [warm.lr_at(s, 1) for s in (0, 1, 3, 4, 625)] == pytest.approx([2.5e-5, 5e-5, 1e-4, 1e-4, 5e-5])
+    with pytest.raises(ValueError, match="warmup_steps"):
+        TrainConfig(warmup_steps=-1)
     with pytest.raises(ValueError, match="multiples of 32"):
         TrainConfig(crop_height=100)
 
