@@ -86,11 +86,10 @@ def main(argv: list[str] | None = None) -> int:
         row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window,
                "refine_iterations": model.cfg.refine_iterations, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
                "refine": model.cfg.refine, "loss_joint": (ckpt.get("config") or {}).get("loss_joint")}
-        for key, preds in out.items():
-            m = pixel_weighted(error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples))
-            row[key] = m.to_dict()
-        row["per_pair_epe"] = [float(np.abs(d - s.disparity)[s.valid > 0].mean()) for d, s in zip(out["final"], samples)]
-        row["median_pair_epe"] = float(np.median(row["per_pair_epe"]))
+        counts = {key: [error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples)]
+                  for key, preds in out.items()}
+        row |= {key: pixel_weighted(c).to_dict() for key, c in counts.items()}
+        row |= _per_pair(counts["final"])
         row["epe_by_disparity"] = _epe_by_disparity(out["final"], samples)
         row["edges"] = pixel_weighted(error_counts(d, s.disparity, depth_edge_band(s.disparity, s.valid))
                                       for d, s in zip(out["final"], samples)).to_dict()
@@ -102,9 +101,9 @@ def main(argv: list[str] | None = None) -> int:
                 with torch.no_grad():
                     preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
             gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in photo]
-            row["photo"] = pixel_weighted(error_counts(d, g, v) for d, (g, v) in zip(preds, gts)).to_dict()
-            row["photo_per_pair_epe"] = [float(np.abs(d - g)[v].mean()) for d, (g, v) in zip(preds, gts)]
-            row["photo_median_pair_epe"] = float(np.median(row["photo_per_pair_epe"]))
+            photo_counts = [error_counts(d, g, v) for d, (g, v) in zip(preds, gts)]
+            row["photo"] = pixel_weighted(photo_counts).to_dict()
+            row |= _per_pair(photo_counts, prefix="photo_")
             row["photo_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
                                                 for d, (g, v) in zip(preds, gts)).to_dict()
         if args.real:
@@ -140,16 +139,24 @@ def main(argv: list[str] | None = None) -> int:
 DISPARITY_RANGES = ((0, 16), (16, 32), (32, 64), (64, 96), (96, 128), (128, 192))
 
 
-def _epe_by_disparity(preds, samples) -> dict[str, dict[str, float]]:
-    """EPE over the pixels whose ground truth lies in each of :data:`DISPARITY_RANGES`, and their share."""
+def _per_pair(counts, prefix: str = "") -> dict:
+    """Each pair's EPE (``dsm_eval.metrics.ErrorCounts`` per pair) and their median."""
     import numpy as np  # noqa: PLC0415
 
-    err = np.concatenate([np.abs(d - s.disparity)[s.valid > 0] for d, s in zip(preds, samples)])
-    gt = np.concatenate([s.disparity[s.valid > 0] for s in samples])
+    epes = [c.to_metrics().epe for c in counts]
+    return {f"{prefix}per_pair_epe": epes, f"{prefix}median_pair_epe": float(np.median(epes))}
+
+
+def _epe_by_disparity(preds, samples) -> dict[str, dict[str, float]]:
+    """EPE over the pixels whose ground truth lies in each of :data:`DISPARITY_RANGES`, and their share."""
+    from dsm_eval.metrics import error_counts, pixel_weighted  # noqa: PLC0415
+
+    total = sum(int(s.valid.astype(bool).sum()) for s in samples)
     out = {}
     for lo, hi in DISPARITY_RANGES:
-        k = (gt >= lo) & (gt < hi)
-        out[f"{lo}-{hi}"] = {"epe": float(err[k].mean()) if k.any() else None, "share": float(k.mean())}
+        m = pixel_weighted(error_counts(d, s.disparity, s.valid.astype(bool) & (s.disparity >= lo) & (s.disparity < hi))
+                           for d, s in zip(preds, samples))
+        out[f"{lo}-{hi}"] = {"epe": m.epe if m.n_pixels else None, "share": m.n_pixels / total}
     return out
 
 
