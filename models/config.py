@@ -60,7 +60,10 @@ class DSMConfig:
         reg_upsample: how the stride-2 regulariser reaches the 1/4 score. 'shuffle': the head predicts the
             2x2x2 children of each coarse voxel (each child position has its own filter, so the score and
             the matchability carry a period-2 pattern: an 8-px grid in space and stripes every 8 px of
-            disparity). 'trilinear': the head predicts one coarse score, which is trilinearly upsampled x2
+            disparity). 'smooth': as 'shuffle', then a [1, 2, 1] / 4 low-pass along height and width of that
+            coarse score (``regularizer.lowpass_hw``), zero at the period-2 frequency: no 8-px grid in space
+            (the stripes along disparity stay), the same weights as 'shuffle', so a shuffle checkpoint loads
+            strictly. 'trilinear': the head predicts one coarse score, which is trilinearly upsampled x2
             together with the UNet's output features; the per-voxel branch sees those features beside the
             1/4 volume (translation-invariant: no period). A 'shuffle' checkpoint warm-starts it
             (``Regularizer.adapt_state``).
@@ -118,8 +121,8 @@ class DSMConfig:
             raise ValueError(f"the feature UNet must downsample to 1/{STRIDE}")
         if 2 ** len(self.feature_unet.bottom) != FEATURE_STRIDE:
             raise ValueError(f"the feature UNet must output at 1/{FEATURE_STRIDE}")
-        if self.reg_upsample not in ("shuffle", "trilinear"):
-            raise ValueError(f"reg_upsample must be 'shuffle' or 'trilinear', got {self.reg_upsample!r}")
+        if self.reg_upsample not in ("shuffle", "smooth", "trilinear"):
+            raise ValueError(f"reg_upsample must be 'shuffle', 'smooth' or 'trilinear', got {self.reg_upsample!r}")
         if self.reg_stride not in (1, 2):
             raise ValueError(f"reg_stride must be 1 or 2, got {self.reg_stride}")
         levels = self.max_disparity // FEATURE_STRIDE

@@ -2,7 +2,8 @@
 
 With ``reg_stride`` 2 (a CPU choice, see :class:`models.config.DSMConfig`) the stem halves the volume and
 a per-voxel branch adds the fine cost to the head's coarse prediction, brought to 1/4 either by sub-voxel
-shuffling (``reg_upsample`` 'shuffle') or trilinearly together with the UNet's features ('trilinear').
+shuffling (``reg_upsample`` 'shuffle'), by shuffling and a [1, 2, 1] low-pass in space that removes the
+shuffle's period-2 pattern ('smooth'), or trilinearly together with the UNet's features ('trilinear').
 """
 
 from __future__ import annotations
@@ -23,6 +24,18 @@ def shuffle_up3d(x: torch.Tensor) -> torch.Tensor:
     return x.flatten(5, 6).flatten(3, 4).flatten(1, 2)
 
 
+def lowpass_hw(x: torch.Tensor) -> torch.Tensor:
+    """(B, D, H, W) -> same shape: the [1, 2, 1] / 4 filter along H and then W, borders replicated.
+
+    Its response is zero at the period-2 frequency, so the pattern that the shuffle's per-child filters
+    leave on a 1/4 volume (an 8-px grid at full resolution) goes, and only it: every other frequency is
+    attenuated by cos^2(pi f), which the head can learn to pre-compensate (it sets every 1/4 voxel freely).
+    """
+    p = F.pad(x, (1, 1, 1, 1), mode="replicate")  # slices relative to the ends: the graph keeps dynamic H, W
+    p = (p[..., :-2, :] + 2 * p[..., 1:-1, :] + p[..., 2:, :]) * 0.25
+    return (p[..., :-2] + 2 * p[..., 1:-1] + p[..., 2:]) * 0.25
+
+
 class FineCost(nn.Module):
     """Per-voxel matching cost on the 1/4 volume: 1x1x1 conv -> BN -> ReLU -> 1x1x1 conv to one channel."""
 
@@ -40,6 +53,7 @@ class Regularizer(nn.Module):
         super().__init__()
         width = cfg.reg_unet.filters[0]
         self.trilinear = cfg.reg_stride == 2 and cfg.reg_upsample == "trilinear"
+        self.smooth = cfg.reg_stride == 2 and cfg.reg_upsample == "smooth"
         self.stem = ConvBN(3, cfg.volume_channels, cfg.reg_stem, stride=cfg.reg_stride)
         self.unet = UNet(3, cfg.reg_stem, cfg.reg_unet)
         self.head = conv(3, width, 1 if self.trilinear else cfg.reg_stride ** 3)
@@ -83,7 +97,8 @@ class Regularizer(nn.Module):
         if self.fine is None:
             return out.squeeze(1)
         if not self.trilinear:
-            return shuffle_up3d(out) + self.fine(volume)
+            coarse = shuffle_up3d(out)
+            return (lowpass_hw(coarse) if self.smooth else coarse) + self.fine(volume)
         up = F.interpolate(torch.cat([out, features], dim=1), scale_factor=2.0, mode="trilinear",
                            align_corners=False)
         return up[:, 0] + self.fine(torch.cat([volume, up[:, 1:]], dim=1))

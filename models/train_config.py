@@ -81,10 +81,11 @@ class TrainConfig:
     feature_norm: str = field(default="batch", metadata={"choices": ("batch", "instance", "pixel"),
         "help": "normalisation of the feature net (see models/blocks.py): batch (the paper), instance or pixel; "
                 "with finetune_from a BatchNorm checkpoint, its weights warm-start the others."})
-    reg_upsample: str = field(default="shuffle", metadata={"choices": ("shuffle", "trilinear"),
+    reg_upsample: str = field(default="shuffle", metadata={"choices": ("shuffle", "smooth", "trilinear"),
         "help": "way of the stride-2 regulariser to the 1/4 score (models/config.py): shuffle (sub-voxel "
-                "children) or trilinear (no 8-px grid); with finetune_from a shuffle checkpoint and "
-                "finetune_partial, its weights warm-start trilinear."})
+                "children), smooth (shuffle and a low-pass in space: no 8-px grid, the same weights, so a "
+                "shuffle checkpoint starts it as it is) or trilinear (no 8-px grid; with finetune_from a "
+                "shuffle checkpoint and finetune_partial, its weights warm-start trilinear)."})
     upsample: str = field(default="variant", metadata={"choices": ("variant", "volume", "maps", "convex"),
         "help": "x4 upsampling (models/config.py): the variant's own, volume, maps (bilinear disparity and "
                 "matchability) or convex (learned from the left image and the score; starts as bilinear, so a "

@@ -101,6 +101,14 @@ def test_trilinear_regularizer_exports_with_parity(tmp_path):
     assert report.ok
 
 
+def test_smooth_regularizer_exports_with_parity(tmp_path):
+    from models.config import UNetConfig
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+                                reg_upsample="smooth", reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
+    assert report.ok
+
+
 def test_convex_upsampling_exports_with_parity_and_runs_in_the_engine(tmp_path):
     """The matchability graph of a convex-upsampling model also takes the left image; the engine feeds it
     (graphs without that input, e.g. the shipped ones, keep running: the other tests)."""

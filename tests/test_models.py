@@ -271,6 +271,34 @@ def test_trilinear_regularizer_has_no_grid_and_warm_starts_from_shuffle(tmp_path
         get_config("dsm-fast", reg_upsample="nearest")
 
 
+def test_smooth_regularizer_removes_only_the_grid_and_loads_shuffle_weights(tmp_path):
+    """'smooth' is the shuffle net with the [1, 2, 1] low-pass in space on its coarse score: a shuffle
+    checkpoint loads into it strictly, the score is exactly the low-passed shuffle score plus the fine cost,
+    the 8-px grid of a uniform volume is gone, and a smooth signal passes (nearly) unchanged."""
+    from models.checkpoint import load_model, save_checkpoint
+    from models.regularizer import lowpass_hw, shuffle_up3d
+
+    shuffle = randomize(build_model("dsm-fast"), seed=3).eval()
+    save_checkpoint(tmp_path / "shuffle.pt", shuffle)
+    smooth = load_model(tmp_path / "shuffle.pt", reg_upsample="smooth")
+    rs, rm = shuffle.regularizer, smooth.regularizer
+    volume = torch.randn(1, shuffle.cfg.volume_channels, 48, 1, 1).expand(-1, -1, -1, 48, 48).contiguous()
+    with torch.no_grad():
+        s_shuffle, s_smooth = rs(volume), rm(volume)
+        coarse = shuffle_up3d(rs.head(rs.unet(rs.stem(volume))))
+        fine = rs.fine(volume)
+    torch.testing.assert_close(s_smooth, lowpass_hw(coarse) + fine, atol=1e-5, rtol=1e-5)
+    inner = (0, slice(None), slice(16, 32), slice(16, 32))  # outside the UNet's zero-padding reach
+    grid = s_shuffle[inner].std(dim=(-1, -2)).mean()
+    assert grid > 0.05 and s_smooth[inner].std(dim=(-1, -2)).mean() < 0.05 * grid
+
+    checker = torch.tensor([[1.0, -1.0], [-1.0, 1.0]]).repeat(8, 8)[None, None]  # the period-2 pattern
+    assert lowpass_hw(checker)[..., 1:-1, 1:-1].abs().max() < 1e-6
+    y, x = torch.meshgrid(torch.arange(16.0), torch.arange(16.0), indexing="ij")
+    ramp = (0.3 * y - 0.2 * x)[None, None]  # linear: the filter keeps it exactly away from the borders
+    torch.testing.assert_close(lowpass_hw(ramp)[..., 1:-1, 1:-1], ramp[..., 1:-1, 1:-1])
+
+
 def test_convex_upsampling_starts_as_bilinear_and_stays_convex():
     """At initialisation the learned x4 is bilinear mixed with 2 % of the 3x3 average (a warm start from
     'maps' changes little); with any weights every output lies within its 3x3 coarse neighbourhood."""
