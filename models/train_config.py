@@ -15,6 +15,7 @@ from typing import Any
 from dsm_infer.contract import STRIDE
 from dsm_infer.errors import DsmError
 
+from dsm_data.procedural.config import VAL_SEED_OFFSET
 from dsm_data.readers import KINDS as DATA_KINDS
 
 from .variants import VARIANTS
@@ -185,6 +186,12 @@ class TrainConfig:
             raise TrainConfigError(f"crop {self.crop_height}x{self.crop_width} must be positive multiples "
                                    f"of {STRIDE}")
 
+        for name in ("procedural_length", "photo_length"):
+            end = self.seed_offset + getattr(self, name)
+            if self.seed_offset < 0 or end > VAL_SEED_OFFSET:
+                raise TrainConfigError(f"training seeds seed_offset..seed_offset + {name} - 1 = {self.seed_offset}.."
+                                       f"{end - 1} must lie below {VAL_SEED_OFFSET} (the validation seeds); "
+                                       f"lower seed_offset or {name}")
         if self.warmup_steps < 0:
             raise TrainConfigError(f"warmup_steps must be >= 0, got {self.warmup_steps}")
         if any(v < 0 or v % STRIDE for v in (self.val_height, self.val_width)):

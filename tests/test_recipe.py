@@ -72,6 +72,7 @@ def test_no_recipe_is_the_defaults(captured):
     ("refine = 1\n", "refine = 1: expected bool"),
     ("crop_height = [\n", "not valid TOML"),
     ("crop_height = 65\n", "multiples of 32"),
+    ("seed_offset = 840000\n", "840000..1039999 must lie below 1000000"),  # would train on validation seeds
 ])
 def test_bad_recipe_is_one_line_error(tmp_path, captured, text, message):
     res = CliRunner().invoke(cli.main, ["train", "--recipe", str(_write(tmp_path, text))])
