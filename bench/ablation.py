@@ -39,6 +39,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--refine-iterations", type=int, nargs="+", default=None,
                    help="score every run with each of these CSPN step counts (the export's --refine-iterations; "
                         "no weight changes), as rows NAME_iN")
+    p.add_argument("--matchability-lowpass", type=int, nargs="+", choices=(0, 1), default=None,
+                   help="score every run without (0) and/or with (1) the [1, 2, 1] low-pass of the 1/4 matchability "
+                        "map (the export's --matchability-lowpass; no weight changes), as rows NAME_lpK")
     p.add_argument("--real", action="store_true", help="also Motorcycle at scale auto, beside scene-range SGBM")
     p.add_argument("--json", type=Path, help="write the results here")
     args = p.parse_args(argv)
@@ -70,6 +73,9 @@ def main(argv: list[str] | None = None) -> int:
     if args.refine_iterations:
         runs = [(f"{name}_i{n}", path, {**o, "refine_iterations": n}) for name, path, o in runs
                 for n in args.refine_iterations]
+    if args.matchability_lowpass:
+        runs = [(f"{name}_lp{k}", path, {**o, "matchability_lowpass": bool(k)}) for name, path, o in runs
+                for k in args.matchability_lowpass]
     for name, path, overrides in runs:
         model = load_model(path, **overrides)
         ckpt = read_checkpoint(path)
@@ -84,7 +90,9 @@ def main(argv: list[str] | None = None) -> int:
             grid["matchability"].append(grid_amplitude(o.matchability[0, 0].numpy()))
             grid["initial"].append(grid_amplitude(o.initial[0, 0].numpy()))
         row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window,
-               "refine_iterations": model.cfg.refine_iterations, "step": ckpt.get("step") or 0, "train_minutes": ckpt.get("train_s", 0) / 60,
+               "refine_iterations": model.cfg.refine_iterations,
+               "matchability_lowpass": model.cfg.matchability_lowpass, "step": ckpt.get("step") or 0,
+               "train_minutes": ckpt.get("train_s", 0) / 60,
                "refine": model.cfg.refine, "loss_joint": (ckpt.get("config") or {}).get("loss_joint")}
         counts = {key: [error_counts(d, s.disparity, s.valid) for d, s in zip(preds, samples)]
                   for key, preds in out.items()}

@@ -45,10 +45,15 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
 @click.option("--refine-iterations", type=click.IntRange(min=1), default=None,
               help="CSPN propagation steps of the refine graph (fewer: faster, the refine graph's time is about "
                    "linear in them); changes no weight.  [default: the checkpoint's, 24 for every variant]")
+@click.option("--matchability-lowpass/--no-matchability-lowpass", default=None,
+              help="Low-pass the 1/4 matchability map by [1, 2, 1] in space before its x4 (removes the 8-px grid "
+                   "of the stride-2 regulariser from matchability; the uncertainty and the refinement read the "
+                   "low-passed map); changes no weight.  [default: the checkpoint's]")
 @click_errors
 def export_command(checkpoint: Path | None, random_init: bool, variant: str | None, seed: int, out_dir: Path,
                    check: bool, parity_sizes: tuple[tuple[int, int], ...] | None,
-                   softargmin_window: int | None, refine_iterations: int | None) -> None:
+                   softargmin_window: int | None, refine_iterations: int | None,
+                   matchability_lowpass: bool | None) -> None:
     """Export a model to the three ONNX graphs and check them against PyTorch."""
     from .export import export_checkpoint, export_random_init  # noqa: PLC0415 (torch)
 
@@ -56,7 +61,8 @@ def export_command(checkpoint: Path | None, random_init: bool, variant: str | No
         raise click.UsageError("give exactly one of --checkpoint and --random-init")
     sizes = PARITY_SIZES if parity_sizes is None else parity_sizes
     overrides = {k: v for k, v in (("softargmin_window", softargmin_window),
-                                   ("refine_iterations", refine_iterations)) if v is not None}
+                                   ("refine_iterations", refine_iterations),
+                                   ("matchability_lowpass", matchability_lowpass)) if v is not None}
     if random_init:
         if variant is None:
             raise click.BadParameter(f"choose one of {', '.join(VARIANTS)}", param_hint="--variant")

@@ -82,6 +82,7 @@ def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
         C.META_NORMALISATION: C.normalisation_string(),
         C.META_REFINE_ITERATIONS: str(net.cfg.refine_iterations if net.cfg.refine else 0),
         C.META_SOFTARGMIN_WINDOW: str(net.cfg.softargmin_window),
+        C.META_MATCHABILITY_LOWPASS: str(int(net.cfg.matchability_lowpass)),
     }
 
 
@@ -233,7 +234,7 @@ def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, chec
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path, *, check: bool = True,
                       parity_sizes=PARITY_SIZES, **overrides) -> ParityReport:
     """Export the network stored in one of our checkpoints (``overrides``: weight-free config fields such
-    as ``softargmin_window`` or ``refine_iterations``)."""
+    as ``softargmin_window``, ``refine_iterations`` or ``matchability_lowpass``)."""
     from models.checkpoint import load_model
 
     return export_graphs(load_model(checkpoint, **overrides), out_dir, check=check, parity_sizes=parity_sizes)

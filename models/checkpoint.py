@@ -99,7 +99,10 @@ def load_model(path: str | os.PathLike, **overrides) -> DSMNet:
     """
     obj = read_checkpoint(path)
     cfg = DSMConfig.from_dict(obj["model_config" if obj["format"] == TRAIN_FORMAT else "config"])
-    model = DSMNet(dataclasses.replace(cfg, **overrides) if overrides else cfg)
+    try:
+        model = DSMNet(dataclasses.replace(cfg, **overrides) if overrides else cfg)
+    except ValueError as exc:  # an override this network cannot take, e.g. matchability_lowpass with 'volume'
+        raise CheckpointError(f"{path}: {exc}") from None
     try:
         model.load_state_dict(clean_state_dict(obj["model"]), strict=True)
     except RuntimeError as exc:

@@ -81,6 +81,11 @@ class DSMConfig:
             from the left image and the score (:mod:`models.upsample`); the matchability graph then also
             takes the left image.
         upsample_width: width of the convex upsampler's guide convolutions (only with 'convex').
+        matchability_lowpass: low-pass the 1/4 matchability map by [1, 2, 1] / 4 along height and width
+            (``volume_ops.lowpass_hw``) before its x4 upsampling (not with ``upsample`` 'volume', where it is
+            made at full resolution): removes the 8-px grid the shuffle head leaves in it, and only from
+            matchability (the uncertainty and the refinement then read the low-passed map; the initial
+            disparity is untouched). No weights change (``dsm export --matchability-lowpass``).
         softargmin_window: 0: soft-argmin over all D candidates (the paper). k > 0: over the candidates
             within k px of the most likely one (``volume_ops.softargmin_and_matchability``); no weights
             change, so a checkpoint can be exported either way (``dsm export --softargmin-window``).
@@ -105,8 +110,11 @@ class DSMConfig:
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
+    matchability_lowpass: bool = False
 
     def __post_init__(self) -> None:
+        if self.matchability_lowpass and self.upsample == "volume":
+            raise ValueError("matchability_lowpass needs upsample 'maps' or 'convex' (a 1/4 matchability map)")
         if self.upsample not in ("volume", "maps", "convex"):
             raise ValueError(f"upsample must be 'volume', 'maps' or 'convex', got {self.upsample!r}")
         if self.refine_iterations < 1:

@@ -23,7 +23,7 @@ from .refine import Refinement
 from .regularizer import Regularizer
 from .uncertainty import UncertaintyNet
 from .upsample import ConvexUpsampler
-from .volume_ops import (softargmin_and_matchability, upsample_disparity_axis, upsample_map,
+from .volume_ops import (lowpass_hw, softargmin_and_matchability, upsample_disparity_axis, upsample_map,
                          upsample_score)
 
 
@@ -78,6 +78,8 @@ class DSMNet(nn.Module):
                 disparity, m = softargmin_and_matchability(upsample_score(score), window)
             else:
                 disparity, m = softargmin_and_matchability(upsample_disparity_axis(score), window)
+                if self.cfg.matchability_lowpass:
+                    m = lowpass_hw(m)
                 if self.upsampler is None:
                     disparity, m = upsample_map(disparity), upsample_map(m)
                 else:

@@ -15,6 +15,7 @@ from torch import nn
 from .blocks import ConvBN, conv
 from .config import DSMConfig
 from .tracing import exporting
+from .volume_ops import lowpass_hw
 from .unet import UNet
 
 
@@ -22,18 +23,6 @@ def shuffle_up3d(x: torch.Tensor) -> torch.Tensor:
     """(B, 8, D, H, W) -> (B, 2D, 2H, 2W): channel 4i + 2j + k becomes child (i, j, k) of each voxel."""
     x = x.unflatten(1, (2, 2, 2)).permute(0, 4, 1, 5, 2, 6, 3)  # (B, D, 2, H, 2, W, 2)
     return x.flatten(5, 6).flatten(3, 4).flatten(1, 2)
-
-
-def lowpass_hw(x: torch.Tensor) -> torch.Tensor:
-    """(B, D, H, W) -> same shape: the [1, 2, 1] / 4 filter along H and then W, borders replicated.
-
-    Its response is zero at the period-2 frequency, so the pattern that the shuffle's per-child filters
-    leave on a 1/4 volume (an 8-px grid at full resolution) goes, and only it: every other frequency is
-    attenuated by cos^2(pi f), which the head can learn to pre-compensate (it sets every 1/4 voxel freely).
-    """
-    p = F.pad(x, (1, 1, 1, 1), mode="replicate")  # slices relative to the ends: the graph keeps dynamic H, W
-    p = (p[..., :-2, :] + 2 * p[..., 1:-1, :] + p[..., 2:, :]) * 0.25
-    return (p[..., :-2] + 2 * p[..., 1:-1] + p[..., 2:]) * 0.25
 
 
 class FineCost(nn.Module):

@@ -63,10 +63,10 @@ def get_config(name: str, **overrides) -> DSMConfig:
 
 def variant_of(cfg: DSMConfig) -> str:
     """Name of the registered variant equal to ``cfg`` (ignoring the ablation switches: the refinement's,
-    the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling and the
-    soft-argmin window), or 'custom'."""
+    the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling, the
+    soft-argmin window and the matchability low-pass), or 'custom'."""
     base = dataclasses.replace(cfg, refine=True, refine_matchability=True, feature_norm="batch",
-                               reg_upsample="shuffle", softargmin_window=0,
+                               reg_upsample="shuffle", softargmin_window=0, matchability_lowpass=False,
                                upsample="maps" if cfg.upsample == "convex" else cfg.upsample)
     for name, v in VARIANTS.items():
         if v == base:

@@ -44,6 +44,19 @@ def upsample_map(x: torch.Tensor) -> torch.Tensor:
     return F.interpolate(x, scale_factor=float(FEATURE_STRIDE), mode="bilinear", align_corners=False)
 
 
+def lowpass_hw(x: torch.Tensor) -> torch.Tensor:
+    """(B, C, H, W) -> same shape: the [1, 2, 1] / 4 filter along H and then W, borders replicated.
+
+    Its response is zero at the period-2 frequency, so the pattern that the stride-2 regulariser's per-child
+    filters leave at 1/4 (an 8-px grid at full resolution: ``reg_upsample`` 'smooth' applies it to the coarse
+    score, ``matchability_lowpass`` to the matchability map) goes; every other frequency f (cycles per 1/4
+    sample) is attenuated by cos^2(pi f).
+    """
+    p = F.pad(x, (1, 1, 1, 1), mode="replicate")  # slices relative to the ends: the graph keeps dynamic H, W
+    p = (p[..., :-2, :] + 2 * p[..., 1:-1, :] + p[..., 2:, :]) * 0.25
+    return (p[..., :-2] + 2 * p[..., 1:-1] + p[..., 2:]) * 0.25
+
+
 def softargmin_and_matchability(score: torch.Tensor, window: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
     """Soft-argmin disparity and matchability from a full-resolution score volume.
 

@@ -166,6 +166,19 @@ def test_windowed_softargmin_exports_with_parity(tmp_path):
     assert meta["dsm.softargmin_window"] == "6"
 
 
+def test_matchability_lowpass_exports_with_parity(tmp_path):
+    import onnx
+
+    from models.config import UNetConfig
+
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+                                upsample="maps", matchability_lowpass=True,
+                                reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
+    assert report.ok
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / "matchability.onnx")).metadata_props}
+    assert meta["dsm.matchability_lowpass"] == "1"
+
+
 def test_fewer_refine_iterations_export_with_parity(tmp_path):
     import onnx
 

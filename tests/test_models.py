@@ -299,6 +299,34 @@ def test_smooth_regularizer_removes_only_the_grid_and_loads_shuffle_weights(tmp_
     torch.testing.assert_close(lowpass_hw(ramp)[..., 1:-1, 1:-1], ramp[..., 1:-1, 1:-1])
 
 
+def test_matchability_lowpass_changes_only_matchability_and_removes_its_grid(tmp_path):
+    """The low-pass acts on the 1/4 matchability map alone: the initial disparity is bit-identical, the
+    matchability is the upsampled low-passed map, the shuffle head's 8-px grid leaves it, and the switch is
+    weight-free (a checkpoint loads with it); a full-resolution matchability ('volume') refuses it."""
+    from dsm_eval.artefacts import grid_amplitude
+    from models.checkpoint import CheckpointError, load_model, save_checkpoint
+    from models.volume_ops import lowpass_hw, softargmin_and_matchability, upsample_disparity_axis, upsample_map
+
+    net = randomize(build_model("dsm-fast"), seed=5).eval()
+    save_checkpoint(tmp_path / "fast.pt", net)
+    low = load_model(tmp_path / "fast.pt", matchability_lowpass=True)
+    left = torch.rand(1, 3, 128, 256) * 255
+    right = torch.roll(left, -6, dims=-1)
+    with torch.no_grad():
+        score = net.score(left, right)
+        (d0, m0, _), (d1, m1, _) = net.matchability(score), low.matchability(score)
+        _, m4 = softargmin_and_matchability(upsample_disparity_axis(score))
+    assert torch.equal(d0, d1)
+    torch.testing.assert_close(m1, upsample_map(lowpass_hw(m4)))
+    g0, g1 = grid_amplitude(m0[0, 0].numpy()), grid_amplitude(m1[0, 0].numpy())
+    assert g1 < 0.5 * g0, (g0, g1)
+    with pytest.raises(ValueError, match="matchability_lowpass"):
+        get_config("dsm-test", matchability_lowpass=True)  # 'volume' upsampling
+    save_checkpoint(tmp_path / "test.pt", build_model("dsm-test"))
+    with pytest.raises(CheckpointError, match="matchability_lowpass"):
+        load_model(tmp_path / "test.pt", matchability_lowpass=True)
+
+
 def test_convex_upsampling_starts_as_bilinear_and_stays_convex():
     """At initialisation the learned x4 is bilinear mixed with 2 % of the 3x3 average (a warm start from
     'maps' changes little); with any weights every output lies within its 3x3 coarse neighbourhood."""
