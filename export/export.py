@@ -18,7 +18,7 @@ import torch
 
 from dsm_infer import contract as C
 from dsm_infer.atomic import atomic_path
-from dsm_infer.errors import DsmError
+from dsm_infer.errors import ConfigError, DsmError
 from models.net import DSMNet
 from models.registry import variant_of
 
@@ -227,7 +227,11 @@ def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, chec
     from models.registry import build_model
 
     torch.manual_seed(seed)
-    net = randomize(build_model(variant, **overrides), seed=seed)
+    try:
+        net = build_model(variant, **overrides)
+    except ValueError as exc:  # an override the variant cannot take, e.g. matchability_lowpass with 'volume'
+        raise ConfigError(f"{variant}: {exc}") from None
+    net = randomize(net, seed=seed)
     return export_graphs(net, out_dir, variant=variant, check=check, parity_sizes=parity_sizes, seed=seed)
 
 

@@ -61,7 +61,7 @@ class DSMConfig:
             2x2x2 children of each coarse voxel (each child position has its own filter, so the score and
             the matchability carry a period-2 pattern: an 8-px grid in space and stripes every 8 px of
             disparity). 'smooth': as 'shuffle', then a [1, 2, 1] / 4 low-pass along height and width of that
-            coarse score (``regularizer.lowpass_hw``), zero at the period-2 frequency: no 8-px grid in space
+            coarse score (``volume_ops.lowpass_hw``), zero at the period-2 frequency: no 8-px grid in space
             (the stripes along disparity stay), the same weights as 'shuffle', so a shuffle checkpoint loads
             strictly. 'trilinear': the head predicts one coarse score, which is trilinearly upsampled x2
             together with the UNet's output features; the per-voxel branch sees those features beside the

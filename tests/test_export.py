@@ -59,6 +59,15 @@ def test_export_cli_bad_variant(tmp_path):
     assert res.exit_code != 0 and "is not one of" in res.output
 
 
+def test_export_cli_override_the_model_cannot_take_is_one_error_line(tmp_path):
+    out = tmp_path / "m"
+    res = CliRunner().invoke(main, ["export", "--random-init", "--variant", "dsm-test", "--matchability-lowpass",
+                                    "-o", str(out)])  # dsm-test makes matchability at full resolution
+    lines = [ln for ln in res.output.splitlines() if ln.strip()]
+    assert res.exit_code == 1 and len(lines) == 1 and "matchability_lowpass needs upsample" in lines[0], res.output
+    assert not out.exists()
+
+
 def test_no_refine_export_passes_disparity_through(tmp_path):
     export_random_init("dsm-test", tmp_path, refine=False, parity_sizes=())
     import onnxruntime as ort

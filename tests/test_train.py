@@ -118,7 +118,12 @@ def test_lr_schedule_matches_the_authors_and_follows_a_time_budget():
 def test_overfits_a_fixed_batch(tmp_path):
     cfg = tiny_cfg(tmp_path, steps=16, batch_size=1, log_every=1, checkpoint_every=100)
     res = train(cfg, train_set=ShiftSet(n=1))
-    totals = [float(r["total"]) for r in res.rows]
+    # A step whose gradient norm overflows is skipped and logged with empty loss terms: the CSPN kernel
+    # normalisation's ~1e12 gradient at its zero start can square past fp32 in some threads' summation orders
+    # (seen once in three runs on a CPU without AMX). The trainer handles it; here it may cost a step or two.
+    ran = [r for r in res.rows if r["total"] != ""]
+    assert len(ran) >= len(res.rows) - 2, [r["skipped"] for r in res.rows]
+    totals = [float(r["total"]) for r in ran]
     assert np.isfinite(totals).all()
     assert np.mean(totals[-4:]) < 0.7 * np.mean(totals[:4]), totals
 
