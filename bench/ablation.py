@@ -67,15 +67,13 @@ def main(argv: list[str] | None = None) -> int:
     sgbm = _motorcycle(None) if args.real else None
     results = {}
     runs = [(name, path, {}) for name, _, path in (spec.partition("=") for spec in args.run)]
-    if args.softargmin_windows:
-        runs = [(f"{name}_w{k}", path, {**o, "softargmin_window": k}) for name, path, o in runs
-                for k in args.softargmin_windows]
-    if args.refine_iterations:
-        runs = [(f"{name}_i{n}", path, {**o, "refine_iterations": n}) for name, path, o in runs
-                for n in args.refine_iterations]
-    if args.matchability_lowpass:
-        runs = [(f"{name}_lp{k}", path, {**o, "matchability_lowpass": bool(k)}) for name, path, o in runs
-                for k in args.matchability_lowpass]
+    # one row per run and value of each weight-free sweep: (values, config field, row suffix, type)
+    sweeps = ((args.softargmin_windows, "softargmin_window", "w", int),
+              (args.refine_iterations, "refine_iterations", "i", int),
+              (args.matchability_lowpass, "matchability_lowpass", "lp", bool))
+    for values, key, tag, kind in sweeps:
+        if values:
+            runs = [(f"{name}_{tag}{v}", path, {**o, key: kind(v)}) for name, path, o in runs for v in values]
     for name, path, overrides in runs:
         model = load_model(path, **overrides)
         ckpt = read_checkpoint(path)
