@@ -5,6 +5,7 @@ The defaults are the authors' base ("unet") model as documented in shared/OFFICI
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, asdict, fields
 from typing import Any
 
@@ -86,6 +87,10 @@ class DSMConfig:
             made at full resolution): removes the 8-px grid the shuffle head leaves in it, and only from
             matchability (the uncertainty and the refinement then read the low-passed map; the initial
             disparity is untouched). No weights change (``dsm export --matchability-lowpass``).
+        subbin_table: the sub-bin (pixel-locking) correction of the soft-argmin disparity, K values of a
+            periodic function of the disparity's phase between the coarse levels (:mod:`models.subbin`), fitted
+            per model on training-distribution pairs (``python -m models.subbin_fit``); applied where the
+            disparity is made, before its upsampling and the refinement. Empty: off. No weights change.
         softargmin_window: 0: soft-argmin over all D candidates (the paper). k > 0: over the candidates
             within k px of the most likely one (``volume_ops.softargmin_and_matchability``); no weights
             change, so a checkpoint can be exported either way (``dsm export --softargmin-window``).
@@ -111,6 +116,7 @@ class DSMConfig:
     upsample_width: int = 32
     softargmin_window: int = 0
     matchability_lowpass: bool = False
+    subbin_table: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         if self.matchability_lowpass and self.upsample == "volume":
@@ -121,6 +127,10 @@ class DSMConfig:
             raise ValueError(f"refine_iterations must be >= 1, got {self.refine_iterations}")
         if self.softargmin_window < 0:
             raise ValueError(f"softargmin_window must be >= 0, got {self.softargmin_window}")
+        if self.subbin_table and (len(self.subbin_table) < 4
+                                  or not all(math.isfinite(v) and abs(v) < FEATURE_STRIDE for v in self.subbin_table)):
+            raise ValueError(f"subbin_table must be empty or at least 4 finite values within +-{FEATURE_STRIDE} px, "
+                             f"got {self.subbin_table!r}")
         if self.feature_norm not in ("batch", "instance", "pixel"):
             raise ValueError(f"feature_norm must be 'batch', 'instance' or 'pixel', got {self.feature_norm!r}")
         if self.volume not in ("concat", "absdiff"):
@@ -164,6 +174,8 @@ class DSMConfig:
                 u = dict(kw[f.name])
                 u["bottom"], u["filters"] = tuple(u["bottom"]), tuple(u["filters"])
                 kw[f.name] = UNetConfig(**u)
+        if isinstance(kw.get("subbin_table"), list):
+            kw["subbin_table"] = tuple(kw["subbin_table"])
         return cls(**kw)
 
 

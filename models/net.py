@@ -21,6 +21,7 @@ from .features import FeatureNet
 from .normalize import Normalize
 from .refine import Refinement
 from .regularizer import Regularizer
+from .subbin import correct as subbin_correct
 from .uncertainty import UncertaintyNet
 from .upsample import ConvexUpsampler
 from .volume_ops import (lowpass_hw, softargmin_and_matchability, upsample_disparity_axis, upsample_map,
@@ -64,6 +65,12 @@ class DSMNet(nn.Module):
         """Stage 1. Args: left, right (B, 3, H, W) raw BGR 0..255. Returns (B, D/4, H/4, W/4)."""
         return self.regularizer(self.volume(left, right))
 
+    def soft_argmin(self, score):
+        """Soft-argmin disparity and entropy matchability where they are made (1/4 resolution, full resolution
+        for ``upsample`` 'volume'), fp32, before any sub-bin correction, low-pass or upsampling."""
+        volume = upsample_score if self.cfg.upsample == "volume" else upsample_disparity_axis
+        return softargmin_and_matchability(volume(score.float()), self.cfg.softargmin_window)
+
     def matchability(self, score, left=None):
         """Stage 2. Args: score; left (B, 3, H, W) raw BGR, needed only by ``upsample='convex'``.
         Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
@@ -73,11 +80,10 @@ class DSMNet(nn.Module):
         # (0.5 px steps at d = 100) nor the small per-bin probabilities its gradient needs.
         with torch.autocast(device_type=score.device.type, enabled=False):
             score = score.float()
-            window = self.cfg.softargmin_window
-            if self.cfg.upsample == "volume":
-                disparity, m = softargmin_and_matchability(upsample_score(score), window)
-            else:
-                disparity, m = softargmin_and_matchability(upsample_disparity_axis(score), window)
+            disparity, m = self.soft_argmin(score)
+            if self.cfg.subbin_table:
+                disparity = subbin_correct(disparity, self.cfg.subbin_table)
+            if self.cfg.upsample != "volume":
                 if self.cfg.matchability_lowpass:
                     m = lowpass_hw(m)
                 if self.upsampler is None:

@@ -64,9 +64,9 @@ def get_config(name: str, **overrides) -> DSMConfig:
 def variant_of(cfg: DSMConfig) -> str:
     """Name of the registered variant equal to ``cfg`` (ignoring the ablation switches: the refinement's,
     the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling, the
-    soft-argmin window and the matchability low-pass), or 'custom'."""
+    soft-argmin window, the matchability low-pass and the sub-bin table), or 'custom'."""
     base = dataclasses.replace(cfg, refine=True, refine_matchability=True, feature_norm="batch",
-                               reg_upsample="shuffle", softargmin_window=0, matchability_lowpass=False,
+                               reg_upsample="shuffle", softargmin_window=0, matchability_lowpass=False, subbin_table=(),
                                upsample="maps" if cfg.upsample == "convex" else cfg.upsample)
     for name, v in VARIANTS.items():
         if v == base:
