@@ -96,6 +96,9 @@ META_REFINE_ITERATIONS = "dsm.refine_iterations"
 META_SOFTARGMIN_WINDOW = "dsm.softargmin_window"
 #: Optional: "1" where the matchability graph low-passes its 1/4 matchability map (no 8-px grid), else "0".
 META_MATCHABILITY_LOWPASS = "dsm.matchability_lowpass"
+#: Optional: the sub-bin (pixel-locking) table the matchability graph adds to its disparity, comma-separated px
+#: (``models.subbin``), "" where there is none.
+META_SUBBIN_TABLE = "dsm.subbin_table"
 #: Optional (written by ``export/`` on the initial graph): JSON ``{backend label: {"bytes_per_px", "fixed_bytes"}}``,
 #: the peak memory of one run of the three graphs on a window of h x w padded pixels is about
 #: ``fixed_bytes + bytes_per_px * h * w`` (measured at export, see ``dsm_infer.memory``).

@@ -83,6 +83,7 @@ def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
         C.META_REFINE_ITERATIONS: str(net.cfg.refine_iterations if net.cfg.refine else 0),
         C.META_SOFTARGMIN_WINDOW: str(net.cfg.softargmin_window),
         C.META_MATCHABILITY_LOWPASS: str(int(net.cfg.matchability_lowpass)),
+        C.META_SUBBIN_TABLE: ",".join(f"{v:g}" for v in net.cfg.subbin_table),
     }
 
 

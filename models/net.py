@@ -82,7 +82,7 @@ class DSMNet(nn.Module):
             score = score.float()
             disparity, m = self.soft_argmin(score)
             if self.cfg.subbin_table:
-                disparity = subbin_correct(disparity, self.cfg.subbin_table)
+                disparity = subbin_correct(disparity, self.cfg.subbin_table, self.cfg.max_disparity - 1)
             if self.cfg.upsample != "volume":
                 if self.cfg.matchability_lowpass:
                     m = lowpass_hw(m)

@@ -36,8 +36,9 @@ def phase_of(disparity):
     return np.mod(x, PERIOD)
 
 
-def correct(disparity: torch.Tensor, table: tuple[float, ...]) -> torch.Tensor:
-    """``disparity + r(phase)``, r the periodic linear interpolation of ``table`` at the bin centres.
+def correct(disparity: torch.Tensor, table: tuple[float, ...], limit: float | None = None) -> torch.Tensor:
+    """``disparity + r(phase)``, r the periodic linear interpolation of ``table`` at the bin centres, kept
+    within [0, limit] (the candidates' range, as the soft-argmin's own output) where ``limit`` is given.
 
     Written with Floor, Gather and elementwise ops only, so the graphs keep dynamic shapes."""
     k = len(table)
@@ -47,7 +48,8 @@ def correct(disparity: torch.Tensor, table: tuple[float, ...]) -> torch.Tensor:
     frac = u - i0
     lo = torch.remainder(i0, k).long()
     hi = torch.remainder(i0 + 1, k).long()
-    return disparity + values[lo] * (1 - frac) + values[hi] * frac
+    out = disparity + values[lo] * (1 - frac) + values[hi] * frac
+    return out if limit is None else out.clamp(0.0, limit)
 
 
 def _isotonic(y: np.ndarray, w: np.ndarray) -> np.ndarray:

@@ -196,3 +196,17 @@ def test_fewer_refine_iterations_export_with_parity(tmp_path):
     graph = onnx.load(str(tmp_path / "refine.onnx"))
     assert {p.key: p.value for p in graph.metadata_props}["dsm.refine_iterations"] == "5"
     assert sum(n.op_type == "Pad" for n in graph.graph.node) == 5  # one zero-padded read per CSPN step
+
+
+def test_subbin_table_exports_with_parity(tmp_path):
+    import onnx
+
+    from models.config import UNetConfig
+
+    table = (0.3, -0.2, 0.1, 0.4, -0.1, 0.0, 0.2, -0.3)
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+                                upsample="maps", subbin_table=table,
+                                reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
+    assert report.ok
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / "matchability.onnx")).metadata_props}
+    assert tuple(float(v) for v in meta["dsm.subbin_table"].split(",")) == table
