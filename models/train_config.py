@@ -121,6 +121,10 @@ class TrainConfig:
     photo_enlarge_prob: float = field(default=0.0, metadata={
         "help": "probability that a photo-based training pair is cut from an enlarged photograph (0.5-1 photo "
                 "px per pair px, bicubic), like the soft views --scale auto gives the network for small pairs."})
+    photo_thin_prob: float = field(default=0.0, metadata={
+        "help": "probability that a photo-based training pair gets thin see-through structures in front (bars, "
+                "fences, rings, spoked wheels; dsm_data/photo/thin.py), with the photograph's own background "
+                "seen between them."})
     eraser_prob: float = field(default=0.0, metadata={
         "help": "probability of erased rectangles on the right view (RAFT-Stereo's eraser)."})
     jitter_prob: float = field(default=0.0, metadata={
@@ -166,7 +170,7 @@ class TrainConfig:
                 raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.data_kind not in ("auto", *DATA_KINDS):
             raise TrainConfigError(f"data_kind must be one of auto, {', '.join(DATA_KINDS)}; got {self.data_kind!r}")
-        for name in ("photo_fraction", "photo_enlarge_prob"):
+        for name in ("photo_fraction", "photo_enlarge_prob", "photo_thin_prob"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")
         if self.head_fit_steps < 0:

@@ -35,13 +35,15 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
         return procedural
     from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
     from dsm_data.photo.scene import SceneConfig  # noqa: PLC0415
+    from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
     from dsm_data.stereo_augment import RightViewAugmentConfig  # noqa: PLC0415
 
     sources, weights = [procedural], [1.0 - cfg.photo_fraction]
     if cfg.photo_fraction > 0:
         top = min(cfg.photo_max_disparity, float(get_config(cfg.variant).max_disparity) - _PHOTO_RANGE_MARGIN)
         scene = SceneConfig(max_disparity=(min(SceneConfig.max_disparity[0], top), top))
-        photo_cfg = PhotoPairConfig(scene=scene, enlarge_prob=cfg.photo_enlarge_prob)
+        photo_cfg = PhotoPairConfig(scene=scene, enlarge_prob=cfg.photo_enlarge_prob,
+                                    thin=ThinConfig(prob=cfg.photo_thin_prob))
         sources.append(PhotoTrainSet(cfg.photo_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
                                      photo_cfg=photo_cfg, cache=cfg.photo_cache))
         weights.append(cfg.photo_fraction)

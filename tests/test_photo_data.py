@@ -13,8 +13,9 @@ from dsm_data.photo.collections import COLLECTIONS
 from dsm_data.photo.fetch import cache_name
 from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair, random_crop
 from dsm_data.photo.library import MANIFEST, PhotoLibrary, PhotoLibraryError
-from dsm_data.photo.render import render_right
+from dsm_data.photo.render import render_right, render_right_layered
 from dsm_data.photo.scene import PlanarScene, SceneConfig, random_scene
+from dsm_data.photo.thin import ThinConfig, ThinLayer, draw_thin_layer
 
 pytest.importorskip("skimage")
 
@@ -93,10 +94,11 @@ def test_near_object_occludes_the_background():
     assert r.filled[15, 48:58].all()
 
 
-@pytest.mark.parametrize("enlarge_prob", [0.0, 1.0])
-def test_generated_pair_warps_back_to_the_left_view(photo_cache, enlarge_prob):
+@pytest.mark.parametrize("enlarge_prob,thin_prob", [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)])
+def test_generated_pair_warps_back_to_the_left_view(photo_cache, enlarge_prob, thin_prob):
     lib = PhotoLibrary(photo_cache)
-    cfg = PhotoPairConfig(height=128, width=256, augment=None, enlarge_prob=enlarge_prob)
+    cfg = PhotoPairConfig(height=128, width=256, augment=None, enlarge_prob=enlarge_prob,
+                          thin=ThinConfig(prob=thin_prob))
     for seed in range(3):
         s = generate_photo_pair(seed, cfg, lib)
         assert s.left.shape == s.right.shape == (128, 256, 3) and s.disparity.shape == (128, 256)
@@ -105,7 +107,7 @@ def test_generated_pair_warps_back_to_the_left_view(photo_cache, enlarge_prob):
         edges = cv2.dilate((cv2.Laplacian(s.disparity, cv2.CV_32F, ksize=3) ** 2 > 1e-2).astype(np.uint8),
                            np.ones((5, 5), np.uint8)) > 0
         check = s.noc & ~edges
-        assert check.mean() > 0.15
+        assert check.mean() > (0.08 if thin_prob else 0.15)  # thin structures are mostly edge
         err = np.abs(back.astype(np.float32) - s.left.astype(np.float32)).max(axis=2)[check]
         assert np.median(err) <= 3.0 and np.percentile(err, 95) < 12.0
         # Shifted by one pixel the views no longer agree: the ground truth is the match, not any match.
@@ -117,6 +119,43 @@ def test_generated_pair_warps_back_to_the_left_view(photo_cache, enlarge_prob):
         rows = np.arange(128)[:, None]
         shown = lib_free_zbuffer(s)[rows, np.clip(xr, 0, 255)]
         assert np.abs(shown - s.disparity)[s.noc].max() < 0.5 + 0.2
+        if thin_prob:  # the structures are in the ground truth: nearer than the scene around them
+            assert s.extra["thin"].any()
+
+
+def test_background_is_seen_through_a_thin_bar():
+    """A 2-px bar at disparity 12 before a wall at 2: the left view shows the bar, the right view shows the
+    bar 12 px to the left and, where the bar hid the wall in the left view, the photograph's own wall."""
+    h, w = 40, 80
+    photo = _texture(h, w, 3)
+    wall = PlanarScene(labels=np.zeros((h, w), np.int32), planes=np.array([[2.0, 0.0, 0.0]]))
+    labels = np.full((h, w), -1, np.int32)
+    labels[:, 40:42] = 0
+    bar_look = np.full((h, w, 3), 7, np.uint8)
+    layer = ThinLayer(labels=labels, planes=np.array([[12.0, 0.0, 0.0]]), texture=bar_look)
+    left, r = render_right_layered(photo, wall, np.zeros_like(photo), layer)
+    assert (left[:, 40:42] == 7).all() and np.array_equal(left[:, :40], photo[:, :40])
+    assert (r.disparity[:, 40:42] == 12).all() and (r.disparity[:, :40] == 2).all()
+    assert (r.right[:, 28:30] == 7).all()  # the bar, 12 px to the left
+    # the wall behind the bar (left columns 40-41) appears at 38-39 in the right view: the photograph's own
+    np.testing.assert_array_equal(r.right[:, 38:40], photo[:, 40:42])
+    assert not r.filled[:, 20:70].any()
+    # wall pixels whose match the bar covers are occluded; the bar itself is visible
+    assert not r.noc[:, 30:32].any() and r.noc[:, 40:42].all() and r.noc[:, 45:60].all()
+
+
+def test_thin_structures_are_nearer_than_what_they_cover_and_within_range():
+    rng = np.random.default_rng(4)
+    behind = np.tile(np.linspace(5, 40, 160, dtype=np.float32), (96, 1))
+    look = _texture(96, 160, 5)
+    for seed in range(5):
+        layer = draw_thin_layer(behind, 90.0, look, np.random.default_rng(seed), ThinConfig(prob=1.0, count=(3, 4)))
+        d, m = layer.disparity(), layer.mask
+        assert m.any() and len(layer.planes) >= 1
+        assert (d[m] >= behind[m] + 2.0 - 1e-4).all() and (d[m] <= 90.0 + 1e-4).all()
+    # no room in front: nothing is drawn
+    full = draw_thin_layer(np.full((32, 64), 89.0, np.float32), 90.0, look[:32, :64], rng, ThinConfig(prob=1.0))
+    assert not full.mask.any()
 
 
 def lib_free_zbuffer(sample) -> np.ndarray:

@@ -17,8 +17,9 @@ from dsm_data.augment import AugmentConfig, augment_pair
 from dsm_data.sample import StereoSample
 
 from .library import PhotoLibrary
-from .render import colour_matched, render_right
+from .render import colour_matched, render_right, render_right_layered
 from .scene import SceneConfig, random_scene
+from .thin import ThinConfig, draw_thin_layer
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,7 @@ class PhotoPairConfig:
             photographs are always shrunk and sharp).
         enlarge: range of photo pixels per pair pixel of an enlarged crop (below 1).
         scene: how the disparity is drawn.
+        thin: thin see-through structures in front of the scene (``thin.py``; off by default).
         augment: per-view photometric augmentation (None: identical photometry).
     """
 
@@ -45,6 +47,7 @@ class PhotoPairConfig:
     enlarge_prob: float = 0.0
     enlarge: tuple[float, float] = (0.5, 1.0)
     scene: SceneConfig = field(default_factory=SceneConfig)
+    thin: ThinConfig = field(default_factory=ThinConfig)
     augment: AugmentConfig | None = field(default_factory=AugmentConfig)
 
 
@@ -84,7 +87,8 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     Returns:
         StereoSample with ``disparity`` (every pixel valid), ``noc`` (visible in the right view) and
         ``extra["filled"]`` (right pixels filled from the second photograph), ``extra["zbuffer"]`` (the
-        disparity of the surface each right pixel shows, -1 where filled).
+        disparity of the surface each right pixel shows, -1 where filled), ``extra["thin"]`` (left pixels of
+        thin structures, ``thin.py``).
     """
     rng = np.random.default_rng([int(seed), 0x9407])
     hw = (cfg.height, cfg.width)
@@ -95,10 +99,22 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     j = (i + 1 + int(rng.integers(max(1, len(library) - 1)))) % len(library)
     fill = colour_matched(random_crop(library.image(j), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge), left)
     scene = random_scene(left, rng, cfg.scene)
-    rendered = render_right(left, scene, fill)
+    # The extra draws only with thin structures on, so pairs of configs without them stay as they were.
+    if cfg.thin.prob > 0 and rng.uniform() < cfg.thin.prob:
+        k = (i + 1 + int(rng.integers(max(1, len(library) - 1)))) % len(library)
+        look = random_crop(library.image(k), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge)
+        # nearer than the scene, up to about twice its largest disparity, within the configured range
+        top = min(cfg.scene.max_disparity[1], float(scene.disparity().max()) * rng.uniform(1.2, 2.5) + 4.0)
+        layer = draw_thin_layer(scene.disparity(), top, look, rng, cfg.thin)
+        left, rendered = render_right_layered(left, scene, fill, layer)
+        thin = layer.mask
+    else:
+        rendered = render_right(left, scene, fill)
+        thin = np.zeros(hw, bool)
     right = rendered.right
     if cfg.augment is not None:
         left, right = augment_pair(left, right, rng, cfg.augment)
     return StereoSample(name=f"photo_{seed}", left=left, right=right, disparity=rendered.disparity,
                         valid=np.ones(hw, bool), noc=rendered.noc,
-                        extra={"filled": rendered.filled, "zbuffer": rendered.zbuffer, "photo": library.names[i]})
+                        extra={"filled": rendered.filled, "zbuffer": rendered.zbuffer, "thin": thin,
+                               "photo": library.names[i]})

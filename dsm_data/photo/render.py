@@ -11,11 +11,15 @@ another photograph, colour-matched to the scene, as Watson et al. do.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
 
 from .scene import PlanarScene
+
+if TYPE_CHECKING:
+    from .thin import ThinLayer
 
 #: Slopes bx are kept below this so the mapping x -> x - d stays monotonic (bx < 1 always holds for
 #: the scene generator's slopes, |bx| <= 0.12).
@@ -60,19 +64,33 @@ def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> Rend
         raise ValueError(f"left {left.shape}, fill {fill.shape} and labels {scene.labels.shape} differ")
     if np.any(scene.planes[:, 1] >= MAX_BX):
         raise ValueError(f"plane x slopes must stay below {MAX_BX}")
-    labels = scene.labels
+    zbuf, src_x = inverse_map(scene.labels, scene.planes)
+    covered = zbuf >= 0
+    map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
+    right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    right[~covered] = fill[~covered]
+    disparity = scene.disparity()
+    return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=visible_in_right(disparity, zbuf),
+                         disparity=disparity)
+
+
+def inverse_map(labels: np.ndarray, planes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each right pixel, the disparity of the nearest labelled plane it sees (-1: none) and that point's
+    left column (see the module docstring). Labels below 0 belong to no plane."""
+    h, w = labels.shape
     zbuf = np.full((h, w), -1.0, np.float32)
     src_x = np.zeros((h, w), np.float32)
     ys_full = np.arange(h, dtype=np.float64)[:, None]
     xr_full = np.arange(w, dtype=np.float64)[None, :]
-    n = len(scene.planes)
+    n = len(planes)
     # Rows each segment spans, so a plane is inverted only over its own band of rows.
-    row_ids = np.broadcast_to(np.arange(h)[:, None], (h, w)).ravel()
+    rows, cols = np.nonzero(labels >= 0)
     y_lo = np.full(n, h, np.int64)
     y_hi = np.full(n, -1, np.int64)
-    np.minimum.at(y_lo, labels.ravel(), row_ids)
-    np.maximum.at(y_hi, labels.ravel(), row_ids)
-    for i, (a, bx, by) in enumerate(scene.planes):
+    lab = labels[rows, cols]
+    np.minimum.at(y_lo, lab, rows)
+    np.maximum.at(y_hi, lab, rows)
+    for i, (a, bx, by) in enumerate(planes):
         if y_hi[i] < 0:
             continue
         y0, y1 = int(y_lo[i]), int(y_hi[i]) + 1
@@ -86,13 +104,37 @@ def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> Rend
         win = hit & (d > zbuf[y0:y1])
         zbuf[y0:y1][win] = d[win]
         src_x[y0:y1][win] = x[win].astype(np.float32)
-    covered = zbuf >= 0
+    return zbuf, src_x
+
+
+def render_right_layered(photo: np.ndarray, scene: PlanarScene, fill: np.ndarray,
+                         layer: "ThinLayer") -> tuple[np.ndarray, RenderedRight]:
+    """The pair of ``scene`` over ``photo`` with a thin layer in front (``thin.py``).
+
+    The base scene is rendered from the unpainted photograph, so the right view sees the photograph's own
+    background between the structures; the structures are rendered over it where they are nearer (nearest
+    neighbour: a 1-px bar stays 1 px wide and takes no colour from beside it).
+
+    Returns:
+        the left view (the photograph with the structures painted on) and the rendered right view, whose
+        ``disparity`` is the structures' where they are and the scene's elsewhere.
+    """
+    base = render_right(photo, scene, fill)
+    if len(layer.planes) and np.any(layer.planes[:, 1] >= MAX_BX):
+        raise ValueError(f"plane x slopes must stay below {MAX_BX}")
+    z_t, src_t = inverse_map(layer.labels, layer.planes)
+    mask = layer.mask
+    left = np.where(mask[..., None], layer.texture, photo)
+    h, w = mask.shape
     map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
-    right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    right[~covered] = fill[~covered]
-    disparity = scene.disparity()
-    return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=visible_in_right(disparity, zbuf),
-                         disparity=disparity)
+    seen = cv2.remap(layer.texture, src_t, map_y, interpolation=cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
+    win = z_t > base.zbuffer
+    right = base.right.copy()
+    right[win] = seen[win]
+    zbuf = np.maximum(base.zbuffer, z_t)
+    disparity = np.where(mask, layer.disparity(), base.disparity).astype(np.float32)
+    return left, RenderedRight(right=right, zbuffer=zbuf, filled=base.filled & ~win,
+                               noc=visible_in_right(disparity, zbuf), disparity=disparity)
 
 
 def visible_in_right(disparity: np.ndarray, zbuffer: np.ndarray) -> np.ndarray:
