@@ -33,6 +33,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--n", type=int, default=20, help="procedural validation pairs")
     p.add_argument("--size", type=size_type("384x768"), default=(384, 768), help="HEIGHTxWIDTH")
     p.add_argument("--photo", type=int, default=0, help="photo-based validation pairs (256x512; 0: none)")
+    p.add_argument("--photo-thin", type=int, default=0,
+                   help="photo-based validation pairs with thin see-through structures (bars, fences, wheels; "
+                        "dsm_data/photo/thin.py) in front, 256x512 (0: none)")
     p.add_argument("--softargmin-windows", type=int, nargs="+", default=None,
                    help="score every run with each of these soft-argmin windows (0: all candidates; the "
                         "graphs are built so, no weight changes), as rows NAME_wK")
@@ -59,12 +62,19 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(2)
     cfg = ProceduralConfig(height=args.size[0], width=args.size[1])
     samples = [generate_pair(s, cfg) for s in split_seeds("val", args.n)]
-    photo = []
-    if args.photo:
+    photo_sets = {}
+    if args.photo or args.photo_thin:
+        from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+        from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
         from models.dataset import photo_val_batch  # noqa: PLC0415
 
-        photo = photo_val_batch(args.photo, (256, 512))
+        if args.photo:
+            photo_sets["photo"] = photo_val_batch(args.photo, (256, 512))
+        if args.photo_thin:
+            photo_sets["photo_thin"] = photo_val_batch(args.photo_thin, (256, 512),
+                                                       photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))
     sgbm = _motorcycle(None) if args.real else None
+    sgbm_thin = _sgbm_photo(photo_sets["photo_thin"]) if "photo_thin" in photo_sets else None
     results = {}
     runs = [(name, path, {}) for name, _, path in (spec.partition("=") for spec in args.run)]
     # one row per run and value of each weight-free sweep: (values, config field, row suffix, type)
@@ -101,27 +111,29 @@ def main(argv: list[str] | None = None) -> int:
                                       for d, s in zip(out["final"], samples)).to_dict()
         # the 8-px grid (dsm_eval.artefacts) of matchability (nats) and initial disparity (px), mean per pair
         row["grid"] = {k: float(np.mean(v)) for k, v in grid.items()}
-        if photo:
+        for key, pairs in photo_sets.items():
             preds = []
-            for b in photo:
+            for b in pairs:
                 with torch.no_grad():
                     preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
-            gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in photo]
+            gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in pairs]
             photo_counts = [error_counts(d, g, v) for d, (g, v) in zip(preds, gts)]
-            row["photo"] = pixel_weighted(photo_counts).to_dict()
-            row |= _per_pair(photo_counts, prefix="photo_")
-            row["photo_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
-                                                for d, (g, v) in zip(preds, gts)).to_dict()
+            row[key] = pixel_weighted(photo_counts).to_dict()
+            row |= _per_pair(photo_counts, prefix=f"{key}_")
+            row[f"{key}_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
+                                                 for d, (g, v) in zip(preds, gts)).to_dict()
         if args.real:
             row["motorcycle"] = _motorcycle(path, overrides)
         results[name] = row
     print(f"{args.n} procedural validation pairs at {args.size[0]}x{args.size[1]}, all GT pixels"
           + (f"; {args.photo} photo validation pairs" if args.photo else "")
+          + (f"; {args.photo_thin} photo pairs with thin structures" if args.photo_thin else "")
           + ("; Motorcycle at scale auto (bad-2 %, EPE)" if args.real else ""))
     width = max([12] + [len(n) + 1 for n in results])
     print(f"{'run':<{width}}{'steps':>7}{'min':>6}  {'EPE':>7}{'median':>8}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
           + "   grid M / d   edges >2px%"
-          + ("   photo EPE / >3px% / edges >2px%" if args.photo else "") + ("   Motorcycle" if args.real else ""))
+          + ("   photo EPE / >3px% / edges >2px%" if args.photo else "")
+          + ("   thin EPE / >2px% / edges >2px%" if args.photo_thin else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
         line = (f"{name:<{width}}{r['step']:>7}{r['train_minutes']:>6.1f}  {f['epe']:>7.3f}{r['median_pair_epe']:>8.3f}{f['bad1']:>8.2f}"
@@ -129,15 +141,24 @@ def main(argv: list[str] | None = None) -> int:
                 f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}   {r['edges']['bad2']:11.2f}")
         if "photo" in r:
             line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f} / {r['photo_edges']['bad2']:5.2f}"
+        if "photo_thin" in r:
+            line += (f"   {r['photo_thin']['epe']:8.3f} / {r['photo_thin']['bad2']:5.2f} / "
+                     f"{r['photo_thin_edges']['bad2']:5.2f}")
         if "motorcycle" in r:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
+    if sgbm_thin is not None:
+        print(f"{'SGBM (thin)':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
+              + (f"   {'':>25}" if args.photo else "")
+              + f"   {sgbm_thin['all']['epe']:8.3f} / {sgbm_thin['all']['bad2']:5.2f} / {sgbm_thin['edges']['bad2']:5.2f}")
     if sgbm is not None:
         print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
-              + (f"   {'':>25}" if args.photo else "") + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
+              + (f"   {'':>25}" if args.photo else "") + (f"   {'':>24}" if args.photo_thin else "")
+              + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
-                                         "motorcycle_sgbm": sgbm, "runs": results}, indent=2))
+                                         "photo_thin_pairs": args.photo_thin, "motorcycle_sgbm": sgbm,
+                                         "photo_thin_sgbm": sgbm_thin, "runs": results}, indent=2))
     return 0
 
 
@@ -164,6 +185,24 @@ def _epe_by_disparity(preds, samples) -> dict[str, dict[str, float]]:
                            for d, s in zip(preds, samples))
         out[f"{lo}-{hi}"] = {"epe": m.epe if m.n_pixels else None, "share": m.n_pixels / total}
     return out
+
+
+def _sgbm_photo(pairs) -> dict[str, dict[str, float]]:
+    """SGBM on photo-based validation pairs, each with its own scene range (a multiple of 16 above its
+    largest disparity), holes filled: all pixels and the depth-edge band."""
+    from bench.real_pairs import scene_range  # noqa: PLC0415
+    from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense  # noqa: PLC0415
+    from dsm_eval.metrics import error_counts, pixel_weighted  # noqa: PLC0415
+    from dsm_eval.regions import depth_edge_band  # noqa: PLC0415
+
+    every, edges = [], []
+    for b in pairs:
+        left, right = (b[k][0].permute(1, 2, 0).numpy().astype("uint8") for k in ("left", "right"))
+        g, v = b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5
+        d = sgbm_dense(make_sgbm(SGBMConfig(num_disparities=scene_range(g))), left, right)[0]
+        every.append(error_counts(d, g, v))
+        edges.append(error_counts(d, g, depth_edge_band(g, v)))
+    return {"all": pixel_weighted(every).to_dict(), "edges": pixel_weighted(edges).to_dict()}
 
 
 def _motorcycle(checkpoint: str | None, overrides: dict | None = None) -> dict[str, float]:

@@ -263,10 +263,11 @@ def procedural_val_batch(count: int, crop_hw: tuple[int, int],
     return out
 
 
-def photo_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
+def photo_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None, photo_cfg: Any = None
                     ) -> list[dict[str, torch.Tensor]]:
-    """Fixed photo-based validation pairs: seeds ``VAL_SEED_OFFSET + i`` on the held-out photographs."""
-    val = PhotoTrainSet(count, crop_hw, seed_offset=VAL_SEED_OFFSET, cache=cache, split="val")
+    """Fixed photo-based validation pairs: seeds ``VAL_SEED_OFFSET + i`` on the held-out photographs
+    (``photo_cfg``: the generator's settings, default :class:`~dsm_data.photo.generator.PhotoPairConfig`)."""
+    val = PhotoTrainSet(count, crop_hw, seed_offset=VAL_SEED_OFFSET, photo_cfg=photo_cfg, cache=cache, split="val")
     out = []
     for i in range(count):
         out.append({k: v[None] for k, v in val[i].items()})

@@ -3,11 +3,13 @@
 ``onnx_model_dir``: a tiny seeded random-weight ONNX trio, built once per session (needs torch + onnx).
 Helpers (import them with ``from conftest import ...``): :func:`textured_pair` makes a synthetic pair
 with a known disparity, :func:`shifted_sample` the same as a sample with ground truth, :func:`write_pair`
-writes a pair as PNG files.
+writes a pair as PNG files, :func:`photo_like` a photograph-like image. ``photo_cache``: a photograph cache
+laid out as ``python -m dsm_data.photo.fetch`` writes it, of synthetic photographs.
 """
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import cv2
@@ -67,3 +69,34 @@ def onnx_model_dir(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("dsm_test_model")
     export_random_init("dsm-test", out, seed=0, check=True, parity_sizes=((64, 128),))
     return out
+
+
+def photo_like(h: int, w: int, seed: int) -> np.ndarray:
+    """A photo-like image: smooth colour blobs plus detail a few pixels wide (stands in for a photograph;
+    detail finer than that would be blurred by the two bilinear resamplings of a warp-back check)."""
+    rng = np.random.default_rng(seed)
+    coarse = cv2.resize(rng.uniform(0, 255, (h // 16, w // 16, 3)).astype(np.float32), (w, h),
+                        interpolation=cv2.INTER_CUBIC)
+    fine = cv2.GaussianBlur(rng.uniform(-150, 150, (h, w, 3)).astype(np.float32), (0, 0), 2.0)
+    return np.clip(coarse + fine, 0, 255).astype(np.uint8)
+
+
+@pytest.fixture(scope="session")
+def photo_cache(tmp_path_factory) -> Path:
+    """A cache laid out as ``fetch`` writes it, with two small synthetic photographs per collection."""
+    from dsm_data.photo.collections import COLLECTIONS  # noqa: PLC0415
+    from dsm_data.photo.library import MANIFEST  # noqa: PLC0415
+
+    root = tmp_path_factory.mktemp("photos")
+    seed = 0
+    for c in COLLECTIONS:
+        d = root / c.name
+        d.mkdir()
+        files = []
+        for k in range(2):
+            name = f"p{k}.png"
+            cv2.imwrite(str(d / name), photo_like(300, 560, seed))
+            seed += 1
+            files.append({"file": name, "path": name, "sha256": ""})
+        (d / MANIFEST).write_text(json.dumps({"name": c.name, "files": files}))
+    return root

@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import numbers
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -18,9 +19,9 @@ BENCH = ROOT / "bench"
 PARITY_ATOL_PX = 1e-3
 
 
-def _run(args: list[str], timeout: float = 120) -> subprocess.CompletedProcess:
+def _run(args: list[str], timeout: float = 120, env: dict | None = None) -> subprocess.CompletedProcess:
     proc = subprocess.run([sys.executable, *args], cwd=str(ROOT), capture_output=True, text=True, timeout=timeout,
-                          check=False)
+                          check=False, env=None if env is None else {**os.environ, **env})
     assert proc.returncode == 0, f"{args[0]} failed:\n{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
     return proc
 
@@ -151,7 +152,7 @@ def test_accuracy_quick_json_schema(tmp_path, onnx_model_dir):
 
 
 @pytest.mark.torch
-def test_ablation_scores_checkpoints(tmp_path):
+def test_ablation_scores_checkpoints(tmp_path, photo_cache):
     pytest.importorskip("torch")
     from models.checkpoint import save_checkpoint
     from models.registry import build_model
@@ -160,7 +161,8 @@ def test_ablation_scores_checkpoints(tmp_path):
     save_checkpoint(ckpt, build_model("dsm-test", refine=False))
     out = tmp_path / "ablation.json"
     _run([str(BENCH / "ablation.py"), "--run", f"base={ckpt}", "--run", f"again={ckpt}", "--n", "1",
-          "--size", "64x128", "--real", "--json", str(out)], timeout=600)
+          "--size", "64x128", "--real", "--photo-thin", "1", "--json", str(out)], timeout=600,
+         env={"DSM_PHOTO_CACHE": str(photo_cache)})
     data = json.loads(out.read_text())
     runs = data["runs"]
     assert set(runs) == {"base", "again"} and runs["base"]["refine"] is False
@@ -173,6 +175,10 @@ def test_ablation_scores_checkpoints(tmp_path):
         parts = [v for v in r["epe_by_disparity"].values() if v["share"] > 0]
         assert sum(v["share"] for v in parts) == pytest.approx(1.0)
         assert sum(v["share"] * v["epe"] for v in parts) == pytest.approx(r["final"]["epe"], rel=1e-4)
+        _check_metrics(r["photo_thin"])
+        _check_metrics(r["photo_thin_edges"])
+    _check_metrics(data["photo_thin_sgbm"]["all"])
+    assert data["photo_thin_pairs"] == 1
     # SGBM set to the scene's range is a good matcher there; random weights are not.
     assert data["motorcycle_sgbm"]["bad2"] < 20 < runs["base"]["motorcycle"]["bad2"]
     # Same weights, same pairs: the same scores (up to float reductions split differently by threads).

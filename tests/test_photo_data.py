@@ -3,12 +3,11 @@ loud failure without the photograph cache."""
 
 from __future__ import annotations
 
-import json
-
 import cv2
 import numpy as np
 import pytest
 
+from conftest import photo_like
 from dsm_data.photo.collections import COLLECTIONS
 from dsm_data.photo.fetch import cache_name
 from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair, random_crop
@@ -19,33 +18,7 @@ from dsm_data.photo.thin import ThinConfig, ThinLayer, draw_thin_layer
 
 pytest.importorskip("skimage")
 
-
-def _texture(h: int, w: int, seed: int) -> np.ndarray:
-    """A photo-like image: smooth colour blobs plus detail a few pixels wide (stands in for a photograph;
-    detail finer than that would be blurred by the two bilinear resamplings of the warp-back check)."""
-    rng = np.random.default_rng(seed)
-    coarse = cv2.resize(rng.uniform(0, 255, (h // 16, w // 16, 3)).astype(np.float32), (w, h),
-                        interpolation=cv2.INTER_CUBIC)
-    fine = cv2.GaussianBlur(rng.uniform(-150, 150, (h, w, 3)).astype(np.float32), (0, 0), 2.0)
-    return np.clip(coarse + fine, 0, 255).astype(np.uint8)
-
-
-@pytest.fixture(scope="module")
-def photo_cache(tmp_path_factory):
-    """A cache laid out as ``fetch`` writes it, with two small synthetic photographs per collection."""
-    root = tmp_path_factory.mktemp("photos")
-    seed = 0
-    for c in COLLECTIONS:
-        d = root / c.name
-        d.mkdir()
-        files = []
-        for k in range(2):
-            name = f"p{k}.png"
-            cv2.imwrite(str(d / name), _texture(300, 560, seed))
-            seed += 1
-            files.append({"file": name, "path": name, "sha256": ""})
-        (d / MANIFEST).write_text(json.dumps({"name": c.name, "files": files}))
-    return root
+_texture = photo_like
 
 
 def _sample_right(right: np.ndarray, disparity: np.ndarray) -> np.ndarray:
