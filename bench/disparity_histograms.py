@@ -1,4 +1,5 @@
-"""Histogram of the ground-truth disparities of each training-data recipe (procedural, photo-based).
+"""Histogram of the ground-truth disparities of each training-data recipe (procedural, photo-based, photo-based
+with thin structures in every pair: ``photo_thin_prob`` 1).
 
 The disparity distribution is the most sensitive setting of synthetic stereo data (shared/GENERALIZATION.md):
 this draws what each generator actually produces at the training crop, so a recipe's coverage of small,
@@ -11,6 +12,7 @@ medium and large disparities can be seen before training on it.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -23,12 +25,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair  # noqa: E402
 from dsm_data.photo.library import PhotoLibrary  # noqa: E402
 from dsm_data.photo.scene import SceneConfig  # noqa: E402
+from dsm_data.photo.thin import ThinConfig  # noqa: E402
 from dsm_data.procedural import ProceduralConfig, generate_pair  # noqa: E402
 from dsm_infer.atomic import atomic_path  # noqa: E402
 from dsm_infer.outputs import write_png  # noqa: E402
 
 BIN = 4  # px per histogram bin
-COLOURS = {"procedural": (200, 120, 40), "photo": (40, 40, 200)}
+COLOURS = {"procedural": (200, 120, 40), "photo": (40, 40, 200), "photo_thin": (40, 160, 40)}
 
 
 def draw(hists: dict[str, np.ndarray], max_d: int, path: Path, title: str) -> None:
@@ -72,9 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     top = min(SceneConfig.max_disparity[1], args.max_disparity - 1.0)
     phcfg = PhotoPairConfig(height=args.height, width=args.width, augment=None,
                             scene=SceneConfig(max_disparity=(SceneConfig.max_disparity[0], top)))
+    thin = dataclasses.replace(phcfg, thin=ThinConfig(prob=1.0))
     lib = PhotoLibrary(split="train")
     makers = {"procedural": lambda s: generate_pair(s, pcfg).disparity,
-              "photo": lambda s: generate_photo_pair(s, phcfg, lib).disparity}
+              "photo": lambda s: generate_photo_pair(s, phcfg, lib).disparity,
+              "photo_thin": lambda s: generate_photo_pair(s, thin, lib).disparity}
     hists, stats = {}, {}
     for name, make in makers.items():
         values = np.concatenate([make(s).ravel() for s in range(args.pairs)])
