@@ -26,7 +26,7 @@ import torch
 from dsm_infer.contract import FEATURE_STRIDE
 from dsm_infer.errors import DsmError
 
-from .checkpoint import FORMAT, TRAIN_FORMAT, CheckpointError, load_model, read_checkpoint, save_state  # noqa: F401
+from .checkpoint import FORMAT, TRAIN_FORMAT, load_model, read_checkpoint, save_state
 from .subbin import fit_table
 
 #: First seed of the calibration pairs (recipes train below it; validation starts at 1_000_000).

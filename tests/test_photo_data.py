@@ -11,14 +11,12 @@ from conftest import photo_like
 from dsm_data.photo.collections import COLLECTIONS
 from dsm_data.photo.fetch import cache_name
 from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair, random_crop
-from dsm_data.photo.library import MANIFEST, PhotoLibrary, PhotoLibraryError
+from dsm_data.photo.library import PhotoLibrary, PhotoLibraryError
 from dsm_data.photo.render import render_right, render_right_layered
 from dsm_data.photo.scene import PlanarScene, SceneConfig, random_scene
 from dsm_data.photo.thin import ThinConfig, ThinLayer, draw_thin_layer
 
 pytest.importorskip("skimage")
-
-_texture = photo_like
 
 
 def _sample_right(right: np.ndarray, disparity: np.ndarray) -> np.ndarray:
@@ -41,7 +39,7 @@ def test_split_is_disjoint_and_covers_everything(photo_cache):
 
 
 def test_integer_fronto_parallel_plane_is_an_exact_shift():
-    left = _texture(64, 96, 1)
+    left = photo_like(64, 96, 1)
     k = 7
     scene = PlanarScene(labels=np.zeros((64, 96), np.int32), planes=np.array([[float(k), 0.0, 0.0]]))
     r = render_right(left, scene, np.zeros_like(left))
@@ -56,7 +54,7 @@ def test_near_object_occludes_the_background():
     labels = np.zeros((h, w), np.int32)
     labels[10:30, 40:60] = 1  # a near square at disparity 12 in front of a background at 2
     scene = PlanarScene(labels=labels, planes=np.array([[2.0, 0, 0], [12.0, 0, 0]]))
-    left = _texture(h, w, 2)
+    left = photo_like(h, w, 2)
     r = render_right(left, scene, np.zeros_like(left))
     # The square appears 12 px to the left in the right view, covering the background there.
     np.testing.assert_array_equal(r.right[10:30, 28:48], left[10:30, 40:60])
@@ -100,7 +98,7 @@ def test_background_is_seen_through_a_thin_bar():
     """A 2-px bar at disparity 12 before a wall at 2: the left view shows the bar, the right view shows the
     bar 12 px to the left and, where the bar hid the wall in the left view, the photograph's own wall."""
     h, w = 40, 80
-    photo = _texture(h, w, 3)
+    photo = photo_like(h, w, 3)
     wall = PlanarScene(labels=np.zeros((h, w), np.int32), planes=np.array([[2.0, 0.0, 0.0]]))
     labels = np.full((h, w), -1, np.int32)
     labels[:, 40:42] = 0
@@ -120,7 +118,7 @@ def test_background_is_seen_through_a_thin_bar():
 def test_thin_structures_are_nearer_than_what_they_cover_and_within_range():
     rng = np.random.default_rng(4)
     behind = np.tile(np.linspace(5, 40, 160, dtype=np.float32), (96, 1))
-    look = _texture(96, 160, 5)
+    look = photo_like(96, 160, 5)
     for seed in range(5):
         layer = draw_thin_layer(behind, 90.0, look, np.random.default_rng(seed), ThinConfig(prob=1.0, count=(3, 4)))
         d, m = layer.disparity(), layer.mask
@@ -149,7 +147,7 @@ def test_disparities_stay_in_the_configured_range():
     rng = np.random.default_rng(0)
     cfg = SceneConfig(max_disparity=(10.0, 40.0))
     for seed in range(5):
-        scene = random_scene(_texture(96, 160, seed), np.random.default_rng(seed), cfg)
+        scene = random_scene(photo_like(96, 160, seed), np.random.default_rng(seed), cfg)
         d = scene.disparity()
         assert d.min() >= -1e-3 and d.max() <= 40.0 + 1e-3
         assert scene.labels.max() + 1 <= cfg.max_segments
@@ -157,7 +155,7 @@ def test_disparities_stay_in_the_configured_range():
 
 
 def test_random_crop_has_the_pair_size_and_flip_mirrors():
-    photo = _texture(300, 500, 3)
+    photo = photo_like(300, 500, 3)
     a = random_crop(photo, (64, 128), np.random.default_rng(1), (1.0, 3.0), flip=False)
     b = random_crop(photo, (64, 128), np.random.default_rng(1), (1.0, 3.0), flip=True)
     assert a.shape == (64, 128, 3)
