@@ -134,6 +134,10 @@ class TrainConfig:
         "help": "fixed photo-based validation pairs on held-out photographs; 0 disables them. With them, best.pt "
                 "follows the photo validation EPE (procedural validation alone picked the wrong run in the photo "
                 "probe of shared/MEASURED.md)."})
+    photo_thin_val_pairs: int = field(default=0, metadata={
+        "help": "fixed photo-based validation pairs with thin see-through structures in every pair (held-out "
+                "photographs, dsm_data/photo/thin.py), logged as thin_epe / thin_bad2; 0 disables them. They "
+                "do not choose best.pt."})
     val_pairs: int = field(default=8, metadata={
         "help": "fixed procedural validation pairs (seeds 1_000_000 + i); 0 disables validation."})
     val_height: int = field(default=0, metadata={

@@ -63,3 +63,15 @@ def procedural_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]] | N
 def photo_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]]:
     """The fixed photo-based validation batches (held-out photographs), empty when ``photo_val_pairs`` is 0."""
     return photo_val_batch(cfg.photo_val_pairs, cfg.crop_hw, cfg.photo_cache) if cfg.photo_val_pairs else []
+
+
+def thin_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]]:
+    """Photo-based validation batches with thin structures in every pair (the same seeds and held-out
+    photographs as :func:`photo_validation`), empty when ``photo_thin_val_pairs`` is 0."""
+    if not cfg.photo_thin_val_pairs:
+        return []
+    from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+    from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
+
+    return photo_val_batch(cfg.photo_thin_val_pairs, cfg.crop_hw, cfg.photo_cache,
+                           photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))

@@ -36,7 +36,7 @@ from .head_fit import HeadFitError, fit_head
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
 from .run_log import LOSS_KEYS, Progress, RunLog, append_segment, draw_curves, machine_record, progress_text
-from .train_data import make_train_set, photo_validation, procedural_validation
+from .train_data import make_train_set, photo_validation, procedural_validation, thin_validation
 from .train_config import RUN_CONTROL_FIELDS, TrainConfig, TrainConfigError
 
 logger = logging.getLogger(__name__)
@@ -206,6 +206,7 @@ class Trainer:
         self.step_count, self.train_s, self.elapsed_before, self.best_epe = 0, 0.0, 0.0, math.inf
         self.val_batches = val_batches if val_batches is not None else procedural_validation(cfg)
         self.photo_val = photo_validation(cfg)
+        self.thin_val = thin_validation(cfg)
         self._restore(ckpt)
         self.model.train()
 
@@ -271,6 +272,8 @@ class Trainer:
         out = evaluate(model, self.val_batches, max_disp, self.cfg.bf16) if self.val_batches else {}
         if self.photo_val:
             out |= {f"photo_{k}": v for k, v in evaluate(model, self.photo_val, max_disp, self.cfg.bf16).items()}
+        if self.thin_val:
+            out |= {f"thin_{k}": v for k, v in evaluate(model, self.thin_val, max_disp, self.cfg.bf16).items()}
         return out
 
     def _stream(self):
@@ -330,11 +333,11 @@ class Trainer:
         return dict(terms), grad_norm, lr
 
     def validate(self) -> tuple[dict[str, float], dict[str, float]]:
-        """Validation metrics (``epe``, ``bad3``, ... and, with photo validation, ``photo_*``) and the log
-        row's ``val_*``/``photo_*`` entries; writes ``best.pt`` on a new best EPE (of the photo set when
+        """Validation metrics (``epe``, ``bad3``, ... and, with photo validation, ``photo_*``, with thin-structure
+        validation ``thin_*``) and the log row's ``val_*``/``photo_*``/``thin_*`` entries; writes ``best.pt`` on a new best EPE (of the photo set when
         there is one)."""
         val = self._val_metrics(self.model)
-        row = {(k if k.startswith("photo_") else f"val_{k}"): v for k, v in val.items()}
+        row = {(k if k.startswith(("photo_", "thin_")) else f"val_{k}"): v for k, v in val.items()}
         score = val.get("photo_epe" if self.photo_val else "epe", math.inf)
         if score < self.best_epe:
             self.best_epe = score

@@ -168,6 +168,17 @@ def test_writes_log_plot_and_checkpoints(tmp_path):
         train(cfg, train_set=ShiftSet())
 
 
+def test_photo_and_thin_validation_are_logged_and_photo_picks_best(tmp_path, photo_cache):
+    cfg = tiny_cfg(tmp_path, steps=2, val_every=2, photo_val_pairs=1, photo_thin_val_pairs=1,
+                   photo_cache=str(photo_cache))
+    res = train(cfg, train_set=ShiftSet(), val_batches=val_batches())
+    with open(tmp_path / "run" / "log.csv") as f:
+        (row,) = list(csv.DictReader(f))
+    assert float(row["photo_epe"]) > 0 and float(row["thin_epe"]) > 0 and 0 <= float(row["thin_bad2"]) <= 100
+    assert row["photo_epe"] != row["thin_epe"]  # other pairs: the same seeds with structures in front
+    assert {"photo_epe", "thin_epe", "epe"} <= res.val.keys()
+
+
 def test_time_budget_stops_with_a_checkpoint(tmp_path):
     res = train(tiny_cfg(tmp_path, steps=1000, max_minutes=0.001), train_set=ShiftSet())
     assert res.stopped == "time budget" and 1 <= res.step < 1000
