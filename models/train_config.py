@@ -177,8 +177,9 @@ class TrainConfig:
         for name in ("photo_fraction", "photo_enlarge_prob", "photo_thin_prob"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")
-        if self.head_fit_steps < 0:
-            raise TrainConfigError(f"head_fit_steps must be >= 0, got {self.head_fit_steps}")
+        for name in ("head_fit_steps", "val_pairs", "photo_val_pairs", "photo_thin_val_pairs"):
+            if getattr(self, name) < 0:
+                raise TrainConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
         if self.head_fit_steps and not self.finetune_from:
             raise TrainConfigError("head_fit_steps needs finetune_from (the network the head is fitted to)")
         if self.epochs is not None and self.epochs < 1:

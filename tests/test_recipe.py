@@ -92,3 +92,11 @@ def test_shipped_recipes_are_valid():
 def test_unknown_key_error_type(tmp_path):
     with pytest.raises(TrainConfigError, match="unknown recipe key"):
         read_recipe(_write(tmp_path, "nope = 1\n"))
+
+
+@pytest.mark.parametrize("field,value,message", [("photo_thin_prob", 1.5, "must lie in"),
+                                                 ("photo_thin_val_pairs", -1, "must be >= 0"),
+                                                 ("val_pairs", -2, "must be >= 0")])
+def test_out_of_range_settings_are_one_line_errors(field, value, message):
+    with pytest.raises(TrainConfigError, match=f"{field} {message}"):
+        TrainConfig(**{field: value})
