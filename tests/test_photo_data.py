@@ -124,9 +124,13 @@ def test_thin_structures_are_nearer_than_what_they_cover_and_within_range():
         d, m = layer.disparity(), layer.mask
         assert m.any() and len(layer.planes) >= 1
         assert (d[m] >= behind[m] + 2.0 - 1e-4).all() and (d[m] <= 90.0 + 1e-4).all()
-    # no room in front: nothing is drawn
+    # no room in front: nothing is drawn, and the pair is the base scene's
     full = draw_thin_layer(np.full((32, 64), 89.0, np.float32), 90.0, look[:32, :64], rng, ThinConfig(prob=1.0))
     assert not full.mask.any()
+    wall = PlanarScene(labels=np.zeros((32, 64), np.int32), planes=np.array([[89.0 - 80.0, 0.0, 0.0]]))
+    left, r = render_right_layered(look[:32, :64], wall, np.zeros_like(look[:32, :64]), full)
+    base = render_right(look[:32, :64], wall, np.zeros_like(look[:32, :64]))
+    assert np.array_equal(left, look[:32, :64]) and np.array_equal(r.right, base.right)
 
 
 def lib_free_zbuffer(sample) -> np.ndarray:
