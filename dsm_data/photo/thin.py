@@ -63,6 +63,8 @@ class ThinLayer:
     def disparity(self) -> np.ndarray:
         """(H, W) float32 disparity of the structures (meaningful where ``mask``)."""
         h, w = self.labels.shape
+        if not len(self.planes):
+            return np.zeros((h, w), np.float32)
         ys, xs = np.mgrid[0:h, 0:w]
         p = self.planes[np.maximum(self.labels, 0)]
         return (p[..., 0] + p[..., 1] * xs + p[..., 2] * ys).astype(np.float32)
