@@ -64,15 +64,12 @@ def main(argv: list[str] | None = None) -> int:
     samples = [generate_pair(s, cfg) for s in split_seeds("val", args.n)]
     photo_sets = {}
     if args.photo or args.photo_thin:
-        from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
-        from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
-        from models.dataset import photo_val_batch  # noqa: PLC0415
+        from models.dataset import photo_thin_val_batch, photo_val_batch  # noqa: PLC0415
 
         if args.photo:
             photo_sets["photo"] = photo_val_batch(args.photo, (256, 512))
         if args.photo_thin:
-            photo_sets["photo_thin"] = photo_val_batch(args.photo_thin, (256, 512),
-                                                       photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))
+            photo_sets["photo_thin"] = photo_thin_val_batch(args.photo_thin, (256, 512))
     sgbm = _motorcycle(None) if args.real else None
     sgbm_thin = _sgbm_photo(photo_sets["photo_thin"]) if "photo_thin" in photo_sets else None
     results = {}

@@ -272,3 +272,13 @@ def photo_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = No
     for i in range(count):
         out.append({k: v[None] for k, v in val[i].items()})
     return out
+
+
+def photo_thin_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
+                         ) -> list[dict[str, torch.Tensor]]:
+    """:func:`photo_val_batch`'s seeds and photographs with thin see-through structures in every pair
+    (``dsm_data/photo/thin.py``)."""
+    from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+    from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
+
+    return photo_val_batch(count, crop_hw, cache, photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))

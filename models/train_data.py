@@ -8,8 +8,8 @@ from torch.utils.data import Dataset
 
 from dsm_data.procedural import ProceduralConfig
 
-from .dataset import (MixedTrainSet, PhotoTrainSet, ProceduralTrainSet, RealTrainSet, photo_val_batch,
-                      procedural_val_batch)
+from .dataset import (MixedTrainSet, PhotoTrainSet, ProceduralTrainSet, RealTrainSet, photo_thin_val_batch,
+                      photo_val_batch, procedural_val_batch)
 from .train_config import TrainConfig
 from .variants import get_config
 
@@ -68,10 +68,5 @@ def photo_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]]:
 def thin_validation(cfg: TrainConfig) -> list[dict[str, torch.Tensor]]:
     """Photo-based validation batches with thin structures in every pair (the same seeds and held-out
     photographs as :func:`photo_validation`), empty when ``photo_thin_val_pairs`` is 0."""
-    if not cfg.photo_thin_val_pairs:
-        return []
-    from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
-    from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
-
-    return photo_val_batch(cfg.photo_thin_val_pairs, cfg.crop_hw, cfg.photo_cache,
-                           photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))
+    n = cfg.photo_thin_val_pairs
+    return photo_thin_val_batch(n, cfg.crop_hw, cfg.photo_cache) if n else []

@@ -334,8 +334,8 @@ class Trainer:
 
     def validate(self) -> tuple[dict[str, float], dict[str, float]]:
         """Validation metrics (``epe``, ``bad3``, ... and, with photo validation, ``photo_*``, with thin-structure
-        validation ``thin_*``) and the log row's ``val_*``/``photo_*``/``thin_*`` entries; writes ``best.pt`` on a new best EPE (of the photo set when
-        there is one)."""
+        validation ``thin_*``) and the log row's ``val_*``/``photo_*``/``thin_*`` entries; writes ``best.pt`` on
+        a new best EPE (of the photo set when there is one)."""
         val = self._val_metrics(self.model)
         row = {(k if k.startswith(("photo_", "thin_")) else f"val_{k}"): v for k, v in val.items()}
         score = val.get("photo_epe" if self.photo_val else "epe", math.inf)

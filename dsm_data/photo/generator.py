@@ -104,8 +104,9 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
         k = (i + 1 + int(rng.integers(max(1, len(library) - 1)))) % len(library)
         look = random_crop(library.image(k), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge)
         # nearer than the scene, up to about twice its largest disparity, within the configured range
-        top = min(cfg.scene.max_disparity[1], float(scene.disparity().max()) * rng.uniform(1.2, 2.5) + 4.0)
-        layer = draw_thin_layer(scene.disparity(), top, look, rng, cfg.thin)
+        behind = scene.disparity()
+        top = min(cfg.scene.max_disparity[1], float(behind.max()) * rng.uniform(1.2, 2.5) + 4.0)
+        layer = draw_thin_layer(behind, top, look, rng, cfg.thin)
         left, rendered = render_right_layered(left, scene, fill, layer)
         thin = layer.mask
     else:

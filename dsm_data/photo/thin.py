@@ -154,7 +154,7 @@ def draw_thin_layer(behind: np.ndarray, d_max: float, photo_crop: np.ndarray, rn
         planes.append(plane)
         texture[m] = look[m]
         current[m] = plane[0] + plane[1] * xs[m] + plane[2] * ys[m]
-    # Where no structure is, the texture is the photograph's crop: the right view samples it only where a
-    # structure is seen, so its values elsewhere matter only to the bilinear neighbours of structure pixels.
+    # Where no structure is, the texture is the photograph's crop (the right view samples the texture only where
+    # a structure is seen; this keeps it a whole image).
     texture[labels < 0] = photo_crop[labels < 0]
     return ThinLayer(labels=labels, planes=np.array(planes, np.float64).reshape(-1, 3), texture=texture)
