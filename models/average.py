@@ -5,7 +5,7 @@ and 353: procedural EPE 7.404 / 7.459, photo 4.906 / 4.762); their mean sits nea
 scatter (as in Polyak averaging and fairseq's ``average_checkpoints``). Every floating-point tensor is
 averaged, BatchNorm running statistics included (an approximation that holds for weights this close);
 integer tensors (``num_batches_tracked``) and everything besides the weights come from the last checkpoint,
-whose optimiser and RNG state are dropped: the result is for export, not for resuming.
+whose run state (optimiser, RNG, weight average) is dropped: the result is for export, not for resuming.
 
     python -m models.average OUT.pt CKPT1.pt CKPT2.pt ...
 """
@@ -20,10 +20,7 @@ from typing import Any, Sequence
 
 import torch
 
-from .checkpoint import CheckpointError, clean_state_dict, read_checkpoint, save_state
-
-#: Entries of a training checkpoint that belong to one point of the run and so are not carried over.
-_STATE_ONLY = ("optimizer", "rng")
+from .checkpoint import RUN_STATE_ENTRIES, CheckpointError, clean_state_dict, read_checkpoint, save_state
 
 
 def average_checkpoints(paths: Sequence[str | os.PathLike]) -> dict[str, Any]:
@@ -43,7 +40,7 @@ def average_checkpoints(paths: Sequence[str | os.PathLike]) -> dict[str, Any]:
     last = states[-1]
     mean = {k: (torch.stack([sd[k] for sd in states]).mean(0) if last[k].is_floating_point() else last[k].clone())
             for k in last}
-    out = {k: v for k, v in objs[-1].items() if k not in _STATE_ONLY}
+    out = {k: v for k, v in objs[-1].items() if k not in RUN_STATE_ENTRIES}
     out["model"] = mean
     out["averaged_from"] = [str(p) for p in paths]
     return out

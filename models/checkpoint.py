@@ -6,7 +6,7 @@ Two formats share the ``model`` entry (a state dict):
   'model', ...}`` (``dsm convert-official`` writes it);
 * ``TRAIN_FORMAT`` (``dsm-train-1``): a training state (``models.trainer``), with the model config under
   ``model_config``, the :class:`~models.train_config.TrainConfig` under ``config``, and the optimiser, RNG
-  and clock state for an exact resume.
+  and clock state (and, with ``ema_decay``, the weight average ``ema_model``) for an exact resume.
 
 Files are read with ``weights_only=True``; ``module.`` and ``_orig_mod.`` prefixes are stripped so
 DataParallel / torch.compile states load too.
@@ -32,6 +32,9 @@ from .variants import variant_of
 FORMAT = "dsm-checkpoint"
 TRAIN_FORMAT = "dsm-train-1"
 _PREFIXES = ("module.", "_orig_mod.")
+#: Entries of a training checkpoint that belong to one point of the run (for resuming it), not to the weights:
+#: the optimiser, the RNG state and the weight average (``models.ema``). Files for export drop them.
+RUN_STATE_ENTRIES = ("optimizer", "rng", "ema_model")
 
 
 class CheckpointError(DsmError):

@@ -26,7 +26,7 @@ import torch
 from dsm_infer.contract import FEATURE_STRIDE
 from dsm_infer.errors import DsmError
 
-from .checkpoint import FORMAT, TRAIN_FORMAT, load_model, read_checkpoint, save_state
+from .checkpoint import FORMAT, RUN_STATE_ENTRIES, TRAIN_FORMAT, load_model, read_checkpoint, save_state
 from .subbin import fit_table
 
 #: First seed of the calibration pairs (recipes train below it; validation starts at 1_000_000).
@@ -98,7 +98,7 @@ def fitted_checkpoint(path: str | Path, cfg: FitConfig = FitConfig(), cache: str
     model = load_model(path, **overrides, subbin_table=())
     table, record = fit_model(model, cfg, cache)
     obj = read_checkpoint(path)
-    out = {k: v for k, v in obj.items() if k not in ("optimizer", "rng", "model_config", "config", "format")}
+    out = {k: v for k, v in obj.items() if k not in (*RUN_STATE_ENTRIES, "model_config", "config", "format")}
     out |= {"format": FORMAT, "config": dataclasses.replace(model.cfg, subbin_table=table).to_dict(),
             "model": model.state_dict(), "subbin_fit": record}
     if obj["format"] == TRAIN_FORMAT:

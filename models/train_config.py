@@ -94,6 +94,10 @@ class TrainConfig:
     loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
     loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
     loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})
+    ema_decay: float = field(default=0.0, metadata={
+        "help": "keep an exponential moving average of the weights with this decay (models/ema.py; a horizon of "
+                "about 1 / (1 - decay) steps), saved in the checkpoints as a second candidate of the run: "
+                "python -m models.ema OUT.pt CKPT.pt extracts it. 0: none."})
     bf16: bool = field(default=True, metadata={
         "help": "run forward and backward under bf16 autocast (the loss stays fp32)."})
     seed: int = field(default=0, metadata={"help": "seed of the weight initialisation and of the real-data shuffle."})
@@ -174,6 +178,8 @@ class TrainConfig:
                 raise TrainConfigError(f"{name} must be >= 1, got {getattr(self, name)}")
         if self.data_kind not in ("auto", *DATA_KINDS):
             raise TrainConfigError(f"data_kind must be one of auto, {', '.join(DATA_KINDS)}; got {self.data_kind!r}")
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise TrainConfigError(f"ema_decay must lie in [0, 1), got {self.ema_decay}")
         for name in ("photo_fraction", "photo_enlarge_prob", "photo_thin_prob"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")

@@ -32,6 +32,7 @@ from dsm_infer.atomic import atomic_path
 
 from .checkpoint import TRAIN_FORMAT, CheckpointError, load_model, load_weights, read_checkpoint, save_state
 from .config import DSMConfig, LossConfig
+from .ema import EMA_ENTRY, WeightEMA
 from .head_fit import HeadFitError, fit_head
 from .losses import dsm_loss, gt_mask
 from .registry import build_model
@@ -204,10 +205,15 @@ class Trainer:
         self.opt = torch.optim.Adam(self.params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2),
                                     weight_decay=cfg.weight_decay)
         self.step_count, self.train_s, self.elapsed_before, self.best_epe = 0, 0.0, 0.0, math.inf
+        self.ema: WeightEMA | None = None
         self.val_batches = val_batches if val_batches is not None else procedural_validation(cfg)
         self.photo_val = photo_validation(cfg)
         self.thin_val = thin_validation(cfg)
         self._restore(ckpt)
+        if cfg.ema_decay:  # after the warm start's weights are in: the average starts from them
+            self.ema = WeightEMA(self.model, cfg.ema_decay)
+            if ckpt is not None:
+                self.ema.load_state_dict(ckpt[EMA_ENTRY])
         self.model.train()
 
         self.log = RunLog(self.out / "log.csv", self.step_count if ckpt is not None else None)
@@ -325,6 +331,8 @@ class Trainer:
             finite = math.isfinite(grad_norm)
         if finite:
             self.opt.step()
+            if self.ema is not None:
+                self.ema.update(self.model)
         else:
             self.opt.zero_grad(set_to_none=True)
             logger.warning("step %d: non-finite loss or gradient, step skipped", self.step_count)
@@ -352,6 +360,8 @@ class Trainer:
              "elapsed_s": self.elapsed_before + time.monotonic() - self.t_process}
         if with_optimizer:
             s |= {"optimizer": self.opt.state_dict(), "rng": _rng_state()}
+            if self.ema is not None:
+                s[EMA_ENTRY] = self.ema.state_dict()
         return s
 
     def checkpoint(self, periodic: bool) -> None:
