@@ -32,9 +32,11 @@ from .variants import variant_of
 FORMAT = "dsm-checkpoint"
 TRAIN_FORMAT = "dsm-train-1"
 _PREFIXES = ("module.", "_orig_mod.")
+#: The training checkpoint entry holding the run's weight average (``models.ema``).
+EMA_ENTRY = "ema_model"
 #: Entries of a training checkpoint that belong to one point of the run (for resuming it), not to the weights:
-#: the optimiser, the RNG state and the weight average (``models.ema``). Files for export drop them.
-RUN_STATE_ENTRIES = ("optimizer", "rng", "ema_model")
+#: the optimiser, the RNG state and the weight average. Files for export drop them.
+RUN_STATE_ENTRIES = ("optimizer", "rng", EMA_ENTRY)
 
 
 class CheckpointError(DsmError):

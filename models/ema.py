@@ -25,10 +25,7 @@ from typing import Any, Sequence
 
 import torch
 
-from .checkpoint import RUN_STATE_ENTRIES, TRAIN_FORMAT, CheckpointError, read_checkpoint, save_state
-
-#: The training checkpoint entry holding the averaged state dict.
-EMA_ENTRY = "ema_model"
+from .checkpoint import EMA_ENTRY, RUN_STATE_ENTRIES, TRAIN_FORMAT, CheckpointError, read_checkpoint, save_state
 
 
 class WeightEMA:
