@@ -213,6 +213,8 @@ class Trainer:
         if cfg.ema_decay:  # after the warm start's weights are in: the average starts from them
             self.ema = WeightEMA(self.model, cfg.ema_decay)
             if ckpt is not None:
+                if EMA_ENTRY not in ckpt:
+                    raise TrainConfigError(f"{self.last_path} lacks the weight average its run keeps (ema_decay)")
                 self.ema.load_state_dict(ckpt[EMA_ENTRY])
         self.model.train()
 

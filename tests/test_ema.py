@@ -52,6 +52,12 @@ def test_average_resumes_exactly_and_extracts_for_export(tmp_path):
     moved = [k for k, v in a["model"].items() if v.is_floating_point() and not torch.equal(v, start[k])]
     assert moved and all(not torch.equal(a[EMA_ENTRY][k], a["model"][k]) for k in moved)
 
+    broken = torch.load(second.checkpoint, weights_only=True)
+    del broken[EMA_ENTRY]
+    torch.save(broken, second.checkpoint)
+    with pytest.raises(TrainConfigError, match="weight average"):
+        train(tiny_cfg(tmp_path / "b", **cfg), train_set=data, resume=True)
+
     out = tmp_path / "ema.pt"
     assert main([str(out), str(straight.checkpoint)]) == 0
     model = load_model(out)
