@@ -10,8 +10,9 @@ is exported as three ONNX graphs. No full-resolution D x H x W volume ever cross
                   trilinear x4 upsampling, softmax, soft-argmin, entropy and the uncertainty head,
                   computed in one pass so the full-resolution volume lives only inside this graph.
                   A model with learned (convex) upsampling also takes the left image, to place edges.
-``refine``        left, disparity, matchability  ->  refined (B, 1, H, W)
-                  matchability-aware CSPN (kernel UNet + 24 propagation steps).
+``refine``        left, disparity, matchability [, right]  ->  refined (B, 1, H, W)
+                  matchability-aware CSPN (kernel UNet + 24 propagation steps). A model with hypothesis
+                  selection (models/hypotheses.py) also takes the right image, to check its candidates.
 
 Disparity is in pixels of the input resolution, for the left view, positive: a left pixel at column x
 matches the right pixel at column x - d. Matchability is the paper's M = sum_d P_d log P_d (<= 0, higher
@@ -71,7 +72,7 @@ class GraphSpec:
 
 INITIAL = GraphSpec("initial", (LEFT, RIGHT), (SCORE,))
 MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINTY), optional_inputs=(LEFT,))
-REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,))
+REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,), optional_inputs=(RIGHT,))
 GRAPHS: tuple[GraphSpec, ...] = (INITIAL, MATCH, REFINE)
 
 #: Rank of every tensor; all are float32 with dims (batch, channels, [depth,] height, width).

@@ -287,8 +287,9 @@ class StereoEngine:
         timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
         final = disp
         if self.config.refine:
+            feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             (final,) = sessions[C.REFINE.name].run(
-                [C.REFINED], {C.LEFT: lt, C.DISPARITY: disp, C.MATCHABILITY: match})
+                [C.REFINED], {n: feeds[n] for n in self._info.inputs(C.REFINE)})
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
         return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}

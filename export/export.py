@@ -119,10 +119,10 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     with torch.no_grad():
         score = net.score(left, right)
         disp, m, _ = net.matchability(score, left)
-    match = MatchabilityGraph(net)
+    match, refine = MatchabilityGraph(net), RefineGraph(net)
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
                 C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
-                C.REFINE.name: (RefineGraph(net), (left, disp, m))}
+                C.REFINE.name: (refine, (left, disp, m, right) if C.RIGHT in refine.inputs else (left, disp, m))}
     for spec in C.GRAPHS:
         module, args = examples[spec.name]
         # A fresh wrapper starts in training mode, and the exporter restores that mode on the whole
@@ -202,14 +202,15 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     (score,) = sess[C.INITIAL.name].run(None, {C.LEFT: left, C.RIGHT: right})
     match_inputs = [a.name for a in sess[C.MATCH.name].get_inputs()]
     disp, m, unc = sess[C.MATCH.name].run(None, {n: {C.SCORE: score, C.LEFT: left}[n] for n in match_inputs})
-    (ref,) = sess[C.REFINE.name].run(None, {C.LEFT: left, C.DISPARITY: disp, C.MATCHABILITY: m})
+    refine_feeds = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m}
+    (ref,) = sess[C.REFINE.name].run(None, {a.name: refine_feeds[a.name] for a in sess[C.REFINE.name].get_inputs()})
     with torch.no_grad():
         tl, tr = torch.from_numpy(left), torch.from_numpy(right)
         t_score = net.score(tl, tr)
         t_disp, t_m, t_s = net.matchability(t_score, tl)
-        t_ref = net.refine(tl, t_disp, t_m)
+        t_ref = net.refine(tl, t_disp, t_m, tr)
         # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
-        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m))
+        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m), tr)
     return {
         C.SCORE: float(np.abs(score - t_score.numpy()).max()),
         C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),

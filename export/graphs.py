@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from torch import nn
 
-from dsm_infer.contract import LEFT, SCORE
+from dsm_infer.contract import DISPARITY, LEFT, MATCHABILITY, RIGHT, SCORE
 from models.net import DSMNet
 
 
@@ -37,14 +37,20 @@ class MatchabilityGraph(nn.Module):
 
 
 class RefineGraph(nn.Module):
-    """left, disparity, matchability -> refined disparity."""
+    """left, disparity, matchability [, right] -> refined disparity; the right image is an input only where
+    the network uses it (hypothesis selection)."""
 
     def __init__(self, net: DSMNet):
         super().__init__()
         self.net = net
 
-    def forward(self, left, disparity, matchability):
-        out = self.net.refine(left, disparity, matchability)
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        base = (LEFT, DISPARITY, MATCHABILITY)
+        return base + (RIGHT,) if self.net.select is not None else base
+
+    def forward(self, left, disparity, matchability, right=None):
+        out = self.net.refine(left, disparity, matchability, right)
         # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
         # variants whose refinement ignores some of them.
         if self.net.refinement is None:

@@ -74,6 +74,11 @@ class DSMConfig:
         refine_stem: width of the kernel net's first (stride-2) conv.
         refine_unet: the kernel net's UNet.
         refine_iterations: CSPN propagation steps.
+        select_windows: hypothesis selection after the CSPN (:mod:`models.hypotheses`, ours, not the paper's):
+            odd window sizes whose local max and min of the disparity are candidates beside it, each checked
+            against the right image at full resolution; the refine graph then also takes the right image.
+            Empty: off.
+        select_width: channels of the selection's CNN.
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -112,6 +117,8 @@ class DSMConfig:
     refine_stem: int = 32
     refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
     refine_iterations: int = 24
+    select_windows: tuple[int, ...] = ()
+    select_width: int = 32
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -125,6 +132,8 @@ class DSMConfig:
             raise ValueError(f"upsample must be 'volume', 'maps' or 'convex', got {self.upsample!r}")
         if self.refine_iterations < 1:
             raise ValueError(f"refine_iterations must be >= 1, got {self.refine_iterations}")
+        if any(w < 3 or w % 2 == 0 for w in self.select_windows):
+            raise ValueError(f"select_windows must be odd sizes >= 3, got {self.select_windows!r}")
         if self.softargmin_window < 0:
             raise ValueError(f"softargmin_window must be >= 0, got {self.softargmin_window}")
         if self.subbin_table and (len(self.subbin_table) < 4
@@ -174,8 +183,9 @@ class DSMConfig:
                 u = dict(kw[f.name])
                 u["bottom"], u["filters"] = tuple(u["bottom"]), tuple(u["filters"])
                 kw[f.name] = UNetConfig(**u)
-        if isinstance(kw.get("subbin_table"), list):
-            kw["subbin_table"] = tuple(kw["subbin_table"])
+        for name in ("subbin_table", "select_windows"):
+            if isinstance(kw.get(name), list):
+                kw[name] = tuple(kw[name])
         return cls(**kw)
 
 

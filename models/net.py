@@ -21,6 +21,7 @@ from .features import FeatureNet
 from .normalize import Normalize
 from .refine import Refinement
 from .regularizer import Regularizer
+from .hypotheses import HypothesisSelect
 from .subbin import correct as subbin_correct
 from .uncertainty import UncertaintyNet
 from .upsample import ConvexUpsampler
@@ -47,6 +48,7 @@ class DSMNet(nn.Module):
         self.regularizer = Regularizer(cfg)
         self.uncertainty = UncertaintyNet(cfg)
         self.refinement = Refinement(cfg) if cfg.refine else None
+        self.select = HypothesisSelect(cfg.select_windows, cfg.select_width) if cfg.select_windows else None
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -93,13 +95,18 @@ class DSMNet(nn.Module):
                     disparity, m = self.upsampler(disparity, mask), self.upsampler(m, mask)
         return disparity, m, self.uncertainty(-m)
 
-    def refine(self, left, disparity, matchability):
-        """Stage 3. Returns the refined disparity (B, 1, H, W); the input when refinement is off."""
-        if self.refinement is None:
-            return disparity
-        return self.refinement(self.normalize(left), disparity, -matchability)
+    def refine(self, left, disparity, matchability, right=None):
+        """Stage 3: the CSPN, then the hypothesis selection where the config has it (which needs ``right``,
+        raw BGR like ``left``). Returns the refined disparity (B, 1, H, W); the input when both are off."""
+        if self.select is not None and right is None:
+            raise ValueError("select_windows needs the right image in the refine stage")
+        out = disparity if self.refinement is None else \
+            self.refinement(self.normalize(left), disparity, -matchability)
+        if self.select is not None:
+            out = self.select(self.normalize(left), self.normalize(right), out)
+        return out
 
     def forward(self, left, right) -> DSMOutput:
         disparity, m, s = self.matchability(self.score(left, right), left)
-        return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m),
+        return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m, right),
                          matchability=m)

@@ -91,6 +91,14 @@ class TrainConfig:
         "help": "x4 upsampling (models/config.py): the variant's own, volume, maps (bilinear disparity and "
                 "matchability) or convex (learned from the left image and the score; starts as bilinear, so a "
                 "maps checkpoint warm-starts it with finetune_partial)."})
+    select_windows: tuple[int, ...] = field(default=(), metadata={
+        "help": "hypothesis selection after the CSPN (models/hypotheses.py): odd window sizes whose local max and "
+                "min of the disparity are candidates beside it, checked against the right image at full "
+                "resolution (e.g. 5,17). It starts as the identity, so a checkpoint without it warm-starts it with "
+                "finetune_partial. Empty: off."})
+    train_modules: tuple[str, ...] = field(default=(), metadata={
+        "help": "train only these top-level modules of the network (e.g. select); the rest is frozen: no "
+                "gradients, its BatchNorm statistics kept. Empty: the whole network."})
     loss_initial: float = field(default=1.0, metadata={"help": "weight of the initial-disparity L1 (0 disables it)."})
     loss_joint: float = field(default=1.0, metadata={"help": "weight of the Laplacian NLL uncertainty loss."})
     loss_refined: float = field(default=1.0, metadata={"help": "weight of the refined-disparity L1."})

@@ -70,6 +70,28 @@ class TrainResult:
     rows: list[dict[str, Any]]
 
 
+def freeze_except(model: torch.nn.Module, names: tuple[str, ...]) -> list[torch.nn.Module]:
+    """Freeze every top-level module of ``model`` but those named (none: nothing is frozen).
+
+    Returns:
+        The frozen modules (to keep in eval mode while training).
+
+    Raises:
+        TrainConfigError: a name is not a top-level module with parameters.
+    """
+    if not names:
+        return []
+    children = {n: m for n, m in model.named_children() if any(True for _ in m.parameters())}
+    unknown = [n for n in names if n not in children]
+    if unknown:
+        raise TrainConfigError(f"train_modules: the network has no module '{unknown[0]}' with weights "
+                               f"(it has: {', '.join(children)})")
+    frozen = [m for n, m in children.items() if n not in names]
+    for m in frozen:
+        m.requires_grad_(False)
+    return frozen
+
+
 @torch.no_grad()
 def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]], max_disparity: int,
              bf16: bool) -> dict[str, float]:
@@ -198,8 +220,10 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         upsample = {} if cfg.upsample == "variant" else {"upsample": cfg.upsample}
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
-                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample, **upsample)
+                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample,
+                                 select_windows=cfg.select_windows, **upsample)
         self.model_cfg: DSMConfig = self.model.cfg
+        self.frozen = freeze_except(self.model, cfg.train_modules)
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined)
         self.params = [p for p in self.model.parameters() if p.requires_grad]
         self.opt = torch.optim.Adam(self.params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2),
@@ -216,10 +240,16 @@ class Trainer:
                 if EMA_ENTRY not in ckpt:
                     raise TrainConfigError(f"{self.last_path} lacks the weight average its run keeps (ema_decay)")
                 self.ema.load_state_dict(ckpt[EMA_ENTRY])
-        self.model.train()
+        self.train_mode()
 
         self.log = RunLog(self.out / "log.csv", self.step_count if ckpt is not None else None)
         self.batches = self._stream()
+
+    def train_mode(self) -> None:
+        """Training mode, except for the frozen modules (their BatchNorm keeps its statistics)."""
+        self.model.train()
+        for module in self.frozen:
+            module.eval()
 
     def _previous_run(self, cfg: TrainConfig, resume: bool) -> dict[str, Any] | None:
         """The checkpoint to resume, or None for a fresh run (refused if the folder holds a run)."""
@@ -347,6 +377,7 @@ class Trainer:
         validation ``thin_*``) and the log row's ``val_*``/``photo_*``/``thin_*`` entries; writes ``best.pt`` on
         a new best EPE (of the photo set when there is one)."""
         val = self._val_metrics(self.model)
+        self.train_mode()  # evaluate() restores train mode on the whole tree, the frozen part included
         row = {(k if k.startswith(("photo_", "thin_")) else f"val_{k}"): v for k, v in val.items()}
         score = val.get("photo_epe" if self.photo_val else "epe", math.inf)
         if score < self.best_epe:

@@ -235,6 +235,23 @@ def test_partial_finetune_warm_starts_another_variant(tmp_path):
     assert left == len(mismatched) and "regularizer.head.weight" in mismatched
 
 
+def test_training_only_the_selection_keeps_the_rest_as_it_was(tmp_path):
+    """A warm start that adds hypothesis selection (models/hypotheses.py) and trains only it: the loaded
+    network's weights and BatchNorm statistics stay bit-equal and the selection moves."""
+    from models.train_config import TrainConfigError
+
+    res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
+    start = torch.load(res.checkpoint, weights_only=True)["model"]
+    cfg = tiny_cfg(tmp_path / "b", steps=3, lr=1e-3, finetune_from=str(res.checkpoint), finetune_partial=True,
+                   select_windows=(5,), train_modules=("select",))
+    tuned = torch.load(train(cfg, train_set=ShiftSet()).checkpoint, weights_only=True)["model"]
+    assert all(torch.equal(tuned[k], v) for k, v in start.items())  # weights and BatchNorm statistics
+    head = "select.head.weight"
+    assert head in tuned and tuned[head].abs().sum() > 0  # it started at zero
+    with pytest.raises(TrainConfigError, match="no module 'selekt'"):
+        train(dataclasses.replace(cfg, train_modules=("selekt",), out_dir=str(tmp_path / "c")), train_set=ShiftSet())
+
+
 # ---- CLI ------------------------------------------------------------------------------------------
 
 def test_cli_train_help_and_two_steps(tmp_path):
