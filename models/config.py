@@ -118,7 +118,7 @@ class DSMConfig:
     refine_unet: UNetConfig = UNetConfig(3, 2, (), (32, 64), 2, "refine")
     refine_iterations: int = 24
     select_windows: tuple[int, ...] = ()
-    select_width: int = 32
+    select_width: int = 16
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0

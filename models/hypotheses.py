@@ -33,9 +33,17 @@ def candidates(disparity: torch.Tensor, windows: tuple[int, ...]) -> torch.Tenso
     """(B, 1, H, W) -> (B, 1 + 2 len(windows), H, W): d, then max and min of d over each odd square window."""
     out = [disparity]
     for w in windows:
-        out.append(F.max_pool2d(disparity, w, stride=1, padding=w // 2))
-        out.append(-F.max_pool2d(-disparity, w, stride=1, padding=w // 2))
+        out.append(_max_square(disparity, w))
+        out.append(-_max_square(-disparity, w))
     return torch.cat(out, dim=1)
+
+
+def _max_square(x: torch.Tensor, w: int) -> torch.Tensor:
+    """Max over the w x w window around each pixel (edges: over the part inside the image), as a row max then
+    a column max: 2w comparisons per pixel instead of w^2 (windows 5, 17 and 33 on a 4 x 256 x 512 batch:
+    8.6 s -> 1.6 s here, both while a training run shared the 2 cores)."""
+    x = F.max_pool2d(x, (1, w), stride=1, padding=(0, w // 2))
+    return F.max_pool2d(x, (w, 1), stride=1, padding=(w // 2, 0))
 
 
 def sample_right(right: torch.Tensor, disparity: torch.Tensor) -> torch.Tensor:
@@ -65,7 +73,7 @@ def sample_right(right: torch.Tensor, disparity: torch.Tensor) -> torch.Tensor:
 class HypothesisSelect(nn.Module):
     """Args: windows: odd window sizes of the max / min candidates; width: the CNN's channels."""
 
-    def __init__(self, windows: tuple[int, ...], width: int = 32):
+    def __init__(self, windows: tuple[int, ...], width: int = 16):
         super().__init__()
         if not windows or any(w < 3 or w % 2 == 0 for w in windows):
             raise ValueError(f"select windows must be odd sizes >= 3, got {windows!r}")

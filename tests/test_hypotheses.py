@@ -30,6 +30,16 @@ def test_candidates_are_the_local_extremes():
     assert c[0, 2, 0].tolist() == [0.0] * 12 + [30.0] * 8
 
 
+def test_separable_window_max_is_the_square_max():
+    import torch.nn.functional as F
+
+    from models.hypotheses import _max_square
+
+    x = torch.randn(2, 1, 23, 41)
+    for w in (3, 5, 17):
+        assert torch.equal(_max_square(x, w), F.max_pool2d(x, w, stride=1, padding=w // 2))
+
+
 def test_sampling_the_right_view_at_the_shift_gives_the_left_view_back():
     left, right = textured_pair(16, 48, shift=5, seed=3)
     lt, rt = _tensor(left), _tensor(right)
