@@ -203,6 +203,8 @@ class TrainConfig:
         for name in ("max_minutes", "budget_minutes"):
             if getattr(self, name) is not None and getattr(self, name) <= 0:
                 raise TrainConfigError(f"{name} must be > 0, got {getattr(self, name)}")
+        if any(w < 3 or w % 2 == 0 for w in self.select_windows):
+            raise TrainConfigError(f"select_windows must be odd sizes >= 3, got {self.select_windows}")
         if self.budget_minutes and self.lr_boundary_epochs:
             raise TrainConfigError("lr_boundary_epochs cannot be combined with budget_minutes")
         if self.crop_height <= 0 or self.crop_width <= 0 or self.crop_height % STRIDE or self.crop_width % STRIDE:

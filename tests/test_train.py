@@ -248,6 +248,8 @@ def test_training_only_the_selection_keeps_the_rest_as_it_was(tmp_path):
     assert all(torch.equal(tuned[k], v) for k, v in start.items())  # weights and BatchNorm statistics
     head = "select.head.weight"
     assert head in tuned and tuned[head].abs().sum() > 0  # it started at zero
+    with pytest.raises(TrainConfigError, match="odd"):
+        tiny_cfg(tmp_path / "d", select_windows=(4,))
     with pytest.raises(TrainConfigError, match="no module 'selekt'"):
         train(dataclasses.replace(cfg, train_modules=("selekt",), out_dir=str(tmp_path / "c")), train_set=ShiftSet())
 
