@@ -89,10 +89,6 @@ class HypothesisSelect(nn.Module):
         nn.init.zeros_(self.head.weight)
         nn.init.zeros_(self.head.bias)
 
-    @property
-    def num_candidates(self) -> int:
-        return 1 + 2 * len(self.windows)
-
     def weights(self, left_norm, right_norm, disparity) -> tuple[torch.Tensor, torch.Tensor]:
         """The candidates (B, K, H, W), d first, and the weights of the others (B, K - 1, H, W)."""
         cand = candidates(disparity, self.windows)
