@@ -114,17 +114,42 @@ def test_learns_to_sharpen_a_blurred_depth_step():
     assert after < 0.3 * before, (before, after)
 
 
-def test_refine_graph_takes_the_right_view_and_matches_pytorch(tmp_path):
+@pytest.fixture(scope="module")
+def selection_model_dir(tmp_path_factory):
+    """The test variant with a selection stage, random weights everywhere (its head too, so the stage is not
+    the identity), exported and checked against PyTorch once for this module."""
     from export.export import export_random_init
 
-    report = export_random_init("dsm-test", tmp_path, select_windows=(5, 9), parity_sizes=((64, 128),))
+    out = tmp_path_factory.mktemp("select_model")
+    report = export_random_init("dsm-test", out, select_windows=(5, 9), parity_sizes=((64, 128),))
     assert report.ok
-    names = [i.name for i in onnx.load(str(tmp_path / C.REFINE.filename)).graph.input]
+    return out
+
+
+def test_refine_graph_takes_the_right_view_and_matches_pytorch(selection_model_dir):
+    names = [i.name for i in onnx.load(str(selection_model_dir / C.REFINE.filename)).graph.input]
     assert names == [C.LEFT, C.DISPARITY, C.MATCHABILITY, C.RIGHT]
 
     from dsm_infer import EngineConfig, StereoEngine
 
     left, right = textured_pair(64, 128, shift=6, seed=1)
-    result = StereoEngine(EngineConfig(model_dir=tmp_path, provider="cpu", scale="1")).predict(left, right)
+    result = StereoEngine(EngineConfig(model_dir=selection_model_dir, provider="cpu", scale="1")).predict(left, right)
     assert result.disparity.shape == (64, 128)
     assert np.isfinite(result.disparity).all()
+
+
+def test_selection_model_tiles_match_untiled(selection_model_dir):
+    # The stage reads the right view at x - c and the local extremes over 9 px: every tile must hand it the
+    # same right-image columns and neighbourhood as the whole image does, or seams appear in the refined output.
+    from dsm_infer import EngineConfig, StereoEngine
+
+    left, right = textured_pair(200, 960, shift=40, seed=4)
+    whole = StereoEngine(EngineConfig(model_dir=selection_model_dir, provider="cpu", scale="1"))
+    tiled = StereoEngine(EngineConfig(model_dir=selection_model_dir, provider="cpu", scale="1",
+                                      tile_pixels=224 * 448))
+    assert len(tiled.tile_plan(left.shape[:2])) >= 3
+    a, b = whole.predict(left, right), tiled.predict(left, right)
+    moved = np.abs(a.disparity - a.initial)
+    assert np.mean(moved > 0.05) > 0.05, "the random refinement should change the output somewhere"
+    err = np.abs(a.disparity - b.disparity)
+    assert np.mean(err <= 0.5) >= 0.99, f"{np.mean(err <= 0.5):.4f} within 0.5 px"
