@@ -1,3 +1,4 @@
+# Run from the repository root: PYTHONPATH=. python bench/results/default_model/analysis_stage9/oracle9.py
 """Upper bound of the selection stage on stage 3: how much of the error its candidates could remove."""
 import json, numpy as np, torch
 from models.recipe import train_config
@@ -29,4 +30,4 @@ for name, batches in (("photo", photo_validation(cfg)), ("thin", thin_validation
                     acc[key + "_edge"].append(100 * np.mean(e[edge] > 2))
     res[name] = {k: round(float(np.mean(v)), 2) for k, v in acc.items()}
 print(json.dumps(res, indent=1))
-json.dump(res, open("/work/runs/s12/oracle9.json", "w"), indent=1)
+json.dump(res, open(__file__.replace(".py", ".json"), "w"), indent=1)

@@ -1,3 +1,4 @@
+# Run from the repository root: PYTHONPATH=. python bench/results/default_model/analysis_stage9/rule9.py
 """Does the photometric check alone pick better candidates? A hand rule on stage 3's candidates."""
 import json, numpy as np, torch, torch.nn.functional as F
 from models.recipe import train_config
@@ -36,4 +37,4 @@ for name, batches in (("photo", photo_validation(cfg)), ("thin", thin_validation
                             acc.setdefault(key + "_edge", []).append(100 * np.mean(e[edge] > 2))
     res[name] = {k: round(float(np.mean(v)), 3) for k, v in acc.items()}
 print(json.dumps(res, indent=1))
-json.dump(res, open("/work/runs/s12/rule9.json", "w"), indent=1)
+json.dump(res, open(__file__.replace(".py", ".json"), "w"), indent=1)

@@ -1,3 +1,4 @@
+# Run from the repository root: PYTHONPATH=. python bench/results/default_model/analysis_stage9/start_val9.py
 """Stage 3 (= stage 9's identity start) on stage 9's own validation batches, for its learning curve's step 0."""
 import json, sys
 import torch
@@ -15,4 +16,4 @@ for name, batches in (("", procedural_validation(cfg)), ("photo_", photo_validat
     with torch.no_grad():
         out |= {name + k: v for k, v in evaluate(net, batches, md, cfg.bf16).items()}
 print(json.dumps(out))
-json.dump(out, open("/work/runs/s12/start_val9.json", "w"), indent=1)
+json.dump(out, open(__file__.replace(".py", ".json"), "w"), indent=1)
