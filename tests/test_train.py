@@ -116,7 +116,9 @@ def test_lr_schedule_matches_the_authors_and_follows_a_time_budget():
 # ---- the loop -------------------------------------------------------------------------------------
 
 def test_overfits_a_fixed_batch(tmp_path):
-    cfg = tiny_cfg(tmp_path, steps=16, batch_size=1, log_every=1, checkpoint_every=100)
+    # fp32: with bf16 on a CPU without AMX the run is not repeatable, and one CI run in many fell just short
+    # (0.77x after 16 steps); in fp32 the same run gives the same curve every time.
+    cfg = tiny_cfg(tmp_path, steps=16, batch_size=1, log_every=1, checkpoint_every=100, bf16=False)
     res = train(cfg, train_set=ShiftSet(n=1))
     # A step whose gradient norm overflows is skipped and logged with empty loss terms: the CSPN kernel
     # normalisation's ~1e12 gradient at its zero start can square past fp32 in some threads' summation orders
