@@ -6,7 +6,7 @@ import json, sys, time, numpy as np, torch, torch.nn as nn, torch.nn.functional 
 from models.recipe import train_config
 from models.train_data import make_train_set, photo_validation, thin_validation
 from models.checkpoint import load_model
-from models.hypotheses import HypothesisSelect, candidates, sample_right, OFFSET_SCALE
+from models.hypotheses import candidates, sample_right, OFFSET_SCALE
 from dsm_eval.regions import depth_edge_band
 torch.set_num_threads(2); torch.manual_seed(0)
 cfg = train_config("models/recipes/stage9_select.toml")
