@@ -22,8 +22,10 @@ from dsm_infer.cpu import cpu_model, simd_flags
 #: Loss terms averaged into each log row (``models.losses.dsm_loss`` keys, plus the training EPE).
 LOSS_KEYS = ("total", "initial", "joint", "refined", "epe")
 #: Columns of ``log.csv``.
+#: ``*_epe_med`` is the median over validation images of the per-image EPE (the others are means over images).
 CSV_FIELDS = ("step", "epoch", "lr", *LOSS_KEYS, "grad_norm", "skipped", "val_epe", "val_bad3", "val_d1",
-              "photo_epe", "photo_bad2", "photo_bad3", "thin_epe", "thin_bad2", "step_s", "train_s", "seconds")
+              "photo_epe", "photo_bad2", "photo_bad3", "thin_epe", "thin_bad2", "step_s", "train_s", "seconds",
+              "val_epe_med", "photo_epe_med", "thin_epe_med")
 #: Progress line: at most one redraw per this many seconds, and its width in characters.
 _PROGRESS_EVERY_S = 0.5
 _PROGRESS_WIDTH = 150
@@ -88,7 +90,7 @@ def _series(rows: list[dict[str, Any]], key: str) -> tuple[np.ndarray, np.ndarra
 DEFAULT_PANELS = (
     ("loss", (("total", (40, 40, 200)), ("initial", (200, 120, 40)), ("refined", (160, 60, 160)))),
     ("EPE (px), val_bad3 (%)", (("epe", (200, 120, 40)), ("val_epe", (40, 40, 200)), ("photo_epe", (40, 160, 220)),
-                  ("thin_epe", (160, 60, 160)), ("val_bad3", (60, 160, 60)))),
+                  ("photo_epe_med", (120, 200, 240)), ("thin_epe", (160, 60, 160)), ("val_bad3", (60, 160, 60)))),
 )
 
 

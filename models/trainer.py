@@ -96,7 +96,8 @@ def freeze_except(model: torch.nn.Module, names: tuple[str, ...]) -> list[torch.
 def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]], max_disparity: int,
              bf16: bool) -> dict[str, float]:
     """Mean over images of the refined disparity's EPE, > 2 px and > 3 px rates (%) and KITTI D1 (%), with
-    the thresholds of :mod:`dsm_eval.metrics`.
+    the thresholds of :mod:`dsm_eval.metrics`; ``epe_med`` is the median over images of the per-image EPE
+    (a few pairs with many gross pixels move the mean, and this says whether they did).
 
     Pixels count where 0 < gt < max_disparity and valid; images with none are skipped.
     """
@@ -120,7 +121,10 @@ def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]],
                 per_image["d1"].append(100.0 * d1.float().mean().item())
     finally:
         model.train(was_training)
-    return {k: float(np.mean(v)) for k, v in per_image.items()}
+    out = {k: float(np.mean(v)) for k, v in per_image.items()}
+    if per_image["epe"]:
+        out["epe_med"] = float(np.median(per_image["epe"]))
+    return out
 
 
 def _utc_now() -> str:

@@ -14,7 +14,7 @@ torch = pytest.importorskip("torch")
 
 from dsm_data.procedural import VAL_SEED_OFFSET, generate_pair  # noqa: E402
 from models.dataset import ProceduralTrainSet, RealTrainSet, sample_to_tensors  # noqa: E402
-from models.train import CSV_FIELDS, TrainConfig, train  # noqa: E402
+from models.train import CSV_FIELDS, TrainConfig, evaluate, train  # noqa: E402
 
 from conftest import shifted_sample  # noqa: E402
 
@@ -161,7 +161,7 @@ def test_writes_log_plot_and_checkpoints(tmp_path):
     with open(run / "log.csv") as f:
         rows = list(csv.DictReader(f))
     assert tuple(rows[0]) == CSV_FIELDS and [r["step"] for r in rows] == ["2", "4"]
-    assert all(float(r["val_epe"]) >= 0 for r in rows) and res.val.keys() == {"epe", "bad2", "bad3", "d1"}
+    assert all(float(r["val_epe"]) >= 0 for r in rows) and res.val.keys() == {"epe", "bad2", "bad3", "d1", "epe_med"}
     img = cv2.imread(str(run / "curves.png"))
     assert img is not None and img.shape[0] > 100
     assert sorted(p.name for p in run.glob("*.pt")) == ["best.pt", "last.pt", "step_4.pt"]
@@ -179,6 +179,24 @@ def test_photo_and_thin_validation_are_logged_and_photo_picks_best(tmp_path, pho
     assert float(row["photo_epe"]) > 0 and float(row["thin_epe"]) > 0 and 0 <= float(row["thin_bad2"]) <= 100
     assert row["photo_epe"] != row["thin_epe"]  # other pairs: the same seeds with structures in front
     assert {"photo_epe", "thin_epe", "epe"} <= res.val.keys()
+
+
+def test_validation_reports_mean_and_median_over_images():
+    gt = torch.full((1, 1, 4, 8), 5.0)
+
+    class Offset(torch.nn.Module):
+        """Returns the ground truth plus a fixed error per image (the batches carry it as ``left``)."""
+
+        def forward(self, left, right):
+            return type("Out", (), {"refined": gt + left[:, :1, :1, :1]})()
+
+    net, batches = Offset(), []
+    for err in (0.5, 0.5, 10.0):  # one pair with gross errors moves the mean, not the median
+        batches.append({"left": torch.full((1, 3, 4, 8), err), "right": torch.zeros(1, 3, 4, 8),
+                        "disparity": gt, "valid": torch.ones_like(gt)})
+    out = evaluate(net, batches, max_disparity=64, bf16=False)
+    assert out["epe"] == pytest.approx(11.0 / 3) and out["epe_med"] == pytest.approx(0.5)
+    assert out["bad3"] == pytest.approx(100.0 / 3) and out["bad2"] == pytest.approx(100.0 / 3)
 
 
 def test_time_budget_stops_with_a_checkpoint(tmp_path):
