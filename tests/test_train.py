@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import types
 
 import cv2
 import numpy as np
@@ -188,13 +189,12 @@ def test_validation_reports_mean_and_median_over_images():
         """Returns the ground truth plus a fixed error per image (the batches carry it as ``left``)."""
 
         def forward(self, left, right):
-            return type("Out", (), {"refined": gt + left[:, :1, :1, :1]})()
+            return types.SimpleNamespace(refined=gt + left[:, :1, :1, :1])
 
-    net, batches = Offset(), []
-    for err in (0.5, 0.5, 10.0):  # one pair with gross errors moves the mean, not the median
-        batches.append({"left": torch.full((1, 3, 4, 8), err), "right": torch.zeros(1, 3, 4, 8),
-                        "disparity": gt, "valid": torch.ones_like(gt)})
-    out = evaluate(net, batches, max_disparity=64, bf16=False)
+    # one pair with gross errors moves the mean, not the median
+    batches = [{"left": torch.full((1, 3, 4, 8), err), "right": torch.zeros(1, 3, 4, 8), "disparity": gt,
+                "valid": torch.ones_like(gt)} for err in (0.5, 0.5, 10.0)]
+    out = evaluate(Offset(), batches, max_disparity=64, bf16=False)
     assert out["epe"] == pytest.approx(11.0 / 3) and out["epe_med"] == pytest.approx(0.5)
     assert out["bad3"] == pytest.approx(100.0 / 3) and out["bad2"] == pytest.approx(100.0 / 3)
 
