@@ -13,6 +13,8 @@ initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) an
 The pixel-weighted EPE of 20 procedural pairs is carried by a few gross-error pairs (stage 4b's +5.6 % over
 stage 3 came from one pair, 13.7 -> 25.5 px), so the median of the per-pair EPEs is printed beside it, and the
 JSON has each pair's EPE (procedural and photo) and the procedural EPE per ground-truth disparity range.
+Every run after the first is also compared with the first pair by pair (``paired`` in the JSON): on how many
+pairs it is better, and the median per-pair EPE ratio.
 """
 
 from __future__ import annotations
@@ -152,11 +154,45 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
               + (f"   {'':>25}" if args.photo else "") + (f"   {'':>24}" if args.photo_thin else "")
               + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
+    paired = paired_with_first(results)
+    for name, sets in paired.items():
+        print(f"per pair against {next(iter(results))}: {name:<{width}}" + ", ".join(
+            f"{key} better on {c['better']} of {c['pairs']} (median EPE ratio {c['median_ratio']:.3f})"
+            for key, c in sets.items()))
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
                                          "photo_thin_pairs": args.photo_thin, "motorcycle_sgbm": sgbm,
-                                         "photo_thin_sgbm": sgbm_thin, "runs": results}, indent=2))
+                                         "photo_thin_sgbm": sgbm_thin, "runs": results, "paired": paired},
+                                        indent=2))
     return 0
+
+
+def paired_with_first(results: dict[str, dict]) -> dict[str, dict[str, dict[str, float]]]:
+    """Each later run against the first, pair by pair: on how many pairs its EPE is lower, and the median of
+    its per-pair EPE over the first run's, for every set scored (``procedural``, ``photo``, ``photo_thin``).
+
+    A mean over 32 pairs moves with one pair (stage 8's last step: better than stage 3 on 24 of 32 photo
+    pairs, worse on the mean because one pair got 1.6 px worse); this is the view beside it.
+    """
+    import numpy as np  # noqa: PLC0415
+
+    names = list(results)
+    if not names:
+        return {}
+    ref = results[names[0]]
+    sets = {"procedural": "per_pair_epe", "photo": "photo_per_pair_epe", "photo_thin": "photo_thin_per_pair_epe"}
+    out: dict[str, dict[str, dict[str, float]]] = {}
+    for name in names[1:]:
+        row = {}
+        for key, field in sets.items():
+            if field not in ref or field not in results[name]:
+                continue
+            a, b = np.asarray(results[name][field], float), np.asarray(ref[field], float)
+            # lower by more than float noise (the same weights differ by ~1e-7 between thread splits)
+            row[key] = {"better": int((a < b * (1 - 1e-5)).sum()), "pairs": int(a.size),
+                        "median_ratio": float(np.median(a / np.maximum(b, 1e-9)))}
+        out[name] = row
+    return out
 
 
 #: Ground-truth disparity ranges (px) of ``epe_by_disparity``.

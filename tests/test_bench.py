@@ -183,6 +183,21 @@ def test_ablation_scores_checkpoints(tmp_path, photo_cache):
     assert data["motorcycle_sgbm"]["bad2"] < 20 < runs["base"]["motorcycle"]["bad2"]
     # Same weights, same pairs: the same scores (up to float reductions split differently by threads).
     assert runs["base"]["final"] == pytest.approx(runs["again"]["final"], rel=1e-5, abs=1e-6)
+    # ... so the pair-by-pair view finds no pair better, on every set scored
+    assert data["paired"] == {"again": {k: {"better": 0, "pairs": 1, "median_ratio": pytest.approx(1.0, rel=1e-5)}
+                                        for k in ("procedural", "photo_thin")}}
+
+
+def test_ablation_pairs_each_run_with_the_first():
+    paired_with_first = _load_module("ablation").paired_with_first
+    results = {"start": {"per_pair_epe": [1.0, 2.0, 4.0], "photo_per_pair_epe": [3.0, 3.0]},
+               "a": {"per_pair_epe": [0.5, 2.0, 8.0], "photo_per_pair_epe": [1.5, 2.0]},
+               "b": {"per_pair_epe": [1.0, 1.0, 1.0]}}
+    out = paired_with_first(results)
+    assert out["a"]["procedural"] == {"better": 1, "pairs": 3, "median_ratio": 1.0}  # ratios 0.5, 1, 2
+    assert out["a"]["photo"] == {"better": 2, "pairs": 2, "median_ratio": pytest.approx(7 / 12)}
+    assert out["b"] == {"procedural": {"better": 2, "pairs": 3, "median_ratio": 0.5}}  # no photo set scored
+    assert paired_with_first({}) == {} and paired_with_first({"only": results["start"]}) == {}
 
 
 def test_steal_fraction_reads_the_counters():
