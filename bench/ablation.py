@@ -251,14 +251,14 @@ def _motorcycle(checkpoint: str | None, overrides: dict | None = None) -> dict[s
         return score(sgbm_dense(make_sgbm(SGBMConfig(num_disparities=scene_range(gt))), left, right)[0], gt)
     from dsm_infer.config import EngineConfig  # noqa: PLC0415
     from dsm_infer.engine import StereoEngine  # noqa: PLC0415
-    from dsm_infer.memory import rss_bytes  # noqa: PLC0415
+    from dsm_infer.memory import MB, rss_bytes  # noqa: PLC0415
     from export.export import export_checkpoint  # noqa: PLC0415
 
     with tempfile.TemporaryDirectory() as tmp:
         export_checkpoint(checkpoint, tmp, check=False, **(overrides or {}))
         # The budget counts the process's resident memory, and this one holds torch, the models and the
         # validation pairs: give the engine the default budget on top of that, as in a process of its own.
-        held_mb = (rss_bytes() or 0) // 2**20
+        held_mb = (rss_bytes() or 0) // MB
         engine = StereoEngine(EngineConfig(model_dir=Path(tmp), provider="cpu", precision="fp32",
                                            max_memory=held_mb + EngineConfig().max_memory))
         return score(engine.predict(left, right).disparity, gt)
