@@ -14,7 +14,8 @@ The pixel-weighted EPE of 20 procedural pairs is carried by a few gross-error pa
 stage 3 came from one pair, 13.7 -> 25.5 px), so the median of the per-pair EPEs is printed beside it, and the
 JSON has each pair's EPE (procedural and photo) and the procedural EPE per ground-truth disparity range.
 Every run after the first is also compared with the first pair by pair (``paired`` in the JSON): on how many
-pairs it is better, and the median per-pair EPE ratio.
+pairs it is better, and the median per-pair EPE ratio. ``--reference FILE:ROW`` makes a row of an earlier table
+(scored with the same pairs) the first row, e.g. a run whose weights are gone; it is marked ``"from": FILE``.
 """
 
 from __future__ import annotations
@@ -49,7 +50,14 @@ def main(argv: list[str] | None = None) -> int:
                         "map (the export's --matchability-lowpass; no weight changes), as rows NAME_lpK")
     p.add_argument("--real", action="store_true", help="also Motorcycle at scale auto, beside scene-range SGBM")
     p.add_argument("--json", type=Path, help="write the results here")
+    p.add_argument("--reference", metavar="FILE:ROW",
+                   help="first row (and pair-by-pair reference): ROW of an earlier --json table, not rescored")
     args = p.parse_args(argv)
+    results = {}
+    if args.reference:
+        name, row = reference_row(args.reference, {"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
+                                                   "photo_thin_pairs": args.photo_thin, "real": args.real})
+        results[name] = row
 
     import torch
 
@@ -74,7 +82,6 @@ def main(argv: list[str] | None = None) -> int:
             photo_sets["photo_thin"] = photo_thin_val_batch(args.photo_thin, (256, 512))
     sgbm = _motorcycle(None) if args.real else None
     sgbm_thin = _sgbm_photo(photo_sets["photo_thin"]) if "photo_thin" in photo_sets else None
-    results = {}
     runs = [(name, path, {}) for name, _, path in (spec.partition("=") for spec in args.run)]
     # one row per run and value of each weight-free sweep: (values, config field, row suffix, type)
     sweeps = ((args.softargmin_windows, "softargmin_window", "w", int),
@@ -154,6 +161,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
               + (f"   {'':>25}" if args.photo else "") + (f"   {'':>24}" if args.photo_thin else "")
               + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
+    if args.reference:
+        print(f"first row: {next(iter(results))} of {args.reference.rpartition(':')[0]}, not rescored")
     paired = paired_with_first(results)
     for name, sets in paired.items():
         print(f"per pair against {next(iter(results))}: {name:<{width}}" + ", ".join(
@@ -165,6 +174,27 @@ def main(argv: list[str] | None = None) -> int:
                                          "photo_thin_sgbm": sgbm_thin, "runs": results, "paired": paired},
                                         indent=2))
     return 0
+
+
+def reference_row(spec: str, scored: dict) -> tuple[str, dict]:
+    """``FILE:ROW`` -> (ROW, its row from the earlier table FILE, marked ``"from": FILE``). The earlier table must
+    have scored the same sets (``n``, ``size``, ``photo_pairs``, ``photo_thin_pairs``; Motorcycle if ``real``),
+    since the pair-by-pair view compares pair i with pair i."""
+    file, _, name = spec.rpartition(":")
+    try:
+        table = json.loads(Path(file).read_text())
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"--reference: cannot read {file!r}: {e}")
+    if name not in table.get("runs", {}):
+        raise SystemExit(f"--reference: {file} has no row {name!r} (rows: {', '.join(table.get('runs', {}))})")
+    row = table["runs"][name]
+    for key, value in scored.items():
+        have = "motorcycle" in row if key == "real" else table.get(key)
+        if key == "real" and not value:
+            continue
+        if have != value:
+            raise SystemExit(f"--reference: {file} was scored with {key} = {have}, this run with {value}")
+    return name, {**row, "from": file}
 
 
 def paired_with_first(results: dict[str, dict]) -> dict[str, dict[str, dict[str, float]]]:

@@ -205,3 +205,24 @@ def test_steal_fraction_reads_the_counters():
     a = {"user": 100, "idle": 100, "steal": 0}
     assert steal_fraction(a, {"user": 160, "idle": 120, "steal": 20}) == 0.2
     assert steal_fraction(None, a) is None and steal_fraction(a, a) is None
+
+
+def test_ablation_reference_row_comes_from_an_earlier_table(tmp_path):
+    reference_row = _load_module("ablation").reference_row
+    table = tmp_path / "part1.json"
+    scored = {"n": 50, "size": [384, 768], "photo_pairs": 32, "photo_thin_pairs": 0}
+    table.write_text(json.dumps({**scored, "runs": {"base_w12": {"per_pair_epe": [1.0, 2.0], "motorcycle": {}}}}))
+    name, row = reference_row(f"{table}:base_w12", {**scored, "real": True})
+    assert name == "base_w12" and row == {"per_pair_epe": [1.0, 2.0], "motorcycle": {}, "from": str(table)}
+    # pair i must be pair i: another pair count, size or photo set is refused, as is a row that is not there
+    for bad in ({**scored, "n": 20}, {**scored, "photo_pairs": 16}, {**scored, "size": [256, 512]}):
+        with pytest.raises(SystemExit, match="scored with"):
+            reference_row(f"{table}:base_w12", {**bad, "real": False})
+    with pytest.raises(SystemExit, match="no row 'base'"):
+        reference_row(f"{table}:base", {**scored, "real": False})
+    with pytest.raises(SystemExit, match="cannot read"):
+        reference_row(f"{tmp_path / 'missing.json'}:base", {**scored, "real": False})
+    # a row without Motorcycle cannot stand beside runs that score it
+    table.write_text(json.dumps({**scored, "runs": {"base_w12": {"per_pair_epe": [1.0]}}}))
+    with pytest.raises(SystemExit, match="real"):
+        reference_row(f"{table}:base_w12", {**scored, "real": True})
