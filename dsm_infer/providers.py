@@ -20,21 +20,18 @@ import functools
 import json
 import logging
 import os
-import platform
 from dataclasses import dataclass
 from pathlib import Path
 
 import onnxruntime as ort
 
 from .config import PRECISIONS, PROVIDERS
-from .cpu import cpu_flags
+from .cpu import has_native_bf16
 
 logger = logging.getLogger(__name__)
 
 OPENVINO_EP = "OpenVINOExecutionProvider"
 OPENVINO_PACKAGE = "onnxruntime-ep-openvino"
-#: /proc/cpuinfo flags that give OpenVINO native bf16 matrix arithmetic.
-BF16_CPU_FLAGS = ("amx_bf16", "avx512_bf16")
 _OV_PRECISION = {"fp32": "f32", "bf16": "bf16"}
 
 _said: set[str] = set()
@@ -96,10 +93,8 @@ def openvino_devices() -> tuple[tuple, str | None]:
 
 
 def cpu_has_bf16() -> bool:
-    """Whether the CPU has native bf16 matrix instructions (AMX-BF16 or AVX-512-BF16; Linux x86-64)."""
-    if platform.machine().lower() not in ("x86_64", "amd64"):
-        return False
-    return any(f in cpu_flags() for f in BF16_CPU_FLAGS)
+    """Whether the CPU has native bf16 matrix instructions (``dsm_infer.cpu.has_native_bf16``)."""
+    return has_native_bf16()
 
 
 def resolve_backend(provider: str = "auto", precision: str = "auto") -> Backend:

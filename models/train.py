@@ -2,7 +2,7 @@
 
 The recipe follows the authors' train.py (OFFICIAL_ARCH §5, §8): Adam, piecewise-constant learning rate
 at fractions of the run, random crops only, the three-term loss. Additions for a fixed CPU budget: bf16
-autocast (AMX makes bf16 convs 2-5x faster here; the loss is computed in fp32), gradient accumulation, a
+autocast where the CPU has native bf16 (AMX makes bf16 convs 2-5x faster; the loss is computed in fp32), gradient accumulation, a
 NaN guard that skips the step (the authors zeroed the gradients but still stepped), a wall-clock budget
 that stops with a checkpoint, and an exact resume.
 

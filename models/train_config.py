@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from dsm_infer.contract import STRIDE
+from dsm_infer.cpu import has_native_bf16
 from dsm_infer.errors import DsmError
 
 from dsm_data.procedural.config import VAL_SEED_OFFSET
@@ -24,9 +25,11 @@ from .variants import VARIANTS
 class TrainConfigError(DsmError, ValueError):
     """A training configuration or run folder that cannot be used (the CLI shows it as one line)."""
 
-#: Fields that only steer the process (budget, threads, logging); they may change on ``--resume``.
-#: Every other field changes the optimisation and is taken from the checkpoint when resuming.
-RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "log_every", "val_every",
+#: Fields that only steer the process (budget, threads, precision, logging); they may change on ``--resume``.
+#: Every other field changes the optimisation and is taken from the checkpoint when resuming. ``bf16`` is here
+#: because its speed is the machine's (a run resumed on a CPU without native bf16 would run ~35x slower under
+#: bf16); it changes rounding, not the recipe, and each process's choice is in the run's ``segments.jsonl``.
+RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "bf16", "log_every", "val_every",
                       "checkpoint_every", "keep_checkpoints", "out_dir", "progress")
 
 
@@ -106,8 +109,11 @@ class TrainConfig:
         "help": "keep an exponential moving average of the weights with this decay (models/ema.py; a horizon of "
                 "about 1 / (1 - decay) steps), saved in the checkpoints as a second candidate of the run: "
                 "python -m models.ema OUT.pt CKPT.pt extracts it. 0: none."})
-    bf16: bool = field(default=True, metadata={
-        "help": "run forward and backward under bf16 autocast (the loss stays fp32)."})
+    bf16: bool | None = field(default=None, metadata={
+        "default_text": "on where the CPU has native bf16 (AMX or AVX-512-BF16), else fp32",
+        "help": "run forward and backward under bf16 autocast (the loss stays fp32). Unset: on only where the CPU "
+                "has native bf16 (dsm_infer.cpu.has_native_bf16); emulated bf16 is slower than fp32 (a default "
+                "step: ~180 s against ~5 s on an AVX2 CPU)."})
     seed: int = field(default=0, metadata={"help": "seed of the weight initialisation and of the real-data shuffle."})
     finetune_from: str | None = field(default=None, metadata={"path": {"exists": True, "dir_okay": False},
         "help": "initialise the weights (strictly) from this state dict or checkpoint."})
@@ -180,6 +186,8 @@ class TrainConfig:
     progress: bool = field(default=True, metadata={"help": "progress line on stderr when it is a terminal."})
 
     def __post_init__(self) -> None:
+        if self.bf16 is None:  # resolved once, so the checkpoint and segments.jsonl say what ran
+            object.__setattr__(self, "bf16", has_native_bf16())
         for name in ("batch_size", "accum_steps", "steps", "log_every", "val_every", "checkpoint_every",
                      "num_threads", "procedural_length"):
             if getattr(self, name) < 1:

@@ -100,3 +100,19 @@ def test_unknown_key_error_type(tmp_path):
 def test_out_of_range_settings_are_one_line_errors(field, value, message):
     with pytest.raises(TrainConfigError, match=f"{field} {message}"):
         TrainConfig(**{field: value})
+
+
+def test_bf16_follows_the_cpu_unless_set(monkeypatch, captured):
+    # emulated bf16 is the slow path (a default step: ~180 s against ~5 s fp32 on an AVX2 CPU), so unset means
+    # "only where the CPU has native bf16"; a recipe or the command line still decides when it says so
+    import models.train_config as train_config_module
+
+    for native in (True, False):
+        monkeypatch.setattr(train_config_module, "has_native_bf16", lambda native=native: native)
+        assert TrainConfig().bf16 is native
+        assert TrainConfig(bf16=True).bf16 is True and TrainConfig(bf16=False).bf16 is False
+        assert TrainConfig.from_dict(TrainConfig().to_dict()).bf16 is native  # stored resolved, read back as is
+    captured.clear()
+    for args, want in (([], False), (["--bf16"], True), (["--no-bf16"], False)):
+        assert CliRunner().invoke(cli.main, ["train", *args]).exit_code == 0
+        assert captured[-1][0].bf16 is want

@@ -308,3 +308,15 @@ def test_cli_train_without_torch_is_one_clear_error():
             "print(r.exit_code, r.output)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.startswith("1 ") and "training extra" in out
+
+
+def test_resume_takes_this_machines_precision(caplog):
+    # bf16 is run control: a run started where bf16 is native and resumed where it is emulated must not keep it
+    # (~35x slower there); the recipe's fields still come from the checkpoint
+    from models.trainer import _resolve_resume
+
+    stored = TrainConfig(variant="dsm-test", lr=3e-4, bf16=True)
+    here = TrainConfig(variant="dsm-test", lr=1e-3, bf16=False, num_threads=1)
+    cfg = _resolve_resume(here, {"config": stored.to_dict()})
+    assert (cfg.bf16, cfg.num_threads, cfg.lr) == (False, 1, 3e-4)
+    assert "lr=0.0003" in caplog.text and "bf16" not in caplog.text
