@@ -112,7 +112,7 @@ class TrainConfig:
     bf16: bool | None = field(default=None, metadata={
         "default_text": "on where the CPU has native bf16 (AMX or AVX-512-BF16), else fp32",
         "help": "run forward and backward under bf16 autocast (the loss stays fp32). Unset: on only where the CPU "
-                "has native bf16 (dsm_infer.cpu.has_native_bf16); emulated bf16 is slower than fp32 (a default "
+                "has native bf16 (dsm_infer.cpu.has_native_bf16); emulated bf16 can be far slower than fp32 (a default "
                 "step: ~180 s against ~5 s on an AVX2 CPU)."})
     seed: int = field(default=0, metadata={"help": "seed of the weight initialisation and of the real-data shuffle."})
     finetune_from: str | None = field(default=None, metadata={"path": {"exists": True, "dir_okay": False},
