@@ -188,12 +188,12 @@ def reference_row(spec: str, scored: dict) -> tuple[str, dict]:
     if name not in table.get("runs", {}):
         raise SystemExit(f"--reference: {file} has no row {name!r} (rows: {', '.join(table.get('runs', {}))})")
     row = table["runs"][name]
+    scored = dict(scored)
+    if scored.pop("real") and "motorcycle" not in row:
+        raise SystemExit(f"--reference: {file}'s row {name!r} has no Motorcycle score (real = False), this run has")
     for key, value in scored.items():
-        have = "motorcycle" in row if key == "real" else table.get(key)
-        if key == "real" and not value:
-            continue
-        if have != value:
-            raise SystemExit(f"--reference: {file} was scored with {key} = {have}, this run with {value}")
+        if table.get(key) != value:
+            raise SystemExit(f"--reference: {file} was scored with {key} = {table.get(key)}, this run with {value}")
     return name, {**row, "from": file}
 
 

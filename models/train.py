@@ -2,9 +2,9 @@
 
 The recipe follows the authors' train.py (OFFICIAL_ARCH §5, §8): Adam, piecewise-constant learning rate
 at fractions of the run, random crops only, the three-term loss. Additions for a fixed CPU budget: bf16
-autocast where the CPU has native bf16 (AMX makes bf16 convs 2-5x faster; the loss is computed in fp32), gradient accumulation, a
-NaN guard that skips the step (the authors zeroed the gradients but still stepped), a wall-clock budget
-that stops with a checkpoint, and an exact resume.
+autocast where the CPU has native bf16 (AMX makes bf16 convs 2-5x faster; the loss is computed in fp32),
+gradient accumulation, a NaN guard that skips the step (the authors zeroed the gradients but still stepped), a
+wall-clock budget that stops with a checkpoint, and an exact resume.
 
 Where the parts live: :mod:`models.trainer` (the :class:`~models.trainer.Trainer`: step, validate,
 checkpoint, the loop), :mod:`models.train_data` (training stream and validation sets of a config),
