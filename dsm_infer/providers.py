@@ -88,7 +88,11 @@ def openvino_devices() -> tuple[tuple, str | None]:
     devices = tuple(d for d in ort.get_ep_devices()
                     if d.ep_name == OPENVINO_EP and d.device.type == ort.OrtHardwareDeviceType.CPU)
     if not devices:
-        return (), "the OpenVINO plugin offers no CPU device"
+        vendors = {d.device.vendor for d in ort.get_ep_devices() if d.device.type == ort.OrtHardwareDeviceType.CPU}
+        foreign = sorted(v for v in vendors if v and "intel" not in v.lower())
+        # the plugin's device discovery keeps Intel devices only (onnxruntime pull request 31981 would allow others)
+        why = f" (it lists Intel CPUs only; this CPU is {foreign[0]})" if foreign else ""
+        return (), f"the OpenVINO plugin offers no CPU device{why}"
     return devices, None
 
 

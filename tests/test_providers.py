@@ -74,6 +74,28 @@ def test_auto_without_openvino_is_cpu_without_warning(monkeypatch, caplog):
     assert not _warnings(caplog)
 
 
+def test_no_openvino_device_names_a_non_intel_cpu(monkeypatch):
+    """The plugin registers on an AMD CPU but lists no device there (its discovery keeps Intel devices): the
+    reason says so, and says nothing of a vendor when the CPU is Intel's."""
+    from types import SimpleNamespace
+
+    ort = providers.ort
+    pytest.importorskip("onnxruntime_ep_openvino")
+
+    def cpu_only(vendor):
+        dev = SimpleNamespace(ep_name=providers.OPENVINO_EP, device=SimpleNamespace(type=ort.OrtHardwareDeviceType.GPU,
+                                                                                  vendor="Intel"))
+        cpu = SimpleNamespace(ep_name="CPUExecutionProvider",
+                              device=SimpleNamespace(type=ort.OrtHardwareDeviceType.CPU, vendor=vendor))
+        return lambda: [cpu, dev]  # registered (an OpenVINO entry exists), but not for the CPU
+
+    uncached = providers.openvino_devices.__wrapped__  # the cached answer is this machine's
+    monkeypatch.setattr(ort, "get_ep_devices", cpu_only("AMD"))
+    assert uncached() == ((), "the OpenVINO plugin offers no CPU device (it lists Intel CPUs only; this CPU is AMD)")
+    monkeypatch.setattr(ort, "get_ep_devices", cpu_only("Intel Corporation"))
+    assert uncached() == ((), "the OpenVINO plugin offers no CPU device")
+
+
 @needs_openvino
 def test_auto_picks_bf16_only_with_bf16_instructions(monkeypatch):
     monkeypatch.setattr(providers, "cpu_has_bf16", lambda: True)
