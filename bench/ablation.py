@@ -10,6 +10,9 @@ Prints EPE, >1 px, >3 px and D1 over all GT pixels (pixel-weighted), of the fina
 initial soft-argmin disparity, the 8-px grid amplitude of matchability (nats) and initial disparity (px)
 (``dsm_eval.artefacts.grid_amplitude``, mean per pair), bad-2 within 2 px of ground-truth depth edges
 (``dsm_eval.regions.depth_edge_band``; procedural and photo), and the training recipe each checkpoint records.
+The photo sets are also split into the pixels both cameras see (``photo_visible``; its EPE is printed) and those
+only the left camera sees (``photo_left_only``: occluded or left of the right view; on stage 3 12 % of the pixels
+and 42 % of the error, much of it beyond what the images tell).
 The pixel-weighted EPE of 20 procedural pairs is carried by a few gross-error pairs (stage 4b's +5.6 % over
 stage 3 came from one pair, 13.7 -> 25.5 px), so the median of the per-pair EPEs is printed beside it, and the
 JSON has each pair's EPE (procedural and photo) and the procedural EPE per ground-truth disparity range.
@@ -125,6 +128,13 @@ def main(argv: list[str] | None = None) -> int:
             gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in pairs]
             photo_counts = [error_counts(d, g, v) for d, (g, v) in zip(preds, gts)]
             row[key] = pixel_weighted(photo_counts).to_dict()
+            # pixels both cameras see, and those only the left one sees (occluded or left of the right view):
+            # the second carry ~40 % of the error, much of it beyond what the images tell
+            nocs = [b["noc"][0, 0].numpy() > 0.5 for b in pairs]
+            row[f"{key}_visible"] = pixel_weighted(error_counts(d, g, v & n)
+                                                   for d, (g, v), n in zip(preds, gts, nocs)).to_dict()
+            row[f"{key}_left_only"] = pixel_weighted(error_counts(d, g, v & ~n)
+                                                     for d, (g, v), n in zip(preds, gts, nocs)).to_dict()
             row |= _per_pair(photo_counts, prefix=f"{key}_")
             row[f"{key}_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
                                                  for d, (g, v) in zip(preds, gts)).to_dict()
@@ -138,7 +148,7 @@ def main(argv: list[str] | None = None) -> int:
     width = max([12] + [len(n) + 1 for n in results])
     print(f"{'run':<{width}}{'steps':>7}{'min':>6}  {'EPE':>7}{'median':>8}{'>1px%':>8}{'>3px%':>8}{'D1%':>8}   initial EPE"
           + "   grid M / d   edges >2px%"
-          + ("   photo EPE / >3px% / edges >2px%" if args.photo else "")
+          + ("   photo EPE / >3px% / edges >2px% / visible EPE" if args.photo else "")
           + ("   thin EPE / >2px% / edges >2px%" if args.photo_thin else "") + ("   Motorcycle" if args.real else ""))
     for name, r in results.items():
         f = r["final"]
@@ -146,7 +156,8 @@ def main(argv: list[str] | None = None) -> int:
                 f"{f['bad3']:>8.2f}{f['d1']:>8.2f}   {r['initial']['epe']:11.3f}"
                 f"   {r['grid']['matchability']:.3f} / {r['grid']['initial']:.3f}   {r['edges']['bad2']:11.2f}")
         if "photo" in r:
-            line += f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f} / {r['photo_edges']['bad2']:5.2f}"
+            line += (f"   {r['photo']['epe']:9.3f} / {r['photo']['bad3']:5.2f} / {r['photo_edges']['bad2']:5.2f}"
+                     + (f" / {r['photo_visible']['epe']:11.3f}" if "photo_visible" in r else f" / {'':>11}"))
         if "photo_thin" in r:
             line += (f"   {r['photo_thin']['epe']:8.3f} / {r['photo_thin']['bad2']:5.2f} / "
                      f"{r['photo_thin_edges']['bad2']:5.2f}")
@@ -155,11 +166,11 @@ def main(argv: list[str] | None = None) -> int:
         print(line)
     if sgbm_thin is not None:
         print(f"{'SGBM (thin)':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
-              + (f"   {'':>25}" if args.photo else "")
+              + (f"   {'':>39}" if args.photo else "")
               + f"   {sgbm_thin['all']['epe']:8.3f} / {sgbm_thin['all']['bad2']:5.2f} / {sgbm_thin['edges']['bad2']:5.2f}")
     if sgbm is not None:
         print(f"{'SGBM':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
-              + (f"   {'':>25}" if args.photo else "") + (f"   {'':>24}" if args.photo_thin else "")
+              + (f"   {'':>39}" if args.photo else "") + (f"   {'':>24}" if args.photo_thin else "")
               + f"   {sgbm['bad2']:5.2f} / {sgbm['epe']:.3f}")
     if args.reference:
         print(f"first row: {next(iter(results))} of {args.reference.rpartition(':')[0]}, not rescored")

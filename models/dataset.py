@@ -56,17 +56,19 @@ def crop_window(hw: tuple[int, int], crop_hw: tuple[int, int], rng: np.random.Ge
 
 
 def sample_to_tensors(sample: StereoSample, crop_hw: tuple[int, int],
-                      rng: np.random.Generator | None) -> dict[str, torch.Tensor]:
+                      rng: np.random.Generator | None, keep_noc: bool = False) -> dict[str, torch.Tensor]:
     """Crop a sample (same window for every map) and convert it to training tensors.
 
     Args:
         sample: a pair with ground truth (``disparity`` must be set).
         crop_hw: crop height and width, multiples of ``STRIDE``.
         rng: picks the window; None takes the centre window (validation).
+        keep_noc: also return ``noc`` where the sample has one (scoring only; training batches leave it out).
 
     Returns:
         ``left``/``right`` (3, H, W) float32 BGR 0..255, ``disparity`` (1, H, W) float32 with 0 where
-        not valid, ``valid`` (1, H, W) float32 0/1.
+        not valid, ``valid`` (1, H, W) float32 0/1; with ``keep_noc``, ``noc`` (1, H, W) float32 0/1: valid
+        and seen by the right camera too (not occluded, not left of the right view).
 
     Raises:
         ValueError: no ground truth, or the sample is smaller than the crop.
@@ -85,12 +87,15 @@ def sample_to_tensors(sample: StereoSample, crop_hw: tuple[int, int],
     def image(a: np.ndarray) -> torch.Tensor:
         return torch.from_numpy(np.ascontiguousarray(a[win].transpose(2, 0, 1), dtype=np.float32))
 
-    return {
+    out = {
         "left": image(sample.left),
         "right": image(sample.right),
         "disparity": torch.from_numpy(disp[None]),
         "valid": torch.from_numpy(valid[None].astype(np.float32)),
     }
+    if keep_noc and sample.noc is not None:
+        out["noc"] = torch.from_numpy((valid & sample.noc[win].astype(bool))[None].astype(np.float32))
+    return out
 
 
 def _item_rng(*key: int) -> np.random.Generator:
@@ -266,11 +271,13 @@ def procedural_val_batch(count: int, crop_hw: tuple[int, int],
 def photo_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None, photo_cfg: Any = None
                     ) -> list[dict[str, torch.Tensor]]:
     """Fixed photo-based validation pairs: seeds ``VAL_SEED_OFFSET + i`` on the held-out photographs
-    (``photo_cfg``: the generator's settings, default :class:`~dsm_data.photo.generator.PhotoPairConfig`)."""
+    (``photo_cfg``: the generator's settings, default :class:`~dsm_data.photo.generator.PhotoPairConfig`),
+    each with ``noc`` besides ``valid`` (the pixels the right camera sees too)."""
     val = PhotoTrainSet(count, crop_hw, seed_offset=VAL_SEED_OFFSET, photo_cfg=photo_cfg, cache=cache, split="val")
     out = []
     for i in range(count):
-        out.append({k: v[None] for k, v in val[i].items()})
+        t = sample_to_tensors(val.sample(i), val.crop_hw, None, keep_noc=True)
+        out.append({k: v[None] for k, v in t.items()})
     return out
 
 

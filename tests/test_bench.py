@@ -177,6 +177,12 @@ def test_ablation_scores_checkpoints(tmp_path, photo_cache):
         assert sum(v["share"] * v["epe"] for v in parts) == pytest.approx(r["final"]["epe"], rel=1e-4)
         _check_metrics(r["photo_thin"])
         _check_metrics(r["photo_thin_edges"])
+        # the photo pixels split into those both cameras see and those only the left one sees
+        seen, hidden, whole = r["photo_thin_visible"], r["photo_thin_left_only"], r["photo_thin"]
+        _check_metrics(seen)
+        assert hidden["n_pixels"] > 0 and seen["n_pixels"] + hidden["n_pixels"] == whole["n_pixels"]
+        assert (seen["n_pixels"] * seen["epe"] + hidden["n_pixels"] * hidden["epe"]
+                == pytest.approx(whole["n_pixels"] * whole["epe"], rel=1e-5))
     _check_metrics(data["photo_thin_sgbm"]["all"])
     assert data["photo_thin_pairs"] == 1
     # SGBM set to the scene's range is a good matcher there; random weights are not.

@@ -79,6 +79,23 @@ def test_procedural_validation_at_its_own_size():
         TrainConfig(variant="dsm-test", val_height=100)
 
 
+def test_scoring_tensors_keep_the_visible_pixels_in_the_same_window():
+    s = shifted_sample(0, hw=(96, 160))
+    s.disparity = np.tile(np.arange(160, dtype=np.float32), (96, 1)) + 1  # encodes the column
+    s.valid = np.ones((96, 160), bool)
+    s.valid[:, 100:] = False
+    s.noc = np.zeros((96, 160), bool)
+    s.noc[:, 50:] = True  # seen by both cameras from column 50 on
+    rng = np.random.default_rng(3)
+    t = sample_to_tensors(s, (64, 128), rng, keep_noc=True)
+    cols = t["disparity"][0].numpy() - 1  # the window's columns, where valid
+    noc = t["noc"][0].numpy() > 0.5
+    valid = t["valid"][0].numpy() > 0.5
+    assert noc.any() and (~noc & valid).any()
+    assert np.array_equal(noc[valid], cols[valid] >= 50) and not (noc & ~valid).any()  # same window, within valid
+    assert "noc" not in sample_to_tensors(s, (64, 128), None)  # training batches leave it out
+
+
 def test_real_set_crops_one_window_and_visits_each_pair_per_epoch():
     samples = []
     for i in range(3):
