@@ -128,16 +128,17 @@ def main(argv: list[str] | None = None) -> int:
             gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in pairs]
             photo_counts = [error_counts(d, g, v) for d, (g, v) in zip(preds, gts)]
             row[key] = pixel_weighted(photo_counts).to_dict()
+            row |= _per_pair(photo_counts, prefix=f"{key}_")
+
+            def over(masks):  # the pixel-weighted metrics of the photo pairs within one mask per pair
+                return pixel_weighted(error_counts(d, g, m) for d, (g, _), m in zip(preds, gts, masks)).to_dict()
+
+            row[f"{key}_edges"] = over(depth_edge_band(g, v) for g, v in gts)
             # pixels both cameras see, and those only the left one sees (occluded or left of the right view):
             # the second carry ~40 % of the error, much of it beyond what the images tell
             nocs = [b["noc"][0, 0].numpy() > 0.5 for b in pairs]
-            row[f"{key}_visible"] = pixel_weighted(error_counts(d, g, v & n)
-                                                   for d, (g, v), n in zip(preds, gts, nocs)).to_dict()
-            row[f"{key}_left_only"] = pixel_weighted(error_counts(d, g, v & ~n)
-                                                     for d, (g, v), n in zip(preds, gts, nocs)).to_dict()
-            row |= _per_pair(photo_counts, prefix=f"{key}_")
-            row[f"{key}_edges"] = pixel_weighted(error_counts(d, g, depth_edge_band(g, v))
-                                                 for d, (g, v) in zip(preds, gts)).to_dict()
+            row[f"{key}_visible"] = over(v & n for (_, v), n in zip(gts, nocs))
+            row[f"{key}_left_only"] = over(v & ~n for (_, v), n in zip(gts, nocs))
         if args.real:
             row["motorcycle"] = _motorcycle(path, overrides)
         results[name] = row

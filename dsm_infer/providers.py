@@ -85,10 +85,10 @@ def openvino_devices() -> tuple[tuple, str | None]:
         except Exception as exc:  # noqa: BLE001 (a foreign library: any failure means "not available")
             first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
             return (), f"the OpenVINO plugin failed to register: {first}"
-    devices = tuple(d for d in ort.get_ep_devices()
-                    if d.ep_name == OPENVINO_EP and d.device.type == ort.OrtHardwareDeviceType.CPU)
+    cpus = [d for d in ort.get_ep_devices() if d.device.type == ort.OrtHardwareDeviceType.CPU]
+    devices = tuple(d for d in cpus if d.ep_name == OPENVINO_EP)
     if not devices:
-        vendors = {d.device.vendor for d in ort.get_ep_devices() if d.device.type == ort.OrtHardwareDeviceType.CPU}
+        vendors = {d.device.vendor for d in cpus}
         foreign = sorted(v for v in vendors if v and "intel" not in v.lower())
         # the plugin's device discovery keeps Intel devices only (onnxruntime pull request 31981 would allow others)
         why = f" (it lists Intel CPUs only; this CPU is {foreign[0]})" if foreign else ""
