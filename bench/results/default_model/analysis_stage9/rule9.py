@@ -8,7 +8,7 @@ from models.hypotheses import candidates, sample_right
 from dsm_eval.regions import depth_edge_band
 torch.set_num_threads(1)
 cfg = train_config("models/recipes/stage9_select.toml")
-net = load_model("models/checkpoints/dsm-fast-default.pt").eval()
+net = load_model("models/checkpoints/dsm-fast-stage3.pt").eval()
 res = {}
 for name, batches in (("photo", photo_validation(cfg)), ("thin", thin_validation(cfg))):
     acc = {}

@@ -10,7 +10,7 @@ from models.hypotheses import candidates, sample_right, OFFSET_SCALE
 from dsm_eval.regions import depth_edge_band
 torch.set_num_threads(2); torch.manual_seed(0)
 cfg = train_config("models/recipes/stage9_select.toml")
-net = load_model("models/checkpoints/dsm-fast-default.pt").eval()
+net = load_model("models/checkpoints/dsm-fast-stage3.pt").eval()
 W = (5, 17, 33)
 
 def cache(batches):

@@ -9,7 +9,7 @@ from models.checkpoint import load_model
 
 torch.set_num_threads(1)
 cfg = train_config("models/recipes/stage9_select.toml")
-net = load_model("models/checkpoints/dsm-fast-default.pt")
+net = load_model("models/checkpoints/dsm-fast-stage3.pt")
 md = net.cfg.max_disparity if hasattr(net, "cfg") else 192
 out = {}
 for name, batches in (("", procedural_validation(cfg)), ("photo_", photo_validation(cfg)), ("thin_", thin_validation(cfg))):
