@@ -76,6 +76,8 @@ def run_engine(spec: dict) -> dict:
     if spec.get("save") and res is not None:
         np.savez(spec["save"], disparity=res.disparity, initial=res.initial)
     return {"times": times, "stages": stages, "tiles": len(tiles), "tile_hw": list(tiles[0].shape),
+            "strip_mode": engine.strip_plan(left.shape[:2]) is not None,
+            "strip_rows": engine.strip_plan(left.shape[:2]),
             "backend": engine.backend.label, "first_run_s": first_s,
             "variant": engine.variant, "max_disparity": engine.max_disparity,
             "engine_config": _config_dict(engine.config),

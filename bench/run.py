@@ -335,6 +335,7 @@ def measure(model: dict, hw: tuple[int, int], pair: Path, sgbm: dict | None, arg
         "params": model["params"], "max_disparity": model["max_disparity"],
         "threads": args.threads, "repeats": base["repeats"], "warmup": base["warmup"],
         "tiles": eng["tiles"], "tile_hw": [tile_h, tile_w], "tiled": eng["tiles"] > 1,
+        "strip_mode": eng.get("strip_mode", False), "strip_rows": eng.get("strip_rows"),
         "engine_config": eng["engine_config"], "backend": eng["backend"],
         "engine_s_by_backend": {k: _r(median(v["times"])) for k, v in eng_by.items()},
         "engine_first_run_s_by_backend": {k: _r(v["first_run_s"]) for k, v in eng_by.items()},

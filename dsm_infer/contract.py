@@ -42,6 +42,12 @@ NORM_MEAN_BGR = (0.406, 0.456, 0.485)
 NORM_STD_BGR = (0.225, 0.224, 0.229)
 NORM_EPS = 1e-8
 
+#: Rows of context the engine gives the matchability graph above and below each horizontal strip it runs
+#: the graph on (onnxruntime's CPU provider, where the graph's full-resolution volume would otherwise set a
+#: window's memory): a multiple of STRIDE, so strips keep the feature grid's phase. The strips' outputs equal
+#: the whole window's where the graph's vertical reach (``META_MATCH_REACH``) is at most this.
+MATCH_HALO = 32
+
 #: Refined disparity is clamped to this range (the authors' code clamps to [0, 256]).
 REFINED_CLAMP = (0.0, 256.0)
 
@@ -100,10 +106,16 @@ META_MATCHABILITY_LOWPASS = "dsm.matchability_lowpass"
 #: Optional: the sub-bin (pixel-locking) table the matchability graph adds to its disparity, comma-separated px
 #: (``models.subbin``), "" where there is none.
 META_SUBBIN_TABLE = "dsm.subbin_table"
-#: Optional (written by ``export/`` on the initial graph): JSON ``{backend label: {"bytes_per_px", "fixed_bytes"}}``,
-#: the peak memory of one run of the three graphs on a window of h x w padded pixels is about
-#: ``fixed_bytes + bytes_per_px * h * w`` (measured at export, see ``dsm_infer.memory``).
+#: Optional (written by ``export/`` on the initial graph): JSON ``{backend label: {"bytes_per_px", "fixed_bytes",
+#: "phases"}}``, the peak memory of one run of the three graphs on a window of h x w padded pixels is about
+#: ``fixed_bytes + bytes_per_px * h * w`` (measured at export, see ``dsm_infer.memory``); ``phases`` (optional)
+#: holds the same two numbers for ``other``, ``held`` and ``match``, the strip mode's phases.
 META_MEMORY = "dsm.memory"
+#: Optional (written by ``export/`` on the matchability graph): rows, either side, over which one input row
+#: (of the score volume, at full resolution, or of the left image) can change the graph's outputs, measured
+#: with random weights (``export.reach``). The engine splits the graph into strips only where it is known and
+#: at most ``MATCH_HALO``.
+META_MATCH_REACH = "dsm.matchability_reach"
 REQUIRED_META = (META_FORMAT_VERSION, META_GRAPH, META_VARIANT, META_MAX_DISPARITY, META_STRIDE,
                  META_COLOR_ORDER)
 

@@ -20,7 +20,8 @@ import numpy as np
 from . import contract as C
 from .config import EngineConfig, parse_scale
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
-from .memory import IMAGE_BYTES_PER_PX, MB, MemoryProfile, measure, rss_bytes, window_budget_px
+from .memory import (IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
+                     release_free_memory, rss_bytes, strip_rows, window_budget_px)
 from .imageio import to_bgr8
 from .padding import Padder
 from .scaling import (DISPARITY_PERCENTILE, choose_scale, coarse_scale, resize_views, restore_map, saturated,
@@ -44,6 +45,9 @@ FALLBACK_TILE_PIXELS = 1_048_576
 #: times slower (refine at 384x1248: 1.9 s dynamic, 0.39 s static, bf16; onnxruntime's CPU provider 0.9 s,
 #: on the loaded 2-core machine). With 3 kept, a folder cycling through 4 sizes recompiled at every pair.
 MAX_SHAPE_SESSIONS = 8
+#: The strip mode is used only where its windows are at least this much larger than the plain mode's (it pays
+#: for handing memory back with page faults on the next allocations).
+STRIP_MIN_GAIN = 1.1
 
 
 def check_pair(left: np.ndarray, right: np.ndarray) -> tuple[int, int]:
@@ -126,8 +130,7 @@ class StereoEngine:
         self._backend = backend
         self._baseline = rss_bytes() or 0
         meta = self._info.memory.get(backend.label)
-        self._memory: MemoryProfile | None = (MemoryProfile(meta["bytes_per_px"], meta["fixed_bytes"])
-                                              if meta else None)
+        self._memory: MemoryProfile | None = MemoryProfile.from_dict(meta) if meta else None
 
     def _warn_fallback(self, failed: Backend, why: str) -> None:
         say_once(logging.WARNING, f"OpenVINO ({failed.label}) is not used: {why}; running on onnxruntime's CPU "
@@ -142,11 +145,13 @@ class StereoEngine:
         """Measure this model's memory on the current backend (two small windows; see :mod:`dsm_infer.memory`)."""
         rng = np.random.default_rng(0)
 
-        def run(h: int, w: int) -> None:
+        def run(h: int, w: int, trim: bool) -> dict[str, int] | None:
             self._by_shape.clear()  # one shape's sessions at a time, so each peak is that shape's alone
             img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
-            self._run(img, img, {})
+            phases: dict[str, int] = {}
+            self._run(img, img, {}, trim=trim, probe=phases)
             self._by_shape.clear()
+            return phases if None not in phases.values() else None
 
         profile = measure(run, self._baseline)
         logger.debug("%s on %s: %s", self.variant, self._backend.label, profile)
@@ -186,7 +191,40 @@ class StereoEngine:
         if profile is None:
             return None
         padded = Padder(hw).padded_hw
-        return window_budget_px(profile, self.config.max_memory, self._baseline, padded[0] * padded[1])
+        return window_budget_px(profile, self.config.max_memory, self._baseline, padded[0] * padded[1],
+                                strips=self._strip_mode(hw))
+
+    def _strips_allowed(self) -> bool:
+        """Whether the matchability graph may run in strips: onnxruntime's CPU provider (dynamic shapes; the
+        OpenVINO sessions are compiled per window shape), a memory profile with phases, and a graph whose
+        recorded vertical reach is within ``contract.MATCH_HALO``."""
+        reach = self._info.matchability_reach
+        return (self._backend.provider == "cpu" and self._memory is not None and bool(self._memory.phases)
+                and reach is not None and reach <= C.MATCH_HALO)
+
+    def _strip_mode(self, hw: tuple[int, int]) -> bool:
+        """Whether an (H, W) image runs in the strip mode: where allowed, where the memory budget, not
+        ``tile_pixels``, would split it into windows in the plain mode, and where the strip mode's windows are
+        at least ``STRIP_MIN_GAIN`` times larger. The strip mode hands freed memory back between graphs and runs
+        the matchability graph in strips; an image that fits one plain window keeps the plain mode's speed, and
+        so does a model whose matchability graph is not what bounds its windows (the shipped dsm-fast)."""
+        profile = self.memory_profile()
+        if profile is None or not self._strips_allowed():
+            return False
+        padded = Padder(hw).padded_hw
+        area = padded[0] * padded[1]
+        plain = window_budget_px(profile, self.config.max_memory, self._baseline, area)
+        if plain >= min(area, self.config.tile_pixels or area):
+            return False
+        stripped = window_budget_px(profile, self.config.max_memory, self._baseline, area, strips=True)
+        return stripped >= STRIP_MIN_GAIN * plain
+
+    def _strip_rows(self, window_hw: tuple[int, int], padded_hw: tuple[int, int]) -> int | None:
+        """Rows each matchability strip keeps on windows of ``window_hw`` (None: the whole window at once)."""
+        if not self._strips_allowed():
+            return None
+        free = free_bytes(self.config.max_memory, self._baseline, padded_hw[0] * padded_hw[1])
+        return strip_rows(self._memory, free, window_hw, C.MATCH_HALO, C.STRIDE)
 
     def tile_plan(self, hw: tuple[int, int]) -> list[Tile]:
         """The tiles :meth:`predict` uses for an (H, W) image (one tile when it fits the tile budget).
@@ -209,7 +247,8 @@ class StereoEngine:
         if budget < smallest[0] * smallest[1]:
             profile = self.memory_profile()
             need = (self._baseline + IMAGE_BYTES_PER_PX * padded[0] * padded[1]
-                    + profile.window_bytes(smallest[0] * smallest[1])) / MB if profile else float("nan")
+                    + profile.window_bytes(smallest[0] * smallest[1], strips=self._strip_mode(hw))) / MB \
+                if profile else float("nan")
             raise MemoryBudgetError(
                 f"a {hw[1]}x{hw[0]} image needs about {need:,.0f} MB with its smallest tile "
                 f"({smallest[1]}x{smallest[0]}, {self.variant} on {self._backend.label}), more than the "
@@ -218,14 +257,23 @@ class StereoEngine:
                                   ramp=cfg.tile_ramp)
         return plan_tiles(padded, shape, context_left=context_left, margin=cfg.tile_margin, ramp=cfg.tile_ramp)
 
-    def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float]) -> dict[str, np.ndarray]:
+    def strip_plan(self, hw: tuple[int, int]) -> int | None:
+        """Rows each matchability strip keeps for an (H, W) image; None: the plain mode (one matchability run
+        per window, no memory handed back between graphs)."""
+        if not self._strip_mode(hw):
+            return None
+        return self._strip_rows(self.tile_plan(hw)[0].shape, Padder(hw).padded_hw)
+
+    def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
+             strip: int | None = None, trim: bool = False,
+             probe: dict[str, int | None] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
 
         On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
-        (one warning line) and reruns the window there.
+        (one warning line) and reruns the window there. ``strip``, ``trim``, ``probe``: see :meth:`_run_graphs`.
         """
         try:
-            maps = self._run_graphs(left, right, timings)
+            maps = self._run_graphs(left, right, timings, strip=strip, trim=trim, probe=probe)
             if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
                 return maps
             why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
@@ -244,7 +292,7 @@ class StereoEngine:
         failed = self._backend
         self._load(CPU_FP32)
         self._warn_fallback(failed, why)
-        return self._run(left, right, timings)
+        return self._run(left, right, timings, trim=trim, probe=probe)
 
     def _graphs(self, hw: tuple[int, int]) -> dict:
         """The sessions that run an (h, w) window: onnxruntime's dynamic ones, or OpenVINO's for this shape."""
@@ -270,17 +318,39 @@ class StereoEngine:
         logger.debug("OpenVINO %s sessions for %dx%d windows", self._backend.label, hw[1], hw[0])
         return self._by_shape[hw]
 
-    def _run_graphs(self, left: np.ndarray, right: np.ndarray,
-                    timings: dict[str, float]) -> dict[str, np.ndarray]:
-        """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps."""
+    def _run_graphs(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
+                    strip: int | None = None, trim: bool = False,
+                    probe: dict[str, int | None] | None = None) -> dict[str, np.ndarray]:
+        """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps.
+
+        Args:
+            strip: run the matchability graph on horizontal strips keeping this many rows each (with
+                ``contract.MATCH_HALO`` rows of context either side); None: on the whole window.
+            trim: hand freed heap memory back before each graph (:func:`.memory.release_free_memory`), as
+                the strip mode does, so each graph's peak is its own need above the live tensors.
+            probe: if given, receives the process's resident memory per phase (bytes): each graph's peak
+                (``initial``, ``matchability``, ``refine``) and ``held`` before the matchability graph.
+        """
         lt, rt = _nchw(left), _nchw(right)
         sessions = self._graphs(left.shape[:2])
+
+        def call(phase: str, fn: Callable[[], list]) -> list:
+            if trim:
+                release_free_memory()
+            if probe is None:
+                return fn()
+            out: list = []
+            probe[phase] = peak_since_reset(lambda: out.append(fn()))
+            return out[0]
+
         t0 = time.perf_counter()
-        (score,) = sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
+        (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt}))
         t1 = time.perf_counter()
-        feeds = {C.SCORE: score, C.LEFT: lt}
-        disp, match, unc = sessions[C.MATCH.name].run(
-            [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY], {n: feeds[n] for n in self._info.inputs(C.MATCH)})
+        if probe is not None:
+            if trim:
+                release_free_memory()
+            probe["held"] = rss_bytes()
+        disp, match, unc = call("matchability", lambda: self._matchability(sessions[C.MATCH.name], score, lt, strip))
         del score
         t2 = time.perf_counter()
         timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
@@ -288,11 +358,34 @@ class StereoEngine:
         final = disp
         if self.config.refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
-            (final,) = sessions[C.REFINE.name].run(
-                [C.REFINED], {n: feeds[n] for n in self._info.inputs(C.REFINE)})
+            (final,) = call("refine", lambda: sessions[C.REFINE.name].run(
+                [C.REFINED], {n: feeds[n] for n in self._info.inputs(C.REFINE)}))
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
         return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}
+
+    def _matchability(self, session, score: np.ndarray, lt: np.ndarray, strip: int | None) -> list[np.ndarray]:
+        """The matchability graph's three (1, 1, h, w) outputs, from one run or from horizontal strips.
+
+        Each strip keeps ``strip`` rows and reads ``contract.MATCH_HALO`` more above and below (fewer at the
+        window's edges); all boundaries are multiples of the stride, so every strip sees the feature grid's
+        phase, and a graph whose reach is within the halo gives what one run on the whole window gives.
+        """
+        names = [C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY]
+        inputs = self._info.inputs(C.MATCH)
+        h = lt.shape[2]
+        if strip is None or strip >= h:
+            return session.run(names, {n: {C.SCORE: score, C.LEFT: lt}[n] for n in inputs})
+        outs = [np.empty((1, 1, h, lt.shape[3]), dtype=np.float32) for _ in names]
+        fs = C.FEATURE_STRIDE
+        for k0 in range(0, h, strip):
+            k1 = min(k0 + strip, h)
+            a, b = max(k0 - C.MATCH_HALO, 0), min(k1 + C.MATCH_HALO, h)
+            feeds = {C.SCORE: np.ascontiguousarray(score[:, :, a // fs:b // fs]),
+                     C.LEFT: np.ascontiguousarray(lt[:, :, a:b])}
+            for out, part in zip(outs, session.run(names, {n: feeds[n] for n in inputs})):
+                out[:, :, k0:k1] = part[:, :, k0 - a:k1 - a]
+        return outs
 
     def predict(self, left: np.ndarray, right: np.ndarray, *,
                 on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
@@ -383,8 +476,12 @@ class StereoEngine:
         lp, rp = padder.pad(left, right)
         timings: dict[str, float] = {}
         tiles = self.tile_plan(hw)
+        trim = self._strip_mode(hw)  # the windows were sized for the strip mode: run it
+        strip = self._strip_rows(tiles[0].shape, padder.padded_hw) if trim else None
+        if strip is not None:
+            logger.debug("matchability graph in strips of %d rows (+%d either side)", strip, C.MATCH_HALO)
         if len(tiles) == 1:
-            maps = self._run(lp, rp, timings)
+            maps = self._run(lp, rp, timings, strip=strip, trim=trim)
         else:
             logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
                          tiles[0].shape[0])
@@ -392,7 +489,7 @@ class StereoEngine:
             for i, tile in enumerate(tiles):
                 win = tile.window
                 blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]),
-                                            timings))
+                                            timings, strip=strip, trim=trim))
                 if on_tile is not None:
                     on_tile(i + 1, len(tiles))
             maps = blender.result()

@@ -11,11 +11,22 @@ OpenVINO fp32 ~1.7 kB, OpenVINO bf16 ~1.1 kB). OpenVINO keeps the working memory
 has run until its session is released, so the *first* run at each window shape is what is measured,
 and a budget that holds for the largest window holds for every later one.
 
+The same two windows are then run once more in the *strip mode* (freed heap pages handed back before each
+graph, :func:`release_free_memory`) to fit three phases separately (:data:`PHASES`): the initial and refine
+graphs' peak, what is held when the matchability graph starts, and that graph's own working memory. Where a
+variant's matchability graph holds a full-resolution volume (``dsm-light``, ``dsm``: 192 bins x 4 bytes per
+pixel and more), it sets the whole run's peak; on onnxruntime's CPU provider the engine can then run that
+graph in horizontal strips (:func:`strip_rows`) and size its windows by the other phases
+(``window_budget_px(..., strips=True)``), which makes the windows larger and their overlapping context a
+smaller share of the work.
+
 ``python -m dsm_infer.memory MODEL_DIR`` prints the measurement for every available backend as JSON.
 """
 
 from __future__ import annotations
 
+import ctypes
+import functools
 import json
 import logging
 import math
@@ -26,7 +37,8 @@ from typing import Callable
 
 from .errors import MemoryBudgetError
 
-__all__ = ["MemoryBudgetError", "MemoryProfile", "measure", "measure_model", "window_budget_px"]
+__all__ = ["MemoryBudgetError", "MemoryProfile", "free_bytes", "measure", "measure_model", "strip_rows",
+           "window_budget_px"]
 
 logger = logging.getLogger(__name__)
 
@@ -55,6 +67,26 @@ def rss_bytes() -> int | None:
     return _status_bytes("VmRSS")
 
 
+@functools.lru_cache(maxsize=1)
+def _malloc_trim() -> Callable[[int], int] | None:
+    try:
+        return ctypes.CDLL(None).malloc_trim  # glibc
+    except (OSError, AttributeError):
+        return None
+
+
+def release_free_memory() -> None:
+    """Hand the C heap's free pages back to the system (glibc ``malloc_trim``; a no-op elsewhere).
+
+    onnxruntime (arena off) frees a graph's tensors when its run ends, but glibc keeps freed chunks below its
+    mmap threshold resident, so a process's RSS after a graph is about half that graph's peak. The strip
+    mode trims between graphs so that each one's peak is what it needs on top of the live tensors.
+    """
+    trim = _malloc_trim()
+    if trim is not None:
+        trim(0)
+
+
 def peak_since_reset(fn: Callable[[], None]) -> int | None:
     """Run ``fn``; the process's peak resident memory during it, or None where it cannot be measured."""
     try:
@@ -66,6 +98,15 @@ def peak_since_reset(fn: Callable[[], None]) -> int | None:
     return _status_bytes("VmHWM")
 
 
+#: With strips, the planner sizes windows so that the matchability graph can still run on strips of at least
+#: this share of a window's area (halos included), which bounds the strips' extra work.
+MIN_STRIP_FRACTION = 0.5
+#: The phases of one window's run that :func:`measure` fits: the peak of the initial and the refine graph
+#: (``other``), the resident memory when the matchability graph starts (``held``) and that graph's own
+#: working memory above it, per pixel of the rows it is given (``match``).
+PHASES = ("other", "held", "match")
+
+
 @dataclass(frozen=True)
 class MemoryProfile:
     """Peak memory of one window's run above the memory after loading: ``fixed_bytes + bytes_per_px * area``.
@@ -74,43 +115,90 @@ class MemoryProfile:
         bytes_per_px: per padded window pixel.
         fixed_bytes: the intercept (compiled kernels, weights' working copies); >= 0.
         source: ``metadata`` or ``measured at load``.
+        phases: the same kind of fit per phase of the run (:data:`PHASES`), where measured; with them the
+            engine can run the matchability graph in strips and size windows by the other phases.
     """
 
     bytes_per_px: float
     fixed_bytes: float
     source: str = "metadata"
+    phases: dict[str, "MemoryProfile"] | None = None
 
-    def window_bytes(self, area: int) -> float:
-        return self.fixed_bytes + self.bytes_per_px * area
+    def _pieces(self, strips: bool) -> list[tuple[float, float]]:
+        """(fixed, per px) of the linear parts whose maximum is a window's peak."""
+        if not (strips and self.phases):
+            return [(self.fixed_bytes, self.bytes_per_px)]
+        other, held, match = (self.phases[p] for p in PHASES)
+        return [(other.fixed_bytes, other.bytes_per_px),
+                (held.fixed_bytes + match.fixed_bytes, held.bytes_per_px + MIN_STRIP_FRACTION * match.bytes_per_px)]
 
-    def to_dict(self) -> dict[str, float]:
-        return {"bytes_per_px": round(self.bytes_per_px, 1), "fixed_bytes": round(self.fixed_bytes)}
+    def window_bytes(self, area: int, strips: bool = False) -> float:
+        """Peak bytes of a window of ``area`` px; ``strips``: with the matchability graph in strips."""
+        return max(f + b * area for f, b in self._pieces(strips))
+
+    def to_dict(self) -> dict:
+        out = {"bytes_per_px": round(self.bytes_per_px, 1), "fixed_bytes": round(self.fixed_bytes)}
+        if self.phases:
+            out["phases"] = {k: v.to_dict() for k, v in self.phases.items()}
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict, source: str = "metadata") -> "MemoryProfile":
+        phases = d.get("phases")
+        return cls(float(d["bytes_per_px"]), float(d["fixed_bytes"]), source,
+                   {k: cls.from_dict(v, source) for k, v in phases.items()} if phases else None)
 
 
-def measure(run_window: Callable[[int, int], None], baseline: int,
+def _fit(q0: float, q1: float, a0: int, a1: int, offset: float, floor: float = 1.0) -> MemoryProfile:
+    """The line through two (area, bytes) points, less ``offset``; slope >= ``floor``, intercept >= 0."""
+    bpp = max((q1 - q0) / (a1 - a0), floor)
+    return MemoryProfile(bytes_per_px=bpp, fixed_bytes=max(q1 - offset - bpp * a1, 0.0), source="measured at load")
+
+
+def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], baseline: int,
             shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES) -> MemoryProfile | None:
-    """Measure a model's memory from the first runs at two window shapes, smaller first.
+    """Measure a model's memory from runs at two window shapes, smaller first.
 
     Args:
-        run_window: runs the three graphs on an (h, w) window.
+        run_window: ``run_window(h, w, trim)`` runs the three graphs on an (h, w) window (with
+            :func:`release_free_memory` before each graph where ``trim``) and returns the process's resident
+            memory per phase, bytes: ``initial``, ``matchability`` and ``refine`` (each graph's peak, see
+            :func:`peak_since_reset`) and ``held`` (before the matchability graph); None where peak memory
+            cannot be read.
         baseline: the process's resident memory after loading the sessions, bytes.
         shapes: the two windows.
 
     Returns:
-        The profile, or None where peak memory cannot be read (not Linux).
+        The profile: the whole run's peak from untrimmed runs (the first at each shape, as a plain run goes),
+        and :data:`PHASES` from trimmed ones (as the strip mode runs); None where peak memory cannot be read
+        (not Linux).
     """
     (h0, w0), (h1, w1) = shapes
-    p0 = peak_since_reset(lambda: run_window(h0, w0))
-    p1 = peak_since_reset(lambda: run_window(h1, w1))
-    if p0 is None or p1 is None:
+    r0, r1 = run_window(h0, w0, False), run_window(h1, w1, False)
+    t0, t1 = run_window(h0, w0, True), run_window(h1, w1, True)
+    if not (r0 and r1 and t0 and t1):
         return None
     a0, a1 = h0 * w0, h1 * w1
-    bpp = max((p1 - p0) / (a1 - a0), 1.0)
-    fixed = max(p1 - baseline - bpp * a1, 0.0)
-    return MemoryProfile(bytes_per_px=bpp, fixed_bytes=fixed, source="measured at load")
+
+    def fit(p0: dict[str, int], p1: dict[str, int], key: Callable[[dict[str, int]], float], offset: float,
+            floor: float = 1.0) -> MemoryProfile:
+        return _fit(key(p0), key(p1), a0, a1, offset, floor)
+
+    whole = fit(r0, r1, lambda r: max(r["initial"], r["matchability"], r.get("refine", 0)), baseline)
+    phases = {"other": fit(t0, t1, lambda r: max(r["initial"], r.get("refine", 0)), baseline),
+              "held": fit(t0, t1, lambda r: r["held"], baseline, floor=0.0),
+              "match": fit(t0, t1, lambda r: max(r["matchability"] - r["held"], 0), 0.0)}
+    return MemoryProfile(bytes_per_px=whole.bytes_per_px, fixed_bytes=whole.fixed_bytes,
+                         source="measured at load", phases=phases)
 
 
-def window_budget_px(profile: MemoryProfile, budget_mb: int, baseline: int, image_px: int) -> int:
+def free_bytes(budget_mb: int, baseline: int, image_px: int) -> float:
+    """What a ``budget_mb`` budget leaves for the windows once loaded (``baseline``) with an image's buffers."""
+    return budget_mb * MB - baseline - IMAGE_BYTES_PER_PX * image_px
+
+
+def window_budget_px(profile: MemoryProfile, budget_mb: int, baseline: int, image_px: int,
+                     strips: bool = False) -> int:
     """The largest window area (px) whose run keeps the process under ``budget_mb``.
 
     Args:
@@ -118,12 +206,42 @@ def window_budget_px(profile: MemoryProfile, budget_mb: int, baseline: int, imag
         budget_mb: the budget, MB.
         baseline: resident memory after loading the sessions, bytes.
         image_px: padded pixels of the whole image (its buffers are held throughout).
+        strips: the matchability graph runs in strips (:func:`strip_rows`), so only the other phases and the
+            smallest strips it allows bound the window; needs ``profile.phases``.
 
     Returns:
         The area; <= 0 when not even the image's own buffers fit.
     """
-    free = budget_mb * MB - baseline - IMAGE_BYTES_PER_PX * image_px - profile.fixed_bytes
-    return int(math.floor(free / profile.bytes_per_px))
+    free = free_bytes(budget_mb, baseline, image_px)
+    whole = int(math.floor((free - profile.fixed_bytes) / profile.bytes_per_px))
+    if not (strips and profile.phases):
+        return whole
+    return max(whole, int(math.floor(min((free - f) / b for f, b in profile._pieces(True)))))
+
+
+def strip_rows(profile: MemoryProfile, free: float, hw: tuple[int, int], halo: int, multiple: int) -> int | None:
+    """Rows each matchability strip keeps, so that its run fits ``free`` bytes beside what the window holds.
+
+    Args:
+        profile: with ``phases``.
+        free: bytes the budget leaves for a window (:func:`free_bytes`).
+        hw: (h, w) of the window.
+        halo: context rows above and below each strip.
+        multiple: strip heights and origins are multiples of this.
+
+    Returns:
+        None when the whole window fits in one run; else the kept rows per strip (a multiple of ``multiple``,
+        at least one ``multiple``).
+    """
+    if not profile.phases:
+        return None
+    h, w = hw
+    held, match = profile.phases["held"], profile.phases["match"]
+    area = (free - held.fixed_bytes - held.bytes_per_px * h * w - match.fixed_bytes) / match.bytes_per_px
+    if area >= h * w:
+        return None
+    rows = (int(area // w) - 2 * halo) // multiple * multiple
+    return max(rows, multiple) if rows < h else None
 
 
 def measure_model(model_dir: Path, labels: tuple[str, ...] | None = None) -> dict[str, dict[str, float]]:

@@ -110,6 +110,8 @@ class ModelInfo:
             "fixed_bytes": ..}`` of one window's run; empty when the graphs do not say (then the engine
             measures at load, see :mod:`dsm_infer.memory`).
         graph_inputs: the input names each loaded graph declares, optional ones included.
+        matchability_reach: the matchability graph's vertical reach in rows (``contract.META_MATCH_REACH``);
+            None where the export did not record it (then the engine never splits that graph into strips).
     """
 
     variant: str
@@ -118,6 +120,7 @@ class ModelInfo:
     model_dir: Path
     memory: dict[str, dict[str, float]] = field(default_factory=dict)
     graph_inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    matchability_reach: int | None = None
 
     def inputs(self, spec: C.GraphSpec) -> tuple[str, ...]:
         """The inputs graph ``spec`` declares: its required ones and whichever optional ones it has."""
@@ -189,14 +192,19 @@ def _metadata(session: ort.InferenceSession, spec: C.GraphSpec) -> dict[str, str
     return meta
 
 
-def _memory_meta(meta: dict[str, str]) -> dict[str, dict[str, float]]:
+def _linear(v: dict) -> dict[str, float]:
+    return {"bytes_per_px": float(v["bytes_per_px"]), "fixed_bytes": float(v["fixed_bytes"])}
+
+
+def _memory_meta(meta: dict[str, str]) -> dict[str, dict]:
     """The export's memory measurement (``contract.META_MEMORY``); empty when absent or unreadable."""
     text = meta.get(C.META_MEMORY)
     if not text:
         return {}
     try:
         raw = json.loads(text)
-        return {str(k): {"bytes_per_px": float(v["bytes_per_px"]), "fixed_bytes": float(v["fixed_bytes"])}
+        return {str(k): _linear(v) | ({"phases": {p: _linear(f) for p, f in v["phases"].items()}}
+                                      if "phases" in v else {})
                 for k, v in raw.items()}
     except (ValueError, TypeError, KeyError, AttributeError):
         logger.debug("ignoring unreadable %s metadata: %r", C.META_MEMORY, text[:80])
@@ -298,9 +306,11 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         if spec.name in sessions:
             _check_tensors(sessions[spec.name], spec, max_disparity)
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
+    reach = metas[C.MATCH.name].get(C.META_MATCH_REACH, "").strip()
     info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,
                      refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
                      model_dir=model_dir, memory=_memory_meta(first),
-                     graph_inputs={name: tuple(a.name for a in sess.get_inputs()) for name, sess in sessions.items()})
+                     graph_inputs={name: tuple(a.name for a in sess.get_inputs()) for name, sess in sessions.items()},
+                     matchability_reach=int(reach) if reach.isdigit() else None)
     logger.debug("loaded %s (max disparity %d) from %s", info.variant, info.max_disparity, model_dir)
     return sessions, info

@@ -24,6 +24,7 @@ from models.registry import variant_of
 
 from . import PARITY_SIZES
 from .graphs import InitialGraph, MatchabilityGraph, RefineGraph
+from .reach import matchability_reach
 
 logger = logging.getLogger(__name__)
 
@@ -70,8 +71,10 @@ def _to_onnx(module: torch.nn.Module, args: tuple, spec: C.GraphSpec):
     return onnx.load_from_string(buf.getvalue())
 
 
-def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str) -> dict[str, str]:
-    return {
+def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str, reach: int | None = None) -> dict[str, str]:
+    """The metadata of one graph; ``reach``: the matchability graph's vertical reach (only on that graph)."""
+    extra = {C.META_MATCH_REACH: str(reach)} if spec is C.MATCH and reach is not None else {}
+    return extra | {
         C.META_FORMAT_VERSION: str(C.FORMAT_VERSION),
         C.META_GRAPH: spec.name,
         C.META_VARIANT: variant,
@@ -123,12 +126,13 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
                 C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
                 C.REFINE.name: (refine, (left, disp, m, right) if C.RIGHT in refine.inputs else (left, disp, m))}
+    reach = matchability_reach(net, seed=seed)
     for spec in C.GRAPHS:
         module, args = examples[spec.name]
         # A fresh wrapper starts in training mode, and the exporter restores that mode on the whole
         # tree afterwards: put it in eval mode first so BatchNorm keeps using running statistics.
         model = _to_onnx(module.eval(), args, spec)
-        for k, v in _metadata(net, spec, variant).items():
+        for k, v in _metadata(net, spec, variant, reach).items():
             entry = model.metadata_props.add()
             entry.key, entry.value = k, v
         onnx.checker.check_model(model, full_check=True)
