@@ -60,6 +60,7 @@ def run_engine(spec: dict) -> dict:
     engine = StereoEngine(_engine_config(spec))
     rss_model = rss_mb()["rss_mb"]
     tiles = engine.tile_plan(left.shape[:2])  # (measures the model's memory first where the graphs lack it)
+    strip = engine.strip_plan(left.shape[:2])
     first_s = None
     for k in range(spec["warmup"]):
         t0 = time.perf_counter()
@@ -76,8 +77,7 @@ def run_engine(spec: dict) -> dict:
     if spec.get("save") and res is not None:
         np.savez(spec["save"], disparity=res.disparity, initial=res.initial)
     return {"times": times, "stages": stages, "tiles": len(tiles), "tile_hw": list(tiles[0].shape),
-            "strip_mode": engine.strip_plan(left.shape[:2]) is not None,
-            "strip_rows": engine.strip_plan(left.shape[:2]),
+            "strip_mode": strip is not None, "strip_rows": strip,
             "backend": engine.backend.label, "first_run_s": first_s,
             "variant": engine.variant, "max_disparity": engine.max_disparity,
             "engine_config": _config_dict(engine.config),

@@ -129,8 +129,7 @@ class StereoEngine:
                         inputs=self._info.graph_inputs)
         self._backend = backend
         self._baseline = rss_bytes() or 0
-        meta = self._info.memory.get(backend.label)
-        self._memory: MemoryProfile | None = MemoryProfile.from_dict(meta) if meta else None
+        self._memory: MemoryProfile | None = self._info.memory.get(backend.label)
 
     def _warn_fallback(self, failed: Backend, why: str) -> None:
         say_once(logging.WARNING, f"OpenVINO ({failed.label}) is not used: {why}; running on onnxruntime's CPU "
@@ -339,6 +338,8 @@ class StereoEngine:
                 release_free_memory()
             if probe is None:
                 return fn()
+            if phase == "matchability":
+                probe["held"] = rss_bytes()
             out: list = []
             probe[phase] = peak_since_reset(lambda: out.append(fn()))
             return out[0]
@@ -346,10 +347,6 @@ class StereoEngine:
         t0 = time.perf_counter()
         (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt}))
         t1 = time.perf_counter()
-        if probe is not None:
-            if trim:
-                release_free_memory()
-            probe["held"] = rss_bytes()
         disp, match, unc = call("matchability", lambda: self._matchability(sessions[C.MATCH.name], score, lt, strip))
         del score
         t2 = time.perf_counter()

@@ -19,6 +19,7 @@ import onnxruntime as ort
 from . import contract as C
 from .config import DEFAULT_MODEL_DIR
 from .errors import ContractError, ModelNotFoundError
+from .memory import MemoryProfile
 from .providers import CPU_FP32, Backend, add_openvino
 
 logger = logging.getLogger(__name__)
@@ -106,8 +107,8 @@ class ModelInfo:
         max_disparity: number of disparity bins D at full resolution.
         refine_iterations: CSPN steps in the refine graph (None if the metadata does not say).
         model_dir: the folder the graphs came from.
-        memory: the export's measured memory per backend label (``cpu-fp32``, ...): ``{"bytes_per_px": ..,
-            "fixed_bytes": ..}`` of one window's run; empty when the graphs do not say (then the engine
+        memory: the export's measured memory per backend label (``cpu-fp32``, ...), one window's run as a
+            :class:`~dsm_infer.memory.MemoryProfile`; empty when the graphs do not say (then the engine
             measures at load, see :mod:`dsm_infer.memory`).
         graph_inputs: the input names each loaded graph declares, optional ones included.
         matchability_reach: the matchability graph's vertical reach in rows (``contract.META_MATCH_REACH``);
@@ -118,7 +119,7 @@ class ModelInfo:
     max_disparity: int
     refine_iterations: int | None
     model_dir: Path
-    memory: dict[str, dict[str, float]] = field(default_factory=dict)
+    memory: dict[str, MemoryProfile] = field(default_factory=dict)
     graph_inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
     matchability_reach: int | None = None
 
@@ -192,20 +193,13 @@ def _metadata(session: ort.InferenceSession, spec: C.GraphSpec) -> dict[str, str
     return meta
 
 
-def _linear(v: dict) -> dict[str, float]:
-    return {"bytes_per_px": float(v["bytes_per_px"]), "fixed_bytes": float(v["fixed_bytes"])}
-
-
-def _memory_meta(meta: dict[str, str]) -> dict[str, dict]:
+def _memory_meta(meta: dict[str, str]) -> dict[str, MemoryProfile]:
     """The export's memory measurement (``contract.META_MEMORY``); empty when absent or unreadable."""
     text = meta.get(C.META_MEMORY)
     if not text:
         return {}
     try:
-        raw = json.loads(text)
-        return {str(k): _linear(v) | ({"phases": {p: _linear(f) for p, f in v["phases"].items()}}
-                                      if "phases" in v else {})
-                for k, v in raw.items()}
+        return {str(k): MemoryProfile.from_dict(v) for k, v in json.loads(text).items()}
     except (ValueError, TypeError, KeyError, AttributeError):
         logger.debug("ignoring unreadable %s metadata: %r", C.META_MEMORY, text[:80])
         return {}
