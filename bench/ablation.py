@@ -42,6 +42,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--photo-thin", type=int, default=0,
                    help="photo-based validation pairs with thin see-through structures (bars, fences, wheels; "
                         "dsm_data/photo/thin.py) in front, 256x512 (0: none)")
+    p.add_argument("--photo-sharp", type=int, default=0,
+                   help="photo-based validation pairs rendered sharp (models.dataset.photo_sharp_val_batch: both views "
+                        "on a 2x finer grid shrunk by area, noise up to 2 grey levels), 256x512 (0: none)")
     p.add_argument("--softargmin-windows", type=int, nargs="+", default=None,
                    help="score every run with each of these soft-argmin windows (0: all candidates; the "
                         "graphs are built so, no weight changes), as rows NAME_wK")
@@ -59,7 +62,9 @@ def main(argv: list[str] | None = None) -> int:
     results = {}
     if args.reference:
         name, row = reference_row(args.reference, {"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
-                                                   "photo_thin_pairs": args.photo_thin, "real": args.real})
+                                                   "photo_thin_pairs": args.photo_thin, "real": args.real,
+                                                   **({"photo_sharp_pairs": args.photo_sharp} if args.photo_sharp
+                                                      else {})})
         results[name] = row
 
     import torch
@@ -76,13 +81,15 @@ def main(argv: list[str] | None = None) -> int:
     cfg = ProceduralConfig(height=args.size[0], width=args.size[1])
     samples = [generate_pair(s, cfg) for s in split_seeds("val", args.n)]
     photo_sets = {}
-    if args.photo or args.photo_thin:
-        from models.dataset import photo_thin_val_batch, photo_val_batch  # noqa: PLC0415
+    if args.photo or args.photo_thin or args.photo_sharp:
+        from models.dataset import photo_sharp_val_batch, photo_thin_val_batch, photo_val_batch  # noqa: PLC0415
 
         if args.photo:
             photo_sets["photo"] = photo_val_batch(args.photo, (256, 512))
         if args.photo_thin:
             photo_sets["photo_thin"] = photo_thin_val_batch(args.photo_thin, (256, 512))
+        if args.photo_sharp:
+            photo_sets["photo_sharp"] = photo_sharp_val_batch(args.photo_sharp, (256, 512))
     sgbm = _motorcycle(None) if args.real else None
     sgbm_thin = _sgbm_photo(photo_sets["photo_thin"]) if "photo_thin" in photo_sets else None
     runs = [(name, path, {}) for name, _, path in (spec.partition("=") for spec in args.run)]
@@ -165,6 +172,13 @@ def main(argv: list[str] | None = None) -> int:
         if "motorcycle" in r:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
+    if args.photo_sharp:
+        print(f"{args.photo_sharp} sharp photo validation pairs: EPE / >1px% / >2px% / >3px% / left-only EPE")
+        for name, r in results.items():
+            if "photo_sharp" in r:
+                q = r["photo_sharp"]
+                print(f"  {name:<{width}}{q['epe']:7.3f} / {q['bad1']:5.2f} / {q['bad2']:5.2f} / {q['bad3']:5.2f}"
+                      f" / {r['photo_sharp_left_only']['epe']:.3f}")
     if sgbm_thin is not None:
         print(f"{'SGBM (thin)':<{width}}{'':>7}{'':>6}  {'':>7}{'':>8}{'':>8}{'':>8}{'':>8}   {'':>11}   {'':>13}   {'':>11}"
               + (f"   {'':>39}" if args.photo else "")
@@ -182,7 +196,8 @@ def main(argv: list[str] | None = None) -> int:
             for key, c in sets.items()))
     if args.json:
         args.json.write_text(json.dumps({"n": args.n, "size": list(args.size), "photo_pairs": args.photo,
-                                         "photo_thin_pairs": args.photo_thin, "motorcycle_sgbm": sgbm,
+                                         "photo_thin_pairs": args.photo_thin, "photo_sharp_pairs": args.photo_sharp,
+                                         "motorcycle_sgbm": sgbm,
                                          "photo_thin_sgbm": sgbm_thin, "runs": results, "paired": paired},
                                         indent=2))
     return 0

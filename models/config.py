@@ -88,6 +88,11 @@ class DSMConfig:
             the right image. 0: off.
         fine_radius: the fine stage's offsets reach +-this many px (full resolution) around the disparity.
         fine_step: spacing of the fine stage's offsets, px (full resolution).
+        rematch_width: the re-match stage after the fine stage (:mod:`models.rematch`, ours): a learned read-out
+            of a fixed full-resolution ZNCC cost around the disparity, this many CNN channels; the refine graph
+            then also takes the right image. 0: off.
+        rematch_radius, rematch_step: its offsets (px, full resolution): -radius .. radius in steps.
+        rematch_window: its ZNCC window side (odd, px).
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -135,6 +140,10 @@ class DSMConfig:
     fine_width: int = 0
     fine_radius: float = 4.0
     fine_step: float = 1.0
+    rematch_width: int = 0
+    rematch_radius: float = 3.0
+    rematch_step: float = 0.5
+    rematch_window: int = 7
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -154,6 +163,11 @@ class DSMConfig:
         if self.fine_width < 0 or (self.fine_width and not 0 < self.fine_step <= self.fine_radius):
             raise ValueError(f"fine stage: width >= 0 and 0 < step <= radius, got width {self.fine_width}, "
                              f"radius {self.fine_radius}, step {self.fine_step}")
+        if self.rematch_width and (self.rematch_width < 4 or not 0 < self.rematch_step <= self.rematch_radius
+                                   or self.rematch_window < 3 or self.rematch_window % 2 == 0):
+            raise ValueError(f"rematch stage: width 0 or >= 4, 0 < step <= radius and an odd window >= 3, got width "
+                             f"{self.rematch_width}, radius {self.rematch_radius}, step {self.rematch_step}, "
+                             f"window {self.rematch_window}")
         if self.auto_min_scale not in AUTO_MIN_SCALES:
             raise ValueError(f"auto_min_scale must be one of {AUTO_MIN_SCALES}, got {self.auto_min_scale}")
         if self.softargmin_window < 0:

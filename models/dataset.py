@@ -292,3 +292,22 @@ def photo_thin_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None
     from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
 
     return photo_val_batch(count, crop_hw, cache, photo_cfg=PhotoPairConfig(thin=ThinConfig(prob=1.0)))
+
+
+#: The photo generator's settings for sharp pairs: both views rendered on a 2x finer grid and shrunk by pixel
+#: area, per-view sensor noise up to 2 grey levels (the default draws up to 4). The default photo set hides the
+#: sub-pixel evidence real pairs carry: a weight-free ZNCC re-match hurts its bad-2 (31.7 -> 34.4 %) and helps
+#: Motorcycle's (16.2 -> 13.1 %); on these pairs it lowers bad-1 as on Motorcycle (docs/experiments).
+SHARP_SUPERSAMPLE = 2
+SHARP_NOISE_MAX = 2.0
+
+
+def photo_sharp_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
+                          ) -> list[dict[str, torch.Tensor]]:
+    """:func:`photo_val_batch`'s seeds and photographs rendered sharp (``SHARP_SUPERSAMPLE``,
+    ``SHARP_NOISE_MAX``)."""
+    from dsm_data.augment import AugmentConfig  # noqa: PLC0415
+    from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
+
+    cfg = PhotoPairConfig(supersample=SHARP_SUPERSAMPLE, augment=AugmentConfig(noise_sigma=(0.0, SHARP_NOISE_MAX)))
+    return photo_val_batch(count, crop_hw, cache, photo_cfg=cfg)

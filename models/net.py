@@ -21,6 +21,7 @@ from .features import FeatureNet
 from .fine import FineStage
 from .normalize import Normalize
 from .refine import Refinement
+from .rematch import RematchStage
 from .regularizer import Regularizer
 from .hypotheses import HypothesisSelect
 from .subbin import correct as subbin_correct
@@ -51,6 +52,8 @@ class DSMNet(nn.Module):
         self.refinement = Refinement(cfg) if cfg.refine else None
         self.select = HypothesisSelect(cfg.select_windows, cfg.select_width) if cfg.select_windows else None
         self.fine = FineStage(cfg.fine_width, cfg.fine_radius, cfg.fine_step) if cfg.fine_width else None
+        self.rematch = (RematchStage(cfg.rematch_width, cfg.rematch_radius, cfg.rematch_step, cfg.rematch_window)
+                        if cfg.rematch_width else None)
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -99,21 +102,23 @@ class DSMNet(nn.Module):
 
     @property
     def refine_needs_right(self) -> bool:
-        """The refine stage reads the right image (hypothesis selection, fine stage)."""
-        return self.select is not None or self.fine is not None
+        """The refine stage reads the right image (hypothesis selection, fine and re-match stages)."""
+        return self.select is not None or self.fine is not None or self.rematch is not None
 
     def refine(self, left, disparity, matchability, right=None):
         """Stage 3: the CSPN, then the hypothesis selection and the fine stage where the config has them (which
         need ``right``, raw BGR like ``left``). Returns the refined disparity (B, 1, H, W); the input when all
         are off."""
         if self.refine_needs_right and right is None:
-            raise ValueError("select_windows and the fine stage need the right image in the refine stage")
+            raise ValueError("select_windows and the fine and re-match stages need the right image in the refine stage")
         out = disparity if self.refinement is None else \
             self.refinement(self.normalize(left), disparity, -matchability)
         if self.select is not None:
             out = self.select(self.normalize(left), self.normalize(right), out)
         if self.fine is not None:
             out = self.fine(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
+        if self.rematch is not None:
+            out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         return out
 
     def forward(self, left, right) -> DSMOutput:

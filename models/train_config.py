@@ -106,6 +106,10 @@ class TrainConfig:
     fine_radius: float = field(default=4.0, metadata={
         "help": "the fine stage's offsets reach +-this many px (full resolution) around the disparity."})
     fine_step: float = field(default=1.0, metadata={"help": "spacing of the fine stage's offsets, px."})
+    rematch_width: int = field(default=0, metadata={
+        "help": "the re-match stage after the CSPN (models/rematch.py): a learned read-out of a fixed "
+                "full-resolution ZNCC cost around the refined disparity, this many channels (e.g. 16). It starts "
+                "as the identity, so a checkpoint without it warm-starts it with finetune_partial. 0: off."})
     train_modules: tuple[str, ...] = field(default=(), metadata={
         "help": "train only these top-level modules of the network (e.g. select); the rest is frozen: no "
                 "gradients, its BatchNorm statistics kept. Empty: the whole network."})
@@ -150,6 +154,13 @@ class TrainConfig:
     photo_enlarge_prob: float = field(default=0.0, metadata={
         "help": "probability that a photo-based training pair is cut from an enlarged photograph (0.5-1 photo "
                 "px per pair px, bicubic), like the soft views --scale auto gives the network for small pairs."})
+    photo_supersample: int = field(default=1, metadata={
+        "help": "render photo-based training pairs on a grid this many times finer and shrink both views by "
+                "pixel area (dsm_data/photo/generator.py), so both are equally sharp at sub-pixel disparities; "
+                "1: the pair's own grid (the right view softer where the disparity is fractional)."})
+    photo_noise_max: float = field(default=4.0, metadata={
+        "help": "largest per-view sensor-noise level of photo-based training pairs (grey levels; "
+                "dsm_data/augment.py's noise_sigma is drawn in [0, this])."})
     photo_thin_prob: float = field(default=0.0, metadata={
         "help": "probability that a photo-based training pair gets thin see-through structures in front (bars, "
                 "fences, rings, spoked wheels; dsm_data/photo/thin.py), with the photograph's own background "
@@ -210,6 +221,9 @@ class TrainConfig:
         for name in ("photo_fraction", "photo_enlarge_prob", "photo_thin_prob"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise TrainConfigError(f"{name} must lie in [0, 1], got {getattr(self, name)}")
+        if self.photo_supersample < 1 or self.photo_noise_max < 0:
+            raise TrainConfigError(f"photo_supersample must be >= 1 and photo_noise_max >= 0, got "
+                                   f"{self.photo_supersample} and {self.photo_noise_max}")
         for name in ("head_fit_steps", "val_pairs", "photo_val_pairs", "photo_thin_val_pairs"):
             if getattr(self, name) < 0:
                 raise TrainConfigError(f"{name} must be >= 0, got {getattr(self, name)}")

@@ -33,6 +33,7 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
                                     procedural_cfg=procedural_config(cfg))
     if cfg.photo_fraction == 0.0 and cfg.eraser_prob == 0.0 and cfg.jitter_prob == 0.0:
         return procedural
+    from dsm_data.augment import AugmentConfig  # noqa: PLC0415
     from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
     from dsm_data.photo.scene import SceneConfig  # noqa: PLC0415
     from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
@@ -43,7 +44,8 @@ def make_train_set(cfg: TrainConfig) -> Dataset:
         top = min(cfg.photo_max_disparity, float(get_config(cfg.variant).max_disparity) - _PHOTO_RANGE_MARGIN)
         scene = SceneConfig(max_disparity=(min(SceneConfig.max_disparity[0], top), top))
         photo_cfg = PhotoPairConfig(scene=scene, enlarge_prob=cfg.photo_enlarge_prob,
-                                    thin=ThinConfig(prob=cfg.photo_thin_prob))
+                                    thin=ThinConfig(prob=cfg.photo_thin_prob), supersample=cfg.photo_supersample,
+                                    augment=AugmentConfig(noise_sigma=(0.0, cfg.photo_noise_max)))
         sources.append(PhotoTrainSet(cfg.photo_length, cfg.crop_hw, seed_offset=cfg.seed_offset,
                                      photo_cfg=photo_cfg, cache=cfg.photo_cache))
         weights.append(cfg.photo_fraction)

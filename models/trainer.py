@@ -226,7 +226,8 @@ class Trainer:
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
                                  feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample,
                                  select_windows=cfg.select_windows, fine_width=cfg.fine_width,
-                                 fine_radius=cfg.fine_radius, fine_step=cfg.fine_step, **upsample)
+                                 fine_radius=cfg.fine_radius, fine_step=cfg.fine_step,
+                                 rematch_width=cfg.rematch_width, **upsample)
         self.model_cfg: DSMConfig = self.model.cfg
         self.frozen = freeze_except(self.model, cfg.train_modules)
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined,

@@ -17,7 +17,7 @@ from dsm_data.augment import AugmentConfig, augment_pair
 from dsm_data.sample import StereoSample
 
 from .library import PhotoLibrary
-from .render import colour_matched, render_right, render_right_layered
+from .render import colour_matched, render_right, render_right_layered, shrink
 from .scene import SceneConfig, random_scene
 from .thin import ThinConfig, draw_thin_layer
 
@@ -38,6 +38,10 @@ class PhotoPairConfig:
         scene: how the disparity is drawn.
         thin: thin see-through structures in front of the scene (``thin.py``; off by default).
         augment: per-view photometric augmentation (None: identical photometry).
+        supersample: render both views on a grid this many times finer and shrink them by pixel area
+            (``render.render_right``'s ``fine``), so both views are equally sharp at every sub-pixel
+            disparity, as a camera's are; 1 renders at the pair's size (the right view then softer than the
+            left where the disparity is fractional). Thin layers are drawn at the pair's size either way.
     """
 
     height: int = 256
@@ -49,6 +53,11 @@ class PhotoPairConfig:
     scene: SceneConfig = field(default_factory=SceneConfig)
     thin: ThinConfig = field(default_factory=ThinConfig)
     augment: AugmentConfig | None = field(default_factory=AugmentConfig)
+    supersample: int = 1
+
+    def __post_init__(self) -> None:
+        if int(self.supersample) != self.supersample or self.supersample < 1:
+            raise ValueError(f"supersample must be an integer >= 1, got {self.supersample}")
 
 
 def _log_uniform(rng: np.random.Generator, lo_hi: tuple[float, float]) -> float:
@@ -56,9 +65,11 @@ def _log_uniform(rng: np.random.Generator, lo_hi: tuple[float, float]) -> float:
 
 
 def random_crop(photo: np.ndarray, hw: tuple[int, int], rng: np.random.Generator,
-                zoom: tuple[float, float], flip: bool, enlarge: tuple[float, float] | None = None) -> np.ndarray:
+                zoom: tuple[float, float], flip: bool, enlarge: tuple[float, float] | None = None,
+                fine: int = 1) -> np.ndarray:
     """A (h, w, 3) uint8 crop of ``photo`` at a random place and scale: ``zoom`` relative to the largest
-    fitting crop, or, with ``enlarge``, that many photo pixels per pair pixel (bicubic, below 1)."""
+    fitting crop, or, with ``enlarge``, that many photo pixels per pair pixel (bicubic, below 1). With ``fine``
+    = k the same crop (the same random draws) is sampled on a grid k times finer: (k h, k w, 3)."""
     h, w = hw
     ph, pw = photo.shape[:2]
     fit = min(ph / h, pw / w)  # the largest crop of the pair's aspect ratio, in photo pixels per pair px
@@ -68,15 +79,16 @@ def random_crop(photo: np.ndarray, hw: tuple[int, int], rng: np.random.Generator
         s = max(fit / _log_uniform(rng, zoom), 1e-6)  # photo px per pair px
     ch, cw = min(ph, h * s), min(pw, w * s)
     y0, x0 = rng.uniform(0, ph - ch), rng.uniform(0, pw - cw)
-    # An affine map from pair pixels to photo pixels; INTER_AREA is not available for warps, so blur first
+    # An affine map from output pixels to photo pixels; INTER_AREA is not available for warps, so blur first
     # when shrinking by more than 2x to avoid aliasing.
+    s = s / fine
     src = photo
     if s > 2.0:
         k = s / 2.0
         src = cv2.GaussianBlur(photo, (0, 0), sigmaX=0.5 * k)
     m = np.float64([[s, 0, x0 + 0.5 * s - 0.5], [0, s, y0 + 0.5 * s - 0.5]])
     interp = cv2.INTER_CUBIC if s < 1.0 else cv2.INTER_LINEAR
-    crop = cv2.warpAffine(src, m, (w, h), flags=interp | cv2.WARP_INVERSE_MAP,
+    crop = cv2.warpAffine(src, m, (w * fine, h * fine), flags=interp | cv2.WARP_INVERSE_MAP,
                           borderMode=cv2.BORDER_REFLECT)
     return crop[:, ::-1].copy() if flip else crop
 
@@ -95,9 +107,15 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
     i = int(rng.integers(len(library)))
     # The extra draw only when enlarging is on, so pairs of configs without it stay as they were.
     enlarge = cfg.enlarge if cfg.enlarge_prob > 0 and rng.uniform() < cfg.enlarge_prob else None
-    left = random_crop(library.image(i), hw, rng, cfg.zoom, rng.uniform() < cfg.flip_prob, enlarge)
+    k = int(cfg.supersample)
+    left = random_crop(library.image(i), hw, rng, cfg.zoom, rng.uniform() < cfg.flip_prob, enlarge, fine=k)
     j = (i + 1 + int(rng.integers(max(1, len(library) - 1)))) % len(library)
-    fill = colour_matched(random_crop(library.image(j), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge), left)
+    fill = colour_matched(random_crop(library.image(j), hw, rng, cfg.zoom, rng.uniform() < 0.5, enlarge, fine=k),
+                          left)
+    fine = None
+    if k > 1:
+        fine = (left, fill)
+        left, fill = shrink(left, k), shrink(fill, k)
     scene = random_scene(left, rng, cfg.scene)
     # The extra draws only with thin structures on, so pairs of configs without them stay as they were.
     if cfg.thin.prob > 0 and rng.uniform() < cfg.thin.prob:
@@ -107,10 +125,10 @@ def generate_photo_pair(seed: int, cfg: PhotoPairConfig, library: PhotoLibrary) 
         behind = scene.disparity()
         top = min(cfg.scene.max_disparity[1], float(behind.max()) * rng.uniform(1.2, 2.5) + 4.0)
         layer = draw_thin_layer(behind, top, look, rng, cfg.thin)
-        left, rendered = render_right_layered(left, scene, fill, layer)
+        left, rendered = render_right_layered(left, scene, fill, layer, fine)
         thin = layer.mask
     else:
-        rendered = render_right(left, scene, fill)
+        rendered = render_right(left, scene, fill, fine)
         thin = np.zeros(hw, bool)
     right = rendered.right
     if cfg.augment is not None:

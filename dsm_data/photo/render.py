@@ -48,13 +48,23 @@ class RenderedRight:
     disparity: np.ndarray
 
 
-def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> RenderedRight:
+def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray,
+                 fine: tuple[np.ndarray, np.ndarray] | None = None) -> RenderedRight:
     """Render the right view of ``scene`` whose left view is ``left``.
 
     Args:
         left: (H, W, 3) uint8 left view.
         scene: labels and planes of the left view.
         fill: (H, W, 3) uint8 image for right-only pixels.
+        fine: optional ``(left, fill)`` at k times the pair's size (k an integer >= 2), the same crops sampled
+            finer. The right view is then rendered at that size and both views are shrunk by pixel area, as a
+            sensor integrates light over its pixels. Without it the right view is a bilinear resampling of the
+            sharp left view: softer than the left by an amount that depends on each pixel's sub-pixel
+            disparity, a cue real pairs do not have (see ``supersampled``).
+
+    Returns:
+        the rendered right view; with ``fine``, its ``right`` is the shrunk fine rendering (the left view to
+        pair with it is ``shrink(fine[0], k)``).
 
     Raises:
         ValueError: shapes differ, or a plane's x slope is too steep to invert.
@@ -66,12 +76,47 @@ def render_right(left: np.ndarray, scene: PlanarScene, fill: np.ndarray) -> Rend
         raise ValueError(f"plane x slopes must stay below {MAX_BX}")
     zbuf, src_x = inverse_map(scene.labels, scene.planes)
     covered = zbuf >= 0
-    map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
-    right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    right[~covered] = fill[~covered]
+    if fine is None:
+        right = _resampled(left, src_x, covered, fill)
+    else:
+        k = _fine_factor(fine, (h, w))
+        fine_scene = supersampled(scene, k)
+        zbuf_f, src_f = inverse_map(fine_scene.labels, fine_scene.planes)
+        right = shrink(_resampled(fine[0], src_f, zbuf_f >= 0, fine[1]), k)
     disparity = scene.disparity()
     return RenderedRight(right=right, zbuffer=zbuf, filled=~covered, noc=visible_in_right(disparity, zbuf),
                          disparity=disparity)
+
+
+def _resampled(left: np.ndarray, src_x: np.ndarray, covered: np.ndarray, fill: np.ndarray) -> np.ndarray:
+    h, w = src_x.shape
+    map_y = np.repeat(np.arange(h, dtype=np.float32)[:, None], w, axis=1)
+    right = cv2.remap(left, src_x, map_y, interpolation=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    right[~covered] = fill[~covered]
+    return right
+
+
+def _fine_factor(fine: tuple[np.ndarray, np.ndarray], hw: tuple[int, int]) -> int:
+    h, w = hw
+    k = fine[0].shape[0] // h
+    if k < 2 or any(img.shape[:2] != (k * h, k * w) for img in fine):
+        raise ValueError(f"fine views {[img.shape for img in fine]} are not an integer multiple >= 2 of {hw}")
+    return k
+
+
+def supersampled(scene: PlanarScene, k: int) -> PlanarScene:
+    """``scene`` on a grid k times finer: fine pixel X covers pair pixel x = (X - (k - 1) / 2) / k, so the plane
+    ``d = a + bx x + by y`` (pair px) becomes ``D = k a - (k - 1) / 2 (bx + by) + bx X + by Y`` (fine px)."""
+    labels = np.repeat(np.repeat(scene.labels, k, axis=0), k, axis=1)
+    a, bx, by = scene.planes[:, 0], scene.planes[:, 1], scene.planes[:, 2]
+    planes = np.stack([k * a - 0.5 * (k - 1) * (bx + by), bx, by], axis=1)
+    return PlanarScene(labels=labels, planes=planes)
+
+
+def shrink(image: np.ndarray, k: int) -> np.ndarray:
+    """``image`` shrunk k times by pixel area (each output pixel the mean of a k x k block)."""
+    h, w = image.shape[0] // k, image.shape[1] // k
+    return cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
 
 
 def inverse_map(labels: np.ndarray, planes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -107,19 +152,20 @@ def inverse_map(labels: np.ndarray, planes: np.ndarray) -> tuple[np.ndarray, np.
     return zbuf, src_x
 
 
-def render_right_layered(photo: np.ndarray, scene: PlanarScene, fill: np.ndarray,
-                         layer: "ThinLayer") -> tuple[np.ndarray, RenderedRight]:
+def render_right_layered(photo: np.ndarray, scene: PlanarScene, fill: np.ndarray, layer: "ThinLayer",
+                         fine: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[np.ndarray, RenderedRight]:
     """The pair of ``scene`` over ``photo`` with a thin layer in front (``thin.py``).
 
     The base scene is rendered from the unpainted photograph, so the right view sees the photograph's own
     background between the structures; the structures are rendered over it where they are nearer (nearest
-    neighbour: a 1-px bar stays 1 px wide and takes no colour from beside it).
+    neighbour: a 1-px bar stays 1 px wide and takes no colour from beside it). ``fine`` is as in
+    ``render_right``, for the base scene only.
 
     Returns:
         the left view (the photograph with the structures painted on) and the rendered right view, whose
         ``disparity`` is the structures' where they are and the scene's elsewhere.
     """
-    base = render_right(photo, scene, fill)
+    base = render_right(photo, scene, fill, fine)
     if len(layer.planes) and np.any(layer.planes[:, 1] >= MAX_BX):
         raise ValueError(f"plane x slopes must stay below {MAX_BX}")
     z_t, src_t = inverse_map(layer.labels, layer.planes)
