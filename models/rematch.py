@@ -11,7 +11,8 @@ bad-2. This stage keeps that cost fixed and learns only how to read it:
 2. for each offset ``o_k`` the right image sampled at ``x - (d + o_k)`` (linear along x) and the ZNCC of the
    two windows, from separable box means (``mean(lr) - mean(l) mean(r)`` over the two standard deviations);
 3. a small full-resolution CNN reads the K scores and the matchability and gives K logits, added to
-   ``beta * score`` (one learned gain on the raw cost); the offset is the soft-argmin ``sum_k softmax_k o_k``.
+   ``beta * score`` (one learned gain on the raw cost, stored scaled: ``BETA_SCALE``); the offset is the
+   soft-argmin ``sum_k softmax_k o_k``.
 
 Both the head and ``beta`` start at zero: uniform logits over symmetric offsets give exactly zero, so a network
 without the stage, loaded into one with it, gives its own output. Unlike the fine stage, the cost is informative
@@ -27,6 +28,10 @@ from torch import nn
 
 from .fine import MATCHABILITY_SCALE, offsets, sample_along_x
 
+#: ``beta`` is stored divided by this: a soft-argmin over ZNCC scores (which differ by ~0.1 between neighbouring
+#: offsets) needs logits ~20x the scores to be peaked, and Adam moves a parameter by ~lr a step, so a plain gain
+#: at lr 1e-3 would need thousands of steps to get there.
+BETA_SCALE = 20.0
 #: Variance floor of a window (grey levels of the normalised image, squared): flat windows score 0.
 VARIANCE_FLOOR = 1e-4
 
@@ -80,7 +85,8 @@ class RematchStage(nn.Module):
         """The offset (B, 1, H, W) px."""
         s = zncc_scores(left_norm.mean(dim=1, keepdim=True), right_norm.mean(dim=1, keepdim=True), disparity,
                         self.offsets, self.window)
-        logits = self.head(self.body(torch.cat([s, matchability / MATCHABILITY_SCALE], dim=1))) + self.beta * s
+        hidden = self.body(torch.cat([s, matchability / MATCHABILITY_SCALE], dim=1))
+        logits = self.head(hidden) + (BETA_SCALE * self.beta) * s
         o = torch.tensor(self.offsets, dtype=logits.dtype, device=logits.device).view(1, -1, 1, 1)
         return (torch.softmax(logits, dim=1) * o).sum(dim=1, keepdim=True)
 
