@@ -241,3 +241,43 @@ def test_occlusion_mask_agrees_with_a_forward_warp_of_the_disparity(photo_cache)
         if hidden.any():
             assert (~warp[hidden]).mean() > 0.9
     assert occluded > 0  # the check saw left-only pixels
+
+
+def _detail(img: np.ndarray) -> float:
+    """Mean squared horizontal gradient of the grey image: how much fine detail survives."""
+    g = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY).astype(np.float64)
+    return float(np.mean(np.diff(g, axis=1) ** 2))
+
+
+def test_supersampled_views_are_equally_sharp_at_a_fractional_disparity():
+    """At disparity 6.5 the pair-grid right view is a half-pixel bilinear resampling of the sharp left view: it
+    keeps much less detail (a cue real pairs lack). Rendered on a 2x finer grid and shrunk by area, both views keep
+    the same detail, and the right view is still the left moved by 6.5 px."""
+    rng = np.random.default_rng(5)
+    fine = np.clip(rng.normal(128, 60, (96, 256, 3)), 0, 255).astype(np.uint8)  # detail at the finest scale
+    fine = cv2.GaussianBlur(fine, (0, 0), 0.7)
+    scene = PlanarScene(labels=np.zeros((48, 128), np.int32), planes=np.array([[6.5, 0.0, 0.0]]))
+    coarse_left = cv2.resize(fine, (128, 48), interpolation=cv2.INTER_AREA)
+    plain = render_right(coarse_left, scene, np.zeros_like(coarse_left)).right
+    r = render_right(coarse_left, scene, np.zeros_like(coarse_left), fine=(fine, np.zeros_like(fine)))
+    inner = np.s_[:, 16:-16]
+    assert _detail(plain[inner]) < 0.75 * _detail(coarse_left[inner])
+    assert _detail(r.right[inner]) == pytest.approx(_detail(coarse_left[inner]), rel=0.1)
+    back = _sample_right(r.right, np.full((48, 128), 6.5, np.float32))
+    assert np.abs(back[inner].astype(float) - coarse_left[inner]).mean() < 0.25 * np.abs(
+        np.diff(coarse_left[inner].astype(float), axis=1)).mean() + 4.0
+    with pytest.raises(ValueError, match="integer multiple"):
+        render_right(coarse_left, scene, coarse_left, fine=(fine[:95], fine[:95]))
+
+
+def test_supersampled_pair_warps_back_to_its_left_view(photo_cache):
+    """A supersampled pair's right view, moved by its ground truth, lands on its left view where both see it (the
+    scene is drawn from the shrunk left view, so it is not the pair-grid config's scene)."""
+    lib = PhotoLibrary(photo_cache)
+    b = generate_photo_pair(3, PhotoPairConfig(height=64, width=128, augment=None, supersample=2), lib)
+    assert b.left.shape == b.right.shape == (64, 128, 3) and b.noc.mean() > 0.5
+    back = _sample_right(b.right, b.disparity)
+    err = np.abs(back.astype(float) - b.left)[b.noc]
+    assert np.median(err) < 6.0
+    with pytest.raises(ValueError, match="supersample"):
+        PhotoPairConfig(supersample=0)

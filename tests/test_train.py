@@ -291,6 +291,24 @@ def test_training_only_the_selection_keeps_the_rest_as_it_was(tmp_path):
         train(dataclasses.replace(cfg, train_modules=("selekt",), out_dir=str(tmp_path / "c")), train_set=ShiftSet())
 
 
+
+def test_training_only_the_rematch_stage_keeps_the_rest_and_sharp_photo_settings_are_checked(tmp_path):
+    """A warm start that adds the re-match stage (models/rematch.py) and trains only it: the loaded network stays
+    bit-equal and the stage's zero-started gain moves; bad photo rendering settings fail before any run folder."""
+    from models.train_config import TrainConfigError
+
+    res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
+    start = torch.load(res.checkpoint, weights_only=True)["model"]
+    cfg = tiny_cfg(tmp_path / "b", steps=3, lr=1e-3, finetune_from=str(res.checkpoint), finetune_partial=True,
+                   rematch_width=8, train_modules=("rematch",))
+    tuned = torch.load(train(cfg, train_set=ShiftSet()).checkpoint, weights_only=True)["model"]
+    assert all(torch.equal(tuned[k], v) for k, v in start.items())
+    assert tuned["rematch.beta"].abs() > 0 or tuned["rematch.head.weight"].abs().sum() > 0
+    for bad in ({"photo_supersample": 0}, {"photo_noise_max": -1.0}):
+        with pytest.raises(TrainConfigError, match="photo_supersample"):
+            tiny_cfg(tmp_path / "c", **bad)
+    assert not (tmp_path / "c").exists()
+
 # ---- CLI ------------------------------------------------------------------------------------------
 
 def test_cli_train_help_and_two_steps(tmp_path):

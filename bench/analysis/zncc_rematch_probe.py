@@ -8,7 +8,13 @@ did not learn (bench/results/default_model/ship_rule_stage14.txt); this says whe
 fixed input. Scored on the held-out photo validation pairs (seeds 1,000,000 + i, 256x512) and, as a check only,
 Motorcycle.
 
-    python bench/analysis/zncc_rematch_probe.py [--photo 16] [--json FILE]
+The photo pairs come from named generator settings (``--generators``): ``default`` (the training default: per-view
+noise up to 4 grey levels, blur, JPEG; the right view resampled bilinearly from the sharp left one), ``no_aug`` (no
+photometric augmentation), ``sharp`` (both views on a 2x finer grid shrunk by area, noise up to 2:
+models.dataset.photo_sharp_val_batch's settings), and the single changes between them. The same seed draws the same
+scene under every setting except that supersampled ones segment the shrunk view, so their scenes differ slightly.
+
+    python bench/analysis/zncc_rematch_probe.py [--photo 16] [--generators default sharp ...] [--json FILE]
 """
 
 from __future__ import annotations
@@ -16,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -26,13 +33,28 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.real_pairs import load_motorcycle  # noqa: E402
+from dsm_data.augment import AugmentConfig  # noqa: E402
 from dsm_data.photo.generator import PhotoPairConfig, generate_photo_pair  # noqa: E402
 from dsm_data.photo.library import PhotoLibrary  # noqa: E402
 from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
 from dsm_infer import EngineConfig, StereoEngine  # noqa: E402
 from dsm_infer.io.atomic import atomic_path  # noqa: E402
+from models.dataset import SHARP_NOISE_MAX, SHARP_SUPERSAMPLE  # noqa: E402
 
 OFFSETS = np.arange(-6, 7) / 2.0
+_A = AugmentConfig()
+GENERATORS = {
+    "default": PhotoPairConfig(height=256, width=512),
+    "no_aug": PhotoPairConfig(height=256, width=512, augment=None),
+    "supersampled": PhotoPairConfig(height=256, width=512, supersample=2),
+    "supersampled_no_aug": PhotoPairConfig(height=256, width=512, augment=None, supersample=2),
+    "supersampled_no_noise": PhotoPairConfig(height=256, width=512, supersample=2,
+                                             augment=replace(_A, noise_sigma=(0.0, 0.0))),
+    "supersampled_no_blur": PhotoPairConfig(height=256, width=512, supersample=2, augment=replace(_A, blur_prob=0.0)),
+    "supersampled_no_jpeg": PhotoPairConfig(height=256, width=512, supersample=2, augment=replace(_A, jpeg_prob=0.0)),
+    "sharp": PhotoPairConfig(height=256, width=512, supersample=SHARP_SUPERSAMPLE,
+                             augment=replace(_A, noise_sigma=(0.0, SHARP_NOISE_MAX))),
+}
 WINDOW = 7
 MIN_ZNCC = 0.5
 
@@ -73,14 +95,19 @@ def score(pred: np.ndarray, gt: np.ndarray, mask: np.ndarray) -> dict[str, float
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--photo", type=int, default=16)
+    ap.add_argument("--generators", nargs="+", choices=sorted(GENERATORS), default=["default"])
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     engine = StereoEngine(EngineConfig(provider="cpu", precision="fp32", scale="1"))
     lib = PhotoLibrary(None, "val")
-    sets = {"photo": [], "motorcycle": []}
-    for i in range(args.photo):
-        s = generate_photo_pair(VAL_SEED_OFFSET + i, PhotoPairConfig(height=256, width=512), lib)
-        sets["photo"].append((s.left, s.right, s.disparity.astype(np.float32), s.valid.astype(bool)))
+    sets = {}
+    for g in args.generators:
+        key = "photo" if g == "default" else f"photo_{g}"
+        sets[key] = []
+        for i in range(args.photo):
+            s = generate_photo_pair(VAL_SEED_OFFSET + i, GENERATORS[g], lib)
+            sets[key].append((s.left, s.right, s.disparity.astype(np.float32), s.valid.astype(bool)))
+    sets["motorcycle"] = []
     ml, mr, mg = load_motorcycle()
     sets["motorcycle"].append((ml, mr, mg, np.isfinite(mg)))
     out = {}
@@ -98,12 +125,12 @@ def main(argv: list[str] | None = None) -> int:
 
         out[name] = {"pairs": len(pairs), "model_scale1": pooled(before), "rematched": pooled(after)}
         b, a = out[name]["model_scale1"], out[name]["rematched"]
-        print(f"{name:<11} model at scale 1: bad-2 {b['bad2']:.2f} % EPE {b['epe']:.3f} | re-matched: bad-2 "
-              f"{a['bad2']:.2f} % EPE {a['epe']:.3f}")
+        print(f"{name:<28} model at scale 1: bad-1 {b['bad1']:5.2f} bad-2 {b['bad2']:5.2f} % EPE {b['epe']:.3f} | "
+              f"re-matched: bad-1 {a['bad1']:5.2f} bad-2 {a['bad2']:5.2f} % EPE {a['epe']:.3f}", flush=True)
     if args.json:
         with atomic_path(args.json) as tmp:
             tmp.write_text(json.dumps({"offsets_px": OFFSETS.tolist(), "window": WINDOW, "min_zncc": MIN_ZNCC,
-                                       **out}, indent=2) + "\n")
+                                       "generators": args.generators, **out}, indent=2) + "\n")
     return 0
 
 
