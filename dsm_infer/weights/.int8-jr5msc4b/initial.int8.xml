@@ -244,10 +244,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="15" name="onnx::Conv_1730" type="Const" version="opset1">
+		<layer id="15" name="onnx::Conv_1739" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 3, 3, 3" offset="28" size="864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1730">
+				<port id="0" precision="FP32" names="onnx::Conv_1739">
 					<dim>8</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -280,10 +280,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="onnx::Conv_1731" type="Const" version="opset1">
+		<layer id="17" name="onnx::Conv_1740" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="892" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1731">
+				<port id="0" precision="FP32" names="onnx::Conv_1740">
 					<dim>8</dim>
 				</port>
 			</output>
@@ -459,10 +459,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="onnx::Conv_1733" type="Const" version="opset1">
+		<layer id="29" name="onnx::Conv_1742" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="944" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1733">
+				<port id="0" precision="FP32" names="onnx::Conv_1742">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -495,10 +495,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="31" name="onnx::Conv_1734" type="Const" version="opset1">
+		<layer id="31" name="onnx::Conv_1743" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="3248" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1734">
+				<port id="0" precision="FP32" names="onnx::Conv_1743">
 					<dim>8</dim>
 				</port>
 			</output>
@@ -674,10 +674,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="onnx::Conv_1736" type="Const" version="opset1">
+		<layer id="43" name="onnx::Conv_1745" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="3280" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1736">
+				<port id="0" precision="FP32" names="onnx::Conv_1745">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -710,10 +710,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="onnx::Conv_1737" type="Const" version="opset1">
+		<layer id="45" name="onnx::Conv_1746" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="5584" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1737">
+				<port id="0" precision="FP32" names="onnx::Conv_1746">
 					<dim>8</dim>
 				</port>
 			</output>
@@ -914,10 +914,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="58" name="onnx::Conv_1739" type="Const" version="opset1">
+		<layer id="58" name="onnx::Conv_1748" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 3, 3" offset="5616" size="4608" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1739">
+				<port id="0" precision="FP32" names="onnx::Conv_1748">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -950,10 +950,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="onnx::Conv_1740" type="Const" version="opset1">
+		<layer id="60" name="onnx::Conv_1749" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="10224" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1740">
+				<port id="0" precision="FP32" names="onnx::Conv_1749">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -1129,10 +1129,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="onnx::Conv_1742" type="Const" version="opset1">
+		<layer id="72" name="onnx::Conv_1751" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="10288" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1742">
+				<port id="0" precision="FP32" names="onnx::Conv_1751">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1165,10 +1165,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="onnx::Conv_1743" type="Const" version="opset1">
+		<layer id="74" name="onnx::Conv_1752" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="19504" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1743">
+				<port id="0" precision="FP32" names="onnx::Conv_1752">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -1326,10 +1326,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="85" name="onnx::Conv_1745" type="Const" version="opset1">
+		<layer id="85" name="onnx::Conv_1754" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 1, 1" offset="19568" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1745">
+				<port id="0" precision="FP32" names="onnx::Conv_1754">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>1</dim>
@@ -1362,10 +1362,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="onnx::Conv_1746" type="Const" version="opset1">
+		<layer id="87" name="onnx::Conv_1755" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="20080" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1746">
+				<port id="0" precision="FP32" names="onnx::Conv_1755">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -1566,10 +1566,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="onnx::Conv_1748" type="Const" version="opset1">
+		<layer id="100" name="onnx::Conv_1757" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="20144" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1748">
+				<port id="0" precision="FP32" names="onnx::Conv_1757">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1602,10 +1602,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="onnx::Conv_1749" type="Const" version="opset1">
+		<layer id="102" name="onnx::Conv_1758" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="29360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1749">
+				<port id="0" precision="FP32" names="onnx::Conv_1758">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -1781,10 +1781,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="onnx::Conv_1751" type="Const" version="opset1">
+		<layer id="114" name="onnx::Conv_1760" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="29424" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1751">
+				<port id="0" precision="FP32" names="onnx::Conv_1760">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1817,10 +1817,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="onnx::Conv_1752" type="Const" version="opset1">
+		<layer id="116" name="onnx::Conv_1761" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="38640" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1752">
+				<port id="0" precision="FP32" names="onnx::Conv_1761">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -1978,10 +1978,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="127" name="onnx::Conv_1754" type="Const" version="opset1">
+		<layer id="127" name="onnx::Conv_1763" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 1, 1" offset="38704" size="1024" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1754">
+				<port id="0" precision="FP32" names="onnx::Conv_1763">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2014,10 +2014,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="129" name="onnx::Conv_1755" type="Const" version="opset1">
+		<layer id="129" name="onnx::Conv_1764" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="39728" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1755">
+				<port id="0" precision="FP32" names="onnx::Conv_1764">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -2218,10 +2218,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="onnx::Conv_1757" type="Const" version="opset1">
+		<layer id="142" name="onnx::Conv_1766" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 3, 3" offset="39792" size="18432" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1757">
+				<port id="0" precision="FP32" names="onnx::Conv_1766">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -2254,10 +2254,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="onnx::Conv_1758" type="Const" version="opset1">
+		<layer id="144" name="onnx::Conv_1767" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="58224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1758">
+				<port id="0" precision="FP32" names="onnx::Conv_1767">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -2433,10 +2433,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="onnx::Conv_1760" type="Const" version="opset1">
+		<layer id="156" name="onnx::Conv_1769" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="58352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1760">
+				<port id="0" precision="FP32" names="onnx::Conv_1769">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2469,10 +2469,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="158" name="onnx::Conv_1761" type="Const" version="opset1">
+		<layer id="158" name="onnx::Conv_1770" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="95216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1761">
+				<port id="0" precision="FP32" names="onnx::Conv_1770">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -2630,10 +2630,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="169" name="onnx::Conv_1763" type="Const" version="opset1">
+		<layer id="169" name="onnx::Conv_1772" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 1, 1" offset="95344" size="2048" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1763">
+				<port id="0" precision="FP32" names="onnx::Conv_1772">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2666,10 +2666,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="171" name="onnx::Conv_1764" type="Const" version="opset1">
+		<layer id="171" name="onnx::Conv_1773" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="97392" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1764">
+				<port id="0" precision="FP32" names="onnx::Conv_1773">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -2870,10 +2870,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="onnx::Conv_1766" type="Const" version="opset1">
+		<layer id="184" name="onnx::Conv_1775" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 3, 3" offset="97520" size="55296" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1766">
+				<port id="0" precision="FP32" names="onnx::Conv_1775">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2906,10 +2906,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="onnx::Conv_1767" type="Const" version="opset1">
+		<layer id="186" name="onnx::Conv_1776" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="152816" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1767">
+				<port id="0" precision="FP32" names="onnx::Conv_1776">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -3085,10 +3085,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="onnx::Conv_1769" type="Const" version="opset1">
+		<layer id="198" name="onnx::Conv_1778" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="153008" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1769">
+				<port id="0" precision="FP32" names="onnx::Conv_1778">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3121,10 +3121,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="onnx::Conv_1770" type="Const" version="opset1">
+		<layer id="200" name="onnx::Conv_1779" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="235952" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1770">
+				<port id="0" precision="FP32" names="onnx::Conv_1779">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -3282,10 +3282,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="onnx::Conv_1772" type="Const" version="opset1">
+		<layer id="211" name="onnx::Conv_1781" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 1, 1" offset="236144" size="6144" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1772">
+				<port id="0" precision="FP32" names="onnx::Conv_1781">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>1</dim>
@@ -3318,10 +3318,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="onnx::Conv_1773" type="Const" version="opset1">
+		<layer id="213" name="onnx::Conv_1782" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="242288" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1773">
+				<port id="0" precision="FP32" names="onnx::Conv_1782">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -3522,10 +3522,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="226" name="onnx::Conv_1775" type="Const" version="opset1">
+		<layer id="226" name="onnx::Conv_1784" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 3, 3" offset="242480" size="110592" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1775">
+				<port id="0" precision="FP32" names="onnx::Conv_1784">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3558,10 +3558,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="228" name="onnx::Conv_1776" type="Const" version="opset1">
+		<layer id="228" name="onnx::Conv_1785" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="353072" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1776">
+				<port id="0" precision="FP32" names="onnx::Conv_1785">
 					<dim>64</dim>
 				</port>
 			</output>
@@ -3737,10 +3737,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="240" name="onnx::Conv_1778" type="Const" version="opset1">
+		<layer id="240" name="onnx::Conv_1787" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 64, 3, 3" offset="353328" size="147456" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1778">
+				<port id="0" precision="FP32" names="onnx::Conv_1787">
 					<dim>64</dim>
 					<dim>64</dim>
 					<dim>3</dim>
@@ -3773,10 +3773,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="242" name="onnx::Conv_1779" type="Const" version="opset1">
+		<layer id="242" name="onnx::Conv_1788" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="500784" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1779">
+				<port id="0" precision="FP32" names="onnx::Conv_1788">
 					<dim>64</dim>
 				</port>
 			</output>
@@ -3934,10 +3934,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="onnx::Conv_1781" type="Const" version="opset1">
+		<layer id="253" name="onnx::Conv_1790" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 1, 1" offset="501040" size="12288" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1781">
+				<port id="0" precision="FP32" names="onnx::Conv_1790">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>1</dim>
@@ -3970,10 +3970,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="onnx::Conv_1782" type="Const" version="opset1">
+		<layer id="255" name="onnx::Conv_1791" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="513328" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1782">
+				<port id="0" precision="FP32" names="onnx::Conv_1791">
 					<dim>64</dim>
 				</port>
 			</output>
@@ -4271,10 +4271,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="273" name="onnx::Conv_1784" type="Const" version="opset1">
+		<layer id="273" name="onnx::Conv_1793" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="790064" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1784">
+				<port id="0" precision="FP32" names="onnx::Conv_1793">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4307,10 +4307,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="onnx::Conv_1785" type="Const" version="opset1">
+		<layer id="275" name="onnx::Conv_1794" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="873008" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1785">
+				<port id="0" precision="FP32" names="onnx::Conv_1794">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -4486,10 +4486,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="onnx::Conv_1787" type="Const" version="opset1">
+		<layer id="287" name="onnx::Conv_1796" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="873200" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1787">
+				<port id="0" precision="FP32" names="onnx::Conv_1796">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4522,10 +4522,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="onnx::Conv_1788" type="Const" version="opset1">
+		<layer id="289" name="onnx::Conv_1797" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="956144" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1788">
+				<port id="0" precision="FP32" names="onnx::Conv_1797">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -4823,10 +4823,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="307" name="onnx::Conv_1790" type="Const" version="opset1">
+		<layer id="307" name="onnx::Conv_1799" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1085360" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1790">
+				<port id="0" precision="FP32" names="onnx::Conv_1799">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -4859,10 +4859,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="onnx::Conv_1791" type="Const" version="opset1">
+		<layer id="309" name="onnx::Conv_1800" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1122224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1791">
+				<port id="0" precision="FP32" names="onnx::Conv_1800">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -5038,10 +5038,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="onnx::Conv_1793" type="Const" version="opset1">
+		<layer id="321" name="onnx::Conv_1802" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1122352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1793">
+				<port id="0" precision="FP32" names="onnx::Conv_1802">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -5074,10 +5074,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="323" name="onnx::Conv_1794" type="Const" version="opset1">
+		<layer id="323" name="onnx::Conv_1803" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1159216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1794">
+				<port id="0" precision="FP32" names="onnx::Conv_1803">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -5375,10 +5375,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="341" name="onnx::Conv_1796" type="Const" version="opset1">
+		<layer id="341" name="onnx::Conv_1805" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1196208" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1796">
+				<port id="0" precision="FP32" names="onnx::Conv_1805">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5411,10 +5411,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="343" name="onnx::Conv_1797" type="Const" version="opset1">
+		<layer id="343" name="onnx::Conv_1806" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1205424" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1797">
+				<port id="0" precision="FP32" names="onnx::Conv_1806">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -5590,10 +5590,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="355" name="onnx::Conv_1799" type="Const" version="opset1">
+		<layer id="355" name="onnx::Conv_1808" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1205488" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1799">
+				<port id="0" precision="FP32" names="onnx::Conv_1808">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5626,10 +5626,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="357" name="onnx::Conv_1800" type="Const" version="opset1">
+		<layer id="357" name="onnx::Conv_1809" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1214704" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1800">
+				<port id="0" precision="FP32" names="onnx::Conv_1809">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -23879,10 +23879,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1828" name="onnx::Conv_1803" type="Const" version="opset1">
+		<layer id="1828" name="onnx::Conv_1812" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1232288" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1803">
+				<port id="0" precision="FP32" names="onnx::Conv_1812">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -24215,10 +24215,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1850" name="onnx::Conv_1806" type="Const" version="opset1">
+		<layer id="1850" name="onnx::Conv_1815" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1239332" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1806">
+				<port id="0" precision="FP32" names="onnx::Conv_1815">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -24551,10 +24551,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1872" name="onnx::Conv_1809" type="Const" version="opset1">
+		<layer id="1872" name="onnx::Conv_1818" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1246376" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1809">
+				<port id="0" precision="FP32" names="onnx::Conv_1818">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -24964,10 +24964,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1900" name="onnx::Conv_1812" type="Const" version="opset1">
+		<layer id="1900" name="onnx::Conv_1821" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1260408" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1812">
+				<port id="0" precision="FP32" names="onnx::Conv_1821">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -25300,10 +25300,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1922" name="onnx::Conv_1815" type="Const" version="opset1">
+		<layer id="1922" name="onnx::Conv_1824" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1288316" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1815">
+				<port id="0" precision="FP32" names="onnx::Conv_1824">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -25616,10 +25616,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1943" name="onnx::Conv_1818" type="Const" version="opset1">
+		<layer id="1943" name="onnx::Conv_1827" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1289092" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1818">
+				<port id="0" precision="FP32" names="onnx::Conv_1827">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -26029,10 +26029,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1971" name="onnx::Conv_1821" type="Const" version="opset1">
+		<layer id="1971" name="onnx::Conv_1830" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1330900" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1821">
+				<port id="0" precision="FP32" names="onnx::Conv_1830">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -26365,10 +26365,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1993" name="onnx::Conv_1824" type="Const" version="opset1">
+		<layer id="1993" name="onnx::Conv_1833" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1393496" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1824">
+				<port id="0" precision="FP32" names="onnx::Conv_1833">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -26681,10 +26681,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2014" name="onnx::Conv_1827" type="Const" version="opset1">
+		<layer id="2014" name="onnx::Conv_1836" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1395424" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1827">
+				<port id="0" precision="FP32" names="onnx::Conv_1836">
 					<dim>48</dim>
 				</port>
 			</output>
@@ -27422,10 +27422,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2063" name="onnx::Conv_1830" type="Const" version="opset1">
+		<layer id="2063" name="onnx::Conv_1839" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1520436" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1830">
+				<port id="0" precision="FP32" names="onnx::Conv_1839">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -27758,10 +27758,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2085" name="onnx::Conv_1833" type="Const" version="opset1">
+		<layer id="2085" name="onnx::Conv_1842" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1548344" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1833">
+				<port id="0" precision="FP32" names="onnx::Conv_1842">
 					<dim>32</dim>
 				</port>
 			</output>
@@ -28499,10 +28499,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2134" name="onnx::Conv_1836" type="Const" version="opset1">
+		<layer id="2134" name="onnx::Conv_1845" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1583244" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1836">
+				<port id="0" precision="FP32" names="onnx::Conv_1845">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -28835,10 +28835,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="onnx::Conv_1839" type="Const" version="opset1">
+		<layer id="2156" name="onnx::Conv_1848" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1590288" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1839">
+				<port id="0" precision="FP32" names="onnx::Conv_1848">
 					<dim>16</dim>
 				</port>
 			</output>
@@ -30182,10 +30182,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2255" name="onnx::Conv_1841" type="Const" version="opset1">
+		<layer id="2255" name="onnx::Conv_1850" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 16, 1, 1, 1" offset="1604280" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1841">
+				<port id="0" precision="FP32" names="onnx::Conv_1850">
 					<dim>8</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -30222,10 +30222,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2257" name="onnx::Conv_1842" type="Const" version="opset1">
+		<layer id="2257" name="onnx::Conv_1851" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="1604792" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1842">
+				<port id="0" precision="FP32" names="onnx::Conv_1851">
 					<dim>8</dim>
 				</port>
 			</output>
@@ -33143,19 +33143,20 @@
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
 		<framework>
+			<dsm.auto_min_scale value="0.5" />
 			<dsm.color_order value="BGR" />
 			<dsm.format_version value="1" />
 			<dsm.graph value="initial" />
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 919.7, &quot;fixed_bytes&quot;: 2439168, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.2, &quot;fixed_bytes&quot;: 7297024}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 460.0, &quot;fixed_bytes&quot;: 12288}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 995.5, &quot;fixed_bytes&quot;: 0}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 922.6, &quot;fixed_bytes&quot;: 0, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.1, &quot;fixed_bytes&quot;: 2562048}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 457.5, &quot;fixed_bytes&quot;: 137216}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 909.7, &quot;fixed_bytes&quot;: 0}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1110.6, &quot;fixed_bytes&quot;: 142462976, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 240.7, &quot;fixed_bytes&quot;: 129415168}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 258.6, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 648.8, &quot;fixed_bytes&quot;: 129411072}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />
 			<dsm.stride value="32" />
 			<dsm.subbin_table value="" />
-			<dsm.variant value="dsm-fast" />
+			<dsm.variant value="custom" />
 		</framework>
 		<nncf>
 			<friendly_names_were_updated value="True" />
