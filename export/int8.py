@@ -43,6 +43,10 @@ logger = logging.getLogger(__name__)
 MAX_DROP_POINTS = 0.3
 #: Calibration and validation pair size (h, w); a multiple of the stride.
 PAIR_HW = (256, 512)
+#: Memory budget of the gate's engines, MB. The gate measures accuracy, and its process holds NNCF, the calibration
+#: data and four engines' compiled graphs, which a user's budget (measured against the whole process) does not
+#: allow for: with the default 2,048 MB the enlarged Motorcycle pass found no tile small enough.
+GATE_MAX_MEMORY_MB = 16384
 #: The gate's report beside the int8 graphs.
 REPORT_FILE = "int8.json"
 QUANTIZABLE = (C.INITIAL.name, C.REFINE.name)
@@ -229,7 +233,8 @@ def run_gate(fp32_dir: Path, int8_dir: Path, sets, threads: int = 0) -> list[Gat
             key = (precision, scale)
             if key not in engines:
                 engines[key] = StereoEngine(EngineConfig(model_dir=folder, provider="openvino", precision=precision,
-                                                         scale=scale, threads=threads))
+                                                         scale=scale, threads=threads,
+                                                         max_memory=GATE_MAX_MEMORY_MB))
                 if engines[key].backend.label != f"openvino-{precision}":
                     raise ConfigError(f"int8 gate: OpenVINO {precision} is not available here "
                                       f"(the engine runs {engines[key].backend.label})")

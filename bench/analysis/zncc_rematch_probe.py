@@ -14,7 +14,7 @@ photometric augmentation), ``sharp`` (both views on a 2x finer grid shrunk by ar
 models.dataset.photo_sharp_val_batch's settings), and the single changes between them. The same seed draws the same
 scene under every setting except that supersampled ones segment the shrunk view, so their scenes differ slightly.
 
-    python bench/analysis/zncc_rematch_probe.py [--photo 16] [--generators default sharp ...] [--json FILE]
+    python bench/analysis/zncc_rematch_probe.py [--model-dir DIR] [--photo 16] [--generators default sharp ...] [--json FILE]
 """
 
 from __future__ import annotations
@@ -95,10 +95,12 @@ def score(pred: np.ndarray, gt: np.ndarray, mask: np.ndarray) -> dict[str, float
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--photo", type=int, default=16)
+    ap.add_argument("--model-dir", type=Path, default=None,
+                    help="folder of the three graphs (default: the packaged model; the probe's results are stage 13's)")
     ap.add_argument("--generators", nargs="+", choices=sorted(GENERATORS), default=["default"])
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
-    engine = StereoEngine(EngineConfig(provider="cpu", precision="fp32", scale="1"))
+    engine = StereoEngine(EngineConfig(model_dir=args.model_dir, provider="cpu", precision="fp32", scale="1"))
     lib = PhotoLibrary(None, "val")
     sets = {}
     for g in args.generators:
