@@ -297,7 +297,8 @@ def photo_thin_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None
 #: The photo generator's settings for sharp pairs: both views rendered on a 2x finer grid and shrunk by pixel
 #: area, per-view sensor noise up to 2 grey levels (the default draws up to 4). The default photo set hides the
 #: sub-pixel evidence real pairs carry: a weight-free ZNCC re-match hurts its bad-2 (31.7 -> 34.4 %) and helps
-#: Motorcycle's (16.2 -> 13.1 %); on these pairs it lowers bad-1 as on Motorcycle (docs/experiments).
+#: Motorcycle's (16.2 -> 13.1 %); noise is the largest cause, the softer right view another (stage 15 in
+#: docs/experiments/stages.md). These settings are a middle step: the hand rule still loses bad-2 here.
 SHARP_SUPERSAMPLE = 2
 SHARP_NOISE_MAX = 2.0
 
