@@ -110,7 +110,7 @@ def run_torch(spec: dict) -> dict:
         disp, m, _ = net.matchability(score, tl)
         del score
         t2 = time.perf_counter()
-        ref = net.refine(tl, disp, m)
+        ref = net.refine(tl, disp, m, tr if net.refine_needs_right else None)
         t3 = time.perf_counter()
         return {"score": t1 - t0, "matchability": t2 - t1, "refine": t3 - t2}, disp, ref
 

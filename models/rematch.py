@@ -51,15 +51,15 @@ def zncc_scores(left_grey: torch.Tensor, right_grey: torch.Tensor, disparity: to
         left_grey, right_grey: (B, 1, H, W).
         disparity: (B, 1, H, W) px.
     """
-    ml = box_mean(left_grey, window)
-    vl = (box_mean(left_grey * left_grey, window) - ml * ml).clamp(min=VARIANCE_FLOOR)
-    out = []
-    for o in offs:
-        r = sample_along_x(right_grey, disparity + o)
-        mr = box_mean(r, window)
-        vr = (box_mean(r * r, window) - mr * mr).clamp(min=VARIANCE_FLOOR)
-        out.append((box_mean(left_grey * r, window) - ml * mr) * torch.rsqrt(vl * vr))
-    return torch.cat(out, dim=1)
+    k = len(offs)
+    r = torch.cat([sample_along_x(right_grey, disparity + o) for o in offs], dim=1)  # (B, K, H, W)
+    # Box filters over K-channel maps, not K one-channel ones: OpenVINO pools a many-channel tensor several times
+    # faster per pixel (one filter over all 3K + 2 maps would need a concat and a split that cost as much again).
+    mr, mrr, mlr = box_mean(r, window), box_mean(r * r, window), box_mean(left_grey * r, window)
+    ml, mll = box_mean(torch.cat([left_grey, left_grey * left_grey], dim=1), window).chunk(2, dim=1)
+    vl = (mll - ml * ml).clamp(min=VARIANCE_FLOOR)
+    vr = (mrr - mr * mr).clamp(min=VARIANCE_FLOOR)
+    return (mlr - ml * mr) * torch.rsqrt(vl * vr)
 
 
 class RematchStage(nn.Module):

@@ -54,6 +54,23 @@ def test_zncc_peaks_at_the_offset_that_reaches_the_true_disparity_and_ignores_ga
     np.testing.assert_allclose(s2.numpy(), s.numpy(), atol=1e-3)
 
 
+def test_zncc_equals_a_per_offset_reference():
+    """The batched form (one box filter per K-channel map) is the plain per-offset formula, borders included."""
+    rng = np.random.default_rng(2)
+    left, right = _shifted(rng, 6.3, h=24, w=64, channels=1)
+    d = torch.from_numpy(rng.uniform(0, 12, (1, 1, 24, 64)).astype(np.float32))
+    offs = (-1.0, -0.5, 0.0, 0.5, 1.0)
+    ref = []
+    for o in offs:
+        r = sample_along_x(right, d + o)
+        ml, mr = box_mean(left, 5), box_mean(r, 5)
+        vl = (box_mean(left * left, 5) - ml * ml).clamp(min=1e-4)
+        vr = (box_mean(r * r, 5) - mr * mr).clamp(min=1e-4)
+        ref.append((box_mean(left * r, 5) - ml * mr) / torch.sqrt(vl * vr))
+    np.testing.assert_allclose(zncc_scores(left, right, d, offs, 5).numpy(), torch.cat(ref, dim=1).numpy(),
+                               rtol=1e-4, atol=1e-4)
+
+
 def test_a_network_without_the_stage_loads_into_one_with_it_unchanged():
     torch.manual_seed(0)
     base = build_model("dsm-test").eval()
