@@ -47,8 +47,9 @@ def test_matchability_lower_where_nothing_matches(engine):
 
 def test_identical_views_give_small_disparity(engine):
     """Zero disparity: the same image twice. Soft-argmin over [0, D-1] cannot spread below 0, so the
-    estimate is biased upwards near 0 (shipped stage-1 default: median 0.75 px on examples/left.png at
-    scale auto, 1.14 px at scale 1; the previous default 1.53 px); this pins it below 1 px."""
+    network's estimate is biased upwards near 0 (stage-1 default: median 0.75 px on examples/left.png at
+    scale auto, 1.14 px at scale 1); the re-match stage of stage 15 finds the exact match (median 0.0 px on
+    examples/left.png at both scales). Issue 33's bound: below 0.5 px."""
     left, _ = textured_pair(160, 320)
     res = engine.predict(left, left)
-    assert np.median(res.disparity[16:-16, 16:-16]) < 1.0
+    assert np.median(res.disparity[16:-16, 16:-16]) < 0.5

@@ -132,12 +132,15 @@ def test_occluded_pixels_count_more_in_the_loss_only_when_asked():
         pytest.approx(0.5)  # without a mask, no extra weight
 
 
-def test_fine_stage_exports_with_parity_and_the_engine_feeds_the_right_view(tmp_path):
+@pytest.mark.parametrize("stage", [{"fine_width": 8}, {"rematch_width": 8}], ids=["fine", "rematch"])
+def test_stage_exports_with_parity_and_the_engine_feeds_the_right_view(tmp_path, stage):
+    """The fine stage and the re-match stage (models/rematch.py) export within the parity tolerance, the refine graph
+    takes the right view, and the engine feeds it."""
     from dsm_infer.config import EngineConfig
     from dsm_infer.engine import StereoEngine
     from export.export import export_random_init
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), fine_width=8)
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), **stage)
     assert report.ok, report.max_abs
     names = [i.name for i in onnx.load(str(tmp_path / C.REFINE.filename)).graph.input]
     assert names == [C.LEFT, C.DISPARITY, C.MATCHABILITY, C.RIGHT]

@@ -1,5 +1,5 @@
-"""The re-match stage (models/rematch.py): its ZNCC cost, its identity start, that it learns to give a shifted pair's
-shift back, and its export (the refine graph then takes the right view)."""
+"""The re-match stage (models/rematch.py): its ZNCC cost, its identity start, and that it learns to give a shifted
+pair's shift back (its export is tested with the fine stage's, tests/test_fine.py)."""
 
 from __future__ import annotations
 
@@ -7,11 +7,9 @@ import numpy as np
 import pytest
 
 torch = pytest.importorskip("torch")
-onnx = pytest.importorskip("onnx")
 
 import torch.nn.functional as F  # noqa: E402
 
-from dsm_infer import contract as C  # noqa: E402
 from models.fine import sample_along_x  # noqa: E402
 from models.registry import build_model  # noqa: E402
 from models.rematch import RematchStage, box_mean, zncc_scores  # noqa: E402
@@ -124,17 +122,3 @@ def test_trained_stage_gives_a_shifted_pair_its_shift_back():
     finally:
         torch.set_num_threads(threads)
 
-
-def test_rematch_stage_exports_with_parity_and_the_engine_feeds_the_right_view(tmp_path):
-    from dsm_infer.config import EngineConfig
-    from dsm_infer.engine import StereoEngine
-    from export.export import export_random_init
-
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), rematch_width=8)
-    assert report.ok, report.max_abs
-    names = [i.name for i in onnx.load(str(tmp_path / C.REFINE.filename)).graph.input]
-    assert names == [C.LEFT, C.DISPARITY, C.MATCHABILITY, C.RIGHT]
-    rng = np.random.default_rng(0)
-    base = rng.integers(0, 256, (96, 200, 3), dtype=np.uint8)
-    res = StereoEngine(EngineConfig(model_dir=tmp_path, provider="cpu", scale="1")).predict(base[:, 8:], base[:, :-8])
-    assert res.disparity.shape == (96, 192) and np.isfinite(res.disparity).all()
