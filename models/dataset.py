@@ -303,12 +303,17 @@ SHARP_SUPERSAMPLE = 2
 SHARP_NOISE_MAX = 2.0
 
 
-def photo_sharp_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
-                          ) -> list[dict[str, torch.Tensor]]:
-    """:func:`photo_val_batch`'s seeds and photographs rendered sharp (``SHARP_SUPERSAMPLE``,
-    ``SHARP_NOISE_MAX``)."""
+def sharp_photo_config(**fields: Any) -> Any:
+    """The photo generator's settings rendered sharp (``SHARP_SUPERSAMPLE``, ``SHARP_NOISE_MAX``), with ``fields``
+    (e.g. the pair size) set too."""
     from dsm_data.augment import AugmentConfig  # noqa: PLC0415
     from dsm_data.photo.generator import PhotoPairConfig  # noqa: PLC0415
 
-    cfg = PhotoPairConfig(supersample=SHARP_SUPERSAMPLE, augment=AugmentConfig(noise_sigma=(0.0, SHARP_NOISE_MAX)))
-    return photo_val_batch(count, crop_hw, cache, photo_cfg=cfg)
+    return PhotoPairConfig(supersample=SHARP_SUPERSAMPLE, augment=AugmentConfig(noise_sigma=(0.0, SHARP_NOISE_MAX)),
+                           **fields)
+
+
+def photo_sharp_val_batch(count: int, crop_hw: tuple[int, int], cache: str | None = None
+                          ) -> list[dict[str, torch.Tensor]]:
+    """:func:`photo_val_batch`'s seeds and photographs rendered sharp (:func:`sharp_photo_config`)."""
+    return photo_val_batch(count, crop_hw, cache, photo_cfg=sharp_photo_config())

@@ -49,16 +49,20 @@ def test_correlations_equal_the_direct_per_offset_sampling(radius, step):
                                atol=1e-5)
 
 
-def test_a_network_without_the_stage_loads_into_one_with_it_unchanged():
+@pytest.mark.parametrize("stage,prefix", [({"fine_width": 8}, "fine."), ({"rematch_width": 8}, "rematch.")],
+                         ids=["fine", "rematch"])
+def test_a_network_without_the_stage_loads_into_one_with_it_unchanged(stage, prefix):
+    """The fine stage and the re-match stage (models/rematch.py) both start as the identity and need the right view."""
     torch.manual_seed(0)
     base = build_model("dsm-test").eval()
-    fine = build_model("dsm-test", fine_width=8).eval()
+    fine = build_model("dsm-test", **stage).eval()
     result = fine.load_state_dict(base.state_dict(), strict=False)
-    assert result.unexpected_keys == [] and all(k.startswith("fine.") for k in result.missing_keys)
+    assert result.unexpected_keys == [] and all(k.startswith(prefix) for k in result.missing_keys)
     left = torch.rand(1, 3, 64, 128) * 255
     right = torch.roll(left, -3, dims=3)
     with torch.no_grad():
         assert torch.equal(base(left, right).refined, fine(left, right).refined)
+    assert fine.refine_needs_right
     with pytest.raises(ValueError, match="right image"):
         fine.refine(left, torch.zeros(1, 1, 64, 128), torch.zeros(1, 1, 64, 128))
 

@@ -1,5 +1,5 @@
-"""The re-match stage (models/rematch.py): its ZNCC cost, its identity start, and that it learns to give a shifted
-pair's shift back (its export is tested with the fine stage's, tests/test_fine.py)."""
+"""The re-match stage (models/rematch.py): its ZNCC cost, and that it learns to give a shifted pair's shift back
+(its identity start and its export are tested with the fine stage's, tests/test_fine.py)."""
 
 from __future__ import annotations
 
@@ -67,21 +67,6 @@ def test_zncc_equals_a_per_offset_reference():
         ref.append((box_mean(left * r, 5) - ml * mr) / torch.sqrt(vl * vr))
     np.testing.assert_allclose(zncc_scores(left, right, d, offs, 5).numpy(), torch.cat(ref, dim=1).numpy(),
                                rtol=1e-4, atol=1e-4)
-
-
-def test_a_network_without_the_stage_loads_into_one_with_it_unchanged():
-    torch.manual_seed(0)
-    base = build_model("dsm-test").eval()
-    rem = build_model("dsm-test", rematch_width=8).eval()
-    result = rem.load_state_dict(base.state_dict(), strict=False)
-    assert result.unexpected_keys == [] and all(k.startswith("rematch.") for k in result.missing_keys)
-    left = torch.rand(1, 3, 64, 128) * 255
-    right = torch.roll(left, -3, dims=3)
-    with torch.no_grad():
-        assert torch.equal(base(left, right).refined, rem(left, right).refined)
-    assert rem.refine_needs_right
-    with pytest.raises(ValueError, match="right image"):
-        rem.refine(left, torch.zeros(1, 1, 64, 128), torch.zeros(1, 1, 64, 128))
 
 
 def test_trained_stage_gives_a_shifted_pair_its_shift_back():

@@ -39,7 +39,7 @@ from dsm_data.photo.library import PhotoLibrary  # noqa: E402
 from dsm_data.procedural import VAL_SEED_OFFSET  # noqa: E402
 from dsm_infer import EngineConfig, StereoEngine  # noqa: E402
 from dsm_infer.io.atomic import atomic_path  # noqa: E402
-from models.dataset import SHARP_NOISE_MAX, SHARP_SUPERSAMPLE  # noqa: E402
+from models.dataset import sharp_photo_config  # noqa: E402
 
 OFFSETS = np.arange(-6, 7) / 2.0
 _A = AugmentConfig()
@@ -52,8 +52,7 @@ GENERATORS = {
                                              augment=replace(_A, noise_sigma=(0.0, 0.0))),
     "supersampled_no_blur": PhotoPairConfig(height=256, width=512, supersample=2, augment=replace(_A, blur_prob=0.0)),
     "supersampled_no_jpeg": PhotoPairConfig(height=256, width=512, supersample=2, augment=replace(_A, jpeg_prob=0.0)),
-    "sharp": PhotoPairConfig(height=256, width=512, supersample=SHARP_SUPERSAMPLE,
-                             augment=replace(_A, noise_sigma=(0.0, SHARP_NOISE_MAX))),
+    "sharp": sharp_photo_config(height=256, width=512),
 }
 WINDOW = 7
 MIN_ZNCC = 0.5
