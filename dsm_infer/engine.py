@@ -406,9 +406,17 @@ class StereoEngine:
             return session.run(names, {n: {C.SCORE: score, C.LEFT: lt}[n] for n in inputs})
         outs = [np.empty((1, 1, h, lt.shape[3]), dtype=np.float32) for _ in names]
         fs = C.FEATURE_STRIDE
+        rows = None
         for k0 in range(0, h, strip):
             k1 = min(k0 + strip, h)
             a, b = max(k0 - C.MATCH_HALO, 0), min(k1 + C.MATCH_HALO, h)
+            if rows is not None and b - a != rows:
+                # A new strip shape is a compiled graph of its own on OpenVINO, which keeps the last shape's
+                # working buffers until told: without this, a window's first, middle and last strips held
+                # theirs all at once (dsm-light at 1080x1920: 1.3 GB against one strip's 0.5 GB).
+                getattr(session, "release", lambda: None)()
+                release_free_memory()
+            rows = b - a
             feeds = {C.SCORE: np.ascontiguousarray(score[:, :, a // fs:b // fs]),
                      C.LEFT: np.ascontiguousarray(lt[:, :, a:b])}
             for out, part in zip(outs, session.run(names, {n: feeds[n] for n in inputs})):

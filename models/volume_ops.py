@@ -15,10 +15,17 @@ from dsm_infer.contract import FEATURE_STRIDE
 
 
 def upsample_score(score: torch.Tensor) -> torch.Tensor:
-    """(B, D/4, H/4, W/4) -> (B, D, H, W): trilinear x4 in disparity, height and width, align_corners=False."""
-    up = F.interpolate(score.unsqueeze(1), scale_factor=float(FEATURE_STRIDE), mode="trilinear",
-                       align_corners=False)
-    return up.squeeze(1)
+    """(B, D/4, H/4, W/4) -> (B, D, H, W): trilinear x4 in disparity, height and width, align_corners=False.
+
+    Written separably (trilinear interpolation is linear along each axis in turn): linear along disparity
+    (:func:`upsample_disparity_axis`, a matrix product), then bilinear in height and width. The values are
+    ``F.interpolate(..., mode="trilinear")``'s up to float rounding (3e-5 on unit-range scores). Why: OpenVINO's
+    CPU plugin compiles a 5-D trilinear ``Interpolate`` with per-output-element tables, ~12.4 kB per output
+    image pixel at 192 levels held for as long as the compiled shape lives (measured at 128x288 and 192x384:
+    dsm-light's matchability graph held 434 / 867 MB after compiling), against ~0.1-0.4 kB for this form.
+    """
+    up = upsample_disparity_axis(score)
+    return F.interpolate(up, scale_factor=float(FEATURE_STRIDE), mode="bilinear", align_corners=False)
 
 
 def disparity_upsampling_matrix(levels: int, dtype=torch.float32, device=None) -> torch.Tensor:

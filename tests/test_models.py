@@ -213,6 +213,18 @@ def test_disparity_axis_upsampling_is_linear_interpolation():
     assert u[0, 0] == u[1, 0] == 1 and u[5, 1] == pytest.approx(0.875) and u[5, 0] == pytest.approx(0.125)
 
 
+def test_volume_upsampling_is_trilinear_interpolation():
+    """The separable form (disparity axis, then height and width) is F.interpolate's trilinear x4, borders too."""
+    import torch.nn.functional as F
+
+    from models.volume_ops import upsample_score
+
+    score = torch.randn(2, 12, 3, 5, generator=torch.Generator().manual_seed(2))
+    ref = F.interpolate(score.unsqueeze(1), scale_factor=4.0, mode="trilinear", align_corners=False).squeeze(1)
+    assert upsample_score(score).shape == (2, 48, 12, 20)
+    assert torch.allclose(upsample_score(score), ref, atol=1e-5)
+
+
 def test_shuffle_up3d_places_each_child():
     from models.regularizer import shuffle_up3d
 

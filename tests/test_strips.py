@@ -67,6 +67,33 @@ def test_strips_give_the_whole_window_output(onnx_model_dir, strip):
         np.testing.assert_allclose(b, a, atol=1e-5, rtol=0)
 
 
+def test_strips_hand_back_each_shapes_buffers_before_the_next_shape(onnx_model_dir):
+    """On OpenVINO every strip shape is a compiled graph that keeps its working buffers until released: the
+    strips of a window (first, middle, last: up to three shapes) must not hold theirs all at once. The session
+    here records what it is asked; the outputs stay those of the plain session."""
+    eng = _engine(onnx_model_dir)
+    left, right = textured_pair(256, 160, shift=5, seed=3)
+    lt, rt = _nchw(left), _nchw(right)
+    (score,) = eng._sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt})
+    inner = eng._sessions[C.MATCH.name]
+    calls: list = []
+
+    class Recording:
+        def run(self, names, feeds):
+            calls.append(("run", feeds[C.SCORE].shape[2]))
+            return inner.run(names, feeds)
+
+        def release(self):
+            calls.append(("release",))
+
+    parts = eng._matchability(Recording(), score, lt, 64)  # rows 0-64 | 64-128 | 128-192 | 192-256, halo 32
+    rows = [c[1] for c in calls if c[0] == "run"]
+    assert rows == [24, 32, 32, 24]  # score rows (1/4): first, two middle strips of one shape, last
+    assert calls == [("run", 24), ("release",), ("run", 32), ("run", 32), ("release",), ("run", 24)]
+    for a, b in zip(eng._matchability(inner, score, lt, None), parts):
+        np.testing.assert_allclose(b, a, atol=1e-5, rtol=0)
+
+
 def test_predict_in_strip_mode_matches_plain_mode(onnx_model_dir, monkeypatch):
     left, right = textured_pair(192, 256, shift=7, seed=1)
     plain = _engine(onnx_model_dir, scale="1")

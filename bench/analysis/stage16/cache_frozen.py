@@ -1,0 +1,106 @@
+"""Cache the shipped model's frozen outputs, so that a post-CSPN stage can be probed without the frozen forward pass.
+
+For training crops (stage 15's recipe and data mix, fresh seeds) and for held-out pairs (24 sharp photo pairs, 16
+default photo pairs at 256x512, Motorcycle padded to /32 as a check), it stores the images, the CSPN's disparity
+(before the re-match stage), the matchability, the shipped re-match stage's output, the ground truth and the
+masks (``noc``: seen by both cameras). A training step of a probe on the cache then costs the stage alone
+(~0.3-1.5 s at 4 x 128x256 on 2 cores, against 1.95 s a step with the frozen network in the loop).
+
+    PYTHONPATH=. python bench/analysis/stage16/cache_frozen.py --train 1600 --out /tmp/probe
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+ROOT = Path(__file__).resolve().parents[3]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from bench.analysis.errors.motorcycle_errors import left_only  # noqa: E402
+from bench.real_pairs import load_motorcycle  # noqa: E402
+from models.checkpoint import load_model  # noqa: E402
+from models.dataset import photo_sharp_val_batch, photo_val_batch  # noqa: E402
+from models.recipe import train_config  # noqa: E402
+from models.train_data import make_train_set  # noqa: E402
+
+RECIPE = ROOT / "models/recipes/stage15_rematch.toml"
+CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
+
+
+def frozen(model, left, right):
+    """(CSPN disparity, matchability, re-match output) of the shipped model, each (B, 1, H, W)."""
+    with torch.no_grad():
+        d, m, _ = model.matchability(model.score(left, right), left)
+        dc = model.refinement(model.normalize(left), d, -m)
+        return dc, m, model.rematch(model.normalize(left), model.normalize(right), dc, m)
+
+
+def train_cache(model, n: int, seed: int) -> dict[str, torch.Tensor]:
+    ds = make_train_set(train_config(RECIPE, seed_offset=seed))
+    buf: dict[str, list] = {k: [] for k in ("left", "right", "dcspn", "m", "drem", "gt", "valid", "noc")}
+    t0 = time.time()
+    for i0 in range(0, n, 4):
+        items = [ds[i] for i in range(i0, min(n, i0 + 4))]
+        left, right = torch.stack([it["left"] for it in items]), torch.stack([it["right"] for it in items])
+        dc, m, dr = frozen(model, left, right)
+        for k, v in (("left", left.half()), ("right", right.half()), ("dcspn", dc), ("m", m), ("drem", dr),
+                     ("gt", torch.stack([it["disparity"] for it in items])),
+                     ("valid", torch.stack([it["valid"] for it in items]).bool()),
+                     ("noc", torch.stack([it.get("noc", it["valid"]) for it in items]).bool())):
+            buf[k].append(v)
+        if i0 % 200 == 0:
+            print(f"{i0} crops, {time.time() - t0:.0f} s", flush=True)
+    return {k: torch.cat(v) for k, v in buf.items()}
+
+
+def eval_cache(model) -> dict[str, list[dict]]:
+    out = {}
+    for name, batch in (("sharp", photo_sharp_val_batch(24, (256, 512))), ("photo", photo_val_batch(16, (256, 512)))):
+        items = []
+        for b in batch:
+            dc, m, dr = frozen(model, b["left"], b["right"])
+            items.append(dict(left=b["left"], right=b["right"], dcspn=dc, m=m, drem=dr, gt=b["disparity"],
+                              valid=b["valid"].bool(), noc=b["noc"].bool()))
+        out[name] = items
+    left, right, gt = load_motorcycle()
+    h, w = gt.shape
+
+    def tensor(a):
+        t = torch.from_numpy(np.ascontiguousarray(a.astype(np.float32).transpose(2, 0, 1)))[None]
+        return F.pad(t, (0, (-w) % 32, 0, (-h) % 32), mode="replicate")
+
+    lt, rt = tensor(left), tensor(right)
+    dc, m, dr = frozen(model, lt, rt)
+    known = torch.from_numpy(np.isfinite(gt))[None, None]
+    crop = lambda x: x[..., :h, :w]  # noqa: E731
+    out["moto"] = [dict(left=crop(lt), right=crop(rt), dcspn=crop(dc), m=crop(m), drem=crop(dr),
+                        gt=torch.from_numpy(np.nan_to_num(gt))[None, None], valid=known,
+                        noc=torch.from_numpy(~left_only(gt))[None, None] & known,
+                        full=dict(left=lt, right=rt, dcspn=dc, m=m))]
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--train", type=int, default=1600, help="training crops (192x384)")
+    ap.add_argument("--seed", type=int, default=900000, help="data seeds (stage 15 trained on 940000..)")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(2)
+    model = load_model(CHECKPOINT).eval()
+    args.out.mkdir(parents=True, exist_ok=True)
+    torch.save(train_cache(model, args.train, args.seed), args.out / "c_train.pt")
+    torch.save(eval_cache(model), args.out / "c_eval.pt")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,177 @@
+"""Train a post-CSPN stage on cached frozen outputs (cache_frozen.py) and score it on the cached held-out pairs.
+
+Modes (each trained alone, the shipped re-match stage after it frozen unless said):
+- ``rematch``: the shipped re-match stage itself trained on (a control: does more of the same help?);
+- ``select``: candidate selection before the re-match stage (:class:`Select`): the CSPN's disparity and its
+  local minimum and maximum over 7 / 15 px windows and its minimum over 16 / 40 px to the left (the nearest
+  background and foreground values; left-only pixels take the background on their left), each scored by the
+  fixed ZNCC of the re-match stage at 3 offsets, read by a 4-layer CNN (24 channels, dilations to 8) with the
+  window's contrast and the matchability; trained with the L1 plus a cross-entropy towards the candidate nearest
+  the truth (where one is within 1 px), run with the arg-max candidate; re-match stage trained with it;
+- ``wide``: a second re-match stage before the shipped one, offsets +-RADIUS px in STEP px (default 6, 1).
+
+Loss: L1 of the final disparity over the valid pixels, left-only pixels counted twice; Adam 1e-3, 50-step warm-up,
+halved at 50 / 75 %; batches of 4 random 128x256 windows of the cached 192x384 crops.
+
+    PYTHONPATH=. python bench/analysis/stage16/post_stage_probe.py MODE --cache /tmp/probe [--steps 800]
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import sys
+import time
+from pathlib import Path
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+ROOT = Path(__file__).resolve().parents[3]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from models.checkpoint import load_model  # noqa: E402
+from models.fine import MATCHABILITY_SCALE  # noqa: E402
+from models.rematch import BETA_SCALE, RematchStage, zncc_scores  # noqa: E402
+
+CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
+SPEC = (("min", 7), ("max", 7), ("min", 15), ("max", 15), ("lmin", 16), ("lmin", 40))
+WINDOW_HW = (128, 256)
+
+
+def candidate(d: torch.Tensor, kind: str, w: int) -> torch.Tensor:
+    if kind == "min":
+        return -F.max_pool2d(-d, w, 1, w // 2)
+    if kind == "max":
+        return F.max_pool2d(d, w, 1, w // 2)
+    return -F.max_pool2d(F.pad(-d, (w - 1, 0, 0, 0), mode="replicate"), (1, w), 1)  # min over [x - w + 1, x]
+
+
+class Select(nn.Module):
+    def __init__(self, spec=SPEC, width: int = 24, window: int = 7, offs=(-0.5, 0.0, 0.5)):
+        super().__init__()
+        self.spec, self.window, self.offs = spec, window, offs
+        n = len(spec) + 1
+        cin = n * len(offs) + (n - 1) + 2
+        layers: list[nn.Module] = []
+        for i, dil in enumerate((1, 2, 4, 8)):
+            layers += [nn.Conv2d(cin if i == 0 else width, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
+        self.body = nn.Sequential(*layers)
+        self.head = nn.Conv2d(width, n, 3, padding=1)
+        nn.init.zeros_(self.head.weight)
+        nn.init.zeros_(self.head.bias)
+        self.prior = nn.Parameter(torch.tensor(0.1))  # x BETA_SCALE on the CSPN's own disparity's logit
+        self.last = None
+
+    def forward(self, ln, rn, d, m):
+        lg, rg = ln.mean(1, keepdim=True), rn.mean(1, keepdim=True)
+        c = [d] + [candidate(d, k, w) for k, w in self.spec]
+        s = [zncc_scores(lg, rg, ci, self.offs, self.window) for ci in c]
+        mu = F.avg_pool2d(lg, self.window, 1, self.window // 2, count_include_pad=False)
+        sd = (F.avg_pool2d(lg * lg, self.window, 1, self.window // 2, count_include_pad=False) - mu * mu
+              ).clamp(min=1e-6).sqrt()
+        h = self.body(torch.cat(s + [(ci - d) / 8.0 for ci in c[1:]] + [m / MATCHABILITY_SCALE, sd * 10], 1))
+        logits = self.head(h)
+        logits = torch.cat([logits[:, :1] + BETA_SCALE * self.prior, logits[:, 1:]], 1)
+        cc = torch.cat(c, 1)
+        self.last = (logits, cc)
+        if self.training:
+            return (torch.softmax(logits, 1) * cc).sum(1, keepdim=True)
+        return cc.gather(1, logits.argmax(1, keepdim=True))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("mode", choices=("rematch", "select", "wide"))
+    ap.add_argument("--cache", type=Path, required=True)
+    ap.add_argument("--steps", type=int, default=800)
+    ap.add_argument("--eval-every", type=int, default=400)
+    ap.add_argument("--radius", type=float, default=6.0)
+    ap.add_argument("--step", type=float, default=1.0)
+    ap.add_argument("--json", type=Path, default=None)
+    args = ap.parse_args(argv)
+    torch.set_num_threads(2)
+    torch.manual_seed(0)
+    base = load_model(CHECKPOINT)
+    norm = base.normalize
+    rem = copy.deepcopy(base.rematch).train()
+    sel = {"select": Select, "wide": lambda: RematchStage(16, args.radius, args.step, 7)}.get(args.mode, lambda: None)()
+    params = list(sel.parameters()) if args.mode == "wide" else \
+        list(rem.parameters()) + (list(sel.parameters()) if sel is not None else [])
+    opt = torch.optim.Adam(params, lr=1e-3)
+    cache = torch.load(args.cache / "c_train.pt")
+    held_out = torch.load(args.cache / "c_eval.pt")
+    n_train = cache["gt"].shape[0]
+
+    def forward(left, right, dc, m):
+        ln, rn = norm(left.float()), norm(right.float())
+        d = dc if sel is None else sel(ln, rn, dc, m)
+        return rem(ln, rn, d, m).clamp(0, 191)
+
+    def evaluate() -> dict:
+        res = {}
+        if sel is not None:
+            sel.eval()
+        with torch.no_grad():
+            for name, items in held_out.items():
+                errs, occ = [], []
+                for it in items:
+                    f = it.get("full", it)
+                    out = forward(f["left"], f["right"], f["dcspn"], f["m"])[..., :it["gt"].shape[-2], :it["gt"].shape[-1]]
+                    v = it["valid"]
+                    errs.append((out - it["gt"]).abs()[v])
+                    occ.append((~it["noc"])[v])
+                e, o = torch.cat(errs), torch.cat(occ)
+                res[name] = {"epe": e.mean().item(), "bad1": 100 * (e > 1).float().mean().item(),
+                             "bad2": 100 * (e > 2).float().mean().item(),
+                             "bad2_visible": 100 * (e[~o] > 2).float().mean().item(),
+                             "bad2_left_only": 100 * (e[o] > 2).float().mean().item()}
+        if sel is not None:
+            sel.train()
+        print(" | ".join(f"{k}: EPE {v['epe']:.3f} bad-1 {v['bad1']:.2f} bad-2 {v['bad2']:.2f} (visible "
+                         f"{v['bad2_visible']:.2f}, left-only {v['bad2_left_only']:.2f})" for k, v in res.items()),
+              flush=True)
+        return res
+
+    log = {"mode": args.mode, "steps": args.steps, "scores": {"0": evaluate()}}
+    g = torch.Generator().manual_seed(1)
+    t0 = time.time()
+    hh, ww = WINDOW_HW
+    for step in range(1, args.steps + 1):
+        lr = 1e-3 * (0.5 if step > args.steps * 0.5 else 1) * (0.5 if step > args.steps * 0.75 else 1) * min(1, step / 50)
+        for pg in opt.param_groups:
+            pg["lr"] = lr
+        idx = torch.randint(0, n_train, (4,), generator=g)
+        y = int(torch.randint(0, cache["gt"].shape[-2] - hh + 1, (1,), generator=g))
+        x = int(torch.randint(0, cache["gt"].shape[-1] - ww + 1, (1,), generator=g))
+        win = lambda t: t[idx][..., y:y + hh, x:x + ww]  # noqa: E731
+        out = forward(win(cache["left"]), win(cache["right"]), win(cache["dcspn"]), win(cache["m"]))
+        gt = win(cache["gt"])
+        v = win(cache["valid"]) & (gt > 0) & (gt < 191)
+        occ = v & ~win(cache["noc"])
+        e = (out - gt).abs()
+        loss = (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1)
+        if args.mode == "select":
+            logits, cc = sel.last
+            dist = (cc - gt).abs()
+            ok = v[:, 0] & (dist.min(1).values < 1.0)
+            ce = F.cross_entropy(logits, dist.argmin(1), reduction="none")[ok]
+            if ce.numel():
+                loss = loss + ce.mean()
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 100 == 0:
+            print(f"step {step} loss {loss.item():.3f} {time.time() - t0:.0f} s", flush=True)
+        if step % args.eval_every == 0:
+            log["scores"][str(step)] = evaluate()
+    if args.json:
+        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
