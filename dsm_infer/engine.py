@@ -84,6 +84,14 @@ def _nchw(img: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(img.transpose(2, 0, 1)[None], dtype=np.float32)
 
 
+def _hand_back(*sessions) -> None:
+    """Hand back the working buffers the sessions keep (OpenVINO keeps each compiled graph's until told;
+    onnxruntime's have none), then the heap's free pages."""
+    for session in sessions:
+        getattr(session, "release", lambda: None)()
+    release_free_memory()
+
+
 class StereoEngine:
     """Disparity, matchability and uncertainty for rectified stereo pairs.
 
@@ -364,9 +372,7 @@ class StereoEngine:
 
         def call(phase: str, fn: Callable[[], list]) -> list:
             if trim:
-                for graph in sessions.values():  # OpenVINO keeps each compiled graph's buffers until told
-                    getattr(graph, "release", lambda: None)()
-                release_free_memory()
+                _hand_back(*sessions.values())
             if probe is None:
                 return fn()
             if phase == "matchability":
@@ -414,8 +420,7 @@ class StereoEngine:
                 # A new strip shape is a compiled graph of its own on OpenVINO, which keeps the last shape's
                 # working buffers until told: without this, a window's first, middle and last strips held
                 # theirs all at once (dsm-light at 1080x1920: 1.3 GB against one strip's 0.5 GB).
-                getattr(session, "release", lambda: None)()
-                release_free_memory()
+                _hand_back(session)
             rows = b - a
             feeds = {C.SCORE: np.ascontiguousarray(score[:, :, a // fs:b // fs]),
                      C.LEFT: np.ascontiguousarray(lt[:, :, a:b])}

@@ -6,8 +6,8 @@ its right lands at or left of x - d (within 0.5 px). Edge pixels: within 4 px of
 (Sobel magnitude over 8 px) and not left-only. For each method: bad-2 within each part and the points of the whole
 image's bad-2 each part carries, the share of bad pixels predicted nearer than the truth (foreground fattening),
 the error histogram, and what two fills would give: the left-only pixels (ground truth's mask) filled from the
-prediction as the KITTI devkit fills holes, and the pixels failing a left-right check (the engine run a second
-time on the mirrored pair) filled the same way.
+prediction as the KITTI devkit fills holes, and the pixels failing the engine's left-right check
+(``EngineConfig.lr_check``: a second pass on the mirrored pair) filled the same way.
 
     python bench/analysis/errors/motorcycle_errors.py [--scales 1 auto] [--json FILE]
 """
@@ -30,6 +30,7 @@ from bench.real_pairs import load_motorcycle, scene_range  # noqa: E402
 from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense  # noqa: E402
 from dsm_eval.kitti.devkit import interpolate_background  # noqa: E402
 from dsm_infer import EngineConfig, StereoEngine  # noqa: E402
+from dsm_infer.geometry.validity import lr_consistent  # noqa: E402
 from dsm_infer.io.atomic import atomic_path  # noqa: E402
 
 BINS = (0, 1, 2, 3, 4, 6, 10, 20, float("inf"))
@@ -77,18 +78,6 @@ def breakdown(pred: np.ndarray, gt: np.ndarray, parts: dict[str, np.ndarray]) ->
     return out
 
 
-def mirrored(engine: StereoEngine, left: np.ndarray, right: np.ndarray) -> np.ndarray:
-    """The right view's disparity: the engine on the mirrored, swapped pair, mirrored back."""
-    res = engine.predict(np.ascontiguousarray(right[:, ::-1]), np.ascontiguousarray(left[:, ::-1]))
-    return res.disparity[:, ::-1]
-
-
-def lr_consistent(d_left: np.ndarray, d_right: np.ndarray, threshold: float) -> np.ndarray:
-    h, w = d_left.shape
-    x = np.clip(np.round(np.arange(w)[None] - d_left).astype(int), 0, w - 1)
-    return np.abs(d_left - np.take_along_axis(d_right, x, axis=1)) <= threshold
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scales", nargs="+", default=["1", "auto"])
@@ -104,11 +93,12 @@ def main(argv: list[str] | None = None) -> int:
     sgbm, _ = sgbm_dense(make_sgbm(SGBMConfig(num_disparities=nd)), left, right)
     out["methods"][f"SGBM {nd} disparities, holes filled"] = breakdown(sgbm, gt, parts)
     for s in args.scales:
-        engine = StereoEngine(EngineConfig(scale=s))
-        d = engine.predict(left, right).disparity
+        engine = StereoEngine(EngineConfig(scale=s, lr_check=True))
+        res = engine.predict(left, right)
+        d = res.disparity
         row = breakdown(d, gt, parts)
         row["left_only_filled_bad2"] = bad2(interpolate_background(d, ~occ), gt, known)
-        ok = lr_consistent(d, mirrored(engine, left, right), LR_THRESHOLD)
+        ok = lr_consistent(d, res.right_disparity, LR_THRESHOLD)
         row["lr_check_failing_pct"] = float(100 * (~ok).mean())
         row["lr_filled_bad2"] = bad2(interpolate_background(d, ok), gt, known)
         out["methods"][f"dsm scale {s} ({engine.backend.label})"] = row

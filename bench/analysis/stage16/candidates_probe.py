@@ -19,13 +19,13 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 ROOT = Path(__file__).resolve().parents[3]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.analysis.errors.motorcycle_errors import left_only  # noqa: E402
+from bench.analysis.stage16.post_stage_probe import candidate, score_held_out  # noqa: E402
 from bench.real_pairs import load_motorcycle  # noqa: E402
 from dsm_data.photo.generator import generate_photo_pair  # noqa: E402
 from dsm_data.photo.library import PhotoLibrary  # noqa: E402
@@ -66,7 +66,7 @@ def selection(n_pairs: int) -> None:
         d = torch.from_numpy(engine.predict(left, right).disparity.astype(np.float32))[None, None]
         cands = [d]
         for w in WINDOWS:
-            cands += [-F.max_pool2d(-d, w, 1, w // 2), F.max_pool2d(d, w, 1, w // 2)]
+            cands += [candidate(d, "min", w), candidate(d, "max", w)]
         scores, best = [], []
         for c in cands:
             mx, ix = zncc_scores(grey(left), grey(right), c, OFFSETS, 7)[0].max(0)
@@ -92,20 +92,16 @@ def iterate(cache: Path) -> None:
 
     model = load_model(ROOT / "models/checkpoints/dsm-fast-default.pt").eval()
     held_out = torch.load(cache / "c_eval.pt")
-    with torch.no_grad():
-        for n in range(4):
-            line = []
-            for name, items in held_out.items():
-                errs = []
-                for it in items:
-                    f = it.get("full", it)
-                    ln, rn, d = model.normalize(f["left"]), model.normalize(f["right"]), f["dcspn"]
-                    for _ in range(n):
-                        d = model.rematch(ln, rn, d, f["m"]).clamp(0, 191)
-                    errs.append((d[..., :it["gt"].shape[-2], :it["gt"].shape[-1]] - it["gt"]).abs()[it["valid"]])
-                e = torch.cat(errs)
-                line.append(f"{name}: EPE {e.mean():.3f} bad-2 {100 * (e > 2).float().mean():.2f}")
-            print(f"{n} passes: " + " | ".join(line), flush=True)
+    for n in range(4):
+        def forward(left, right, d, m, n=n):
+            ln, rn = model.normalize(left), model.normalize(right)
+            for _ in range(n):
+                d = model.rematch(ln, rn, d, m).clamp(0, 191)
+            return d
+
+        res = score_held_out(held_out, forward)
+        print(f"{n} passes: " + " | ".join(f"{k}: EPE {v['epe']:.3f} bad-2 {v['bad2']:.2f}" for k, v in res.items()),
+              flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:

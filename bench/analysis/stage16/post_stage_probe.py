@@ -50,6 +50,27 @@ def candidate(d: torch.Tensor, kind: str, w: int) -> torch.Tensor:
     return -F.max_pool2d(F.pad(-d, (w - 1, 0, 0, 0), mode="replicate"), (1, w), 1)  # min over [x - w + 1, x]
 
 
+def score_held_out(held_out: dict[str, list[dict]], forward) -> dict[str, dict[str, float]]:
+    """EPE and bad-k of ``forward(left, right, cspn_disparity, matchability)`` on each cached held-out set (pooled
+    over its pairs; a pair cached with its padded ``full`` inputs runs on those and is cropped back)."""
+    res = {}
+    with torch.no_grad():
+        for name, items in held_out.items():
+            errs, occ = [], []
+            for it in items:
+                f = it.get("full", it)
+                out = forward(f["left"], f["right"], f["dcspn"], f["m"])[..., :it["gt"].shape[-2], :it["gt"].shape[-1]]
+                v = it["valid"]
+                errs.append((out - it["gt"]).abs()[v])
+                occ.append((~it["noc"])[v])
+            e, o = torch.cat(errs), torch.cat(occ)
+            res[name] = {"epe": e.mean().item(), "bad1": 100 * (e > 1).float().mean().item(),
+                         "bad2": 100 * (e > 2).float().mean().item(),
+                         "bad2_visible": 100 * (e[~o] > 2).float().mean().item(),
+                         "bad2_left_only": 100 * (e[o] > 2).float().mean().item()}
+    return res
+
+
 class Select(nn.Module):
     def __init__(self, spec=SPEC, width: int = 24, window: int = 7, offs=(-0.5, 0.0, 0.5)):
         super().__init__()
@@ -112,23 +133,9 @@ def main(argv: list[str] | None = None) -> int:
         return rem(ln, rn, d, m).clamp(0, 191)
 
     def evaluate() -> dict:
-        res = {}
         if sel is not None:
             sel.eval()
-        with torch.no_grad():
-            for name, items in held_out.items():
-                errs, occ = [], []
-                for it in items:
-                    f = it.get("full", it)
-                    out = forward(f["left"], f["right"], f["dcspn"], f["m"])[..., :it["gt"].shape[-2], :it["gt"].shape[-1]]
-                    v = it["valid"]
-                    errs.append((out - it["gt"]).abs()[v])
-                    occ.append((~it["noc"])[v])
-                e, o = torch.cat(errs), torch.cat(occ)
-                res[name] = {"epe": e.mean().item(), "bad1": 100 * (e > 1).float().mean().item(),
-                             "bad2": 100 * (e > 2).float().mean().item(),
-                             "bad2_visible": 100 * (e[~o] > 2).float().mean().item(),
-                             "bad2_left_only": 100 * (e[o] > 2).float().mean().item()}
+        res = score_held_out(held_out, forward)
         if sel is not None:
             sel.train()
         print(" | ".join(f"{k}: EPE {v['epe']:.3f} bad-1 {v['bad1']:.2f} bad-2 {v['bad2']:.2f} (visible "
