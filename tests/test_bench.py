@@ -232,3 +232,27 @@ def test_ablation_reference_row_comes_from_an_earlier_table(tmp_path):
     table.write_text(json.dumps({**scored, "runs": {"base_w12": {"per_pair_epe": [1.0]}}}))
     with pytest.raises(SystemExit, match="real"):
         reference_row(f"{table}:base_w12", {**scored, "real": True})
+
+
+@pytest.mark.torch
+def test_profile_graphs_accounts_for_each_graph(tmp_path, onnx_model_dir):
+    pytest.importorskip("openvino")
+    out = tmp_path / "profile.json"
+    proc = _run([str(BENCH / "profile_graphs.py"), "--model-dir", str(onnx_model_dir), "--size", "64x128",
+                 "--repeats", "1", "--threads", "1", "--json", str(out)])
+    assert "all three graphs" in proc.stdout
+    data = json.loads(out.read_text())
+    assert set(data["graphs"]) == {"initial", "matchability", "refine"}
+    for g in data["graphs"].values():
+        assert g["nodes"] > 0 and g["wall_s"] > 0
+        # Both groupings share out the same executed nodes' time.
+        assert sum(g["by_type"].values()) == pytest.approx(g["nodes_s"])
+        assert sum(g["by_scope"].values()) == pytest.approx(g["nodes_s"])
+    assert _load_module("profile_graphs").scope("/refine/rematch/conv1/Conv", 2) == "/refine/rematch"
+    assert _load_module("profile_graphs").scope("Convert_123", 2) == "(other)"
+
+
+def test_profile_graphs_refuses_a_size_off_the_stride():
+    proc = subprocess.run([sys.executable, str(BENCH / "profile_graphs.py"), "--size", "100x128"], cwd=str(ROOT),
+                          capture_output=True, text=True, timeout=60, check=False)
+    assert proc.returncode != 0 and "multiples of 32" in proc.stderr
