@@ -24,6 +24,7 @@ from models.registry import variant_of
 
 from . import PARITY_SIZES
 from .graphs import InitialGraph, MatchabilityGraph, RefineGraph
+from .int8 import remove_int8
 from .reach import matchability_reach
 
 logger = logging.getLogger(__name__)
@@ -43,9 +44,14 @@ class ParityReport:
     max_abs: dict[str, dict[str, float]] = field(default_factory=dict)
     export_seconds: float = 0.0
     ok: bool = True
+    #: int8 graphs of an earlier export that the new graphs replaced (removed: they belonged to the old weights).
+    int8_removed: tuple[str, ...] = ()
 
     def lines(self) -> list[str]:
         out = [f"export {self.export_seconds:.1f} s"]
+        if self.int8_removed:
+            out.append(f"removed the earlier export's int8 graphs ({', '.join(self.int8_removed)}): they were "
+                       "quantized from the graphs now replaced; add --int8 for new ones")
         for size, d in self.max_abs.items():
             out.append(f"{size}: " + ", ".join(f"{k} {v:.2e}" for k, v in d.items()))
         return out
@@ -117,6 +123,9 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
+    # int8 graphs beside the graphs being replaced were quantized from the old ones: the engine's `auto` would run
+    # them with the new matchability and refine graphs. They go first, so an export that fails halfway leaves none.
+    int8_removed = tuple(p.name for p in remove_int8(out_dir))
     h, w = 64, 128
     # Distinct example tensors: the tracer would merge two graph inputs fed the same tensor.
     left, right = torch.rand(1, 3, h, w) * 255, torch.rand(1, 3, h, w) * 255
@@ -141,7 +150,7 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
             onnx.save(model, str(tmp))
     if measure_memory:
         store_memory_profile(out_dir)
-    report = ParityReport(export_seconds=time.perf_counter() - t0)
+    report = ParityReport(export_seconds=time.perf_counter() - t0, int8_removed=int8_removed)
     for hw in parity_sizes:
         diffs = parity(net, out_dir, hw, seed=seed)
         report.max_abs[f"{hw[0]}x{hw[1]}"] = diffs

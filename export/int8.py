@@ -312,7 +312,7 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.
             raise Int8GateError(f"int8 not written: bad-2 on {worst.name} rose {worst.drop:+.2f} points "
                                 f"({worst.fp32_bad2:.2f} -> {worst.int8_bad2:.2f} %), more than the "
                                 f"{max_drop:g} allowed")
-        _remove_int8(model_dir)
+        remove_int8(model_dir)
         for g in graphs:  # .bin before .xml: a graph counts as int8 only once both are in place
             spec = next(s for s in C.GRAPHS if s.name == g)
             src, dst = int8_path(work, spec), int8_path(model_dir, spec)
@@ -327,13 +327,17 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.
     return report
 
 
-def _remove_int8(model_dir: Path) -> None:
-    """Remove earlier int8 graphs of ``model_dir`` (so a new set never mixes with an old one)."""
+def remove_int8(model_dir: Path) -> list[Path]:
+    """Remove the int8 graphs of ``model_dir`` and their gate report (so a new set never mixes with an old one, and
+    no int8 graph outlives the fp32 graphs it was quantized from); the files removed."""
+    removed = []
     for spec in C.GRAPHS:
         xml = int8_path(model_dir, spec)
-        for p in (xml, xml.with_suffix(".bin")):
-            p.unlink(missing_ok=True)
-    (model_dir / REPORT_FILE).unlink(missing_ok=True)
+        removed += [p for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
+    removed += [p for p in (Path(model_dir) / REPORT_FILE,) if p.is_file()]
+    for p in removed:
+        p.unlink(missing_ok=True)
+    return removed
 
 
 def main(argv: list[str] | None = None) -> int:

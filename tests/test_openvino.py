@@ -230,6 +230,23 @@ def test_int8_gate_passes_and_engine_runs_int8(int8_inputs, monkeypatch):
     assert _engine(model_dir, precision="auto").backend.label == "openvino-int8"
 
 
+@needs_openvino
+def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_inputs, monkeypatch):
+    """int8 graphs are quantized from one export's initial graph: exporting new weights into the folder must not
+    leave them for ``auto`` to run beside the new graphs."""
+    from export.export import export_random_init
+
+    model_dir, photos = int8_inputs
+    if not openvino_runtime.int8_graphs(model_dir):
+        _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
+    report = export_random_init("dsm-test", model_dir, seed=1, check=False, parity_sizes=())
+    assert _leftovers(model_dir) == []
+    assert set(report.int8_removed) == {"initial.int8.bin", "initial.int8.xml", "int8.json"}
+    assert any("removed the earlier export's int8 graphs" in line for line in report.lines())
+    monkeypatch.setattr(providers, "cpu_has_bf16", lambda: False)
+    assert _engine(model_dir, precision="auto").backend.label == "openvino-fp32"
+
+
 # ---- command line -------------------------------------------------------------------------------------
 
 
