@@ -291,3 +291,22 @@ def test_export_int8_cli_refusal_is_one_line_and_leaves_no_int8_files(tmp_path, 
     assert res.exit_code == 1 and "int8 not written" in res.output and "Traceback" not in res.output, res.output
     assert res.output.strip().splitlines()[-1].startswith("Error: int8 not written")
     assert sorted(p.name for p in out.iterdir()) == sorted(s.filename for s in C.GRAPHS)
+
+
+def test_refine_int8_scope_quantizes_only_the_two_cnn_bodies():
+    """The refine graph's float scope (measured: quantizing more fails the gate) leaves the ZNCC statistics, the CSPN
+    and both nets' output layers in float, and only the kernel net's UNet and the re-match CNN's body in int8."""
+    import re
+
+    from export.int8 import FLOAT_SCOPES
+
+    def kept_float(name: str) -> bool:
+        return any(re.fullmatch(p, name) for p in FLOAT_SCOPES[C.REFINE.name])
+
+    for name in ("/refinement/kernel/unet/encoder.0/encoder.0.0/conv1/Conv/WithoutBiases",
+                 "/rematch/body/body.0/Conv/WithoutBiases"):
+        assert not kept_float(name), name
+    for name in ("/rematch/head/Conv/WithoutBiases", "/refinement/kernel/head/Conv", "/rematch/Concat_27",
+                 "/rematch/AveragePool_5", "/refinement/Mul_3", "Multiply_62549"):
+        assert kept_float(name), name
+    assert set(FLOAT_SCOPES) == {C.INITIAL.name, C.REFINE.name}
