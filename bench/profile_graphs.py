@@ -56,7 +56,7 @@ def profile_graph(graph: ovr.OpenVINOGraph, feeds: dict[str, np.ndarray], repeat
         request.infer(inputs)
         walls.append(time.perf_counter() - t0)
         for info in request.profiling_info:
-            if str(info.status).endswith("EXECUTED") and not str(info.status).endswith("NOT_RUN"):
+            if str(info.status).endswith("EXECUTED"):
                 per_node[info.node_name].append(info.real_time.total_seconds())
                 node_type[info.node_name] = f"{info.node_type} ({info.exec_type})"
     median = {n: statistics.median(t) for n, t in per_node.items()}

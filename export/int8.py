@@ -178,13 +178,14 @@ def _calibration_feeds(model_dir: Path, graph: str, samples: list) -> list[dict[
 
 
 def quantize_graph(model_dir: Path, graph: str, feeds: list[dict[str, np.ndarray]], out_xml: Path, *,
-                   ignored: Sequence[str] = FLOAT_SCOPE, fast_bias_correction: bool = True,
+                   ignored: Sequence[str] | None = None, fast_bias_correction: bool = True,
                    overflow_fix: str = "enable") -> None:
     """NNCF post-training quantization (mixed preset: symmetric weights, asymmetric activations) of one graph
     read from its ONNX file; the int8 model is saved as OpenVINO IR at ``out_xml`` (and its ``.bin``).
 
     Args:
-        ignored: regular expressions of node names left in float (``nncf.IgnoredScope(patterns=...)``).
+        ignored: regular expressions of node names left in float (``nncf.IgnoredScope(patterns=...)``); None: the
+            graph's own measured scope (:data:`FLOAT_SCOPES`), empty: nothing left in float.
         overflow_fix: NNCF's ``OverflowFix`` (``enable``: 7-bit weights in every layer). CPUs without VNNI
             (AVX2 only, e.g. the AMD EPYC here) multiply u8 x s8 pairs into saturating int16 sums
             (``vpmaddubsw``); NNCF's default fixes the first layer only.
@@ -194,6 +195,7 @@ def quantize_graph(model_dir: Path, graph: str, feeds: list[dict[str, np.ndarray
 
     spec = next(s for s in C.GRAPHS if s.name == graph)
     model = ov.Core().read_model(str(model_dir / spec.filename))
+    ignored = FLOAT_SCOPES[graph] if ignored is None else ignored
     scope = nncf.IgnoredScope(patterns=list(ignored), validate=False) if ignored else None
     advanced = nncf.AdvancedQuantizationParameters(overflow_fix=nncf.OverflowFix(overflow_fix))
     quantized = nncf.quantize(model, nncf.Dataset(feeds), preset=nncf.QuantizationPreset.MIXED,
@@ -310,8 +312,7 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.
         for g in graphs:
             spec = next(s for s in C.GRAPHS if s.name == g)
             logger.info("int8: quantizing %s on %d calibration pairs", g, len(calib))
-            quantize_graph(model_dir, g, _calibration_feeds(model_dir, g, calib), int8_path(work, spec),
-                           ignored=FLOAT_SCOPES[g])
+            quantize_graph(model_dir, g, _calibration_feeds(model_dir, g, calib), int8_path(work, spec))
         if math.isfinite(max_drop):
             report.sets = run_gate(model_dir, work, gate_sets(model_dir, validation, hw, info.max_disparity,
                                                                motorcycle_scale), threads)
@@ -343,7 +344,8 @@ def remove_int8(model_dir: Path) -> list[Path]:
     for spec in C.GRAPHS:
         xml = int8_path(model_dir, spec)
         removed += [p for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
-    removed += [p for p in (Path(model_dir) / REPORT_FILE,) if p.is_file()]
+    report = Path(model_dir) / REPORT_FILE
+    removed += [report] if report.is_file() else []
     for p in removed:
         p.unlink(missing_ok=True)
     return removed

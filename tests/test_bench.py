@@ -248,8 +248,8 @@ def test_profile_graphs_accounts_for_each_graph(tmp_path, onnx_model_dir):
         # Both groupings share out the same executed nodes' time.
         assert sum(g["by_type"].values()) == pytest.approx(g["nodes_s"])
         assert sum(g["by_scope"].values()) == pytest.approx(g["nodes_s"])
-    assert _load_module("profile_graphs").scope("/refine/rematch/conv1/Conv", 2) == "/refine/rematch"
-    assert _load_module("profile_graphs").scope("Convert_123", 2) == "(other)"
+    scope = _load_module("profile_graphs").scope
+    assert scope("/refine/rematch/conv1/Conv", 2) == "/refine/rematch" and scope("Convert_123", 2) == "(other)"
 
 
 def test_profile_graphs_refuses_a_size_off_the_stride():
