@@ -58,8 +58,10 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
                    "what a 1/4-resolution volume needs; 1: never enlarged); recorded in the graphs, changes no "
                    "weight.  [default: the checkpoint's, 0.5]")
 @click.option("--int8", is_flag=True,
-              help="Also write int8 graphs for OpenVINO (NNCF post-training quantization on our generators' pairs; "
-                   "needs the [int8] extra), only if they pass the accuracy gate.")
+              help="Also write int8 graphs for OpenVINO (NNCF post-training quantization on our generators' pairs of "
+                   "the initial graph and, where it has a CSPN kernel net or re-match stage, the refine graph, "
+                   "each outside its measured float scope; needs the [int8] extra), only if they pass the "
+                   "accuracy gate together.")
 @click.option("--int8-max-drop", type=float, default=INT8_MAX_DROP, show_default=True,
               help="The gate: int8's bad-2 at most this many points above fp32's on procedural and photo "
                    "validation and on Motorcycle.")

@@ -23,6 +23,7 @@ from __future__ import annotations
 import json
 import logging
 import math
+import re
 import shutil
 import tempfile
 import time
@@ -65,6 +66,8 @@ FLOAT_SCOPE = (r".*/features/.*", r".*/regularizer/head/.*", r".*/regularizer/fi
 REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/).*",)
 #: The float scope of each quantizable graph.
 FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE}
+#: Operations int8 speeds up; a graph with none of them outside its float scope is not quantized.
+WEIGHTED_OPS = ("Convolution", "GroupConvolution", "MatMul")
 
 
 class Int8GateError(DsmError):
@@ -204,6 +207,21 @@ def quantize_graph(model_dir: Path, graph: str, feeds: list[dict[str, np.ndarray
     ov.save_model(quantized, str(out_xml), compress_to_fp16=False)
 
 
+def quantizable_graphs(model_dir: Path) -> tuple[str, ...]:
+    """The graphs of ``model_dir`` that int8 can speed up: those with a convolution or matrix product outside their
+    float scope (the shipped dsm-fast: both; a model without a CSPN kernel net or re-match stage: the initial one)."""
+    import openvino as ov  # noqa: PLC0415
+
+    core, out = ov.Core(), []
+    for g in QUANTIZABLE:
+        spec = next(s for s in C.GRAPHS if s.name == g)
+        ops = core.read_model(str(Path(model_dir) / spec.filename)).get_ops()
+        if any(op.get_type_name() in WEIGHTED_OPS and not any(re.fullmatch(p, op.get_friendly_name())
+                                                               for p in FLOAT_SCOPES[g]) for op in ops):
+            out.append(g)
+    return tuple(out)
+
+
 # ---- the gate --------------------------------------------------------------------------------------
 
 
@@ -258,14 +276,15 @@ def run_gate(fp32_dir: Path, int8_dir: Path, sets, threads: int = 0) -> list[Gat
     return out
 
 
-def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.name,), calibration: int = 48,
+def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] | None = None, calibration: int = 48,
                    validation: int = 12, hw: tuple[int, int] = PAIR_HW, max_drop: float = MAX_DROP_POINTS,
                    motorcycle_scale: str = "auto", threads: int = 0) -> Int8Report:
     """Quantize a model folder's graphs to int8 and write them only if they pass the gate.
 
     Args:
         model_dir: an exported model folder (``initial.onnx`` ...); the int8 files go there.
-        graphs: which graphs to quantize (``initial`` and/or ``refine``).
+        graphs: which graphs to quantize (``initial`` and/or ``refine``); None: every graph int8 can speed up
+            (:func:`quantizable_graphs`), quantized and gated together.
         calibration: calibration pairs, half procedural and half photo-based (training seeds, training
             photographs; all procedural where the photograph cache is missing).
         validation: pairs per synthetic gate set (procedural, photo).
@@ -286,8 +305,8 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.
 
     t0 = time.perf_counter()
     model_dir = Path(model_dir)
-    bad = [g for g in graphs if g not in QUANTIZABLE]
-    if bad or not graphs:
+    bad = [g for g in graphs or () if g not in QUANTIZABLE]
+    if bad or (graphs is not None and not graphs):
         raise ConfigError(f"int8: graphs must be among {', '.join(QUANTIZABLE)}, got {', '.join(graphs) or 'none'}")
     try:
         import nncf  # noqa: F401, PLC0415
@@ -297,6 +316,9 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] = (C.INITIAL.
     if math.isnan(max_drop):
         raise ConfigError("int8: the gate's max drop must be a number")
     _, info = load_model(model_dir)  # checks the folder and the graphs (ModelNotFoundError, ContractError)
+    graphs = quantizable_graphs(model_dir) if graphs is None else tuple(graphs)
+    if not graphs:
+        raise ConfigError(f"int8: no graph of {model_dir} has a convolution outside its float scope")
     n_photo = calibration // 2
     try:
         calib = photo_pairs("train", n_photo, hw)
@@ -358,7 +380,8 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="python -m export.int8", description=__doc__.split("\n\n")[0])
     ap.add_argument("model_dir", type=Path)
-    ap.add_argument("--graphs", nargs="+", default=[C.INITIAL.name], choices=list(QUANTIZABLE))
+    ap.add_argument("--graphs", nargs="+", default=None, choices=list(QUANTIZABLE),
+                    help="default: every graph int8 speeds up")
     ap.add_argument("--calibration", type=int, default=48)
     ap.add_argument("--validation", type=int, default=12)
     ap.add_argument("--max-drop", type=float, default=MAX_DROP_POINTS)

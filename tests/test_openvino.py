@@ -219,8 +219,12 @@ def test_int8_gate_passes_and_engine_runs_int8(int8_inputs, monkeypatch):
     report = _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
     assert report.written and report.passed and [s.name for s in report.sets] == [
         "procedural validation", "photo validation", "Motorcycle"]
-    assert _leftovers(model_dir) == ["initial.int8.bin", "initial.int8.xml", "int8.json"]
-    assert openvino_runtime.int8_graphs(model_dir) == (C.INITIAL.name,)
+    # the default quantizes every graph with a convolution outside its float scope: the tiny model has a CSPN
+    # kernel net, so both
+    assert report.graphs == (C.INITIAL.name, C.REFINE.name)
+    assert _leftovers(model_dir) == ["initial.int8.bin", "initial.int8.xml", "int8.json", "refine.int8.bin",
+                                     "refine.int8.xml"]
+    assert openvino_runtime.int8_graphs(model_dir) == (C.INITIAL.name, C.REFINE.name)
     left, right = textured(96, 224)
     q = _engine(model_dir, precision="int8")
     assert q.backend.label == "openvino-int8"
@@ -241,7 +245,8 @@ def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_inputs, monkey
         _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
     report = export_random_init("dsm-test", model_dir, seed=1, check=False, parity_sizes=())
     assert _leftovers(model_dir) == []
-    assert set(report.int8_removed) == {"initial.int8.bin", "initial.int8.xml", "int8.json"}
+    assert set(report.int8_removed) == {"initial.int8.bin", "initial.int8.xml", "int8.json", "refine.int8.bin",
+                                        "refine.int8.xml"}
     assert any("removed the earlier export's int8 graphs" in line for line in report.lines())
     monkeypatch.setattr(providers, "cpu_has_bf16", lambda: False)
     assert _engine(model_dir, precision="auto").backend.label == "openvino-fp32"

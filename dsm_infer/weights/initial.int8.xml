@@ -288,7 +288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_21" type="Const" version="opset1">
+		<layer id="18" name="Constant_5849" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="ShapeOf_27" type="ShapeOf" version="opset3">
+		<layer id="19" name="ShapeOf_5855" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="ShapeOf_19" type="ShapeOf" version="opset3">
+		<layer id="20" name="ShapeOf_5847" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_20" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_5848" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_22" type="Const" version="opset1">
+		<layer id="22" name="Constant_5850" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Subtract_23" type="Subtract" version="opset1">
+		<layer id="23" name="Subtract_5851" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Broadcast_24" type="Broadcast" version="opset3">
+		<layer id="24" name="Broadcast_5852" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Concat_28" type="Concat" version="opset1">
+		<layer id="25" name="Concat_5856" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Reshape_29" type="Reshape" version="opset1">
+		<layer id="26" name="Reshape_5857" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -503,7 +503,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_37" type="Const" version="opset1">
+		<layer id="32" name="Constant_5865" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -511,7 +511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="ShapeOf_43" type="ShapeOf" version="opset3">
+		<layer id="33" name="ShapeOf_5871" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -524,7 +524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="ShapeOf_35" type="ShapeOf" version="opset3">
+		<layer id="34" name="ShapeOf_5863" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -540,7 +540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="ShapeOf_36" type="ShapeOf" version="opset3">
+		<layer id="35" name="ShapeOf_5864" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -553,7 +553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_38" type="Const" version="opset1">
+		<layer id="36" name="Constant_5866" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -561,7 +561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Subtract_39" type="Subtract" version="opset1">
+		<layer id="37" name="Subtract_5867" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -577,7 +577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Broadcast_40" type="Broadcast" version="opset3">
+		<layer id="38" name="Broadcast_5868" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -593,7 +593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Concat_44" type="Concat" version="opset1">
+		<layer id="39" name="Concat_5872" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -612,7 +612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Reshape_45" type="Reshape" version="opset1">
+		<layer id="40" name="Reshape_5873" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -718,7 +718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_53" type="Const" version="opset1">
+		<layer id="46" name="Constant_5881" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -726,7 +726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_59" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_5887" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -739,7 +739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_51" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_5879" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -755,7 +755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_52" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_5880" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -768,7 +768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_54" type="Const" version="opset1">
+		<layer id="50" name="Constant_5882" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -776,7 +776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_55" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_5883" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -792,7 +792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_56" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_5884" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -808,7 +808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_60" type="Concat" version="opset1">
+		<layer id="53" name="Concat_5888" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -827,7 +827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_61" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_5889" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -958,7 +958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_70" type="Const" version="opset1">
+		<layer id="61" name="Constant_5898" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -966,7 +966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="ShapeOf_76" type="ShapeOf" version="opset3">
+		<layer id="62" name="ShapeOf_5904" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -979,7 +979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="ShapeOf_68" type="ShapeOf" version="opset3">
+		<layer id="63" name="ShapeOf_5896" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -995,7 +995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="ShapeOf_69" type="ShapeOf" version="opset3">
+		<layer id="64" name="ShapeOf_5897" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1008,7 +1008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_71" type="Const" version="opset1">
+		<layer id="65" name="Constant_5899" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Subtract_72" type="Subtract" version="opset1">
+		<layer id="66" name="Subtract_5900" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1032,7 +1032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Broadcast_73" type="Broadcast" version="opset3">
+		<layer id="67" name="Broadcast_5901" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1048,7 +1048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Concat_77" type="Concat" version="opset1">
+		<layer id="68" name="Concat_5905" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1067,7 +1067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Reshape_78" type="Reshape" version="opset1">
+		<layer id="69" name="Reshape_5906" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1173,7 +1173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Constant_86" type="Const" version="opset1">
+		<layer id="75" name="Constant_5914" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="ShapeOf_92" type="ShapeOf" version="opset3">
+		<layer id="76" name="ShapeOf_5920" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1194,7 +1194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="ShapeOf_84" type="ShapeOf" version="opset3">
+		<layer id="77" name="ShapeOf_5912" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="ShapeOf_85" type="ShapeOf" version="opset3">
+		<layer id="78" name="ShapeOf_5913" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_87" type="Const" version="opset1">
+		<layer id="79" name="Constant_5915" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1231,7 +1231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="80" name="Subtract_88" type="Subtract" version="opset1">
+		<layer id="80" name="Subtract_5916" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1247,7 +1247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="81" name="Broadcast_89" type="Broadcast" version="opset3">
+		<layer id="81" name="Broadcast_5917" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1263,7 +1263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="82" name="Concat_93" type="Concat" version="opset1">
+		<layer id="82" name="Concat_5921" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1282,7 +1282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="83" name="Reshape_94" type="Reshape" version="opset1">
+		<layer id="83" name="Reshape_5922" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1370,7 +1370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_101" type="Const" version="opset1">
+		<layer id="88" name="Constant_5929" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1378,7 +1378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="ShapeOf_107" type="ShapeOf" version="opset3">
+		<layer id="89" name="ShapeOf_5935" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="ShapeOf_99" type="ShapeOf" version="opset3">
+		<layer id="90" name="ShapeOf_5927" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="ShapeOf_100" type="ShapeOf" version="opset3">
+		<layer id="91" name="ShapeOf_5928" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_102" type="Const" version="opset1">
+		<layer id="92" name="Constant_5930" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1428,7 +1428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Subtract_103" type="Subtract" version="opset1">
+		<layer id="93" name="Subtract_5931" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1444,7 +1444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Broadcast_104" type="Broadcast" version="opset3">
+		<layer id="94" name="Broadcast_5932" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Concat_108" type="Concat" version="opset1">
+		<layer id="95" name="Concat_5936" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1479,7 +1479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Reshape_109" type="Reshape" version="opset1">
+		<layer id="96" name="Reshape_5937" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1610,7 +1610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Constant_118" type="Const" version="opset1">
+		<layer id="103" name="Constant_5946" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1618,7 +1618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="ShapeOf_124" type="ShapeOf" version="opset3">
+		<layer id="104" name="ShapeOf_5952" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1631,7 +1631,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="105" name="ShapeOf_116" type="ShapeOf" version="opset3">
+		<layer id="105" name="ShapeOf_5944" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1647,7 +1647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="ShapeOf_117" type="ShapeOf" version="opset3">
+		<layer id="106" name="ShapeOf_5945" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1660,7 +1660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Constant_119" type="Const" version="opset1">
+		<layer id="107" name="Constant_5947" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1668,7 +1668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Subtract_120" type="Subtract" version="opset1">
+		<layer id="108" name="Subtract_5948" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1684,7 +1684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Broadcast_121" type="Broadcast" version="opset3">
+		<layer id="109" name="Broadcast_5949" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Concat_125" type="Concat" version="opset1">
+		<layer id="110" name="Concat_5953" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1719,7 +1719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Reshape_126" type="Reshape" version="opset1">
+		<layer id="111" name="Reshape_5954" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1825,7 +1825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="Constant_134" type="Const" version="opset1">
+		<layer id="117" name="Constant_5962" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1833,7 +1833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_140" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_5968" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1846,7 +1846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_132" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_5960" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1862,7 +1862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_133" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_5961" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1875,7 +1875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_135" type="Const" version="opset1">
+		<layer id="121" name="Constant_5963" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1883,7 +1883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Subtract_136" type="Subtract" version="opset1">
+		<layer id="122" name="Subtract_5964" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1899,7 +1899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Broadcast_137" type="Broadcast" version="opset3">
+		<layer id="123" name="Broadcast_5965" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1915,7 +1915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Concat_141" type="Concat" version="opset1">
+		<layer id="124" name="Concat_5969" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1934,7 +1934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Reshape_142" type="Reshape" version="opset1">
+		<layer id="125" name="Reshape_5970" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2022,7 +2022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Constant_149" type="Const" version="opset1">
+		<layer id="130" name="Constant_5977" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2030,7 +2030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="ShapeOf_155" type="ShapeOf" version="opset3">
+		<layer id="131" name="ShapeOf_5983" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2043,7 +2043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_147" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_5975" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2059,7 +2059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_148" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_5976" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2072,7 +2072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Constant_150" type="Const" version="opset1">
+		<layer id="134" name="Constant_5978" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2080,7 +2080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Subtract_151" type="Subtract" version="opset1">
+		<layer id="135" name="Subtract_5979" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2096,7 +2096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Broadcast_152" type="Broadcast" version="opset3">
+		<layer id="136" name="Broadcast_5980" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2112,7 +2112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Concat_156" type="Concat" version="opset1">
+		<layer id="137" name="Concat_5984" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2131,7 +2131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Reshape_157" type="Reshape" version="opset1">
+		<layer id="138" name="Reshape_5985" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2262,7 +2262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Constant_166" type="Const" version="opset1">
+		<layer id="145" name="Constant_5994" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2270,7 +2270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="ShapeOf_172" type="ShapeOf" version="opset3">
+		<layer id="146" name="ShapeOf_6000" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2283,7 +2283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="ShapeOf_164" type="ShapeOf" version="opset3">
+		<layer id="147" name="ShapeOf_5992" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2299,7 +2299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="148" name="ShapeOf_165" type="ShapeOf" version="opset3">
+		<layer id="148" name="ShapeOf_5993" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2312,7 +2312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_167" type="Const" version="opset1">
+		<layer id="149" name="Constant_5995" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2320,7 +2320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Subtract_168" type="Subtract" version="opset1">
+		<layer id="150" name="Subtract_5996" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2336,7 +2336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Broadcast_169" type="Broadcast" version="opset3">
+		<layer id="151" name="Broadcast_5997" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2352,7 +2352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Concat_173" type="Concat" version="opset1">
+		<layer id="152" name="Concat_6001" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2371,7 +2371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Reshape_174" type="Reshape" version="opset1">
+		<layer id="153" name="Reshape_6002" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2477,7 +2477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_182" type="Const" version="opset1">
+		<layer id="159" name="Constant_6010" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2485,7 +2485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="ShapeOf_188" type="ShapeOf" version="opset3">
+		<layer id="160" name="ShapeOf_6016" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2498,7 +2498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="ShapeOf_180" type="ShapeOf" version="opset3">
+		<layer id="161" name="ShapeOf_6008" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2514,7 +2514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="ShapeOf_181" type="ShapeOf" version="opset3">
+		<layer id="162" name="ShapeOf_6009" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2527,7 +2527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_183" type="Const" version="opset1">
+		<layer id="163" name="Constant_6011" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2535,7 +2535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Subtract_184" type="Subtract" version="opset1">
+		<layer id="164" name="Subtract_6012" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Broadcast_185" type="Broadcast" version="opset3">
+		<layer id="165" name="Broadcast_6013" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Concat_189" type="Concat" version="opset1">
+		<layer id="166" name="Concat_6017" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2586,7 +2586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Reshape_190" type="Reshape" version="opset1">
+		<layer id="167" name="Reshape_6018" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2674,7 +2674,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_197" type="Const" version="opset1">
+		<layer id="172" name="Constant_6025" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2682,7 +2682,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="ShapeOf_203" type="ShapeOf" version="opset3">
+		<layer id="173" name="ShapeOf_6031" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2695,7 +2695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="ShapeOf_195" type="ShapeOf" version="opset3">
+		<layer id="174" name="ShapeOf_6023" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2711,7 +2711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="175" name="ShapeOf_196" type="ShapeOf" version="opset3">
+		<layer id="175" name="ShapeOf_6024" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2724,7 +2724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="176" name="Constant_198" type="Const" version="opset1">
+		<layer id="176" name="Constant_6026" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2732,7 +2732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="177" name="Subtract_199" type="Subtract" version="opset1">
+		<layer id="177" name="Subtract_6027" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Broadcast_200" type="Broadcast" version="opset3">
+		<layer id="178" name="Broadcast_6028" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2764,7 +2764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Concat_204" type="Concat" version="opset1">
+		<layer id="179" name="Concat_6032" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2783,7 +2783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Reshape_205" type="Reshape" version="opset1">
+		<layer id="180" name="Reshape_6033" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2914,7 +2914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Constant_214" type="Const" version="opset1">
+		<layer id="187" name="Constant_6042" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2922,7 +2922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_220" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_6048" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2935,7 +2935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_212" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_6040" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2951,7 +2951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_213" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_6041" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_215" type="Const" version="opset1">
+		<layer id="191" name="Constant_6043" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2972,7 +2972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Subtract_216" type="Subtract" version="opset1">
+		<layer id="192" name="Subtract_6044" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2988,7 +2988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Broadcast_217" type="Broadcast" version="opset3">
+		<layer id="193" name="Broadcast_6045" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3004,7 +3004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Concat_221" type="Concat" version="opset1">
+		<layer id="194" name="Concat_6049" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3023,7 +3023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Reshape_222" type="Reshape" version="opset1">
+		<layer id="195" name="Reshape_6050" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3129,7 +3129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Constant_230" type="Const" version="opset1">
+		<layer id="201" name="Constant_6058" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3137,7 +3137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="ShapeOf_236" type="ShapeOf" version="opset3">
+		<layer id="202" name="ShapeOf_6064" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3150,7 +3150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="ShapeOf_228" type="ShapeOf" version="opset3">
+		<layer id="203" name="ShapeOf_6056" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3166,7 +3166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="ShapeOf_229" type="ShapeOf" version="opset3">
+		<layer id="204" name="ShapeOf_6057" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3179,7 +3179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_231" type="Const" version="opset1">
+		<layer id="205" name="Constant_6059" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3187,7 +3187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Subtract_232" type="Subtract" version="opset1">
+		<layer id="206" name="Subtract_6060" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3203,7 +3203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="Broadcast_233" type="Broadcast" version="opset3">
+		<layer id="207" name="Broadcast_6061" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3219,7 +3219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Concat_237" type="Concat" version="opset1">
+		<layer id="208" name="Concat_6065" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3238,7 +3238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Reshape_238" type="Reshape" version="opset1">
+		<layer id="209" name="Reshape_6066" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3326,7 +3326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_245" type="Const" version="opset1">
+		<layer id="214" name="Constant_6073" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3334,7 +3334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="ShapeOf_251" type="ShapeOf" version="opset3">
+		<layer id="215" name="ShapeOf_6079" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="ShapeOf_243" type="ShapeOf" version="opset3">
+		<layer id="216" name="ShapeOf_6071" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3363,7 +3363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="ShapeOf_244" type="ShapeOf" version="opset3">
+		<layer id="217" name="ShapeOf_6072" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3376,7 +3376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_246" type="Const" version="opset1">
+		<layer id="218" name="Constant_6074" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3384,7 +3384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Subtract_247" type="Subtract" version="opset1">
+		<layer id="219" name="Subtract_6075" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3400,7 +3400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Broadcast_248" type="Broadcast" version="opset3">
+		<layer id="220" name="Broadcast_6076" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3416,7 +3416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Concat_252" type="Concat" version="opset1">
+		<layer id="221" name="Concat_6080" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3435,7 +3435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Reshape_253" type="Reshape" version="opset1">
+		<layer id="222" name="Reshape_6081" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3566,7 +3566,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="229" name="Constant_262" type="Const" version="opset1">
+		<layer id="229" name="Constant_6090" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3574,7 +3574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="ShapeOf_268" type="ShapeOf" version="opset3">
+		<layer id="230" name="ShapeOf_6096" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3587,7 +3587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="ShapeOf_260" type="ShapeOf" version="opset3">
+		<layer id="231" name="ShapeOf_6088" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3603,7 +3603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="ShapeOf_261" type="ShapeOf" version="opset3">
+		<layer id="232" name="ShapeOf_6089" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3616,7 +3616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Constant_263" type="Const" version="opset1">
+		<layer id="233" name="Constant_6091" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3624,7 +3624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Subtract_264" type="Subtract" version="opset1">
+		<layer id="234" name="Subtract_6092" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3640,7 +3640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Broadcast_265" type="Broadcast" version="opset3">
+		<layer id="235" name="Broadcast_6093" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3656,7 +3656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Concat_269" type="Concat" version="opset1">
+		<layer id="236" name="Concat_6097" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3675,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Reshape_270" type="Reshape" version="opset1">
+		<layer id="237" name="Reshape_6098" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3781,7 +3781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="Constant_278" type="Const" version="opset1">
+		<layer id="243" name="Constant_6106" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3789,7 +3789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_284" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_6112" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3802,7 +3802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="ShapeOf_276" type="ShapeOf" version="opset3">
+		<layer id="245" name="ShapeOf_6104" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3818,7 +3818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="ShapeOf_277" type="ShapeOf" version="opset3">
+		<layer id="246" name="ShapeOf_6105" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3831,7 +3831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_279" type="Const" version="opset1">
+		<layer id="247" name="Constant_6107" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3839,7 +3839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Subtract_280" type="Subtract" version="opset1">
+		<layer id="248" name="Subtract_6108" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3855,7 +3855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Broadcast_281" type="Broadcast" version="opset3">
+		<layer id="249" name="Broadcast_6109" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3871,7 +3871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Concat_285" type="Concat" version="opset1">
+		<layer id="250" name="Concat_6113" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3890,7 +3890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Reshape_286" type="Reshape" version="opset1">
+		<layer id="251" name="Reshape_6114" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3978,7 +3978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Constant_293" type="Const" version="opset1">
+		<layer id="256" name="Constant_6121" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3986,7 +3986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="ShapeOf_299" type="ShapeOf" version="opset3">
+		<layer id="257" name="ShapeOf_6127" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3999,7 +3999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_291" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_6119" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4015,7 +4015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_292" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_6120" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4028,7 +4028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_294" type="Const" version="opset1">
+		<layer id="260" name="Constant_6122" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4036,7 +4036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Subtract_295" type="Subtract" version="opset1">
+		<layer id="261" name="Subtract_6123" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4052,7 +4052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Broadcast_296" type="Broadcast" version="opset3">
+		<layer id="262" name="Broadcast_6124" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4068,7 +4068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Concat_300" type="Concat" version="opset1">
+		<layer id="263" name="Concat_6128" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4087,7 +4087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Reshape_301" type="Reshape" version="opset1">
+		<layer id="264" name="Reshape_6129" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4315,7 +4315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="Constant_316" type="Const" version="opset1">
+		<layer id="276" name="Constant_6144" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4323,7 +4323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="ShapeOf_322" type="ShapeOf" version="opset3">
+		<layer id="277" name="ShapeOf_6150" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4336,7 +4336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="ShapeOf_314" type="ShapeOf" version="opset3">
+		<layer id="278" name="ShapeOf_6142" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4352,7 +4352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="ShapeOf_315" type="ShapeOf" version="opset3">
+		<layer id="279" name="ShapeOf_6143" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4365,7 +4365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_317" type="Const" version="opset1">
+		<layer id="280" name="Constant_6145" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4373,7 +4373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="Subtract_318" type="Subtract" version="opset1">
+		<layer id="281" name="Subtract_6146" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4389,7 +4389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="Broadcast_319" type="Broadcast" version="opset3">
+		<layer id="282" name="Broadcast_6147" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4405,7 +4405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Concat_323" type="Concat" version="opset1">
+		<layer id="283" name="Concat_6151" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Reshape_324" type="Reshape" version="opset1">
+		<layer id="284" name="Reshape_6152" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4530,7 +4530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_332" type="Const" version="opset1">
+		<layer id="290" name="Constant_6160" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4538,7 +4538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="ShapeOf_338" type="ShapeOf" version="opset3">
+		<layer id="291" name="ShapeOf_6166" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4551,7 +4551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="ShapeOf_330" type="ShapeOf" version="opset3">
+		<layer id="292" name="ShapeOf_6158" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4567,7 +4567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="293" name="ShapeOf_331" type="ShapeOf" version="opset3">
+		<layer id="293" name="ShapeOf_6159" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4580,7 +4580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="294" name="Constant_333" type="Const" version="opset1">
+		<layer id="294" name="Constant_6161" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4588,7 +4588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="295" name="Subtract_334" type="Subtract" version="opset1">
+		<layer id="295" name="Subtract_6162" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4604,7 +4604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="296" name="Broadcast_335" type="Broadcast" version="opset3">
+		<layer id="296" name="Broadcast_6163" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4620,7 +4620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Concat_339" type="Concat" version="opset1">
+		<layer id="297" name="Concat_6167" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4639,7 +4639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="298" name="Reshape_340" type="Reshape" version="opset1">
+		<layer id="298" name="Reshape_6168" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4867,7 +4867,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_355" type="Const" version="opset1">
+		<layer id="310" name="Constant_6183" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4875,7 +4875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="311" name="ShapeOf_361" type="ShapeOf" version="opset3">
+		<layer id="311" name="ShapeOf_6189" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4888,7 +4888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="ShapeOf_353" type="ShapeOf" version="opset3">
+		<layer id="312" name="ShapeOf_6181" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4904,7 +4904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="ShapeOf_354" type="ShapeOf" version="opset3">
+		<layer id="313" name="ShapeOf_6182" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4917,7 +4917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_356" type="Const" version="opset1">
+		<layer id="314" name="Constant_6184" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4925,7 +4925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Subtract_357" type="Subtract" version="opset1">
+		<layer id="315" name="Subtract_6185" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4941,7 +4941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="316" name="Broadcast_358" type="Broadcast" version="opset3">
+		<layer id="316" name="Broadcast_6186" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4957,7 +4957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="317" name="Concat_362" type="Concat" version="opset1">
+		<layer id="317" name="Concat_6190" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4976,7 +4976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Reshape_363" type="Reshape" version="opset1">
+		<layer id="318" name="Reshape_6191" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5082,7 +5082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_371" type="Const" version="opset1">
+		<layer id="324" name="Constant_6199" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5090,7 +5090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="ShapeOf_377" type="ShapeOf" version="opset3">
+		<layer id="325" name="ShapeOf_6205" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5103,7 +5103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="ShapeOf_369" type="ShapeOf" version="opset3">
+		<layer id="326" name="ShapeOf_6197" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5119,7 +5119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="327" name="ShapeOf_370" type="ShapeOf" version="opset3">
+		<layer id="327" name="ShapeOf_6198" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5132,7 +5132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="328" name="Constant_372" type="Const" version="opset1">
+		<layer id="328" name="Constant_6200" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5140,7 +5140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Subtract_373" type="Subtract" version="opset1">
+		<layer id="329" name="Subtract_6201" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5156,7 +5156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="330" name="Broadcast_374" type="Broadcast" version="opset3">
+		<layer id="330" name="Broadcast_6202" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5172,7 +5172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Concat_378" type="Concat" version="opset1">
+		<layer id="331" name="Concat_6206" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5191,7 +5191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Reshape_379" type="Reshape" version="opset1">
+		<layer id="332" name="Reshape_6207" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5419,7 +5419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_394" type="Const" version="opset1">
+		<layer id="344" name="Constant_6222" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5427,7 +5427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="ShapeOf_400" type="ShapeOf" version="opset3">
+		<layer id="345" name="ShapeOf_6228" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5440,7 +5440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_392" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_6220" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="ShapeOf_393" type="ShapeOf" version="opset3">
+		<layer id="347" name="ShapeOf_6221" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Constant_395" type="Const" version="opset1">
+		<layer id="348" name="Constant_6223" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Subtract_396" type="Subtract" version="opset1">
+		<layer id="349" name="Subtract_6224" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Broadcast_397" type="Broadcast" version="opset3">
+		<layer id="350" name="Broadcast_6225" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Concat_401" type="Concat" version="opset1">
+		<layer id="351" name="Concat_6229" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Reshape_402" type="Reshape" version="opset1">
+		<layer id="352" name="Reshape_6230" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5634,7 +5634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="358" name="Constant_410" type="Const" version="opset1">
+		<layer id="358" name="Constant_6238" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5642,7 +5642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="359" name="ShapeOf_416" type="ShapeOf" version="opset3">
+		<layer id="359" name="ShapeOf_6244" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5655,7 +5655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="360" name="ShapeOf_408" type="ShapeOf" version="opset3">
+		<layer id="360" name="ShapeOf_6236" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5671,7 +5671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="361" name="ShapeOf_409" type="ShapeOf" version="opset3">
+		<layer id="361" name="ShapeOf_6237" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5684,7 +5684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_411" type="Const" version="opset1">
+		<layer id="362" name="Constant_6239" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5692,7 +5692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Subtract_412" type="Subtract" version="opset1">
+		<layer id="363" name="Subtract_6240" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5708,7 +5708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Broadcast_413" type="Broadcast" version="opset3">
+		<layer id="364" name="Broadcast_6241" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5724,7 +5724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Concat_417" type="Concat" version="opset1">
+		<layer id="365" name="Concat_6245" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5743,7 +5743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Reshape_418" type="Reshape" version="opset1">
+		<layer id="366" name="Reshape_6246" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5890,7 +5890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="374" name="Constant_427" type="Const" version="opset1">
+		<layer id="374" name="Constant_6255" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6009,7 +6009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_607" type="Const" version="opset1">
+		<layer id="384" name="Constant_6435" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6017,7 +6017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="ShapeOf_608" type="ShapeOf" version="opset3">
+		<layer id="385" name="ShapeOf_6436" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6030,7 +6030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Broadcast_609" type="Broadcast" version="opset3">
+		<layer id="386" name="Broadcast_6437" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6131,7 +6131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_436" type="Const" version="opset1">
+		<layer id="394" name="Constant_6264" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6139,7 +6139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="ShapeOf_437" type="ShapeOf" version="opset3">
+		<layer id="395" name="ShapeOf_6265" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6152,7 +6152,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Broadcast_438" type="Broadcast" version="opset3">
+		<layer id="396" name="Broadcast_6266" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23778,7 +23778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1823" name="Constant_32551" type="Const" version="opset1">
+		<layer id="1823" name="Constant_38379" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1225312" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23790,7 +23790,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1824" name="Convert_32552" type="Convert" version="opset1">
+		<layer id="1824" name="Convert_38380" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23811,7 +23811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1825" name="Constant_32553" type="Const" version="opset1">
+		<layer id="1825" name="Constant_38381" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1232224" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23887,7 +23887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1829" name="Constant_1491" type="Const" version="opset1">
+		<layer id="1829" name="Constant_7319" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23895,7 +23895,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1830" name="ShapeOf_1497" type="ShapeOf" version="opset3">
+		<layer id="1830" name="ShapeOf_7325" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23908,7 +23908,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1831" name="ShapeOf_1489" type="ShapeOf" version="opset3">
+		<layer id="1831" name="ShapeOf_7317" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23925,7 +23925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1832" name="ShapeOf_1490" type="ShapeOf" version="opset3">
+		<layer id="1832" name="ShapeOf_7318" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23938,7 +23938,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1833" name="Constant_1492" type="Const" version="opset1">
+		<layer id="1833" name="Constant_7320" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23946,7 +23946,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1834" name="Subtract_1493" type="Subtract" version="opset1">
+		<layer id="1834" name="Subtract_7321" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23962,7 +23962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1835" name="Broadcast_1494" type="Broadcast" version="opset3">
+		<layer id="1835" name="Broadcast_7322" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23978,7 +23978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1836" name="Concat_1498" type="Concat" version="opset1">
+		<layer id="1836" name="Concat_7326" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23997,7 +23997,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1837" name="Reshape_1499" type="Reshape" version="opset1">
+		<layer id="1837" name="Reshape_7327" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24114,7 +24114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1845" name="Constant_32555" type="Const" version="opset1">
+		<layer id="1845" name="Constant_38383" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1232356" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24126,7 +24126,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1846" name="Convert_32556" type="Convert" version="opset1">
+		<layer id="1846" name="Convert_38384" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24147,7 +24147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1847" name="Constant_32557" type="Const" version="opset1">
+		<layer id="1847" name="Constant_38385" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1239268" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24223,7 +24223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1851" name="Constant_1507" type="Const" version="opset1">
+		<layer id="1851" name="Constant_7335" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24231,7 +24231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1852" name="ShapeOf_1513" type="ShapeOf" version="opset3">
+		<layer id="1852" name="ShapeOf_7341" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24244,7 +24244,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1853" name="ShapeOf_1505" type="ShapeOf" version="opset3">
+		<layer id="1853" name="ShapeOf_7333" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24261,7 +24261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1854" name="ShapeOf_1506" type="ShapeOf" version="opset3">
+		<layer id="1854" name="ShapeOf_7334" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24274,7 +24274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1855" name="Constant_1508" type="Const" version="opset1">
+		<layer id="1855" name="Constant_7336" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24282,7 +24282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1856" name="Subtract_1509" type="Subtract" version="opset1">
+		<layer id="1856" name="Subtract_7337" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24298,7 +24298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1857" name="Broadcast_1510" type="Broadcast" version="opset3">
+		<layer id="1857" name="Broadcast_7338" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24314,7 +24314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1858" name="Concat_1514" type="Concat" version="opset1">
+		<layer id="1858" name="Concat_7342" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24333,7 +24333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1859" name="Reshape_1515" type="Reshape" version="opset1">
+		<layer id="1859" name="Reshape_7343" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24450,7 +24450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1867" name="Constant_32559" type="Const" version="opset1">
+		<layer id="1867" name="Constant_38387" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1239400" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24462,7 +24462,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1868" name="Convert_32560" type="Convert" version="opset1">
+		<layer id="1868" name="Convert_38388" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24483,7 +24483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1869" name="Constant_32561" type="Const" version="opset1">
+		<layer id="1869" name="Constant_38389" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1246312" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24559,7 +24559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1873" name="Constant_1523" type="Const" version="opset1">
+		<layer id="1873" name="Constant_7351" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24567,7 +24567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1874" name="ShapeOf_1529" type="ShapeOf" version="opset3">
+		<layer id="1874" name="ShapeOf_7357" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24580,7 +24580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1875" name="ShapeOf_1521" type="ShapeOf" version="opset3">
+		<layer id="1875" name="ShapeOf_7349" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24597,7 +24597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1876" name="ShapeOf_1522" type="ShapeOf" version="opset3">
+		<layer id="1876" name="ShapeOf_7350" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24610,7 +24610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1877" name="Constant_1524" type="Const" version="opset1">
+		<layer id="1877" name="Constant_7352" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24618,7 +24618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1878" name="Subtract_1525" type="Subtract" version="opset1">
+		<layer id="1878" name="Subtract_7353" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24634,7 +24634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1879" name="Broadcast_1526" type="Broadcast" version="opset3">
+		<layer id="1879" name="Broadcast_7354" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24650,7 +24650,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1880" name="Concat_1530" type="Concat" version="opset1">
+		<layer id="1880" name="Concat_7358" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24669,7 +24669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1881" name="Reshape_1531" type="Reshape" version="opset1">
+		<layer id="1881" name="Reshape_7359" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24863,7 +24863,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1895" name="Constant_32563" type="Const" version="opset1">
+		<layer id="1895" name="Constant_38391" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1246456" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -24875,7 +24875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1896" name="Convert_32564" type="Convert" version="opset1">
+		<layer id="1896" name="Convert_38392" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24896,7 +24896,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1897" name="Constant_32565" type="Const" version="opset1">
+		<layer id="1897" name="Constant_38393" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1260280" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24972,7 +24972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1901" name="Constant_1540" type="Const" version="opset1">
+		<layer id="1901" name="Constant_7368" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24980,7 +24980,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1902" name="ShapeOf_1546" type="ShapeOf" version="opset3">
+		<layer id="1902" name="ShapeOf_7374" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24993,7 +24993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1903" name="ShapeOf_1538" type="ShapeOf" version="opset3">
+		<layer id="1903" name="ShapeOf_7366" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25010,7 +25010,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1904" name="ShapeOf_1539" type="ShapeOf" version="opset3">
+		<layer id="1904" name="ShapeOf_7367" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25023,7 +25023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1905" name="Constant_1541" type="Const" version="opset1">
+		<layer id="1905" name="Constant_7369" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25031,7 +25031,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1906" name="Subtract_1542" type="Subtract" version="opset1">
+		<layer id="1906" name="Subtract_7370" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25047,7 +25047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1907" name="Broadcast_1543" type="Broadcast" version="opset3">
+		<layer id="1907" name="Broadcast_7371" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25063,7 +25063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1908" name="Concat_1547" type="Concat" version="opset1">
+		<layer id="1908" name="Concat_7375" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25082,7 +25082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1909" name="Reshape_1548" type="Reshape" version="opset1">
+		<layer id="1909" name="Reshape_7376" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25199,7 +25199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1917" name="Constant_32567" type="Const" version="opset1">
+		<layer id="1917" name="Constant_38395" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1260540" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -25211,7 +25211,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1918" name="Convert_32568" type="Convert" version="opset1">
+		<layer id="1918" name="Convert_38396" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25232,7 +25232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1919" name="Constant_32569" type="Const" version="opset1">
+		<layer id="1919" name="Constant_38397" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288188" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25308,7 +25308,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1923" name="Constant_1556" type="Const" version="opset1">
+		<layer id="1923" name="Constant_7384" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25316,7 +25316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1924" name="ShapeOf_1562" type="ShapeOf" version="opset3">
+		<layer id="1924" name="ShapeOf_7390" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25329,7 +25329,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1925" name="ShapeOf_1554" type="ShapeOf" version="opset3">
+		<layer id="1925" name="ShapeOf_7382" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25346,7 +25346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1926" name="ShapeOf_1555" type="ShapeOf" version="opset3">
+		<layer id="1926" name="ShapeOf_7383" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25359,7 +25359,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1927" name="Constant_1557" type="Const" version="opset1">
+		<layer id="1927" name="Constant_7385" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25367,7 +25367,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1928" name="Subtract_1558" type="Subtract" version="opset1">
+		<layer id="1928" name="Subtract_7386" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25383,7 +25383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1929" name="Broadcast_1559" type="Broadcast" version="opset3">
+		<layer id="1929" name="Broadcast_7387" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25399,7 +25399,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1930" name="Concat_1563" type="Concat" version="opset1">
+		<layer id="1930" name="Concat_7391" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25418,7 +25418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1931" name="Reshape_1564" type="Reshape" version="opset1">
+		<layer id="1931" name="Reshape_7392" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25515,7 +25515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1938" name="Constant_32571" type="Const" version="opset1">
+		<layer id="1938" name="Constant_38399" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1, 1" offset="1288452" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -25527,7 +25527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1939" name="Convert_32572" type="Convert" version="opset1">
+		<layer id="1939" name="Convert_38400" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25548,7 +25548,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1940" name="Constant_32573" type="Const" version="opset1">
+		<layer id="1940" name="Constant_38401" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288964" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25624,7 +25624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1944" name="Constant_1571" type="Const" version="opset1">
+		<layer id="1944" name="Constant_7399" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25632,7 +25632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1945" name="ShapeOf_1577" type="ShapeOf" version="opset3">
+		<layer id="1945" name="ShapeOf_7405" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25645,7 +25645,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1946" name="ShapeOf_1569" type="ShapeOf" version="opset3">
+		<layer id="1946" name="ShapeOf_7397" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25662,7 +25662,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1947" name="ShapeOf_1570" type="ShapeOf" version="opset3">
+		<layer id="1947" name="ShapeOf_7398" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25675,7 +25675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1948" name="Constant_1572" type="Const" version="opset1">
+		<layer id="1948" name="Constant_7400" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25683,7 +25683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1949" name="Subtract_1573" type="Subtract" version="opset1">
+		<layer id="1949" name="Subtract_7401" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25699,7 +25699,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1950" name="Broadcast_1574" type="Broadcast" version="opset3">
+		<layer id="1950" name="Broadcast_7402" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25715,7 +25715,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1951" name="Concat_1578" type="Concat" version="opset1">
+		<layer id="1951" name="Concat_7406" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25734,7 +25734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1952" name="Reshape_1579" type="Reshape" version="opset1">
+		<layer id="1952" name="Reshape_7407" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25928,7 +25928,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1966" name="Constant_32575" type="Const" version="opset1">
+		<layer id="1966" name="Constant_38403" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1289236" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -25940,7 +25940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1967" name="Convert_32576" type="Convert" version="opset1">
+		<layer id="1967" name="Convert_38404" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25961,7 +25961,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1968" name="Constant_32577" type="Const" version="opset1">
+		<layer id="1968" name="Constant_38405" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1330708" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26037,7 +26037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1972" name="Constant_1588" type="Const" version="opset1">
+		<layer id="1972" name="Constant_7416" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26045,7 +26045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1973" name="ShapeOf_1594" type="ShapeOf" version="opset3">
+		<layer id="1973" name="ShapeOf_7422" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26058,7 +26058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1974" name="ShapeOf_1586" type="ShapeOf" version="opset3">
+		<layer id="1974" name="ShapeOf_7414" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26075,7 +26075,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1975" name="ShapeOf_1587" type="ShapeOf" version="opset3">
+		<layer id="1975" name="ShapeOf_7415" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26088,7 +26088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1976" name="Constant_1589" type="Const" version="opset1">
+		<layer id="1976" name="Constant_7417" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26096,7 +26096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1977" name="Subtract_1590" type="Subtract" version="opset1">
+		<layer id="1977" name="Subtract_7418" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26112,7 +26112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1978" name="Broadcast_1591" type="Broadcast" version="opset3">
+		<layer id="1978" name="Broadcast_7419" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26128,7 +26128,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="Concat_1595" type="Concat" version="opset1">
+		<layer id="1979" name="Concat_7423" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26147,7 +26147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1980" name="Reshape_1596" type="Reshape" version="opset1">
+		<layer id="1980" name="Reshape_7424" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26264,7 +26264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1988" name="Constant_32579" type="Const" version="opset1">
+		<layer id="1988" name="Constant_38407" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="1331096" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -26276,7 +26276,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1989" name="Convert_32580" type="Convert" version="opset1">
+		<layer id="1989" name="Convert_38408" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26297,7 +26297,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1990" name="Constant_32581" type="Const" version="opset1">
+		<layer id="1990" name="Constant_38409" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1393304" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26373,7 +26373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1994" name="Constant_1604" type="Const" version="opset1">
+		<layer id="1994" name="Constant_7432" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26381,7 +26381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1995" name="ShapeOf_1610" type="ShapeOf" version="opset3">
+		<layer id="1995" name="ShapeOf_7438" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26394,7 +26394,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1996" name="ShapeOf_1602" type="ShapeOf" version="opset3">
+		<layer id="1996" name="ShapeOf_7430" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26411,7 +26411,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1997" name="ShapeOf_1603" type="ShapeOf" version="opset3">
+		<layer id="1997" name="ShapeOf_7431" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26424,7 +26424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1998" name="Constant_1605" type="Const" version="opset1">
+		<layer id="1998" name="Constant_7433" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26432,7 +26432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1999" name="Subtract_1606" type="Subtract" version="opset1">
+		<layer id="1999" name="Subtract_7434" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26448,7 +26448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2000" name="Broadcast_1607" type="Broadcast" version="opset3">
+		<layer id="2000" name="Broadcast_7435" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26464,7 +26464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2001" name="Concat_1611" type="Concat" version="opset1">
+		<layer id="2001" name="Concat_7439" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26483,7 +26483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2002" name="Reshape_1612" type="Reshape" version="opset1">
+		<layer id="2002" name="Reshape_7440" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26580,7 +26580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2009" name="Constant_32583" type="Const" version="opset1">
+		<layer id="2009" name="Constant_38411" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 1, 1, 1" offset="1393696" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -26592,7 +26592,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2010" name="Convert_32584" type="Convert" version="opset1">
+		<layer id="2010" name="Convert_38412" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26613,7 +26613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2011" name="Constant_32585" type="Const" version="opset1">
+		<layer id="2011" name="Constant_38413" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1395232" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26689,7 +26689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2015" name="Constant_1619" type="Const" version="opset1">
+		<layer id="2015" name="Constant_7447" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26697,7 +26697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2016" name="ShapeOf_1625" type="ShapeOf" version="opset3">
+		<layer id="2016" name="ShapeOf_7453" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26710,7 +26710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2017" name="ShapeOf_1617" type="ShapeOf" version="opset3">
+		<layer id="2017" name="ShapeOf_7445" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26727,7 +26727,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2018" name="ShapeOf_1618" type="ShapeOf" version="opset3">
+		<layer id="2018" name="ShapeOf_7446" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26740,7 +26740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2019" name="Constant_1620" type="Const" version="opset1">
+		<layer id="2019" name="Constant_7448" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26748,7 +26748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2020" name="Subtract_1621" type="Subtract" version="opset1">
+		<layer id="2020" name="Subtract_7449" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26764,7 +26764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2021" name="Broadcast_1622" type="Broadcast" version="opset3">
+		<layer id="2021" name="Broadcast_7450" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26780,7 +26780,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2022" name="Concat_1626" type="Concat" version="opset1">
+		<layer id="2022" name="Concat_7454" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26799,7 +26799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2023" name="Reshape_1627" type="Reshape" version="opset1">
+		<layer id="2023" name="Reshape_7455" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26993,7 +26993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2037" name="Constant_32587" type="Const" version="opset1">
+		<layer id="2037" name="Constant_38415" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1395628" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -27005,7 +27005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2038" name="Convert_32588" type="Convert" version="opset1">
+		<layer id="2038" name="Convert_38416" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27026,7 +27026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2039" name="Constant_32589" type="Const" version="opset1">
+		<layer id="2039" name="Constant_38417" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1437100" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27171,7 +27171,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2048" name="Constant_32591" type="Const" version="opset1">
+		<layer id="2048" name="Constant_38419" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 3, 3, 3" offset="1437228" size="55296" />
 			<output>
 				<port id="0" precision="I8">
@@ -27183,7 +27183,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2049" name="Convert_32592" type="Convert" version="opset1">
+		<layer id="2049" name="Convert_38420" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27204,7 +27204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2050" name="Constant_32593" type="Const" version="opset1">
+		<layer id="2050" name="Constant_38421" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1492524" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27321,7 +27321,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2058" name="Constant_32595" type="Const" version="opset1">
+		<layer id="2058" name="Constant_38423" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1492660" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27333,7 +27333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2059" name="Convert_32596" type="Convert" version="opset1">
+		<layer id="2059" name="Convert_38424" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27354,7 +27354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2060" name="Constant_32597" type="Const" version="opset1">
+		<layer id="2060" name="Constant_38425" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1520308" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27430,7 +27430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2064" name="Constant_1642" type="Const" version="opset1">
+		<layer id="2064" name="Constant_7470" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27438,7 +27438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2065" name="ShapeOf_1648" type="ShapeOf" version="opset3">
+		<layer id="2065" name="ShapeOf_7476" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27451,7 +27451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2066" name="ShapeOf_1640" type="ShapeOf" version="opset3">
+		<layer id="2066" name="ShapeOf_7468" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27468,7 +27468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2067" name="ShapeOf_1641" type="ShapeOf" version="opset3">
+		<layer id="2067" name="ShapeOf_7469" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27481,7 +27481,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2068" name="Constant_1643" type="Const" version="opset1">
+		<layer id="2068" name="Constant_7471" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27489,7 +27489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2069" name="Subtract_1644" type="Subtract" version="opset1">
+		<layer id="2069" name="Subtract_7472" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27505,7 +27505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2070" name="Broadcast_1645" type="Broadcast" version="opset3">
+		<layer id="2070" name="Broadcast_7473" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27521,7 +27521,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2071" name="Concat_1649" type="Concat" version="opset1">
+		<layer id="2071" name="Concat_7477" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27540,7 +27540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="Reshape_1650" type="Reshape" version="opset1">
+		<layer id="2072" name="Reshape_7478" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27657,7 +27657,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2080" name="Constant_32599" type="Const" version="opset1">
+		<layer id="2080" name="Constant_38427" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1520568" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27669,7 +27669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2081" name="Convert_32600" type="Convert" version="opset1">
+		<layer id="2081" name="Convert_38428" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27690,7 +27690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2082" name="Constant_32601" type="Const" version="opset1">
+		<layer id="2082" name="Constant_38429" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1548216" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27766,7 +27766,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2086" name="Constant_1658" type="Const" version="opset1">
+		<layer id="2086" name="Constant_7486" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27774,7 +27774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2087" name="ShapeOf_1664" type="ShapeOf" version="opset3">
+		<layer id="2087" name="ShapeOf_7492" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27787,7 +27787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2088" name="ShapeOf_1656" type="ShapeOf" version="opset3">
+		<layer id="2088" name="ShapeOf_7484" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27804,7 +27804,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2089" name="ShapeOf_1657" type="ShapeOf" version="opset3">
+		<layer id="2089" name="ShapeOf_7485" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27817,7 +27817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2090" name="Constant_1659" type="Const" version="opset1">
+		<layer id="2090" name="Constant_7487" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27825,7 +27825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2091" name="Subtract_1660" type="Subtract" version="opset1">
+		<layer id="2091" name="Subtract_7488" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27841,7 +27841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2092" name="Broadcast_1661" type="Broadcast" version="opset3">
+		<layer id="2092" name="Broadcast_7489" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27857,7 +27857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2093" name="Concat_1665" type="Concat" version="opset1">
+		<layer id="2093" name="Concat_7493" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27876,7 +27876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2094" name="Reshape_1666" type="Reshape" version="opset1">
+		<layer id="2094" name="Reshape_7494" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28070,7 +28070,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2108" name="Constant_32603" type="Const" version="opset1">
+		<layer id="2108" name="Constant_38431" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1548484" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -28082,7 +28082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2109" name="Convert_32604" type="Convert" version="opset1">
+		<layer id="2109" name="Convert_38432" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28103,7 +28103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2110" name="Constant_32605" type="Const" version="opset1">
+		<layer id="2110" name="Constant_38433" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1562308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28248,7 +28248,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2119" name="Constant_32607" type="Const" version="opset1">
+		<layer id="2119" name="Constant_38435" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3, 3" offset="1562372" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -28260,7 +28260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2120" name="Convert_32608" type="Convert" version="opset1">
+		<layer id="2120" name="Convert_38436" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28281,7 +28281,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2121" name="Constant_32609" type="Const" version="opset1">
+		<layer id="2121" name="Constant_38437" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1576196" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28398,7 +28398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2129" name="Constant_32611" type="Const" version="opset1">
+		<layer id="2129" name="Constant_38439" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1576268" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28410,7 +28410,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2130" name="Convert_32612" type="Convert" version="opset1">
+		<layer id="2130" name="Convert_38440" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28431,7 +28431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2131" name="Constant_32613" type="Const" version="opset1">
+		<layer id="2131" name="Constant_38441" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1583180" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28507,7 +28507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2135" name="Constant_1681" type="Const" version="opset1">
+		<layer id="2135" name="Constant_7509" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28515,7 +28515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2136" name="ShapeOf_1687" type="ShapeOf" version="opset3">
+		<layer id="2136" name="ShapeOf_7515" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28528,7 +28528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2137" name="ShapeOf_1679" type="ShapeOf" version="opset3">
+		<layer id="2137" name="ShapeOf_7507" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28545,7 +28545,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2138" name="ShapeOf_1680" type="ShapeOf" version="opset3">
+		<layer id="2138" name="ShapeOf_7508" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28558,7 +28558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2139" name="Constant_1682" type="Const" version="opset1">
+		<layer id="2139" name="Constant_7510" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28566,7 +28566,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2140" name="Subtract_1683" type="Subtract" version="opset1">
+		<layer id="2140" name="Subtract_7511" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28582,7 +28582,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2141" name="Broadcast_1684" type="Broadcast" version="opset3">
+		<layer id="2141" name="Broadcast_7512" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28598,7 +28598,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2142" name="Concat_1688" type="Concat" version="opset1">
+		<layer id="2142" name="Concat_7516" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28617,7 +28617,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2143" name="Reshape_1689" type="Reshape" version="opset1">
+		<layer id="2143" name="Reshape_7517" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28734,7 +28734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2151" name="Constant_32615" type="Const" version="opset1">
+		<layer id="2151" name="Constant_38443" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1583312" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28746,7 +28746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2152" name="Convert_32616" type="Convert" version="opset1">
+		<layer id="2152" name="Convert_38444" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28767,7 +28767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2153" name="Constant_32617" type="Const" version="opset1">
+		<layer id="2153" name="Constant_38445" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1590224" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28843,7 +28843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2157" name="Constant_1697" type="Const" version="opset1">
+		<layer id="2157" name="Constant_7525" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28851,7 +28851,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2158" name="ShapeOf_1703" type="ShapeOf" version="opset3">
+		<layer id="2158" name="ShapeOf_7531" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28864,7 +28864,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2159" name="ShapeOf_1695" type="ShapeOf" version="opset3">
+		<layer id="2159" name="ShapeOf_7523" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28881,7 +28881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2160" name="ShapeOf_1696" type="ShapeOf" version="opset3">
+		<layer id="2160" name="ShapeOf_7524" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28894,7 +28894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2161" name="Constant_1698" type="Const" version="opset1">
+		<layer id="2161" name="Constant_7526" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28902,7 +28902,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2162" name="Subtract_1699" type="Subtract" version="opset1">
+		<layer id="2162" name="Subtract_7527" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28918,7 +28918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="Broadcast_1700" type="Broadcast" version="opset3">
+		<layer id="2163" name="Broadcast_7528" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28934,7 +28934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2164" name="Concat_1704" type="Concat" version="opset1">
+		<layer id="2164" name="Concat_7532" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28953,7 +28953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2165" name="Reshape_1705" type="Reshape" version="opset1">
+		<layer id="2165" name="Reshape_7533" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29268,7 +29268,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2188" name="Constant_1719" type="Const" version="opset1">
+		<layer id="2188" name="Constant_7547" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29276,7 +29276,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2189" name="ShapeOf_1720" type="ShapeOf" version="opset3">
+		<layer id="2189" name="ShapeOf_7548" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29289,7 +29289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2190" name="Broadcast_1721" type="Broadcast" version="opset3">
+		<layer id="2190" name="Broadcast_7549" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29305,7 +29305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2191" name="Constant_1725" type="Const" version="opset1">
+		<layer id="2191" name="Constant_7553" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29401,7 +29401,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2199" name="Constant_1732" type="Const" version="opset1">
+		<layer id="2199" name="Constant_7560" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29409,7 +29409,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2200" name="ShapeOf_1733" type="ShapeOf" version="opset3">
+		<layer id="2200" name="ShapeOf_7561" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29422,7 +29422,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2201" name="Broadcast_1734" type="Broadcast" version="opset3">
+		<layer id="2201" name="Broadcast_7562" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29438,7 +29438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2202" name="Constant_1738" type="Const" version="opset1">
+		<layer id="2202" name="Constant_7566" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29515,7 +29515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2206" name="Constant_1743" type="Const" version="opset1">
+		<layer id="2206" name="Constant_7571" type="Const" version="opset1">
 			<data element_type="i64" shape="7" offset="1604224" size="56" />
 			<output>
 				<port id="0" precision="I64">
@@ -29585,7 +29585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2211" name="Constant_1749" type="Const" version="opset1">
+		<layer id="2211" name="Constant_7577" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29593,7 +29593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2212" name="ShapeOf_1750" type="ShapeOf" version="opset3">
+		<layer id="2212" name="ShapeOf_7578" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29606,7 +29606,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2213" name="Broadcast_1751" type="Broadcast" version="opset3">
+		<layer id="2213" name="Broadcast_7579" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29739,7 +29739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2222" name="Constant_1763" type="Const" version="opset1">
+		<layer id="2222" name="Constant_7591" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29747,7 +29747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2223" name="ShapeOf_1764" type="ShapeOf" version="opset3">
+		<layer id="2223" name="ShapeOf_7592" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29760,7 +29760,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2224" name="Broadcast_1765" type="Broadcast" version="opset3">
+		<layer id="2224" name="Broadcast_7593" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29832,7 +29832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2230" name="Constant_1773" type="Const" version="opset1">
+		<layer id="2230" name="Constant_7601" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29840,7 +29840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2231" name="ShapeOf_1774" type="ShapeOf" version="opset3">
+		<layer id="2231" name="ShapeOf_7602" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29853,7 +29853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2232" name="Broadcast_1775" type="Broadcast" version="opset3">
+		<layer id="2232" name="Broadcast_7603" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29978,7 +29978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2240" name="Constant_1787" type="Const" version="opset1">
+		<layer id="2240" name="Constant_7615" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29986,7 +29986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2241" name="ShapeOf_1788" type="ShapeOf" version="opset3">
+		<layer id="2241" name="ShapeOf_7616" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29999,7 +29999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2242" name="Broadcast_1789" type="Broadcast" version="opset3">
+		<layer id="2242" name="Broadcast_7617" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -30071,7 +30071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2248" name="Constant_1797" type="Const" version="opset1">
+		<layer id="2248" name="Constant_7625" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -30079,7 +30079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2249" name="ShapeOf_1798" type="ShapeOf" version="opset3">
+		<layer id="2249" name="ShapeOf_7626" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -30092,7 +30092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2250" name="Broadcast_1799" type="Broadcast" version="opset3">
+		<layer id="2250" name="Broadcast_7627" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -30230,7 +30230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2258" name="Constant_1812" type="Const" version="opset1">
+		<layer id="2258" name="Constant_7640" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -30238,7 +30238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2259" name="ShapeOf_1818" type="ShapeOf" version="opset3">
+		<layer id="2259" name="ShapeOf_7646" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -30251,7 +30251,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2260" name="ShapeOf_1810" type="ShapeOf" version="opset3">
+		<layer id="2260" name="ShapeOf_7638" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -30268,7 +30268,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2261" name="ShapeOf_1811" type="ShapeOf" version="opset3">
+		<layer id="2261" name="ShapeOf_7639" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -30281,7 +30281,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2262" name="Constant_1813" type="Const" version="opset1">
+		<layer id="2262" name="Constant_7641" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -30289,7 +30289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2263" name="Subtract_1814" type="Subtract" version="opset1">
+		<layer id="2263" name="Subtract_7642" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -30305,7 +30305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2264" name="Broadcast_1815" type="Broadcast" version="opset3">
+		<layer id="2264" name="Broadcast_7643" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -30321,7 +30321,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2265" name="Concat_1819" type="Concat" version="opset1">
+		<layer id="2265" name="Concat_7647" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -30340,7 +30340,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2266" name="Reshape_1820" type="Reshape" version="opset1">
+		<layer id="2266" name="Reshape_7648" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -33150,13 +33150,13 @@
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 922.6, &quot;fixed_bytes&quot;: 0, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.1, &quot;fixed_bytes&quot;: 2562048}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 457.5, &quot;fixed_bytes&quot;: 137216}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 909.7, &quot;fixed_bytes&quot;: 0}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1110.6, &quot;fixed_bytes&quot;: 142462976, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 240.7, &quot;fixed_bytes&quot;: 129415168}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 258.6, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 648.8, &quot;fixed_bytes&quot;: 129411072}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 871.0, &quot;fixed_bytes&quot;: 0, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 2553856}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 459.0, &quot;fixed_bytes&quot;: 53248}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 900.9, &quot;fixed_bytes&quot;: 0}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1209.2, &quot;fixed_bytes&quot;: 130107392, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 240.0, &quot;fixed_bytes&quot;: 122023936}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 258.7, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 648.1, &quot;fixed_bytes&quot;: 122005504}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />
 			<dsm.stride value="32" />
 			<dsm.subbin_table value="" />
-			<dsm.variant value="custom" />
+			<dsm.variant value="dsm-fast" />
 		</framework>
 		<nncf>
 			<friendly_names_were_updated value="True" />
