@@ -54,12 +54,20 @@ def _absdiff_slices(left: torch.Tensor, right: torch.Tensor, levels: int) -> tor
     columns x < i read ``left`` itself (|l - l| = 0) instead of a mask, so the full volume is written
     once (by the final concat) rather than four times (stack, sub, abs, mask): ~0.06 s less of
     onnxruntime's initial graph at 384x1248 (dsm-fast).
-    Narrow images work: for i >= W the whole row reads ``left``."""
-    slices = [(right - left).abs()]
+
+    Built channels-last, (B, 1, H, W, C) slices concatenated along the shift axis and permuted to
+    (B, C, D, H, W) at the end: OpenVINO keeps convolution outputs channels-last and runs 3D convolutions on
+    (B, D, H, W, C) memory, so with this form its layout reorders around the volume (one per shift before the
+    concat, and the whole volume into the regulariser's first convolution) go: 38 -> 3 ms of the int8 initial
+    graph at 384x1248, the shipped engine 0.465 -> 0.437 s at 375x1242 on the AMD EPYC; onnxruntime's time is
+    unchanged (docs/benchmarks.md). Narrow images work: for i >= W the whole row reads ``left``."""
+    lt = left.permute(0, 2, 3, 1).unsqueeze(1)  # (B, 1, H, W, C)
+    rt = right.permute(0, 2, 3, 1).unsqueeze(1)
+    slices = [(rt - lt).abs()]
     for i in range(1, levels):
-        shifted = torch.cat([left[..., :i], right[..., :-i]], dim=-1)
-        slices.append((shifted - left).abs())
-    return torch.stack(slices, dim=2)
+        shifted = torch.cat([lt[:, :, :, :i], rt[:, :, :, :-i]], dim=3)
+        slices.append((shifted - lt).abs())
+    return torch.cat(slices, dim=1).permute(0, 4, 1, 2, 3)
 
 
 def build_volume(kind: str, left: torch.Tensor, right: torch.Tensor, levels: int) -> torch.Tensor:

@@ -266,7 +266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_41701" type="Const" version="opset1">
+		<layer id="20" name="Constant_40884" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -274,7 +274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_41707" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_40890" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -287,7 +287,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="ShapeOf_41699" type="ShapeOf" version="opset3">
+		<layer id="22" name="ShapeOf_40882" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -303,7 +303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="ShapeOf_41700" type="ShapeOf" version="opset3">
+		<layer id="23" name="ShapeOf_40883" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -316,7 +316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Constant_41702" type="Const" version="opset1">
+		<layer id="24" name="Constant_40885" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -324,7 +324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Subtract_41703" type="Subtract" version="opset1">
+		<layer id="25" name="Subtract_40886" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -340,7 +340,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Broadcast_41704" type="Broadcast" version="opset3">
+		<layer id="26" name="Broadcast_40887" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -356,7 +356,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="Concat_41708" type="Concat" version="opset1">
+		<layer id="27" name="Concat_40891" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -375,7 +375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Reshape_41709" type="Reshape" version="opset1">
+		<layer id="28" name="Reshape_40892" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -484,7 +484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_90266" type="Const" version="opset1">
+		<layer id="36" name="Constant_89449" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3004" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -495,7 +495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Convert_90267" type="Convert" version="opset1">
+		<layer id="37" name="Convert_89450" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -514,7 +514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Constant_90268" type="Const" version="opset1">
+		<layer id="38" name="Constant_89451" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="5308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -583,7 +583,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="42" name="Constant_41717" type="Const" version="opset1">
+		<layer id="42" name="Constant_40900" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -591,7 +591,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="ShapeOf_41723" type="ShapeOf" version="opset3">
+		<layer id="43" name="ShapeOf_40906" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -604,7 +604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="44" name="ShapeOf_41715" type="ShapeOf" version="opset3">
+		<layer id="44" name="ShapeOf_40898" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -620,7 +620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="ShapeOf_41716" type="ShapeOf" version="opset3">
+		<layer id="45" name="ShapeOf_40899" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -633,7 +633,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_41718" type="Const" version="opset1">
+		<layer id="46" name="Constant_40901" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -641,7 +641,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="Subtract_41719" type="Subtract" version="opset1">
+		<layer id="47" name="Subtract_40902" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -657,7 +657,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="Broadcast_41720" type="Broadcast" version="opset3">
+		<layer id="48" name="Broadcast_40903" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -673,7 +673,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="Concat_41724" type="Concat" version="opset1">
+		<layer id="49" name="Concat_40907" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -692,7 +692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Reshape_41725" type="Reshape" version="opset1">
+		<layer id="50" name="Reshape_40908" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -801,7 +801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="58" name="Constant_90270" type="Const" version="opset1">
+		<layer id="58" name="Constant_89453" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="5440" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -812,7 +812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="59" name="Convert_90271" type="Convert" version="opset1">
+		<layer id="59" name="Convert_89454" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -831,7 +831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Constant_90272" type="Const" version="opset1">
+		<layer id="60" name="Constant_89455" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="7744" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -900,7 +900,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_41733" type="Const" version="opset1">
+		<layer id="64" name="Constant_40916" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -908,7 +908,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="ShapeOf_41739" type="ShapeOf" version="opset3">
+		<layer id="65" name="ShapeOf_40922" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -921,7 +921,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="ShapeOf_41731" type="ShapeOf" version="opset3">
+		<layer id="66" name="ShapeOf_40914" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -937,7 +937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="ShapeOf_41732" type="ShapeOf" version="opset3">
+		<layer id="67" name="ShapeOf_40915" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -950,7 +950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Constant_41734" type="Const" version="opset1">
+		<layer id="68" name="Constant_40917" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -958,7 +958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Subtract_41735" type="Subtract" version="opset1">
+		<layer id="69" name="Subtract_40918" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -974,7 +974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="Broadcast_41736" type="Broadcast" version="opset3">
+		<layer id="70" name="Broadcast_40919" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -990,7 +990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="Concat_41740" type="Concat" version="opset1">
+		<layer id="71" name="Concat_40923" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1009,7 +1009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Reshape_41741" type="Reshape" version="opset1">
+		<layer id="72" name="Reshape_40924" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1190,7 +1190,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="86" name="Constant_90274" type="Const" version="opset1">
+		<layer id="86" name="Constant_89457" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="7888" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1201,7 +1201,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="Convert_90275" type="Convert" version="opset1">
+		<layer id="87" name="Convert_89458" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1220,7 +1220,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_90276" type="Const" version="opset1">
+		<layer id="88" name="Constant_89459" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="12496" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1289,7 +1289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_41750" type="Const" version="opset1">
+		<layer id="92" name="Constant_40933" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1297,7 +1297,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="ShapeOf_41756" type="ShapeOf" version="opset3">
+		<layer id="93" name="ShapeOf_40939" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1310,7 +1310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="ShapeOf_41748" type="ShapeOf" version="opset3">
+		<layer id="94" name="ShapeOf_40931" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1326,7 +1326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="ShapeOf_41749" type="ShapeOf" version="opset3">
+		<layer id="95" name="ShapeOf_40932" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1339,7 +1339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Constant_41751" type="Const" version="opset1">
+		<layer id="96" name="Constant_40934" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1347,7 +1347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="Subtract_41752" type="Subtract" version="opset1">
+		<layer id="97" name="Subtract_40935" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1363,7 +1363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Broadcast_41753" type="Broadcast" version="opset3">
+		<layer id="98" name="Broadcast_40936" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1379,7 +1379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Concat_41757" type="Concat" version="opset1">
+		<layer id="99" name="Concat_40940" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1398,7 +1398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Reshape_41758" type="Reshape" version="opset1">
+		<layer id="100" name="Reshape_40941" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1507,7 +1507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_90278" type="Const" version="opset1">
+		<layer id="108" name="Constant_89461" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="12756" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1518,7 +1518,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Convert_90279" type="Convert" version="opset1">
+		<layer id="109" name="Convert_89462" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1537,7 +1537,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_90280" type="Const" version="opset1">
+		<layer id="110" name="Constant_89463" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21972" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1606,7 +1606,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="Constant_41766" type="Const" version="opset1">
+		<layer id="114" name="Constant_40949" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1614,7 +1614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="115" name="ShapeOf_41772" type="ShapeOf" version="opset3">
+		<layer id="115" name="ShapeOf_40955" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1627,7 +1627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="ShapeOf_41764" type="ShapeOf" version="opset3">
+		<layer id="116" name="ShapeOf_40947" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1643,7 +1643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="ShapeOf_41765" type="ShapeOf" version="opset3">
+		<layer id="117" name="ShapeOf_40948" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1656,7 +1656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="Constant_41767" type="Const" version="opset1">
+		<layer id="118" name="Constant_40950" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1664,7 +1664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Subtract_41768" type="Subtract" version="opset1">
+		<layer id="119" name="Subtract_40951" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1680,7 +1680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Broadcast_41769" type="Broadcast" version="opset3">
+		<layer id="120" name="Broadcast_40952" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1696,7 +1696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Concat_41773" type="Concat" version="opset1">
+		<layer id="121" name="Concat_40956" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1715,7 +1715,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Reshape_41774" type="Reshape" version="opset1">
+		<layer id="122" name="Reshape_40957" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1806,7 +1806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="129" name="Constant_90282" type="Const" version="opset1">
+		<layer id="129" name="Constant_89465" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="22236" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1817,7 +1817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Convert_90283" type="Convert" version="opset1">
+		<layer id="130" name="Convert_89466" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1836,7 +1836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="Constant_90284" type="Const" version="opset1">
+		<layer id="131" name="Constant_89467" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="22748" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1905,7 +1905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Constant_41781" type="Const" version="opset1">
+		<layer id="135" name="Constant_40964" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1913,7 +1913,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="ShapeOf_41787" type="ShapeOf" version="opset3">
+		<layer id="136" name="ShapeOf_40970" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1926,7 +1926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="ShapeOf_41779" type="ShapeOf" version="opset3">
+		<layer id="137" name="ShapeOf_40962" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1942,7 +1942,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="ShapeOf_41780" type="ShapeOf" version="opset3">
+		<layer id="138" name="ShapeOf_40963" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1955,7 +1955,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_41782" type="Const" version="opset1">
+		<layer id="139" name="Constant_40965" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1963,7 +1963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Subtract_41783" type="Subtract" version="opset1">
+		<layer id="140" name="Subtract_40966" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1979,7 +1979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Broadcast_41784" type="Broadcast" version="opset3">
+		<layer id="141" name="Broadcast_40967" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1995,7 +1995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Concat_41788" type="Concat" version="opset1">
+		<layer id="142" name="Concat_40971" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2014,7 +2014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Reshape_41789" type="Reshape" version="opset1">
+		<layer id="143" name="Reshape_40972" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2195,7 +2195,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="157" name="Constant_90286" type="Const" version="opset1">
+		<layer id="157" name="Constant_89469" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="23016" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2206,7 +2206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="158" name="Convert_90287" type="Convert" version="opset1">
+		<layer id="158" name="Convert_89470" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2225,7 +2225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_90288" type="Const" version="opset1">
+		<layer id="159" name="Constant_89471" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="27624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2358,7 +2358,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="168" name="Constant_90290" type="Const" version="opset1">
+		<layer id="168" name="Constant_89473" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3" offset="27688" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2369,7 +2369,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="169" name="Convert_90291" type="Convert" version="opset1">
+		<layer id="169" name="Convert_89474" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2388,7 +2388,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="170" name="Constant_90292" type="Const" version="opset1">
+		<layer id="170" name="Constant_89475" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="32296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2496,7 +2496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Constant_90294" type="Const" version="opset1">
+		<layer id="178" name="Constant_89477" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="32368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2507,7 +2507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Convert_90295" type="Convert" version="opset1">
+		<layer id="179" name="Convert_89478" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2526,7 +2526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_90296" type="Const" version="opset1">
+		<layer id="180" name="Constant_89479" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="34672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2595,7 +2595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_41804" type="Const" version="opset1">
+		<layer id="184" name="Constant_40987" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2603,7 +2603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="ShapeOf_41810" type="ShapeOf" version="opset3">
+		<layer id="185" name="ShapeOf_40993" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2616,7 +2616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="ShapeOf_41802" type="ShapeOf" version="opset3">
+		<layer id="186" name="ShapeOf_40985" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2632,7 +2632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="ShapeOf_41803" type="ShapeOf" version="opset3">
+		<layer id="187" name="ShapeOf_40986" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2645,7 +2645,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Constant_41805" type="Const" version="opset1">
+		<layer id="188" name="Constant_40988" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2653,7 +2653,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="Subtract_41806" type="Subtract" version="opset1">
+		<layer id="189" name="Subtract_40989" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2669,7 +2669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Broadcast_41807" type="Broadcast" version="opset3">
+		<layer id="190" name="Broadcast_40990" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2685,7 +2685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Concat_41811" type="Concat" version="opset1">
+		<layer id="191" name="Concat_40994" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2704,7 +2704,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Reshape_41812" type="Reshape" version="opset1">
+		<layer id="192" name="Reshape_40995" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2813,7 +2813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="Constant_90298" type="Const" version="opset1">
+		<layer id="200" name="Constant_89481" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="34804" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2824,7 +2824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Convert_90299" type="Convert" version="opset1">
+		<layer id="201" name="Convert_89482" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2843,7 +2843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Constant_90300" type="Const" version="opset1">
+		<layer id="202" name="Constant_89483" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="37108" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2912,7 +2912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_41820" type="Const" version="opset1">
+		<layer id="206" name="Constant_41003" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2920,7 +2920,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="ShapeOf_41826" type="ShapeOf" version="opset3">
+		<layer id="207" name="ShapeOf_41009" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2933,7 +2933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="ShapeOf_41818" type="ShapeOf" version="opset3">
+		<layer id="208" name="ShapeOf_41001" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2949,7 +2949,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="ShapeOf_41819" type="ShapeOf" version="opset3">
+		<layer id="209" name="ShapeOf_41002" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2962,7 +2962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="Constant_41821" type="Const" version="opset1">
+		<layer id="210" name="Constant_41004" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2970,7 +2970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="Subtract_41822" type="Subtract" version="opset1">
+		<layer id="211" name="Subtract_41005" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2986,7 +2986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="Broadcast_41823" type="Broadcast" version="opset3">
+		<layer id="212" name="Broadcast_41006" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3002,7 +3002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="Concat_41827" type="Concat" version="opset1">
+		<layer id="213" name="Concat_41010" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3021,7 +3021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Reshape_41828" type="Reshape" version="opset1">
+		<layer id="214" name="Reshape_41011" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3694,7 +3694,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="Constant_41859" type="Const" version="opset1">
+		<layer id="257" name="Constant_41042" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -3821,7 +3821,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_41869" type="Const" version="opset1">
+		<layer id="268" name="Constant_41052" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -3884,13 +3884,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="273" name="Constant_41877" type="Const" version="opset1">
+		<layer id="273" name="Constant_41060" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="274" name="Split_41878" type="Split" version="opset1">
+		<layer id="274" name="Split_41061" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -3907,7 +3907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="Constant_41876" type="Const" version="opset1">
+		<layer id="275" name="Constant_41059" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -5488,7 +5488,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="Constant_42005" type="Const" version="opset1">
+		<layer id="385" name="Constant_41188" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -5615,7 +5615,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_42015" type="Const" version="opset1">
+		<layer id="396" name="Constant_41198" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -5678,13 +5678,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="401" name="Constant_42023" type="Const" version="opset1">
+		<layer id="401" name="Constant_41206" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="402" name="Split_42024" type="Split" version="opset1">
+		<layer id="402" name="Split_41207" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -5701,7 +5701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="403" name="Constant_42022" type="Const" version="opset1">
+		<layer id="403" name="Constant_41205" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6848,7 +6848,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="478" name="Constant_42106" type="Const" version="opset1">
+		<layer id="478" name="Constant_41289" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6975,7 +6975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="489" name="Constant_42116" type="Const" version="opset1">
+		<layer id="489" name="Constant_41299" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -7038,13 +7038,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="494" name="Constant_42124" type="Const" version="opset1">
+		<layer id="494" name="Constant_41307" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="495" name="Split_42125" type="Split" version="opset1">
+		<layer id="495" name="Split_41308" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -7061,7 +7061,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="496" name="Constant_42123" type="Const" version="opset1">
+		<layer id="496" name="Constant_41306" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -8208,7 +8208,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="571" name="Constant_42207" type="Const" version="opset1">
+		<layer id="571" name="Constant_41390" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -8335,7 +8335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="582" name="Constant_42217" type="Const" version="opset1">
+		<layer id="582" name="Constant_41400" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8398,13 +8398,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="587" name="Constant_42225" type="Const" version="opset1">
+		<layer id="587" name="Constant_41408" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="588" name="Split_42226" type="Split" version="opset1">
+		<layer id="588" name="Split_41409" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -8421,7 +8421,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Constant_42224" type="Const" version="opset1">
+		<layer id="589" name="Constant_41407" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9568,7 +9568,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="664" name="Constant_42308" type="Const" version="opset1">
+		<layer id="664" name="Constant_41491" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9695,7 +9695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="675" name="Constant_42318" type="Const" version="opset1">
+		<layer id="675" name="Constant_41501" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9758,13 +9758,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="680" name="Constant_42326" type="Const" version="opset1">
+		<layer id="680" name="Constant_41509" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="681" name="Split_42327" type="Split" version="opset1">
+		<layer id="681" name="Split_41510" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -9781,7 +9781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="682" name="Constant_42325" type="Const" version="opset1">
+		<layer id="682" name="Constant_41508" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10928,7 +10928,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="757" name="Constant_42409" type="Const" version="opset1">
+		<layer id="757" name="Constant_41592" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -11055,7 +11055,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="768" name="Constant_42419" type="Const" version="opset1">
+		<layer id="768" name="Constant_41602" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -11118,13 +11118,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="773" name="Constant_42427" type="Const" version="opset1">
+		<layer id="773" name="Constant_41610" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="774" name="Split_42428" type="Split" version="opset1">
+		<layer id="774" name="Split_41611" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -11141,7 +11141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_42426" type="Const" version="opset1">
+		<layer id="775" name="Constant_41609" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12288,7 +12288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="850" name="Constant_42510" type="Const" version="opset1">
+		<layer id="850" name="Constant_41693" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12415,7 +12415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="861" name="Constant_42520" type="Const" version="opset1">
+		<layer id="861" name="Constant_41703" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -12478,13 +12478,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="866" name="Constant_42528" type="Const" version="opset1">
+		<layer id="866" name="Constant_41711" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="867" name="Split_42529" type="Split" version="opset1">
+		<layer id="867" name="Split_41712" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -12501,7 +12501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="868" name="Constant_42527" type="Const" version="opset1">
+		<layer id="868" name="Constant_41710" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13648,7 +13648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="943" name="Constant_42611" type="Const" version="opset1">
+		<layer id="943" name="Constant_41794" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13775,7 +13775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="954" name="Constant_42621" type="Const" version="opset1">
+		<layer id="954" name="Constant_41804" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13838,13 +13838,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="959" name="Constant_42629" type="Const" version="opset1">
+		<layer id="959" name="Constant_41812" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="960" name="Split_42630" type="Split" version="opset1">
+		<layer id="960" name="Split_41813" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13861,7 +13861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_42628" type="Const" version="opset1">
+		<layer id="961" name="Constant_41811" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15008,7 +15008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1036" name="Constant_42712" type="Const" version="opset1">
+		<layer id="1036" name="Constant_41895" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15135,7 +15135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1047" name="Constant_42722" type="Const" version="opset1">
+		<layer id="1047" name="Constant_41905" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -15198,13 +15198,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1052" name="Constant_42730" type="Const" version="opset1">
+		<layer id="1052" name="Constant_41913" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1053" name="Split_42731" type="Split" version="opset1">
+		<layer id="1053" name="Split_41914" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -15221,7 +15221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1054" name="Constant_42729" type="Const" version="opset1">
+		<layer id="1054" name="Constant_41912" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -16368,7 +16368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1129" name="Constant_42813" type="Const" version="opset1">
+		<layer id="1129" name="Constant_41996" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -16495,7 +16495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1140" name="Constant_42823" type="Const" version="opset1">
+		<layer id="1140" name="Constant_42006" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -16558,13 +16558,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1145" name="Constant_42831" type="Const" version="opset1">
+		<layer id="1145" name="Constant_42014" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1146" name="Split_42832" type="Split" version="opset1">
+		<layer id="1146" name="Split_42015" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -16581,7 +16581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1147" name="Constant_42830" type="Const" version="opset1">
+		<layer id="1147" name="Constant_42013" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -17728,7 +17728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1222" name="Constant_42914" type="Const" version="opset1">
+		<layer id="1222" name="Constant_42097" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -17855,7 +17855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1233" name="Constant_42924" type="Const" version="opset1">
+		<layer id="1233" name="Constant_42107" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -17918,13 +17918,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1238" name="Constant_42932" type="Const" version="opset1">
+		<layer id="1238" name="Constant_42115" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1239" name="Split_42933" type="Split" version="opset1">
+		<layer id="1239" name="Split_42116" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -17941,7 +17941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1240" name="Constant_42931" type="Const" version="opset1">
+		<layer id="1240" name="Constant_42114" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -19088,7 +19088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1315" name="Constant_43015" type="Const" version="opset1">
+		<layer id="1315" name="Constant_42198" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -19215,7 +19215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1326" name="Constant_43025" type="Const" version="opset1">
+		<layer id="1326" name="Constant_42208" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -19278,13 +19278,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1331" name="Constant_43033" type="Const" version="opset1">
+		<layer id="1331" name="Constant_42216" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1332" name="Split_43034" type="Split" version="opset1">
+		<layer id="1332" name="Split_42217" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -19301,7 +19301,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1333" name="Constant_43032" type="Const" version="opset1">
+		<layer id="1333" name="Constant_42215" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -20448,7 +20448,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1408" name="Constant_43116" type="Const" version="opset1">
+		<layer id="1408" name="Constant_42299" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -20575,7 +20575,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1419" name="Constant_43126" type="Const" version="opset1">
+		<layer id="1419" name="Constant_42309" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -20638,13 +20638,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1424" name="Constant_43134" type="Const" version="opset1">
+		<layer id="1424" name="Constant_42317" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1425" name="Split_43135" type="Split" version="opset1">
+		<layer id="1425" name="Split_42318" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -20661,7 +20661,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1426" name="Constant_43133" type="Const" version="opset1">
+		<layer id="1426" name="Constant_42316" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -21808,7 +21808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1501" name="Constant_43217" type="Const" version="opset1">
+		<layer id="1501" name="Constant_42400" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -21935,7 +21935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1512" name="Constant_43227" type="Const" version="opset1">
+		<layer id="1512" name="Constant_42410" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -21998,13 +21998,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1517" name="Constant_43235" type="Const" version="opset1">
+		<layer id="1517" name="Constant_42418" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1518" name="Split_43236" type="Split" version="opset1">
+		<layer id="1518" name="Split_42419" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -22021,7 +22021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1519" name="Constant_43234" type="Const" version="opset1">
+		<layer id="1519" name="Constant_42417" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -23168,7 +23168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1594" name="Constant_43318" type="Const" version="opset1">
+		<layer id="1594" name="Constant_42501" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -23295,7 +23295,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1605" name="Constant_43328" type="Const" version="opset1">
+		<layer id="1605" name="Constant_42511" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -23358,13 +23358,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1610" name="Constant_43336" type="Const" version="opset1">
+		<layer id="1610" name="Constant_42519" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1611" name="Split_43337" type="Split" version="opset1">
+		<layer id="1611" name="Split_42520" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -23381,7 +23381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1612" name="Constant_43335" type="Const" version="opset1">
+		<layer id="1612" name="Constant_42518" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -24528,7 +24528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1687" name="Constant_43419" type="Const" version="opset1">
+		<layer id="1687" name="Constant_42602" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -24655,7 +24655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1698" name="Constant_43429" type="Const" version="opset1">
+		<layer id="1698" name="Constant_42612" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -24718,13 +24718,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1703" name="Constant_43437" type="Const" version="opset1">
+		<layer id="1703" name="Constant_42620" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1704" name="Split_43438" type="Split" version="opset1">
+		<layer id="1704" name="Split_42621" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -24741,7 +24741,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1705" name="Constant_43436" type="Const" version="opset1">
+		<layer id="1705" name="Constant_42619" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -25888,7 +25888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1780" name="Constant_43520" type="Const" version="opset1">
+		<layer id="1780" name="Constant_42703" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -26015,7 +26015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1791" name="Constant_43530" type="Const" version="opset1">
+		<layer id="1791" name="Constant_42713" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -26078,13 +26078,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1796" name="Constant_43538" type="Const" version="opset1">
+		<layer id="1796" name="Constant_42721" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1797" name="Split_43539" type="Split" version="opset1">
+		<layer id="1797" name="Split_42722" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -26101,7 +26101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1798" name="Constant_43537" type="Const" version="opset1">
+		<layer id="1798" name="Constant_42720" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -27248,7 +27248,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1873" name="Constant_43621" type="Const" version="opset1">
+		<layer id="1873" name="Constant_42804" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -27375,7 +27375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1884" name="Constant_43631" type="Const" version="opset1">
+		<layer id="1884" name="Constant_42814" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -27438,13 +27438,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1889" name="Constant_43639" type="Const" version="opset1">
+		<layer id="1889" name="Constant_42822" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1890" name="Split_43640" type="Split" version="opset1">
+		<layer id="1890" name="Split_42823" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -27461,7 +27461,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Constant_43638" type="Const" version="opset1">
+		<layer id="1891" name="Constant_42821" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -28608,7 +28608,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1966" name="Constant_43722" type="Const" version="opset1">
+		<layer id="1966" name="Constant_42905" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -28735,7 +28735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1977" name="Constant_43732" type="Const" version="opset1">
+		<layer id="1977" name="Constant_42915" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -28798,13 +28798,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1982" name="Constant_43740" type="Const" version="opset1">
+		<layer id="1982" name="Constant_42923" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1983" name="Split_43741" type="Split" version="opset1">
+		<layer id="1983" name="Split_42924" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -28821,7 +28821,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Constant_43739" type="Const" version="opset1">
+		<layer id="1984" name="Constant_42922" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -29968,7 +29968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2059" name="Constant_43823" type="Const" version="opset1">
+		<layer id="2059" name="Constant_43006" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -30095,7 +30095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2070" name="Constant_43833" type="Const" version="opset1">
+		<layer id="2070" name="Constant_43016" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -30158,13 +30158,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2075" name="Constant_43841" type="Const" version="opset1">
+		<layer id="2075" name="Constant_43024" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2076" name="Split_43842" type="Split" version="opset1">
+		<layer id="2076" name="Split_43025" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -30181,7 +30181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Constant_43840" type="Const" version="opset1">
+		<layer id="2077" name="Constant_43023" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -31328,7 +31328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2152" name="Constant_43924" type="Const" version="opset1">
+		<layer id="2152" name="Constant_43107" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -31455,7 +31455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="Constant_43934" type="Const" version="opset1">
+		<layer id="2163" name="Constant_43117" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -31518,13 +31518,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2168" name="Constant_43942" type="Const" version="opset1">
+		<layer id="2168" name="Constant_43125" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2169" name="Split_43943" type="Split" version="opset1">
+		<layer id="2169" name="Split_43126" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -31541,7 +31541,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2170" name="Constant_43941" type="Const" version="opset1">
+		<layer id="2170" name="Constant_43124" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -32688,7 +32688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2245" name="Constant_44025" type="Const" version="opset1">
+		<layer id="2245" name="Constant_43208" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -32815,7 +32815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2256" name="Constant_44035" type="Const" version="opset1">
+		<layer id="2256" name="Constant_43218" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -32878,13 +32878,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2261" name="Constant_44043" type="Const" version="opset1">
+		<layer id="2261" name="Constant_43226" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2262" name="Split_44044" type="Split" version="opset1">
+		<layer id="2262" name="Split_43227" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -32901,7 +32901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2263" name="Constant_44042" type="Const" version="opset1">
+		<layer id="2263" name="Constant_43225" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -34048,7 +34048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2338" name="Constant_44126" type="Const" version="opset1">
+		<layer id="2338" name="Constant_43309" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -34175,7 +34175,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2349" name="Constant_44136" type="Const" version="opset1">
+		<layer id="2349" name="Constant_43319" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -34238,13 +34238,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2354" name="Constant_44144" type="Const" version="opset1">
+		<layer id="2354" name="Constant_43327" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2355" name="Split_44145" type="Split" version="opset1">
+		<layer id="2355" name="Split_43328" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -34261,7 +34261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2356" name="Constant_44143" type="Const" version="opset1">
+		<layer id="2356" name="Constant_43326" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -35408,7 +35408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2431" name="Constant_44227" type="Const" version="opset1">
+		<layer id="2431" name="Constant_43410" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -35535,7 +35535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2442" name="Constant_44237" type="Const" version="opset1">
+		<layer id="2442" name="Constant_43420" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -35598,13 +35598,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2447" name="Constant_44245" type="Const" version="opset1">
+		<layer id="2447" name="Constant_43428" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2448" name="Split_44246" type="Split" version="opset1">
+		<layer id="2448" name="Split_43429" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -35621,7 +35621,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2449" name="Constant_44244" type="Const" version="opset1">
+		<layer id="2449" name="Constant_43427" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -36735,7 +36735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2522" name="Maximum_44327" type="Maximum" version="opset1">
+		<layer id="2522" name="Maximum_43510" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36813,7 +36813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2526" name="Constant_44339" type="Const" version="opset1">
+		<layer id="2526" name="Constant_43522" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -36960,7 +36960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2535" name="Constant_44341" type="Const" version="opset1">
+		<layer id="2535" name="Constant_43524" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37012,7 +37012,7 @@
 				<port id="0" precision="I64" names="/rematch/Constant_4_output_0" />
 			</output>
 		</layer>
-		<layer id="2539" name="Constant_44359" type="Const" version="opset1">
+		<layer id="2539" name="Constant_43542" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37233,7 +37233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2559" name="Maximum_44382" type="Maximum" version="opset1">
+		<layer id="2559" name="Maximum_43565" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37332,7 +37332,7 @@
 				<port id="0" precision="I64" names="/rematch/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="2565" name="Constant_44347" type="Const" version="opset1">
+		<layer id="2565" name="Constant_43530" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37394,7 +37394,7 @@
 				<port id="0" precision="I64" names="/rematch/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2571" name="Constant_44351" type="Const" version="opset1">
+		<layer id="2571" name="Constant_43534" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37456,7 +37456,7 @@
 				<port id="0" precision="I64" names="/rematch/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="2577" name="Constant_44355" type="Const" version="opset1">
+		<layer id="2577" name="Constant_43538" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37563,7 +37563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2586" name="Constant_44408" type="Const" version="opset1">
+		<layer id="2586" name="Constant_43591" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37741,7 +37741,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2598" name="Constant_44392" type="Const" version="opset1">
+		<layer id="2598" name="Constant_43575" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37773,7 +37773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2601" name="Maximum_44393" type="Maximum" version="opset1">
+		<layer id="2601" name="Maximum_43576" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37943,7 +37943,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2614" name="Constant_44439" type="Const" version="opset1">
+		<layer id="2614" name="Constant_43622" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38219,7 +38219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2631" name="Maximum_44465" type="Maximum" version="opset1">
+		<layer id="2631" name="Maximum_43648" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -38426,7 +38426,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2646" name="Constant_44491" type="Const" version="opset1">
+		<layer id="2646" name="Constant_43674" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38604,7 +38604,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_12_output_0" />
 			</output>
 		</layer>
-		<layer id="2658" name="Constant_44475" type="Const" version="opset1">
+		<layer id="2658" name="Constant_43658" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38636,7 +38636,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2661" name="Maximum_44476" type="Maximum" version="opset1">
+		<layer id="2661" name="Maximum_43659" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38806,7 +38806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2674" name="Constant_44522" type="Const" version="opset1">
+		<layer id="2674" name="Constant_43705" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39082,7 +39082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2691" name="Maximum_44548" type="Maximum" version="opset1">
+		<layer id="2691" name="Maximum_43731" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39289,7 +39289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2706" name="Constant_44574" type="Const" version="opset1">
+		<layer id="2706" name="Constant_43757" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39467,7 +39467,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2718" name="Constant_44558" type="Const" version="opset1">
+		<layer id="2718" name="Constant_43741" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39499,7 +39499,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2721" name="Maximum_44559" type="Maximum" version="opset1">
+		<layer id="2721" name="Maximum_43742" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39669,7 +39669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2734" name="Constant_44605" type="Const" version="opset1">
+		<layer id="2734" name="Constant_43788" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39945,7 +39945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2751" name="Maximum_44631" type="Maximum" version="opset1">
+		<layer id="2751" name="Maximum_43814" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40152,7 +40152,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2766" name="Constant_44657" type="Const" version="opset1">
+		<layer id="2766" name="Constant_43840" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -40330,7 +40330,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_20_output_0" />
 			</output>
 		</layer>
-		<layer id="2778" name="Constant_44641" type="Const" version="opset1">
+		<layer id="2778" name="Constant_43824" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -40362,7 +40362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2781" name="Maximum_44642" type="Maximum" version="opset1">
+		<layer id="2781" name="Maximum_43825" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40532,7 +40532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2794" name="Constant_44688" type="Const" version="opset1">
+		<layer id="2794" name="Constant_43871" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -40808,7 +40808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2811" name="Maximum_44714" type="Maximum" version="opset1">
+		<layer id="2811" name="Maximum_43897" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41015,7 +41015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2826" name="Constant_44740" type="Const" version="opset1">
+		<layer id="2826" name="Constant_43923" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -41193,7 +41193,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_24_output_0" />
 			</output>
 		</layer>
-		<layer id="2838" name="Constant_44724" type="Const" version="opset1">
+		<layer id="2838" name="Constant_43907" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -41225,7 +41225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2841" name="Maximum_44725" type="Maximum" version="opset1">
+		<layer id="2841" name="Maximum_43908" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41395,7 +41395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2854" name="Constant_44771" type="Const" version="opset1">
+		<layer id="2854" name="Constant_43954" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -41671,7 +41671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2871" name="Maximum_44797" type="Maximum" version="opset1">
+		<layer id="2871" name="Maximum_43980" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41878,7 +41878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2886" name="Constant_44823" type="Const" version="opset1">
+		<layer id="2886" name="Constant_44006" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -42056,7 +42056,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_28_output_0" />
 			</output>
 		</layer>
-		<layer id="2898" name="Constant_44807" type="Const" version="opset1">
+		<layer id="2898" name="Constant_43990" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -42088,7 +42088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2901" name="Maximum_44808" type="Maximum" version="opset1">
+		<layer id="2901" name="Maximum_43991" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -42258,7 +42258,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2914" name="Constant_44854" type="Const" version="opset1">
+		<layer id="2914" name="Constant_44037" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -42534,7 +42534,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2931" name="Maximum_44880" type="Maximum" version="opset1">
+		<layer id="2931" name="Maximum_44063" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -42741,7 +42741,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2946" name="Constant_44906" type="Const" version="opset1">
+		<layer id="2946" name="Constant_44089" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -42919,7 +42919,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_32_output_0" />
 			</output>
 		</layer>
-		<layer id="2958" name="Constant_44890" type="Const" version="opset1">
+		<layer id="2958" name="Constant_44073" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -42951,7 +42951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2961" name="Maximum_44891" type="Maximum" version="opset1">
+		<layer id="2961" name="Maximum_44074" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43121,7 +43121,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2974" name="Constant_44937" type="Const" version="opset1">
+		<layer id="2974" name="Constant_44120" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43397,7 +43397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2991" name="Maximum_44963" type="Maximum" version="opset1">
+		<layer id="2991" name="Maximum_44146" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43604,7 +43604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3006" name="Constant_44989" type="Const" version="opset1">
+		<layer id="3006" name="Constant_44172" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43782,7 +43782,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_36_output_0" />
 			</output>
 		</layer>
-		<layer id="3018" name="Constant_44973" type="Const" version="opset1">
+		<layer id="3018" name="Constant_44156" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43814,7 +43814,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3021" name="Maximum_44974" type="Maximum" version="opset1">
+		<layer id="3021" name="Maximum_44157" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43984,7 +43984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3034" name="Constant_45020" type="Const" version="opset1">
+		<layer id="3034" name="Constant_44203" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44260,7 +44260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3051" name="Maximum_45046" type="Maximum" version="opset1">
+		<layer id="3051" name="Maximum_44229" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -44467,7 +44467,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3066" name="Constant_45072" type="Const" version="opset1">
+		<layer id="3066" name="Constant_44255" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44645,7 +44645,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_40_output_0" />
 			</output>
 		</layer>
-		<layer id="3078" name="Constant_45056" type="Const" version="opset1">
+		<layer id="3078" name="Constant_44239" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44677,7 +44677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3081" name="Maximum_45057" type="Maximum" version="opset1">
+		<layer id="3081" name="Maximum_44240" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44847,7 +44847,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3094" name="Constant_45103" type="Const" version="opset1">
+		<layer id="3094" name="Constant_44286" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45123,7 +45123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3111" name="Maximum_45129" type="Maximum" version="opset1">
+		<layer id="3111" name="Maximum_44312" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -45330,7 +45330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3126" name="Constant_45155" type="Const" version="opset1">
+		<layer id="3126" name="Constant_44338" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45508,7 +45508,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_44_output_0" />
 			</output>
 		</layer>
-		<layer id="3138" name="Constant_45139" type="Const" version="opset1">
+		<layer id="3138" name="Constant_44322" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45540,7 +45540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3141" name="Maximum_45140" type="Maximum" version="opset1">
+		<layer id="3141" name="Maximum_44323" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45710,7 +45710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3154" name="Constant_45186" type="Const" version="opset1">
+		<layer id="3154" name="Constant_44369" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45986,7 +45986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3171" name="Maximum_45212" type="Maximum" version="opset1">
+		<layer id="3171" name="Maximum_44395" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -46193,7 +46193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3186" name="Constant_45238" type="Const" version="opset1">
+		<layer id="3186" name="Constant_44421" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46371,7 +46371,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_48_output_0" />
 			</output>
 		</layer>
-		<layer id="3198" name="Constant_45222" type="Const" version="opset1">
+		<layer id="3198" name="Constant_44405" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46403,7 +46403,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3201" name="Maximum_45223" type="Maximum" version="opset1">
+		<layer id="3201" name="Maximum_44406" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46573,7 +46573,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3214" name="Constant_45269" type="Const" version="opset1">
+		<layer id="3214" name="Constant_44452" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46849,7 +46849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3231" name="Maximum_45295" type="Maximum" version="opset1">
+		<layer id="3231" name="Maximum_44478" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47056,7 +47056,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3246" name="Constant_45321" type="Const" version="opset1">
+		<layer id="3246" name="Constant_44504" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47234,7 +47234,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_52_output_0" />
 			</output>
 		</layer>
-		<layer id="3258" name="Constant_45305" type="Const" version="opset1">
+		<layer id="3258" name="Constant_44488" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47266,7 +47266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3261" name="Maximum_45306" type="Maximum" version="opset1">
+		<layer id="3261" name="Maximum_44489" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47436,7 +47436,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3274" name="Constant_45352" type="Const" version="opset1">
+		<layer id="3274" name="Constant_44535" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47712,7 +47712,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3291" name="Maximum_45378" type="Maximum" version="opset1">
+		<layer id="3291" name="Maximum_44561" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47919,7 +47919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3306" name="Constant_45404" type="Const" version="opset1">
+		<layer id="3306" name="Constant_44587" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48097,7 +48097,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_56_output_0" />
 			</output>
 		</layer>
-		<layer id="3318" name="Constant_45388" type="Const" version="opset1">
+		<layer id="3318" name="Constant_44571" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52936" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48129,7 +48129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3321" name="Maximum_45389" type="Maximum" version="opset1">
+		<layer id="3321" name="Maximum_44572" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48299,7 +48299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3334" name="Constant_45435" type="Const" version="opset1">
+		<layer id="3334" name="Constant_44618" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48783,7 +48783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3357" name="Constant_45471" type="Const" version="opset1">
+		<layer id="3357" name="Constant_44654" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48878,7 +48878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3365" name="Constant_45480" type="Const" version="opset1">
+		<layer id="3365" name="Constant_44663" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -48886,7 +48886,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3366" name="ShapeOf_45481" type="ShapeOf" version="opset3">
+		<layer id="3366" name="ShapeOf_44664" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -48899,7 +48899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3367" name="Broadcast_45482" type="Broadcast" version="opset3">
+		<layer id="3367" name="Broadcast_44665" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49039,7 +49039,7 @@
 				<port id="0" precision="FP32" names="/rematch/Constant_213_output_0" />
 			</output>
 		</layer>
-		<layer id="3374" name="Constant_45576" type="Const" version="opset1">
+		<layer id="3374" name="Constant_44759" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -49075,7 +49075,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3378" name="Constant_45527" type="Const" version="opset1">
+		<layer id="3378" name="Constant_44710" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -49083,7 +49083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3379" name="ShapeOf_45528" type="ShapeOf" version="opset3">
+		<layer id="3379" name="ShapeOf_44711" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -49096,7 +49096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3380" name="Broadcast_45529" type="Broadcast" version="opset3">
+		<layer id="3380" name="Broadcast_44712" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49192,7 +49192,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3384" name="Maximum_45577" type="Maximum" version="opset1">
+		<layer id="3384" name="Maximum_44760" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49232,7 +49232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3386" name="Constant_45583" type="Const" version="opset1">
+		<layer id="3386" name="Constant_44766" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52984" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -49357,7 +49357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3393" name="Maximum_45584" type="Maximum" version="opset1">
+		<layer id="3393" name="Maximum_44767" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49602,7 +49602,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3408" name="Constant_90302" type="Const" version="opset1">
+		<layer id="3408" name="Constant_89485" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 14, 3, 3" offset="53004" size="2016" />
 			<output>
 				<port id="0" precision="I8">
@@ -49613,7 +49613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3409" name="Convert_90303" type="Convert" version="opset1">
+		<layer id="3409" name="Convert_89486" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -49632,7 +49632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3410" name="Constant_90304" type="Const" version="opset1">
+		<layer id="3410" name="Constant_89487" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="55020" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -49701,7 +49701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3414" name="Constant_45601" type="Const" version="opset1">
+		<layer id="3414" name="Constant_44784" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -49709,7 +49709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3415" name="ShapeOf_45607" type="ShapeOf" version="opset3">
+		<layer id="3415" name="ShapeOf_44790" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49722,7 +49722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3416" name="ShapeOf_45599" type="ShapeOf" version="opset3">
+		<layer id="3416" name="ShapeOf_44782" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49738,7 +49738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3417" name="ShapeOf_45600" type="ShapeOf" version="opset3">
+		<layer id="3417" name="ShapeOf_44783" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -49751,7 +49751,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3418" name="Constant_45602" type="Const" version="opset1">
+		<layer id="3418" name="Constant_44785" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -49759,7 +49759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3419" name="Subtract_45603" type="Subtract" version="opset1">
+		<layer id="3419" name="Subtract_44786" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49775,7 +49775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3420" name="Broadcast_45604" type="Broadcast" version="opset3">
+		<layer id="3420" name="Broadcast_44787" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49791,7 +49791,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3421" name="Concat_45608" type="Concat" version="opset1">
+		<layer id="3421" name="Concat_44791" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -49810,7 +49810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3422" name="Reshape_45609" type="Reshape" version="opset1">
+		<layer id="3422" name="Reshape_44792" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49854,7 +49854,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3424" name="Constant_45611" type="Const" version="opset1">
+		<layer id="3424" name="Constant_44794" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="55148" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -49930,7 +49930,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3431" name="Constant_90306" type="Const" version="opset1">
+		<layer id="3431" name="Constant_89489" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="55160" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -49941,7 +49941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3432" name="Convert_90307" type="Convert" version="opset1">
+		<layer id="3432" name="Convert_89490" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -49960,7 +49960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3433" name="Constant_90308" type="Const" version="opset1">
+		<layer id="3433" name="Constant_89491" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="57464" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -50029,7 +50029,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3437" name="Constant_45618" type="Const" version="opset1">
+		<layer id="3437" name="Constant_44801" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50037,7 +50037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3438" name="ShapeOf_45624" type="ShapeOf" version="opset3">
+		<layer id="3438" name="ShapeOf_44807" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50050,7 +50050,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3439" name="ShapeOf_45616" type="ShapeOf" version="opset3">
+		<layer id="3439" name="ShapeOf_44799" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50066,7 +50066,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3440" name="ShapeOf_45617" type="ShapeOf" version="opset3">
+		<layer id="3440" name="ShapeOf_44800" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50079,7 +50079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3441" name="Constant_45619" type="Const" version="opset1">
+		<layer id="3441" name="Constant_44802" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50087,7 +50087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3442" name="Subtract_45620" type="Subtract" version="opset1">
+		<layer id="3442" name="Subtract_44803" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50103,7 +50103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3443" name="Broadcast_45621" type="Broadcast" version="opset3">
+		<layer id="3443" name="Broadcast_44804" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50119,7 +50119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3444" name="Concat_45625" type="Concat" version="opset1">
+		<layer id="3444" name="Concat_44808" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50138,7 +50138,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3445" name="Reshape_45626" type="Reshape" version="opset1">
+		<layer id="3445" name="Reshape_44809" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50182,7 +50182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3447" name="Constant_45628" type="Const" version="opset1">
+		<layer id="3447" name="Constant_44811" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="55148" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -50258,7 +50258,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3454" name="Constant_90310" type="Const" version="opset1">
+		<layer id="3454" name="Constant_89493" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="57600" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -50269,7 +50269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3455" name="Convert_90311" type="Convert" version="opset1">
+		<layer id="3455" name="Convert_89494" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -50288,7 +50288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3456" name="Constant_90312" type="Const" version="opset1">
+		<layer id="3456" name="Constant_89495" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="59904" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -50357,7 +50357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3460" name="Constant_45635" type="Const" version="opset1">
+		<layer id="3460" name="Constant_44818" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50365,7 +50365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3461" name="ShapeOf_45641" type="ShapeOf" version="opset3">
+		<layer id="3461" name="ShapeOf_44824" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50378,7 +50378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3462" name="ShapeOf_45633" type="ShapeOf" version="opset3">
+		<layer id="3462" name="ShapeOf_44816" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50394,7 +50394,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3463" name="ShapeOf_45634" type="ShapeOf" version="opset3">
+		<layer id="3463" name="ShapeOf_44817" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50407,7 +50407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3464" name="Constant_45636" type="Const" version="opset1">
+		<layer id="3464" name="Constant_44819" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50415,7 +50415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3465" name="Subtract_45637" type="Subtract" version="opset1">
+		<layer id="3465" name="Subtract_44820" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50431,7 +50431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3466" name="Broadcast_45638" type="Broadcast" version="opset3">
+		<layer id="3466" name="Broadcast_44821" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50447,7 +50447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3467" name="Concat_45642" type="Concat" version="opset1">
+		<layer id="3467" name="Concat_44825" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50466,7 +50466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3468" name="Reshape_45643" type="Reshape" version="opset1">
+		<layer id="3468" name="Reshape_44826" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50510,7 +50510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3470" name="Constant_45645" type="Const" version="opset1">
+		<layer id="3470" name="Constant_44828" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="55148" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -50583,7 +50583,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3475" name="Constant_45652" type="Const" version="opset1">
+		<layer id="3475" name="Constant_44835" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50591,7 +50591,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3476" name="ShapeOf_45658" type="ShapeOf" version="opset3">
+		<layer id="3476" name="ShapeOf_44841" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50604,7 +50604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3477" name="ShapeOf_45650" type="ShapeOf" version="opset3">
+		<layer id="3477" name="ShapeOf_44833" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50620,7 +50620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3478" name="ShapeOf_45651" type="ShapeOf" version="opset3">
+		<layer id="3478" name="ShapeOf_44834" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50633,7 +50633,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3479" name="Constant_45653" type="Const" version="opset1">
+		<layer id="3479" name="Constant_44836" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -50641,7 +50641,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3480" name="Subtract_45654" type="Subtract" version="opset1">
+		<layer id="3480" name="Subtract_44837" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50657,7 +50657,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3481" name="Broadcast_45655" type="Broadcast" version="opset3">
+		<layer id="3481" name="Broadcast_44838" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50673,7 +50673,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3482" name="Concat_45659" type="Concat" version="opset1">
+		<layer id="3482" name="Concat_44842" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50692,7 +50692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3483" name="Reshape_45660" type="Reshape" version="opset1">
+		<layer id="3483" name="Reshape_44843" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50889,7 +50889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3493" name="Maximum_45672" type="Maximum" version="opset1">
+		<layer id="3493" name="Maximum_44855" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
