@@ -105,12 +105,15 @@ def main(argv: list[str] | None = None) -> int:
         ckpt = read_checkpoint(path)
         out = {"final": [], "initial": []}
         grid = {"matchability": [], "initial": []}
+        conf = {"matchability": [], "uncertainty": []}
         for s in samples:
             t = [torch.from_numpy(a).permute(2, 0, 1)[None].float() for a in (s.left, s.right)]
             with torch.no_grad():
                 o = model(*t)
             out["final"].append(o.refined[0, 0].numpy())
             out["initial"].append(o.initial[0, 0].numpy())
+            conf["matchability"].append(o.matchability[0, 0].numpy())
+            conf["uncertainty"].append(-o.log_scale[0, 0].numpy())
             grid["matchability"].append(grid_amplitude(o.matchability[0, 0].numpy()))
             grid["initial"].append(grid_amplitude(o.initial[0, 0].numpy()))
         row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window,
@@ -127,12 +130,18 @@ def main(argv: list[str] | None = None) -> int:
                                       for d, s in zip(out["final"], samples)).to_dict()
         # the 8-px grid (dsm_eval.artefacts) of matchability (nats) and initial disparity (px), mean per pair
         row["grid"] = {k: float(np.mean(v)) for k, v in grid.items()}
+        # bad-2 sparsification AUC / optimal of the refined disparity, ranked by matchability and by -uncertainty
+        row["auc"] = _ranking(out["final"], [(s.disparity, s.valid) for s in samples], conf)
         for key, pairs in photo_sets.items():
-            preds = []
+            preds, pconf = [], {"matchability": [], "uncertainty": []}
             for b in pairs:
                 with torch.no_grad():
-                    preds.append(model(b["left"], b["right"]).refined[0, 0].numpy())
+                    o = model(b["left"], b["right"])
+                preds.append(o.refined[0, 0].numpy())
+                pconf["matchability"].append(o.matchability[0, 0].numpy())
+                pconf["uncertainty"].append(-o.log_scale[0, 0].numpy())
             gts = [(b["disparity"][0, 0].numpy(), b["valid"][0, 0].numpy() > 0.5) for b in pairs]
+            row[f"{key}_auc"] = _ranking(preds, gts, pconf)
             photo_counts = [error_counts(d, g, v) for d, (g, v) in zip(preds, gts)]
             row[key] = pixel_weighted(photo_counts).to_dict()
             row |= _per_pair(photo_counts, prefix=f"{key}_")
@@ -172,6 +181,12 @@ def main(argv: list[str] | None = None) -> int:
         if "motorcycle" in r:
             line += f"   {r['motorcycle']['bad2']:5.2f} / {r['motorcycle']['epe']:.3f}"
         print(line)
+    print("bad-2 sparsification AUC / optimal of the refined disparity, by matchability / by uncertainty (1 = perfect)")
+    for name, r in results.items():
+        print(f"  {name:<{width}}" + "   ".join(
+            f"{key or 'procedural'} {r[k]['matchability']:.3f} / {r[k]['uncertainty']:.3f}"
+            for key, k in (("", "auc"), *((p, f"{p}_auc") for p in ("photo", "photo_thin", "photo_sharp")))
+            if k in r))
     if args.photo_sharp:
         print(f"{args.photo_sharp} sharp photo validation pairs: EPE / >1px% / >2px% / >3px% / left-only EPE")
         for name, r in results.items():
@@ -254,6 +269,22 @@ def paired_with_first(results: dict[str, dict]) -> dict[str, dict[str, dict[str,
 
 #: Ground-truth disparity ranges (px) of ``epe_by_disparity``.
 DISPARITY_RANGES = ((0, 16), (16, 32), (32, 64), (64, 96), (96, 128), (128, 192))
+
+
+def _ranking(preds, gts, confidences) -> dict[str, float]:
+    """How each confidence ranks the bad-2 pixels of a set of pairs (dsm_eval.confidence): the sum of the pairs'
+    sparsification AUCs over the sum of their optimal AUCs (pairs with many errors weigh more, as in a pooled
+    metric), for each named confidence map list."""
+    import numpy as np  # noqa: PLC0415
+
+    from dsm_eval.confidence import sparsify  # noqa: PLC0415
+
+    out = {}
+    for name, maps in confidences.items():
+        sp = [sparsify(d, g, v, c) for d, (g, v), c in zip(preds, gts, maps)]
+        auc, opt = float(np.sum([x.auc for x in sp])), float(np.sum([x.optimal for x in sp]))
+        out[name] = auc / opt if opt > 0 else (1.0 if auc == 0 else float("inf"))
+    return out
 
 
 def _per_pair(counts, prefix: str = "") -> dict:

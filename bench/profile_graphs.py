@@ -73,7 +73,7 @@ def profile_graph(graph: ovr.OpenVINOGraph, feeds: dict[str, np.ndarray], repeat
         "by_type": dict(sorted(by_type.items(), key=lambda kv: -kv[1])),
         "by_scope": dict(sorted(by_scope.items(), key=lambda kv: -kv[1])),
         "top_nodes": [{"name": n, "type": node_type[n], "s": t}
-                      for n, t in sorted(median.items(), key=lambda kv: -kv[1])[:15]],
+                      for n, t in sorted(median.items(), key=lambda kv: -kv[1])[:30]],
         "_outputs": outputs,
     }
 
@@ -97,6 +97,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--depth", type=int, default=2, help="node-name components that make a module")
     ap.add_argument("--top", type=int, default=8, help="rows per graph in the printed tables")
+    ap.add_argument("--nodes", type=int, default=0, help="also print the N costliest nodes of each graph")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
     height, width = (int(v) for v in args.size.lower().split("x"))
@@ -132,6 +133,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  | {title} | ms | share |")
             for key, t in list(table.items())[:args.top]:
                 print(f"  | {key} | {1e3 * t:.1f} | {t / r['nodes_s']:.0%} |")
+        for n in r["top_nodes"][:args.nodes]:
+            print(f"  {1e3 * n['s']:6.2f} ms  {n['type']:36s} {n['name']}")
     if args.json:
         report = {"size": args.size, "precision": args.precision, "repeats": args.repeats,
                   "model_dir": str(args.model_dir), "total_wall_s": total, "graphs": results,

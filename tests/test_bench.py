@@ -183,6 +183,9 @@ def test_ablation_scores_checkpoints(tmp_path, photo_cache):
         assert hidden["n_pixels"] > 0 and seen["n_pixels"] + hidden["n_pixels"] == whole["n_pixels"]
         assert (seen["n_pixels"] * seen["epe"] + hidden["n_pixels"] * hidden["epe"]
                 == pytest.approx(whole["n_pixels"] * whole["epe"], rel=1e-5))
+        # the confidences' ranking of the bad-2 pixels: no ranking beats the optimal one
+        for key in ("auc", "photo_thin_auc"):
+            assert set(r[key]) == {"matchability", "uncertainty"} and all(v >= 0.999 for v in r[key].values()), r[key]
     _check_metrics(data["photo_thin_sgbm"]["all"])
     assert data["photo_thin_pairs"] == 1
     # SGBM set to the scene's range is a good matcher there; random weights are not.
