@@ -235,6 +235,19 @@ def test_int8_gate_passes_and_engine_runs_int8(int8_inputs, monkeypatch):
 
 
 @needs_openvino
+def test_int8_quantizes_only_the_graphs_with_convolutions_outside_their_float_scope(onnx_model_dir, tmp_path):
+    """The tiny model's refine graph has a CSPN kernel net (int8 speeds it up); without the CSPN it has no
+    convolution left to quantize, and the default then quantizes the initial graph alone."""
+    pytest.importorskip("torch")
+    from export.export import export_random_init
+    from export.int8 import quantizable_graphs
+
+    assert quantizable_graphs(onnx_model_dir) == (C.INITIAL.name, C.REFINE.name)
+    export_random_init("dsm-test", tmp_path, check=False, parity_sizes=(), refine=False)
+    assert quantizable_graphs(tmp_path) == (C.INITIAL.name,)
+
+
+@needs_openvino
 def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_inputs, monkeypatch):
     """int8 graphs are quantized from one export's initial graph: exporting new weights into the folder must not
     leave them for ``auto`` to run beside the new graphs."""
