@@ -24,7 +24,6 @@ its left-right check (``sgbm_ref.sgbm_lr_confidence``); ``--pictures`` also draw
 from __future__ import annotations
 
 import argparse
-import gc
 import json
 import math
 import os
@@ -123,10 +122,6 @@ def main(argv: list[str] | None = None) -> int:
     engine = None
     first: dict[str, np.ndarray] = {}
     for (provider, precision), s in ((b, s) for b in backends for s in args.scales):
-        # release the previous row's engine first: the memory budget counts the whole process, and an enlarged
-        # row's compiled graphs still held would make the next row's engine leave OpenVINO for onnxruntime
-        engine = res = None
-        gc.collect()
         engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads, scale=s,
                                            provider=provider, precision=precision))
         times = []

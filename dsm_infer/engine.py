@@ -139,8 +139,18 @@ class StereoEngine:
                         backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,),
                         inputs=self._info.graph_inputs)
         self._backend = backend
-        self._baseline = rss_bytes() or 0
+        self._baseline_rss: int | None = None  # read at first use (:attr:`_baseline`)
         self._memory: MemoryProfile | None = self._info.memory.get(backend.label)
+
+    @property
+    def _baseline(self) -> int:
+        """The process's resident memory before this engine's first run (bytes), which the budget is measured on
+        top of. Read at first use, not at construction: in ``engine = StereoEngine(...)`` the engine being replaced
+        is still alive while the new one is built, and its compiled graphs would count against the new budget
+        (measured: an enlarged Motorcycle run's engine made the next, scale-1 engine leave OpenVINO)."""
+        if self._baseline_rss is None:
+            self._baseline_rss = rss_bytes() or 0
+        return self._baseline_rss
 
     def _warn_fallback(self, failed: Backend, why: str) -> None:
         say_once(logging.WARNING, f"OpenVINO ({failed.label}) is not used: {why}; running on onnxruntime's CPU "

@@ -227,3 +227,16 @@ def test_on_tile_progress(onnx_model_dir):
     auto.predict(left, right, on_tile=lambda done, total: calls.append((done, total)))
     n = calls[-1][1]
     assert calls == [(i + 1, n) for i in range(n)]
+
+
+def test_the_memory_baseline_is_read_at_first_use_not_at_construction(onnx_model_dir, monkeypatch):
+    """``engine = StereoEngine(...)`` builds the new engine while the one it replaces is still alive: the budget's
+    baseline must be the process's memory once the new engine runs, not while the old one still held its graphs."""
+    import dsm_infer.engine as engine_module
+
+    readings = iter([10 * 2 ** 30, 300 * 2 ** 20, 5 * 2 ** 30])  # the old engine alive; gone; a later allocation
+    monkeypatch.setattr(engine_module, "rss_bytes", lambda: next(readings))
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, provider="cpu"))
+    next(readings)  # construction read nothing: the old engine's 10 GiB is skipped here
+    assert eng._baseline == 300 * 2 ** 20
+    assert eng._baseline == 300 * 2 ** 20  # read once, then kept
