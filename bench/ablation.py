@@ -114,7 +114,7 @@ def main(argv: list[str] | None = None) -> int:
             out["initial"].append(o.initial[0, 0].numpy())
             conf["matchability"].append(o.matchability[0, 0].numpy())
             conf["uncertainty"].append(-o.log_scale[0, 0].numpy())
-            grid["matchability"].append(grid_amplitude(o.matchability[0, 0].numpy()))
+            grid["matchability"].append(grid_amplitude(conf["matchability"][-1]))
             grid["initial"].append(grid_amplitude(o.initial[0, 0].numpy()))
         row = {"checkpoint": path, "softargmin_window": model.cfg.softargmin_window,
                "refine_iterations": model.cfg.refine_iterations,
@@ -275,15 +275,12 @@ def _ranking(preds, gts, confidences) -> dict[str, float]:
     """How each confidence ranks the bad-2 pixels of a set of pairs (dsm_eval.confidence): the sum of the pairs'
     sparsification AUCs over the sum of their optimal AUCs (pairs with many errors weigh more, as in a pooled
     metric), for each named confidence map list."""
-    import numpy as np  # noqa: PLC0415
-
-    from dsm_eval.confidence import sparsify  # noqa: PLC0415
+    from dsm_eval.confidence import Sparsification, sparsify  # noqa: PLC0415
 
     out = {}
     for name, maps in confidences.items():
         sp = [sparsify(d, g, v, c) for d, (g, v), c in zip(preds, gts, maps)]
-        auc, opt = float(np.sum([x.auc for x in sp])), float(np.sum([x.optimal for x in sp]))
-        out[name] = auc / opt if opt > 0 else (1.0 if auc == 0 else float("inf"))
+        out[name] = Sparsification((), sum(x.auc for x in sp), sum(x.optimal for x in sp)).ratio
     return out
 
 

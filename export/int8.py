@@ -36,6 +36,7 @@ import numpy as np
 from dsm_infer import contract as C
 from dsm_infer.io.atomic import atomic_path
 from dsm_infer.errors import ConfigError, DsmError
+from dsm_infer.runtime import openvino as ovr
 from dsm_infer.runtime.openvino import int8_path
 
 logger = logging.getLogger(__name__)
@@ -66,6 +67,8 @@ FLOAT_SCOPE = (r".*/features/.*", r".*/regularizer/head/.*", r".*/regularizer/fi
 REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/).*",)
 #: The float scope of each quantizable graph.
 FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE}
+#: The graph specs by name.
+SPECS = {s.name: s for s in C.GRAPHS}
 #: Operations int8 speeds up; a graph with none of them outside its float scope is not quantized.
 WEIGHTED_OPS = ("Convolution", "GroupConvolution", "MatMul")
 
@@ -196,8 +199,8 @@ def quantize_graph(model_dir: Path, graph: str, feeds: list[dict[str, np.ndarray
     import nncf  # noqa: PLC0415 (export-side dependency: the [int8] extra)
     import openvino as ov  # noqa: PLC0415
 
-    spec = next(s for s in C.GRAPHS if s.name == graph)
-    model = ov.Core().read_model(str(model_dir / spec.filename))
+    spec = SPECS[graph]
+    model = ovr.core().read_model(str(model_dir / spec.filename))
     ignored = FLOAT_SCOPES[graph] if ignored is None else ignored
     scope = nncf.IgnoredScope(patterns=list(ignored), validate=False) if ignored else None
     advanced = nncf.AdvancedQuantizationParameters(overflow_fix=nncf.OverflowFix(overflow_fix))
@@ -210,12 +213,9 @@ def quantize_graph(model_dir: Path, graph: str, feeds: list[dict[str, np.ndarray
 def quantizable_graphs(model_dir: Path) -> tuple[str, ...]:
     """The graphs of ``model_dir`` that int8 can speed up: those with a convolution or matrix product outside their
     float scope (the shipped dsm-fast: both; a model without a CSPN kernel net or re-match stage: the initial one)."""
-    import openvino as ov  # noqa: PLC0415
-
-    core, out = ov.Core(), []
+    out = []
     for g in QUANTIZABLE:
-        spec = next(s for s in C.GRAPHS if s.name == g)
-        ops = core.read_model(str(Path(model_dir) / spec.filename)).get_ops()
+        ops = ovr.core().read_model(str(Path(model_dir) / SPECS[g].filename)).get_ops()
         if any(op.get_type_name() in WEIGHTED_OPS and not any(re.fullmatch(p, op.get_friendly_name())
                                                                for p in FLOAT_SCOPES[g]) for op in ops):
             out.append(g)
@@ -305,8 +305,7 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] | None = None
 
     t0 = time.perf_counter()
     model_dir = Path(model_dir)
-    bad = [g for g in graphs or () if g not in QUANTIZABLE]
-    if bad or (graphs is not None and not graphs):
+    if graphs is not None and (not graphs or any(g not in QUANTIZABLE for g in graphs)):
         raise ConfigError(f"int8: graphs must be among {', '.join(QUANTIZABLE)}, got {', '.join(graphs) or 'none'}")
     try:
         import nncf  # noqa: F401, PLC0415
@@ -332,7 +331,7 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] | None = None
         for spec in C.GRAPHS:  # the candidate folder: the fp32 graphs (linked) and the new int8 ones
             (work / spec.filename).symlink_to((model_dir / spec.filename).resolve())
         for g in graphs:
-            spec = next(s for s in C.GRAPHS if s.name == g)
+            spec = SPECS[g]
             logger.info("int8: quantizing %s on %d calibration pairs", g, len(calib))
             quantize_graph(model_dir, g, _calibration_feeds(model_dir, g, calib), int8_path(work, spec))
         if math.isfinite(max_drop):
@@ -346,7 +345,7 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] | None = None
                                 f"{max_drop:g} allowed")
         remove_int8(model_dir)
         for g in graphs:  # .bin before .xml: a graph counts as int8 only once both are in place
-            spec = next(s for s in C.GRAPHS if s.name == g)
+            spec = SPECS[g]
             src, dst = int8_path(work, spec), int8_path(model_dir, spec)
             for a, b in ((src.with_suffix(".bin"), dst.with_suffix(".bin")), (src, dst)):
                 with atomic_path(b) as t:
