@@ -240,3 +240,9 @@ class LossConfig:
     #: Extra weight of the refined L1 on left-only pixels (valid, not seen by the right camera), given the
     #: occlusion mask; 0: off.
     occluded: float = 0.0
+    #: Weight of the matchability ranking loss (:func:`models.losses.ranking_loss`); 0: off.
+    rank: float = 0.0
+    #: A pixel is unmatchable for the ranking loss when its refined error exceeds this (px), or it is left-only.
+    rank_threshold: float = 2.0
+    #: Temperature of the ranking loss's logistic, in nats of matchability.
+    rank_temperature: float = 0.5

@@ -20,7 +20,7 @@ from dsm_infer.io.atomic import atomic_path
 from dsm_infer.runtime.cpu import cpu_model, simd_flags
 
 #: Loss terms averaged into each log row (``models.losses.dsm_loss`` keys, plus the training EPE).
-LOSS_KEYS = ("total", "initial", "joint", "refined", "epe")
+LOSS_KEYS = ("total", "initial", "joint", "refined", "rank", "epe")
 #: Columns of ``log.csv``.
 #: ``*_epe_med`` is the median over validation images of the per-image EPE (the others are means over images).
 CSV_FIELDS = ("step", "epoch", "lr", *LOSS_KEYS, "grad_norm", "skipped", "val_epe", "val_bad3", "val_d1",

@@ -120,6 +120,14 @@ class TrainConfig:
         "help": "extra weight of the refined-disparity L1 on the left-only pixels (valid, not seen by the right "
                 "camera: the generators' exact occlusion masks), where the disparity should extend the "
                 "background; 0: every pixel the same weight."})
+    loss_rank: float = field(default=0.0, metadata={
+        "help": "weight of the matchability ranking loss (models.losses.ranking_loss): a pairwise logistic loss "
+                "that asks the matchability of each unmatchable pixel (refined error above loss_rank_threshold, "
+                "or left-only) to be below that of a matchable one of the same image; 0: off."})
+    loss_rank_threshold: float = field(default=2.0, metadata={
+        "help": "refined error (px) above which a pixel is unmatchable for loss_rank."})
+    loss_rank_temperature: float = field(default=0.5, metadata={
+        "help": "temperature of loss_rank's logistic, nats of matchability."})
     ema_decay: float = field(default=0.0, metadata={
         "help": "keep an exponential moving average of the weights with this decay (models/ema.py; a horizon of "
                 "about 1 / (1 - decay) steps), saved in the checkpoints as a second candidate of the run: "

@@ -231,7 +231,9 @@ class Trainer:
         self.model_cfg: DSMConfig = self.model.cfg
         self.frozen = freeze_except(self.model, cfg.train_modules)
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined,
-                                   occluded=cfg.loss_occluded)
+                                   occluded=cfg.loss_occluded, rank=cfg.loss_rank,
+                                   rank_threshold=cfg.loss_rank_threshold,
+                                   rank_temperature=cfg.loss_rank_temperature)
         self.params = [p for p in self.model.parameters() if p.requires_grad]
         self.opt = torch.optim.Adam(self.params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2),
                                     weight_decay=cfg.weight_decay)

@@ -1,7 +1,9 @@
 """The fine stage (models/fine.py): its local correlation, its identity start, that it learns to give a shifted
-pair's shift back, the occlusion-weighted loss, and its export (the refine graph then takes the right view)."""
+pair's shift back, the occlusion-weighted and ranking losses, and its export (the refine graph then takes the right view)."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
@@ -152,3 +154,28 @@ def test_stage_exports_with_parity_and_the_engine_feeds_the_right_view(tmp_path,
     base = rng.integers(0, 256, (96, 200, 3), dtype=np.uint8)
     res = StereoEngine(EngineConfig(model_dir=tmp_path, provider="cpu", scale="1")).predict(base[:, 8:], base[:, :-8])
     assert res.disparity.shape == (96, 192) and np.isfinite(res.disparity).all()
+
+
+def test_the_ranking_loss_rewards_low_matchability_exactly_where_pixels_are_unmatchable():
+    gt = torch.full((1, 1, 8, 8), 10.0)
+    refined = gt.clone()
+    refined[..., :2] += 5.0  # two columns off by 5 px: unmatchable at the 2 px threshold
+    noc = torch.ones(1, 1, 8, 8, dtype=torch.bool)
+    noc[..., 7] = False  # a left-only column, right where its disparity is: unmatchable all the same
+    unmatchable = torch.zeros(1, 1, 8, 8, dtype=torch.bool)
+    unmatchable[..., :2] = unmatchable[..., 7] = True
+
+    def loss(m, rank=1.0, **kw):
+        out = DSMOutput(initial=refined, log_scale=torch.zeros_like(gt), refined=refined, matchability=m)
+        return dsm_loss(out, gt, None, 192, LossConfig(initial=0, joint=0, refined=0, rank=rank, **kw), noc=noc)
+
+    right = torch.where(unmatchable, -3.0, -0.5)  # low matchability on the unmatchable pixels
+    wrong = torch.where(unmatchable, -0.5, -3.0)
+    flat = torch.full_like(gt, -1.0)
+    assert loss(flat)["rank"].item() == pytest.approx(math.log(2))
+    assert loss(right)["rank"].item() < 0.01 and loss(wrong)["rank"].item() > 4.0
+    assert loss(right + 7.0)["rank"].item() == pytest.approx(loss(right)["rank"].item())  # only the order counts
+    assert loss(wrong, rank=0.0)["total"].item() == 0.0 and loss(wrong, rank=0.0)["rank"].item() == 0.0
+    m = flat.clone().requires_grad_()
+    loss(m)["total"].backward()
+    assert (m.grad[unmatchable] > 0).all() and (m.grad[~unmatchable] < 0).all()  # lowers M_u, raises M_g
