@@ -81,14 +81,19 @@ class RematchStage(nn.Module):
         nn.init.zeros_(self.head.bias)
         self.beta = nn.Parameter(torch.zeros(()))
 
-    def delta(self, left_norm, right_norm, disparity, matchability) -> torch.Tensor:
-        """The offset (B, 1, H, W) px."""
+    def distribution(self, left_norm, right_norm, disparity, matchability) -> tuple[torch.Tensor, torch.Tensor]:
+        """The ZNCC scores and the probabilities over the offsets, each (B, K, H, W)."""
         s = zncc_scores(left_norm.mean(dim=1, keepdim=True), right_norm.mean(dim=1, keepdim=True), disparity,
                         self.offsets, self.window)
         hidden = self.body(torch.cat([s, matchability / MATCHABILITY_SCALE], dim=1))
         logits = self.head(hidden) + (BETA_SCALE * self.beta) * s
-        o = torch.tensor(self.offsets, dtype=logits.dtype, device=logits.device).view(1, -1, 1, 1)
-        return (torch.softmax(logits, dim=1) * o).sum(dim=1, keepdim=True)
+        return s, torch.softmax(logits, dim=1)
+
+    def delta(self, left_norm, right_norm, disparity, matchability) -> torch.Tensor:
+        """The offset (B, 1, H, W) px."""
+        _, p = self.distribution(left_norm, right_norm, disparity, matchability)
+        o = torch.tensor(self.offsets, dtype=p.dtype, device=p.device).view(1, -1, 1, 1)
+        return (p * o).sum(dim=1, keepdim=True)
 
     def forward(self, left_norm, right_norm, disparity, matchability):
         """Args: left_norm, right_norm (B, 3, H, W) normalised images; disparity (B, 1, H, W) px;
