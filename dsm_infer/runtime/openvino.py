@@ -15,7 +15,8 @@ them back (``CompiledModel.release_memory``), which the strip mode does between 
 Precision: ``fp32`` asks for f32 explicitly (OpenVINO's CPU plugin defaults to bf16 on AMX machines),
 ``bf16`` for bf16, and ``int8`` runs the quantized graphs, where a graph has one, with f32 for everything
 that is not quantized. Threads: ``INFERENCE_NUM_THREADS`` where the caller gives a count, one stream
-(latency), and compiled blobs cached in ``$DSM_CACHE_DIR`` (default ``~/.cache/dsm/openvino``; empty: off).
+(latency), and compiled blobs cached in ``$DSM_CACHE_DIR`` (default ``~/.cache/dsm/openvino``; empty: off), kept
+within ``$DSM_CACHE_MAX_MB`` (:mod:`.blob_cache`).
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from .. import contract as C
+from . import blob_cache
 
 logger = logging.getLogger(__name__)
 
@@ -190,6 +192,9 @@ class OpenVINOGraph:
             first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
             raise ContractError(f"OpenVINO cannot compile {self.path.name} for "
                                 f"{', '.join(f'{k} {v}' for k, v in shapes.items())}: {first}") from exc
+        cache = str(core().get_property("CACHE_DIR"))  # the folder the core writes to (fixed at its creation)
+        if cache:
+            blob_cache.prune(Path(cache), blob_cache.max_bytes())
         logger.debug("OpenVINO compiled %s (%s) for %s in %.2f s", self.path.name, self.precision, dict(shapes),
                      time.perf_counter() - t0)
         return compiled, compiled.create_infer_request()
