@@ -58,19 +58,31 @@ def bad2_stretched(engine: StereoEngine, pairs, sx: float, sy: float) -> tuple[f
     return 100.0 * bad / max(total, 1), seconds
 
 
-def main(argv: list[str] | None = None) -> int:
-    from models.dataset import photo_sharp_val_batch, photo_val_batch  # noqa: PLC0415
-
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def probe_arguments(doc: str) -> argparse.ArgumentParser:
+    """The enlargement probes' shared options: ``--pairs``, ``--max-disparity``, ``--json``."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
     ap.add_argument("--pairs", type=int, default=32, help="held-out pairs drawn per photo set (before the filter)")
     ap.add_argument("--max-disparity", type=float, default=90.0)
     ap.add_argument("--json", type=Path)
-    args = ap.parse_args(argv)
-    sets = {"photo_sharp": [_pair(b) for b in photo_sharp_val_batch(args.pairs, (256, 512))],
-            "photo": [_pair(b) for b in photo_val_batch(args.pairs, (256, 512))]}
-    sets = {k: [p for p in v if p[2][p[3]].max() <= args.max_disparity] for k, v in sets.items()}
+    return ap
+
+
+def probe_sets(pairs: int, max_disparity: float) -> dict[str, list]:
+    """Held-out photo pairs (sharp and default rendering, 256x512) whose largest disparity is at most
+    ``max_disparity``, and Motorcycle: name -> [(left, right, gt, valid)]."""
+    from models.dataset import photo_sharp_val_batch, photo_val_batch  # noqa: PLC0415
+
+    sets = {"photo_sharp": [_pair(b) for b in photo_sharp_val_batch(pairs, (256, 512))],
+            "photo": [_pair(b) for b in photo_val_batch(pairs, (256, 512))]}
+    sets = {k: [p for p in v if p[2][p[3]].max() <= max_disparity] for k, v in sets.items()}
     ml, mr, mgt = load_motorcycle()
     sets["motorcycle"] = [(ml, mr, np.nan_to_num(mgt, nan=0.0), np.isfinite(mgt))]
+    return sets
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = probe_arguments(__doc__).parse_args(argv)
+    sets = probe_sets(args.pairs, args.max_disparity)
     engine = StereoEngine(EngineConfig(scale="1x", provider="cpu", precision="fp32"))
     rows = []
     print({k: len(v) for k, v in sets.items()}, f"pairs (photo sets: largest disparity <= {args.max_disparity:g} px)")

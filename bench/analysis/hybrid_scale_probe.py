@@ -14,7 +14,6 @@ engine's seconds per set (onnxruntime fp32, so every graph runs on the same back
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 import time
@@ -27,12 +26,11 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
-from anisotropic_scale_probe import _pair  # noqa: E402
+from anisotropic_scale_probe import probe_arguments, probe_sets  # noqa: E402
 from dsm_infer import contract as C  # noqa: E402
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 from dsm_infer.runtime.padding import Padder  # noqa: E402
-from real_pairs import load_motorcycle  # noqa: E402
 
 MODES = ("scale1", "all_2x", "match_2x_refine_1x")
 
@@ -74,18 +72,8 @@ def run_set(engines, refine, pairs) -> dict[str, dict[str, float]]:
 def main(argv: list[str] | None = None) -> int:
     import onnxruntime as ort  # noqa: PLC0415
 
-    from models.dataset import photo_sharp_val_batch, photo_val_batch  # noqa: PLC0415
-
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--pairs", type=int, default=32, help="held-out pairs drawn per photo set (before the filter)")
-    ap.add_argument("--max-disparity", type=float, default=90.0)
-    ap.add_argument("--json", type=Path)
-    args = ap.parse_args(argv)
-    sets = {"photo_sharp": [_pair(b) for b in photo_sharp_val_batch(args.pairs, (256, 512))],
-            "photo": [_pair(b) for b in photo_val_batch(args.pairs, (256, 512))]}
-    sets = {k: [p for p in v if p[2][p[3]].max() <= args.max_disparity] for k, v in sets.items()}
-    ml, mr, mgt = load_motorcycle()
-    sets["motorcycle"] = [(ml, mr, np.nan_to_num(mgt, nan=0.0), np.isfinite(mgt))]
+    args = probe_arguments(__doc__).parse_args(argv)
+    sets = probe_sets(args.pairs, args.max_disparity)
     cfg = {"provider": "cpu", "precision": "fp32"}
     engines = {"1x": StereoEngine(EngineConfig(scale="1x", **cfg)), "2x": StereoEngine(EngineConfig(scale="2x", **cfg)),
                "2x_norefine": StereoEngine(EngineConfig(scale="2x", refine=False, **cfg))}
