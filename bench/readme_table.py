@@ -19,7 +19,7 @@ import difflib
 import json
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results"
@@ -30,7 +30,7 @@ END = "<!-- table:end -->"
 
 #: Which results file feeds which part of the tables.
 SOURCES = {
-    "real": "real_pairs_default.json",        # python bench/real_pairs.py --scales auto 1 --provider cpu ...
+    "real": "real_pairs_default_auto_backend.json",  # python bench/real_pairs.py --scales 1 auto --repeats 3 (defaults)
     "accuracy": "accuracy.json",               # python bench/accuracy.py --n 50 --real --provider cpu ...
     "speed": "speed_backends_amd.json",  # python bench/run.py --checkpoint ...default.pt --sizes 375x1242 --int8-from ...
     # the same on an Intel CPU with AMX, every backend (stage 2's weights: the same work per pixel but the
@@ -53,18 +53,15 @@ def _px(v: float | None, digits: int = 3) -> str:
     return "–" if v is None else f"{v:.{digits}f} px"
 
 
-def _bold_min(rows: list[list[Any]], cols: range, fmt: list) -> list[list[str]]:
-    """Format the cells, the lowest value of each column in bold."""
+def _bold_min(rows: list[list[Any]], cols: Sequence[int], fmt: list) -> list[list[str]]:
+    """Format the cells (column 0 as it is), the lowest value of each of ``cols`` in bold."""
     best = {c: min(r[c] for r in rows if r[c] is not None) for c in cols}
     out = []
     for r in rows:
-        cells = []
-        for c, v in enumerate(r):
-            if c in cols:
-                s = fmt[c](v)
-                cells.append(f"**{s}**" if v is not None and v == best[c] else s)
-            else:
-                cells.append(str(v))
+        cells = [str(r[0])]
+        for c, v in enumerate(r[1:], start=1):
+            s = fmt[c](v)
+            cells.append(f"**{s}**" if c in best and v is not None and v == best[c] else s)
         out.append(cells)
     return out
 
@@ -95,7 +92,7 @@ def render(results: Path = RESULTS) -> str:
     n_pairs, (ph, pw) = acc["procedural"]["pairs"], acc["procedural"]["size"]
 
     def motorcycle(r):
-        return [r["bad1"], r["bad2"], r["bad3"], r["epe"], r["seconds"]]
+        return [r["bad1"], r["bad2"], r["bad3"], r["epe"], r["seconds"], r.get("first_run_s")]
 
     auto, one, sgbm = by_method["dsm@auto"], by_method["dsm@1"], by_method["sgbm"]
     rows = [
@@ -104,10 +101,13 @@ def render(results: Path = RESULTS) -> str:
         ["dsm, `--scale 1x` (as given)", *motorcycle(one), None, None],
         ["OpenCV SGBM, holes filled", *motorcycle(sgbm), proc_sgbm["epe"], proc_sgbm["bad3"]],
     ]
-    fmt = [str, _pct, _pct, _pct, _px, lambda v: f"{v:.2f} s", lambda v: _px(v, 2), _pct]
-    good = _table(["method", "Motorcycle bad-1", "bad-2", "bad-3", "EPE", "time",
+    def secs(v):
+        return "–" if v is None else f"{v:.2f} s"
+
+    fmt = [str, _pct, _pct, _pct, _px, secs, secs, lambda v: _px(v, 2), _pct]
+    good = _table(["method", "Motorcycle bad-1", "bad-2", "bad-3", "EPE", "time", "first call",
                    f"{n_pairs} procedural pairs: EPE", ">3 px"],
-                  _bold_min(rows, range(1, 8), fmt))
+                  _bold_min(rows, (1, 2, 3, 4, 5, 7, 8), fmt))
 
     res = speed["results"][0]
     h, w = res["size"]
@@ -133,9 +133,11 @@ def render(results: Path = RESULTS) -> str:
         BEGIN,
         "",
         f"**How good** (lower is better; best in bold). Middlebury 2014 Motorcycle (741×500, a real pair never "
-        f"trained on; every pixel with ground truth; time of one run, the first) and {n_pairs} procedural "
-        f"validation pairs at {ph}×{pw}. SGBM with the scene's {sg_m} disparities on Motorcycle, {sg_p} on the "
-        f"procedural pairs.",
+        f"trained on; every pixel with ground truth) with the engine's defaults ({auto['backend']} here, what "
+        f"`--provider auto` chose; time: median of {real['repeats']} runs after a warm-up; first call: a new "
+        f"engine's first, which compiles each shape it visits, from OpenVINO's cache where it holds them) and "
+        f"{n_pairs} procedural validation pairs at {ph}×{pw}. SGBM with the scene's {sg_m} disparities on "
+        f"Motorcycle, {sg_p} on the procedural pairs.",
         "",
         *good,
         "",
