@@ -259,3 +259,26 @@ def test_profile_graphs_refuses_a_size_off_the_stride():
     proc = subprocess.run([sys.executable, str(BENCH / "profile_graphs.py"), "--size", "100x128"], cwd=str(ROOT),
                           capture_output=True, text=True, timeout=60, check=False)
     assert proc.returncode != 0 and "multiples of 32" in proc.stderr
+
+
+def test_cold_start_reads_the_engines_timings_from_the_clis_own_log_line(caplog):
+    """bench/cold_start.py parses `dsm -v infer`'s summary line: pinned against the line the CLI writes."""
+    import logging
+
+    import numpy as np
+
+    from dsm_cli.infer import _log_result
+    from dsm_infer.geometry.validity import ValidityConfig
+    from dsm_infer.types import StereoResult
+
+    class Engine:
+        variant, max_disparity, config = "dsm-fast", 192, type("C", (), {"resolved_model_dir": "weights"})()
+        backend = type("B", (), {"label": "openvino-int8"})()
+
+    z = np.zeros((4, 4), np.float32)
+    result = StereoResult(disparity=z, initial=z, matchability=z - 1, uncertainty=z + 1, refined=True, scale=0.5,
+                          timings={"initial": 0.41, "matchability": 0.12, "refine": 0.33, "coarse": 0.2, "total": 1.63})
+    with caplog.at_level(logging.INFO, logger="dsm"):
+        _log_result(Engine(), result, ValidityConfig())
+    total, stages = _load_module("cold_start").engine_seconds(caplog.text)
+    assert total == 1.63 and stages == {"initial": 0.41, "matchability": 0.12, "refine": 0.33, "coarse": 0.2}
