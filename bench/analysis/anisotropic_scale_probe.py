@@ -80,6 +80,14 @@ def probe_sets(pairs: int, max_disparity: float) -> dict[str, list]:
     return sets
 
 
+def write_report(args: argparse.Namespace, pair_sets: dict[str, list], **results) -> None:
+    """The probe's JSON (where ``--json`` is given): pairs per set, the disparity filter, and ``results``."""
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({"pairs": {k: len(v) for k, v in pair_sets.items()},
+                                         "max_disparity": args.max_disparity, **results}, indent=1) + "\n")
+
+
 def main(argv: list[str] | None = None) -> int:
     args = probe_arguments(__doc__).parse_args(argv)
     sets = probe_sets(args.pairs, args.max_disparity)
@@ -92,10 +100,7 @@ def main(argv: list[str] | None = None) -> int:
             row[name], row[f"{name}_s"] = bad2_stretched(engine, pairs, sx, sy)
         rows.append(row)
         print(f"x{sx:g} y{sy:g}: " + "  ".join(f"{k} bad-2 {row[k]:6.2f} %" for k in sets), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"pairs": {k: len(v) for k, v in sets.items()},
-                                         "max_disparity": args.max_disparity, "rows": rows}, indent=1) + "\n")
+    write_report(args, sets, rows=rows)
     return 0
 
 

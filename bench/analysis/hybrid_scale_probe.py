@@ -14,7 +14,6 @@ engine's seconds per set (onnxruntime fp32, so every graph runs on the same back
 
 from __future__ import annotations
 
-import json
 import sys
 import time
 from pathlib import Path
@@ -26,7 +25,7 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
-from anisotropic_scale_probe import probe_arguments, probe_sets  # noqa: E402
+from anisotropic_scale_probe import probe_arguments, probe_sets, write_report  # noqa: E402
 from dsm_infer import contract as C  # noqa: E402
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
@@ -85,10 +84,7 @@ def main(argv: list[str] | None = None) -> int:
         out[name] = run_set(engines, refine, pairs)
         print(name + ": " + "  ".join(f"{m} bad-2 {v['bad2']:6.2f} % EPE {v['epe']:.3f} ({v['seconds']:.1f} s)"
                                       for m, v in out[name].items()), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps({"pairs": {k: len(v) for k, v in sets.items()},
-                                         "max_disparity": args.max_disparity, "sets": out}, indent=1) + "\n")
+    write_report(args, sets, sets=out)
     return 0
 
 

@@ -17,8 +17,11 @@ from pathlib import Path
 
 logger = logging.getLogger(__name__)
 
-#: Default bound on the cache folder, MB (a 375x1242 window's three int8 graphs take ~10 MB).
-DEFAULT_MAX_MB = 1024
+#: Default bound on the cache folder, MB (a 375x1242 window's three int8 graphs take ~10 MB). Eviction is by write
+#: time, so a blob read often but written long ago goes before a newer one read once: the bound is set well above
+#: what a run writes (this project's test suite writes ~0.5 GB of blobs for models it exports, never read again), so
+#: such a blob is recompiled once in many runs, not every other one.
+DEFAULT_MAX_MB = 4096
 #: What OpenVINO names its blobs.
 BLOB_SUFFIX = ".blob"
 
