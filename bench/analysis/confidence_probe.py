@@ -4,7 +4,7 @@ The shipped matchability is the entropy of the 1/4-resolution cost volume (the p
 the refined disparity then moves by the re-match stage (``models/rematch.py``), whose own distribution over its K
 offsets at full resolution is a second, finer disparity distribution. This scores, with the shipped weights and
 the export's settings, the bad-2 sparsification AUC over the optimal one (``dsm_eval.confidence``; summed over a
-set's pairs, as ``bench/ablation.py`` does) of: the matchability; the negative entropy of the re-match
+set's pairs: ``bench/ablation.py``'s ranking) of: the matchability; the negative entropy of the re-match
 distribution; the ZNCC it expects (sum_k p_k ZNCC_k); the best ZNCC; and the sum of the two entropies. Held-out
 generated photo pairs (sharp and default rendering, 256x512) at scale 1, and Motorcycle (a check) at scale 1 and
 enlarged 2x (PyTorch, the pair resized cubic, the maps brought back linearly).
@@ -28,8 +28,8 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
+from ablation import _ranking  # noqa: E402
 from anisotropic_scale_probe import _pair  # noqa: E402
-from dsm_eval.confidence import Sparsification, sparsify  # noqa: E402
 from dsm_infer.runtime.padding import Padder  # noqa: E402
 from real_pairs import load_motorcycle  # noqa: E402
 
@@ -62,10 +62,9 @@ def maps(model, left: np.ndarray, right: np.ndarray) -> tuple[np.ndarray, dict[s
 
 def ratios(items) -> dict[str, float]:
     """Each signal's summed sparsification AUC over the summed optimal one, and the set's bad-2 %."""
-    out, bad, n = {}, 0, 0
-    for name in SIGNALS:
-        sp = [sparsify(d, g, v, c[name]) for d, g, v, c in items]
-        out[name] = Sparsification((), sum(x.auc for x in sp), sum(x.optimal for x in sp)).ratio
+    out = _ranking([d for d, *_ in items], [(g, v) for _, g, v, _ in items],
+                   {name: [c[name] for *_, c in items] for name in SIGNALS})
+    bad = n = 0
     for d, g, v, _ in items:
         bad += int((np.abs(d - g)[v] > 2.0).sum())
         n += int(v.sum())
