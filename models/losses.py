@@ -62,7 +62,8 @@ def dsm_loss(out: DSMOutput, gt: torch.Tensor, valid: torch.Tensor | None, max_d
     Returns:
         ``total``, ``initial``, ``joint``, ``refined``, ``rank`` (:func:`ranking_loss` of the matchability with
         the pixels whose refined error exceeds ``cfg.rank_threshold``, or left-only ones, as unmatchable; 0 when
-        ``cfg.rank`` is 0) and ``epe`` (refined, no gradient).
+        ``cfg.rank`` is 0; of ``out.held_matchability`` where the network made one) and ``epe`` (refined, no
+        gradient).
     """
     mask = gt_mask(gt, max_disparity, valid)
     n = mask.sum().clamp(min=1)
@@ -86,7 +87,8 @@ def dsm_loss(out: DSMOutput, gt: torch.Tensor, valid: torch.Tensor | None, max_d
         unmatchable = e_ref.detach() > cfg.rank_threshold
         if noc is not None:
             unmatchable = unmatchable | ~noc
-        terms["rank"] = ranking_loss(out.matchability.float(), unmatchable, mask, cfg.rank_temperature)
+        ranked = out.matchability if out.held_matchability is None else out.held_matchability
+        terms["rank"] = ranking_loss(ranked.float(), unmatchable, mask, cfg.rank_temperature)
     total = (cfg.initial * terms["initial"] + cfg.joint * terms["joint"] + cfg.refined * refined_weighted
              + cfg.rank * terms["rank"])
     return {"total": total, **terms, "epe": terms["refined"].detach()}

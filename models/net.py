@@ -23,6 +23,7 @@ from .normalize import Normalize
 from .refine import Refinement
 from .rematch import RematchStage
 from .regularizer import Regularizer
+from .hold_mean import hold_means
 from .hypotheses import HypothesisSelect
 from .subbin import correct as subbin_correct
 from .uncertainty import UncertaintyNet
@@ -39,6 +40,9 @@ class DSMOutput:
     log_scale: torch.Tensor
     refined: torch.Tensor
     matchability: torch.Tensor
+    #: Training only (``forward(..., hold_windows=...)``): the matchability again, through a path whose gradient
+    #: cannot move the soft-argmin means (``models.hold_mean``); None otherwise.
+    held_matchability: torch.Tensor | None = None
 
 
 class DSMNet(nn.Module):
@@ -100,6 +104,24 @@ class DSMNet(nn.Module):
                     disparity, m = self.upsampler(disparity, mask), self.upsampler(m, mask)
         return disparity, m, self.uncertainty(-m)
 
+    def held_matchability(self, score, left, windows: tuple[int, ...]):
+        """The matchability of :meth:`matchability`, equal in value, whose gradient reaches ``score`` only off the
+        directions that move the soft-argmin means of ``windows`` (``models.hold_mean``); the convex upsampler's
+        mask is taken from the score without a gradient, so this path cannot reshape the disparity's upsampling
+        either. For a loss on the matchability's order that must leave the disparity where it is."""
+        if self.cfg.upsample == "volume":
+            raise ValueError("held matchability needs the 1/4-resolution soft-argmin (upsample != 'volume')")
+        with torch.autocast(device_type=score.device.type, enabled=False):
+            score = score.float()
+            _, m = self.soft_argmin(hold_means(score, windows))
+            if self.cfg.matchability_lowpass:
+                m = lowpass_hw(m)
+            if self.upsampler is None:
+                return upsample_map(m)
+            with torch.no_grad():
+                mask = self.upsampler.mask(self.normalize(left.float()), score)
+            return self.upsampler(m, mask)
+
     @property
     def refine_needs_right(self) -> bool:
         """The refine stage reads the right image (hypothesis selection, fine and re-match stages)."""
@@ -121,7 +143,10 @@ class DSMNet(nn.Module):
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         return out
 
-    def forward(self, left, right) -> DSMOutput:
-        disparity, m, s = self.matchability(self.score(left, right), left)
+    def forward(self, left, right, hold_windows: tuple[int, ...] = ()) -> DSMOutput:
+        """The whole network; with ``hold_windows`` also :meth:`held_matchability` (training)."""
+        score = self.score(left, right)
+        disparity, m, s = self.matchability(score, left)
+        held = self.held_matchability(score, left, hold_windows) if hold_windows else None
         return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m, right),
-                         matchability=m)
+                         matchability=m, held_matchability=held)

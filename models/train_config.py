@@ -128,6 +128,10 @@ class TrainConfig:
         "help": "refined error (px) above which a pixel is unmatchable for loss_rank."})
     loss_rank_temperature: float = field(default=0.5, metadata={
         "help": "temperature of loss_rank's logistic, nats of matchability."})
+    loss_rank_hold_windows: tuple[int, ...] = field(default=(), metadata={
+        "help": "soft-argmin windows (0: all candidates) whose means loss_rank's gradient must not move: the "
+                "ranking term then reads the matchability through models.hold_mean, which projects its gradient "
+                "off those means' directions per pixel of the score volume. Empty: the plain matchability."})
     ema_decay: float = field(default=0.0, metadata={
         "help": "keep an exponential moving average of the weights with this decay (models/ema.py; a horizon of "
                 "about 1 / (1 - decay) steps), saved in the checkpoints as a second candidate of the run: "
@@ -244,6 +248,9 @@ class TrainConfig:
         for name in ("max_minutes", "budget_minutes"):
             if getattr(self, name) is not None and getattr(self, name) <= 0:
                 raise TrainConfigError(f"{name} must be > 0, got {getattr(self, name)}")
+        if self.loss_rank_hold_windows and (not self.loss_rank or min(self.loss_rank_hold_windows) < 0):
+            raise TrainConfigError("loss_rank_hold_windows are soft-argmin windows >= 0 and need loss_rank > 0, got "
+                                   f"{self.loss_rank_hold_windows} with loss_rank {self.loss_rank}")
         if any(w < 3 or w % 2 == 0 for w in self.select_windows):
             raise TrainConfigError(f"select_windows must be odd sizes >= 3, got {self.select_windows}")
         if self.budget_minutes and self.lr_boundary_epochs:
