@@ -24,8 +24,8 @@ from .runtime.memory import (IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, 
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
-from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views, restore_map, saturated,
-                      too_close)
+from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views, restore_map,
+                              saturated, score_disparity, too_close)
 from .runtime.openvino import int8_graphs
 from .runtime.providers import CPU_FP32, Backend, resolve_backend, say_once
 from .runtime.session import ModelInfo, load_model, load_static, ort_errors
@@ -38,6 +38,17 @@ logger = logging.getLogger(__name__)
 MIN_SIDE = C.STRIDE
 
 _MAPS = ("disparity", "initial", "matchability", "uncertainty")
+
+
+@dataclasses.dataclass
+class _RangeRead:
+    """What ``auto``'s coarse pass read: the disparities (input px, at the pass's resolution or coarser), its
+    seconds, and the score volume of its one window (or the whole result, where it needed the full pass)."""
+
+    disparity: np.ndarray
+    seconds: float
+    score: np.ndarray | None = None
+    result: StereoResult | None = None
 #: Tile area where peak memory cannot be measured (not Linux) and ``tile_pixels`` is 0.
 FALLBACK_TILE_PIXELS = 1_048_576
 #: OpenVINO sessions compiled for fixed window shapes kept at once (least recently used dropped first;
@@ -301,15 +312,17 @@ class StereoEngine:
         return self._strip_rows(self.tile_plan(hw)[0].shape, Padder(hw).padded_hw)
 
     def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
-             strip: int | None = None, trim: bool = False,
-             probe: dict[str, int | None] | None = None) -> dict[str, np.ndarray]:
+             strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
+             score: np.ndarray | None = None, score_only: bool = False) -> dict[str, np.ndarray]:
         """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
 
         On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
-        (one warning line) and reruns the window there. ``strip``, ``trim``, ``probe``: see :meth:`_run_graphs`.
+        (one warning line) and reruns the window there (its score too). ``strip``, ``trim``, ``probe``, ``score``,
+        ``score_only``: see :meth:`_run_graphs`.
         """
         try:
-            maps = self._run_graphs(left, right, timings, strip=strip, trim=trim, probe=probe)
+            maps = self._run_graphs(left, right, timings, strip=strip, trim=trim, probe=probe, score=score,
+                                    score_only=score_only)
             if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
                 return maps
             why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
@@ -328,16 +341,25 @@ class StereoEngine:
         failed = self._backend
         self._load(CPU_FP32)
         self._warn_fallback(failed, why)
-        return self._run(left, right, timings, trim=trim, probe=probe)
+        return self._run(left, right, timings, trim=trim, probe=probe, score_only=score_only)
 
-    def _graphs(self, hw: tuple[int, int]) -> dict:
-        """The sessions that run an (h, w) window: onnxruntime's dynamic ones, or OpenVINO's for this shape."""
+    def _graphs(self, hw: tuple[int, int], initial_only: bool = False) -> dict:
+        """The sessions that run an (h, w) window: onnxruntime's dynamic ones, or OpenVINO's for this shape (only the
+        initial graph's with ``initial_only``: ``auto``'s coarse pass; the others are compiled when a full run of the
+        shape first needs them)."""
         if self._backend.provider != "openvino":
             return self._sessions
+        wanted = (C.INITIAL,) if initial_only else tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
         if hw in self._by_shape:
             self._by_shape.move_to_end(hw)
             self._released.discard(hw)  # its next run allocates its buffers again
-            return self._by_shape[hw]
+            graphs = self._by_shape[hw]
+            missing = tuple(g for g in wanted if g.name not in graphs)
+            if missing:
+                graphs.update(load_static(self.config.resolved_model_dir, hw, self.max_disparity,
+                                          backend=self._backend, intra_op_threads=self.config.threads,
+                                          graphs=missing, inputs=self._info.graph_inputs))
+            return graphs
         profile = self._memory
         # what the new window needs besides the shapes kept: its own run and its image's buffers
         free = (self.config.max_memory * MB - self._baseline
@@ -357,16 +379,15 @@ class StereoEngine:
                 for graph in graphs.values():
                     graph.release()
                 self._released.add(shape)
-        graphs = tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
         self._by_shape[hw] = load_static(self.config.resolved_model_dir, hw, self.max_disparity,
                                          backend=self._backend, intra_op_threads=self.config.threads,
-                                         graphs=graphs, inputs=self._info.graph_inputs)
+                                         graphs=wanted, inputs=self._info.graph_inputs)
         logger.debug("OpenVINO %s sessions for %dx%d windows", self._backend.label, hw[1], hw[0])
         return self._by_shape[hw]
 
     def _run_graphs(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
-                    strip: int | None = None, trim: bool = False,
-                    probe: dict[str, int | None] | None = None) -> dict[str, np.ndarray]:
+                    strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
+                    score: np.ndarray | None = None, score_only: bool = False) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps.
 
         Args:
@@ -376,9 +397,12 @@ class StereoEngine:
                 the strip mode does, so each graph's peak is its own need above the live tensors.
             probe: if given, receives the process's resident memory per phase (bytes): each graph's peak
                 (``initial``, ``matchability``, ``refine``) and ``held`` before the matchability graph.
+            score: the initial graph's output for this very window, computed before (``auto``'s coarse pass at
+                the scale the pair then runs at): the initial graph is not run again.
+            score_only: run the initial graph alone and return ``{"score": (1, L, h/4, w/4)}``.
         """
         lt, rt = _nchw(left), _nchw(right)
-        sessions = self._graphs(left.shape[:2])
+        sessions = self._graphs(left.shape[:2], initial_only=score_only)
 
         def call(phase: str, fn: Callable[[], list]) -> list:
             if trim:
@@ -392,8 +416,12 @@ class StereoEngine:
             return out[0]
 
         t0 = time.perf_counter()
-        (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt}))
+        if score is None:
+            (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt}))
         t1 = time.perf_counter()
+        if score_only:
+            timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
+            return {"score": score}
         disp, match, unc = call("matchability", lambda: self._matchability(sessions[C.MATCH.name], score, lt, strip))
         del score
         t2 = time.perf_counter()
@@ -471,22 +499,23 @@ class StereoEngine:
             result = self.predict_at_scale(left, right, fixed, on_tile=on_tile)
         else:
             s0 = coarse_scale(hw, self.config.auto_max_pixels, MIN_SIDE)
-            coarse = self.predict_at_scale(left, right, s0)
+            coarse = self._scene_range(left, right, s0)
             # Disparities near the top of the coarse range may hide larger ones: go coarser until they fit.
             while too_close(coarse.disparity, s0, self.max_disparity) and min(hw) / (2 * s0) >= MIN_SIDE:
                 s0 *= 2.0
-                coarse = self.predict_at_scale(left, right, s0)
+                coarse = self._scene_range(left, right, s0)
             s = choose_scale(coarse.disparity, self.max_disparity, hw, self.config.auto_max_pixels,
                              self._info.auto_min_scale or MIN_SCALE)
             logger.debug("auto scale: coarse pass at %g, %gth percentile disparity %.1f px -> scale %g", s0,
                          DISPARITY_PERCENTILE, float(np.percentile(coarse.disparity, DISPARITY_PERCENTILE)), s)
-            if s == s0:
-                result = coarse
+            if s == s0 and coarse.result is not None:
+                result = coarse.result
                 if on_tile is not None:
                     on_tile(1, 1)
             else:
-                result = self.predict_at_scale(left, right, s, on_tile=on_tile)
-                result.timings["coarse"] = coarse.timings["total"]
+                result = self.predict_at_scale(left, right, s, on_tile=on_tile,
+                                               score=coarse.score if s == s0 else None)
+                result.timings["coarse"] = coarse.seconds
         if self.config.lr_check:
             result = self._with_right_view(left, right, result)
         result.timings["total"] = time.perf_counter() - t_start
@@ -505,23 +534,43 @@ class StereoEngine:
         result.timings["lr_check"] = mirrored.timings["total"]
         return dataclasses.replace(result, right_disparity=np.ascontiguousarray(mirrored.disparity[:, ::-1]))
 
+    def _scene_range(self, left: np.ndarray, right: np.ndarray, scale: float) -> _RangeRead:
+        """``auto``'s coarse pass at ``scale``: the scene's disparities from the initial graph alone
+        (:func:`~dsm_infer.runtime.scaling.score_disparity`), so the coarse shape compiles one graph, not three
+        (OpenVINO); its score is kept for the full run should the pair run at this scale. A pair that needs
+        several windows at this scale gets the full pass instead."""
+        t0 = time.perf_counter()
+        lv, rv = resize_views(left, right, scale)
+        hw = lv.shape[:2]
+        if len(self.tile_plan(hw)) > 1:
+            full = self.predict_at_scale(left, right, scale)
+            return _RangeRead(full.disparity, time.perf_counter() - t0, result=full)
+        lp, rp = Padder(hw, multiple=C.STRIDE, mode="edge").pad(lv, rv)
+        score = self._run(lp, rp, {}, score_only=True)["score"]
+        fs = C.FEATURE_STRIDE
+        disparity = score_disparity(score)[:-(-hw[0] // fs), :-(-hw[1] // fs)] * np.float32(scale)
+        return _RangeRead(disparity, time.perf_counter() - t0, score=score)
+
     def predict_at_scale(self, left: np.ndarray, right: np.ndarray, scale: float, *,
-                         on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
-        """:meth:`predict` at a fixed input scale ``scale`` (input px per network px; 1 = as given)."""
+                         on_tile: Callable[[int, int], None] | None = None,
+                         score: np.ndarray | None = None) -> StereoResult:
+        """:meth:`predict` at a fixed input scale ``scale`` (input px per network px; 1 = as given); ``score``: the
+        initial graph's output on the padded pair at this scale, where known (one window only)."""
         hw = check_pair(left, right)
         if scale == 1.0:
-            return self._predict(left, right, on_tile=on_tile)
+            return self._predict(left, right, on_tile=on_tile, score=score)
         lv, rv = resize_views(left, right, scale)
-        net = self._predict(lv, rv, on_tile=on_tile)
+        net = self._predict(lv, rv, on_tile=on_tile, score=score)
         return StereoResult(disparity=restore_map(net.disparity, hw, scale),
                             initial=restore_map(net.initial, hw, scale),
                             matchability=restore_map(net.matchability, hw, 1.0),
                             uncertainty=restore_map(net.uncertainty, hw, scale),
                             refined=net.refined, timings=net.timings, scale=scale)
 
-    def _predict(self, left: np.ndarray, right: np.ndarray, *,
-                 on_tile: Callable[[int, int], None] | None = None) -> StereoResult:
-        """The three graphs on the pair as given (padded to the stride, tiled when large)."""
+    def _predict(self, left: np.ndarray, right: np.ndarray, *, on_tile: Callable[[int, int], None] | None = None,
+                 score: np.ndarray | None = None) -> StereoResult:
+        """The three graphs on the pair as given (padded to the stride, tiled when large); ``score``: see
+        :meth:`predict_at_scale` (ignored where the pair runs in several tiles)."""
         t_start = time.perf_counter()
         hw = check_pair(left, right)
         padder = Padder(hw, multiple=C.STRIDE, mode="edge")
@@ -533,7 +582,7 @@ class StereoEngine:
         if strip is not None:
             logger.debug("matchability graph in strips of %d rows (+%d either side)", strip, C.MATCH_HALO)
         if len(tiles) == 1:
-            maps = self._run(lp, rp, timings, strip=strip, trim=trim)
+            maps = self._run(lp, rp, timings, strip=strip, trim=trim, score=score)
         else:
             logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
                          tiles[0].shape[0])

@@ -162,6 +162,26 @@ def test_two_shapes_that_do_not_fit_together_keep_their_compiled_models(onnx_mod
 
 
 @needs_openvino
+@pytest.mark.parametrize("chosen", [1.0, 2.0])
+def test_auto_compiles_only_the_initial_graph_for_its_coarse_pass(onnx_model_dir, monkeypatch, chosen):
+    """``auto``'s coarse pass (half size) needs only the scene's range: its shape compiles the initial graph alone
+    (cold start of one small pair: one compile, not three), unless the pair then runs at that shape, whose other
+    graphs are then compiled and fed the coarse pass's score."""
+    monkeypatch.setattr("dsm_infer.engine.choose_scale", lambda *a, **k: chosen)
+    left, right = textured(128, 256)
+    eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, provider="openvino", precision="fp32", scale="auto"))
+    res = eng.predict(left, right)
+    full = {g.name for g in C.GRAPHS}
+    assert res.scale == chosen
+    assert set(eng._by_shape[(64, 128)]) == ({C.INITIAL.name} if chosen == 1.0 else full)
+    if chosen == 1.0:
+        assert set(eng._by_shape[(128, 256)]) == full
+    fixed = StereoEngine(EngineConfig(
+        model_dir=onnx_model_dir, provider="openvino", precision="fp32", scale=str(chosen)))
+    np.testing.assert_array_equal(res.disparity, fixed.predict(left, right).disparity)
+
+
+@needs_openvino
 def test_openvino_that_cannot_fit_the_budget_falls_back_to_onnxruntime(onnx_model_dir, caplog):
     from dsm_infer.runtime.memory import MemoryProfile
 

@@ -10,7 +10,8 @@ import pytest
 from dsm_infer import contract as C
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig, ScaleError, parse_scale
 from dsm_infer.engine import StereoEngine
-from dsm_infer.runtime.scaling import MIN_SCALE, choose_scale, coarse_scale, restore_map, saturated
+from dsm_infer.runtime.scaling import (MIN_SCALE, choose_scale, coarse_scale, restore_map, saturated,
+                                      score_disparity)
 
 
 def test_parse_scale():
@@ -110,6 +111,56 @@ def test_scale_as_an_enlargement_and_how_it_reads():
     assert describe_scale(0.5) == "enlarged 2x" and describe_scale(1.0) == "as given"
     assert describe_scale(2.0) == "shrunk to 0.5x" and describe_scale(0.625) == "enlarged 1.6x"
     assert EngineConfig(scale="2x").scale == "2x"
+
+
+def test_score_disparity_reads_the_stronger_mode_in_network_pixels():
+    """auto's coarse pass reads the range from the score volume: level j is 4 j + 1.5 px (the matchability graph's
+    linear x4 upsampling along disparity), and of two modes the stronger one counts, not a value between them."""
+    score = np.full((1, 48, 2, 3), -10.0, np.float32)
+    score[0, 10, 0] = 5.0
+    score[0, 5, 1], score[0, 30, 1] = 4.0, 5.0
+    d = score_disparity(score)
+    assert d.shape == (2, 3) and d.dtype == np.float32
+    np.testing.assert_allclose(d[0], 4 * 10 + 1.5, atol=1e-3)
+    np.testing.assert_allclose(d[1], 4 * 30 + 1.5, atol=1e-3)
+
+
+def test_score_disparity_agrees_with_the_matchability_graph(onnx_model_dir):
+    """The same peaked score volume through the exported matchability graph gives the disparity the coarse pass
+    reads (onnxruntime, the graph's own upsampling)."""
+    from dsm_infer.runtime.session import load_model
+
+    sessions, info = load_model(onnx_model_dir)
+    levels = info.max_disparity // C.FEATURE_STRIDE
+    for j in (2, 5, levels - 3):
+        score = np.zeros((1, levels, 8, 16), np.float32)
+        score[0, j] = 30.0
+        feeds = {C.SCORE: score, C.LEFT: np.zeros((1, 3, 32, 64), np.float32)}
+        disp = sessions[C.MATCH.name].run([C.DISPARITY], {n: feeds[n] for n in info.inputs(C.MATCH)})[0]
+        assert np.median(disp) == pytest.approx(float(score_disparity(score).mean()), abs=0.05)
+
+
+@needs_default
+def test_auto_runs_the_initial_graph_once_where_the_pair_runs_at_its_coarse_scale():
+    """A 240 px shift: the coarse pass (half size) reads it and the pair runs at that same scale, so the coarse
+    pass's score volume is the full pass's, and the result is a fixed scale-2 run's."""
+    left, right = _shifted(192, 768, 240)
+    eng = StereoEngine(EngineConfig(scale="auto", provider="cpu", precision="fp32"))
+    calls = []
+
+    class Counting:
+        def __init__(self, session):
+            self.session = session
+
+        def run(self, *a, **k):
+            calls.append(1)
+            return self.session.run(*a, **k)
+
+    eng._sessions[C.INITIAL.name] = Counting(eng._sessions[C.INITIAL.name])
+    res = eng.predict(left, right)
+    assert res.scale == 2.0 and len(calls) == 1
+    fixed = StereoEngine(EngineConfig(scale="2", provider="cpu", precision="fp32")).predict(left, right)
+    np.testing.assert_array_equal(res.disparity, fixed.disparity)
 
 
 @needs_default

@@ -23,6 +23,8 @@ import math
 import cv2
 import numpy as np
 
+from ..contract import FEATURE_STRIDE
+
 
 #: Scales ``auto`` chooses from (few distinct values, so the per-shape work of a provider repeats).
 SCALE_STEPS = (0.5, 0.625, 0.75, 1.0, 1.25, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
@@ -37,6 +39,33 @@ RANGE_USE = 0.8
 COARSE_SCALE = 2.0
 #: Share of a pair's pixels at the top of the range above which a result counts as saturated (warned).
 SATURATED_SHARE = 0.01
+
+
+#: Window (score levels either side of the most likely one) of the coarse pass's soft-argmin over the score volume
+#: (:func:`score_disparity`): 3 levels = 12 px, the shipped export's window.
+RANGE_WINDOW_LEVELS = 3
+
+
+def score_disparity(score: np.ndarray) -> np.ndarray:
+    """The disparity a score volume says, at its own 1/4 resolution, in px of the network's input: the soft-argmin
+    over the levels within ``RANGE_WINDOW_LEVELS`` of the most likely one (the matchability graph's mean, without
+    its upsampling). Level j is disparity ``4 j + 1.5`` (the graph's linear x4 upsampling along disparity,
+    ``align_corners=False``). What ``auto``'s coarse pass reads the scene's range from: the initial graph alone,
+    so the coarse shape needs no matchability or refine graph.
+
+    Args:
+        score: (1, L, h, w) float32, the initial graph's output.
+
+    Returns:
+        (h, w) float32.
+    """
+    s = score[0].astype(np.float32, copy=False)
+    peak = s.argmax(axis=0)
+    levels = np.arange(s.shape[0], dtype=np.float32)[:, None, None]
+    near = np.abs(levels - peak[None]) <= RANGE_WINDOW_LEVELS
+    e = np.where(near, np.exp(s - s.max(axis=0, keepdims=True)), 0.0)
+    mean = (e * levels).sum(axis=0) / e.sum(axis=0)
+    return (FEATURE_STRIDE * mean + (FEATURE_STRIDE - 1) / 2).astype(np.float32)
 
 
 def resized_hw(hw: tuple[int, int], scale: float) -> tuple[int, int]:
