@@ -124,8 +124,8 @@ def _replace_openvino_graph(eng: StereoEngine, name: str, make) -> None:
     """Make the engine's OpenVINO session of graph ``name`` ``make(real session)``, for every window shape."""
     original = eng._graphs
 
-    def graphs(hw):
-        sessions = dict(original(hw))
+    def graphs(hw, **kw):
+        sessions = dict(original(hw, **kw))
         if eng.backend.provider == "openvino":
             sessions[name] = make(sessions[name])
         return sessions
