@@ -30,6 +30,18 @@ def test_prune_deletes_the_oldest_blobs_until_within_the_bound_and_nothing_else(
     assert blob_cache.prune(tmp_path / "missing", 0) == 0
 
 
+def test_a_blob_read_recently_outlives_one_written_later(tmp_path):
+    """Least recently used first: a blob written long ago but read since (its access time) stays; the one written
+    after it and never read goes."""
+    read_often = _blob(tmp_path, "a.blob", 1000, 300)
+    written_once = _blob(tmp_path, "b.blob", 1000, 200)
+    newest = _blob(tmp_path, "c.blob", 1000, 100)
+    t = 1_700_000_000
+    os.utime(read_often, (t - 50, t - 300))  # read 50 s ago
+    assert blob_cache.prune(tmp_path, 2000) == 1000
+    assert read_often.exists() and not written_once.exists() and newest.exists()
+
+
 def test_the_bound_comes_from_the_environment(monkeypatch):
     monkeypatch.delenv("DSM_CACHE_MAX_MB", raising=False)
     assert blob_cache.max_bytes() == blob_cache.DEFAULT_MAX_MB * 2**20

@@ -3,8 +3,10 @@
 OpenVINO writes a blob for every graph, input shape and precision it compiles and never deletes one: a folder of
 mixed image sizes, the strips of large images, or a re-exported model (whose blobs no run reads again) grow it
 without end (this machine's test and benchmark runs left 812 blobs, 1.5 GB, in one day). After each compile the
-engine calls :func:`prune`, which deletes the oldest blobs (by modification time, i.e. when they were written)
-until the folder is within the bound: ``$DSM_CACHE_MAX_MB`` (default :data:`DEFAULT_MAX_MB`; 0: no bound). A
+engine calls :func:`prune`, which deletes the blobs least recently used first (the later of a blob's access and
+modification times: Linux's default ``relatime`` mounts refresh the access time on the first read after a write and
+then at most daily, so a blob that every run reads stays ahead of one written once; on a ``noatime`` mount the
+order is by write time) until the folder is within the bound: ``$DSM_CACHE_MAX_MB`` (default :data:`DEFAULT_MAX_MB`; 0: no bound). A
 deleted blob only costs a compile the next time its shape runs; one being read by another process stays readable
 (POSIX keeps an open file's data until it is closed).
 """
@@ -17,10 +19,10 @@ from pathlib import Path
 
 logger = logging.getLogger(__name__)
 
-#: Default bound on the cache folder, MB (a 375x1242 window's three int8 graphs take ~10 MB). Eviction is by write
-#: time, so a blob read often but written long ago goes before a newer one read once: the bound is set well above
-#: what a run writes (this project's test suite writes ~0.5 GB of blobs for models it exports, never read again), so
-#: such a blob is recompiled once in many runs, not every other one.
+#: Default bound on the cache folder, MB (a 375x1242 window's three int8 graphs take ~10 MB; an enlarged Motorcycle
+#: window's matchability graph alone 71 MB). Set well above what a run writes (this project's test suite writes
+#: ~0.5 GB of blobs for models it exports, never read again), so that even where eviction falls back to write time
+#: (``noatime``) a blob read in every run is recompiled once in many runs, not every other one.
 DEFAULT_MAX_MB = 4096
 #: What OpenVINO names its blobs.
 BLOB_SUFFIX = ".blob"
@@ -40,8 +42,9 @@ def max_bytes() -> int | None:
 def prune(root: Path, limit: int | None) -> int:
     """Delete the oldest blobs in ``root`` until their total size is at most ``limit`` bytes.
 
-    Only ``*.blob`` files directly in ``root`` are counted and deleted, and the newest stays whatever its size (the
-    one just compiled); files that vanish meanwhile (another process pruning) are skipped. Returns the number of
+    "Oldest" is the least recently used: the later of access and modification time (see the module). Only ``*.blob``
+    files directly in ``root`` are counted and deleted, and the newest stays whatever its size (the one just compiled
+    or read); files that vanish meanwhile (another process pruning) are skipped. Returns the number of
     bytes deleted.
     """
     if limit is None:
@@ -55,7 +58,7 @@ def prune(root: Path, limit: int | None) -> int:
                         st = entry.stat(follow_symlinks=False)
                     except OSError:
                         continue
-                    blobs.append((st.st_mtime, st.st_size, entry.path))
+                    blobs.append((max(st.st_atime, st.st_mtime), st.st_size, entry.path))
     except OSError:
         return 0
     total = sum(size for _, size, _ in blobs)
