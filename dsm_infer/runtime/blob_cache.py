@@ -6,9 +6,9 @@ without end (this machine's test and benchmark runs left 812 blobs, 1.5 GB, in o
 engine calls :func:`prune`, which deletes the blobs least recently used first (the later of a blob's access and
 modification times: Linux's default ``relatime`` mounts refresh the access time on the first read after a write and
 then at most daily, so a blob that every run reads stays ahead of one written once; on a ``noatime`` mount the
-order is by write time) until the folder is within the bound: ``$DSM_CACHE_MAX_MB`` (default :data:`DEFAULT_MAX_MB`; 0: no bound). A
-deleted blob only costs a compile the next time its shape runs; one being read by another process stays readable
-(POSIX keeps an open file's data until it is closed).
+order is by write time) until the folder is within the bound: ``$DSM_CACHE_MAX_MB`` (default
+:data:`DEFAULT_MAX_MB`; 0: no bound). A deleted blob only costs a compile the next time its shape runs; one being
+read by another process stays readable (POSIX keeps an open file's data until it is closed).
 """
 
 from __future__ import annotations
