@@ -41,7 +41,7 @@ class DSMOutput:
     refined: torch.Tensor
     matchability: torch.Tensor
     #: Training only (``forward(..., hold_windows=...)``): the matchability again, through a path whose gradient
-    #: cannot move the soft-argmin means (``models.hold_mean``); None otherwise.
+    #: cannot move the soft-argmin means (``models.hold_mean``, ``DSMNet._maps``); None otherwise.
     held_matchability: torch.Tensor | None = None
 
 
@@ -85,42 +85,38 @@ class DSMNet(nn.Module):
     def matchability(self, score, left=None):
         """Stage 2. Args: score; left (B, 3, H, W) raw BGR, needed only by ``upsample='convex'``.
         Returns (disparity, matchability, log_scale), each (B, 1, H, W)."""
+        disparity, m, _ = self._maps(score, left)
+        return disparity, m, self.uncertainty(-m)
+
+    def _maps(self, score, left=None, hold_windows: tuple[int, ...] = ()):
+        """Disparity and matchability at full resolution, and with ``hold_windows`` the matchability again (equal in
+        value) whose gradient reaches ``score`` only off the directions that move the soft-argmin means of those
+        windows (``models.hold_mean``), upsampled with the convex mask taken without a gradient, so that path cannot
+        reshape the disparity's upsampling either (a loss on the matchability's order that must leave the disparity
+        where it is); else None."""
         if self.upsampler is not None and left is None:
             raise ValueError("upsample='convex' needs the left image in the matchability stage")
+        if hold_windows and self.cfg.upsample == "volume":
+            raise ValueError("held matchability needs the 1/4-resolution soft-argmin (upsample != 'volume')")
         # fp32 even under bf16 autocast: an 8-bit mantissa cannot hold a soft-argmin over 192 bins
         # (0.5 px steps at d = 100) nor the small per-bin probabilities its gradient needs.
         with torch.autocast(device_type=score.device.type, enabled=False):
             score = score.float()
             disparity, m = self.soft_argmin(score)
+            held = self.soft_argmin(hold_means(score, hold_windows))[1] if hold_windows else None
             if self.cfg.subbin_table:
                 disparity = subbin_correct(disparity, self.cfg.subbin_table, self.cfg.max_disparity - 1)
             if self.cfg.upsample != "volume":
                 if self.cfg.matchability_lowpass:
-                    m = lowpass_hw(m)
+                    m, held = lowpass_hw(m), None if held is None else lowpass_hw(held)
                 if self.upsampler is None:
                     disparity, m = upsample_map(disparity), upsample_map(m)
+                    held = None if held is None else upsample_map(held)
                 else:
                     mask = self.upsampler.mask(self.normalize(left.float()), score)
                     disparity, m = self.upsampler(disparity, mask), self.upsampler(m, mask)
-        return disparity, m, self.uncertainty(-m)
-
-    def held_matchability(self, score, left, windows: tuple[int, ...]):
-        """The matchability of :meth:`matchability`, equal in value, whose gradient reaches ``score`` only off the
-        directions that move the soft-argmin means of ``windows`` (``models.hold_mean``); the convex upsampler's
-        mask is taken from the score without a gradient, so this path cannot reshape the disparity's upsampling
-        either. For a loss on the matchability's order that must leave the disparity where it is."""
-        if self.cfg.upsample == "volume":
-            raise ValueError("held matchability needs the 1/4-resolution soft-argmin (upsample != 'volume')")
-        with torch.autocast(device_type=score.device.type, enabled=False):
-            score = score.float()
-            _, m = self.soft_argmin(hold_means(score, windows))
-            if self.cfg.matchability_lowpass:
-                m = lowpass_hw(m)
-            if self.upsampler is None:
-                return upsample_map(m)
-            with torch.no_grad():
-                mask = self.upsampler.mask(self.normalize(left.float()), score)
-            return self.upsampler(m, mask)
+                    held = None if held is None else self.upsampler(held, mask.detach())
+        return disparity, m, held
 
     @property
     def refine_needs_right(self) -> bool:
@@ -144,9 +140,8 @@ class DSMNet(nn.Module):
         return out
 
     def forward(self, left, right, hold_windows: tuple[int, ...] = ()) -> DSMOutput:
-        """The whole network; with ``hold_windows`` also :meth:`held_matchability` (training)."""
-        score = self.score(left, right)
-        disparity, m, s = self.matchability(score, left)
-        held = self.held_matchability(score, left, hold_windows) if hold_windows else None
+        """The whole network; with ``hold_windows`` also the held matchability (:meth:`_maps`; training)."""
+        disparity, m, held = self._maps(self.score(left, right), left, hold_windows)
+        s = self.uncertainty(-m)
         return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m, right),
                          matchability=m, held_matchability=held)

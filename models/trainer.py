@@ -357,8 +357,7 @@ class Trainer:
         for _ in range(cfg.accum_steps):
             b = next(self.batches)
             with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
-                hold = {"hold_windows": cfg.loss_rank_hold_windows} if cfg.loss_rank_hold_windows else {}
-                pred = self.model(b["left"], b["right"], **hold)
+                pred = self.model(b["left"], b["right"], hold_windows=cfg.loss_rank_hold_windows)
             # dsm_loss casts the outputs to fp32: the loss and its reductions never run in bf16.
             losses = dsm_loss(pred, b["disparity"], b["valid"] > 0.5, self.model_cfg.max_disparity, self.loss_cfg,
                               noc=b["noc"] > 0.5 if "noc" in b else None)
