@@ -20,7 +20,7 @@ import numpy as np
 from . import contract as C
 from .config import EngineConfig, parse_scale
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
-from .runtime.memory import (IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
+from .runtime.memory import (FIT_MARGIN, IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
@@ -285,7 +285,7 @@ class StereoEngine:
         if budget < smallest[0] * smallest[1]:
             profile = self.memory_profile()
             need = (self._baseline + IMAGE_BYTES_PER_PX * padded[0] * padded[1]
-                    + profile.window_bytes(smallest[0] * smallest[1], strips=self._strip_mode(hw))) / MB \
+                    + FIT_MARGIN * profile.window_bytes(smallest[0] * smallest[1], strips=self._strip_mode(hw))) / MB \
                 if profile else float("nan")
             if self._backend.provider == "openvino":
                 # OpenVINO keeps more working memory than onnxruntime for the 3D-heavy variants (dsm-light on
@@ -362,8 +362,8 @@ class StereoEngine:
             return graphs
         profile = self._memory
         # what the new window needs besides the shapes kept: its own run and its image's buffers
-        free = (self.config.max_memory * MB - self._baseline
-                - (profile.window_bytes(hw[0] * hw[1]) + IMAGE_BYTES_PER_PX * hw[0] * hw[1] if profile else 0))
+        free = (free_bytes(self.config.max_memory, self._baseline, hw[0] * hw[1]) - profile.window_bytes(hw[0] * hw[1])
+                if profile else self.config.max_memory * MB - self._baseline)
 
         def held() -> float:
             return sum(profile.window_bytes(h * w) for h, w in self._by_shape if (h, w) not in self._released) \

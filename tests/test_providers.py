@@ -13,7 +13,7 @@ from dsm_infer.runtime import providers
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
 from dsm_infer.engine import StereoEngine
 from dsm_infer.errors import MemoryBudgetError
-from dsm_infer.runtime.memory import MemoryProfile, window_budget_px
+from dsm_infer.runtime.memory import FIT_MARGIN, IMAGE_BYTES_PER_PX, MemoryProfile, window_budget_px
 from dsm_infer.runtime.providers import CPU_FP32, Backend, resolve_backend
 
 HAVE_OPENVINO = bool(providers.openvino_devices()[0])
@@ -189,8 +189,19 @@ def test_openvino_load_failure_falls_back(onnx_model_dir, monkeypatch, caplog):
 
 def test_window_budget_arithmetic():
     p = MemoryProfile(bytes_per_px=1000.0, fixed_bytes=10 * 2**20)
-    # 1000 MB budget, 100 MB resident, a 1 MPix image (72 MB of buffers), 10 MB fixed: 818 MB for windows
-    assert window_budget_px(p, 1000, 100 * 2**20, 2**20) == int((1000 - 100 - 72 - 10) * 2**20 / 1000)
+    # 1000 MB budget, 100 MB resident, a 1 MPix image (72 MB of buffers): 828 MB for a window's real peak, which
+    # may run FIT_MARGIN above the profile's line; 10 MB of it fixed
+    assert window_budget_px(p, 1000, 100 * 2**20, 2**20) == int(((1000 - 100 - 72) / FIT_MARGIN - 10) * 2**20 / 1000)
+
+
+def test_a_window_planned_at_the_budget_edge_keeps_room_for_the_peak_measured_above_the_line():
+    # Measured (dsm-fast, openvino-int8 and -fp32): windows up to 31x the profile's larger window peaked up to 4.5 %
+    # above its line. The largest window the planner allows must still fit when its run does that.
+    p = MemoryProfile(bytes_per_px=1071.0, fixed_bytes=167_424_000.0)  # the shipped export's openvino-int8 line
+    baseline, image_px = 193 * 2**20, 1504 * 1024
+    area = window_budget_px(p, 2048, baseline, image_px)
+    assert baseline + IMAGE_BYTES_PER_PX * image_px + 1.045 * p.window_bytes(area) <= 2048 * 2**20
+    assert area < 1504 * 1024  # so Motorcycle enlarged 2x no longer runs as one plain window at this budget
 
 
 def test_export_stores_memory_profile(onnx_model_dir):

@@ -36,7 +36,8 @@ from typing import Callable
 
 from ..errors import MemoryBudgetError
 
-__all__ = ["MemoryBudgetError", "MemoryProfile", "free_bytes", "measure", "strip_rows", "window_budget_px"]
+__all__ = ["FIT_MARGIN", "MemoryBudgetError", "MemoryProfile", "free_bytes", "measure", "strip_rows",
+           "window_budget_px"]
 
 logger = logging.getLogger(__name__)
 
@@ -190,9 +191,18 @@ def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], basel
                          source="measured at load", phases=phases)
 
 
+#: A window's measured peak over its profile's line, at most: the line is fitted on two small windows, and on
+#: windows up to 31x the larger one the run peaked 1.00-1.045x above it (the shipped dsm-fast on openvino-int8 and
+#: -fp32, 49k-1.54M px, 2026-12-23; without the margin Motorcycle enlarged 2x, planned as one window at the default
+#: budget's edge, peaked at 2,071-2,119 MB against 2,048). Every window size is planned as if its peak were this
+#: much higher.
+FIT_MARGIN = 1.05
+
+
 def free_bytes(budget_mb: int, baseline: int, image_px: int) -> float:
-    """What a ``budget_mb`` budget leaves for the windows once loaded (``baseline``) with an image's buffers."""
-    return budget_mb * MB - baseline - IMAGE_BYTES_PER_PX * image_px
+    """What a ``budget_mb`` budget leaves for the windows once loaded (``baseline``) with an image's buffers, in
+    the profile's units: the bytes its line may predict for them (the real bytes over :data:`FIT_MARGIN`)."""
+    return (budget_mb * MB - baseline - IMAGE_BYTES_PER_PX * image_px) / FIT_MARGIN
 
 
 def window_budget_px(profile: MemoryProfile, budget_mb: int, baseline: int, image_px: int,
