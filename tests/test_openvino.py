@@ -182,6 +182,58 @@ def test_auto_compiles_only_the_initial_graph_for_its_coarse_pass(onnx_model_dir
 
 
 @needs_openvino
+def test_a_shape_compiled_side_by_side_leaves_the_process_locale_as_it_was(onnx_model_dir, monkeypatch):
+    """OpenVINO's compile sets the C locale and puts back what it found; two side-by-side compiles that interleave
+    (the second saving the first's "C" and putting it back last) must not leave the process in the C locale."""
+    import locale
+    import threading
+
+    try:
+        before = locale.setlocale(locale.LC_ALL, "C.UTF-8")
+    except locale.Error:
+        pytest.skip("no C.UTF-8 locale here")
+    first, second, done = threading.Event(), threading.Event(), threading.Event()
+    order = []
+    lock = threading.Lock()
+    real = openvino_runtime.OpenVINOGraph._compile
+
+    def interleaved(self, shapes):  # the race, forced: A saves and sets C, B saves C and sets C, A restores, B last
+        if threading.current_thread() is threading.main_thread():  # the load's one-graph probe, not side by side
+            return real(self, shapes)
+        with lock:
+            order.append(self.path.name)
+            rank = len(order)
+        if rank == 1:
+            saved = locale.setlocale(locale.LC_ALL)
+            locale.setlocale(locale.LC_ALL, "C")
+            first.set()
+            second.wait(10)
+            out = real(self, shapes)
+            locale.setlocale(locale.LC_ALL, saved)
+            done.set()
+            return out
+        if rank == 2:
+            first.wait(10)
+            saved = locale.setlocale(locale.LC_ALL)
+            locale.setlocale(locale.LC_ALL, "C")
+            second.set()
+            done.wait(10)
+            out = real(self, shapes)
+            locale.setlocale(locale.LC_ALL, saved)
+            return out
+        return real(self, shapes)
+
+    monkeypatch.setattr(openvino_runtime.OpenVINOGraph, "_compile", interleaved)
+    try:
+        _engine(onnx_model_dir).predict(*textured(64, 128))
+        after = locale.setlocale(locale.LC_ALL)
+    finally:
+        locale.setlocale(locale.LC_ALL, before)
+    assert sorted(order) == sorted(f"{g.name}.onnx" for g in C.GRAPHS)  # the shape's graphs, a thread each
+    assert second.is_set() and after == before
+
+
+@needs_openvino
 def test_openvino_that_cannot_fit_the_budget_falls_back_to_onnxruntime(onnx_model_dir, caplog):
     from dsm_infer.runtime.memory import MemoryProfile
 

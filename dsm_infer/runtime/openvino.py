@@ -21,7 +21,9 @@ within ``$DSM_CACHE_MAX_MB`` (:mod:`.blob_cache`).
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import locale
 import logging
 import os
 import time
@@ -66,6 +68,24 @@ def core():
     if cache is not None:
         c.set_property({"CACHE_DIR": str(cache)})
     return c
+
+
+@contextlib.contextmanager
+def locale_kept():
+    """Put the process's locale back as it was when the block ends, for OpenVINO compiles run side by side.
+
+    ``Core.compile_model`` sets the C locale and then puts back the locale it found (``setlocale(LC_ALL, "C")``
+    and back, seen with a ``setlocale`` interposer, OpenVINO 2026.5). Two compiles in two threads can interleave
+    so that the second saves the first's "C" and puts that back last: the process is left in the C locale, and
+    Python's default file encoding becomes ASCII (one run in six of a two-graph compile on a test model). The
+    threads' compiles are only safe with this around them (nothing else of ours runs while they do).
+    """
+    saved = locale.setlocale(locale.LC_ALL)
+    try:
+        yield
+    finally:
+        if locale.setlocale(locale.LC_ALL) != saved:
+            locale.setlocale(locale.LC_ALL, saved)
 
 
 @functools.lru_cache(maxsize=1)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping, Sequence
@@ -232,14 +233,20 @@ def load_static(model_dir: Path, hw: tuple[int, int], max_disparity: int, *, bac
     Raises:
         ContractError: a graph cannot be compiled for this shape.
     """
-    from .openvino import OpenVINOGraph, graph_file  # noqa: PLC0415 (optional dependency)
+    from .openvino import OpenVINOGraph, graph_file, locale_kept  # noqa: PLC0415 (optional dependency)
 
-    out = {}
-    for spec in graphs:
+    def compiled(spec: C.GraphSpec) -> tuple[str, OpenVINOGraph]:
         graph = OpenVINOGraph(graph_file(model_dir, spec, backend.precision), backend.precision, intra_op_threads)
         graph.prepare(static_input_shapes(spec, hw, max_disparity, (inputs or {}).get(spec.name)))
-        out[spec.name] = graph
-    return out
+        return spec.name, graph
+
+    if len(graphs) == 1:
+        return dict([compiled(graphs[0])])
+    # One thread per graph: a compile (or a load from OpenVINO's cache) builds its kernels mostly on one core, so
+    # the three graphs of a new shape compile side by side (Motorcycle enlarged, from the cache, on 2 cores: 1.1-1.4
+    # -> 0.8 s), with the process's locale put back after them (``locale_kept``).
+    with locale_kept(), ThreadPoolExecutor(len(graphs), thread_name_prefix="dsm-compile") as pool:
+        return dict(pool.map(compiled, graphs))
 
 
 def _missing_message(model_dir: Path, missing: list[str]) -> str:
