@@ -165,24 +165,19 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
 
 
 def store_memory_profile(model_dir: Path, labels: tuple[str, ...] | None = None) -> dict:
-    """Measure the exported graphs' memory (``python -m export.measure_memory``, a fresh process without torch)
-    and write it into ``initial.onnx`` as ``contract.META_MEMORY``; a failed measurement only logs a warning
-    (the engine then measures at load). ``labels``: measure only these backends and keep the others' entries."""
+    """Measure the exported graphs' memory (:func:`export.measure_memory.measure_model`: each backend in a fresh
+    process without torch) and write it into ``initial.onnx`` as ``contract.META_MEMORY``; a failed measurement
+    only logs a warning (the engine then measures at load). ``labels``: measure only these backends and keep the
+    others' entries."""
     import json
-    import subprocess
-    import sys
 
     import onnx
 
-    proc = subprocess.run([sys.executable, "-m", "export.measure_memory", str(model_dir)]
-                          + ([",".join(labels)] if labels else []), capture_output=True, text=True, check=False)
-    try:
-        profile = json.loads(proc.stdout.strip().splitlines()[-1]) if proc.returncode == 0 else None
-    except (ValueError, IndexError):
-        profile = None
+    from export.measure_memory import measure_model
+
+    profile = measure_model(model_dir, labels)
     if not profile:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        logger.warning("memory per pixel not measured (%s); the engine will measure it at load", tail)
+        logger.warning("memory per pixel not measured on any backend; the engine will measure it at load")
         return {}
     path = model_dir / C.INITIAL.filename
     model = onnx.load(str(path))
@@ -239,8 +234,9 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
 
 
 def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, check: bool = True,
-                       parity_sizes=((64, 128),), **overrides) -> ParityReport:
-    """Export a variant with seeded random weights (for tests and benchmarks)."""
+                       parity_sizes=((64, 128),), measure_memory: bool = True, **overrides) -> ParityReport:
+    """Export a variant with seeded random weights (for tests and benchmarks); ``measure_memory`` as in
+    :func:`export_graphs`."""
     from models.init import randomize
     from models.registry import build_model
 
@@ -250,7 +246,8 @@ def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, chec
     except ValueError as exc:  # an override the variant cannot take, e.g. matchability_lowpass with 'volume'
         raise ConfigError(f"{variant}: {exc}") from None
     net = randomize(net, seed=seed)
-    return export_graphs(net, out_dir, variant=variant, check=check, parity_sizes=parity_sizes, seed=seed)
+    return export_graphs(net, out_dir, variant=variant, check=check, parity_sizes=parity_sizes, seed=seed,
+                         measure_memory=measure_memory)
 
 
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path, *, check: bool = True,

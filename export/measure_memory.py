@@ -1,8 +1,8 @@
 """Measure an exported model folder's memory per padded pixel on every available backend.
 
 Runs as ``python -m export.measure_memory MODEL_DIR [LABEL,LABEL]`` in a process of its own, without
-PyTorch (:func:`export.export.store_memory_profile` starts it after an export), so that no other
-allocation moves the peak. It prints one JSON object, ``{backend label: MemoryProfile.to_dict()}``, which
+PyTorch (:func:`export.export.store_memory_profile` starts it after an export), and measures each backend in
+a further process of its own, so that no other allocation moves the peak. It prints one JSON object, ``{backend label: MemoryProfile.to_dict()}``, which
 the export stores in ``initial.onnx`` as ``contract.META_MEMORY``.
 
 It lives here, above the engine, because it builds engines: ``dsm_infer.runtime.memory`` only fits and
@@ -12,6 +12,7 @@ applies the profiles, and the engine imports it.
 from __future__ import annotations
 
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -21,8 +22,23 @@ from dsm_infer.runtime.openvino import int8_graphs
 from dsm_infer.runtime.providers import openvino_devices
 
 
+def measure_backend(model_dir: Path, label: str) -> dict[str, float] | None:
+    """Measure a model folder on one backend in this process; None where the engine does not resolve to it or
+    peak memory cannot be read."""
+    provider, precision = label.split("-")
+    engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
+    if engine.backend.label != label:
+        return None
+    profile = engine.measure_memory()
+    return profile.to_dict() if profile is not None else None
+
+
 def measure_model(model_dir: Path, labels: tuple[str, ...] | None = None) -> dict[str, dict[str, float]]:
-    """Measure a model folder on every available backend (or on ``labels``), each in a fresh engine.
+    """Measure a model folder on every available backend (or on ``labels``), each in a process of its own.
+
+    One process per backend: an engine measured after another in the same process starts on the earlier one's
+    freed but still resident heap, which its windows reuse without raising the peak (the third backend measured
+    so read up to 45 MB low at 128x384, openvino-int8, against a fresh process; ``bench/memory_fit.py``).
 
     Args:
         model_dir: folder with the three graphs.
@@ -37,19 +53,20 @@ def measure_model(model_dir: Path, labels: tuple[str, ...] | None = None) -> dic
         labels = ("cpu-fp32",) + (ov if openvino_devices()[0] else ())
     out = {}
     for label in labels:
-        provider, precision = label.split("-")
-        engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
-        if engine.backend.label != label:
-            continue
-        profile = engine.measure_memory()
-        if profile is not None:
-            out[label] = profile.to_dict()
-        del engine
+        proc = subprocess.run([sys.executable, "-m", "export.measure_memory", "--one", str(model_dir), label],
+                              capture_output=True, text=True, check=False)
+        lines = proc.stdout.strip().splitlines()
+        profile = json.loads(lines[-1]) if proc.returncode == 0 and lines else None
+        if profile:
+            out[label] = profile
     return out
 
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
+    if len(args) == 3 and args[0] == "--one":  # one backend, in this process (what measure_model starts)
+        print(json.dumps(measure_backend(Path(args[1]), args[2])))
+        return 0
     if len(args) not in (1, 2):
         print("usage: python -m export.measure_memory MODEL_DIR [LABEL,LABEL]", file=sys.stderr)
         return 2

@@ -19,6 +19,11 @@ from models.registry import build_model  # noqa: E402
 pytestmark = pytest.mark.torch
 
 
+def _export(variant, out_dir, **kw):
+    """A parity test's export: without the memory measurement (test_providers pins that it is stored)."""
+    return export_random_init(variant, out_dir, measure_memory=False, **kw)
+
+
 def test_graphs_follow_contract(onnx_model_dir):
     for spec in C.GRAPHS:
         model = onnx.load(str(onnx_model_dir / spec.filename))
@@ -69,7 +74,7 @@ def test_export_cli_override_the_model_cannot_take_is_one_error_line(tmp_path):
 
 
 def test_no_refine_export_passes_disparity_through(tmp_path):
-    export_random_init("dsm-test", tmp_path, refine=False, parity_sizes=())
+    _export("dsm-test", tmp_path, refine=False, parity_sizes=())
     import onnxruntime as ort
 
     sess = ort.InferenceSession(str(tmp_path / C.REFINE.filename))
@@ -97,7 +102,7 @@ def test_export_from_training_checkpoint(tmp_path):
 def test_stride_two_regularizer_exports_with_parity(tmp_path):
     from models.config import UNetConfig
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
 
@@ -105,7 +110,7 @@ def test_stride_two_regularizer_exports_with_parity(tmp_path):
 def test_trilinear_regularizer_exports_with_parity(tmp_path):
     from models.config import UNetConfig
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 reg_upsample="trilinear", reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
 
@@ -113,7 +118,7 @@ def test_trilinear_regularizer_exports_with_parity(tmp_path):
 def test_smooth_regularizer_exports_with_parity(tmp_path):
     from models.config import UNetConfig
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 reg_upsample="smooth", reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
 
@@ -151,7 +156,7 @@ def test_default_variant_code_path_parity(tmp_path):
 
     cfg = VARIANTS[DEFAULT_VARIANT]
     assert DEFAULT_VARIANT == "dsm-fast" and cfg.upsample == "maps" and cfg.reg_stride == 2
-    report = export_random_init(DEFAULT_VARIANT, tmp_path, seed=0, check=True, parity_sizes=((64, 128),))
+    report = _export(DEFAULT_VARIANT, tmp_path, seed=0, check=True, parity_sizes=((64, 128),))
     assert report.ok
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / C.INITIAL.filename)).metadata_props}
     assert meta[C.META_VARIANT] == DEFAULT_VARIANT
@@ -162,14 +167,14 @@ def test_default_variant_code_path_parity(tmp_path):
 
 @pytest.mark.parametrize("norm", ["pixel", "instance"])
 def test_feature_norm_variants_export_with_parity(tmp_path, norm):
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), feature_norm=norm)
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128),), feature_norm=norm)
     assert report.ok
 
 
 def test_windowed_softargmin_exports_with_parity(tmp_path):
     import onnx
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), softargmin_window=6)
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128),), softargmin_window=6)
     assert report.ok
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / "matchability.onnx")).metadata_props}
     assert meta["dsm.softargmin_window"] == "6"
@@ -180,7 +185,7 @@ def test_matchability_lowpass_exports_with_parity(tmp_path):
 
     from models.config import UNetConfig
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 upsample="maps", matchability_lowpass=True,
                                 reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok
@@ -191,7 +196,7 @@ def test_matchability_lowpass_exports_with_parity(tmp_path):
 def test_fewer_refine_iterations_export_with_parity(tmp_path):
     import onnx
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), refine_iterations=5)
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128),), refine_iterations=5)
     assert report.ok
     graph = onnx.load(str(tmp_path / "refine.onnx"))
     assert {p.key: p.value for p in graph.metadata_props}["dsm.refine_iterations"] == "5"
@@ -204,7 +209,7 @@ def test_subbin_table_exports_with_parity(tmp_path):
     from models.config import UNetConfig
 
     table = (0.3, -0.2, 0.1, 0.4, -0.1, 0.0, 0.2, -0.3)
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), reg_stride=2,
                                 upsample="maps", subbin_table=table,
                                 reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d"))
     assert report.ok

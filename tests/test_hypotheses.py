@@ -121,7 +121,7 @@ def selection_model_dir(tmp_path_factory):
     from export.export import export_random_init
 
     out = tmp_path_factory.mktemp("select_model")
-    report = export_random_init("dsm-test", out, select_windows=(5, 9), parity_sizes=((64, 128),))
+    report = export_random_init("dsm-test", out, select_windows=(5, 9), parity_sizes=((64, 128),), measure_memory=False)
     assert report.ok
     return out
 

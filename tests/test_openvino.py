@@ -315,7 +315,7 @@ def test_int8_quantizes_only_the_graphs_with_convolutions_outside_their_float_sc
     from export.int8 import quantizable_graphs
 
     assert quantizable_graphs(onnx_model_dir) == (C.INITIAL.name, C.REFINE.name)
-    export_random_init("dsm-test", tmp_path, check=False, parity_sizes=(), refine=False)
+    export_random_init("dsm-test", tmp_path, check=False, parity_sizes=(), refine=False, measure_memory=False)
     assert quantizable_graphs(tmp_path) == (C.INITIAL.name,)
 
 
@@ -328,7 +328,7 @@ def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_inputs, monkey
     model_dir, photos = int8_inputs
     if not openvino_runtime.int8_graphs(model_dir):
         _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
-    report = export_random_init("dsm-test", model_dir, seed=1, check=False, parity_sizes=())
+    report = export_random_init("dsm-test", model_dir, seed=1, check=False, parity_sizes=(), measure_memory=False)
     assert _leftovers(model_dir) == []
     assert set(report.int8_removed) == {"initial.int8.bin", "initial.int8.xml", "int8.json", "refine.int8.bin",
                                         "refine.int8.xml"}

@@ -194,6 +194,26 @@ def test_window_budget_arithmetic():
     assert window_budget_px(p, 1000, 100 * 2**20, 2**20) == int(((1000 - 100 - 72) / FIT_MARGIN - 10) * 2**20 / 1000)
 
 
+def test_the_measured_line_bounds_every_measured_window_and_keeps_each_windows_highest_run():
+    from dsm_infer.runtime.memory import measure
+
+    base = 100 * 2**20
+    bumps = {49152: 30e6, 147456: 0.0, 524288: 5e6}  # one small window far above a straight line
+    calls: list[tuple[int, int, bool]] = []
+
+    def run(h, w, trim):
+        calls.append((h, w, trim))
+        nth = sum(c == (h, w, trim) for c in calls)
+        q = base + 20e6 + 1000.0 * h * w + bumps[h * w] * (nth == 2)  # the second run of each window is higher
+        return {"initial": q, "matchability": q - 1e6, "refine": q - 2e6, "held": base + 10e6}
+
+    p = measure(run, base, shapes=((128, 384), (256, 576), (512, 1024)), repeats=2)
+    assert len(calls) == 3 * 2 * 2  # three windows, twice each, plain and trimmed
+    assert p.bytes_per_px == pytest.approx((1000.0 * 524288 + 5e6 - 1000.0 * 147456) / (524288 - 147456))
+    for area, bump in bumps.items():
+        assert base + p.window_bytes(area) >= base + 20e6 + 1000.0 * area + bump - 1.0
+
+
 def test_a_window_planned_at_the_budget_edge_keeps_room_for_the_peak_measured_above_the_line():
     # Measured (dsm-fast, openvino-int8 and -fp32): windows up to 31x the profile's larger window peaked up to 4.5 %
     # above its line. The largest window the planner allows must still fit when its run does that.

@@ -46,9 +46,13 @@ MB = 1 << 20
 #: uint8 pair (6), the blender's four maps and weight sum (20), the blended and the unpadded output maps
 #: (16 + 16), and a few pairs of uint8 images in flight in folder mode (14).
 IMAGE_BYTES_PER_PX = 72
-#: Windows of the measurement, (h, w): two areas in a ratio of 3, large enough for the model's fixed costs
-#: to show as the intercept, small enough to take well under a second with dsm-fast.
-MEASURE_SHAPES = ((128, 384), (256, 576))
+#: Windows of the measurement, (h, w): the two smaller for the model's fixed costs, the largest (10.7x the first)
+#: for the slope that windows many times larger extrapolate. With the two smaller alone (until 2026-12-23) windows
+#: of 0.3-1.5 MP peaked 1.04-1.14x above the line (``bench/memory_fit.py``).
+MEASURE_SHAPES = ((128, 384), (256, 576), (512, 1024))
+#: Runs per measured window, the highest peak kept: one window's peak varied by up to ~20 % between processes
+#: (onnxruntime's CPU provider at 512x1024: 361-450 MB above the baseline in three measurements).
+MEASURE_REPEATS = 2
 
 
 def _status_bytes(key: str) -> int | None:
@@ -148,15 +152,19 @@ class MemoryProfile:
                    {k: cls.from_dict(v, source) for k, v in phases.items()} if phases else None)
 
 
-def _fit(q0: float, q1: float, a0: int, a1: int, offset: float, floor: float = 1.0) -> MemoryProfile:
-    """The line through two (area, bytes) points, less ``offset``; slope >= ``floor``, intercept >= 0."""
+def _envelope(points: list[tuple[int, float]], offset: float, floor: float = 1.0) -> MemoryProfile:
+    """A line over (area, bytes) points, less ``offset``: its slope through the two largest windows (>= ``floor``,
+    what extrapolates to larger ones), its intercept the least that puts every point on or under it (>= 0)."""
+    (a0, q0), (a1, q1) = sorted(points)[-2:]
     bpp = max((q1 - q0) / (a1 - a0), floor)
-    return MemoryProfile(bytes_per_px=bpp, fixed_bytes=max(q1 - offset - bpp * a1, 0.0), source="measured at load")
+    fixed = max(max(q - offset - bpp * a for a, q in points), 0.0)
+    return MemoryProfile(bytes_per_px=bpp, fixed_bytes=fixed, source="measured at load")
 
 
 def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], baseline: int,
-            shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES) -> MemoryProfile | None:
-    """Measure a model's memory from runs at two window shapes, smaller first.
+            shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES, repeats: int = MEASURE_REPEATS
+            ) -> MemoryProfile | None:
+    """Measure a model's memory from runs at a few window shapes, smaller first.
 
     Args:
         run_window: ``run_window(h, w, trim)`` runs the three graphs on an (h, w) window (with
@@ -165,37 +173,40 @@ def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], basel
             :func:`peak_since_reset`) and ``held`` (before the matchability graph); None where peak memory
             cannot be read.
         baseline: the process's resident memory after loading the sessions, bytes.
-        shapes: the two windows.
+        shapes: the windows, at least two of different areas.
+        repeats: runs per window and mode; each phase's highest peak counts.
 
     Returns:
         The profile: the whole run's peak from untrimmed runs (the first at each shape, as a plain run goes),
-        and :data:`PHASES` from trimmed ones (as the strip mode runs); None where peak memory cannot be read
-        (not Linux).
+        and :data:`PHASES` from trimmed ones (as the strip mode runs), each a line on or above every measured
+        window (:func:`_envelope`); None where peak memory cannot be read (not Linux).
     """
-    (h0, w0), (h1, w1) = shapes
-    r0, r1 = run_window(h0, w0, False), run_window(h1, w1, False)
-    t0, t1 = run_window(h0, w0, True), run_window(h1, w1, True)
-    if not (r0 and r1 and t0 and t1):
+    plain = [[run_window(h, w, False) for _ in range(repeats)] for h, w in shapes]
+    trimmed = [[run_window(h, w, True) for _ in range(repeats)] for h, w in shapes]
+    if not all(r for runs in plain + trimmed for r in runs):
         return None
-    a0, a1 = h0 * w0, h1 * w1
+    areas = [h * w for h, w in shapes]
 
-    def fit(p0: dict[str, int], p1: dict[str, int], key: Callable[[dict[str, int]], float], offset: float,
+    def fit(per_shape: list[list[dict[str, int]]], key: Callable[[dict[str, int]], float], offset: float,
             floor: float = 1.0) -> MemoryProfile:
-        return _fit(key(p0), key(p1), a0, a1, offset, floor)
+        return _envelope([(a, max(key(r) for r in runs)) for a, runs in zip(areas, per_shape)], offset, floor)
 
-    whole = fit(r0, r1, lambda r: max(r["initial"], r["matchability"], r.get("refine", 0)), baseline)
-    phases = {"other": fit(t0, t1, lambda r: max(r["initial"], r.get("refine", 0)), baseline),
-              "held": fit(t0, t1, lambda r: r["held"], baseline, floor=0.0),
-              "match": fit(t0, t1, lambda r: max(r["matchability"] - r["held"], 0), 0.0)}
+    whole = fit(plain, lambda r: max(r["initial"], r["matchability"], r.get("refine", 0)), baseline)
+    phases = {"other": fit(trimmed, lambda r: max(r["initial"], r.get("refine", 0)), baseline),
+              "held": fit(trimmed, lambda r: r["held"], baseline, floor=0.0),
+              "match": fit(trimmed, lambda r: max(r["matchability"] - r["held"], 0), 0.0)}
     return MemoryProfile(bytes_per_px=whole.bytes_per_px, fixed_bytes=whole.fixed_bytes,
                          source="measured at load", phases=phases)
 
 
-#: A window's measured peak over its profile's line, at most: the line is fitted on two small windows, and on
-#: windows up to 31x the larger one the run peaked 1.00-1.045x above it (the shipped dsm-fast on openvino-int8 and
-#: -fp32, 49k-1.54M px, 2026-12-23; without the margin Motorcycle enlarged 2x, planned as one window at the default
-#: budget's edge, peaked at 2,071-2,119 MB against 2,048). Every window size is planned as if its peak were this
-#: much higher.
+#: A window's peak over its profile's line, at most, in a process other than the one that measured it: with each
+#: backend measured in a process of its own (:mod:`export.measure_memory`), the line over three windows and each
+#: window's higher of two runs (:func:`measure`), windows of 49k-1.54M px then peaked at most 1.035x above it on
+#: OpenVINO and 1.07x (9 MB, a small window) on the CPU provider (the shipped dsm-fast, ``bench/memory_fit.py``,
+#: 2026-12-23, ``bench/results/memory_fit_amd.json``;
+#: before, a two-window line measured after other backends in one process was up to 1.35x under, and Motorcycle
+#: enlarged 2x, planned as one window at the default budget's edge, peaked at 2,071-2,119 MB against 2,048).
+#: Every window is planned as if its peak were this much higher.
 FIT_MARGIN = 1.05
 
 
