@@ -146,7 +146,8 @@ def test_stage_exports_with_parity_and_the_engine_feeds_the_right_view(tmp_path,
     from dsm_infer.engine import StereoEngine
     from export.export import export_random_init
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), **stage)
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), measure_memory=False,
+                                **stage)
     assert report.ok, report.max_abs
     names = [i.name for i in onnx.load(str(tmp_path / C.REFINE.filename)).graph.input]
     assert names == [C.LEFT, C.DISPARITY, C.MATCHABILITY, C.RIGHT]

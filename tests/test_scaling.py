@@ -187,7 +187,8 @@ def test_a_model_that_needs_no_enlargement_says_so_and_auto_follows(tmp_path):
 
     from export.export import export_random_init
 
-    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), auto_min_scale=1.0)
+    report = export_random_init("dsm-test", tmp_path, parity_sizes=((64, 128),), auto_min_scale=1.0,
+                                measure_memory=False)
     assert report.ok
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / C.INITIAL.filename)).metadata_props}
     assert meta[C.META_AUTO_MIN_SCALE] == "1"
