@@ -51,6 +51,10 @@ class DSMConfig:
         volume: 'concat' (features of both views, the base model) or 'absdiff' (the lightweight model).
         feature_stem: width of the feature net's first conv.
         feature_unet: the 2D feature UNet; its output width is ``feature_unet.filters[0]``.
+        feature_upscale: the 2D features are computed on the pair enlarged this many times (bicubic) and
+            area-pooled back onto the 1/4 grid (1: as given, the paper). 2 gives the matching the features of an
+            enlarged pair at the cost of the feature net alone (4x its work), the rest of the network at the
+            pair's own scale (ours, an experiment: docs/experiments/stages.md, stage 23).
         feature_norm: normalisation of the feature net: 'batch' (the paper), 'instance' (per image and
             channel, as domain-normalised features; a tile then sees other statistics than the whole image)
             or 'pixel' (per pixel over channels; independent of batch, image and tiling).
@@ -124,6 +128,7 @@ class DSMConfig:
     feature_stem: int = 16
     feature_unet: UNetConfig = UNetConfig(4, 2, (16, 32), (32, 32, 64, 128), 1, "2d")
     feature_norm: str = "batch"
+    feature_upscale: int = 1
     reg_stem: int = 32
     reg_unet: UNetConfig = UNetConfig(3, 1, (), (32, 32, 64, 128), 4, "3d")
     reg_stride: int = 1
@@ -176,6 +181,8 @@ class DSMConfig:
                                   or not all(math.isfinite(v) and abs(v) < FEATURE_STRIDE for v in self.subbin_table)):
             raise ValueError(f"subbin_table must be empty or at least 4 finite values within +-{FEATURE_STRIDE} px, "
                              f"got {self.subbin_table!r}")
+        if self.feature_upscale not in (1, 2):
+            raise ValueError(f"feature_upscale must be 1 or 2, got {self.feature_upscale}")
         if self.feature_norm not in ("batch", "instance", "pixel"):
             raise ValueError(f"feature_norm must be 'batch', 'instance' or 'pixel', got {self.feature_norm!r}")
         if self.volume not in ("concat", "absdiff"):

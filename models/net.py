@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import torch
+import torch.nn.functional as F
 from torch import nn
 
 from dsm_infer.contract import FEATURE_STRIDE, REFINED_CLAMP
@@ -68,7 +69,13 @@ class DSMNet(nn.Module):
 
     def volume(self, left, right):
         """The cost volume (B, C, D/4, H/4, W/4) of a pair of raw BGR 0..255 images (B, 3, H, W)."""
-        f = self.features(torch.cat([self.normalize(left), self.normalize(right)], dim=0))
+        x = torch.cat([self.normalize(left), self.normalize(right)], dim=0)
+        k = self.cfg.feature_upscale
+        if k > 1:  # the features of the enlarged pair, pooled back onto the 1/4 grid
+            x = F.interpolate(x, scale_factor=float(k), mode="bicubic", align_corners=False)
+            f = F.avg_pool2d(self.features(x), k)
+        else:
+            f = self.features(x)
         fl, fr = f.chunk(2, dim=0)
         return build_volume(self.cfg.volume, fl, fr, self.cfg.volume_levels)
 

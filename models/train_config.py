@@ -85,6 +85,9 @@ class TrainConfig:
     feature_norm: str = field(default="batch", metadata={"choices": ("batch", "instance", "pixel"),
         "help": "normalisation of the feature net (see models/blocks.py): batch (the paper), instance or pixel; "
                 "with finetune_from a BatchNorm checkpoint, its weights warm-start the others."})
+    feature_upscale: int = field(default=1, metadata={
+        "help": "compute the 2D features on the pair enlarged this many times (1 or 2; bicubic) and area-pool them "
+                "back onto the 1/4 grid (models/config.py); 2 is an experiment (stage 23), 1 the paper."})
     reg_upsample: str = field(default="shuffle", metadata={"choices": ("shuffle", "smooth", "trilinear"),
         "help": "way of the stride-2 regulariser to the 1/4 score (models/config.py): shuffle (sub-voxel "
                 "children), smooth (shuffle and a low-pass in space: no 8-px grid, the same weights, so a "

@@ -224,7 +224,8 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         upsample = {} if cfg.upsample == "variant" else {"upsample": cfg.upsample}
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
-                                 feature_norm=cfg.feature_norm, reg_upsample=cfg.reg_upsample,
+                                 feature_norm=cfg.feature_norm, feature_upscale=cfg.feature_upscale,
+                                 reg_upsample=cfg.reg_upsample,
                                  select_windows=cfg.select_windows, fine_width=cfg.fine_width,
                                  fine_radius=cfg.fine_radius, fine_step=cfg.fine_step,
                                  rematch_width=cfg.rematch_width, **upsample)

@@ -171,6 +171,25 @@ def test_feature_norm_variants_export_with_parity(tmp_path, norm):
     assert report.ok
 
 
+def test_features_of_the_enlarged_pair_export_with_parity(tmp_path):
+    """feature_upscale 2: the volume is built from the features of the pair enlarged 2x (bicubic), area-pooled back
+    onto the 1/4 grid; the graph contract is unchanged and onnxruntime agrees with PyTorch."""
+    from models.cost_volume import build_volume
+
+    net = build_model("dsm-test", feature_upscale=2).eval()
+    left, right = (torch.rand(1, 3, 64, 128) * 255 for _ in range(2))
+    with torch.no_grad():
+        x = torch.nn.functional.interpolate(torch.cat([net.normalize(left), net.normalize(right)], dim=0),
+                                            scale_factor=2.0, mode="bicubic", align_corners=False)
+        fl, fr = torch.nn.functional.avg_pool2d(net.features(x), 2).chunk(2, dim=0)
+        assert fl.shape[-2:] == (16, 32)
+        torch.testing.assert_close(net.volume(left, right), build_volume(net.cfg.volume, fl, fr, net.cfg.volume_levels))
+    report = _export("dsm-test", tmp_path, parity_sizes=((64, 128), (96, 160)), feature_upscale=2)
+    assert report.ok, report.max_abs
+    with pytest.raises(ValueError, match="feature_upscale"):
+        build_model("dsm-test", feature_upscale=3)
+
+
 def test_windowed_softargmin_exports_with_parity(tmp_path):
     import onnx
 
