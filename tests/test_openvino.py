@@ -203,25 +203,21 @@ def test_a_shape_compiled_side_by_side_leaves_the_process_locale_as_it_was(onnx_
         with lock:
             order.append(self.path.name)
             rank = len(order)
+        if rank > 2:
+            return real(self, shapes)
+        # A (rank 1): save, set C, let B go, wait for B to have saved; B: wait, save A's C, set C, wait for A's end
+        wait_before, announce, wait_after = (None, first, second) if rank == 1 else (first, second, done)
+        if wait_before is not None:
+            wait_before.wait(10)
+        saved = locale.setlocale(locale.LC_ALL)
+        locale.setlocale(locale.LC_ALL, "C")
+        announce.set()
+        wait_after.wait(10)
+        out = real(self, shapes)
+        locale.setlocale(locale.LC_ALL, saved)  # B's restore comes last and puts back A's C
         if rank == 1:
-            saved = locale.setlocale(locale.LC_ALL)
-            locale.setlocale(locale.LC_ALL, "C")
-            first.set()
-            second.wait(10)
-            out = real(self, shapes)
-            locale.setlocale(locale.LC_ALL, saved)
             done.set()
-            return out
-        if rank == 2:
-            first.wait(10)
-            saved = locale.setlocale(locale.LC_ALL)
-            locale.setlocale(locale.LC_ALL, "C")
-            second.set()
-            done.wait(10)
-            out = real(self, shapes)
-            locale.setlocale(locale.LC_ALL, saved)
-            return out
-        return real(self, shapes)
+        return out
 
     monkeypatch.setattr(openvino_runtime.OpenVINOGraph, "_compile", interleaved)
     try:

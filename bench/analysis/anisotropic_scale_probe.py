@@ -33,6 +33,12 @@ from real_pairs import load_motorcycle  # noqa: E402
 STRETCHES = ((1.0, 1.0), (2.0, 1.0), (1.0, 2.0), (1.5, 1.5), (2.0, 2.0))
 
 
+#: The shipped weights and their export's weight-free settings (docs/model-card.md), for the probes that run the
+#: model in PyTorch.
+SHIPPED_CHECKPOINT = ROOT / "models" / "checkpoints" / "dsm-fast-default.pt"
+EXPORT_SETTINGS = {"softargmin_window": 12, "refine_iterations": 24, "matchability_lowpass": True}
+
+
 def _pair(batch) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     def img(t):
         return t[0].permute(1, 2, 0).numpy().astype(np.uint8)

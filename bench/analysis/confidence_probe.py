@@ -29,11 +29,10 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
         sys.path.insert(0, str(p))
 
 from ablation import _ranking  # noqa: E402
-from anisotropic_scale_probe import _pair  # noqa: E402
+from anisotropic_scale_probe import EXPORT_SETTINGS, SHIPPED_CHECKPOINT, _pair  # noqa: E402
 from dsm_infer.runtime.padding import Padder  # noqa: E402
 from real_pairs import load_motorcycle  # noqa: E402
 
-CHECKPOINT = ROOT / "models" / "checkpoints" / "dsm-fast-default.pt"
 SIGNALS = ("matchability", "rematch_entropy", "zncc_expected", "zncc_best", "entropy_sum")
 
 
@@ -78,10 +77,10 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--pairs", type=int, default=32)
-    ap.add_argument("--checkpoint", type=Path, default=CHECKPOINT)
+    ap.add_argument("--checkpoint", type=Path, default=SHIPPED_CHECKPOINT)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
-    model = load_model(args.checkpoint, softargmin_window=12, refine_iterations=24, matchability_lowpass=True).eval()
+    model = load_model(args.checkpoint, **EXPORT_SETTINGS).eval()
     results = {}
     for name, batch in (("photo_sharp", photo_sharp_val_batch), ("photo", photo_val_batch)):
         items = []

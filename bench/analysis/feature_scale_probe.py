@@ -36,13 +36,11 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
     if str(p) not in sys.path:
         sys.path.insert(0, str(p))
 
-from anisotropic_scale_probe import probe_arguments, probe_sets, write_report  # noqa: E402
+from anisotropic_scale_probe import (EXPORT_SETTINGS, SHIPPED_CHECKPOINT, probe_arguments,  # noqa: E402
+                                     probe_sets, write_report)
 from models.checkpoint import load_model  # noqa: E402
 from models.cost_volume import build_volume  # noqa: E402
 
-CHECKPOINT = ROOT / "models" / "checkpoints" / "dsm-fast-default.pt"
-#: The shipped export's weight-free settings (docs/model-card.md).
-EXPORT_SETTINGS = {"softargmin_window": 12, "refine_iterations": 24, "matchability_lowpass": True}
 MODES = {"f1_g1": (1, 1), "f2_g2": (2, 2), "f1_g2": (1, 2), "f2_g1": (2, 1)}  # (feature scale, grid scale)
 
 
@@ -93,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
     args = probe_arguments(__doc__).parse_args(argv)
     torch.set_num_threads(2)
     sets = probe_sets(args.pairs, args.max_disparity)
-    model = load_model(CHECKPOINT, **EXPORT_SETTINGS)
+    model = load_model(SHIPPED_CHECKPOINT, **EXPORT_SETTINGS)
     print({k: len(v) for k, v in sets.items()}, f"pairs (photo sets: largest disparity <= {args.max_disparity:g} px)")
     out = {}
     for name, pairs in sets.items():
