@@ -2,16 +2,18 @@
 
 A model's peak resident memory while it runs on an h x w window is close to linear in the window's area:
 ``fixed_bytes + bytes_per_px * h * w`` above the process's memory after loading the sessions. The two
-numbers are measured by running the graphs on two windows of different area and reading the process's
-peak RSS (Linux ``VmHWM``, reset through ``/proc/self/clear_refs``) — at export (stored in the graphs'
-``dsm.memory`` metadata, see :mod:`export.measure_memory`) or, for graphs without it, once at load.
+numbers are measured by running the graphs on a few windows of different area (:data:`MEASURE_SHAPES`) and
+reading the process's peak RSS (Linux ``VmHWM``, reset through ``/proc/self/clear_refs``), as a line on or
+above every measured window — at export (stored in the graphs' ``dsm.memory`` metadata, each backend measured
+in a process of its own, see :mod:`export.measure_memory`) or, for graphs without it, once at load — and windows
+are planned :data:`FIT_MARGIN` above that line.
 
 They depend on the backend (measured with dsm-fast: onnxruntime's CPU provider ~0.9 kB per padded pixel,
 OpenVINO fp32 ~1.7 kB, OpenVINO bf16 ~1.1 kB). OpenVINO keeps the working memory of the largest shape it
 has run until its session is released, so the *first* run at each window shape is what is measured,
 and a budget that holds for the largest window holds for every later one.
 
-The same two windows are then run once more in the *strip mode* (freed heap pages handed back before each
+The same windows are then run once more in the *strip mode* (freed heap pages handed back before each
 graph, :func:`release_free_memory`) to fit three phases separately (:data:`PHASES`): the initial and refine
 graphs' peak, what is held when the matchability graph starts, and that graph's own working memory. Where a
 variant's matchability graph holds a full-resolution volume (``dsm-light``, ``dsm``: 192 bins x 4 bytes per
