@@ -172,8 +172,9 @@ class StereoEngine:
         """What runs the graphs (after any fallback); ``backend.label`` is e.g. ``openvino-bf16``."""
         return self._backend
 
-    def measure_memory(self) -> MemoryProfile | None:
-        """Measure this model's memory on this backend (two small windows; see :mod:`dsm_infer.runtime.memory`)."""
+    def measure_memory(self, repeats: int = 1) -> MemoryProfile | None:
+        """Measure this model's memory on this backend (``memory.MEASURE_SHAPES``, each run ``repeats`` times; see
+        :mod:`dsm_infer.runtime.memory`)."""
         rng = np.random.default_rng(0)
 
         def run(h: int, w: int, trim: bool) -> dict[str, int] | None:
@@ -191,7 +192,7 @@ class StereoEngine:
             release_free_memory()
             return phases if None not in phases.values() else None
 
-        profile = measure(run, self._baseline)
+        profile = measure(run, self._baseline, repeats=repeats)
         logger.debug("%s on %s: %s", self.variant, self._backend.label, profile)
         return profile
 

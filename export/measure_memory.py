@@ -18,6 +18,7 @@ from pathlib import Path
 
 from dsm_infer.config import EngineConfig
 from dsm_infer.engine import StereoEngine
+from dsm_infer.runtime.memory import MEASURE_REPEATS
 from dsm_infer.runtime.openvino import int8_graphs
 from dsm_infer.runtime.providers import openvino_devices
 
@@ -29,7 +30,7 @@ def measure_backend(model_dir: Path, label: str) -> dict[str, float] | None:
     engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
     if engine.backend.label != label:
         return None
-    profile = engine.measure_memory()
+    profile = engine.measure_memory(repeats=MEASURE_REPEATS)
     return profile.to_dict() if profile is not None else None
 
 

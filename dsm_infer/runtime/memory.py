@@ -52,8 +52,9 @@ IMAGE_BYTES_PER_PX = 72
 #: for the slope that windows many times larger extrapolate. With the two smaller alone (until 2026-12-23) windows
 #: of 0.3-1.5 MP peaked 1.04-1.14x above the line (``bench/memory_fit.py``).
 MEASURE_SHAPES = ((128, 384), (256, 576), (512, 1024))
-#: Runs per measured window, the highest peak kept: one window's peak varied by up to ~20 % between processes
-#: (onnxruntime's CPU provider at 512x1024: 361-450 MB above the baseline in three measurements).
+#: Runs per measured window at export, the highest peak kept: one window's peak varied by up to ~20 % between
+#: processes (onnxruntime's CPU provider at 512x1024: 361-450 MB above the baseline in three measurements). A
+#: measurement at load (graphs without the metadata) runs each window once.
 MEASURE_REPEATS = 2
 
 
@@ -164,8 +165,7 @@ def _envelope(points: list[tuple[int, float]], offset: float, floor: float = 1.0
 
 
 def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], baseline: int,
-            shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES, repeats: int = MEASURE_REPEATS
-            ) -> MemoryProfile | None:
+            shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES, repeats: int = 1) -> MemoryProfile | None:
     """Measure a model's memory from runs at a few window shapes, smaller first.
 
     Args:
@@ -176,7 +176,7 @@ def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], basel
             cannot be read.
         baseline: the process's resident memory after loading the sessions, bytes.
         shapes: the windows, at least two of different areas.
-        repeats: runs per window and mode; each phase's highest peak counts.
+        repeats: runs per window and mode; each phase's highest peak counts (:data:`MEASURE_REPEATS` at export).
 
     Returns:
         The profile: the whole run's peak from untrimmed runs (the first at each shape, as a plain run goes),
