@@ -25,12 +25,14 @@ from dsm_infer.runtime.providers import openvino_devices
 
 def measure_backend(model_dir: Path, label: str) -> dict[str, float] | None:
     """Measure a model folder on one backend in this process; None where the engine does not resolve to it or
-    peak memory cannot be read."""
+    peak memory cannot be read. Each window runs ``MEASURE_REPEATS`` times on onnxruntime's CPU provider, whose
+    peaks varied between runs, and once on OpenVINO, whose did not (openvino-int8 at 128x384: 393 MB in each of
+    five processes, ``bench/memory_fit.py``)."""
     provider, precision = label.split("-")
     engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
     if engine.backend.label != label:
         return None
-    profile = engine.measure_memory(repeats=MEASURE_REPEATS)
+    profile = engine.measure_memory(repeats=MEASURE_REPEATS if provider == "cpu" else 1)
     return profile.to_dict() if profile is not None else None
 
 

@@ -52,9 +52,9 @@ IMAGE_BYTES_PER_PX = 72
 #: for the slope that windows many times larger extrapolate. With the two smaller alone (until 2026-12-23) windows
 #: of 0.3-1.5 MP peaked 1.04-1.14x above the line (``bench/memory_fit.py``).
 MEASURE_SHAPES = ((128, 384), (256, 576), (512, 1024))
-#: Runs per measured window at export, the highest peak kept: one window's peak varied by up to ~20 % between
-#: processes (onnxruntime's CPU provider at 512x1024: 361-450 MB above the baseline in three measurements). A
-#: measurement at load (graphs without the metadata) runs each window once.
+#: Runs per measured window at export on onnxruntime's CPU provider, the highest peak kept: its peak varied by up
+#: to ~20 % between processes (512x1024: 361-450 MB above the baseline in three measurements). OpenVINO's windows
+#: and a measurement at load (graphs without the metadata) run once.
 MEASURE_REPEATS = 2
 
 
