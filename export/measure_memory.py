@@ -1,9 +1,10 @@
 """Measure an exported model folder's memory per padded pixel on every available backend.
 
-Runs as ``python -m export.measure_memory MODEL_DIR [LABEL,LABEL]`` in a process of its own, without
-PyTorch (:func:`export.export.store_memory_profile` starts it after an export), and measures each backend in
-a further process of its own, so that no other allocation moves the peak. It prints one JSON object, ``{backend label: MemoryProfile.to_dict()}``, which
-the export stores in ``initial.onnx`` as ``contract.META_MEMORY``.
+``python -m export.measure_memory MODEL_DIR [LABEL,LABEL]``, or :func:`measure_model` (what
+:func:`export.export.store_memory_profile` calls after an export), measures each backend in a process of its
+own, without PyTorch, so that no other allocation moves the peak. The command prints one JSON object,
+``{backend label: MemoryProfile.to_dict()}``, which the export stores in ``initial.onnx`` as
+``contract.META_MEMORY``.
 
 It lives here, above the engine, because it builds engines: ``dsm_infer.runtime.memory`` only fits and
 applies the profiles, and the engine imports it.
