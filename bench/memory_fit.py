@@ -32,25 +32,18 @@ def measure_backend(model_dir: Path, label: str) -> dict:
     """In this process: each window's peak against the profile's prediction, for one backend."""
     import numpy as np  # noqa: PLC0415
 
-    from dsm_infer.config import EngineConfig  # noqa: PLC0415
-    from dsm_infer.engine import StereoEngine  # noqa: PLC0415
     from dsm_infer.runtime import memory as M  # noqa: PLC0415
+    from export.measure_memory import engine_for  # noqa: PLC0415
 
-    provider, precision = label.split("-")
-    engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
-    if engine.backend.label != label:
-        return {"backend": label, "skipped": f"resolves to {engine.backend.label} here"}
+    engine = engine_for(model_dir, label)
+    if engine is None:
+        return {"backend": label, "skipped": "the engine resolves to another backend here"}
     profile = engine.memory_profile()
     baseline = engine._baseline
     rng = np.random.default_rng(0)
     rows = []
     for h, w in WINDOWS:
-        engine._by_shape.clear()
-        engine._released.clear()
-        M.release_free_memory()
-        img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
-        phases: dict[str, int] = {}
-        engine._run(img, img, {}, trim=False, probe=phases)
+        phases = engine.window_peaks(h, w, rng=rng)
         peak = max(phases["initial"], phases["matchability"], phases.get("refine", 0))
         predicted = baseline + profile.window_bytes(h * w)
         rows.append({"window": f"{h}x{w}", "px": h * w, "peak_mb": round(peak / M.MB, 1),

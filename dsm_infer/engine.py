@@ -176,25 +176,28 @@ class StereoEngine:
         """Measure this model's memory on this backend (``memory.MEASURE_SHAPES``, each run ``repeats`` times; see
         :mod:`dsm_infer.runtime.memory`)."""
         rng = np.random.default_rng(0)
-
-        def run(h: int, w: int, trim: bool) -> dict[str, int] | None:
-            # One shape's sessions at a time, so each peak is that shape's alone; the freed heap handed back,
-            # or OpenVINO's last shape stays resident and inflates the next one's peak (dsm-light on
-            # openvino-fp32 measured 16.8 kB per padded pixel so, against 2.0 kB for its initial graph alone).
-            self._by_shape.clear()
-            self._released.clear()
-            release_free_memory()
-            img = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
-            phases: dict[str, int] = {}
-            self._run(img, img, {}, trim=trim, probe=phases)
-            self._by_shape.clear()
-            self._released.clear()
-            release_free_memory()
-            return phases if None not in phases.values() else None
-
-        profile = measure(run, self._baseline, repeats=repeats)
+        profile = measure(lambda h, w, trim: self.window_peaks(h, w, trim, rng), self._baseline, repeats=repeats)
         logger.debug("%s on %s: %s", self.variant, self._backend.label, profile)
         return profile
+
+    def window_peaks(self, h: int, w: int, trim: bool = False,
+                     rng: np.random.Generator | None = None) -> dict[str, int] | None:
+        """Run the three graphs once on a random (h, w) window, as the first run at its shape, and return the
+        process's resident memory per phase (bytes: ``initial``, ``held``, ``matchability``, ``refine``); None
+        where peak memory cannot be read. ``trim``: as the strip mode runs (freed heap handed back between graphs)."""
+        # One shape's sessions at a time, so each peak is that shape's alone; the freed heap handed back, or
+        # OpenVINO's last shape stays resident and inflates the next one's peak (dsm-light on openvino-fp32
+        # measured 16.8 kB per padded pixel so, against 2.0 kB for its initial graph alone).
+        self._by_shape.clear()
+        self._released.clear()
+        release_free_memory()
+        img = (rng or np.random.default_rng(0)).integers(0, 256, (h, w, 3), dtype=np.uint8)
+        phases: dict[str, int] = {}
+        self._run(img, img, {}, trim=trim, probe=phases)
+        self._by_shape.clear()
+        self._released.clear()
+        release_free_memory()
+        return phases if None not in phases.values() else None
 
     def memory_profile(self) -> MemoryProfile | None:
         """The model's memory on the current backend: from the graphs' metadata, else measured once now."""

@@ -24,16 +24,22 @@ from dsm_infer.runtime.openvino import int8_graphs
 from dsm_infer.runtime.providers import openvino_devices
 
 
+def engine_for(model_dir: Path, label: str) -> StereoEngine | None:
+    """An engine on the backend ``label`` (e.g. ``openvino-int8``); None where the engine resolves to another."""
+    provider, precision = label.split("-")
+    engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
+    return engine if engine.backend.label == label else None
+
+
 def measure_backend(model_dir: Path, label: str) -> dict[str, float] | None:
     """Measure a model folder on one backend in this process; None where the engine does not resolve to it or
     peak memory cannot be read. Each window runs ``MEASURE_REPEATS`` times on onnxruntime's CPU provider, whose
     peaks varied between runs, and once on OpenVINO, whose did not (openvino-int8 at 128x384: 393 MB in each of
     five processes, ``bench/memory_fit.py``)."""
-    provider, precision = label.split("-")
-    engine = StereoEngine(EngineConfig(model_dir=model_dir, provider=provider, precision=precision))
-    if engine.backend.label != label:
+    engine = engine_for(model_dir, label)
+    if engine is None:
         return None
-    profile = engine.measure_memory(repeats=MEASURE_REPEATS if provider == "cpu" else 1)
+    profile = engine.measure_memory(repeats=MEASURE_REPEATS if engine.backend.provider == "cpu" else 1)
     return profile.to_dict() if profile is not None else None
 
 
