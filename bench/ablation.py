@@ -340,9 +340,11 @@ def _motorcycle(checkpoint: str | None, overrides: dict | None = None) -> dict[s
     from export.export import export_checkpoint  # noqa: PLC0415
 
     with tempfile.TemporaryDirectory() as tmp:
-        export_checkpoint(checkpoint, tmp, check=False, **(overrides or {}))
-        # The budget counts the process's resident memory, and this one holds torch, the models and the
-        # validation pairs: give the engine the default budget on top of that, as in a process of its own.
+        # No parity runs and no memory measurement on every backend (they took ~20-40 s a candidate): the engine
+        # measures its one backend at load. The budget counts the process's resident memory, and this one holds
+        # torch, the models and the validation pairs: give the engine the default budget on top of that, as in a
+        # process of its own.
+        export_checkpoint(checkpoint, tmp, check=False, parity_sizes=(), measure_memory=False, **(overrides or {}))
         held_mb = (rss_bytes() or 0) // MB
         engine = StereoEngine(EngineConfig(model_dir=Path(tmp), provider="cpu", precision="fp32",
                                            max_memory=held_mb + EngineConfig().max_memory))

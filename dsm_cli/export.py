@@ -57,6 +57,10 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
               help="The finest input scale 'dsm infer --scale auto' picks for this model (0.5: enlarged up to 2x, "
                    "what a 1/4-resolution volume needs; 1: never enlarged); recorded in the graphs, changes no "
                    "weight.  [default: the checkpoint's, 0.5]")
+@click.option("--measure-memory/--no-measure-memory", default=True, show_default=True,
+              help="Measure the graphs' memory per pixel on every backend here (a process each, ~10-30 s) and "
+                   "store it in the graphs, so the engine sizes its tiles without measuring at load; skip it for "
+                   "a throwaway export (a parity check, a candidate to score).")
 @click.option("--int8", is_flag=True,
               help="Also write int8 graphs for OpenVINO (NNCF post-training quantization on our generators' pairs of "
                    "the initial graph and, where it has a CSPN kernel net or re-match stage, the refine graph, "
@@ -69,8 +73,8 @@ def _parse_sizes(ctx, param, values: tuple[str, ...]):
 def export_command(checkpoint: Path | None, random_init: bool, variant: str | None, seed: int, out_dir: Path,
                    check: bool, parity_sizes: tuple[tuple[int, int], ...] | None,
                    softargmin_window: int | None, refine_iterations: int | None,
-                   matchability_lowpass: bool | None, auto_min_scale: str | None, int8: bool,
-                   int8_max_drop: float) -> None:
+                   matchability_lowpass: bool | None, auto_min_scale: str | None, measure_memory: bool,
+                   int8: bool, int8_max_drop: float) -> None:
     """Export a model to the three ONNX graphs and check them against PyTorch."""
     from export.export import export_checkpoint, export_random_init  # noqa: PLC0415 (torch)
 
@@ -85,9 +89,11 @@ def export_command(checkpoint: Path | None, random_init: bool, variant: str | No
     if random_init:
         if variant is None:
             raise click.BadParameter(f"choose one of {', '.join(VARIANTS)}", param_hint="--variant")
-        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes, **overrides)
+        report = export_random_init(variant, out_dir, seed=seed, check=check, parity_sizes=sizes,
+                                    measure_memory=measure_memory, **overrides)
     else:
-        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes, **overrides)
+        report = export_checkpoint(checkpoint, out_dir, check=check, parity_sizes=sizes,
+                                   measure_memory=measure_memory, **overrides)
     for line in report.lines():
         click.echo(line)
     click.echo(f"parity {'ok' if report.ok else 'MISMATCH'}; graphs in {out_dir}")
@@ -96,7 +102,8 @@ def export_command(checkpoint: Path | None, random_init: bool, variant: str | No
         from export.export import store_memory_profile  # noqa: PLC0415
 
         q = quantize_model(out_dir, max_drop=int8_max_drop)  # Int8GateError: one line, nothing written
-        store_memory_profile(out_dir, labels=("openvino-int8",))
+        if measure_memory:
+            store_memory_profile(out_dir, labels=("openvino-int8",))
         for line in q.lines():
             click.echo(line)
         click.echo(f"int8 graphs in {out_dir}")

@@ -136,15 +136,15 @@ class StereoEngine:
         """(Re)create the sessions on ``backend``; the memory profile then belongs to it.
 
         OpenVINO runs sessions compiled for one window shape each, created on first use of a shape
-        (:meth:`_graphs`); the graphs are checked against the contract through onnxruntime's CPU provider,
-        whose sessions stay loaded as the fallback.
+        (:meth:`_graphs`); the graphs are checked against the contract through OpenVINO's reading of them, and
+        onnxruntime's sessions are made only where it runs the graphs (a fallback reloads onto it).
         """
         self._sessions, self._by_shape = {}, OrderedDict()  # release the old sessions first
         self._released: set[tuple[int, int]] = set()  # kept shapes whose working buffers were handed back
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
-            cpu_mem_arena=self.config.cpu_mem_arena, backend=CPU_FP32)
+            cpu_mem_arena=self.config.cpu_mem_arena, backend=backend)
         if backend.provider == "openvino":  # fail here, not mid-run, where OpenVINO cannot compile our graphs
             load_static(self.config.resolved_model_dir, (C.STRIDE, C.STRIDE), self._info.max_disparity,
                         backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,),

@@ -251,9 +251,11 @@ def export_random_init(variant: str, out_dir: str | Path, *, seed: int = 0, chec
 
 
 def export_checkpoint(checkpoint: str | Path, out_dir: str | Path, *, check: bool = True,
-                      parity_sizes=PARITY_SIZES, **overrides) -> ParityReport:
+                      parity_sizes=PARITY_SIZES, measure_memory: bool = True, **overrides) -> ParityReport:
     """Export the network stored in one of our checkpoints (``overrides``: weight-free config fields such
-    as ``softargmin_window``, ``refine_iterations`` or ``matchability_lowpass``)."""
+    as ``softargmin_window``, ``refine_iterations`` or ``matchability_lowpass``; ``measure_memory`` as in
+    :func:`export_graphs`)."""
     from models.checkpoint import load_model
 
-    return export_graphs(load_model(checkpoint, **overrides), out_dir, check=check, parity_sizes=parity_sizes)
+    return export_graphs(load_model(checkpoint, **overrides), out_dir, check=check, parity_sizes=parity_sizes,
+                         measure_memory=measure_memory)

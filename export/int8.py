@@ -249,26 +249,27 @@ def gate_sets(model_dir: Path, n: int, hw: tuple[int, int], max_disparity: int,
 
 def run_gate(fp32_dir: Path, int8_dir: Path, sets, threads: int = 0) -> list[GateSet]:
     """bad-2 of the fp32 graphs (``fp32_dir``) and the int8 ones (``int8_dir``) on OpenVINO, pixel-weighted
-    over each set."""
-    from dsm_infer.config import EngineConfig  # noqa: PLC0415
+    over each set. One engine per precision runs every set at that set's scale (``auto``: as ``dsm infer``; else
+    fixed), so each measures its memory at most once (the int8 candidate has no stored profile yet)."""
+    from dsm_infer.config import EngineConfig, parse_scale  # noqa: PLC0415
     from dsm_infer.engine import StereoEngine  # noqa: PLC0415
 
     engines = {}
+    for precision, folder in (("fp32", fp32_dir), ("int8", int8_dir)):
+        engines[precision] = StereoEngine(EngineConfig(model_dir=folder, provider="openvino", precision=precision,
+                                                       scale="auto", threads=threads, max_memory=GATE_MAX_MEMORY_MB))
+        if engines[precision].backend.label != f"openvino-{precision}":
+            raise ConfigError(f"int8 gate: OpenVINO {precision} is not available here "
+                              f"(the engine runs {engines[precision].backend.label})")
     out = []
     for name, pairs, scale in sets:
+        fixed = parse_scale(scale)
         counts = {}
-        for precision, folder in (("fp32", fp32_dir), ("int8", int8_dir)):
-            key = (precision, scale)
-            if key not in engines:
-                engines[key] = StereoEngine(EngineConfig(model_dir=folder, provider="openvino", precision=precision,
-                                                         scale=scale, threads=threads,
-                                                         max_memory=GATE_MAX_MEMORY_MB))
-                if engines[key].backend.label != f"openvino-{precision}":
-                    raise ConfigError(f"int8 gate: OpenVINO {precision} is not available here "
-                                      f"(the engine runs {engines[key].backend.label})")
+        for precision, engine in engines.items():
             bad = total = 0
             for left, right, gt, valid in pairs:
-                b, t = _bad2(engines[key].predict(left, right).disparity, gt, valid)
+                res = engine.predict(left, right) if fixed is None else engine.predict_at_scale(left, right, fixed)
+                b, t = _bad2(res.disparity, gt, valid)
                 bad, total = bad + b, total + t
             counts[precision] = 100.0 * bad / max(total, 1)
         out.append(GateSet(name, len(pairs), round(counts["fp32"], 4), round(counts["int8"], 4)))

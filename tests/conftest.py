@@ -4,7 +4,8 @@
 Helpers (import them with ``from conftest import ...``): :func:`textured_pair` makes a synthetic pair
 with a known disparity, :func:`shifted_sample` the same as a sample with ground truth, :func:`write_pair`
 writes a pair as PNG files, :func:`photo_like` a photograph-like image. ``photo_cache``: a photograph cache
-laid out as ``python -m dsm_data.photo.fetch`` writes it, of synthetic photographs.
+laid out as ``python -m dsm_data.photo.fetch`` writes it, of synthetic photographs. ``int8_model``: that trio
+with int8 graphs, quantized once per session.
 """
 
 from __future__ import annotations
@@ -100,3 +101,50 @@ def photo_cache(tmp_path_factory) -> Path:
             files.append({"file": name, "path": name, "sha256": ""})
         (d / MANIFEST).write_text(json.dumps({"name": c.name, "files": files}))
     return root
+
+
+#: Windows of the engine's memory measurement at load (``memory.MEASURE_SHAPES``) for tests whose subject is not
+#: the memory plan and whose pairs fit one window either way: the int8 gate's engines measure the candidate graphs
+#: (~13 s each on this model at the engine's own windows, up to 512x1024).
+SMALL_MEMORY_PROBE = ((64, 128), (96, 192), (128, 256))
+
+
+@pytest.fixture
+def small_memory_probe(monkeypatch):
+    from dsm_infer.runtime import memory  # noqa: PLC0415
+
+    monkeypatch.setattr(memory, "MEASURE_SHAPES", SMALL_MEMORY_PROBE)
+
+
+@pytest.fixture(scope="session")
+def int8_model(onnx_model_dir, tmp_path_factory, photo_cache):
+    """``onnx_model_dir`` with int8 graphs, quantized once per session through the export's gate (NNCF on 4
+    calibration pairs of 64x128, a gate that passes anything): ``(folder, report)``, or None where NNCF or
+    OpenVINO is unusable. Tests that change the folder work on a copy (:func:`copy_model`)."""
+    import importlib.util
+    import shutil
+
+    from dsm_infer.runtime import memory
+    from dsm_infer.runtime import openvino as openvino_runtime
+
+    if importlib.util.find_spec("nncf") is None or not openvino_runtime.status()[0]:
+        return None
+    from export.int8 import quantize_model
+
+    d = tmp_path_factory.mktemp("int8_model")
+    for p in onnx_model_dir.iterdir():
+        shutil.copy(p, d / p.name)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv("DSM_PHOTO_CACHE", str(photo_cache))
+        mp.setattr(memory, "MEASURE_SHAPES", SMALL_MEMORY_PROBE)
+        report = quantize_model(d, calibration=4, validation=2, hw=(64, 128), max_drop=100.0,
+                                motorcycle_scale="2")
+    return d, report
+
+
+def copy_model(src: Path, dst: Path) -> Path:
+    """A copy of a model folder (its graphs, int8 ones included)."""
+    import shutil
+
+    shutil.copytree(src, dst)
+    return dst

@@ -64,11 +64,14 @@ def test_conv_flop_counter_counts_macs():
 
 @pytest.mark.torch
 @pytest.mark.slow
-def test_run_quick_json_schema(tmp_path):
+def test_run_quick_json_schema(tmp_path, int8_model):
     pytest.importorskip("torch")
     pytest.importorskip("onnx")
     out = tmp_path / "bench.json"
-    proc = _run([str(BENCH / "run.py"), "--quick", "--json", str(out)], timeout=600)
+    # The int8 graphs of the same network (dsm-test, seed 0) from the session's quantization: copied, not
+    # quantized again (the bench's --int8-from; its ungated NNCF run took a third of this test's 80 s)
+    int8_from = ["--int8-from", str(int8_model[0])] if int8_model else []
+    proc = _run([str(BENCH / "run.py"), "--quick", "--json", str(out), *int8_from], timeout=600)
     assert "engine" in proc.stdout and "folder mode" in proc.stdout
     data = json.loads(out.read_text())
     assert set(data) == {"machine", "results"}

@@ -13,6 +13,8 @@ from dsm_infer import contract as C
 from dsm_infer.config import EngineConfig
 from dsm_infer.engine import StereoEngine
 from dsm_infer.errors import ContractError, ImageError, InputMismatchError, ModelNotFoundError
+from dsm_infer.runtime import openvino as openvino_runtime
+from dsm_infer.runtime.providers import CPU_FP32, Backend
 from dsm_infer.runtime.session import load_model, make_session
 
 from conftest import textured_pair
@@ -107,6 +109,10 @@ def test_tiled_matches_untiled(onnx_model_dir):
 
 # ---- contract checks -------------------------------------------------------------------------------
 
+#: The two readers of the contract's facts: onnxruntime's sessions, and OpenVINO's reading of the files (the
+#: OpenVINO path checks through it and builds no onnxruntime session).
+READERS = [CPU_FP32] + ([Backend("openvino", "fp32")] if openvino_runtime.status()[0] else [])
+
 
 def _copy(src: Path, dst: Path) -> Path:
     shutil.copytree(src, dst)
@@ -119,7 +125,8 @@ def _edit(path: Path, fn) -> None:
     onnx.save(model, str(path))
 
 
-def test_renamed_output_is_contract_error(onnx_model_dir, tmp_path):
+@pytest.mark.parametrize("backend", READERS, ids=lambda b: b.label)
+def test_renamed_output_is_contract_error(onnx_model_dir, tmp_path, backend):
     d = _copy(onnx_model_dir, tmp_path / "m")
 
     def rename(model):
@@ -129,10 +136,35 @@ def test_renamed_output_is_contract_error(onnx_model_dir, tmp_path):
 
     _edit(d / "initial.onnx", rename)
     with pytest.raises(ContractError, match="graph 'initial' has no output 'score'"):
-        load_model(d)
+        load_model(d, backend=backend)
 
 
-def test_metadata_mismatch_is_contract_error(onnx_model_dir, tmp_path):
+@pytest.mark.parametrize("backend", READERS, ids=lambda b: b.label)
+def test_wrong_channels_is_contract_error(onnx_model_dir, tmp_path, backend):
+    d = _copy(onnx_model_dir, tmp_path / "m")
+
+    def set_input(name, channels):
+        def fn(model):
+            (a,) = [i for i in model.graph.input if i.name == name]
+            a.type.tensor_type.shape.dim[1].dim_value = channels
+        return fn
+
+    # onnxruntime loads this graph and the contract check refuses it; OpenVINO's shape inference already refuses to
+    # read it (its reason, on one line)
+    _edit(d / "refine.onnx", set_input(C.DISPARITY, channels=2))
+    cpu = backend.provider == "cpu"
+    with pytest.raises(ContractError, match="graph 'refine' input 'disparity' has channels 2, engine expects 1" if cpu
+                       else r"cannot load graph .*refine.onnx: Data batch channel count \(6\)") as info:
+        load_model(d, backend=backend)
+    assert "\n" not in str(info.value)
+    shutil.copy(onnx_model_dir / "refine.onnx", d / "refine.onnx")
+    _edit(d / "matchability.onnx", set_input(C.SCORE, channels=12))
+    with pytest.raises(ContractError, match="graph 'matchability' input 'score' has channels 12, engine expects 16"):
+        load_model(d, backend=backend)
+
+
+@pytest.mark.parametrize("backend", READERS, ids=lambda b: b.label)
+def test_metadata_mismatch_is_contract_error(onnx_model_dir, tmp_path, backend):
     d = _copy(onnx_model_dir, tmp_path / "m")
 
     def set_meta(key, value):
@@ -144,17 +176,27 @@ def test_metadata_mismatch_is_contract_error(onnx_model_dir, tmp_path):
 
     _edit(d / "refine.onnx", set_meta(C.META_VARIANT, "dsm-light"))
     with pytest.raises(ContractError, match="different models"):
-        load_model(d)
+        load_model(d, backend=backend)
     _edit(d / "refine.onnx", set_meta(C.META_VARIANT, "dsm-test"))
     _edit(d / "matchability.onnx", set_meta(C.META_FORMAT_VERSION, "99"))
     with pytest.raises(ContractError, match="format_version"):
-        load_model(d)
+        load_model(d, backend=backend)
+
+
+@pytest.mark.parametrize("backend", READERS, ids=lambda b: b.label)
+def test_both_readers_give_the_same_model_info(onnx_model_dir, backend):
+    sessions, info = load_model(onnx_model_dir, backend=backend)
+    assert info == load_model(onnx_model_dir)[1]
+    assert (set(sessions) == {g.name for g in C.GRAPHS}) == (backend.provider == "cpu")
 
 
 def test_truncated_graph_is_contract_error(onnx_model_dir, tmp_path):
     d = _copy(onnx_model_dir, tmp_path / "m")
     data = (d / "refine.onnx").read_bytes()
     (d / "refine.onnx").write_bytes(data[: len(data) // 3])
+    for backend in READERS:
+        with pytest.raises(ContractError, match="cannot load graph .*refine.onnx"):
+            load_model(d, backend=backend)
     with pytest.raises(ContractError, match="refine.onnx") as info:
         StereoEngine(EngineConfig(model_dir=d))
     assert "\n" not in str(info.value)

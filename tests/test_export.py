@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -57,6 +59,12 @@ def test_export_cli_random_init(tmp_path):
     assert res.exit_code == 0, res.output
     assert "parity ok" in res.output
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(s.filename for s in C.GRAPHS)
+    # the memory the engine plans tiles with, measured on every backend here and stored in the initial graph
+    meta = {p.key: p.value for p in onnx.load(str(tmp_path / C.INITIAL.filename)).metadata_props}
+    from dsm_infer.runtime import openvino as openvino_runtime
+
+    labels = {"cpu-fp32"} | ({"openvino-fp32"} if openvino_runtime.status()[0] else set())
+    assert labels <= set(json.loads(meta[C.META_MEMORY]))
 
 
 def test_export_cli_bad_variant(tmp_path):
@@ -93,10 +101,12 @@ def test_export_from_training_checkpoint(tmp_path):
     torch.save({"format": TRAIN_FORMAT, "step": 5, "variant": "dsm-test", "model": net.state_dict(),
                 "model_config": net.cfg.to_dict(), "config": {"variant": "dsm-test"}}, ckpt)
     res = CliRunner().invoke(main, ["export", "--checkpoint", str(ckpt), "-o", str(tmp_path / "m"), "--check",
-                                    "--parity-size", "64x128"])
+                                    "--parity-size", "64x128", "--no-measure-memory"])
     assert res.exit_code == 0, res.output
     meta = {p.key: p.value for p in onnx.load(str(tmp_path / "m" / C.REFINE.filename)).metadata_props}
     assert meta[C.META_VARIANT] == "dsm-test"  # the base variant; the ablation switch is in the weights
+    initial = {p.key for p in onnx.load(str(tmp_path / "m" / C.INITIAL.filename)).metadata_props}
+    assert C.META_MEMORY not in initial  # --no-measure-memory: the engine measures at load instead
 
 
 def test_stride_two_regularizer_exports_with_parity(tmp_path):

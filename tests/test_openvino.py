@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import logging
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -78,6 +79,27 @@ def test_engine_runs_without_openvino(onnx_model_dir, monkeypatch):
     monkeypatch.setattr(providers, "openvino_devices", lambda: ((), "the openvino package is not installed"))
     eng = StereoEngine(EngineConfig(model_dir=onnx_model_dir, scale="1"))
     assert eng.backend == CPU_FP32 and np.isfinite(eng.predict(*textured(64, 160)).disparity).all()
+
+
+@needs_openvino
+def test_the_openvino_path_neither_imports_onnxruntime_nor_builds_its_sessions(onnx_model_dir):
+    """A one-pair command on OpenVINO paid onnxruntime's import and three sessions only to check the graphs
+    (0.25 + ~0.6 s of its start); the check now reads OpenVINO's model, and a fallback still reaches onnxruntime."""
+    import subprocess
+
+    code = (
+        "import sys, numpy as np\n"
+        "from dsm_infer.config import EngineConfig\n"
+        "from dsm_infer.engine import StereoEngine\n"
+        f"eng = StereoEngine(EngineConfig(model_dir={str(onnx_model_dir)!r}, provider='openvino', precision='fp32'))\n"
+        "rng = np.random.default_rng(0)\n"
+        "img = rng.integers(0, 256, (64, 96, 3), dtype=np.uint8)\n"
+        "assert np.isfinite(eng.predict(img, np.roll(img, -3, axis=1)).disparity).all()\n"
+        "print(eng.backend.label, 'onnxruntime' in sys.modules, len(eng._sessions))\n"
+        "eng._load(eng.backend.__class__('cpu', 'fp32'))\n"
+        "print('onnxruntime' in sys.modules, len(eng._sessions))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True)
+    assert out.stdout.split() == ["openvino-fp32", "False", "0", "True", "3"], out.stderr[-2000:]
 
 
 # ---- parity, compile cache, strips ------------------------------------------------------------------
@@ -245,14 +267,15 @@ def test_openvino_that_cannot_fit_the_budget_falls_back_to_onnxruntime(onnx_mode
 # ---- int8 ---------------------------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def int8_inputs(onnx_model_dir, tmp_path_factory, photo_cache):
-    pytest.importorskip("nncf")
-    if not HAVE_OPENVINO:
-        pytest.skip("OpenVINO unusable here")
+@pytest.fixture
+def int8_inputs(int8_model, onnx_model_dir, tmp_path, photo_cache):
+    """A fresh copy of the test model without int8 graphs, the photograph cache, and the session's quantization."""
+    if int8_model is None:
+        pytest.skip("NNCF or OpenVINO unusable here")
     import shutil
 
-    d = tmp_path_factory.mktemp("int8_model")
+    d = tmp_path / "m"
+    d.mkdir()
     for spec in C.GRAPHS:
         shutil.copy(onnx_model_dir / spec.filename, d / spec.filename)
     return d, photo_cache
@@ -266,15 +289,39 @@ def _quantize(model_dir, photo_cache, monkeypatch, max_drop):
                           motorcycle_scale="2")
 
 
+def _reuse_quantization(monkeypatch, int8_model) -> None:
+    """NNCF replaced by the session's quantization of the same graphs (``int8_model``): the subject of a test that
+    uses this is what the export does with int8 graphs (its gate, its files), not NNCF, which ran once."""
+    import shutil
+
+    import onnx
+
+    import export.int8 as q
+
+    src = int8_model[0]
+
+    def copied(model_dir, graph, feeds, out_xml, **kwargs):
+        spec = next(s for s in C.GRAPHS if s.name == graph)
+        same = (onnx.load(str(Path(model_dir) / spec.filename)).graph.SerializeToString()
+                == onnx.load(str(src / spec.filename)).graph.SerializeToString())
+        assert same, f"{model_dir} is not the network the session quantized"
+        for ext in (".bin", ".xml"):
+            shutil.copyfile(openvino_runtime.int8_path(src, spec).with_suffix(ext), Path(out_xml).with_suffix(ext))
+
+    monkeypatch.setattr(q, "quantize_graph", copied)
+    monkeypatch.setattr(q, "_calibration_feeds", lambda *args, **kwargs: [])
+
+
 def _leftovers(model_dir) -> list[str]:
     return sorted(p.name for p in model_dir.iterdir() if p.name.startswith(".") or "int8" in p.name)
 
 
 @needs_openvino
-def test_int8_gate_refuses_and_writes_nothing(int8_inputs, monkeypatch):
+def test_int8_gate_refuses_and_writes_nothing(int8_inputs, int8_model, small_memory_probe, monkeypatch):
     from export.int8 import Int8GateError
 
     model_dir, photos = int8_inputs
+    _reuse_quantization(monkeypatch, int8_model)
     with pytest.raises(Int8GateError, match=r"int8 not written: bad-2 on .* rose") as info:
         _quantize(model_dir, photos, monkeypatch, max_drop=-1.0)
     assert "\n" not in str(info.value)
@@ -282,9 +329,10 @@ def test_int8_gate_refuses_and_writes_nothing(int8_inputs, monkeypatch):
 
 
 @needs_openvino
-def test_int8_gate_passes_and_engine_runs_int8(int8_inputs, monkeypatch):
-    model_dir, photos = int8_inputs
-    report = _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
+def test_int8_gate_passes_and_engine_runs_int8(int8_model, small_memory_probe, monkeypatch):
+    if int8_model is None:
+        pytest.skip("NNCF or OpenVINO unusable here")
+    model_dir, report = int8_model  # quantize_model through a gate that passes anything, once per session
     assert report.written and report.passed and [s.name for s in report.sets] == [
         "procedural validation", "photo validation", "Motorcycle"]
     # the default quantizes every graph with a convolution outside its float scope: the tiny model has a CSPN
@@ -316,14 +364,15 @@ def test_int8_quantizes_only_the_graphs_with_convolutions_outside_their_float_sc
 
 
 @needs_openvino
-def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_inputs, monkeypatch):
+def test_a_new_export_removes_the_int8_graphs_of_the_old_one(int8_model, tmp_path, small_memory_probe, monkeypatch):
     """int8 graphs are quantized from one export's initial graph: exporting new weights into the folder must not
     leave them for ``auto`` to run beside the new graphs."""
+    from conftest import copy_model
     from export.export import export_random_init
 
-    model_dir, photos = int8_inputs
-    if not openvino_runtime.int8_graphs(model_dir):
-        _quantize(model_dir, photos, monkeypatch, max_drop=100.0)
+    if int8_model is None:
+        pytest.skip("NNCF or OpenVINO unusable here")
+    model_dir = copy_model(int8_model[0], tmp_path / "m")
     report = export_random_init("dsm-test", model_dir, seed=1, check=False, parity_sizes=(), measure_memory=False)
     assert _leftovers(model_dir) == []
     assert set(report.int8_removed) == {"initial.int8.bin", "initial.int8.xml", "int8.json", "refine.int8.bin",
@@ -358,9 +407,11 @@ def test_precision_cli_errors_are_one_line(onnx_model_dir, tmp_path):
 
 
 @needs_openvino
-def test_export_int8_cli_refusal_is_one_line_and_leaves_no_int8_files(tmp_path, photo_cache, monkeypatch):
-    pytest.importorskip("nncf")
+def test_export_int8_cli_refusal_is_one_line_and_leaves_no_int8_files(tmp_path, photo_cache, int8_model,
+                                                                      small_memory_probe, monkeypatch):
     pytest.importorskip("torch")
+    if int8_model is None:
+        pytest.skip("NNCF or OpenVINO unusable here")
     from click.testing import CliRunner
 
     from cli import main
@@ -368,12 +419,14 @@ def test_export_int8_cli_refusal_is_one_line_and_leaves_no_int8_files(tmp_path, 
     monkeypatch.setenv("DSM_PHOTO_CACHE", str(photo_cache))
     import export.int8 as q
 
+    _reuse_quantization(monkeypatch, int8_model)  # the same network: dsm-test, seed 0
     real = q.quantize_model
     monkeypatch.setattr(q, "quantize_model", lambda d, **kw: real(d, **{**kw, "calibration": 4, "validation": 2,
                                                                         "hw": (64, 128), "motorcycle_scale": "2"}))
     out = tmp_path / "m"
     res = CliRunner().invoke(main, ["export", "--random-init", "--variant", "dsm-test", "-o", str(out),
-                                    "--parity-size", "64x128", "--int8", "--int8-max-drop", "-1"])
+                                    "--parity-size", "64x128", "--no-measure-memory", "--int8",
+                                    "--int8-max-drop", "-1"])
     assert res.exit_code == 1 and "int8 not written" in res.output and "Traceback" not in res.output, res.output
     assert res.output.strip().splitlines()[-1].startswith("Error: int8 not written")
     assert sorted(p.name for p in out.iterdir()) == sorted(s.filename for s in C.GRAPHS)

@@ -165,7 +165,7 @@ def _envelope(points: list[tuple[int, float]], offset: float, floor: float = 1.0
 
 
 def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], baseline: int,
-            shapes: tuple[tuple[int, int], ...] = MEASURE_SHAPES, repeats: int = 1) -> MemoryProfile | None:
+            shapes: tuple[tuple[int, int], ...] | None = None, repeats: int = 1) -> MemoryProfile | None:
     """Measure a model's memory from runs at a few window shapes, smaller first.
 
     Args:
@@ -175,7 +175,7 @@ def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], basel
             :func:`peak_since_reset`) and ``held`` (before the matchability graph); None where peak memory
             cannot be read.
         baseline: the process's resident memory after loading the sessions, bytes.
-        shapes: the windows, at least two of different areas.
+        shapes: the windows, at least two of different areas (None: :data:`MEASURE_SHAPES`).
         repeats: runs per window and mode; each phase's highest peak counts (:data:`MEASURE_REPEATS` at export).
 
     Returns:
@@ -183,6 +183,7 @@ def measure(run_window: Callable[[int, int, bool], dict[str, int] | None], basel
         and :data:`PHASES` from trimmed ones (as the strip mode runs), each a line on or above every measured
         window (:func:`_envelope`); None where peak memory cannot be read (not Linux).
     """
+    shapes = MEASURE_SHAPES if shapes is None else shapes
     plain = [[run_window(h, w, False) for _ in range(repeats)] for h, w in shapes]
     trimmed = [[run_window(h, w, True) for _ in range(repeats)] for h, w in shapes]
     if not all(r for runs in plain + trimmed for r in runs):

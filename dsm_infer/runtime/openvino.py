@@ -34,6 +34,7 @@ import numpy as np
 
 from .. import contract as C
 from . import blob_cache
+from .graph_info import FLOAT32, GraphInfo, TensorInfo
 
 logger = logging.getLogger(__name__)
 
@@ -150,8 +151,48 @@ def _read(path: str, mtime: float):
     return core().read_model(path)
 
 
+def describe(path: Path):
+    """The contract's facts of a graph file as OpenVINO reads it (a :class:`.graph_info.GraphInfo`): its tensors
+    and the ONNX file's metadata_props (OpenVINO keeps them in the model's ``framework`` runtime info).
+
+    Raises:
+        ContractError: OpenVINO cannot read the file (corrupt, truncated, not ONNX).
+    """
+    from ..errors import ContractError  # noqa: PLC0415
+
+    try:
+        model = _read(str(path), Path(path).stat().st_mtime)
+    except _error_types() as exc:
+        raise ContractError(f"cannot load graph {path}: {_reason(exc)}") from exc
+
+    def tensors(ports) -> tuple:
+        out = []
+        for port in ports:
+            kind = port.get_element_type().get_type_name()
+            dims = port.get_partial_shape()
+            shape = tuple(d.get_length() if d.is_static else None for d in dims) if dims.rank.is_static else ()
+            out.append(TensorInfo(port.get_any_name(), FLOAT32 if kind == "f32" else kind, shape))
+        return tuple(out)
+
+    info = model.get_rt_info()
+    framework = info["framework"] if "framework" in info else {}
+    meta = {str(k): v.astype(str) for k, v in dict(framework).items()}
+    return GraphInfo(tensors(model.inputs), tensors(model.outputs), meta)
+
+
 def _error_types() -> tuple[type[BaseException], ...]:
     return (RuntimeError, OSError, ValueError, TypeError)
+
+
+#: How OpenVINO's error lines that only say where begin (its messages put the reason after them).
+_WHERE = ("Exception from ", "Check '", "FrontEnd API failed", "While validating", "Model wasn't fully converted",
+          "-- ", "Summary")
+
+
+def _reason(exc: BaseException) -> str:
+    """The line of an OpenVINO error that says why (its first lines say where in OpenVINO's sources)."""
+    lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+    return next((ln for ln in lines if not ln.startswith(_WHERE)), lines[0] if lines else type(exc).__name__)
 
 
 def _outputs(compiled) -> dict:
@@ -209,9 +250,8 @@ class OpenVINOGraph:
             model.reshape({name: list(dims) for name, dims in shapes.items()})
             compiled = core().compile_model(model, "CPU", self.config())
         except _error_types() as exc:
-            first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
             raise ContractError(f"OpenVINO cannot compile {self.path.name} for "
-                                f"{', '.join(f'{k} {v}' for k, v in shapes.items())}: {first}") from exc
+                                f"{', '.join(f'{k} {v}' for k, v in shapes.items())}: {_reason(exc)}") from exc
         cache = str(core().get_property("CACHE_DIR"))  # the folder the core writes to (fixed at its creation)
         if cache:
             blob_cache.prune(Path(cache), blob_cache.max_bytes())

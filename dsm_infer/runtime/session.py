@@ -1,8 +1,11 @@
-"""onnxruntime sessions for the three DSM graphs, checked against the graph contract when they load.
+"""The three DSM graphs loaded and checked against the graph contract: onnxruntime sessions, or OpenVINO's.
 
 ``make_session`` follows rembg's session factory (provider order, ``OMP_NUM_THREADS`` only when the caller
 left the thread count at its default); ``load_model`` follows insightface/timm in reading names, ranks and
-static dims from the session and refusing a graph that does not match :mod:`dsm_infer.contract`.
+static dims from the graph and refusing one that does not match :mod:`dsm_infer.contract`. On OpenVINO the
+check reads the same facts from OpenVINO's own reading of the files (:func:`.openvino.describe`), so that path
+neither imports onnxruntime nor builds its sessions (0.25 s and ~0.6 s of a one-pair command's start, measured
+on the AMD EPYC); onnxruntime is imported where its sessions are first needed, a fallback included.
 """
 
 from __future__ import annotations
@@ -13,15 +16,17 @@ import os
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Sequence
-
-import onnxruntime as ort
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 from .. import contract as C
 from ..config import DEFAULT_MODEL_DIR
 from ..errors import ContractError, ModelNotFoundError
+from .graph_info import FLOAT32, GraphInfo, TensorInfo
 from .memory import MemoryProfile
 from .providers import CPU_FP32, Backend
+
+if TYPE_CHECKING:
+    import onnxruntime as ort
 
 logger = logging.getLogger(__name__)
 
@@ -29,7 +34,7 @@ logger = logging.getLogger(__name__)
 PREFERRED_PROVIDERS = ("TensorrtExecutionProvider", "CUDAExecutionProvider", "ROCMExecutionProvider",
                        "CoreMLExecutionProvider", "DmlExecutionProvider", "CPUExecutionProvider")
 
-_ORT_TYPE = "tensor(float)"
+_ORT_TYPES = {"tensor(float)": FLOAT32}
 
 
 def ort_errors() -> tuple[type[BaseException], ...]:
@@ -43,13 +48,15 @@ def ort_errors() -> tuple[type[BaseException], ...]:
 
 def default_providers() -> list[str]:
     """Available providers, best first (see ``PREFERRED_PROVIDERS``)."""
+    import onnxruntime as ort  # noqa: PLC0415 (imported where its sessions are needed)
+
     available = ort.get_available_providers()
     chosen = [p for p in PREFERRED_PROVIDERS if p in available]
     return chosen or list(available)
 
 
 def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
-                 opt_level: ort.GraphOptimizationLevel = ort.GraphOptimizationLevel.ORT_ENABLE_ALL,
+                 opt_level: ort.GraphOptimizationLevel | None = None,
                  optimized_model_filepath: str | os.PathLike | None = None,
                  cpu_mem_arena: bool = False) -> ort.InferenceSession:
     """Create an onnxruntime session for one graph file.
@@ -58,7 +65,7 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
         path: the ``.onnx`` file.
         providers: execution providers in order of preference; None picks ``default_providers()``.
         intra_op_threads: 0 leaves the choice to onnxruntime, or to ``OMP_NUM_THREADS`` when that is set.
-        opt_level: graph optimisation level.
+        opt_level: graph optimisation level (None: ``ORT_ENABLE_ALL``).
         optimized_model_filepath: if given, onnxruntime writes the optimised graph there (for debugging).
         cpu_mem_arena: use onnxruntime's CPU memory arena. Off by default: the arena keeps the largest
             tensors ever allocated and grows over repeated calls (dsm-light at 384x1248: peak RSS 2.7 GB
@@ -70,8 +77,10 @@ def make_session(path: str | os.PathLike, *, providers: Sequence[str] | None = N
     Raises:
         ContractError: onnxruntime cannot load the file (corrupt, truncated, not ONNX).
     """
+    import onnxruntime as ort  # noqa: PLC0415
+
     opts = ort.SessionOptions()
-    opts.graph_optimization_level = opt_level
+    opts.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL if opt_level is None else opt_level
     opts.enable_cpu_mem_arena = cpu_mem_arena
     threads = intra_op_threads
     if threads == 0 and os.environ.get("OMP_NUM_THREADS", "").strip().isdigit():
@@ -146,10 +155,19 @@ def _check_dim(graph: str, kind: str, name: str, axis: str, dim, expected: int |
                             f"engine expects {expected}")
 
 
-def _check_tensors(session: ort.InferenceSession, spec: C.GraphSpec, max_disparity: int) -> None:
-    """Check names, dtypes, ranks and static dims of one session against ``spec``."""
-    for kind, args, expected_names in (("input", session.get_inputs(), spec.inputs),
-                                       ("output", session.get_outputs(), spec.outputs)):
+def describe_session(session: ort.InferenceSession) -> GraphInfo:
+    """The contract's facts of an onnxruntime session."""
+    def tensors(args) -> tuple[TensorInfo, ...]:
+        return tuple(TensorInfo(a.name, _ORT_TYPES.get(a.type, a.type), tuple(a.shape)) for a in args)
+
+    return GraphInfo(tensors(session.get_inputs()), tensors(session.get_outputs()),
+                     dict(session.get_modelmeta().custom_metadata_map))
+
+
+def _check_tensors(graph: GraphInfo, spec: C.GraphSpec, max_disparity: int) -> None:
+    """Check names, dtypes, ranks and static dims of one graph against ``spec``."""
+    for kind, args, expected_names in (("input", graph.inputs, spec.inputs),
+                                       ("output", graph.outputs, spec.outputs)):
         names = [a.name for a in args]
         missing = [n for n in expected_names if n not in names]
         allowed = expected_names + (spec.optional_inputs if kind == "input" else ())
@@ -162,9 +180,9 @@ def _check_tensors(session: ort.InferenceSession, spec: C.GraphSpec, max_dispari
         for a in args:
             if a.name not in allowed:
                 continue
-            if a.type != _ORT_TYPE:
+            if a.type != FLOAT32:
                 raise ContractError(f"graph '{spec.name}' {kind} '{a.name}' has type {a.type}, "
-                                    f"engine expects {_ORT_TYPE}")
+                                    f"engine expects {FLOAT32}")
             rank = C.RANKS[a.name]
             if len(a.shape) != rank:
                 raise ContractError(f"graph '{spec.name}' {kind} '{a.name}' has rank {len(a.shape)}, "
@@ -176,9 +194,9 @@ def _check_tensors(session: ort.InferenceSession, spec: C.GraphSpec, max_dispari
             _check_dim(spec.name, kind, a.name, "width", a.shape[3], None, mult)
 
 
-def _metadata(session: ort.InferenceSession, spec: C.GraphSpec) -> dict[str, str]:
+def _metadata(graph: GraphInfo, spec: C.GraphSpec) -> dict[str, str]:
     """The graph's metadata_props, with the contract's required keys and fixed values checked."""
-    meta = dict(session.get_modelmeta().custom_metadata_map)
+    meta = graph.meta
     for key in C.REQUIRED_META:
         if key not in meta:
             raise ContractError(f"graph '{spec.name}' has no metadata '{key}' (not exported by dsm export?)")
@@ -286,10 +304,12 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
         intra_op_threads: passed to :func:`make_session`.
         need_refine: load ``refine.onnx`` too (it must exist either way, so a model folder is always whole).
         cpu_mem_arena: passed to :func:`make_session`.
-        backend: unused (the sessions are onnxruntime's; OpenVINO's come from :func:`load_static`).
+        backend: what will run the graphs. On OpenVINO the graphs are checked through OpenVINO's reading of the
+            same ``.onnx`` files and no onnxruntime session is made (OpenVINO's compiled graphs come from
+            :func:`load_static`): the sessions returned are then none.
 
     Returns:
-        Sessions keyed by graph name, and the model's metadata.
+        Sessions keyed by graph name (none on OpenVINO), and the model's metadata.
 
     Raises:
         ModelNotFoundError: the folder or one of the three files is missing.
@@ -297,14 +317,20 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     """
     model_dir = check_model_dir(model_dir)
     sessions: dict[str, ort.InferenceSession] = {}
+    graphs: dict[str, GraphInfo] = {}
     metas: dict[str, dict[str, str]] = {}
     for spec in C.GRAPHS:
         if spec is C.REFINE and not need_refine:
             continue
-        sess = make_session(model_dir / spec.filename, providers=providers, intra_op_threads=intra_op_threads,
-                            cpu_mem_arena=cpu_mem_arena)
-        metas[spec.name] = _metadata(sess, spec)
-        sessions[spec.name] = sess
+        if backend.provider == "openvino":
+            from .openvino import describe  # noqa: PLC0415 (optional dependency)
+
+            graphs[spec.name] = describe(model_dir / spec.filename)
+        else:
+            sessions[spec.name] = make_session(model_dir / spec.filename, providers=providers,
+                                               intra_op_threads=intra_op_threads, cpu_mem_arena=cpu_mem_arena)
+            graphs[spec.name] = describe_session(sessions[spec.name])
+        metas[spec.name] = _metadata(graphs[spec.name], spec)
     first = metas[C.INITIAL.name]
     for name, meta in metas.items():
         for key in (C.META_VARIANT, C.META_MAX_DISPARITY):
@@ -313,15 +339,16 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
                                     f"says '{first[key]}': the three graphs come from different models")
     max_disparity = int(first[C.META_MAX_DISPARITY])
     for spec in C.GRAPHS:
-        if spec.name in sessions:
-            _check_tensors(sessions[spec.name], spec, max_disparity)
+        if spec.name in graphs:
+            _check_tensors(graphs[spec.name], spec, max_disparity)
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
     reach = metas[C.MATCH.name].get(C.META_MATCH_REACH, "").strip()
     info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,
                      refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
                      model_dir=model_dir, memory=_memory_meta(first),
-                     graph_inputs={name: tuple(a.name for a in sess.get_inputs()) for name, sess in sessions.items()},
+                     graph_inputs={name: tuple(t.name for t in g.inputs) for name, g in graphs.items()},
                      matchability_reach=int(reach) if reach.isdigit() else None,
                      auto_min_scale=_positive_float(first.get(C.META_AUTO_MIN_SCALE)))
-    logger.debug("loaded %s (max disparity %d) from %s", info.variant, info.max_disparity, model_dir)
+    logger.debug("loaded %s (max disparity %d) from %s on %s", info.variant, info.max_disparity, model_dir,
+                 backend.label)
     return sessions, info
