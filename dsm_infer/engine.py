@@ -49,6 +49,10 @@ class _RangeRead:
     seconds: float
     score: np.ndarray | None = None
     result: StereoResult | None = None
+#: Key of the initial graph ``auto``'s coarse pass runs on the int8 backend: the fp32 one, whose compile from
+#: OpenVINO's cache took 0.26 s at Motorcycle's coarse shape (256x384) against 0.68-0.71 s for the int8 one (fresh
+#: processes, AMD EPYC); the pass only reads the scene's range. Kept apart from the shape's int8 initial graph.
+COARSE_INITIAL = "initial (coarse, fp32)"
 #: Tile area where peak memory cannot be measured (not Linux) and ``tile_pixels`` is 0.
 FALLBACK_TILE_PIXELS = 1_048_576
 #: OpenVINO sessions compiled for fixed window shapes kept at once (least recently used dropped first;
@@ -137,7 +141,9 @@ class StereoEngine:
 
         OpenVINO runs sessions compiled for one window shape each, created on first use of a shape
         (:meth:`_graphs`); the graphs are checked against the contract through OpenVINO's reading of them, and
-        onnxruntime's sessions are made only where it runs the graphs (a fallback reloads onto it).
+        onnxruntime's sessions are made only where it runs the graphs (a fallback reloads onto it). A graph that
+        OpenVINO reads but cannot compile falls back at its first compile, in :meth:`_run` (a compile only to find
+        out at load cost a one-pair command 0.22-0.25 s of its 0.6 s engine start, measured on the AMD EPYC).
         """
         self._sessions, self._by_shape = {}, OrderedDict()  # release the old sessions first
         self._released: set[tuple[int, int]] = set()  # kept shapes whose working buffers were handed back
@@ -145,11 +151,8 @@ class StereoEngine:
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
             cpu_mem_arena=self.config.cpu_mem_arena, backend=backend)
-        if backend.provider == "openvino":  # fail here, not mid-run, where OpenVINO cannot compile our graphs
-            load_static(self.config.resolved_model_dir, (C.STRIDE, C.STRIDE), self._info.max_disparity,
-                        backend=backend, intra_op_threads=self.config.threads, graphs=(C.MATCH,),
-                        inputs=self._info.graph_inputs)
         self._backend = backend
+        self._coarse_fp32 = backend == Backend("openvino", "int8")  # see COARSE_INITIAL
         self._baseline_rss: int | None = None  # read at first use (:attr:`_baseline`)
         self._memory: MemoryProfile | None = self._info.memory.get(backend.label)
 
@@ -347,13 +350,29 @@ class StereoEngine:
         self._warn_fallback(failed, why)
         return self._run(left, right, timings, trim=trim, probe=probe, score_only=score_only)
 
-    def _graphs(self, hw: tuple[int, int], initial_only: bool = False) -> dict:
+    def _graphs(self, hw: tuple[int, int], initial_only: bool = False,
+                wanted: tuple[C.GraphSpec, ...] | None = None) -> dict:
         """The sessions that run an (h, w) window: onnxruntime's dynamic ones, or OpenVINO's for this shape (only the
-        initial graph's with ``initial_only``: ``auto``'s coarse pass; the others are compiled when a full run of the
-        shape first needs them)."""
+        initial graph's with ``initial_only``: ``auto``'s coarse pass, on int8 the fp32 one, ``COARSE_INITIAL``; the
+        others are compiled when a full run of the shape first needs them). ``wanted``: the graphs to compile now
+        (default: as ``initial_only`` says)."""
         if self._backend.provider != "openvino":
             return self._sessions
-        wanted = (C.INITIAL,) if initial_only else tuple(g for g in C.GRAPHS if g is not C.REFINE or self.config.refine)
+        if initial_only and self._coarse_fp32:
+            graphs = self._by_shape.get(hw)
+            if graphs is None or COARSE_INITIAL not in graphs:
+                graphs = self._graphs(hw, initial_only=False, wanted=())
+                graphs[COARSE_INITIAL] = load_static(
+                    self.config.resolved_model_dir, hw, self.max_disparity, backend=Backend("openvino", "fp32"),
+                    intra_op_threads=self.config.threads, graphs=(C.INITIAL,),
+                    inputs=self._info.graph_inputs)[C.INITIAL.name]
+            else:
+                self._by_shape.move_to_end(hw)
+                self._released.discard(hw)
+            return {C.INITIAL.name: graphs[COARSE_INITIAL]}
+        if wanted is None:
+            wanted = (C.INITIAL,) if initial_only else tuple(g for g in C.GRAPHS
+                                                             if g is not C.REFINE or self.config.refine)
         if hw in self._by_shape:
             self._by_shape.move_to_end(hw)
             self._released.discard(hw)  # its next run allocates its buffers again
@@ -385,7 +404,7 @@ class StereoEngine:
                 self._released.add(shape)
         self._by_shape[hw] = load_static(self.config.resolved_model_dir, hw, self.max_disparity,
                                          backend=self._backend, intra_op_threads=self.config.threads,
-                                         graphs=wanted, inputs=self._info.graph_inputs)
+                                         graphs=wanted, inputs=self._info.graph_inputs) if wanted else {}
         logger.debug("OpenVINO %s sessions for %dx%d windows", self._backend.label, hw[1], hw[0])
         return self._by_shape[hw]
 
@@ -517,8 +536,10 @@ class StereoEngine:
                 if on_tile is not None:
                     on_tile(1, 1)
             else:
+                # the coarse pass's score is the final pass's where both ran the same initial graph (not on int8)
+                reuse = s == s0 and not self._coarse_fp32
                 result = self.predict_at_scale(left, right, s, on_tile=on_tile,
-                                               score=coarse.score if s == s0 else None)
+                                               score=coarse.score if reuse else None)
                 result.timings["coarse"] = coarse.seconds
         if self.config.lr_check:
             result = self._with_right_view(left, right, result)

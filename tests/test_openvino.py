@@ -351,6 +351,30 @@ def test_int8_gate_passes_and_engine_runs_int8(int8_model, small_memory_probe, m
 
 
 @needs_openvino
+@pytest.mark.parametrize("chosen", [1.0, 2.0])
+def test_on_int8_the_coarse_pass_runs_the_fp32_initial_graph_and_the_pair_its_int8_one(int8_model, monkeypatch,
+                                                                                       small_memory_probe, chosen):
+    """OpenVINO imports a cached int8 graph slower than an fp32 one (Motorcycle's coarse shape: 0.68 against 0.26 s):
+    ``auto``'s coarse pass, which only reads the scene's range, runs the fp32 initial graph on int8; the pair itself
+    runs int8 throughout, the coarse shape's included (its coarse score is then not reused)."""
+    from dsm_infer.engine import COARSE_INITIAL
+
+    if int8_model is None:
+        pytest.skip("NNCF or OpenVINO unusable here")
+    monkeypatch.setattr("dsm_infer.engine.choose_scale", lambda *a, **k: chosen)
+    left, right = textured(128, 256)
+    eng = StereoEngine(EngineConfig(model_dir=int8_model[0], provider="openvino", precision="int8", scale="auto"))
+    res = eng.predict(left, right)
+    coarse = eng._by_shape[(64, 128)]
+    assert coarse[COARSE_INITIAL].path.name == C.INITIAL.filename  # fp32
+    pair = coarse if chosen == 2.0 else eng._by_shape[(128, 256)]
+    assert pair[C.INITIAL.name].path.name == "initial.int8.xml" and pair[C.REFINE.name].path.name == "refine.int8.xml"
+    fixed = StereoEngine(EngineConfig(model_dir=int8_model[0], provider="openvino", precision="int8",
+                                      scale=str(chosen))).predict(left, right)
+    np.testing.assert_array_equal(res.disparity, fixed.disparity)
+
+
+@needs_openvino
 def test_int8_quantizes_only_the_graphs_with_convolutions_outside_their_float_scope(onnx_model_dir, tmp_path):
     """The tiny model's refine graph has a CSPN kernel net (int8 speeds it up); without the CSPN it has no
     convolution left to quantize, and the default then quantizes the initial graph alone."""

@@ -179,7 +179,8 @@ def test_openvino_load_failure_falls_back(onnx_model_dir, monkeypatch, caplog):
     monkeypatch.setattr(OpenVINOGraph, "config", lambda self: {"INFERENCE_PRECISION_HINT": "no-such-precision"})
     with caplog.at_level(logging.WARNING, logger="dsm_infer"):
         eng = _engine(onnx_model_dir, "openvino")
-    assert eng.backend == CPU_FP32
+        res = eng.predict(*textured(64, 96))  # the first compile fails: the window reruns on onnxruntime
+    assert eng.backend == CPU_FP32 and np.isfinite(res.disparity).all()
     warns = _warnings(caplog)
     assert len(warns) == 1 and "cannot compile" in warns[0] and "\n" not in warns[0]
 
