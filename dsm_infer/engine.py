@@ -49,6 +49,8 @@ class _RangeRead:
     seconds: float
     score: np.ndarray | None = None
     result: StereoResult | None = None
+
+
 #: Key of the initial graph ``auto``'s coarse pass runs on the int8 backend: the fp32 one, whose compile from
 #: OpenVINO's cache took 0.26 s at Motorcycle's coarse shape (256x384) against 0.68-0.71 s for the int8 one (fresh
 #: processes, AMD EPYC); the pass only reads the scene's range. Kept apart from the shape's int8 initial graph.
