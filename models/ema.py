@@ -63,7 +63,7 @@ class WeightEMA:
         """
         if state.keys() != self.shadow.keys() or any(state[k].shape != v.shape for k, v in self.shadow.items()):
             raise CheckpointError("the checkpoint's weight average does not fit the model")
-        self.shadow = {k: v.detach().clone() for k, v in state.items()}
+        self.shadow = {k: v.detach().to(self.shadow[k].device, copy=True) for k, v in state.items()}
 
 
 def ema_checkpoint(path: str | os.PathLike) -> dict[str, Any]:

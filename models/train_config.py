@@ -29,7 +29,7 @@ class TrainConfigError(DsmError, ValueError):
 #: Every other field changes the optimisation and is taken from the checkpoint when resuming. ``bf16`` is here
 #: because its speed is the machine's (a run resumed on a CPU without native bf16 would run ~35x slower under
 #: bf16); it changes rounding, not the recipe, and each process's choice is in the run's ``segments.jsonl``.
-RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "bf16", "log_every", "val_every",
+RUN_CONTROL_FIELDS = ("max_minutes", "num_threads", "num_workers", "bf16", "device", "log_every", "val_every",
                       "checkpoint_every", "keep_checkpoints", "out_dir", "progress")
 
 
@@ -144,6 +144,9 @@ class TrainConfig:
         "help": "run forward and backward under bf16 autocast (the loss stays fp32). Unset: on only where the CPU "
                 "has native bf16 (dsm_infer.runtime.cpu.has_native_bf16); emulated bf16 can be far slower than fp32 (a default "
                 "step: ~180 s against ~5 s on an AVX2 CPU)."})
+    device: str = field(default="cpu", metadata={"choices": ("cpu", "cuda"),
+        "help": "where the network trains: cpu, or cuda (a GPU where one is lent; the data is still made on the CPU "
+                "by num_workers processes, bf16 autocast unless bf16 is set false). A run may resume on the other."})
     seed: int = field(default=0, metadata={"help": "seed of the weight initialisation and of the real-data shuffle."})
     finetune_from: str | None = field(default=None, metadata={"path": {"exists": True, "dir_okay": False},
         "help": "initialise the weights (strictly) from this state dict or checkpoint."})
@@ -223,8 +226,10 @@ class TrainConfig:
     progress: bool = field(default=True, metadata={"help": "progress line on stderr when it is a terminal."})
 
     def __post_init__(self) -> None:
+        if self.device not in ("cpu", "cuda"):
+            raise TrainConfigError(f"device must be cpu or cuda, got {self.device!r}")
         if self.bf16 is None:  # resolved once, so the checkpoint and segments.jsonl say what ran
-            object.__setattr__(self, "bf16", has_native_bf16())
+            object.__setattr__(self, "bf16", self.device == "cuda" or has_native_bf16())
         for name in ("batch_size", "accum_steps", "steps", "log_every", "val_every", "checkpoint_every",
                      "num_threads", "procedural_length"):
             if getattr(self, name) < 1:
@@ -242,6 +247,8 @@ class TrainConfig:
         for name in ("head_fit_steps", "val_pairs", "photo_val_pairs", "photo_thin_val_pairs"):
             if getattr(self, name) < 0:
                 raise TrainConfigError(f"{name} must be >= 0, got {getattr(self, name)}")
+        if self.head_fit_steps and self.device != "cpu":
+            raise TrainConfigError("head_fit_steps runs on the CPU only: give device cpu, or fit the head first")
         if self.head_fit_steps and not self.finetune_from:
             raise TrainConfigError("head_fit_steps needs finetune_from (the network the head is fitted to)")
         if self.epochs is not None and self.epochs < 1:

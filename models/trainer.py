@@ -93,6 +93,13 @@ def freeze_except(model: torch.nn.Module, names: tuple[str, ...]) -> list[torch.
 
 
 @torch.no_grad()
+def to_device(batch: dict[str, torch.Tensor], device: torch.device) -> dict[str, torch.Tensor]:
+    """A batch's tensors on ``device`` (the same dict on the CPU)."""
+    if device.type == "cpu":
+        return batch
+    return {k: v.to(device, non_blocking=True) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
+
+
 def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]], max_disparity: int,
              bf16: bool) -> dict[str, float]:
     """Mean over images of the refined disparity's EPE, > 2 px and > 3 px rates (%) and KITTI D1 (%), with
@@ -103,10 +110,12 @@ def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]],
     """
     was_training = model.training
     model.eval()
+    device = next(model.parameters(), torch.empty(0)).device  # a parameter-free model: the CPU
     per_image = defaultdict(list)
     try:
         for b in batches:
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+            b = to_device(b, device)
+            with torch.autocast(device.type, dtype=torch.bfloat16, enabled=bf16):
                 out = model(b["left"], b["right"])
             gt = b["disparity"]
             for i in range(gt.shape[0]):
@@ -214,6 +223,9 @@ class Trainer:
         if ckpt is not None:
             cfg = _resolve_resume(cfg, ckpt)
         self.cfg = cfg
+        if cfg.device == "cuda" and not torch.cuda.is_available():
+            raise TrainConfigError("device cuda: this machine's PyTorch sees no CUDA GPU (train with device cpu)")
+        self.device = torch.device(cfg.device)
         torch.set_num_threads(cfg.num_threads)
         # The data first: a dataset that cannot be opened leaves no run folder behind.
         self.dataset = train_set if train_set is not None else make_train_set(cfg)
@@ -228,7 +240,7 @@ class Trainer:
                                  reg_upsample=cfg.reg_upsample,
                                  select_windows=cfg.select_windows, fine_width=cfg.fine_width,
                                  fine_radius=cfg.fine_radius, fine_step=cfg.fine_step,
-                                 rematch_width=cfg.rematch_width, **upsample)
+                                 rematch_width=cfg.rematch_width, **upsample).to(self.device)
         self.model_cfg: DSMConfig = self.model.cfg
         self.frozen = freeze_except(self.model, cfg.train_modules)
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined,
@@ -332,7 +344,8 @@ class Trainer:
         workers = dict(num_workers=cfg.num_workers, worker_init_fn=_worker_init, multiprocessing_context="spawn",
                        persistent_workers=True) if cfg.num_workers else {}
         loader = DataLoader(self.dataset, batch_size=cfg.batch_size,
-                            sampler=range(self.step_count * sps, self.total * sps), drop_last=True, **workers)
+                            sampler=range(self.step_count * sps, self.total * sps), drop_last=True,
+                            pin_memory=self.device.type == "cuda", **workers)
         return iter(()) if self.finished else iter(loader)
 
     @property
@@ -356,8 +369,8 @@ class Trainer:
         self.opt.zero_grad(set_to_none=True)
         finite, terms = True, defaultdict(float)
         for _ in range(cfg.accum_steps):
-            b = next(self.batches)
-            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+            b = to_device(next(self.batches), self.device)
+            with torch.autocast(self.device.type, dtype=torch.bfloat16, enabled=cfg.bf16):
                 pred = self.model(b["left"], b["right"], hold_windows=cfg.loss_rank_hold_windows)
             # dsm_loss casts the outputs to fp32: the loss and its reductions never run in bf16.
             losses = dsm_loss(pred, b["disparity"], b["valid"] > 0.5, self.model_cfg.max_disparity, self.loss_cfg,
@@ -482,7 +495,8 @@ class Trainer:
                 "utc_start": utc_start, "utc_end": _utc_now(), "steps": [first_step, self.step_count],
                 "train_s": round(self.train_s - train_s_before, 1),
                 "step_s_median": round(statistics.median(step_times), 3), "stopped": stopped,
-                "bf16": cfg.bf16, "machine": machine_record(cfg.num_threads)})
+                "bf16": cfg.bf16, "machine": machine_record(cfg.num_threads),
+                "device": torch.cuda.get_device_name(self.device) if self.device.type == "cuda" else "cpu"})
         logger.info("stopped (%s) at step %d/%d; checkpoint %s", stopped, self.step_count, total,
                     self.last_path)
         return TrainResult(step=self.step_count, total_steps=total, stopped=stopped, checkpoint=self.last_path,
