@@ -143,22 +143,20 @@ def test_renamed_output_is_contract_error(onnx_model_dir, tmp_path, backend):
 def test_wrong_channels_is_contract_error(onnx_model_dir, tmp_path, backend):
     d = _copy(onnx_model_dir, tmp_path / "m")
 
-    def set_input(name, channels):
-        def fn(model):
-            (a,) = [i for i in model.graph.input if i.name == name]
-            a.type.tensor_type.shape.dim[1].dim_value = channels
-        return fn
+    def channels(name: str, n: int):
+        return lambda model: setattr(next(i for i in model.graph.input if i.name == name).type.tensor_type.shape
+                                     .dim[1], "dim_value", n)
 
     # onnxruntime loads this graph and the contract check refuses it; OpenVINO's shape inference already refuses to
     # read it (its reason, on one line)
-    _edit(d / "refine.onnx", set_input(C.DISPARITY, channels=2))
+    _edit(d / "refine.onnx", channels(C.DISPARITY, 2))
     cpu = backend.provider == "cpu"
     with pytest.raises(ContractError, match="graph 'refine' input 'disparity' has channels 2, engine expects 1" if cpu
                        else r"cannot load graph .*refine.onnx: Data batch channel count \(6\)") as info:
         load_model(d, backend=backend)
     assert "\n" not in str(info.value)
     shutil.copy(onnx_model_dir / "refine.onnx", d / "refine.onnx")
-    _edit(d / "matchability.onnx", set_input(C.SCORE, channels=12))
+    _edit(d / "matchability.onnx", channels(C.SCORE, 12))
     with pytest.raises(ContractError, match="graph 'matchability' input 'score' has channels 12, engine expects 16"):
         load_model(d, backend=backend)
 
