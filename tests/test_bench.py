@@ -285,3 +285,20 @@ def test_cold_start_reads_the_engines_timings_from_the_clis_own_log_line(caplog)
         _log_result(Engine(), result, ValidityConfig())
     total, stages = _load_module("cold_start").engine_seconds(caplog.text)
     assert total == 1.63 and stages == {"initial": 0.41, "matchability": 0.12, "refine": 0.33, "coarse": 0.2}
+
+
+def test_memory_fit_reads_each_window_against_the_profiles_line(tmp_path, onnx_model_dir):
+    """bench/memory_fit.py on the test model's export (its stored profile), two small windows on onnxruntime: each
+    window's peak is read beside the line, and the run names the planner's margin."""
+    out = tmp_path / "fit.json"
+    proc = _run([str(BENCH / "memory_fit.py"), "--model-dir", str(onnx_model_dir), "--backends", "cpu-fp32",
+                 "--windows", "64x128", "128x256", "--json", str(out)], timeout=300)
+    assert "largest peak over the line" in proc.stdout
+    data = json.loads(out.read_text())
+    assert data["windows"] == [[64, 128], [128, 256]]
+    (r,) = data["results"]
+    assert r["backend"] == "cpu-fp32" and r["profile_source"] != "measured at load"  # the export's
+    assert [row["window"] for row in r["rows"]] == ["64x128", "128x256"]
+    for row in r["rows"]:
+        assert row["peak_mb"] > 0 and row["predicted_mb"] > r["baseline_mb"] and _is_num(row["over_line_ratio"])
+    assert data["largest_over_line"] == max(row["over_line_ratio"] for row in r["rows"])
