@@ -361,16 +361,12 @@ class StereoEngine:
         if self._backend.provider != "openvino":
             return self._sessions
         if initial_only and self._coarse_fp32:
-            graphs = self._by_shape.get(hw)
-            if graphs is None or COARSE_INITIAL not in graphs:
-                graphs = self._graphs(hw, initial_only=False, wanted=())
+            graphs = self._graphs(hw, wanted=())  # the shape kept (and its memory planned) as any other
+            if COARSE_INITIAL not in graphs:
                 graphs[COARSE_INITIAL] = load_static(
                     self.config.resolved_model_dir, hw, self.max_disparity, backend=Backend("openvino", "fp32"),
                     intra_op_threads=self.config.threads, graphs=(C.INITIAL,),
                     inputs=self._info.graph_inputs)[C.INITIAL.name]
-            else:
-                self._by_shape.move_to_end(hw)
-                self._released.discard(hw)
             return {C.INITIAL.name: graphs[COARSE_INITIAL]}
         if wanted is None:
             wanted = (C.INITIAL,) if initial_only else tuple(g for g in C.GRAPHS

@@ -92,7 +92,6 @@ def freeze_except(model: torch.nn.Module, names: tuple[str, ...]) -> list[torch.
     return frozen
 
 
-@torch.no_grad()
 def to_device(batch: dict[str, torch.Tensor], device: torch.device) -> dict[str, torch.Tensor]:
     """A batch's tensors on ``device`` (the same dict on the CPU)."""
     if device.type == "cpu":
@@ -100,6 +99,7 @@ def to_device(batch: dict[str, torch.Tensor], device: torch.device) -> dict[str,
     return {k: v.to(device, non_blocking=True) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
 
 
+@torch.no_grad()
 def evaluate(model: torch.nn.Module, batches: Iterable[dict[str, torch.Tensor]], max_disparity: int,
              bf16: bool) -> dict[str, float]:
     """Mean over images of the refined disparity's EPE, > 2 px and > 3 px rates (%) and KITTI D1 (%), with
