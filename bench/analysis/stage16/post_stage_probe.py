@@ -8,7 +8,13 @@ Modes (each trained alone, the shipped re-match stage after it frozen unless sai
   fixed ZNCC of the re-match stage at 3 offsets, read by a 4-layer CNN (24 channels, dilations to 8) with the
   window's contrast and the matchability; trained with the L1 plus a cross-entropy towards the candidate nearest
   the truth (where one is within 1 px), run with the arg-max candidate; re-match stage trained with it;
-- ``wide``: a second re-match stage before the shipped one, offsets +-RADIUS px in STEP px (default 6, 1).
+- ``wide``: a second re-match stage before the shipped one, offsets +-RADIUS px in STEP px (default 6, 1);
+- ``learned``: a learned local match before the shipped re-match stage (:class:`LearnedMatch`): siamese
+  full-resolution features (3 convolutions, receptive field 9 px, unit norm per pixel), their cosine correlation
+  at +-RADIUS px in STEP px around the CSPN's disparity, read by the re-match stage's CNN shape with the
+  matchability; the features are also trained directly, MC-CNN style, by a cross-entropy of the correlation's
+  own softmax towards the true offset (``--match-weight``; visible pixels whose error is within the radius),
+  which stage 14's fine stage lacked (its zero-initialised head gave its features no gradient).
 
 Loss: L1 of the final disparity over the valid pixels, left-only pixels counted twice; Adam 1e-3, 50-step warm-up,
 halved at 50 / 75 %; batches of 4 random 128x256 windows of the cached 192x384 crops.
@@ -21,6 +27,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -34,7 +41,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from models.checkpoint import load_model  # noqa: E402
-from models.fine import MATCHABILITY_SCALE  # noqa: E402
+from models.fine import MATCHABILITY_SCALE, offsets, sample_along_x  # noqa: E402
 from models.rematch import BETA_SCALE, RematchStage, zncc_scores  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
@@ -104,14 +111,60 @@ class Select(nn.Module):
         return cc.gather(1, logits.argmax(1, keepdim=True))
 
 
+class LearnedMatch(nn.Module):
+    def __init__(self, width: int = 16, radius: float = 6.0, step: float = 1.0, hidden: int = 24):
+        super().__init__()
+        self.offsets = offsets(radius, step)
+        k = len(self.offsets)
+        self.features = nn.Sequential(
+            nn.Conv2d(3, width, 3, padding=1), nn.LeakyReLU(0.1),
+            nn.Conv2d(width, width, 3, padding=2, dilation=2), nn.LeakyReLU(0.1),
+            nn.Conv2d(width, width, 3, padding=1))
+        self.body = nn.Sequential(
+            nn.Conv2d(k + 1, hidden, 3, padding=1), nn.LeakyReLU(0.1),
+            nn.Conv2d(hidden, hidden, 3, padding=2, dilation=2), nn.LeakyReLU(0.1),
+            nn.Conv2d(hidden, hidden, 3, padding=4, dilation=4), nn.LeakyReLU(0.1))
+        self.head = nn.Conv2d(hidden, k, 3, padding=1)
+        nn.init.zeros_(self.head.weight)
+        nn.init.zeros_(self.head.bias)
+        self.beta = nn.Parameter(torch.zeros(()))
+        self.log_temperature = nn.Parameter(torch.tensor(math.log(0.1)))  # of the direct matching loss
+        self.last = None
+
+    def feats(self, x):
+        f = self.features(x)
+        return f * torch.rsqrt(f.pow(2).sum(dim=1, keepdim=True) + 1e-6)
+
+    def forward(self, ln, rn, d, m):
+        f = self.feats(torch.cat([ln, rn], dim=0))
+        fl, fr = f.chunk(2, dim=0)
+        c = torch.cat([(fl * sample_along_x(fr, d + o)).sum(dim=1, keepdim=True) for o in self.offsets], dim=1)
+        logits = self.head(self.body(torch.cat([c, m / MATCHABILITY_SCALE], dim=1))) + (BETA_SCALE * self.beta) * c
+        self.last = c
+        o = torch.tensor(self.offsets, dtype=d.dtype).view(1, -1, 1, 1)
+        return d + (torch.softmax(logits, dim=1) * o).sum(dim=1, keepdim=True)
+
+    def match_loss(self, d, gt, mask):
+        """Cross-entropy of softmax(correlation / temperature) towards the true offset (split linearly between
+        its two neighbouring offsets), over ``mask`` pixels whose true offset lies within the radius."""
+        o = torch.tensor(self.offsets, dtype=d.dtype).view(1, -1, 1, 1)
+        step = self.offsets[1] - self.offsets[0]
+        t = (1 - ((gt - d) - o).abs() / step).clamp(min=0)  # (B, K, H, W) soft one-hot
+        ok = mask[:, 0] & ((gt - d).abs()[:, 0] <= self.offsets[-1])
+        logp = torch.log_softmax(self.last / self.log_temperature.exp(), dim=1)
+        ce = -(t * logp).sum(dim=1)[ok]
+        return ce.mean() if ce.numel() else logp.sum() * 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("mode", choices=("rematch", "select", "wide"))
+    ap.add_argument("mode", choices=("rematch", "select", "wide", "learned"))
     ap.add_argument("--cache", type=Path, required=True)
     ap.add_argument("--steps", type=int, default=800)
     ap.add_argument("--eval-every", type=int, default=400)
     ap.add_argument("--radius", type=float, default=6.0)
     ap.add_argument("--step", type=float, default=1.0)
+    ap.add_argument("--match-weight", type=float, default=1.0, help="learned: weight of the direct matching loss")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
@@ -119,8 +172,9 @@ def main(argv: list[str] | None = None) -> int:
     base = load_model(CHECKPOINT)
     norm = base.normalize
     rem = copy.deepcopy(base.rematch).train()
-    sel = {"select": Select, "wide": lambda: RematchStage(16, args.radius, args.step, 7)}.get(args.mode, lambda: None)()
-    params = list(sel.parameters()) if args.mode == "wide" else \
+    sel = {"select": Select, "wide": lambda: RematchStage(16, args.radius, args.step, 7),
+           "learned": lambda: LearnedMatch(16, args.radius, args.step)}.get(args.mode, lambda: None)()
+    params = list(sel.parameters()) if args.mode in ("wide", "learned") else \
         list(rem.parameters()) + (list(sel.parameters()) if sel is not None else [])
     opt = torch.optim.Adam(params, lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
@@ -168,6 +222,8 @@ def main(argv: list[str] | None = None) -> int:
             ce = F.cross_entropy(logits, dist.argmin(1), reduction="none")[ok]
             if ce.numel():
                 loss = loss + ce.mean()
+        if args.mode == "learned":
+            loss = loss + args.match_weight * sel.match_loss(win(cache["dcspn"]), gt, v & win(cache["noc"]))
         opt.zero_grad()
         loss.backward()
         opt.step()

@@ -1,0 +1,252 @@
+"""Probe: a learned per-pixel fusion of the shipped model's disparity with SGBM's, trained on cached crops.
+
+Why (``sgbm_oracle.py``): at the input's own scale the shipped model is *less* precise than SGBM on the pixels
+SGBM's own checks keep (Motorcycle 9.6 against 6.3 % bad-2; the held-out sharp photo pairs 11.8 against 8.9 %),
+and a classical matcher's error behaviour does not depend on the training domain. The stage reads both
+disparities (SGBM's holes filled as the KITTI devkit does), SGBM's validity, their difference, the matchability
+and the grey image, and gives a weight ``w`` per pixel: ``d = d_net + w (d_sgbm - d_net)``; the shipped re-match
+stage (frozen) follows, as in the model. Loss: L1 of the final disparity (left-only pixels twice) plus a
+cross-entropy of ``w`` towards the candidate nearer the truth where exactly one is within 1 px.
+
+At the end it also scores the trained stage with a hard choice (``w > 0.5`` takes SGBM's value), the rule
+"SGBM wherever its checks keep the pixel" for comparison, and Motorcycle run as ``--scale auto`` runs it (2x)
+through the frozen PyTorch model, SGBM and the stage (``--checks-only`` reruns only these on saved weights).
+
+    PYTHONPATH=. python bench/analysis/stage25/sgbm_fusion_probe.py --cache /tmp/probe --steps 1200 \
+        --json bench/results/default_model/analysis_stage25/sgbm_fusion_probe.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+ROOT = Path(__file__).resolve().parents[3]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from bench.analysis.stage16.post_stage_probe import WINDOW_HW, score_held_out  # noqa: E402
+from bench.analysis.stage25.sgbm_oracle import sgbm_for  # noqa: E402
+from models.checkpoint import load_model  # noqa: E402
+from models.fine import MATCHABILITY_SCALE  # noqa: E402
+
+CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
+
+
+class Fusion(nn.Module):
+    def __init__(self, width: int = 24):
+        super().__init__()
+        layers: list[nn.Module] = []
+        cin = 6
+        for dil in (1, 2, 4, 8, 1):
+            layers += [nn.Conv2d(cin, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
+            cin = width
+        self.body = nn.Sequential(*layers)
+        self.head = nn.Conv2d(width, 1, 3, padding=1)
+        nn.init.zeros_(self.head.weight)
+        nn.init.constant_(self.head.bias, -2.0)  # starts mostly on the network's disparity
+        self.last = None
+
+    def forward(self, ln, d, ds, sv, m):
+        grey = ln.mean(1, keepdim=True)
+        diff = (ds - d).clamp(-16, 16) / 8
+        x = torch.cat([d / 64, ds / 64, sv, diff, m / MATCHABILITY_SCALE, grey], 1)
+        logit = self.head(self.body(x))
+        self.last = logit
+        return d + torch.sigmoid(logit) * (ds - d)
+
+
+def with_sgbm(left, right, hint):
+    ds, sv = sgbm_for(left, right, hint)
+    return torch.from_numpy(ds)[None, None], torch.from_numpy(sv.astype("float32"))[None, None]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cache", type=Path, required=True)
+    ap.add_argument("--steps", type=int, default=1200)
+    ap.add_argument("--eval-every", type=int, default=300)
+    ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--checks-only", action="store_true", help="load DIR/fusion.pt and run the final checks")
+    args = ap.parse_args(argv)
+    torch.set_num_threads(2)
+    torch.manual_seed(0)
+    base = load_model(CHECKPOINT)
+    norm, rem = base.normalize, copy.deepcopy(base.rematch).eval()
+    for p in rem.parameters():
+        p.requires_grad_(False)
+    fus = Fusion()
+    opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
+    cache = torch.load(args.cache / "c_train.pt")
+    sg = args.cache / "c_train_sgbm.pt"
+    if sg.exists():
+        cache["ds"], cache["sv"] = torch.load(sg)
+    else:
+        t0 = time.time()
+        pairs = [with_sgbm(cache["left"][i:i + 1], cache["right"][i:i + 1], cache["dcspn"][i:i + 1])
+                 for i in range(cache["gt"].shape[0])]
+        cache["ds"], cache["sv"] = torch.cat([p[0] for p in pairs]), torch.cat([p[1] for p in pairs])
+        torch.save((cache["ds"], cache["sv"]), sg)
+        print(f"SGBM on {len(pairs)} crops: {time.time() - t0:.0f} s", flush=True)
+    held = torch.load(args.cache / "c_eval.pt")
+    for items in held.values():
+        for it in items:
+            f = it.get("full", it)
+            # the range from the model's own disparity (what the engine would have); on the unpadded pair
+            ds, sv = with_sgbm(it["left"], it["right"], it["drem"])
+            h, w = ds.shape[-2:]
+            pad = (0, f["left"].shape[-1] - w, 0, f["left"].shape[-2] - h)
+            f["ds"], f["sv"] = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
+    n_train = cache["gt"].shape[0]
+
+    def forward(left, right, dc, m, ds, sv):
+        ln, rn = norm(left.float()), norm(right.float())
+        return rem(ln, rn, fus(ln, dc, ds, sv, m), m).clamp(0, 191)
+
+    def evaluate() -> dict:
+        fus.eval()
+        res = score_held_out(held, _Fwd(forward, [it for items in held.values() for it in items]))
+        fus.train()
+        print(" | ".join(f"{k}: EPE {v['epe']:.3f} bad-1 {v['bad1']:.2f} bad-2 {v['bad2']:.2f} (visible "
+                         f"{v['bad2_visible']:.2f}, left-only {v['bad2_left_only']:.2f})" for k, v in res.items()),
+              flush=True)
+        return res
+
+    if args.checks_only:
+        fus.load_state_dict(torch.load(args.cache / "fusion.pt"))
+        log = {"steps": args.steps, "checks": final_checks(base, fus, held)}
+        if args.json:
+            args.json.write_text(json.dumps(log, indent=2) + "\n")
+        return 0
+    log = {"steps": args.steps, "scores": {"0": evaluate()}}
+    g = torch.Generator().manual_seed(1)
+    t0 = time.time()
+    hh, ww = WINDOW_HW
+    for step in range(1, args.steps + 1):
+        lr = 1e-3 * (0.5 if step > args.steps * 0.5 else 1) * (0.5 if step > args.steps * 0.75 else 1) * min(1, step / 50)
+        for pg in opt.param_groups:
+            pg["lr"] = lr
+        idx = torch.randint(0, n_train, (4,), generator=g)
+        y = int(torch.randint(0, cache["gt"].shape[-2] - hh + 1, (1,), generator=g))
+        x = int(torch.randint(0, cache["gt"].shape[-1] - ww + 1, (1,), generator=g))
+        win = lambda t: t[idx][..., y:y + hh, x:x + ww]  # noqa: E731
+        dc, ds = win(cache["dcspn"]), win(cache["ds"])
+        out = forward(win(cache["left"]), win(cache["right"]), dc, win(cache["m"]), ds, win(cache["sv"]))
+        gt = win(cache["gt"])
+        v = win(cache["valid"]) & (gt > 0) & (gt < 191)
+        occ = v & ~win(cache["noc"])
+        e = (out - gt).abs()
+        loss = (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1)
+        en, es = (dc - gt).abs(), (ds - gt).abs()
+        one = v & ((en < 1) ^ (es < 1))
+        if one.any():
+            loss = loss + F.binary_cross_entropy_with_logits(fus.last[one], (es < 1)[one].float())
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        if step % 100 == 0:
+            print(f"step {step} loss {loss.item():.3f} {time.time() - t0:.0f} s", flush=True)
+        if step % args.eval_every == 0:
+            log["scores"][str(step)] = evaluate()
+    torch.save(fus.state_dict(), args.cache / "fusion.pt")
+    log["checks"] = final_checks(base, fus, held)
+    if args.json:
+        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    return 0
+
+
+def final_checks(base, fus, held) -> dict:
+    """Hard choice and the SGBM-where-valid rule on the held-out sets; Motorcycle at scale 1 and 2x."""
+    fus.eval()
+    norm, rem = base.normalize, base.rematch
+
+    def fwd(mode):
+        def run(left, right, dc, m, ds, sv):
+            ln, rn = norm(left.float()), norm(right.float())
+            d = fus(ln, dc, ds, sv, m)
+            if mode == "hard":
+                d = torch.where(fus.last > 0, ds, dc)
+            elif mode == "sgbm_where_valid":
+                d = torch.where(sv > 0, ds, dc)
+            return rem(ln, rn, d, m).clamp(0, 191)
+        return run
+
+    every = [it for items in held.values() for it in items]
+    out = {"held_out": {}, "motorcycle": {}}
+    with torch.no_grad():
+        for mode in ("soft", "hard", "sgbm_where_valid"):
+            out["held_out"][mode] = score_held_out(held, _Fwd(fwd(mode), every))
+            print(mode, out["held_out"][mode], flush=True)
+        out["motorcycle"] = motorcycle_scales(base, fus)
+    return out
+
+
+def motorcycle_scales(base, fus) -> dict:
+    """bad-2 / EPE / left-only bad-2 of the model, SGBM (range from the model) and the stage (soft, hard) on
+    Motorcycle at input scale 1 and 0.5 (enlarged 2x, as ``auto`` picks), maps restored to the input size."""
+    from bench.analysis.errors.motorcycle_errors import left_only
+    from bench.analysis.stage16.cache_frozen import frozen
+    from bench.real_pairs import load_motorcycle
+    from dsm_infer.runtime.scaling import resize_views, restore_map
+
+    left, right, gt = load_motorcycle()
+    h, w = gt.shape
+    known = np.isfinite(gt)
+    lo = left_only(gt) & known
+    truth = np.nan_to_num(gt)
+    res: dict = {}
+    for scale in (1.0, 0.5):
+        lv, rv = resize_views(left, right, scale)
+        hh, ww = lv.shape[:2]
+
+        def tensor(a):
+            t = torch.from_numpy(np.ascontiguousarray(a.astype(np.float32).transpose(2, 0, 1)))[None]
+            return F.pad(t, (0, (-ww) % 32, 0, (-hh) % 32), mode="replicate")
+
+        lt, rt = tensor(lv), tensor(rv)
+        dc, m, dr = frozen(base, lt, rt)
+        ds, sv = with_sgbm(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
+        pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
+        ds, sv = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
+        ln, rn = base.normalize(lt), base.normalize(rt)
+        soft = fus(ln, dc, ds, sv, m)
+        hard = torch.where(fus.last > 0, ds, dc)
+        maps = {"model": dr, "sgbm": ds,
+                "stage_soft": base.rematch(ln, rn, soft, m).clamp(0, 191),
+                "stage_hard": base.rematch(ln, rn, hard, m).clamp(0, 191)}
+        row = {}
+        for name, d in maps.items():
+            e = np.abs(restore_map(d[0, 0, :hh, :ww].numpy(), (h, w), scale) - truth)
+            row[name] = {"bad2": 100 * float((e[known] > 2).mean()), "epe": float(e[known].mean()),
+                         "bad2_left_only": 100 * float((e[lo] > 2).mean())}
+        res[str(scale)] = row
+        print("Motorcycle at scale", scale, row, flush=True)
+    return res
+
+
+class _Fwd:
+    """``forward(left, right, dcspn, m)`` for :func:`score_held_out`, finding the SGBM maps of the item whose
+    ``full`` inputs these are."""
+
+    def __init__(self, fwd, items):
+        self.fwd, self.items = fwd, items
+
+    def __call__(self, left, right, dc, m):
+        for it in self.items:
+            f = it.get("full", it)
+            if f["dcspn"] is dc or f["dcspn"].data_ptr() == dc.data_ptr():
+                return self.fwd(left, right, dc, m, f["ds"], f["sv"])
+        raise KeyError("no SGBM maps for this pair")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
