@@ -78,6 +78,38 @@ def score_held_out(held_out: dict[str, list[dict]], forward) -> dict[str, dict[s
     return res
 
 
+def probe_lr(step: int, steps: int) -> float:
+    """1e-3, 50-step warm-up, halved at 50 and at 75 % of the run."""
+    return 1e-3 * (0.5 if step > steps * 0.5 else 1) * (0.5 if step > steps * 0.75 else 1) * min(1, step / 50)
+
+
+def sample_window(cache: dict, g: torch.Generator):
+    """A random batch of 4 cached crops cut to one random ``WINDOW_HW`` window: returns ``win(tensor)``."""
+    hh, ww = WINDOW_HW
+    idx = torch.randint(0, cache["gt"].shape[0], (4,), generator=g)
+    y = int(torch.randint(0, cache["gt"].shape[-2] - hh + 1, (1,), generator=g))
+    x = int(torch.randint(0, cache["gt"].shape[-1] - ww + 1, (1,), generator=g))
+    return lambda t: t[idx][..., y:y + hh, x:x + ww]
+
+
+def window_l1(out: torch.Tensor, win, cache: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """(loss, valid mask, truth) on a window: L1 over the valid pixels with left-only ones counted twice."""
+    gt = win(cache["gt"])
+    v = win(cache["valid"]) & (gt > 0) & (gt < 191)
+    occ = v & ~win(cache["noc"])
+    e = (out - gt).abs()
+    return (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1), v, gt
+
+
+def optimise(opt: torch.optim.Optimizer, loss: torch.Tensor, step: int, t0: float) -> None:
+    """One Adam step on ``loss``; a line every 100 steps."""
+    opt.zero_grad()
+    loss.backward()
+    opt.step()
+    if step % 100 == 0:
+        print(f"step {step} loss {loss.item():.3f} {time.time() - t0:.0f} s", flush=True)
+
+
 class Select(nn.Module):
     def __init__(self, spec=SPEC, width: int = 24, window: int = 7, offs=(-0.5, 0.0, 0.5)):
         super().__init__()
@@ -115,19 +147,12 @@ class LearnedMatch(nn.Module):
     def __init__(self, width: int = 16, radius: float = 6.0, step: float = 1.0, hidden: int = 24):
         super().__init__()
         self.offsets = offsets(radius, step)
-        k = len(self.offsets)
         self.features = nn.Sequential(
             nn.Conv2d(3, width, 3, padding=1), nn.LeakyReLU(0.1),
             nn.Conv2d(width, width, 3, padding=2, dilation=2), nn.LeakyReLU(0.1),
             nn.Conv2d(width, width, 3, padding=1))
-        self.body = nn.Sequential(
-            nn.Conv2d(k + 1, hidden, 3, padding=1), nn.LeakyReLU(0.1),
-            nn.Conv2d(hidden, hidden, 3, padding=2, dilation=2), nn.LeakyReLU(0.1),
-            nn.Conv2d(hidden, hidden, 3, padding=4, dilation=4), nn.LeakyReLU(0.1))
-        self.head = nn.Conv2d(hidden, k, 3, padding=1)
-        nn.init.zeros_(self.head.weight)
-        nn.init.zeros_(self.head.bias)
-        self.beta = nn.Parameter(torch.zeros(()))
+        readout = RematchStage(hidden, radius, step)  # its read-out CNN (zero head, zero gain), over K + 1 maps
+        self.body, self.head, self.beta = readout.body, readout.head, readout.beta
         self.log_temperature = nn.Parameter(torch.tensor(math.log(0.1)))  # of the direct matching loss
         self.last = None
 
@@ -179,7 +204,6 @@ def main(argv: list[str] | None = None) -> int:
     opt = torch.optim.Adam(params, lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
     held_out = torch.load(args.cache / "c_eval.pt")
-    n_train = cache["gt"].shape[0]
 
     def forward(left, right, dc, m):
         ln, rn = norm(left.float()), norm(right.float())
@@ -200,21 +224,12 @@ def main(argv: list[str] | None = None) -> int:
     log = {"mode": args.mode, "steps": args.steps, "scores": {"0": evaluate()}}
     g = torch.Generator().manual_seed(1)
     t0 = time.time()
-    hh, ww = WINDOW_HW
     for step in range(1, args.steps + 1):
-        lr = 1e-3 * (0.5 if step > args.steps * 0.5 else 1) * (0.5 if step > args.steps * 0.75 else 1) * min(1, step / 50)
         for pg in opt.param_groups:
-            pg["lr"] = lr
-        idx = torch.randint(0, n_train, (4,), generator=g)
-        y = int(torch.randint(0, cache["gt"].shape[-2] - hh + 1, (1,), generator=g))
-        x = int(torch.randint(0, cache["gt"].shape[-1] - ww + 1, (1,), generator=g))
-        win = lambda t: t[idx][..., y:y + hh, x:x + ww]  # noqa: E731
+            pg["lr"] = probe_lr(step, args.steps)
+        win = sample_window(cache, g)
         out = forward(win(cache["left"]), win(cache["right"]), win(cache["dcspn"]), win(cache["m"]))
-        gt = win(cache["gt"])
-        v = win(cache["valid"]) & (gt > 0) & (gt < 191)
-        occ = v & ~win(cache["noc"])
-        e = (out - gt).abs()
-        loss = (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1)
+        loss, v, gt = window_l1(out, win, cache)
         if args.mode == "select":
             logits, cc = sel.last
             dist = (cc - gt).abs()
@@ -224,11 +239,7 @@ def main(argv: list[str] | None = None) -> int:
                 loss = loss + ce.mean()
         if args.mode == "learned":
             loss = loss + args.match_weight * sel.match_loss(win(cache["dcspn"]), gt, v & win(cache["noc"]))
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        if step % 100 == 0:
-            print(f"step {step} loss {loss.item():.3f} {time.time() - t0:.0f} s", flush=True)
+        optimise(opt, loss, step, t0)
         if step % args.eval_every == 0:
             log["scores"][str(step)] = evaluate()
     if args.json:

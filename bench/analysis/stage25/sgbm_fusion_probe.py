@@ -34,7 +34,8 @@ ROOT = Path(__file__).resolve().parents[3]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from bench.analysis.stage16.post_stage_probe import WINDOW_HW, score_held_out  # noqa: E402
+from bench.analysis.stage16.post_stage_probe import (optimise, probe_lr, sample_window, score_held_out,  # noqa: E402
+                                                     window_l1)
 from bench.analysis.stage25.sgbm_oracle import sgbm_for  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from models.fine import MATCHABILITY_SCALE  # noqa: E402
@@ -106,7 +107,6 @@ def main(argv=None) -> int:
             h, w = ds.shape[-2:]
             pad = (0, f["left"].shape[-1] - w, 0, f["left"].shape[-2] - h)
             f["ds"], f["sv"] = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
-    n_train = cache["gt"].shape[0]
 
     def forward(left, right, dc, m, ds, sv):
         ln, rn = norm(left.float()), norm(right.float())
@@ -130,31 +130,18 @@ def main(argv=None) -> int:
     log = {"steps": args.steps, "scores": {"0": evaluate()}}
     g = torch.Generator().manual_seed(1)
     t0 = time.time()
-    hh, ww = WINDOW_HW
     for step in range(1, args.steps + 1):
-        lr = 1e-3 * (0.5 if step > args.steps * 0.5 else 1) * (0.5 if step > args.steps * 0.75 else 1) * min(1, step / 50)
         for pg in opt.param_groups:
-            pg["lr"] = lr
-        idx = torch.randint(0, n_train, (4,), generator=g)
-        y = int(torch.randint(0, cache["gt"].shape[-2] - hh + 1, (1,), generator=g))
-        x = int(torch.randint(0, cache["gt"].shape[-1] - ww + 1, (1,), generator=g))
-        win = lambda t: t[idx][..., y:y + hh, x:x + ww]  # noqa: E731
+            pg["lr"] = probe_lr(step, args.steps)
+        win = sample_window(cache, g)
         dc, ds = win(cache["dcspn"]), win(cache["ds"])
         out = forward(win(cache["left"]), win(cache["right"]), dc, win(cache["m"]), ds, win(cache["sv"]))
-        gt = win(cache["gt"])
-        v = win(cache["valid"]) & (gt > 0) & (gt < 191)
-        occ = v & ~win(cache["noc"])
-        e = (out - gt).abs()
-        loss = (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1)
+        loss, v, gt = window_l1(out, win, cache)
         en, es = (dc - gt).abs(), (ds - gt).abs()
         one = v & ((en < 1) ^ (es < 1))
         if one.any():
             loss = loss + F.binary_cross_entropy_with_logits(fus.last[one], (es < 1)[one].float())
-        opt.zero_grad()
-        loss.backward()
-        opt.step()
-        if step % 100 == 0:
-            print(f"step {step} loss {loss.item():.3f} {time.time() - t0:.0f} s", flush=True)
+        optimise(opt, loss, step, t0)
         if step % args.eval_every == 0:
             log["scores"][str(step)] = evaluate()
     torch.save(fus.state_dict(), args.cache / "fusion.pt")
