@@ -65,6 +65,58 @@ class Fusion(nn.Module):
         self.last = logit
         return d + torch.sigmoid(logit) * (ds - d)
 
+    def hard(self, d, ds):
+        """The last call's hard choice (SGBM where its weight passed 0.5)."""
+        return torch.where(self.last > 0, ds, d)
+
+    def target_loss(self, d, ds, gt, v):
+        """Cross-entropy of the weight towards the candidate within 1 px of the truth, where exactly one is."""
+        en, es = (d - gt).abs(), (ds - gt).abs()
+        one = v & ((en < 1) ^ (es < 1))
+        if not one.any():
+            return self.last.sum() * 0
+        return F.binary_cross_entropy_with_logits(self.last[one], (es < 1)[one].float())
+
+
+def background(d: torch.Tensor, w: int) -> torch.Tensor:
+    """The smallest disparity over [x - w + 1, x] (where a left-only pixel's background lies)."""
+    return -F.max_pool2d(F.pad(-d, (w - 1, 0, 0, 0), mode="replicate"), (1, w), 1)
+
+
+class FusionBackground(Fusion):
+    """Three candidates: the model's disparity, SGBM's, and the model's smallest over ``window`` px to the left;
+    softmax weights in training, the arg-max at inference."""
+
+    def __init__(self, width: int = 24, window: int = 40):
+        super().__init__(width)
+        self.window = window
+        self.body[0] = nn.Conv2d(7, width, 3, padding=1)
+        self.head = nn.Conv2d(width, 3, 3, padding=1)
+        nn.init.zeros_(self.head.weight)
+        with torch.no_grad():
+            self.head.bias.copy_(torch.tensor([2.0, 0.0, 0.0]))
+
+    def candidates(self, d, ds):
+        return torch.cat([d, ds, background(d, self.window)], 1)
+
+    def forward(self, ln, d, ds, sv, m):
+        c = self.candidates(d, ds)
+        grey = ln.mean(1, keepdim=True)
+        x = torch.cat([d / 64, ds / 64, sv, (ds - d).clamp(-16, 16) / 8, (c[:, 2:] - d).clamp(-32, 0) / 8,
+                       m / MATCHABILITY_SCALE, grey], 1)
+        self.last = self.head(self.body(x))
+        return (torch.softmax(self.last, 1) * c).sum(1, keepdim=True)
+
+    def hard(self, d, ds):
+        return self.candidates(d, ds).gather(1, self.last.argmax(1, keepdim=True))
+
+    def target_loss(self, d, ds, gt, v):
+        dist = (self.candidates(d, ds) - gt).abs()
+        near = dist < 1
+        ok = v[:, 0] & near.any(1) & ~near.all(1)
+        ce = F.cross_entropy(self.last, dist.argmin(1), reduction="none")[ok]
+        return ce.mean() if ce.numel() else self.last.sum() * 0
+
 
 def with_sgbm(left, right, hint):
     ds, sv = sgbm_for(left, right, hint)
@@ -77,6 +129,8 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=1200)
     ap.add_argument("--eval-every", type=int, default=300)
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--background", type=int, default=0,
+                    help="also a third candidate: the model's smallest disparity over this many px to the left")
     ap.add_argument("--checks-only", action="store_true", help="load DIR/fusion.pt and run the final checks")
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
@@ -85,7 +139,8 @@ def main(argv=None) -> int:
     norm, rem = base.normalize, copy.deepcopy(base.rematch).eval()
     for p in rem.parameters():
         p.requires_grad_(False)
-    fus = Fusion()
+    fus = FusionBackground(window=args.background) if args.background else Fusion()
+    name = "fusion_background.pt" if args.background else "fusion.pt"
     opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
     sg = args.cache / "c_train_sgbm.pt"
@@ -122,7 +177,7 @@ def main(argv=None) -> int:
         return res
 
     if args.checks_only:
-        fus.load_state_dict(torch.load(args.cache / "fusion.pt"))
+        fus.load_state_dict(torch.load(args.cache / name))
         log = {"steps": args.steps, "checks": final_checks(base, fus, held)}
         if args.json:
             args.json.write_text(json.dumps(log, indent=2) + "\n")
@@ -137,14 +192,11 @@ def main(argv=None) -> int:
         dc, ds = win(cache["dcspn"]), win(cache["ds"])
         out = forward(win(cache["left"]), win(cache["right"]), dc, win(cache["m"]), ds, win(cache["sv"]))
         loss, v, gt = window_l1(out, win, cache)
-        en, es = (dc - gt).abs(), (ds - gt).abs()
-        one = v & ((en < 1) ^ (es < 1))
-        if one.any():
-            loss = loss + F.binary_cross_entropy_with_logits(fus.last[one], (es < 1)[one].float())
+        loss = loss + fus.target_loss(dc, ds, gt, v)
         optimise(opt, loss, step, t0)
         if step % args.eval_every == 0:
             log["scores"][str(step)] = evaluate()
-    torch.save(fus.state_dict(), args.cache / "fusion.pt")
+    torch.save(fus.state_dict(), args.cache / name)
     log["checks"] = final_checks(base, fus, held)
     if args.json:
         args.json.write_text(json.dumps(log, indent=2) + "\n")
@@ -161,7 +213,7 @@ def final_checks(base, fus, held) -> dict:
             ln, rn = norm(left.float()), norm(right.float())
             d = fus(ln, dc, ds, sv, m)
             if mode == "hard":
-                d = torch.where(fus.last > 0, ds, dc)
+                d = fus.hard(dc, ds)
             elif mode == "sgbm_where_valid":
                 d = torch.where(sv > 0, ds, dc)
             return rem(ln, rn, d, m).clamp(0, 191)
@@ -206,7 +258,7 @@ def motorcycle_scales(base, fus) -> dict:
         ds, sv = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
         ln, rn = base.normalize(lt), base.normalize(rt)
         soft = fus(ln, dc, ds, sv, m)
-        hard = torch.where(fus.last > 0, ds, dc)
+        hard = fus.hard(dc, ds)
         maps = {"model": dr, "sgbm": ds,
                 "stage_soft": base.rematch(ln, rn, soft, m).clamp(0, 191),
                 "stage_hard": base.rematch(ln, rn, hard, m).clamp(0, 191)}
