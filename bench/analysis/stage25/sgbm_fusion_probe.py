@@ -11,6 +11,8 @@ cross-entropy of ``w`` towards the candidate nearer the truth where exactly one 
 At the end it also scores the trained stage with a hard choice (``w > 0.5`` takes SGBM's value), the rule
 "SGBM wherever its checks keep the pixel" for comparison, and Motorcycle run as ``--scale auto`` runs it (2x)
 through the frozen PyTorch model, SGBM and the stage (``--checks-only`` reruns only these on saved weights).
+``--background W`` adds a third candidate, the model's smallest disparity over W px to the left (where a left-only
+pixel's background lies), chosen by a softmax (:class:`FusionBackground`).
 
     PYTHONPATH=. python bench/analysis/stage25/sgbm_fusion_probe.py --cache /tmp/probe --steps 1200 \
         --json bench/results/default_model/analysis_stage25/sgbm_fusion_probe.json
@@ -131,7 +133,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--background", type=int, default=0,
                     help="also a third candidate: the model's smallest disparity over this many px to the left")
-    ap.add_argument("--checks-only", action="store_true", help="load DIR/fusion.pt and run the final checks")
+    ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
     torch.manual_seed(0)
