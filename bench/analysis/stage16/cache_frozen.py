@@ -43,6 +43,13 @@ def frozen(model, left, right):
         return dc, m, model.rematch(model.normalize(left), model.normalize(right), dc, m)
 
 
+def padded_tensor(image: np.ndarray) -> torch.Tensor:
+    """(H, W, 3) image -> (1, 3, H', W') float32, edge-padded at the bottom and right to multiples of 32."""
+    h, w = image.shape[:2]
+    t = torch.from_numpy(np.ascontiguousarray(image.astype(np.float32).transpose(2, 0, 1)))[None]
+    return F.pad(t, (0, (-w) % 32, 0, (-h) % 32), mode="replicate")
+
+
 def train_cache(model, n: int, seed: int) -> dict[str, torch.Tensor]:
     ds = make_train_set(train_config(RECIPE, seed_offset=seed))
     buf: dict[str, list] = {k: [] for k in ("left", "right", "dcspn", "m", "drem", "gt", "valid", "noc")}
@@ -72,12 +79,7 @@ def eval_cache(model) -> dict[str, list[dict]]:
         out[name] = items
     left, right, gt = load_motorcycle()
     h, w = gt.shape
-
-    def tensor(a):
-        t = torch.from_numpy(np.ascontiguousarray(a.astype(np.float32).transpose(2, 0, 1)))[None]
-        return F.pad(t, (0, (-w) % 32, 0, (-h) % 32), mode="replicate")
-
-    lt, rt = tensor(left), tensor(right)
+    lt, rt = padded_tensor(left), padded_tensor(right)
     dc, m, dr = frozen(model, lt, rt)
     known = torch.from_numpy(np.isfinite(gt))[None, None]
     crop = lambda x: x[..., :h, :w]  # noqa: E731

@@ -57,16 +57,19 @@ def candidate(d: torch.Tensor, kind: str, w: int) -> torch.Tensor:
     return -F.max_pool2d(F.pad(-d, (w - 1, 0, 0, 0), mode="replicate"), (1, w), 1)  # min over [x - w + 1, x]
 
 
-def score_held_out(held_out: dict[str, list[dict]], forward) -> dict[str, dict[str, float]]:
-    """EPE and bad-k of ``forward(left, right, cspn_disparity, matchability)`` on each cached held-out set (pooled
-    over its pairs; a pair cached with its padded ``full`` inputs runs on those and is cropped back)."""
+def score_held_out(held_out: dict[str, list[dict]], forward, extra: tuple[str, ...] = ()
+                   ) -> dict[str, dict[str, float]]:
+    """EPE and bad-k of ``forward(left, right, cspn_disparity, matchability, *extra maps)`` on each cached held-out
+    set (pooled over its pairs; a pair cached with its padded ``full`` inputs runs on those and is cropped back;
+    ``extra`` names further maps the items carry, passed in that order)."""
     res = {}
     with torch.no_grad():
         for name, items in held_out.items():
             errs, occ = [], []
             for it in items:
                 f = it.get("full", it)
-                out = forward(f["left"], f["right"], f["dcspn"], f["m"])[..., :it["gt"].shape[-2], :it["gt"].shape[-1]]
+                out = forward(f["left"], f["right"], f["dcspn"], f["m"], *(f[k] for k in extra)
+                              )[..., :it["gt"].shape[-2], :it["gt"].shape[-1]]
                 v = it["valid"]
                 errs.append((out - it["gt"]).abs()[v])
                 occ.append((~it["noc"])[v])

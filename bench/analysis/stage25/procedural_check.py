@@ -18,7 +18,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.analysis.stage16.cache_frozen import CHECKPOINT, frozen  # noqa: E402
-from bench.analysis.stage25.sgbm_fusion_probe import Fusion, FusionBackground, with_sgbm  # noqa: E402
+from bench.analysis.stage25.sgbm_fusion_probe import Fusion, FusionBackground, make_forward, with_sgbm  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from dsm_data.procedural import ProceduralConfig, generate_pair, split_seeds  # noqa: E402
 from models.dataset import sample_to_tensors  # noqa: E402
@@ -44,12 +44,10 @@ def main(argv=None) -> int:
             b = {k: v[None] for k, v in sample_to_tensors(generate_pair(seed, cfg), (384, 768), None).items()}
             dc, m, dr = frozen(base, b["left"], b["right"])
             ds, sv = with_sgbm(b["left"], b["right"], dr)
-            ln, rn = base.normalize(b["left"]), base.normalize(b["right"])
-            soft = fus(ln, dc, ds, sv, m)
-            hard = fus.hard(dc, ds)
             v = b["valid"].bool()
-            for k, d in (("model", dr), ("sgbm", ds), ("stage_soft", base.rematch(ln, rn, soft, m).clamp(0, 191)),
-                         ("stage_hard", base.rematch(ln, rn, hard, m).clamp(0, 191))):
+            staged = {f"stage_{mode}": make_forward(base, fus, mode)(b["left"], b["right"], dc, m, ds, sv)
+                      for mode in ("soft", "hard")}
+            for k, d in {"model": dr, "sgbm": ds, **staged}.items():
                 e = (d - b["disparity"]).abs()[v]
                 errs[k].append(e)
                 per_pair[k].append(e.mean().item())

@@ -21,7 +21,6 @@ pixel's background lies), chosen by a softmax (:class:`FusionBackground`).
 from __future__ import annotations
 
 import argparse
-import copy
 import json
 import sys
 import time
@@ -125,6 +124,24 @@ def with_sgbm(left, right, hint):
     return torch.from_numpy(ds)[None, None], torch.from_numpy(sv.astype("float32"))[None, None]
 
 
+#: The maps each cached item carries for the stage (SGBM's filled disparity, its validity), in ``forward`` order.
+SGBM_MAPS = ("ds", "sv")
+
+
+def make_forward(base, fus, mode: str):
+    """``forward(left, right, cspn_disparity, matchability, sgbm, sgbm_valid)``: the stage (``soft`` weight,
+    ``hard`` choice, or the hand rule ``sgbm_where_valid``), then the shipped re-match stage."""
+    def forward(left, right, dc, m, ds, sv):
+        ln, rn = base.normalize(left.float()), base.normalize(right.float())
+        d = fus(ln, dc, ds, sv, m)
+        if mode == "hard":
+            d = fus.hard(dc, ds)
+        elif mode == "sgbm_where_valid":
+            d = torch.where(sv > 0, ds, dc)
+        return base.rematch(ln, rn, d, m).clamp(0, 191)
+    return forward
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--cache", type=Path, required=True)
@@ -138,8 +155,8 @@ def main(argv=None) -> int:
     torch.set_num_threads(2)
     torch.manual_seed(0)
     base = load_model(CHECKPOINT)
-    norm, rem = base.normalize, copy.deepcopy(base.rematch).eval()
-    for p in rem.parameters():
+    base.rematch.eval()
+    for p in base.rematch.parameters():
         p.requires_grad_(False)
     fus = FusionBackground(window=args.background) if args.background else Fusion()
     name = "fusion_background.pt" if args.background else "fusion.pt"
@@ -165,13 +182,11 @@ def main(argv=None) -> int:
             pad = (0, f["left"].shape[-1] - w, 0, f["left"].shape[-2] - h)
             f["ds"], f["sv"] = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
 
-    def forward(left, right, dc, m, ds, sv):
-        ln, rn = norm(left.float()), norm(right.float())
-        return rem(ln, rn, fus(ln, dc, ds, sv, m), m).clamp(0, 191)
+    forward = make_forward(base, fus, "soft")
 
     def evaluate() -> dict:
         fus.eval()
-        res = score_held_out(held, _Fwd(forward, [it for items in held.values() for it in items]))
+        res = score_held_out(held, forward, SGBM_MAPS)
         fus.train()
         print(" | ".join(f"{k}: EPE {v['epe']:.3f} bad-1 {v['bad1']:.2f} bad-2 {v['bad2']:.2f} (visible "
                          f"{v['bad2_visible']:.2f}, left-only {v['bad2_left_only']:.2f})" for k, v in res.items()),
@@ -208,24 +223,10 @@ def main(argv=None) -> int:
 def final_checks(base, fus, held) -> dict:
     """Hard choice and the SGBM-where-valid rule on the held-out sets; Motorcycle at scale 1 and 2x."""
     fus.eval()
-    norm, rem = base.normalize, base.rematch
-
-    def fwd(mode):
-        def run(left, right, dc, m, ds, sv):
-            ln, rn = norm(left.float()), norm(right.float())
-            d = fus(ln, dc, ds, sv, m)
-            if mode == "hard":
-                d = fus.hard(dc, ds)
-            elif mode == "sgbm_where_valid":
-                d = torch.where(sv > 0, ds, dc)
-            return rem(ln, rn, d, m).clamp(0, 191)
-        return run
-
-    every = [it for items in held.values() for it in items]
     out = {"held_out": {}, "motorcycle": {}}
     with torch.no_grad():
         for mode in ("soft", "hard", "sgbm_where_valid"):
-            out["held_out"][mode] = score_held_out(held, _Fwd(fwd(mode), every))
+            out["held_out"][mode] = score_held_out(held, make_forward(base, fus, mode), SGBM_MAPS)
             print(mode, out["held_out"][mode], flush=True)
         out["motorcycle"] = motorcycle_scales(base, fus)
     return out
@@ -235,7 +236,7 @@ def motorcycle_scales(base, fus) -> dict:
     """bad-2 / EPE / left-only bad-2 of the model, SGBM (range from the model) and the stage (soft, hard) on
     Motorcycle at input scale 1 and 0.5 (enlarged 2x, as ``auto`` picks), maps restored to the input size."""
     from bench.analysis.errors.motorcycle_errors import left_only
-    from bench.analysis.stage16.cache_frozen import frozen
+    from bench.analysis.stage16.cache_frozen import frozen, padded_tensor
     from bench.real_pairs import load_motorcycle
     from dsm_infer.runtime.scaling import resize_views, restore_map
 
@@ -249,21 +250,13 @@ def motorcycle_scales(base, fus) -> dict:
         lv, rv = resize_views(left, right, scale)
         hh, ww = lv.shape[:2]
 
-        def tensor(a):
-            t = torch.from_numpy(np.ascontiguousarray(a.astype(np.float32).transpose(2, 0, 1)))[None]
-            return F.pad(t, (0, (-ww) % 32, 0, (-hh) % 32), mode="replicate")
-
-        lt, rt = tensor(lv), tensor(rv)
+        lt, rt = padded_tensor(lv), padded_tensor(rv)
         dc, m, dr = frozen(base, lt, rt)
         ds, sv = with_sgbm(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
         pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
         ds, sv = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
-        ln, rn = base.normalize(lt), base.normalize(rt)
-        soft = fus(ln, dc, ds, sv, m)
-        hard = fus.hard(dc, ds)
-        maps = {"model": dr, "sgbm": ds,
-                "stage_soft": base.rematch(ln, rn, soft, m).clamp(0, 191),
-                "stage_hard": base.rematch(ln, rn, hard, m).clamp(0, 191)}
+        maps = {"model": dr, "sgbm": ds, **{f"stage_{mode}": make_forward(base, fus, mode)(lt, rt, dc, m, ds, sv)
+                                            for mode in ("soft", "hard")}}
         row = {}
         for name, d in maps.items():
             e = np.abs(restore_map(d[0, 0, :hh, :ww].numpy(), (h, w), scale) - truth)
@@ -272,21 +265,6 @@ def motorcycle_scales(base, fus) -> dict:
         res[str(scale)] = row
         print("Motorcycle at scale", scale, row, flush=True)
     return res
-
-
-class _Fwd:
-    """``forward(left, right, dcspn, m)`` for :func:`score_held_out`, finding the SGBM maps of the item whose
-    ``full`` inputs these are."""
-
-    def __init__(self, fwd, items):
-        self.fwd, self.items = fwd, items
-
-    def __call__(self, left, right, dc, m):
-        for it in self.items:
-            f = it.get("full", it)
-            if f["dcspn"] is dc or f["dcspn"].data_ptr() == dc.data_ptr():
-                return self.fwd(left, right, dc, m, f["ds"], f["sv"])
-        raise KeyError("no SGBM maps for this pair")
 
 
 if __name__ == "__main__":
