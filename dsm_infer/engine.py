@@ -22,6 +22,7 @@ from .config import EngineConfig, parse_scale
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .runtime.memory import (FIT_MARGIN, IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
+from .classical.candidate import candidate
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
 from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views, restore_map,
@@ -451,8 +452,14 @@ class StereoEngine:
         final = disp
         if self.config.refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
-            (final,) = call("refine", lambda: sessions[C.REFINE.name].run(
-                [C.REFINED], {n: feeds[n] for n in self._info.inputs(C.REFINE)}))
+            names = self._info.inputs(C.REFINE)
+            if C.SGBM in names:  # the fusion stage's candidate: SGBM on this window, its range from our disparity
+                sgbm, valid = candidate(left, right, disp[0, 0])
+                feeds[C.SGBM], feeds[C.SGBM_VALID] = sgbm[None, None], valid[None, None]
+                t_sgbm = time.perf_counter()
+                timings["sgbm"] = timings.get("sgbm", 0.0) + (t_sgbm - t2)
+                t2 = t_sgbm
+            (final,) = call("refine", lambda: sessions[C.REFINE.name].run([C.REFINED], {n: feeds[n] for n in names}))
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
         return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}

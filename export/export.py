@@ -17,6 +17,7 @@ import numpy as np
 import torch
 
 from dsm_infer import contract as C
+from dsm_infer.classical.candidate import candidate_batch
 from dsm_infer.io.atomic import atomic_path
 from dsm_infer.errors import ConfigError, DsmError
 from models.net import DSMNet
@@ -133,9 +134,11 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         score = net.score(left, right)
         disp, m, _ = net.matchability(score, left)
     match, refine = MatchabilityGraph(net), RefineGraph(net)
+    pool = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m,
+            C.SGBM: disp.clone() + 1.0, C.SGBM_VALID: torch.ones_like(disp)}
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
                 C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
-                C.REFINE.name: (refine, (left, disp, m, right) if C.RIGHT in refine.inputs else (left, disp, m))}
+                C.REFINE.name: (refine, tuple(pool[n] for n in refine.inputs))}
     reach = matchability_reach(net, seed=seed)
     for spec in C.GRAPHS:
         module, args = examples[spec.name]
@@ -214,14 +217,17 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     match_inputs = [a.name for a in sess[C.MATCH.name].get_inputs()]
     disp, m, unc = sess[C.MATCH.name].run(None, {n: {C.SCORE: score, C.LEFT: left}[n] for n in match_inputs})
     refine_feeds = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m}
+    if net.refine_needs_sgbm:  # the engine's candidate, on the range onnxruntime's disparity sets; PyTorch gets it too
+        refine_feeds[C.SGBM], refine_feeds[C.SGBM_VALID] = candidate_batch(left, right, disp)
     (ref,) = sess[C.REFINE.name].run(None, {a.name: refine_feeds[a.name] for a in sess[C.REFINE.name].get_inputs()})
     with torch.no_grad():
         tl, tr = torch.from_numpy(left), torch.from_numpy(right)
         t_score = net.score(tl, tr)
         t_disp, t_m, t_s = net.matchability(t_score, tl)
-        t_ref = net.refine(tl, t_disp, t_m, tr)
+        sgbm = tuple(torch.from_numpy(refine_feeds[n]) for n in (C.SGBM, C.SGBM_VALID) if n in refine_feeds)
+        t_ref = net.refine(tl, t_disp, t_m, tr, *sgbm)
         # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
-        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m), tr)
+        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm)
     return {
         C.SCORE: float(np.abs(score - t_score.numpy()).max()),
         C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),

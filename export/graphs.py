@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from torch import nn
 
-from dsm_infer.contract import DISPARITY, LEFT, MATCHABILITY, RIGHT, SCORE
+from dsm_infer.contract import DISPARITY, LEFT, MATCHABILITY, RIGHT, SCORE, SGBM, SGBM_VALID
 from models.net import DSMNet
 
 
@@ -37,8 +37,9 @@ class MatchabilityGraph(nn.Module):
 
 
 class RefineGraph(nn.Module):
-    """left, disparity, matchability [, right] -> refined disparity; the right image is an input only where
-    the network uses it (hypothesis selection, fine stage)."""
+    """left, disparity, matchability [, right] [, sgbm, sgbm_valid] -> refined disparity; the right image is an input
+    only where the network uses it (hypothesis selection, fine, fusion and re-match stages), SGBM's two maps only
+    with the fusion stage."""
 
     def __init__(self, net: DSMNet):
         super().__init__()
@@ -46,15 +47,17 @@ class RefineGraph(nn.Module):
 
     @property
     def inputs(self) -> tuple[str, ...]:
-        base = (LEFT, DISPARITY, MATCHABILITY)
-        return base + (RIGHT,) if self.net.refine_needs_right else base
+        names = (LEFT, DISPARITY, MATCHABILITY) + ((RIGHT,) if self.net.refine_needs_right else ())
+        return names + ((SGBM, SGBM_VALID) if self.net.refine_needs_sgbm else ())
 
-    def forward(self, left, disparity, matchability, right=None):
-        out = self.net.refine(left, disparity, matchability, right)
+    def forward(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
+        out = self.net.refine(left, disparity, matchability, right, sgbm, sgbm_valid)
         # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
         # variants whose refinement ignores some of them.
         if self.net.refinement is None:
             out = out + 0.0 * left[:, :1]
         if self.net.refinement is None or not self.net.cfg.refine_matchability:
             out = out + 0.0 * matchability
+        if right is not None and all(s is None for s in (self.net.select, self.net.fine, self.net.rematch)):
+            out = out + 0.0 * right[:, :1]  # the fusion stage alone reads SGBM's maps, not the right image
         return out

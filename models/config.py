@@ -97,6 +97,9 @@ class DSMConfig:
             then also takes the right image. 0: off.
         rematch_radius, rematch_step: its offsets (px, full resolution): -radius .. radius in steps.
         rematch_window: its ZNCC window side (odd, px).
+        fusion_width: the fusion stage between the CSPN and the re-match stage (:mod:`models.fusion`, ours): a
+            per-pixel choice between the network's disparity and SGBM's (holes filled), this many CNN channels; the
+            refine graph then also takes the right image and SGBM's two maps (``contract.SGBM``). 0: off.
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -149,6 +152,7 @@ class DSMConfig:
     rematch_radius: float = 3.0
     rematch_step: float = 0.5
     rematch_window: int = 7
+    fusion_width: int = 0
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -173,6 +177,8 @@ class DSMConfig:
             raise ValueError(f"rematch stage: width 0 or >= 4, 0 < step <= radius and an odd window >= 3, got width "
                              f"{self.rematch_width}, radius {self.rematch_radius}, step {self.rematch_step}, "
                              f"window {self.rematch_window}")
+        if self.fusion_width and self.fusion_width < 4:
+            raise ValueError(f"fusion stage: width 0 or >= 4, got {self.fusion_width}")
         if self.auto_min_scale not in AUTO_MIN_SCALES:
             raise ValueError(f"auto_min_scale must be one of {AUTO_MIN_SCALES}, got {self.auto_min_scale}")
         if self.softargmin_window < 0:

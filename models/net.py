@@ -20,6 +20,7 @@ from .config import DSMConfig
 from .cost_volume import build_volume
 from .features import FeatureNet
 from .fine import FineStage
+from .fusion import FusionStage
 from .normalize import Normalize
 from .refine import Refinement
 from .rematch import RematchStage
@@ -31,6 +32,16 @@ from .uncertainty import UncertaintyNet
 from .upsample import ConvexUpsampler
 from .volume_ops import (lowpass_hw, softargmin_and_matchability, upsample_disparity_axis, upsample_map,
                          upsample_score)
+
+
+def sgbm_candidate(left: torch.Tensor, right: torch.Tensor, hint: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """SGBM's filled disparity and validity (:func:`dsm_infer.classical.candidate.candidate_batch`, the engine's own
+    function) for a batch of raw BGR pairs, its range from ``hint`` (px); no gradient, on ``hint``'s device."""
+    from dsm_infer.classical.candidate import candidate_batch
+
+    with torch.no_grad():
+        ds, sv = candidate_batch(*(t.detach().float().cpu().numpy() for t in (left, right, hint)))
+    return torch.from_numpy(ds).to(hint.device), torch.from_numpy(sv).to(hint.device)
 
 
 @dataclass
@@ -59,6 +70,7 @@ class DSMNet(nn.Module):
         self.fine = FineStage(cfg.fine_width, cfg.fine_radius, cfg.fine_step) if cfg.fine_width else None
         self.rematch = (RematchStage(cfg.rematch_width, cfg.rematch_radius, cfg.rematch_step, cfg.rematch_window)
                         if cfg.rematch_width else None)
+        self.fusion = FusionStage(cfg.fusion_width) if cfg.fusion_width else None
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -127,21 +139,32 @@ class DSMNet(nn.Module):
 
     @property
     def refine_needs_right(self) -> bool:
-        """The refine stage reads the right image (hypothesis selection, fine and re-match stages)."""
-        return self.select is not None or self.fine is not None or self.rematch is not None
+        """The refine stage reads the right image (hypothesis selection, fine, fusion and re-match stages)."""
+        return any(s is not None for s in (self.select, self.fine, self.fusion, self.rematch))
 
-    def refine(self, left, disparity, matchability, right=None):
-        """Stage 3: the CSPN, then the hypothesis selection and the fine stage where the config has them (which
-        need ``right``, raw BGR like ``left``). Returns the refined disparity (B, 1, H, W); the input when all
-        are off."""
+    @property
+    def refine_needs_sgbm(self) -> bool:
+        """The refine stage reads SGBM's two maps (the fusion stage)."""
+        return self.fusion is not None
+
+    def refine(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
+        """Stage 3: the CSPN, then the hypothesis selection, the fine, the fusion and the re-match stage where the
+        config has them (which need ``right``, raw BGR like ``left``). ``sgbm``, ``sgbm_valid``: the fusion stage's
+        candidate (:mod:`dsm_infer.classical.candidate`), computed here from ``disparity`` when not given.
+        Returns the refined disparity (B, 1, H, W); the input when all are off."""
         if self.refine_needs_right and right is None:
-            raise ValueError("select_windows and the fine and re-match stages need the right image in the refine stage")
+            raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
+                             "refine stage")
         out = disparity if self.refinement is None else \
             self.refinement(self.normalize(left), disparity, -matchability)
         if self.select is not None:
             out = self.select(self.normalize(left), self.normalize(right), out)
         if self.fine is not None:
             out = self.fine(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
+        if self.fusion is not None:
+            if sgbm is None or sgbm_valid is None:
+                sgbm, sgbm_valid = sgbm_candidate(left, right, disparity)
+            out = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability)
         if self.rematch is not None:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         return out

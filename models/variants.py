@@ -72,7 +72,8 @@ def variant_of(cfg: DSMConfig) -> str:
                                upsample="maps" if cfg.upsample == "convex" else cfg.upsample,
                                **{k: plain[k].default for k in (
                                    "auto_min_scale", "select_windows", "select_width", "fine_width", "fine_radius",
-                                   "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window")})
+                                   "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window",
+                                   "fusion_width")})
     for name, v in VARIANTS.items():
         if v == base:
             return name

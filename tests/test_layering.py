@@ -13,6 +13,7 @@ transitively; :data:`MUST_NOT_REACH`):
 - ``geometry/`` (calibration, depth, validity) and ``io/`` (file formats, colour maps, outputs) never reach
   ``runtime/``, ``engine``, ``batch/`` or ``report/``: they read and write files and numbers, with no
   session in sight, and import without onnxruntime;
+- ``classical/`` (SGBM, the refine graph's candidate) reaches no other folder: OpenCV and numpy only;
 - ``runtime/`` (sessions, backends, memory, padding, tiles, scales) reaches only the foundations: it never
   reads or writes a file format, and it is the only folder that imports onnxruntime;
 - ``engine`` never reaches ``batch/`` or ``report/``; ``report/`` never reaches ``runtime/`` or ``engine``
@@ -53,6 +54,7 @@ BLOCKED = {
     "dsm_infer.geometry": ("onnxruntime", "dsm_infer.runtime", "dsm_infer.engine", *_TRAINING, *_ABOVE_ENGINE),
     "dsm_infer.io": ("onnxruntime", "dsm_infer.runtime", "dsm_infer.engine", *_TRAINING, *_ABOVE_ENGINE),
     "dsm_infer.report": ("onnxruntime", "dsm_infer.runtime", "dsm_infer.engine", *_TRAINING, *_ABOVE_ENGINE),
+    "dsm_infer.classical": ("onnxruntime", "dsm_infer.runtime", "dsm_infer.engine", *_TRAINING, *_ABOVE_ENGINE),
 }
 
 _FOUNDATIONS = ("dsm_infer.errors", "dsm_infer.contract", "dsm_infer.config", "dsm_infer.types")
@@ -62,6 +64,7 @@ MUST_NOT_REACH = {
     **{name: ("dsm_infer.io", *_UPPER) for name in _FOUNDATIONS},
     "dsm_infer.geometry": ("dsm_infer.io", *_UPPER),
     "dsm_infer.io": _UPPER,
+    "dsm_infer.classical": ("dsm_infer.io", "dsm_infer.geometry", *_UPPER),
     "dsm_infer.runtime": ("dsm_infer.io", "dsm_infer.geometry", "dsm_infer.types", "dsm_infer.engine",
                           "dsm_infer.batch", "dsm_infer.report"),
     "dsm_infer.engine": ("dsm_infer.batch", "dsm_infer.report"),

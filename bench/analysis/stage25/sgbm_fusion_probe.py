@@ -150,16 +150,18 @@ def main(argv=None) -> int:
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--background", type=int, default=0,
                     help="also a third candidate: the model's smallest disparity over this many px to the left")
+    ap.add_argument("--width", type=int, default=24, help="channels of the stage's CNN")
+    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
     args = ap.parse_args(argv)
-    torch.set_num_threads(2)
+    torch.set_num_threads(args.threads)
     torch.manual_seed(0)
     base = load_model(CHECKPOINT)
     base.rematch.eval()
     for p in base.rematch.parameters():
         p.requires_grad_(False)
-    fus = FusionBackground(window=args.background) if args.background else Fusion()
-    name = "fusion_background.pt" if args.background else "fusion.pt"
+    fus = FusionBackground(args.width, args.background) if args.background else Fusion(args.width)
+    name = ("fusion_background" if args.background else "fusion") + ("" if args.width == 24 else f"_w{args.width}") + ".pt"
     opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
     sg = args.cache / "c_train_sgbm.pt"
