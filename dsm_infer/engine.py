@@ -323,16 +323,18 @@ class StereoEngine:
 
     def _run(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
              strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
-             score: np.ndarray | None = None, score_only: bool = False) -> dict[str, np.ndarray]:
+             score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
+             first: dict[str, np.ndarray] | None = None,
+             sgbm: tuple[np.ndarray, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
 
         On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
         (one warning line) and reruns the window there (its score too). ``strip``, ``trim``, ``probe``, ``score``,
-        ``score_only``: see :meth:`_run_graphs`.
+        ``score_only``, ``refine``, ``first``, ``sgbm``: see :meth:`_run_graphs`.
         """
         try:
             maps = self._run_graphs(left, right, timings, strip=strip, trim=trim, probe=probe, score=score,
-                                    score_only=score_only)
+                                    score_only=score_only, refine=refine, first=first, sgbm=sgbm)
             if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
                 return maps
             why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
@@ -351,7 +353,8 @@ class StereoEngine:
         failed = self._backend
         self._load(CPU_FP32)
         self._warn_fallback(failed, why)
-        return self._run(left, right, timings, trim=trim, probe=probe, score_only=score_only)
+        return self._run(left, right, timings, trim=trim, probe=probe, score_only=score_only, refine=refine,
+                         first=first, sgbm=sgbm)
 
     def _graphs(self, hw: tuple[int, int], initial_only: bool = False,
                 wanted: tuple[C.GraphSpec, ...] | None = None) -> dict:
@@ -409,7 +412,9 @@ class StereoEngine:
 
     def _run_graphs(self, left: np.ndarray, right: np.ndarray, timings: dict[str, float], *,
                     strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
-                    score: np.ndarray | None = None, score_only: bool = False) -> dict[str, np.ndarray]:
+                    score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
+                    first: dict[str, np.ndarray] | None = None,
+                    sgbm: tuple[np.ndarray, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps.
 
         Args:
@@ -422,6 +427,11 @@ class StereoEngine:
             score: the initial graph's output for this very window, computed before (``auto``'s coarse pass at
                 the scale the pair then runs at): the initial graph is not run again.
             score_only: run the initial graph alone and return ``{"score": (1, L, h/4, w/4)}``.
+            refine: False: stop before the refine graph (the first pass of a tiled pair whose refine graph reads
+                SGBM, :meth:`_tiled_with_candidate`).
+            first: this window's maps from such a first pass: run the refine graph alone on them.
+            sgbm: SGBM's (filled disparity, validity), each (h, w), for this window, cut from the whole pair's; None:
+                computed on the window where the refine graph reads them.
         """
         lt, rt = _nchw(left), _nchw(right)
         sessions = self._graphs(left.shape[:2], initial_only=score_only)
@@ -437,25 +447,33 @@ class StereoEngine:
             probe[phase] = peak_since_reset(lambda: out.append(fn()))
             return out[0]
 
-        t0 = time.perf_counter()
-        if score is None:
-            (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE], {C.LEFT: lt, C.RIGHT: rt}))
-        t1 = time.perf_counter()
-        if score_only:
+        if first is not None:
+            disp, match, unc = (np.ascontiguousarray(first[k])[None, None]
+                                for k in ("initial", "matchability", "uncertainty"))
+            t2 = time.perf_counter()
+        else:
+            t0 = time.perf_counter()
+            if score is None:
+                (score,) = call("initial", lambda: sessions[C.INITIAL.name].run([C.SCORE],
+                                                                                {C.LEFT: lt, C.RIGHT: rt}))
+            t1 = time.perf_counter()
+            if score_only:
+                timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
+                return {"score": score}
+            disp, match, unc = call("matchability",
+                                    lambda: self._matchability(sessions[C.MATCH.name], score, lt, strip))
+            del score
+            t2 = time.perf_counter()
             timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
-            return {"score": score}
-        disp, match, unc = call("matchability", lambda: self._matchability(sessions[C.MATCH.name], score, lt, strip))
-        del score
-        t2 = time.perf_counter()
-        timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
-        timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
+            timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
         final = disp
-        if self.config.refine:
+        if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
             if C.SGBM in names:  # the fusion stage's candidate: SGBM on this window, its range from our disparity
-                sgbm, valid = candidate(left, right, disp[0, 0])
-                feeds[C.SGBM], feeds[C.SGBM_VALID] = sgbm[None, None], valid[None, None]
+                cand, valid = sgbm if sgbm is not None else candidate(left, right, disp[0, 0])
+                feeds[C.SGBM] = np.ascontiguousarray(cand, dtype=np.float32)[None, None]
+                feeds[C.SGBM_VALID] = np.ascontiguousarray(valid, dtype=np.float32)[None, None]
                 t_sgbm = time.perf_counter()
                 timings["sgbm"] = timings.get("sgbm", 0.0) + (t_sgbm - t2)
                 t2 = t_sgbm
@@ -613,6 +631,8 @@ class StereoEngine:
             logger.debug("matchability graph in strips of %d rows (+%d either side)", strip, C.MATCH_HALO)
         if len(tiles) == 1:
             maps = self._run(lp, rp, timings, strip=strip, trim=trim, score=score)
+        elif self._reads_sgbm:
+            maps = self._tiled_with_candidate(lp, rp, tiles, timings, strip=strip, trim=trim, on_tile=on_tile)
         else:
             logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
                          tiles[0].shape[0])
@@ -631,5 +651,37 @@ class StereoEngine:
         return StereoResult(disparity=out["disparity"], initial=out["initial"],
                             matchability=out["matchability"], uncertainty=out["uncertainty"],
                             refined=self.config.refine, timings=timings)
+
+    @property
+    def _reads_sgbm(self) -> bool:
+        """The refine graph runs and reads SGBM's maps (a model with the fusion stage)."""
+        return self.config.refine and C.SGBM in self._info.inputs(C.REFINE)
+
+    def _tiled_with_candidate(self, lp: np.ndarray, rp: np.ndarray, tiles: list[Tile], timings: dict[str, float], *,
+                              strip: int | None, trim: bool,
+                              on_tile: Callable[[int, int], None] | None) -> dict[str, np.ndarray]:
+        """A padded pair in several tiles whose refine graph reads SGBM: SGBM is not local (its paths and the hole
+        fill run along whole rows, its range follows the disparity), so the tiles' first pass (initial and
+        matchability graphs) comes first, then SGBM once on the whole pair with its range from their blended
+        disparity, then the refine graph per tile on its cut of SGBM's maps: the candidate a window sees is the
+        whole pair's, as when it runs in one window."""
+        firsts = []
+        hint = Blender(lp.shape[:2], ("initial",))
+        for tile in tiles:
+            win = tile.window
+            firsts.append(self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]), timings,
+                                    strip=strip, trim=trim, refine=False))
+            hint.add(tile, firsts[-1])
+        t0 = time.perf_counter()
+        cand, valid = candidate(lp, rp, hint.result()["initial"])
+        timings["sgbm"] = timings.get("sgbm", 0.0) + (time.perf_counter() - t0)
+        blender = Blender(lp.shape[:2], _MAPS)
+        for i, (tile, first) in enumerate(zip(tiles, firsts)):
+            win = tile.window
+            blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]), timings,
+                                        trim=trim, first=first, sgbm=(cand[win], valid[win])))
+            if on_tile is not None:
+                on_tile(i + 1, len(tiles))
+        return blender.result()
 
     __call__ = predict

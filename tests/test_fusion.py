@@ -100,6 +100,13 @@ def test_fusion_exports_with_parity_and_the_engine_feeds_sgbm(tmp_path, bias):
     if bias > 0:
         err = np.abs(res.disparity[:, 40:] - 9)
         assert np.median(err) < 0.1 and err.max() < 1.0
+        # In tiles, each window gets its cut of the whole pair's SGBM (SGBM is not local), so the answer is the same.
+        wide_l, wide_r = textured_pair(96, 640, shift=9, seed=2)
+        whole = engine.predict(wide_l, wide_r)
+        tiled_engine = StereoEngine(EngineConfig(model_dir=tmp_path / "fused", provider="cpu", scale="1",
+                                                 tile_pixels=30_000))
+        assert len(tiled_engine.tile_plan(wide_l.shape[:2])) >= 2
+        np.testing.assert_allclose(tiled_engine.predict(wide_l, wide_r).disparity, whole.disparity, atol=1e-4)
     else:
         plain = build_model("dsm-test")
         plain.load_state_dict({k: v for k, v in net.state_dict().items() if not k.startswith("fusion.")})

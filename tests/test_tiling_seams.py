@@ -31,8 +31,12 @@ def test_default_model_tiles_have_no_seams_near_max_disparity():
     tiled_engine = StereoEngine(EngineConfig(tile_pixels=210_000, **kw))
     assert len(tiled_engine.tile_plan(sample.left.shape[:2])) >= 2
     tiled = tiled_engine.predict(sample.left, sample.right)
-    err = np.abs(whole.disparity - tiled.disparity)
+    err = np.abs(whole.initial - tiled.initial)
     assert err.max() < 0.5, f"seams: max {err.max():.2f} px, {np.mean(err > 1):.4%} over 1 px"
+    # The refined disparity: the fusion stage's hard choice (network or SGBM, models/fusion.py) may flip at a pixel
+    # whose two candidates score alike when its inputs move by the tiles' rounding; a seam would be a band.
+    err = np.abs(whole.disparity - tiled.disparity)
+    assert np.mean(err > 0.5) < 1e-4, f"seams: max {err.max():.2f} px, {np.mean(err > 0.5):.4%} over 0.5 px"
 
 
 def test_tile_pixels_below_the_smallest_tile_uses_it(onnx_model_dir, caplog):

@@ -152,6 +152,8 @@ def main(argv=None) -> int:
                     help="also a third candidate: the model's smallest disparity over this many px to the left")
     ap.add_argument("--width", type=int, default=24, help="channels of the stage's CNN")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--attach", type=Path, default=None,
+                    help="write the shipped checkpoint with this stage in it (models/fusion.py) to this path")
     ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
@@ -197,6 +199,9 @@ def main(argv=None) -> int:
 
     if args.checks_only:
         fus.load_state_dict(torch.load(args.cache / name))
+        if args.attach:
+            attach(fus, args, args.attach)
+            return 0
         log = {"steps": args.steps, "checks": final_checks(base, fus, held)}
         if args.json:
             args.json.write_text(json.dumps(log, indent=2) + "\n")
@@ -216,10 +221,32 @@ def main(argv=None) -> int:
         if step % args.eval_every == 0:
             log["scores"][str(step)] = evaluate()
     torch.save(fus.state_dict(), args.cache / name)
+    if args.attach:
+        attach(fus, args, args.attach)
     log["checks"] = final_checks(base, fus, held)
     if args.json:
         args.json.write_text(json.dumps(log, indent=2) + "\n")
     return 0
+
+
+def attach(fus: Fusion, args, out: Path) -> None:
+    """The shipped checkpoint with the two-candidate stage in it as ``models.fusion.FusionStage`` (same layers),
+    ``fusion_width`` set and the fit recorded under ``fusion_fit``; checked by loading it back."""
+    from models.checkpoint import TRAIN_FORMAT, read_checkpoint, save_state
+
+    if type(fus) is not Fusion:
+        raise SystemExit("--attach: only the two-candidate stage has a shipped form (models/fusion.py)")
+    obj = read_checkpoint(CHECKPOINT)
+    key = "model_config" if obj["format"] == TRAIN_FORMAT else "config"
+    state = {k: v for k, v in obj["model"].items() if not k.startswith("fusion.")}
+    state.update({f"fusion.{k}": v for k, v in fus.state_dict().items()})
+    fit = {"script": "bench/analysis/stage25/sgbm_fusion_probe.py", "cache": "bench/analysis/stage16/cache_frozen.py "
+           "--train 1600 (stage 15's mix, seeds from 900000)", "steps": args.steps, "width": args.width,
+           "torch_seed": 0, "window_seed": 1, "frozen": "every other weight (the shipped model's)"}
+    save_state(out, {**obj, key: {**obj[key], "fusion_width": args.width}, "model": state, "fusion_fit": fit})
+    model = load_model(out)
+    assert model.fusion is not None and torch.equal(model.fusion.head.weight, fus.head.weight)
+    print(f"wrote {out}", flush=True)
 
 
 def final_checks(base, fus, held) -> dict:
