@@ -34,10 +34,10 @@ def interpolate_background(disparity: np.ndarray, valid: np.ndarray) -> np.ndarr
     out = np.where(v, d, np.float32(INVALID)).astype(np.float32)
     if h == 0 or w == 0:
         return out
-    cols = np.arange(w)
+    cols = np.arange(w, dtype=np.int32)  # int32 indices: half the memory of the default int64 (a 4K map's 8 MP)
     # Index of the nearest valid pixel to the left (-1 if none) and to the right (w if none), per row.
-    prev = np.maximum.accumulate(np.where(v, cols, -1), axis=1)
-    nxt = np.minimum.accumulate(np.where(v, cols, w)[:, ::-1], axis=1)[:, ::-1]
+    prev = np.maximum.accumulate(np.where(v, cols, np.int32(-1)), axis=1)
+    nxt = np.minimum.accumulate(np.where(v, cols, np.int32(w))[:, ::-1], axis=1)[:, ::-1]
     has_prev, has_next = prev >= 0, nxt < w
     rows = np.arange(h)[:, None]
     d_prev = out[rows, np.clip(prev, 0, w - 1)]
