@@ -100,6 +100,7 @@ class DSMConfig:
         fusion_width: the fusion stage between the CSPN and the re-match stage (:mod:`models.fusion`, ours): a
             per-pixel choice between the network's disparity and SGBM's (holes filled), this many CNN channels; the
             refine graph then also takes the right image and SGBM's two maps (``contract.SGBM``). 0: off.
+        fusion_zncc: the fusion stage also reads each candidate's 7x7 grey ZNCC (stage 26b).
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -153,6 +154,7 @@ class DSMConfig:
     rematch_step: float = 0.5
     rematch_window: int = 7
     fusion_width: int = 0
+    fusion_zncc: bool = False
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -179,6 +181,8 @@ class DSMConfig:
                              f"window {self.rematch_window}")
         if self.fusion_width and self.fusion_width < 4:
             raise ValueError(f"fusion stage: width 0 or >= 4, got {self.fusion_width}")
+        if self.fusion_zncc and not self.fusion_width:
+            raise ValueError("fusion_zncc needs the fusion stage (fusion_width >= 4)")
         if self.auto_min_scale not in AUTO_MIN_SCALES:
             raise ValueError(f"auto_min_scale must be one of {AUTO_MIN_SCALES}, got {self.auto_min_scale}")
         if self.softargmin_window < 0:

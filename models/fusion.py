@@ -8,7 +8,8 @@ nothing; a classical candidate did, on the generated held-out pairs and the real
 do not depend on the training domain.
 
 A small full-resolution CNN (dilations 1, 2, 4, 8, 1) reads both disparities, SGBM's validity, their difference, the
-matchability and the grey image and gives a logit per pixel. Training blends ``d + sigmoid(logit) (d_sgbm - d)``
+matchability and the grey image (and, with ``zncc``, each candidate's matching evidence: the 7x7 grey ZNCC of the left
+window with the right one at that disparity, and their difference; stage 26b) and gives a logit per pixel. Training blends ``d + sigmoid(logit) (d_sgbm - d)``
 (and a cross-entropy of the logit towards the candidate within 1 px of the truth where exactly one is); evaluation
 and the exported graph take SGBM's value where the logit is positive, the network's elsewhere (a hard choice,
 better than the blend on every held-out set: no value between two surfaces). The re-match stage follows.
@@ -23,6 +24,7 @@ import torch
 from torch import nn
 
 from .fine import MATCHABILITY_SCALE
+from .rematch import zncc_scores
 
 #: Disparities enter the CNN divided by this, their difference clipped to +-DIFF_CLIP px and divided by DIFF_SCALE.
 DISPARITY_SCALE = 64.0
@@ -31,17 +33,20 @@ DIFF_SCALE = 8.0
 #: The head's initial bias: sigmoid(-2) = 0.12, so an untrained stage mostly keeps the network's disparity.
 INITIAL_BIAS = -2.0
 DILATIONS = (1, 2, 4, 8, 1)
+#: Side of the ZNCC windows of the ``zncc`` evidence (px).
+ZNCC_WINDOW = 7
 
 
 class FusionStage(nn.Module):
-    """Args: width: the CNN's channels."""
+    """Args: width: the CNN's channels; zncc: also read each candidate's ZNCC (then ``right_norm`` is needed)."""
 
-    def __init__(self, width: int = 8):
+    def __init__(self, width: int = 8, zncc: bool = False):
         super().__init__()
         if width < 4:
             raise ValueError(f"fusion stage: width >= 4, got {width}")
+        self.zncc = zncc
         layers: list[nn.Module] = []
-        cin = 6
+        cin = 9 if zncc else 6
         for dil in DILATIONS:
             layers += [nn.Conv2d(cin, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
             cin = width
@@ -50,18 +55,26 @@ class FusionStage(nn.Module):
         nn.init.zeros_(self.head.weight)
         nn.init.constant_(self.head.bias, INITIAL_BIAS)
 
-    def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability) -> torch.Tensor:
+    def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None) -> torch.Tensor:
         """(B, 1, H, W): positive where SGBM's value is the better one."""
         grey = left_norm.mean(dim=1, keepdim=True)
         diff = (sgbm - disparity).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE
-        x = torch.cat([disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff,
-                       matchability / MATCHABILITY_SCALE, grey], dim=1)
-        return self.head(self.body(x))
+        maps = [disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff,
+                matchability / MATCHABILITY_SCALE, grey]
+        if self.zncc:
+            if right_norm is None:
+                raise ValueError("fusion stage with zncc: the right image is needed")
+            rg = right_norm.mean(dim=1, keepdim=True)
+            z = torch.cat([zncc_scores(grey, rg, x, (0.0,), ZNCC_WINDOW) for x in (disparity, sgbm)], dim=1)
+            maps += [z, z[:, 1:] - z[:, :1]]
+        return self.head(self.body(torch.cat(maps, dim=1)))
 
-    def forward(self, left_norm, disparity, sgbm, sgbm_valid, matchability):
+    def forward(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None):
         """Args: left_norm (B, 3, H, W) normalised image; disparity, sgbm (B, 1, H, W) px; sgbm_valid (B, 1, H, W) 0/1;
-        matchability (B, 1, H, W) nats. Returns (B, 1, H, W) px: the blend in training mode, the hard choice else."""
+        matchability (B, 1, H, W) nats; right_norm (B, 3, H, W), needed with ``zncc``. Returns (B, 1, H, W) px: the
+        blend in training mode, the hard choice else."""
         with torch.autocast(device_type=disparity.device.type, enabled=False):
             d, ds = disparity.float(), sgbm.float()
-            z = self.logit(left_norm.float(), d, ds, sgbm_valid.float(), matchability.float())
+            z = self.logit(left_norm.float(), d, ds, sgbm_valid.float(), matchability.float(),
+                           None if right_norm is None else right_norm.float())
             return d + torch.sigmoid(z) * (ds - d) if self.training else torch.where(z > 0, ds, d)

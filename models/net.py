@@ -70,7 +70,7 @@ class DSMNet(nn.Module):
         self.fine = FineStage(cfg.fine_width, cfg.fine_radius, cfg.fine_step) if cfg.fine_width else None
         self.rematch = (RematchStage(cfg.rematch_width, cfg.rematch_radius, cfg.rematch_step, cfg.rematch_window)
                         if cfg.rematch_width else None)
-        self.fusion = FusionStage(cfg.fusion_width) if cfg.fusion_width else None
+        self.fusion = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.fusion_width else None
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -164,7 +164,8 @@ class DSMNet(nn.Module):
         if self.fusion is not None:
             if sgbm is None or sgbm_valid is None:
                 sgbm, sgbm_valid = sgbm_candidate(left, right, disparity)
-            out = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability)
+            out = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
+                              self.normalize(right) if self.fusion.zncc else None)
         if self.rematch is not None:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         return out

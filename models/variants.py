@@ -73,7 +73,7 @@ def variant_of(cfg: DSMConfig) -> str:
                                **{k: plain[k].default for k in (
                                    "auto_min_scale", "select_windows", "select_width", "fine_width", "fine_radius",
                                    "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window",
-                                   "fusion_width")})
+                                   "fusion_width", "fusion_zncc")})
     for name, v in VARIANTS.items():
         if v == base:
             return name

@@ -61,14 +61,18 @@ def test_hard_choice_takes_one_input_and_training_blends():
                                    rtol=1e-6)
     with pytest.raises(ValueError, match="fusion"):
         FusionStage(2)
+    with pytest.raises(ValueError, match="right image"):
+        FusionStage(4, zncc=True)(left, d, ds, sv, m)
     from models.registry import build_model
     with pytest.raises(ValueError, match="fusion"):
         build_model("dsm-test", fusion_width=3)
+    with pytest.raises(ValueError, match="fusion_zncc"):
+        build_model("dsm-test", fusion_zncc=True)
 
 
 @pytest.mark.torch
-@pytest.mark.parametrize("bias", [6.0, -6.0], ids=["sgbm", "network"])
-def test_fusion_exports_with_parity_and_the_engine_feeds_sgbm(tmp_path, bias):
+@pytest.mark.parametrize("bias, zncc", [(6.0, False), (-6.0, False), (6.0, True)], ids=["sgbm", "network", "zncc"])
+def test_fusion_exports_with_parity_and_the_engine_feeds_sgbm(tmp_path, bias, zncc):
     """With the stage forced to one side, the engine returns SGBM's disparity (the shift) or the network's own
     (the same weights without the stage); the refine graph declares SGBM's two maps; PyTorch, computing them itself,
     agrees with the engine."""
@@ -81,7 +85,7 @@ def test_fusion_exports_with_parity_and_the_engine_feeds_sgbm(tmp_path, bias):
     from models.registry import build_model
 
     torch.manual_seed(0)
-    net = randomize(build_model("dsm-test", fusion_width=4), seed=0)
+    net = randomize(build_model("dsm-test", fusion_width=4, fusion_zncc=zncc), seed=0)
     with torch.no_grad():
         net.fusion.head.bias.fill_(bias)
     report = export_graphs(net, tmp_path / "fused", parity_sizes=((64, 128),), measure_memory=False)

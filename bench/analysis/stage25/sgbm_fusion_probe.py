@@ -119,6 +119,29 @@ class FusionBackground(Fusion):
         return ce.mean() if ce.numel() else self.last.sum() * 0
 
 
+class FusionZNCC(Fusion):
+    """The two-way stage with the classical evidence of each candidate: the 7x7 grey ZNCC of the left window with the
+    right one at ``x - d`` for the network's disparity and for SGBM's, and their difference (three more channels)."""
+
+    needs_right = True
+
+    def __init__(self, width: int = 24, window: int = 7):
+        super().__init__(width)
+        self.window = window
+        self.body[0] = nn.Conv2d(9, width, 3, padding=1)
+
+    def forward(self, ln, d, ds, sv, m, rn=None):
+        from models.rematch import zncc_scores
+
+        lg, rg = ln.mean(1, keepdim=True), rn.mean(1, keepdim=True)
+        z = torch.cat([zncc_scores(lg, rg, x, (0.0,), self.window) for x in (d, ds)], 1)
+        grey = lg
+        diff = (ds - d).clamp(-16, 16) / 8
+        x = torch.cat([d / 64, ds / 64, sv, diff, m / MATCHABILITY_SCALE, grey, z, z[:, 1:] - z[:, :1]], 1)
+        self.last = self.head(self.body(x))
+        return d + torch.sigmoid(self.last) * (ds - d)
+
+
 def with_sgbm(left, right, hint):
     ds, sv = sgbm_for(left, right, hint)
     return torch.from_numpy(ds)[None, None], torch.from_numpy(sv.astype("float32"))[None, None]
@@ -133,7 +156,7 @@ def make_forward(base, fus, mode: str):
     ``hard`` choice, or the hand rule ``sgbm_where_valid``), then the shipped re-match stage."""
     def forward(left, right, dc, m, ds, sv):
         ln, rn = base.normalize(left.float()), base.normalize(right.float())
-        d = fus(ln, dc, ds, sv, m)
+        d = fus(ln, dc, ds, sv, m, rn) if getattr(fus, "needs_right", False) else fus(ln, dc, ds, sv, m)
         if mode == "hard":
             d = fus.hard(dc, ds)
         elif mode == "sgbm_where_valid":
@@ -152,6 +175,8 @@ def main(argv=None) -> int:
                     help="also a third candidate: the model's smallest disparity over this many px to the left")
     ap.add_argument("--width", type=int, default=24, help="channels of the stage's CNN")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--zncc", action="store_true",
+                    help="also the ZNCC of each candidate (FusionZNCC: the classical evidence of which one matches)")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/fusion.py) to this path")
     ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
@@ -162,8 +187,10 @@ def main(argv=None) -> int:
     base.rematch.eval()
     for p in base.rematch.parameters():
         p.requires_grad_(False)
-    fus = FusionBackground(args.width, args.background) if args.background else Fusion(args.width)
-    name = ("fusion_background" if args.background else "fusion") + ("" if args.width == 24 else f"_w{args.width}") + ".pt"
+    fus = (FusionBackground(args.width, args.background) if args.background else
+           FusionZNCC(args.width) if args.zncc else Fusion(args.width))
+    name = (("fusion_background" if args.background else "fusion_zncc" if args.zncc else "fusion")
+            + ("" if args.width == 24 else f"_w{args.width}") + ".pt")
     opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
     sg = args.cache / "c_train_sgbm.pt"
@@ -234,8 +261,8 @@ def attach(fus: Fusion, args, out: Path) -> None:
     ``fusion_width`` set and the fit recorded under ``fusion_fit``; checked by loading it back."""
     from models.checkpoint import TRAIN_FORMAT, read_checkpoint, save_state
 
-    if type(fus) is not Fusion:
-        raise SystemExit("--attach: only the two-candidate stage has a shipped form (models/fusion.py)")
+    if type(fus) not in (Fusion, FusionZNCC):
+        raise SystemExit("--attach: only the two-candidate stages have a shipped form (models/fusion.py)")
     obj = read_checkpoint(CHECKPOINT)
     key = "model_config" if obj["format"] == TRAIN_FORMAT else "config"
     state = {k: v for k, v in obj["model"].items() if not k.startswith("fusion.")}
@@ -243,7 +270,9 @@ def attach(fus: Fusion, args, out: Path) -> None:
     fit = {"script": "bench/analysis/stage25/sgbm_fusion_probe.py", "cache": "bench/analysis/stage16/cache_frozen.py "
            "--train 1600 (stage 15's mix, seeds from 900000)", "steps": args.steps, "width": args.width,
            "torch_seed": 0, "window_seed": 1, "frozen": "every other weight (the shipped model's)"}
-    save_state(out, {**obj, key: {**obj[key], "fusion_width": args.width}, "model": state, "fusion_fit": fit})
+    fit["zncc"] = type(fus) is FusionZNCC
+    save_state(out, {**obj, key: {**obj[key], "fusion_width": args.width, "fusion_zncc": fit["zncc"]}, "model": state,
+                     "fusion_fit": fit})
     model = load_model(out)
     assert model.fusion is not None and torch.equal(model.fusion.head.weight, fus.head.weight)
     print(f"wrote {out}", flush=True)
