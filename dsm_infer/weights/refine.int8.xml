@@ -244,10 +244,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="onnx::Conv_4690" type="Const" version="opset1">
+		<layer id="19" name="onnx::Conv_4866" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 5, 3, 3" offset="36" size="2880" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4690">
+				<port id="0" precision="FP32" names="onnx::Conv_4866">
 					<dim>16</dim>
 					<dim>5</dim>
 					<dim>3</dim>
@@ -280,15 +280,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="onnx::Conv_4691" type="Const" version="opset1">
+		<layer id="21" name="onnx::Conv_4867" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="2916" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4691">
+				<port id="0" precision="FP32" names="onnx::Conv_4867">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_41009" type="Const" version="opset1">
+		<layer id="22" name="Constant_41233" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="ShapeOf_41015" type="ShapeOf" version="opset3">
+		<layer id="23" name="ShapeOf_41239" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="ShapeOf_41007" type="ShapeOf" version="opset3">
+		<layer id="24" name="ShapeOf_41231" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="ShapeOf_41008" type="ShapeOf" version="opset3">
+		<layer id="25" name="ShapeOf_41232" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Constant_41010" type="Const" version="opset1">
+		<layer id="26" name="Constant_41234" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="Subtract_41011" type="Subtract" version="opset1">
+		<layer id="27" name="Subtract_41235" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Broadcast_41012" type="Broadcast" version="opset3">
+		<layer id="28" name="Broadcast_41236" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Concat_41016" type="Concat" version="opset1">
+		<layer id="29" name="Concat_41240" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="30" name="Reshape_41017" type="Reshape" version="opset1">
+		<layer id="30" name="Reshape_41241" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -506,7 +506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Constant_90911" type="Const" version="opset1">
+		<layer id="38" name="Constant_93226" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3004" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -517,7 +517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Convert_90912" type="Convert" version="opset1">
+		<layer id="39" name="Convert_93227" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -536,7 +536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Constant_90913" type="Const" version="opset1">
+		<layer id="40" name="Constant_93228" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="5308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -597,15 +597,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="onnx::Conv_4694" type="Const" version="opset1">
+		<layer id="43" name="onnx::Conv_4870" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="5372" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4694">
+				<port id="0" precision="FP32" names="onnx::Conv_4870">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="44" name="Constant_41025" type="Const" version="opset1">
+		<layer id="44" name="Constant_41249" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -613,7 +613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="ShapeOf_41031" type="ShapeOf" version="opset3">
+		<layer id="45" name="ShapeOf_41255" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -626,7 +626,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="ShapeOf_41023" type="ShapeOf" version="opset3">
+		<layer id="46" name="ShapeOf_41247" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -642,7 +642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_41024" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_41248" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -655,7 +655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="Constant_41026" type="Const" version="opset1">
+		<layer id="48" name="Constant_41250" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -663,7 +663,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="Subtract_41027" type="Subtract" version="opset1">
+		<layer id="49" name="Subtract_41251" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -679,7 +679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Broadcast_41028" type="Broadcast" version="opset3">
+		<layer id="50" name="Broadcast_41252" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -695,7 +695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Concat_41032" type="Concat" version="opset1">
+		<layer id="51" name="Concat_41256" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -714,7 +714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Reshape_41033" type="Reshape" version="opset1">
+		<layer id="52" name="Reshape_41257" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -823,7 +823,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Constant_90915" type="Const" version="opset1">
+		<layer id="60" name="Constant_93230" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="5440" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -834,7 +834,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Convert_90916" type="Convert" version="opset1">
+		<layer id="61" name="Convert_93231" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -853,7 +853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_90917" type="Const" version="opset1">
+		<layer id="62" name="Constant_93232" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="7744" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -914,15 +914,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="onnx::Conv_4697" type="Const" version="opset1">
+		<layer id="65" name="onnx::Conv_4873" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="7808" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4697">
+				<port id="0" precision="FP32" names="onnx::Conv_4873">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_41041" type="Const" version="opset1">
+		<layer id="66" name="Constant_41265" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -930,7 +930,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="ShapeOf_41047" type="ShapeOf" version="opset3">
+		<layer id="67" name="ShapeOf_41271" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -943,7 +943,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="ShapeOf_41039" type="ShapeOf" version="opset3">
+		<layer id="68" name="ShapeOf_41263" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -959,7 +959,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="ShapeOf_41040" type="ShapeOf" version="opset3">
+		<layer id="69" name="ShapeOf_41264" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -972,7 +972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="Constant_41042" type="Const" version="opset1">
+		<layer id="70" name="Constant_41266" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -980,7 +980,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="Subtract_41043" type="Subtract" version="opset1">
+		<layer id="71" name="Subtract_41267" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -996,7 +996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Broadcast_41044" type="Broadcast" version="opset3">
+		<layer id="72" name="Broadcast_41268" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1012,7 +1012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Concat_41048" type="Concat" version="opset1">
+		<layer id="73" name="Concat_41272" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1031,7 +1031,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="Reshape_41049" type="Reshape" version="opset1">
+		<layer id="74" name="Reshape_41273" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1212,7 +1212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_90919" type="Const" version="opset1">
+		<layer id="88" name="Constant_93234" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="7888" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="Convert_90920" type="Convert" version="opset1">
+		<layer id="89" name="Convert_93235" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1242,7 +1242,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="Constant_90921" type="Const" version="opset1">
+		<layer id="90" name="Constant_93236" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="12496" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1303,15 +1303,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="onnx::Conv_4700" type="Const" version="opset1">
+		<layer id="93" name="onnx::Conv_4876" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="12624" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4700">
+				<port id="0" precision="FP32" names="onnx::Conv_4876">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Constant_41058" type="Const" version="opset1">
+		<layer id="94" name="Constant_41282" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1319,7 +1319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="ShapeOf_41064" type="ShapeOf" version="opset3">
+		<layer id="95" name="ShapeOf_41288" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1332,7 +1332,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="ShapeOf_41056" type="ShapeOf" version="opset3">
+		<layer id="96" name="ShapeOf_41280" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1348,7 +1348,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="ShapeOf_41057" type="ShapeOf" version="opset3">
+		<layer id="97" name="ShapeOf_41281" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1361,7 +1361,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Constant_41059" type="Const" version="opset1">
+		<layer id="98" name="Constant_41283" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1369,7 +1369,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Subtract_41060" type="Subtract" version="opset1">
+		<layer id="99" name="Subtract_41284" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1385,7 +1385,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Broadcast_41061" type="Broadcast" version="opset3">
+		<layer id="100" name="Broadcast_41285" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1401,7 +1401,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="101" name="Concat_41065" type="Concat" version="opset1">
+		<layer id="101" name="Concat_41289" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="Reshape_41066" type="Reshape" version="opset1">
+		<layer id="102" name="Reshape_41290" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1529,7 +1529,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_90923" type="Const" version="opset1">
+		<layer id="110" name="Constant_93238" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="12756" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1540,7 +1540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Convert_90924" type="Convert" version="opset1">
+		<layer id="111" name="Convert_93239" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1559,7 +1559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Constant_90925" type="Const" version="opset1">
+		<layer id="112" name="Constant_93240" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21972" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1620,15 +1620,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="115" name="onnx::Conv_4703" type="Const" version="opset1">
+		<layer id="115" name="onnx::Conv_4879" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22100" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4703">
+				<port id="0" precision="FP32" names="onnx::Conv_4879">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="Constant_41074" type="Const" version="opset1">
+		<layer id="116" name="Constant_41298" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1636,7 +1636,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="ShapeOf_41080" type="ShapeOf" version="opset3">
+		<layer id="117" name="ShapeOf_41304" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1649,7 +1649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_41072" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_41296" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1665,7 +1665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_41073" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_41297" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1678,7 +1678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Constant_41075" type="Const" version="opset1">
+		<layer id="120" name="Constant_41299" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1686,7 +1686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Subtract_41076" type="Subtract" version="opset1">
+		<layer id="121" name="Subtract_41300" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1702,7 +1702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Broadcast_41077" type="Broadcast" version="opset3">
+		<layer id="122" name="Broadcast_41301" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1718,7 +1718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Concat_41081" type="Concat" version="opset1">
+		<layer id="123" name="Concat_41305" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1737,7 +1737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Reshape_41082" type="Reshape" version="opset1">
+		<layer id="124" name="Reshape_41306" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1828,7 +1828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="Constant_90927" type="Const" version="opset1">
+		<layer id="131" name="Constant_93242" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="22236" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1839,7 +1839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="Convert_90928" type="Convert" version="opset1">
+		<layer id="132" name="Convert_93243" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1858,7 +1858,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="Constant_90929" type="Const" version="opset1">
+		<layer id="133" name="Constant_93244" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="22748" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1919,15 +1919,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="onnx::Conv_4706" type="Const" version="opset1">
+		<layer id="136" name="onnx::Conv_4882" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22876" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4706">
+				<port id="0" precision="FP32" names="onnx::Conv_4882">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Constant_41089" type="Const" version="opset1">
+		<layer id="137" name="Constant_41313" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1935,7 +1935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="ShapeOf_41095" type="ShapeOf" version="opset3">
+		<layer id="138" name="ShapeOf_41319" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1948,7 +1948,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="ShapeOf_41087" type="ShapeOf" version="opset3">
+		<layer id="139" name="ShapeOf_41311" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1964,7 +1964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="ShapeOf_41088" type="ShapeOf" version="opset3">
+		<layer id="140" name="ShapeOf_41312" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1977,7 +1977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_41090" type="Const" version="opset1">
+		<layer id="141" name="Constant_41314" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1985,7 +1985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Subtract_41091" type="Subtract" version="opset1">
+		<layer id="142" name="Subtract_41315" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2001,7 +2001,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Broadcast_41092" type="Broadcast" version="opset3">
+		<layer id="143" name="Broadcast_41316" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2017,7 +2017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Concat_41096" type="Concat" version="opset1">
+		<layer id="144" name="Concat_41320" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2036,7 +2036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Reshape_41097" type="Reshape" version="opset1">
+		<layer id="145" name="Reshape_41321" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2217,7 +2217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_90931" type="Const" version="opset1">
+		<layer id="159" name="Constant_93246" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="23016" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2228,7 +2228,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="Convert_90932" type="Convert" version="opset1">
+		<layer id="160" name="Convert_93247" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2247,7 +2247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="Constant_90933" type="Const" version="opset1">
+		<layer id="161" name="Constant_93248" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="27624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2380,7 +2380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="170" name="Constant_90935" type="Const" version="opset1">
+		<layer id="170" name="Constant_93250" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3" offset="27688" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2391,7 +2391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="171" name="Convert_90936" type="Convert" version="opset1">
+		<layer id="171" name="Convert_93251" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2410,7 +2410,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_90937" type="Const" version="opset1">
+		<layer id="172" name="Constant_93252" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="32296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2518,7 +2518,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_90939" type="Const" version="opset1">
+		<layer id="180" name="Constant_93254" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="32368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2529,7 +2529,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_90940" type="Convert" version="opset1">
+		<layer id="181" name="Convert_93255" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2548,7 +2548,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_90941" type="Const" version="opset1">
+		<layer id="182" name="Constant_93256" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="34672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2609,15 +2609,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="onnx::Conv_4709" type="Const" version="opset1">
+		<layer id="185" name="onnx::Conv_4885" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="34736" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4709">
+				<port id="0" precision="FP32" names="onnx::Conv_4885">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_41112" type="Const" version="opset1">
+		<layer id="186" name="Constant_41336" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2625,7 +2625,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="ShapeOf_41118" type="ShapeOf" version="opset3">
+		<layer id="187" name="ShapeOf_41342" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2638,7 +2638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_41110" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_41334" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2654,7 +2654,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_41111" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_41335" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2667,7 +2667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Constant_41113" type="Const" version="opset1">
+		<layer id="190" name="Constant_41337" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2675,7 +2675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Subtract_41114" type="Subtract" version="opset1">
+		<layer id="191" name="Subtract_41338" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2691,7 +2691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Broadcast_41115" type="Broadcast" version="opset3">
+		<layer id="192" name="Broadcast_41339" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2707,7 +2707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Concat_41119" type="Concat" version="opset1">
+		<layer id="193" name="Concat_41343" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2726,7 +2726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Reshape_41120" type="Reshape" version="opset1">
+		<layer id="194" name="Reshape_41344" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2835,7 +2835,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Constant_90943" type="Const" version="opset1">
+		<layer id="202" name="Constant_93258" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="34804" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2846,7 +2846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="Convert_90944" type="Convert" version="opset1">
+		<layer id="203" name="Convert_93259" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2865,7 +2865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_90945" type="Const" version="opset1">
+		<layer id="204" name="Constant_93260" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="37108" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2926,15 +2926,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="onnx::Conv_4712" type="Const" version="opset1">
+		<layer id="207" name="onnx::Conv_4888" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="37172" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4712">
+				<port id="0" precision="FP32" names="onnx::Conv_4888">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Constant_41128" type="Const" version="opset1">
+		<layer id="208" name="Constant_41352" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2942,7 +2942,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="ShapeOf_41134" type="ShapeOf" version="opset3">
+		<layer id="209" name="ShapeOf_41358" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2955,7 +2955,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="ShapeOf_41126" type="ShapeOf" version="opset3">
+		<layer id="210" name="ShapeOf_41350" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2971,7 +2971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="ShapeOf_41127" type="ShapeOf" version="opset3">
+		<layer id="211" name="ShapeOf_41351" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2984,7 +2984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="Constant_41129" type="Const" version="opset1">
+		<layer id="212" name="Constant_41353" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2992,7 +2992,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="Subtract_41130" type="Subtract" version="opset1">
+		<layer id="213" name="Subtract_41354" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3008,7 +3008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Broadcast_41131" type="Broadcast" version="opset3">
+		<layer id="214" name="Broadcast_41355" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3024,7 +3024,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="Concat_41135" type="Concat" version="opset1">
+		<layer id="215" name="Concat_41359" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3043,7 +3043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="Reshape_41136" type="Reshape" version="opset1">
+		<layer id="216" name="Reshape_41360" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3373,7 +3373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Constant_1556" type="Const" version="opset1">
+		<layer id="237" name="Constant_1598" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" names="onnx::ReduceSum_397">
@@ -3716,7 +3716,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Constant_41167" type="Const" version="opset1">
+		<layer id="259" name="Constant_41391" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -3843,7 +3843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="270" name="Constant_41177" type="Const" version="opset1">
+		<layer id="270" name="Constant_41401" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -3906,13 +3906,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="Constant_41185" type="Const" version="opset1">
+		<layer id="275" name="Constant_41409" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="276" name="Split_41186" type="Split" version="opset1">
+		<layer id="276" name="Split_41410" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -3929,7 +3929,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_41184" type="Const" version="opset1">
+		<layer id="277" name="Constant_41408" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -5510,7 +5510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="387" name="Constant_41313" type="Const" version="opset1">
+		<layer id="387" name="Constant_41537" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -5637,7 +5637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_41323" type="Const" version="opset1">
+		<layer id="398" name="Constant_41547" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -5700,13 +5700,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="403" name="Constant_41331" type="Const" version="opset1">
+		<layer id="403" name="Constant_41555" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="404" name="Split_41332" type="Split" version="opset1">
+		<layer id="404" name="Split_41556" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -5723,7 +5723,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_41330" type="Const" version="opset1">
+		<layer id="405" name="Constant_41554" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6870,7 +6870,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="480" name="Constant_41414" type="Const" version="opset1">
+		<layer id="480" name="Constant_41638" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6997,7 +6997,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Constant_41424" type="Const" version="opset1">
+		<layer id="491" name="Constant_41648" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -7060,13 +7060,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="496" name="Constant_41432" type="Const" version="opset1">
+		<layer id="496" name="Constant_41656" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="497" name="Split_41433" type="Split" version="opset1">
+		<layer id="497" name="Split_41657" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -7083,7 +7083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="498" name="Constant_41431" type="Const" version="opset1">
+		<layer id="498" name="Constant_41655" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -8230,7 +8230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="573" name="Constant_41515" type="Const" version="opset1">
+		<layer id="573" name="Constant_41739" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -8357,7 +8357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="Constant_41525" type="Const" version="opset1">
+		<layer id="584" name="Constant_41749" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8420,13 +8420,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Constant_41533" type="Const" version="opset1">
+		<layer id="589" name="Constant_41757" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="590" name="Split_41534" type="Split" version="opset1">
+		<layer id="590" name="Split_41758" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -8443,7 +8443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="Constant_41532" type="Const" version="opset1">
+		<layer id="591" name="Constant_41756" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9590,7 +9590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_41616" type="Const" version="opset1">
+		<layer id="666" name="Constant_41840" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9717,7 +9717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="677" name="Constant_41626" type="Const" version="opset1">
+		<layer id="677" name="Constant_41850" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9780,13 +9780,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="682" name="Constant_41634" type="Const" version="opset1">
+		<layer id="682" name="Constant_41858" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="683" name="Split_41635" type="Split" version="opset1">
+		<layer id="683" name="Split_41859" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -9803,7 +9803,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="Constant_41633" type="Const" version="opset1">
+		<layer id="684" name="Constant_41857" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10950,7 +10950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Constant_41717" type="Const" version="opset1">
+		<layer id="759" name="Constant_41941" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -11077,7 +11077,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="770" name="Constant_41727" type="Const" version="opset1">
+		<layer id="770" name="Constant_41951" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -11140,13 +11140,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_41735" type="Const" version="opset1">
+		<layer id="775" name="Constant_41959" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="776" name="Split_41736" type="Split" version="opset1">
+		<layer id="776" name="Split_41960" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -11163,7 +11163,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_41734" type="Const" version="opset1">
+		<layer id="777" name="Constant_41958" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12310,7 +12310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="852" name="Constant_41818" type="Const" version="opset1">
+		<layer id="852" name="Constant_42042" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12437,7 +12437,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_41828" type="Const" version="opset1">
+		<layer id="863" name="Constant_42052" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -12500,13 +12500,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="868" name="Constant_41836" type="Const" version="opset1">
+		<layer id="868" name="Constant_42060" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="869" name="Split_41837" type="Split" version="opset1">
+		<layer id="869" name="Split_42061" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -12523,7 +12523,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="Constant_41835" type="Const" version="opset1">
+		<layer id="870" name="Constant_42059" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13670,7 +13670,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="945" name="Constant_41919" type="Const" version="opset1">
+		<layer id="945" name="Constant_42143" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13797,7 +13797,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="956" name="Constant_41929" type="Const" version="opset1">
+		<layer id="956" name="Constant_42153" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13860,13 +13860,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_41937" type="Const" version="opset1">
+		<layer id="961" name="Constant_42161" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="962" name="Split_41938" type="Split" version="opset1">
+		<layer id="962" name="Split_42162" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13883,7 +13883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_41936" type="Const" version="opset1">
+		<layer id="963" name="Constant_42160" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15030,7 +15030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1038" name="Constant_42020" type="Const" version="opset1">
+		<layer id="1038" name="Constant_42244" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15157,7 +15157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1049" name="Constant_42030" type="Const" version="opset1">
+		<layer id="1049" name="Constant_42254" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -15220,13 +15220,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1054" name="Constant_42038" type="Const" version="opset1">
+		<layer id="1054" name="Constant_42262" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1055" name="Split_42039" type="Split" version="opset1">
+		<layer id="1055" name="Split_42263" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -15243,7 +15243,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="Constant_42037" type="Const" version="opset1">
+		<layer id="1056" name="Constant_42261" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -16390,7 +16390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1131" name="Constant_42121" type="Const" version="opset1">
+		<layer id="1131" name="Constant_42345" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -16517,7 +16517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1142" name="Constant_42131" type="Const" version="opset1">
+		<layer id="1142" name="Constant_42355" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -16580,13 +16580,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1147" name="Constant_42139" type="Const" version="opset1">
+		<layer id="1147" name="Constant_42363" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1148" name="Split_42140" type="Split" version="opset1">
+		<layer id="1148" name="Split_42364" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -16603,7 +16603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1149" name="Constant_42138" type="Const" version="opset1">
+		<layer id="1149" name="Constant_42362" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -17750,7 +17750,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1224" name="Constant_42222" type="Const" version="opset1">
+		<layer id="1224" name="Constant_42446" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -17877,7 +17877,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1235" name="Constant_42232" type="Const" version="opset1">
+		<layer id="1235" name="Constant_42456" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -17940,13 +17940,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1240" name="Constant_42240" type="Const" version="opset1">
+		<layer id="1240" name="Constant_42464" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1241" name="Split_42241" type="Split" version="opset1">
+		<layer id="1241" name="Split_42465" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -17963,7 +17963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_42239" type="Const" version="opset1">
+		<layer id="1242" name="Constant_42463" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -19110,7 +19110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1317" name="Constant_42323" type="Const" version="opset1">
+		<layer id="1317" name="Constant_42547" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -19237,7 +19237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1328" name="Constant_42333" type="Const" version="opset1">
+		<layer id="1328" name="Constant_42557" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -19300,13 +19300,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1333" name="Constant_42341" type="Const" version="opset1">
+		<layer id="1333" name="Constant_42565" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1334" name="Split_42342" type="Split" version="opset1">
+		<layer id="1334" name="Split_42566" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -19323,7 +19323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Constant_42340" type="Const" version="opset1">
+		<layer id="1335" name="Constant_42564" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -20470,7 +20470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1410" name="Constant_42424" type="Const" version="opset1">
+		<layer id="1410" name="Constant_42648" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -20597,7 +20597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1421" name="Constant_42434" type="Const" version="opset1">
+		<layer id="1421" name="Constant_42658" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -20660,13 +20660,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1426" name="Constant_42442" type="Const" version="opset1">
+		<layer id="1426" name="Constant_42666" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1427" name="Split_42443" type="Split" version="opset1">
+		<layer id="1427" name="Split_42667" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -20683,7 +20683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_42441" type="Const" version="opset1">
+		<layer id="1428" name="Constant_42665" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -21830,7 +21830,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1503" name="Constant_42525" type="Const" version="opset1">
+		<layer id="1503" name="Constant_42749" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -21957,7 +21957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1514" name="Constant_42535" type="Const" version="opset1">
+		<layer id="1514" name="Constant_42759" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -22020,13 +22020,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1519" name="Constant_42543" type="Const" version="opset1">
+		<layer id="1519" name="Constant_42767" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1520" name="Split_42544" type="Split" version="opset1">
+		<layer id="1520" name="Split_42768" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -22043,7 +22043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1521" name="Constant_42542" type="Const" version="opset1">
+		<layer id="1521" name="Constant_42766" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -23190,7 +23190,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1596" name="Constant_42626" type="Const" version="opset1">
+		<layer id="1596" name="Constant_42850" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -23317,7 +23317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1607" name="Constant_42636" type="Const" version="opset1">
+		<layer id="1607" name="Constant_42860" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -23380,13 +23380,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1612" name="Constant_42644" type="Const" version="opset1">
+		<layer id="1612" name="Constant_42868" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1613" name="Split_42645" type="Split" version="opset1">
+		<layer id="1613" name="Split_42869" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -23403,7 +23403,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1614" name="Constant_42643" type="Const" version="opset1">
+		<layer id="1614" name="Constant_42867" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -24550,7 +24550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1689" name="Constant_42727" type="Const" version="opset1">
+		<layer id="1689" name="Constant_42951" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -24677,7 +24677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1700" name="Constant_42737" type="Const" version="opset1">
+		<layer id="1700" name="Constant_42961" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -24740,13 +24740,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1705" name="Constant_42745" type="Const" version="opset1">
+		<layer id="1705" name="Constant_42969" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1706" name="Split_42746" type="Split" version="opset1">
+		<layer id="1706" name="Split_42970" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -24763,7 +24763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1707" name="Constant_42744" type="Const" version="opset1">
+		<layer id="1707" name="Constant_42968" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -25910,7 +25910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Constant_42828" type="Const" version="opset1">
+		<layer id="1782" name="Constant_43052" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -26037,7 +26037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Constant_42838" type="Const" version="opset1">
+		<layer id="1793" name="Constant_43062" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -26100,13 +26100,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1798" name="Constant_42846" type="Const" version="opset1">
+		<layer id="1798" name="Constant_43070" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1799" name="Split_42847" type="Split" version="opset1">
+		<layer id="1799" name="Split_43071" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -26123,7 +26123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1800" name="Constant_42845" type="Const" version="opset1">
+		<layer id="1800" name="Constant_43069" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -27270,7 +27270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1875" name="Constant_42929" type="Const" version="opset1">
+		<layer id="1875" name="Constant_43153" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -27397,7 +27397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_42939" type="Const" version="opset1">
+		<layer id="1886" name="Constant_43163" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -27460,13 +27460,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Constant_42947" type="Const" version="opset1">
+		<layer id="1891" name="Constant_43171" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1892" name="Split_42948" type="Split" version="opset1">
+		<layer id="1892" name="Split_43172" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -27483,7 +27483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Constant_42946" type="Const" version="opset1">
+		<layer id="1893" name="Constant_43170" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -28630,7 +28630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1968" name="Constant_43030" type="Const" version="opset1">
+		<layer id="1968" name="Constant_43254" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -28757,7 +28757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="Constant_43040" type="Const" version="opset1">
+		<layer id="1979" name="Constant_43264" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -28820,13 +28820,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Constant_43048" type="Const" version="opset1">
+		<layer id="1984" name="Constant_43272" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1985" name="Split_43049" type="Split" version="opset1">
+		<layer id="1985" name="Split_43273" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -28843,7 +28843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Constant_43047" type="Const" version="opset1">
+		<layer id="1986" name="Constant_43271" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -29990,7 +29990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2061" name="Constant_43131" type="Const" version="opset1">
+		<layer id="2061" name="Constant_43355" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -30117,7 +30117,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="Constant_43141" type="Const" version="opset1">
+		<layer id="2072" name="Constant_43365" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -30180,13 +30180,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Constant_43149" type="Const" version="opset1">
+		<layer id="2077" name="Constant_43373" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2078" name="Split_43150" type="Split" version="opset1">
+		<layer id="2078" name="Split_43374" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -30203,7 +30203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Constant_43148" type="Const" version="opset1">
+		<layer id="2079" name="Constant_43372" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -31350,7 +31350,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_43232" type="Const" version="opset1">
+		<layer id="2154" name="Constant_43456" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -31477,7 +31477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2165" name="Constant_43242" type="Const" version="opset1">
+		<layer id="2165" name="Constant_43466" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -31540,13 +31540,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2170" name="Constant_43250" type="Const" version="opset1">
+		<layer id="2170" name="Constant_43474" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2171" name="Split_43251" type="Split" version="opset1">
+		<layer id="2171" name="Split_43475" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -31563,7 +31563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_43249" type="Const" version="opset1">
+		<layer id="2172" name="Constant_43473" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -32710,7 +32710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2247" name="Constant_43333" type="Const" version="opset1">
+		<layer id="2247" name="Constant_43557" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -32837,7 +32837,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2258" name="Constant_43343" type="Const" version="opset1">
+		<layer id="2258" name="Constant_43567" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -32900,13 +32900,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2263" name="Constant_43351" type="Const" version="opset1">
+		<layer id="2263" name="Constant_43575" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2264" name="Split_43352" type="Split" version="opset1">
+		<layer id="2264" name="Split_43576" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -32923,7 +32923,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2265" name="Constant_43350" type="Const" version="opset1">
+		<layer id="2265" name="Constant_43574" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -34070,7 +34070,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2340" name="Constant_43434" type="Const" version="opset1">
+		<layer id="2340" name="Constant_43658" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -34197,7 +34197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2351" name="Constant_43444" type="Const" version="opset1">
+		<layer id="2351" name="Constant_43668" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -34260,13 +34260,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2356" name="Constant_43452" type="Const" version="opset1">
+		<layer id="2356" name="Constant_43676" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2357" name="Split_43453" type="Split" version="opset1">
+		<layer id="2357" name="Split_43677" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -34283,7 +34283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2358" name="Constant_43451" type="Const" version="opset1">
+		<layer id="2358" name="Constant_43675" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -35430,7 +35430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2433" name="Constant_43535" type="Const" version="opset1">
+		<layer id="2433" name="Constant_43759" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -35557,7 +35557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2444" name="Constant_43545" type="Const" version="opset1">
+		<layer id="2444" name="Constant_43769" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -35620,13 +35620,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2449" name="Constant_43553" type="Const" version="opset1">
+		<layer id="2449" name="Constant_43777" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2450" name="Split_43554" type="Split" version="opset1">
+		<layer id="2450" name="Split_43778" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -35643,7 +35643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2451" name="Constant_43552" type="Const" version="opset1">
+		<layer id="2451" name="Constant_43776" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -36757,7 +36757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2524" name="Maximum_43635" type="Maximum" version="opset1">
+		<layer id="2524" name="Maximum_43859" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36943,7 +36943,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2536" name="Maximum_43647" type="Maximum" version="opset1">
+		<layer id="2536" name="Maximum_43878" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37073,7 +37073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2544" name="Constant_43642" type="Const" version="opset1">
+		<layer id="2544" name="Constant_43873" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37103,7 +37103,3687 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2546" name="/fusion/Concat" type="Concat" version="opset1">
+		<layer id="2546" name="/normalize_1/Constant" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="0" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/normalize_1/Constant_output_0" />
+			</output>
+		</layer>
+		<layer id="2547" name="/normalize_1/Div" type="Divide" version="opset1">
+			<data auto_broadcast="numpy" m_pythondiv="false" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/normalize_1/Div_output_0">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2548" name="/normalize_1/Constant_1" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1" offset="12" size="12" />
+			<output>
+				<port id="0" precision="FP32" names="/normalize_1/Constant_1_output_0">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2549" name="/normalize_1/Sub" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/normalize_1/Sub_output_0">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2550" name="/normalize_1/Constant_2" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 3, 1, 1" offset="24" size="12" />
+			<output>
+				<port id="0" precision="FP32" names="/normalize_1/Constant_2_output_0">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2551" name="/normalize_1/Mul" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>1</dim>
+					<dim>3</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/normalize_1/Mul_output_0">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2552" name="/fusion/Cast_5" type="Convert" version="opset1">
+			<data destination_type="f32" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Cast_5_output_0">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2553" name="Constant_43888" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2554" name="/fusion/ReduceMean_1" type="ReduceMean" version="opset1">
+			<data keep_dims="true" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/ReduceMean_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2555" name="/fusion/Shape_3" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_3_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2556" name="/fusion/Constant_10" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_10_output_0" />
+			</output>
+		</layer>
+		<layer id="2557" name="Constant_43906" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2558" name="/fusion/Gather_3" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Gather_3_output_0" />
+			</output>
+		</layer>
+		<layer id="2559" name="/fusion/Constant_16" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_16_output_0" />
+			</output>
+		</layer>
+		<layer id="2560" name="/fusion/Sub_2" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Sub_2_output_0" />
+			</output>
+		</layer>
+		<layer id="2561" name="/fusion/Cast_7" type="Convert" version="opset1">
+			<data destination_type="f32" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Cast_7_output_0" />
+			</output>
+		</layer>
+		<layer id="2562" name="/fusion/Constant_17" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_17_output_0" />
+			</output>
+		</layer>
+		<layer id="2563" name="/fusion/Constant_11" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_11_output_0" />
+			</output>
+		</layer>
+		<layer id="2564" name="/fusion/Cast_6" type="Convert" version="opset1">
+			<data destination_type="f32" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Cast_6_output_0" />
+			</output>
+		</layer>
+		<layer id="2565" name="/fusion/Constant_12" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="8" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_12_output_0" />
+			</output>
+		</layer>
+		<layer id="2566" name="/fusion/Range" type="Range" version="opset4">
+			<data output_type="f32" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32" />
+				<port id="2" precision="FP32" />
+			</input>
+			<output>
+				<port id="3" precision="FP32" names="/fusion/Range_output_0">
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2567" name="/fusion/Constant_13" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_13_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2568" name="/fusion/Constant_14" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_14_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2569" name="/fusion/Constant_15" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_15_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2570" name="Constant_3816" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="onnx::Unsqueeze_3871">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2571" name="/fusion/Unsqueeze" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2572" name="/fusion/Concat" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="4" precision="I64" names="/fusion/Concat_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2573" name="/fusion/Reshape" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Reshape_output_0">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2574" name="/fusion/Constant_6" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_6_output_0" />
+			</output>
+		</layer>
+		<layer id="2575" name="/fusion/Add" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Add_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2576" name="/fusion/Sub_1" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2577" name="Maximum_43929" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2578" name="/fusion/Clip_1" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Clip_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2579" name="/fusion/Floor" type="Floor" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Floor_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2580" name="/fusion/Cast_8" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2581" name="/fusion/Shape" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2582" name="/fusion/Constant_7" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_7_output_0" />
+			</output>
+		</layer>
+		<layer id="2583" name="Constant_43894" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2584" name="/fusion/Gather" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Gather_output_0" />
+			</output>
+		</layer>
+		<layer id="2585" name="/fusion/Constant_19" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_19_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2586" name="/fusion/Unsqueeze_1" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_1_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2587" name="/fusion/Shape_1" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2588" name="/fusion/Constant_8" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_8_output_0" />
+			</output>
+		</layer>
+		<layer id="2589" name="Constant_43898" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2590" name="/fusion/Gather_1" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Gather_1_output_0" />
+			</output>
+		</layer>
+		<layer id="2591" name="/fusion/Constant_20" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_20_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2592" name="/fusion/Unsqueeze_2" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_2_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2593" name="/fusion/Shape_2" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2594" name="/fusion/Constant_9" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2992" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_9_output_0" />
+			</output>
+		</layer>
+		<layer id="2595" name="Constant_43902" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2596" name="/fusion/Gather_2" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Gather_2_output_0" />
+			</output>
+		</layer>
+		<layer id="2597" name="/fusion/Constant_21" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_21_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2598" name="/fusion/Unsqueeze_3" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_3_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2599" name="/fusion/Constant_22" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_22_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2600" name="/fusion/Unsqueeze_4" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2601" name="/fusion/Concat_1" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="4" precision="I64" names="/fusion/Concat_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2602" name="/fusion/Constant_23" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_23_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2603" name="/fusion/Reshape_1" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Reshape_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2604" name="Constant_43955" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2605" name="/fusion/Shape_4" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2606" name="/fusion/ConstantOfShape" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/ConstantOfShape_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2607" name="/fusion/Constant_24" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_24_output_0" />
+			</output>
+		</layer>
+		<layer id="2608" name="/fusion/Mul" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2609" name="/fusion/Equal" type="Equal" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="BOOL" names="/fusion/Equal_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2610" name="/fusion/Where" type="Select" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="BOOL">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Where_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2611" name="/fusion/Expand" type="Broadcast" version="opset3">
+			<data mode="bidirectional" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Expand_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2612" name="/fusion/GatherElements" type="GatherElements" version="opset6">
+			<data axis="3" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/GatherElements_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2613" name="/fusion/Sub_3" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2614" name="/fusion/Cast_9" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_9_output_0" />
+			</output>
+		</layer>
+		<layer id="2615" name="/fusion/Cast_10" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_10_output_0" />
+			</output>
+		</layer>
+		<layer id="2616" name="Constant_43939" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2617" name="/fusion/Constant_18" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_18_output_0" />
+			</output>
+		</layer>
+		<layer id="2618" name="/fusion/Add_1" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Add_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2619" name="Maximum_43940" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2620" name="/fusion/Clip_2" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Clip_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2621" name="/fusion/Constant_25" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_25_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2622" name="/fusion/Unsqueeze_5" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_5_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2623" name="/fusion/Constant_26" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_26_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2624" name="/fusion/Unsqueeze_6" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_6_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2625" name="/fusion/Constant_27" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_27_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2626" name="/fusion/Unsqueeze_7" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_7_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2627" name="/fusion/Constant_28" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_28_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2628" name="/fusion/Unsqueeze_8" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_8_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2629" name="/fusion/Concat_2" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="4" precision="I64" names="/fusion/Concat_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2630" name="/fusion/Constant_29" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_29_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2631" name="/fusion/Reshape_2" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Reshape_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2632" name="Constant_43986" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2633" name="/fusion/Shape_5" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_5_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2634" name="/fusion/ConstantOfShape_1" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/ConstantOfShape_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2635" name="/fusion/Constant_30" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_30_output_0" />
+			</output>
+		</layer>
+		<layer id="2636" name="/fusion/Mul_1" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2637" name="/fusion/Equal_1" type="Equal" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="BOOL" names="/fusion/Equal_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2638" name="/fusion/Where_1" type="Select" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="BOOL">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Where_1_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2639" name="/fusion/Expand_1" type="Broadcast" version="opset3">
+			<data mode="bidirectional" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Expand_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2640" name="/fusion/GatherElements_1" type="GatherElements" version="opset6">
+			<data axis="3" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/GatherElements_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2641" name="/fusion/Sub_4" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2642" name="/fusion/Mul_2" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2643" name="/fusion/Add_2" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Add_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2644" name="/fusion/Concat_3" type="Concat" version="opset1">
+			<data axis="1" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Concat_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2645" name="/fusion/Mul_4" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2646" name="/fusion/AveragePool_4" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2647" name="/fusion/AveragePool_5" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2648" name="/fusion/Mul_5" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2649" name="/fusion/Concat_4" type="Concat" version="opset1">
+			<data axis="1" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Concat_4_output_0">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2650" name="/fusion/AveragePool_6" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_6_output_0">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2651" name="/fusion/AveragePool_7" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_7_output_0">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2652" name="/fusion/Constant_32" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_32_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2653" name="/fusion/Shape_6" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_6_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2654" name="/fusion/Constant_31" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_31_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2655" name="Constant_44022" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2656" name="/fusion/Gather_4" type="Gather" version="opset8">
+			<data batch_dims="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64" />
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Gather_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2657" name="/fusion/Constant_33" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_33_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2658" name="/fusion/Add_3" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Add_3_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2659" name="/fusion/Constant_34" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2992" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_34_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2660" name="/fusion/Div_4" type="Divide" version="opset1">
+			<data auto_broadcast="numpy" m_pythondiv="false" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Div_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2661" name="/fusion/Constant_35" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_35_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2662" name="/fusion/Mul_6" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_6_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2663" name="Constant_44031" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2664" name="ShapeOf_44032" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2665" name="Broadcast_44033" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2666" name="/fusion/Slice" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/fusion/Slice_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2667" name="/fusion/AveragePool" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2668" name="/fusion/AveragePool_1" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2669" name="/fusion/Mul_10" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2670" name="/fusion/Sub_7" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2671" name="/fusion/Constant_39" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="8" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_39_output_0" />
+			</output>
+		</layer>
+		<layer id="2672" name="Constant_44127" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52960" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="2673" name="/fusion/Constant_37" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52964" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_37_output_0" />
+			</output>
+		</layer>
+		<layer id="2674" name="/fusion/Constant_36" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2992" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_36_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2675" name="/fusion/Mul_7" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_7_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2676" name="Constant_44078" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2677" name="ShapeOf_44079" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2678" name="Broadcast_44080" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2679" name="/fusion/Slice_1" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/fusion/Slice_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2680" name="/fusion/Mul_8" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2681" name="/fusion/Sub_5" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2682" name="Maximum_44128" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2683" name="/fusion/Clip_3" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Clip_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2684" name="Constant_44134" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52960" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="2685" name="/fusion/Constant_38" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52964" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_38_output_0" />
+			</output>
+		</layer>
+		<layer id="2686" name="/fusion/Mul_3" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2687" name="/fusion/AveragePool_2" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2688" name="/fusion/AveragePool_3" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2689" name="/fusion/Mul_9" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_9_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2690" name="/fusion/Sub_6" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2691" name="Maximum_44135" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2692" name="/fusion/Clip_4" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Clip_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2693" name="/fusion/Mul_11" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_11_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2694" name="/fusion/Sqrt" type="Sqrt" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Sqrt_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2695" name="/fusion/Div_5" type="Divide" version="opset1">
+			<data auto_broadcast="numpy" m_pythondiv="false" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Div_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2696" name="/fusion/Mul_12" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2697" name="/fusion/Cast_11" type="Convert" version="opset1">
+			<data destination_type="f32" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Cast_11_output_0" />
+			</output>
+		</layer>
+		<layer id="2698" name="/fusion/Constant_41" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_41_output_0" />
+			</output>
+		</layer>
+		<layer id="2699" name="/fusion/Constant_40" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_40_output_0" />
+			</output>
+		</layer>
+		<layer id="2700" name="/fusion/Add_4" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Add_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2701" name="/fusion/Sub_8" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2702" name="Maximum_44149" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2703" name="/fusion/Clip_5" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Clip_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2704" name="/fusion/Floor_1" type="Floor" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Floor_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2705" name="/fusion/Cast_12" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2706" name="/fusion/Constant_43" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_43_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2707" name="/fusion/Unsqueeze_9" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_9_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2708" name="/fusion/Constant_44" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_44_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2709" name="/fusion/Unsqueeze_10" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_10_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2710" name="/fusion/Constant_45" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_45_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2711" name="/fusion/Unsqueeze_11" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_11_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2712" name="/fusion/Constant_46" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_46_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2713" name="/fusion/Unsqueeze_12" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_12_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2714" name="/fusion/Concat_5" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="4" precision="I64" names="/fusion/Concat_5_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2715" name="/fusion/Constant_47" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_47_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2716" name="/fusion/Reshape_3" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Reshape_3_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2717" name="Constant_44175" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2718" name="/fusion/Shape_7" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_7_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2719" name="/fusion/ConstantOfShape_2" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/ConstantOfShape_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2720" name="/fusion/Constant_48" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_48_output_0" />
+			</output>
+		</layer>
+		<layer id="2721" name="/fusion/Mul_13" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_13_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2722" name="/fusion/Equal_2" type="Equal" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="BOOL" names="/fusion/Equal_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2723" name="/fusion/Where_2" type="Select" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="BOOL">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Where_2_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2724" name="/fusion/Expand_2" type="Broadcast" version="opset3">
+			<data mode="bidirectional" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Expand_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2725" name="/fusion/GatherElements_2" type="GatherElements" version="opset6">
+			<data axis="3" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/GatherElements_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2726" name="/fusion/Sub_9" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_9_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2727" name="/fusion/Cast_13" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_13_output_0" />
+			</output>
+		</layer>
+		<layer id="2728" name="/fusion/Cast_14" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64" />
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Cast_14_output_0" />
+			</output>
+		</layer>
+		<layer id="2729" name="Constant_44159" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2730" name="/fusion/Constant_42" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_42_output_0" />
+			</output>
+		</layer>
+		<layer id="2731" name="/fusion/Add_5" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Add_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2732" name="Maximum_44160" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2733" name="/fusion/Clip_6" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Clip_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2734" name="/fusion/Constant_49" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_49_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2735" name="/fusion/Unsqueeze_13" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_13_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2736" name="/fusion/Constant_50" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_50_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2737" name="/fusion/Unsqueeze_14" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_14_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2738" name="/fusion/Constant_51" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_51_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2739" name="/fusion/Unsqueeze_15" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_15_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2740" name="/fusion/Constant_52" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_52_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2741" name="/fusion/Unsqueeze_16" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Unsqueeze_16_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2742" name="/fusion/Concat_6" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="4" precision="I64" names="/fusion/Concat_6_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2743" name="/fusion/Constant_53" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_53_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2744" name="/fusion/Reshape_4" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Reshape_4_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2745" name="Constant_44206" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="2746" name="/fusion/Shape_8" type="ShapeOf" version="opset3">
+			<data output_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/fusion/Shape_8_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2747" name="/fusion/ConstantOfShape_3" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/ConstantOfShape_3_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2748" name="/fusion/Constant_54" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_54_output_0" />
+			</output>
+		</layer>
+		<layer id="2749" name="/fusion/Mul_14" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Mul_14_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2750" name="/fusion/Equal_3" type="Equal" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="BOOL" names="/fusion/Equal_3_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2751" name="/fusion/Where_3" type="Select" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="BOOL">
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="3" precision="I64" names="/fusion/Where_3_output_0">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2752" name="/fusion/Expand_3" type="Broadcast" version="opset3">
+			<data mode="bidirectional" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/fusion/Expand_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2753" name="/fusion/GatherElements_3" type="GatherElements" version="opset6">
+			<data axis="3" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/GatherElements_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2754" name="/fusion/Sub_10" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2755" name="/fusion/Mul_15" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_15_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2756" name="/fusion/Add_6" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Add_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2757" name="/fusion/Concat_7" type="Concat" version="opset1">
+			<data axis="1" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Concat_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2758" name="/fusion/Mul_17" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_17_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2759" name="/fusion/AveragePool_12" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2760" name="/fusion/AveragePool_13" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_13_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2761" name="/fusion/AveragePool_8" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2762" name="/fusion/AveragePool_9" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_9_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2763" name="/fusion/Mul_19" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_19_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2764" name="/fusion/Sub_12" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2765" name="/fusion/Constant_56" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="8" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_56_output_0" />
+			</output>
+		</layer>
+		<layer id="2766" name="Constant_44240" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52960" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
+		<layer id="2767" name="/fusion/Constant_55" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52964" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/fusion/Constant_55_output_0" />
+			</output>
+		</layer>
+		<layer id="2768" name="/fusion/Mul_16" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_16_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2769" name="/fusion/AveragePool_10" type="AvgPool" version="opset1">
+			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2770" name="/fusion/AveragePool_11" type="AvgPool" version="opset1">
+			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/AveragePool_11_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2771" name="/fusion/Mul_18" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_18_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2772" name="/fusion/Sub_11" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_11_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2773" name="Maximum_44241" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2774" name="/fusion/Clip_7" type="Minimum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Clip_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2775" name="/fusion/Mul_20" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_20_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2776" name="/fusion/Sqrt_1" type="Sqrt" version="opset1">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="FP32" names="/fusion/Sqrt_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2777" name="/fusion/Div_6" type="Divide" version="opset1">
+			<data auto_broadcast="numpy" m_pythondiv="false" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Div_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2778" name="/fusion/Mul_21" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Mul_21_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2779" name="/fusion/Concat_8" type="Concat" version="opset1">
+			<data axis="1" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Concat_8_output_0">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2780" name="/fusion/Constant_58" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_58_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2781" name="/fusion/Constant_59" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_59_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2782" name="/fusion/Constant_60" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_60_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2783" name="/fusion/Constant_57" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_57_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2784" name="/fusion/Slice_2" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/fusion/Slice_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2785" name="/fusion/Constant_62" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_62_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2786" name="/fusion/Constant_63" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_63_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2787" name="/fusion/Constant_64" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_64_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2788" name="/fusion/Constant_61" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/fusion/Constant_61_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2789" name="/fusion/Slice_3" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/fusion/Slice_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2790" name="/fusion/Sub_13" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/fusion/Sub_13_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2791" name="/fusion/Concat_9" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37142,46 +40822,58 @@
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
+				<port id="6" precision="FP32">
+					<dim>-1</dim>
+					<dim>2</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="7" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
 			</input>
 			<output>
-				<port id="6" precision="FP32" names="/fusion/Concat_output_0">
+				<port id="8" precision="FP32" names="/fusion/Concat_9_output_0">
 					<dim>-1</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2547" name="/fusion/Concat/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="52948" size="4" />
+		<layer id="2792" name="/fusion/Concat_9/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2548" name="/fusion/Concat/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="52952" size="4" />
+		<layer id="2793" name="/fusion/Concat_9/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52972" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2549" name="/fusion/Concat/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="52948" size="4" />
+		<layer id="2794" name="/fusion/Concat_9/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2550" name="/fusion/Concat/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="52952" size="4" />
+		<layer id="2795" name="/fusion/Concat_9/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52972" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2551" name="/fusion/Concat/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2796" name="/fusion/Concat_9/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
@@ -37193,29 +40885,29 @@
 			<output>
 				<port id="5" precision="FP32">
 					<dim>-1</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2552" name="Constant_90947" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 6, 3, 3" offset="52956" size="648" />
+		<layer id="2797" name="Constant_93262" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 9, 3, 3" offset="52976" size="972" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2553" name="Convert_90948" type="Convert" version="opset1">
+		<layer id="2798" name="Convert_93263" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
@@ -37223,14 +40915,14 @@
 			<output>
 				<port id="1" precision="FP32">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2554" name="Constant_90949" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1" offset="53604" size="48" />
+		<layer id="2799" name="Constant_93264" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1" offset="53948" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -37240,12 +40932,12 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2555" name="/fusion/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2800" name="/fusion/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
@@ -37259,24 +40951,24 @@
 			<output>
 				<port id="2" precision="FP32">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2556" name="/fusion/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2801" name="/fusion/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>12</dim>
-					<dim>6</dim>
+					<dim>9</dim>
 					<dim>3</dim>
 					<dim>3</dim>
 				</port>
@@ -37290,15 +40982,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2557" name="net.fusion.body.0.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="12" offset="53652" size="48" />
+		<layer id="2802" name="net.fusion.body.0.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="12" offset="53996" size="48" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.body.0.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2558" name="Constant_43663" type="Const" version="opset1">
+		<layer id="2803" name="Constant_44268" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37306,7 +40998,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2559" name="ShapeOf_43669" type="ShapeOf" version="opset3">
+		<layer id="2804" name="ShapeOf_44274" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37319,7 +41011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2560" name="ShapeOf_43661" type="ShapeOf" version="opset3">
+		<layer id="2805" name="ShapeOf_44266" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37335,7 +41027,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2561" name="ShapeOf_43662" type="ShapeOf" version="opset3">
+		<layer id="2806" name="ShapeOf_44267" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -37348,7 +41040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2562" name="Constant_43664" type="Const" version="opset1">
+		<layer id="2807" name="Constant_44269" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37356,7 +41048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2563" name="Subtract_43665" type="Subtract" version="opset1">
+		<layer id="2808" name="Subtract_44270" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37372,7 +41064,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2564" name="Broadcast_43666" type="Broadcast" version="opset3">
+		<layer id="2809" name="Broadcast_44271" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37388,7 +41080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2565" name="Concat_43670" type="Concat" version="opset1">
+		<layer id="2810" name="Concat_44275" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37407,7 +41099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2566" name="Reshape_43671" type="Reshape" version="opset1">
+		<layer id="2811" name="Reshape_44276" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37426,7 +41118,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2567" name="/fusion/body/body.0/Conv" type="Add" version="opset1">
+		<layer id="2812" name="/fusion/body/body.0/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37451,15 +41143,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2568" name="Constant_43673" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="2813" name="Constant_44278" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2569" name="/fusion/body/body.1/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2814" name="/fusion/body/body.1/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -37480,31 +41172,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2570" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="53704" size="4" />
+		<layer id="2815" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="54048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2571" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="53708" size="4" />
+		<layer id="2816" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="54052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2572" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="53704" size="4" />
+		<layer id="2817" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="54048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2573" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="53708" size="4" />
+		<layer id="2818" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="54052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2574" name="/fusion/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2819" name="/fusion/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37527,8 +41219,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2575" name="Constant_90951" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 12, 3, 3" offset="53712" size="1296" />
+		<layer id="2820" name="Constant_93266" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3" offset="54056" size="1296" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
@@ -37538,7 +41230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2576" name="Convert_90952" type="Convert" version="opset1">
+		<layer id="2821" name="Convert_93267" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -37557,8 +41249,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2577" name="Constant_90953" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1" offset="55008" size="48" />
+		<layer id="2822" name="Constant_93268" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1" offset="55352" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -37568,7 +41260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2578" name="/fusion/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2823" name="/fusion/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37593,7 +41285,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2579" name="/fusion/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2824" name="/fusion/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="2, 2" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37618,15 +41310,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2580" name="net.fusion.body.2.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="12" offset="55056" size="48" />
+		<layer id="2825" name="net.fusion.body.2.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="12" offset="55400" size="48" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.body.2.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2581" name="Constant_43680" type="Const" version="opset1">
+		<layer id="2826" name="Constant_44285" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37634,7 +41326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2582" name="ShapeOf_43686" type="ShapeOf" version="opset3">
+		<layer id="2827" name="ShapeOf_44291" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37647,7 +41339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2583" name="ShapeOf_43678" type="ShapeOf" version="opset3">
+		<layer id="2828" name="ShapeOf_44283" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37663,7 +41355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2584" name="ShapeOf_43679" type="ShapeOf" version="opset3">
+		<layer id="2829" name="ShapeOf_44284" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -37676,7 +41368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2585" name="Constant_43681" type="Const" version="opset1">
+		<layer id="2830" name="Constant_44286" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37684,7 +41376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2586" name="Subtract_43682" type="Subtract" version="opset1">
+		<layer id="2831" name="Subtract_44287" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37700,7 +41392,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2587" name="Broadcast_43683" type="Broadcast" version="opset3">
+		<layer id="2832" name="Broadcast_44288" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37716,7 +41408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2588" name="Concat_43687" type="Concat" version="opset1">
+		<layer id="2833" name="Concat_44292" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37735,7 +41427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2589" name="Reshape_43688" type="Reshape" version="opset1">
+		<layer id="2834" name="Reshape_44293" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37754,7 +41446,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2590" name="/fusion/body/body.2/Conv" type="Add" version="opset1">
+		<layer id="2835" name="/fusion/body/body.2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37779,15 +41471,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2591" name="Constant_43690" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="2836" name="Constant_44295" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2592" name="/fusion/body/body.3/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2837" name="/fusion/body/body.3/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -37808,31 +41500,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2593" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="55104" size="4" />
+		<layer id="2838" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="55448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2594" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="55108" size="4" />
+		<layer id="2839" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="55452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2595" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="55104" size="4" />
+		<layer id="2840" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="55448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2596" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="55108" size="4" />
+		<layer id="2841" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="55452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2597" name="/fusion/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2842" name="/fusion/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37855,8 +41547,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2598" name="Constant_90955" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 12, 3, 3" offset="55112" size="1296" />
+		<layer id="2843" name="Constant_93270" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3" offset="55456" size="1296" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
@@ -37866,7 +41558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2599" name="Convert_90956" type="Convert" version="opset1">
+		<layer id="2844" name="Convert_93271" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -37885,8 +41577,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2600" name="Constant_90957" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1" offset="56408" size="48" />
+		<layer id="2845" name="Constant_93272" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1" offset="56752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -37896,7 +41588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2601" name="/fusion/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2846" name="/fusion/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37921,7 +41613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2602" name="/fusion/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2847" name="/fusion/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="4, 4" pads_begin="4, 4" pads_end="4, 4" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37946,15 +41638,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2603" name="net.fusion.body.4.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="12" offset="56456" size="48" />
+		<layer id="2848" name="net.fusion.body.4.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="12" offset="56800" size="48" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.body.4.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2604" name="Constant_43697" type="Const" version="opset1">
+		<layer id="2849" name="Constant_44302" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37962,7 +41654,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2605" name="ShapeOf_43703" type="ShapeOf" version="opset3">
+		<layer id="2850" name="ShapeOf_44308" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37975,7 +41667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2606" name="ShapeOf_43695" type="ShapeOf" version="opset3">
+		<layer id="2851" name="ShapeOf_44300" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37991,7 +41683,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2607" name="ShapeOf_43696" type="ShapeOf" version="opset3">
+		<layer id="2852" name="ShapeOf_44301" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38004,7 +41696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2608" name="Constant_43698" type="Const" version="opset1">
+		<layer id="2853" name="Constant_44303" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38012,7 +41704,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2609" name="Subtract_43699" type="Subtract" version="opset1">
+		<layer id="2854" name="Subtract_44304" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38028,7 +41720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2610" name="Broadcast_43700" type="Broadcast" version="opset3">
+		<layer id="2855" name="Broadcast_44305" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38044,7 +41736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2611" name="Concat_43704" type="Concat" version="opset1">
+		<layer id="2856" name="Concat_44309" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38063,7 +41755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2612" name="Reshape_43705" type="Reshape" version="opset1">
+		<layer id="2857" name="Reshape_44310" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38082,7 +41774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2613" name="/fusion/body/body.4/Conv" type="Add" version="opset1">
+		<layer id="2858" name="/fusion/body/body.4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38107,15 +41799,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2614" name="Constant_43707" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="2859" name="Constant_44312" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2615" name="/fusion/body/body.5/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2860" name="/fusion/body/body.5/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -38136,31 +41828,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2616" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="56504" size="4" />
+		<layer id="2861" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="56848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2617" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="56508" size="4" />
+		<layer id="2862" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="56852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2618" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="56504" size="4" />
+		<layer id="2863" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="56848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2619" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="56508" size="4" />
+		<layer id="2864" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="56852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2620" name="/fusion/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2865" name="/fusion/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38183,8 +41875,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2621" name="Constant_90959" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 12, 3, 3" offset="56512" size="1296" />
+		<layer id="2866" name="Constant_93274" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3" offset="56856" size="1296" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
@@ -38194,7 +41886,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2622" name="Convert_90960" type="Convert" version="opset1">
+		<layer id="2867" name="Convert_93275" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -38213,8 +41905,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2623" name="Constant_90961" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1" offset="57808" size="48" />
+		<layer id="2868" name="Constant_93276" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1" offset="58152" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -38224,7 +41916,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2624" name="/fusion/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2869" name="/fusion/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38249,7 +41941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2625" name="/fusion/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2870" name="/fusion/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="8, 8" pads_begin="8, 8" pads_end="8, 8" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38274,15 +41966,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2626" name="net.fusion.body.6.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="12" offset="57856" size="48" />
+		<layer id="2871" name="net.fusion.body.6.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="12" offset="58200" size="48" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.body.6.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2627" name="Constant_43714" type="Const" version="opset1">
+		<layer id="2872" name="Constant_44319" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38290,7 +41982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2628" name="ShapeOf_43720" type="ShapeOf" version="opset3">
+		<layer id="2873" name="ShapeOf_44325" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38303,7 +41995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2629" name="ShapeOf_43712" type="ShapeOf" version="opset3">
+		<layer id="2874" name="ShapeOf_44317" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38319,7 +42011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2630" name="ShapeOf_43713" type="ShapeOf" version="opset3">
+		<layer id="2875" name="ShapeOf_44318" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38332,7 +42024,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2631" name="Constant_43715" type="Const" version="opset1">
+		<layer id="2876" name="Constant_44320" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38340,7 +42032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2632" name="Subtract_43716" type="Subtract" version="opset1">
+		<layer id="2877" name="Subtract_44321" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38356,7 +42048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2633" name="Broadcast_43717" type="Broadcast" version="opset3">
+		<layer id="2878" name="Broadcast_44322" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38372,7 +42064,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2634" name="Concat_43721" type="Concat" version="opset1">
+		<layer id="2879" name="Concat_44326" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38391,7 +42083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2635" name="Reshape_43722" type="Reshape" version="opset1">
+		<layer id="2880" name="Reshape_44327" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38410,7 +42102,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2636" name="/fusion/body/body.6/Conv" type="Add" version="opset1">
+		<layer id="2881" name="/fusion/body/body.6/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38435,15 +42127,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2637" name="Constant_43724" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="2882" name="Constant_44329" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2638" name="/fusion/body/body.7/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2883" name="/fusion/body/body.7/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -38464,31 +42156,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2639" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="57904" size="4" />
+		<layer id="2884" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="58248" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2640" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="57908" size="4" />
+		<layer id="2885" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="58252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2641" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="57904" size="4" />
+		<layer id="2886" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="58248" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2642" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="57908" size="4" />
+		<layer id="2887" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="58252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2643" name="/fusion/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2888" name="/fusion/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38511,8 +42203,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2644" name="Constant_90963" type="Const" version="opset1">
-			<data element_type="i8" shape="12, 12, 3, 3" offset="57912" size="1296" />
+		<layer id="2889" name="Constant_93278" type="Const" version="opset1">
+			<data element_type="i8" shape="12, 12, 3, 3" offset="58256" size="1296" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>12</dim>
@@ -38522,7 +42214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2645" name="Convert_90964" type="Convert" version="opset1">
+		<layer id="2890" name="Convert_93279" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -38541,8 +42233,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2646" name="Constant_90965" type="Const" version="opset1">
-			<data element_type="f32" shape="12, 1, 1, 1" offset="59208" size="48" />
+		<layer id="2891" name="Constant_93280" type="Const" version="opset1">
+			<data element_type="f32" shape="12, 1, 1, 1" offset="59552" size="48" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>12</dim>
@@ -38552,7 +42244,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2647" name="/fusion/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2892" name="/fusion/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38577,7 +42269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2648" name="/fusion/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2893" name="/fusion/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38602,15 +42294,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2649" name="net.fusion.body.8.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="12" offset="59256" size="48" />
+		<layer id="2894" name="net.fusion.body.8.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="12" offset="59600" size="48" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.body.8.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2650" name="Constant_43731" type="Const" version="opset1">
+		<layer id="2895" name="Constant_44336" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38618,7 +42310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2651" name="ShapeOf_43737" type="ShapeOf" version="opset3">
+		<layer id="2896" name="ShapeOf_44342" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38631,7 +42323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2652" name="ShapeOf_43729" type="ShapeOf" version="opset3">
+		<layer id="2897" name="ShapeOf_44334" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38647,7 +42339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2653" name="ShapeOf_43730" type="ShapeOf" version="opset3">
+		<layer id="2898" name="ShapeOf_44335" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38660,7 +42352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2654" name="Constant_43732" type="Const" version="opset1">
+		<layer id="2899" name="Constant_44337" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38668,7 +42360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2655" name="Subtract_43733" type="Subtract" version="opset1">
+		<layer id="2900" name="Subtract_44338" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38684,7 +42376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2656" name="Broadcast_43734" type="Broadcast" version="opset3">
+		<layer id="2901" name="Broadcast_44339" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38700,7 +42392,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2657" name="Concat_43738" type="Concat" version="opset1">
+		<layer id="2902" name="Concat_44343" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38719,7 +42411,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2658" name="Reshape_43739" type="Reshape" version="opset1">
+		<layer id="2903" name="Reshape_44344" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38738,7 +42430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2659" name="/fusion/body/body.8/Conv" type="Add" version="opset1">
+		<layer id="2904" name="/fusion/body/body.8/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38763,15 +42455,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2660" name="Constant_43741" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="2905" name="Constant_44346" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2661" name="/fusion/body/body.9/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2906" name="/fusion/body/body.9/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -38792,8 +42484,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2662" name="net.fusion.head.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 12, 3, 3" offset="59304" size="432" />
+		<layer id="2907" name="net.fusion.head.weight" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 12, 3, 3" offset="59648" size="432" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.head.weight">
 					<dim>1</dim>
@@ -38803,7 +42495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2663" name="/fusion/head/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2908" name="/fusion/head/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38828,15 +42520,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2664" name="net.fusion.head.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="59736" size="4" />
+		<layer id="2909" name="net.fusion.head.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="60080" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="net.fusion.head.bias">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2665" name="Constant_43748" type="Const" version="opset1">
+		<layer id="2910" name="Constant_44353" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38844,7 +42536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2666" name="ShapeOf_43754" type="ShapeOf" version="opset3">
+		<layer id="2911" name="ShapeOf_44359" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38857,7 +42549,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2667" name="ShapeOf_43746" type="ShapeOf" version="opset3">
+		<layer id="2912" name="ShapeOf_44351" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38873,7 +42565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2668" name="ShapeOf_43747" type="ShapeOf" version="opset3">
+		<layer id="2913" name="ShapeOf_44352" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38886,7 +42578,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2669" name="Constant_43749" type="Const" version="opset1">
+		<layer id="2914" name="Constant_44354" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38894,7 +42586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2670" name="Subtract_43750" type="Subtract" version="opset1">
+		<layer id="2915" name="Subtract_44355" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38910,7 +42602,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2671" name="Broadcast_43751" type="Broadcast" version="opset3">
+		<layer id="2916" name="Broadcast_44356" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38926,7 +42618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2672" name="Concat_43755" type="Concat" version="opset1">
+		<layer id="2917" name="Concat_44360" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38945,7 +42637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2673" name="Reshape_43756" type="Reshape" version="opset1">
+		<layer id="2918" name="Reshape_44361" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38964,7 +42656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2674" name="/fusion/head/Conv" type="Add" version="opset1">
+		<layer id="2919" name="/fusion/head/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38989,13 +42681,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2675" name="/fusion/Constant_6" type="Const" version="opset1">
+		<layer id="2920" name="/fusion/Constant_65" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_6_output_0" />
+				<port id="0" precision="FP32" names="/fusion/Constant_65_output_0" />
 			</output>
 		</layer>
-		<layer id="2676" name="/fusion/Greater" type="Greater" version="opset1">
+		<layer id="2921" name="/fusion/Greater" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39015,7 +42707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2677" name="/fusion/Where" type="Select" version="opset1">
+		<layer id="2922" name="/fusion/Where_4" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -39038,7 +42730,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="FP32" names="/fusion/Where_output_0">
+				<port id="3" precision="FP32" names="/fusion/Where_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39046,7 +42738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2678" name="/rematch/Cast" type="Convert" version="opset1">
+		<layer id="2923" name="/rematch/Cast" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39065,352 +42757,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2679" name="/normalize_1/Constant" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="0" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/normalize_1/Constant_output_0" />
-			</output>
-		</layer>
-		<layer id="2680" name="/normalize_1/Div" type="Divide" version="opset1">
-			<data auto_broadcast="numpy" m_pythondiv="false" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32" />
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/normalize_1/Div_output_0">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2681" name="/normalize_1/Constant_1" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 3, 1, 1" offset="12" size="12" />
-			<output>
-				<port id="0" precision="FP32" names="/normalize_1/Constant_1_output_0">
-					<dim>1</dim>
-					<dim>3</dim>
-					<dim>1</dim>
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2682" name="/normalize_1/Sub" type="Subtract" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>1</dim>
-					<dim>3</dim>
-					<dim>1</dim>
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/normalize_1/Sub_output_0">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2683" name="/normalize_1/Constant_2" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 3, 1, 1" offset="24" size="12" />
-			<output>
-				<port id="0" precision="FP32" names="/normalize_1/Constant_2_output_0">
-					<dim>1</dim>
-					<dim>3</dim>
-					<dim>1</dim>
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2684" name="/normalize_1/Mul" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>1</dim>
-					<dim>3</dim>
-					<dim>1</dim>
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/normalize_1/Mul_output_0">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2685" name="/rematch/Cast_1" type="Convert" version="opset1">
-			<data destination_type="f32" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_1_output_0">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2686" name="Constant_43770" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2687" name="/rematch/ReduceMean" type="ReduceMean" version="opset1">
-			<data keep_dims="true" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>3</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/ReduceMean_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2688" name="/rematch/Shape_3" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_3_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2689" name="/rematch/Constant_4" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52872" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_4_output_0" />
-			</output>
-		</layer>
-		<layer id="2690" name="Constant_43788" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="2691" name="/rematch/Gather_3" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>4</dim>
-				</port>
-				<port id="1" precision="I64" />
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/rematch/Gather_3_output_0" />
-			</output>
-		</layer>
-		<layer id="2692" name="/rematch/Constant_10" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_10_output_0" />
-			</output>
-		</layer>
-		<layer id="2693" name="/rematch/Sub_1" type="Subtract" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64" />
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Sub_1_output_0" />
-			</output>
-		</layer>
-		<layer id="2694" name="/rematch/Cast_4" type="Convert" version="opset1">
+		<layer id="2924" name="/rematch/Cast_2" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_4_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2695" name="/rematch/Constant_11" type="Const" version="opset1">
+		<layer id="2925" name="/rematch/Constant_1" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_11_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="2696" name="/rematch/Constant_5" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="4" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_5_output_0" />
-			</output>
-		</layer>
-		<layer id="2697" name="/rematch/Cast_3" type="Convert" version="opset1">
-			<data destination_type="f32" />
-			<input>
-				<port id="0" precision="I64" />
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_3_output_0" />
-			</output>
-		</layer>
-		<layer id="2698" name="/rematch/Constant_6" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_6_output_0" />
-			</output>
-		</layer>
-		<layer id="2699" name="/rematch/Range" type="Range" version="opset4">
-			<data output_type="f32" />
-			<input>
-				<port id="0" precision="FP32" />
-				<port id="1" precision="FP32" />
-				<port id="2" precision="FP32" />
-			</input>
-			<output>
-				<port id="3" precision="FP32" names="/rematch/Range_output_0">
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2700" name="/rematch/Constant_7" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_7_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2701" name="/rematch/Constant_8" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_8_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2702" name="/rematch/Constant_9" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_9_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2703" name="Constant_3791" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="onnx::Unsqueeze_3888">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2704" name="/rematch/Unsqueeze" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2705" name="/rematch/Concat" type="Concat" version="opset1">
-			<data axis="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="2" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="3" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2706" name="/rematch/Reshape" type="Reshape" version="opset1">
-			<data special_zero="true" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>4</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Reshape_output_0">
-					<dim>1</dim>
-					<dim>1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2707" name="/rematch/Constant" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59740" size="4" />
+		<layer id="2926" name="/rematch/Constant" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60084" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/rematch/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="2708" name="/rematch/Add" type="Add" version="opset1">
+		<layer id="2927" name="/rematch/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39430,7 +42798,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2709" name="/rematch/Sub" type="Subtract" version="opset1">
+		<layer id="2928" name="/rematch/Sub" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39455,7 +42823,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2710" name="Maximum_43811" type="Maximum" version="opset1">
+		<layer id="2929" name="Maximum_44373" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39475,7 +42843,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2711" name="/rematch/Clip" type="Minimum" version="opset1">
+		<layer id="2930" name="/rematch/Clip" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39495,7 +42863,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2712" name="/rematch/Floor" type="Floor" version="opset1">
+		<layer id="2931" name="/rematch/Floor" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -39513,7 +42881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2713" name="/rematch/Cast_5" type="Convert" version="opset1">
+		<layer id="2932" name="/rematch/Cast_3" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39524,7 +42892,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_5_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39532,56 +42900,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2714" name="/rematch/Shape" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2715" name="/rematch/Constant_1" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_1_output_0" />
-			</output>
-		</layer>
-		<layer id="2716" name="Constant_43776" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="2717" name="/rematch/Gather" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>4</dim>
-				</port>
-				<port id="1" precision="I64" />
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/rematch/Gather_output_0" />
-			</output>
-		</layer>
-		<layer id="2718" name="/rematch/Constant_13" type="Const" version="opset1">
+		<layer id="2933" name="/rematch/Constant_3" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_13_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_3_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2719" name="/rematch/Unsqueeze_1" type="Unsqueeze" version="opset1">
+		<layer id="2934" name="/rematch/Unsqueeze" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2935" name="/rematch/Constant_4" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2936" name="/rematch/Unsqueeze_1" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39594,56 +42942,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2720" name="/rematch/Shape_1" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_1_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2721" name="/rematch/Constant_2" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_2_output_0" />
-			</output>
-		</layer>
-		<layer id="2722" name="Constant_43780" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="2723" name="/rematch/Gather_1" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>4</dim>
-				</port>
-				<port id="1" precision="I64" />
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/rematch/Gather_1_output_0" />
-			</output>
-		</layer>
-		<layer id="2724" name="/rematch/Constant_14" type="Const" version="opset1">
+		<layer id="2937" name="/rematch/Constant_5" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_14_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_5_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2725" name="/rematch/Unsqueeze_2" type="Unsqueeze" version="opset1">
+		<layer id="2938" name="/rematch/Unsqueeze_2" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39656,56 +42963,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2726" name="/rematch/Shape_2" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_2_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2727" name="/rematch/Constant_3" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="2992" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_3_output_0" />
-			</output>
-		</layer>
-		<layer id="2728" name="Constant_43784" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="2729" name="/rematch/Gather_2" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>4</dim>
-				</port>
-				<port id="1" precision="I64" />
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/rematch/Gather_2_output_0" />
-			</output>
-		</layer>
-		<layer id="2730" name="/rematch/Constant_15" type="Const" version="opset1">
+		<layer id="2939" name="/rematch/Constant_6" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_15_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_6_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2731" name="/rematch/Unsqueeze_3" type="Unsqueeze" version="opset1">
+		<layer id="2940" name="/rematch/Unsqueeze_3" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39718,28 +42984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2732" name="/rematch/Constant_16" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_16_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2733" name="/rematch/Unsqueeze_4" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_4_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2734" name="/rematch/Concat_1" type="Concat" version="opset1">
+		<layer id="2941" name="/rematch/Concat" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -39756,20 +43001,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_1_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2735" name="/rematch/Constant_17" type="Const" version="opset1">
+		<layer id="2942" name="/rematch/Constant_7" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_17_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2736" name="/rematch/Reshape_1" type="Reshape" version="opset1">
+		<layer id="2943" name="/rematch/Reshape" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -39780,18 +43025,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_1_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2737" name="Constant_43837" type="Const" version="opset1">
+		<layer id="2944" name="Constant_44399" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2738" name="/rematch/Shape_4" type="ShapeOf" version="opset3">
+		<layer id="2945" name="/rematch/Shape" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -39799,12 +43044,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_4_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2739" name="/rematch/ConstantOfShape" type="Broadcast" version="opset3">
+		<layer id="2946" name="/rematch/ConstantOfShape" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39818,13 +43063,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2740" name="/rematch/Constant_18" type="Const" version="opset1">
+		<layer id="2947" name="/rematch/Constant_8" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_18_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2741" name="/rematch/Mul" type="Multiply" version="opset1">
+		<layer id="2948" name="/rematch/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39838,7 +43083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2742" name="/rematch/Equal" type="Equal" version="opset1">
+		<layer id="2949" name="/rematch/Equal" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39854,7 +43099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2743" name="/rematch/Where" type="Select" version="opset1">
+		<layer id="2950" name="/rematch/Where" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -39873,7 +43118,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2744" name="/rematch/Expand" type="Broadcast" version="opset3">
+		<layer id="2951" name="/rematch/Expand" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -39895,7 +43140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2745" name="/rematch/GatherElements" type="GatherElements" version="opset6">
+		<layer id="2952" name="/rematch/GatherElements" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39920,7 +43165,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2746" name="/rematch/Sub_2" type="Subtract" version="opset1">
+		<layer id="2953" name="/rematch/Sub_1" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39937,7 +43182,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_2_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39945,37 +43190,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2747" name="/rematch/Cast_6" type="Convert" version="opset1">
+		<layer id="2954" name="/rematch/Cast_4" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_6_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_4_output_0" />
 			</output>
 		</layer>
-		<layer id="2748" name="/rematch/Cast_7" type="Convert" version="opset1">
+		<layer id="2955" name="/rematch/Cast_5" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_7_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_5_output_0" />
 			</output>
 		</layer>
-		<layer id="2749" name="Constant_43821" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="2956" name="Constant_44383" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2750" name="/rematch/Constant_12" type="Const" version="opset1">
+		<layer id="2957" name="/rematch/Constant_2" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_12_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2751" name="/rematch/Add_1" type="Add" version="opset1">
+		<layer id="2958" name="/rematch/Add_1" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39995,7 +43240,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2752" name="Maximum_43822" type="Maximum" version="opset1">
+		<layer id="2959" name="Maximum_44384" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40015,7 +43260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2753" name="/rematch/Clip_1" type="Minimum" version="opset1">
+		<layer id="2960" name="/rematch/Clip_1" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40035,15 +43280,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2754" name="/rematch/Constant_19" type="Const" version="opset1">
+		<layer id="2961" name="/rematch/Constant_9" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_19_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_9_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2755" name="/rematch/Unsqueeze_5" type="Unsqueeze" version="opset1">
+		<layer id="2962" name="/rematch/Unsqueeze_4" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_4_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2963" name="/rematch/Constant_10" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_10_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2964" name="/rematch/Unsqueeze_5" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40056,15 +43322,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2756" name="/rematch/Constant_20" type="Const" version="opset1">
+		<layer id="2965" name="/rematch/Constant_11" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_20_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_11_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2757" name="/rematch/Unsqueeze_6" type="Unsqueeze" version="opset1">
+		<layer id="2966" name="/rematch/Unsqueeze_6" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40077,15 +43343,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2758" name="/rematch/Constant_21" type="Const" version="opset1">
+		<layer id="2967" name="/rematch/Constant_12" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_21_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_12_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2759" name="/rematch/Unsqueeze_7" type="Unsqueeze" version="opset1">
+		<layer id="2968" name="/rematch/Unsqueeze_7" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40098,28 +43364,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2760" name="/rematch/Constant_22" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_22_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2761" name="/rematch/Unsqueeze_8" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_8_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2762" name="/rematch/Concat_2" type="Concat" version="opset1">
+		<layer id="2969" name="/rematch/Concat_1" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -40136,20 +43381,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_2_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2763" name="/rematch/Constant_23" type="Const" version="opset1">
+		<layer id="2970" name="/rematch/Constant_13" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_23_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_13_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2764" name="/rematch/Reshape_2" type="Reshape" version="opset1">
+		<layer id="2971" name="/rematch/Reshape_1" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -40160,18 +43405,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_2_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2765" name="Constant_43868" type="Const" version="opset1">
+		<layer id="2972" name="Constant_44430" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2766" name="/rematch/Shape_5" type="ShapeOf" version="opset3">
+		<layer id="2973" name="/rematch/Shape_1" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -40179,12 +43424,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_5_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_1_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2767" name="/rematch/ConstantOfShape_1" type="Broadcast" version="opset3">
+		<layer id="2974" name="/rematch/ConstantOfShape_1" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40198,13 +43443,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2768" name="/rematch/Constant_24" type="Const" version="opset1">
+		<layer id="2975" name="/rematch/Constant_14" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_24_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_14_output_0" />
 			</output>
 		</layer>
-		<layer id="2769" name="/rematch/Mul_1" type="Multiply" version="opset1">
+		<layer id="2976" name="/rematch/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40218,7 +43463,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2770" name="/rematch/Equal_1" type="Equal" version="opset1">
+		<layer id="2977" name="/rematch/Equal_1" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40234,7 +43479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2771" name="/rematch/Where_1" type="Select" version="opset1">
+		<layer id="2978" name="/rematch/Where_1" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -40253,7 +43498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2772" name="/rematch/Expand_1" type="Broadcast" version="opset3">
+		<layer id="2979" name="/rematch/Expand_1" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -40275,7 +43520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2773" name="/rematch/GatherElements_1" type="GatherElements" version="opset6">
+		<layer id="2980" name="/rematch/GatherElements_1" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40300,7 +43545,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2774" name="/rematch/Sub_3" type="Subtract" version="opset1">
+		<layer id="2981" name="/rematch/Sub_2" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40317,7 +43562,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_3_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40325,7 +43570,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2775" name="/rematch/Mul_2" type="Multiply" version="opset1">
+		<layer id="2982" name="/rematch/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40350,7 +43595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2776" name="/rematch/Add_2" type="Add" version="opset1">
+		<layer id="2983" name="/rematch/Add_2" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40375,28 +43620,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2777" name="/rematch/Cast_8" type="Convert" version="opset1">
+		<layer id="2984" name="/rematch/Cast_6" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_8_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="2778" name="/rematch/Constant_26" type="Const" version="opset1">
+		<layer id="2985" name="/rematch/Constant_16" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_26_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2779" name="/rematch/Constant_25" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59752" size="4" />
+		<layer id="2986" name="/rematch/Constant_15" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60088" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_25_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_15_output_0" />
 			</output>
 		</layer>
-		<layer id="2780" name="/rematch/Add_3" type="Add" version="opset1">
+		<layer id="2987" name="/rematch/Add_3" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40416,7 +43661,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2781" name="/rematch/Sub_4" type="Subtract" version="opset1">
+		<layer id="2988" name="/rematch/Sub_3" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40433,7 +43678,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_4_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40441,7 +43686,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2782" name="Maximum_43894" type="Maximum" version="opset1">
+		<layer id="2989" name="Maximum_44456" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40461,7 +43706,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2783" name="/rematch/Clip_2" type="Minimum" version="opset1">
+		<layer id="2990" name="/rematch/Clip_2" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40481,7 +43726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2784" name="/rematch/Floor_1" type="Floor" version="opset1">
+		<layer id="2991" name="/rematch/Floor_1" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -40499,7 +43744,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2785" name="/rematch/Cast_9" type="Convert" version="opset1">
+		<layer id="2992" name="/rematch/Cast_7" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40510,7 +43755,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_9_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40518,15 +43763,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2786" name="/rematch/Constant_28" type="Const" version="opset1">
+		<layer id="2993" name="/rematch/Constant_18" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_28_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_18_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2787" name="/rematch/Unsqueeze_9" type="Unsqueeze" version="opset1">
+		<layer id="2994" name="/rematch/Unsqueeze_8" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_8_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2995" name="/rematch/Constant_19" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_19_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="2996" name="/rematch/Unsqueeze_9" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40539,15 +43805,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2788" name="/rematch/Constant_29" type="Const" version="opset1">
+		<layer id="2997" name="/rematch/Constant_20" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_29_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_20_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2789" name="/rematch/Unsqueeze_10" type="Unsqueeze" version="opset1">
+		<layer id="2998" name="/rematch/Unsqueeze_10" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40560,15 +43826,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2790" name="/rematch/Constant_30" type="Const" version="opset1">
+		<layer id="2999" name="/rematch/Constant_21" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_30_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_21_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2791" name="/rematch/Unsqueeze_11" type="Unsqueeze" version="opset1">
+		<layer id="3000" name="/rematch/Unsqueeze_11" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40581,28 +43847,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2792" name="/rematch/Constant_31" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_31_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2793" name="/rematch/Unsqueeze_12" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_12_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2794" name="/rematch/Concat_3" type="Concat" version="opset1">
+		<layer id="3001" name="/rematch/Concat_2" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -40619,20 +43864,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_3_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2795" name="/rematch/Constant_32" type="Const" version="opset1">
+		<layer id="3002" name="/rematch/Constant_22" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_32_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_22_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2796" name="/rematch/Reshape_3" type="Reshape" version="opset1">
+		<layer id="3003" name="/rematch/Reshape_2" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -40643,18 +43888,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_3_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2797" name="Constant_43920" type="Const" version="opset1">
+		<layer id="3004" name="Constant_44482" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2798" name="/rematch/Shape_6" type="ShapeOf" version="opset3">
+		<layer id="3005" name="/rematch/Shape_2" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -40662,12 +43907,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_6_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_2_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2799" name="/rematch/ConstantOfShape_2" type="Broadcast" version="opset3">
+		<layer id="3006" name="/rematch/ConstantOfShape_2" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40681,13 +43926,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2800" name="/rematch/Constant_33" type="Const" version="opset1">
+		<layer id="3007" name="/rematch/Constant_23" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_33_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_23_output_0" />
 			</output>
 		</layer>
-		<layer id="2801" name="/rematch/Mul_3" type="Multiply" version="opset1">
+		<layer id="3008" name="/rematch/Mul_3" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40701,7 +43946,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2802" name="/rematch/Equal_2" type="Equal" version="opset1">
+		<layer id="3009" name="/rematch/Equal_2" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40717,7 +43962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2803" name="/rematch/Where_2" type="Select" version="opset1">
+		<layer id="3010" name="/rematch/Where_2" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -40736,7 +43981,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2804" name="/rematch/Expand_2" type="Broadcast" version="opset3">
+		<layer id="3011" name="/rematch/Expand_2" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -40758,7 +44003,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2805" name="/rematch/GatherElements_2" type="GatherElements" version="opset6">
+		<layer id="3012" name="/rematch/GatherElements_2" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40783,7 +44028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2806" name="/rematch/Sub_5" type="Subtract" version="opset1">
+		<layer id="3013" name="/rematch/Sub_4" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40800,7 +44045,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_5_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40808,37 +44053,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2807" name="/rematch/Cast_10" type="Convert" version="opset1">
+		<layer id="3014" name="/rematch/Cast_8" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_10_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2808" name="/rematch/Cast_11" type="Convert" version="opset1">
+		<layer id="3015" name="/rematch/Cast_9" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_11_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2809" name="Constant_43904" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3016" name="Constant_44466" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2810" name="/rematch/Constant_27" type="Const" version="opset1">
+		<layer id="3017" name="/rematch/Constant_17" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_27_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_17_output_0" />
 			</output>
 		</layer>
-		<layer id="2811" name="/rematch/Add_4" type="Add" version="opset1">
+		<layer id="3018" name="/rematch/Add_4" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40858,7 +44103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2812" name="Maximum_43905" type="Maximum" version="opset1">
+		<layer id="3019" name="Maximum_44467" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40878,7 +44123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2813" name="/rematch/Clip_3" type="Minimum" version="opset1">
+		<layer id="3020" name="/rematch/Clip_3" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40898,15 +44143,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2814" name="/rematch/Constant_34" type="Const" version="opset1">
+		<layer id="3021" name="/rematch/Constant_24" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_34_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_24_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2815" name="/rematch/Unsqueeze_13" type="Unsqueeze" version="opset1">
+		<layer id="3022" name="/rematch/Unsqueeze_12" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_12_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3023" name="/rematch/Constant_25" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_25_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3024" name="/rematch/Unsqueeze_13" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40919,15 +44185,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2816" name="/rematch/Constant_35" type="Const" version="opset1">
+		<layer id="3025" name="/rematch/Constant_26" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_35_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_26_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2817" name="/rematch/Unsqueeze_14" type="Unsqueeze" version="opset1">
+		<layer id="3026" name="/rematch/Unsqueeze_14" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40940,15 +44206,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2818" name="/rematch/Constant_36" type="Const" version="opset1">
+		<layer id="3027" name="/rematch/Constant_27" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_36_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_27_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2819" name="/rematch/Unsqueeze_15" type="Unsqueeze" version="opset1">
+		<layer id="3028" name="/rematch/Unsqueeze_15" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40961,28 +44227,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2820" name="/rematch/Constant_37" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_37_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2821" name="/rematch/Unsqueeze_16" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_16_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2822" name="/rematch/Concat_4" type="Concat" version="opset1">
+		<layer id="3029" name="/rematch/Concat_3" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -40999,20 +44244,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_4_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2823" name="/rematch/Constant_38" type="Const" version="opset1">
+		<layer id="3030" name="/rematch/Constant_28" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_38_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_28_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2824" name="/rematch/Reshape_4" type="Reshape" version="opset1">
+		<layer id="3031" name="/rematch/Reshape_3" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -41023,18 +44268,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_4_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2825" name="Constant_43951" type="Const" version="opset1">
+		<layer id="3032" name="Constant_44513" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2826" name="/rematch/Shape_7" type="ShapeOf" version="opset3">
+		<layer id="3033" name="/rematch/Shape_3" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41042,12 +44287,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_7_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_3_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2827" name="/rematch/ConstantOfShape_3" type="Broadcast" version="opset3">
+		<layer id="3034" name="/rematch/ConstantOfShape_3" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41061,13 +44306,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2828" name="/rematch/Constant_39" type="Const" version="opset1">
+		<layer id="3035" name="/rematch/Constant_29" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_39_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_29_output_0" />
 			</output>
 		</layer>
-		<layer id="2829" name="/rematch/Mul_4" type="Multiply" version="opset1">
+		<layer id="3036" name="/rematch/Mul_4" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41081,7 +44326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2830" name="/rematch/Equal_3" type="Equal" version="opset1">
+		<layer id="3037" name="/rematch/Equal_3" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41097,7 +44342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2831" name="/rematch/Where_3" type="Select" version="opset1">
+		<layer id="3038" name="/rematch/Where_3" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -41116,7 +44361,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2832" name="/rematch/Expand_3" type="Broadcast" version="opset3">
+		<layer id="3039" name="/rematch/Expand_3" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -41138,7 +44383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2833" name="/rematch/GatherElements_3" type="GatherElements" version="opset6">
+		<layer id="3040" name="/rematch/GatherElements_3" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41163,7 +44408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2834" name="/rematch/Sub_6" type="Subtract" version="opset1">
+		<layer id="3041" name="/rematch/Sub_5" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41180,7 +44425,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_6_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -41188,7 +44433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2835" name="/rematch/Mul_5" type="Multiply" version="opset1">
+		<layer id="3042" name="/rematch/Mul_5" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41213,7 +44458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2836" name="/rematch/Add_5" type="Add" version="opset1">
+		<layer id="3043" name="/rematch/Add_5" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41238,28 +44483,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2837" name="/rematch/Cast_12" type="Convert" version="opset1">
+		<layer id="3044" name="/rematch/Cast_10" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_12_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_10_output_0" />
 			</output>
 		</layer>
-		<layer id="2838" name="/rematch/Constant_41" type="Const" version="opset1">
+		<layer id="3045" name="/rematch/Constant_31" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_41_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_31_output_0" />
 			</output>
 		</layer>
-		<layer id="2839" name="/rematch/Constant_40" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59756" size="4" />
+		<layer id="3046" name="/rematch/Constant_30" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60092" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_40_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_30_output_0" />
 			</output>
 		</layer>
-		<layer id="2840" name="/rematch/Add_6" type="Add" version="opset1">
+		<layer id="3047" name="/rematch/Add_6" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41279,7 +44524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2841" name="/rematch/Sub_7" type="Subtract" version="opset1">
+		<layer id="3048" name="/rematch/Sub_6" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41296,7 +44541,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_7_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -41304,7 +44549,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2842" name="Maximum_43977" type="Maximum" version="opset1">
+		<layer id="3049" name="Maximum_44539" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41324,7 +44569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2843" name="/rematch/Clip_4" type="Minimum" version="opset1">
+		<layer id="3050" name="/rematch/Clip_4" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41344,7 +44589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2844" name="/rematch/Floor_2" type="Floor" version="opset1">
+		<layer id="3051" name="/rematch/Floor_2" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -41362,7 +44607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2845" name="/rematch/Cast_13" type="Convert" version="opset1">
+		<layer id="3052" name="/rematch/Cast_11" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41373,7 +44618,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_13_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_11_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -41381,15 +44626,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2846" name="/rematch/Constant_43" type="Const" version="opset1">
+		<layer id="3053" name="/rematch/Constant_33" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_43_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_33_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2847" name="/rematch/Unsqueeze_17" type="Unsqueeze" version="opset1">
+		<layer id="3054" name="/rematch/Unsqueeze_16" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_16_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3055" name="/rematch/Constant_34" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_34_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3056" name="/rematch/Unsqueeze_17" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41402,15 +44668,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2848" name="/rematch/Constant_44" type="Const" version="opset1">
+		<layer id="3057" name="/rematch/Constant_35" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_44_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_35_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2849" name="/rematch/Unsqueeze_18" type="Unsqueeze" version="opset1">
+		<layer id="3058" name="/rematch/Unsqueeze_18" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41423,15 +44689,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2850" name="/rematch/Constant_45" type="Const" version="opset1">
+		<layer id="3059" name="/rematch/Constant_36" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_45_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_36_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2851" name="/rematch/Unsqueeze_19" type="Unsqueeze" version="opset1">
+		<layer id="3060" name="/rematch/Unsqueeze_19" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41444,28 +44710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2852" name="/rematch/Constant_46" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_46_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2853" name="/rematch/Unsqueeze_20" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_20_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2854" name="/rematch/Concat_5" type="Concat" version="opset1">
+		<layer id="3061" name="/rematch/Concat_4" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41482,20 +44727,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_5_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_4_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2855" name="/rematch/Constant_47" type="Const" version="opset1">
+		<layer id="3062" name="/rematch/Constant_37" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_47_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_37_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2856" name="/rematch/Reshape_5" type="Reshape" version="opset1">
+		<layer id="3063" name="/rematch/Reshape_4" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -41506,18 +44751,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_5_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_4_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2857" name="Constant_44003" type="Const" version="opset1">
+		<layer id="3064" name="Constant_44565" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2858" name="/rematch/Shape_8" type="ShapeOf" version="opset3">
+		<layer id="3065" name="/rematch/Shape_4" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41525,12 +44770,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_8_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2859" name="/rematch/ConstantOfShape_4" type="Broadcast" version="opset3">
+		<layer id="3066" name="/rematch/ConstantOfShape_4" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41544,13 +44789,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2860" name="/rematch/Constant_48" type="Const" version="opset1">
+		<layer id="3067" name="/rematch/Constant_38" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_48_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_38_output_0" />
 			</output>
 		</layer>
-		<layer id="2861" name="/rematch/Mul_6" type="Multiply" version="opset1">
+		<layer id="3068" name="/rematch/Mul_6" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41564,7 +44809,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2862" name="/rematch/Equal_4" type="Equal" version="opset1">
+		<layer id="3069" name="/rematch/Equal_4" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41580,7 +44825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2863" name="/rematch/Where_4" type="Select" version="opset1">
+		<layer id="3070" name="/rematch/Where_4" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -41599,7 +44844,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2864" name="/rematch/Expand_4" type="Broadcast" version="opset3">
+		<layer id="3071" name="/rematch/Expand_4" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -41621,7 +44866,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2865" name="/rematch/GatherElements_4" type="GatherElements" version="opset6">
+		<layer id="3072" name="/rematch/GatherElements_4" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41646,7 +44891,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2866" name="/rematch/Sub_8" type="Subtract" version="opset1">
+		<layer id="3073" name="/rematch/Sub_7" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41663,7 +44908,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_8_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -41671,37 +44916,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2867" name="/rematch/Cast_14" type="Convert" version="opset1">
+		<layer id="3074" name="/rematch/Cast_12" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_14_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_12_output_0" />
 			</output>
 		</layer>
-		<layer id="2868" name="/rematch/Cast_15" type="Convert" version="opset1">
+		<layer id="3075" name="/rematch/Cast_13" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_15_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_13_output_0" />
 			</output>
 		</layer>
-		<layer id="2869" name="Constant_43987" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3076" name="Constant_44549" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2870" name="/rematch/Constant_42" type="Const" version="opset1">
+		<layer id="3077" name="/rematch/Constant_32" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_42_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_32_output_0" />
 			</output>
 		</layer>
-		<layer id="2871" name="/rematch/Add_7" type="Add" version="opset1">
+		<layer id="3078" name="/rematch/Add_7" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41721,7 +44966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2872" name="Maximum_43988" type="Maximum" version="opset1">
+		<layer id="3079" name="Maximum_44550" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41741,7 +44986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2873" name="/rematch/Clip_5" type="Minimum" version="opset1">
+		<layer id="3080" name="/rematch/Clip_5" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41761,15 +45006,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2874" name="/rematch/Constant_49" type="Const" version="opset1">
+		<layer id="3081" name="/rematch/Constant_39" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_49_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_39_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2875" name="/rematch/Unsqueeze_21" type="Unsqueeze" version="opset1">
+		<layer id="3082" name="/rematch/Unsqueeze_20" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_20_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3083" name="/rematch/Constant_40" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_40_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3084" name="/rematch/Unsqueeze_21" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41782,15 +45048,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2876" name="/rematch/Constant_50" type="Const" version="opset1">
+		<layer id="3085" name="/rematch/Constant_41" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_50_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_41_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2877" name="/rematch/Unsqueeze_22" type="Unsqueeze" version="opset1">
+		<layer id="3086" name="/rematch/Unsqueeze_22" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41803,15 +45069,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2878" name="/rematch/Constant_51" type="Const" version="opset1">
+		<layer id="3087" name="/rematch/Constant_42" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_51_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_42_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2879" name="/rematch/Unsqueeze_23" type="Unsqueeze" version="opset1">
+		<layer id="3088" name="/rematch/Unsqueeze_23" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -41824,28 +45090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2880" name="/rematch/Constant_52" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_52_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2881" name="/rematch/Unsqueeze_24" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_24_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2882" name="/rematch/Concat_6" type="Concat" version="opset1">
+		<layer id="3089" name="/rematch/Concat_5" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41862,20 +45107,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_6_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_5_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2883" name="/rematch/Constant_53" type="Const" version="opset1">
+		<layer id="3090" name="/rematch/Constant_43" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_53_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_43_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2884" name="/rematch/Reshape_6" type="Reshape" version="opset1">
+		<layer id="3091" name="/rematch/Reshape_5" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -41886,18 +45131,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_6_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_5_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2885" name="Constant_44034" type="Const" version="opset1">
+		<layer id="3092" name="Constant_44596" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2886" name="/rematch/Shape_9" type="ShapeOf" version="opset3">
+		<layer id="3093" name="/rematch/Shape_5" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41905,12 +45150,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_9_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_5_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2887" name="/rematch/ConstantOfShape_5" type="Broadcast" version="opset3">
+		<layer id="3094" name="/rematch/ConstantOfShape_5" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -41924,13 +45169,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2888" name="/rematch/Constant_54" type="Const" version="opset1">
+		<layer id="3095" name="/rematch/Constant_44" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_54_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_44_output_0" />
 			</output>
 		</layer>
-		<layer id="2889" name="/rematch/Mul_7" type="Multiply" version="opset1">
+		<layer id="3096" name="/rematch/Mul_7" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41944,7 +45189,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2890" name="/rematch/Equal_5" type="Equal" version="opset1">
+		<layer id="3097" name="/rematch/Equal_5" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41960,7 +45205,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2891" name="/rematch/Where_5" type="Select" version="opset1">
+		<layer id="3098" name="/rematch/Where_5" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -41979,7 +45224,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2892" name="/rematch/Expand_5" type="Broadcast" version="opset3">
+		<layer id="3099" name="/rematch/Expand_5" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -42001,7 +45246,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2893" name="/rematch/GatherElements_5" type="GatherElements" version="opset6">
+		<layer id="3100" name="/rematch/GatherElements_5" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42026,7 +45271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2894" name="/rematch/Sub_9" type="Subtract" version="opset1">
+		<layer id="3101" name="/rematch/Sub_8" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42043,7 +45288,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_9_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42051,7 +45296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2895" name="/rematch/Mul_8" type="Multiply" version="opset1">
+		<layer id="3102" name="/rematch/Mul_8" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42076,7 +45321,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2896" name="/rematch/Add_8" type="Add" version="opset1">
+		<layer id="3103" name="/rematch/Add_8" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42101,28 +45346,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2897" name="/rematch/Cast_16" type="Convert" version="opset1">
+		<layer id="3104" name="/rematch/Cast_14" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_16_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_14_output_0" />
 			</output>
 		</layer>
-		<layer id="2898" name="/rematch/Constant_56" type="Const" version="opset1">
+		<layer id="3105" name="/rematch/Constant_46" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_56_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_46_output_0" />
 			</output>
 		</layer>
-		<layer id="2899" name="/rematch/Constant_55" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59760" size="4" />
+		<layer id="3106" name="/rematch/Constant_45" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60096" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_55_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_45_output_0" />
 			</output>
 		</layer>
-		<layer id="2900" name="/rematch/Add_9" type="Add" version="opset1">
+		<layer id="3107" name="/rematch/Add_9" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42142,7 +45387,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2901" name="/rematch/Sub_10" type="Subtract" version="opset1">
+		<layer id="3108" name="/rematch/Sub_9" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42159,7 +45404,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_10_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_9_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42167,7 +45412,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2902" name="Maximum_44060" type="Maximum" version="opset1">
+		<layer id="3109" name="Maximum_44622" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -42187,7 +45432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2903" name="/rematch/Clip_6" type="Minimum" version="opset1">
+		<layer id="3110" name="/rematch/Clip_6" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -42207,7 +45452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2904" name="/rematch/Floor_3" type="Floor" version="opset1">
+		<layer id="3111" name="/rematch/Floor_3" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -42225,7 +45470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2905" name="/rematch/Cast_17" type="Convert" version="opset1">
+		<layer id="3112" name="/rematch/Cast_15" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42236,7 +45481,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_17_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_15_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42244,15 +45489,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2906" name="/rematch/Constant_58" type="Const" version="opset1">
+		<layer id="3113" name="/rematch/Constant_48" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_58_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_48_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2907" name="/rematch/Unsqueeze_25" type="Unsqueeze" version="opset1">
+		<layer id="3114" name="/rematch/Unsqueeze_24" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_24_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3115" name="/rematch/Constant_49" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_49_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3116" name="/rematch/Unsqueeze_25" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42265,15 +45531,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2908" name="/rematch/Constant_59" type="Const" version="opset1">
+		<layer id="3117" name="/rematch/Constant_50" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_59_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_50_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2909" name="/rematch/Unsqueeze_26" type="Unsqueeze" version="opset1">
+		<layer id="3118" name="/rematch/Unsqueeze_26" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42286,15 +45552,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2910" name="/rematch/Constant_60" type="Const" version="opset1">
+		<layer id="3119" name="/rematch/Constant_51" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_60_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_51_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2911" name="/rematch/Unsqueeze_27" type="Unsqueeze" version="opset1">
+		<layer id="3120" name="/rematch/Unsqueeze_27" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42307,28 +45573,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2912" name="/rematch/Constant_61" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_61_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2913" name="/rematch/Unsqueeze_28" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_28_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2914" name="/rematch/Concat_7" type="Concat" version="opset1">
+		<layer id="3121" name="/rematch/Concat_6" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42345,20 +45590,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_7_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_6_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2915" name="/rematch/Constant_62" type="Const" version="opset1">
+		<layer id="3122" name="/rematch/Constant_52" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_62_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_52_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2916" name="/rematch/Reshape_7" type="Reshape" version="opset1">
+		<layer id="3123" name="/rematch/Reshape_6" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -42369,18 +45614,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_7_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_6_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2917" name="Constant_44086" type="Const" version="opset1">
+		<layer id="3124" name="Constant_44648" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2918" name="/rematch/Shape_10" type="ShapeOf" version="opset3">
+		<layer id="3125" name="/rematch/Shape_6" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42388,12 +45633,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_10_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_6_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2919" name="/rematch/ConstantOfShape_6" type="Broadcast" version="opset3">
+		<layer id="3126" name="/rematch/ConstantOfShape_6" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -42407,13 +45652,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2920" name="/rematch/Constant_63" type="Const" version="opset1">
+		<layer id="3127" name="/rematch/Constant_53" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_63_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_53_output_0" />
 			</output>
 		</layer>
-		<layer id="2921" name="/rematch/Mul_9" type="Multiply" version="opset1">
+		<layer id="3128" name="/rematch/Mul_9" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42427,7 +45672,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2922" name="/rematch/Equal_6" type="Equal" version="opset1">
+		<layer id="3129" name="/rematch/Equal_6" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42443,7 +45688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2923" name="/rematch/Where_6" type="Select" version="opset1">
+		<layer id="3130" name="/rematch/Where_6" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -42462,7 +45707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2924" name="/rematch/Expand_6" type="Broadcast" version="opset3">
+		<layer id="3131" name="/rematch/Expand_6" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -42484,7 +45729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2925" name="/rematch/GatherElements_6" type="GatherElements" version="opset6">
+		<layer id="3132" name="/rematch/GatherElements_6" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42509,7 +45754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2926" name="/rematch/Sub_11" type="Subtract" version="opset1">
+		<layer id="3133" name="/rematch/Sub_10" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42526,7 +45771,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_11_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_10_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42534,37 +45779,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2927" name="/rematch/Cast_18" type="Convert" version="opset1">
+		<layer id="3134" name="/rematch/Cast_16" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_18_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2928" name="/rematch/Cast_19" type="Convert" version="opset1">
+		<layer id="3135" name="/rematch/Cast_17" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_19_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_17_output_0" />
 			</output>
 		</layer>
-		<layer id="2929" name="Constant_44070" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3136" name="Constant_44632" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2930" name="/rematch/Constant_57" type="Const" version="opset1">
+		<layer id="3137" name="/rematch/Constant_47" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_57_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_47_output_0" />
 			</output>
 		</layer>
-		<layer id="2931" name="/rematch/Add_10" type="Add" version="opset1">
+		<layer id="3138" name="/rematch/Add_10" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42584,7 +45829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2932" name="Maximum_44071" type="Maximum" version="opset1">
+		<layer id="3139" name="Maximum_44633" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -42604,7 +45849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2933" name="/rematch/Clip_7" type="Minimum" version="opset1">
+		<layer id="3140" name="/rematch/Clip_7" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -42624,15 +45869,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2934" name="/rematch/Constant_64" type="Const" version="opset1">
+		<layer id="3141" name="/rematch/Constant_54" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_64_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_54_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2935" name="/rematch/Unsqueeze_29" type="Unsqueeze" version="opset1">
+		<layer id="3142" name="/rematch/Unsqueeze_28" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_28_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3143" name="/rematch/Constant_55" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_55_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3144" name="/rematch/Unsqueeze_29" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42645,15 +45911,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2936" name="/rematch/Constant_65" type="Const" version="opset1">
+		<layer id="3145" name="/rematch/Constant_56" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_65_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_56_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2937" name="/rematch/Unsqueeze_30" type="Unsqueeze" version="opset1">
+		<layer id="3146" name="/rematch/Unsqueeze_30" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42666,15 +45932,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2938" name="/rematch/Constant_66" type="Const" version="opset1">
+		<layer id="3147" name="/rematch/Constant_57" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_66_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_57_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2939" name="/rematch/Unsqueeze_31" type="Unsqueeze" version="opset1">
+		<layer id="3148" name="/rematch/Unsqueeze_31" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -42687,28 +45953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2940" name="/rematch/Constant_67" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_67_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2941" name="/rematch/Unsqueeze_32" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_32_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2942" name="/rematch/Concat_8" type="Concat" version="opset1">
+		<layer id="3149" name="/rematch/Concat_7" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42725,20 +45970,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_8_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_7_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2943" name="/rematch/Constant_68" type="Const" version="opset1">
+		<layer id="3150" name="/rematch/Constant_58" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_68_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_58_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2944" name="/rematch/Reshape_8" type="Reshape" version="opset1">
+		<layer id="3151" name="/rematch/Reshape_7" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -42749,18 +45994,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_8_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_7_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2945" name="Constant_44117" type="Const" version="opset1">
+		<layer id="3152" name="Constant_44679" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2946" name="/rematch/Shape_11" type="ShapeOf" version="opset3">
+		<layer id="3153" name="/rematch/Shape_7" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42768,12 +46013,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_11_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2947" name="/rematch/ConstantOfShape_7" type="Broadcast" version="opset3">
+		<layer id="3154" name="/rematch/ConstantOfShape_7" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -42787,13 +46032,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2948" name="/rematch/Constant_69" type="Const" version="opset1">
+		<layer id="3155" name="/rematch/Constant_59" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_69_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_59_output_0" />
 			</output>
 		</layer>
-		<layer id="2949" name="/rematch/Mul_10" type="Multiply" version="opset1">
+		<layer id="3156" name="/rematch/Mul_10" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42807,7 +46052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2950" name="/rematch/Equal_7" type="Equal" version="opset1">
+		<layer id="3157" name="/rematch/Equal_7" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42823,7 +46068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2951" name="/rematch/Where_7" type="Select" version="opset1">
+		<layer id="3158" name="/rematch/Where_7" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -42842,7 +46087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2952" name="/rematch/Expand_7" type="Broadcast" version="opset3">
+		<layer id="3159" name="/rematch/Expand_7" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -42864,7 +46109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2953" name="/rematch/GatherElements_7" type="GatherElements" version="opset6">
+		<layer id="3160" name="/rematch/GatherElements_7" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42889,7 +46134,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2954" name="/rematch/Sub_12" type="Subtract" version="opset1">
+		<layer id="3161" name="/rematch/Sub_11" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42906,7 +46151,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_12_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_11_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42914,7 +46159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2955" name="/rematch/Mul_11" type="Multiply" version="opset1">
+		<layer id="3162" name="/rematch/Mul_11" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42939,7 +46184,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2956" name="/rematch/Add_11" type="Add" version="opset1">
+		<layer id="3163" name="/rematch/Add_11" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42964,28 +46209,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2957" name="/rematch/Cast_20" type="Convert" version="opset1">
+		<layer id="3164" name="/rematch/Cast_18" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_20_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_18_output_0" />
 			</output>
 		</layer>
-		<layer id="2958" name="/rematch/Constant_71" type="Const" version="opset1">
+		<layer id="3165" name="/rematch/Constant_61" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_71_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_61_output_0" />
 			</output>
 		</layer>
-		<layer id="2959" name="/rematch/Constant_70" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59764" size="4" />
+		<layer id="3166" name="/rematch/Constant_60" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_70_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_60_output_0" />
 			</output>
 		</layer>
-		<layer id="2960" name="/rematch/Add_12" type="Add" version="opset1">
+		<layer id="3167" name="/rematch/Add_12" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43005,7 +46250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2961" name="/rematch/Sub_13" type="Subtract" version="opset1">
+		<layer id="3168" name="/rematch/Sub_12" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43022,7 +46267,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_13_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_12_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43030,7 +46275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2962" name="Maximum_44143" type="Maximum" version="opset1">
+		<layer id="3169" name="Maximum_44705" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43050,7 +46295,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2963" name="/rematch/Clip_8" type="Minimum" version="opset1">
+		<layer id="3170" name="/rematch/Clip_8" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43070,7 +46315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2964" name="/rematch/Floor_4" type="Floor" version="opset1">
+		<layer id="3171" name="/rematch/Floor_4" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -43088,7 +46333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2965" name="/rematch/Cast_21" type="Convert" version="opset1">
+		<layer id="3172" name="/rematch/Cast_19" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43099,7 +46344,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_21_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_19_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43107,15 +46352,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2966" name="/rematch/Constant_73" type="Const" version="opset1">
+		<layer id="3173" name="/rematch/Constant_63" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_73_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_63_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2967" name="/rematch/Unsqueeze_33" type="Unsqueeze" version="opset1">
+		<layer id="3174" name="/rematch/Unsqueeze_32" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_32_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3175" name="/rematch/Constant_64" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_64_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3176" name="/rematch/Unsqueeze_33" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43128,15 +46394,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2968" name="/rematch/Constant_74" type="Const" version="opset1">
+		<layer id="3177" name="/rematch/Constant_65" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_74_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_65_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2969" name="/rematch/Unsqueeze_34" type="Unsqueeze" version="opset1">
+		<layer id="3178" name="/rematch/Unsqueeze_34" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43149,15 +46415,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2970" name="/rematch/Constant_75" type="Const" version="opset1">
+		<layer id="3179" name="/rematch/Constant_66" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_75_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_66_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2971" name="/rematch/Unsqueeze_35" type="Unsqueeze" version="opset1">
+		<layer id="3180" name="/rematch/Unsqueeze_35" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43170,28 +46436,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2972" name="/rematch/Constant_76" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_76_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2973" name="/rematch/Unsqueeze_36" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_36_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="2974" name="/rematch/Concat_9" type="Concat" version="opset1">
+		<layer id="3181" name="/rematch/Concat_8" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -43208,20 +46453,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_9_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_8_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2975" name="/rematch/Constant_77" type="Const" version="opset1">
+		<layer id="3182" name="/rematch/Constant_67" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_77_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_67_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2976" name="/rematch/Reshape_9" type="Reshape" version="opset1">
+		<layer id="3183" name="/rematch/Reshape_8" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -43232,18 +46477,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_9_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_8_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2977" name="Constant_44169" type="Const" version="opset1">
+		<layer id="3184" name="Constant_44731" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2978" name="/rematch/Shape_12" type="ShapeOf" version="opset3">
+		<layer id="3185" name="/rematch/Shape_8" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -43251,12 +46496,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_12_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_8_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2979" name="/rematch/ConstantOfShape_8" type="Broadcast" version="opset3">
+		<layer id="3186" name="/rematch/ConstantOfShape_8" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43270,13 +46515,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2980" name="/rematch/Constant_78" type="Const" version="opset1">
+		<layer id="3187" name="/rematch/Constant_68" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_78_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_68_output_0" />
 			</output>
 		</layer>
-		<layer id="2981" name="/rematch/Mul_12" type="Multiply" version="opset1">
+		<layer id="3188" name="/rematch/Mul_12" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -43290,7 +46535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2982" name="/rematch/Equal_8" type="Equal" version="opset1">
+		<layer id="3189" name="/rematch/Equal_8" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -43306,7 +46551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2983" name="/rematch/Where_8" type="Select" version="opset1">
+		<layer id="3190" name="/rematch/Where_8" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -43325,7 +46570,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2984" name="/rematch/Expand_8" type="Broadcast" version="opset3">
+		<layer id="3191" name="/rematch/Expand_8" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -43347,7 +46592,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2985" name="/rematch/GatherElements_8" type="GatherElements" version="opset6">
+		<layer id="3192" name="/rematch/GatherElements_8" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43372,7 +46617,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2986" name="/rematch/Sub_14" type="Subtract" version="opset1">
+		<layer id="3193" name="/rematch/Sub_13" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43389,7 +46634,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_14_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_13_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43397,37 +46642,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2987" name="/rematch/Cast_22" type="Convert" version="opset1">
+		<layer id="3194" name="/rematch/Cast_20" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_22_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_20_output_0" />
 			</output>
 		</layer>
-		<layer id="2988" name="/rematch/Cast_23" type="Convert" version="opset1">
+		<layer id="3195" name="/rematch/Cast_21" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_23_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_21_output_0" />
 			</output>
 		</layer>
-		<layer id="2989" name="Constant_44153" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3196" name="Constant_44715" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2990" name="/rematch/Constant_72" type="Const" version="opset1">
+		<layer id="3197" name="/rematch/Constant_62" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_72_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_62_output_0" />
 			</output>
 		</layer>
-		<layer id="2991" name="/rematch/Add_13" type="Add" version="opset1">
+		<layer id="3198" name="/rematch/Add_13" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -43447,7 +46692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2992" name="Maximum_44154" type="Maximum" version="opset1">
+		<layer id="3199" name="Maximum_44716" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43467,7 +46712,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2993" name="/rematch/Clip_9" type="Minimum" version="opset1">
+		<layer id="3200" name="/rematch/Clip_9" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43487,15 +46732,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2994" name="/rematch/Constant_79" type="Const" version="opset1">
+		<layer id="3201" name="/rematch/Constant_69" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_79_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_69_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2995" name="/rematch/Unsqueeze_37" type="Unsqueeze" version="opset1">
+		<layer id="3202" name="/rematch/Unsqueeze_36" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_36_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3203" name="/rematch/Constant_70" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_70_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3204" name="/rematch/Unsqueeze_37" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43508,15 +46774,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2996" name="/rematch/Constant_80" type="Const" version="opset1">
+		<layer id="3205" name="/rematch/Constant_71" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_80_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_71_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2997" name="/rematch/Unsqueeze_38" type="Unsqueeze" version="opset1">
+		<layer id="3206" name="/rematch/Unsqueeze_38" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43529,15 +46795,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2998" name="/rematch/Constant_81" type="Const" version="opset1">
+		<layer id="3207" name="/rematch/Constant_72" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_81_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_72_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2999" name="/rematch/Unsqueeze_39" type="Unsqueeze" version="opset1">
+		<layer id="3208" name="/rematch/Unsqueeze_39" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43550,28 +46816,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3000" name="/rematch/Constant_82" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_82_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3001" name="/rematch/Unsqueeze_40" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_40_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3002" name="/rematch/Concat_10" type="Concat" version="opset1">
+		<layer id="3209" name="/rematch/Concat_9" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -43588,20 +46833,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_10_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_9_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3003" name="/rematch/Constant_83" type="Const" version="opset1">
+		<layer id="3210" name="/rematch/Constant_73" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_83_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_73_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3004" name="/rematch/Reshape_10" type="Reshape" version="opset1">
+		<layer id="3211" name="/rematch/Reshape_9" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -43612,18 +46857,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_10_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_9_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3005" name="Constant_44200" type="Const" version="opset1">
+		<layer id="3212" name="Constant_44762" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3006" name="/rematch/Shape_13" type="ShapeOf" version="opset3">
+		<layer id="3213" name="/rematch/Shape_9" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -43631,12 +46876,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_13_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_9_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3007" name="/rematch/ConstantOfShape_9" type="Broadcast" version="opset3">
+		<layer id="3214" name="/rematch/ConstantOfShape_9" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43650,13 +46895,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3008" name="/rematch/Constant_84" type="Const" version="opset1">
+		<layer id="3215" name="/rematch/Constant_74" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_84_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_74_output_0" />
 			</output>
 		</layer>
-		<layer id="3009" name="/rematch/Mul_13" type="Multiply" version="opset1">
+		<layer id="3216" name="/rematch/Mul_13" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -43670,7 +46915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3010" name="/rematch/Equal_9" type="Equal" version="opset1">
+		<layer id="3217" name="/rematch/Equal_9" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -43686,7 +46931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3011" name="/rematch/Where_9" type="Select" version="opset1">
+		<layer id="3218" name="/rematch/Where_9" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -43705,7 +46950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3012" name="/rematch/Expand_9" type="Broadcast" version="opset3">
+		<layer id="3219" name="/rematch/Expand_9" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -43727,7 +46972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3013" name="/rematch/GatherElements_9" type="GatherElements" version="opset6">
+		<layer id="3220" name="/rematch/GatherElements_9" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43752,7 +46997,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3014" name="/rematch/Sub_15" type="Subtract" version="opset1">
+		<layer id="3221" name="/rematch/Sub_14" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43769,7 +47014,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_15_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_14_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43777,7 +47022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3015" name="/rematch/Mul_14" type="Multiply" version="opset1">
+		<layer id="3222" name="/rematch/Mul_14" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43802,7 +47047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3016" name="/rematch/Add_14" type="Add" version="opset1">
+		<layer id="3223" name="/rematch/Add_14" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43827,28 +47072,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3017" name="/rematch/Cast_24" type="Convert" version="opset1">
+		<layer id="3224" name="/rematch/Cast_22" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_24_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_22_output_0" />
 			</output>
 		</layer>
-		<layer id="3018" name="/rematch/Constant_86" type="Const" version="opset1">
+		<layer id="3225" name="/rematch/Constant_76" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_86_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_76_output_0" />
 			</output>
 		</layer>
-		<layer id="3019" name="/rematch/Constant_85" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59768" size="4" />
+		<layer id="3226" name="/rematch/Constant_75" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60104" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_85_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_75_output_0" />
 			</output>
 		</layer>
-		<layer id="3020" name="/rematch/Add_15" type="Add" version="opset1">
+		<layer id="3227" name="/rematch/Add_15" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43868,7 +47113,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3021" name="/rematch/Sub_16" type="Subtract" version="opset1">
+		<layer id="3228" name="/rematch/Sub_15" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43885,7 +47130,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_16_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_15_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43893,7 +47138,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3022" name="Maximum_44226" type="Maximum" version="opset1">
+		<layer id="3229" name="Maximum_44788" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43913,7 +47158,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3023" name="/rematch/Clip_10" type="Minimum" version="opset1">
+		<layer id="3230" name="/rematch/Clip_10" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43933,7 +47178,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3024" name="/rematch/Floor_5" type="Floor" version="opset1">
+		<layer id="3231" name="/rematch/Floor_5" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -43951,7 +47196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3025" name="/rematch/Cast_25" type="Convert" version="opset1">
+		<layer id="3232" name="/rematch/Cast_23" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -43962,7 +47207,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_25_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_23_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -43970,15 +47215,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3026" name="/rematch/Constant_88" type="Const" version="opset1">
+		<layer id="3233" name="/rematch/Constant_78" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_88_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_78_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3027" name="/rematch/Unsqueeze_41" type="Unsqueeze" version="opset1">
+		<layer id="3234" name="/rematch/Unsqueeze_40" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_40_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3235" name="/rematch/Constant_79" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_79_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3236" name="/rematch/Unsqueeze_41" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -43991,15 +47257,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3028" name="/rematch/Constant_89" type="Const" version="opset1">
+		<layer id="3237" name="/rematch/Constant_80" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_89_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_80_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3029" name="/rematch/Unsqueeze_42" type="Unsqueeze" version="opset1">
+		<layer id="3238" name="/rematch/Unsqueeze_42" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44012,15 +47278,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3030" name="/rematch/Constant_90" type="Const" version="opset1">
+		<layer id="3239" name="/rematch/Constant_81" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_90_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_81_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3031" name="/rematch/Unsqueeze_43" type="Unsqueeze" version="opset1">
+		<layer id="3240" name="/rematch/Unsqueeze_43" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44033,28 +47299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3032" name="/rematch/Constant_91" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_91_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3033" name="/rematch/Unsqueeze_44" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_44_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3034" name="/rematch/Concat_11" type="Concat" version="opset1">
+		<layer id="3241" name="/rematch/Concat_10" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -44071,20 +47316,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_11_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_10_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3035" name="/rematch/Constant_92" type="Const" version="opset1">
+		<layer id="3242" name="/rematch/Constant_82" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_92_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_82_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3036" name="/rematch/Reshape_11" type="Reshape" version="opset1">
+		<layer id="3243" name="/rematch/Reshape_10" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -44095,18 +47340,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_11_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_10_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3037" name="Constant_44252" type="Const" version="opset1">
+		<layer id="3244" name="Constant_44814" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3038" name="/rematch/Shape_14" type="ShapeOf" version="opset3">
+		<layer id="3245" name="/rematch/Shape_10" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -44114,12 +47359,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_14_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_10_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3039" name="/rematch/ConstantOfShape_10" type="Broadcast" version="opset3">
+		<layer id="3246" name="/rematch/ConstantOfShape_10" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44133,13 +47378,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3040" name="/rematch/Constant_93" type="Const" version="opset1">
+		<layer id="3247" name="/rematch/Constant_83" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_93_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_83_output_0" />
 			</output>
 		</layer>
-		<layer id="3041" name="/rematch/Mul_15" type="Multiply" version="opset1">
+		<layer id="3248" name="/rematch/Mul_15" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -44153,7 +47398,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3042" name="/rematch/Equal_10" type="Equal" version="opset1">
+		<layer id="3249" name="/rematch/Equal_10" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -44169,7 +47414,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3043" name="/rematch/Where_10" type="Select" version="opset1">
+		<layer id="3250" name="/rematch/Where_10" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -44188,7 +47433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3044" name="/rematch/Expand_10" type="Broadcast" version="opset3">
+		<layer id="3251" name="/rematch/Expand_10" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -44210,7 +47455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3045" name="/rematch/GatherElements_10" type="GatherElements" version="opset6">
+		<layer id="3252" name="/rematch/GatherElements_10" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44235,7 +47480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3046" name="/rematch/Sub_17" type="Subtract" version="opset1">
+		<layer id="3253" name="/rematch/Sub_16" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44252,7 +47497,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_17_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_16_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -44260,37 +47505,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3047" name="/rematch/Cast_26" type="Convert" version="opset1">
+		<layer id="3254" name="/rematch/Cast_24" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_26_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_24_output_0" />
 			</output>
 		</layer>
-		<layer id="3048" name="/rematch/Cast_27" type="Convert" version="opset1">
+		<layer id="3255" name="/rematch/Cast_25" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_27_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_25_output_0" />
 			</output>
 		</layer>
-		<layer id="3049" name="Constant_44236" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3256" name="Constant_44798" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3050" name="/rematch/Constant_87" type="Const" version="opset1">
+		<layer id="3257" name="/rematch/Constant_77" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_87_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_77_output_0" />
 			</output>
 		</layer>
-		<layer id="3051" name="/rematch/Add_16" type="Add" version="opset1">
+		<layer id="3258" name="/rematch/Add_16" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -44310,7 +47555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3052" name="Maximum_44237" type="Maximum" version="opset1">
+		<layer id="3259" name="Maximum_44799" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44330,7 +47575,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3053" name="/rematch/Clip_11" type="Minimum" version="opset1">
+		<layer id="3260" name="/rematch/Clip_11" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44350,15 +47595,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3054" name="/rematch/Constant_94" type="Const" version="opset1">
+		<layer id="3261" name="/rematch/Constant_84" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_94_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_84_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3055" name="/rematch/Unsqueeze_45" type="Unsqueeze" version="opset1">
+		<layer id="3262" name="/rematch/Unsqueeze_44" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_44_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3263" name="/rematch/Constant_85" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_85_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3264" name="/rematch/Unsqueeze_45" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44371,15 +47637,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3056" name="/rematch/Constant_95" type="Const" version="opset1">
+		<layer id="3265" name="/rematch/Constant_86" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_95_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_86_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3057" name="/rematch/Unsqueeze_46" type="Unsqueeze" version="opset1">
+		<layer id="3266" name="/rematch/Unsqueeze_46" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44392,15 +47658,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3058" name="/rematch/Constant_96" type="Const" version="opset1">
+		<layer id="3267" name="/rematch/Constant_87" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_96_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_87_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3059" name="/rematch/Unsqueeze_47" type="Unsqueeze" version="opset1">
+		<layer id="3268" name="/rematch/Unsqueeze_47" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44413,28 +47679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3060" name="/rematch/Constant_97" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_97_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3061" name="/rematch/Unsqueeze_48" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_48_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3062" name="/rematch/Concat_12" type="Concat" version="opset1">
+		<layer id="3269" name="/rematch/Concat_11" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -44451,20 +47696,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_12_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_11_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3063" name="/rematch/Constant_98" type="Const" version="opset1">
+		<layer id="3270" name="/rematch/Constant_88" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_98_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_88_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3064" name="/rematch/Reshape_12" type="Reshape" version="opset1">
+		<layer id="3271" name="/rematch/Reshape_11" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -44475,18 +47720,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_12_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_11_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3065" name="Constant_44283" type="Const" version="opset1">
+		<layer id="3272" name="Constant_44845" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3066" name="/rematch/Shape_15" type="ShapeOf" version="opset3">
+		<layer id="3273" name="/rematch/Shape_11" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -44494,12 +47739,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_15_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_11_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3067" name="/rematch/ConstantOfShape_11" type="Broadcast" version="opset3">
+		<layer id="3274" name="/rematch/ConstantOfShape_11" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44513,13 +47758,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3068" name="/rematch/Constant_99" type="Const" version="opset1">
+		<layer id="3275" name="/rematch/Constant_89" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_99_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_89_output_0" />
 			</output>
 		</layer>
-		<layer id="3069" name="/rematch/Mul_16" type="Multiply" version="opset1">
+		<layer id="3276" name="/rematch/Mul_16" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -44533,7 +47778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3070" name="/rematch/Equal_11" type="Equal" version="opset1">
+		<layer id="3277" name="/rematch/Equal_11" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -44549,7 +47794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3071" name="/rematch/Where_11" type="Select" version="opset1">
+		<layer id="3278" name="/rematch/Where_11" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -44568,7 +47813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3072" name="/rematch/Expand_11" type="Broadcast" version="opset3">
+		<layer id="3279" name="/rematch/Expand_11" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -44590,7 +47835,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3073" name="/rematch/GatherElements_11" type="GatherElements" version="opset6">
+		<layer id="3280" name="/rematch/GatherElements_11" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44615,7 +47860,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3074" name="/rematch/Sub_18" type="Subtract" version="opset1">
+		<layer id="3281" name="/rematch/Sub_17" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44632,7 +47877,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_18_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_17_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -44640,7 +47885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3075" name="/rematch/Mul_17" type="Multiply" version="opset1">
+		<layer id="3282" name="/rematch/Mul_17" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44665,7 +47910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3076" name="/rematch/Add_17" type="Add" version="opset1">
+		<layer id="3283" name="/rematch/Add_17" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44690,28 +47935,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3077" name="/rematch/Cast_28" type="Convert" version="opset1">
+		<layer id="3284" name="/rematch/Cast_26" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_28_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_26_output_0" />
 			</output>
 		</layer>
-		<layer id="3078" name="/rematch/Constant_101" type="Const" version="opset1">
+		<layer id="3285" name="/rematch/Constant_91" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_101_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_91_output_0" />
 			</output>
 		</layer>
-		<layer id="3079" name="/rematch/Constant_100" type="Const" version="opset1">
+		<layer id="3286" name="/rematch/Constant_90" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_100_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_90_output_0" />
 			</output>
 		</layer>
-		<layer id="3080" name="/rematch/Add_18" type="Add" version="opset1">
+		<layer id="3287" name="/rematch/Add_18" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44731,7 +47976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3081" name="/rematch/Sub_19" type="Subtract" version="opset1">
+		<layer id="3288" name="/rematch/Sub_18" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44748,7 +47993,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_19_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_18_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -44756,7 +48001,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3082" name="Maximum_44309" type="Maximum" version="opset1">
+		<layer id="3289" name="Maximum_44871" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -44776,7 +48021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3083" name="/rematch/Clip_12" type="Minimum" version="opset1">
+		<layer id="3290" name="/rematch/Clip_12" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -44796,7 +48041,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3084" name="/rematch/Floor_6" type="Floor" version="opset1">
+		<layer id="3291" name="/rematch/Floor_6" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -44814,7 +48059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3085" name="/rematch/Cast_29" type="Convert" version="opset1">
+		<layer id="3292" name="/rematch/Cast_27" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -44825,7 +48070,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_29_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_27_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -44833,15 +48078,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3086" name="/rematch/Constant_103" type="Const" version="opset1">
+		<layer id="3293" name="/rematch/Constant_93" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_103_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_93_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3087" name="/rematch/Unsqueeze_49" type="Unsqueeze" version="opset1">
+		<layer id="3294" name="/rematch/Unsqueeze_48" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_48_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3295" name="/rematch/Constant_94" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_94_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3296" name="/rematch/Unsqueeze_49" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44854,15 +48120,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3088" name="/rematch/Constant_104" type="Const" version="opset1">
+		<layer id="3297" name="/rematch/Constant_95" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_104_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_95_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3089" name="/rematch/Unsqueeze_50" type="Unsqueeze" version="opset1">
+		<layer id="3298" name="/rematch/Unsqueeze_50" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44875,15 +48141,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3090" name="/rematch/Constant_105" type="Const" version="opset1">
+		<layer id="3299" name="/rematch/Constant_96" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_105_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_96_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3091" name="/rematch/Unsqueeze_51" type="Unsqueeze" version="opset1">
+		<layer id="3300" name="/rematch/Unsqueeze_51" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -44896,28 +48162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3092" name="/rematch/Constant_106" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_106_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3093" name="/rematch/Unsqueeze_52" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_52_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3094" name="/rematch/Concat_13" type="Concat" version="opset1">
+		<layer id="3301" name="/rematch/Concat_12" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -44934,20 +48179,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_13_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_12_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3095" name="/rematch/Constant_107" type="Const" version="opset1">
+		<layer id="3302" name="/rematch/Constant_97" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_107_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_97_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3096" name="/rematch/Reshape_13" type="Reshape" version="opset1">
+		<layer id="3303" name="/rematch/Reshape_12" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -44958,18 +48203,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_13_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_12_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3097" name="Constant_44335" type="Const" version="opset1">
+		<layer id="3304" name="Constant_44897" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3098" name="/rematch/Shape_16" type="ShapeOf" version="opset3">
+		<layer id="3305" name="/rematch/Shape_12" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -44977,12 +48222,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_16_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_12_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3099" name="/rematch/ConstantOfShape_12" type="Broadcast" version="opset3">
+		<layer id="3306" name="/rematch/ConstantOfShape_12" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44996,13 +48241,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3100" name="/rematch/Constant_108" type="Const" version="opset1">
+		<layer id="3307" name="/rematch/Constant_98" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_108_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_98_output_0" />
 			</output>
 		</layer>
-		<layer id="3101" name="/rematch/Mul_18" type="Multiply" version="opset1">
+		<layer id="3308" name="/rematch/Mul_18" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45016,7 +48261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3102" name="/rematch/Equal_12" type="Equal" version="opset1">
+		<layer id="3309" name="/rematch/Equal_12" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45032,7 +48277,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3103" name="/rematch/Where_12" type="Select" version="opset1">
+		<layer id="3310" name="/rematch/Where_12" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -45051,7 +48296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3104" name="/rematch/Expand_12" type="Broadcast" version="opset3">
+		<layer id="3311" name="/rematch/Expand_12" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -45073,7 +48318,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3105" name="/rematch/GatherElements_12" type="GatherElements" version="opset6">
+		<layer id="3312" name="/rematch/GatherElements_12" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45098,7 +48343,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3106" name="/rematch/Sub_20" type="Subtract" version="opset1">
+		<layer id="3313" name="/rematch/Sub_19" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45115,7 +48360,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_20_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_19_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -45123,37 +48368,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3107" name="/rematch/Cast_30" type="Convert" version="opset1">
+		<layer id="3314" name="/rematch/Cast_28" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_30_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_28_output_0" />
 			</output>
 		</layer>
-		<layer id="3108" name="/rematch/Cast_31" type="Convert" version="opset1">
+		<layer id="3315" name="/rematch/Cast_29" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_31_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_29_output_0" />
 			</output>
 		</layer>
-		<layer id="3109" name="Constant_44319" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3316" name="Constant_44881" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3110" name="/rematch/Constant_102" type="Const" version="opset1">
+		<layer id="3317" name="/rematch/Constant_92" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_102_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_92_output_0" />
 			</output>
 		</layer>
-		<layer id="3111" name="/rematch/Add_19" type="Add" version="opset1">
+		<layer id="3318" name="/rematch/Add_19" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45173,7 +48418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3112" name="Maximum_44320" type="Maximum" version="opset1">
+		<layer id="3319" name="Maximum_44882" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45193,7 +48438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3113" name="/rematch/Clip_13" type="Minimum" version="opset1">
+		<layer id="3320" name="/rematch/Clip_13" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45213,15 +48458,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3114" name="/rematch/Constant_109" type="Const" version="opset1">
+		<layer id="3321" name="/rematch/Constant_99" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_109_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_99_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3115" name="/rematch/Unsqueeze_53" type="Unsqueeze" version="opset1">
+		<layer id="3322" name="/rematch/Unsqueeze_52" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_52_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3323" name="/rematch/Constant_100" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_100_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3324" name="/rematch/Unsqueeze_53" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45234,15 +48500,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3116" name="/rematch/Constant_110" type="Const" version="opset1">
+		<layer id="3325" name="/rematch/Constant_101" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_110_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_101_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3117" name="/rematch/Unsqueeze_54" type="Unsqueeze" version="opset1">
+		<layer id="3326" name="/rematch/Unsqueeze_54" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45255,15 +48521,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3118" name="/rematch/Constant_111" type="Const" version="opset1">
+		<layer id="3327" name="/rematch/Constant_102" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_111_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_102_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3119" name="/rematch/Unsqueeze_55" type="Unsqueeze" version="opset1">
+		<layer id="3328" name="/rematch/Unsqueeze_55" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45276,28 +48542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3120" name="/rematch/Constant_112" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_112_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3121" name="/rematch/Unsqueeze_56" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_56_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3122" name="/rematch/Concat_14" type="Concat" version="opset1">
+		<layer id="3329" name="/rematch/Concat_13" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -45314,20 +48559,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_14_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_13_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3123" name="/rematch/Constant_113" type="Const" version="opset1">
+		<layer id="3330" name="/rematch/Constant_103" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_113_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_103_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3124" name="/rematch/Reshape_14" type="Reshape" version="opset1">
+		<layer id="3331" name="/rematch/Reshape_13" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -45338,18 +48583,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_14_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_13_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3125" name="Constant_44366" type="Const" version="opset1">
+		<layer id="3332" name="Constant_44928" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3126" name="/rematch/Shape_17" type="ShapeOf" version="opset3">
+		<layer id="3333" name="/rematch/Shape_13" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -45357,12 +48602,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_17_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_13_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3127" name="/rematch/ConstantOfShape_13" type="Broadcast" version="opset3">
+		<layer id="3334" name="/rematch/ConstantOfShape_13" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45376,13 +48621,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3128" name="/rematch/Constant_114" type="Const" version="opset1">
+		<layer id="3335" name="/rematch/Constant_104" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_114_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_104_output_0" />
 			</output>
 		</layer>
-		<layer id="3129" name="/rematch/Mul_19" type="Multiply" version="opset1">
+		<layer id="3336" name="/rematch/Mul_19" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45396,7 +48641,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3130" name="/rematch/Equal_13" type="Equal" version="opset1">
+		<layer id="3337" name="/rematch/Equal_13" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45412,7 +48657,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3131" name="/rematch/Where_13" type="Select" version="opset1">
+		<layer id="3338" name="/rematch/Where_13" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -45431,7 +48676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3132" name="/rematch/Expand_13" type="Broadcast" version="opset3">
+		<layer id="3339" name="/rematch/Expand_13" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -45453,7 +48698,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3133" name="/rematch/GatherElements_13" type="GatherElements" version="opset6">
+		<layer id="3340" name="/rematch/GatherElements_13" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45478,7 +48723,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3134" name="/rematch/Sub_21" type="Subtract" version="opset1">
+		<layer id="3341" name="/rematch/Sub_20" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45495,7 +48740,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_21_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_20_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -45503,7 +48748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3135" name="/rematch/Mul_20" type="Multiply" version="opset1">
+		<layer id="3342" name="/rematch/Mul_20" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45528,7 +48773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3136" name="/rematch/Add_20" type="Add" version="opset1">
+		<layer id="3343" name="/rematch/Add_20" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45553,28 +48798,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3137" name="/rematch/Cast_32" type="Convert" version="opset1">
+		<layer id="3344" name="/rematch/Cast_30" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_32_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_30_output_0" />
 			</output>
 		</layer>
-		<layer id="3138" name="/rematch/Constant_116" type="Const" version="opset1">
+		<layer id="3345" name="/rematch/Constant_106" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_116_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_106_output_0" />
 			</output>
 		</layer>
-		<layer id="3139" name="/rematch/Constant_115" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59772" size="4" />
+		<layer id="3346" name="/rematch/Constant_105" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60108" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_115_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_105_output_0" />
 			</output>
 		</layer>
-		<layer id="3140" name="/rematch/Add_21" type="Add" version="opset1">
+		<layer id="3347" name="/rematch/Add_21" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45594,7 +48839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3141" name="/rematch/Sub_22" type="Subtract" version="opset1">
+		<layer id="3348" name="/rematch/Sub_21" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45611,7 +48856,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_22_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_21_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -45619,7 +48864,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3142" name="Maximum_44392" type="Maximum" version="opset1">
+		<layer id="3349" name="Maximum_44954" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -45639,7 +48884,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3143" name="/rematch/Clip_14" type="Minimum" version="opset1">
+		<layer id="3350" name="/rematch/Clip_14" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -45659,7 +48904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3144" name="/rematch/Floor_7" type="Floor" version="opset1">
+		<layer id="3351" name="/rematch/Floor_7" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -45677,7 +48922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3145" name="/rematch/Cast_33" type="Convert" version="opset1">
+		<layer id="3352" name="/rematch/Cast_31" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45688,7 +48933,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_33_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_31_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -45696,15 +48941,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3146" name="/rematch/Constant_118" type="Const" version="opset1">
+		<layer id="3353" name="/rematch/Constant_108" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_118_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_108_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3147" name="/rematch/Unsqueeze_57" type="Unsqueeze" version="opset1">
+		<layer id="3354" name="/rematch/Unsqueeze_56" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_56_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3355" name="/rematch/Constant_109" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_109_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3356" name="/rematch/Unsqueeze_57" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45717,15 +48983,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3148" name="/rematch/Constant_119" type="Const" version="opset1">
+		<layer id="3357" name="/rematch/Constant_110" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_119_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_110_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3149" name="/rematch/Unsqueeze_58" type="Unsqueeze" version="opset1">
+		<layer id="3358" name="/rematch/Unsqueeze_58" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45738,15 +49004,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3150" name="/rematch/Constant_120" type="Const" version="opset1">
+		<layer id="3359" name="/rematch/Constant_111" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_120_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_111_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3151" name="/rematch/Unsqueeze_59" type="Unsqueeze" version="opset1">
+		<layer id="3360" name="/rematch/Unsqueeze_59" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -45759,28 +49025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3152" name="/rematch/Constant_121" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_121_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3153" name="/rematch/Unsqueeze_60" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_60_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3154" name="/rematch/Concat_15" type="Concat" version="opset1">
+		<layer id="3361" name="/rematch/Concat_14" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -45797,20 +49042,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_15_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_14_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3155" name="/rematch/Constant_122" type="Const" version="opset1">
+		<layer id="3362" name="/rematch/Constant_112" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_122_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_112_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3156" name="/rematch/Reshape_15" type="Reshape" version="opset1">
+		<layer id="3363" name="/rematch/Reshape_14" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -45821,18 +49066,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_15_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_14_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3157" name="Constant_44418" type="Const" version="opset1">
+		<layer id="3364" name="Constant_44980" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3158" name="/rematch/Shape_18" type="ShapeOf" version="opset3">
+		<layer id="3365" name="/rematch/Shape_14" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -45840,12 +49085,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_18_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_14_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3159" name="/rematch/ConstantOfShape_14" type="Broadcast" version="opset3">
+		<layer id="3366" name="/rematch/ConstantOfShape_14" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45859,13 +49104,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3160" name="/rematch/Constant_123" type="Const" version="opset1">
+		<layer id="3367" name="/rematch/Constant_113" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_123_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_113_output_0" />
 			</output>
 		</layer>
-		<layer id="3161" name="/rematch/Mul_21" type="Multiply" version="opset1">
+		<layer id="3368" name="/rematch/Mul_21" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45879,7 +49124,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3162" name="/rematch/Equal_14" type="Equal" version="opset1">
+		<layer id="3369" name="/rematch/Equal_14" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -45895,7 +49140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3163" name="/rematch/Where_14" type="Select" version="opset1">
+		<layer id="3370" name="/rematch/Where_14" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -45914,7 +49159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3164" name="/rematch/Expand_14" type="Broadcast" version="opset3">
+		<layer id="3371" name="/rematch/Expand_14" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -45936,7 +49181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3165" name="/rematch/GatherElements_14" type="GatherElements" version="opset6">
+		<layer id="3372" name="/rematch/GatherElements_14" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45961,7 +49206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3166" name="/rematch/Sub_23" type="Subtract" version="opset1">
+		<layer id="3373" name="/rematch/Sub_22" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -45978,7 +49223,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_23_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_22_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -45986,37 +49231,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3167" name="/rematch/Cast_34" type="Convert" version="opset1">
+		<layer id="3374" name="/rematch/Cast_32" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_34_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_32_output_0" />
 			</output>
 		</layer>
-		<layer id="3168" name="/rematch/Cast_35" type="Convert" version="opset1">
+		<layer id="3375" name="/rematch/Cast_33" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_35_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_33_output_0" />
 			</output>
 		</layer>
-		<layer id="3169" name="Constant_44402" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3376" name="Constant_44964" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3170" name="/rematch/Constant_117" type="Const" version="opset1">
+		<layer id="3377" name="/rematch/Constant_107" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_117_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_107_output_0" />
 			</output>
 		</layer>
-		<layer id="3171" name="/rematch/Add_22" type="Add" version="opset1">
+		<layer id="3378" name="/rematch/Add_22" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46036,7 +49281,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3172" name="Maximum_44403" type="Maximum" version="opset1">
+		<layer id="3379" name="Maximum_44965" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46056,7 +49301,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3173" name="/rematch/Clip_15" type="Minimum" version="opset1">
+		<layer id="3380" name="/rematch/Clip_15" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46076,15 +49321,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3174" name="/rematch/Constant_124" type="Const" version="opset1">
+		<layer id="3381" name="/rematch/Constant_114" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_124_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_114_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3175" name="/rematch/Unsqueeze_61" type="Unsqueeze" version="opset1">
+		<layer id="3382" name="/rematch/Unsqueeze_60" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_60_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3383" name="/rematch/Constant_115" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_115_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3384" name="/rematch/Unsqueeze_61" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46097,15 +49363,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3176" name="/rematch/Constant_125" type="Const" version="opset1">
+		<layer id="3385" name="/rematch/Constant_116" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_125_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_116_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3177" name="/rematch/Unsqueeze_62" type="Unsqueeze" version="opset1">
+		<layer id="3386" name="/rematch/Unsqueeze_62" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46118,15 +49384,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3178" name="/rematch/Constant_126" type="Const" version="opset1">
+		<layer id="3387" name="/rematch/Constant_117" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_126_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_117_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3179" name="/rematch/Unsqueeze_63" type="Unsqueeze" version="opset1">
+		<layer id="3388" name="/rematch/Unsqueeze_63" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46139,28 +49405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3180" name="/rematch/Constant_127" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_127_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3181" name="/rematch/Unsqueeze_64" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_64_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3182" name="/rematch/Concat_16" type="Concat" version="opset1">
+		<layer id="3389" name="/rematch/Concat_15" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -46177,20 +49422,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_16_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_15_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3183" name="/rematch/Constant_128" type="Const" version="opset1">
+		<layer id="3390" name="/rematch/Constant_118" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_128_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_118_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3184" name="/rematch/Reshape_16" type="Reshape" version="opset1">
+		<layer id="3391" name="/rematch/Reshape_15" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -46201,18 +49446,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_16_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_15_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3185" name="Constant_44449" type="Const" version="opset1">
+		<layer id="3392" name="Constant_45011" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3186" name="/rematch/Shape_19" type="ShapeOf" version="opset3">
+		<layer id="3393" name="/rematch/Shape_15" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -46220,12 +49465,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_19_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_15_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3187" name="/rematch/ConstantOfShape_15" type="Broadcast" version="opset3">
+		<layer id="3394" name="/rematch/ConstantOfShape_15" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46239,13 +49484,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3188" name="/rematch/Constant_129" type="Const" version="opset1">
+		<layer id="3395" name="/rematch/Constant_119" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_129_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_119_output_0" />
 			</output>
 		</layer>
-		<layer id="3189" name="/rematch/Mul_22" type="Multiply" version="opset1">
+		<layer id="3396" name="/rematch/Mul_22" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46259,7 +49504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3190" name="/rematch/Equal_15" type="Equal" version="opset1">
+		<layer id="3397" name="/rematch/Equal_15" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46275,7 +49520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3191" name="/rematch/Where_15" type="Select" version="opset1">
+		<layer id="3398" name="/rematch/Where_15" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -46294,7 +49539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3192" name="/rematch/Expand_15" type="Broadcast" version="opset3">
+		<layer id="3399" name="/rematch/Expand_15" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -46316,7 +49561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3193" name="/rematch/GatherElements_15" type="GatherElements" version="opset6">
+		<layer id="3400" name="/rematch/GatherElements_15" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46341,7 +49586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3194" name="/rematch/Sub_24" type="Subtract" version="opset1">
+		<layer id="3401" name="/rematch/Sub_23" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46358,7 +49603,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_24_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_23_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -46366,7 +49611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3195" name="/rematch/Mul_23" type="Multiply" version="opset1">
+		<layer id="3402" name="/rematch/Mul_23" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46391,7 +49636,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3196" name="/rematch/Add_23" type="Add" version="opset1">
+		<layer id="3403" name="/rematch/Add_23" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46416,28 +49661,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3197" name="/rematch/Cast_36" type="Convert" version="opset1">
+		<layer id="3404" name="/rematch/Cast_34" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_36_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_34_output_0" />
 			</output>
 		</layer>
-		<layer id="3198" name="/rematch/Constant_131" type="Const" version="opset1">
+		<layer id="3405" name="/rematch/Constant_121" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_131_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_121_output_0" />
 			</output>
 		</layer>
-		<layer id="3199" name="/rematch/Constant_130" type="Const" version="opset1">
+		<layer id="3406" name="/rematch/Constant_120" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_130_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_120_output_0" />
 			</output>
 		</layer>
-		<layer id="3200" name="/rematch/Add_24" type="Add" version="opset1">
+		<layer id="3407" name="/rematch/Add_24" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46457,7 +49702,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3201" name="/rematch/Sub_25" type="Subtract" version="opset1">
+		<layer id="3408" name="/rematch/Sub_24" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46474,7 +49719,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_25_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_24_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -46482,7 +49727,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3202" name="Maximum_44475" type="Maximum" version="opset1">
+		<layer id="3409" name="Maximum_45037" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -46502,7 +49747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3203" name="/rematch/Clip_16" type="Minimum" version="opset1">
+		<layer id="3410" name="/rematch/Clip_16" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -46522,7 +49767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3204" name="/rematch/Floor_8" type="Floor" version="opset1">
+		<layer id="3411" name="/rematch/Floor_8" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -46540,7 +49785,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3205" name="/rematch/Cast_37" type="Convert" version="opset1">
+		<layer id="3412" name="/rematch/Cast_35" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46551,7 +49796,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_37_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_35_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -46559,15 +49804,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3206" name="/rematch/Constant_133" type="Const" version="opset1">
+		<layer id="3413" name="/rematch/Constant_123" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_133_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_123_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3207" name="/rematch/Unsqueeze_65" type="Unsqueeze" version="opset1">
+		<layer id="3414" name="/rematch/Unsqueeze_64" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_64_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3415" name="/rematch/Constant_124" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_124_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3416" name="/rematch/Unsqueeze_65" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46580,15 +49846,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3208" name="/rematch/Constant_134" type="Const" version="opset1">
+		<layer id="3417" name="/rematch/Constant_125" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_134_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_125_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3209" name="/rematch/Unsqueeze_66" type="Unsqueeze" version="opset1">
+		<layer id="3418" name="/rematch/Unsqueeze_66" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46601,15 +49867,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3210" name="/rematch/Constant_135" type="Const" version="opset1">
+		<layer id="3419" name="/rematch/Constant_126" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_135_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_126_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3211" name="/rematch/Unsqueeze_67" type="Unsqueeze" version="opset1">
+		<layer id="3420" name="/rematch/Unsqueeze_67" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46622,28 +49888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3212" name="/rematch/Constant_136" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_136_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3213" name="/rematch/Unsqueeze_68" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_68_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3214" name="/rematch/Concat_17" type="Concat" version="opset1">
+		<layer id="3421" name="/rematch/Concat_16" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -46660,20 +49905,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_17_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_16_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3215" name="/rematch/Constant_137" type="Const" version="opset1">
+		<layer id="3422" name="/rematch/Constant_127" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_137_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_127_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3216" name="/rematch/Reshape_17" type="Reshape" version="opset1">
+		<layer id="3423" name="/rematch/Reshape_16" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -46684,18 +49929,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_17_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_16_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3217" name="Constant_44501" type="Const" version="opset1">
+		<layer id="3424" name="Constant_45063" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3218" name="/rematch/Shape_20" type="ShapeOf" version="opset3">
+		<layer id="3425" name="/rematch/Shape_16" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -46703,12 +49948,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_20_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_16_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3219" name="/rematch/ConstantOfShape_16" type="Broadcast" version="opset3">
+		<layer id="3426" name="/rematch/ConstantOfShape_16" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46722,13 +49967,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3220" name="/rematch/Constant_138" type="Const" version="opset1">
+		<layer id="3427" name="/rematch/Constant_128" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_138_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_128_output_0" />
 			</output>
 		</layer>
-		<layer id="3221" name="/rematch/Mul_24" type="Multiply" version="opset1">
+		<layer id="3428" name="/rematch/Mul_24" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46742,7 +49987,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3222" name="/rematch/Equal_16" type="Equal" version="opset1">
+		<layer id="3429" name="/rematch/Equal_16" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46758,7 +50003,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3223" name="/rematch/Where_16" type="Select" version="opset1">
+		<layer id="3430" name="/rematch/Where_16" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -46777,7 +50022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3224" name="/rematch/Expand_16" type="Broadcast" version="opset3">
+		<layer id="3431" name="/rematch/Expand_16" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -46799,7 +50044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3225" name="/rematch/GatherElements_16" type="GatherElements" version="opset6">
+		<layer id="3432" name="/rematch/GatherElements_16" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46824,7 +50069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3226" name="/rematch/Sub_26" type="Subtract" version="opset1">
+		<layer id="3433" name="/rematch/Sub_25" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -46841,7 +50086,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_26_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_25_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -46849,37 +50094,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3227" name="/rematch/Cast_38" type="Convert" version="opset1">
+		<layer id="3434" name="/rematch/Cast_36" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_38_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_36_output_0" />
 			</output>
 		</layer>
-		<layer id="3228" name="/rematch/Cast_39" type="Convert" version="opset1">
+		<layer id="3435" name="/rematch/Cast_37" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_39_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_37_output_0" />
 			</output>
 		</layer>
-		<layer id="3229" name="Constant_44485" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3436" name="Constant_45047" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3230" name="/rematch/Constant_132" type="Const" version="opset1">
+		<layer id="3437" name="/rematch/Constant_122" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_132_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_122_output_0" />
 			</output>
 		</layer>
-		<layer id="3231" name="/rematch/Add_25" type="Add" version="opset1">
+		<layer id="3438" name="/rematch/Add_25" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -46899,7 +50144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3232" name="Maximum_44486" type="Maximum" version="opset1">
+		<layer id="3439" name="Maximum_45048" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46919,7 +50164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3233" name="/rematch/Clip_17" type="Minimum" version="opset1">
+		<layer id="3440" name="/rematch/Clip_17" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46939,15 +50184,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3234" name="/rematch/Constant_139" type="Const" version="opset1">
+		<layer id="3441" name="/rematch/Constant_129" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_139_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_129_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3235" name="/rematch/Unsqueeze_69" type="Unsqueeze" version="opset1">
+		<layer id="3442" name="/rematch/Unsqueeze_68" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_68_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3443" name="/rematch/Constant_130" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_130_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3444" name="/rematch/Unsqueeze_69" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46960,15 +50226,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3236" name="/rematch/Constant_140" type="Const" version="opset1">
+		<layer id="3445" name="/rematch/Constant_131" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_140_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_131_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3237" name="/rematch/Unsqueeze_70" type="Unsqueeze" version="opset1">
+		<layer id="3446" name="/rematch/Unsqueeze_70" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -46981,15 +50247,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3238" name="/rematch/Constant_141" type="Const" version="opset1">
+		<layer id="3447" name="/rematch/Constant_132" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_141_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_132_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3239" name="/rematch/Unsqueeze_71" type="Unsqueeze" version="opset1">
+		<layer id="3448" name="/rematch/Unsqueeze_71" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47002,28 +50268,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3240" name="/rematch/Constant_142" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_142_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3241" name="/rematch/Unsqueeze_72" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_72_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3242" name="/rematch/Concat_18" type="Concat" version="opset1">
+		<layer id="3449" name="/rematch/Concat_17" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -47040,20 +50285,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_18_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_17_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3243" name="/rematch/Constant_143" type="Const" version="opset1">
+		<layer id="3450" name="/rematch/Constant_133" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_143_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_133_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3244" name="/rematch/Reshape_18" type="Reshape" version="opset1">
+		<layer id="3451" name="/rematch/Reshape_17" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -47064,18 +50309,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_18_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_17_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3245" name="Constant_44532" type="Const" version="opset1">
+		<layer id="3452" name="Constant_45094" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3246" name="/rematch/Shape_21" type="ShapeOf" version="opset3">
+		<layer id="3453" name="/rematch/Shape_17" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -47083,12 +50328,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_21_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_17_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3247" name="/rematch/ConstantOfShape_17" type="Broadcast" version="opset3">
+		<layer id="3454" name="/rematch/ConstantOfShape_17" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47102,13 +50347,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3248" name="/rematch/Constant_144" type="Const" version="opset1">
+		<layer id="3455" name="/rematch/Constant_134" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_144_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_134_output_0" />
 			</output>
 		</layer>
-		<layer id="3249" name="/rematch/Mul_25" type="Multiply" version="opset1">
+		<layer id="3456" name="/rematch/Mul_25" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47122,7 +50367,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3250" name="/rematch/Equal_17" type="Equal" version="opset1">
+		<layer id="3457" name="/rematch/Equal_17" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47138,7 +50383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3251" name="/rematch/Where_17" type="Select" version="opset1">
+		<layer id="3458" name="/rematch/Where_17" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -47157,7 +50402,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3252" name="/rematch/Expand_17" type="Broadcast" version="opset3">
+		<layer id="3459" name="/rematch/Expand_17" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -47179,7 +50424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3253" name="/rematch/GatherElements_17" type="GatherElements" version="opset6">
+		<layer id="3460" name="/rematch/GatherElements_17" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47204,7 +50449,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3254" name="/rematch/Sub_27" type="Subtract" version="opset1">
+		<layer id="3461" name="/rematch/Sub_26" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47221,7 +50466,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_27_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_26_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -47229,7 +50474,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3255" name="/rematch/Mul_26" type="Multiply" version="opset1">
+		<layer id="3462" name="/rematch/Mul_26" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47254,7 +50499,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3256" name="/rematch/Add_26" type="Add" version="opset1">
+		<layer id="3463" name="/rematch/Add_26" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47279,28 +50524,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3257" name="/rematch/Cast_40" type="Convert" version="opset1">
+		<layer id="3464" name="/rematch/Cast_38" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_40_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_38_output_0" />
 			</output>
 		</layer>
-		<layer id="3258" name="/rematch/Constant_146" type="Const" version="opset1">
+		<layer id="3465" name="/rematch/Constant_136" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_146_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_136_output_0" />
 			</output>
 		</layer>
-		<layer id="3259" name="/rematch/Constant_145" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59776" size="4" />
+		<layer id="3466" name="/rematch/Constant_135" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60112" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_145_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_135_output_0" />
 			</output>
 		</layer>
-		<layer id="3260" name="/rematch/Add_27" type="Add" version="opset1">
+		<layer id="3467" name="/rematch/Add_27" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47320,7 +50565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3261" name="/rematch/Sub_28" type="Subtract" version="opset1">
+		<layer id="3468" name="/rematch/Sub_27" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47337,7 +50582,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_28_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_27_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -47345,7 +50590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3262" name="Maximum_44558" type="Maximum" version="opset1">
+		<layer id="3469" name="Maximum_45120" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47365,7 +50610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3263" name="/rematch/Clip_18" type="Minimum" version="opset1">
+		<layer id="3470" name="/rematch/Clip_18" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47385,7 +50630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3264" name="/rematch/Floor_9" type="Floor" version="opset1">
+		<layer id="3471" name="/rematch/Floor_9" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -47403,7 +50648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3265" name="/rematch/Cast_41" type="Convert" version="opset1">
+		<layer id="3472" name="/rematch/Cast_39" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47414,7 +50659,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_41_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_39_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -47422,15 +50667,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3266" name="/rematch/Constant_148" type="Const" version="opset1">
+		<layer id="3473" name="/rematch/Constant_138" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_148_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_138_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3267" name="/rematch/Unsqueeze_73" type="Unsqueeze" version="opset1">
+		<layer id="3474" name="/rematch/Unsqueeze_72" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_72_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3475" name="/rematch/Constant_139" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_139_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3476" name="/rematch/Unsqueeze_73" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47443,15 +50709,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3268" name="/rematch/Constant_149" type="Const" version="opset1">
+		<layer id="3477" name="/rematch/Constant_140" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_149_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_140_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3269" name="/rematch/Unsqueeze_74" type="Unsqueeze" version="opset1">
+		<layer id="3478" name="/rematch/Unsqueeze_74" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47464,15 +50730,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3270" name="/rematch/Constant_150" type="Const" version="opset1">
+		<layer id="3479" name="/rematch/Constant_141" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_150_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_141_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3271" name="/rematch/Unsqueeze_75" type="Unsqueeze" version="opset1">
+		<layer id="3480" name="/rematch/Unsqueeze_75" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47485,28 +50751,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3272" name="/rematch/Constant_151" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_151_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3273" name="/rematch/Unsqueeze_76" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_76_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3274" name="/rematch/Concat_19" type="Concat" version="opset1">
+		<layer id="3481" name="/rematch/Concat_18" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -47523,20 +50768,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_19_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_18_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3275" name="/rematch/Constant_152" type="Const" version="opset1">
+		<layer id="3482" name="/rematch/Constant_142" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_152_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_142_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3276" name="/rematch/Reshape_19" type="Reshape" version="opset1">
+		<layer id="3483" name="/rematch/Reshape_18" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -47547,18 +50792,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_19_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_18_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3277" name="Constant_44584" type="Const" version="opset1">
+		<layer id="3484" name="Constant_45146" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3278" name="/rematch/Shape_22" type="ShapeOf" version="opset3">
+		<layer id="3485" name="/rematch/Shape_18" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -47566,12 +50811,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_22_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_18_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3279" name="/rematch/ConstantOfShape_18" type="Broadcast" version="opset3">
+		<layer id="3486" name="/rematch/ConstantOfShape_18" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47585,13 +50830,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3280" name="/rematch/Constant_153" type="Const" version="opset1">
+		<layer id="3487" name="/rematch/Constant_143" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_153_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_143_output_0" />
 			</output>
 		</layer>
-		<layer id="3281" name="/rematch/Mul_27" type="Multiply" version="opset1">
+		<layer id="3488" name="/rematch/Mul_27" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47605,7 +50850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3282" name="/rematch/Equal_18" type="Equal" version="opset1">
+		<layer id="3489" name="/rematch/Equal_18" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47621,7 +50866,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3283" name="/rematch/Where_18" type="Select" version="opset1">
+		<layer id="3490" name="/rematch/Where_18" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -47640,7 +50885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3284" name="/rematch/Expand_18" type="Broadcast" version="opset3">
+		<layer id="3491" name="/rematch/Expand_18" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -47662,7 +50907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3285" name="/rematch/GatherElements_18" type="GatherElements" version="opset6">
+		<layer id="3492" name="/rematch/GatherElements_18" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47687,7 +50932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3286" name="/rematch/Sub_29" type="Subtract" version="opset1">
+		<layer id="3493" name="/rematch/Sub_28" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -47704,7 +50949,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_29_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_28_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -47712,37 +50957,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3287" name="/rematch/Cast_42" type="Convert" version="opset1">
+		<layer id="3494" name="/rematch/Cast_40" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_42_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_40_output_0" />
 			</output>
 		</layer>
-		<layer id="3288" name="/rematch/Cast_43" type="Convert" version="opset1">
+		<layer id="3495" name="/rematch/Cast_41" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_43_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_41_output_0" />
 			</output>
 		</layer>
-		<layer id="3289" name="Constant_44568" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3496" name="Constant_45130" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3290" name="/rematch/Constant_147" type="Const" version="opset1">
+		<layer id="3497" name="/rematch/Constant_137" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_147_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_137_output_0" />
 			</output>
 		</layer>
-		<layer id="3291" name="/rematch/Add_28" type="Add" version="opset1">
+		<layer id="3498" name="/rematch/Add_28" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47762,7 +51007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3292" name="Maximum_44569" type="Maximum" version="opset1">
+		<layer id="3499" name="Maximum_45131" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47782,7 +51027,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3293" name="/rematch/Clip_19" type="Minimum" version="opset1">
+		<layer id="3500" name="/rematch/Clip_19" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47802,15 +51047,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3294" name="/rematch/Constant_154" type="Const" version="opset1">
+		<layer id="3501" name="/rematch/Constant_144" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_154_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_144_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3295" name="/rematch/Unsqueeze_77" type="Unsqueeze" version="opset1">
+		<layer id="3502" name="/rematch/Unsqueeze_76" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_76_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3503" name="/rematch/Constant_145" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_145_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3504" name="/rematch/Unsqueeze_77" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47823,15 +51089,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3296" name="/rematch/Constant_155" type="Const" version="opset1">
+		<layer id="3505" name="/rematch/Constant_146" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_155_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_146_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3297" name="/rematch/Unsqueeze_78" type="Unsqueeze" version="opset1">
+		<layer id="3506" name="/rematch/Unsqueeze_78" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47844,15 +51110,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3298" name="/rematch/Constant_156" type="Const" version="opset1">
+		<layer id="3507" name="/rematch/Constant_147" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_156_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_147_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3299" name="/rematch/Unsqueeze_79" type="Unsqueeze" version="opset1">
+		<layer id="3508" name="/rematch/Unsqueeze_79" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -47865,28 +51131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3300" name="/rematch/Constant_157" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_157_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3301" name="/rematch/Unsqueeze_80" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_80_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3302" name="/rematch/Concat_20" type="Concat" version="opset1">
+		<layer id="3509" name="/rematch/Concat_19" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -47903,20 +51148,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_20_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_19_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3303" name="/rematch/Constant_158" type="Const" version="opset1">
+		<layer id="3510" name="/rematch/Constant_148" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_158_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_148_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3304" name="/rematch/Reshape_20" type="Reshape" version="opset1">
+		<layer id="3511" name="/rematch/Reshape_19" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -47927,18 +51172,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_20_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_19_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3305" name="Constant_44615" type="Const" version="opset1">
+		<layer id="3512" name="Constant_45177" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3306" name="/rematch/Shape_23" type="ShapeOf" version="opset3">
+		<layer id="3513" name="/rematch/Shape_19" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -47946,12 +51191,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_23_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_19_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3307" name="/rematch/ConstantOfShape_19" type="Broadcast" version="opset3">
+		<layer id="3514" name="/rematch/ConstantOfShape_19" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47965,13 +51210,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3308" name="/rematch/Constant_159" type="Const" version="opset1">
+		<layer id="3515" name="/rematch/Constant_149" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_159_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_149_output_0" />
 			</output>
 		</layer>
-		<layer id="3309" name="/rematch/Mul_28" type="Multiply" version="opset1">
+		<layer id="3516" name="/rematch/Mul_28" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -47985,7 +51230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3310" name="/rematch/Equal_19" type="Equal" version="opset1">
+		<layer id="3517" name="/rematch/Equal_19" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48001,7 +51246,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3311" name="/rematch/Where_19" type="Select" version="opset1">
+		<layer id="3518" name="/rematch/Where_19" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -48020,7 +51265,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3312" name="/rematch/Expand_19" type="Broadcast" version="opset3">
+		<layer id="3519" name="/rematch/Expand_19" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -48042,7 +51287,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3313" name="/rematch/GatherElements_19" type="GatherElements" version="opset6">
+		<layer id="3520" name="/rematch/GatherElements_19" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48067,7 +51312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3314" name="/rematch/Sub_30" type="Subtract" version="opset1">
+		<layer id="3521" name="/rematch/Sub_29" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48084,7 +51329,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_30_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_29_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -48092,7 +51337,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3315" name="/rematch/Mul_29" type="Multiply" version="opset1">
+		<layer id="3522" name="/rematch/Mul_29" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48117,7 +51362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3316" name="/rematch/Add_29" type="Add" version="opset1">
+		<layer id="3523" name="/rematch/Add_29" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48142,28 +51387,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3317" name="/rematch/Cast_44" type="Convert" version="opset1">
+		<layer id="3524" name="/rematch/Cast_42" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_44_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_42_output_0" />
 			</output>
 		</layer>
-		<layer id="3318" name="/rematch/Constant_161" type="Const" version="opset1">
+		<layer id="3525" name="/rematch/Constant_151" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_161_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_151_output_0" />
 			</output>
 		</layer>
-		<layer id="3319" name="/rematch/Constant_160" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59780" size="4" />
+		<layer id="3526" name="/rematch/Constant_150" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60116" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_160_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_150_output_0" />
 			</output>
 		</layer>
-		<layer id="3320" name="/rematch/Add_30" type="Add" version="opset1">
+		<layer id="3527" name="/rematch/Add_30" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48183,7 +51428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3321" name="/rematch/Sub_31" type="Subtract" version="opset1">
+		<layer id="3528" name="/rematch/Sub_30" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48200,7 +51445,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_31_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_30_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -48208,7 +51453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3322" name="Maximum_44641" type="Maximum" version="opset1">
+		<layer id="3529" name="Maximum_45203" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -48228,7 +51473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3323" name="/rematch/Clip_20" type="Minimum" version="opset1">
+		<layer id="3530" name="/rematch/Clip_20" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -48248,7 +51493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3324" name="/rematch/Floor_10" type="Floor" version="opset1">
+		<layer id="3531" name="/rematch/Floor_10" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -48266,7 +51511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3325" name="/rematch/Cast_45" type="Convert" version="opset1">
+		<layer id="3532" name="/rematch/Cast_43" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48277,7 +51522,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_45_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_43_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -48285,15 +51530,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3326" name="/rematch/Constant_163" type="Const" version="opset1">
+		<layer id="3533" name="/rematch/Constant_153" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_163_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_153_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3327" name="/rematch/Unsqueeze_81" type="Unsqueeze" version="opset1">
+		<layer id="3534" name="/rematch/Unsqueeze_80" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_80_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3535" name="/rematch/Constant_154" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_154_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3536" name="/rematch/Unsqueeze_81" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48306,15 +51572,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3328" name="/rematch/Constant_164" type="Const" version="opset1">
+		<layer id="3537" name="/rematch/Constant_155" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_164_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_155_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3329" name="/rematch/Unsqueeze_82" type="Unsqueeze" version="opset1">
+		<layer id="3538" name="/rematch/Unsqueeze_82" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48327,15 +51593,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3330" name="/rematch/Constant_165" type="Const" version="opset1">
+		<layer id="3539" name="/rematch/Constant_156" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_165_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_156_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3331" name="/rematch/Unsqueeze_83" type="Unsqueeze" version="opset1">
+		<layer id="3540" name="/rematch/Unsqueeze_83" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48348,28 +51614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3332" name="/rematch/Constant_166" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_166_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3333" name="/rematch/Unsqueeze_84" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_84_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3334" name="/rematch/Concat_21" type="Concat" version="opset1">
+		<layer id="3541" name="/rematch/Concat_20" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -48386,20 +51631,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_21_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_20_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3335" name="/rematch/Constant_167" type="Const" version="opset1">
+		<layer id="3542" name="/rematch/Constant_157" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_167_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_157_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3336" name="/rematch/Reshape_21" type="Reshape" version="opset1">
+		<layer id="3543" name="/rematch/Reshape_20" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -48410,18 +51655,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_21_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_20_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3337" name="Constant_44667" type="Const" version="opset1">
+		<layer id="3544" name="Constant_45229" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3338" name="/rematch/Shape_24" type="ShapeOf" version="opset3">
+		<layer id="3545" name="/rematch/Shape_20" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -48429,12 +51674,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_24_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_20_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3339" name="/rematch/ConstantOfShape_20" type="Broadcast" version="opset3">
+		<layer id="3546" name="/rematch/ConstantOfShape_20" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48448,13 +51693,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3340" name="/rematch/Constant_168" type="Const" version="opset1">
+		<layer id="3547" name="/rematch/Constant_158" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_168_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_158_output_0" />
 			</output>
 		</layer>
-		<layer id="3341" name="/rematch/Mul_30" type="Multiply" version="opset1">
+		<layer id="3548" name="/rematch/Mul_30" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48468,7 +51713,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3342" name="/rematch/Equal_20" type="Equal" version="opset1">
+		<layer id="3549" name="/rematch/Equal_20" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48484,7 +51729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3343" name="/rematch/Where_20" type="Select" version="opset1">
+		<layer id="3550" name="/rematch/Where_20" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -48503,7 +51748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3344" name="/rematch/Expand_20" type="Broadcast" version="opset3">
+		<layer id="3551" name="/rematch/Expand_20" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -48525,7 +51770,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3345" name="/rematch/GatherElements_20" type="GatherElements" version="opset6">
+		<layer id="3552" name="/rematch/GatherElements_20" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48550,7 +51795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3346" name="/rematch/Sub_32" type="Subtract" version="opset1">
+		<layer id="3553" name="/rematch/Sub_31" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48567,7 +51812,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_32_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_31_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -48575,37 +51820,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3347" name="/rematch/Cast_46" type="Convert" version="opset1">
+		<layer id="3554" name="/rematch/Cast_44" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_46_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_44_output_0" />
 			</output>
 		</layer>
-		<layer id="3348" name="/rematch/Cast_47" type="Convert" version="opset1">
+		<layer id="3555" name="/rematch/Cast_45" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_47_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_45_output_0" />
 			</output>
 		</layer>
-		<layer id="3349" name="Constant_44651" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3556" name="Constant_45213" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3350" name="/rematch/Constant_162" type="Const" version="opset1">
+		<layer id="3557" name="/rematch/Constant_152" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_162_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_152_output_0" />
 			</output>
 		</layer>
-		<layer id="3351" name="/rematch/Add_31" type="Add" version="opset1">
+		<layer id="3558" name="/rematch/Add_31" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48625,7 +51870,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3352" name="Maximum_44652" type="Maximum" version="opset1">
+		<layer id="3559" name="Maximum_45214" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48645,7 +51890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3353" name="/rematch/Clip_21" type="Minimum" version="opset1">
+		<layer id="3560" name="/rematch/Clip_21" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48665,15 +51910,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3354" name="/rematch/Constant_169" type="Const" version="opset1">
+		<layer id="3561" name="/rematch/Constant_159" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_169_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_159_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3355" name="/rematch/Unsqueeze_85" type="Unsqueeze" version="opset1">
+		<layer id="3562" name="/rematch/Unsqueeze_84" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_84_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3563" name="/rematch/Constant_160" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_160_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3564" name="/rematch/Unsqueeze_85" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48686,15 +51952,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3356" name="/rematch/Constant_170" type="Const" version="opset1">
+		<layer id="3565" name="/rematch/Constant_161" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_170_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_161_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3357" name="/rematch/Unsqueeze_86" type="Unsqueeze" version="opset1">
+		<layer id="3566" name="/rematch/Unsqueeze_86" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48707,15 +51973,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3358" name="/rematch/Constant_171" type="Const" version="opset1">
+		<layer id="3567" name="/rematch/Constant_162" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_171_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_162_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3359" name="/rematch/Unsqueeze_87" type="Unsqueeze" version="opset1">
+		<layer id="3568" name="/rematch/Unsqueeze_87" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -48728,28 +51994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3360" name="/rematch/Constant_172" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_172_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3361" name="/rematch/Unsqueeze_88" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_88_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3362" name="/rematch/Concat_22" type="Concat" version="opset1">
+		<layer id="3569" name="/rematch/Concat_21" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -48766,20 +52011,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_22_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_21_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3363" name="/rematch/Constant_173" type="Const" version="opset1">
+		<layer id="3570" name="/rematch/Constant_163" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_173_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_163_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3364" name="/rematch/Reshape_22" type="Reshape" version="opset1">
+		<layer id="3571" name="/rematch/Reshape_21" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -48790,18 +52035,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_22_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_21_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3365" name="Constant_44698" type="Const" version="opset1">
+		<layer id="3572" name="Constant_45260" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3366" name="/rematch/Shape_25" type="ShapeOf" version="opset3">
+		<layer id="3573" name="/rematch/Shape_21" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -48809,12 +52054,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_25_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_21_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3367" name="/rematch/ConstantOfShape_21" type="Broadcast" version="opset3">
+		<layer id="3574" name="/rematch/ConstantOfShape_21" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48828,13 +52073,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3368" name="/rematch/Constant_174" type="Const" version="opset1">
+		<layer id="3575" name="/rematch/Constant_164" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_174_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_164_output_0" />
 			</output>
 		</layer>
-		<layer id="3369" name="/rematch/Mul_31" type="Multiply" version="opset1">
+		<layer id="3576" name="/rematch/Mul_31" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48848,7 +52093,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3370" name="/rematch/Equal_21" type="Equal" version="opset1">
+		<layer id="3577" name="/rematch/Equal_21" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -48864,7 +52109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3371" name="/rematch/Where_21" type="Select" version="opset1">
+		<layer id="3578" name="/rematch/Where_21" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -48883,7 +52128,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3372" name="/rematch/Expand_21" type="Broadcast" version="opset3">
+		<layer id="3579" name="/rematch/Expand_21" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -48905,7 +52150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3373" name="/rematch/GatherElements_21" type="GatherElements" version="opset6">
+		<layer id="3580" name="/rematch/GatherElements_21" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48930,7 +52175,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3374" name="/rematch/Sub_33" type="Subtract" version="opset1">
+		<layer id="3581" name="/rematch/Sub_32" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48947,7 +52192,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_33_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_32_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -48955,7 +52200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3375" name="/rematch/Mul_32" type="Multiply" version="opset1">
+		<layer id="3582" name="/rematch/Mul_32" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -48980,7 +52225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3376" name="/rematch/Add_32" type="Add" version="opset1">
+		<layer id="3583" name="/rematch/Add_32" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49005,28 +52250,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3377" name="/rematch/Cast_48" type="Convert" version="opset1">
+		<layer id="3584" name="/rematch/Cast_46" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_48_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_46_output_0" />
 			</output>
 		</layer>
-		<layer id="3378" name="/rematch/Constant_176" type="Const" version="opset1">
+		<layer id="3585" name="/rematch/Constant_166" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_176_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_166_output_0" />
 			</output>
 		</layer>
-		<layer id="3379" name="/rematch/Constant_175" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59784" size="4" />
+		<layer id="3586" name="/rematch/Constant_165" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60120" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_175_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_165_output_0" />
 			</output>
 		</layer>
-		<layer id="3380" name="/rematch/Add_33" type="Add" version="opset1">
+		<layer id="3587" name="/rematch/Add_33" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49046,7 +52291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3381" name="/rematch/Sub_34" type="Subtract" version="opset1">
+		<layer id="3588" name="/rematch/Sub_33" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49063,7 +52308,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_34_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_33_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49071,7 +52316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3382" name="Maximum_44724" type="Maximum" version="opset1">
+		<layer id="3589" name="Maximum_45286" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49091,7 +52336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3383" name="/rematch/Clip_22" type="Minimum" version="opset1">
+		<layer id="3590" name="/rematch/Clip_22" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49111,7 +52356,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3384" name="/rematch/Floor_11" type="Floor" version="opset1">
+		<layer id="3591" name="/rematch/Floor_11" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -49129,7 +52374,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3385" name="/rematch/Cast_49" type="Convert" version="opset1">
+		<layer id="3592" name="/rematch/Cast_47" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49140,7 +52385,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_49_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_47_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49148,15 +52393,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3386" name="/rematch/Constant_178" type="Const" version="opset1">
+		<layer id="3593" name="/rematch/Constant_168" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_178_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_168_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3387" name="/rematch/Unsqueeze_89" type="Unsqueeze" version="opset1">
+		<layer id="3594" name="/rematch/Unsqueeze_88" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_88_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3595" name="/rematch/Constant_169" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_169_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3596" name="/rematch/Unsqueeze_89" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49169,15 +52435,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3388" name="/rematch/Constant_179" type="Const" version="opset1">
+		<layer id="3597" name="/rematch/Constant_170" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_179_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_170_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3389" name="/rematch/Unsqueeze_90" type="Unsqueeze" version="opset1">
+		<layer id="3598" name="/rematch/Unsqueeze_90" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49190,15 +52456,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3390" name="/rematch/Constant_180" type="Const" version="opset1">
+		<layer id="3599" name="/rematch/Constant_171" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_180_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_171_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3391" name="/rematch/Unsqueeze_91" type="Unsqueeze" version="opset1">
+		<layer id="3600" name="/rematch/Unsqueeze_91" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49211,28 +52477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3392" name="/rematch/Constant_181" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_181_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3393" name="/rematch/Unsqueeze_92" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_92_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3394" name="/rematch/Concat_23" type="Concat" version="opset1">
+		<layer id="3601" name="/rematch/Concat_22" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -49249,20 +52494,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_23_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_22_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3395" name="/rematch/Constant_182" type="Const" version="opset1">
+		<layer id="3602" name="/rematch/Constant_172" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_182_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_172_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3396" name="/rematch/Reshape_23" type="Reshape" version="opset1">
+		<layer id="3603" name="/rematch/Reshape_22" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -49273,18 +52518,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_23_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_22_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3397" name="Constant_44750" type="Const" version="opset1">
+		<layer id="3604" name="Constant_45312" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3398" name="/rematch/Shape_26" type="ShapeOf" version="opset3">
+		<layer id="3605" name="/rematch/Shape_22" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -49292,12 +52537,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_26_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_22_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3399" name="/rematch/ConstantOfShape_22" type="Broadcast" version="opset3">
+		<layer id="3606" name="/rematch/ConstantOfShape_22" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49311,13 +52556,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3400" name="/rematch/Constant_183" type="Const" version="opset1">
+		<layer id="3607" name="/rematch/Constant_173" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_183_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_173_output_0" />
 			</output>
 		</layer>
-		<layer id="3401" name="/rematch/Mul_33" type="Multiply" version="opset1">
+		<layer id="3608" name="/rematch/Mul_33" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49331,7 +52576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3402" name="/rematch/Equal_22" type="Equal" version="opset1">
+		<layer id="3609" name="/rematch/Equal_22" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49347,7 +52592,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3403" name="/rematch/Where_22" type="Select" version="opset1">
+		<layer id="3610" name="/rematch/Where_22" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -49366,7 +52611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3404" name="/rematch/Expand_22" type="Broadcast" version="opset3">
+		<layer id="3611" name="/rematch/Expand_22" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -49388,7 +52633,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3405" name="/rematch/GatherElements_22" type="GatherElements" version="opset6">
+		<layer id="3612" name="/rematch/GatherElements_22" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49413,7 +52658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3406" name="/rematch/Sub_35" type="Subtract" version="opset1">
+		<layer id="3613" name="/rematch/Sub_34" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49430,7 +52675,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_35_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_34_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49438,37 +52683,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3407" name="/rematch/Cast_50" type="Convert" version="opset1">
+		<layer id="3614" name="/rematch/Cast_48" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_50_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_48_output_0" />
 			</output>
 		</layer>
-		<layer id="3408" name="/rematch/Cast_51" type="Convert" version="opset1">
+		<layer id="3615" name="/rematch/Cast_49" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_51_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_49_output_0" />
 			</output>
 		</layer>
-		<layer id="3409" name="Constant_44734" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3616" name="Constant_45296" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3410" name="/rematch/Constant_177" type="Const" version="opset1">
+		<layer id="3617" name="/rematch/Constant_167" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_177_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_167_output_0" />
 			</output>
 		</layer>
-		<layer id="3411" name="/rematch/Add_34" type="Add" version="opset1">
+		<layer id="3618" name="/rematch/Add_34" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49488,7 +52733,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3412" name="Maximum_44735" type="Maximum" version="opset1">
+		<layer id="3619" name="Maximum_45297" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49508,7 +52753,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3413" name="/rematch/Clip_23" type="Minimum" version="opset1">
+		<layer id="3620" name="/rematch/Clip_23" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49528,15 +52773,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3414" name="/rematch/Constant_184" type="Const" version="opset1">
+		<layer id="3621" name="/rematch/Constant_174" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_184_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_174_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3415" name="/rematch/Unsqueeze_93" type="Unsqueeze" version="opset1">
+		<layer id="3622" name="/rematch/Unsqueeze_92" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_92_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3623" name="/rematch/Constant_175" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_175_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3624" name="/rematch/Unsqueeze_93" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49549,15 +52815,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3416" name="/rematch/Constant_185" type="Const" version="opset1">
+		<layer id="3625" name="/rematch/Constant_176" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_185_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_176_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3417" name="/rematch/Unsqueeze_94" type="Unsqueeze" version="opset1">
+		<layer id="3626" name="/rematch/Unsqueeze_94" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49570,15 +52836,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3418" name="/rematch/Constant_186" type="Const" version="opset1">
+		<layer id="3627" name="/rematch/Constant_177" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_186_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_177_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3419" name="/rematch/Unsqueeze_95" type="Unsqueeze" version="opset1">
+		<layer id="3628" name="/rematch/Unsqueeze_95" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -49591,28 +52857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3420" name="/rematch/Constant_187" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_187_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3421" name="/rematch/Unsqueeze_96" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_96_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3422" name="/rematch/Concat_24" type="Concat" version="opset1">
+		<layer id="3629" name="/rematch/Concat_23" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -49629,20 +52874,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_24_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_23_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3423" name="/rematch/Constant_188" type="Const" version="opset1">
+		<layer id="3630" name="/rematch/Constant_178" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_188_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_178_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3424" name="/rematch/Reshape_24" type="Reshape" version="opset1">
+		<layer id="3631" name="/rematch/Reshape_23" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -49653,18 +52898,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_24_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_23_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3425" name="Constant_44781" type="Const" version="opset1">
+		<layer id="3632" name="Constant_45343" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3426" name="/rematch/Shape_27" type="ShapeOf" version="opset3">
+		<layer id="3633" name="/rematch/Shape_23" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -49672,12 +52917,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_27_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_23_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3427" name="/rematch/ConstantOfShape_23" type="Broadcast" version="opset3">
+		<layer id="3634" name="/rematch/ConstantOfShape_23" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49691,13 +52936,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3428" name="/rematch/Constant_189" type="Const" version="opset1">
+		<layer id="3635" name="/rematch/Constant_179" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_189_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_179_output_0" />
 			</output>
 		</layer>
-		<layer id="3429" name="/rematch/Mul_34" type="Multiply" version="opset1">
+		<layer id="3636" name="/rematch/Mul_34" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49711,7 +52956,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3430" name="/rematch/Equal_23" type="Equal" version="opset1">
+		<layer id="3637" name="/rematch/Equal_23" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -49727,7 +52972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3431" name="/rematch/Where_23" type="Select" version="opset1">
+		<layer id="3638" name="/rematch/Where_23" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -49746,7 +52991,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3432" name="/rematch/Expand_23" type="Broadcast" version="opset3">
+		<layer id="3639" name="/rematch/Expand_23" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -49768,7 +53013,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3433" name="/rematch/GatherElements_23" type="GatherElements" version="opset6">
+		<layer id="3640" name="/rematch/GatherElements_23" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49793,7 +53038,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3434" name="/rematch/Sub_36" type="Subtract" version="opset1">
+		<layer id="3641" name="/rematch/Sub_35" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49810,7 +53055,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_36_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_35_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49818,7 +53063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3435" name="/rematch/Mul_35" type="Multiply" version="opset1">
+		<layer id="3642" name="/rematch/Mul_35" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49843,7 +53088,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3436" name="/rematch/Add_35" type="Add" version="opset1">
+		<layer id="3643" name="/rematch/Add_35" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49868,28 +53113,28 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3437" name="/rematch/Cast_52" type="Convert" version="opset1">
+		<layer id="3644" name="/rematch/Cast_50" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_52_output_0" />
+				<port id="1" precision="FP32" names="/rematch/Cast_50_output_0" />
 			</output>
 		</layer>
-		<layer id="3438" name="/rematch/Constant_191" type="Const" version="opset1">
+		<layer id="3645" name="/rematch/Constant_181" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_191_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_181_output_0" />
 			</output>
 		</layer>
-		<layer id="3439" name="/rematch/Constant_190" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59788" size="4" />
+		<layer id="3646" name="/rematch/Constant_180" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60124" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_190_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_180_output_0" />
 			</output>
 		</layer>
-		<layer id="3440" name="/rematch/Add_36" type="Add" version="opset1">
+		<layer id="3647" name="/rematch/Add_36" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49909,7 +53154,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3441" name="/rematch/Sub_37" type="Subtract" version="opset1">
+		<layer id="3648" name="/rematch/Sub_36" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49926,7 +53171,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_37_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_36_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49934,7 +53179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3442" name="Maximum_44807" type="Maximum" version="opset1">
+		<layer id="3649" name="Maximum_45369" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49954,7 +53199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3443" name="/rematch/Clip_24" type="Minimum" version="opset1">
+		<layer id="3650" name="/rematch/Clip_24" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49974,7 +53219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3444" name="/rematch/Floor_12" type="Floor" version="opset1">
+		<layer id="3651" name="/rematch/Floor_12" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -49992,7 +53237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3445" name="/rematch/Cast_53" type="Convert" version="opset1">
+		<layer id="3652" name="/rematch/Cast_51" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50003,7 +53248,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_53_output_0">
+				<port id="1" precision="I64" names="/rematch/Cast_51_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50011,15 +53256,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3446" name="/rematch/Constant_193" type="Const" version="opset1">
+		<layer id="3653" name="/rematch/Constant_183" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_193_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_183_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3447" name="/rematch/Unsqueeze_97" type="Unsqueeze" version="opset1">
+		<layer id="3654" name="/rematch/Unsqueeze_96" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_96_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3655" name="/rematch/Constant_184" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_184_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3656" name="/rematch/Unsqueeze_97" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50032,15 +53298,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3448" name="/rematch/Constant_194" type="Const" version="opset1">
+		<layer id="3657" name="/rematch/Constant_185" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_194_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_185_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3449" name="/rematch/Unsqueeze_98" type="Unsqueeze" version="opset1">
+		<layer id="3658" name="/rematch/Unsqueeze_98" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50053,15 +53319,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3450" name="/rematch/Constant_195" type="Const" version="opset1">
+		<layer id="3659" name="/rematch/Constant_186" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_195_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_186_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3451" name="/rematch/Unsqueeze_99" type="Unsqueeze" version="opset1">
+		<layer id="3660" name="/rematch/Unsqueeze_99" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50074,28 +53340,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3452" name="/rematch/Constant_196" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_196_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3453" name="/rematch/Unsqueeze_100" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_100_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3454" name="/rematch/Concat_25" type="Concat" version="opset1">
+		<layer id="3661" name="/rematch/Concat_24" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50112,20 +53357,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_25_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_24_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3455" name="/rematch/Constant_197" type="Const" version="opset1">
+		<layer id="3662" name="/rematch/Constant_187" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_197_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_187_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3456" name="/rematch/Reshape_25" type="Reshape" version="opset1">
+		<layer id="3663" name="/rematch/Reshape_24" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -50136,18 +53381,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_25_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_24_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3457" name="Constant_44833" type="Const" version="opset1">
+		<layer id="3664" name="Constant_45395" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3458" name="/rematch/Shape_28" type="ShapeOf" version="opset3">
+		<layer id="3665" name="/rematch/Shape_24" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50155,12 +53400,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_28_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_24_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3459" name="/rematch/ConstantOfShape_24" type="Broadcast" version="opset3">
+		<layer id="3666" name="/rematch/ConstantOfShape_24" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50174,13 +53419,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3460" name="/rematch/Constant_198" type="Const" version="opset1">
+		<layer id="3667" name="/rematch/Constant_188" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_198_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_188_output_0" />
 			</output>
 		</layer>
-		<layer id="3461" name="/rematch/Mul_36" type="Multiply" version="opset1">
+		<layer id="3668" name="/rematch/Mul_36" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50194,7 +53439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3462" name="/rematch/Equal_24" type="Equal" version="opset1">
+		<layer id="3669" name="/rematch/Equal_24" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50210,7 +53455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3463" name="/rematch/Where_24" type="Select" version="opset1">
+		<layer id="3670" name="/rematch/Where_24" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -50229,7 +53474,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3464" name="/rematch/Expand_24" type="Broadcast" version="opset3">
+		<layer id="3671" name="/rematch/Expand_24" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -50251,7 +53496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3465" name="/rematch/GatherElements_24" type="GatherElements" version="opset6">
+		<layer id="3672" name="/rematch/GatherElements_24" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50276,7 +53521,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3466" name="/rematch/Sub_38" type="Subtract" version="opset1">
+		<layer id="3673" name="/rematch/Sub_37" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50293,7 +53538,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_38_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_37_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50301,37 +53546,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3467" name="/rematch/Cast_54" type="Convert" version="opset1">
+		<layer id="3674" name="/rematch/Cast_52" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_54_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_52_output_0" />
 			</output>
 		</layer>
-		<layer id="3468" name="/rematch/Cast_55" type="Convert" version="opset1">
+		<layer id="3675" name="/rematch/Cast_53" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Cast_55_output_0" />
+				<port id="1" precision="I64" names="/rematch/Cast_53_output_0" />
 			</output>
 		</layer>
-		<layer id="3469" name="Constant_44817" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="59744" size="8" />
+		<layer id="3676" name="Constant_45379" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3470" name="/rematch/Constant_192" type="Const" version="opset1">
+		<layer id="3677" name="/rematch/Constant_182" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_192_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_182_output_0" />
 			</output>
 		</layer>
-		<layer id="3471" name="/rematch/Add_37" type="Add" version="opset1">
+		<layer id="3678" name="/rematch/Add_37" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50351,7 +53596,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3472" name="Maximum_44818" type="Maximum" version="opset1">
+		<layer id="3679" name="Maximum_45380" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50371,7 +53616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3473" name="/rematch/Clip_25" type="Minimum" version="opset1">
+		<layer id="3680" name="/rematch/Clip_25" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50391,15 +53636,36 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3474" name="/rematch/Constant_199" type="Const" version="opset1">
+		<layer id="3681" name="/rematch/Constant_189" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_199_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_189_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3475" name="/rematch/Unsqueeze_101" type="Unsqueeze" version="opset1">
+		<layer id="3682" name="/rematch/Unsqueeze_100" type="Unsqueeze" version="opset1">
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/rematch/Unsqueeze_100_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3683" name="/rematch/Constant_190" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/rematch/Constant_190_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3684" name="/rematch/Unsqueeze_101" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50412,15 +53678,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3476" name="/rematch/Constant_200" type="Const" version="opset1">
+		<layer id="3685" name="/rematch/Constant_191" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_200_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_191_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3477" name="/rematch/Unsqueeze_102" type="Unsqueeze" version="opset1">
+		<layer id="3686" name="/rematch/Unsqueeze_102" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50433,15 +53699,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3478" name="/rematch/Constant_201" type="Const" version="opset1">
+		<layer id="3687" name="/rematch/Constant_192" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_201_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_192_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3479" name="/rematch/Unsqueeze_103" type="Unsqueeze" version="opset1">
+		<layer id="3688" name="/rematch/Unsqueeze_103" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50454,28 +53720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3480" name="/rematch/Constant_202" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_202_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3481" name="/rematch/Unsqueeze_104" type="Unsqueeze" version="opset1">
-			<input>
-				<port id="0" precision="I64" />
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Unsqueeze_104_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3482" name="/rematch/Concat_26" type="Concat" version="opset1">
+		<layer id="3689" name="/rematch/Concat_25" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50492,20 +53737,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/rematch/Concat_26_output_0">
+				<port id="4" precision="I64" names="/rematch/Concat_25_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3483" name="/rematch/Constant_203" type="Const" version="opset1">
+		<layer id="3690" name="/rematch/Constant_193" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_203_output_0">
+				<port id="0" precision="I64" names="/rematch/Constant_193_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3484" name="/rematch/Reshape_26" type="Reshape" version="opset1">
+		<layer id="3691" name="/rematch/Reshape_25" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -50516,18 +53761,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/rematch/Reshape_26_output_0">
+				<port id="2" precision="I64" names="/rematch/Reshape_25_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3485" name="Constant_44864" type="Const" version="opset1">
+		<layer id="3692" name="Constant_45426" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3486" name="/rematch/Shape_29" type="ShapeOf" version="opset3">
+		<layer id="3693" name="/rematch/Shape_25" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50535,12 +53780,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_29_output_0">
+				<port id="1" precision="I64" names="/rematch/Shape_25_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3487" name="/rematch/ConstantOfShape_25" type="Broadcast" version="opset3">
+		<layer id="3694" name="/rematch/ConstantOfShape_25" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50554,13 +53799,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3488" name="/rematch/Constant_204" type="Const" version="opset1">
+		<layer id="3695" name="/rematch/Constant_194" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_204_output_0" />
+				<port id="0" precision="I64" names="/rematch/Constant_194_output_0" />
 			</output>
 		</layer>
-		<layer id="3489" name="/rematch/Mul_37" type="Multiply" version="opset1">
+		<layer id="3696" name="/rematch/Mul_37" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50574,7 +53819,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3490" name="/rematch/Equal_25" type="Equal" version="opset1">
+		<layer id="3697" name="/rematch/Equal_25" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50590,7 +53835,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3491" name="/rematch/Where_25" type="Select" version="opset1">
+		<layer id="3698" name="/rematch/Where_25" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -50609,7 +53854,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3492" name="/rematch/Expand_25" type="Broadcast" version="opset3">
+		<layer id="3699" name="/rematch/Expand_25" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -50631,7 +53876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3493" name="/rematch/GatherElements_25" type="GatherElements" version="opset6">
+		<layer id="3700" name="/rematch/GatherElements_25" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50656,7 +53901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3494" name="/rematch/Sub_39" type="Subtract" version="opset1">
+		<layer id="3701" name="/rematch/Sub_38" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50673,7 +53918,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_39_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_38_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50681,7 +53926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3495" name="/rematch/Mul_38" type="Multiply" version="opset1">
+		<layer id="3702" name="/rematch/Mul_38" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50706,7 +53951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3496" name="/rematch/Add_38" type="Add" version="opset1">
+		<layer id="3703" name="/rematch/Add_38" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50731,7 +53976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3497" name="/rematch/Concat_27" type="Concat" version="opset1">
+		<layer id="3704" name="/rematch/Concat_26" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50814,7 +54059,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="13" precision="FP32" names="/rematch/Concat_27_output_0">
+				<port id="13" precision="FP32" names="/rematch/Concat_26_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -50822,7 +54067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3498" name="/rematch/Mul_40" type="Multiply" version="opset1">
+		<layer id="3705" name="/rematch/Mul_40" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50847,7 +54092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3499" name="/rematch/AveragePool_4" type="AvgPool" version="opset1">
+		<layer id="3706" name="/rematch/AveragePool_4" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50866,7 +54111,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3500" name="/rematch/AveragePool_5" type="AvgPool" version="opset1">
+		<layer id="3707" name="/rematch/AveragePool_5" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50885,289 +54130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3501" name="/rematch/Mul_41" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_41_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3502" name="/rematch/Concat_28" type="Concat" version="opset1">
-			<data axis="1" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Concat_28_output_0">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3503" name="/rematch/AveragePool_6" type="AvgPool" version="opset1">
-			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/rematch/AveragePool_6_output_0">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3504" name="/rematch/AveragePool_7" type="AvgPool" version="opset1">
-			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/rematch/AveragePool_7_output_0">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3505" name="/rematch/Constant_206" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_206_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3506" name="/rematch/Shape_30" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64" names="/rematch/Shape_30_output_0">
-					<dim>4</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3507" name="/rematch/Constant_205" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_205_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3508" name="Constant_44900" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="3509" name="/rematch/Gather_4" type="Gather" version="opset8">
-			<data batch_dims="0" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>4</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="2" precision="I64" />
-			</input>
-			<output>
-				<port id="3" precision="I64" names="/rematch/Gather_4_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3510" name="/rematch/Constant_207" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_207_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3511" name="/rematch/Add_39" type="Add" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Add_39_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3512" name="/rematch/Constant_208" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2992" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_208_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3513" name="/rematch/Div" type="Divide" version="opset1">
-			<data auto_broadcast="numpy" m_pythondiv="false" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Div_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3514" name="/rematch/Constant_209" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_209_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3515" name="/rematch/Mul_42" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Mul_42_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3516" name="Constant_44909" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3517" name="ShapeOf_44910" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3518" name="Broadcast_44911" type="Broadcast" version="opset3">
-			<data mode="numpy" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3519" name="/rematch/Slice" type="Slice" version="opset8">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="2" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="3" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="4" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="5" precision="FP32" names="/rematch/Slice_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3520" name="/rematch/AveragePool" type="AvgPool" version="opset1">
+		<layer id="3708" name="/rematch/AveragePool" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51186,7 +54149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3521" name="/rematch/AveragePool_1" type="AvgPool" version="opset1">
+		<layer id="3709" name="/rematch/AveragePool_1" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51205,7 +54168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3522" name="/rematch/Mul_46" type="Multiply" version="opset1">
+		<layer id="3710" name="/rematch/Mul_42" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51222,7 +54185,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_46_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_42_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51230,7 +54193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3523" name="/rematch/Sub_42" type="Subtract" version="opset1">
+		<layer id="3711" name="/rematch/Sub_40" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51242,165 +54205,6 @@
 				<port id="1" precision="FP32">
 					<dim>-1</dim>
 					<dim>13</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_42_output_0">
-					<dim>-1</dim>
-					<dim>13</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3524" name="/rematch/Constant_213" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="8" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_213_output_0" />
-			</output>
-		</layer>
-		<layer id="3525" name="Constant_45005" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59792" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="3526" name="/rematch/Constant_211" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59796" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_211_output_0" />
-			</output>
-		</layer>
-		<layer id="3527" name="/rematch/Constant_210" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2992" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/rematch/Constant_210_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3528" name="/rematch/Mul_43" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64" names="/rematch/Mul_43_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3529" name="Constant_44956" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2984" size="8" />
-			<output>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3530" name="ShapeOf_44957" type="ShapeOf" version="opset3">
-			<data output_type="i64" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3531" name="Broadcast_44958" type="Broadcast" version="opset3">
-			<data mode="numpy" />
-			<input>
-				<port id="0" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="I64">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3532" name="/rematch/Slice_1" type="Slice" version="opset8">
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>2</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="2" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="3" precision="I64">
-					<dim>1</dim>
-				</port>
-				<port id="4" precision="I64">
-					<dim>1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="5" precision="FP32" names="/rematch/Slice_1_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3533" name="/rematch/Mul_44" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_44_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3534" name="/rematch/Sub_40" type="Subtract" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
@@ -51408,65 +54212,31 @@
 			<output>
 				<port id="2" precision="FP32" names="/rematch/Sub_40_output_0">
 					<dim>-1</dim>
-					<dim>1</dim>
+					<dim>13</dim>
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3535" name="Maximum_45006" type="Maximum" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32" />
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
+		<layer id="3712" name="/rematch/Constant_196" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="2" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
+				<port id="0" precision="FP32" names="/rematch/Constant_196_output_0" />
 			</output>
 		</layer>
-		<layer id="3536" name="/rematch/Clip_26" type="Minimum" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32" />
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/rematch/Clip_26_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3537" name="Constant_45012" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59792" size="4" />
+		<layer id="3713" name="Constant_45460" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3538" name="/rematch/Constant_212" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59796" size="4" />
+		<layer id="3714" name="/rematch/Constant_195" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_212_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_195_output_0" />
 			</output>
 		</layer>
-		<layer id="3539" name="/rematch/Mul_39" type="Multiply" version="opset1">
+		<layer id="3715" name="/rematch/Mul_39" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51491,7 +54261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3540" name="/rematch/AveragePool_2" type="AvgPool" version="opset1">
+		<layer id="3716" name="/rematch/AveragePool_2" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51510,7 +54280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3541" name="/rematch/AveragePool_3" type="AvgPool" version="opset1">
+		<layer id="3717" name="/rematch/AveragePool_3" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51529,7 +54299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3542" name="/rematch/Mul_45" type="Multiply" version="opset1">
+		<layer id="3718" name="/rematch/Mul_41" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51546,7 +54316,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_45_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_41_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51554,7 +54324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3543" name="/rematch/Sub_41" type="Subtract" version="opset1">
+		<layer id="3719" name="/rematch/Sub_39" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51571,7 +54341,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Sub_41_output_0">
+				<port id="2" precision="FP32" names="/rematch/Sub_39_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51579,7 +54349,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3544" name="Maximum_45013" type="Maximum" version="opset1">
+		<layer id="3720" name="Maximum_45461" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51599,7 +54369,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3545" name="/rematch/Clip_27" type="Minimum" version="opset1">
+		<layer id="3721" name="/rematch/Clip_26" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51611,7 +54381,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Clip_27_output_0">
+				<port id="2" precision="FP32" names="/rematch/Clip_26_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51619,7 +54389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3546" name="/rematch/Mul_47" type="Multiply" version="opset1">
+		<layer id="3722" name="/rematch/Mul_43" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51636,7 +54406,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_47_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_43_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51644,7 +54414,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3547" name="/rematch/Sqrt" type="Sqrt" version="opset1">
+		<layer id="3723" name="/rematch/Sqrt" type="Sqrt" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -51662,7 +54432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3548" name="/rematch/Div_1" type="Divide" version="opset1">
+		<layer id="3724" name="/rematch/Div" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51674,7 +54444,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Div_1_output_0">
+				<port id="2" precision="FP32" names="/rematch/Div_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51682,7 +54452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3549" name="/rematch/Mul_48" type="Multiply" version="opset1">
+		<layer id="3725" name="/rematch/Mul_44" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51699,7 +54469,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_48_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_44_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -51707,7 +54477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3550" name="/rematch/Cast_2" type="Convert" version="opset1">
+		<layer id="3726" name="/rematch/Cast_1" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51718,7 +54488,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/rematch/Cast_2_output_0">
+				<port id="1" precision="FP32" names="/rematch/Cast_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51726,13 +54496,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3551" name="/rematch/Constant_214" type="Const" version="opset1">
+		<layer id="3727" name="/rematch/Constant_197" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_214_output_0" />
+				<port id="0" precision="FP32" names="/rematch/Constant_197_output_0" />
 			</output>
 		</layer>
-		<layer id="3552" name="/rematch/Div_2" type="Divide" version="opset1">
+		<layer id="3728" name="/rematch/Div_1" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51744,7 +54514,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Div_2_output_0">
+				<port id="2" precision="FP32" names="/rematch/Div_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51752,7 +54522,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3553" name="/rematch/Concat_29" type="Concat" version="opset1">
+		<layer id="3729" name="/rematch/Concat_27" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51769,7 +54539,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Concat_29_output_0">
+				<port id="2" precision="FP32" names="/rematch/Concat_27_output_0">
 					<dim>-1</dim>
 					<dim>14</dim>
 					<dim>-1</dim>
@@ -51777,31 +54547,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3554" name="/rematch/Concat_29/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59800" size="4" />
+		<layer id="3730" name="/rematch/Concat_27/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60128" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3555" name="/rematch/Concat_29/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59804" size="4" />
+		<layer id="3731" name="/rematch/Concat_27/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60132" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3556" name="/rematch/Concat_29/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59800" size="4" />
+		<layer id="3732" name="/rematch/Concat_27/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60128" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3557" name="/rematch/Concat_29/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="59804" size="4" />
+		<layer id="3733" name="/rematch/Concat_27/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60132" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3558" name="/rematch/Concat_29/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3734" name="/rematch/Concat_27/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51824,8 +54594,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3559" name="Constant_90967" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 14, 3, 3" offset="59808" size="2016" />
+		<layer id="3735" name="Constant_93282" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 14, 3, 3" offset="60136" size="2016" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -51835,7 +54605,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3560" name="Convert_90968" type="Convert" version="opset1">
+		<layer id="3736" name="Convert_93283" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -51854,8 +54624,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3561" name="Constant_90969" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="61824" size="64" />
+		<layer id="3737" name="Constant_93284" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="62152" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -51865,7 +54635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3562" name="/rematch/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3738" name="/rematch/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51890,7 +54660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3563" name="/rematch/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3739" name="/rematch/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51915,15 +54685,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3564" name="net.rematch.body.0.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="16" offset="61888" size="64" />
+		<layer id="3740" name="net.rematch.body.0.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="16" offset="62216" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="net.rematch.body.0.bias">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3565" name="Constant_45030" type="Const" version="opset1">
+		<layer id="3741" name="Constant_45478" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -51931,7 +54701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3566" name="ShapeOf_45036" type="ShapeOf" version="opset3">
+		<layer id="3742" name="ShapeOf_45484" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51944,7 +54714,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3567" name="ShapeOf_45028" type="ShapeOf" version="opset3">
+		<layer id="3743" name="ShapeOf_45476" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51960,7 +54730,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3568" name="ShapeOf_45029" type="ShapeOf" version="opset3">
+		<layer id="3744" name="ShapeOf_45477" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -51973,7 +54743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3569" name="Constant_45031" type="Const" version="opset1">
+		<layer id="3745" name="Constant_45479" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -51981,7 +54751,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3570" name="Subtract_45032" type="Subtract" version="opset1">
+		<layer id="3746" name="Subtract_45480" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -51997,7 +54767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3571" name="Broadcast_45033" type="Broadcast" version="opset3">
+		<layer id="3747" name="Broadcast_45481" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52013,7 +54783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3572" name="Concat_45037" type="Concat" version="opset1">
+		<layer id="3748" name="Concat_45485" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52032,7 +54802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3573" name="Reshape_45038" type="Reshape" version="opset1">
+		<layer id="3749" name="Reshape_45486" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52051,7 +54821,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3574" name="/rematch/body/body.0/Conv" type="Add" version="opset1">
+		<layer id="3750" name="/rematch/body/body.0/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52076,15 +54846,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3575" name="Constant_45040" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="3751" name="Constant_45488" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3576" name="/rematch/body/body.1/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3752" name="/rematch/body/body.1/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52105,31 +54875,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3577" name="/rematch/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="61952" size="4" />
+		<layer id="3753" name="/rematch/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="62280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3578" name="/rematch/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="61956" size="4" />
+		<layer id="3754" name="/rematch/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="62284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3579" name="/rematch/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="61952" size="4" />
+		<layer id="3755" name="/rematch/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="62280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3580" name="/rematch/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="61956" size="4" />
+		<layer id="3756" name="/rematch/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="62284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3581" name="/rematch/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3757" name="/rematch/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52152,8 +54922,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3582" name="Constant_90971" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="61960" size="2304" />
+		<layer id="3758" name="Constant_93286" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="62288" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -52163,7 +54933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3583" name="Convert_90972" type="Convert" version="opset1">
+		<layer id="3759" name="Convert_93287" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -52182,8 +54952,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3584" name="Constant_90973" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="64264" size="64" />
+		<layer id="3760" name="Constant_93288" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="64592" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -52193,7 +54963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3585" name="/rematch/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3761" name="/rematch/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52218,7 +54988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3586" name="/rematch/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3762" name="/rematch/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="2, 2" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52243,15 +55013,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3587" name="net.rematch.body.2.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="16" offset="64328" size="64" />
+		<layer id="3763" name="net.rematch.body.2.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="16" offset="64656" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="net.rematch.body.2.bias">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3588" name="Constant_45047" type="Const" version="opset1">
+		<layer id="3764" name="Constant_45495" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52259,7 +55029,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3589" name="ShapeOf_45053" type="ShapeOf" version="opset3">
+		<layer id="3765" name="ShapeOf_45501" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52272,7 +55042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3590" name="ShapeOf_45045" type="ShapeOf" version="opset3">
+		<layer id="3766" name="ShapeOf_45493" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52288,7 +55058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3591" name="ShapeOf_45046" type="ShapeOf" version="opset3">
+		<layer id="3767" name="ShapeOf_45494" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52301,7 +55071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3592" name="Constant_45048" type="Const" version="opset1">
+		<layer id="3768" name="Constant_45496" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52309,7 +55079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3593" name="Subtract_45049" type="Subtract" version="opset1">
+		<layer id="3769" name="Subtract_45497" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52325,7 +55095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3594" name="Broadcast_45050" type="Broadcast" version="opset3">
+		<layer id="3770" name="Broadcast_45498" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52341,7 +55111,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3595" name="Concat_45054" type="Concat" version="opset1">
+		<layer id="3771" name="Concat_45502" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52360,7 +55130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3596" name="Reshape_45055" type="Reshape" version="opset1">
+		<layer id="3772" name="Reshape_45503" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52379,7 +55149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3597" name="/rematch/body/body.2/Conv" type="Add" version="opset1">
+		<layer id="3773" name="/rematch/body/body.2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52404,15 +55174,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3598" name="Constant_45057" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="3774" name="Constant_45505" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3599" name="/rematch/body/body.3/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3775" name="/rematch/body/body.3/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52433,31 +55203,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3600" name="/rematch/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64392" size="4" />
+		<layer id="3776" name="/rematch/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="64720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3601" name="/rematch/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64396" size="4" />
+		<layer id="3777" name="/rematch/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="64724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3602" name="/rematch/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64392" size="4" />
+		<layer id="3778" name="/rematch/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="64720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3603" name="/rematch/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="64396" size="4" />
+		<layer id="3779" name="/rematch/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="64724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3604" name="/rematch/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3780" name="/rematch/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52480,8 +55250,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3605" name="Constant_90975" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="64400" size="2304" />
+		<layer id="3781" name="Constant_93290" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="64728" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -52491,7 +55261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3606" name="Convert_90976" type="Convert" version="opset1">
+		<layer id="3782" name="Convert_93291" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -52510,8 +55280,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3607" name="Constant_90977" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="66704" size="64" />
+		<layer id="3783" name="Constant_93292" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="67032" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -52521,7 +55291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3608" name="/rematch/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3784" name="/rematch/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52546,7 +55316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3609" name="/rematch/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3785" name="/rematch/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="4, 4" pads_begin="4, 4" pads_end="4, 4" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52571,15 +55341,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3610" name="net.rematch.body.4.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="16" offset="66768" size="64" />
+		<layer id="3786" name="net.rematch.body.4.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="16" offset="67096" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="net.rematch.body.4.bias">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3611" name="Constant_45064" type="Const" version="opset1">
+		<layer id="3787" name="Constant_45512" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52587,7 +55357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3612" name="ShapeOf_45070" type="ShapeOf" version="opset3">
+		<layer id="3788" name="ShapeOf_45518" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52600,7 +55370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3613" name="ShapeOf_45062" type="ShapeOf" version="opset3">
+		<layer id="3789" name="ShapeOf_45510" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52616,7 +55386,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3614" name="ShapeOf_45063" type="ShapeOf" version="opset3">
+		<layer id="3790" name="ShapeOf_45511" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52629,7 +55399,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3615" name="Constant_45065" type="Const" version="opset1">
+		<layer id="3791" name="Constant_45513" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52637,7 +55407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3616" name="Subtract_45066" type="Subtract" version="opset1">
+		<layer id="3792" name="Subtract_45514" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52653,7 +55423,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3617" name="Broadcast_45067" type="Broadcast" version="opset3">
+		<layer id="3793" name="Broadcast_45515" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52669,7 +55439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3618" name="Concat_45071" type="Concat" version="opset1">
+		<layer id="3794" name="Concat_45519" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52688,7 +55458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3619" name="Reshape_45072" type="Reshape" version="opset1">
+		<layer id="3795" name="Reshape_45520" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52707,7 +55477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3620" name="/rematch/body/body.4/Conv" type="Add" version="opset1">
+		<layer id="3796" name="/rematch/body/body.4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52732,15 +55502,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3621" name="Constant_45074" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="53700" size="4" />
+		<layer id="3797" name="Constant_45522" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3622" name="/rematch/body/body.5/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3798" name="/rematch/body/body.5/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52761,8 +55531,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3623" name="net.rematch.head.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="13, 16, 3, 3" offset="66832" size="7488" />
+		<layer id="3799" name="net.rematch.head.weight" type="Const" version="opset1">
+			<data element_type="f32" shape="13, 16, 3, 3" offset="67160" size="7488" />
 			<output>
 				<port id="0" precision="FP32" names="net.rematch.head.weight">
 					<dim>13</dim>
@@ -52772,7 +55542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3624" name="/rematch/head/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3800" name="/rematch/head/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52797,15 +55567,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3625" name="net.rematch.head.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="13" offset="74320" size="52" />
+		<layer id="3801" name="net.rematch.head.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="13" offset="74648" size="52" />
 			<output>
 				<port id="0" precision="FP32" names="net.rematch.head.bias">
 					<dim>13</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3626" name="Constant_45081" type="Const" version="opset1">
+		<layer id="3802" name="Constant_45529" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52813,7 +55583,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3627" name="ShapeOf_45087" type="ShapeOf" version="opset3">
+		<layer id="3803" name="ShapeOf_45535" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52826,7 +55596,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3628" name="ShapeOf_45079" type="ShapeOf" version="opset3">
+		<layer id="3804" name="ShapeOf_45527" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52842,7 +55612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3629" name="ShapeOf_45080" type="ShapeOf" version="opset3">
+		<layer id="3805" name="ShapeOf_45528" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52855,7 +55625,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3630" name="Constant_45082" type="Const" version="opset1">
+		<layer id="3806" name="Constant_45530" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52863,7 +55633,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3631" name="Subtract_45083" type="Subtract" version="opset1">
+		<layer id="3807" name="Subtract_45531" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52879,7 +55649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3632" name="Broadcast_45084" type="Broadcast" version="opset3">
+		<layer id="3808" name="Broadcast_45532" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52895,7 +55665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3633" name="Concat_45088" type="Concat" version="opset1">
+		<layer id="3809" name="Concat_45536" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52914,7 +55684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3634" name="Reshape_45089" type="Reshape" version="opset1">
+		<layer id="3810" name="Reshape_45537" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52933,7 +55703,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3635" name="/rematch/head/Conv" type="Add" version="opset1">
+		<layer id="3811" name="/rematch/head/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52958,13 +55728,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3636" name="onnx::Mul_5949" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74372" size="4" />
+		<layer id="3812" name="onnx::Mul_6139" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74700" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Mul_5949" />
+				<port id="0" precision="FP32" names="onnx::Mul_6139" />
 			</output>
 		</layer>
-		<layer id="3637" name="/rematch/Mul_49" type="Multiply" version="opset1">
+		<layer id="3813" name="/rematch/Mul_45" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -52976,7 +55746,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_49_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_45_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -52984,7 +55754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3638" name="/rematch/Add_40" type="Add" version="opset1">
+		<layer id="3814" name="/rematch/Add_39" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53001,7 +55771,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Add_40_output_0">
+				<port id="2" precision="FP32" names="/rematch/Add_39_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -53009,7 +55779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3639" name="/rematch/Softmax" type="SoftMax" version="opset8">
+		<layer id="3815" name="/rematch/Softmax" type="SoftMax" version="opset8">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53028,10 +55798,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3640" name="/rematch/Constant_215" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 13, 1, 1" offset="74376" size="52" />
+		<layer id="3816" name="/rematch/Constant_198" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 13, 1, 1" offset="74704" size="52" />
 			<output>
-				<port id="0" precision="FP32" names="/rematch/Constant_215_output_0">
+				<port id="0" precision="FP32" names="/rematch/Constant_198_output_0">
 					<dim>1</dim>
 					<dim>13</dim>
 					<dim>1</dim>
@@ -53039,7 +55809,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3641" name="/rematch/Mul_50" type="Multiply" version="opset1">
+		<layer id="3817" name="/rematch/Mul_46" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53056,7 +55826,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Mul_50_output_0">
+				<port id="2" precision="FP32" names="/rematch/Mul_46_output_0">
 					<dim>-1</dim>
 					<dim>13</dim>
 					<dim>-1</dim>
@@ -53064,7 +55834,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3642" name="/rematch/ReduceSum" type="ReduceSum" version="opset1">
+		<layer id="3818" name="/rematch/ReduceSum" type="ReduceSum" version="opset1">
 			<data keep_dims="true" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53086,7 +55856,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3643" name="/rematch/Add_41" type="Add" version="opset1">
+		<layer id="3819" name="/rematch/Add_40" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53103,7 +55873,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/rematch/Add_41_output_0">
+				<port id="2" precision="FP32" names="/rematch/Add_40_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -53111,7 +55881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3644" name="Maximum_45101" type="Maximum" version="opset1">
+		<layer id="3820" name="Maximum_45549" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -53131,7 +55901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3645" name="refined" type="Minimum" version="opset1">
+		<layer id="3821" name="refined" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -53151,7 +55921,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3646" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
+		<layer id="3822" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -53168,11 +55938,11 @@
 		<edge from-layer="1" from-port="0" to-layer="18" to-port="1" />
 		<edge from-layer="2" from-port="0" to-layer="17" to-port="0" />
 		<edge from-layer="2" from-port="0" to-layer="2540" to-port="0" />
-		<edge from-layer="3" from-port="0" to-layer="2680" to-port="0" />
+		<edge from-layer="3" from-port="0" to-layer="2547" to-port="0" />
 		<edge from-layer="4" from-port="0" to-layer="2529" to-port="0" />
 		<edge from-layer="5" from-port="0" to-layer="2532" to-port="0" />
-		<edge from-layer="6" from-port="0" to-layer="3645" to-port="0" />
-		<edge from-layer="7" from-port="0" to-layer="3644" to-port="0" />
+		<edge from-layer="6" from-port="0" to-layer="3821" to-port="0" />
+		<edge from-layer="7" from-port="0" to-layer="3820" to-port="0" />
 		<edge from-layer="8" from-port="0" to-layer="2525" to-port="0" />
 		<edge from-layer="9" from-port="0" to-layer="2524" to-port="0" />
 		<edge from-layer="10" from-port="0" to-layer="243" to-port="0" />
@@ -53264,9 +56034,9 @@
 		<edge from-layer="84" from-port="0" to-layer="87" to-port="2" />
 		<edge from-layer="85" from-port="0" to-layer="87" to-port="3" />
 		<edge from-layer="86" from-port="0" to-layer="87" to-port="4" />
-		<edge from-layer="87" from-port="5" to-layer="135" to-port="0" />
-		<edge from-layer="87" from-port="5" to-layer="169" to-port="1" />
 		<edge from-layer="87" from-port="5" to-layer="92" to-port="0" />
+		<edge from-layer="87" from-port="5" to-layer="169" to-port="1" />
+		<edge from-layer="87" from-port="5" to-layer="135" to-port="0" />
 		<edge from-layer="88" from-port="0" to-layer="89" to-port="0" />
 		<edge from-layer="89" from-port="1" to-layer="91" to-port="0" />
 		<edge from-layer="90" from-port="0" to-layer="91" to-port="1" />
@@ -53275,8 +56045,8 @@
 		<edge from-layer="92" from-port="2" to-layer="96" to-port="0" />
 		<edge from-layer="93" from-port="0" to-layer="102" to-port="0" />
 		<edge from-layer="93" from-port="0" to-layer="95" to-port="0" />
-		<edge from-layer="94" from-port="0" to-layer="100" to-port="0" />
 		<edge from-layer="94" from-port="0" to-layer="101" to-port="0" />
+		<edge from-layer="94" from-port="0" to-layer="100" to-port="0" />
 		<edge from-layer="95" from-port="1" to-layer="101" to-port="1" />
 		<edge from-layer="96" from-port="1" to-layer="97" to-port="0" />
 		<edge from-layer="97" from-port="1" to-layer="99" to-port="0" />
@@ -53296,12 +56066,12 @@
 		<edge from-layer="111" from-port="1" to-layer="113" to-port="0" />
 		<edge from-layer="112" from-port="0" to-layer="113" to-port="1" />
 		<edge from-layer="113" from-port="2" to-layer="114" to-port="1" />
-		<edge from-layer="114" from-port="2" to-layer="125" to-port="0" />
 		<edge from-layer="114" from-port="2" to-layer="118" to-port="0" />
+		<edge from-layer="114" from-port="2" to-layer="125" to-port="0" />
 		<edge from-layer="115" from-port="0" to-layer="124" to-port="0" />
 		<edge from-layer="115" from-port="0" to-layer="117" to-port="0" />
-		<edge from-layer="116" from-port="0" to-layer="123" to-port="0" />
 		<edge from-layer="116" from-port="0" to-layer="122" to-port="0" />
+		<edge from-layer="116" from-port="0" to-layer="123" to-port="0" />
 		<edge from-layer="117" from-port="1" to-layer="123" to-port="1" />
 		<edge from-layer="118" from-port="1" to-layer="119" to-port="0" />
 		<edge from-layer="119" from-port="1" to-layer="121" to-port="0" />
@@ -53320,8 +56090,8 @@
 		<edge from-layer="132" from-port="1" to-layer="134" to-port="0" />
 		<edge from-layer="133" from-port="0" to-layer="134" to-port="1" />
 		<edge from-layer="134" from-port="2" to-layer="135" to-port="1" />
-		<edge from-layer="135" from-port="2" to-layer="146" to-port="0" />
 		<edge from-layer="135" from-port="2" to-layer="139" to-port="0" />
+		<edge from-layer="135" from-port="2" to-layer="146" to-port="0" />
 		<edge from-layer="136" from-port="0" to-layer="138" to-port="0" />
 		<edge from-layer="136" from-port="0" to-layer="145" to-port="0" />
 		<edge from-layer="137" from-port="0" to-layer="144" to-port="0" />
@@ -53367,18 +56137,18 @@
 		<edge from-layer="176" from-port="0" to-layer="179" to-port="2" />
 		<edge from-layer="177" from-port="0" to-layer="179" to-port="3" />
 		<edge from-layer="178" from-port="0" to-layer="179" to-port="4" />
-		<edge from-layer="179" from-port="5" to-layer="223" to-port="1" />
 		<edge from-layer="179" from-port="5" to-layer="184" to-port="0" />
+		<edge from-layer="179" from-port="5" to-layer="223" to-port="1" />
 		<edge from-layer="180" from-port="0" to-layer="181" to-port="0" />
 		<edge from-layer="181" from-port="1" to-layer="183" to-port="0" />
 		<edge from-layer="182" from-port="0" to-layer="183" to-port="1" />
 		<edge from-layer="183" from-port="2" to-layer="184" to-port="1" />
-		<edge from-layer="184" from-port="2" to-layer="195" to-port="0" />
 		<edge from-layer="184" from-port="2" to-layer="188" to-port="0" />
-		<edge from-layer="185" from-port="0" to-layer="194" to-port="0" />
+		<edge from-layer="184" from-port="2" to-layer="195" to-port="0" />
 		<edge from-layer="185" from-port="0" to-layer="187" to-port="0" />
-		<edge from-layer="186" from-port="0" to-layer="192" to-port="0" />
+		<edge from-layer="185" from-port="0" to-layer="194" to-port="0" />
 		<edge from-layer="186" from-port="0" to-layer="193" to-port="0" />
+		<edge from-layer="186" from-port="0" to-layer="192" to-port="0" />
 		<edge from-layer="187" from-port="1" to-layer="193" to-port="1" />
 		<edge from-layer="188" from-port="1" to-layer="189" to-port="0" />
 		<edge from-layer="189" from-port="1" to-layer="191" to-port="0" />
@@ -53400,10 +56170,10 @@
 		<edge from-layer="205" from-port="2" to-layer="206" to-port="1" />
 		<edge from-layer="206" from-port="2" to-layer="217" to-port="0" />
 		<edge from-layer="206" from-port="2" to-layer="210" to-port="0" />
-		<edge from-layer="207" from-port="0" to-layer="209" to-port="0" />
 		<edge from-layer="207" from-port="0" to-layer="216" to-port="0" />
-		<edge from-layer="208" from-port="0" to-layer="215" to-port="0" />
+		<edge from-layer="207" from-port="0" to-layer="209" to-port="0" />
 		<edge from-layer="208" from-port="0" to-layer="214" to-port="0" />
+		<edge from-layer="208" from-port="0" to-layer="215" to-port="0" />
 		<edge from-layer="209" from-port="1" to-layer="215" to-port="1" />
 		<edge from-layer="210" from-port="1" to-layer="211" to-port="0" />
 		<edge from-layer="211" from-port="1" to-layer="213" to-port="0" />
@@ -53434,84 +56204,84 @@
 		<edge from-layer="235" from-port="2" to-layer="236" to-port="0" />
 		<edge from-layer="236" from-port="1" to-layer="238" to-port="0" />
 		<edge from-layer="237" from-port="0" to-layer="242" to-port="1" />
-		<edge from-layer="237" from-port="0" to-layer="3642" to-port="1" />
+		<edge from-layer="237" from-port="0" to-layer="3818" to-port="1" />
 		<edge from-layer="237" from-port="0" to-layer="238" to-port="1" />
 		<edge from-layer="238" from-port="2" to-layer="240" to-port="0" />
 		<edge from-layer="239" from-port="0" to-layer="240" to-port="1" />
 		<edge from-layer="240" from-port="2" to-layer="241" to-port="1" />
-		<edge from-layer="241" from-port="2" to-layer="244" to-port="1" />
 		<edge from-layer="241" from-port="2" to-layer="242" to-port="0" />
+		<edge from-layer="241" from-port="2" to-layer="244" to-port="1" />
 		<edge from-layer="242" from-port="2" to-layer="243" to-port="1" />
 		<edge from-layer="243" from-port="2" to-layer="244" to-port="0" />
 		<edge from-layer="244" from-port="2" to-layer="245" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="257" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="319" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="336" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="353" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="365" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="377" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="319" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="365" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="353" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="336" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="307" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="295" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="250" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="257" to-port="0" />
 		<edge from-layer="246" from-port="0" to-layer="250" to-port="1" />
 		<edge from-layer="247" from-port="0" to-layer="250" to-port="2" />
 		<edge from-layer="248" from-port="0" to-layer="250" to-port="3" />
 		<edge from-layer="249" from-port="0" to-layer="250" to-port="4" />
-		<edge from-layer="250" from-port="5" to-layer="1873" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="757" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="943" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1780" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1036" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="1687" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1129" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1594" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1222" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1501" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1315" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2059" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1408" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="850" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="1966" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2152" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="664" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="571" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2245" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1594" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1501" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1408" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1315" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1222" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="478" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1780" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1129" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1036" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="252" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="385" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="943" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1873" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2152" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="2431" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="757" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2059" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2245" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="664" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="2338" to-port="0" />
-		<edge from-layer="251" from-port="1" to-layer="252" to-port="1" />
+		<edge from-layer="250" from-port="5" to-layer="385" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="850" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="571" to-port="0" />
 		<edge from-layer="251" from-port="1" to-layer="278" to-port="0" />
+		<edge from-layer="251" from-port="1" to-layer="252" to-port="1" />
 		<edge from-layer="252" from-port="2" to-layer="290" to-port="0" />
 		<edge from-layer="253" from-port="0" to-layer="257" to-port="1" />
 		<edge from-layer="254" from-port="0" to-layer="257" to-port="2" />
 		<edge from-layer="255" from-port="0" to-layer="257" to-port="3" />
 		<edge from-layer="256" from-port="0" to-layer="257" to-port="4" />
 		<edge from-layer="257" from-port="5" to-layer="1998" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2370" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2463" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1905" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2091" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1533" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2184" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="417" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="2277" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2370" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2463" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1347" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="510" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="603" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2184" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="696" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2091" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="789" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1905" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="882" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1812" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="975" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1719" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="1068" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1626" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="289" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="1161" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1533" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="696" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="1254" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="1440" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1347" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="289" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="603" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1626" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1719" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1812" to-port="0" />
 		<edge from-layer="258" from-port="0" to-layer="262" to-port="0" />
 		<edge from-layer="259" from-port="0" to-layer="261" to-port="0" />
 		<edge from-layer="260" from-port="0" to-layer="261" to-port="1" />
@@ -53533,16 +56303,16 @@
 		<edge from-layer="276" from-port="2" to-layer="278" to-port="1" />
 		<edge from-layer="276" from-port="3" to-layer="278" to-port="2" />
 		<edge from-layer="277" from-port="0" to-layer="278" to-port="3" />
-		<edge from-layer="278" from-port="4" to-layer="341" to-port="0" />
 		<edge from-layer="278" from-port="4" to-layer="324" to-port="0" />
+		<edge from-layer="278" from-port="4" to-layer="341" to-port="0" />
 		<edge from-layer="278" from-port="4" to-layer="283" to-port="0" />
 		<edge from-layer="279" from-port="0" to-layer="283" to-port="1" />
 		<edge from-layer="280" from-port="0" to-layer="283" to-port="2" />
 		<edge from-layer="281" from-port="0" to-layer="283" to-port="3" />
 		<edge from-layer="282" from-port="0" to-layer="283" to-port="4" />
-		<edge from-layer="283" from-port="5" to-layer="288" to-port="0" />
 		<edge from-layer="283" from-port="5" to-layer="300" to-port="0" />
 		<edge from-layer="283" from-port="5" to-layer="312" to-port="0" />
+		<edge from-layer="283" from-port="5" to-layer="288" to-port="0" />
 		<edge from-layer="284" from-port="0" to-layer="288" to-port="1" />
 		<edge from-layer="285" from-port="0" to-layer="288" to-port="2" />
 		<edge from-layer="286" from-port="0" to-layer="288" to-port="3" />
@@ -53554,30 +56324,30 @@
 		<edge from-layer="292" from-port="0" to-layer="295" to-port="2" />
 		<edge from-layer="293" from-port="0" to-layer="295" to-port="3" />
 		<edge from-layer="294" from-port="0" to-layer="295" to-port="4" />
-		<edge from-layer="295" from-port="5" to-layer="796" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1168" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="982" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2191" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="2098" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="889" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2005" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2284" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="301" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2377" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1075" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1354" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2470" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="703" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1261" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="1447" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1912" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="517" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1540" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="424" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1819" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2191" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1168" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2377" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2284" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1354" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="1633" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="301" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="517" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1261" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1540" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="1726" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1075" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2470" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="796" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="982" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2005" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1912" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="424" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="889" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1819" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="610" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="703" to-port="0" />
 		<edge from-layer="296" from-port="0" to-layer="300" to-port="1" />
 		<edge from-layer="297" from-port="0" to-layer="300" to-port="2" />
 		<edge from-layer="298" from-port="0" to-layer="300" to-port="3" />
@@ -53589,30 +56359,30 @@
 		<edge from-layer="304" from-port="0" to-layer="307" to-port="2" />
 		<edge from-layer="305" from-port="0" to-layer="307" to-port="3" />
 		<edge from-layer="306" from-port="0" to-layer="307" to-port="4" />
-		<edge from-layer="307" from-port="5" to-layer="1268" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="896" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="431" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="524" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="617" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="803" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="710" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="1082" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1361" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="1454" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1547" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1640" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1733" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1826" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1919" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2477" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2384" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2291" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1175" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2198" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="313" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2105" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="2012" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="617" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2477" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1733" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="989" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="896" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="313" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="524" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="710" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1826" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="431" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1919" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="803" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2291" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1361" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1268" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2105" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2198" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1640" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1175" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2384" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1547" to-port="0" />
 		<edge from-layer="308" from-port="0" to-layer="312" to-port="1" />
 		<edge from-layer="309" from-port="0" to-layer="312" to-port="2" />
 		<edge from-layer="310" from-port="0" to-layer="312" to-port="3" />
@@ -53624,30 +56394,30 @@
 		<edge from-layer="316" from-port="0" to-layer="319" to-port="2" />
 		<edge from-layer="317" from-port="0" to-layer="319" to-port="3" />
 		<edge from-layer="318" from-port="0" to-layer="319" to-port="4" />
-		<edge from-layer="319" from-port="5" to-layer="1559" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1931" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1001" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1466" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="815" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="722" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="443" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1094" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="330" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2489" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1652" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2024" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2210" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1745" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="536" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2117" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1838" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1373" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="908" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1187" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2303" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="629" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2396" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1466" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="536" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1094" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1280" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="815" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1559" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="908" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="629" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1745" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1187" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1001" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1652" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="443" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2396" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1931" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2303" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2210" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2024" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="330" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2117" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2489" to-port="0" />
 		<edge from-layer="320" from-port="0" to-layer="324" to-port="1" />
 		<edge from-layer="321" from-port="0" to-layer="324" to-port="2" />
 		<edge from-layer="322" from-port="0" to-layer="324" to-port="3" />
@@ -53665,37 +56435,37 @@
 		<edge from-layer="333" from-port="0" to-layer="336" to-port="2" />
 		<edge from-layer="334" from-port="0" to-layer="336" to-port="3" />
 		<edge from-layer="335" from-port="0" to-layer="336" to-port="4" />
-		<edge from-layer="336" from-port="5" to-layer="2408" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1292" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="827" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1757" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="548" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1478" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2036" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="347" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1571" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="2129" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="734" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="920" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1850" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2315" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1943" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1199" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2501" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1664" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1013" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="455" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2036" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1385" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1106" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1478" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="2222" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="920" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1106" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1013" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="347" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="827" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1850" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2501" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="641" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1757" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2408" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1664" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1571" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="455" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2315" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="734" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="548" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1943" to-port="0" />
 		<edge from-layer="337" from-port="0" to-layer="341" to-port="1" />
 		<edge from-layer="338" from-port="0" to-layer="341" to-port="2" />
 		<edge from-layer="339" from-port="0" to-layer="341" to-port="3" />
 		<edge from-layer="340" from-port="0" to-layer="341" to-port="4" />
 		<edge from-layer="341" from-port="5" to-layer="358" to-port="0" />
-		<edge from-layer="341" from-port="5" to-layer="370" to-port="0" />
 		<edge from-layer="341" from-port="5" to-layer="346" to-port="0" />
+		<edge from-layer="341" from-port="5" to-layer="370" to-port="0" />
 		<edge from-layer="342" from-port="0" to-layer="346" to-port="1" />
 		<edge from-layer="343" from-port="0" to-layer="346" to-port="2" />
 		<edge from-layer="344" from-port="0" to-layer="346" to-port="3" />
@@ -53707,29 +56477,29 @@
 		<edge from-layer="350" from-port="0" to-layer="353" to-port="2" />
 		<edge from-layer="351" from-port="0" to-layer="353" to-port="3" />
 		<edge from-layer="352" from-port="0" to-layer="353" to-port="4" />
-		<edge from-layer="353" from-port="5" to-layer="1485" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1671" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1020" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2229" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1578" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1113" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="359" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2415" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="927" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1392" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="648" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="834" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1299" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="741" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2322" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2508" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="648" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="555" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="462" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="927" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="359" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="741" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="1206" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1764" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1950" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1020" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2415" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1299" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="2136" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1392" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2229" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="462" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="2043" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1485" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1578" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2322" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1671" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1113" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1764" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2508" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1950" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="1857" to-port="0" />
 		<edge from-layer="354" from-port="0" to-layer="358" to-port="1" />
 		<edge from-layer="355" from-port="0" to-layer="358" to-port="2" />
@@ -53742,30 +56512,30 @@
 		<edge from-layer="362" from-port="0" to-layer="365" to-port="2" />
 		<edge from-layer="363" from-port="0" to-layer="365" to-port="3" />
 		<edge from-layer="364" from-port="0" to-layer="365" to-port="4" />
-		<edge from-layer="365" from-port="5" to-layer="1585" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1678" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1213" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1771" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1120" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1027" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="2143" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="841" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="562" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1864" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="2515" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="469" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1957" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="934" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="562" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2050" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1399" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="2515" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1771" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="2422" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="934" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1678" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="655" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1306" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2329" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="748" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="2422" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="371" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1120" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1585" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1492" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1864" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1213" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="748" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2236" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1399" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="841" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="2143" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="469" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="371" to-port="0" />
 		<edge from-layer="366" from-port="0" to-layer="370" to-port="1" />
 		<edge from-layer="367" from-port="0" to-layer="370" to-port="2" />
 		<edge from-layer="368" from-port="0" to-layer="370" to-port="3" />
@@ -53777,30 +56547,30 @@
 		<edge from-layer="374" from-port="0" to-layer="377" to-port="2" />
 		<edge from-layer="375" from-port="0" to-layer="377" to-port="3" />
 		<edge from-layer="376" from-port="0" to-layer="377" to-port="4" />
-		<edge from-layer="377" from-port="5" to-layer="1313" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="383" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="1406" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1313" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2243" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1685" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="569" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2336" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2429" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1778" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2522" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1964" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1871" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="1034" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1592" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1220" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1499" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="662" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="1127" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="941" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="569" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="383" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2336" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="755" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2243" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2429" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2522" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="662" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="2150" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1871" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="476" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1499" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="2057" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1778" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1964" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1685" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1220" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="848" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="755" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="476" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1592" to-port="0" />
 		<edge from-layer="378" from-port="0" to-layer="382" to-port="1" />
 		<edge from-layer="379" from-port="0" to-layer="382" to-port="2" />
 		<edge from-layer="380" from-port="0" to-layer="382" to-port="3" />
@@ -53831,16 +56601,16 @@
 		<edge from-layer="404" from-port="2" to-layer="406" to-port="1" />
 		<edge from-layer="404" from-port="3" to-layer="406" to-port="2" />
 		<edge from-layer="405" from-port="0" to-layer="406" to-port="3" />
+		<edge from-layer="406" from-port="4" to-layer="437" to-port="0" />
 		<edge from-layer="406" from-port="4" to-layer="411" to-port="0" />
 		<edge from-layer="406" from-port="4" to-layer="449" to-port="0" />
-		<edge from-layer="406" from-port="4" to-layer="437" to-port="0" />
 		<edge from-layer="407" from-port="0" to-layer="411" to-port="1" />
 		<edge from-layer="408" from-port="0" to-layer="411" to-port="2" />
 		<edge from-layer="409" from-port="0" to-layer="411" to-port="3" />
 		<edge from-layer="410" from-port="0" to-layer="411" to-port="4" />
-		<edge from-layer="411" from-port="5" to-layer="416" to-port="0" />
 		<edge from-layer="411" from-port="5" to-layer="430" to-port="0" />
 		<edge from-layer="411" from-port="5" to-layer="423" to-port="0" />
+		<edge from-layer="411" from-port="5" to-layer="416" to-port="0" />
 		<edge from-layer="412" from-port="0" to-layer="416" to-port="1" />
 		<edge from-layer="413" from-port="0" to-layer="416" to-port="2" />
 		<edge from-layer="414" from-port="0" to-layer="416" to-port="3" />
@@ -53866,8 +56636,8 @@
 		<edge from-layer="434" from-port="0" to-layer="437" to-port="2" />
 		<edge from-layer="435" from-port="0" to-layer="437" to-port="3" />
 		<edge from-layer="436" from-port="0" to-layer="437" to-port="4" />
-		<edge from-layer="437" from-port="5" to-layer="475" to-port="0" />
 		<edge from-layer="437" from-port="5" to-layer="442" to-port="0" />
+		<edge from-layer="437" from-port="5" to-layer="475" to-port="0" />
 		<edge from-layer="438" from-port="0" to-layer="442" to-port="1" />
 		<edge from-layer="439" from-port="0" to-layer="442" to-port="2" />
 		<edge from-layer="440" from-port="0" to-layer="442" to-port="3" />
@@ -53880,8 +56650,8 @@
 		<edge from-layer="447" from-port="0" to-layer="449" to-port="3" />
 		<edge from-layer="448" from-port="0" to-layer="449" to-port="4" />
 		<edge from-layer="449" from-port="5" to-layer="454" to-port="0" />
-		<edge from-layer="449" from-port="5" to-layer="468" to-port="0" />
 		<edge from-layer="449" from-port="5" to-layer="461" to-port="0" />
+		<edge from-layer="449" from-port="5" to-layer="468" to-port="0" />
 		<edge from-layer="450" from-port="0" to-layer="454" to-port="1" />
 		<edge from-layer="451" from-port="0" to-layer="454" to-port="2" />
 		<edge from-layer="452" from-port="0" to-layer="454" to-port="3" />
@@ -53930,19 +56700,19 @@
 		<edge from-layer="494" from-port="2" to-layer="495" to-port="0" />
 		<edge from-layer="495" from-port="1" to-layer="497" to-port="0" />
 		<edge from-layer="496" from-port="0" to-layer="497" to-port="1" />
-		<edge from-layer="497" from-port="2" to-layer="499" to-port="1" />
 		<edge from-layer="497" from-port="3" to-layer="499" to-port="2" />
+		<edge from-layer="497" from-port="2" to-layer="499" to-port="1" />
 		<edge from-layer="498" from-port="0" to-layer="499" to-port="3" />
-		<edge from-layer="499" from-port="4" to-layer="504" to-port="0" />
 		<edge from-layer="499" from-port="4" to-layer="542" to-port="0" />
+		<edge from-layer="499" from-port="4" to-layer="504" to-port="0" />
 		<edge from-layer="499" from-port="4" to-layer="530" to-port="0" />
 		<edge from-layer="500" from-port="0" to-layer="504" to-port="1" />
 		<edge from-layer="501" from-port="0" to-layer="504" to-port="2" />
 		<edge from-layer="502" from-port="0" to-layer="504" to-port="3" />
 		<edge from-layer="503" from-port="0" to-layer="504" to-port="4" />
-		<edge from-layer="504" from-port="5" to-layer="516" to-port="0" />
-		<edge from-layer="504" from-port="5" to-layer="523" to-port="0" />
 		<edge from-layer="504" from-port="5" to-layer="509" to-port="0" />
+		<edge from-layer="504" from-port="5" to-layer="523" to-port="0" />
+		<edge from-layer="504" from-port="5" to-layer="516" to-port="0" />
 		<edge from-layer="505" from-port="0" to-layer="509" to-port="1" />
 		<edge from-layer="506" from-port="0" to-layer="509" to-port="2" />
 		<edge from-layer="507" from-port="0" to-layer="509" to-port="3" />
@@ -53981,9 +56751,9 @@
 		<edge from-layer="539" from-port="0" to-layer="542" to-port="2" />
 		<edge from-layer="540" from-port="0" to-layer="542" to-port="3" />
 		<edge from-layer="541" from-port="0" to-layer="542" to-port="4" />
-		<edge from-layer="542" from-port="5" to-layer="547" to-port="0" />
-		<edge from-layer="542" from-port="5" to-layer="554" to-port="0" />
 		<edge from-layer="542" from-port="5" to-layer="561" to-port="0" />
+		<edge from-layer="542" from-port="5" to-layer="554" to-port="0" />
+		<edge from-layer="542" from-port="5" to-layer="547" to-port="0" />
 		<edge from-layer="543" from-port="0" to-layer="547" to-port="1" />
 		<edge from-layer="544" from-port="0" to-layer="547" to-port="2" />
 		<edge from-layer="545" from-port="0" to-layer="547" to-port="3" />
@@ -54032,19 +56802,19 @@
 		<edge from-layer="587" from-port="2" to-layer="588" to-port="0" />
 		<edge from-layer="588" from-port="1" to-layer="590" to-port="0" />
 		<edge from-layer="589" from-port="0" to-layer="590" to-port="1" />
-		<edge from-layer="590" from-port="2" to-layer="592" to-port="1" />
 		<edge from-layer="590" from-port="3" to-layer="592" to-port="2" />
+		<edge from-layer="590" from-port="2" to-layer="592" to-port="1" />
 		<edge from-layer="591" from-port="0" to-layer="592" to-port="3" />
-		<edge from-layer="592" from-port="4" to-layer="597" to-port="0" />
 		<edge from-layer="592" from-port="4" to-layer="635" to-port="0" />
 		<edge from-layer="592" from-port="4" to-layer="623" to-port="0" />
+		<edge from-layer="592" from-port="4" to-layer="597" to-port="0" />
 		<edge from-layer="593" from-port="0" to-layer="597" to-port="1" />
 		<edge from-layer="594" from-port="0" to-layer="597" to-port="2" />
 		<edge from-layer="595" from-port="0" to-layer="597" to-port="3" />
 		<edge from-layer="596" from-port="0" to-layer="597" to-port="4" />
-		<edge from-layer="597" from-port="5" to-layer="616" to-port="0" />
-		<edge from-layer="597" from-port="5" to-layer="602" to-port="0" />
 		<edge from-layer="597" from-port="5" to-layer="609" to-port="0" />
+		<edge from-layer="597" from-port="5" to-layer="602" to-port="0" />
+		<edge from-layer="597" from-port="5" to-layer="616" to-port="0" />
 		<edge from-layer="598" from-port="0" to-layer="602" to-port="1" />
 		<edge from-layer="599" from-port="0" to-layer="602" to-port="2" />
 		<edge from-layer="600" from-port="0" to-layer="602" to-port="3" />
@@ -54083,9 +56853,9 @@
 		<edge from-layer="632" from-port="0" to-layer="635" to-port="2" />
 		<edge from-layer="633" from-port="0" to-layer="635" to-port="3" />
 		<edge from-layer="634" from-port="0" to-layer="635" to-port="4" />
-		<edge from-layer="635" from-port="5" to-layer="647" to-port="0" />
 		<edge from-layer="635" from-port="5" to-layer="640" to-port="0" />
 		<edge from-layer="635" from-port="5" to-layer="654" to-port="0" />
+		<edge from-layer="635" from-port="5" to-layer="647" to-port="0" />
 		<edge from-layer="636" from-port="0" to-layer="640" to-port="1" />
 		<edge from-layer="637" from-port="0" to-layer="640" to-port="2" />
 		<edge from-layer="638" from-port="0" to-layer="640" to-port="3" />
@@ -54113,8 +56883,8 @@
 		<edge from-layer="660" from-port="0" to-layer="661" to-port="4" />
 		<edge from-layer="661" from-port="5" to-layer="662" to-port="1" />
 		<edge from-layer="662" from-port="2" to-layer="663" to-port="1" />
-		<edge from-layer="663" from-port="2" to-layer="685" to-port="0" />
 		<edge from-layer="663" from-port="2" to-layer="664" to-port="1" />
+		<edge from-layer="663" from-port="2" to-layer="685" to-port="0" />
 		<edge from-layer="664" from-port="2" to-layer="697" to-port="0" />
 		<edge from-layer="665" from-port="0" to-layer="669" to-port="0" />
 		<edge from-layer="666" from-port="0" to-layer="668" to-port="0" />
@@ -54137,16 +56907,16 @@
 		<edge from-layer="683" from-port="3" to-layer="685" to-port="2" />
 		<edge from-layer="683" from-port="2" to-layer="685" to-port="1" />
 		<edge from-layer="684" from-port="0" to-layer="685" to-port="3" />
-		<edge from-layer="685" from-port="4" to-layer="728" to-port="0" />
 		<edge from-layer="685" from-port="4" to-layer="690" to-port="0" />
+		<edge from-layer="685" from-port="4" to-layer="728" to-port="0" />
 		<edge from-layer="685" from-port="4" to-layer="716" to-port="0" />
 		<edge from-layer="686" from-port="0" to-layer="690" to-port="1" />
 		<edge from-layer="687" from-port="0" to-layer="690" to-port="2" />
 		<edge from-layer="688" from-port="0" to-layer="690" to-port="3" />
 		<edge from-layer="689" from-port="0" to-layer="690" to-port="4" />
-		<edge from-layer="690" from-port="5" to-layer="702" to-port="0" />
-		<edge from-layer="690" from-port="5" to-layer="709" to-port="0" />
 		<edge from-layer="690" from-port="5" to-layer="695" to-port="0" />
+		<edge from-layer="690" from-port="5" to-layer="709" to-port="0" />
+		<edge from-layer="690" from-port="5" to-layer="702" to-port="0" />
 		<edge from-layer="691" from-port="0" to-layer="695" to-port="1" />
 		<edge from-layer="692" from-port="0" to-layer="695" to-port="2" />
 		<edge from-layer="693" from-port="0" to-layer="695" to-port="3" />
@@ -54185,8 +56955,8 @@
 		<edge from-layer="725" from-port="0" to-layer="728" to-port="2" />
 		<edge from-layer="726" from-port="0" to-layer="728" to-port="3" />
 		<edge from-layer="727" from-port="0" to-layer="728" to-port="4" />
-		<edge from-layer="728" from-port="5" to-layer="733" to-port="0" />
 		<edge from-layer="728" from-port="5" to-layer="747" to-port="0" />
+		<edge from-layer="728" from-port="5" to-layer="733" to-port="0" />
 		<edge from-layer="728" from-port="5" to-layer="740" to-port="0" />
 		<edge from-layer="729" from-port="0" to-layer="733" to-port="1" />
 		<edge from-layer="730" from-port="0" to-layer="733" to-port="2" />
@@ -54215,8 +56985,8 @@
 		<edge from-layer="753" from-port="0" to-layer="754" to-port="4" />
 		<edge from-layer="754" from-port="5" to-layer="755" to-port="1" />
 		<edge from-layer="755" from-port="2" to-layer="756" to-port="1" />
-		<edge from-layer="756" from-port="2" to-layer="757" to-port="1" />
 		<edge from-layer="756" from-port="2" to-layer="778" to-port="0" />
+		<edge from-layer="756" from-port="2" to-layer="757" to-port="1" />
 		<edge from-layer="757" from-port="2" to-layer="790" to-port="0" />
 		<edge from-layer="758" from-port="0" to-layer="762" to-port="0" />
 		<edge from-layer="759" from-port="0" to-layer="761" to-port="0" />
@@ -54236,19 +57006,19 @@
 		<edge from-layer="773" from-port="2" to-layer="774" to-port="0" />
 		<edge from-layer="774" from-port="1" to-layer="776" to-port="0" />
 		<edge from-layer="775" from-port="0" to-layer="776" to-port="1" />
-		<edge from-layer="776" from-port="3" to-layer="778" to-port="2" />
 		<edge from-layer="776" from-port="2" to-layer="778" to-port="1" />
+		<edge from-layer="776" from-port="3" to-layer="778" to-port="2" />
 		<edge from-layer="777" from-port="0" to-layer="778" to-port="3" />
-		<edge from-layer="778" from-port="4" to-layer="809" to-port="0" />
 		<edge from-layer="778" from-port="4" to-layer="783" to-port="0" />
+		<edge from-layer="778" from-port="4" to-layer="809" to-port="0" />
 		<edge from-layer="778" from-port="4" to-layer="821" to-port="0" />
 		<edge from-layer="779" from-port="0" to-layer="783" to-port="1" />
 		<edge from-layer="780" from-port="0" to-layer="783" to-port="2" />
 		<edge from-layer="781" from-port="0" to-layer="783" to-port="3" />
 		<edge from-layer="782" from-port="0" to-layer="783" to-port="4" />
-		<edge from-layer="783" from-port="5" to-layer="788" to-port="0" />
 		<edge from-layer="783" from-port="5" to-layer="795" to-port="0" />
 		<edge from-layer="783" from-port="5" to-layer="802" to-port="0" />
+		<edge from-layer="783" from-port="5" to-layer="788" to-port="0" />
 		<edge from-layer="784" from-port="0" to-layer="788" to-port="1" />
 		<edge from-layer="785" from-port="0" to-layer="788" to-port="2" />
 		<edge from-layer="786" from-port="0" to-layer="788" to-port="3" />
@@ -54274,8 +57044,8 @@
 		<edge from-layer="806" from-port="0" to-layer="809" to-port="2" />
 		<edge from-layer="807" from-port="0" to-layer="809" to-port="3" />
 		<edge from-layer="808" from-port="0" to-layer="809" to-port="4" />
-		<edge from-layer="809" from-port="5" to-layer="847" to-port="0" />
 		<edge from-layer="809" from-port="5" to-layer="814" to-port="0" />
+		<edge from-layer="809" from-port="5" to-layer="847" to-port="0" />
 		<edge from-layer="810" from-port="0" to-layer="814" to-port="1" />
 		<edge from-layer="811" from-port="0" to-layer="814" to-port="2" />
 		<edge from-layer="812" from-port="0" to-layer="814" to-port="3" />
@@ -54287,9 +57057,9 @@
 		<edge from-layer="818" from-port="0" to-layer="821" to-port="2" />
 		<edge from-layer="819" from-port="0" to-layer="821" to-port="3" />
 		<edge from-layer="820" from-port="0" to-layer="821" to-port="4" />
-		<edge from-layer="821" from-port="5" to-layer="833" to-port="0" />
-		<edge from-layer="821" from-port="5" to-layer="840" to-port="0" />
 		<edge from-layer="821" from-port="5" to-layer="826" to-port="0" />
+		<edge from-layer="821" from-port="5" to-layer="840" to-port="0" />
+		<edge from-layer="821" from-port="5" to-layer="833" to-port="0" />
 		<edge from-layer="822" from-port="0" to-layer="826" to-port="1" />
 		<edge from-layer="823" from-port="0" to-layer="826" to-port="2" />
 		<edge from-layer="824" from-port="0" to-layer="826" to-port="3" />
@@ -54317,8 +57087,8 @@
 		<edge from-layer="846" from-port="0" to-layer="847" to-port="4" />
 		<edge from-layer="847" from-port="5" to-layer="848" to-port="1" />
 		<edge from-layer="848" from-port="2" to-layer="849" to-port="1" />
-		<edge from-layer="849" from-port="2" to-layer="871" to-port="0" />
 		<edge from-layer="849" from-port="2" to-layer="850" to-port="1" />
+		<edge from-layer="849" from-port="2" to-layer="871" to-port="0" />
 		<edge from-layer="850" from-port="2" to-layer="883" to-port="0" />
 		<edge from-layer="851" from-port="0" to-layer="855" to-port="0" />
 		<edge from-layer="852" from-port="0" to-layer="854" to-port="0" />
@@ -54338,8 +57108,8 @@
 		<edge from-layer="866" from-port="2" to-layer="867" to-port="0" />
 		<edge from-layer="867" from-port="1" to-layer="869" to-port="0" />
 		<edge from-layer="868" from-port="0" to-layer="869" to-port="1" />
-		<edge from-layer="869" from-port="3" to-layer="871" to-port="2" />
 		<edge from-layer="869" from-port="2" to-layer="871" to-port="1" />
+		<edge from-layer="869" from-port="3" to-layer="871" to-port="2" />
 		<edge from-layer="870" from-port="0" to-layer="871" to-port="3" />
 		<edge from-layer="871" from-port="4" to-layer="876" to-port="0" />
 		<edge from-layer="871" from-port="4" to-layer="914" to-port="0" />
@@ -54348,9 +57118,9 @@
 		<edge from-layer="873" from-port="0" to-layer="876" to-port="2" />
 		<edge from-layer="874" from-port="0" to-layer="876" to-port="3" />
 		<edge from-layer="875" from-port="0" to-layer="876" to-port="4" />
-		<edge from-layer="876" from-port="5" to-layer="888" to-port="0" />
 		<edge from-layer="876" from-port="5" to-layer="881" to-port="0" />
 		<edge from-layer="876" from-port="5" to-layer="895" to-port="0" />
+		<edge from-layer="876" from-port="5" to-layer="888" to-port="0" />
 		<edge from-layer="877" from-port="0" to-layer="881" to-port="1" />
 		<edge from-layer="878" from-port="0" to-layer="881" to-port="2" />
 		<edge from-layer="879" from-port="0" to-layer="881" to-port="3" />
@@ -54376,8 +57146,8 @@
 		<edge from-layer="899" from-port="0" to-layer="902" to-port="2" />
 		<edge from-layer="900" from-port="0" to-layer="902" to-port="3" />
 		<edge from-layer="901" from-port="0" to-layer="902" to-port="4" />
-		<edge from-layer="902" from-port="5" to-layer="907" to-port="0" />
 		<edge from-layer="902" from-port="5" to-layer="940" to-port="0" />
+		<edge from-layer="902" from-port="5" to-layer="907" to-port="0" />
 		<edge from-layer="903" from-port="0" to-layer="907" to-port="1" />
 		<edge from-layer="904" from-port="0" to-layer="907" to-port="2" />
 		<edge from-layer="905" from-port="0" to-layer="907" to-port="3" />
@@ -54419,8 +57189,8 @@
 		<edge from-layer="939" from-port="0" to-layer="940" to-port="4" />
 		<edge from-layer="940" from-port="5" to-layer="941" to-port="1" />
 		<edge from-layer="941" from-port="2" to-layer="942" to-port="1" />
-		<edge from-layer="942" from-port="2" to-layer="964" to-port="0" />
 		<edge from-layer="942" from-port="2" to-layer="943" to-port="1" />
+		<edge from-layer="942" from-port="2" to-layer="964" to-port="0" />
 		<edge from-layer="943" from-port="2" to-layer="976" to-port="0" />
 		<edge from-layer="944" from-port="0" to-layer="948" to-port="0" />
 		<edge from-layer="945" from-port="0" to-layer="947" to-port="0" />
@@ -54440,19 +57210,19 @@
 		<edge from-layer="959" from-port="2" to-layer="960" to-port="0" />
 		<edge from-layer="960" from-port="1" to-layer="962" to-port="0" />
 		<edge from-layer="961" from-port="0" to-layer="962" to-port="1" />
-		<edge from-layer="962" from-port="2" to-layer="964" to-port="1" />
 		<edge from-layer="962" from-port="3" to-layer="964" to-port="2" />
+		<edge from-layer="962" from-port="2" to-layer="964" to-port="1" />
 		<edge from-layer="963" from-port="0" to-layer="964" to-port="3" />
+		<edge from-layer="964" from-port="4" to-layer="1007" to-port="0" />
 		<edge from-layer="964" from-port="4" to-layer="969" to-port="0" />
 		<edge from-layer="964" from-port="4" to-layer="995" to-port="0" />
-		<edge from-layer="964" from-port="4" to-layer="1007" to-port="0" />
 		<edge from-layer="965" from-port="0" to-layer="969" to-port="1" />
 		<edge from-layer="966" from-port="0" to-layer="969" to-port="2" />
 		<edge from-layer="967" from-port="0" to-layer="969" to-port="3" />
 		<edge from-layer="968" from-port="0" to-layer="969" to-port="4" />
+		<edge from-layer="969" from-port="5" to-layer="974" to-port="0" />
 		<edge from-layer="969" from-port="5" to-layer="988" to-port="0" />
 		<edge from-layer="969" from-port="5" to-layer="981" to-port="0" />
-		<edge from-layer="969" from-port="5" to-layer="974" to-port="0" />
 		<edge from-layer="970" from-port="0" to-layer="974" to-port="1" />
 		<edge from-layer="971" from-port="0" to-layer="974" to-port="2" />
 		<edge from-layer="972" from-port="0" to-layer="974" to-port="3" />
@@ -54478,8 +57248,8 @@
 		<edge from-layer="992" from-port="0" to-layer="995" to-port="2" />
 		<edge from-layer="993" from-port="0" to-layer="995" to-port="3" />
 		<edge from-layer="994" from-port="0" to-layer="995" to-port="4" />
-		<edge from-layer="995" from-port="5" to-layer="1000" to-port="0" />
 		<edge from-layer="995" from-port="5" to-layer="1033" to-port="0" />
+		<edge from-layer="995" from-port="5" to-layer="1000" to-port="0" />
 		<edge from-layer="996" from-port="0" to-layer="1000" to-port="1" />
 		<edge from-layer="997" from-port="0" to-layer="1000" to-port="2" />
 		<edge from-layer="998" from-port="0" to-layer="1000" to-port="3" />
@@ -54491,9 +57261,9 @@
 		<edge from-layer="1004" from-port="0" to-layer="1007" to-port="2" />
 		<edge from-layer="1005" from-port="0" to-layer="1007" to-port="3" />
 		<edge from-layer="1006" from-port="0" to-layer="1007" to-port="4" />
+		<edge from-layer="1007" from-port="5" to-layer="1019" to-port="0" />
 		<edge from-layer="1007" from-port="5" to-layer="1012" to-port="0" />
 		<edge from-layer="1007" from-port="5" to-layer="1026" to-port="0" />
-		<edge from-layer="1007" from-port="5" to-layer="1019" to-port="0" />
 		<edge from-layer="1008" from-port="0" to-layer="1012" to-port="1" />
 		<edge from-layer="1009" from-port="0" to-layer="1012" to-port="2" />
 		<edge from-layer="1010" from-port="0" to-layer="1012" to-port="3" />
@@ -54545,16 +57315,16 @@
 		<edge from-layer="1055" from-port="2" to-layer="1057" to-port="1" />
 		<edge from-layer="1055" from-port="3" to-layer="1057" to-port="2" />
 		<edge from-layer="1056" from-port="0" to-layer="1057" to-port="3" />
-		<edge from-layer="1057" from-port="4" to-layer="1100" to-port="0" />
 		<edge from-layer="1057" from-port="4" to-layer="1062" to-port="0" />
+		<edge from-layer="1057" from-port="4" to-layer="1100" to-port="0" />
 		<edge from-layer="1057" from-port="4" to-layer="1088" to-port="0" />
 		<edge from-layer="1058" from-port="0" to-layer="1062" to-port="1" />
 		<edge from-layer="1059" from-port="0" to-layer="1062" to-port="2" />
 		<edge from-layer="1060" from-port="0" to-layer="1062" to-port="3" />
 		<edge from-layer="1061" from-port="0" to-layer="1062" to-port="4" />
+		<edge from-layer="1062" from-port="5" to-layer="1074" to-port="0" />
 		<edge from-layer="1062" from-port="5" to-layer="1067" to-port="0" />
 		<edge from-layer="1062" from-port="5" to-layer="1081" to-port="0" />
-		<edge from-layer="1062" from-port="5" to-layer="1074" to-port="0" />
 		<edge from-layer="1063" from-port="0" to-layer="1067" to-port="1" />
 		<edge from-layer="1064" from-port="0" to-layer="1067" to-port="2" />
 		<edge from-layer="1065" from-port="0" to-layer="1067" to-port="3" />
@@ -54580,8 +57350,8 @@
 		<edge from-layer="1085" from-port="0" to-layer="1088" to-port="2" />
 		<edge from-layer="1086" from-port="0" to-layer="1088" to-port="3" />
 		<edge from-layer="1087" from-port="0" to-layer="1088" to-port="4" />
-		<edge from-layer="1088" from-port="5" to-layer="1126" to-port="0" />
 		<edge from-layer="1088" from-port="5" to-layer="1093" to-port="0" />
+		<edge from-layer="1088" from-port="5" to-layer="1126" to-port="0" />
 		<edge from-layer="1089" from-port="0" to-layer="1093" to-port="1" />
 		<edge from-layer="1090" from-port="0" to-layer="1093" to-port="2" />
 		<edge from-layer="1091" from-port="0" to-layer="1093" to-port="3" />
@@ -54623,8 +57393,8 @@
 		<edge from-layer="1125" from-port="0" to-layer="1126" to-port="4" />
 		<edge from-layer="1126" from-port="5" to-layer="1127" to-port="1" />
 		<edge from-layer="1127" from-port="2" to-layer="1128" to-port="1" />
-		<edge from-layer="1128" from-port="2" to-layer="1150" to-port="0" />
 		<edge from-layer="1128" from-port="2" to-layer="1129" to-port="1" />
+		<edge from-layer="1128" from-port="2" to-layer="1150" to-port="0" />
 		<edge from-layer="1129" from-port="2" to-layer="1162" to-port="0" />
 		<edge from-layer="1130" from-port="0" to-layer="1134" to-port="0" />
 		<edge from-layer="1131" from-port="0" to-layer="1133" to-port="0" />
@@ -54654,9 +57424,9 @@
 		<edge from-layer="1152" from-port="0" to-layer="1155" to-port="2" />
 		<edge from-layer="1153" from-port="0" to-layer="1155" to-port="3" />
 		<edge from-layer="1154" from-port="0" to-layer="1155" to-port="4" />
-		<edge from-layer="1155" from-port="5" to-layer="1160" to-port="0" />
-		<edge from-layer="1155" from-port="5" to-layer="1167" to-port="0" />
 		<edge from-layer="1155" from-port="5" to-layer="1174" to-port="0" />
+		<edge from-layer="1155" from-port="5" to-layer="1167" to-port="0" />
+		<edge from-layer="1155" from-port="5" to-layer="1160" to-port="0" />
 		<edge from-layer="1156" from-port="0" to-layer="1160" to-port="1" />
 		<edge from-layer="1157" from-port="0" to-layer="1160" to-port="2" />
 		<edge from-layer="1158" from-port="0" to-layer="1160" to-port="3" />
@@ -54682,8 +57452,8 @@
 		<edge from-layer="1178" from-port="0" to-layer="1181" to-port="2" />
 		<edge from-layer="1179" from-port="0" to-layer="1181" to-port="3" />
 		<edge from-layer="1180" from-port="0" to-layer="1181" to-port="4" />
-		<edge from-layer="1181" from-port="5" to-layer="1186" to-port="0" />
 		<edge from-layer="1181" from-port="5" to-layer="1219" to-port="0" />
+		<edge from-layer="1181" from-port="5" to-layer="1186" to-port="0" />
 		<edge from-layer="1182" from-port="0" to-layer="1186" to-port="1" />
 		<edge from-layer="1183" from-port="0" to-layer="1186" to-port="2" />
 		<edge from-layer="1184" from-port="0" to-layer="1186" to-port="3" />
@@ -54749,15 +57519,15 @@
 		<edge from-layer="1241" from-port="2" to-layer="1243" to-port="1" />
 		<edge from-layer="1241" from-port="3" to-layer="1243" to-port="2" />
 		<edge from-layer="1242" from-port="0" to-layer="1243" to-port="3" />
+		<edge from-layer="1243" from-port="4" to-layer="1248" to-port="0" />
 		<edge from-layer="1243" from-port="4" to-layer="1286" to-port="0" />
 		<edge from-layer="1243" from-port="4" to-layer="1274" to-port="0" />
-		<edge from-layer="1243" from-port="4" to-layer="1248" to-port="0" />
 		<edge from-layer="1244" from-port="0" to-layer="1248" to-port="1" />
 		<edge from-layer="1245" from-port="0" to-layer="1248" to-port="2" />
 		<edge from-layer="1246" from-port="0" to-layer="1248" to-port="3" />
 		<edge from-layer="1247" from-port="0" to-layer="1248" to-port="4" />
-		<edge from-layer="1248" from-port="5" to-layer="1260" to-port="0" />
 		<edge from-layer="1248" from-port="5" to-layer="1267" to-port="0" />
+		<edge from-layer="1248" from-port="5" to-layer="1260" to-port="0" />
 		<edge from-layer="1248" from-port="5" to-layer="1253" to-port="0" />
 		<edge from-layer="1249" from-port="0" to-layer="1253" to-port="1" />
 		<edge from-layer="1250" from-port="0" to-layer="1253" to-port="2" />
@@ -54784,8 +57554,8 @@
 		<edge from-layer="1271" from-port="0" to-layer="1274" to-port="2" />
 		<edge from-layer="1272" from-port="0" to-layer="1274" to-port="3" />
 		<edge from-layer="1273" from-port="0" to-layer="1274" to-port="4" />
-		<edge from-layer="1274" from-port="5" to-layer="1312" to-port="0" />
 		<edge from-layer="1274" from-port="5" to-layer="1279" to-port="0" />
+		<edge from-layer="1274" from-port="5" to-layer="1312" to-port="0" />
 		<edge from-layer="1275" from-port="0" to-layer="1279" to-port="1" />
 		<edge from-layer="1276" from-port="0" to-layer="1279" to-port="2" />
 		<edge from-layer="1277" from-port="0" to-layer="1279" to-port="3" />
@@ -54797,9 +57567,9 @@
 		<edge from-layer="1283" from-port="0" to-layer="1286" to-port="2" />
 		<edge from-layer="1284" from-port="0" to-layer="1286" to-port="3" />
 		<edge from-layer="1285" from-port="0" to-layer="1286" to-port="4" />
-		<edge from-layer="1286" from-port="5" to-layer="1291" to-port="0" />
 		<edge from-layer="1286" from-port="5" to-layer="1298" to-port="0" />
 		<edge from-layer="1286" from-port="5" to-layer="1305" to-port="0" />
+		<edge from-layer="1286" from-port="5" to-layer="1291" to-port="0" />
 		<edge from-layer="1287" from-port="0" to-layer="1291" to-port="1" />
 		<edge from-layer="1288" from-port="0" to-layer="1291" to-port="2" />
 		<edge from-layer="1289" from-port="0" to-layer="1291" to-port="3" />
@@ -54827,8 +57597,8 @@
 		<edge from-layer="1311" from-port="0" to-layer="1312" to-port="4" />
 		<edge from-layer="1312" from-port="5" to-layer="1313" to-port="1" />
 		<edge from-layer="1313" from-port="2" to-layer="1314" to-port="1" />
-		<edge from-layer="1314" from-port="2" to-layer="1315" to-port="1" />
 		<edge from-layer="1314" from-port="2" to-layer="1336" to-port="0" />
+		<edge from-layer="1314" from-port="2" to-layer="1315" to-port="1" />
 		<edge from-layer="1315" from-port="2" to-layer="1348" to-port="0" />
 		<edge from-layer="1316" from-port="0" to-layer="1320" to-port="0" />
 		<edge from-layer="1317" from-port="0" to-layer="1319" to-port="0" />
@@ -54848,19 +57618,19 @@
 		<edge from-layer="1331" from-port="2" to-layer="1332" to-port="0" />
 		<edge from-layer="1332" from-port="1" to-layer="1334" to-port="0" />
 		<edge from-layer="1333" from-port="0" to-layer="1334" to-port="1" />
-		<edge from-layer="1334" from-port="3" to-layer="1336" to-port="2" />
 		<edge from-layer="1334" from-port="2" to-layer="1336" to-port="1" />
+		<edge from-layer="1334" from-port="3" to-layer="1336" to-port="2" />
 		<edge from-layer="1335" from-port="0" to-layer="1336" to-port="3" />
-		<edge from-layer="1336" from-port="4" to-layer="1341" to-port="0" />
 		<edge from-layer="1336" from-port="4" to-layer="1379" to-port="0" />
 		<edge from-layer="1336" from-port="4" to-layer="1367" to-port="0" />
+		<edge from-layer="1336" from-port="4" to-layer="1341" to-port="0" />
 		<edge from-layer="1337" from-port="0" to-layer="1341" to-port="1" />
 		<edge from-layer="1338" from-port="0" to-layer="1341" to-port="2" />
 		<edge from-layer="1339" from-port="0" to-layer="1341" to-port="3" />
 		<edge from-layer="1340" from-port="0" to-layer="1341" to-port="4" />
-		<edge from-layer="1341" from-port="5" to-layer="1360" to-port="0" />
-		<edge from-layer="1341" from-port="5" to-layer="1346" to-port="0" />
 		<edge from-layer="1341" from-port="5" to-layer="1353" to-port="0" />
+		<edge from-layer="1341" from-port="5" to-layer="1346" to-port="0" />
+		<edge from-layer="1341" from-port="5" to-layer="1360" to-port="0" />
 		<edge from-layer="1342" from-port="0" to-layer="1346" to-port="1" />
 		<edge from-layer="1343" from-port="0" to-layer="1346" to-port="2" />
 		<edge from-layer="1344" from-port="0" to-layer="1346" to-port="3" />
@@ -54899,9 +57669,9 @@
 		<edge from-layer="1376" from-port="0" to-layer="1379" to-port="2" />
 		<edge from-layer="1377" from-port="0" to-layer="1379" to-port="3" />
 		<edge from-layer="1378" from-port="0" to-layer="1379" to-port="4" />
-		<edge from-layer="1379" from-port="5" to-layer="1384" to-port="0" />
 		<edge from-layer="1379" from-port="5" to-layer="1398" to-port="0" />
 		<edge from-layer="1379" from-port="5" to-layer="1391" to-port="0" />
+		<edge from-layer="1379" from-port="5" to-layer="1384" to-port="0" />
 		<edge from-layer="1380" from-port="0" to-layer="1384" to-port="1" />
 		<edge from-layer="1381" from-port="0" to-layer="1384" to-port="2" />
 		<edge from-layer="1382" from-port="0" to-layer="1384" to-port="3" />
@@ -54929,8 +57699,8 @@
 		<edge from-layer="1404" from-port="0" to-layer="1405" to-port="4" />
 		<edge from-layer="1405" from-port="5" to-layer="1406" to-port="1" />
 		<edge from-layer="1406" from-port="2" to-layer="1407" to-port="1" />
-		<edge from-layer="1407" from-port="2" to-layer="1429" to-port="0" />
 		<edge from-layer="1407" from-port="2" to-layer="1408" to-port="1" />
+		<edge from-layer="1407" from-port="2" to-layer="1429" to-port="0" />
 		<edge from-layer="1408" from-port="2" to-layer="1441" to-port="0" />
 		<edge from-layer="1409" from-port="0" to-layer="1413" to-port="0" />
 		<edge from-layer="1410" from-port="0" to-layer="1412" to-port="0" />
@@ -54960,9 +57730,9 @@
 		<edge from-layer="1431" from-port="0" to-layer="1434" to-port="2" />
 		<edge from-layer="1432" from-port="0" to-layer="1434" to-port="3" />
 		<edge from-layer="1433" from-port="0" to-layer="1434" to-port="4" />
-		<edge from-layer="1434" from-port="5" to-layer="1439" to-port="0" />
-		<edge from-layer="1434" from-port="5" to-layer="1446" to-port="0" />
 		<edge from-layer="1434" from-port="5" to-layer="1453" to-port="0" />
+		<edge from-layer="1434" from-port="5" to-layer="1446" to-port="0" />
+		<edge from-layer="1434" from-port="5" to-layer="1439" to-port="0" />
 		<edge from-layer="1435" from-port="0" to-layer="1439" to-port="1" />
 		<edge from-layer="1436" from-port="0" to-layer="1439" to-port="2" />
 		<edge from-layer="1437" from-port="0" to-layer="1439" to-port="3" />
@@ -55001,9 +57771,9 @@
 		<edge from-layer="1469" from-port="0" to-layer="1472" to-port="2" />
 		<edge from-layer="1470" from-port="0" to-layer="1472" to-port="3" />
 		<edge from-layer="1471" from-port="0" to-layer="1472" to-port="4" />
-		<edge from-layer="1472" from-port="5" to-layer="1484" to-port="0" />
-		<edge from-layer="1472" from-port="5" to-layer="1491" to-port="0" />
 		<edge from-layer="1472" from-port="5" to-layer="1477" to-port="0" />
+		<edge from-layer="1472" from-port="5" to-layer="1491" to-port="0" />
+		<edge from-layer="1472" from-port="5" to-layer="1484" to-port="0" />
 		<edge from-layer="1473" from-port="0" to-layer="1477" to-port="1" />
 		<edge from-layer="1474" from-port="0" to-layer="1477" to-port="2" />
 		<edge from-layer="1475" from-port="0" to-layer="1477" to-port="3" />
@@ -55052,11 +57822,11 @@
 		<edge from-layer="1517" from-port="2" to-layer="1518" to-port="0" />
 		<edge from-layer="1518" from-port="1" to-layer="1520" to-port="0" />
 		<edge from-layer="1519" from-port="0" to-layer="1520" to-port="1" />
-		<edge from-layer="1520" from-port="2" to-layer="1522" to-port="1" />
 		<edge from-layer="1520" from-port="3" to-layer="1522" to-port="2" />
+		<edge from-layer="1520" from-port="2" to-layer="1522" to-port="1" />
 		<edge from-layer="1521" from-port="0" to-layer="1522" to-port="3" />
-		<edge from-layer="1522" from-port="4" to-layer="1553" to-port="0" />
 		<edge from-layer="1522" from-port="4" to-layer="1527" to-port="0" />
+		<edge from-layer="1522" from-port="4" to-layer="1553" to-port="0" />
 		<edge from-layer="1522" from-port="4" to-layer="1565" to-port="0" />
 		<edge from-layer="1523" from-port="0" to-layer="1527" to-port="1" />
 		<edge from-layer="1524" from-port="0" to-layer="1527" to-port="2" />
@@ -55154,12 +57924,12 @@
 		<edge from-layer="1610" from-port="2" to-layer="1611" to-port="0" />
 		<edge from-layer="1611" from-port="1" to-layer="1613" to-port="0" />
 		<edge from-layer="1612" from-port="0" to-layer="1613" to-port="1" />
-		<edge from-layer="1613" from-port="2" to-layer="1615" to-port="1" />
 		<edge from-layer="1613" from-port="3" to-layer="1615" to-port="2" />
+		<edge from-layer="1613" from-port="2" to-layer="1615" to-port="1" />
 		<edge from-layer="1614" from-port="0" to-layer="1615" to-port="3" />
-		<edge from-layer="1615" from-port="4" to-layer="1620" to-port="0" />
 		<edge from-layer="1615" from-port="4" to-layer="1658" to-port="0" />
 		<edge from-layer="1615" from-port="4" to-layer="1646" to-port="0" />
+		<edge from-layer="1615" from-port="4" to-layer="1620" to-port="0" />
 		<edge from-layer="1616" from-port="0" to-layer="1620" to-port="1" />
 		<edge from-layer="1617" from-port="0" to-layer="1620" to-port="2" />
 		<edge from-layer="1618" from-port="0" to-layer="1620" to-port="3" />
@@ -55206,8 +57976,8 @@
 		<edge from-layer="1656" from-port="0" to-layer="1658" to-port="3" />
 		<edge from-layer="1657" from-port="0" to-layer="1658" to-port="4" />
 		<edge from-layer="1658" from-port="5" to-layer="1663" to-port="0" />
-		<edge from-layer="1658" from-port="5" to-layer="1677" to-port="0" />
 		<edge from-layer="1658" from-port="5" to-layer="1670" to-port="0" />
+		<edge from-layer="1658" from-port="5" to-layer="1677" to-port="0" />
 		<edge from-layer="1659" from-port="0" to-layer="1663" to-port="1" />
 		<edge from-layer="1660" from-port="0" to-layer="1663" to-port="2" />
 		<edge from-layer="1661" from-port="0" to-layer="1663" to-port="3" />
@@ -55256,8 +58026,8 @@
 		<edge from-layer="1703" from-port="2" to-layer="1704" to-port="0" />
 		<edge from-layer="1704" from-port="1" to-layer="1706" to-port="0" />
 		<edge from-layer="1705" from-port="0" to-layer="1706" to-port="1" />
-		<edge from-layer="1706" from-port="3" to-layer="1708" to-port="2" />
 		<edge from-layer="1706" from-port="2" to-layer="1708" to-port="1" />
+		<edge from-layer="1706" from-port="3" to-layer="1708" to-port="2" />
 		<edge from-layer="1707" from-port="0" to-layer="1708" to-port="3" />
 		<edge from-layer="1708" from-port="4" to-layer="1739" to-port="0" />
 		<edge from-layer="1708" from-port="4" to-layer="1751" to-port="0" />
@@ -55266,9 +58036,9 @@
 		<edge from-layer="1710" from-port="0" to-layer="1713" to-port="2" />
 		<edge from-layer="1711" from-port="0" to-layer="1713" to-port="3" />
 		<edge from-layer="1712" from-port="0" to-layer="1713" to-port="4" />
-		<edge from-layer="1713" from-port="5" to-layer="1718" to-port="0" />
-		<edge from-layer="1713" from-port="5" to-layer="1732" to-port="0" />
 		<edge from-layer="1713" from-port="5" to-layer="1725" to-port="0" />
+		<edge from-layer="1713" from-port="5" to-layer="1732" to-port="0" />
+		<edge from-layer="1713" from-port="5" to-layer="1718" to-port="0" />
 		<edge from-layer="1714" from-port="0" to-layer="1718" to-port="1" />
 		<edge from-layer="1715" from-port="0" to-layer="1718" to-port="2" />
 		<edge from-layer="1716" from-port="0" to-layer="1718" to-port="3" />
@@ -55307,9 +58077,9 @@
 		<edge from-layer="1748" from-port="0" to-layer="1751" to-port="2" />
 		<edge from-layer="1749" from-port="0" to-layer="1751" to-port="3" />
 		<edge from-layer="1750" from-port="0" to-layer="1751" to-port="4" />
-		<edge from-layer="1751" from-port="5" to-layer="1770" to-port="0" />
 		<edge from-layer="1751" from-port="5" to-layer="1756" to-port="0" />
 		<edge from-layer="1751" from-port="5" to-layer="1763" to-port="0" />
+		<edge from-layer="1751" from-port="5" to-layer="1770" to-port="0" />
 		<edge from-layer="1752" from-port="0" to-layer="1756" to-port="1" />
 		<edge from-layer="1753" from-port="0" to-layer="1756" to-port="2" />
 		<edge from-layer="1754" from-port="0" to-layer="1756" to-port="3" />
@@ -55358,12 +58128,12 @@
 		<edge from-layer="1796" from-port="2" to-layer="1797" to-port="0" />
 		<edge from-layer="1797" from-port="1" to-layer="1799" to-port="0" />
 		<edge from-layer="1798" from-port="0" to-layer="1799" to-port="1" />
-		<edge from-layer="1799" from-port="2" to-layer="1801" to-port="1" />
 		<edge from-layer="1799" from-port="3" to-layer="1801" to-port="2" />
+		<edge from-layer="1799" from-port="2" to-layer="1801" to-port="1" />
 		<edge from-layer="1800" from-port="0" to-layer="1801" to-port="3" />
-		<edge from-layer="1801" from-port="4" to-layer="1844" to-port="0" />
 		<edge from-layer="1801" from-port="4" to-layer="1832" to-port="0" />
 		<edge from-layer="1801" from-port="4" to-layer="1806" to-port="0" />
+		<edge from-layer="1801" from-port="4" to-layer="1844" to-port="0" />
 		<edge from-layer="1802" from-port="0" to-layer="1806" to-port="1" />
 		<edge from-layer="1803" from-port="0" to-layer="1806" to-port="2" />
 		<edge from-layer="1804" from-port="0" to-layer="1806" to-port="3" />
@@ -55396,8 +58166,8 @@
 		<edge from-layer="1829" from-port="0" to-layer="1832" to-port="2" />
 		<edge from-layer="1830" from-port="0" to-layer="1832" to-port="3" />
 		<edge from-layer="1831" from-port="0" to-layer="1832" to-port="4" />
-		<edge from-layer="1832" from-port="5" to-layer="1837" to-port="0" />
 		<edge from-layer="1832" from-port="5" to-layer="1870" to-port="0" />
+		<edge from-layer="1832" from-port="5" to-layer="1837" to-port="0" />
 		<edge from-layer="1833" from-port="0" to-layer="1837" to-port="1" />
 		<edge from-layer="1834" from-port="0" to-layer="1837" to-port="2" />
 		<edge from-layer="1835" from-port="0" to-layer="1837" to-port="3" />
@@ -55439,8 +58209,8 @@
 		<edge from-layer="1869" from-port="0" to-layer="1870" to-port="4" />
 		<edge from-layer="1870" from-port="5" to-layer="1871" to-port="1" />
 		<edge from-layer="1871" from-port="2" to-layer="1872" to-port="1" />
-		<edge from-layer="1872" from-port="2" to-layer="1873" to-port="1" />
 		<edge from-layer="1872" from-port="2" to-layer="1894" to-port="0" />
+		<edge from-layer="1872" from-port="2" to-layer="1873" to-port="1" />
 		<edge from-layer="1873" from-port="2" to-layer="1906" to-port="0" />
 		<edge from-layer="1874" from-port="0" to-layer="1878" to-port="0" />
 		<edge from-layer="1875" from-port="0" to-layer="1877" to-port="0" />
@@ -55460,19 +58230,19 @@
 		<edge from-layer="1889" from-port="2" to-layer="1890" to-port="0" />
 		<edge from-layer="1890" from-port="1" to-layer="1892" to-port="0" />
 		<edge from-layer="1891" from-port="0" to-layer="1892" to-port="1" />
-		<edge from-layer="1892" from-port="3" to-layer="1894" to-port="2" />
 		<edge from-layer="1892" from-port="2" to-layer="1894" to-port="1" />
+		<edge from-layer="1892" from-port="3" to-layer="1894" to-port="2" />
 		<edge from-layer="1893" from-port="0" to-layer="1894" to-port="3" />
-		<edge from-layer="1894" from-port="4" to-layer="1925" to-port="0" />
-		<edge from-layer="1894" from-port="4" to-layer="1899" to-port="0" />
 		<edge from-layer="1894" from-port="4" to-layer="1937" to-port="0" />
+		<edge from-layer="1894" from-port="4" to-layer="1899" to-port="0" />
+		<edge from-layer="1894" from-port="4" to-layer="1925" to-port="0" />
 		<edge from-layer="1895" from-port="0" to-layer="1899" to-port="1" />
 		<edge from-layer="1896" from-port="0" to-layer="1899" to-port="2" />
 		<edge from-layer="1897" from-port="0" to-layer="1899" to-port="3" />
 		<edge from-layer="1898" from-port="0" to-layer="1899" to-port="4" />
-		<edge from-layer="1899" from-port="5" to-layer="1904" to-port="0" />
 		<edge from-layer="1899" from-port="5" to-layer="1911" to-port="0" />
 		<edge from-layer="1899" from-port="5" to-layer="1918" to-port="0" />
+		<edge from-layer="1899" from-port="5" to-layer="1904" to-port="0" />
 		<edge from-layer="1900" from-port="0" to-layer="1904" to-port="1" />
 		<edge from-layer="1901" from-port="0" to-layer="1904" to-port="2" />
 		<edge from-layer="1902" from-port="0" to-layer="1904" to-port="3" />
@@ -55498,8 +58268,8 @@
 		<edge from-layer="1922" from-port="0" to-layer="1925" to-port="2" />
 		<edge from-layer="1923" from-port="0" to-layer="1925" to-port="3" />
 		<edge from-layer="1924" from-port="0" to-layer="1925" to-port="4" />
-		<edge from-layer="1925" from-port="5" to-layer="1963" to-port="0" />
 		<edge from-layer="1925" from-port="5" to-layer="1930" to-port="0" />
+		<edge from-layer="1925" from-port="5" to-layer="1963" to-port="0" />
 		<edge from-layer="1926" from-port="0" to-layer="1930" to-port="1" />
 		<edge from-layer="1927" from-port="0" to-layer="1930" to-port="2" />
 		<edge from-layer="1928" from-port="0" to-layer="1930" to-port="3" />
@@ -55512,8 +58282,8 @@
 		<edge from-layer="1935" from-port="0" to-layer="1937" to-port="3" />
 		<edge from-layer="1936" from-port="0" to-layer="1937" to-port="4" />
 		<edge from-layer="1937" from-port="5" to-layer="1942" to-port="0" />
-		<edge from-layer="1937" from-port="5" to-layer="1956" to-port="0" />
 		<edge from-layer="1937" from-port="5" to-layer="1949" to-port="0" />
+		<edge from-layer="1937" from-port="5" to-layer="1956" to-port="0" />
 		<edge from-layer="1938" from-port="0" to-layer="1942" to-port="1" />
 		<edge from-layer="1939" from-port="0" to-layer="1942" to-port="2" />
 		<edge from-layer="1940" from-port="0" to-layer="1942" to-port="3" />
@@ -55566,14 +58336,14 @@
 		<edge from-layer="1985" from-port="3" to-layer="1987" to-port="2" />
 		<edge from-layer="1986" from-port="0" to-layer="1987" to-port="3" />
 		<edge from-layer="1987" from-port="4" to-layer="2030" to-port="0" />
-		<edge from-layer="1987" from-port="4" to-layer="1992" to-port="0" />
 		<edge from-layer="1987" from-port="4" to-layer="2018" to-port="0" />
+		<edge from-layer="1987" from-port="4" to-layer="1992" to-port="0" />
 		<edge from-layer="1988" from-port="0" to-layer="1992" to-port="1" />
 		<edge from-layer="1989" from-port="0" to-layer="1992" to-port="2" />
 		<edge from-layer="1990" from-port="0" to-layer="1992" to-port="3" />
 		<edge from-layer="1991" from-port="0" to-layer="1992" to-port="4" />
-		<edge from-layer="1992" from-port="5" to-layer="1997" to-port="0" />
 		<edge from-layer="1992" from-port="5" to-layer="2011" to-port="0" />
+		<edge from-layer="1992" from-port="5" to-layer="1997" to-port="0" />
 		<edge from-layer="1992" from-port="5" to-layer="2004" to-port="0" />
 		<edge from-layer="1993" from-port="0" to-layer="1997" to-port="1" />
 		<edge from-layer="1994" from-port="0" to-layer="1997" to-port="2" />
@@ -55600,8 +58370,8 @@
 		<edge from-layer="2015" from-port="0" to-layer="2018" to-port="2" />
 		<edge from-layer="2016" from-port="0" to-layer="2018" to-port="3" />
 		<edge from-layer="2017" from-port="0" to-layer="2018" to-port="4" />
-		<edge from-layer="2018" from-port="5" to-layer="2023" to-port="0" />
 		<edge from-layer="2018" from-port="5" to-layer="2056" to-port="0" />
+		<edge from-layer="2018" from-port="5" to-layer="2023" to-port="0" />
 		<edge from-layer="2019" from-port="0" to-layer="2023" to-port="1" />
 		<edge from-layer="2020" from-port="0" to-layer="2023" to-port="2" />
 		<edge from-layer="2021" from-port="0" to-layer="2023" to-port="3" />
@@ -55613,9 +58383,9 @@
 		<edge from-layer="2027" from-port="0" to-layer="2030" to-port="2" />
 		<edge from-layer="2028" from-port="0" to-layer="2030" to-port="3" />
 		<edge from-layer="2029" from-port="0" to-layer="2030" to-port="4" />
-		<edge from-layer="2030" from-port="5" to-layer="2035" to-port="0" />
 		<edge from-layer="2030" from-port="5" to-layer="2042" to-port="0" />
 		<edge from-layer="2030" from-port="5" to-layer="2049" to-port="0" />
+		<edge from-layer="2030" from-port="5" to-layer="2035" to-port="0" />
 		<edge from-layer="2031" from-port="0" to-layer="2035" to-port="1" />
 		<edge from-layer="2032" from-port="0" to-layer="2035" to-port="2" />
 		<edge from-layer="2033" from-port="0" to-layer="2035" to-port="3" />
@@ -55668,15 +58438,15 @@
 		<edge from-layer="2078" from-port="3" to-layer="2080" to-port="2" />
 		<edge from-layer="2079" from-port="0" to-layer="2080" to-port="3" />
 		<edge from-layer="2080" from-port="4" to-layer="2123" to-port="0" />
-		<edge from-layer="2080" from-port="4" to-layer="2111" to-port="0" />
 		<edge from-layer="2080" from-port="4" to-layer="2085" to-port="0" />
+		<edge from-layer="2080" from-port="4" to-layer="2111" to-port="0" />
 		<edge from-layer="2081" from-port="0" to-layer="2085" to-port="1" />
 		<edge from-layer="2082" from-port="0" to-layer="2085" to-port="2" />
 		<edge from-layer="2083" from-port="0" to-layer="2085" to-port="3" />
 		<edge from-layer="2084" from-port="0" to-layer="2085" to-port="4" />
+		<edge from-layer="2085" from-port="5" to-layer="2090" to-port="0" />
 		<edge from-layer="2085" from-port="5" to-layer="2104" to-port="0" />
 		<edge from-layer="2085" from-port="5" to-layer="2097" to-port="0" />
-		<edge from-layer="2085" from-port="5" to-layer="2090" to-port="0" />
 		<edge from-layer="2086" from-port="0" to-layer="2090" to-port="1" />
 		<edge from-layer="2087" from-port="0" to-layer="2090" to-port="2" />
 		<edge from-layer="2088" from-port="0" to-layer="2090" to-port="3" />
@@ -55766,8 +58536,8 @@
 		<edge from-layer="2168" from-port="2" to-layer="2169" to-port="0" />
 		<edge from-layer="2169" from-port="1" to-layer="2171" to-port="0" />
 		<edge from-layer="2170" from-port="0" to-layer="2171" to-port="1" />
-		<edge from-layer="2171" from-port="2" to-layer="2173" to-port="1" />
 		<edge from-layer="2171" from-port="3" to-layer="2173" to-port="2" />
+		<edge from-layer="2171" from-port="2" to-layer="2173" to-port="1" />
 		<edge from-layer="2172" from-port="0" to-layer="2173" to-port="3" />
 		<edge from-layer="2173" from-port="4" to-layer="2204" to-port="0" />
 		<edge from-layer="2173" from-port="4" to-layer="2216" to-port="0" />
@@ -55776,9 +58546,9 @@
 		<edge from-layer="2175" from-port="0" to-layer="2178" to-port="2" />
 		<edge from-layer="2176" from-port="0" to-layer="2178" to-port="3" />
 		<edge from-layer="2177" from-port="0" to-layer="2178" to-port="4" />
+		<edge from-layer="2178" from-port="5" to-layer="2190" to-port="0" />
 		<edge from-layer="2178" from-port="5" to-layer="2183" to-port="0" />
 		<edge from-layer="2178" from-port="5" to-layer="2197" to-port="0" />
-		<edge from-layer="2178" from-port="5" to-layer="2190" to-port="0" />
 		<edge from-layer="2179" from-port="0" to-layer="2183" to-port="1" />
 		<edge from-layer="2180" from-port="0" to-layer="2183" to-port="2" />
 		<edge from-layer="2181" from-port="0" to-layer="2183" to-port="3" />
@@ -55804,8 +58574,8 @@
 		<edge from-layer="2201" from-port="0" to-layer="2204" to-port="2" />
 		<edge from-layer="2202" from-port="0" to-layer="2204" to-port="3" />
 		<edge from-layer="2203" from-port="0" to-layer="2204" to-port="4" />
-		<edge from-layer="2204" from-port="5" to-layer="2209" to-port="0" />
 		<edge from-layer="2204" from-port="5" to-layer="2242" to-port="0" />
+		<edge from-layer="2204" from-port="5" to-layer="2209" to-port="0" />
 		<edge from-layer="2205" from-port="0" to-layer="2209" to-port="1" />
 		<edge from-layer="2206" from-port="0" to-layer="2209" to-port="2" />
 		<edge from-layer="2207" from-port="0" to-layer="2209" to-port="3" />
@@ -55817,9 +58587,9 @@
 		<edge from-layer="2213" from-port="0" to-layer="2216" to-port="2" />
 		<edge from-layer="2214" from-port="0" to-layer="2216" to-port="3" />
 		<edge from-layer="2215" from-port="0" to-layer="2216" to-port="4" />
-		<edge from-layer="2216" from-port="5" to-layer="2228" to-port="0" />
-		<edge from-layer="2216" from-port="5" to-layer="2221" to-port="0" />
 		<edge from-layer="2216" from-port="5" to-layer="2235" to-port="0" />
+		<edge from-layer="2216" from-port="5" to-layer="2221" to-port="0" />
+		<edge from-layer="2216" from-port="5" to-layer="2228" to-port="0" />
 		<edge from-layer="2217" from-port="0" to-layer="2221" to-port="1" />
 		<edge from-layer="2218" from-port="0" to-layer="2221" to-port="2" />
 		<edge from-layer="2219" from-port="0" to-layer="2221" to-port="3" />
@@ -55868,19 +58638,19 @@
 		<edge from-layer="2261" from-port="2" to-layer="2262" to-port="0" />
 		<edge from-layer="2262" from-port="1" to-layer="2264" to-port="0" />
 		<edge from-layer="2263" from-port="0" to-layer="2264" to-port="1" />
-		<edge from-layer="2264" from-port="3" to-layer="2266" to-port="2" />
 		<edge from-layer="2264" from-port="2" to-layer="2266" to-port="1" />
+		<edge from-layer="2264" from-port="3" to-layer="2266" to-port="2" />
 		<edge from-layer="2265" from-port="0" to-layer="2266" to-port="3" />
-		<edge from-layer="2266" from-port="4" to-layer="2297" to-port="0" />
 		<edge from-layer="2266" from-port="4" to-layer="2271" to-port="0" />
+		<edge from-layer="2266" from-port="4" to-layer="2297" to-port="0" />
 		<edge from-layer="2266" from-port="4" to-layer="2309" to-port="0" />
 		<edge from-layer="2267" from-port="0" to-layer="2271" to-port="1" />
 		<edge from-layer="2268" from-port="0" to-layer="2271" to-port="2" />
 		<edge from-layer="2269" from-port="0" to-layer="2271" to-port="3" />
 		<edge from-layer="2270" from-port="0" to-layer="2271" to-port="4" />
+		<edge from-layer="2271" from-port="5" to-layer="2276" to-port="0" />
 		<edge from-layer="2271" from-port="5" to-layer="2290" to-port="0" />
 		<edge from-layer="2271" from-port="5" to-layer="2283" to-port="0" />
-		<edge from-layer="2271" from-port="5" to-layer="2276" to-port="0" />
 		<edge from-layer="2272" from-port="0" to-layer="2276" to-port="1" />
 		<edge from-layer="2273" from-port="0" to-layer="2276" to-port="2" />
 		<edge from-layer="2274" from-port="0" to-layer="2276" to-port="3" />
@@ -55906,8 +58676,8 @@
 		<edge from-layer="2294" from-port="0" to-layer="2297" to-port="2" />
 		<edge from-layer="2295" from-port="0" to-layer="2297" to-port="3" />
 		<edge from-layer="2296" from-port="0" to-layer="2297" to-port="4" />
-		<edge from-layer="2297" from-port="5" to-layer="2302" to-port="0" />
 		<edge from-layer="2297" from-port="5" to-layer="2335" to-port="0" />
+		<edge from-layer="2297" from-port="5" to-layer="2302" to-port="0" />
 		<edge from-layer="2298" from-port="0" to-layer="2302" to-port="1" />
 		<edge from-layer="2299" from-port="0" to-layer="2302" to-port="2" />
 		<edge from-layer="2300" from-port="0" to-layer="2302" to-port="3" />
@@ -55919,8 +58689,8 @@
 		<edge from-layer="2306" from-port="0" to-layer="2309" to-port="2" />
 		<edge from-layer="2307" from-port="0" to-layer="2309" to-port="3" />
 		<edge from-layer="2308" from-port="0" to-layer="2309" to-port="4" />
-		<edge from-layer="2309" from-port="5" to-layer="2321" to-port="0" />
 		<edge from-layer="2309" from-port="5" to-layer="2314" to-port="0" />
+		<edge from-layer="2309" from-port="5" to-layer="2321" to-port="0" />
 		<edge from-layer="2309" from-port="5" to-layer="2328" to-port="0" />
 		<edge from-layer="2310" from-port="0" to-layer="2314" to-port="1" />
 		<edge from-layer="2311" from-port="0" to-layer="2314" to-port="2" />
@@ -55949,8 +58719,8 @@
 		<edge from-layer="2334" from-port="0" to-layer="2335" to-port="4" />
 		<edge from-layer="2335" from-port="5" to-layer="2336" to-port="1" />
 		<edge from-layer="2336" from-port="2" to-layer="2337" to-port="1" />
-		<edge from-layer="2337" from-port="2" to-layer="2359" to-port="0" />
 		<edge from-layer="2337" from-port="2" to-layer="2338" to-port="1" />
+		<edge from-layer="2337" from-port="2" to-layer="2359" to-port="0" />
 		<edge from-layer="2338" from-port="2" to-layer="2371" to-port="0" />
 		<edge from-layer="2339" from-port="0" to-layer="2343" to-port="0" />
 		<edge from-layer="2340" from-port="0" to-layer="2342" to-port="0" />
@@ -55970,8 +58740,8 @@
 		<edge from-layer="2354" from-port="2" to-layer="2355" to-port="0" />
 		<edge from-layer="2355" from-port="1" to-layer="2357" to-port="0" />
 		<edge from-layer="2356" from-port="0" to-layer="2357" to-port="1" />
-		<edge from-layer="2357" from-port="3" to-layer="2359" to-port="2" />
 		<edge from-layer="2357" from-port="2" to-layer="2359" to-port="1" />
+		<edge from-layer="2357" from-port="3" to-layer="2359" to-port="2" />
 		<edge from-layer="2358" from-port="0" to-layer="2359" to-port="3" />
 		<edge from-layer="2359" from-port="4" to-layer="2402" to-port="0" />
 		<edge from-layer="2359" from-port="4" to-layer="2364" to-port="0" />
@@ -55980,9 +58750,9 @@
 		<edge from-layer="2361" from-port="0" to-layer="2364" to-port="2" />
 		<edge from-layer="2362" from-port="0" to-layer="2364" to-port="3" />
 		<edge from-layer="2363" from-port="0" to-layer="2364" to-port="4" />
-		<edge from-layer="2364" from-port="5" to-layer="2383" to-port="0" />
-		<edge from-layer="2364" from-port="5" to-layer="2369" to-port="0" />
 		<edge from-layer="2364" from-port="5" to-layer="2376" to-port="0" />
+		<edge from-layer="2364" from-port="5" to-layer="2369" to-port="0" />
+		<edge from-layer="2364" from-port="5" to-layer="2383" to-port="0" />
 		<edge from-layer="2365" from-port="0" to-layer="2369" to-port="1" />
 		<edge from-layer="2366" from-port="0" to-layer="2369" to-port="2" />
 		<edge from-layer="2367" from-port="0" to-layer="2369" to-port="3" />
@@ -56021,8 +58791,8 @@
 		<edge from-layer="2399" from-port="0" to-layer="2402" to-port="2" />
 		<edge from-layer="2400" from-port="0" to-layer="2402" to-port="3" />
 		<edge from-layer="2401" from-port="0" to-layer="2402" to-port="4" />
-		<edge from-layer="2402" from-port="5" to-layer="2407" to-port="0" />
 		<edge from-layer="2402" from-port="5" to-layer="2421" to-port="0" />
+		<edge from-layer="2402" from-port="5" to-layer="2407" to-port="0" />
 		<edge from-layer="2402" from-port="5" to-layer="2414" to-port="0" />
 		<edge from-layer="2403" from-port="0" to-layer="2407" to-port="1" />
 		<edge from-layer="2404" from-port="0" to-layer="2407" to-port="2" />
@@ -56075,15 +58845,15 @@
 		<edge from-layer="2450" from-port="2" to-layer="2452" to-port="1" />
 		<edge from-layer="2450" from-port="3" to-layer="2452" to-port="2" />
 		<edge from-layer="2451" from-port="0" to-layer="2452" to-port="3" />
-		<edge from-layer="2452" from-port="4" to-layer="2483" to-port="0" />
 		<edge from-layer="2452" from-port="4" to-layer="2495" to-port="0" />
+		<edge from-layer="2452" from-port="4" to-layer="2483" to-port="0" />
 		<edge from-layer="2452" from-port="4" to-layer="2457" to-port="0" />
 		<edge from-layer="2453" from-port="0" to-layer="2457" to-port="1" />
 		<edge from-layer="2454" from-port="0" to-layer="2457" to-port="2" />
 		<edge from-layer="2455" from-port="0" to-layer="2457" to-port="3" />
 		<edge from-layer="2456" from-port="0" to-layer="2457" to-port="4" />
-		<edge from-layer="2457" from-port="5" to-layer="2462" to-port="0" />
 		<edge from-layer="2457" from-port="5" to-layer="2469" to-port="0" />
+		<edge from-layer="2457" from-port="5" to-layer="2462" to-port="0" />
 		<edge from-layer="2457" from-port="5" to-layer="2476" to-port="0" />
 		<edge from-layer="2458" from-port="0" to-layer="2462" to-port="1" />
 		<edge from-layer="2459" from-port="0" to-layer="2462" to-port="2" />
@@ -56123,8 +58893,8 @@
 		<edge from-layer="2492" from-port="0" to-layer="2495" to-port="2" />
 		<edge from-layer="2493" from-port="0" to-layer="2495" to-port="3" />
 		<edge from-layer="2494" from-port="0" to-layer="2495" to-port="4" />
-		<edge from-layer="2495" from-port="5" to-layer="2500" to-port="0" />
 		<edge from-layer="2495" from-port="5" to-layer="2507" to-port="0" />
+		<edge from-layer="2495" from-port="5" to-layer="2500" to-port="0" />
 		<edge from-layer="2495" from-port="5" to-layer="2514" to-port="0" />
 		<edge from-layer="2496" from-port="0" to-layer="2500" to-port="1" />
 		<edge from-layer="2497" from-port="0" to-layer="2500" to-port="2" />
@@ -56157,1492 +58927,1734 @@
 		<edge from-layer="2524" from-port="2" to-layer="2525" to-port="1" />
 		<edge from-layer="2525" from-port="2" to-layer="2526" to-port="0" />
 		<edge from-layer="2526" from-port="1" to-layer="2528" to-port="0" />
-		<edge from-layer="2526" from-port="1" to-layer="2677" to-port="2" />
 		<edge from-layer="2526" from-port="1" to-layer="2535" to-port="1" />
+		<edge from-layer="2526" from-port="1" to-layer="2575" to-port="0" />
+		<edge from-layer="2526" from-port="1" to-layer="2922" to-port="2" />
 		<edge from-layer="2527" from-port="0" to-layer="2528" to-port="1" />
-		<edge from-layer="2528" from-port="2" to-layer="2546" to-port="0" />
-		<edge from-layer="2529" from-port="1" to-layer="2677" to-port="1" />
+		<edge from-layer="2528" from-port="2" to-layer="2791" to-port="0" />
+		<edge from-layer="2529" from-port="1" to-layer="2700" to-port="0" />
 		<edge from-layer="2529" from-port="1" to-layer="2535" to-port="0" />
 		<edge from-layer="2529" from-port="1" to-layer="2531" to-port="0" />
+		<edge from-layer="2529" from-port="1" to-layer="2922" to-port="1" />
 		<edge from-layer="2530" from-port="0" to-layer="2531" to-port="1" />
-		<edge from-layer="2531" from-port="2" to-layer="2546" to-port="1" />
-		<edge from-layer="2532" from-port="1" to-layer="2546" to-port="2" />
+		<edge from-layer="2531" from-port="2" to-layer="2791" to-port="1" />
+		<edge from-layer="2532" from-port="1" to-layer="2791" to-port="2" />
 		<edge from-layer="2533" from-port="0" to-layer="2537" to-port="0" />
 		<edge from-layer="2534" from-port="0" to-layer="2536" to-port="0" />
 		<edge from-layer="2535" from-port="2" to-layer="2536" to-port="1" />
 		<edge from-layer="2536" from-port="2" to-layer="2537" to-port="1" />
 		<edge from-layer="2537" from-port="2" to-layer="2539" to-port="0" />
 		<edge from-layer="2538" from-port="0" to-layer="2539" to-port="1" />
-		<edge from-layer="2539" from-port="2" to-layer="2546" to-port="3" />
+		<edge from-layer="2539" from-port="2" to-layer="2791" to-port="3" />
+		<edge from-layer="2540" from-port="1" to-layer="3726" to-port="0" />
 		<edge from-layer="2540" from-port="1" to-layer="2542" to-port="0" />
-		<edge from-layer="2540" from-port="1" to-layer="3550" to-port="0" />
 		<edge from-layer="2541" from-port="0" to-layer="2542" to-port="1" />
-		<edge from-layer="2542" from-port="2" to-layer="2546" to-port="4" />
+		<edge from-layer="2542" from-port="2" to-layer="2791" to-port="4" />
 		<edge from-layer="2543" from-port="1" to-layer="2545" to-port="0" />
 		<edge from-layer="2544" from-port="0" to-layer="2545" to-port="1" />
-		<edge from-layer="2545" from-port="2" to-layer="2546" to-port="5" />
-		<edge from-layer="2545" from-port="2" to-layer="3498" to-port="0" />
-		<edge from-layer="2545" from-port="2" to-layer="3501" to-port="0" />
-		<edge from-layer="2545" from-port="2" to-layer="3501" to-port="1" />
-		<edge from-layer="2545" from-port="2" to-layer="3502" to-port="0" />
-		<edge from-layer="2546" from-port="6" to-layer="2551" to-port="0" />
-		<edge from-layer="2547" from-port="0" to-layer="2551" to-port="1" />
-		<edge from-layer="2548" from-port="0" to-layer="2551" to-port="2" />
-		<edge from-layer="2549" from-port="0" to-layer="2551" to-port="3" />
-		<edge from-layer="2550" from-port="0" to-layer="2551" to-port="4" />
-		<edge from-layer="2551" from-port="5" to-layer="2556" to-port="0" />
-		<edge from-layer="2552" from-port="0" to-layer="2553" to-port="0" />
-		<edge from-layer="2553" from-port="1" to-layer="2555" to-port="0" />
-		<edge from-layer="2554" from-port="0" to-layer="2555" to-port="1" />
-		<edge from-layer="2555" from-port="2" to-layer="2556" to-port="1" />
-		<edge from-layer="2556" from-port="2" to-layer="2567" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2560" to-port="0" />
-		<edge from-layer="2557" from-port="0" to-layer="2566" to-port="0" />
-		<edge from-layer="2557" from-port="0" to-layer="2559" to-port="0" />
-		<edge from-layer="2558" from-port="0" to-layer="2564" to-port="0" />
-		<edge from-layer="2558" from-port="0" to-layer="2565" to-port="0" />
-		<edge from-layer="2559" from-port="1" to-layer="2565" to-port="1" />
-		<edge from-layer="2560" from-port="1" to-layer="2561" to-port="0" />
-		<edge from-layer="2561" from-port="1" to-layer="2563" to-port="0" />
-		<edge from-layer="2562" from-port="0" to-layer="2563" to-port="1" />
-		<edge from-layer="2563" from-port="2" to-layer="2564" to-port="1" />
-		<edge from-layer="2564" from-port="2" to-layer="2565" to-port="2" />
-		<edge from-layer="2565" from-port="3" to-layer="2566" to-port="1" />
-		<edge from-layer="2566" from-port="2" to-layer="2567" to-port="1" />
-		<edge from-layer="2567" from-port="2" to-layer="2569" to-port="0" />
-		<edge from-layer="2568" from-port="0" to-layer="2569" to-port="1" />
-		<edge from-layer="2569" from-port="2" to-layer="2574" to-port="0" />
-		<edge from-layer="2570" from-port="0" to-layer="2574" to-port="1" />
-		<edge from-layer="2571" from-port="0" to-layer="2574" to-port="2" />
-		<edge from-layer="2572" from-port="0" to-layer="2574" to-port="3" />
-		<edge from-layer="2573" from-port="0" to-layer="2574" to-port="4" />
-		<edge from-layer="2574" from-port="5" to-layer="2579" to-port="0" />
-		<edge from-layer="2575" from-port="0" to-layer="2576" to-port="0" />
-		<edge from-layer="2576" from-port="1" to-layer="2578" to-port="0" />
-		<edge from-layer="2577" from-port="0" to-layer="2578" to-port="1" />
-		<edge from-layer="2578" from-port="2" to-layer="2579" to-port="1" />
-		<edge from-layer="2579" from-port="2" to-layer="2583" to-port="0" />
-		<edge from-layer="2579" from-port="2" to-layer="2590" to-port="0" />
-		<edge from-layer="2580" from-port="0" to-layer="2582" to-port="0" />
-		<edge from-layer="2580" from-port="0" to-layer="2589" to-port="0" />
-		<edge from-layer="2581" from-port="0" to-layer="2587" to-port="0" />
-		<edge from-layer="2581" from-port="0" to-layer="2588" to-port="0" />
-		<edge from-layer="2582" from-port="1" to-layer="2588" to-port="1" />
-		<edge from-layer="2583" from-port="1" to-layer="2584" to-port="0" />
-		<edge from-layer="2584" from-port="1" to-layer="2586" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2648" to-port="1" />
+		<edge from-layer="2545" from-port="2" to-layer="2649" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="3705" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2648" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2645" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2758" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2791" to-port="5" />
+		<edge from-layer="2546" from-port="0" to-layer="2547" to-port="1" />
+		<edge from-layer="2547" from-port="2" to-layer="2549" to-port="0" />
+		<edge from-layer="2548" from-port="0" to-layer="2549" to-port="1" />
+		<edge from-layer="2549" from-port="2" to-layer="2551" to-port="0" />
+		<edge from-layer="2550" from-port="0" to-layer="2551" to-port="1" />
+		<edge from-layer="2551" from-port="2" to-layer="2552" to-port="0" />
+		<edge from-layer="2552" from-port="1" to-layer="2554" to-port="0" />
+		<edge from-layer="2553" from-port="0" to-layer="2554" to-port="1" />
+		<edge from-layer="2554" from-port="2" to-layer="2593" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3160" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2640" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3100" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3640" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3312" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3072" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3280" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2612" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3192" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3612" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3520" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3552" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3040" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3220" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3012" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3580" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3252" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2587" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3492" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3672" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3460" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3340" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3700" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3132" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2555" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3400" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3432" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2581" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2980" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2725" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3372" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2952" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2753" to-port="0" />
+		<edge from-layer="2555" from-port="1" to-layer="2558" to-port="0" />
+		<edge from-layer="2556" from-port="0" to-layer="2558" to-port="1" />
+		<edge from-layer="2557" from-port="0" to-layer="2558" to-port="2" />
+		<edge from-layer="2558" from-port="3" to-layer="3060" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2628" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3508" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3360" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3420" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3480" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3448" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3388" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3300" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3328" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3148" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2560" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2564" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2713" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2741" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2571" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2940" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2968" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3120" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3688" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3000" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3268" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3660" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3628" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2600" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3180" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3600" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3208" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3568" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3240" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3088" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3540" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3028" to-port="0" />
+		<edge from-layer="2559" from-port="0" to-layer="2560" to-port="1" />
+		<edge from-layer="2560" from-port="2" to-layer="3254" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3494" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2614" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2924" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3524" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3614" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3284" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2954" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2984" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3194" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3374" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3554" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3644" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3134" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3104" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3674" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3584" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3014" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3164" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3224" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3074" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2561" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3404" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2697" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3464" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3314" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2727" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3344" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3434" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3044" to-port="0" />
+		<edge from-layer="2561" from-port="1" to-layer="2578" to-port="0" />
+		<edge from-layer="2562" from-port="0" to-layer="2577" to-port="0" />
+		<edge from-layer="2563" from-port="0" to-layer="2566" to-port="0" />
+		<edge from-layer="2564" from-port="1" to-layer="2566" to-port="1" />
+		<edge from-layer="2565" from-port="0" to-layer="2566" to-port="2" />
+		<edge from-layer="2566" from-port="3" to-layer="2573" to-port="0" />
+		<edge from-layer="2567" from-port="0" to-layer="2572" to-port="0" />
+		<edge from-layer="2568" from-port="0" to-layer="2572" to-port="1" />
+		<edge from-layer="2569" from-port="0" to-layer="2572" to-port="2" />
+		<edge from-layer="2570" from-port="0" to-layer="2571" to-port="1" />
+		<edge from-layer="2571" from-port="2" to-layer="2572" to-port="3" />
+		<edge from-layer="2572" from-port="4" to-layer="2573" to-port="1" />
+		<edge from-layer="2573" from-port="2" to-layer="2701" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3168" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3648" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3108" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="2988" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="2928" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="2576" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3468" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3528" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3348" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3408" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3588" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3048" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3228" to-port="0" />
+		<edge from-layer="2573" from-port="2" to-layer="3288" to-port="0" />
+		<edge from-layer="2574" from-port="0" to-layer="2575" to-port="1" />
+		<edge from-layer="2575" from-port="2" to-layer="2576" to-port="1" />
+		<edge from-layer="2576" from-port="2" to-layer="2577" to-port="1" />
+		<edge from-layer="2577" from-port="2" to-layer="2578" to-port="1" />
+		<edge from-layer="2578" from-port="2" to-layer="2613" to-port="0" />
+		<edge from-layer="2578" from-port="2" to-layer="2579" to-port="0" />
+		<edge from-layer="2579" from-port="1" to-layer="2580" to-port="0" />
+		<edge from-layer="2579" from-port="1" to-layer="2613" to-port="1" />
+		<edge from-layer="2580" from-port="1" to-layer="2611" to-port="0" />
+		<edge from-layer="2580" from-port="1" to-layer="2618" to-port="0" />
+		<edge from-layer="2581" from-port="1" to-layer="2584" to-port="0" />
+		<edge from-layer="2582" from-port="0" to-layer="2584" to-port="1" />
+		<edge from-layer="2583" from-port="0" to-layer="2584" to-port="2" />
+		<edge from-layer="2584" from-port="3" to-layer="3502" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3322" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3474" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3294" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3382" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3442" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2735" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3354" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3414" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3054" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2707" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3174" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2934" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2962" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3534" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3114" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3082" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3262" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3022" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2994" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3562" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3234" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3682" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3142" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3654" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3594" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3202" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="3622" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2586" to-port="0" />
+		<edge from-layer="2584" from-port="3" to-layer="2622" to-port="0" />
 		<edge from-layer="2585" from-port="0" to-layer="2586" to-port="1" />
-		<edge from-layer="2586" from-port="2" to-layer="2587" to-port="1" />
-		<edge from-layer="2587" from-port="2" to-layer="2588" to-port="2" />
-		<edge from-layer="2588" from-port="3" to-layer="2589" to-port="1" />
-		<edge from-layer="2589" from-port="2" to-layer="2590" to-port="1" />
-		<edge from-layer="2590" from-port="2" to-layer="2592" to-port="0" />
+		<edge from-layer="2586" from-port="2" to-layer="2601" to-port="0" />
+		<edge from-layer="2587" from-port="1" to-layer="2590" to-port="0" />
+		<edge from-layer="2588" from-port="0" to-layer="2590" to-port="1" />
+		<edge from-layer="2589" from-port="0" to-layer="2590" to-port="2" />
+		<edge from-layer="2590" from-port="3" to-layer="3384" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3236" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3084" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3264" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3024" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3296" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3564" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3324" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2964" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2624" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3356" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2737" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3116" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3596" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3056" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3416" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2996" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3624" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3684" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3656" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3144" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3476" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3444" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2936" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3204" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2592" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3536" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2709" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3176" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3504" to-port="0" />
 		<edge from-layer="2591" from-port="0" to-layer="2592" to-port="1" />
-		<edge from-layer="2592" from-port="2" to-layer="2597" to-port="0" />
-		<edge from-layer="2593" from-port="0" to-layer="2597" to-port="1" />
-		<edge from-layer="2594" from-port="0" to-layer="2597" to-port="2" />
-		<edge from-layer="2595" from-port="0" to-layer="2597" to-port="3" />
-		<edge from-layer="2596" from-port="0" to-layer="2597" to-port="4" />
-		<edge from-layer="2597" from-port="5" to-layer="2602" to-port="0" />
-		<edge from-layer="2598" from-port="0" to-layer="2599" to-port="0" />
-		<edge from-layer="2599" from-port="1" to-layer="2601" to-port="0" />
-		<edge from-layer="2600" from-port="0" to-layer="2601" to-port="1" />
-		<edge from-layer="2601" from-port="2" to-layer="2602" to-port="1" />
-		<edge from-layer="2602" from-port="2" to-layer="2613" to-port="0" />
-		<edge from-layer="2602" from-port="2" to-layer="2606" to-port="0" />
-		<edge from-layer="2603" from-port="0" to-layer="2612" to-port="0" />
-		<edge from-layer="2603" from-port="0" to-layer="2605" to-port="0" />
-		<edge from-layer="2604" from-port="0" to-layer="2611" to-port="0" />
-		<edge from-layer="2604" from-port="0" to-layer="2610" to-port="0" />
-		<edge from-layer="2605" from-port="1" to-layer="2611" to-port="1" />
-		<edge from-layer="2606" from-port="1" to-layer="2607" to-port="0" />
-		<edge from-layer="2607" from-port="1" to-layer="2609" to-port="0" />
-		<edge from-layer="2608" from-port="0" to-layer="2609" to-port="1" />
-		<edge from-layer="2609" from-port="2" to-layer="2610" to-port="1" />
-		<edge from-layer="2610" from-port="2" to-layer="2611" to-port="2" />
-		<edge from-layer="2611" from-port="3" to-layer="2612" to-port="1" />
-		<edge from-layer="2612" from-port="2" to-layer="2613" to-port="1" />
-		<edge from-layer="2613" from-port="2" to-layer="2615" to-port="0" />
-		<edge from-layer="2614" from-port="0" to-layer="2615" to-port="1" />
-		<edge from-layer="2615" from-port="2" to-layer="2620" to-port="0" />
-		<edge from-layer="2616" from-port="0" to-layer="2620" to-port="1" />
-		<edge from-layer="2617" from-port="0" to-layer="2620" to-port="2" />
-		<edge from-layer="2618" from-port="0" to-layer="2620" to-port="3" />
-		<edge from-layer="2619" from-port="0" to-layer="2620" to-port="4" />
-		<edge from-layer="2620" from-port="5" to-layer="2625" to-port="0" />
-		<edge from-layer="2621" from-port="0" to-layer="2622" to-port="0" />
-		<edge from-layer="2622" from-port="1" to-layer="2624" to-port="0" />
+		<edge from-layer="2592" from-port="2" to-layer="2601" to-port="1" />
+		<edge from-layer="2593" from-port="1" to-layer="2596" to-port="0" />
+		<edge from-layer="2594" from-port="0" to-layer="2596" to-port="1" />
+		<edge from-layer="2595" from-port="0" to-layer="2596" to-port="2" />
+		<edge from-layer="2596" from-port="3" to-layer="3058" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2626" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3418" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3686" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2998" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3118" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3658" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3446" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3386" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3146" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3358" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2966" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3326" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2598" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3298" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3178" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3266" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3086" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3238" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3206" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2938" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2739" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3506" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3566" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3626" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3538" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3598" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3026" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3478" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2711" to-port="0" />
+		<edge from-layer="2597" from-port="0" to-layer="2598" to-port="1" />
+		<edge from-layer="2598" from-port="2" to-layer="2601" to-port="2" />
+		<edge from-layer="2599" from-port="0" to-layer="2600" to-port="1" />
+		<edge from-layer="2600" from-port="2" to-layer="2601" to-port="3" />
+		<edge from-layer="2601" from-port="4" to-layer="2603" to-port="0" />
+		<edge from-layer="2602" from-port="0" to-layer="2603" to-port="1" />
+		<edge from-layer="2603" from-port="2" to-layer="2610" to-port="2" />
+		<edge from-layer="2603" from-port="2" to-layer="2609" to-port="0" />
+		<edge from-layer="2603" from-port="2" to-layer="2605" to-port="0" />
+		<edge from-layer="2604" from-port="0" to-layer="2606" to-port="0" />
+		<edge from-layer="2605" from-port="1" to-layer="2606" to-port="1" />
+		<edge from-layer="2606" from-port="2" to-layer="2610" to-port="1" />
+		<edge from-layer="2606" from-port="2" to-layer="2608" to-port="0" />
+		<edge from-layer="2607" from-port="0" to-layer="2608" to-port="1" />
+		<edge from-layer="2608" from-port="2" to-layer="2609" to-port="1" />
+		<edge from-layer="2609" from-port="2" to-layer="2610" to-port="0" />
+		<edge from-layer="2610" from-port="3" to-layer="2611" to-port="1" />
+		<edge from-layer="2611" from-port="2" to-layer="2612" to-port="1" />
+		<edge from-layer="2612" from-port="2" to-layer="2641" to-port="1" />
+		<edge from-layer="2612" from-port="2" to-layer="2643" to-port="0" />
+		<edge from-layer="2613" from-port="2" to-layer="2642" to-port="0" />
+		<edge from-layer="2614" from-port="1" to-layer="2615" to-port="0" />
+		<edge from-layer="2615" from-port="1" to-layer="2620" to-port="0" />
+		<edge from-layer="2616" from-port="0" to-layer="2619" to-port="0" />
+		<edge from-layer="2617" from-port="0" to-layer="2618" to-port="1" />
+		<edge from-layer="2618" from-port="2" to-layer="2619" to-port="1" />
+		<edge from-layer="2619" from-port="2" to-layer="2620" to-port="1" />
+		<edge from-layer="2620" from-port="2" to-layer="2639" to-port="0" />
+		<edge from-layer="2621" from-port="0" to-layer="2622" to-port="1" />
+		<edge from-layer="2622" from-port="2" to-layer="2629" to-port="0" />
 		<edge from-layer="2623" from-port="0" to-layer="2624" to-port="1" />
-		<edge from-layer="2624" from-port="2" to-layer="2625" to-port="1" />
-		<edge from-layer="2625" from-port="2" to-layer="2629" to-port="0" />
-		<edge from-layer="2625" from-port="2" to-layer="2636" to-port="0" />
-		<edge from-layer="2626" from-port="0" to-layer="2628" to-port="0" />
-		<edge from-layer="2626" from-port="0" to-layer="2635" to-port="0" />
-		<edge from-layer="2627" from-port="0" to-layer="2634" to-port="0" />
-		<edge from-layer="2627" from-port="0" to-layer="2633" to-port="0" />
-		<edge from-layer="2628" from-port="1" to-layer="2634" to-port="1" />
-		<edge from-layer="2629" from-port="1" to-layer="2630" to-port="0" />
-		<edge from-layer="2630" from-port="1" to-layer="2632" to-port="0" />
-		<edge from-layer="2631" from-port="0" to-layer="2632" to-port="1" />
-		<edge from-layer="2632" from-port="2" to-layer="2633" to-port="1" />
-		<edge from-layer="2633" from-port="2" to-layer="2634" to-port="2" />
-		<edge from-layer="2634" from-port="3" to-layer="2635" to-port="1" />
-		<edge from-layer="2635" from-port="2" to-layer="2636" to-port="1" />
-		<edge from-layer="2636" from-port="2" to-layer="2638" to-port="0" />
-		<edge from-layer="2637" from-port="0" to-layer="2638" to-port="1" />
-		<edge from-layer="2638" from-port="2" to-layer="2643" to-port="0" />
-		<edge from-layer="2639" from-port="0" to-layer="2643" to-port="1" />
-		<edge from-layer="2640" from-port="0" to-layer="2643" to-port="2" />
-		<edge from-layer="2641" from-port="0" to-layer="2643" to-port="3" />
-		<edge from-layer="2642" from-port="0" to-layer="2643" to-port="4" />
-		<edge from-layer="2643" from-port="5" to-layer="2648" to-port="0" />
-		<edge from-layer="2644" from-port="0" to-layer="2645" to-port="0" />
-		<edge from-layer="2645" from-port="1" to-layer="2647" to-port="0" />
-		<edge from-layer="2646" from-port="0" to-layer="2647" to-port="1" />
-		<edge from-layer="2647" from-port="2" to-layer="2648" to-port="1" />
-		<edge from-layer="2648" from-port="2" to-layer="2659" to-port="0" />
-		<edge from-layer="2648" from-port="2" to-layer="2652" to-port="0" />
-		<edge from-layer="2649" from-port="0" to-layer="2658" to-port="0" />
-		<edge from-layer="2649" from-port="0" to-layer="2651" to-port="0" />
-		<edge from-layer="2650" from-port="0" to-layer="2657" to-port="0" />
-		<edge from-layer="2650" from-port="0" to-layer="2656" to-port="0" />
-		<edge from-layer="2651" from-port="1" to-layer="2657" to-port="1" />
-		<edge from-layer="2652" from-port="1" to-layer="2653" to-port="0" />
-		<edge from-layer="2653" from-port="1" to-layer="2655" to-port="0" />
-		<edge from-layer="2654" from-port="0" to-layer="2655" to-port="1" />
-		<edge from-layer="2655" from-port="2" to-layer="2656" to-port="1" />
-		<edge from-layer="2656" from-port="2" to-layer="2657" to-port="2" />
-		<edge from-layer="2657" from-port="3" to-layer="2658" to-port="1" />
-		<edge from-layer="2658" from-port="2" to-layer="2659" to-port="1" />
-		<edge from-layer="2659" from-port="2" to-layer="2661" to-port="0" />
-		<edge from-layer="2660" from-port="0" to-layer="2661" to-port="1" />
-		<edge from-layer="2661" from-port="2" to-layer="2663" to-port="0" />
-		<edge from-layer="2662" from-port="0" to-layer="2663" to-port="1" />
-		<edge from-layer="2663" from-port="2" to-layer="2674" to-port="0" />
-		<edge from-layer="2663" from-port="2" to-layer="2667" to-port="0" />
-		<edge from-layer="2664" from-port="0" to-layer="2673" to-port="0" />
-		<edge from-layer="2664" from-port="0" to-layer="2666" to-port="0" />
-		<edge from-layer="2665" from-port="0" to-layer="2672" to-port="0" />
-		<edge from-layer="2665" from-port="0" to-layer="2671" to-port="0" />
-		<edge from-layer="2666" from-port="1" to-layer="2672" to-port="1" />
+		<edge from-layer="2624" from-port="2" to-layer="2629" to-port="1" />
+		<edge from-layer="2625" from-port="0" to-layer="2626" to-port="1" />
+		<edge from-layer="2626" from-port="2" to-layer="2629" to-port="2" />
+		<edge from-layer="2627" from-port="0" to-layer="2628" to-port="1" />
+		<edge from-layer="2628" from-port="2" to-layer="2629" to-port="3" />
+		<edge from-layer="2629" from-port="4" to-layer="2631" to-port="0" />
+		<edge from-layer="2630" from-port="0" to-layer="2631" to-port="1" />
+		<edge from-layer="2631" from-port="2" to-layer="2633" to-port="0" />
+		<edge from-layer="2631" from-port="2" to-layer="2638" to-port="2" />
+		<edge from-layer="2631" from-port="2" to-layer="2637" to-port="0" />
+		<edge from-layer="2632" from-port="0" to-layer="2634" to-port="0" />
+		<edge from-layer="2633" from-port="1" to-layer="2634" to-port="1" />
+		<edge from-layer="2634" from-port="2" to-layer="2638" to-port="1" />
+		<edge from-layer="2634" from-port="2" to-layer="2636" to-port="0" />
+		<edge from-layer="2635" from-port="0" to-layer="2636" to-port="1" />
+		<edge from-layer="2636" from-port="2" to-layer="2637" to-port="1" />
+		<edge from-layer="2637" from-port="2" to-layer="2638" to-port="0" />
+		<edge from-layer="2638" from-port="3" to-layer="2639" to-port="1" />
+		<edge from-layer="2639" from-port="2" to-layer="2640" to-port="1" />
+		<edge from-layer="2640" from-port="2" to-layer="2641" to-port="0" />
+		<edge from-layer="2641" from-port="2" to-layer="2642" to-port="1" />
+		<edge from-layer="2642" from-port="2" to-layer="2643" to-port="1" />
+		<edge from-layer="2643" from-port="2" to-layer="2644" to-port="0" />
+		<edge from-layer="2644" from-port="1" to-layer="2686" to-port="0" />
+		<edge from-layer="2644" from-port="1" to-layer="2686" to-port="1" />
+		<edge from-layer="2644" from-port="1" to-layer="2667" to-port="0" />
+		<edge from-layer="2644" from-port="1" to-layer="2645" to-port="1" />
+		<edge from-layer="2645" from-port="2" to-layer="2646" to-port="0" />
+		<edge from-layer="2646" from-port="1" to-layer="2647" to-port="0" />
+		<edge from-layer="2647" from-port="1" to-layer="2670" to-port="0" />
+		<edge from-layer="2648" from-port="2" to-layer="2649" to-port="1" />
+		<edge from-layer="2649" from-port="2" to-layer="2650" to-port="0" />
+		<edge from-layer="2650" from-port="1" to-layer="2651" to-port="0" />
+		<edge from-layer="2651" from-port="1" to-layer="2679" to-port="0" />
+		<edge from-layer="2651" from-port="1" to-layer="2653" to-port="0" />
+		<edge from-layer="2651" from-port="1" to-layer="2666" to-port="0" />
+		<edge from-layer="2652" from-port="0" to-layer="2664" to-port="0" />
+		<edge from-layer="2652" from-port="0" to-layer="2666" to-port="1" />
+		<edge from-layer="2653" from-port="1" to-layer="2656" to-port="0" />
+		<edge from-layer="2654" from-port="0" to-layer="2656" to-port="1" />
+		<edge from-layer="2654" from-port="0" to-layer="2666" to-port="4" />
+		<edge from-layer="2654" from-port="0" to-layer="2679" to-port="4" />
+		<edge from-layer="2655" from-port="0" to-layer="2656" to-port="2" />
+		<edge from-layer="2656" from-port="3" to-layer="2658" to-port="0" />
+		<edge from-layer="2657" from-port="0" to-layer="2658" to-port="1" />
+		<edge from-layer="2658" from-port="2" to-layer="2660" to-port="0" />
+		<edge from-layer="2659" from-port="0" to-layer="2660" to-port="1" />
+		<edge from-layer="2660" from-port="2" to-layer="2662" to-port="0" />
+		<edge from-layer="2660" from-port="2" to-layer="2675" to-port="0" />
+		<edge from-layer="2661" from-port="0" to-layer="2662" to-port="1" />
+		<edge from-layer="2662" from-port="2" to-layer="2679" to-port="1" />
+		<edge from-layer="2662" from-port="2" to-layer="2677" to-port="0" />
+		<edge from-layer="2662" from-port="2" to-layer="2666" to-port="2" />
+		<edge from-layer="2663" from-port="0" to-layer="2665" to-port="0" />
+		<edge from-layer="2664" from-port="1" to-layer="2665" to-port="1" />
+		<edge from-layer="2665" from-port="2" to-layer="2666" to-port="3" />
+		<edge from-layer="2666" from-port="5" to-layer="2680" to-port="1" />
+		<edge from-layer="2666" from-port="5" to-layer="2763" to-port="0" />
+		<edge from-layer="2666" from-port="5" to-layer="2680" to-port="0" />
+		<edge from-layer="2666" from-port="5" to-layer="2669" to-port="0" />
+		<edge from-layer="2666" from-port="5" to-layer="3710" to-port="0" />
 		<edge from-layer="2667" from-port="1" to-layer="2668" to-port="0" />
-		<edge from-layer="2668" from-port="1" to-layer="2670" to-port="0" />
-		<edge from-layer="2669" from-port="0" to-layer="2670" to-port="1" />
-		<edge from-layer="2670" from-port="2" to-layer="2671" to-port="1" />
-		<edge from-layer="2671" from-port="2" to-layer="2672" to-port="2" />
-		<edge from-layer="2672" from-port="3" to-layer="2673" to-port="1" />
-		<edge from-layer="2673" from-port="2" to-layer="2674" to-port="1" />
-		<edge from-layer="2674" from-port="2" to-layer="2676" to-port="0" />
-		<edge from-layer="2675" from-port="0" to-layer="2676" to-port="1" />
-		<edge from-layer="2676" from-port="2" to-layer="2677" to-port="0" />
-		<edge from-layer="2677" from-port="3" to-layer="2678" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3643" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3440" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3380" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="2900" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3320" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="2708" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3260" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3200" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3140" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="2840" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3080" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="3020" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="2780" to-port="0" />
-		<edge from-layer="2678" from-port="1" to-layer="2960" to-port="0" />
-		<edge from-layer="2679" from-port="0" to-layer="2680" to-port="1" />
-		<edge from-layer="2680" from-port="2" to-layer="2682" to-port="0" />
-		<edge from-layer="2681" from-port="0" to-layer="2682" to-port="1" />
-		<edge from-layer="2682" from-port="2" to-layer="2684" to-port="0" />
-		<edge from-layer="2683" from-port="0" to-layer="2684" to-port="1" />
-		<edge from-layer="2684" from-port="2" to-layer="2685" to-port="0" />
-		<edge from-layer="2685" from-port="1" to-layer="2687" to-port="0" />
-		<edge from-layer="2686" from-port="0" to-layer="2687" to-port="1" />
-		<edge from-layer="2687" from-port="2" to-layer="2773" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2745" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2805" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2985" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2865" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3493" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3465" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2833" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2925" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3013" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3045" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3073" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2953" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3105" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3133" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3165" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3193" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3433" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3225" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3253" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3285" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3313" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3345" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3373" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2893" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="3405" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2688" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2726" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2714" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2720" to-port="0" />
-		<edge from-layer="2688" from-port="1" to-layer="2691" to-port="0" />
-		<edge from-layer="2689" from-port="0" to-layer="2691" to-port="1" />
-		<edge from-layer="2690" from-port="0" to-layer="2691" to-port="2" />
-		<edge from-layer="2691" from-port="3" to-layer="3421" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3301" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3153" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3061" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3393" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2941" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3273" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3361" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2697" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2913" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3121" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3333" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3093" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2793" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2761" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2704" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2733" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3241" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2881" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3453" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2693" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3213" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3033" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3481" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3181" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2821" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="3001" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2973" to-port="0" />
-		<edge from-layer="2691" from-port="3" to-layer="2853" to-port="0" />
-		<edge from-layer="2692" from-port="0" to-layer="2693" to-port="1" />
-		<edge from-layer="2693" from-port="2" to-layer="3317" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2897" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3347" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3287" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3377" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2777" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3257" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2837" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3407" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3437" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2807" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3227" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3467" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2867" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2927" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3077" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3107" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2957" to-port="0" />
+		<edge from-layer="2668" from-port="1" to-layer="2669" to-port="1" />
+		<edge from-layer="2668" from-port="1" to-layer="2689" to-port="1" />
+		<edge from-layer="2668" from-port="1" to-layer="2689" to-port="0" />
+		<edge from-layer="2669" from-port="2" to-layer="2670" to-port="1" />
+		<edge from-layer="2670" from-port="2" to-layer="2696" to-port="0" />
+		<edge from-layer="2671" from-port="0" to-layer="2695" to-port="0" />
+		<edge from-layer="2672" from-port="0" to-layer="2683" to-port="0" />
+		<edge from-layer="2673" from-port="0" to-layer="2682" to-port="0" />
+		<edge from-layer="2674" from-port="0" to-layer="2675" to-port="1" />
+		<edge from-layer="2675" from-port="2" to-layer="2679" to-port="2" />
+		<edge from-layer="2676" from-port="0" to-layer="2678" to-port="0" />
+		<edge from-layer="2677" from-port="1" to-layer="2678" to-port="1" />
+		<edge from-layer="2678" from-port="2" to-layer="2679" to-port="3" />
+		<edge from-layer="2679" from-port="5" to-layer="2681" to-port="0" />
+		<edge from-layer="2680" from-port="2" to-layer="2681" to-port="1" />
+		<edge from-layer="2681" from-port="2" to-layer="2682" to-port="1" />
+		<edge from-layer="2682" from-port="2" to-layer="2683" to-port="1" />
+		<edge from-layer="2683" from-port="2" to-layer="2775" to-port="0" />
+		<edge from-layer="2683" from-port="2" to-layer="2693" to-port="0" />
+		<edge from-layer="2683" from-port="2" to-layer="3722" to-port="0" />
+		<edge from-layer="2684" from-port="0" to-layer="2692" to-port="0" />
+		<edge from-layer="2685" from-port="0" to-layer="2691" to-port="0" />
+		<edge from-layer="2686" from-port="2" to-layer="2687" to-port="0" />
+		<edge from-layer="2687" from-port="1" to-layer="2688" to-port="0" />
+		<edge from-layer="2688" from-port="1" to-layer="2690" to-port="0" />
+		<edge from-layer="2689" from-port="2" to-layer="2690" to-port="1" />
+		<edge from-layer="2690" from-port="2" to-layer="2691" to-port="1" />
+		<edge from-layer="2691" from-port="2" to-layer="2692" to-port="1" />
+		<edge from-layer="2692" from-port="2" to-layer="2693" to-port="1" />
 		<edge from-layer="2693" from-port="2" to-layer="2694" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3197" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3047" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3137" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2987" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="2747" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3167" to-port="0" />
-		<edge from-layer="2693" from-port="2" to-layer="3017" to-port="0" />
-		<edge from-layer="2694" from-port="1" to-layer="2711" to-port="0" />
-		<edge from-layer="2695" from-port="0" to-layer="2710" to-port="0" />
-		<edge from-layer="2696" from-port="0" to-layer="2699" to-port="0" />
-		<edge from-layer="2697" from-port="1" to-layer="2699" to-port="1" />
-		<edge from-layer="2698" from-port="0" to-layer="2699" to-port="2" />
-		<edge from-layer="2699" from-port="3" to-layer="2706" to-port="0" />
-		<edge from-layer="2700" from-port="0" to-layer="2705" to-port="0" />
-		<edge from-layer="2701" from-port="0" to-layer="2705" to-port="1" />
-		<edge from-layer="2702" from-port="0" to-layer="2705" to-port="2" />
-		<edge from-layer="2703" from-port="0" to-layer="2704" to-port="1" />
-		<edge from-layer="2704" from-port="2" to-layer="2705" to-port="3" />
-		<edge from-layer="2705" from-port="4" to-layer="2706" to-port="1" />
-		<edge from-layer="2706" from-port="2" to-layer="3321" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3381" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="2961" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3081" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3441" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="2901" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="2709" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3201" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="2841" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3141" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3261" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="3021" to-port="0" />
-		<edge from-layer="2706" from-port="2" to-layer="2781" to-port="0" />
-		<edge from-layer="2707" from-port="0" to-layer="2708" to-port="1" />
-		<edge from-layer="2708" from-port="2" to-layer="2709" to-port="1" />
-		<edge from-layer="2709" from-port="2" to-layer="2710" to-port="1" />
-		<edge from-layer="2710" from-port="2" to-layer="2711" to-port="1" />
-		<edge from-layer="2711" from-port="2" to-layer="2746" to-port="0" />
-		<edge from-layer="2711" from-port="2" to-layer="2712" to-port="0" />
-		<edge from-layer="2712" from-port="1" to-layer="2713" to-port="0" />
-		<edge from-layer="2712" from-port="1" to-layer="2746" to-port="1" />
-		<edge from-layer="2713" from-port="1" to-layer="2744" to-port="0" />
-		<edge from-layer="2713" from-port="1" to-layer="2751" to-port="0" />
-		<edge from-layer="2714" from-port="1" to-layer="2717" to-port="0" />
-		<edge from-layer="2715" from-port="0" to-layer="2717" to-port="1" />
-		<edge from-layer="2716" from-port="0" to-layer="2717" to-port="2" />
-		<edge from-layer="2717" from-port="3" to-layer="2875" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2995" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2967" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2815" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3355" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2847" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3475" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3027" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2719" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3055" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3207" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3175" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2935" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3235" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3147" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3267" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3295" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3115" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2787" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2907" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3327" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3087" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="2755" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3387" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3415" to-port="0" />
-		<edge from-layer="2717" from-port="3" to-layer="3447" to-port="0" />
-		<edge from-layer="2718" from-port="0" to-layer="2719" to-port="1" />
-		<edge from-layer="2719" from-port="2" to-layer="2734" to-port="0" />
-		<edge from-layer="2720" from-port="1" to-layer="2723" to-port="0" />
-		<edge from-layer="2721" from-port="0" to-layer="2723" to-port="1" />
-		<edge from-layer="2722" from-port="0" to-layer="2723" to-port="2" />
-		<edge from-layer="2723" from-port="3" to-layer="2725" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3237" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3357" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3057" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3209" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2849" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3417" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3089" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2757" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3177" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3117" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3389" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3449" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2877" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2937" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3477" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3149" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2817" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3297" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3329" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2969" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2997" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3029" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="3269" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2909" to-port="0" />
-		<edge from-layer="2723" from-port="3" to-layer="2789" to-port="0" />
-		<edge from-layer="2724" from-port="0" to-layer="2725" to-port="1" />
-		<edge from-layer="2725" from-port="2" to-layer="2734" to-port="1" />
-		<edge from-layer="2726" from-port="1" to-layer="2729" to-port="0" />
-		<edge from-layer="2727" from-port="0" to-layer="2729" to-port="1" />
-		<edge from-layer="2728" from-port="0" to-layer="2729" to-port="2" />
-		<edge from-layer="2729" from-port="3" to-layer="3451" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3271" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3119" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2971" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2999" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2759" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2879" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2939" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3151" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2819" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3479" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2731" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3179" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3331" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3239" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3359" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3211" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3031" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3059" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2791" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3391" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2851" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3419" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3091" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="3299" to-port="0" />
-		<edge from-layer="2729" from-port="3" to-layer="2911" to-port="0" />
+		<edge from-layer="2694" from-port="1" to-layer="2695" to-port="1" />
+		<edge from-layer="2695" from-port="2" to-layer="2696" to-port="1" />
+		<edge from-layer="2696" from-port="2" to-layer="2779" to-port="0" />
+		<edge from-layer="2697" from-port="1" to-layer="2703" to-port="0" />
+		<edge from-layer="2698" from-port="0" to-layer="2702" to-port="0" />
+		<edge from-layer="2699" from-port="0" to-layer="2700" to-port="1" />
+		<edge from-layer="2700" from-port="2" to-layer="2701" to-port="1" />
+		<edge from-layer="2701" from-port="2" to-layer="2702" to-port="1" />
+		<edge from-layer="2702" from-port="2" to-layer="2703" to-port="1" />
+		<edge from-layer="2703" from-port="2" to-layer="2726" to-port="0" />
+		<edge from-layer="2703" from-port="2" to-layer="2704" to-port="0" />
+		<edge from-layer="2704" from-port="1" to-layer="2726" to-port="1" />
+		<edge from-layer="2704" from-port="1" to-layer="2705" to-port="0" />
+		<edge from-layer="2705" from-port="1" to-layer="2731" to-port="0" />
+		<edge from-layer="2705" from-port="1" to-layer="2724" to-port="0" />
+		<edge from-layer="2706" from-port="0" to-layer="2707" to-port="1" />
+		<edge from-layer="2707" from-port="2" to-layer="2714" to-port="0" />
+		<edge from-layer="2708" from-port="0" to-layer="2709" to-port="1" />
+		<edge from-layer="2709" from-port="2" to-layer="2714" to-port="1" />
+		<edge from-layer="2710" from-port="0" to-layer="2711" to-port="1" />
+		<edge from-layer="2711" from-port="2" to-layer="2714" to-port="2" />
+		<edge from-layer="2712" from-port="0" to-layer="2713" to-port="1" />
+		<edge from-layer="2713" from-port="2" to-layer="2714" to-port="3" />
+		<edge from-layer="2714" from-port="4" to-layer="2716" to-port="0" />
+		<edge from-layer="2715" from-port="0" to-layer="2716" to-port="1" />
+		<edge from-layer="2716" from-port="2" to-layer="2723" to-port="2" />
+		<edge from-layer="2716" from-port="2" to-layer="2722" to-port="0" />
+		<edge from-layer="2716" from-port="2" to-layer="2718" to-port="0" />
+		<edge from-layer="2717" from-port="0" to-layer="2719" to-port="0" />
+		<edge from-layer="2718" from-port="1" to-layer="2719" to-port="1" />
+		<edge from-layer="2719" from-port="2" to-layer="2723" to-port="1" />
+		<edge from-layer="2719" from-port="2" to-layer="2721" to-port="0" />
+		<edge from-layer="2720" from-port="0" to-layer="2721" to-port="1" />
+		<edge from-layer="2721" from-port="2" to-layer="2722" to-port="1" />
+		<edge from-layer="2722" from-port="2" to-layer="2723" to-port="0" />
+		<edge from-layer="2723" from-port="3" to-layer="2724" to-port="1" />
+		<edge from-layer="2724" from-port="2" to-layer="2725" to-port="1" />
+		<edge from-layer="2725" from-port="2" to-layer="2756" to-port="0" />
+		<edge from-layer="2725" from-port="2" to-layer="2754" to-port="1" />
+		<edge from-layer="2726" from-port="2" to-layer="2755" to-port="0" />
+		<edge from-layer="2727" from-port="1" to-layer="2728" to-port="0" />
+		<edge from-layer="2728" from-port="1" to-layer="2733" to-port="0" />
+		<edge from-layer="2729" from-port="0" to-layer="2732" to-port="0" />
 		<edge from-layer="2730" from-port="0" to-layer="2731" to-port="1" />
-		<edge from-layer="2731" from-port="2" to-layer="2734" to-port="2" />
-		<edge from-layer="2732" from-port="0" to-layer="2733" to-port="1" />
-		<edge from-layer="2733" from-port="2" to-layer="2734" to-port="3" />
-		<edge from-layer="2734" from-port="4" to-layer="2736" to-port="0" />
-		<edge from-layer="2735" from-port="0" to-layer="2736" to-port="1" />
-		<edge from-layer="2736" from-port="2" to-layer="2742" to-port="0" />
-		<edge from-layer="2736" from-port="2" to-layer="2743" to-port="2" />
-		<edge from-layer="2736" from-port="2" to-layer="2738" to-port="0" />
-		<edge from-layer="2737" from-port="0" to-layer="2739" to-port="0" />
-		<edge from-layer="2738" from-port="1" to-layer="2739" to-port="1" />
-		<edge from-layer="2739" from-port="2" to-layer="2741" to-port="0" />
-		<edge from-layer="2739" from-port="2" to-layer="2743" to-port="1" />
+		<edge from-layer="2731" from-port="2" to-layer="2732" to-port="1" />
+		<edge from-layer="2732" from-port="2" to-layer="2733" to-port="1" />
+		<edge from-layer="2733" from-port="2" to-layer="2752" to-port="0" />
+		<edge from-layer="2734" from-port="0" to-layer="2735" to-port="1" />
+		<edge from-layer="2735" from-port="2" to-layer="2742" to-port="0" />
+		<edge from-layer="2736" from-port="0" to-layer="2737" to-port="1" />
+		<edge from-layer="2737" from-port="2" to-layer="2742" to-port="1" />
+		<edge from-layer="2738" from-port="0" to-layer="2739" to-port="1" />
+		<edge from-layer="2739" from-port="2" to-layer="2742" to-port="2" />
 		<edge from-layer="2740" from-port="0" to-layer="2741" to-port="1" />
-		<edge from-layer="2741" from-port="2" to-layer="2742" to-port="1" />
-		<edge from-layer="2742" from-port="2" to-layer="2743" to-port="0" />
-		<edge from-layer="2743" from-port="3" to-layer="2744" to-port="1" />
-		<edge from-layer="2744" from-port="2" to-layer="2745" to-port="1" />
-		<edge from-layer="2745" from-port="2" to-layer="2774" to-port="1" />
-		<edge from-layer="2745" from-port="2" to-layer="2776" to-port="0" />
-		<edge from-layer="2746" from-port="2" to-layer="2775" to-port="0" />
-		<edge from-layer="2747" from-port="1" to-layer="2748" to-port="0" />
-		<edge from-layer="2748" from-port="1" to-layer="2753" to-port="0" />
-		<edge from-layer="2749" from-port="0" to-layer="2752" to-port="0" />
-		<edge from-layer="2750" from-port="0" to-layer="2751" to-port="1" />
-		<edge from-layer="2751" from-port="2" to-layer="2752" to-port="1" />
+		<edge from-layer="2741" from-port="2" to-layer="2742" to-port="3" />
+		<edge from-layer="2742" from-port="4" to-layer="2744" to-port="0" />
+		<edge from-layer="2743" from-port="0" to-layer="2744" to-port="1" />
+		<edge from-layer="2744" from-port="2" to-layer="2750" to-port="0" />
+		<edge from-layer="2744" from-port="2" to-layer="2751" to-port="2" />
+		<edge from-layer="2744" from-port="2" to-layer="2746" to-port="0" />
+		<edge from-layer="2745" from-port="0" to-layer="2747" to-port="0" />
+		<edge from-layer="2746" from-port="1" to-layer="2747" to-port="1" />
+		<edge from-layer="2747" from-port="2" to-layer="2751" to-port="1" />
+		<edge from-layer="2747" from-port="2" to-layer="2749" to-port="0" />
+		<edge from-layer="2748" from-port="0" to-layer="2749" to-port="1" />
+		<edge from-layer="2749" from-port="2" to-layer="2750" to-port="1" />
+		<edge from-layer="2750" from-port="2" to-layer="2751" to-port="0" />
+		<edge from-layer="2751" from-port="3" to-layer="2752" to-port="1" />
 		<edge from-layer="2752" from-port="2" to-layer="2753" to-port="1" />
-		<edge from-layer="2753" from-port="2" to-layer="2772" to-port="0" />
-		<edge from-layer="2754" from-port="0" to-layer="2755" to-port="1" />
-		<edge from-layer="2755" from-port="2" to-layer="2762" to-port="0" />
-		<edge from-layer="2756" from-port="0" to-layer="2757" to-port="1" />
-		<edge from-layer="2757" from-port="2" to-layer="2762" to-port="1" />
-		<edge from-layer="2758" from-port="0" to-layer="2759" to-port="1" />
-		<edge from-layer="2759" from-port="2" to-layer="2762" to-port="2" />
-		<edge from-layer="2760" from-port="0" to-layer="2761" to-port="1" />
-		<edge from-layer="2761" from-port="2" to-layer="2762" to-port="3" />
-		<edge from-layer="2762" from-port="4" to-layer="2764" to-port="0" />
-		<edge from-layer="2763" from-port="0" to-layer="2764" to-port="1" />
-		<edge from-layer="2764" from-port="2" to-layer="2771" to-port="2" />
-		<edge from-layer="2764" from-port="2" to-layer="2766" to-port="0" />
-		<edge from-layer="2764" from-port="2" to-layer="2770" to-port="0" />
-		<edge from-layer="2765" from-port="0" to-layer="2767" to-port="0" />
-		<edge from-layer="2766" from-port="1" to-layer="2767" to-port="1" />
-		<edge from-layer="2767" from-port="2" to-layer="2771" to-port="1" />
-		<edge from-layer="2767" from-port="2" to-layer="2769" to-port="0" />
-		<edge from-layer="2768" from-port="0" to-layer="2769" to-port="1" />
-		<edge from-layer="2769" from-port="2" to-layer="2770" to-port="1" />
-		<edge from-layer="2770" from-port="2" to-layer="2771" to-port="0" />
-		<edge from-layer="2771" from-port="3" to-layer="2772" to-port="1" />
+		<edge from-layer="2753" from-port="2" to-layer="2754" to-port="0" />
+		<edge from-layer="2754" from-port="2" to-layer="2755" to-port="1" />
+		<edge from-layer="2755" from-port="2" to-layer="2756" to-port="1" />
+		<edge from-layer="2756" from-port="2" to-layer="2757" to-port="0" />
+		<edge from-layer="2757" from-port="1" to-layer="2758" to-port="1" />
+		<edge from-layer="2757" from-port="1" to-layer="2768" to-port="0" />
+		<edge from-layer="2757" from-port="1" to-layer="2768" to-port="1" />
+		<edge from-layer="2757" from-port="1" to-layer="2761" to-port="0" />
+		<edge from-layer="2758" from-port="2" to-layer="2759" to-port="0" />
+		<edge from-layer="2759" from-port="1" to-layer="2760" to-port="0" />
+		<edge from-layer="2760" from-port="1" to-layer="2764" to-port="0" />
+		<edge from-layer="2761" from-port="1" to-layer="2762" to-port="0" />
+		<edge from-layer="2762" from-port="1" to-layer="2763" to-port="1" />
+		<edge from-layer="2762" from-port="1" to-layer="2771" to-port="0" />
+		<edge from-layer="2762" from-port="1" to-layer="2771" to-port="1" />
+		<edge from-layer="2763" from-port="2" to-layer="2764" to-port="1" />
+		<edge from-layer="2764" from-port="2" to-layer="2778" to-port="0" />
+		<edge from-layer="2765" from-port="0" to-layer="2777" to-port="0" />
+		<edge from-layer="2766" from-port="0" to-layer="2774" to-port="0" />
+		<edge from-layer="2767" from-port="0" to-layer="2773" to-port="0" />
+		<edge from-layer="2768" from-port="2" to-layer="2769" to-port="0" />
+		<edge from-layer="2769" from-port="1" to-layer="2770" to-port="0" />
+		<edge from-layer="2770" from-port="1" to-layer="2772" to-port="0" />
+		<edge from-layer="2771" from-port="2" to-layer="2772" to-port="1" />
 		<edge from-layer="2772" from-port="2" to-layer="2773" to-port="1" />
-		<edge from-layer="2773" from-port="2" to-layer="2774" to-port="0" />
+		<edge from-layer="2773" from-port="2" to-layer="2774" to-port="1" />
 		<edge from-layer="2774" from-port="2" to-layer="2775" to-port="1" />
-		<edge from-layer="2775" from-port="2" to-layer="2776" to-port="1" />
-		<edge from-layer="2776" from-port="2" to-layer="3497" to-port="0" />
-		<edge from-layer="2777" from-port="1" to-layer="2783" to-port="0" />
-		<edge from-layer="2778" from-port="0" to-layer="2782" to-port="0" />
-		<edge from-layer="2779" from-port="0" to-layer="2780" to-port="1" />
-		<edge from-layer="2780" from-port="2" to-layer="2781" to-port="1" />
-		<edge from-layer="2781" from-port="2" to-layer="2782" to-port="1" />
-		<edge from-layer="2782" from-port="2" to-layer="2783" to-port="1" />
-		<edge from-layer="2783" from-port="2" to-layer="2806" to-port="0" />
-		<edge from-layer="2783" from-port="2" to-layer="2784" to-port="0" />
-		<edge from-layer="2784" from-port="1" to-layer="2806" to-port="1" />
-		<edge from-layer="2784" from-port="1" to-layer="2785" to-port="0" />
-		<edge from-layer="2785" from-port="1" to-layer="2811" to-port="0" />
-		<edge from-layer="2785" from-port="1" to-layer="2804" to-port="0" />
-		<edge from-layer="2786" from-port="0" to-layer="2787" to-port="1" />
-		<edge from-layer="2787" from-port="2" to-layer="2794" to-port="0" />
-		<edge from-layer="2788" from-port="0" to-layer="2789" to-port="1" />
-		<edge from-layer="2789" from-port="2" to-layer="2794" to-port="1" />
-		<edge from-layer="2790" from-port="0" to-layer="2791" to-port="1" />
-		<edge from-layer="2791" from-port="2" to-layer="2794" to-port="2" />
-		<edge from-layer="2792" from-port="0" to-layer="2793" to-port="1" />
-		<edge from-layer="2793" from-port="2" to-layer="2794" to-port="3" />
-		<edge from-layer="2794" from-port="4" to-layer="2796" to-port="0" />
-		<edge from-layer="2795" from-port="0" to-layer="2796" to-port="1" />
-		<edge from-layer="2796" from-port="2" to-layer="2802" to-port="0" />
-		<edge from-layer="2796" from-port="2" to-layer="2803" to-port="2" />
-		<edge from-layer="2796" from-port="2" to-layer="2798" to-port="0" />
-		<edge from-layer="2797" from-port="0" to-layer="2799" to-port="0" />
-		<edge from-layer="2798" from-port="1" to-layer="2799" to-port="1" />
-		<edge from-layer="2799" from-port="2" to-layer="2801" to-port="0" />
-		<edge from-layer="2799" from-port="2" to-layer="2803" to-port="1" />
-		<edge from-layer="2800" from-port="0" to-layer="2801" to-port="1" />
-		<edge from-layer="2801" from-port="2" to-layer="2802" to-port="1" />
-		<edge from-layer="2802" from-port="2" to-layer="2803" to-port="0" />
-		<edge from-layer="2803" from-port="3" to-layer="2804" to-port="1" />
-		<edge from-layer="2804" from-port="2" to-layer="2805" to-port="1" />
-		<edge from-layer="2805" from-port="2" to-layer="2834" to-port="1" />
-		<edge from-layer="2805" from-port="2" to-layer="2836" to-port="0" />
-		<edge from-layer="2806" from-port="2" to-layer="2835" to-port="0" />
-		<edge from-layer="2807" from-port="1" to-layer="2808" to-port="0" />
-		<edge from-layer="2808" from-port="1" to-layer="2813" to-port="0" />
-		<edge from-layer="2809" from-port="0" to-layer="2812" to-port="0" />
-		<edge from-layer="2810" from-port="0" to-layer="2811" to-port="1" />
+		<edge from-layer="2775" from-port="2" to-layer="2776" to-port="0" />
+		<edge from-layer="2776" from-port="1" to-layer="2777" to-port="1" />
+		<edge from-layer="2777" from-port="2" to-layer="2778" to-port="1" />
+		<edge from-layer="2778" from-port="2" to-layer="2779" to-port="1" />
+		<edge from-layer="2779" from-port="2" to-layer="2789" to-port="0" />
+		<edge from-layer="2779" from-port="2" to-layer="2791" to-port="6" />
+		<edge from-layer="2779" from-port="2" to-layer="2784" to-port="0" />
+		<edge from-layer="2780" from-port="0" to-layer="2784" to-port="1" />
+		<edge from-layer="2781" from-port="0" to-layer="2784" to-port="2" />
+		<edge from-layer="2782" from-port="0" to-layer="2784" to-port="3" />
+		<edge from-layer="2783" from-port="0" to-layer="2784" to-port="4" />
+		<edge from-layer="2784" from-port="5" to-layer="2790" to-port="0" />
+		<edge from-layer="2785" from-port="0" to-layer="2789" to-port="1" />
+		<edge from-layer="2786" from-port="0" to-layer="2789" to-port="2" />
+		<edge from-layer="2787" from-port="0" to-layer="2789" to-port="3" />
+		<edge from-layer="2788" from-port="0" to-layer="2789" to-port="4" />
+		<edge from-layer="2789" from-port="5" to-layer="2790" to-port="1" />
+		<edge from-layer="2790" from-port="2" to-layer="2791" to-port="7" />
+		<edge from-layer="2791" from-port="8" to-layer="2796" to-port="0" />
+		<edge from-layer="2792" from-port="0" to-layer="2796" to-port="1" />
+		<edge from-layer="2793" from-port="0" to-layer="2796" to-port="2" />
+		<edge from-layer="2794" from-port="0" to-layer="2796" to-port="3" />
+		<edge from-layer="2795" from-port="0" to-layer="2796" to-port="4" />
+		<edge from-layer="2796" from-port="5" to-layer="2801" to-port="0" />
+		<edge from-layer="2797" from-port="0" to-layer="2798" to-port="0" />
+		<edge from-layer="2798" from-port="1" to-layer="2800" to-port="0" />
+		<edge from-layer="2799" from-port="0" to-layer="2800" to-port="1" />
+		<edge from-layer="2800" from-port="2" to-layer="2801" to-port="1" />
+		<edge from-layer="2801" from-port="2" to-layer="2812" to-port="0" />
+		<edge from-layer="2801" from-port="2" to-layer="2805" to-port="0" />
+		<edge from-layer="2802" from-port="0" to-layer="2811" to-port="0" />
+		<edge from-layer="2802" from-port="0" to-layer="2804" to-port="0" />
+		<edge from-layer="2803" from-port="0" to-layer="2809" to-port="0" />
+		<edge from-layer="2803" from-port="0" to-layer="2810" to-port="0" />
+		<edge from-layer="2804" from-port="1" to-layer="2810" to-port="1" />
+		<edge from-layer="2805" from-port="1" to-layer="2806" to-port="0" />
+		<edge from-layer="2806" from-port="1" to-layer="2808" to-port="0" />
+		<edge from-layer="2807" from-port="0" to-layer="2808" to-port="1" />
+		<edge from-layer="2808" from-port="2" to-layer="2809" to-port="1" />
+		<edge from-layer="2809" from-port="2" to-layer="2810" to-port="2" />
+		<edge from-layer="2810" from-port="3" to-layer="2811" to-port="1" />
 		<edge from-layer="2811" from-port="2" to-layer="2812" to-port="1" />
-		<edge from-layer="2812" from-port="2" to-layer="2813" to-port="1" />
-		<edge from-layer="2813" from-port="2" to-layer="2832" to-port="0" />
-		<edge from-layer="2814" from-port="0" to-layer="2815" to-port="1" />
-		<edge from-layer="2815" from-port="2" to-layer="2822" to-port="0" />
-		<edge from-layer="2816" from-port="0" to-layer="2817" to-port="1" />
-		<edge from-layer="2817" from-port="2" to-layer="2822" to-port="1" />
-		<edge from-layer="2818" from-port="0" to-layer="2819" to-port="1" />
-		<edge from-layer="2819" from-port="2" to-layer="2822" to-port="2" />
-		<edge from-layer="2820" from-port="0" to-layer="2821" to-port="1" />
-		<edge from-layer="2821" from-port="2" to-layer="2822" to-port="3" />
-		<edge from-layer="2822" from-port="4" to-layer="2824" to-port="0" />
-		<edge from-layer="2823" from-port="0" to-layer="2824" to-port="1" />
-		<edge from-layer="2824" from-port="2" to-layer="2831" to-port="2" />
-		<edge from-layer="2824" from-port="2" to-layer="2830" to-port="0" />
-		<edge from-layer="2824" from-port="2" to-layer="2826" to-port="0" />
+		<edge from-layer="2812" from-port="2" to-layer="2814" to-port="0" />
+		<edge from-layer="2813" from-port="0" to-layer="2814" to-port="1" />
+		<edge from-layer="2814" from-port="2" to-layer="2819" to-port="0" />
+		<edge from-layer="2815" from-port="0" to-layer="2819" to-port="1" />
+		<edge from-layer="2816" from-port="0" to-layer="2819" to-port="2" />
+		<edge from-layer="2817" from-port="0" to-layer="2819" to-port="3" />
+		<edge from-layer="2818" from-port="0" to-layer="2819" to-port="4" />
+		<edge from-layer="2819" from-port="5" to-layer="2824" to-port="0" />
+		<edge from-layer="2820" from-port="0" to-layer="2821" to-port="0" />
+		<edge from-layer="2821" from-port="1" to-layer="2823" to-port="0" />
+		<edge from-layer="2822" from-port="0" to-layer="2823" to-port="1" />
+		<edge from-layer="2823" from-port="2" to-layer="2824" to-port="1" />
+		<edge from-layer="2824" from-port="2" to-layer="2835" to-port="0" />
+		<edge from-layer="2824" from-port="2" to-layer="2828" to-port="0" />
 		<edge from-layer="2825" from-port="0" to-layer="2827" to-port="0" />
-		<edge from-layer="2826" from-port="1" to-layer="2827" to-port="1" />
-		<edge from-layer="2827" from-port="2" to-layer="2829" to-port="0" />
-		<edge from-layer="2827" from-port="2" to-layer="2831" to-port="1" />
-		<edge from-layer="2828" from-port="0" to-layer="2829" to-port="1" />
-		<edge from-layer="2829" from-port="2" to-layer="2830" to-port="1" />
-		<edge from-layer="2830" from-port="2" to-layer="2831" to-port="0" />
-		<edge from-layer="2831" from-port="3" to-layer="2832" to-port="1" />
-		<edge from-layer="2832" from-port="2" to-layer="2833" to-port="1" />
-		<edge from-layer="2833" from-port="2" to-layer="2834" to-port="0" />
+		<edge from-layer="2825" from-port="0" to-layer="2834" to-port="0" />
+		<edge from-layer="2826" from-port="0" to-layer="2832" to-port="0" />
+		<edge from-layer="2826" from-port="0" to-layer="2833" to-port="0" />
+		<edge from-layer="2827" from-port="1" to-layer="2833" to-port="1" />
+		<edge from-layer="2828" from-port="1" to-layer="2829" to-port="0" />
+		<edge from-layer="2829" from-port="1" to-layer="2831" to-port="0" />
+		<edge from-layer="2830" from-port="0" to-layer="2831" to-port="1" />
+		<edge from-layer="2831" from-port="2" to-layer="2832" to-port="1" />
+		<edge from-layer="2832" from-port="2" to-layer="2833" to-port="2" />
+		<edge from-layer="2833" from-port="3" to-layer="2834" to-port="1" />
 		<edge from-layer="2834" from-port="2" to-layer="2835" to-port="1" />
-		<edge from-layer="2835" from-port="2" to-layer="2836" to-port="1" />
-		<edge from-layer="2836" from-port="2" to-layer="3497" to-port="1" />
-		<edge from-layer="2837" from-port="1" to-layer="2843" to-port="0" />
-		<edge from-layer="2838" from-port="0" to-layer="2842" to-port="0" />
-		<edge from-layer="2839" from-port="0" to-layer="2840" to-port="1" />
-		<edge from-layer="2840" from-port="2" to-layer="2841" to-port="1" />
-		<edge from-layer="2841" from-port="2" to-layer="2842" to-port="1" />
-		<edge from-layer="2842" from-port="2" to-layer="2843" to-port="1" />
-		<edge from-layer="2843" from-port="2" to-layer="2844" to-port="0" />
-		<edge from-layer="2843" from-port="2" to-layer="2866" to-port="0" />
-		<edge from-layer="2844" from-port="1" to-layer="2845" to-port="0" />
-		<edge from-layer="2844" from-port="1" to-layer="2866" to-port="1" />
-		<edge from-layer="2845" from-port="1" to-layer="2871" to-port="0" />
-		<edge from-layer="2845" from-port="1" to-layer="2864" to-port="0" />
-		<edge from-layer="2846" from-port="0" to-layer="2847" to-port="1" />
-		<edge from-layer="2847" from-port="2" to-layer="2854" to-port="0" />
-		<edge from-layer="2848" from-port="0" to-layer="2849" to-port="1" />
-		<edge from-layer="2849" from-port="2" to-layer="2854" to-port="1" />
-		<edge from-layer="2850" from-port="0" to-layer="2851" to-port="1" />
-		<edge from-layer="2851" from-port="2" to-layer="2854" to-port="2" />
-		<edge from-layer="2852" from-port="0" to-layer="2853" to-port="1" />
-		<edge from-layer="2853" from-port="2" to-layer="2854" to-port="3" />
-		<edge from-layer="2854" from-port="4" to-layer="2856" to-port="0" />
-		<edge from-layer="2855" from-port="0" to-layer="2856" to-port="1" />
-		<edge from-layer="2856" from-port="2" to-layer="2862" to-port="0" />
-		<edge from-layer="2856" from-port="2" to-layer="2858" to-port="0" />
-		<edge from-layer="2856" from-port="2" to-layer="2863" to-port="2" />
-		<edge from-layer="2857" from-port="0" to-layer="2859" to-port="0" />
-		<edge from-layer="2858" from-port="1" to-layer="2859" to-port="1" />
-		<edge from-layer="2859" from-port="2" to-layer="2861" to-port="0" />
-		<edge from-layer="2859" from-port="2" to-layer="2863" to-port="1" />
-		<edge from-layer="2860" from-port="0" to-layer="2861" to-port="1" />
-		<edge from-layer="2861" from-port="2" to-layer="2862" to-port="1" />
-		<edge from-layer="2862" from-port="2" to-layer="2863" to-port="0" />
-		<edge from-layer="2863" from-port="3" to-layer="2864" to-port="1" />
-		<edge from-layer="2864" from-port="2" to-layer="2865" to-port="1" />
-		<edge from-layer="2865" from-port="2" to-layer="2894" to-port="1" />
-		<edge from-layer="2865" from-port="2" to-layer="2896" to-port="0" />
-		<edge from-layer="2866" from-port="2" to-layer="2895" to-port="0" />
-		<edge from-layer="2867" from-port="1" to-layer="2868" to-port="0" />
-		<edge from-layer="2868" from-port="1" to-layer="2873" to-port="0" />
-		<edge from-layer="2869" from-port="0" to-layer="2872" to-port="0" />
-		<edge from-layer="2870" from-port="0" to-layer="2871" to-port="1" />
-		<edge from-layer="2871" from-port="2" to-layer="2872" to-port="1" />
-		<edge from-layer="2872" from-port="2" to-layer="2873" to-port="1" />
-		<edge from-layer="2873" from-port="2" to-layer="2892" to-port="0" />
-		<edge from-layer="2874" from-port="0" to-layer="2875" to-port="1" />
-		<edge from-layer="2875" from-port="2" to-layer="2882" to-port="0" />
+		<edge from-layer="2835" from-port="2" to-layer="2837" to-port="0" />
+		<edge from-layer="2836" from-port="0" to-layer="2837" to-port="1" />
+		<edge from-layer="2837" from-port="2" to-layer="2842" to-port="0" />
+		<edge from-layer="2838" from-port="0" to-layer="2842" to-port="1" />
+		<edge from-layer="2839" from-port="0" to-layer="2842" to-port="2" />
+		<edge from-layer="2840" from-port="0" to-layer="2842" to-port="3" />
+		<edge from-layer="2841" from-port="0" to-layer="2842" to-port="4" />
+		<edge from-layer="2842" from-port="5" to-layer="2847" to-port="0" />
+		<edge from-layer="2843" from-port="0" to-layer="2844" to-port="0" />
+		<edge from-layer="2844" from-port="1" to-layer="2846" to-port="0" />
+		<edge from-layer="2845" from-port="0" to-layer="2846" to-port="1" />
+		<edge from-layer="2846" from-port="2" to-layer="2847" to-port="1" />
+		<edge from-layer="2847" from-port="2" to-layer="2851" to-port="0" />
+		<edge from-layer="2847" from-port="2" to-layer="2858" to-port="0" />
+		<edge from-layer="2848" from-port="0" to-layer="2850" to-port="0" />
+		<edge from-layer="2848" from-port="0" to-layer="2857" to-port="0" />
+		<edge from-layer="2849" from-port="0" to-layer="2855" to-port="0" />
+		<edge from-layer="2849" from-port="0" to-layer="2856" to-port="0" />
+		<edge from-layer="2850" from-port="1" to-layer="2856" to-port="1" />
+		<edge from-layer="2851" from-port="1" to-layer="2852" to-port="0" />
+		<edge from-layer="2852" from-port="1" to-layer="2854" to-port="0" />
+		<edge from-layer="2853" from-port="0" to-layer="2854" to-port="1" />
+		<edge from-layer="2854" from-port="2" to-layer="2855" to-port="1" />
+		<edge from-layer="2855" from-port="2" to-layer="2856" to-port="2" />
+		<edge from-layer="2856" from-port="3" to-layer="2857" to-port="1" />
+		<edge from-layer="2857" from-port="2" to-layer="2858" to-port="1" />
+		<edge from-layer="2858" from-port="2" to-layer="2860" to-port="0" />
+		<edge from-layer="2859" from-port="0" to-layer="2860" to-port="1" />
+		<edge from-layer="2860" from-port="2" to-layer="2865" to-port="0" />
+		<edge from-layer="2861" from-port="0" to-layer="2865" to-port="1" />
+		<edge from-layer="2862" from-port="0" to-layer="2865" to-port="2" />
+		<edge from-layer="2863" from-port="0" to-layer="2865" to-port="3" />
+		<edge from-layer="2864" from-port="0" to-layer="2865" to-port="4" />
+		<edge from-layer="2865" from-port="5" to-layer="2870" to-port="0" />
+		<edge from-layer="2866" from-port="0" to-layer="2867" to-port="0" />
+		<edge from-layer="2867" from-port="1" to-layer="2869" to-port="0" />
+		<edge from-layer="2868" from-port="0" to-layer="2869" to-port="1" />
+		<edge from-layer="2869" from-port="2" to-layer="2870" to-port="1" />
+		<edge from-layer="2870" from-port="2" to-layer="2874" to-port="0" />
+		<edge from-layer="2870" from-port="2" to-layer="2881" to-port="0" />
+		<edge from-layer="2871" from-port="0" to-layer="2873" to-port="0" />
+		<edge from-layer="2871" from-port="0" to-layer="2880" to-port="0" />
+		<edge from-layer="2872" from-port="0" to-layer="2879" to-port="0" />
+		<edge from-layer="2872" from-port="0" to-layer="2878" to-port="0" />
+		<edge from-layer="2873" from-port="1" to-layer="2879" to-port="1" />
+		<edge from-layer="2874" from-port="1" to-layer="2875" to-port="0" />
+		<edge from-layer="2875" from-port="1" to-layer="2877" to-port="0" />
 		<edge from-layer="2876" from-port="0" to-layer="2877" to-port="1" />
-		<edge from-layer="2877" from-port="2" to-layer="2882" to-port="1" />
-		<edge from-layer="2878" from-port="0" to-layer="2879" to-port="1" />
-		<edge from-layer="2879" from-port="2" to-layer="2882" to-port="2" />
-		<edge from-layer="2880" from-port="0" to-layer="2881" to-port="1" />
-		<edge from-layer="2881" from-port="2" to-layer="2882" to-port="3" />
-		<edge from-layer="2882" from-port="4" to-layer="2884" to-port="0" />
-		<edge from-layer="2883" from-port="0" to-layer="2884" to-port="1" />
-		<edge from-layer="2884" from-port="2" to-layer="2890" to-port="0" />
-		<edge from-layer="2884" from-port="2" to-layer="2891" to-port="2" />
-		<edge from-layer="2884" from-port="2" to-layer="2886" to-port="0" />
-		<edge from-layer="2885" from-port="0" to-layer="2887" to-port="0" />
-		<edge from-layer="2886" from-port="1" to-layer="2887" to-port="1" />
-		<edge from-layer="2887" from-port="2" to-layer="2891" to-port="1" />
-		<edge from-layer="2887" from-port="2" to-layer="2889" to-port="0" />
-		<edge from-layer="2888" from-port="0" to-layer="2889" to-port="1" />
-		<edge from-layer="2889" from-port="2" to-layer="2890" to-port="1" />
-		<edge from-layer="2890" from-port="2" to-layer="2891" to-port="0" />
-		<edge from-layer="2891" from-port="3" to-layer="2892" to-port="1" />
+		<edge from-layer="2877" from-port="2" to-layer="2878" to-port="1" />
+		<edge from-layer="2878" from-port="2" to-layer="2879" to-port="2" />
+		<edge from-layer="2879" from-port="3" to-layer="2880" to-port="1" />
+		<edge from-layer="2880" from-port="2" to-layer="2881" to-port="1" />
+		<edge from-layer="2881" from-port="2" to-layer="2883" to-port="0" />
+		<edge from-layer="2882" from-port="0" to-layer="2883" to-port="1" />
+		<edge from-layer="2883" from-port="2" to-layer="2888" to-port="0" />
+		<edge from-layer="2884" from-port="0" to-layer="2888" to-port="1" />
+		<edge from-layer="2885" from-port="0" to-layer="2888" to-port="2" />
+		<edge from-layer="2886" from-port="0" to-layer="2888" to-port="3" />
+		<edge from-layer="2887" from-port="0" to-layer="2888" to-port="4" />
+		<edge from-layer="2888" from-port="5" to-layer="2893" to-port="0" />
+		<edge from-layer="2889" from-port="0" to-layer="2890" to-port="0" />
+		<edge from-layer="2890" from-port="1" to-layer="2892" to-port="0" />
+		<edge from-layer="2891" from-port="0" to-layer="2892" to-port="1" />
 		<edge from-layer="2892" from-port="2" to-layer="2893" to-port="1" />
-		<edge from-layer="2893" from-port="2" to-layer="2894" to-port="0" />
-		<edge from-layer="2894" from-port="2" to-layer="2895" to-port="1" />
-		<edge from-layer="2895" from-port="2" to-layer="2896" to-port="1" />
-		<edge from-layer="2896" from-port="2" to-layer="3497" to-port="2" />
-		<edge from-layer="2897" from-port="1" to-layer="2903" to-port="0" />
-		<edge from-layer="2898" from-port="0" to-layer="2902" to-port="0" />
+		<edge from-layer="2893" from-port="2" to-layer="2897" to-port="0" />
+		<edge from-layer="2893" from-port="2" to-layer="2904" to-port="0" />
+		<edge from-layer="2894" from-port="0" to-layer="2896" to-port="0" />
+		<edge from-layer="2894" from-port="0" to-layer="2903" to-port="0" />
+		<edge from-layer="2895" from-port="0" to-layer="2901" to-port="0" />
+		<edge from-layer="2895" from-port="0" to-layer="2902" to-port="0" />
+		<edge from-layer="2896" from-port="1" to-layer="2902" to-port="1" />
+		<edge from-layer="2897" from-port="1" to-layer="2898" to-port="0" />
+		<edge from-layer="2898" from-port="1" to-layer="2900" to-port="0" />
 		<edge from-layer="2899" from-port="0" to-layer="2900" to-port="1" />
 		<edge from-layer="2900" from-port="2" to-layer="2901" to-port="1" />
-		<edge from-layer="2901" from-port="2" to-layer="2902" to-port="1" />
-		<edge from-layer="2902" from-port="2" to-layer="2903" to-port="1" />
-		<edge from-layer="2903" from-port="2" to-layer="2926" to-port="0" />
-		<edge from-layer="2903" from-port="2" to-layer="2904" to-port="0" />
-		<edge from-layer="2904" from-port="1" to-layer="2926" to-port="1" />
-		<edge from-layer="2904" from-port="1" to-layer="2905" to-port="0" />
-		<edge from-layer="2905" from-port="1" to-layer="2931" to-port="0" />
-		<edge from-layer="2905" from-port="1" to-layer="2924" to-port="0" />
-		<edge from-layer="2906" from-port="0" to-layer="2907" to-port="1" />
-		<edge from-layer="2907" from-port="2" to-layer="2914" to-port="0" />
-		<edge from-layer="2908" from-port="0" to-layer="2909" to-port="1" />
-		<edge from-layer="2909" from-port="2" to-layer="2914" to-port="1" />
-		<edge from-layer="2910" from-port="0" to-layer="2911" to-port="1" />
-		<edge from-layer="2911" from-port="2" to-layer="2914" to-port="2" />
-		<edge from-layer="2912" from-port="0" to-layer="2913" to-port="1" />
-		<edge from-layer="2913" from-port="2" to-layer="2914" to-port="3" />
-		<edge from-layer="2914" from-port="4" to-layer="2916" to-port="0" />
-		<edge from-layer="2915" from-port="0" to-layer="2916" to-port="1" />
-		<edge from-layer="2916" from-port="2" to-layer="2918" to-port="0" />
-		<edge from-layer="2916" from-port="2" to-layer="2923" to-port="2" />
-		<edge from-layer="2916" from-port="2" to-layer="2922" to-port="0" />
-		<edge from-layer="2917" from-port="0" to-layer="2919" to-port="0" />
-		<edge from-layer="2918" from-port="1" to-layer="2919" to-port="1" />
-		<edge from-layer="2919" from-port="2" to-layer="2923" to-port="1" />
+		<edge from-layer="2901" from-port="2" to-layer="2902" to-port="2" />
+		<edge from-layer="2902" from-port="3" to-layer="2903" to-port="1" />
+		<edge from-layer="2903" from-port="2" to-layer="2904" to-port="1" />
+		<edge from-layer="2904" from-port="2" to-layer="2906" to-port="0" />
+		<edge from-layer="2905" from-port="0" to-layer="2906" to-port="1" />
+		<edge from-layer="2906" from-port="2" to-layer="2908" to-port="0" />
+		<edge from-layer="2907" from-port="0" to-layer="2908" to-port="1" />
+		<edge from-layer="2908" from-port="2" to-layer="2912" to-port="0" />
+		<edge from-layer="2908" from-port="2" to-layer="2919" to-port="0" />
+		<edge from-layer="2909" from-port="0" to-layer="2918" to-port="0" />
+		<edge from-layer="2909" from-port="0" to-layer="2911" to-port="0" />
+		<edge from-layer="2910" from-port="0" to-layer="2917" to-port="0" />
+		<edge from-layer="2910" from-port="0" to-layer="2916" to-port="0" />
+		<edge from-layer="2911" from-port="1" to-layer="2917" to-port="1" />
+		<edge from-layer="2912" from-port="1" to-layer="2913" to-port="0" />
+		<edge from-layer="2913" from-port="1" to-layer="2915" to-port="0" />
+		<edge from-layer="2914" from-port="0" to-layer="2915" to-port="1" />
+		<edge from-layer="2915" from-port="2" to-layer="2916" to-port="1" />
+		<edge from-layer="2916" from-port="2" to-layer="2917" to-port="2" />
+		<edge from-layer="2917" from-port="3" to-layer="2918" to-port="1" />
+		<edge from-layer="2918" from-port="2" to-layer="2919" to-port="1" />
 		<edge from-layer="2919" from-port="2" to-layer="2921" to-port="0" />
 		<edge from-layer="2920" from-port="0" to-layer="2921" to-port="1" />
-		<edge from-layer="2921" from-port="2" to-layer="2922" to-port="1" />
-		<edge from-layer="2922" from-port="2" to-layer="2923" to-port="0" />
-		<edge from-layer="2923" from-port="3" to-layer="2924" to-port="1" />
-		<edge from-layer="2924" from-port="2" to-layer="2925" to-port="1" />
-		<edge from-layer="2925" from-port="2" to-layer="2954" to-port="1" />
-		<edge from-layer="2925" from-port="2" to-layer="2956" to-port="0" />
-		<edge from-layer="2926" from-port="2" to-layer="2955" to-port="0" />
-		<edge from-layer="2927" from-port="1" to-layer="2928" to-port="0" />
-		<edge from-layer="2928" from-port="1" to-layer="2933" to-port="0" />
-		<edge from-layer="2929" from-port="0" to-layer="2932" to-port="0" />
-		<edge from-layer="2930" from-port="0" to-layer="2931" to-port="1" />
-		<edge from-layer="2931" from-port="2" to-layer="2932" to-port="1" />
-		<edge from-layer="2932" from-port="2" to-layer="2933" to-port="1" />
-		<edge from-layer="2933" from-port="2" to-layer="2952" to-port="0" />
-		<edge from-layer="2934" from-port="0" to-layer="2935" to-port="1" />
-		<edge from-layer="2935" from-port="2" to-layer="2942" to-port="0" />
-		<edge from-layer="2936" from-port="0" to-layer="2937" to-port="1" />
-		<edge from-layer="2937" from-port="2" to-layer="2942" to-port="1" />
-		<edge from-layer="2938" from-port="0" to-layer="2939" to-port="1" />
-		<edge from-layer="2939" from-port="2" to-layer="2942" to-port="2" />
-		<edge from-layer="2940" from-port="0" to-layer="2941" to-port="1" />
-		<edge from-layer="2941" from-port="2" to-layer="2942" to-port="3" />
-		<edge from-layer="2942" from-port="4" to-layer="2944" to-port="0" />
-		<edge from-layer="2943" from-port="0" to-layer="2944" to-port="1" />
-		<edge from-layer="2944" from-port="2" to-layer="2951" to-port="2" />
-		<edge from-layer="2944" from-port="2" to-layer="2950" to-port="0" />
-		<edge from-layer="2944" from-port="2" to-layer="2946" to-port="0" />
-		<edge from-layer="2945" from-port="0" to-layer="2947" to-port="0" />
-		<edge from-layer="2946" from-port="1" to-layer="2947" to-port="1" />
-		<edge from-layer="2947" from-port="2" to-layer="2949" to-port="0" />
-		<edge from-layer="2947" from-port="2" to-layer="2951" to-port="1" />
-		<edge from-layer="2948" from-port="0" to-layer="2949" to-port="1" />
-		<edge from-layer="2949" from-port="2" to-layer="2950" to-port="1" />
-		<edge from-layer="2950" from-port="2" to-layer="2951" to-port="0" />
-		<edge from-layer="2951" from-port="3" to-layer="2952" to-port="1" />
-		<edge from-layer="2952" from-port="2" to-layer="2953" to-port="1" />
-		<edge from-layer="2953" from-port="2" to-layer="2954" to-port="0" />
-		<edge from-layer="2954" from-port="2" to-layer="2955" to-port="1" />
-		<edge from-layer="2955" from-port="2" to-layer="2956" to-port="1" />
-		<edge from-layer="2956" from-port="2" to-layer="3497" to-port="3" />
-		<edge from-layer="2957" from-port="1" to-layer="2963" to-port="0" />
-		<edge from-layer="2958" from-port="0" to-layer="2962" to-port="0" />
-		<edge from-layer="2959" from-port="0" to-layer="2960" to-port="1" />
-		<edge from-layer="2960" from-port="2" to-layer="2961" to-port="1" />
-		<edge from-layer="2961" from-port="2" to-layer="2962" to-port="1" />
-		<edge from-layer="2962" from-port="2" to-layer="2963" to-port="1" />
-		<edge from-layer="2963" from-port="2" to-layer="2964" to-port="0" />
-		<edge from-layer="2963" from-port="2" to-layer="2986" to-port="0" />
-		<edge from-layer="2964" from-port="1" to-layer="2986" to-port="1" />
-		<edge from-layer="2964" from-port="1" to-layer="2965" to-port="0" />
-		<edge from-layer="2965" from-port="1" to-layer="2991" to-port="0" />
-		<edge from-layer="2965" from-port="1" to-layer="2984" to-port="0" />
-		<edge from-layer="2966" from-port="0" to-layer="2967" to-port="1" />
-		<edge from-layer="2967" from-port="2" to-layer="2974" to-port="0" />
-		<edge from-layer="2968" from-port="0" to-layer="2969" to-port="1" />
-		<edge from-layer="2969" from-port="2" to-layer="2974" to-port="1" />
+		<edge from-layer="2921" from-port="2" to-layer="2922" to-port="0" />
+		<edge from-layer="2922" from-port="3" to-layer="2923" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3167" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="2927" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3347" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3227" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3287" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3467" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3527" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3407" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="2987" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3819" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3047" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3587" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3107" to-port="0" />
+		<edge from-layer="2923" from-port="1" to-layer="3647" to-port="0" />
+		<edge from-layer="2924" from-port="1" to-layer="2930" to-port="0" />
+		<edge from-layer="2925" from-port="0" to-layer="2929" to-port="0" />
+		<edge from-layer="2926" from-port="0" to-layer="2927" to-port="1" />
+		<edge from-layer="2927" from-port="2" to-layer="2928" to-port="1" />
+		<edge from-layer="2928" from-port="2" to-layer="2929" to-port="1" />
+		<edge from-layer="2929" from-port="2" to-layer="2930" to-port="1" />
+		<edge from-layer="2930" from-port="2" to-layer="2953" to-port="0" />
+		<edge from-layer="2930" from-port="2" to-layer="2931" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="2932" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="2953" to-port="1" />
+		<edge from-layer="2932" from-port="1" to-layer="2951" to-port="0" />
+		<edge from-layer="2932" from-port="1" to-layer="2958" to-port="0" />
+		<edge from-layer="2933" from-port="0" to-layer="2934" to-port="1" />
+		<edge from-layer="2934" from-port="2" to-layer="2941" to-port="0" />
+		<edge from-layer="2935" from-port="0" to-layer="2936" to-port="1" />
+		<edge from-layer="2936" from-port="2" to-layer="2941" to-port="1" />
+		<edge from-layer="2937" from-port="0" to-layer="2938" to-port="1" />
+		<edge from-layer="2938" from-port="2" to-layer="2941" to-port="2" />
+		<edge from-layer="2939" from-port="0" to-layer="2940" to-port="1" />
+		<edge from-layer="2940" from-port="2" to-layer="2941" to-port="3" />
+		<edge from-layer="2941" from-port="4" to-layer="2943" to-port="0" />
+		<edge from-layer="2942" from-port="0" to-layer="2943" to-port="1" />
+		<edge from-layer="2943" from-port="2" to-layer="2950" to-port="2" />
+		<edge from-layer="2943" from-port="2" to-layer="2949" to-port="0" />
+		<edge from-layer="2943" from-port="2" to-layer="2945" to-port="0" />
+		<edge from-layer="2944" from-port="0" to-layer="2946" to-port="0" />
+		<edge from-layer="2945" from-port="1" to-layer="2946" to-port="1" />
+		<edge from-layer="2946" from-port="2" to-layer="2950" to-port="1" />
+		<edge from-layer="2946" from-port="2" to-layer="2948" to-port="0" />
+		<edge from-layer="2947" from-port="0" to-layer="2948" to-port="1" />
+		<edge from-layer="2948" from-port="2" to-layer="2949" to-port="1" />
+		<edge from-layer="2949" from-port="2" to-layer="2950" to-port="0" />
+		<edge from-layer="2950" from-port="3" to-layer="2951" to-port="1" />
+		<edge from-layer="2951" from-port="2" to-layer="2952" to-port="1" />
+		<edge from-layer="2952" from-port="2" to-layer="2981" to-port="1" />
+		<edge from-layer="2952" from-port="2" to-layer="2983" to-port="0" />
+		<edge from-layer="2953" from-port="2" to-layer="2982" to-port="0" />
+		<edge from-layer="2954" from-port="1" to-layer="2955" to-port="0" />
+		<edge from-layer="2955" from-port="1" to-layer="2960" to-port="0" />
+		<edge from-layer="2956" from-port="0" to-layer="2959" to-port="0" />
+		<edge from-layer="2957" from-port="0" to-layer="2958" to-port="1" />
+		<edge from-layer="2958" from-port="2" to-layer="2959" to-port="1" />
+		<edge from-layer="2959" from-port="2" to-layer="2960" to-port="1" />
+		<edge from-layer="2960" from-port="2" to-layer="2979" to-port="0" />
+		<edge from-layer="2961" from-port="0" to-layer="2962" to-port="1" />
+		<edge from-layer="2962" from-port="2" to-layer="2969" to-port="0" />
+		<edge from-layer="2963" from-port="0" to-layer="2964" to-port="1" />
+		<edge from-layer="2964" from-port="2" to-layer="2969" to-port="1" />
+		<edge from-layer="2965" from-port="0" to-layer="2966" to-port="1" />
+		<edge from-layer="2966" from-port="2" to-layer="2969" to-port="2" />
+		<edge from-layer="2967" from-port="0" to-layer="2968" to-port="1" />
+		<edge from-layer="2968" from-port="2" to-layer="2969" to-port="3" />
+		<edge from-layer="2969" from-port="4" to-layer="2971" to-port="0" />
 		<edge from-layer="2970" from-port="0" to-layer="2971" to-port="1" />
-		<edge from-layer="2971" from-port="2" to-layer="2974" to-port="2" />
-		<edge from-layer="2972" from-port="0" to-layer="2973" to-port="1" />
-		<edge from-layer="2973" from-port="2" to-layer="2974" to-port="3" />
-		<edge from-layer="2974" from-port="4" to-layer="2976" to-port="0" />
+		<edge from-layer="2971" from-port="2" to-layer="2973" to-port="0" />
+		<edge from-layer="2971" from-port="2" to-layer="2978" to-port="2" />
+		<edge from-layer="2971" from-port="2" to-layer="2977" to-port="0" />
+		<edge from-layer="2972" from-port="0" to-layer="2974" to-port="0" />
+		<edge from-layer="2973" from-port="1" to-layer="2974" to-port="1" />
+		<edge from-layer="2974" from-port="2" to-layer="2978" to-port="1" />
+		<edge from-layer="2974" from-port="2" to-layer="2976" to-port="0" />
 		<edge from-layer="2975" from-port="0" to-layer="2976" to-port="1" />
-		<edge from-layer="2976" from-port="2" to-layer="2983" to-port="2" />
-		<edge from-layer="2976" from-port="2" to-layer="2982" to-port="0" />
-		<edge from-layer="2976" from-port="2" to-layer="2978" to-port="0" />
-		<edge from-layer="2977" from-port="0" to-layer="2979" to-port="0" />
-		<edge from-layer="2978" from-port="1" to-layer="2979" to-port="1" />
-		<edge from-layer="2979" from-port="2" to-layer="2981" to-port="0" />
-		<edge from-layer="2979" from-port="2" to-layer="2983" to-port="1" />
-		<edge from-layer="2980" from-port="0" to-layer="2981" to-port="1" />
+		<edge from-layer="2976" from-port="2" to-layer="2977" to-port="1" />
+		<edge from-layer="2977" from-port="2" to-layer="2978" to-port="0" />
+		<edge from-layer="2978" from-port="3" to-layer="2979" to-port="1" />
+		<edge from-layer="2979" from-port="2" to-layer="2980" to-port="1" />
+		<edge from-layer="2980" from-port="2" to-layer="2981" to-port="0" />
 		<edge from-layer="2981" from-port="2" to-layer="2982" to-port="1" />
-		<edge from-layer="2982" from-port="2" to-layer="2983" to-port="0" />
-		<edge from-layer="2983" from-port="3" to-layer="2984" to-port="1" />
-		<edge from-layer="2984" from-port="2" to-layer="2985" to-port="1" />
-		<edge from-layer="2985" from-port="2" to-layer="3014" to-port="1" />
-		<edge from-layer="2985" from-port="2" to-layer="3016" to-port="0" />
-		<edge from-layer="2986" from-port="2" to-layer="3015" to-port="0" />
-		<edge from-layer="2987" from-port="1" to-layer="2988" to-port="0" />
-		<edge from-layer="2988" from-port="1" to-layer="2993" to-port="0" />
-		<edge from-layer="2989" from-port="0" to-layer="2992" to-port="0" />
-		<edge from-layer="2990" from-port="0" to-layer="2991" to-port="1" />
-		<edge from-layer="2991" from-port="2" to-layer="2992" to-port="1" />
-		<edge from-layer="2992" from-port="2" to-layer="2993" to-port="1" />
-		<edge from-layer="2993" from-port="2" to-layer="3012" to-port="0" />
-		<edge from-layer="2994" from-port="0" to-layer="2995" to-port="1" />
-		<edge from-layer="2995" from-port="2" to-layer="3002" to-port="0" />
-		<edge from-layer="2996" from-port="0" to-layer="2997" to-port="1" />
-		<edge from-layer="2997" from-port="2" to-layer="3002" to-port="1" />
-		<edge from-layer="2998" from-port="0" to-layer="2999" to-port="1" />
-		<edge from-layer="2999" from-port="2" to-layer="3002" to-port="2" />
-		<edge from-layer="3000" from-port="0" to-layer="3001" to-port="1" />
-		<edge from-layer="3001" from-port="2" to-layer="3002" to-port="3" />
-		<edge from-layer="3002" from-port="4" to-layer="3004" to-port="0" />
-		<edge from-layer="3003" from-port="0" to-layer="3004" to-port="1" />
-		<edge from-layer="3004" from-port="2" to-layer="3011" to-port="2" />
-		<edge from-layer="3004" from-port="2" to-layer="3010" to-port="0" />
-		<edge from-layer="3004" from-port="2" to-layer="3006" to-port="0" />
-		<edge from-layer="3005" from-port="0" to-layer="3007" to-port="0" />
-		<edge from-layer="3006" from-port="1" to-layer="3007" to-port="1" />
-		<edge from-layer="3007" from-port="2" to-layer="3011" to-port="1" />
-		<edge from-layer="3007" from-port="2" to-layer="3009" to-port="0" />
-		<edge from-layer="3008" from-port="0" to-layer="3009" to-port="1" />
-		<edge from-layer="3009" from-port="2" to-layer="3010" to-port="1" />
-		<edge from-layer="3010" from-port="2" to-layer="3011" to-port="0" />
-		<edge from-layer="3011" from-port="3" to-layer="3012" to-port="1" />
-		<edge from-layer="3012" from-port="2" to-layer="3013" to-port="1" />
-		<edge from-layer="3013" from-port="2" to-layer="3014" to-port="0" />
-		<edge from-layer="3014" from-port="2" to-layer="3015" to-port="1" />
-		<edge from-layer="3015" from-port="2" to-layer="3016" to-port="1" />
-		<edge from-layer="3016" from-port="2" to-layer="3497" to-port="4" />
-		<edge from-layer="3017" from-port="1" to-layer="3023" to-port="0" />
-		<edge from-layer="3018" from-port="0" to-layer="3022" to-port="0" />
-		<edge from-layer="3019" from-port="0" to-layer="3020" to-port="1" />
-		<edge from-layer="3020" from-port="2" to-layer="3021" to-port="1" />
-		<edge from-layer="3021" from-port="2" to-layer="3022" to-port="1" />
-		<edge from-layer="3022" from-port="2" to-layer="3023" to-port="1" />
-		<edge from-layer="3023" from-port="2" to-layer="3024" to-port="0" />
-		<edge from-layer="3023" from-port="2" to-layer="3046" to-port="0" />
-		<edge from-layer="3024" from-port="1" to-layer="3025" to-port="0" />
-		<edge from-layer="3024" from-port="1" to-layer="3046" to-port="1" />
-		<edge from-layer="3025" from-port="1" to-layer="3051" to-port="0" />
-		<edge from-layer="3025" from-port="1" to-layer="3044" to-port="0" />
-		<edge from-layer="3026" from-port="0" to-layer="3027" to-port="1" />
-		<edge from-layer="3027" from-port="2" to-layer="3034" to-port="0" />
-		<edge from-layer="3028" from-port="0" to-layer="3029" to-port="1" />
-		<edge from-layer="3029" from-port="2" to-layer="3034" to-port="1" />
+		<edge from-layer="2982" from-port="2" to-layer="2983" to-port="1" />
+		<edge from-layer="2983" from-port="2" to-layer="3704" to-port="0" />
+		<edge from-layer="2984" from-port="1" to-layer="2990" to-port="0" />
+		<edge from-layer="2985" from-port="0" to-layer="2989" to-port="0" />
+		<edge from-layer="2986" from-port="0" to-layer="2987" to-port="1" />
+		<edge from-layer="2987" from-port="2" to-layer="2988" to-port="1" />
+		<edge from-layer="2988" from-port="2" to-layer="2989" to-port="1" />
+		<edge from-layer="2989" from-port="2" to-layer="2990" to-port="1" />
+		<edge from-layer="2990" from-port="2" to-layer="3013" to-port="0" />
+		<edge from-layer="2990" from-port="2" to-layer="2991" to-port="0" />
+		<edge from-layer="2991" from-port="1" to-layer="2992" to-port="0" />
+		<edge from-layer="2991" from-port="1" to-layer="3013" to-port="1" />
+		<edge from-layer="2992" from-port="1" to-layer="3018" to-port="0" />
+		<edge from-layer="2992" from-port="1" to-layer="3011" to-port="0" />
+		<edge from-layer="2993" from-port="0" to-layer="2994" to-port="1" />
+		<edge from-layer="2994" from-port="2" to-layer="3001" to-port="0" />
+		<edge from-layer="2995" from-port="0" to-layer="2996" to-port="1" />
+		<edge from-layer="2996" from-port="2" to-layer="3001" to-port="1" />
+		<edge from-layer="2997" from-port="0" to-layer="2998" to-port="1" />
+		<edge from-layer="2998" from-port="2" to-layer="3001" to-port="2" />
+		<edge from-layer="2999" from-port="0" to-layer="3000" to-port="1" />
+		<edge from-layer="3000" from-port="2" to-layer="3001" to-port="3" />
+		<edge from-layer="3001" from-port="4" to-layer="3003" to-port="0" />
+		<edge from-layer="3002" from-port="0" to-layer="3003" to-port="1" />
+		<edge from-layer="3003" from-port="2" to-layer="3010" to-port="2" />
+		<edge from-layer="3003" from-port="2" to-layer="3005" to-port="0" />
+		<edge from-layer="3003" from-port="2" to-layer="3009" to-port="0" />
+		<edge from-layer="3004" from-port="0" to-layer="3006" to-port="0" />
+		<edge from-layer="3005" from-port="1" to-layer="3006" to-port="1" />
+		<edge from-layer="3006" from-port="2" to-layer="3010" to-port="1" />
+		<edge from-layer="3006" from-port="2" to-layer="3008" to-port="0" />
+		<edge from-layer="3007" from-port="0" to-layer="3008" to-port="1" />
+		<edge from-layer="3008" from-port="2" to-layer="3009" to-port="1" />
+		<edge from-layer="3009" from-port="2" to-layer="3010" to-port="0" />
+		<edge from-layer="3010" from-port="3" to-layer="3011" to-port="1" />
+		<edge from-layer="3011" from-port="2" to-layer="3012" to-port="1" />
+		<edge from-layer="3012" from-port="2" to-layer="3043" to-port="0" />
+		<edge from-layer="3012" from-port="2" to-layer="3041" to-port="1" />
+		<edge from-layer="3013" from-port="2" to-layer="3042" to-port="0" />
+		<edge from-layer="3014" from-port="1" to-layer="3015" to-port="0" />
+		<edge from-layer="3015" from-port="1" to-layer="3020" to-port="0" />
+		<edge from-layer="3016" from-port="0" to-layer="3019" to-port="0" />
+		<edge from-layer="3017" from-port="0" to-layer="3018" to-port="1" />
+		<edge from-layer="3018" from-port="2" to-layer="3019" to-port="1" />
+		<edge from-layer="3019" from-port="2" to-layer="3020" to-port="1" />
+		<edge from-layer="3020" from-port="2" to-layer="3039" to-port="0" />
+		<edge from-layer="3021" from-port="0" to-layer="3022" to-port="1" />
+		<edge from-layer="3022" from-port="2" to-layer="3029" to-port="0" />
+		<edge from-layer="3023" from-port="0" to-layer="3024" to-port="1" />
+		<edge from-layer="3024" from-port="2" to-layer="3029" to-port="1" />
+		<edge from-layer="3025" from-port="0" to-layer="3026" to-port="1" />
+		<edge from-layer="3026" from-port="2" to-layer="3029" to-port="2" />
+		<edge from-layer="3027" from-port="0" to-layer="3028" to-port="1" />
+		<edge from-layer="3028" from-port="2" to-layer="3029" to-port="3" />
+		<edge from-layer="3029" from-port="4" to-layer="3031" to-port="0" />
 		<edge from-layer="3030" from-port="0" to-layer="3031" to-port="1" />
-		<edge from-layer="3031" from-port="2" to-layer="3034" to-port="2" />
-		<edge from-layer="3032" from-port="0" to-layer="3033" to-port="1" />
-		<edge from-layer="3033" from-port="2" to-layer="3034" to-port="3" />
-		<edge from-layer="3034" from-port="4" to-layer="3036" to-port="0" />
+		<edge from-layer="3031" from-port="2" to-layer="3038" to-port="2" />
+		<edge from-layer="3031" from-port="2" to-layer="3033" to-port="0" />
+		<edge from-layer="3031" from-port="2" to-layer="3037" to-port="0" />
+		<edge from-layer="3032" from-port="0" to-layer="3034" to-port="0" />
+		<edge from-layer="3033" from-port="1" to-layer="3034" to-port="1" />
+		<edge from-layer="3034" from-port="2" to-layer="3038" to-port="1" />
+		<edge from-layer="3034" from-port="2" to-layer="3036" to-port="0" />
 		<edge from-layer="3035" from-port="0" to-layer="3036" to-port="1" />
-		<edge from-layer="3036" from-port="2" to-layer="3043" to-port="2" />
-		<edge from-layer="3036" from-port="2" to-layer="3038" to-port="0" />
-		<edge from-layer="3036" from-port="2" to-layer="3042" to-port="0" />
-		<edge from-layer="3037" from-port="0" to-layer="3039" to-port="0" />
-		<edge from-layer="3038" from-port="1" to-layer="3039" to-port="1" />
-		<edge from-layer="3039" from-port="2" to-layer="3041" to-port="0" />
-		<edge from-layer="3039" from-port="2" to-layer="3043" to-port="1" />
-		<edge from-layer="3040" from-port="0" to-layer="3041" to-port="1" />
+		<edge from-layer="3036" from-port="2" to-layer="3037" to-port="1" />
+		<edge from-layer="3037" from-port="2" to-layer="3038" to-port="0" />
+		<edge from-layer="3038" from-port="3" to-layer="3039" to-port="1" />
+		<edge from-layer="3039" from-port="2" to-layer="3040" to-port="1" />
+		<edge from-layer="3040" from-port="2" to-layer="3041" to-port="0" />
 		<edge from-layer="3041" from-port="2" to-layer="3042" to-port="1" />
-		<edge from-layer="3042" from-port="2" to-layer="3043" to-port="0" />
-		<edge from-layer="3043" from-port="3" to-layer="3044" to-port="1" />
-		<edge from-layer="3044" from-port="2" to-layer="3045" to-port="1" />
-		<edge from-layer="3045" from-port="2" to-layer="3074" to-port="1" />
-		<edge from-layer="3045" from-port="2" to-layer="3076" to-port="0" />
-		<edge from-layer="3046" from-port="2" to-layer="3075" to-port="0" />
-		<edge from-layer="3047" from-port="1" to-layer="3048" to-port="0" />
-		<edge from-layer="3048" from-port="1" to-layer="3053" to-port="0" />
-		<edge from-layer="3049" from-port="0" to-layer="3052" to-port="0" />
-		<edge from-layer="3050" from-port="0" to-layer="3051" to-port="1" />
-		<edge from-layer="3051" from-port="2" to-layer="3052" to-port="1" />
-		<edge from-layer="3052" from-port="2" to-layer="3053" to-port="1" />
-		<edge from-layer="3053" from-port="2" to-layer="3072" to-port="0" />
-		<edge from-layer="3054" from-port="0" to-layer="3055" to-port="1" />
-		<edge from-layer="3055" from-port="2" to-layer="3062" to-port="0" />
-		<edge from-layer="3056" from-port="0" to-layer="3057" to-port="1" />
-		<edge from-layer="3057" from-port="2" to-layer="3062" to-port="1" />
-		<edge from-layer="3058" from-port="0" to-layer="3059" to-port="1" />
-		<edge from-layer="3059" from-port="2" to-layer="3062" to-port="2" />
-		<edge from-layer="3060" from-port="0" to-layer="3061" to-port="1" />
-		<edge from-layer="3061" from-port="2" to-layer="3062" to-port="3" />
-		<edge from-layer="3062" from-port="4" to-layer="3064" to-port="0" />
-		<edge from-layer="3063" from-port="0" to-layer="3064" to-port="1" />
-		<edge from-layer="3064" from-port="2" to-layer="3066" to-port="0" />
-		<edge from-layer="3064" from-port="2" to-layer="3070" to-port="0" />
-		<edge from-layer="3064" from-port="2" to-layer="3071" to-port="2" />
-		<edge from-layer="3065" from-port="0" to-layer="3067" to-port="0" />
-		<edge from-layer="3066" from-port="1" to-layer="3067" to-port="1" />
-		<edge from-layer="3067" from-port="2" to-layer="3069" to-port="0" />
-		<edge from-layer="3067" from-port="2" to-layer="3071" to-port="1" />
-		<edge from-layer="3068" from-port="0" to-layer="3069" to-port="1" />
-		<edge from-layer="3069" from-port="2" to-layer="3070" to-port="1" />
-		<edge from-layer="3070" from-port="2" to-layer="3071" to-port="0" />
-		<edge from-layer="3071" from-port="3" to-layer="3072" to-port="1" />
-		<edge from-layer="3072" from-port="2" to-layer="3073" to-port="1" />
-		<edge from-layer="3073" from-port="2" to-layer="3074" to-port="0" />
-		<edge from-layer="3074" from-port="2" to-layer="3075" to-port="1" />
-		<edge from-layer="3075" from-port="2" to-layer="3076" to-port="1" />
-		<edge from-layer="3076" from-port="2" to-layer="3497" to-port="5" />
-		<edge from-layer="3077" from-port="1" to-layer="3083" to-port="0" />
-		<edge from-layer="3078" from-port="0" to-layer="3082" to-port="0" />
-		<edge from-layer="3079" from-port="0" to-layer="3080" to-port="1" />
-		<edge from-layer="3080" from-port="2" to-layer="3081" to-port="1" />
-		<edge from-layer="3081" from-port="2" to-layer="3082" to-port="1" />
-		<edge from-layer="3082" from-port="2" to-layer="3083" to-port="1" />
-		<edge from-layer="3083" from-port="2" to-layer="3106" to-port="0" />
-		<edge from-layer="3083" from-port="2" to-layer="3084" to-port="0" />
-		<edge from-layer="3084" from-port="1" to-layer="3106" to-port="1" />
-		<edge from-layer="3084" from-port="1" to-layer="3085" to-port="0" />
-		<edge from-layer="3085" from-port="1" to-layer="3104" to-port="0" />
-		<edge from-layer="3085" from-port="1" to-layer="3111" to-port="0" />
-		<edge from-layer="3086" from-port="0" to-layer="3087" to-port="1" />
-		<edge from-layer="3087" from-port="2" to-layer="3094" to-port="0" />
-		<edge from-layer="3088" from-port="0" to-layer="3089" to-port="1" />
-		<edge from-layer="3089" from-port="2" to-layer="3094" to-port="1" />
+		<edge from-layer="3042" from-port="2" to-layer="3043" to-port="1" />
+		<edge from-layer="3043" from-port="2" to-layer="3704" to-port="1" />
+		<edge from-layer="3044" from-port="1" to-layer="3050" to-port="0" />
+		<edge from-layer="3045" from-port="0" to-layer="3049" to-port="0" />
+		<edge from-layer="3046" from-port="0" to-layer="3047" to-port="1" />
+		<edge from-layer="3047" from-port="2" to-layer="3048" to-port="1" />
+		<edge from-layer="3048" from-port="2" to-layer="3049" to-port="1" />
+		<edge from-layer="3049" from-port="2" to-layer="3050" to-port="1" />
+		<edge from-layer="3050" from-port="2" to-layer="3051" to-port="0" />
+		<edge from-layer="3050" from-port="2" to-layer="3073" to-port="0" />
+		<edge from-layer="3051" from-port="1" to-layer="3052" to-port="0" />
+		<edge from-layer="3051" from-port="1" to-layer="3073" to-port="1" />
+		<edge from-layer="3052" from-port="1" to-layer="3071" to-port="0" />
+		<edge from-layer="3052" from-port="1" to-layer="3078" to-port="0" />
+		<edge from-layer="3053" from-port="0" to-layer="3054" to-port="1" />
+		<edge from-layer="3054" from-port="2" to-layer="3061" to-port="0" />
+		<edge from-layer="3055" from-port="0" to-layer="3056" to-port="1" />
+		<edge from-layer="3056" from-port="2" to-layer="3061" to-port="1" />
+		<edge from-layer="3057" from-port="0" to-layer="3058" to-port="1" />
+		<edge from-layer="3058" from-port="2" to-layer="3061" to-port="2" />
+		<edge from-layer="3059" from-port="0" to-layer="3060" to-port="1" />
+		<edge from-layer="3060" from-port="2" to-layer="3061" to-port="3" />
+		<edge from-layer="3061" from-port="4" to-layer="3063" to-port="0" />
+		<edge from-layer="3062" from-port="0" to-layer="3063" to-port="1" />
+		<edge from-layer="3063" from-port="2" to-layer="3065" to-port="0" />
+		<edge from-layer="3063" from-port="2" to-layer="3069" to-port="0" />
+		<edge from-layer="3063" from-port="2" to-layer="3070" to-port="2" />
+		<edge from-layer="3064" from-port="0" to-layer="3066" to-port="0" />
+		<edge from-layer="3065" from-port="1" to-layer="3066" to-port="1" />
+		<edge from-layer="3066" from-port="2" to-layer="3068" to-port="0" />
+		<edge from-layer="3066" from-port="2" to-layer="3070" to-port="1" />
+		<edge from-layer="3067" from-port="0" to-layer="3068" to-port="1" />
+		<edge from-layer="3068" from-port="2" to-layer="3069" to-port="1" />
+		<edge from-layer="3069" from-port="2" to-layer="3070" to-port="0" />
+		<edge from-layer="3070" from-port="3" to-layer="3071" to-port="1" />
+		<edge from-layer="3071" from-port="2" to-layer="3072" to-port="1" />
+		<edge from-layer="3072" from-port="2" to-layer="3101" to-port="1" />
+		<edge from-layer="3072" from-port="2" to-layer="3103" to-port="0" />
+		<edge from-layer="3073" from-port="2" to-layer="3102" to-port="0" />
+		<edge from-layer="3074" from-port="1" to-layer="3075" to-port="0" />
+		<edge from-layer="3075" from-port="1" to-layer="3080" to-port="0" />
+		<edge from-layer="3076" from-port="0" to-layer="3079" to-port="0" />
+		<edge from-layer="3077" from-port="0" to-layer="3078" to-port="1" />
+		<edge from-layer="3078" from-port="2" to-layer="3079" to-port="1" />
+		<edge from-layer="3079" from-port="2" to-layer="3080" to-port="1" />
+		<edge from-layer="3080" from-port="2" to-layer="3099" to-port="0" />
+		<edge from-layer="3081" from-port="0" to-layer="3082" to-port="1" />
+		<edge from-layer="3082" from-port="2" to-layer="3089" to-port="0" />
+		<edge from-layer="3083" from-port="0" to-layer="3084" to-port="1" />
+		<edge from-layer="3084" from-port="2" to-layer="3089" to-port="1" />
+		<edge from-layer="3085" from-port="0" to-layer="3086" to-port="1" />
+		<edge from-layer="3086" from-port="2" to-layer="3089" to-port="2" />
+		<edge from-layer="3087" from-port="0" to-layer="3088" to-port="1" />
+		<edge from-layer="3088" from-port="2" to-layer="3089" to-port="3" />
+		<edge from-layer="3089" from-port="4" to-layer="3091" to-port="0" />
 		<edge from-layer="3090" from-port="0" to-layer="3091" to-port="1" />
-		<edge from-layer="3091" from-port="2" to-layer="3094" to-port="2" />
-		<edge from-layer="3092" from-port="0" to-layer="3093" to-port="1" />
-		<edge from-layer="3093" from-port="2" to-layer="3094" to-port="3" />
-		<edge from-layer="3094" from-port="4" to-layer="3096" to-port="0" />
+		<edge from-layer="3091" from-port="2" to-layer="3097" to-port="0" />
+		<edge from-layer="3091" from-port="2" to-layer="3093" to-port="0" />
+		<edge from-layer="3091" from-port="2" to-layer="3098" to-port="2" />
+		<edge from-layer="3092" from-port="0" to-layer="3094" to-port="0" />
+		<edge from-layer="3093" from-port="1" to-layer="3094" to-port="1" />
+		<edge from-layer="3094" from-port="2" to-layer="3096" to-port="0" />
+		<edge from-layer="3094" from-port="2" to-layer="3098" to-port="1" />
 		<edge from-layer="3095" from-port="0" to-layer="3096" to-port="1" />
-		<edge from-layer="3096" from-port="2" to-layer="3098" to-port="0" />
-		<edge from-layer="3096" from-port="2" to-layer="3102" to-port="0" />
-		<edge from-layer="3096" from-port="2" to-layer="3103" to-port="2" />
-		<edge from-layer="3097" from-port="0" to-layer="3099" to-port="0" />
-		<edge from-layer="3098" from-port="1" to-layer="3099" to-port="1" />
-		<edge from-layer="3099" from-port="2" to-layer="3101" to-port="0" />
-		<edge from-layer="3099" from-port="2" to-layer="3103" to-port="1" />
-		<edge from-layer="3100" from-port="0" to-layer="3101" to-port="1" />
+		<edge from-layer="3096" from-port="2" to-layer="3097" to-port="1" />
+		<edge from-layer="3097" from-port="2" to-layer="3098" to-port="0" />
+		<edge from-layer="3098" from-port="3" to-layer="3099" to-port="1" />
+		<edge from-layer="3099" from-port="2" to-layer="3100" to-port="1" />
+		<edge from-layer="3100" from-port="2" to-layer="3101" to-port="0" />
 		<edge from-layer="3101" from-port="2" to-layer="3102" to-port="1" />
-		<edge from-layer="3102" from-port="2" to-layer="3103" to-port="0" />
-		<edge from-layer="3103" from-port="3" to-layer="3104" to-port="1" />
-		<edge from-layer="3104" from-port="2" to-layer="3105" to-port="1" />
-		<edge from-layer="3105" from-port="2" to-layer="3134" to-port="1" />
-		<edge from-layer="3105" from-port="2" to-layer="3136" to-port="0" />
-		<edge from-layer="3106" from-port="2" to-layer="3135" to-port="0" />
-		<edge from-layer="3107" from-port="1" to-layer="3108" to-port="0" />
-		<edge from-layer="3108" from-port="1" to-layer="3113" to-port="0" />
-		<edge from-layer="3109" from-port="0" to-layer="3112" to-port="0" />
-		<edge from-layer="3110" from-port="0" to-layer="3111" to-port="1" />
-		<edge from-layer="3111" from-port="2" to-layer="3112" to-port="1" />
-		<edge from-layer="3112" from-port="2" to-layer="3113" to-port="1" />
-		<edge from-layer="3113" from-port="2" to-layer="3132" to-port="0" />
-		<edge from-layer="3114" from-port="0" to-layer="3115" to-port="1" />
-		<edge from-layer="3115" from-port="2" to-layer="3122" to-port="0" />
-		<edge from-layer="3116" from-port="0" to-layer="3117" to-port="1" />
-		<edge from-layer="3117" from-port="2" to-layer="3122" to-port="1" />
-		<edge from-layer="3118" from-port="0" to-layer="3119" to-port="1" />
-		<edge from-layer="3119" from-port="2" to-layer="3122" to-port="2" />
-		<edge from-layer="3120" from-port="0" to-layer="3121" to-port="1" />
-		<edge from-layer="3121" from-port="2" to-layer="3122" to-port="3" />
-		<edge from-layer="3122" from-port="4" to-layer="3124" to-port="0" />
-		<edge from-layer="3123" from-port="0" to-layer="3124" to-port="1" />
-		<edge from-layer="3124" from-port="2" to-layer="3131" to-port="2" />
-		<edge from-layer="3124" from-port="2" to-layer="3130" to-port="0" />
-		<edge from-layer="3124" from-port="2" to-layer="3126" to-port="0" />
-		<edge from-layer="3125" from-port="0" to-layer="3127" to-port="0" />
-		<edge from-layer="3126" from-port="1" to-layer="3127" to-port="1" />
-		<edge from-layer="3127" from-port="2" to-layer="3129" to-port="0" />
-		<edge from-layer="3127" from-port="2" to-layer="3131" to-port="1" />
-		<edge from-layer="3128" from-port="0" to-layer="3129" to-port="1" />
-		<edge from-layer="3129" from-port="2" to-layer="3130" to-port="1" />
-		<edge from-layer="3130" from-port="2" to-layer="3131" to-port="0" />
-		<edge from-layer="3131" from-port="3" to-layer="3132" to-port="1" />
-		<edge from-layer="3132" from-port="2" to-layer="3133" to-port="1" />
-		<edge from-layer="3133" from-port="2" to-layer="3134" to-port="0" />
-		<edge from-layer="3134" from-port="2" to-layer="3135" to-port="1" />
-		<edge from-layer="3135" from-port="2" to-layer="3136" to-port="1" />
-		<edge from-layer="3136" from-port="2" to-layer="3497" to-port="6" />
-		<edge from-layer="3137" from-port="1" to-layer="3143" to-port="0" />
-		<edge from-layer="3138" from-port="0" to-layer="3142" to-port="0" />
-		<edge from-layer="3139" from-port="0" to-layer="3140" to-port="1" />
-		<edge from-layer="3140" from-port="2" to-layer="3141" to-port="1" />
-		<edge from-layer="3141" from-port="2" to-layer="3142" to-port="1" />
-		<edge from-layer="3142" from-port="2" to-layer="3143" to-port="1" />
-		<edge from-layer="3143" from-port="2" to-layer="3166" to-port="0" />
-		<edge from-layer="3143" from-port="2" to-layer="3144" to-port="0" />
-		<edge from-layer="3144" from-port="1" to-layer="3166" to-port="1" />
-		<edge from-layer="3144" from-port="1" to-layer="3145" to-port="0" />
-		<edge from-layer="3145" from-port="1" to-layer="3164" to-port="0" />
-		<edge from-layer="3145" from-port="1" to-layer="3171" to-port="0" />
-		<edge from-layer="3146" from-port="0" to-layer="3147" to-port="1" />
-		<edge from-layer="3147" from-port="2" to-layer="3154" to-port="0" />
-		<edge from-layer="3148" from-port="0" to-layer="3149" to-port="1" />
-		<edge from-layer="3149" from-port="2" to-layer="3154" to-port="1" />
+		<edge from-layer="3102" from-port="2" to-layer="3103" to-port="1" />
+		<edge from-layer="3103" from-port="2" to-layer="3704" to-port="2" />
+		<edge from-layer="3104" from-port="1" to-layer="3110" to-port="0" />
+		<edge from-layer="3105" from-port="0" to-layer="3109" to-port="0" />
+		<edge from-layer="3106" from-port="0" to-layer="3107" to-port="1" />
+		<edge from-layer="3107" from-port="2" to-layer="3108" to-port="1" />
+		<edge from-layer="3108" from-port="2" to-layer="3109" to-port="1" />
+		<edge from-layer="3109" from-port="2" to-layer="3110" to-port="1" />
+		<edge from-layer="3110" from-port="2" to-layer="3133" to-port="0" />
+		<edge from-layer="3110" from-port="2" to-layer="3111" to-port="0" />
+		<edge from-layer="3111" from-port="1" to-layer="3112" to-port="0" />
+		<edge from-layer="3111" from-port="1" to-layer="3133" to-port="1" />
+		<edge from-layer="3112" from-port="1" to-layer="3131" to-port="0" />
+		<edge from-layer="3112" from-port="1" to-layer="3138" to-port="0" />
+		<edge from-layer="3113" from-port="0" to-layer="3114" to-port="1" />
+		<edge from-layer="3114" from-port="2" to-layer="3121" to-port="0" />
+		<edge from-layer="3115" from-port="0" to-layer="3116" to-port="1" />
+		<edge from-layer="3116" from-port="2" to-layer="3121" to-port="1" />
+		<edge from-layer="3117" from-port="0" to-layer="3118" to-port="1" />
+		<edge from-layer="3118" from-port="2" to-layer="3121" to-port="2" />
+		<edge from-layer="3119" from-port="0" to-layer="3120" to-port="1" />
+		<edge from-layer="3120" from-port="2" to-layer="3121" to-port="3" />
+		<edge from-layer="3121" from-port="4" to-layer="3123" to-port="0" />
+		<edge from-layer="3122" from-port="0" to-layer="3123" to-port="1" />
+		<edge from-layer="3123" from-port="2" to-layer="3125" to-port="0" />
+		<edge from-layer="3123" from-port="2" to-layer="3130" to-port="2" />
+		<edge from-layer="3123" from-port="2" to-layer="3129" to-port="0" />
+		<edge from-layer="3124" from-port="0" to-layer="3126" to-port="0" />
+		<edge from-layer="3125" from-port="1" to-layer="3126" to-port="1" />
+		<edge from-layer="3126" from-port="2" to-layer="3130" to-port="1" />
+		<edge from-layer="3126" from-port="2" to-layer="3128" to-port="0" />
+		<edge from-layer="3127" from-port="0" to-layer="3128" to-port="1" />
+		<edge from-layer="3128" from-port="2" to-layer="3129" to-port="1" />
+		<edge from-layer="3129" from-port="2" to-layer="3130" to-port="0" />
+		<edge from-layer="3130" from-port="3" to-layer="3131" to-port="1" />
+		<edge from-layer="3131" from-port="2" to-layer="3132" to-port="1" />
+		<edge from-layer="3132" from-port="2" to-layer="3163" to-port="0" />
+		<edge from-layer="3132" from-port="2" to-layer="3161" to-port="1" />
+		<edge from-layer="3133" from-port="2" to-layer="3162" to-port="0" />
+		<edge from-layer="3134" from-port="1" to-layer="3135" to-port="0" />
+		<edge from-layer="3135" from-port="1" to-layer="3140" to-port="0" />
+		<edge from-layer="3136" from-port="0" to-layer="3139" to-port="0" />
+		<edge from-layer="3137" from-port="0" to-layer="3138" to-port="1" />
+		<edge from-layer="3138" from-port="2" to-layer="3139" to-port="1" />
+		<edge from-layer="3139" from-port="2" to-layer="3140" to-port="1" />
+		<edge from-layer="3140" from-port="2" to-layer="3159" to-port="0" />
+		<edge from-layer="3141" from-port="0" to-layer="3142" to-port="1" />
+		<edge from-layer="3142" from-port="2" to-layer="3149" to-port="0" />
+		<edge from-layer="3143" from-port="0" to-layer="3144" to-port="1" />
+		<edge from-layer="3144" from-port="2" to-layer="3149" to-port="1" />
+		<edge from-layer="3145" from-port="0" to-layer="3146" to-port="1" />
+		<edge from-layer="3146" from-port="2" to-layer="3149" to-port="2" />
+		<edge from-layer="3147" from-port="0" to-layer="3148" to-port="1" />
+		<edge from-layer="3148" from-port="2" to-layer="3149" to-port="3" />
+		<edge from-layer="3149" from-port="4" to-layer="3151" to-port="0" />
 		<edge from-layer="3150" from-port="0" to-layer="3151" to-port="1" />
-		<edge from-layer="3151" from-port="2" to-layer="3154" to-port="2" />
-		<edge from-layer="3152" from-port="0" to-layer="3153" to-port="1" />
-		<edge from-layer="3153" from-port="2" to-layer="3154" to-port="3" />
-		<edge from-layer="3154" from-port="4" to-layer="3156" to-port="0" />
+		<edge from-layer="3151" from-port="2" to-layer="3158" to-port="2" />
+		<edge from-layer="3151" from-port="2" to-layer="3157" to-port="0" />
+		<edge from-layer="3151" from-port="2" to-layer="3153" to-port="0" />
+		<edge from-layer="3152" from-port="0" to-layer="3154" to-port="0" />
+		<edge from-layer="3153" from-port="1" to-layer="3154" to-port="1" />
+		<edge from-layer="3154" from-port="2" to-layer="3158" to-port="1" />
+		<edge from-layer="3154" from-port="2" to-layer="3156" to-port="0" />
 		<edge from-layer="3155" from-port="0" to-layer="3156" to-port="1" />
-		<edge from-layer="3156" from-port="2" to-layer="3163" to-port="2" />
-		<edge from-layer="3156" from-port="2" to-layer="3158" to-port="0" />
-		<edge from-layer="3156" from-port="2" to-layer="3162" to-port="0" />
-		<edge from-layer="3157" from-port="0" to-layer="3159" to-port="0" />
-		<edge from-layer="3158" from-port="1" to-layer="3159" to-port="1" />
-		<edge from-layer="3159" from-port="2" to-layer="3163" to-port="1" />
-		<edge from-layer="3159" from-port="2" to-layer="3161" to-port="0" />
-		<edge from-layer="3160" from-port="0" to-layer="3161" to-port="1" />
+		<edge from-layer="3156" from-port="2" to-layer="3157" to-port="1" />
+		<edge from-layer="3157" from-port="2" to-layer="3158" to-port="0" />
+		<edge from-layer="3158" from-port="3" to-layer="3159" to-port="1" />
+		<edge from-layer="3159" from-port="2" to-layer="3160" to-port="1" />
+		<edge from-layer="3160" from-port="2" to-layer="3161" to-port="0" />
 		<edge from-layer="3161" from-port="2" to-layer="3162" to-port="1" />
-		<edge from-layer="3162" from-port="2" to-layer="3163" to-port="0" />
-		<edge from-layer="3163" from-port="3" to-layer="3164" to-port="1" />
-		<edge from-layer="3164" from-port="2" to-layer="3165" to-port="1" />
-		<edge from-layer="3165" from-port="2" to-layer="3194" to-port="1" />
-		<edge from-layer="3165" from-port="2" to-layer="3196" to-port="0" />
-		<edge from-layer="3166" from-port="2" to-layer="3195" to-port="0" />
-		<edge from-layer="3167" from-port="1" to-layer="3168" to-port="0" />
-		<edge from-layer="3168" from-port="1" to-layer="3173" to-port="0" />
-		<edge from-layer="3169" from-port="0" to-layer="3172" to-port="0" />
-		<edge from-layer="3170" from-port="0" to-layer="3171" to-port="1" />
-		<edge from-layer="3171" from-port="2" to-layer="3172" to-port="1" />
-		<edge from-layer="3172" from-port="2" to-layer="3173" to-port="1" />
-		<edge from-layer="3173" from-port="2" to-layer="3192" to-port="0" />
-		<edge from-layer="3174" from-port="0" to-layer="3175" to-port="1" />
-		<edge from-layer="3175" from-port="2" to-layer="3182" to-port="0" />
-		<edge from-layer="3176" from-port="0" to-layer="3177" to-port="1" />
-		<edge from-layer="3177" from-port="2" to-layer="3182" to-port="1" />
-		<edge from-layer="3178" from-port="0" to-layer="3179" to-port="1" />
-		<edge from-layer="3179" from-port="2" to-layer="3182" to-port="2" />
-		<edge from-layer="3180" from-port="0" to-layer="3181" to-port="1" />
-		<edge from-layer="3181" from-port="2" to-layer="3182" to-port="3" />
-		<edge from-layer="3182" from-port="4" to-layer="3184" to-port="0" />
-		<edge from-layer="3183" from-port="0" to-layer="3184" to-port="1" />
-		<edge from-layer="3184" from-port="2" to-layer="3190" to-port="0" />
-		<edge from-layer="3184" from-port="2" to-layer="3186" to-port="0" />
-		<edge from-layer="3184" from-port="2" to-layer="3191" to-port="2" />
-		<edge from-layer="3185" from-port="0" to-layer="3187" to-port="0" />
-		<edge from-layer="3186" from-port="1" to-layer="3187" to-port="1" />
-		<edge from-layer="3187" from-port="2" to-layer="3191" to-port="1" />
-		<edge from-layer="3187" from-port="2" to-layer="3189" to-port="0" />
-		<edge from-layer="3188" from-port="0" to-layer="3189" to-port="1" />
-		<edge from-layer="3189" from-port="2" to-layer="3190" to-port="1" />
-		<edge from-layer="3190" from-port="2" to-layer="3191" to-port="0" />
-		<edge from-layer="3191" from-port="3" to-layer="3192" to-port="1" />
-		<edge from-layer="3192" from-port="2" to-layer="3193" to-port="1" />
-		<edge from-layer="3193" from-port="2" to-layer="3194" to-port="0" />
-		<edge from-layer="3194" from-port="2" to-layer="3195" to-port="1" />
-		<edge from-layer="3195" from-port="2" to-layer="3196" to-port="1" />
-		<edge from-layer="3196" from-port="2" to-layer="3497" to-port="7" />
-		<edge from-layer="3197" from-port="1" to-layer="3203" to-port="0" />
-		<edge from-layer="3198" from-port="0" to-layer="3202" to-port="0" />
-		<edge from-layer="3199" from-port="0" to-layer="3200" to-port="1" />
-		<edge from-layer="3200" from-port="2" to-layer="3201" to-port="1" />
-		<edge from-layer="3201" from-port="2" to-layer="3202" to-port="1" />
-		<edge from-layer="3202" from-port="2" to-layer="3203" to-port="1" />
-		<edge from-layer="3203" from-port="2" to-layer="3226" to-port="0" />
-		<edge from-layer="3203" from-port="2" to-layer="3204" to-port="0" />
-		<edge from-layer="3204" from-port="1" to-layer="3205" to-port="0" />
-		<edge from-layer="3204" from-port="1" to-layer="3226" to-port="1" />
-		<edge from-layer="3205" from-port="1" to-layer="3231" to-port="0" />
-		<edge from-layer="3205" from-port="1" to-layer="3224" to-port="0" />
-		<edge from-layer="3206" from-port="0" to-layer="3207" to-port="1" />
-		<edge from-layer="3207" from-port="2" to-layer="3214" to-port="0" />
-		<edge from-layer="3208" from-port="0" to-layer="3209" to-port="1" />
-		<edge from-layer="3209" from-port="2" to-layer="3214" to-port="1" />
+		<edge from-layer="3162" from-port="2" to-layer="3163" to-port="1" />
+		<edge from-layer="3163" from-port="2" to-layer="3704" to-port="3" />
+		<edge from-layer="3164" from-port="1" to-layer="3170" to-port="0" />
+		<edge from-layer="3165" from-port="0" to-layer="3169" to-port="0" />
+		<edge from-layer="3166" from-port="0" to-layer="3167" to-port="1" />
+		<edge from-layer="3167" from-port="2" to-layer="3168" to-port="1" />
+		<edge from-layer="3168" from-port="2" to-layer="3169" to-port="1" />
+		<edge from-layer="3169" from-port="2" to-layer="3170" to-port="1" />
+		<edge from-layer="3170" from-port="2" to-layer="3171" to-port="0" />
+		<edge from-layer="3170" from-port="2" to-layer="3193" to-port="0" />
+		<edge from-layer="3171" from-port="1" to-layer="3172" to-port="0" />
+		<edge from-layer="3171" from-port="1" to-layer="3193" to-port="1" />
+		<edge from-layer="3172" from-port="1" to-layer="3191" to-port="0" />
+		<edge from-layer="3172" from-port="1" to-layer="3198" to-port="0" />
+		<edge from-layer="3173" from-port="0" to-layer="3174" to-port="1" />
+		<edge from-layer="3174" from-port="2" to-layer="3181" to-port="0" />
+		<edge from-layer="3175" from-port="0" to-layer="3176" to-port="1" />
+		<edge from-layer="3176" from-port="2" to-layer="3181" to-port="1" />
+		<edge from-layer="3177" from-port="0" to-layer="3178" to-port="1" />
+		<edge from-layer="3178" from-port="2" to-layer="3181" to-port="2" />
+		<edge from-layer="3179" from-port="0" to-layer="3180" to-port="1" />
+		<edge from-layer="3180" from-port="2" to-layer="3181" to-port="3" />
+		<edge from-layer="3181" from-port="4" to-layer="3183" to-port="0" />
+		<edge from-layer="3182" from-port="0" to-layer="3183" to-port="1" />
+		<edge from-layer="3183" from-port="2" to-layer="3185" to-port="0" />
+		<edge from-layer="3183" from-port="2" to-layer="3189" to-port="0" />
+		<edge from-layer="3183" from-port="2" to-layer="3190" to-port="2" />
+		<edge from-layer="3184" from-port="0" to-layer="3186" to-port="0" />
+		<edge from-layer="3185" from-port="1" to-layer="3186" to-port="1" />
+		<edge from-layer="3186" from-port="2" to-layer="3188" to-port="0" />
+		<edge from-layer="3186" from-port="2" to-layer="3190" to-port="1" />
+		<edge from-layer="3187" from-port="0" to-layer="3188" to-port="1" />
+		<edge from-layer="3188" from-port="2" to-layer="3189" to-port="1" />
+		<edge from-layer="3189" from-port="2" to-layer="3190" to-port="0" />
+		<edge from-layer="3190" from-port="3" to-layer="3191" to-port="1" />
+		<edge from-layer="3191" from-port="2" to-layer="3192" to-port="1" />
+		<edge from-layer="3192" from-port="2" to-layer="3221" to-port="1" />
+		<edge from-layer="3192" from-port="2" to-layer="3223" to-port="0" />
+		<edge from-layer="3193" from-port="2" to-layer="3222" to-port="0" />
+		<edge from-layer="3194" from-port="1" to-layer="3195" to-port="0" />
+		<edge from-layer="3195" from-port="1" to-layer="3200" to-port="0" />
+		<edge from-layer="3196" from-port="0" to-layer="3199" to-port="0" />
+		<edge from-layer="3197" from-port="0" to-layer="3198" to-port="1" />
+		<edge from-layer="3198" from-port="2" to-layer="3199" to-port="1" />
+		<edge from-layer="3199" from-port="2" to-layer="3200" to-port="1" />
+		<edge from-layer="3200" from-port="2" to-layer="3219" to-port="0" />
+		<edge from-layer="3201" from-port="0" to-layer="3202" to-port="1" />
+		<edge from-layer="3202" from-port="2" to-layer="3209" to-port="0" />
+		<edge from-layer="3203" from-port="0" to-layer="3204" to-port="1" />
+		<edge from-layer="3204" from-port="2" to-layer="3209" to-port="1" />
+		<edge from-layer="3205" from-port="0" to-layer="3206" to-port="1" />
+		<edge from-layer="3206" from-port="2" to-layer="3209" to-port="2" />
+		<edge from-layer="3207" from-port="0" to-layer="3208" to-port="1" />
+		<edge from-layer="3208" from-port="2" to-layer="3209" to-port="3" />
+		<edge from-layer="3209" from-port="4" to-layer="3211" to-port="0" />
 		<edge from-layer="3210" from-port="0" to-layer="3211" to-port="1" />
-		<edge from-layer="3211" from-port="2" to-layer="3214" to-port="2" />
-		<edge from-layer="3212" from-port="0" to-layer="3213" to-port="1" />
-		<edge from-layer="3213" from-port="2" to-layer="3214" to-port="3" />
-		<edge from-layer="3214" from-port="4" to-layer="3216" to-port="0" />
+		<edge from-layer="3211" from-port="2" to-layer="3213" to-port="0" />
+		<edge from-layer="3211" from-port="2" to-layer="3217" to-port="0" />
+		<edge from-layer="3211" from-port="2" to-layer="3218" to-port="2" />
+		<edge from-layer="3212" from-port="0" to-layer="3214" to-port="0" />
+		<edge from-layer="3213" from-port="1" to-layer="3214" to-port="1" />
+		<edge from-layer="3214" from-port="2" to-layer="3216" to-port="0" />
+		<edge from-layer="3214" from-port="2" to-layer="3218" to-port="1" />
 		<edge from-layer="3215" from-port="0" to-layer="3216" to-port="1" />
-		<edge from-layer="3216" from-port="2" to-layer="3223" to-port="2" />
-		<edge from-layer="3216" from-port="2" to-layer="3222" to-port="0" />
-		<edge from-layer="3216" from-port="2" to-layer="3218" to-port="0" />
-		<edge from-layer="3217" from-port="0" to-layer="3219" to-port="0" />
-		<edge from-layer="3218" from-port="1" to-layer="3219" to-port="1" />
-		<edge from-layer="3219" from-port="2" to-layer="3223" to-port="1" />
-		<edge from-layer="3219" from-port="2" to-layer="3221" to-port="0" />
-		<edge from-layer="3220" from-port="0" to-layer="3221" to-port="1" />
+		<edge from-layer="3216" from-port="2" to-layer="3217" to-port="1" />
+		<edge from-layer="3217" from-port="2" to-layer="3218" to-port="0" />
+		<edge from-layer="3218" from-port="3" to-layer="3219" to-port="1" />
+		<edge from-layer="3219" from-port="2" to-layer="3220" to-port="1" />
+		<edge from-layer="3220" from-port="2" to-layer="3221" to-port="0" />
 		<edge from-layer="3221" from-port="2" to-layer="3222" to-port="1" />
-		<edge from-layer="3222" from-port="2" to-layer="3223" to-port="0" />
-		<edge from-layer="3223" from-port="3" to-layer="3224" to-port="1" />
-		<edge from-layer="3224" from-port="2" to-layer="3225" to-port="1" />
-		<edge from-layer="3225" from-port="2" to-layer="3254" to-port="1" />
-		<edge from-layer="3225" from-port="2" to-layer="3256" to-port="0" />
-		<edge from-layer="3226" from-port="2" to-layer="3255" to-port="0" />
-		<edge from-layer="3227" from-port="1" to-layer="3228" to-port="0" />
-		<edge from-layer="3228" from-port="1" to-layer="3233" to-port="0" />
-		<edge from-layer="3229" from-port="0" to-layer="3232" to-port="0" />
-		<edge from-layer="3230" from-port="0" to-layer="3231" to-port="1" />
-		<edge from-layer="3231" from-port="2" to-layer="3232" to-port="1" />
-		<edge from-layer="3232" from-port="2" to-layer="3233" to-port="1" />
-		<edge from-layer="3233" from-port="2" to-layer="3252" to-port="0" />
-		<edge from-layer="3234" from-port="0" to-layer="3235" to-port="1" />
-		<edge from-layer="3235" from-port="2" to-layer="3242" to-port="0" />
-		<edge from-layer="3236" from-port="0" to-layer="3237" to-port="1" />
-		<edge from-layer="3237" from-port="2" to-layer="3242" to-port="1" />
-		<edge from-layer="3238" from-port="0" to-layer="3239" to-port="1" />
-		<edge from-layer="3239" from-port="2" to-layer="3242" to-port="2" />
-		<edge from-layer="3240" from-port="0" to-layer="3241" to-port="1" />
-		<edge from-layer="3241" from-port="2" to-layer="3242" to-port="3" />
-		<edge from-layer="3242" from-port="4" to-layer="3244" to-port="0" />
-		<edge from-layer="3243" from-port="0" to-layer="3244" to-port="1" />
-		<edge from-layer="3244" from-port="2" to-layer="3246" to-port="0" />
-		<edge from-layer="3244" from-port="2" to-layer="3251" to-port="2" />
-		<edge from-layer="3244" from-port="2" to-layer="3250" to-port="0" />
-		<edge from-layer="3245" from-port="0" to-layer="3247" to-port="0" />
-		<edge from-layer="3246" from-port="1" to-layer="3247" to-port="1" />
-		<edge from-layer="3247" from-port="2" to-layer="3249" to-port="0" />
-		<edge from-layer="3247" from-port="2" to-layer="3251" to-port="1" />
-		<edge from-layer="3248" from-port="0" to-layer="3249" to-port="1" />
-		<edge from-layer="3249" from-port="2" to-layer="3250" to-port="1" />
-		<edge from-layer="3250" from-port="2" to-layer="3251" to-port="0" />
-		<edge from-layer="3251" from-port="3" to-layer="3252" to-port="1" />
-		<edge from-layer="3252" from-port="2" to-layer="3253" to-port="1" />
-		<edge from-layer="3253" from-port="2" to-layer="3254" to-port="0" />
-		<edge from-layer="3254" from-port="2" to-layer="3255" to-port="1" />
-		<edge from-layer="3255" from-port="2" to-layer="3256" to-port="1" />
-		<edge from-layer="3256" from-port="2" to-layer="3497" to-port="8" />
-		<edge from-layer="3257" from-port="1" to-layer="3263" to-port="0" />
-		<edge from-layer="3258" from-port="0" to-layer="3262" to-port="0" />
-		<edge from-layer="3259" from-port="0" to-layer="3260" to-port="1" />
-		<edge from-layer="3260" from-port="2" to-layer="3261" to-port="1" />
-		<edge from-layer="3261" from-port="2" to-layer="3262" to-port="1" />
-		<edge from-layer="3262" from-port="2" to-layer="3263" to-port="1" />
-		<edge from-layer="3263" from-port="2" to-layer="3264" to-port="0" />
-		<edge from-layer="3263" from-port="2" to-layer="3286" to-port="0" />
-		<edge from-layer="3264" from-port="1" to-layer="3286" to-port="1" />
-		<edge from-layer="3264" from-port="1" to-layer="3265" to-port="0" />
-		<edge from-layer="3265" from-port="1" to-layer="3284" to-port="0" />
-		<edge from-layer="3265" from-port="1" to-layer="3291" to-port="0" />
-		<edge from-layer="3266" from-port="0" to-layer="3267" to-port="1" />
-		<edge from-layer="3267" from-port="2" to-layer="3274" to-port="0" />
-		<edge from-layer="3268" from-port="0" to-layer="3269" to-port="1" />
-		<edge from-layer="3269" from-port="2" to-layer="3274" to-port="1" />
+		<edge from-layer="3222" from-port="2" to-layer="3223" to-port="1" />
+		<edge from-layer="3223" from-port="2" to-layer="3704" to-port="4" />
+		<edge from-layer="3224" from-port="1" to-layer="3230" to-port="0" />
+		<edge from-layer="3225" from-port="0" to-layer="3229" to-port="0" />
+		<edge from-layer="3226" from-port="0" to-layer="3227" to-port="1" />
+		<edge from-layer="3227" from-port="2" to-layer="3228" to-port="1" />
+		<edge from-layer="3228" from-port="2" to-layer="3229" to-port="1" />
+		<edge from-layer="3229" from-port="2" to-layer="3230" to-port="1" />
+		<edge from-layer="3230" from-port="2" to-layer="3231" to-port="0" />
+		<edge from-layer="3230" from-port="2" to-layer="3253" to-port="0" />
+		<edge from-layer="3231" from-port="1" to-layer="3232" to-port="0" />
+		<edge from-layer="3231" from-port="1" to-layer="3253" to-port="1" />
+		<edge from-layer="3232" from-port="1" to-layer="3258" to-port="0" />
+		<edge from-layer="3232" from-port="1" to-layer="3251" to-port="0" />
+		<edge from-layer="3233" from-port="0" to-layer="3234" to-port="1" />
+		<edge from-layer="3234" from-port="2" to-layer="3241" to-port="0" />
+		<edge from-layer="3235" from-port="0" to-layer="3236" to-port="1" />
+		<edge from-layer="3236" from-port="2" to-layer="3241" to-port="1" />
+		<edge from-layer="3237" from-port="0" to-layer="3238" to-port="1" />
+		<edge from-layer="3238" from-port="2" to-layer="3241" to-port="2" />
+		<edge from-layer="3239" from-port="0" to-layer="3240" to-port="1" />
+		<edge from-layer="3240" from-port="2" to-layer="3241" to-port="3" />
+		<edge from-layer="3241" from-port="4" to-layer="3243" to-port="0" />
+		<edge from-layer="3242" from-port="0" to-layer="3243" to-port="1" />
+		<edge from-layer="3243" from-port="2" to-layer="3250" to-port="2" />
+		<edge from-layer="3243" from-port="2" to-layer="3245" to-port="0" />
+		<edge from-layer="3243" from-port="2" to-layer="3249" to-port="0" />
+		<edge from-layer="3244" from-port="0" to-layer="3246" to-port="0" />
+		<edge from-layer="3245" from-port="1" to-layer="3246" to-port="1" />
+		<edge from-layer="3246" from-port="2" to-layer="3250" to-port="1" />
+		<edge from-layer="3246" from-port="2" to-layer="3248" to-port="0" />
+		<edge from-layer="3247" from-port="0" to-layer="3248" to-port="1" />
+		<edge from-layer="3248" from-port="2" to-layer="3249" to-port="1" />
+		<edge from-layer="3249" from-port="2" to-layer="3250" to-port="0" />
+		<edge from-layer="3250" from-port="3" to-layer="3251" to-port="1" />
+		<edge from-layer="3251" from-port="2" to-layer="3252" to-port="1" />
+		<edge from-layer="3252" from-port="2" to-layer="3283" to-port="0" />
+		<edge from-layer="3252" from-port="2" to-layer="3281" to-port="1" />
+		<edge from-layer="3253" from-port="2" to-layer="3282" to-port="0" />
+		<edge from-layer="3254" from-port="1" to-layer="3255" to-port="0" />
+		<edge from-layer="3255" from-port="1" to-layer="3260" to-port="0" />
+		<edge from-layer="3256" from-port="0" to-layer="3259" to-port="0" />
+		<edge from-layer="3257" from-port="0" to-layer="3258" to-port="1" />
+		<edge from-layer="3258" from-port="2" to-layer="3259" to-port="1" />
+		<edge from-layer="3259" from-port="2" to-layer="3260" to-port="1" />
+		<edge from-layer="3260" from-port="2" to-layer="3279" to-port="0" />
+		<edge from-layer="3261" from-port="0" to-layer="3262" to-port="1" />
+		<edge from-layer="3262" from-port="2" to-layer="3269" to-port="0" />
+		<edge from-layer="3263" from-port="0" to-layer="3264" to-port="1" />
+		<edge from-layer="3264" from-port="2" to-layer="3269" to-port="1" />
+		<edge from-layer="3265" from-port="0" to-layer="3266" to-port="1" />
+		<edge from-layer="3266" from-port="2" to-layer="3269" to-port="2" />
+		<edge from-layer="3267" from-port="0" to-layer="3268" to-port="1" />
+		<edge from-layer="3268" from-port="2" to-layer="3269" to-port="3" />
+		<edge from-layer="3269" from-port="4" to-layer="3271" to-port="0" />
 		<edge from-layer="3270" from-port="0" to-layer="3271" to-port="1" />
-		<edge from-layer="3271" from-port="2" to-layer="3274" to-port="2" />
-		<edge from-layer="3272" from-port="0" to-layer="3273" to-port="1" />
-		<edge from-layer="3273" from-port="2" to-layer="3274" to-port="3" />
-		<edge from-layer="3274" from-port="4" to-layer="3276" to-port="0" />
+		<edge from-layer="3271" from-port="2" to-layer="3278" to-port="2" />
+		<edge from-layer="3271" from-port="2" to-layer="3273" to-port="0" />
+		<edge from-layer="3271" from-port="2" to-layer="3277" to-port="0" />
+		<edge from-layer="3272" from-port="0" to-layer="3274" to-port="0" />
+		<edge from-layer="3273" from-port="1" to-layer="3274" to-port="1" />
+		<edge from-layer="3274" from-port="2" to-layer="3276" to-port="0" />
+		<edge from-layer="3274" from-port="2" to-layer="3278" to-port="1" />
 		<edge from-layer="3275" from-port="0" to-layer="3276" to-port="1" />
-		<edge from-layer="3276" from-port="2" to-layer="3282" to-port="0" />
-		<edge from-layer="3276" from-port="2" to-layer="3278" to-port="0" />
-		<edge from-layer="3276" from-port="2" to-layer="3283" to-port="2" />
-		<edge from-layer="3277" from-port="0" to-layer="3279" to-port="0" />
-		<edge from-layer="3278" from-port="1" to-layer="3279" to-port="1" />
-		<edge from-layer="3279" from-port="2" to-layer="3281" to-port="0" />
-		<edge from-layer="3279" from-port="2" to-layer="3283" to-port="1" />
-		<edge from-layer="3280" from-port="0" to-layer="3281" to-port="1" />
+		<edge from-layer="3276" from-port="2" to-layer="3277" to-port="1" />
+		<edge from-layer="3277" from-port="2" to-layer="3278" to-port="0" />
+		<edge from-layer="3278" from-port="3" to-layer="3279" to-port="1" />
+		<edge from-layer="3279" from-port="2" to-layer="3280" to-port="1" />
+		<edge from-layer="3280" from-port="2" to-layer="3281" to-port="0" />
 		<edge from-layer="3281" from-port="2" to-layer="3282" to-port="1" />
-		<edge from-layer="3282" from-port="2" to-layer="3283" to-port="0" />
-		<edge from-layer="3283" from-port="3" to-layer="3284" to-port="1" />
-		<edge from-layer="3284" from-port="2" to-layer="3285" to-port="1" />
-		<edge from-layer="3285" from-port="2" to-layer="3316" to-port="0" />
-		<edge from-layer="3285" from-port="2" to-layer="3314" to-port="1" />
-		<edge from-layer="3286" from-port="2" to-layer="3315" to-port="0" />
-		<edge from-layer="3287" from-port="1" to-layer="3288" to-port="0" />
-		<edge from-layer="3288" from-port="1" to-layer="3293" to-port="0" />
-		<edge from-layer="3289" from-port="0" to-layer="3292" to-port="0" />
-		<edge from-layer="3290" from-port="0" to-layer="3291" to-port="1" />
-		<edge from-layer="3291" from-port="2" to-layer="3292" to-port="1" />
-		<edge from-layer="3292" from-port="2" to-layer="3293" to-port="1" />
-		<edge from-layer="3293" from-port="2" to-layer="3312" to-port="0" />
-		<edge from-layer="3294" from-port="0" to-layer="3295" to-port="1" />
-		<edge from-layer="3295" from-port="2" to-layer="3302" to-port="0" />
-		<edge from-layer="3296" from-port="0" to-layer="3297" to-port="1" />
-		<edge from-layer="3297" from-port="2" to-layer="3302" to-port="1" />
-		<edge from-layer="3298" from-port="0" to-layer="3299" to-port="1" />
-		<edge from-layer="3299" from-port="2" to-layer="3302" to-port="2" />
-		<edge from-layer="3300" from-port="0" to-layer="3301" to-port="1" />
-		<edge from-layer="3301" from-port="2" to-layer="3302" to-port="3" />
-		<edge from-layer="3302" from-port="4" to-layer="3304" to-port="0" />
-		<edge from-layer="3303" from-port="0" to-layer="3304" to-port="1" />
-		<edge from-layer="3304" from-port="2" to-layer="3306" to-port="0" />
-		<edge from-layer="3304" from-port="2" to-layer="3310" to-port="0" />
-		<edge from-layer="3304" from-port="2" to-layer="3311" to-port="2" />
-		<edge from-layer="3305" from-port="0" to-layer="3307" to-port="0" />
-		<edge from-layer="3306" from-port="1" to-layer="3307" to-port="1" />
-		<edge from-layer="3307" from-port="2" to-layer="3309" to-port="0" />
-		<edge from-layer="3307" from-port="2" to-layer="3311" to-port="1" />
-		<edge from-layer="3308" from-port="0" to-layer="3309" to-port="1" />
-		<edge from-layer="3309" from-port="2" to-layer="3310" to-port="1" />
-		<edge from-layer="3310" from-port="2" to-layer="3311" to-port="0" />
-		<edge from-layer="3311" from-port="3" to-layer="3312" to-port="1" />
-		<edge from-layer="3312" from-port="2" to-layer="3313" to-port="1" />
-		<edge from-layer="3313" from-port="2" to-layer="3314" to-port="0" />
-		<edge from-layer="3314" from-port="2" to-layer="3315" to-port="1" />
-		<edge from-layer="3315" from-port="2" to-layer="3316" to-port="1" />
-		<edge from-layer="3316" from-port="2" to-layer="3497" to-port="9" />
-		<edge from-layer="3317" from-port="1" to-layer="3323" to-port="0" />
-		<edge from-layer="3318" from-port="0" to-layer="3322" to-port="0" />
-		<edge from-layer="3319" from-port="0" to-layer="3320" to-port="1" />
-		<edge from-layer="3320" from-port="2" to-layer="3321" to-port="1" />
-		<edge from-layer="3321" from-port="2" to-layer="3322" to-port="1" />
-		<edge from-layer="3322" from-port="2" to-layer="3323" to-port="1" />
-		<edge from-layer="3323" from-port="2" to-layer="3346" to-port="0" />
-		<edge from-layer="3323" from-port="2" to-layer="3324" to-port="0" />
-		<edge from-layer="3324" from-port="1" to-layer="3346" to-port="1" />
-		<edge from-layer="3324" from-port="1" to-layer="3325" to-port="0" />
-		<edge from-layer="3325" from-port="1" to-layer="3344" to-port="0" />
-		<edge from-layer="3325" from-port="1" to-layer="3351" to-port="0" />
-		<edge from-layer="3326" from-port="0" to-layer="3327" to-port="1" />
-		<edge from-layer="3327" from-port="2" to-layer="3334" to-port="0" />
-		<edge from-layer="3328" from-port="0" to-layer="3329" to-port="1" />
-		<edge from-layer="3329" from-port="2" to-layer="3334" to-port="1" />
+		<edge from-layer="3282" from-port="2" to-layer="3283" to-port="1" />
+		<edge from-layer="3283" from-port="2" to-layer="3704" to-port="5" />
+		<edge from-layer="3284" from-port="1" to-layer="3290" to-port="0" />
+		<edge from-layer="3285" from-port="0" to-layer="3289" to-port="0" />
+		<edge from-layer="3286" from-port="0" to-layer="3287" to-port="1" />
+		<edge from-layer="3287" from-port="2" to-layer="3288" to-port="1" />
+		<edge from-layer="3288" from-port="2" to-layer="3289" to-port="1" />
+		<edge from-layer="3289" from-port="2" to-layer="3290" to-port="1" />
+		<edge from-layer="3290" from-port="2" to-layer="3313" to-port="0" />
+		<edge from-layer="3290" from-port="2" to-layer="3291" to-port="0" />
+		<edge from-layer="3291" from-port="1" to-layer="3292" to-port="0" />
+		<edge from-layer="3291" from-port="1" to-layer="3313" to-port="1" />
+		<edge from-layer="3292" from-port="1" to-layer="3318" to-port="0" />
+		<edge from-layer="3292" from-port="1" to-layer="3311" to-port="0" />
+		<edge from-layer="3293" from-port="0" to-layer="3294" to-port="1" />
+		<edge from-layer="3294" from-port="2" to-layer="3301" to-port="0" />
+		<edge from-layer="3295" from-port="0" to-layer="3296" to-port="1" />
+		<edge from-layer="3296" from-port="2" to-layer="3301" to-port="1" />
+		<edge from-layer="3297" from-port="0" to-layer="3298" to-port="1" />
+		<edge from-layer="3298" from-port="2" to-layer="3301" to-port="2" />
+		<edge from-layer="3299" from-port="0" to-layer="3300" to-port="1" />
+		<edge from-layer="3300" from-port="2" to-layer="3301" to-port="3" />
+		<edge from-layer="3301" from-port="4" to-layer="3303" to-port="0" />
+		<edge from-layer="3302" from-port="0" to-layer="3303" to-port="1" />
+		<edge from-layer="3303" from-port="2" to-layer="3305" to-port="0" />
+		<edge from-layer="3303" from-port="2" to-layer="3309" to-port="0" />
+		<edge from-layer="3303" from-port="2" to-layer="3310" to-port="2" />
+		<edge from-layer="3304" from-port="0" to-layer="3306" to-port="0" />
+		<edge from-layer="3305" from-port="1" to-layer="3306" to-port="1" />
+		<edge from-layer="3306" from-port="2" to-layer="3310" to-port="1" />
+		<edge from-layer="3306" from-port="2" to-layer="3308" to-port="0" />
+		<edge from-layer="3307" from-port="0" to-layer="3308" to-port="1" />
+		<edge from-layer="3308" from-port="2" to-layer="3309" to-port="1" />
+		<edge from-layer="3309" from-port="2" to-layer="3310" to-port="0" />
+		<edge from-layer="3310" from-port="3" to-layer="3311" to-port="1" />
+		<edge from-layer="3311" from-port="2" to-layer="3312" to-port="1" />
+		<edge from-layer="3312" from-port="2" to-layer="3343" to-port="0" />
+		<edge from-layer="3312" from-port="2" to-layer="3341" to-port="1" />
+		<edge from-layer="3313" from-port="2" to-layer="3342" to-port="0" />
+		<edge from-layer="3314" from-port="1" to-layer="3315" to-port="0" />
+		<edge from-layer="3315" from-port="1" to-layer="3320" to-port="0" />
+		<edge from-layer="3316" from-port="0" to-layer="3319" to-port="0" />
+		<edge from-layer="3317" from-port="0" to-layer="3318" to-port="1" />
+		<edge from-layer="3318" from-port="2" to-layer="3319" to-port="1" />
+		<edge from-layer="3319" from-port="2" to-layer="3320" to-port="1" />
+		<edge from-layer="3320" from-port="2" to-layer="3339" to-port="0" />
+		<edge from-layer="3321" from-port="0" to-layer="3322" to-port="1" />
+		<edge from-layer="3322" from-port="2" to-layer="3329" to-port="0" />
+		<edge from-layer="3323" from-port="0" to-layer="3324" to-port="1" />
+		<edge from-layer="3324" from-port="2" to-layer="3329" to-port="1" />
+		<edge from-layer="3325" from-port="0" to-layer="3326" to-port="1" />
+		<edge from-layer="3326" from-port="2" to-layer="3329" to-port="2" />
+		<edge from-layer="3327" from-port="0" to-layer="3328" to-port="1" />
+		<edge from-layer="3328" from-port="2" to-layer="3329" to-port="3" />
+		<edge from-layer="3329" from-port="4" to-layer="3331" to-port="0" />
 		<edge from-layer="3330" from-port="0" to-layer="3331" to-port="1" />
-		<edge from-layer="3331" from-port="2" to-layer="3334" to-port="2" />
-		<edge from-layer="3332" from-port="0" to-layer="3333" to-port="1" />
-		<edge from-layer="3333" from-port="2" to-layer="3334" to-port="3" />
-		<edge from-layer="3334" from-port="4" to-layer="3336" to-port="0" />
+		<edge from-layer="3331" from-port="2" to-layer="3333" to-port="0" />
+		<edge from-layer="3331" from-port="2" to-layer="3337" to-port="0" />
+		<edge from-layer="3331" from-port="2" to-layer="3338" to-port="2" />
+		<edge from-layer="3332" from-port="0" to-layer="3334" to-port="0" />
+		<edge from-layer="3333" from-port="1" to-layer="3334" to-port="1" />
+		<edge from-layer="3334" from-port="2" to-layer="3336" to-port="0" />
+		<edge from-layer="3334" from-port="2" to-layer="3338" to-port="1" />
 		<edge from-layer="3335" from-port="0" to-layer="3336" to-port="1" />
-		<edge from-layer="3336" from-port="2" to-layer="3338" to-port="0" />
-		<edge from-layer="3336" from-port="2" to-layer="3343" to-port="2" />
-		<edge from-layer="3336" from-port="2" to-layer="3342" to-port="0" />
-		<edge from-layer="3337" from-port="0" to-layer="3339" to-port="0" />
-		<edge from-layer="3338" from-port="1" to-layer="3339" to-port="1" />
-		<edge from-layer="3339" from-port="2" to-layer="3341" to-port="0" />
-		<edge from-layer="3339" from-port="2" to-layer="3343" to-port="1" />
-		<edge from-layer="3340" from-port="0" to-layer="3341" to-port="1" />
+		<edge from-layer="3336" from-port="2" to-layer="3337" to-port="1" />
+		<edge from-layer="3337" from-port="2" to-layer="3338" to-port="0" />
+		<edge from-layer="3338" from-port="3" to-layer="3339" to-port="1" />
+		<edge from-layer="3339" from-port="2" to-layer="3340" to-port="1" />
+		<edge from-layer="3340" from-port="2" to-layer="3341" to-port="0" />
 		<edge from-layer="3341" from-port="2" to-layer="3342" to-port="1" />
-		<edge from-layer="3342" from-port="2" to-layer="3343" to-port="0" />
-		<edge from-layer="3343" from-port="3" to-layer="3344" to-port="1" />
-		<edge from-layer="3344" from-port="2" to-layer="3345" to-port="1" />
-		<edge from-layer="3345" from-port="2" to-layer="3376" to-port="0" />
-		<edge from-layer="3345" from-port="2" to-layer="3374" to-port="1" />
-		<edge from-layer="3346" from-port="2" to-layer="3375" to-port="0" />
-		<edge from-layer="3347" from-port="1" to-layer="3348" to-port="0" />
-		<edge from-layer="3348" from-port="1" to-layer="3353" to-port="0" />
-		<edge from-layer="3349" from-port="0" to-layer="3352" to-port="0" />
-		<edge from-layer="3350" from-port="0" to-layer="3351" to-port="1" />
-		<edge from-layer="3351" from-port="2" to-layer="3352" to-port="1" />
-		<edge from-layer="3352" from-port="2" to-layer="3353" to-port="1" />
-		<edge from-layer="3353" from-port="2" to-layer="3372" to-port="0" />
-		<edge from-layer="3354" from-port="0" to-layer="3355" to-port="1" />
-		<edge from-layer="3355" from-port="2" to-layer="3362" to-port="0" />
-		<edge from-layer="3356" from-port="0" to-layer="3357" to-port="1" />
-		<edge from-layer="3357" from-port="2" to-layer="3362" to-port="1" />
-		<edge from-layer="3358" from-port="0" to-layer="3359" to-port="1" />
-		<edge from-layer="3359" from-port="2" to-layer="3362" to-port="2" />
-		<edge from-layer="3360" from-port="0" to-layer="3361" to-port="1" />
-		<edge from-layer="3361" from-port="2" to-layer="3362" to-port="3" />
-		<edge from-layer="3362" from-port="4" to-layer="3364" to-port="0" />
-		<edge from-layer="3363" from-port="0" to-layer="3364" to-port="1" />
-		<edge from-layer="3364" from-port="2" to-layer="3366" to-port="0" />
-		<edge from-layer="3364" from-port="2" to-layer="3370" to-port="0" />
-		<edge from-layer="3364" from-port="2" to-layer="3371" to-port="2" />
-		<edge from-layer="3365" from-port="0" to-layer="3367" to-port="0" />
-		<edge from-layer="3366" from-port="1" to-layer="3367" to-port="1" />
-		<edge from-layer="3367" from-port="2" to-layer="3369" to-port="0" />
-		<edge from-layer="3367" from-port="2" to-layer="3371" to-port="1" />
-		<edge from-layer="3368" from-port="0" to-layer="3369" to-port="1" />
-		<edge from-layer="3369" from-port="2" to-layer="3370" to-port="1" />
-		<edge from-layer="3370" from-port="2" to-layer="3371" to-port="0" />
-		<edge from-layer="3371" from-port="3" to-layer="3372" to-port="1" />
-		<edge from-layer="3372" from-port="2" to-layer="3373" to-port="1" />
-		<edge from-layer="3373" from-port="2" to-layer="3374" to-port="0" />
-		<edge from-layer="3374" from-port="2" to-layer="3375" to-port="1" />
-		<edge from-layer="3375" from-port="2" to-layer="3376" to-port="1" />
-		<edge from-layer="3376" from-port="2" to-layer="3497" to-port="10" />
-		<edge from-layer="3377" from-port="1" to-layer="3383" to-port="0" />
-		<edge from-layer="3378" from-port="0" to-layer="3382" to-port="0" />
-		<edge from-layer="3379" from-port="0" to-layer="3380" to-port="1" />
-		<edge from-layer="3380" from-port="2" to-layer="3381" to-port="1" />
-		<edge from-layer="3381" from-port="2" to-layer="3382" to-port="1" />
-		<edge from-layer="3382" from-port="2" to-layer="3383" to-port="1" />
-		<edge from-layer="3383" from-port="2" to-layer="3384" to-port="0" />
-		<edge from-layer="3383" from-port="2" to-layer="3406" to-port="0" />
-		<edge from-layer="3384" from-port="1" to-layer="3406" to-port="1" />
-		<edge from-layer="3384" from-port="1" to-layer="3385" to-port="0" />
-		<edge from-layer="3385" from-port="1" to-layer="3404" to-port="0" />
-		<edge from-layer="3385" from-port="1" to-layer="3411" to-port="0" />
-		<edge from-layer="3386" from-port="0" to-layer="3387" to-port="1" />
-		<edge from-layer="3387" from-port="2" to-layer="3394" to-port="0" />
-		<edge from-layer="3388" from-port="0" to-layer="3389" to-port="1" />
-		<edge from-layer="3389" from-port="2" to-layer="3394" to-port="1" />
+		<edge from-layer="3342" from-port="2" to-layer="3343" to-port="1" />
+		<edge from-layer="3343" from-port="2" to-layer="3704" to-port="6" />
+		<edge from-layer="3344" from-port="1" to-layer="3350" to-port="0" />
+		<edge from-layer="3345" from-port="0" to-layer="3349" to-port="0" />
+		<edge from-layer="3346" from-port="0" to-layer="3347" to-port="1" />
+		<edge from-layer="3347" from-port="2" to-layer="3348" to-port="1" />
+		<edge from-layer="3348" from-port="2" to-layer="3349" to-port="1" />
+		<edge from-layer="3349" from-port="2" to-layer="3350" to-port="1" />
+		<edge from-layer="3350" from-port="2" to-layer="3351" to-port="0" />
+		<edge from-layer="3350" from-port="2" to-layer="3373" to-port="0" />
+		<edge from-layer="3351" from-port="1" to-layer="3352" to-port="0" />
+		<edge from-layer="3351" from-port="1" to-layer="3373" to-port="1" />
+		<edge from-layer="3352" from-port="1" to-layer="3378" to-port="0" />
+		<edge from-layer="3352" from-port="1" to-layer="3371" to-port="0" />
+		<edge from-layer="3353" from-port="0" to-layer="3354" to-port="1" />
+		<edge from-layer="3354" from-port="2" to-layer="3361" to-port="0" />
+		<edge from-layer="3355" from-port="0" to-layer="3356" to-port="1" />
+		<edge from-layer="3356" from-port="2" to-layer="3361" to-port="1" />
+		<edge from-layer="3357" from-port="0" to-layer="3358" to-port="1" />
+		<edge from-layer="3358" from-port="2" to-layer="3361" to-port="2" />
+		<edge from-layer="3359" from-port="0" to-layer="3360" to-port="1" />
+		<edge from-layer="3360" from-port="2" to-layer="3361" to-port="3" />
+		<edge from-layer="3361" from-port="4" to-layer="3363" to-port="0" />
+		<edge from-layer="3362" from-port="0" to-layer="3363" to-port="1" />
+		<edge from-layer="3363" from-port="2" to-layer="3365" to-port="0" />
+		<edge from-layer="3363" from-port="2" to-layer="3369" to-port="0" />
+		<edge from-layer="3363" from-port="2" to-layer="3370" to-port="2" />
+		<edge from-layer="3364" from-port="0" to-layer="3366" to-port="0" />
+		<edge from-layer="3365" from-port="1" to-layer="3366" to-port="1" />
+		<edge from-layer="3366" from-port="2" to-layer="3368" to-port="0" />
+		<edge from-layer="3366" from-port="2" to-layer="3370" to-port="1" />
+		<edge from-layer="3367" from-port="0" to-layer="3368" to-port="1" />
+		<edge from-layer="3368" from-port="2" to-layer="3369" to-port="1" />
+		<edge from-layer="3369" from-port="2" to-layer="3370" to-port="0" />
+		<edge from-layer="3370" from-port="3" to-layer="3371" to-port="1" />
+		<edge from-layer="3371" from-port="2" to-layer="3372" to-port="1" />
+		<edge from-layer="3372" from-port="2" to-layer="3401" to-port="1" />
+		<edge from-layer="3372" from-port="2" to-layer="3403" to-port="0" />
+		<edge from-layer="3373" from-port="2" to-layer="3402" to-port="0" />
+		<edge from-layer="3374" from-port="1" to-layer="3375" to-port="0" />
+		<edge from-layer="3375" from-port="1" to-layer="3380" to-port="0" />
+		<edge from-layer="3376" from-port="0" to-layer="3379" to-port="0" />
+		<edge from-layer="3377" from-port="0" to-layer="3378" to-port="1" />
+		<edge from-layer="3378" from-port="2" to-layer="3379" to-port="1" />
+		<edge from-layer="3379" from-port="2" to-layer="3380" to-port="1" />
+		<edge from-layer="3380" from-port="2" to-layer="3399" to-port="0" />
+		<edge from-layer="3381" from-port="0" to-layer="3382" to-port="1" />
+		<edge from-layer="3382" from-port="2" to-layer="3389" to-port="0" />
+		<edge from-layer="3383" from-port="0" to-layer="3384" to-port="1" />
+		<edge from-layer="3384" from-port="2" to-layer="3389" to-port="1" />
+		<edge from-layer="3385" from-port="0" to-layer="3386" to-port="1" />
+		<edge from-layer="3386" from-port="2" to-layer="3389" to-port="2" />
+		<edge from-layer="3387" from-port="0" to-layer="3388" to-port="1" />
+		<edge from-layer="3388" from-port="2" to-layer="3389" to-port="3" />
+		<edge from-layer="3389" from-port="4" to-layer="3391" to-port="0" />
 		<edge from-layer="3390" from-port="0" to-layer="3391" to-port="1" />
-		<edge from-layer="3391" from-port="2" to-layer="3394" to-port="2" />
-		<edge from-layer="3392" from-port="0" to-layer="3393" to-port="1" />
-		<edge from-layer="3393" from-port="2" to-layer="3394" to-port="3" />
-		<edge from-layer="3394" from-port="4" to-layer="3396" to-port="0" />
+		<edge from-layer="3391" from-port="2" to-layer="3398" to-port="2" />
+		<edge from-layer="3391" from-port="2" to-layer="3397" to-port="0" />
+		<edge from-layer="3391" from-port="2" to-layer="3393" to-port="0" />
+		<edge from-layer="3392" from-port="0" to-layer="3394" to-port="0" />
+		<edge from-layer="3393" from-port="1" to-layer="3394" to-port="1" />
+		<edge from-layer="3394" from-port="2" to-layer="3396" to-port="0" />
+		<edge from-layer="3394" from-port="2" to-layer="3398" to-port="1" />
 		<edge from-layer="3395" from-port="0" to-layer="3396" to-port="1" />
-		<edge from-layer="3396" from-port="2" to-layer="3398" to-port="0" />
-		<edge from-layer="3396" from-port="2" to-layer="3403" to-port="2" />
-		<edge from-layer="3396" from-port="2" to-layer="3402" to-port="0" />
-		<edge from-layer="3397" from-port="0" to-layer="3399" to-port="0" />
-		<edge from-layer="3398" from-port="1" to-layer="3399" to-port="1" />
-		<edge from-layer="3399" from-port="2" to-layer="3401" to-port="0" />
-		<edge from-layer="3399" from-port="2" to-layer="3403" to-port="1" />
-		<edge from-layer="3400" from-port="0" to-layer="3401" to-port="1" />
+		<edge from-layer="3396" from-port="2" to-layer="3397" to-port="1" />
+		<edge from-layer="3397" from-port="2" to-layer="3398" to-port="0" />
+		<edge from-layer="3398" from-port="3" to-layer="3399" to-port="1" />
+		<edge from-layer="3399" from-port="2" to-layer="3400" to-port="1" />
+		<edge from-layer="3400" from-port="2" to-layer="3401" to-port="0" />
 		<edge from-layer="3401" from-port="2" to-layer="3402" to-port="1" />
-		<edge from-layer="3402" from-port="2" to-layer="3403" to-port="0" />
-		<edge from-layer="3403" from-port="3" to-layer="3404" to-port="1" />
-		<edge from-layer="3404" from-port="2" to-layer="3405" to-port="1" />
-		<edge from-layer="3405" from-port="2" to-layer="3434" to-port="1" />
-		<edge from-layer="3405" from-port="2" to-layer="3436" to-port="0" />
-		<edge from-layer="3406" from-port="2" to-layer="3435" to-port="0" />
-		<edge from-layer="3407" from-port="1" to-layer="3408" to-port="0" />
-		<edge from-layer="3408" from-port="1" to-layer="3413" to-port="0" />
-		<edge from-layer="3409" from-port="0" to-layer="3412" to-port="0" />
-		<edge from-layer="3410" from-port="0" to-layer="3411" to-port="1" />
-		<edge from-layer="3411" from-port="2" to-layer="3412" to-port="1" />
-		<edge from-layer="3412" from-port="2" to-layer="3413" to-port="1" />
-		<edge from-layer="3413" from-port="2" to-layer="3432" to-port="0" />
-		<edge from-layer="3414" from-port="0" to-layer="3415" to-port="1" />
-		<edge from-layer="3415" from-port="2" to-layer="3422" to-port="0" />
-		<edge from-layer="3416" from-port="0" to-layer="3417" to-port="1" />
-		<edge from-layer="3417" from-port="2" to-layer="3422" to-port="1" />
-		<edge from-layer="3418" from-port="0" to-layer="3419" to-port="1" />
-		<edge from-layer="3419" from-port="2" to-layer="3422" to-port="2" />
-		<edge from-layer="3420" from-port="0" to-layer="3421" to-port="1" />
-		<edge from-layer="3421" from-port="2" to-layer="3422" to-port="3" />
-		<edge from-layer="3422" from-port="4" to-layer="3424" to-port="0" />
-		<edge from-layer="3423" from-port="0" to-layer="3424" to-port="1" />
-		<edge from-layer="3424" from-port="2" to-layer="3426" to-port="0" />
-		<edge from-layer="3424" from-port="2" to-layer="3431" to-port="2" />
-		<edge from-layer="3424" from-port="2" to-layer="3430" to-port="0" />
-		<edge from-layer="3425" from-port="0" to-layer="3427" to-port="0" />
-		<edge from-layer="3426" from-port="1" to-layer="3427" to-port="1" />
-		<edge from-layer="3427" from-port="2" to-layer="3429" to-port="0" />
-		<edge from-layer="3427" from-port="2" to-layer="3431" to-port="1" />
-		<edge from-layer="3428" from-port="0" to-layer="3429" to-port="1" />
-		<edge from-layer="3429" from-port="2" to-layer="3430" to-port="1" />
-		<edge from-layer="3430" from-port="2" to-layer="3431" to-port="0" />
-		<edge from-layer="3431" from-port="3" to-layer="3432" to-port="1" />
-		<edge from-layer="3432" from-port="2" to-layer="3433" to-port="1" />
-		<edge from-layer="3433" from-port="2" to-layer="3434" to-port="0" />
-		<edge from-layer="3434" from-port="2" to-layer="3435" to-port="1" />
-		<edge from-layer="3435" from-port="2" to-layer="3436" to-port="1" />
-		<edge from-layer="3436" from-port="2" to-layer="3497" to-port="11" />
-		<edge from-layer="3437" from-port="1" to-layer="3443" to-port="0" />
-		<edge from-layer="3438" from-port="0" to-layer="3442" to-port="0" />
-		<edge from-layer="3439" from-port="0" to-layer="3440" to-port="1" />
-		<edge from-layer="3440" from-port="2" to-layer="3441" to-port="1" />
-		<edge from-layer="3441" from-port="2" to-layer="3442" to-port="1" />
-		<edge from-layer="3442" from-port="2" to-layer="3443" to-port="1" />
-		<edge from-layer="3443" from-port="2" to-layer="3466" to-port="0" />
-		<edge from-layer="3443" from-port="2" to-layer="3444" to-port="0" />
-		<edge from-layer="3444" from-port="1" to-layer="3466" to-port="1" />
-		<edge from-layer="3444" from-port="1" to-layer="3445" to-port="0" />
-		<edge from-layer="3445" from-port="1" to-layer="3464" to-port="0" />
-		<edge from-layer="3445" from-port="1" to-layer="3471" to-port="0" />
-		<edge from-layer="3446" from-port="0" to-layer="3447" to-port="1" />
-		<edge from-layer="3447" from-port="2" to-layer="3454" to-port="0" />
-		<edge from-layer="3448" from-port="0" to-layer="3449" to-port="1" />
-		<edge from-layer="3449" from-port="2" to-layer="3454" to-port="1" />
+		<edge from-layer="3402" from-port="2" to-layer="3403" to-port="1" />
+		<edge from-layer="3403" from-port="2" to-layer="3704" to-port="7" />
+		<edge from-layer="3404" from-port="1" to-layer="3410" to-port="0" />
+		<edge from-layer="3405" from-port="0" to-layer="3409" to-port="0" />
+		<edge from-layer="3406" from-port="0" to-layer="3407" to-port="1" />
+		<edge from-layer="3407" from-port="2" to-layer="3408" to-port="1" />
+		<edge from-layer="3408" from-port="2" to-layer="3409" to-port="1" />
+		<edge from-layer="3409" from-port="2" to-layer="3410" to-port="1" />
+		<edge from-layer="3410" from-port="2" to-layer="3433" to-port="0" />
+		<edge from-layer="3410" from-port="2" to-layer="3411" to-port="0" />
+		<edge from-layer="3411" from-port="1" to-layer="3412" to-port="0" />
+		<edge from-layer="3411" from-port="1" to-layer="3433" to-port="1" />
+		<edge from-layer="3412" from-port="1" to-layer="3438" to-port="0" />
+		<edge from-layer="3412" from-port="1" to-layer="3431" to-port="0" />
+		<edge from-layer="3413" from-port="0" to-layer="3414" to-port="1" />
+		<edge from-layer="3414" from-port="2" to-layer="3421" to-port="0" />
+		<edge from-layer="3415" from-port="0" to-layer="3416" to-port="1" />
+		<edge from-layer="3416" from-port="2" to-layer="3421" to-port="1" />
+		<edge from-layer="3417" from-port="0" to-layer="3418" to-port="1" />
+		<edge from-layer="3418" from-port="2" to-layer="3421" to-port="2" />
+		<edge from-layer="3419" from-port="0" to-layer="3420" to-port="1" />
+		<edge from-layer="3420" from-port="2" to-layer="3421" to-port="3" />
+		<edge from-layer="3421" from-port="4" to-layer="3423" to-port="0" />
+		<edge from-layer="3422" from-port="0" to-layer="3423" to-port="1" />
+		<edge from-layer="3423" from-port="2" to-layer="3425" to-port="0" />
+		<edge from-layer="3423" from-port="2" to-layer="3429" to-port="0" />
+		<edge from-layer="3423" from-port="2" to-layer="3430" to-port="2" />
+		<edge from-layer="3424" from-port="0" to-layer="3426" to-port="0" />
+		<edge from-layer="3425" from-port="1" to-layer="3426" to-port="1" />
+		<edge from-layer="3426" from-port="2" to-layer="3428" to-port="0" />
+		<edge from-layer="3426" from-port="2" to-layer="3430" to-port="1" />
+		<edge from-layer="3427" from-port="0" to-layer="3428" to-port="1" />
+		<edge from-layer="3428" from-port="2" to-layer="3429" to-port="1" />
+		<edge from-layer="3429" from-port="2" to-layer="3430" to-port="0" />
+		<edge from-layer="3430" from-port="3" to-layer="3431" to-port="1" />
+		<edge from-layer="3431" from-port="2" to-layer="3432" to-port="1" />
+		<edge from-layer="3432" from-port="2" to-layer="3463" to-port="0" />
+		<edge from-layer="3432" from-port="2" to-layer="3461" to-port="1" />
+		<edge from-layer="3433" from-port="2" to-layer="3462" to-port="0" />
+		<edge from-layer="3434" from-port="1" to-layer="3435" to-port="0" />
+		<edge from-layer="3435" from-port="1" to-layer="3440" to-port="0" />
+		<edge from-layer="3436" from-port="0" to-layer="3439" to-port="0" />
+		<edge from-layer="3437" from-port="0" to-layer="3438" to-port="1" />
+		<edge from-layer="3438" from-port="2" to-layer="3439" to-port="1" />
+		<edge from-layer="3439" from-port="2" to-layer="3440" to-port="1" />
+		<edge from-layer="3440" from-port="2" to-layer="3459" to-port="0" />
+		<edge from-layer="3441" from-port="0" to-layer="3442" to-port="1" />
+		<edge from-layer="3442" from-port="2" to-layer="3449" to-port="0" />
+		<edge from-layer="3443" from-port="0" to-layer="3444" to-port="1" />
+		<edge from-layer="3444" from-port="2" to-layer="3449" to-port="1" />
+		<edge from-layer="3445" from-port="0" to-layer="3446" to-port="1" />
+		<edge from-layer="3446" from-port="2" to-layer="3449" to-port="2" />
+		<edge from-layer="3447" from-port="0" to-layer="3448" to-port="1" />
+		<edge from-layer="3448" from-port="2" to-layer="3449" to-port="3" />
+		<edge from-layer="3449" from-port="4" to-layer="3451" to-port="0" />
 		<edge from-layer="3450" from-port="0" to-layer="3451" to-port="1" />
-		<edge from-layer="3451" from-port="2" to-layer="3454" to-port="2" />
-		<edge from-layer="3452" from-port="0" to-layer="3453" to-port="1" />
-		<edge from-layer="3453" from-port="2" to-layer="3454" to-port="3" />
-		<edge from-layer="3454" from-port="4" to-layer="3456" to-port="0" />
+		<edge from-layer="3451" from-port="2" to-layer="3453" to-port="0" />
+		<edge from-layer="3451" from-port="2" to-layer="3458" to-port="2" />
+		<edge from-layer="3451" from-port="2" to-layer="3457" to-port="0" />
+		<edge from-layer="3452" from-port="0" to-layer="3454" to-port="0" />
+		<edge from-layer="3453" from-port="1" to-layer="3454" to-port="1" />
+		<edge from-layer="3454" from-port="2" to-layer="3456" to-port="0" />
+		<edge from-layer="3454" from-port="2" to-layer="3458" to-port="1" />
 		<edge from-layer="3455" from-port="0" to-layer="3456" to-port="1" />
-		<edge from-layer="3456" from-port="2" to-layer="3463" to-port="2" />
-		<edge from-layer="3456" from-port="2" to-layer="3458" to-port="0" />
-		<edge from-layer="3456" from-port="2" to-layer="3462" to-port="0" />
-		<edge from-layer="3457" from-port="0" to-layer="3459" to-port="0" />
-		<edge from-layer="3458" from-port="1" to-layer="3459" to-port="1" />
-		<edge from-layer="3459" from-port="2" to-layer="3461" to-port="0" />
-		<edge from-layer="3459" from-port="2" to-layer="3463" to-port="1" />
-		<edge from-layer="3460" from-port="0" to-layer="3461" to-port="1" />
+		<edge from-layer="3456" from-port="2" to-layer="3457" to-port="1" />
+		<edge from-layer="3457" from-port="2" to-layer="3458" to-port="0" />
+		<edge from-layer="3458" from-port="3" to-layer="3459" to-port="1" />
+		<edge from-layer="3459" from-port="2" to-layer="3460" to-port="1" />
+		<edge from-layer="3460" from-port="2" to-layer="3461" to-port="0" />
 		<edge from-layer="3461" from-port="2" to-layer="3462" to-port="1" />
-		<edge from-layer="3462" from-port="2" to-layer="3463" to-port="0" />
-		<edge from-layer="3463" from-port="3" to-layer="3464" to-port="1" />
-		<edge from-layer="3464" from-port="2" to-layer="3465" to-port="1" />
-		<edge from-layer="3465" from-port="2" to-layer="3496" to-port="0" />
-		<edge from-layer="3465" from-port="2" to-layer="3494" to-port="1" />
-		<edge from-layer="3466" from-port="2" to-layer="3495" to-port="0" />
-		<edge from-layer="3467" from-port="1" to-layer="3468" to-port="0" />
-		<edge from-layer="3468" from-port="1" to-layer="3473" to-port="0" />
-		<edge from-layer="3469" from-port="0" to-layer="3472" to-port="0" />
-		<edge from-layer="3470" from-port="0" to-layer="3471" to-port="1" />
-		<edge from-layer="3471" from-port="2" to-layer="3472" to-port="1" />
-		<edge from-layer="3472" from-port="2" to-layer="3473" to-port="1" />
-		<edge from-layer="3473" from-port="2" to-layer="3492" to-port="0" />
-		<edge from-layer="3474" from-port="0" to-layer="3475" to-port="1" />
-		<edge from-layer="3475" from-port="2" to-layer="3482" to-port="0" />
-		<edge from-layer="3476" from-port="0" to-layer="3477" to-port="1" />
-		<edge from-layer="3477" from-port="2" to-layer="3482" to-port="1" />
-		<edge from-layer="3478" from-port="0" to-layer="3479" to-port="1" />
-		<edge from-layer="3479" from-port="2" to-layer="3482" to-port="2" />
-		<edge from-layer="3480" from-port="0" to-layer="3481" to-port="1" />
-		<edge from-layer="3481" from-port="2" to-layer="3482" to-port="3" />
-		<edge from-layer="3482" from-port="4" to-layer="3484" to-port="0" />
-		<edge from-layer="3483" from-port="0" to-layer="3484" to-port="1" />
-		<edge from-layer="3484" from-port="2" to-layer="3486" to-port="0" />
-		<edge from-layer="3484" from-port="2" to-layer="3490" to-port="0" />
-		<edge from-layer="3484" from-port="2" to-layer="3491" to-port="2" />
-		<edge from-layer="3485" from-port="0" to-layer="3487" to-port="0" />
-		<edge from-layer="3486" from-port="1" to-layer="3487" to-port="1" />
-		<edge from-layer="3487" from-port="2" to-layer="3489" to-port="0" />
-		<edge from-layer="3487" from-port="2" to-layer="3491" to-port="1" />
-		<edge from-layer="3488" from-port="0" to-layer="3489" to-port="1" />
-		<edge from-layer="3489" from-port="2" to-layer="3490" to-port="1" />
-		<edge from-layer="3490" from-port="2" to-layer="3491" to-port="0" />
-		<edge from-layer="3491" from-port="3" to-layer="3492" to-port="1" />
-		<edge from-layer="3492" from-port="2" to-layer="3493" to-port="1" />
-		<edge from-layer="3493" from-port="2" to-layer="3494" to-port="0" />
-		<edge from-layer="3494" from-port="2" to-layer="3495" to-port="1" />
-		<edge from-layer="3495" from-port="2" to-layer="3496" to-port="1" />
-		<edge from-layer="3496" from-port="2" to-layer="3497" to-port="12" />
-		<edge from-layer="3497" from-port="13" to-layer="3520" to-port="0" />
-		<edge from-layer="3497" from-port="13" to-layer="3539" to-port="0" />
-		<edge from-layer="3497" from-port="13" to-layer="3539" to-port="1" />
-		<edge from-layer="3497" from-port="13" to-layer="3498" to-port="1" />
-		<edge from-layer="3498" from-port="2" to-layer="3499" to-port="0" />
-		<edge from-layer="3499" from-port="1" to-layer="3500" to-port="0" />
-		<edge from-layer="3500" from-port="1" to-layer="3523" to-port="0" />
-		<edge from-layer="3501" from-port="2" to-layer="3502" to-port="1" />
-		<edge from-layer="3502" from-port="2" to-layer="3503" to-port="0" />
-		<edge from-layer="3503" from-port="1" to-layer="3504" to-port="0" />
-		<edge from-layer="3504" from-port="1" to-layer="3506" to-port="0" />
-		<edge from-layer="3504" from-port="1" to-layer="3519" to-port="0" />
-		<edge from-layer="3504" from-port="1" to-layer="3532" to-port="0" />
-		<edge from-layer="3505" from-port="0" to-layer="3517" to-port="0" />
-		<edge from-layer="3505" from-port="0" to-layer="3519" to-port="1" />
-		<edge from-layer="3506" from-port="1" to-layer="3509" to-port="0" />
-		<edge from-layer="3507" from-port="0" to-layer="3509" to-port="1" />
-		<edge from-layer="3507" from-port="0" to-layer="3519" to-port="4" />
-		<edge from-layer="3507" from-port="0" to-layer="3532" to-port="4" />
-		<edge from-layer="3508" from-port="0" to-layer="3509" to-port="2" />
-		<edge from-layer="3509" from-port="3" to-layer="3511" to-port="0" />
+		<edge from-layer="3462" from-port="2" to-layer="3463" to-port="1" />
+		<edge from-layer="3463" from-port="2" to-layer="3704" to-port="8" />
+		<edge from-layer="3464" from-port="1" to-layer="3470" to-port="0" />
+		<edge from-layer="3465" from-port="0" to-layer="3469" to-port="0" />
+		<edge from-layer="3466" from-port="0" to-layer="3467" to-port="1" />
+		<edge from-layer="3467" from-port="2" to-layer="3468" to-port="1" />
+		<edge from-layer="3468" from-port="2" to-layer="3469" to-port="1" />
+		<edge from-layer="3469" from-port="2" to-layer="3470" to-port="1" />
+		<edge from-layer="3470" from-port="2" to-layer="3471" to-port="0" />
+		<edge from-layer="3470" from-port="2" to-layer="3493" to-port="0" />
+		<edge from-layer="3471" from-port="1" to-layer="3472" to-port="0" />
+		<edge from-layer="3471" from-port="1" to-layer="3493" to-port="1" />
+		<edge from-layer="3472" from-port="1" to-layer="3498" to-port="0" />
+		<edge from-layer="3472" from-port="1" to-layer="3491" to-port="0" />
+		<edge from-layer="3473" from-port="0" to-layer="3474" to-port="1" />
+		<edge from-layer="3474" from-port="2" to-layer="3481" to-port="0" />
+		<edge from-layer="3475" from-port="0" to-layer="3476" to-port="1" />
+		<edge from-layer="3476" from-port="2" to-layer="3481" to-port="1" />
+		<edge from-layer="3477" from-port="0" to-layer="3478" to-port="1" />
+		<edge from-layer="3478" from-port="2" to-layer="3481" to-port="2" />
+		<edge from-layer="3479" from-port="0" to-layer="3480" to-port="1" />
+		<edge from-layer="3480" from-port="2" to-layer="3481" to-port="3" />
+		<edge from-layer="3481" from-port="4" to-layer="3483" to-port="0" />
+		<edge from-layer="3482" from-port="0" to-layer="3483" to-port="1" />
+		<edge from-layer="3483" from-port="2" to-layer="3485" to-port="0" />
+		<edge from-layer="3483" from-port="2" to-layer="3490" to-port="2" />
+		<edge from-layer="3483" from-port="2" to-layer="3489" to-port="0" />
+		<edge from-layer="3484" from-port="0" to-layer="3486" to-port="0" />
+		<edge from-layer="3485" from-port="1" to-layer="3486" to-port="1" />
+		<edge from-layer="3486" from-port="2" to-layer="3488" to-port="0" />
+		<edge from-layer="3486" from-port="2" to-layer="3490" to-port="1" />
+		<edge from-layer="3487" from-port="0" to-layer="3488" to-port="1" />
+		<edge from-layer="3488" from-port="2" to-layer="3489" to-port="1" />
+		<edge from-layer="3489" from-port="2" to-layer="3490" to-port="0" />
+		<edge from-layer="3490" from-port="3" to-layer="3491" to-port="1" />
+		<edge from-layer="3491" from-port="2" to-layer="3492" to-port="1" />
+		<edge from-layer="3492" from-port="2" to-layer="3523" to-port="0" />
+		<edge from-layer="3492" from-port="2" to-layer="3521" to-port="1" />
+		<edge from-layer="3493" from-port="2" to-layer="3522" to-port="0" />
+		<edge from-layer="3494" from-port="1" to-layer="3495" to-port="0" />
+		<edge from-layer="3495" from-port="1" to-layer="3500" to-port="0" />
+		<edge from-layer="3496" from-port="0" to-layer="3499" to-port="0" />
+		<edge from-layer="3497" from-port="0" to-layer="3498" to-port="1" />
+		<edge from-layer="3498" from-port="2" to-layer="3499" to-port="1" />
+		<edge from-layer="3499" from-port="2" to-layer="3500" to-port="1" />
+		<edge from-layer="3500" from-port="2" to-layer="3519" to-port="0" />
+		<edge from-layer="3501" from-port="0" to-layer="3502" to-port="1" />
+		<edge from-layer="3502" from-port="2" to-layer="3509" to-port="0" />
+		<edge from-layer="3503" from-port="0" to-layer="3504" to-port="1" />
+		<edge from-layer="3504" from-port="2" to-layer="3509" to-port="1" />
+		<edge from-layer="3505" from-port="0" to-layer="3506" to-port="1" />
+		<edge from-layer="3506" from-port="2" to-layer="3509" to-port="2" />
+		<edge from-layer="3507" from-port="0" to-layer="3508" to-port="1" />
+		<edge from-layer="3508" from-port="2" to-layer="3509" to-port="3" />
+		<edge from-layer="3509" from-port="4" to-layer="3511" to-port="0" />
 		<edge from-layer="3510" from-port="0" to-layer="3511" to-port="1" />
+		<edge from-layer="3511" from-port="2" to-layer="3518" to-port="2" />
 		<edge from-layer="3511" from-port="2" to-layer="3513" to-port="0" />
-		<edge from-layer="3512" from-port="0" to-layer="3513" to-port="1" />
-		<edge from-layer="3513" from-port="2" to-layer="3528" to-port="0" />
-		<edge from-layer="3513" from-port="2" to-layer="3515" to-port="0" />
-		<edge from-layer="3514" from-port="0" to-layer="3515" to-port="1" />
-		<edge from-layer="3515" from-port="2" to-layer="3519" to-port="2" />
-		<edge from-layer="3515" from-port="2" to-layer="3530" to-port="0" />
-		<edge from-layer="3515" from-port="2" to-layer="3532" to-port="1" />
-		<edge from-layer="3516" from-port="0" to-layer="3518" to-port="0" />
-		<edge from-layer="3517" from-port="1" to-layer="3518" to-port="1" />
-		<edge from-layer="3518" from-port="2" to-layer="3519" to-port="3" />
-		<edge from-layer="3519" from-port="5" to-layer="3522" to-port="0" />
-		<edge from-layer="3519" from-port="5" to-layer="3533" to-port="0" />
-		<edge from-layer="3519" from-port="5" to-layer="3533" to-port="1" />
-		<edge from-layer="3520" from-port="1" to-layer="3521" to-port="0" />
-		<edge from-layer="3521" from-port="1" to-layer="3542" to-port="1" />
-		<edge from-layer="3521" from-port="1" to-layer="3542" to-port="0" />
-		<edge from-layer="3521" from-port="1" to-layer="3522" to-port="1" />
+		<edge from-layer="3511" from-port="2" to-layer="3517" to-port="0" />
+		<edge from-layer="3512" from-port="0" to-layer="3514" to-port="0" />
+		<edge from-layer="3513" from-port="1" to-layer="3514" to-port="1" />
+		<edge from-layer="3514" from-port="2" to-layer="3518" to-port="1" />
+		<edge from-layer="3514" from-port="2" to-layer="3516" to-port="0" />
+		<edge from-layer="3515" from-port="0" to-layer="3516" to-port="1" />
+		<edge from-layer="3516" from-port="2" to-layer="3517" to-port="1" />
+		<edge from-layer="3517" from-port="2" to-layer="3518" to-port="0" />
+		<edge from-layer="3518" from-port="3" to-layer="3519" to-port="1" />
+		<edge from-layer="3519" from-port="2" to-layer="3520" to-port="1" />
+		<edge from-layer="3520" from-port="2" to-layer="3521" to-port="0" />
+		<edge from-layer="3521" from-port="2" to-layer="3522" to-port="1" />
 		<edge from-layer="3522" from-port="2" to-layer="3523" to-port="1" />
-		<edge from-layer="3523" from-port="2" to-layer="3549" to-port="0" />
-		<edge from-layer="3524" from-port="0" to-layer="3548" to-port="0" />
-		<edge from-layer="3525" from-port="0" to-layer="3536" to-port="0" />
-		<edge from-layer="3526" from-port="0" to-layer="3535" to-port="0" />
-		<edge from-layer="3527" from-port="0" to-layer="3528" to-port="1" />
-		<edge from-layer="3528" from-port="2" to-layer="3532" to-port="2" />
-		<edge from-layer="3529" from-port="0" to-layer="3531" to-port="0" />
-		<edge from-layer="3530" from-port="1" to-layer="3531" to-port="1" />
-		<edge from-layer="3531" from-port="2" to-layer="3532" to-port="3" />
-		<edge from-layer="3532" from-port="5" to-layer="3534" to-port="0" />
-		<edge from-layer="3533" from-port="2" to-layer="3534" to-port="1" />
-		<edge from-layer="3534" from-port="2" to-layer="3535" to-port="1" />
-		<edge from-layer="3535" from-port="2" to-layer="3536" to-port="1" />
-		<edge from-layer="3536" from-port="2" to-layer="3546" to-port="0" />
-		<edge from-layer="3537" from-port="0" to-layer="3545" to-port="0" />
-		<edge from-layer="3538" from-port="0" to-layer="3544" to-port="0" />
-		<edge from-layer="3539" from-port="2" to-layer="3540" to-port="0" />
-		<edge from-layer="3540" from-port="1" to-layer="3541" to-port="0" />
-		<edge from-layer="3541" from-port="1" to-layer="3543" to-port="0" />
-		<edge from-layer="3542" from-port="2" to-layer="3543" to-port="1" />
-		<edge from-layer="3543" from-port="2" to-layer="3544" to-port="1" />
-		<edge from-layer="3544" from-port="2" to-layer="3545" to-port="1" />
-		<edge from-layer="3545" from-port="2" to-layer="3546" to-port="1" />
-		<edge from-layer="3546" from-port="2" to-layer="3547" to-port="0" />
-		<edge from-layer="3547" from-port="1" to-layer="3548" to-port="1" />
+		<edge from-layer="3523" from-port="2" to-layer="3704" to-port="9" />
+		<edge from-layer="3524" from-port="1" to-layer="3530" to-port="0" />
+		<edge from-layer="3525" from-port="0" to-layer="3529" to-port="0" />
+		<edge from-layer="3526" from-port="0" to-layer="3527" to-port="1" />
+		<edge from-layer="3527" from-port="2" to-layer="3528" to-port="1" />
+		<edge from-layer="3528" from-port="2" to-layer="3529" to-port="1" />
+		<edge from-layer="3529" from-port="2" to-layer="3530" to-port="1" />
+		<edge from-layer="3530" from-port="2" to-layer="3553" to-port="0" />
+		<edge from-layer="3530" from-port="2" to-layer="3531" to-port="0" />
+		<edge from-layer="3531" from-port="1" to-layer="3553" to-port="1" />
+		<edge from-layer="3531" from-port="1" to-layer="3532" to-port="0" />
+		<edge from-layer="3532" from-port="1" to-layer="3551" to-port="0" />
+		<edge from-layer="3532" from-port="1" to-layer="3558" to-port="0" />
+		<edge from-layer="3533" from-port="0" to-layer="3534" to-port="1" />
+		<edge from-layer="3534" from-port="2" to-layer="3541" to-port="0" />
+		<edge from-layer="3535" from-port="0" to-layer="3536" to-port="1" />
+		<edge from-layer="3536" from-port="2" to-layer="3541" to-port="1" />
+		<edge from-layer="3537" from-port="0" to-layer="3538" to-port="1" />
+		<edge from-layer="3538" from-port="2" to-layer="3541" to-port="2" />
+		<edge from-layer="3539" from-port="0" to-layer="3540" to-port="1" />
+		<edge from-layer="3540" from-port="2" to-layer="3541" to-port="3" />
+		<edge from-layer="3541" from-port="4" to-layer="3543" to-port="0" />
+		<edge from-layer="3542" from-port="0" to-layer="3543" to-port="1" />
+		<edge from-layer="3543" from-port="2" to-layer="3545" to-port="0" />
+		<edge from-layer="3543" from-port="2" to-layer="3549" to-port="0" />
+		<edge from-layer="3543" from-port="2" to-layer="3550" to-port="2" />
+		<edge from-layer="3544" from-port="0" to-layer="3546" to-port="0" />
+		<edge from-layer="3545" from-port="1" to-layer="3546" to-port="1" />
+		<edge from-layer="3546" from-port="2" to-layer="3550" to-port="1" />
+		<edge from-layer="3546" from-port="2" to-layer="3548" to-port="0" />
+		<edge from-layer="3547" from-port="0" to-layer="3548" to-port="1" />
 		<edge from-layer="3548" from-port="2" to-layer="3549" to-port="1" />
-		<edge from-layer="3549" from-port="2" to-layer="3637" to-port="1" />
-		<edge from-layer="3549" from-port="2" to-layer="3553" to-port="0" />
-		<edge from-layer="3550" from-port="1" to-layer="3552" to-port="0" />
-		<edge from-layer="3551" from-port="0" to-layer="3552" to-port="1" />
-		<edge from-layer="3552" from-port="2" to-layer="3553" to-port="1" />
-		<edge from-layer="3553" from-port="2" to-layer="3558" to-port="0" />
-		<edge from-layer="3554" from-port="0" to-layer="3558" to-port="1" />
-		<edge from-layer="3555" from-port="0" to-layer="3558" to-port="2" />
-		<edge from-layer="3556" from-port="0" to-layer="3558" to-port="3" />
-		<edge from-layer="3557" from-port="0" to-layer="3558" to-port="4" />
-		<edge from-layer="3558" from-port="5" to-layer="3563" to-port="0" />
-		<edge from-layer="3559" from-port="0" to-layer="3560" to-port="0" />
-		<edge from-layer="3560" from-port="1" to-layer="3562" to-port="0" />
+		<edge from-layer="3549" from-port="2" to-layer="3550" to-port="0" />
+		<edge from-layer="3550" from-port="3" to-layer="3551" to-port="1" />
+		<edge from-layer="3551" from-port="2" to-layer="3552" to-port="1" />
+		<edge from-layer="3552" from-port="2" to-layer="3583" to-port="0" />
+		<edge from-layer="3552" from-port="2" to-layer="3581" to-port="1" />
+		<edge from-layer="3553" from-port="2" to-layer="3582" to-port="0" />
+		<edge from-layer="3554" from-port="1" to-layer="3555" to-port="0" />
+		<edge from-layer="3555" from-port="1" to-layer="3560" to-port="0" />
+		<edge from-layer="3556" from-port="0" to-layer="3559" to-port="0" />
+		<edge from-layer="3557" from-port="0" to-layer="3558" to-port="1" />
+		<edge from-layer="3558" from-port="2" to-layer="3559" to-port="1" />
+		<edge from-layer="3559" from-port="2" to-layer="3560" to-port="1" />
+		<edge from-layer="3560" from-port="2" to-layer="3579" to-port="0" />
 		<edge from-layer="3561" from-port="0" to-layer="3562" to-port="1" />
-		<edge from-layer="3562" from-port="2" to-layer="3563" to-port="1" />
-		<edge from-layer="3563" from-port="2" to-layer="3567" to-port="0" />
-		<edge from-layer="3563" from-port="2" to-layer="3574" to-port="0" />
-		<edge from-layer="3564" from-port="0" to-layer="3573" to-port="0" />
-		<edge from-layer="3564" from-port="0" to-layer="3566" to-port="0" />
-		<edge from-layer="3565" from-port="0" to-layer="3572" to-port="0" />
-		<edge from-layer="3565" from-port="0" to-layer="3571" to-port="0" />
-		<edge from-layer="3566" from-port="1" to-layer="3572" to-port="1" />
-		<edge from-layer="3567" from-port="1" to-layer="3568" to-port="0" />
-		<edge from-layer="3568" from-port="1" to-layer="3570" to-port="0" />
-		<edge from-layer="3569" from-port="0" to-layer="3570" to-port="1" />
-		<edge from-layer="3570" from-port="2" to-layer="3571" to-port="1" />
-		<edge from-layer="3571" from-port="2" to-layer="3572" to-port="2" />
-		<edge from-layer="3572" from-port="3" to-layer="3573" to-port="1" />
-		<edge from-layer="3573" from-port="2" to-layer="3574" to-port="1" />
+		<edge from-layer="3562" from-port="2" to-layer="3569" to-port="0" />
+		<edge from-layer="3563" from-port="0" to-layer="3564" to-port="1" />
+		<edge from-layer="3564" from-port="2" to-layer="3569" to-port="1" />
+		<edge from-layer="3565" from-port="0" to-layer="3566" to-port="1" />
+		<edge from-layer="3566" from-port="2" to-layer="3569" to-port="2" />
+		<edge from-layer="3567" from-port="0" to-layer="3568" to-port="1" />
+		<edge from-layer="3568" from-port="2" to-layer="3569" to-port="3" />
+		<edge from-layer="3569" from-port="4" to-layer="3571" to-port="0" />
+		<edge from-layer="3570" from-port="0" to-layer="3571" to-port="1" />
+		<edge from-layer="3571" from-port="2" to-layer="3573" to-port="0" />
+		<edge from-layer="3571" from-port="2" to-layer="3577" to-port="0" />
+		<edge from-layer="3571" from-port="2" to-layer="3578" to-port="2" />
+		<edge from-layer="3572" from-port="0" to-layer="3574" to-port="0" />
+		<edge from-layer="3573" from-port="1" to-layer="3574" to-port="1" />
 		<edge from-layer="3574" from-port="2" to-layer="3576" to-port="0" />
+		<edge from-layer="3574" from-port="2" to-layer="3578" to-port="1" />
 		<edge from-layer="3575" from-port="0" to-layer="3576" to-port="1" />
-		<edge from-layer="3576" from-port="2" to-layer="3581" to-port="0" />
-		<edge from-layer="3577" from-port="0" to-layer="3581" to-port="1" />
-		<edge from-layer="3578" from-port="0" to-layer="3581" to-port="2" />
-		<edge from-layer="3579" from-port="0" to-layer="3581" to-port="3" />
-		<edge from-layer="3580" from-port="0" to-layer="3581" to-port="4" />
-		<edge from-layer="3581" from-port="5" to-layer="3586" to-port="0" />
-		<edge from-layer="3582" from-port="0" to-layer="3583" to-port="0" />
-		<edge from-layer="3583" from-port="1" to-layer="3585" to-port="0" />
-		<edge from-layer="3584" from-port="0" to-layer="3585" to-port="1" />
-		<edge from-layer="3585" from-port="2" to-layer="3586" to-port="1" />
-		<edge from-layer="3586" from-port="2" to-layer="3590" to-port="0" />
-		<edge from-layer="3586" from-port="2" to-layer="3597" to-port="0" />
-		<edge from-layer="3587" from-port="0" to-layer="3596" to-port="0" />
-		<edge from-layer="3587" from-port="0" to-layer="3589" to-port="0" />
-		<edge from-layer="3588" from-port="0" to-layer="3594" to-port="0" />
-		<edge from-layer="3588" from-port="0" to-layer="3595" to-port="0" />
-		<edge from-layer="3589" from-port="1" to-layer="3595" to-port="1" />
-		<edge from-layer="3590" from-port="1" to-layer="3591" to-port="0" />
-		<edge from-layer="3591" from-port="1" to-layer="3593" to-port="0" />
-		<edge from-layer="3592" from-port="0" to-layer="3593" to-port="1" />
-		<edge from-layer="3593" from-port="2" to-layer="3594" to-port="1" />
-		<edge from-layer="3594" from-port="2" to-layer="3595" to-port="2" />
-		<edge from-layer="3595" from-port="3" to-layer="3596" to-port="1" />
-		<edge from-layer="3596" from-port="2" to-layer="3597" to-port="1" />
-		<edge from-layer="3597" from-port="2" to-layer="3599" to-port="0" />
-		<edge from-layer="3598" from-port="0" to-layer="3599" to-port="1" />
-		<edge from-layer="3599" from-port="2" to-layer="3604" to-port="0" />
-		<edge from-layer="3600" from-port="0" to-layer="3604" to-port="1" />
-		<edge from-layer="3601" from-port="0" to-layer="3604" to-port="2" />
-		<edge from-layer="3602" from-port="0" to-layer="3604" to-port="3" />
-		<edge from-layer="3603" from-port="0" to-layer="3604" to-port="4" />
-		<edge from-layer="3604" from-port="5" to-layer="3609" to-port="0" />
-		<edge from-layer="3605" from-port="0" to-layer="3606" to-port="0" />
-		<edge from-layer="3606" from-port="1" to-layer="3608" to-port="0" />
+		<edge from-layer="3576" from-port="2" to-layer="3577" to-port="1" />
+		<edge from-layer="3577" from-port="2" to-layer="3578" to-port="0" />
+		<edge from-layer="3578" from-port="3" to-layer="3579" to-port="1" />
+		<edge from-layer="3579" from-port="2" to-layer="3580" to-port="1" />
+		<edge from-layer="3580" from-port="2" to-layer="3581" to-port="0" />
+		<edge from-layer="3581" from-port="2" to-layer="3582" to-port="1" />
+		<edge from-layer="3582" from-port="2" to-layer="3583" to-port="1" />
+		<edge from-layer="3583" from-port="2" to-layer="3704" to-port="10" />
+		<edge from-layer="3584" from-port="1" to-layer="3590" to-port="0" />
+		<edge from-layer="3585" from-port="0" to-layer="3589" to-port="0" />
+		<edge from-layer="3586" from-port="0" to-layer="3587" to-port="1" />
+		<edge from-layer="3587" from-port="2" to-layer="3588" to-port="1" />
+		<edge from-layer="3588" from-port="2" to-layer="3589" to-port="1" />
+		<edge from-layer="3589" from-port="2" to-layer="3590" to-port="1" />
+		<edge from-layer="3590" from-port="2" to-layer="3591" to-port="0" />
+		<edge from-layer="3590" from-port="2" to-layer="3613" to-port="0" />
+		<edge from-layer="3591" from-port="1" to-layer="3613" to-port="1" />
+		<edge from-layer="3591" from-port="1" to-layer="3592" to-port="0" />
+		<edge from-layer="3592" from-port="1" to-layer="3611" to-port="0" />
+		<edge from-layer="3592" from-port="1" to-layer="3618" to-port="0" />
+		<edge from-layer="3593" from-port="0" to-layer="3594" to-port="1" />
+		<edge from-layer="3594" from-port="2" to-layer="3601" to-port="0" />
+		<edge from-layer="3595" from-port="0" to-layer="3596" to-port="1" />
+		<edge from-layer="3596" from-port="2" to-layer="3601" to-port="1" />
+		<edge from-layer="3597" from-port="0" to-layer="3598" to-port="1" />
+		<edge from-layer="3598" from-port="2" to-layer="3601" to-port="2" />
+		<edge from-layer="3599" from-port="0" to-layer="3600" to-port="1" />
+		<edge from-layer="3600" from-port="2" to-layer="3601" to-port="3" />
+		<edge from-layer="3601" from-port="4" to-layer="3603" to-port="0" />
+		<edge from-layer="3602" from-port="0" to-layer="3603" to-port="1" />
+		<edge from-layer="3603" from-port="2" to-layer="3605" to-port="0" />
+		<edge from-layer="3603" from-port="2" to-layer="3609" to-port="0" />
+		<edge from-layer="3603" from-port="2" to-layer="3610" to-port="2" />
+		<edge from-layer="3604" from-port="0" to-layer="3606" to-port="0" />
+		<edge from-layer="3605" from-port="1" to-layer="3606" to-port="1" />
+		<edge from-layer="3606" from-port="2" to-layer="3608" to-port="0" />
+		<edge from-layer="3606" from-port="2" to-layer="3610" to-port="1" />
 		<edge from-layer="3607" from-port="0" to-layer="3608" to-port="1" />
 		<edge from-layer="3608" from-port="2" to-layer="3609" to-port="1" />
-		<edge from-layer="3609" from-port="2" to-layer="3613" to-port="0" />
-		<edge from-layer="3609" from-port="2" to-layer="3620" to-port="0" />
-		<edge from-layer="3610" from-port="0" to-layer="3612" to-port="0" />
-		<edge from-layer="3610" from-port="0" to-layer="3619" to-port="0" />
-		<edge from-layer="3611" from-port="0" to-layer="3617" to-port="0" />
-		<edge from-layer="3611" from-port="0" to-layer="3618" to-port="0" />
-		<edge from-layer="3612" from-port="1" to-layer="3618" to-port="1" />
-		<edge from-layer="3613" from-port="1" to-layer="3614" to-port="0" />
-		<edge from-layer="3614" from-port="1" to-layer="3616" to-port="0" />
-		<edge from-layer="3615" from-port="0" to-layer="3616" to-port="1" />
-		<edge from-layer="3616" from-port="2" to-layer="3617" to-port="1" />
-		<edge from-layer="3617" from-port="2" to-layer="3618" to-port="2" />
-		<edge from-layer="3618" from-port="3" to-layer="3619" to-port="1" />
+		<edge from-layer="3609" from-port="2" to-layer="3610" to-port="0" />
+		<edge from-layer="3610" from-port="3" to-layer="3611" to-port="1" />
+		<edge from-layer="3611" from-port="2" to-layer="3612" to-port="1" />
+		<edge from-layer="3612" from-port="2" to-layer="3643" to-port="0" />
+		<edge from-layer="3612" from-port="2" to-layer="3641" to-port="1" />
+		<edge from-layer="3613" from-port="2" to-layer="3642" to-port="0" />
+		<edge from-layer="3614" from-port="1" to-layer="3615" to-port="0" />
+		<edge from-layer="3615" from-port="1" to-layer="3620" to-port="0" />
+		<edge from-layer="3616" from-port="0" to-layer="3619" to-port="0" />
+		<edge from-layer="3617" from-port="0" to-layer="3618" to-port="1" />
+		<edge from-layer="3618" from-port="2" to-layer="3619" to-port="1" />
 		<edge from-layer="3619" from-port="2" to-layer="3620" to-port="1" />
-		<edge from-layer="3620" from-port="2" to-layer="3622" to-port="0" />
+		<edge from-layer="3620" from-port="2" to-layer="3639" to-port="0" />
 		<edge from-layer="3621" from-port="0" to-layer="3622" to-port="1" />
-		<edge from-layer="3622" from-port="2" to-layer="3624" to-port="0" />
+		<edge from-layer="3622" from-port="2" to-layer="3629" to-port="0" />
 		<edge from-layer="3623" from-port="0" to-layer="3624" to-port="1" />
-		<edge from-layer="3624" from-port="2" to-layer="3628" to-port="0" />
-		<edge from-layer="3624" from-port="2" to-layer="3635" to-port="0" />
-		<edge from-layer="3625" from-port="0" to-layer="3634" to-port="0" />
-		<edge from-layer="3625" from-port="0" to-layer="3627" to-port="0" />
-		<edge from-layer="3626" from-port="0" to-layer="3632" to-port="0" />
-		<edge from-layer="3626" from-port="0" to-layer="3633" to-port="0" />
-		<edge from-layer="3627" from-port="1" to-layer="3633" to-port="1" />
-		<edge from-layer="3628" from-port="1" to-layer="3629" to-port="0" />
-		<edge from-layer="3629" from-port="1" to-layer="3631" to-port="0" />
+		<edge from-layer="3624" from-port="2" to-layer="3629" to-port="1" />
+		<edge from-layer="3625" from-port="0" to-layer="3626" to-port="1" />
+		<edge from-layer="3626" from-port="2" to-layer="3629" to-port="2" />
+		<edge from-layer="3627" from-port="0" to-layer="3628" to-port="1" />
+		<edge from-layer="3628" from-port="2" to-layer="3629" to-port="3" />
+		<edge from-layer="3629" from-port="4" to-layer="3631" to-port="0" />
 		<edge from-layer="3630" from-port="0" to-layer="3631" to-port="1" />
-		<edge from-layer="3631" from-port="2" to-layer="3632" to-port="1" />
-		<edge from-layer="3632" from-port="2" to-layer="3633" to-port="2" />
-		<edge from-layer="3633" from-port="3" to-layer="3634" to-port="1" />
-		<edge from-layer="3634" from-port="2" to-layer="3635" to-port="1" />
-		<edge from-layer="3635" from-port="2" to-layer="3638" to-port="0" />
-		<edge from-layer="3636" from-port="0" to-layer="3637" to-port="0" />
-		<edge from-layer="3637" from-port="2" to-layer="3638" to-port="1" />
-		<edge from-layer="3638" from-port="2" to-layer="3639" to-port="0" />
-		<edge from-layer="3639" from-port="1" to-layer="3641" to-port="0" />
-		<edge from-layer="3640" from-port="0" to-layer="3641" to-port="1" />
-		<edge from-layer="3641" from-port="2" to-layer="3642" to-port="0" />
+		<edge from-layer="3631" from-port="2" to-layer="3633" to-port="0" />
+		<edge from-layer="3631" from-port="2" to-layer="3637" to-port="0" />
+		<edge from-layer="3631" from-port="2" to-layer="3638" to-port="2" />
+		<edge from-layer="3632" from-port="0" to-layer="3634" to-port="0" />
+		<edge from-layer="3633" from-port="1" to-layer="3634" to-port="1" />
+		<edge from-layer="3634" from-port="2" to-layer="3636" to-port="0" />
+		<edge from-layer="3634" from-port="2" to-layer="3638" to-port="1" />
+		<edge from-layer="3635" from-port="0" to-layer="3636" to-port="1" />
+		<edge from-layer="3636" from-port="2" to-layer="3637" to-port="1" />
+		<edge from-layer="3637" from-port="2" to-layer="3638" to-port="0" />
+		<edge from-layer="3638" from-port="3" to-layer="3639" to-port="1" />
+		<edge from-layer="3639" from-port="2" to-layer="3640" to-port="1" />
+		<edge from-layer="3640" from-port="2" to-layer="3641" to-port="0" />
+		<edge from-layer="3641" from-port="2" to-layer="3642" to-port="1" />
 		<edge from-layer="3642" from-port="2" to-layer="3643" to-port="1" />
-		<edge from-layer="3643" from-port="2" to-layer="3644" to-port="1" />
-		<edge from-layer="3644" from-port="2" to-layer="3645" to-port="1" />
-		<edge from-layer="3645" from-port="2" to-layer="3646" to-port="0" />
+		<edge from-layer="3643" from-port="2" to-layer="3704" to-port="11" />
+		<edge from-layer="3644" from-port="1" to-layer="3650" to-port="0" />
+		<edge from-layer="3645" from-port="0" to-layer="3649" to-port="0" />
+		<edge from-layer="3646" from-port="0" to-layer="3647" to-port="1" />
+		<edge from-layer="3647" from-port="2" to-layer="3648" to-port="1" />
+		<edge from-layer="3648" from-port="2" to-layer="3649" to-port="1" />
+		<edge from-layer="3649" from-port="2" to-layer="3650" to-port="1" />
+		<edge from-layer="3650" from-port="2" to-layer="3673" to-port="0" />
+		<edge from-layer="3650" from-port="2" to-layer="3651" to-port="0" />
+		<edge from-layer="3651" from-port="1" to-layer="3673" to-port="1" />
+		<edge from-layer="3651" from-port="1" to-layer="3652" to-port="0" />
+		<edge from-layer="3652" from-port="1" to-layer="3671" to-port="0" />
+		<edge from-layer="3652" from-port="1" to-layer="3678" to-port="0" />
+		<edge from-layer="3653" from-port="0" to-layer="3654" to-port="1" />
+		<edge from-layer="3654" from-port="2" to-layer="3661" to-port="0" />
+		<edge from-layer="3655" from-port="0" to-layer="3656" to-port="1" />
+		<edge from-layer="3656" from-port="2" to-layer="3661" to-port="1" />
+		<edge from-layer="3657" from-port="0" to-layer="3658" to-port="1" />
+		<edge from-layer="3658" from-port="2" to-layer="3661" to-port="2" />
+		<edge from-layer="3659" from-port="0" to-layer="3660" to-port="1" />
+		<edge from-layer="3660" from-port="2" to-layer="3661" to-port="3" />
+		<edge from-layer="3661" from-port="4" to-layer="3663" to-port="0" />
+		<edge from-layer="3662" from-port="0" to-layer="3663" to-port="1" />
+		<edge from-layer="3663" from-port="2" to-layer="3670" to-port="2" />
+		<edge from-layer="3663" from-port="2" to-layer="3665" to-port="0" />
+		<edge from-layer="3663" from-port="2" to-layer="3669" to-port="0" />
+		<edge from-layer="3664" from-port="0" to-layer="3666" to-port="0" />
+		<edge from-layer="3665" from-port="1" to-layer="3666" to-port="1" />
+		<edge from-layer="3666" from-port="2" to-layer="3668" to-port="0" />
+		<edge from-layer="3666" from-port="2" to-layer="3670" to-port="1" />
+		<edge from-layer="3667" from-port="0" to-layer="3668" to-port="1" />
+		<edge from-layer="3668" from-port="2" to-layer="3669" to-port="1" />
+		<edge from-layer="3669" from-port="2" to-layer="3670" to-port="0" />
+		<edge from-layer="3670" from-port="3" to-layer="3671" to-port="1" />
+		<edge from-layer="3671" from-port="2" to-layer="3672" to-port="1" />
+		<edge from-layer="3672" from-port="2" to-layer="3701" to-port="1" />
+		<edge from-layer="3672" from-port="2" to-layer="3703" to-port="0" />
+		<edge from-layer="3673" from-port="2" to-layer="3702" to-port="0" />
+		<edge from-layer="3674" from-port="1" to-layer="3675" to-port="0" />
+		<edge from-layer="3675" from-port="1" to-layer="3680" to-port="0" />
+		<edge from-layer="3676" from-port="0" to-layer="3679" to-port="0" />
+		<edge from-layer="3677" from-port="0" to-layer="3678" to-port="1" />
+		<edge from-layer="3678" from-port="2" to-layer="3679" to-port="1" />
+		<edge from-layer="3679" from-port="2" to-layer="3680" to-port="1" />
+		<edge from-layer="3680" from-port="2" to-layer="3699" to-port="0" />
+		<edge from-layer="3681" from-port="0" to-layer="3682" to-port="1" />
+		<edge from-layer="3682" from-port="2" to-layer="3689" to-port="0" />
+		<edge from-layer="3683" from-port="0" to-layer="3684" to-port="1" />
+		<edge from-layer="3684" from-port="2" to-layer="3689" to-port="1" />
+		<edge from-layer="3685" from-port="0" to-layer="3686" to-port="1" />
+		<edge from-layer="3686" from-port="2" to-layer="3689" to-port="2" />
+		<edge from-layer="3687" from-port="0" to-layer="3688" to-port="1" />
+		<edge from-layer="3688" from-port="2" to-layer="3689" to-port="3" />
+		<edge from-layer="3689" from-port="4" to-layer="3691" to-port="0" />
+		<edge from-layer="3690" from-port="0" to-layer="3691" to-port="1" />
+		<edge from-layer="3691" from-port="2" to-layer="3698" to-port="2" />
+		<edge from-layer="3691" from-port="2" to-layer="3697" to-port="0" />
+		<edge from-layer="3691" from-port="2" to-layer="3693" to-port="0" />
+		<edge from-layer="3692" from-port="0" to-layer="3694" to-port="0" />
+		<edge from-layer="3693" from-port="1" to-layer="3694" to-port="1" />
+		<edge from-layer="3694" from-port="2" to-layer="3698" to-port="1" />
+		<edge from-layer="3694" from-port="2" to-layer="3696" to-port="0" />
+		<edge from-layer="3695" from-port="0" to-layer="3696" to-port="1" />
+		<edge from-layer="3696" from-port="2" to-layer="3697" to-port="1" />
+		<edge from-layer="3697" from-port="2" to-layer="3698" to-port="0" />
+		<edge from-layer="3698" from-port="3" to-layer="3699" to-port="1" />
+		<edge from-layer="3699" from-port="2" to-layer="3700" to-port="1" />
+		<edge from-layer="3700" from-port="2" to-layer="3701" to-port="0" />
+		<edge from-layer="3701" from-port="2" to-layer="3702" to-port="1" />
+		<edge from-layer="3702" from-port="2" to-layer="3703" to-port="1" />
+		<edge from-layer="3703" from-port="2" to-layer="3704" to-port="12" />
+		<edge from-layer="3704" from-port="13" to-layer="3715" to-port="0" />
+		<edge from-layer="3704" from-port="13" to-layer="3715" to-port="1" />
+		<edge from-layer="3704" from-port="13" to-layer="3705" to-port="1" />
+		<edge from-layer="3704" from-port="13" to-layer="3708" to-port="0" />
+		<edge from-layer="3705" from-port="2" to-layer="3706" to-port="0" />
+		<edge from-layer="3706" from-port="1" to-layer="3707" to-port="0" />
+		<edge from-layer="3707" from-port="1" to-layer="3711" to-port="0" />
+		<edge from-layer="3708" from-port="1" to-layer="3709" to-port="0" />
+		<edge from-layer="3709" from-port="1" to-layer="3718" to-port="0" />
+		<edge from-layer="3709" from-port="1" to-layer="3718" to-port="1" />
+		<edge from-layer="3709" from-port="1" to-layer="3710" to-port="1" />
+		<edge from-layer="3710" from-port="2" to-layer="3711" to-port="1" />
+		<edge from-layer="3711" from-port="2" to-layer="3725" to-port="0" />
+		<edge from-layer="3712" from-port="0" to-layer="3724" to-port="0" />
+		<edge from-layer="3713" from-port="0" to-layer="3721" to-port="0" />
+		<edge from-layer="3714" from-port="0" to-layer="3720" to-port="0" />
+		<edge from-layer="3715" from-port="2" to-layer="3716" to-port="0" />
+		<edge from-layer="3716" from-port="1" to-layer="3717" to-port="0" />
+		<edge from-layer="3717" from-port="1" to-layer="3719" to-port="0" />
+		<edge from-layer="3718" from-port="2" to-layer="3719" to-port="1" />
+		<edge from-layer="3719" from-port="2" to-layer="3720" to-port="1" />
+		<edge from-layer="3720" from-port="2" to-layer="3721" to-port="1" />
+		<edge from-layer="3721" from-port="2" to-layer="3722" to-port="1" />
+		<edge from-layer="3722" from-port="2" to-layer="3723" to-port="0" />
+		<edge from-layer="3723" from-port="1" to-layer="3724" to-port="1" />
+		<edge from-layer="3724" from-port="2" to-layer="3725" to-port="1" />
+		<edge from-layer="3725" from-port="2" to-layer="3729" to-port="0" />
+		<edge from-layer="3725" from-port="2" to-layer="3813" to-port="1" />
+		<edge from-layer="3726" from-port="1" to-layer="3728" to-port="0" />
+		<edge from-layer="3727" from-port="0" to-layer="3728" to-port="1" />
+		<edge from-layer="3728" from-port="2" to-layer="3729" to-port="1" />
+		<edge from-layer="3729" from-port="2" to-layer="3734" to-port="0" />
+		<edge from-layer="3730" from-port="0" to-layer="3734" to-port="1" />
+		<edge from-layer="3731" from-port="0" to-layer="3734" to-port="2" />
+		<edge from-layer="3732" from-port="0" to-layer="3734" to-port="3" />
+		<edge from-layer="3733" from-port="0" to-layer="3734" to-port="4" />
+		<edge from-layer="3734" from-port="5" to-layer="3739" to-port="0" />
+		<edge from-layer="3735" from-port="0" to-layer="3736" to-port="0" />
+		<edge from-layer="3736" from-port="1" to-layer="3738" to-port="0" />
+		<edge from-layer="3737" from-port="0" to-layer="3738" to-port="1" />
+		<edge from-layer="3738" from-port="2" to-layer="3739" to-port="1" />
+		<edge from-layer="3739" from-port="2" to-layer="3743" to-port="0" />
+		<edge from-layer="3739" from-port="2" to-layer="3750" to-port="0" />
+		<edge from-layer="3740" from-port="0" to-layer="3749" to-port="0" />
+		<edge from-layer="3740" from-port="0" to-layer="3742" to-port="0" />
+		<edge from-layer="3741" from-port="0" to-layer="3748" to-port="0" />
+		<edge from-layer="3741" from-port="0" to-layer="3747" to-port="0" />
+		<edge from-layer="3742" from-port="1" to-layer="3748" to-port="1" />
+		<edge from-layer="3743" from-port="1" to-layer="3744" to-port="0" />
+		<edge from-layer="3744" from-port="1" to-layer="3746" to-port="0" />
+		<edge from-layer="3745" from-port="0" to-layer="3746" to-port="1" />
+		<edge from-layer="3746" from-port="2" to-layer="3747" to-port="1" />
+		<edge from-layer="3747" from-port="2" to-layer="3748" to-port="2" />
+		<edge from-layer="3748" from-port="3" to-layer="3749" to-port="1" />
+		<edge from-layer="3749" from-port="2" to-layer="3750" to-port="1" />
+		<edge from-layer="3750" from-port="2" to-layer="3752" to-port="0" />
+		<edge from-layer="3751" from-port="0" to-layer="3752" to-port="1" />
+		<edge from-layer="3752" from-port="2" to-layer="3757" to-port="0" />
+		<edge from-layer="3753" from-port="0" to-layer="3757" to-port="1" />
+		<edge from-layer="3754" from-port="0" to-layer="3757" to-port="2" />
+		<edge from-layer="3755" from-port="0" to-layer="3757" to-port="3" />
+		<edge from-layer="3756" from-port="0" to-layer="3757" to-port="4" />
+		<edge from-layer="3757" from-port="5" to-layer="3762" to-port="0" />
+		<edge from-layer="3758" from-port="0" to-layer="3759" to-port="0" />
+		<edge from-layer="3759" from-port="1" to-layer="3761" to-port="0" />
+		<edge from-layer="3760" from-port="0" to-layer="3761" to-port="1" />
+		<edge from-layer="3761" from-port="2" to-layer="3762" to-port="1" />
+		<edge from-layer="3762" from-port="2" to-layer="3766" to-port="0" />
+		<edge from-layer="3762" from-port="2" to-layer="3773" to-port="0" />
+		<edge from-layer="3763" from-port="0" to-layer="3765" to-port="0" />
+		<edge from-layer="3763" from-port="0" to-layer="3772" to-port="0" />
+		<edge from-layer="3764" from-port="0" to-layer="3770" to-port="0" />
+		<edge from-layer="3764" from-port="0" to-layer="3771" to-port="0" />
+		<edge from-layer="3765" from-port="1" to-layer="3771" to-port="1" />
+		<edge from-layer="3766" from-port="1" to-layer="3767" to-port="0" />
+		<edge from-layer="3767" from-port="1" to-layer="3769" to-port="0" />
+		<edge from-layer="3768" from-port="0" to-layer="3769" to-port="1" />
+		<edge from-layer="3769" from-port="2" to-layer="3770" to-port="1" />
+		<edge from-layer="3770" from-port="2" to-layer="3771" to-port="2" />
+		<edge from-layer="3771" from-port="3" to-layer="3772" to-port="1" />
+		<edge from-layer="3772" from-port="2" to-layer="3773" to-port="1" />
+		<edge from-layer="3773" from-port="2" to-layer="3775" to-port="0" />
+		<edge from-layer="3774" from-port="0" to-layer="3775" to-port="1" />
+		<edge from-layer="3775" from-port="2" to-layer="3780" to-port="0" />
+		<edge from-layer="3776" from-port="0" to-layer="3780" to-port="1" />
+		<edge from-layer="3777" from-port="0" to-layer="3780" to-port="2" />
+		<edge from-layer="3778" from-port="0" to-layer="3780" to-port="3" />
+		<edge from-layer="3779" from-port="0" to-layer="3780" to-port="4" />
+		<edge from-layer="3780" from-port="5" to-layer="3785" to-port="0" />
+		<edge from-layer="3781" from-port="0" to-layer="3782" to-port="0" />
+		<edge from-layer="3782" from-port="1" to-layer="3784" to-port="0" />
+		<edge from-layer="3783" from-port="0" to-layer="3784" to-port="1" />
+		<edge from-layer="3784" from-port="2" to-layer="3785" to-port="1" />
+		<edge from-layer="3785" from-port="2" to-layer="3789" to-port="0" />
+		<edge from-layer="3785" from-port="2" to-layer="3796" to-port="0" />
+		<edge from-layer="3786" from-port="0" to-layer="3788" to-port="0" />
+		<edge from-layer="3786" from-port="0" to-layer="3795" to-port="0" />
+		<edge from-layer="3787" from-port="0" to-layer="3793" to-port="0" />
+		<edge from-layer="3787" from-port="0" to-layer="3794" to-port="0" />
+		<edge from-layer="3788" from-port="1" to-layer="3794" to-port="1" />
+		<edge from-layer="3789" from-port="1" to-layer="3790" to-port="0" />
+		<edge from-layer="3790" from-port="1" to-layer="3792" to-port="0" />
+		<edge from-layer="3791" from-port="0" to-layer="3792" to-port="1" />
+		<edge from-layer="3792" from-port="2" to-layer="3793" to-port="1" />
+		<edge from-layer="3793" from-port="2" to-layer="3794" to-port="2" />
+		<edge from-layer="3794" from-port="3" to-layer="3795" to-port="1" />
+		<edge from-layer="3795" from-port="2" to-layer="3796" to-port="1" />
+		<edge from-layer="3796" from-port="2" to-layer="3798" to-port="0" />
+		<edge from-layer="3797" from-port="0" to-layer="3798" to-port="1" />
+		<edge from-layer="3798" from-port="2" to-layer="3800" to-port="0" />
+		<edge from-layer="3799" from-port="0" to-layer="3800" to-port="1" />
+		<edge from-layer="3800" from-port="2" to-layer="3804" to-port="0" />
+		<edge from-layer="3800" from-port="2" to-layer="3811" to-port="0" />
+		<edge from-layer="3801" from-port="0" to-layer="3803" to-port="0" />
+		<edge from-layer="3801" from-port="0" to-layer="3810" to-port="0" />
+		<edge from-layer="3802" from-port="0" to-layer="3808" to-port="0" />
+		<edge from-layer="3802" from-port="0" to-layer="3809" to-port="0" />
+		<edge from-layer="3803" from-port="1" to-layer="3809" to-port="1" />
+		<edge from-layer="3804" from-port="1" to-layer="3805" to-port="0" />
+		<edge from-layer="3805" from-port="1" to-layer="3807" to-port="0" />
+		<edge from-layer="3806" from-port="0" to-layer="3807" to-port="1" />
+		<edge from-layer="3807" from-port="2" to-layer="3808" to-port="1" />
+		<edge from-layer="3808" from-port="2" to-layer="3809" to-port="2" />
+		<edge from-layer="3809" from-port="3" to-layer="3810" to-port="1" />
+		<edge from-layer="3810" from-port="2" to-layer="3811" to-port="1" />
+		<edge from-layer="3811" from-port="2" to-layer="3814" to-port="0" />
+		<edge from-layer="3812" from-port="0" to-layer="3813" to-port="0" />
+		<edge from-layer="3813" from-port="2" to-layer="3814" to-port="1" />
+		<edge from-layer="3814" from-port="2" to-layer="3815" to-port="0" />
+		<edge from-layer="3815" from-port="1" to-layer="3817" to-port="0" />
+		<edge from-layer="3816" from-port="0" to-layer="3817" to-port="1" />
+		<edge from-layer="3817" from-port="2" to-layer="3818" to-port="0" />
+		<edge from-layer="3818" from-port="2" to-layer="3819" to-port="1" />
+		<edge from-layer="3819" from-port="2" to-layer="3820" to-port="1" />
+		<edge from-layer="3820" from-port="2" to-layer="3821" to-port="1" />
+		<edge from-layer="3821" from-port="2" to-layer="3822" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
