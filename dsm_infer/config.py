@@ -65,8 +65,9 @@ class EngineConfig:
         model_dir: folder with ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx``; None means the
             packaged ``dsm_infer/weights/``.
         refine: run the CSPN refinement graph; off, the final disparity is the initial soft-argmin one.
-        threads: onnxruntime intra-op threads; 0 lets onnxruntime choose, and then ``OMP_NUM_THREADS`` is
-            honoured when it is set.
+        threads: onnxruntime intra-op threads, and OpenCV's for the SGBM candidate of a model with the fusion
+            stage (set around that call only); 0 lets onnxruntime choose, and then ``OMP_NUM_THREADS`` is honoured
+            when it is set (OpenCV keeps its own setting).
         providers: onnxruntime execution providers in order of preference; None picks the available ones
             in the order of ``session.PREFERRED_PROVIDERS``.
         tile_pixels: a cap on the tile area in pixels on top of ``max_memory`` (0: no cap; tiles are as large
@@ -108,7 +109,8 @@ class EngineConfig:
     refine: bool = field(default=True, metadata={
         "help": "Run the CSPN refinement (off: the initial soft-argmin disparity)."})
     threads: int = field(default=0, metadata={
-        "min": 0, "help": "onnxruntime threads (0: onnxruntime's choice, or OMP_NUM_THREADS)."})
+        "min": 0, "help": "onnxruntime threads, and OpenCV's for the SGBM candidate (0: their own choice, or "
+                          "OMP_NUM_THREADS for onnxruntime)."})
     providers: tuple[str, ...] | None = None
     provider: str = field(default="auto", metadata={
         "choices": PROVIDERS,

@@ -471,7 +471,7 @@ class StereoEngine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
             if C.SGBM in names:  # the fusion stage's candidate: SGBM on this window, its range from our disparity
-                cand, valid = sgbm if sgbm is not None else candidate(left, right, disp[0, 0])
+                cand, valid = sgbm if sgbm is not None else candidate(left, right, disp[0, 0], self.config.threads)
                 feeds[C.SGBM] = np.ascontiguousarray(cand, dtype=np.float32)[None, None]
                 feeds[C.SGBM_VALID] = np.ascontiguousarray(valid, dtype=np.float32)[None, None]
                 t_sgbm = time.perf_counter()
@@ -673,7 +673,7 @@ class StereoEngine:
                                     strip=strip, trim=trim, refine=False))
             hint.add(tile, firsts[-1])
         t0 = time.perf_counter()
-        cand, valid = candidate(lp, rp, hint.result()["initial"])
+        cand, valid = candidate(lp, rp, hint.result()["initial"], self.config.threads)
         timings["sgbm"] = timings.get("sgbm", 0.0) + (time.perf_counter() - t0)
         blender = Blender(lp.shape[:2], _MAPS)
         for i, (tile, first) in enumerate(zip(tiles, firsts)):

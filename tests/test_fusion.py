@@ -5,6 +5,7 @@ itself gives the engine's answer)."""
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
@@ -32,6 +33,11 @@ def test_candidate_gives_a_shifted_pair_its_shift_back_and_is_dense():
     err = np.abs(d[kept] - 11)
     assert np.median(err) < 0.1 and err.max() < 1.0
     assert (d >= 0).all()  # filled everywhere
+    before = cv2.getNumThreads()
+    d1, v1 = candidate(left, right, np.full((96, 256), 10.0, np.float32), threads=1)
+    assert cv2.getNumThreads() == before  # OpenCV's process-wide setting restored
+    np.testing.assert_array_equal(d1, d)
+    np.testing.assert_array_equal(v1, valid)
     ds, vs = candidate_batch(np.stack([left.transpose(2, 0, 1)] * 2).astype(np.float32),
                              np.stack([right.transpose(2, 0, 1)] * 2).astype(np.float32),
                              np.full((2, 1, 96, 256), 10.0, np.float32))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 
 from .fill import interpolate_background
@@ -35,19 +36,28 @@ def search_range(hint: np.ndarray, width: int) -> int:
     return max(16, min(n, 16 * ((width - 1) // 16)))
 
 
-def candidate(left: np.ndarray, right: np.ndarray, hint: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def candidate(left: np.ndarray, right: np.ndarray, hint: np.ndarray, threads: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """SGBM's filled disparity and its validity.
 
     Args:
         left, right: (H, W, 3) uint8 BGR, W >= 17.
         hint: (H, W) px, the network's disparity (sets the search range).
+        threads: OpenCV threads for SGBM (its 3-way mode is parallel); 0: OpenCV's setting as it is. OpenCV's
+            setting is process-wide, so it is restored afterwards.
 
     Returns:
         (disparity (H, W) float32 px, valid (H, W) float32: 1 where SGBM's own checks kept the pixel, else 0). Where
         the fill leaves a pixel empty (no valid pixel in its row and none above or below), the hint's value.
     """
     n = search_range(hint, left.shape[1])
-    raw, valid = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), left, right)
+    before = cv2.getNumThreads()
+    if threads:
+        cv2.setNumThreads(threads)
+    try:
+        raw, valid = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), left, right)
+    finally:
+        if threads:
+            cv2.setNumThreads(before)
     filled = interpolate_background(raw, valid)
     filled = np.where(filled < 0, np.asarray(hint, dtype=np.float32), filled).astype(np.float32)
     return filled, valid.astype(np.float32)
