@@ -40,31 +40,22 @@ from bench.analysis.stage16.post_stage_probe import (optimise, probe_lr, sample_
 from bench.analysis.stage25.sgbm_oracle import sgbm_for  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from models.fine import MATCHABILITY_SCALE  # noqa: E402
+from models.fusion import FusionStage  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
 
 
-class Fusion(nn.Module):
+class Fusion(FusionStage):
+    """The shipped stage (:class:`models.fusion.FusionStage`) as the probe trains and scores it: the blend in every
+    mode, its last logit kept for the target loss and the hard choice."""
+
     def __init__(self, width: int = 24):
-        super().__init__()
-        layers: list[nn.Module] = []
-        cin = 6
-        for dil in (1, 2, 4, 8, 1):
-            layers += [nn.Conv2d(cin, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
-            cin = width
-        self.body = nn.Sequential(*layers)
-        self.head = nn.Conv2d(width, 1, 3, padding=1)
-        nn.init.zeros_(self.head.weight)
-        nn.init.constant_(self.head.bias, -2.0)  # starts mostly on the network's disparity
+        super().__init__(width)
         self.last = None
 
-    def forward(self, ln, d, ds, sv, m):
-        grey = ln.mean(1, keepdim=True)
-        diff = (ds - d).clamp(-16, 16) / 8
-        x = torch.cat([d / 64, ds / 64, sv, diff, m / MATCHABILITY_SCALE, grey], 1)
-        logit = self.head(self.body(x))
-        self.last = logit
-        return d + torch.sigmoid(logit) * (ds - d)
+    def forward(self, ln, d, ds, sv, m, rn=None):
+        self.last = self.logit(ln, d, ds, sv, m, rn)
+        return d + torch.sigmoid(self.last) * (ds - d)
 
     def hard(self, d, ds):
         """The last call's hard choice (SGBM where its weight passed 0.5)."""
@@ -120,26 +111,16 @@ class FusionBackground(Fusion):
 
 
 class FusionZNCC(Fusion):
-    """The two-way stage with the classical evidence of each candidate: the 7x7 grey ZNCC of the left window with the
-    right one at ``x - d`` for the network's disparity and for SGBM's, and their difference (three more channels)."""
+    """The two-way stage with the classical evidence of each candidate (``FusionStage(zncc=True)``: the 7x7 grey ZNCC at
+    the network's disparity and at SGBM's, and their difference). Its first convolution is built after the head, as in
+    the run that trained the shipped stage, so the seeds give that run's weights."""
 
     needs_right = True
 
-    def __init__(self, width: int = 24, window: int = 7):
+    def __init__(self, width: int = 24):
         super().__init__(width)
-        self.window = window
+        self.zncc = True
         self.body[0] = nn.Conv2d(9, width, 3, padding=1)
-
-    def forward(self, ln, d, ds, sv, m, rn=None):
-        from models.rematch import zncc_scores
-
-        lg, rg = ln.mean(1, keepdim=True), rn.mean(1, keepdim=True)
-        z = torch.cat([zncc_scores(lg, rg, x, (0.0,), self.window) for x in (d, ds)], 1)
-        grey = lg
-        diff = (ds - d).clamp(-16, 16) / 8
-        x = torch.cat([d / 64, ds / 64, sv, diff, m / MATCHABILITY_SCALE, grey, z, z[:, 1:] - z[:, :1]], 1)
-        self.last = self.head(self.body(x))
-        return d + torch.sigmoid(self.last) * (ds - d)
 
 
 def with_sgbm(left, right, hint):
@@ -270,7 +251,7 @@ def attach(fus: Fusion, args, out: Path) -> None:
     fit = {"script": "bench/analysis/stage25/sgbm_fusion_probe.py", "cache": "bench/analysis/stage16/cache_frozen.py "
            "--train 1600 (stage 15's mix, seeds from 900000)", "steps": args.steps, "width": args.width,
            "torch_seed": 0, "window_seed": 1, "frozen": "every other weight (the shipped model's)"}
-    fit["zncc"] = type(fus) is FusionZNCC
+    fit["zncc"] = fus.zncc
     save_state(out, {**obj, key: {**obj[key], "fusion_width": args.width, "fusion_zncc": fit["zncc"]}, "model": state,
                      "fusion_fit": fit})
     model = load_model(out)

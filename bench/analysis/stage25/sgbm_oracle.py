@@ -24,6 +24,7 @@ if str(ROOT) not in sys.path:
 
 from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_disparity  # noqa: E402
 from dsm_eval.kitti.devkit import interpolate_background  # noqa: E402
+from dsm_infer.classical.candidate import search_range  # noqa: E402
 
 
 def to_u8(t: torch.Tensor) -> np.ndarray:
@@ -31,11 +32,9 @@ def to_u8(t: torch.Tensor) -> np.ndarray:
 
 
 def sgbm_for(left, right, disparity_hint: torch.Tensor) -> tuple[np.ndarray, np.ndarray]:
-    """(filled SGBM disparity, SGBM's own validity), range from the hint's 99.5th percentile + 8 px."""
-    top = float(torch.quantile(disparity_hint.flatten().float(), 0.995)) + 8
-    n = int(min(256, max(16, 16 * np.ceil(top / 16))))
-    w = left.shape[-1]
-    n = min(n, 16 * ((w - 1) // 16))
+    """(filled SGBM disparity, SGBM's own validity), its range from the hint as the engine sets it
+    (:func:`dsm_infer.classical.candidate.search_range`); holes left by the fill stay -1 here."""
+    n = search_range(disparity_hint.detach().float().numpy(), left.shape[-1])
     d, v = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), to_u8(left), to_u8(right))
     return interpolate_background(d, v), v
 
