@@ -32,7 +32,9 @@ END = "<!-- table:end -->"
 SOURCES = {
     "real": "real_pairs_default_auto_backend.json",  # python bench/real_pairs.py --scales 1 auto --repeats 3 (defaults)
     "accuracy": "accuracy.json",               # python bench/accuracy.py --n 50 --real --provider cpu ...
-    "speed": "speed_backends_amd.json",  # python bench/run.py --checkpoint ...default.pt --sizes 375x1242 --int8-from ...
+    # python bench/run.py --checkpoint ...default.pt --sizes 375x1242 --int8-from ... (benchmarks.md has the command)
+    "speed": "speed_backends_amd_avx512.json",  # an AMD EPYC with AVX-512 and AVX-512-BF16 (auto: bf16)
+    "speed_avx2": "speed_backends_amd.json",  # the same on an AMD EPYC with AVX2 only (auto: int8), stage 26b
     # the same on an Intel CPU with AMX, every backend (stage 2's weights: the same work per pixel but the
     # convex upsampling, which adds ~0.05 s on the CPU provider)
     "speed_intel": "speed_default_stage2.json",
@@ -82,7 +84,8 @@ def render(results: Path = RESULTS) -> str:
     Raises:
         FileNotFoundError, KeyError: a results file or a field the tables need is missing.
     """
-    real, acc, speed, intel = (_load(results, k) for k in ("real", "accuracy", "speed", "speed_intel"))
+    real, acc, speed, intel, avx2 = (_load(results, k) for k in ("real", "accuracy", "speed", "speed_intel",
+                                                                  "speed_avx2"))
     by_method = {}
     for row in real["rows"]:
         kind = "sgbm" if row["backend"] == "opencv" else f"dsm@{row['scale']}"
@@ -91,8 +94,13 @@ def render(results: Path = RESULTS) -> str:
     proc_dsm, proc_sgbm = proc["dsm"]["all"]["pixel_weighted"], proc["sgbm"]["all"]["pixel_weighted"]
     n_pairs, (ph, pw) = acc["procedural"]["pairs"], acc["procedural"]["size"]
 
+    def ranking(r):
+        """The row's confidence ranking: the model's confidence, else its matchability, or SGBM's left-right check."""
+        sp = r.get("sparsification", {})
+        return next((sp[k]["ratio"] for k in ("confidence", "matchability", "lr_check") if k in sp), None)
+
     def motorcycle(r):
-        return [r["bad1"], r["bad2"], r["bad3"], r["epe"], r["seconds"], r.get("first_run_s")]
+        return [r["bad1"], r["bad2"], r["bad3"], r["epe"], ranking(r), r["seconds"], r.get("first_run_s")]
 
     auto, one, sgbm = by_method["dsm@auto"], by_method["dsm@1"], by_method["sgbm"]
     rows = [
@@ -104,10 +112,13 @@ def render(results: Path = RESULTS) -> str:
     def secs(v):
         return "–" if v is None else f"{v:.2f} s"
 
-    fmt = [str, _pct, _pct, _pct, _px, secs, secs, lambda v: _px(v, 2), _pct]
-    good = _table(["method", "Motorcycle bad-1", "bad-2", "bad-3", "EPE", "time", "first call",
-                   f"{n_pairs} procedural pairs: EPE", ">3 px"],
-                  _bold_min(rows, (1, 2, 3, 4, 5, 7, 8), fmt))
+    def times(v):
+        return "–" if v is None else f"{v:.2f}×"
+
+    fmt = [str, _pct, _pct, _pct, _px, times, secs, secs, lambda v: _px(v, 2), _pct]
+    good = _table(["method", "Motorcycle bad-1", "bad-2", "bad-3", "EPE", "confidence AUC / optimal", "time",
+                   "first call", f"{n_pairs} procedural pairs: EPE", ">3 px"],
+                  _bold_min(rows, (1, 2, 3, 4, 5, 6, 8, 9), fmt))
 
     res = speed["results"][0]
     h, w = res["size"]
@@ -127,6 +138,11 @@ def render(results: Path = RESULTS) -> str:
                   f"weights of stage 2), the same pair took {by_backend[fastest]:.3f} s on {fastest}, "
                   f"{by_backend[fastest] / ires['sgbm_s']:.1f}× SGBM's {ires['sgbm_s']:.3f} s "
                   f"(`{SOURCES['speed_intel']}`; [backends](docs/backends.md)).")
+    ares = avx2["results"][0]
+    avx2_line = (f"On an AMD EPYC with AVX2 only ({avx2['machine']['utc'][:10]}, weights of stage 26b: the same "
+                 f"disparity, without the confidence stage), it took {ares['engine_s']:.3f} s on {ares['backend']} "
+                 f"(what `auto` runs there), {ares['engine_s'] / ares['sgbm_s']:.1f}× SGBM's {ares['sgbm_s']:.3f} s "
+                 f"(`{SOURCES['speed_avx2']}`).")
     sg_m = real["sgbm"]["num_disparities"]
     sg_p = acc["sgbm"]["num_disparities"]
     lines = [
@@ -137,7 +153,9 @@ def render(results: Path = RESULTS) -> str:
         f"`--provider auto` chose; time: median of {real['repeats']} runs after a warm-up; first call: a new "
         f"engine's first, which compiles each shape it visits, from OpenVINO's cache where it holds them) and "
         f"{n_pairs} procedural validation pairs at {ph}×{pw}. SGBM with the scene's {sg_m} disparities on "
-        f"Motorcycle, {sg_p} on the procedural pairs.",
+        f"Motorcycle, {sg_p} on the procedural pairs. Confidence: how well the per-pixel confidence ranks the bad-2 "
+        f"pixels, the area under the sparsification curve over the optimal one (1× = perfect; dsm's confidence map, "
+        f"SGBM's left-right check).",
         "",
         *good,
         "",
@@ -145,6 +163,7 @@ def render(results: Path = RESULTS) -> str:
         "",
         *fast,
         "",
+        avx2_line,
         intel_line,
         "",
         f"Sources: `bench/results/{SOURCES['real']}`, `{SOURCES['accuracy']}`, `{SOURCES['speed']}`.",

@@ -15,7 +15,8 @@ warm-up run (OpenVINO compiles at the first run of a shape).
 
 Confidence is scored too (``dsm_eval.confidence``, Poggi et al. TPAMI 2021): each row's bad-2 sparsification curve
 and its area against the optimal area, for dsm ranked by matchability and by uncertainty, and for SGBM ranked by
-its left-right check (``sgbm_ref.sgbm_lr_confidence``); ``--pictures`` also draws the curves.
+its left-right check (``sgbm_ref.sgbm_lr_confidence``); for a model with a confidence stage also by its confidence
+(the refine graph's ``confidence`` output); ``--pictures`` also draws the curves.
 
     python bench/real_pairs.py [--model-dir DIR] [--scales auto 1 0.5] [--json bench/results/real_pairs.json]
                                [--pictures DIR] [--provider cpu openvino] [--precision fp32 bf16] [--repeats 3]
@@ -41,7 +42,7 @@ from bench.sgbm_ref import SGBMConfig, make_sgbm, sgbm_dense, sgbm_lr_confidence
 from dsm_eval.confidence import sparsify  # noqa: E402
 from dsm_eval.confidence_plot import plot_sparsification  # noqa: E402
 from dsm_infer.io.atomic import atomic_path  # noqa: E402
-from dsm_infer.io.colormap import disparity_color, matchability_gray  # noqa: E402
+from dsm_infer.io.colormap import confidence_gray, disparity_color, matchability_gray  # noqa: E402
 from dsm_infer.config import PRECISIONS, PROVIDERS, EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 from dsm_infer.io.outputs import write_png  # noqa: E402
@@ -76,15 +77,16 @@ def print_table(rows: list[dict], left: np.ndarray, gt: np.ndarray) -> None:
     print(f"Motorcycle {left.shape[1]}x{left.shape[0]}, every pixel with ground truth "
           f"({100 * np.isfinite(gt).mean():.1f} %)")
     print(f"{'method':<34} {'scale':>9} {'bad-1':>7} {'bad-2':>7} {'bad-3':>7} {'EPE':>6} {'s':>6} "
-          f"{'AUC/opt':>8} {'vs first backend':>16}")
+          f"{'AUC/opt':>8} {'conf.':>7} {'vs first backend':>16}")
     for r in rows:
         scale = str(r["scale"]) + (f" ({r['scale_used']:g})" if str(r["scale"]) == "auto" else "")
         vs = (f"{r['vs_first_backend_mean_abs_px']:.3f} px, {r['vs_first_backend_over_1px_pct']:.2f}% >1"
               if "vs_first_backend_mean_abs_px" in r else "")
         sp = r.get("sparsification", {})
         ratio = next(iter(sp.values()))["ratio"] if sp else float("nan")  # matchability, or SGBM's LR check
+        conf = f"{sp['confidence']['ratio']:>6.2f}x" if "confidence" in sp else f"{'':>7}"
         print(f"{r['method']:<34} {scale:>9} {r['bad1']:>6.1f}% {r['bad2']:>6.1f}% {r['bad3']:>6.1f}% "
-              f"{r['epe']:>6.3f} {r['seconds']:>6.2f} {ratio:>7.2f}x {vs:>16}")
+              f"{r['epe']:>6.3f} {r['seconds']:>6.2f} {ratio:>7.2f}x {conf} {vs:>16}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -133,6 +135,8 @@ def main(argv: list[str] | None = None) -> int:
         disp, match = res.disparity, res.matchability
         sparse = {"matchability": sparsify(disp, gt, known, match),
                   "uncertainty": sparsify(disp, gt, known, -res.uncertainty)}
+        if res.confidence is not None:
+            sparse["confidence"] = sparsify(disp, gt, known, res.confidence)
         row = {"method": f"dsm {engine.variant} {engine.backend.label}", "scale": s, "scale_used": res.scale,
                "backend": engine.backend.label, "provider": provider, "precision": precision,
                "seconds": dt, "first_run_s": times[0], **score(disp, gt),
@@ -150,9 +154,10 @@ def main(argv: list[str] | None = None) -> int:
             write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
             write_png(args.pictures / f"motorcycle_matchability_{tag}.png",
                       matchability_gray(match, engine.max_disparity))
+            if res.confidence is not None:
+                write_png(args.pictures / f"motorcycle_confidence_{tag}.png", confidence_gray(res.confidence))
             write_png(args.pictures / f"motorcycle_sparsification_{tag}.png", plot_sparsification(
-                {"dsm matchability": sparse["matchability"], "dsm uncertainty": sparse["uncertainty"],
-                 "SGBM left-right check": sgbm_sparse["lr_check"]},
+                {f"dsm {k}": v for k, v in sparse.items()} | {"SGBM left-right check": sgbm_sparse["lr_check"]},
                 f"Motorcycle bad-2 sparsification, dsm at scale {s}"))
             err = np.where(np.isfinite(gt), np.abs(disp - gt), 0)
             write_png(args.pictures / f"motorcycle_error_{tag}.png",

@@ -2,8 +2,9 @@
 
 Runs the engine (default model and configuration) on procedural validation pairs (seeds
 ``VAL_SEED_OFFSET + i``, never trained on), then scores every combination of a grid of
-``min_matchability`` and ``max_uncertainty`` thresholds: coverage (share of the pixels that are trusted)
-and EPE / >3 px of the trusted pixels, pixel-weighted over the set. The criterion x - d >= 0 is always on.
+``min_matchability`` and ``max_uncertainty`` thresholds (and, for a model with a confidence stage, of
+``min_confidence``): coverage (share of the pixels that are trusted) and EPE / >3 px of the trusted pixels,
+pixel-weighted over the set. The criterion x - d >= 0 is always on.
 
 The rule: among the combinations whose trusted pixels have at most ``--target-bad3`` % of >3 px errors,
 the one with the largest coverage.
@@ -34,6 +35,8 @@ from dsm_infer.geometry.validity import ValidityConfig, in_right_view, validity_
 
 MATCHABILITY_GRID = (None, -4.0, -3.5, -3.0, -2.5, -2.25, -2.0, -1.75, -1.5, -1.25, -1.0, -0.75, -0.5)
 UNCERTAINTY_GRID = (None, 8.0, 6.0, 4.0, 3.0, 2.5, 2.0, 1.5, 1.0)
+CONFIDENCE_GRID = (None, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
+MAPS = ("gt", "valid", "disparity", "matchability", "uncertainty", "confidence")
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -51,6 +54,7 @@ def predict_all(engine: StereoEngine, n: int, hw: tuple[int, int], start: int = 
         r = engine.predict(s.left, s.right)
         rows.append({"gt": s.disparity, "valid": s.valid, "disparity": r.disparity,
                      "matchability": r.matchability, "uncertainty": r.uncertainty,
+                     **({} if r.confidence is None else {"confidence": r.confidence}),
                      **({} if r.right_disparity is None else {"right_disparity": r.right_disparity})})
         print(f"pair {i + 1}/{n}: {r.timings.get('total', 0):.2f} s", file=sys.stderr)
     return rows
@@ -62,7 +66,7 @@ def score(rows: list[dict[str, np.ndarray]], config: ValidityConfig) -> dict[str
     err_sum = bad3 = 0.0
     for r in rows:
         trusted = validity_mask(r["disparity"], r["matchability"], r["uncertainty"], config,
-                                right_disparity=r.get("right_disparity")) & r["valid"]
+                                right_disparity=r.get("right_disparity"), confidence=r.get("confidence")) & r["valid"]
         err = np.abs(r["disparity"] - r["gt"])[trusted]
         n_all += int(r["valid"].sum())
         n_trusted += int(trusted.sum())
@@ -89,8 +93,7 @@ def main() -> None:
     t0 = time.perf_counter()
     if args.cache is not None and args.cache.is_file():
         data = np.load(args.cache)
-        rows = [{k: data[f"{i}_{k}"] for k in ("gt", "valid", "disparity", "matchability", "uncertainty")}
-                for i in range(args.n)]
+        rows = [{k: data[f"{i}_{k}"] for k in MAPS if f"{i}_{k}" in data} for i in range(args.n)]
     else:
         rows = predict_all(engine, args.n, args.size, args.start)
         if args.cache is not None:
@@ -103,9 +106,10 @@ def main() -> None:
     invisible = 100.0 - 100.0 * sum(int(in_right_view(r["disparity"]).sum()) for r in rows) / sum(
         r["gt"].size for r in rows)
     grid = []
-    for m, u in itertools.product(MATCHABILITY_GRID, UNCERTAINTY_GRID):
-        grid.append({"min_matchability": m, "max_uncertainty": u,
-                     **score(rows, ValidityConfig(min_matchability=m, max_uncertainty=u))})
+    confidences = CONFIDENCE_GRID if "confidence" in rows[0] else (None,)
+    for m, u, c in itertools.product(MATCHABILITY_GRID, UNCERTAINTY_GRID, confidences):
+        grid.append({"min_matchability": m, "max_uncertainty": u, "min_confidence": c,
+                     **score(rows, ValidityConfig(min_matchability=m, max_uncertainty=u, min_confidence=c))})
     ok = [g for g in grid if g["bad3"] <= args.target_bad3]
     chosen = max(ok, key=lambda g: g["coverage"]) if ok else None
     defaults = ValidityConfig()
@@ -118,7 +122,8 @@ def main() -> None:
         "all_pixels": all_gt, "in_right_view_only": all_px, "invisible_percent": invisible,
         "chosen": chosen,
         "defaults": {"min_matchability": defaults.min_matchability,
-                     "max_uncertainty": defaults.max_uncertainty, **at_defaults},
+                     "max_uncertainty": defaults.max_uncertainty, "min_confidence": defaults.min_confidence,
+                     **at_defaults},
         "grid": grid,
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)

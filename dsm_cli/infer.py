@@ -11,7 +11,7 @@ import click
 
 from dsm_infer.config import LOCAL, EngineConfig, RayConfig, describe_scale
 from dsm_infer.geometry.depth import DepthConfig
-from dsm_infer.geometry.validity import ValidityConfig
+from dsm_infer.geometry.validity import ValidityConfig, check_confidence
 from dsm_infer.io.colormap import DEFAULT_COLOR_RANGE
 from dsm_infer.report.wording import plural
 
@@ -138,6 +138,7 @@ def _infer_pair(config, left: Path, right: Path, out: Path, *, panel: bool, vali
     if calibration is not None:
         calibration.for_image(*left_img.shape[:2])  # a size mismatch fails here, before any work
     engine = StereoEngine(config)
+    check_confidence(validity, engine.gives_confidence)
     prepare_output_dir(out)
     def show_tiles(done: int, total: int) -> None:
         # The tile count is known only once the input scale is (with --scale auto, after a coarse pass).
@@ -167,7 +168,8 @@ def _log_result(engine, result, validity: ValidityConfig) -> None:
     logger.info("network input %s (scale %g input px per network px); %s; total %.2f s",
                 describe_scale(result.scale), result.scale, stages, result.timings["total"])
     logger.info("trusted pixels: %.1f %% (%s)", 100.0 * float(result.validity(validity).mean()),
-                validity.describe(lr_check=result.right_disparity is not None))
+                validity.describe(lr_check=result.right_disparity is not None,
+                                  confidence=result.confidence is not None))
 
 
 def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, skip_existing: bool,
@@ -198,6 +200,7 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
         from dsm_infer.batch.pipeline import run_pairs
 
         engine = StereoEngine(config)
+        check_confidence(validity, engine.gives_confidence)
         run = functools.partial(run_pairs, engine, pairs, out, **options)
         session = contextlib.nullcontext()
     else:

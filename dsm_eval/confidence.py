@@ -121,18 +121,20 @@ def mean_sparsification(items: list[Sparsification]) -> Sparsification:
                           optimal=float(np.mean([s.optimal for s in items])))
 
 
-#: The confidences a :class:`StereoResult` carries: matchability M (higher = sharper distribution) and the
-#: negated uncertainty -b (smaller expected error = more confident).
+#: The confidences a :class:`StereoResult` carries: matchability M (higher = sharper distribution), the
+#: negated uncertainty -b (smaller expected error = more confident) and, from a model with a confidence stage, its
+#: confidence (the probability of an error within 2 px).
 CONFIDENCES = {
     "matchability": lambda r: r.matchability,
     "uncertainty": lambda r: None if r.uncertainty is None else -r.uncertainty,
+    "confidence": lambda r: r.confidence,
 }
 
 
 @dataclass
 class SparsificationScorer:
-    """A :class:`dsm_eval.evaluate.Scorer`: each pair's bad-``tau`` sparsification by matchability and by
-    uncertainty, averaged over pairs by :meth:`summary`."""
+    """A :class:`dsm_eval.evaluate.Scorer`: each pair's bad-``tau`` sparsification by matchability, by uncertainty
+    and by the confidence where the model gives one, averaged over pairs by :meth:`summary`."""
 
     tau: float = DEFAULT_TAU_PX
     per_pair: dict[str, list[Sparsification]] = field(default_factory=lambda: {k: [] for k in CONFIDENCES})

@@ -467,6 +467,7 @@ class StereoEngine:
             timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
             timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
         final = disp
+        confidence = None
         if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
@@ -477,10 +478,18 @@ class StereoEngine:
                 t_sgbm = time.perf_counter()
                 timings["sgbm"] = timings.get("sgbm", 0.0) + (t_sgbm - t2)
                 t2 = t_sgbm
-            (final,) = call("refine", lambda: sessions[C.REFINE.name].run([C.REFINED], {n: feeds[n] for n in names}))
+            wanted = self._info.outputs(C.REFINE)
+            outs = dict(zip(wanted, call("refine", lambda: sessions[C.REFINE.name].run(
+                list(wanted), {n: feeds[n] for n in names}))))
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
-        return {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
+            final = outs[C.REFINED]
+            if C.CONFIDENCE in outs:
+                confidence = outs[C.CONFIDENCE]
+        maps = {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}
+        if confidence is not None:
+            maps["confidence"] = confidence[0, 0]
+        return maps
 
     def _matchability(self, session, score: np.ndarray, lt: np.ndarray, strip: int | None) -> list[np.ndarray]:
         """The matchability graph's three (1, 1, h, w) outputs, from one run or from horizontal strips.
@@ -613,7 +622,8 @@ class StereoEngine:
                             initial=restore_map(net.initial, hw, scale),
                             matchability=restore_map(net.matchability, hw, 1.0),
                             uncertainty=restore_map(net.uncertainty, hw, scale),
-                            refined=net.refined, timings=net.timings, scale=scale)
+                            refined=net.refined, timings=net.timings, scale=scale,
+                            confidence=None if net.confidence is None else restore_map(net.confidence, hw, 1.0))
 
     def _predict(self, left: np.ndarray, right: np.ndarray, *, on_tile: Callable[[int, int], None] | None = None,
                  score: np.ndarray | None = None) -> StereoResult:
@@ -636,7 +646,7 @@ class StereoEngine:
         else:
             logger.debug("%dx%d image in %d tiles of %dx%d", hw[1], hw[0], len(tiles), tiles[0].shape[1],
                          tiles[0].shape[0])
-            blender = Blender(padder.padded_hw, _MAPS)
+            blender = Blender(padder.padded_hw, self._maps)
             for i, tile in enumerate(tiles):
                 win = tile.window
                 blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]),
@@ -650,7 +660,23 @@ class StereoEngine:
         timings["total"] = time.perf_counter() - t_start
         return StereoResult(disparity=out["disparity"], initial=out["initial"],
                             matchability=out["matchability"], uncertainty=out["uncertainty"],
-                            refined=self.config.refine, timings=timings)
+                            refined=self.config.refine, timings=timings, confidence=out.get("confidence"))
+
+    @property
+    def gives_confidence(self) -> bool:
+        """Results carry a confidence (``StereoResult.confidence``): the model has a confidence stage and the refine
+        graph runs."""
+        return self._has_confidence
+
+    @property
+    def _has_confidence(self) -> bool:
+        """The refine graph runs and outputs a confidence (a model with the confidence stage)."""
+        return self.config.refine and C.CONFIDENCE in self._info.outputs(C.REFINE)
+
+    @property
+    def _maps(self) -> tuple[str, ...]:
+        """The maps a window's run gives (and tiles blend)."""
+        return _MAPS + (("confidence",) if self._has_confidence else ())
 
     @property
     def _reads_sgbm(self) -> bool:
@@ -675,7 +701,7 @@ class StereoEngine:
         t0 = time.perf_counter()
         cand, valid = candidate(lp, rp, hint.result()["initial"], self.config.threads)
         timings["sgbm"] = timings.get("sgbm", 0.0) + (time.perf_counter() - t0)
-        blender = Blender(lp.shape[:2], _MAPS)
+        blender = Blender(lp.shape[:2], self._maps)
         for i, (tile, first) in enumerate(zip(tiles, firsts)):
             win = tile.window
             blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]), timings,

@@ -28,6 +28,9 @@ class StereoResult:
         right_disparity: (H, W) float32 disparity of the right view (right pixel x matches left pixel
             x + d), from the mirrored pair, with ``EngineConfig.lr_check``; else None. With it,
             :meth:`validity` applies the left-right check.
+        confidence: (H, W) float32 in [0, 1], the probability that ``disparity`` is within
+            ``contract.CONFIDENCE_TAU_PX`` px of the truth (higher = more confident), from a model with a
+            confidence stage (the refine graph's optional output); else None.
 
     With a calibration the result also gives what ``dsm infer --calib ... --ply`` writes:
     :meth:`validity` (``S_valid.png``), :meth:`depth` (``S_depth.pfm``) and :meth:`points` (``S_points.ply``).
@@ -41,13 +44,14 @@ class StereoResult:
     timings: dict[str, float] = field(default_factory=dict)
     scale: float = 1.0
     right_disparity: np.ndarray | None = None
+    confidence: np.ndarray | None = None
 
     def validity(self, config: "ValidityConfig | None" = None) -> np.ndarray:
         """(H, W) bool, the trusted pixels (criteria and default thresholds: :mod:`dsm_infer.geometry.validity`)."""
         from .geometry.validity import ValidityConfig, validity_mask
 
         return validity_mask(self.disparity, self.matchability, self.uncertainty, config or ValidityConfig(),
-                             right_disparity=self.right_disparity)
+                             right_disparity=self.right_disparity, confidence=self.confidence)
 
     def depth(self, calibration: "Calibration", validity: "ValidityConfig | None" = None,
               trusted_only: bool = True) -> np.ndarray:

@@ -32,6 +32,8 @@ logger = logging.getLogger(__name__)
 
 #: Tolerance on the refined disparity, px. fp32 with different conv kernels in PyTorch and onnxruntime.
 PARITY_ATOL_PX = 1e-3
+#: The same for the refine graph's confidence (a probability; on the graph's own inputs).
+PARITY_ATOL_CONFIDENCE = 1e-3
 
 
 class ParityError(DsmError):
@@ -69,11 +71,12 @@ def _to_onnx(module: torch.nn.Module, args: tuple, spec: C.GraphSpec):
     import onnx
 
     inputs = tuple(getattr(module, "inputs", spec.inputs))
+    outputs = tuple(getattr(module, "outputs", spec.outputs))
     buf = io.BytesIO()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        torch.onnx.export(module, args, buf, input_names=list(inputs), output_names=list(spec.outputs),
-                          dynamic_axes=_dynamic(inputs + spec.outputs), opset_version=C.OPSET,
+        torch.onnx.export(module, args, buf, input_names=list(inputs), output_names=list(outputs),
+                          dynamic_axes=_dynamic(inputs + outputs), opset_version=C.OPSET,
                           do_constant_folding=True, dynamo=False)
     return onnx.load_from_string(buf.getvalue())
 
@@ -157,13 +160,14 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     for hw in parity_sizes:
         diffs = parity(net, out_dir, hw, seed=seed)
         report.max_abs[f"{hw[0]}x{hw[1]}"] = diffs
-        if diffs[C.REFINED] > PARITY_ATOL_PX or diffs[C.DISPARITY] > PARITY_ATOL_PX:
+        if (diffs[C.REFINED] > PARITY_ATOL_PX or diffs[C.DISPARITY] > PARITY_ATOL_PX
+                or diffs.get(C.CONFIDENCE, 0.0) > PARITY_ATOL_CONFIDENCE):
             report.ok = False
     for line in report.lines():
         logger.info(line)
     if check and not report.ok:
-        raise ParityError("onnxruntime vs PyTorch disparity differs by more than "
-                          f"{PARITY_ATOL_PX} px: " + "; ".join(report.lines()[1:]))
+        raise ParityError(f"onnxruntime vs PyTorch differ by more than {PARITY_ATOL_PX} px (confidence: "
+                          f"{PARITY_ATOL_CONFIDENCE}): " + "; ".join(report.lines()[1:]))
     return report
 
 
@@ -219,16 +223,21 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     refine_feeds = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m}
     if net.refine_needs_sgbm:  # the engine's candidate, on the range onnxruntime's disparity sets; PyTorch gets it too
         refine_feeds[C.SGBM], refine_feeds[C.SGBM_VALID] = candidate_batch(left, right, disp)
-    (ref,) = sess[C.REFINE.name].run(None, {a.name: refine_feeds[a.name] for a in sess[C.REFINE.name].get_inputs()})
+    ref, *conf = sess[C.REFINE.name].run(None, {a.name: refine_feeds[a.name]
+                                                for a in sess[C.REFINE.name].get_inputs()})
     with torch.no_grad():
         tl, tr = torch.from_numpy(left), torch.from_numpy(right)
         t_score = net.score(tl, tr)
         t_disp, t_m, t_s = net.matchability(t_score, tl)
         sgbm = tuple(torch.from_numpy(refine_feeds[n]) for n in (C.SGBM, C.SGBM_VALID) if n in refine_feeds)
-        t_ref = net.refine(tl, t_disp, t_m, tr, *sgbm)
+        t_ref, t_conf = net.refine_with_confidence(tl, t_disp, t_m, tr, *sgbm)
         # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
-        t_ref_ort_in = net.refine(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm)
-    return {
+        t_ref_ort_in, t_conf_ort_in = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr,
+                                                                 *sgbm)
+    extra = {}
+    if conf:  # the confidence stage (0..1); on the graph's own inputs: a moved disparity moves its input maps
+        extra = {C.CONFIDENCE: float(np.abs(conf[0] - t_conf_ort_in.sigmoid().numpy()).max())}
+    return extra | {
         C.SCORE: float(np.abs(score - t_score.numpy()).max()),
         C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),
         C.MATCHABILITY: float(np.abs(m - t_m.numpy()).max()),

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from torch import nn
 
-from dsm_infer.contract import DISPARITY, LEFT, MATCHABILITY, RIGHT, SCORE, SGBM, SGBM_VALID
+from dsm_infer.contract import CONFIDENCE, DISPARITY, LEFT, MATCHABILITY, REFINED, RIGHT, SCORE, SGBM, SGBM_VALID
 from models.net import DSMNet
 
 
@@ -37,9 +37,10 @@ class MatchabilityGraph(nn.Module):
 
 
 class RefineGraph(nn.Module):
-    """left, disparity, matchability [, right] [, sgbm, sgbm_valid] -> refined disparity; the right image is an input
-    only where the network uses it (hypothesis selection, fine, fusion and re-match stages), SGBM's two maps only
-    with the fusion stage."""
+    """left, disparity, matchability [, right] [, sgbm, sgbm_valid] -> refined disparity [, confidence]; the right image
+    is an input only where the network uses it (hypothesis selection, fine, fusion and re-match stages), SGBM's two
+    maps only with the fusion stage; the confidence (sigmoid of the stage's logit, 0..1) only with the confidence
+    stage."""
 
     def __init__(self, net: DSMNet):
         super().__init__()
@@ -50,8 +51,12 @@ class RefineGraph(nn.Module):
         names = (LEFT, DISPARITY, MATCHABILITY) + ((RIGHT,) if self.net.refine_needs_right else ())
         return names + ((SGBM, SGBM_VALID) if self.net.refine_needs_sgbm else ())
 
+    @property
+    def outputs(self) -> tuple[str, ...]:
+        return (REFINED, CONFIDENCE) if self.net.confidence is not None else (REFINED,)
+
     def forward(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
-        out = self.net.refine(left, disparity, matchability, right, sgbm, sgbm_valid)
+        out, confidence = self.net.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid)
         # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
         # variants whose refinement ignores some of them.
         if self.net.refinement is None:
@@ -60,4 +65,4 @@ class RefineGraph(nn.Module):
             out = out + 0.0 * matchability
         if right is not None and all(s is None for s in (self.net.select, self.net.fine, self.net.rematch)):
             out = out + 0.0 * right[:, :1]  # the fusion stage alone reads SGBM's maps, not the right image
-        return out
+        return out if confidence is None else (out, confidence.sigmoid())

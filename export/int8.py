@@ -60,13 +60,14 @@ QUANTIZABLE = (C.INITIAL.name, C.REFINE.name)
 #: feature net too +0.02 / +0.02; the initial graph then ran 1.24x faster than fp32 instead of 1.74x
 #: (384x1248, 2 threads, loaded machine).
 FLOAT_SCOPE = (r".*/features/.*", r".*/regularizer/head/.*", r".*/regularizer/fine/.*")
-#: Nodes of the refine graph kept in float: all but the bodies of the CSPN kernel net, of the fusion stage's CNN and of
-#: the re-match CNN (their output layers float, as the initial graph's; the fusion's head decides by its sign).
+#: Nodes of the refine graph kept in float: all but the bodies of the CSPN kernel net, of the fusion and confidence
+#: stages' CNNs and of the re-match CNN (their output layers float, as the initial graph's; the fusion's head decides by
+#: its sign).
 #: Measured on stage 15's dsm-fast with the gate above: the refine graph quantized whole cost +36 / +47 points of bad-2
 #: (procedural / photo; the ZNCC statistics and the CSPN products do not survive 8 bits), every convolution of the two
 #: nets +1.49 / +0.69, their bodies only +0.00 / -0.01, for 5 % of the whole pair's time at 375x1242
 #: (docs/backends.md); stage 26 with the fusion's body quantized too: +0.02 / -0.07 (Motorcycle -0.04).
-REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/).*",)
+REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/|/confidence/body/).*",)
 #: The float scope of each quantizable graph.
 FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE}
 #: The graph specs by name.

@@ -101,6 +101,11 @@ class DSMConfig:
             per-pixel choice between the network's disparity and SGBM's (holes filled), this many CNN channels; the
             refine graph then also takes the right image and SGBM's two maps (``contract.SGBM``). 0: off.
         fusion_zncc: the fusion stage also reads each candidate's 7x7 grey ZNCC (stage 26b).
+        confidence_width: the confidence stage after the re-match stage (:mod:`models.confidence`, ours): the
+            probability that the refined disparity is within 2 px, from the fusion's evidence, this many CNN
+            channels; the refine graph then also outputs ``contract.CONFIDENCE``. Needs the fusion stage. 0: off.
+        confidence_occlusion: the confidence stage also reads the occlusion margin of the refined disparity
+            (:func:`models.confidence.occlusion_margin`; stage 27b).
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -155,6 +160,8 @@ class DSMConfig:
     rematch_window: int = 7
     fusion_width: int = 0
     fusion_zncc: bool = False
+    confidence_width: int = 0
+    confidence_occlusion: bool = False
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -183,6 +190,11 @@ class DSMConfig:
             raise ValueError(f"fusion stage: width 0 or >= 4, got {self.fusion_width}")
         if self.fusion_zncc and not self.fusion_width:
             raise ValueError("fusion_zncc needs the fusion stage (fusion_width >= 4)")
+        if self.confidence_width and (self.confidence_width < 4 or not self.fusion_width):
+            raise ValueError(f"confidence stage: width 0 or >= 4, and the fusion stage (fusion_width >= 4), got "
+                             f"width {self.confidence_width}, fusion_width {self.fusion_width}")
+        if self.confidence_occlusion and not self.confidence_width:
+            raise ValueError("confidence_occlusion needs the confidence stage (confidence_width >= 4)")
         if self.auto_min_scale not in AUTO_MIN_SCALES:
             raise ValueError(f"auto_min_scale must be one of {AUTO_MIN_SCALES}, got {self.auto_min_scale}")
         if self.softargmin_window < 0:
@@ -263,3 +275,6 @@ class LossConfig:
     rank_threshold: float = 2.0
     #: Temperature of the ranking loss's logistic, in nats of matchability.
     rank_temperature: float = 0.5
+    #: Weight of the confidence stage's cross-entropy (:meth:`models.confidence.ConfidenceStage.loss`), where the
+    #: network has the stage; its inputs are detached, so it trains the stage alone.
+    confidence: float = 1.0

@@ -56,7 +56,9 @@ def sample_along_x(x: torch.Tensor, disparity: torch.Tensor) -> torch.Tensor:
     src = (cols - disparity).clamp(0, w - 1)
     x0 = src.floor()
     frac = src - x0
-    i0 = x0.long()
+    # the indices clamped again as integers: a runtime that computes the float clamp in bf16 (OpenVINO on a bf16
+    # CPU) rounds w - 1 up to w for w > 256, out of range for the gather
+    i0 = x0.long().clamp(0, w - 1)
     i1 = (i0 + 1).clamp(max=w - 1)
     v0 = torch.gather(x, 3, i0.expand(b, c, h, w))
     v1 = torch.gather(x, 3, i1.expand(b, c, h, w))
@@ -116,7 +118,7 @@ class FineStage(nn.Module):
         span = int(math.ceil((self.offsets[-1] - self.offsets[0]) / 2.0)) + 2
         dots = []
         for j in range(span):
-            idx = (base + j).clamp(max=w - 1).long().expand(b, c, h, w)
+            idx = (base.long() + j).clamp(0, w - 1).expand(b, c, h, w)  # integer clamp: see sample_along_x
             dots.append((fl * torch.gather(fr, 3, idx)).sum(dim=1, keepdim=True))
         g = torch.cat(dots, dim=1)  # (B, J, h, w)
         rel = pos - base

@@ -37,6 +37,25 @@ DILATIONS = (1, 2, 4, 8, 1)
 ZNCC_WINDOW = 7
 
 
+def dilated_body(cin: int, width: int) -> nn.Sequential:
+    """The full-resolution CNN of the fusion and confidence stages: a 3x3 convolution at each of :data:`DILATIONS`
+    (``cin`` -> ``width`` -> ... ``width`` channels), each followed by LeakyReLU(0.1)."""
+    layers: list[nn.Module] = []
+    for dil in DILATIONS:
+        layers += [nn.Conv2d(cin, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
+        cin = width
+    return nn.Sequential(*layers)
+
+
+def zero_head(width: int, bias: float) -> nn.Conv2d:
+    """A 3x3 convolution ``width`` -> 1 channel with zero weights and a constant bias: the stage starts at one logit
+    everywhere."""
+    head = nn.Conv2d(width, 1, 3, padding=1)
+    nn.init.zeros_(head.weight)
+    nn.init.constant_(head.bias, bias)
+    return head
+
+
 class FusionStage(nn.Module):
     """Args: width: the CNN's channels; zncc: also read each candidate's ZNCC (then ``right_norm`` is needed)."""
 
@@ -45,15 +64,8 @@ class FusionStage(nn.Module):
         if width < 4:
             raise ValueError(f"fusion stage: width >= 4, got {width}")
         self.zncc = zncc
-        layers: list[nn.Module] = []
-        cin = 9 if zncc else 6
-        for dil in DILATIONS:
-            layers += [nn.Conv2d(cin, width, 3, padding=dil, dilation=dil), nn.LeakyReLU(0.1)]
-            cin = width
-        self.body = nn.Sequential(*layers)
-        self.head = nn.Conv2d(width, 1, 3, padding=1)
-        nn.init.zeros_(self.head.weight)
-        nn.init.constant_(self.head.bias, INITIAL_BIAS)
+        self.body = dilated_body(9 if zncc else 6, width)
+        self.head = zero_head(width, INITIAL_BIAS)
 
     def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None) -> torch.Tensor:
         """(B, 1, H, W): positive where SGBM's value is the better one."""
@@ -69,12 +81,14 @@ class FusionStage(nn.Module):
             maps += [z, z[:, 1:] - z[:, :1]]
         return self.head(self.body(torch.cat(maps, dim=1)))
 
-    def forward(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None):
+    def forward(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None, with_logit=False):
         """Args: left_norm (B, 3, H, W) normalised image; disparity, sgbm (B, 1, H, W) px; sgbm_valid (B, 1, H, W) 0/1;
         matchability (B, 1, H, W) nats; right_norm (B, 3, H, W), needed with ``zncc``. Returns (B, 1, H, W) px: the
-        blend in training mode, the hard choice else."""
+        blend in training mode, the hard choice else; with ``with_logit`` also the logit (the confidence stage's
+        input)."""
         with torch.autocast(device_type=disparity.device.type, enabled=False):
             d, ds = disparity.float(), sgbm.float()
             z = self.logit(left_norm.float(), d, ds, sgbm_valid.float(), matchability.float(),
                            None if right_norm is None else right_norm.float())
-            return d + torch.sigmoid(z) * (ds - d) if self.training else torch.where(z > 0, ds, d)
+            out = d + torch.sigmoid(z) * (ds - d) if self.training else torch.where(z > 0, ds, d)
+            return (out, z) if with_logit else out

@@ -10,6 +10,7 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
+from .confidence import ConfidenceStage
 from .config import LossConfig
 from .net import DSMOutput
 
@@ -63,7 +64,7 @@ def dsm_loss(out: DSMOutput, gt: torch.Tensor, valid: torch.Tensor | None, max_d
         ``total``, ``initial``, ``joint``, ``refined``, ``rank`` (:func:`ranking_loss` of the matchability with
         the pixels whose refined error exceeds ``cfg.rank_threshold``, or left-only ones, as unmatchable; 0 when
         ``cfg.rank`` is 0; of ``out.held_matchability`` where the network made one) and ``epe`` (refined, no
-        gradient).
+        gradient), ``confidence`` (the confidence stage's cross-entropy where the network has the stage, else 0).
     """
     mask = gt_mask(gt, max_disparity, valid)
     n = mask.sum().clamp(min=1)
@@ -89,6 +90,10 @@ def dsm_loss(out: DSMOutput, gt: torch.Tensor, valid: torch.Tensor | None, max_d
             unmatchable = unmatchable | ~noc
         ranked = out.matchability if out.held_matchability is None else out.held_matchability
         terms["rank"] = ranking_loss(ranked.float(), unmatchable, mask, cfg.rank_temperature)
+    terms["confidence"] = torch.zeros(())
+    if out.confidence_logit is not None:
+        terms["confidence"] = ConfidenceStage.loss(out.confidence_logit.float(), out.refined.detach().float(), gt0,
+                                                   mask)
     total = (cfg.initial * terms["initial"] + cfg.joint * terms["joint"] + cfg.refined * refined_weighted
-             + cfg.rank * terms["rank"])
+             + cfg.rank * terms["rank"] + cfg.confidence * terms["confidence"])
     return {"total": total, **terms, "epe": terms["refined"].detach()}

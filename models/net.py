@@ -20,6 +20,7 @@ from .config import DSMConfig
 from .cost_volume import build_volume
 from .features import FeatureNet
 from .fine import FineStage
+from .confidence import ConfidenceStage
 from .fusion import FusionStage
 from .normalize import Normalize
 from .refine import Refinement
@@ -55,6 +56,8 @@ class DSMOutput:
     #: Training only (``forward(..., hold_windows=...)``): the matchability again, through a path whose gradient
     #: cannot move the soft-argmin means (``models.hold_mean``, ``DSMNet._maps``); None otherwise.
     held_matchability: torch.Tensor | None = None
+    #: With the confidence stage: the logit of "|refined - truth| <= 2 px" (``models.confidence``); None otherwise.
+    confidence_logit: torch.Tensor | None = None
 
 
 class DSMNet(nn.Module):
@@ -71,6 +74,8 @@ class DSMNet(nn.Module):
         self.rematch = (RematchStage(cfg.rematch_width, cfg.rematch_radius, cfg.rematch_step, cfg.rematch_window)
                         if cfg.rematch_width else None)
         self.fusion = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.fusion_width else None
+        self.confidence = (ConfidenceStage(cfg.confidence_width, cfg.confidence_occlusion) if cfg.confidence_width
+                           else None)
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -152,6 +157,11 @@ class DSMNet(nn.Module):
         config has them (which need ``right``, raw BGR like ``left``). ``sgbm``, ``sgbm_valid``: the fusion stage's
         candidate (:mod:`dsm_infer.classical.candidate`), computed here from ``disparity`` when not given.
         Returns the refined disparity (B, 1, H, W); the input when all are off."""
+        return self.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid)[0]
+
+    def refine_with_confidence(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
+        """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W);
+        (refined, None) without it."""
         if self.refine_needs_right and right is None:
             raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
                              "refine stage")
@@ -164,15 +174,21 @@ class DSMNet(nn.Module):
         if self.fusion is not None:
             if sgbm is None or sgbm_valid is None:
                 sgbm, sgbm_valid = sgbm_candidate(left, right, disparity)
-            out = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
-                              self.normalize(right) if self.fusion.zncc else None)
+            network = out
+            out, logit = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
+                                     self.normalize(right) if self.fusion.zncc else None, with_logit=True)
         if self.rematch is not None:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
-        return out
+        if self.confidence is None:
+            return out, None
+        # Its inputs detached: the confidence's loss trains the stage alone, never the disparity it describes.
+        return out, self.confidence(self.normalize(left), self.normalize(right), *(t.detach() for t in (
+            out, network, sgbm, sgbm_valid, logit, matchability)))
 
     def forward(self, left, right, hold_windows: tuple[int, ...] = ()) -> DSMOutput:
         """The whole network; with ``hold_windows`` also the held matchability (:meth:`_maps`; training)."""
         disparity, m, held = self._maps(self.score(left, right), left, hold_windows)
         s = self.uncertainty(-m)
-        return DSMOutput(initial=disparity, log_scale=s, refined=self.refine(left, disparity, m, right),
-                         matchability=m, held_matchability=held)
+        refined, confidence = self.refine_with_confidence(left, disparity, m, right)
+        return DSMOutput(initial=disparity, log_scale=s, refined=refined, matchability=m, held_matchability=held,
+                         confidence_logit=confidence)

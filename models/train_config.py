@@ -131,6 +131,10 @@ class TrainConfig:
         "help": "refined error (px) above which a pixel is unmatchable for loss_rank."})
     loss_rank_temperature: float = field(default=0.5, metadata={
         "help": "temperature of loss_rank's logistic, nats of matchability."})
+    loss_confidence: float = field(default=1.0, metadata={
+        "min": 0.0, "help": "weight of the confidence stage's cross-entropy towards |refined error| <= 2 px, for a "
+                            "model with the stage (models/confidence.py; its inputs detached, so it trains the stage "
+                            "alone)."})
     loss_rank_hold_windows: tuple[int, ...] = field(default=(), metadata={
         "help": "soft-argmin windows (0: all candidates) whose means loss_rank's gradient must not move: the "
                 "ranking term then reads the matchability through models.hold_mean, which projects its gradient "

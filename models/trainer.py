@@ -246,7 +246,7 @@ class Trainer:
         self.loss_cfg = LossConfig(initial=cfg.loss_initial, joint=cfg.loss_joint, refined=cfg.loss_refined,
                                    occluded=cfg.loss_occluded, rank=cfg.loss_rank,
                                    rank_threshold=cfg.loss_rank_threshold,
-                                   rank_temperature=cfg.loss_rank_temperature)
+                                   rank_temperature=cfg.loss_rank_temperature, confidence=cfg.loss_confidence)
         self.params = [p for p in self.model.parameters() if p.requires_grad]
         self.opt = torch.optim.Adam(self.params, lr=cfg.lr, betas=(cfg.beta1, cfg.beta2),
                                     weight_decay=cfg.weight_decay)

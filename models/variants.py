@@ -65,7 +65,8 @@ def variant_of(cfg: DSMConfig) -> str:
     """Name of the registered variant equal to ``cfg`` (ignoring the ablation switches: the refinement's,
     the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling, the
     soft-argmin window, the matchability low-pass and the sub-bin table, the input-scale hint, and the
-    stages added after the CSPN: hypothesis selection, the fine and the re-match stage), or 'custom'."""
+    stages added after the CSPN: hypothesis selection, the fine, fusion, re-match and confidence stages), or
+    'custom'."""
     plain = DSMConfig.__dataclass_fields__  # the defaults of the fields ignored here
     base = dataclasses.replace(cfg, refine=True, refine_matchability=True, feature_norm="batch",
                                reg_upsample="shuffle", softargmin_window=0, matchability_lowpass=False, subbin_table=(),
@@ -73,7 +74,8 @@ def variant_of(cfg: DSMConfig) -> str:
                                **{k: plain[k].default for k in (
                                    "auto_min_scale", "select_windows", "select_width", "fine_width", "fine_radius",
                                    "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window",
-                                   "fusion_width", "fusion_zncc")})
+                                   "fusion_width", "fusion_zncc", "confidence_width",
+                                   "confidence_occlusion")})
     for name, v in VARIANTS.items():
         if v == base:
             return name

@@ -22,7 +22,7 @@ _spec.loader.exec_module(make_golden)
 
 #: Tolerances: px for disparities and the uncertainty, nats for matchability (onnxruntime on another CPU
 #: may pick other kernels; the parity tolerance of the export is 1e-3 px).
-ATOL = {"disparity": 1e-3, "initial": 1e-3, "uncertainty": 1e-3, "matchability": 1e-4}
+ATOL = {"disparity": 1e-3, "initial": 1e-3, "uncertainty": 1e-3, "matchability": 1e-4, "confidence": 1e-3}
 
 pytestmark = pytest.mark.skipif(not (DEFAULT_MODEL_DIR / C.INITIAL.filename).is_file(),
                                 reason="no default model shipped in dsm_infer/weights/")
@@ -41,6 +41,11 @@ def test_default_model_matches_golden_outputs(tmp_path):
                     "if it changed on purpose, regenerate them: python tests/golden/make_golden.py")
     bad = []
     for name in make_golden.MAPS:
+        if (name in actual) != (name in golden):
+            bad.append(f"{name}: {'only the model' if name in actual else 'only the golden file'} has it")
+            continue
+        if name not in actual:
+            continue
         if not np.allclose(actual[name], golden[name], rtol=0, atol=ATOL[name]):
             bad.append(f"{name}: max |diff| {np.abs(actual[name] - golden[name]).max():.3g}")
         if not np.isclose(actual[f"{name}_mean"], golden[f"{name}_mean"], rtol=1e-5, atol=ATOL[name] / 10):

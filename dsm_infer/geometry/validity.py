@@ -11,7 +11,9 @@ A pixel of the left view is *trusted* when all of these hold:
 4. with the left-right check (``EngineConfig.lr_check``: a second pass on the mirrored pair gives the
    right view's disparity d_R), the right view agrees: ``|d - d_R(x - d)| <= max_lr_difference`` (the
    classical test for occlusions and mismatches: an occluded left pixel has no right pixel that maps back
-   to it).
+   to it);
+5. with ``min_confidence`` set and a model with a confidence stage (``StereoResult.confidence``: the probability
+   that the disparity is within 2 px), that confidence is at least ``min_confidence``.
 
 A threshold of None switches its criterion off. The defaults were chosen by measurement on procedural
 validation pairs (``python bench/validity.py``, ``bench/results/validity.json``; the figures are in the
@@ -49,6 +51,9 @@ class ValidityConfig:
         "help": "Trusted pixels have matchability M (nats, <= 0; see S_matchability.pfm) at least this."})
     max_uncertainty: float | None = field(default=3.0, metadata={
         "help": "Trusted pixels have uncertainty (px, see S_uncertainty.pfm) at most this."})
+    min_confidence: float | None = field(default=None, metadata={
+        "help": "Trusted pixels have confidence (0..1, the probability of an error within 2 px; S_confidence.pfm, "
+                "a model with a confidence stage) at least this; unset: not used."})
     max_lr_difference: float = field(default=1.0, metadata={
         "min": 0.0, "help": "With --lr-check: trusted pixels differ from the right view's disparity by at "
                             "most this (px)."})
@@ -62,19 +67,32 @@ class ValidityConfig:
         if self.max_uncertainty is not None and not (math.isfinite(self.max_uncertainty)
                                                      and self.max_uncertainty > 0):
             raise ValidityError(f"--max-uncertainty must be a positive number of px, got {self.max_uncertainty}")
+        if self.min_confidence is not None and not 0.0 <= self.min_confidence <= 1.0:
+            raise ValidityError(f"--min-confidence is a probability in [0, 1], got {self.min_confidence}")
         if not (math.isfinite(self.max_lr_difference) and self.max_lr_difference >= 0):
             raise ValidityError(f"--max-lr-difference must be >= 0 px, got {self.max_lr_difference}")
 
-    def describe(self, lr_check: bool = False) -> str:
-        """The criteria in one line (for ``S_info.json`` and the report); ``lr_check``: it was applied."""
+    def describe(self, lr_check: bool = False, confidence: bool = False) -> str:
+        """The criteria in one line (for ``S_info.json`` and the report); ``lr_check``: it was applied;
+        ``confidence``: the model gave a confidence (so ``min_confidence``, where set, was applied)."""
         parts = ["x - d >= 0"]
         if self.min_matchability is not None:
             parts.append(f"M >= {self.min_matchability:g} nats")
         if self.max_uncertainty is not None:
             parts.append(f"uncertainty <= {self.max_uncertainty:g} px")
+        if confidence and self.min_confidence is not None:
+            parts.append(f"confidence >= {self.min_confidence:g}")
         if lr_check:
             parts.append(f"|d - d_R| <= {self.max_lr_difference:g} px")
         return ", ".join(parts)
+
+
+def check_confidence(config: ValidityConfig, gives_confidence: bool) -> None:
+    """Raise ValidityError where ``min_confidence`` is set for a model that gives no confidence (checked before a
+    run, so that no pair is written with the criterion left out)."""
+    if config.min_confidence is not None and not gives_confidence:
+        raise ValidityError("--min-confidence needs a model with a confidence stage (its refine graph outputs "
+                            "'confidence'); this model has none")
 
 
 def in_right_view(disparity: np.ndarray) -> np.ndarray:
@@ -109,7 +127,7 @@ def lr_consistent(disparity: np.ndarray, right_disparity: np.ndarray, max_differ
 
 def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: np.ndarray,
                   config: ValidityConfig = ValidityConfig(),
-                  right_disparity: np.ndarray | None = None) -> np.ndarray:
+                  right_disparity: np.ndarray | None = None, confidence: np.ndarray | None = None) -> np.ndarray:
     """The trusted pixels.
 
     Args:
@@ -119,6 +137,8 @@ def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: 
         config: the thresholds.
         right_disparity: (H, W) disparity of the right view (``StereoResult.right_disparity``); given, the
             left-right check applies.
+        confidence: (H, W) probability of an error within 2 px (``StereoResult.confidence``); given, with
+            ``config.min_confidence`` set, criterion 5 applies (a warning where it is set and not given).
 
     Returns:
         (H, W) bool, True = trusted.
@@ -129,6 +149,12 @@ def validity_mask(disparity: np.ndarray, matchability: np.ndarray, uncertainty: 
             valid &= np.asarray(matchability) >= config.min_matchability
         if config.max_uncertainty is not None:
             valid &= np.asarray(uncertainty) <= config.max_uncertainty
+    if config.min_confidence is not None:
+        if confidence is None:
+            logger.warning("--min-confidence left out: this model gives no confidence (no confidence stage)")
+        else:
+            with np.errstate(invalid="ignore"):
+                valid &= np.asarray(confidence) >= config.min_confidence
     if right_disparity is not None:
         valid &= lr_consistent(disparity, right_disparity, config.max_lr_difference)
     return valid

@@ -13,6 +13,8 @@
 * uncertainty, on a fixed scale: gray ``255 * min(b / UNCERTAINTY_PNG_MAX, 1)`` with ``UNCERTAINTY_PNG_MAX``
   = 8 px: 0 (black) = certain, 255 (white) = 8 px or more of expected error; the default trust limit of 3 px
   is gray 96.
+* confidence (a probability in [0, 1]): gray ``255 * c``: black = surely wrong by more than 2 px, white = surely
+  within 2 px.
 """
 
 from __future__ import annotations
@@ -105,6 +107,12 @@ def matchability_gray(match: np.ndarray, max_disparity: int) -> np.ndarray:
     lo = max_entropy(max_disparity)
     m = np.nan_to_num(np.asarray(match, dtype=np.float32), nan=-lo)
     return np.clip(255.0 * (1.0 + m / lo), 0, 255).round().astype(np.uint8)
+
+
+def confidence_gray(confidence: np.ndarray) -> np.ndarray:
+    """(H, W) uint8 confidence on the fixed scale of the module docstring (non-finite: black)."""
+    c = np.nan_to_num(np.asarray(confidence, dtype=np.float32), nan=0.0)
+    return np.clip(255.0 * c, 0, 255).round().astype(np.uint8)
 
 
 def uncertainty_gray(uncertainty: np.ndarray) -> np.ndarray:

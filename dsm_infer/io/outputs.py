@@ -10,6 +10,8 @@ For the left image ``S.png`` and output folder OUT:
 ``S_matchability.png``      8-bit gray on the fixed scale 255 * (1 + M / log D)
 ``S_uncertainty.pfm``       float32 expected |error| of the initial disparity in px
 ``S_uncertainty.png``       8-bit gray 255 * min(b / 8 px, 1): black = certain, white = 8 px or more
+``S_confidence.pfm``        a model with a confidence stage: float32 probability (0..1) of an error within 2 px
+``S_confidence.png``        the same: 8-bit gray 255 * c (black = surely wrong, white = surely right)
 ``S_panel.png``             optional: left | disparity colour | matchability, labelled, with colour bars
 ``S_valid.png``             uint8 mask of the trusted pixels, 255 = trusted (:mod:`.validity`)
 ``S_info.json``             input paths, inference time, size, scale, calibration, thresholds (for the report)
@@ -32,7 +34,8 @@ import cv2
 import numpy as np
 
 from .atomic import write_bytes
-from .colormap import DEFAULT_COLOR_RANGE, color_limits, disparity_color, matchability_gray, uncertainty_gray
+from .colormap import (DEFAULT_COLOR_RANGE, color_limits, confidence_gray, disparity_color, matchability_gray,
+                       uncertainty_gray)
 from ..geometry.depth import DepthConfig, depth_png, point_cloud
 from .disparity_png import PNG16_PARAMS, write_disparity_png
 from ..errors import OutputError
@@ -57,15 +60,20 @@ SUFFIXES = {
     "info": "_info.json",
 }
 PANEL_SUFFIX = "_panel.png"
+#: Files written only for a model with a confidence stage (``StereoResult.confidence``).
+CONFIDENCE_SUFFIXES = {"confidence_pfm": "_confidence.pfm", "confidence_png": "_confidence.png"}
 #: Files written only with a calibration (``points``: with ``DepthConfig.ply`` too).
 DEPTH_SUFFIXES = {"depth_pfm": "_depth.pfm", "depth_png": "_depth.png", "points": "_points.ply"}
 
 
 def output_paths(out_dir: Path, stem: str, panel: bool = False, depth: bool = False,
-                 ply: bool = False, pfm: bool = True) -> dict[str, Path]:
+                 ply: bool = False, pfm: bool = True, confidence: bool = False) -> dict[str, Path]:
     """The files written for left image stem ``stem``, keyed by kind (``depth``: with a calibration;
-    ``ply``: the point cloud too; ``pfm`` off: without the float PFMs, see ``write_outputs``)."""
+    ``ply``: the point cloud too; ``pfm`` off: without the float PFMs, see ``write_outputs``; ``confidence``: a
+    model with a confidence stage)."""
     suffixes = dict(SUFFIXES)
+    if confidence:
+        suffixes.update(CONFIDENCE_SUFFIXES)
     if panel:
         suffixes["panel"] = PANEL_SUFFIX
     if depth:
@@ -80,7 +88,7 @@ def remove_stale_temporaries(out_dir: Path, stems: Iterable[str]) -> list[Path]:
     (:func:`.atomic.atomic_path` names them ``.S_disparity.XXXXXXXX.tmp.png``), in one pass over the folder;
     returns them. Call it before a run writes anything: other stems' temporaries are never matched."""
     targets = {(p.stem, p.suffix) for stem in stems
-               for p in output_paths(out_dir, stem, panel=True, depth=True, ply=True).values()}
+               for p in output_paths(out_dir, stem, panel=True, depth=True, ply=True, confidence=True).values()}
     removed = []
     with os.scandir(out_dir) as entries:
         for entry in entries:
@@ -162,7 +170,8 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
     depth = depth or DepthConfig()
     validity = validity or ValidityConfig()
     calibration = depth.calibration_for(stem)
-    paths = output_paths(out_dir, stem, panel, depth=calibration is not None, ply=depth.ply, pfm=pfm)
+    paths = output_paths(out_dir, stem, panel, depth=calibration is not None, ply=depth.ply, pfm=pfm,
+                         confidence=result.confidence is not None)
     if (panel or "points" in paths) and left is None:
         raise ValueError("panel and point cloud need the left image")
     valid = result.validity(validity)
@@ -171,7 +180,8 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
     lo, hi = (0.0, float(color_max)) if color_max else color_limits(result.disparity, color_range, max_disparity)
     color_text = {"disparity_range": f"{lo:.2f}:{hi:.2f} px", "colormap": "TURBO (OpenCV)"}
     record = {**(info or {}), "size": [w, h], "scale": result.scale, "refined": result.refined,
-              "validity": validity.describe(lr_check=result.right_disparity is not None),
+              "validity": validity.describe(lr_check=result.right_disparity is not None,
+                                            confidence=result.confidence is not None),
               "invalid_zero": validity.invalid_zero, "color_range": [lo, hi],
               "calibration": None if calibration is None else calibration.for_image(h, w).describe()}
     # --invalid-zero: untrusted pixels are 0 in the disparity files (the KITTI PNG's "no value").
@@ -185,6 +195,8 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
         "matchability_png": lambda p: write_png(p, matchability_gray(result.matchability, max_disparity)),
         "uncertainty_pfm": lambda p: write_pfm(p, result.uncertainty),
         "uncertainty_png": lambda p: write_png(p, uncertainty_gray(result.uncertainty)),
+        "confidence_pfm": lambda p: write_pfm(p, result.confidence),
+        "confidence_png": lambda p: write_png(p, confidence_gray(result.confidence)),
         "panel": lambda p: write_png(p, _labelled_panel(left, result.disparity, result.matchability, max_disparity,
                                                           lo, hi), color_text),
         "valid": lambda p: write_png(p, validity_png(valid)),

@@ -52,7 +52,8 @@ class PairRow:
     Attributes:
         stem: the left image's name without suffix.
         name: the left image's file name (from ``S_info.json``; else the stem).
-        thumbs: thumbnail path relative to OUT per kind (``left``, ``disparity``, ``matchability``, ``valid``),
+        thumbs: thumbnail path relative to OUT per kind (``left``, ``disparity``, ``matchability``, ``confidence``
+            (a model with a confidence stage), ``valid``),
             None where the source is missing.
         links: full-size file relative to OUT per kind, None where missing.
         median_disparity: px, over the trusted pixels (all finite ones without ``S_valid.png``).
@@ -76,7 +77,7 @@ class PairRow:
 
 
 def _files(out: Path, stem: str) -> dict[str, Path]:
-    return output_paths(out, stem, depth=True)
+    return output_paths(out, stem, depth=True, confidence=True)
 
 
 def find_stems(out: Path) -> list[str]:
@@ -199,7 +200,7 @@ def _pair_row(out: Path, stem: str, disparity_hist: Histogram, depth_hist: Histo
     if rectified.is_file():
         left = rectified
     sources = {"left": left, "disparity": files["disparity_color"], "matchability": files["matchability_png"],
-               "valid": files["valid"]}
+               "confidence": files["confidence_png"], "valid": files["valid"]}
     thumbs: dict[str, str | None] = {}
     for kind, src in sources.items():
         dst = thumb_dir / f"{stem}_{kind}.jpg"
@@ -277,7 +278,7 @@ def _img_cell(row: PairRow, kind: str) -> str:
 
 
 _COLUMNS = [("name", "pair", "text"), (None, "left", None), (None, "disparity", None),
-            (None, "matchability", None), (None, "trusted pixels", None),
+            (None, "matchability", None), (None, "confidence", None), (None, "trusted pixels", None),
             ("disparity", "median disparity (px)", "num"), ("depth", "median depth (m)", "num"),
             ("trusted", "trusted (%)", "num"), ("rows", "row |dy| (px)", "num"), ("time", "time (s)", "num"),
             ("size", "size", "num")]
@@ -345,13 +346,18 @@ _SCRIPT = """
 def render_page(rows: list[PairRow], figures: list[str], info: dict, title: str,
                 failures: list[tuple[str, str]] = ()) -> str:
     """The HTML of the report (see the module docstring); ``failures``: (pair, reason) of the failed pairs."""
+    # The confidence column only where a pair has one (a model with a confidence stage wrote S_confidence.png).
+    confidence = any(r.thumbs.get("confidence") for r in rows)
+    columns = [c for c in _COLUMNS if confidence or c[1] != "confidence"]
+    images = [k for k in ("left", "disparity", "matchability", "confidence", "valid")
+              if confidence or k != "confidence"]
     head = "".join(
         f'<th class="{kind or "img"}"' + (f' data-key="{key}" data-type="{kind}"' if key else "") +
-        f">{escape(label)}</th>" for key, label, kind in _COLUMNS)
+        f">{escape(label)}</th>" for key, label, kind in columns)
     body = []
     for r in rows:
         cells = [f'<td class="text" data-v="{escape(r.name)}">{escape(r.name)}</td>']
-        cells += [_img_cell(r, k) for k in ("left", "disparity", "matchability", "valid")]
+        cells += [_img_cell(r, k) for k in images]
         for v, fmt, limit in ((r.median_disparity, ".2f", None), (r.median_depth, ".3f", None),
                               (r.trusted, ".1f", None), (r.row_dy, ".2f", ROW_WARN_PX), (r.seconds, ".2f", None)):
             text, key = _num(v, fmt)

@@ -122,6 +122,7 @@ class ModelInfo:
             :class:`~dsm_infer.runtime.memory.MemoryProfile`; empty when the graphs do not say (then the engine
             measures at load, see :mod:`dsm_infer.runtime.memory`).
         graph_inputs: the input names each loaded graph declares, optional ones included.
+        graph_outputs: the output names each loaded graph declares, optional ones included.
         matchability_reach: the matchability graph's vertical reach in rows (``contract.META_MATCH_REACH``);
             None where the export did not record it (then the engine never splits that graph into strips).
         auto_min_scale: the finest scale ``--scale auto`` picks for this model (``contract.META_AUTO_MIN_SCALE``);
@@ -134,12 +135,19 @@ class ModelInfo:
     model_dir: Path
     memory: dict[str, MemoryProfile] = field(default_factory=dict)
     graph_inputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    graph_outputs: dict[str, tuple[str, ...]] = field(default_factory=dict)
     matchability_reach: int | None = None
     auto_min_scale: float | None = None
 
     def inputs(self, spec: C.GraphSpec) -> tuple[str, ...]:
         """The inputs graph ``spec`` declares: its required ones and whichever optional ones it has."""
         return self.graph_inputs.get(spec.name, spec.inputs)
+
+    def outputs(self, spec: C.GraphSpec) -> tuple[str, ...]:
+        """The outputs graph ``spec`` declares that the contract knows: its required ones and whichever optional
+        ones it has, in the contract's order."""
+        have = self.graph_outputs.get(spec.name, spec.outputs)
+        return tuple(n for n in spec.outputs + spec.optional_outputs if n in have)
 
 
 def _check_dim(graph: str, kind: str, name: str, axis: str, dim, expected: int | None, multiple: int | None):
@@ -170,7 +178,7 @@ def _check_tensors(graph: GraphInfo, spec: C.GraphSpec, max_disparity: int) -> N
                                        ("output", graph.outputs, spec.outputs)):
         names = [a.name for a in args]
         missing = [n for n in expected_names if n not in names]
-        allowed = expected_names + (spec.optional_inputs if kind == "input" else ())
+        allowed = expected_names + (spec.optional_inputs if kind == "input" else spec.optional_outputs)
         extra = [n for n in names if n not in allowed]
         if missing:
             raise ContractError(f"graph '{spec.name}' has no {kind} '{missing[0]}' (its {kind}s: "
@@ -347,6 +355,7 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
                      refine_iterations=int(iters) if iters and iters.strip().isdigit() else None,
                      model_dir=model_dir, memory=_memory_meta(first),
                      graph_inputs={name: tuple(t.name for t in g.inputs) for name, g in graphs.items()},
+                     graph_outputs={name: tuple(t.name for t in g.outputs) for name, g in graphs.items()},
                      matchability_reach=int(reach) if reach.isdigit() else None,
                      auto_min_scale=_positive_float(first.get(C.META_AUTO_MIN_SCALE)))
     logger.debug("loaded %s (max disparity %d) from %s on %s", info.variant, info.max_disparity, model_dir,

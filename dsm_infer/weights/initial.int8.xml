@@ -244,10 +244,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="15" name="onnx::Conv_1662" type="Const" version="opset1">
+		<layer id="15" name="onnx::Conv_1674" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 3, 3, 3" offset="28" size="864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1662">
+				<port id="0" precision="FP32" names="onnx::Conv_1674">
 					<dim>8</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -280,15 +280,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="onnx::Conv_1663" type="Const" version="opset1">
+		<layer id="17" name="onnx::Conv_1675" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="892" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1663">
+				<port id="0" precision="FP32" names="onnx::Conv_1675">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_6110" type="Const" version="opset1">
+		<layer id="18" name="Constant_6426" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="ShapeOf_6116" type="ShapeOf" version="opset3">
+		<layer id="19" name="ShapeOf_6432" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="ShapeOf_6108" type="ShapeOf" version="opset3">
+		<layer id="20" name="ShapeOf_6424" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_6109" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_6425" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_6111" type="Const" version="opset1">
+		<layer id="22" name="Constant_6427" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Subtract_6112" type="Subtract" version="opset1">
+		<layer id="23" name="Subtract_6428" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Broadcast_6113" type="Broadcast" version="opset3">
+		<layer id="24" name="Broadcast_6429" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Concat_6117" type="Concat" version="opset1">
+		<layer id="25" name="Concat_6433" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Reshape_6118" type="Reshape" version="opset1">
+		<layer id="26" name="Reshape_6434" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -459,10 +459,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="onnx::Conv_1665" type="Const" version="opset1">
+		<layer id="29" name="onnx::Conv_1677" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="944" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1665">
+				<port id="0" precision="FP32" names="onnx::Conv_1677">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -495,15 +495,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="31" name="onnx::Conv_1666" type="Const" version="opset1">
+		<layer id="31" name="onnx::Conv_1678" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="3248" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1666">
+				<port id="0" precision="FP32" names="onnx::Conv_1678">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_6126" type="Const" version="opset1">
+		<layer id="32" name="Constant_6442" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -511,7 +511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="ShapeOf_6132" type="ShapeOf" version="opset3">
+		<layer id="33" name="ShapeOf_6448" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -524,7 +524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="ShapeOf_6124" type="ShapeOf" version="opset3">
+		<layer id="34" name="ShapeOf_6440" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -540,7 +540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="ShapeOf_6125" type="ShapeOf" version="opset3">
+		<layer id="35" name="ShapeOf_6441" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -553,7 +553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_6127" type="Const" version="opset1">
+		<layer id="36" name="Constant_6443" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -561,7 +561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Subtract_6128" type="Subtract" version="opset1">
+		<layer id="37" name="Subtract_6444" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -577,7 +577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Broadcast_6129" type="Broadcast" version="opset3">
+		<layer id="38" name="Broadcast_6445" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -593,7 +593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Concat_6133" type="Concat" version="opset1">
+		<layer id="39" name="Concat_6449" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -612,7 +612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Reshape_6134" type="Reshape" version="opset1">
+		<layer id="40" name="Reshape_6450" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -674,10 +674,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="onnx::Conv_1668" type="Const" version="opset1">
+		<layer id="43" name="onnx::Conv_1680" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="3280" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1668">
+				<port id="0" precision="FP32" names="onnx::Conv_1680">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -710,15 +710,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="onnx::Conv_1669" type="Const" version="opset1">
+		<layer id="45" name="onnx::Conv_1681" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="5584" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1669">
+				<port id="0" precision="FP32" names="onnx::Conv_1681">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_6142" type="Const" version="opset1">
+		<layer id="46" name="Constant_6458" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -726,7 +726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_6148" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_6464" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -739,7 +739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_6140" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_6456" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -755,7 +755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_6141" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_6457" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -768,7 +768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_6143" type="Const" version="opset1">
+		<layer id="50" name="Constant_6459" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -776,7 +776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_6144" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_6460" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -792,7 +792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_6145" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_6461" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -808,7 +808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_6149" type="Concat" version="opset1">
+		<layer id="53" name="Concat_6465" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -827,7 +827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_6150" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_6466" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -914,10 +914,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="58" name="onnx::Conv_1671" type="Const" version="opset1">
+		<layer id="58" name="onnx::Conv_1683" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 3, 3" offset="5616" size="4608" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1671">
+				<port id="0" precision="FP32" names="onnx::Conv_1683">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -950,15 +950,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="onnx::Conv_1672" type="Const" version="opset1">
+		<layer id="60" name="onnx::Conv_1684" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="10224" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1672">
+				<port id="0" precision="FP32" names="onnx::Conv_1684">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_6159" type="Const" version="opset1">
+		<layer id="61" name="Constant_6475" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -966,7 +966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="ShapeOf_6165" type="ShapeOf" version="opset3">
+		<layer id="62" name="ShapeOf_6481" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -979,7 +979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="ShapeOf_6157" type="ShapeOf" version="opset3">
+		<layer id="63" name="ShapeOf_6473" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -995,7 +995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="ShapeOf_6158" type="ShapeOf" version="opset3">
+		<layer id="64" name="ShapeOf_6474" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1008,7 +1008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_6160" type="Const" version="opset1">
+		<layer id="65" name="Constant_6476" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Subtract_6161" type="Subtract" version="opset1">
+		<layer id="66" name="Subtract_6477" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1032,7 +1032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Broadcast_6162" type="Broadcast" version="opset3">
+		<layer id="67" name="Broadcast_6478" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1048,7 +1048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Concat_6166" type="Concat" version="opset1">
+		<layer id="68" name="Concat_6482" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1067,7 +1067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Reshape_6167" type="Reshape" version="opset1">
+		<layer id="69" name="Reshape_6483" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1129,10 +1129,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="onnx::Conv_1674" type="Const" version="opset1">
+		<layer id="72" name="onnx::Conv_1686" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="10288" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1674">
+				<port id="0" precision="FP32" names="onnx::Conv_1686">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1165,15 +1165,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="onnx::Conv_1675" type="Const" version="opset1">
+		<layer id="74" name="onnx::Conv_1687" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="19504" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1675">
+				<port id="0" precision="FP32" names="onnx::Conv_1687">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Constant_6175" type="Const" version="opset1">
+		<layer id="75" name="Constant_6491" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="ShapeOf_6181" type="ShapeOf" version="opset3">
+		<layer id="76" name="ShapeOf_6497" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1194,7 +1194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="ShapeOf_6173" type="ShapeOf" version="opset3">
+		<layer id="77" name="ShapeOf_6489" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="ShapeOf_6174" type="ShapeOf" version="opset3">
+		<layer id="78" name="ShapeOf_6490" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_6176" type="Const" version="opset1">
+		<layer id="79" name="Constant_6492" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1231,7 +1231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="80" name="Subtract_6177" type="Subtract" version="opset1">
+		<layer id="80" name="Subtract_6493" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1247,7 +1247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="81" name="Broadcast_6178" type="Broadcast" version="opset3">
+		<layer id="81" name="Broadcast_6494" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1263,7 +1263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="82" name="Concat_6182" type="Concat" version="opset1">
+		<layer id="82" name="Concat_6498" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1282,7 +1282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="83" name="Reshape_6183" type="Reshape" version="opset1">
+		<layer id="83" name="Reshape_6499" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1326,10 +1326,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="85" name="onnx::Conv_1677" type="Const" version="opset1">
+		<layer id="85" name="onnx::Conv_1689" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 1, 1" offset="19568" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1677">
+				<port id="0" precision="FP32" names="onnx::Conv_1689">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>1</dim>
@@ -1362,15 +1362,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="onnx::Conv_1678" type="Const" version="opset1">
+		<layer id="87" name="onnx::Conv_1690" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="20080" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1678">
+				<port id="0" precision="FP32" names="onnx::Conv_1690">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_6190" type="Const" version="opset1">
+		<layer id="88" name="Constant_6506" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1378,7 +1378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="ShapeOf_6196" type="ShapeOf" version="opset3">
+		<layer id="89" name="ShapeOf_6512" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="ShapeOf_6188" type="ShapeOf" version="opset3">
+		<layer id="90" name="ShapeOf_6504" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="ShapeOf_6189" type="ShapeOf" version="opset3">
+		<layer id="91" name="ShapeOf_6505" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_6191" type="Const" version="opset1">
+		<layer id="92" name="Constant_6507" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1428,7 +1428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Subtract_6192" type="Subtract" version="opset1">
+		<layer id="93" name="Subtract_6508" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1444,7 +1444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Broadcast_6193" type="Broadcast" version="opset3">
+		<layer id="94" name="Broadcast_6509" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Concat_6197" type="Concat" version="opset1">
+		<layer id="95" name="Concat_6513" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1479,7 +1479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Reshape_6198" type="Reshape" version="opset1">
+		<layer id="96" name="Reshape_6514" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1566,10 +1566,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="onnx::Conv_1680" type="Const" version="opset1">
+		<layer id="100" name="onnx::Conv_1692" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="20144" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1680">
+				<port id="0" precision="FP32" names="onnx::Conv_1692">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1602,15 +1602,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="onnx::Conv_1681" type="Const" version="opset1">
+		<layer id="102" name="onnx::Conv_1693" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="29360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1681">
+				<port id="0" precision="FP32" names="onnx::Conv_1693">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Constant_6207" type="Const" version="opset1">
+		<layer id="103" name="Constant_6523" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1618,7 +1618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="ShapeOf_6213" type="ShapeOf" version="opset3">
+		<layer id="104" name="ShapeOf_6529" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1631,7 +1631,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="105" name="ShapeOf_6205" type="ShapeOf" version="opset3">
+		<layer id="105" name="ShapeOf_6521" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1647,7 +1647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="ShapeOf_6206" type="ShapeOf" version="opset3">
+		<layer id="106" name="ShapeOf_6522" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1660,7 +1660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Constant_6208" type="Const" version="opset1">
+		<layer id="107" name="Constant_6524" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1668,7 +1668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Subtract_6209" type="Subtract" version="opset1">
+		<layer id="108" name="Subtract_6525" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1684,7 +1684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Broadcast_6210" type="Broadcast" version="opset3">
+		<layer id="109" name="Broadcast_6526" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Concat_6214" type="Concat" version="opset1">
+		<layer id="110" name="Concat_6530" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1719,7 +1719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Reshape_6215" type="Reshape" version="opset1">
+		<layer id="111" name="Reshape_6531" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1781,10 +1781,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="onnx::Conv_1683" type="Const" version="opset1">
+		<layer id="114" name="onnx::Conv_1695" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="29424" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1683">
+				<port id="0" precision="FP32" names="onnx::Conv_1695">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1817,15 +1817,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="onnx::Conv_1684" type="Const" version="opset1">
+		<layer id="116" name="onnx::Conv_1696" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="38640" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1684">
+				<port id="0" precision="FP32" names="onnx::Conv_1696">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="Constant_6223" type="Const" version="opset1">
+		<layer id="117" name="Constant_6539" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1833,7 +1833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_6229" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_6545" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1846,7 +1846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_6221" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_6537" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1862,7 +1862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_6222" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_6538" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1875,7 +1875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_6224" type="Const" version="opset1">
+		<layer id="121" name="Constant_6540" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1883,7 +1883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Subtract_6225" type="Subtract" version="opset1">
+		<layer id="122" name="Subtract_6541" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1899,7 +1899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Broadcast_6226" type="Broadcast" version="opset3">
+		<layer id="123" name="Broadcast_6542" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1915,7 +1915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Concat_6230" type="Concat" version="opset1">
+		<layer id="124" name="Concat_6546" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1934,7 +1934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Reshape_6231" type="Reshape" version="opset1">
+		<layer id="125" name="Reshape_6547" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1978,10 +1978,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="127" name="onnx::Conv_1686" type="Const" version="opset1">
+		<layer id="127" name="onnx::Conv_1698" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 1, 1" offset="38704" size="1024" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1686">
+				<port id="0" precision="FP32" names="onnx::Conv_1698">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2014,15 +2014,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="129" name="onnx::Conv_1687" type="Const" version="opset1">
+		<layer id="129" name="onnx::Conv_1699" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="39728" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1687">
+				<port id="0" precision="FP32" names="onnx::Conv_1699">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Constant_6238" type="Const" version="opset1">
+		<layer id="130" name="Constant_6554" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2030,7 +2030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="ShapeOf_6244" type="ShapeOf" version="opset3">
+		<layer id="131" name="ShapeOf_6560" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2043,7 +2043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_6236" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_6552" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2059,7 +2059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_6237" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_6553" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2072,7 +2072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Constant_6239" type="Const" version="opset1">
+		<layer id="134" name="Constant_6555" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2080,7 +2080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Subtract_6240" type="Subtract" version="opset1">
+		<layer id="135" name="Subtract_6556" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2096,7 +2096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Broadcast_6241" type="Broadcast" version="opset3">
+		<layer id="136" name="Broadcast_6557" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2112,7 +2112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Concat_6245" type="Concat" version="opset1">
+		<layer id="137" name="Concat_6561" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2131,7 +2131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Reshape_6246" type="Reshape" version="opset1">
+		<layer id="138" name="Reshape_6562" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2218,10 +2218,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="onnx::Conv_1689" type="Const" version="opset1">
+		<layer id="142" name="onnx::Conv_1701" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 3, 3" offset="39792" size="18432" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1689">
+				<port id="0" precision="FP32" names="onnx::Conv_1701">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -2254,15 +2254,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="onnx::Conv_1690" type="Const" version="opset1">
+		<layer id="144" name="onnx::Conv_1702" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="58224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1690">
+				<port id="0" precision="FP32" names="onnx::Conv_1702">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Constant_6255" type="Const" version="opset1">
+		<layer id="145" name="Constant_6571" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2270,7 +2270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="ShapeOf_6261" type="ShapeOf" version="opset3">
+		<layer id="146" name="ShapeOf_6577" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2283,7 +2283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="ShapeOf_6253" type="ShapeOf" version="opset3">
+		<layer id="147" name="ShapeOf_6569" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2299,7 +2299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="148" name="ShapeOf_6254" type="ShapeOf" version="opset3">
+		<layer id="148" name="ShapeOf_6570" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2312,7 +2312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_6256" type="Const" version="opset1">
+		<layer id="149" name="Constant_6572" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2320,7 +2320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Subtract_6257" type="Subtract" version="opset1">
+		<layer id="150" name="Subtract_6573" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2336,7 +2336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Broadcast_6258" type="Broadcast" version="opset3">
+		<layer id="151" name="Broadcast_6574" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2352,7 +2352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Concat_6262" type="Concat" version="opset1">
+		<layer id="152" name="Concat_6578" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2371,7 +2371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Reshape_6263" type="Reshape" version="opset1">
+		<layer id="153" name="Reshape_6579" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2433,10 +2433,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="onnx::Conv_1692" type="Const" version="opset1">
+		<layer id="156" name="onnx::Conv_1704" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="58352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1692">
+				<port id="0" precision="FP32" names="onnx::Conv_1704">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2469,15 +2469,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="158" name="onnx::Conv_1693" type="Const" version="opset1">
+		<layer id="158" name="onnx::Conv_1705" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="95216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1693">
+				<port id="0" precision="FP32" names="onnx::Conv_1705">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_6271" type="Const" version="opset1">
+		<layer id="159" name="Constant_6587" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2485,7 +2485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="ShapeOf_6277" type="ShapeOf" version="opset3">
+		<layer id="160" name="ShapeOf_6593" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2498,7 +2498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="ShapeOf_6269" type="ShapeOf" version="opset3">
+		<layer id="161" name="ShapeOf_6585" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2514,7 +2514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="ShapeOf_6270" type="ShapeOf" version="opset3">
+		<layer id="162" name="ShapeOf_6586" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2527,7 +2527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_6272" type="Const" version="opset1">
+		<layer id="163" name="Constant_6588" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2535,7 +2535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Subtract_6273" type="Subtract" version="opset1">
+		<layer id="164" name="Subtract_6589" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Broadcast_6274" type="Broadcast" version="opset3">
+		<layer id="165" name="Broadcast_6590" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Concat_6278" type="Concat" version="opset1">
+		<layer id="166" name="Concat_6594" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2586,7 +2586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Reshape_6279" type="Reshape" version="opset1">
+		<layer id="167" name="Reshape_6595" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2630,10 +2630,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="169" name="onnx::Conv_1695" type="Const" version="opset1">
+		<layer id="169" name="onnx::Conv_1707" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 1, 1" offset="95344" size="2048" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1695">
+				<port id="0" precision="FP32" names="onnx::Conv_1707">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2666,15 +2666,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="171" name="onnx::Conv_1696" type="Const" version="opset1">
+		<layer id="171" name="onnx::Conv_1708" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="97392" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1696">
+				<port id="0" precision="FP32" names="onnx::Conv_1708">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_6286" type="Const" version="opset1">
+		<layer id="172" name="Constant_6602" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2682,7 +2682,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="ShapeOf_6292" type="ShapeOf" version="opset3">
+		<layer id="173" name="ShapeOf_6608" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2695,7 +2695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="ShapeOf_6284" type="ShapeOf" version="opset3">
+		<layer id="174" name="ShapeOf_6600" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2711,7 +2711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="175" name="ShapeOf_6285" type="ShapeOf" version="opset3">
+		<layer id="175" name="ShapeOf_6601" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2724,7 +2724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="176" name="Constant_6287" type="Const" version="opset1">
+		<layer id="176" name="Constant_6603" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2732,7 +2732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="177" name="Subtract_6288" type="Subtract" version="opset1">
+		<layer id="177" name="Subtract_6604" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Broadcast_6289" type="Broadcast" version="opset3">
+		<layer id="178" name="Broadcast_6605" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2764,7 +2764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Concat_6293" type="Concat" version="opset1">
+		<layer id="179" name="Concat_6609" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2783,7 +2783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Reshape_6294" type="Reshape" version="opset1">
+		<layer id="180" name="Reshape_6610" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2870,10 +2870,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="onnx::Conv_1698" type="Const" version="opset1">
+		<layer id="184" name="onnx::Conv_1710" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 3, 3" offset="97520" size="55296" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1698">
+				<port id="0" precision="FP32" names="onnx::Conv_1710">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2906,15 +2906,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="onnx::Conv_1699" type="Const" version="opset1">
+		<layer id="186" name="onnx::Conv_1711" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="152816" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1699">
+				<port id="0" precision="FP32" names="onnx::Conv_1711">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Constant_6303" type="Const" version="opset1">
+		<layer id="187" name="Constant_6619" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2922,7 +2922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_6309" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_6625" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2935,7 +2935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_6301" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_6617" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2951,7 +2951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_6302" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_6618" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_6304" type="Const" version="opset1">
+		<layer id="191" name="Constant_6620" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2972,7 +2972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Subtract_6305" type="Subtract" version="opset1">
+		<layer id="192" name="Subtract_6621" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2988,7 +2988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Broadcast_6306" type="Broadcast" version="opset3">
+		<layer id="193" name="Broadcast_6622" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3004,7 +3004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Concat_6310" type="Concat" version="opset1">
+		<layer id="194" name="Concat_6626" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3023,7 +3023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Reshape_6311" type="Reshape" version="opset1">
+		<layer id="195" name="Reshape_6627" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3085,10 +3085,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="onnx::Conv_1701" type="Const" version="opset1">
+		<layer id="198" name="onnx::Conv_1713" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="153008" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1701">
+				<port id="0" precision="FP32" names="onnx::Conv_1713">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3121,15 +3121,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="onnx::Conv_1702" type="Const" version="opset1">
+		<layer id="200" name="onnx::Conv_1714" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="235952" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1702">
+				<port id="0" precision="FP32" names="onnx::Conv_1714">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Constant_6319" type="Const" version="opset1">
+		<layer id="201" name="Constant_6635" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3137,7 +3137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="ShapeOf_6325" type="ShapeOf" version="opset3">
+		<layer id="202" name="ShapeOf_6641" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3150,7 +3150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="ShapeOf_6317" type="ShapeOf" version="opset3">
+		<layer id="203" name="ShapeOf_6633" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3166,7 +3166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="ShapeOf_6318" type="ShapeOf" version="opset3">
+		<layer id="204" name="ShapeOf_6634" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3179,7 +3179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_6320" type="Const" version="opset1">
+		<layer id="205" name="Constant_6636" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3187,7 +3187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Subtract_6321" type="Subtract" version="opset1">
+		<layer id="206" name="Subtract_6637" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3203,7 +3203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="Broadcast_6322" type="Broadcast" version="opset3">
+		<layer id="207" name="Broadcast_6638" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3219,7 +3219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Concat_6326" type="Concat" version="opset1">
+		<layer id="208" name="Concat_6642" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3238,7 +3238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Reshape_6327" type="Reshape" version="opset1">
+		<layer id="209" name="Reshape_6643" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3282,10 +3282,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="onnx::Conv_1704" type="Const" version="opset1">
+		<layer id="211" name="onnx::Conv_1716" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 1, 1" offset="236144" size="6144" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1704">
+				<port id="0" precision="FP32" names="onnx::Conv_1716">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>1</dim>
@@ -3318,15 +3318,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="onnx::Conv_1705" type="Const" version="opset1">
+		<layer id="213" name="onnx::Conv_1717" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="242288" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1705">
+				<port id="0" precision="FP32" names="onnx::Conv_1717">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_6334" type="Const" version="opset1">
+		<layer id="214" name="Constant_6650" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3334,7 +3334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="ShapeOf_6340" type="ShapeOf" version="opset3">
+		<layer id="215" name="ShapeOf_6656" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="ShapeOf_6332" type="ShapeOf" version="opset3">
+		<layer id="216" name="ShapeOf_6648" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3363,7 +3363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="ShapeOf_6333" type="ShapeOf" version="opset3">
+		<layer id="217" name="ShapeOf_6649" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3376,7 +3376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_6335" type="Const" version="opset1">
+		<layer id="218" name="Constant_6651" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3384,7 +3384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Subtract_6336" type="Subtract" version="opset1">
+		<layer id="219" name="Subtract_6652" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3400,7 +3400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Broadcast_6337" type="Broadcast" version="opset3">
+		<layer id="220" name="Broadcast_6653" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3416,7 +3416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Concat_6341" type="Concat" version="opset1">
+		<layer id="221" name="Concat_6657" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3435,7 +3435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Reshape_6342" type="Reshape" version="opset1">
+		<layer id="222" name="Reshape_6658" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3522,10 +3522,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="226" name="onnx::Conv_1707" type="Const" version="opset1">
+		<layer id="226" name="onnx::Conv_1719" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 3, 3" offset="242480" size="110592" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1707">
+				<port id="0" precision="FP32" names="onnx::Conv_1719">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3558,15 +3558,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="228" name="onnx::Conv_1708" type="Const" version="opset1">
+		<layer id="228" name="onnx::Conv_1720" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="353072" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1708">
+				<port id="0" precision="FP32" names="onnx::Conv_1720">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="229" name="Constant_6351" type="Const" version="opset1">
+		<layer id="229" name="Constant_6667" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3574,7 +3574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="ShapeOf_6357" type="ShapeOf" version="opset3">
+		<layer id="230" name="ShapeOf_6673" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3587,7 +3587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="ShapeOf_6349" type="ShapeOf" version="opset3">
+		<layer id="231" name="ShapeOf_6665" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3603,7 +3603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="ShapeOf_6350" type="ShapeOf" version="opset3">
+		<layer id="232" name="ShapeOf_6666" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3616,7 +3616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Constant_6352" type="Const" version="opset1">
+		<layer id="233" name="Constant_6668" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3624,7 +3624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Subtract_6353" type="Subtract" version="opset1">
+		<layer id="234" name="Subtract_6669" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3640,7 +3640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Broadcast_6354" type="Broadcast" version="opset3">
+		<layer id="235" name="Broadcast_6670" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3656,7 +3656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Concat_6358" type="Concat" version="opset1">
+		<layer id="236" name="Concat_6674" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3675,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Reshape_6359" type="Reshape" version="opset1">
+		<layer id="237" name="Reshape_6675" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3737,10 +3737,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="240" name="onnx::Conv_1710" type="Const" version="opset1">
+		<layer id="240" name="onnx::Conv_1722" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 64, 3, 3" offset="353328" size="147456" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1710">
+				<port id="0" precision="FP32" names="onnx::Conv_1722">
 					<dim>64</dim>
 					<dim>64</dim>
 					<dim>3</dim>
@@ -3773,15 +3773,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="242" name="onnx::Conv_1711" type="Const" version="opset1">
+		<layer id="242" name="onnx::Conv_1723" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="500784" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1711">
+				<port id="0" precision="FP32" names="onnx::Conv_1723">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="Constant_6367" type="Const" version="opset1">
+		<layer id="243" name="Constant_6683" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3789,7 +3789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_6373" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_6689" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3802,7 +3802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="ShapeOf_6365" type="ShapeOf" version="opset3">
+		<layer id="245" name="ShapeOf_6681" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3818,7 +3818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="ShapeOf_6366" type="ShapeOf" version="opset3">
+		<layer id="246" name="ShapeOf_6682" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3831,7 +3831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_6368" type="Const" version="opset1">
+		<layer id="247" name="Constant_6684" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3839,7 +3839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Subtract_6369" type="Subtract" version="opset1">
+		<layer id="248" name="Subtract_6685" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3855,7 +3855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Broadcast_6370" type="Broadcast" version="opset3">
+		<layer id="249" name="Broadcast_6686" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3871,7 +3871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Concat_6374" type="Concat" version="opset1">
+		<layer id="250" name="Concat_6690" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3890,7 +3890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Reshape_6375" type="Reshape" version="opset1">
+		<layer id="251" name="Reshape_6691" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3934,10 +3934,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="onnx::Conv_1713" type="Const" version="opset1">
+		<layer id="253" name="onnx::Conv_1725" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 1, 1" offset="501040" size="12288" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1713">
+				<port id="0" precision="FP32" names="onnx::Conv_1725">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>1</dim>
@@ -3970,15 +3970,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="onnx::Conv_1714" type="Const" version="opset1">
+		<layer id="255" name="onnx::Conv_1726" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="513328" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1714">
+				<port id="0" precision="FP32" names="onnx::Conv_1726">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Constant_6382" type="Const" version="opset1">
+		<layer id="256" name="Constant_6698" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3986,7 +3986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="ShapeOf_6388" type="ShapeOf" version="opset3">
+		<layer id="257" name="ShapeOf_6704" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3999,7 +3999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_6380" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_6696" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4015,7 +4015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_6381" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_6697" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4028,7 +4028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_6383" type="Const" version="opset1">
+		<layer id="260" name="Constant_6699" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4036,7 +4036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Subtract_6384" type="Subtract" version="opset1">
+		<layer id="261" name="Subtract_6700" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4052,7 +4052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Broadcast_6385" type="Broadcast" version="opset3">
+		<layer id="262" name="Broadcast_6701" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4068,7 +4068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Concat_6389" type="Concat" version="opset1">
+		<layer id="263" name="Concat_6705" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4087,7 +4087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Reshape_6390" type="Reshape" version="opset1">
+		<layer id="264" name="Reshape_6706" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4271,10 +4271,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="273" name="onnx::Conv_1716" type="Const" version="opset1">
+		<layer id="273" name="onnx::Conv_1728" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="790064" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1716">
+				<port id="0" precision="FP32" names="onnx::Conv_1728">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4307,15 +4307,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="onnx::Conv_1717" type="Const" version="opset1">
+		<layer id="275" name="onnx::Conv_1729" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="873008" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1717">
+				<port id="0" precision="FP32" names="onnx::Conv_1729">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="Constant_6405" type="Const" version="opset1">
+		<layer id="276" name="Constant_6721" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4323,7 +4323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="ShapeOf_6411" type="ShapeOf" version="opset3">
+		<layer id="277" name="ShapeOf_6727" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4336,7 +4336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="ShapeOf_6403" type="ShapeOf" version="opset3">
+		<layer id="278" name="ShapeOf_6719" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4352,7 +4352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="ShapeOf_6404" type="ShapeOf" version="opset3">
+		<layer id="279" name="ShapeOf_6720" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4365,7 +4365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_6406" type="Const" version="opset1">
+		<layer id="280" name="Constant_6722" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4373,7 +4373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="Subtract_6407" type="Subtract" version="opset1">
+		<layer id="281" name="Subtract_6723" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4389,7 +4389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="Broadcast_6408" type="Broadcast" version="opset3">
+		<layer id="282" name="Broadcast_6724" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4405,7 +4405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Concat_6412" type="Concat" version="opset1">
+		<layer id="283" name="Concat_6728" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Reshape_6413" type="Reshape" version="opset1">
+		<layer id="284" name="Reshape_6729" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4486,10 +4486,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="onnx::Conv_1719" type="Const" version="opset1">
+		<layer id="287" name="onnx::Conv_1731" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="873200" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1719">
+				<port id="0" precision="FP32" names="onnx::Conv_1731">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4522,15 +4522,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="onnx::Conv_1720" type="Const" version="opset1">
+		<layer id="289" name="onnx::Conv_1732" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="956144" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1720">
+				<port id="0" precision="FP32" names="onnx::Conv_1732">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_6421" type="Const" version="opset1">
+		<layer id="290" name="Constant_6737" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4538,7 +4538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="ShapeOf_6427" type="ShapeOf" version="opset3">
+		<layer id="291" name="ShapeOf_6743" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4551,7 +4551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="ShapeOf_6419" type="ShapeOf" version="opset3">
+		<layer id="292" name="ShapeOf_6735" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4567,7 +4567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="293" name="ShapeOf_6420" type="ShapeOf" version="opset3">
+		<layer id="293" name="ShapeOf_6736" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4580,7 +4580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="294" name="Constant_6422" type="Const" version="opset1">
+		<layer id="294" name="Constant_6738" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4588,7 +4588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="295" name="Subtract_6423" type="Subtract" version="opset1">
+		<layer id="295" name="Subtract_6739" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4604,7 +4604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="296" name="Broadcast_6424" type="Broadcast" version="opset3">
+		<layer id="296" name="Broadcast_6740" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4620,7 +4620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Concat_6428" type="Concat" version="opset1">
+		<layer id="297" name="Concat_6744" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4639,7 +4639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="298" name="Reshape_6429" type="Reshape" version="opset1">
+		<layer id="298" name="Reshape_6745" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4823,10 +4823,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="307" name="onnx::Conv_1722" type="Const" version="opset1">
+		<layer id="307" name="onnx::Conv_1734" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1085360" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1722">
+				<port id="0" precision="FP32" names="onnx::Conv_1734">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -4859,15 +4859,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="onnx::Conv_1723" type="Const" version="opset1">
+		<layer id="309" name="onnx::Conv_1735" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1122224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1723">
+				<port id="0" precision="FP32" names="onnx::Conv_1735">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_6444" type="Const" version="opset1">
+		<layer id="310" name="Constant_6760" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4875,7 +4875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="311" name="ShapeOf_6450" type="ShapeOf" version="opset3">
+		<layer id="311" name="ShapeOf_6766" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4888,7 +4888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="ShapeOf_6442" type="ShapeOf" version="opset3">
+		<layer id="312" name="ShapeOf_6758" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4904,7 +4904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="ShapeOf_6443" type="ShapeOf" version="opset3">
+		<layer id="313" name="ShapeOf_6759" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4917,7 +4917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_6445" type="Const" version="opset1">
+		<layer id="314" name="Constant_6761" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4925,7 +4925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Subtract_6446" type="Subtract" version="opset1">
+		<layer id="315" name="Subtract_6762" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4941,7 +4941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="316" name="Broadcast_6447" type="Broadcast" version="opset3">
+		<layer id="316" name="Broadcast_6763" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4957,7 +4957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="317" name="Concat_6451" type="Concat" version="opset1">
+		<layer id="317" name="Concat_6767" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4976,7 +4976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Reshape_6452" type="Reshape" version="opset1">
+		<layer id="318" name="Reshape_6768" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5038,10 +5038,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="onnx::Conv_1725" type="Const" version="opset1">
+		<layer id="321" name="onnx::Conv_1737" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1122352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1725">
+				<port id="0" precision="FP32" names="onnx::Conv_1737">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -5074,15 +5074,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="323" name="onnx::Conv_1726" type="Const" version="opset1">
+		<layer id="323" name="onnx::Conv_1738" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1159216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1726">
+				<port id="0" precision="FP32" names="onnx::Conv_1738">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_6460" type="Const" version="opset1">
+		<layer id="324" name="Constant_6776" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5090,7 +5090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="ShapeOf_6466" type="ShapeOf" version="opset3">
+		<layer id="325" name="ShapeOf_6782" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5103,7 +5103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="ShapeOf_6458" type="ShapeOf" version="opset3">
+		<layer id="326" name="ShapeOf_6774" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5119,7 +5119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="327" name="ShapeOf_6459" type="ShapeOf" version="opset3">
+		<layer id="327" name="ShapeOf_6775" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5132,7 +5132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="328" name="Constant_6461" type="Const" version="opset1">
+		<layer id="328" name="Constant_6777" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5140,7 +5140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Subtract_6462" type="Subtract" version="opset1">
+		<layer id="329" name="Subtract_6778" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5156,7 +5156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="330" name="Broadcast_6463" type="Broadcast" version="opset3">
+		<layer id="330" name="Broadcast_6779" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5172,7 +5172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Concat_6467" type="Concat" version="opset1">
+		<layer id="331" name="Concat_6783" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5191,7 +5191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Reshape_6468" type="Reshape" version="opset1">
+		<layer id="332" name="Reshape_6784" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5375,10 +5375,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="341" name="onnx::Conv_1728" type="Const" version="opset1">
+		<layer id="341" name="onnx::Conv_1740" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1196208" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1728">
+				<port id="0" precision="FP32" names="onnx::Conv_1740">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5411,15 +5411,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="343" name="onnx::Conv_1729" type="Const" version="opset1">
+		<layer id="343" name="onnx::Conv_1741" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1205424" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1729">
+				<port id="0" precision="FP32" names="onnx::Conv_1741">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_6483" type="Const" version="opset1">
+		<layer id="344" name="Constant_6799" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5427,7 +5427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="ShapeOf_6489" type="ShapeOf" version="opset3">
+		<layer id="345" name="ShapeOf_6805" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5440,7 +5440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_6481" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_6797" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="ShapeOf_6482" type="ShapeOf" version="opset3">
+		<layer id="347" name="ShapeOf_6798" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Constant_6484" type="Const" version="opset1">
+		<layer id="348" name="Constant_6800" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Subtract_6485" type="Subtract" version="opset1">
+		<layer id="349" name="Subtract_6801" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Broadcast_6486" type="Broadcast" version="opset3">
+		<layer id="350" name="Broadcast_6802" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Concat_6490" type="Concat" version="opset1">
+		<layer id="351" name="Concat_6806" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Reshape_6491" type="Reshape" version="opset1">
+		<layer id="352" name="Reshape_6807" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5590,10 +5590,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="355" name="onnx::Conv_1731" type="Const" version="opset1">
+		<layer id="355" name="onnx::Conv_1743" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1205488" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1731">
+				<port id="0" precision="FP32" names="onnx::Conv_1743">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5626,15 +5626,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="357" name="onnx::Conv_1732" type="Const" version="opset1">
+		<layer id="357" name="onnx::Conv_1744" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1214704" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1732">
+				<port id="0" precision="FP32" names="onnx::Conv_1744">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="358" name="Constant_6499" type="Const" version="opset1">
+		<layer id="358" name="Constant_6815" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5642,7 +5642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="359" name="ShapeOf_6505" type="ShapeOf" version="opset3">
+		<layer id="359" name="ShapeOf_6821" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5655,7 +5655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="360" name="ShapeOf_6497" type="ShapeOf" version="opset3">
+		<layer id="360" name="ShapeOf_6813" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5671,7 +5671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="361" name="ShapeOf_6498" type="ShapeOf" version="opset3">
+		<layer id="361" name="ShapeOf_6814" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5684,7 +5684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_6500" type="Const" version="opset1">
+		<layer id="362" name="Constant_6816" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5692,7 +5692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Subtract_6501" type="Subtract" version="opset1">
+		<layer id="363" name="Subtract_6817" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5708,7 +5708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Broadcast_6502" type="Broadcast" version="opset3">
+		<layer id="364" name="Broadcast_6818" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5724,7 +5724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Concat_6506" type="Concat" version="opset1">
+		<layer id="365" name="Concat_6822" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5743,7 +5743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Reshape_6507" type="Reshape" version="opset1">
+		<layer id="366" name="Reshape_6823" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5890,7 +5890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="374" name="Constant_6516" type="Const" version="opset1">
+		<layer id="374" name="Constant_6832" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6009,7 +6009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_6696" type="Const" version="opset1">
+		<layer id="384" name="Constant_7012" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6017,7 +6017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="ShapeOf_6697" type="ShapeOf" version="opset3">
+		<layer id="385" name="ShapeOf_7013" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6030,7 +6030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Broadcast_6698" type="Broadcast" version="opset3">
+		<layer id="386" name="Broadcast_7014" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6076,7 +6076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_6869" type="Const" version="opset1">
+		<layer id="388" name="Constant_7185" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -6192,7 +6192,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_6525" type="Const" version="opset1">
+		<layer id="398" name="Constant_6841" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6200,7 +6200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="399" name="ShapeOf_6526" type="ShapeOf" version="opset3">
+		<layer id="399" name="ShapeOf_6842" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6213,7 +6213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Broadcast_6527" type="Broadcast" version="opset3">
+		<layer id="400" name="Broadcast_6843" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6259,7 +6259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="402" name="Constant_6865" type="Const" version="opset1">
+		<layer id="402" name="Constant_7181" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -23262,7 +23262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1730" name="Constant_7487" type="Const" version="opset1">
+		<layer id="1730" name="Constant_7803" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="1225336" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -23342,7 +23342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1737" name="Constant_37995" type="Const" version="opset1">
+		<layer id="1737" name="Constant_38311" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1225384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23354,7 +23354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1738" name="Convert_37996" type="Convert" version="opset1">
+		<layer id="1738" name="Convert_38312" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23375,7 +23375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1739" name="Constant_37997" type="Const" version="opset1">
+		<layer id="1739" name="Constant_38313" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1232296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23443,15 +23443,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1742" name="onnx::Conv_1735" type="Const" version="opset1">
+		<layer id="1742" name="onnx::Conv_1747" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1232360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1735">
+				<port id="0" precision="FP32" names="onnx::Conv_1747">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1743" name="Constant_7494" type="Const" version="opset1">
+		<layer id="1743" name="Constant_7810" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23459,7 +23459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1744" name="ShapeOf_7500" type="ShapeOf" version="opset3">
+		<layer id="1744" name="ShapeOf_7816" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23472,7 +23472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1745" name="ShapeOf_7492" type="ShapeOf" version="opset3">
+		<layer id="1745" name="ShapeOf_7808" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23489,7 +23489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1746" name="ShapeOf_7493" type="ShapeOf" version="opset3">
+		<layer id="1746" name="ShapeOf_7809" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23502,7 +23502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1747" name="Constant_7495" type="Const" version="opset1">
+		<layer id="1747" name="Constant_7811" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23510,7 +23510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1748" name="Subtract_7496" type="Subtract" version="opset1">
+		<layer id="1748" name="Subtract_7812" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23526,7 +23526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1749" name="Broadcast_7497" type="Broadcast" version="opset3">
+		<layer id="1749" name="Broadcast_7813" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23542,7 +23542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1750" name="Concat_7501" type="Concat" version="opset1">
+		<layer id="1750" name="Concat_7817" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23561,7 +23561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1751" name="Reshape_7502" type="Reshape" version="opset1">
+		<layer id="1751" name="Reshape_7818" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23678,7 +23678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1759" name="Constant_37999" type="Const" version="opset1">
+		<layer id="1759" name="Constant_38315" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1232428" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23690,7 +23690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1760" name="Convert_38000" type="Convert" version="opset1">
+		<layer id="1760" name="Convert_38316" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23711,7 +23711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1761" name="Constant_38001" type="Const" version="opset1">
+		<layer id="1761" name="Constant_38317" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1239340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23779,15 +23779,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1764" name="onnx::Conv_1738" type="Const" version="opset1">
+		<layer id="1764" name="onnx::Conv_1750" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1239404" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1738">
+				<port id="0" precision="FP32" names="onnx::Conv_1750">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1765" name="Constant_7510" type="Const" version="opset1">
+		<layer id="1765" name="Constant_7826" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23795,7 +23795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1766" name="ShapeOf_7516" type="ShapeOf" version="opset3">
+		<layer id="1766" name="ShapeOf_7832" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23808,7 +23808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1767" name="ShapeOf_7508" type="ShapeOf" version="opset3">
+		<layer id="1767" name="ShapeOf_7824" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23825,7 +23825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1768" name="ShapeOf_7509" type="ShapeOf" version="opset3">
+		<layer id="1768" name="ShapeOf_7825" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23838,7 +23838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1769" name="Constant_7511" type="Const" version="opset1">
+		<layer id="1769" name="Constant_7827" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23846,7 +23846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1770" name="Subtract_7512" type="Subtract" version="opset1">
+		<layer id="1770" name="Subtract_7828" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23862,7 +23862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1771" name="Broadcast_7513" type="Broadcast" version="opset3">
+		<layer id="1771" name="Broadcast_7829" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23878,7 +23878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1772" name="Concat_7517" type="Concat" version="opset1">
+		<layer id="1772" name="Concat_7833" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23897,7 +23897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1773" name="Reshape_7518" type="Reshape" version="opset1">
+		<layer id="1773" name="Reshape_7834" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24014,7 +24014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1781" name="Constant_38003" type="Const" version="opset1">
+		<layer id="1781" name="Constant_38319" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1239472" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24026,7 +24026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Convert_38004" type="Convert" version="opset1">
+		<layer id="1782" name="Convert_38320" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24047,7 +24047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1783" name="Constant_38005" type="Const" version="opset1">
+		<layer id="1783" name="Constant_38321" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1246384" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24115,15 +24115,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1786" name="onnx::Conv_1741" type="Const" version="opset1">
+		<layer id="1786" name="onnx::Conv_1753" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1246448" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1741">
+				<port id="0" precision="FP32" names="onnx::Conv_1753">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1787" name="Constant_7526" type="Const" version="opset1">
+		<layer id="1787" name="Constant_7842" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24131,7 +24131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1788" name="ShapeOf_7532" type="ShapeOf" version="opset3">
+		<layer id="1788" name="ShapeOf_7848" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24144,7 +24144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1789" name="ShapeOf_7524" type="ShapeOf" version="opset3">
+		<layer id="1789" name="ShapeOf_7840" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24161,7 +24161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1790" name="ShapeOf_7525" type="ShapeOf" version="opset3">
+		<layer id="1790" name="ShapeOf_7841" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24174,7 +24174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1791" name="Constant_7527" type="Const" version="opset1">
+		<layer id="1791" name="Constant_7843" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24182,7 +24182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1792" name="Subtract_7528" type="Subtract" version="opset1">
+		<layer id="1792" name="Subtract_7844" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24198,7 +24198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Broadcast_7529" type="Broadcast" version="opset3">
+		<layer id="1793" name="Broadcast_7845" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24214,7 +24214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1794" name="Concat_7533" type="Concat" version="opset1">
+		<layer id="1794" name="Concat_7849" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24233,7 +24233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Reshape_7534" type="Reshape" version="opset1">
+		<layer id="1795" name="Reshape_7850" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24427,7 +24427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1809" name="Constant_38007" type="Const" version="opset1">
+		<layer id="1809" name="Constant_38323" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1246528" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -24439,7 +24439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1810" name="Convert_38008" type="Convert" version="opset1">
+		<layer id="1810" name="Convert_38324" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24460,7 +24460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1811" name="Constant_38009" type="Const" version="opset1">
+		<layer id="1811" name="Constant_38325" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1260352" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24528,15 +24528,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1814" name="onnx::Conv_1744" type="Const" version="opset1">
+		<layer id="1814" name="onnx::Conv_1756" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1260480" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1744">
+				<port id="0" precision="FP32" names="onnx::Conv_1756">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1815" name="Constant_7543" type="Const" version="opset1">
+		<layer id="1815" name="Constant_7859" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24544,7 +24544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1816" name="ShapeOf_7549" type="ShapeOf" version="opset3">
+		<layer id="1816" name="ShapeOf_7865" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24557,7 +24557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1817" name="ShapeOf_7541" type="ShapeOf" version="opset3">
+		<layer id="1817" name="ShapeOf_7857" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24574,7 +24574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1818" name="ShapeOf_7542" type="ShapeOf" version="opset3">
+		<layer id="1818" name="ShapeOf_7858" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24587,7 +24587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1819" name="Constant_7544" type="Const" version="opset1">
+		<layer id="1819" name="Constant_7860" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24595,7 +24595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1820" name="Subtract_7545" type="Subtract" version="opset1">
+		<layer id="1820" name="Subtract_7861" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24611,7 +24611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1821" name="Broadcast_7546" type="Broadcast" version="opset3">
+		<layer id="1821" name="Broadcast_7862" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24627,7 +24627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1822" name="Concat_7550" type="Concat" version="opset1">
+		<layer id="1822" name="Concat_7866" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24646,7 +24646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1823" name="Reshape_7551" type="Reshape" version="opset1">
+		<layer id="1823" name="Reshape_7867" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24763,7 +24763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1831" name="Constant_38011" type="Const" version="opset1">
+		<layer id="1831" name="Constant_38327" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1260612" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -24775,7 +24775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1832" name="Convert_38012" type="Convert" version="opset1">
+		<layer id="1832" name="Convert_38328" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24796,7 +24796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1833" name="Constant_38013" type="Const" version="opset1">
+		<layer id="1833" name="Constant_38329" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288260" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24864,15 +24864,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1836" name="onnx::Conv_1747" type="Const" version="opset1">
+		<layer id="1836" name="onnx::Conv_1759" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1288388" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1747">
+				<port id="0" precision="FP32" names="onnx::Conv_1759">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1837" name="Constant_7559" type="Const" version="opset1">
+		<layer id="1837" name="Constant_7875" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24880,7 +24880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1838" name="ShapeOf_7565" type="ShapeOf" version="opset3">
+		<layer id="1838" name="ShapeOf_7881" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24893,7 +24893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1839" name="ShapeOf_7557" type="ShapeOf" version="opset3">
+		<layer id="1839" name="ShapeOf_7873" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24910,7 +24910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1840" name="ShapeOf_7558" type="ShapeOf" version="opset3">
+		<layer id="1840" name="ShapeOf_7874" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24923,7 +24923,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1841" name="Constant_7560" type="Const" version="opset1">
+		<layer id="1841" name="Constant_7876" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24931,7 +24931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1842" name="Subtract_7561" type="Subtract" version="opset1">
+		<layer id="1842" name="Subtract_7877" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24947,7 +24947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1843" name="Broadcast_7562" type="Broadcast" version="opset3">
+		<layer id="1843" name="Broadcast_7878" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24963,7 +24963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1844" name="Concat_7566" type="Concat" version="opset1">
+		<layer id="1844" name="Concat_7882" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24982,7 +24982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1845" name="Reshape_7567" type="Reshape" version="opset1">
+		<layer id="1845" name="Reshape_7883" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25079,7 +25079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1852" name="Constant_38015" type="Const" version="opset1">
+		<layer id="1852" name="Constant_38331" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1, 1" offset="1288524" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -25091,7 +25091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1853" name="Convert_38016" type="Convert" version="opset1">
+		<layer id="1853" name="Convert_38332" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25112,7 +25112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1854" name="Constant_38017" type="Const" version="opset1">
+		<layer id="1854" name="Constant_38333" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1289036" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25180,15 +25180,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1857" name="onnx::Conv_1750" type="Const" version="opset1">
+		<layer id="1857" name="onnx::Conv_1762" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1289164" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1750">
+				<port id="0" precision="FP32" names="onnx::Conv_1762">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1858" name="Constant_7574" type="Const" version="opset1">
+		<layer id="1858" name="Constant_7890" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25196,7 +25196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1859" name="ShapeOf_7580" type="ShapeOf" version="opset3">
+		<layer id="1859" name="ShapeOf_7896" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25209,7 +25209,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1860" name="ShapeOf_7572" type="ShapeOf" version="opset3">
+		<layer id="1860" name="ShapeOf_7888" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25226,7 +25226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1861" name="ShapeOf_7573" type="ShapeOf" version="opset3">
+		<layer id="1861" name="ShapeOf_7889" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25239,7 +25239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1862" name="Constant_7575" type="Const" version="opset1">
+		<layer id="1862" name="Constant_7891" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25247,7 +25247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1863" name="Subtract_7576" type="Subtract" version="opset1">
+		<layer id="1863" name="Subtract_7892" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25263,7 +25263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1864" name="Broadcast_7577" type="Broadcast" version="opset3">
+		<layer id="1864" name="Broadcast_7893" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25279,7 +25279,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1865" name="Concat_7581" type="Concat" version="opset1">
+		<layer id="1865" name="Concat_7897" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25298,7 +25298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1866" name="Reshape_7582" type="Reshape" version="opset1">
+		<layer id="1866" name="Reshape_7898" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25492,7 +25492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1880" name="Constant_38019" type="Const" version="opset1">
+		<layer id="1880" name="Constant_38335" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1289308" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -25504,7 +25504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1881" name="Convert_38020" type="Convert" version="opset1">
+		<layer id="1881" name="Convert_38336" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25525,7 +25525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1882" name="Constant_38021" type="Const" version="opset1">
+		<layer id="1882" name="Constant_38337" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1330780" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25593,15 +25593,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1885" name="onnx::Conv_1753" type="Const" version="opset1">
+		<layer id="1885" name="onnx::Conv_1765" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1330972" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1753">
+				<port id="0" precision="FP32" names="onnx::Conv_1765">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_7591" type="Const" version="opset1">
+		<layer id="1886" name="Constant_7907" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25609,7 +25609,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1887" name="ShapeOf_7597" type="ShapeOf" version="opset3">
+		<layer id="1887" name="ShapeOf_7913" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25622,7 +25622,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="ShapeOf_7589" type="ShapeOf" version="opset3">
+		<layer id="1888" name="ShapeOf_7905" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25639,7 +25639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1889" name="ShapeOf_7590" type="ShapeOf" version="opset3">
+		<layer id="1889" name="ShapeOf_7906" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25652,7 +25652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1890" name="Constant_7592" type="Const" version="opset1">
+		<layer id="1890" name="Constant_7908" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25660,7 +25660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Subtract_7593" type="Subtract" version="opset1">
+		<layer id="1891" name="Subtract_7909" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25676,7 +25676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1892" name="Broadcast_7594" type="Broadcast" version="opset3">
+		<layer id="1892" name="Broadcast_7910" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25692,7 +25692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Concat_7598" type="Concat" version="opset1">
+		<layer id="1893" name="Concat_7914" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25711,7 +25711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1894" name="Reshape_7599" type="Reshape" version="opset1">
+		<layer id="1894" name="Reshape_7915" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25828,7 +25828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1902" name="Constant_38023" type="Const" version="opset1">
+		<layer id="1902" name="Constant_38339" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="1331168" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -25840,7 +25840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1903" name="Convert_38024" type="Convert" version="opset1">
+		<layer id="1903" name="Convert_38340" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25861,7 +25861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1904" name="Constant_38025" type="Const" version="opset1">
+		<layer id="1904" name="Constant_38341" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1393376" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25929,15 +25929,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1907" name="onnx::Conv_1756" type="Const" version="opset1">
+		<layer id="1907" name="onnx::Conv_1768" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1393568" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1756">
+				<port id="0" precision="FP32" names="onnx::Conv_1768">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1908" name="Constant_7607" type="Const" version="opset1">
+		<layer id="1908" name="Constant_7923" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25945,7 +25945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1909" name="ShapeOf_7613" type="ShapeOf" version="opset3">
+		<layer id="1909" name="ShapeOf_7929" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25958,7 +25958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1910" name="ShapeOf_7605" type="ShapeOf" version="opset3">
+		<layer id="1910" name="ShapeOf_7921" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25975,7 +25975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1911" name="ShapeOf_7606" type="ShapeOf" version="opset3">
+		<layer id="1911" name="ShapeOf_7922" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25988,7 +25988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1912" name="Constant_7608" type="Const" version="opset1">
+		<layer id="1912" name="Constant_7924" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25996,7 +25996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1913" name="Subtract_7609" type="Subtract" version="opset1">
+		<layer id="1913" name="Subtract_7925" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26012,7 +26012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1914" name="Broadcast_7610" type="Broadcast" version="opset3">
+		<layer id="1914" name="Broadcast_7926" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26028,7 +26028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1915" name="Concat_7614" type="Concat" version="opset1">
+		<layer id="1915" name="Concat_7930" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26047,7 +26047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1916" name="Reshape_7615" type="Reshape" version="opset1">
+		<layer id="1916" name="Reshape_7931" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26144,7 +26144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1923" name="Constant_38027" type="Const" version="opset1">
+		<layer id="1923" name="Constant_38343" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 1, 1, 1" offset="1393768" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -26156,7 +26156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1924" name="Convert_38028" type="Convert" version="opset1">
+		<layer id="1924" name="Convert_38344" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26177,7 +26177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1925" name="Constant_38029" type="Const" version="opset1">
+		<layer id="1925" name="Constant_38345" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1395304" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26245,15 +26245,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1928" name="onnx::Conv_1759" type="Const" version="opset1">
+		<layer id="1928" name="onnx::Conv_1771" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1395496" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1759">
+				<port id="0" precision="FP32" names="onnx::Conv_1771">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1929" name="Constant_7622" type="Const" version="opset1">
+		<layer id="1929" name="Constant_7938" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26261,7 +26261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1930" name="ShapeOf_7628" type="ShapeOf" version="opset3">
+		<layer id="1930" name="ShapeOf_7944" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26274,7 +26274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1931" name="ShapeOf_7620" type="ShapeOf" version="opset3">
+		<layer id="1931" name="ShapeOf_7936" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26291,7 +26291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1932" name="ShapeOf_7621" type="ShapeOf" version="opset3">
+		<layer id="1932" name="ShapeOf_7937" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26304,7 +26304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1933" name="Constant_7623" type="Const" version="opset1">
+		<layer id="1933" name="Constant_7939" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26312,7 +26312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1934" name="Subtract_7624" type="Subtract" version="opset1">
+		<layer id="1934" name="Subtract_7940" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26328,7 +26328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1935" name="Broadcast_7625" type="Broadcast" version="opset3">
+		<layer id="1935" name="Broadcast_7941" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26344,7 +26344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1936" name="Concat_7629" type="Concat" version="opset1">
+		<layer id="1936" name="Concat_7945" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26363,7 +26363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1937" name="Reshape_7630" type="Reshape" version="opset1">
+		<layer id="1937" name="Reshape_7946" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26557,7 +26557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1951" name="Constant_38031" type="Const" version="opset1">
+		<layer id="1951" name="Constant_38347" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1395700" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -26569,7 +26569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1952" name="Convert_38032" type="Convert" version="opset1">
+		<layer id="1952" name="Convert_38348" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26590,7 +26590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1953" name="Constant_38033" type="Const" version="opset1">
+		<layer id="1953" name="Constant_38349" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1437172" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26735,7 +26735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1962" name="Constant_38035" type="Const" version="opset1">
+		<layer id="1962" name="Constant_38351" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 3, 3, 3" offset="1437300" size="55296" />
 			<output>
 				<port id="0" precision="I8">
@@ -26747,7 +26747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1963" name="Convert_38036" type="Convert" version="opset1">
+		<layer id="1963" name="Convert_38352" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26768,7 +26768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1964" name="Constant_38037" type="Const" version="opset1">
+		<layer id="1964" name="Constant_38353" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1492596" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26885,7 +26885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1972" name="Constant_38039" type="Const" version="opset1">
+		<layer id="1972" name="Constant_38355" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1492732" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -26897,7 +26897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1973" name="Convert_38040" type="Convert" version="opset1">
+		<layer id="1973" name="Convert_38356" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26918,7 +26918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1974" name="Constant_38041" type="Const" version="opset1">
+		<layer id="1974" name="Constant_38357" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1520380" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26986,15 +26986,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1977" name="onnx::Conv_1762" type="Const" version="opset1">
+		<layer id="1977" name="onnx::Conv_1774" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1520508" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1762">
+				<port id="0" precision="FP32" names="onnx::Conv_1774">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1978" name="Constant_7645" type="Const" version="opset1">
+		<layer id="1978" name="Constant_7961" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27002,7 +27002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="ShapeOf_7651" type="ShapeOf" version="opset3">
+		<layer id="1979" name="ShapeOf_7967" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27015,7 +27015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1980" name="ShapeOf_7643" type="ShapeOf" version="opset3">
+		<layer id="1980" name="ShapeOf_7959" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27032,7 +27032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="ShapeOf_7644" type="ShapeOf" version="opset3">
+		<layer id="1981" name="ShapeOf_7960" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27045,7 +27045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1982" name="Constant_7646" type="Const" version="opset1">
+		<layer id="1982" name="Constant_7962" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27053,7 +27053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1983" name="Subtract_7647" type="Subtract" version="opset1">
+		<layer id="1983" name="Subtract_7963" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27069,7 +27069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Broadcast_7648" type="Broadcast" version="opset3">
+		<layer id="1984" name="Broadcast_7964" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27085,7 +27085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1985" name="Concat_7652" type="Concat" version="opset1">
+		<layer id="1985" name="Concat_7968" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27104,7 +27104,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Reshape_7653" type="Reshape" version="opset1">
+		<layer id="1986" name="Reshape_7969" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27221,7 +27221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1994" name="Constant_38043" type="Const" version="opset1">
+		<layer id="1994" name="Constant_38359" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1520640" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27233,7 +27233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1995" name="Convert_38044" type="Convert" version="opset1">
+		<layer id="1995" name="Convert_38360" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27254,7 +27254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1996" name="Constant_38045" type="Const" version="opset1">
+		<layer id="1996" name="Constant_38361" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1548288" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27322,15 +27322,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1999" name="onnx::Conv_1765" type="Const" version="opset1">
+		<layer id="1999" name="onnx::Conv_1777" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1548416" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1765">
+				<port id="0" precision="FP32" names="onnx::Conv_1777">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2000" name="Constant_7661" type="Const" version="opset1">
+		<layer id="2000" name="Constant_7977" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27338,7 +27338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2001" name="ShapeOf_7667" type="ShapeOf" version="opset3">
+		<layer id="2001" name="ShapeOf_7983" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27351,7 +27351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2002" name="ShapeOf_7659" type="ShapeOf" version="opset3">
+		<layer id="2002" name="ShapeOf_7975" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27368,7 +27368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2003" name="ShapeOf_7660" type="ShapeOf" version="opset3">
+		<layer id="2003" name="ShapeOf_7976" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27381,7 +27381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2004" name="Constant_7662" type="Const" version="opset1">
+		<layer id="2004" name="Constant_7978" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27389,7 +27389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2005" name="Subtract_7663" type="Subtract" version="opset1">
+		<layer id="2005" name="Subtract_7979" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27405,7 +27405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2006" name="Broadcast_7664" type="Broadcast" version="opset3">
+		<layer id="2006" name="Broadcast_7980" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27421,7 +27421,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2007" name="Concat_7668" type="Concat" version="opset1">
+		<layer id="2007" name="Concat_7984" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27440,7 +27440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2008" name="Reshape_7669" type="Reshape" version="opset1">
+		<layer id="2008" name="Reshape_7985" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27634,7 +27634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2022" name="Constant_38047" type="Const" version="opset1">
+		<layer id="2022" name="Constant_38363" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1548556" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27646,7 +27646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2023" name="Convert_38048" type="Convert" version="opset1">
+		<layer id="2023" name="Convert_38364" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27667,7 +27667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2024" name="Constant_38049" type="Const" version="opset1">
+		<layer id="2024" name="Constant_38365" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1562380" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27812,7 +27812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2033" name="Constant_38051" type="Const" version="opset1">
+		<layer id="2033" name="Constant_38367" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3, 3" offset="1562444" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27824,7 +27824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2034" name="Convert_38052" type="Convert" version="opset1">
+		<layer id="2034" name="Convert_38368" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27845,7 +27845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2035" name="Constant_38053" type="Const" version="opset1">
+		<layer id="2035" name="Constant_38369" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1576268" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27962,7 +27962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2043" name="Constant_38055" type="Const" version="opset1">
+		<layer id="2043" name="Constant_38371" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1576340" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -27974,7 +27974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2044" name="Convert_38056" type="Convert" version="opset1">
+		<layer id="2044" name="Convert_38372" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27995,7 +27995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2045" name="Constant_38057" type="Const" version="opset1">
+		<layer id="2045" name="Constant_38373" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1583252" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28063,15 +28063,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2048" name="onnx::Conv_1768" type="Const" version="opset1">
+		<layer id="2048" name="onnx::Conv_1780" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1583316" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1768">
+				<port id="0" precision="FP32" names="onnx::Conv_1780">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2049" name="Constant_7684" type="Const" version="opset1">
+		<layer id="2049" name="Constant_8000" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28079,7 +28079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2050" name="ShapeOf_7690" type="ShapeOf" version="opset3">
+		<layer id="2050" name="ShapeOf_8006" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28092,7 +28092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2051" name="ShapeOf_7682" type="ShapeOf" version="opset3">
+		<layer id="2051" name="ShapeOf_7998" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28109,7 +28109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2052" name="ShapeOf_7683" type="ShapeOf" version="opset3">
+		<layer id="2052" name="ShapeOf_7999" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28122,7 +28122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2053" name="Constant_7685" type="Const" version="opset1">
+		<layer id="2053" name="Constant_8001" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28130,7 +28130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2054" name="Subtract_7686" type="Subtract" version="opset1">
+		<layer id="2054" name="Subtract_8002" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28146,7 +28146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2055" name="Broadcast_7687" type="Broadcast" version="opset3">
+		<layer id="2055" name="Broadcast_8003" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28162,7 +28162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2056" name="Concat_7691" type="Concat" version="opset1">
+		<layer id="2056" name="Concat_8007" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28181,7 +28181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2057" name="Reshape_7692" type="Reshape" version="opset1">
+		<layer id="2057" name="Reshape_8008" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28298,7 +28298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2065" name="Constant_38059" type="Const" version="opset1">
+		<layer id="2065" name="Constant_38375" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1583384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28310,7 +28310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2066" name="Convert_38060" type="Convert" version="opset1">
+		<layer id="2066" name="Convert_38376" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28331,7 +28331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2067" name="Constant_38061" type="Const" version="opset1">
+		<layer id="2067" name="Constant_38377" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1590296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28399,15 +28399,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2070" name="onnx::Conv_1771" type="Const" version="opset1">
+		<layer id="2070" name="onnx::Conv_1783" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1590360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1771">
+				<port id="0" precision="FP32" names="onnx::Conv_1783">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2071" name="Constant_7700" type="Const" version="opset1">
+		<layer id="2071" name="Constant_8016" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28415,7 +28415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="ShapeOf_7706" type="ShapeOf" version="opset3">
+		<layer id="2072" name="ShapeOf_8022" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28428,7 +28428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2073" name="ShapeOf_7698" type="ShapeOf" version="opset3">
+		<layer id="2073" name="ShapeOf_8014" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28445,7 +28445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="ShapeOf_7699" type="ShapeOf" version="opset3">
+		<layer id="2074" name="ShapeOf_8015" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28458,7 +28458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2075" name="Constant_7701" type="Const" version="opset1">
+		<layer id="2075" name="Constant_8017" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28466,7 +28466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2076" name="Subtract_7702" type="Subtract" version="opset1">
+		<layer id="2076" name="Subtract_8018" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28482,7 +28482,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Broadcast_7703" type="Broadcast" version="opset3">
+		<layer id="2077" name="Broadcast_8019" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28498,7 +28498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2078" name="Concat_7707" type="Concat" version="opset1">
+		<layer id="2078" name="Concat_8023" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28517,7 +28517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Reshape_7708" type="Reshape" version="opset1">
+		<layer id="2079" name="Reshape_8024" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28832,7 +28832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2102" name="Constant_7722" type="Const" version="opset1">
+		<layer id="2102" name="Constant_8038" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28840,7 +28840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2103" name="ShapeOf_7723" type="ShapeOf" version="opset3">
+		<layer id="2103" name="ShapeOf_8039" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28853,7 +28853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2104" name="Broadcast_7724" type="Broadcast" version="opset3">
+		<layer id="2104" name="Broadcast_8040" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28869,7 +28869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2105" name="Constant_7728" type="Const" version="opset1">
+		<layer id="2105" name="Constant_8044" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28965,7 +28965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2113" name="Constant_7735" type="Const" version="opset1">
+		<layer id="2113" name="Constant_8051" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28973,7 +28973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2114" name="ShapeOf_7736" type="ShapeOf" version="opset3">
+		<layer id="2114" name="ShapeOf_8052" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28986,7 +28986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2115" name="Broadcast_7737" type="Broadcast" version="opset3">
+		<layer id="2115" name="Broadcast_8053" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29002,7 +29002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2116" name="Constant_7741" type="Const" version="opset1">
+		<layer id="2116" name="Constant_8057" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29079,7 +29079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2120" name="Constant_7746" type="Const" version="opset1">
+		<layer id="2120" name="Constant_8062" type="Const" version="opset1">
 			<data element_type="i64" shape="7" offset="1604296" size="56" />
 			<output>
 				<port id="0" precision="I64">
@@ -29149,7 +29149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2125" name="Constant_7752" type="Const" version="opset1">
+		<layer id="2125" name="Constant_8068" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29157,7 +29157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2126" name="ShapeOf_7753" type="ShapeOf" version="opset3">
+		<layer id="2126" name="ShapeOf_8069" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29170,7 +29170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2127" name="Broadcast_7754" type="Broadcast" version="opset3">
+		<layer id="2127" name="Broadcast_8070" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29303,7 +29303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2136" name="Constant_7766" type="Const" version="opset1">
+		<layer id="2136" name="Constant_8082" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29311,7 +29311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2137" name="ShapeOf_7767" type="ShapeOf" version="opset3">
+		<layer id="2137" name="ShapeOf_8083" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29324,7 +29324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2138" name="Broadcast_7768" type="Broadcast" version="opset3">
+		<layer id="2138" name="Broadcast_8084" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29396,7 +29396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2144" name="Constant_7776" type="Const" version="opset1">
+		<layer id="2144" name="Constant_8092" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29404,7 +29404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2145" name="ShapeOf_7777" type="ShapeOf" version="opset3">
+		<layer id="2145" name="ShapeOf_8093" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29417,7 +29417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2146" name="Broadcast_7778" type="Broadcast" version="opset3">
+		<layer id="2146" name="Broadcast_8094" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29542,7 +29542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_7790" type="Const" version="opset1">
+		<layer id="2154" name="Constant_8106" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29550,7 +29550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2155" name="ShapeOf_7791" type="ShapeOf" version="opset3">
+		<layer id="2155" name="ShapeOf_8107" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29563,7 +29563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Broadcast_7792" type="Broadcast" version="opset3">
+		<layer id="2156" name="Broadcast_8108" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29635,7 +29635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2162" name="Constant_7800" type="Const" version="opset1">
+		<layer id="2162" name="Constant_8116" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29643,7 +29643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="ShapeOf_7801" type="ShapeOf" version="opset3">
+		<layer id="2163" name="ShapeOf_8117" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29656,7 +29656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2164" name="Broadcast_7802" type="Broadcast" version="opset3">
+		<layer id="2164" name="Broadcast_8118" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29746,10 +29746,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2169" name="onnx::Conv_1773" type="Const" version="opset1">
+		<layer id="2169" name="onnx::Conv_1785" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 16, 1, 1, 1" offset="1604352" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1773">
+				<port id="0" precision="FP32" names="onnx::Conv_1785">
 					<dim>8</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -29786,15 +29786,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2171" name="onnx::Conv_1774" type="Const" version="opset1">
+		<layer id="2171" name="onnx::Conv_1786" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="1604864" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1774">
+				<port id="0" precision="FP32" names="onnx::Conv_1786">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_7815" type="Const" version="opset1">
+		<layer id="2172" name="Constant_8131" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29802,7 +29802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2173" name="ShapeOf_7821" type="ShapeOf" version="opset3">
+		<layer id="2173" name="ShapeOf_8137" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29815,7 +29815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="ShapeOf_7813" type="ShapeOf" version="opset3">
+		<layer id="2174" name="ShapeOf_8129" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29832,7 +29832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2175" name="ShapeOf_7814" type="ShapeOf" version="opset3">
+		<layer id="2175" name="ShapeOf_8130" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29845,7 +29845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2176" name="Constant_7816" type="Const" version="opset1">
+		<layer id="2176" name="Constant_8132" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29853,7 +29853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2177" name="Subtract_7817" type="Subtract" version="opset1">
+		<layer id="2177" name="Subtract_8133" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29869,7 +29869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2178" name="Broadcast_7818" type="Broadcast" version="opset3">
+		<layer id="2178" name="Broadcast_8134" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29885,7 +29885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2179" name="Concat_7822" type="Concat" version="opset1">
+		<layer id="2179" name="Concat_8138" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -29904,7 +29904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2180" name="Reshape_7823" type="Reshape" version="opset1">
+		<layer id="2180" name="Reshape_8139" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -32628,7 +32628,7 @@
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 839.9, &quot;fixed_bytes&quot;: 15457235, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 6000640}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 461.5, &quot;fixed_bytes&quot;: 235075}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 760.9, &quot;fixed_bytes&quot;: 30495967}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1260.1, &quot;fixed_bytes&quot;: 169173348, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 243.5, &quot;fixed_bytes&quot;: 193742937}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 4630}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 637.4, &quot;fixed_bytes&quot;: 192948847}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 739.2, &quot;fixed_bytes&quot;: 39946507, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5669754}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 459.5, &quot;fixed_bytes&quot;: 84235}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 697.5, &quot;fixed_bytes&quot;: 103036661}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1031.4, &quot;fixed_bytes&quot;: 163841425, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 214.1, &quot;fixed_bytes&quot;: 178426212}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 18521}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 530.0, &quot;fixed_bytes&quot;: 176943104}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1308.0, &quot;fixed_bytes&quot;: 175448064, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 207.6, &quot;fixed_bytes&quot;: 216143249}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.5, &quot;fixed_bytes&quot;: 46659}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 627.2, &quot;fixed_bytes&quot;: 215482902}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />

@@ -24,7 +24,7 @@ GOLDEN = Path(__file__).resolve().parent / "default_model.npz"
 CROP = (slice(128, 192), slice(256, 384))
 #: Keep every STEP-th pixel of each map (in both directions).
 STEP = 8
-MAPS = ("disparity", "initial", "matchability", "uncertainty")
+MAPS = ("disparity", "initial", "matchability", "uncertainty", "confidence")
 #: The engine settings of the golden run: the defaults, on the reference backend.
 CONFIG = {"provider": "cpu", "precision": "fp32"}
 
@@ -57,6 +57,8 @@ def golden_outputs() -> dict[str, np.ndarray]:
     out: dict[str, np.ndarray] = {"model_sha256": np.array(model_digest(config.resolved_model_dir))}
     for name in MAPS:
         full = getattr(result, name)
+        if full is None:  # a model without a confidence stage
+            continue
         out[name] = np.ascontiguousarray(full[::STEP, ::STEP], dtype=np.float32)
         out[f"{name}_mean"] = np.float64(full.mean(dtype=np.float64))
     return out

@@ -7,6 +7,9 @@ masks (``noc``: seen by both cameras). A training step of a probe on the cache t
 (~0.3-1.5 s at 4 x 128x256 on 2 cores, against 1.95 s a step with the frozen network in the loop).
 
     PYTHONPATH=. python bench/analysis/stage16/cache_frozen.py --train 1600 --out /tmp/probe
+
+With ``--bf16`` the frozen network's score volume and matchability graph run under PyTorch's bf16 autocast (the CSPN
+and the re-match stage in fp32), as the engine's OpenVINO bf16 backend gives them (stage 27d); the same crops.
 """
 
 from __future__ import annotations
@@ -35,10 +38,16 @@ RECIPE = ROOT / "models/recipes/stage15_rematch.toml"
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
 
 
+#: Whether :func:`frozen` runs the network up to the matchability under bf16 autocast (``--bf16``).
+BF16 = {"on": False}
+
+
 def frozen(model, left, right):
     """(CSPN disparity, matchability, re-match output) of the shipped model, each (B, 1, H, W)."""
     with torch.no_grad():
-        d, m, _ = model.matchability(model.score(left, right), left)
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=BF16["on"]):
+            d, m, _ = model.matchability(model.score(left, right), left)
+        d, m = d.float(), m.float()
         dc = model.refinement(model.normalize(left), d, -m)
         return dc, m, model.rematch(model.normalize(left), model.normalize(right), dc, m)
 
@@ -95,7 +104,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--train", type=int, default=1600, help="training crops (192x384)")
     ap.add_argument("--seed", type=int, default=900000, help="data seeds (stage 15 trained on 940000..)")
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--bf16", action="store_true", help="score and matchability under bf16 autocast (stage 27d)")
     args = ap.parse_args(argv)
+    BF16["on"] = args.bf16
     torch.set_num_threads(2)
     model = load_model(CHECKPOINT).eval()
     args.out.mkdir(parents=True, exist_ok=True)
