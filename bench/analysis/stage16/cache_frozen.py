@@ -9,7 +9,9 @@ masks (``noc``: seen by both cameras). A training step of a probe on the cache t
     PYTHONPATH=. python bench/analysis/stage16/cache_frozen.py --train 1600 --out /tmp/probe
 
 With ``--bf16`` the frozen network's score volume and matchability graph run under PyTorch's bf16 autocast (the CSPN
-and the re-match stage in fp32), as the engine's OpenVINO bf16 backend gives them (stage 27d); the same crops.
+and the re-match stage in fp32), as the engine's OpenVINO bf16 backend gives them (stage 27d); with ``--openvino
+PRECISION`` the shipped initial and matchability graphs (``dsm_infer/weights``) run on OpenVINO at that precision
+instead (stage 27e); the same crops.
 """
 
 from __future__ import annotations
@@ -40,13 +42,36 @@ CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
 
 #: Whether :func:`frozen` runs the network up to the matchability under bf16 autocast (``--bf16``).
 BF16 = {"on": False}
+#: With a precision (``--openvino``), :func:`frozen` takes the disparity and matchability from the shipped initial and
+#: matchability graphs on OpenVINO at it.
+OPENVINO: dict = {"precision": None, "graphs": {}}
+
+
+def openvino_maps(left: torch.Tensor, right: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(disparity, matchability) of the shipped graphs on OpenVINO at ``OPENVINO["precision"]``, two threads."""
+    from dsm_infer import contract as C
+    from dsm_infer.config import DEFAULT_MODEL_DIR
+    from dsm_infer.runtime.openvino import load_graphs
+
+    precision = OPENVINO["precision"]
+    graphs = OPENVINO["graphs"].get(precision)
+    if graphs is None:
+        graphs = OPENVINO["graphs"][precision] = load_graphs(DEFAULT_MODEL_DIR, precision, 2, (C.INITIAL, C.MATCH))
+    ln, rn = left.float().numpy(), right.float().numpy()
+    (score,) = graphs[C.INITIAL.name].run([C.SCORE], {C.LEFT: ln, C.RIGHT: rn})
+    feeds = {C.SCORE: score, **({C.LEFT: ln} if C.LEFT in graphs[C.MATCH.name].input_names() else {})}
+    d, m = graphs[C.MATCH.name].run([C.DISPARITY, C.MATCHABILITY], feeds)
+    return torch.from_numpy(d), torch.from_numpy(m)
 
 
 def frozen(model, left, right):
     """(CSPN disparity, matchability, re-match output) of the shipped model, each (B, 1, H, W)."""
     with torch.no_grad():
-        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=BF16["on"]):
-            d, m, _ = model.matchability(model.score(left, right), left)
+        if OPENVINO["precision"]:
+            d, m = openvino_maps(left, right)
+        else:
+            with torch.autocast("cpu", dtype=torch.bfloat16, enabled=BF16["on"]):
+                d, m, _ = model.matchability(model.score(left, right), left)
         d, m = d.float(), m.float()
         dc = model.refinement(model.normalize(left), d, -m)
         return dc, m, model.rematch(model.normalize(left), model.normalize(right), dc, m)
@@ -105,8 +130,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=900000, help="data seeds (stage 15 trained on 940000..)")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--bf16", action="store_true", help="score and matchability under bf16 autocast (stage 27d)")
+    ap.add_argument("--openvino", choices=("fp32", "bf16", "int8"), default=None,
+                    help="disparity and matchability from the shipped graphs on OpenVINO at this precision (27e)")
     args = ap.parse_args(argv)
     BF16["on"] = args.bf16
+    OPENVINO["precision"] = args.openvino
     torch.set_num_threads(2)
     model = load_model(CHECKPOINT).eval()
     args.out.mkdir(parents=True, exist_ok=True)
