@@ -204,10 +204,15 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
         run = functools.partial(run_pairs, engine, pairs, out, **options)
         session = contextlib.nullcontext()
     else:
-        from dsm_infer.batch.ray_batch import ray_session, run_pairs_on_ray
-        from dsm_infer.runtime.session import check_model_dir
+        from dsm_infer import contract as C
+        from dsm_infer.runtime.session import check_model_dir, declared_outputs
 
         check_model_dir(config.resolved_model_dir)
+        if validity.min_confidence is not None:  # refused here, before a cluster starts
+            refine_outputs = declared_outputs(config.resolved_model_dir / C.REFINE.filename)
+            check_confidence(validity, config.refine and C.CONFIDENCE in refine_outputs)
+        from dsm_infer.batch.ray_batch import ray_session, run_pairs_on_ray
+
         run = functools.partial(run_pairs_on_ray, config, pairs, out, ray_config, **options)
         session = ray_session(ray_config.address)
     with session:

@@ -147,6 +147,15 @@ def test_confidence_exports_with_parity_and_reaches_the_files_and_the_report(tmp
                                    "--min-confidence", "0.5"])
     assert run.exit_code != 0 and "confidence stage" in run.output and "Traceback" not in run.output
     assert not (tmp_path / "out2").exists()
+    # folders on Ray: refused by the driver from the graph's declared outputs, before a cluster starts
+    for side, img in (("L", left), ("R", right)):
+        (tmp_path / side).mkdir()
+        cv2.imwrite(str(tmp_path / side / "p.png"), img)
+    run = CliRunner().invoke(cli, ["infer", str(tmp_path / "L"), str(tmp_path / "R"), "-o", str(tmp_path / "out3"),
+                                   "--model", str(tmp_path / "plain"), "--provider", "cpu", "--min-confidence",
+                                   "0.5", "--ray", "--workers", "1"])
+    assert run.exit_code != 0 and "confidence stage" in run.output and "Traceback" not in run.output
+    assert not (tmp_path / "out3").exists()
 
 
 @pytest.mark.torch

@@ -301,6 +301,17 @@ def check_model_dir(model_dir: str | Path) -> Path:
     return model_dir
 
 
+def declared_outputs(path: str | Path) -> tuple[str, ...]:
+    """The output names a graph file declares, optional ones included, read by onnxruntime without running it (for a
+    caller that checks a model folder without loading an engine, as the Ray driver does).
+
+    Raises:
+        ContractError: onnxruntime cannot load the file.
+    """
+    session = make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
+    return tuple(o.name for o in session.get_outputs())
+
+
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
                need_refine: bool = True, cpu_mem_arena: bool = False, backend: Backend = CPU_FP32,
                ) -> tuple[dict[str, ort.InferenceSession], ModelInfo]:

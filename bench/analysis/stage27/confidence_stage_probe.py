@@ -127,6 +127,8 @@ def motorcycle(base, stage, bf16: bool = False) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--cache", type=Path, required=True)
+    ap.add_argument("--checkpoint", type=Path, default=CHECKPOINT,
+                    help="the frozen model (default: the shipped one; --attach writes onto it)")
     ap.add_argument("--steps", type=int, default=1500)
     ap.add_argument("--eval-every", type=int, default=500)
     ap.add_argument("--width", type=int, default=12)
@@ -137,11 +139,12 @@ def main(argv=None) -> int:
     ap.add_argument("--bf16-cache", type=Path, default=None,
                     help="a cache_frozen.py --bf16 twin of --cache: half the windows read its network outputs")
     ap.add_argument("--attach", type=Path, default=None,
-                    help="write the shipped checkpoint with this stage in it (models/confidence.py) to this path")
+                    help="write the shipped checkpoint with this stage in it (models/confidence.py) to this "
+                         "path; give the run's --steps and --width, which the checkpoint records")
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
     torch.manual_seed(0)
-    base = load_model(CHECKPOINT).eval()
+    base = load_model(args.checkpoint).eval()
     for p in base.parameters():
         p.requires_grad_(False)
     stage = ConfidenceStage(args.width, args.occlusion)
@@ -201,7 +204,7 @@ def attach(stage: ConfidenceStage, args) -> None:
     ``confidence_fit``; checked by loading it back."""
     from models.checkpoint import TRAIN_FORMAT, read_checkpoint, save_state
 
-    obj = read_checkpoint(CHECKPOINT)
+    obj = read_checkpoint(args.checkpoint)
     key = "model_config" if obj["format"] == TRAIN_FORMAT else "config"
     state = {k: v for k, v in obj["model"].items() if not k.startswith("confidence.")}
     state.update({f"confidence.{k}": v for k, v in stage.state_dict().items()})
