@@ -271,13 +271,28 @@ def final_checks(base, fus, held) -> dict:
     return out
 
 
+def motorcycle_inputs(base, left, right, scale: float):
+    """The pair at input ``scale`` (0.5: enlarged 2x) padded to /32, the frozen model's (CSPN disparity, matchability,
+    re-match output) on it, SGBM's candidate and validity (range from the model, on the unpadded pair, then padded)
+    and the unpadded size: ``(lt, rt, dc, m, dr, ds, sv, (h, w))``."""
+    from bench.analysis.stage16.cache_frozen import frozen, padded_tensor
+    from dsm_infer.runtime.scaling import resize_views
+
+    lv, rv = resize_views(left, right, scale)
+    hh, ww = lv.shape[:2]
+    lt, rt = padded_tensor(lv), padded_tensor(rv)
+    dc, m, dr = frozen(base, lt, rt)
+    ds, sv = with_sgbm(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
+    pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
+    return lt, rt, dc, m, dr, F.pad(ds, pad, mode="replicate"), F.pad(sv, pad), (hh, ww)
+
+
 def motorcycle_scales(base, fus) -> dict:
     """bad-2 / EPE / left-only bad-2 of the model, SGBM (range from the model) and the stage (soft, hard) on
     Motorcycle at input scale 1 and 0.5 (enlarged 2x, as ``auto`` picks), maps restored to the input size."""
     from bench.analysis.errors.motorcycle_errors import left_only
-    from bench.analysis.stage16.cache_frozen import frozen, padded_tensor
     from bench.real_pairs import load_motorcycle
-    from dsm_infer.runtime.scaling import resize_views, restore_map
+    from dsm_infer.runtime.scaling import restore_map
 
     left, right, gt = load_motorcycle()
     h, w = gt.shape
@@ -286,14 +301,7 @@ def motorcycle_scales(base, fus) -> dict:
     truth = np.nan_to_num(gt)
     res: dict = {}
     for scale in (1.0, 0.5):
-        lv, rv = resize_views(left, right, scale)
-        hh, ww = lv.shape[:2]
-
-        lt, rt = padded_tensor(lv), padded_tensor(rv)
-        dc, m, dr = frozen(base, lt, rt)
-        ds, sv = with_sgbm(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
-        pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
-        ds, sv = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
+        lt, rt, dc, m, dr, ds, sv, (hh, ww) = motorcycle_inputs(base, left, right, scale)
         maps = {"model": dr, "sgbm": ds, **{f"stage_{mode}": make_forward(base, fus, mode)(lt, rt, dc, m, ds, sv)
                                             for mode in ("soft", "hard")}}
         row = {}

@@ -27,7 +27,6 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import torch.nn.functional as F
 
 ROOT = Path(__file__).resolve().parents[3]
 if str(ROOT) not in sys.path:
@@ -96,9 +95,9 @@ def motorcycle(base, stage, bf16: bool = False) -> dict:
     """Motorcycle at input scale 1 and 0.5 (enlarged 2x, as ``auto`` picks), maps restored to the input size;
     ``bf16``: also with the network's score and matchability under bf16 autocast (keys ``1.0_bf16``, ``0.5_bf16``)."""
     from bench.analysis.stage16 import cache_frozen
-    from bench.analysis.stage16.cache_frozen import frozen, padded_tensor
+    from bench.analysis.stage25.sgbm_fusion_probe import motorcycle_inputs
     from bench.real_pairs import load_motorcycle
-    from dsm_infer.runtime.scaling import resize_views, restore_map
+    from dsm_infer.runtime.scaling import restore_map
 
     stage.eval()
     left, right, gt = load_motorcycle()
@@ -107,13 +106,7 @@ def motorcycle(base, stage, bf16: bool = False) -> dict:
     res = {}
     for scale, on in [(1.0, False), (0.5, False)] + ([(1.0, True), (0.5, True)] if bf16 else []):
         cache_frozen.BF16["on"] = on
-        lv, rv = resize_views(left, right, scale)
-        hh, ww = lv.shape[:2]
-        lt, rt = padded_tensor(lv), padded_tensor(rv)
-        dc, m, dr = frozen(base, lt, rt)
-        ds, sv = with_sgbm(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
-        pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
-        ds, sv = F.pad(ds, pad, mode="replicate"), F.pad(sv, pad)
+        lt, rt, dc, m, _, ds, sv, (hh, ww) = motorcycle_inputs(base, left, right, scale)
         final, sig = signals(base, stage, lt, rt, dc, m, ds, sv)
         back = lambda t: restore_map(np2(t, hh, ww), (h, w), scale)  # noqa: E731
         res[str(scale) + ("_bf16" if on else "")] = ranking([(back(final), np.nan_to_num(gt), known,
