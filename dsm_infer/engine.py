@@ -466,8 +466,7 @@ class StereoEngine:
             t2 = time.perf_counter()
             timings["initial"] = timings.get("initial", 0.0) + (t1 - t0)
             timings["matchability"] = timings.get("matchability", 0.0) + (t2 - t1)
-        final = disp
-        confidence = None
+        final, outs = disp, {}
         if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
@@ -483,12 +482,10 @@ class StereoEngine:
                 list(wanted), {n: feeds[n] for n in names}))))
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
             final = outs[C.REFINED]
-            if C.CONFIDENCE in outs:
-                confidence = outs[C.CONFIDENCE]
         maps = {"disparity": final[0, 0], "initial": disp[0, 0], "matchability": match[0, 0],
                 "uncertainty": unc[0, 0]}
-        if confidence is not None:
-            maps["confidence"] = confidence[0, 0]
+        if C.CONFIDENCE in outs:
+            maps["confidence"] = outs[C.CONFIDENCE][0, 0]
         return maps
 
     def _matchability(self, session, score: np.ndarray, lt: np.ndarray, strip: int | None) -> list[np.ndarray]:
@@ -666,17 +663,12 @@ class StereoEngine:
     def gives_confidence(self) -> bool:
         """Results carry a confidence (``StereoResult.confidence``): the model has a confidence stage and the refine
         graph runs."""
-        return self._has_confidence
-
-    @property
-    def _has_confidence(self) -> bool:
-        """The refine graph runs and outputs a confidence (a model with the confidence stage)."""
         return self.config.refine and C.CONFIDENCE in self._info.outputs(C.REFINE)
 
     @property
     def _maps(self) -> tuple[str, ...]:
         """The maps a window's run gives (and tiles blend)."""
-        return _MAPS + (("confidence",) if self._has_confidence else ())
+        return _MAPS + (("confidence",) if self.gives_confidence else ())
 
     @property
     def _reads_sgbm(self) -> bool:

@@ -79,7 +79,7 @@ def engines(args):
 
     rng = np.random.default_rng(0)
     noise = rng.uniform(0, 255, (args.height, args.width + 9)).astype(np.float32)
-    texture = np.clip(cv2_blur(noise), 0, 255).astype(np.uint8)
+    texture = np.clip(stretched_blur(noise), 0, 255).astype(np.uint8)
     left = np.repeat(texture[:, 9:, None], 3, axis=2)
     right = np.repeat(texture[:, :-9, None], 3, axis=2)
     calls = []
@@ -89,7 +89,8 @@ def engines(args):
     return calls, [(left, right)] * 2
 
 
-def cv2_blur(x):
+def stretched_blur(x):
+    """Blurred noise with its contrast stretched back (a texture SGBM and the network both match)."""
     import cv2
 
     return cv2.GaussianBlur(x, (0, 0), 1.5) * 3 - 255
