@@ -1,15 +1,17 @@
-"""Where does the 2x enlargement pay: in the matching, or also in the refine graph? A weight-free probe.
+"""Where does the 2x enlargement pay: in the matching, in SGBM, or also in the refine graph? A weight-free probe.
 
-``--scale auto`` runs small pairs enlarged 2x: all three graphs see four times the pixels. This runs, on the same
-pairs, (a) the pair at scale 1; (b) all three graphs at 2x (what ``auto`` does on them); (c) the initial and
-matchability graphs at 2x, their disparity and matchability brought back to the input's size (the engine's own
-``restore_map``), and the refine graph (CSPN + re-match) at scale 1 on the original views. Held-out generated photo
-pairs (sharp and default rendering, 256x512, largest disparity <= ``--max-disparity`` px so a 2x enlargement stays
-within the network's range) and Motorcycle (a check). bad-2 % and EPE pooled over each set's pixels, and the
-engine's seconds per set (onnxruntime fp32, so every graph runs on the same backend).
+``--scale auto`` runs small pairs enlarged 2x: all three graphs (and SGBM, the fusion stage's candidate) see four
+times the pixels. This runs, on the same pairs: (a) the pair at scale 1; (b) everything at 2x (what ``auto`` did on
+them up to stage 28); (c) the initial and matchability graphs at 2x, their maps brought back to the input's size
+(``restore_map``), SGBM and the refine graph (CSPN, fusion, re-match, confidence) at scale 1 on the original views;
+(d) as (c) with SGBM run on the enlarged pair and its disparity brought back (area), its validity where more than
+half the enlarged pixels were valid. Held-out generated photo pairs (sharp and default rendering, 256x512, largest
+disparity <= ``--max-disparity`` px so a 2x enlargement stays within the network's range) and Motorcycle (a check).
+bad-2 % and EPE pooled over each set's pixels, and the seconds per set, on the engine's ``auto`` backend
+(``--precision``).
 
     PYTHONPATH=. python bench/analysis/hybrid_scale_probe.py --pairs 32 \
-        --json bench/results/default_model/hybrid_scale_probe.json
+        --json bench/results/default_model/analysis_stage29/hybrid_scale_probe.json
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ import sys
 import time
 from pathlib import Path
 
+import cv2
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -27,27 +30,36 @@ for p in (ROOT, ROOT / "bench", ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import probe_arguments, probe_sets, write_report  # noqa: E402
 from dsm_infer import contract as C  # noqa: E402
-from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig  # noqa: E402
+from dsm_infer.classical.candidate import candidate  # noqa: E402
+from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 from dsm_infer.runtime.padding import Padder  # noqa: E402
+from dsm_infer.runtime.scaling import resize_views  # noqa: E402
 
-MODES = ("scale1", "all_2x", "match_2x_refine_1x")
-
-
-def refine_at_input(session, left, right, disparity, matchability) -> np.ndarray:
-    """The refine graph on the unpadded (H, W) maps and views at their own size (padded to the stride)."""
-    pad = Padder(left.shape[:2])
-    lt, rt, d, m = pad.pad(left, right, disparity, matchability)
-    feeds = {C.LEFT: np.ascontiguousarray(lt.transpose(2, 0, 1)[None], np.float32),
-             C.RIGHT: np.ascontiguousarray(rt.transpose(2, 0, 1)[None], np.float32),
-             C.DISPARITY: np.ascontiguousarray(d[None, None], np.float32),
-             C.MATCHABILITY: np.ascontiguousarray(m[None, None], np.float32)}
-    names = [i.name for i in session.get_inputs()]
-    (out,) = session.run([C.REFINED], {n: feeds[n] for n in names})
-    return pad.unpad(out[0, 0])
+MODES = ("scale1", "all_2x", "match_2x_refine_1x", "match_sgbm_2x_refine_1x")
+SCALE = 0.5
 
 
-def run_set(engines, refine, pairs) -> dict[str, dict[str, float]]:
+def refine_at_input(engine: StereoEngine, first, left, right, sgbm_enlarged: bool) -> np.ndarray:
+    """The refine graph at the input's size on ``first`` (a result at ``SCALE`` without the refine graph), SGBM's
+    candidate from the input pair or from the enlarged one."""
+    hw = left.shape[:2]
+    if sgbm_enlarged:
+        lv, rv = resize_views(left, right, SCALE)
+        hint = cv2.resize(first.initial, (lv.shape[1], lv.shape[0]), interpolation=cv2.INTER_LINEAR) / SCALE
+        cand, valid = candidate(lv, rv, hint)
+        cand = cv2.resize(cand, (hw[1], hw[0]), interpolation=cv2.INTER_AREA) * np.float32(SCALE)
+        valid = (cv2.resize(valid, (hw[1], hw[0]), interpolation=cv2.INTER_AREA) > 0.5).astype(np.float32)
+    else:
+        cand, valid = candidate(left, right, first.initial)
+    pad = Padder(hw, multiple=C.STRIDE, mode="edge")
+    lp, rp, d, m, u, c, v = pad.pad(left, right, first.initial, first.matchability, first.uncertainty,
+                                    cand.astype(np.float32), valid.astype(np.float32))
+    maps = engine._run(lp, rp, {}, first={"initial": d, "matchability": m, "uncertainty": u}, sgbm=(c, v))
+    return pad.unpad(maps["disparity"])
+
+
+def run_set(engines, pairs) -> dict[str, dict[str, float]]:
     stats = {m: {"bad": 0, "err": 0.0, "n": 0, "s": 0.0} for m in MODES}
     for left, right, gt, valid in pairs:
         for mode in MODES:
@@ -57,8 +69,8 @@ def run_set(engines, refine, pairs) -> dict[str, dict[str, float]]:
             elif mode == "all_2x":
                 d = engines["2x"].predict(left, right).disparity
             else:
-                r = engines["2x_norefine"].predict(left, right)
-                d = refine_at_input(refine, left, right, r.disparity, r.matchability)
+                first = engines["2x_norefine"].predict(left, right)
+                d = refine_at_input(engines["1x"], first, left, right, mode.startswith("match_sgbm"))
             stats[mode]["s"] += time.perf_counter() - t0
             err = np.abs(d - gt)[valid]
             stats[mode]["bad"] += int((err > 2.0).sum())
@@ -69,22 +81,21 @@ def run_set(engines, refine, pairs) -> dict[str, dict[str, float]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import onnxruntime as ort  # noqa: PLC0415
-
-    args = probe_arguments(__doc__).parse_args(argv)
+    ap = probe_arguments(__doc__)
+    ap.add_argument("--precision", default="auto")
+    args = ap.parse_args(argv)
     sets = probe_sets(args.pairs, args.max_disparity)
-    cfg = {"provider": "cpu", "precision": "fp32"}
+    cfg = {"precision": args.precision}
     engines = {"1x": StereoEngine(EngineConfig(scale="1x", **cfg)), "2x": StereoEngine(EngineConfig(scale="2x", **cfg)),
                "2x_norefine": StereoEngine(EngineConfig(scale="2x", refine=False, **cfg))}
-    opts = ort.SessionOptions()
-    refine = ort.InferenceSession(str(DEFAULT_MODEL_DIR / C.REFINE.filename), opts, providers=["CPUExecutionProvider"])
-    print({k: len(v) for k, v in sets.items()}, f"pairs (photo sets: largest disparity <= {args.max_disparity:g} px)")
+    print({k: len(v) for k, v in sets.items()}, f"pairs (photo sets: largest disparity <= {args.max_disparity:g} px),",
+          engines["1x"].backend.label)
     out = {}
     for name, pairs in sets.items():
-        out[name] = run_set(engines, refine, pairs)
+        out[name] = run_set(engines, pairs)
         print(name + ": " + "  ".join(f"{m} bad-2 {v['bad2']:6.2f} % EPE {v['epe']:.3f} ({v['seconds']:.1f} s)"
                                       for m, v in out[name].items()), flush=True)
-    write_report(args, sets, sets=out)
+    write_report(args, sets, backend=engines["1x"].backend.label, sets=out)
     return 0
 
 
