@@ -473,3 +473,29 @@ def test_refine_int8_scope_quantizes_only_the_two_cnn_bodies():
                  "/rematch/AveragePool_5", "/refinement/Mul_3", "Multiply_62549"):
         assert kept_float(name), name
     assert set(FLOAT_SCOPES) == {C.INITIAL.name, C.REFINE.name}
+
+
+@needs_openvino
+def test_bf16_runs_a_refine_graph_with_a_confidence_from_its_int8_file_else_in_fp32(onnx_model_dir, tmp_path):
+    """bf16 worsens the confidence's ranking (docs/backends.md): on bf16 the default model's refine graph, which
+    gives a confidence, runs its int8 IR, or fp32 where the folder has none; the other graphs, and a refine graph
+    without a confidence, stay bf16; fp32 and int8 are what they say."""
+    from dsm_infer.config import DEFAULT_MODEL_DIR
+
+    precision = openvino_runtime.graph_precision
+    if not (DEFAULT_MODEL_DIR / C.REFINE.filename).is_file():
+        pytest.skip("no default model shipped")
+    assert openvino_runtime.int8_graphs(DEFAULT_MODEL_DIR) == (C.INITIAL.name, C.REFINE.name)
+    assert precision(DEFAULT_MODEL_DIR, C.REFINE, "bf16") == "int8"
+    assert precision(DEFAULT_MODEL_DIR, C.INITIAL, "bf16") == precision(DEFAULT_MODEL_DIR, C.MATCH, "bf16") == "bf16"
+    assert [precision(DEFAULT_MODEL_DIR, C.REFINE, p) for p in ("fp32", "int8")] == ["fp32", "int8"]
+    fp32_only = tmp_path / "fp32_only"
+    fp32_only.mkdir()
+    for spec in C.GRAPHS:
+        (fp32_only / spec.filename).write_bytes((DEFAULT_MODEL_DIR / spec.filename).read_bytes())
+    assert precision(fp32_only, C.REFINE, "bf16") == "fp32"
+    assert precision(onnx_model_dir, C.REFINE, "bf16") == "bf16"  # the test variant has no confidence stage
+    graphs = openvino_runtime.load_graphs(DEFAULT_MODEL_DIR, "bf16", 1)
+    assert graphs[C.REFINE.name].path == openvino_runtime.int8_path(DEFAULT_MODEL_DIR, C.REFINE)
+    assert graphs[C.REFINE.name].config()["INFERENCE_PRECISION_HINT"] == "f32"
+    assert graphs[C.INITIAL.name].config()["INFERENCE_PRECISION_HINT"] == "bf16"

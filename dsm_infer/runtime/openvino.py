@@ -145,6 +145,24 @@ def graph_file(model_dir: Path, spec: C.GraphSpec, precision: str) -> Path:
     return Path(model_dir) / spec.filename
 
 
+def graph_precision(model_dir: Path, spec: C.GraphSpec, precision: str) -> str:
+    """The precision graph ``spec`` runs at on the backend ``precision``: the backend's own, except that on bf16 a
+    refine graph with a confidence output runs its int8 IR where the folder has one (fp32 where not).
+
+    Why: bf16 leaves the refined disparity as it is but worsens the confidence's ranking of its errors (bad-2
+    sparsification AUC over the optimal, the default model on the Zen 5: Motorcycle 3.84x -> 4.74x at scale 1,
+    held-out sharp photo pairs 2.19x -> 2.49x, default photo pairs 2.29x -> 2.40x; the bf16 initial and
+    matchability graphs change nothing there), while the int8 refine graph ranks as fp32 does (3.81x, 2.20x,
+    2.30x) and runs as fast as bf16 (0.144 against 0.143 s at 384x1248; docs/backends.md)."""
+    if precision != "bf16" or spec is not C.REFINE:
+        return precision
+    path = Path(model_dir) / spec.filename
+    outputs = {name for port in _read(str(path), path.stat().st_mtime).outputs for name in port.get_names()}
+    if C.CONFIDENCE not in outputs:
+        return precision
+    return "int8" if spec.name in int8_graphs(model_dir) else "fp32"
+
+
 @functools.lru_cache(maxsize=16)
 def _read(path: str, mtime: float):
     """The model read from ``path`` (cached per file version; callers reshape a clone)."""
@@ -289,4 +307,8 @@ class OpenVINOGraph:
 def load_graphs(model_dir: Path, precision: str, threads: int,
                 graphs: Sequence[C.GraphSpec] = C.GRAPHS) -> dict[str, OpenVINOGraph]:
     """One :class:`OpenVINOGraph` per graph of ``model_dir``, keyed by graph name (nothing compiled yet)."""
-    return {spec.name: OpenVINOGraph(graph_file(model_dir, spec, precision), precision, threads) for spec in graphs}
+    out = {}
+    for spec in graphs:
+        p = graph_precision(model_dir, spec, precision)
+        out[spec.name] = OpenVINOGraph(graph_file(model_dir, spec, p), p, threads)
+    return out

@@ -259,10 +259,11 @@ def load_static(model_dir: Path, hw: tuple[int, int], max_disparity: int, *, bac
     Raises:
         ContractError: a graph cannot be compiled for this shape.
     """
-    from .openvino import OpenVINOGraph, graph_file, locale_kept  # noqa: PLC0415 (optional dependency)
+    from .openvino import OpenVINOGraph, graph_file, graph_precision, locale_kept  # noqa: PLC0415 (optional)
 
     def compiled(spec: C.GraphSpec) -> tuple[str, OpenVINOGraph]:
-        graph = OpenVINOGraph(graph_file(model_dir, spec, backend.precision), backend.precision, intra_op_threads)
+        precision = graph_precision(model_dir, spec, backend.precision)
+        graph = OpenVINOGraph(graph_file(model_dir, spec, precision), precision, intra_op_threads)
         graph.prepare(static_input_shapes(spec, hw, max_disparity, (inputs or {}).get(spec.name)))
         return spec.name, graph
 
