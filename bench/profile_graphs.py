@@ -121,10 +121,9 @@ def main(argv: list[str] | None = None) -> int:
     names = set(graphs["refine"].input_names())
     feeds = {C.LEFT: left, C.DISPARITY: out[C.DISPARITY], C.MATCHABILITY: out[C.MATCHABILITY],
              **({C.RIGHT: right} if C.RIGHT in names else {})}
-    if C.SGBM in names:  # a model with the fusion stage: SGBM's candidate, as the engine computes it
-        from dsm_infer.classical.candidate import candidate_batch  # noqa: PLC0415
+    from dsm_infer.classical.feeds import batch_maps  # noqa: PLC0415
 
-        feeds[C.SGBM], feeds[C.SGBM_VALID] = candidate_batch(left, right, out[C.DISPARITY])
+    feeds |= batch_maps(names, left, right, out[C.DISPARITY])  # SGBM's maps where the model reads them, as the engine
     results["refine"] = profile_graph(graphs["refine"], feeds, args.repeats, args.depth)
 
     total = sum(r["wall_s"] for r in results.values())

@@ -10,13 +10,17 @@ is exported as three ONNX graphs. No full-resolution D x H x W volume ever cross
                   trilinear x4 upsampling, softmax, soft-argmin, entropy and the uncertainty head,
                   computed in one pass so the full-resolution volume lives only inside this graph.
                   A model with learned (convex) upsampling also takes the left image, to place edges.
-``refine``        left, disparity, matchability [, right] [, sgbm, sgbm_valid]  ->  refined [, confidence]
+``refine``        left, disparity, matchability [, right] [, sgbm, sgbm_valid] [, sgbm_right, sgbm_right_valid]
+                  ->  refined [, confidence]
                   (each (B, 1, H, W)) matchability-aware CSPN (kernel UNet + 24 propagation steps). A model with
                   hypothesis selection, a fine or a re-match stage also takes the right image. A model with a fusion
                   stage (models/fusion.py) also takes SGBM's disparity, its holes filled, and SGBM's own
                   validity (1 kept, 0 not), which the engine computes with ``dsm_infer.classical.candidate``
-                  (range from the initial disparity) and the graph chooses from per pixel. A model with a
-                  confidence stage (models/confidence.py) also outputs the confidence of the refined disparity.
+                  (range from the initial disparity) and the graph chooses from per pixel. A model with the
+                  occlusion refill (models/occlusion.py) also takes SGBM's right-view disparity and its validity
+                  (``dsm_infer.classical.occlusion``), against which it checks its disparity and refills the pixels
+                  it contradicts. A model with a confidence stage (models/confidence.py) also outputs the
+                  confidence of the refined disparity.
 
 Disparity is in pixels of the input resolution, for the left view, positive: a left pixel at column x
 matches the right pixel at column x - d. Matchability is the paper's M = sum_d P_d log P_d (<= 0, higher
@@ -67,6 +71,8 @@ UNCERTAINTY = "uncertainty"
 REFINED = "refined"
 SGBM = "sgbm"
 SGBM_VALID = "sgbm_valid"
+SGBM_RIGHT = "sgbm_right"
+SGBM_RIGHT_VALID = "sgbm_right_valid"
 CONFIDENCE = "confidence"
 #: The error bound (px) the refine graph's ``confidence`` is the probability of staying within.
 CONFIDENCE_TAU_PX = 2.0
@@ -91,19 +97,19 @@ class GraphSpec:
 
 INITIAL = GraphSpec("initial", (LEFT, RIGHT), (SCORE,))
 MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINTY), optional_inputs=(LEFT,))
-REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,), optional_inputs=(RIGHT, SGBM, SGBM_VALID),
-                   optional_outputs=(CONFIDENCE,))
+REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,),
+                   optional_inputs=(RIGHT, SGBM, SGBM_VALID, SGBM_RIGHT, SGBM_RIGHT_VALID), optional_outputs=(CONFIDENCE,))
 GRAPHS: tuple[GraphSpec, ...] = (INITIAL, MATCH, REFINE)
 
 #: Rank of every tensor; all are float32 with dims (batch, channels, [depth,] height, width).
 RANKS = {LEFT: 4, RIGHT: 4, SCORE: 4, DISPARITY: 4, MATCHABILITY: 4, UNCERTAINTY: 4, REFINED: 4, SGBM: 4,
-         SGBM_VALID: 4, CONFIDENCE: 4}
+         SGBM_VALID: 4, SGBM_RIGHT: 4, SGBM_RIGHT_VALID: 4, CONFIDENCE: 4}
 #: Static channel counts (the score volume's channel dim is max_disparity / FEATURE_STRIDE).
 CHANNELS = {LEFT: 3, RIGHT: 3, DISPARITY: 1, MATCHABILITY: 1, UNCERTAINTY: 1, REFINED: 1, SGBM: 1, SGBM_VALID: 1,
-            CONFIDENCE: 1}
+            SGBM_RIGHT: 1, SGBM_RIGHT_VALID: 1, CONFIDENCE: 1}
 #: Spatial stride of each tensor relative to the input image.
 SPATIAL_STRIDE = {LEFT: 1, RIGHT: 1, SCORE: FEATURE_STRIDE, DISPARITY: 1, MATCHABILITY: 1,
-                  UNCERTAINTY: 1, REFINED: 1, SGBM: 1, SGBM_VALID: 1, CONFIDENCE: 1}
+                  UNCERTAINTY: 1, REFINED: 1, SGBM: 1, SGBM_VALID: 1, SGBM_RIGHT: 1, SGBM_RIGHT_VALID: 1, CONFIDENCE: 1}
 
 # Metadata keys stored in every graph's ``metadata_props``.
 META_FORMAT_VERSION = "dsm.format_version"

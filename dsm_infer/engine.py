@@ -22,7 +22,7 @@ from .config import EngineConfig, parse_scale
 from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .runtime.memory import (FIT_MARGIN, IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
-from .classical.candidate import candidate
+from .classical.feeds import window_maps
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
 from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views, restore_map,
@@ -325,7 +325,7 @@ class StereoEngine:
              strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
              score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
              first: dict[str, np.ndarray] | None = None,
-             sgbm: tuple[np.ndarray, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+             sgbm: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
 
         On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
@@ -414,7 +414,7 @@ class StereoEngine:
                     strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
                     score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
                     first: dict[str, np.ndarray] | None = None,
-                    sgbm: tuple[np.ndarray, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+                    sgbm: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps.
 
         Args:
@@ -430,8 +430,8 @@ class StereoEngine:
             refine: False: stop before the refine graph (the first pass of a tiled pair whose refine graph reads
                 SGBM, :meth:`_tiled_with_candidate`).
             first: this window's maps from such a first pass: run the refine graph alone on them.
-            sgbm: SGBM's (filled disparity, validity), each (h, w), for this window, cut from the whole pair's; None:
-                computed on the window where the refine graph reads them.
+            sgbm: SGBM's maps the refine graph reads (:func:`dsm_infer.classical.feeds.window_maps`: name -> (h, w))
+                for this window, cut from the whole pair's; None: computed on the window where the graph reads them.
         """
         lt, rt = _nchw(left), _nchw(right)
         sessions = self._graphs(left.shape[:2], initial_only=score_only)
@@ -470,10 +470,9 @@ class StereoEngine:
         if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
-            if C.SGBM in names:  # the fusion stage's candidate: SGBM on this window, its range from our disparity
-                cand, valid = sgbm if sgbm is not None else candidate(left, right, disp[0, 0], self.config.threads)
-                feeds[C.SGBM] = np.ascontiguousarray(cand, dtype=np.float32)[None, None]
-                feeds[C.SGBM_VALID] = np.ascontiguousarray(valid, dtype=np.float32)[None, None]
+            classical = sgbm if sgbm is not None else window_maps(names, left, right, disp[0, 0], self.config.threads)
+            if classical:  # SGBM's maps (fusion stage, occlusion refill), their range from our disparity
+                feeds |= {n: np.ascontiguousarray(v, dtype=np.float32)[None, None] for n, v in classical.items()}
                 t_sgbm = time.perf_counter()
                 timings["sgbm"] = timings.get("sgbm", 0.0) + (t_sgbm - t2)
                 t2 = t_sgbm
@@ -691,13 +690,13 @@ class StereoEngine:
                                     strip=strip, trim=trim, refine=False))
             hint.add(tile, firsts[-1])
         t0 = time.perf_counter()
-        cand, valid = candidate(lp, rp, hint.result()["initial"], self.config.threads)
+        classical = window_maps(self._info.inputs(C.REFINE), lp, rp, hint.result()["initial"], self.config.threads)
         timings["sgbm"] = timings.get("sgbm", 0.0) + (time.perf_counter() - t0)
         blender = Blender(lp.shape[:2], self._maps)
         for i, (tile, first) in enumerate(zip(tiles, firsts)):
             win = tile.window
             blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]), timings,
-                                        trim=trim, first=first, sgbm=(cand[win], valid[win])))
+                                        trim=trim, first=first, sgbm={n: v[win] for n, v in classical.items()}))
             if on_tile is not None:
                 on_tile(i + 1, len(tiles))
         return blender.result()

@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from dsm_infer import contract as C
-from dsm_infer.classical.candidate import candidate_batch
+from dsm_infer.classical.feeds import batch_maps
 from dsm_infer.io.atomic import atomic_path
 from dsm_infer.errors import ConfigError, DsmError
 from models.net import DSMNet
@@ -138,7 +138,8 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         disp, m, _ = net.matchability(score, left)
     match, refine = MatchabilityGraph(net), RefineGraph(net)
     pool = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m,
-            C.SGBM: disp.clone() + 1.0, C.SGBM_VALID: torch.ones_like(disp)}
+            C.SGBM: disp.clone() + 1.0, C.SGBM_VALID: torch.ones_like(disp),
+            C.SGBM_RIGHT: disp.clone() + 2.0, C.SGBM_RIGHT_VALID: torch.ones_like(disp) * 0.5}
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
                 C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
                 C.REFINE.name: (refine, tuple(pool[n] for n in refine.inputs))}
@@ -221,15 +222,17 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     match_inputs = [a.name for a in sess[C.MATCH.name].get_inputs()]
     disp, m, unc = sess[C.MATCH.name].run(None, {n: {C.SCORE: score, C.LEFT: left}[n] for n in match_inputs})
     refine_feeds = {C.LEFT: left, C.RIGHT: right, C.DISPARITY: disp, C.MATCHABILITY: m}
-    if net.refine_needs_sgbm:  # the engine's candidate, on the range onnxruntime's disparity sets; PyTorch gets it too
-        refine_feeds[C.SGBM], refine_feeds[C.SGBM_VALID] = candidate_batch(left, right, disp)
+    # the engine's classical maps, on the range onnxruntime's disparity sets; PyTorch gets them too
+    refine_names = [a.name for a in sess[C.REFINE.name].get_inputs()]
+    refine_feeds |= batch_maps(refine_names, left, right, disp)
     ref, *conf = sess[C.REFINE.name].run(None, {a.name: refine_feeds[a.name]
                                                 for a in sess[C.REFINE.name].get_inputs()})
     with torch.no_grad():
         tl, tr = torch.from_numpy(left), torch.from_numpy(right)
         t_score = net.score(tl, tr)
         t_disp, t_m, t_s = net.matchability(t_score, tl)
-        sgbm = tuple(torch.from_numpy(refine_feeds[n]) for n in (C.SGBM, C.SGBM_VALID) if n in refine_feeds)
+        sgbm = tuple(torch.from_numpy(refine_feeds[n]) if n in refine_feeds else None
+                     for n in (C.SGBM, C.SGBM_VALID, C.SGBM_RIGHT, C.SGBM_RIGHT_VALID))
         t_ref, t_conf = net.refine_with_confidence(tl, t_disp, t_m, tr, *sgbm)
         # Stage-wise too: the refine graph fed PyTorch's own inputs isolates its own error.
         t_ref_ort_in, t_conf_ort_in = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr,

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from torch import nn
 
-from dsm_infer.contract import CONFIDENCE, DISPARITY, LEFT, MATCHABILITY, REFINED, RIGHT, SCORE, SGBM, SGBM_VALID
+from dsm_infer.contract import (CONFIDENCE, DISPARITY, LEFT, MATCHABILITY, REFINED, RIGHT, SCORE, SGBM, SGBM_RIGHT,
+                                 SGBM_RIGHT_VALID, SGBM_VALID)
 from models.net import DSMNet
 
 
@@ -37,9 +38,10 @@ class MatchabilityGraph(nn.Module):
 
 
 class RefineGraph(nn.Module):
-    """left, disparity, matchability [, right] [, sgbm, sgbm_valid] -> refined disparity [, confidence]; the right image
-    is an input only where the network uses it (hypothesis selection, fine, fusion and re-match stages), SGBM's two
-    maps only with the fusion stage; the confidence (sigmoid of the stage's logit, 0..1) only with the confidence
+    """left, disparity, matchability [, right] [, sgbm, sgbm_valid] [, sgbm_right, sgbm_right_valid] -> refined
+    disparity [, confidence]; the right image is an input only where the network uses it (hypothesis selection, fine,
+    fusion and re-match stages), SGBM's two maps only with the fusion stage, its right-view maps only with the
+    occlusion refill; the confidence (sigmoid of the stage's logit, 0..1) only with the confidence
     stage."""
 
     def __init__(self, net: DSMNet):
@@ -49,14 +51,17 @@ class RefineGraph(nn.Module):
     @property
     def inputs(self) -> tuple[str, ...]:
         names = (LEFT, DISPARITY, MATCHABILITY) + ((RIGHT,) if self.net.refine_needs_right else ())
-        return names + ((SGBM, SGBM_VALID) if self.net.refine_needs_sgbm else ())
+        return (names + ((SGBM, SGBM_VALID) if self.net.refine_needs_sgbm else ())
+                + ((SGBM_RIGHT, SGBM_RIGHT_VALID) if self.net.refine_needs_sgbm_right else ()))
 
     @property
     def outputs(self) -> tuple[str, ...]:
         return (REFINED, CONFIDENCE) if self.net.confidence is not None else (REFINED,)
 
-    def forward(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
-        out, confidence = self.net.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid)
+    def forward(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None, sgbm_right=None,
+                sgbm_right_valid=None):
+        out, confidence = self.net.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid,
+                                                          sgbm_right, sgbm_right_valid)
         # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
         # variants whose refinement ignores some of them.
         if self.net.refinement is None:

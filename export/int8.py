@@ -34,7 +34,7 @@ from typing import Sequence
 import numpy as np
 
 from dsm_infer import contract as C
-from dsm_infer.classical.candidate import candidate_batch
+from dsm_infer.classical.feeds import batch_maps
 from dsm_infer.io.atomic import atomic_path
 from dsm_infer.errors import ConfigError, DsmError
 from dsm_infer.runtime import openvino as ovr
@@ -182,8 +182,7 @@ def _calibration_feeds(model_dir: Path, graph: str, samples: list) -> list[dict[
         disp, m, _ = sess[C.MATCH.name].run([C.DISPARITY, C.MATCHABILITY, C.UNCERTAINTY],
                                             {n: pool[n] for n in names[C.MATCH.name]})
         pool |= {C.DISPARITY: disp, C.MATCHABILITY: m}
-        if C.SGBM in names[C.REFINE.name]:  # the engine's candidate (dsm_infer.classical.candidate)
-            pool[C.SGBM], pool[C.SGBM_VALID] = candidate_batch(pool[C.LEFT], pool[C.RIGHT], disp)
+        pool |= batch_maps(names[C.REFINE.name], pool[C.LEFT], pool[C.RIGHT], disp)  # the engine's classical maps
         out.append({n: pool[n] for n in names[C.REFINE.name]})
     return out
 

@@ -106,6 +106,9 @@ class DSMConfig:
             channels; the refine graph then also outputs ``contract.CONFIDENCE``. Needs the fusion stage. 0: off.
         confidence_occlusion: the confidence stage also reads the occlusion margin of the refined disparity
             (:func:`models.confidence.occlusion_margin`; stage 27b).
+        occlusion_refill: after the re-match stage, the disparity is checked against SGBM's right-view disparity
+            and the pixels it contradicts are refilled (:mod:`models.occlusion`, stage 30b); the refine graph then
+            also takes ``contract.SGBM_RIGHT`` and ``SGBM_RIGHT_VALID``. Needs the fusion stage.
         upsample: where the x4 upsampling happens. 'volume' (the paper): trilinear on the score volume,
             then softmax / soft-argmin / entropy on the full-resolution D x H x W volume. 'maps': linear x4
             along disparity only, the volume ops at 1/4, then bilinear x4 of disparity and matchability;
@@ -162,6 +165,7 @@ class DSMConfig:
     fusion_zncc: bool = False
     confidence_width: int = 0
     confidence_occlusion: bool = False
+    occlusion_refill: bool = False
     upsample: str = "volume"
     upsample_width: int = 32
     softargmin_window: int = 0
@@ -195,6 +199,8 @@ class DSMConfig:
                              f"width {self.confidence_width}, fusion_width {self.fusion_width}")
         if self.confidence_occlusion and not self.confidence_width:
             raise ValueError("confidence_occlusion needs the confidence stage (confidence_width >= 4)")
+        if self.occlusion_refill and not self.fusion_width:
+            raise ValueError("occlusion_refill needs the fusion stage (fusion_width >= 4)")
         if self.auto_min_scale not in AUTO_MIN_SCALES:
             raise ValueError(f"auto_min_scale must be one of {AUTO_MIN_SCALES}, got {self.auto_min_scale}")
         if self.softargmin_window < 0:

@@ -14,6 +14,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from dsm_infer import contract as C
 from dsm_infer.contract import FEATURE_STRIDE, REFINED_CLAMP
 
 from .config import DSMConfig
@@ -23,6 +24,7 @@ from .fine import FineStage
 from .confidence import ConfidenceStage
 from .fusion import FusionStage
 from .normalize import Normalize
+from .occlusion import refill as occlusion_refill
 from .refine import Refinement
 from .rematch import RematchStage
 from .regularizer import Regularizer
@@ -35,14 +37,16 @@ from .volume_ops import (lowpass_hw, softargmin_and_matchability, upsample_dispa
                          upsample_score)
 
 
-def sgbm_candidate(left: torch.Tensor, right: torch.Tensor, hint: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-    """SGBM's filled disparity and validity (:func:`dsm_infer.classical.candidate.candidate_batch`, the engine's own
-    function) for a batch of raw BGR pairs, its range from ``hint`` (px); no gradient, on ``hint``'s device."""
-    from dsm_infer.classical.candidate import candidate_batch
+def classical_maps(names: tuple[str, ...], left: torch.Tensor, right: torch.Tensor,
+                   hint: torch.Tensor) -> tuple[torch.Tensor, ...]:
+    """The classical maps ``names`` (``contract.SGBM``, ``SGBM_VALID``, ``SGBM_RIGHT``, ``SGBM_RIGHT_VALID``) for a
+    batch of raw BGR pairs, from the engine's own function (:func:`dsm_infer.classical.feeds.batch_maps`), the
+    search range from ``hint`` (px); no gradient, on ``hint``'s device."""
+    from dsm_infer.classical.feeds import batch_maps
 
     with torch.no_grad():
-        ds, sv = candidate_batch(*(t.detach().float().cpu().numpy() for t in (left, right, hint)))
-    return torch.from_numpy(ds).to(hint.device), torch.from_numpy(sv).to(hint.device)
+        maps = batch_maps(names, *(t.detach().float().cpu().numpy() for t in (left, right, hint)))
+    return tuple(torch.from_numpy(maps[n]).to(hint.device) for n in names)
 
 
 @dataclass
@@ -152,16 +156,25 @@ class DSMNet(nn.Module):
         """The refine stage reads SGBM's two maps (the fusion stage)."""
         return self.fusion is not None
 
-    def refine(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
-        """Stage 3: the CSPN, then the hypothesis selection, the fine, the fusion and the re-match stage where the
-        config has them (which need ``right``, raw BGR like ``left``). ``sgbm``, ``sgbm_valid``: the fusion stage's
-        candidate (:mod:`dsm_infer.classical.candidate`), computed here from ``disparity`` when not given.
-        Returns the refined disparity (B, 1, H, W); the input when all are off."""
-        return self.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid)[0]
+    @property
+    def refine_needs_sgbm_right(self) -> bool:
+        """The refine stage reads SGBM's right-view maps (the occlusion refill)."""
+        return self.cfg.occlusion_refill
 
-    def refine_with_confidence(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None):
-        """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W);
-        (refined, None) without it."""
+    def refine(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None, sgbm_right=None,
+               sgbm_right_valid=None):
+        """Stage 3: the CSPN, then the hypothesis selection, the fine, the fusion and the re-match stage where the
+        config has them (which need ``right``, raw BGR like ``left``), then the occlusion refill. ``sgbm``,
+        ``sgbm_valid``: the fusion stage's candidate (:mod:`dsm_infer.classical.candidate`); ``sgbm_right``,
+        ``sgbm_right_valid``: the refill's right view (:mod:`dsm_infer.classical.occlusion`); each computed here
+        from ``disparity`` when not given. Returns the refined disparity (B, 1, H, W); the input when all are off."""
+        return self.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid, sgbm_right,
+                                           sgbm_right_valid)[0]
+
+    def refine_with_confidence(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None,
+                               sgbm_right=None, sgbm_right_valid=None):
+        """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W),
+        computed on the refilled disparity; (refined, None) without it."""
         if self.refine_needs_right and right is None:
             raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
                              "refine stage")
@@ -173,12 +186,17 @@ class DSMNet(nn.Module):
             out = self.fine(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         if self.fusion is not None:
             if sgbm is None or sgbm_valid is None:
-                sgbm, sgbm_valid = sgbm_candidate(left, right, disparity)
+                sgbm, sgbm_valid = classical_maps((C.SGBM, C.SGBM_VALID), left, right, disparity)
             network = out
             out, logit = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
                                      self.normalize(right) if self.fusion.zncc else None, with_logit=True)
         if self.rematch is not None:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
+        if self.cfg.occlusion_refill:
+            if sgbm_right is None or sgbm_right_valid is None:
+                sgbm_right, sgbm_right_valid = classical_maps((C.SGBM_RIGHT, C.SGBM_RIGHT_VALID), left, right,
+                                                              disparity)
+            out, _ = occlusion_refill(out, sgbm_right, sgbm_right_valid)
         if self.confidence is None:
             return out, None
         # Its inputs detached: the confidence's loss trains the stage alone, never the disparity it describes.

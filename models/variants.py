@@ -65,7 +65,8 @@ def variant_of(cfg: DSMConfig) -> str:
     """Name of the registered variant equal to ``cfg`` (ignoring the ablation switches: the refinement's,
     the feature normalisation, the regulariser's upsampling, convex for 'maps' upsampling, the
     soft-argmin window, the matchability low-pass and the sub-bin table, the input-scale hint, and the
-    stages added after the CSPN: hypothesis selection, the fine, fusion, re-match and confidence stages), or
+    stages added after the CSPN: hypothesis selection, the fine, fusion, re-match and confidence stages and the
+    occlusion refill), or
     'custom'."""
     plain = DSMConfig.__dataclass_fields__  # the defaults of the fields ignored here
     base = dataclasses.replace(cfg, refine=True, refine_matchability=True, feature_norm="batch",
@@ -75,7 +76,7 @@ def variant_of(cfg: DSMConfig) -> str:
                                    "auto_min_scale", "select_windows", "select_width", "fine_width", "fine_radius",
                                    "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window",
                                    "fusion_width", "fusion_zncc", "confidence_width",
-                                   "confidence_occlusion")})
+                                   "confidence_occlusion", "occlusion_refill")})
     for name, v in VARIANTS.items():
         if v == base:
             return name

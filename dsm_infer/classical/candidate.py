@@ -12,6 +12,7 @@ candidate a model was trained with is the one it sees.
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import cv2
@@ -36,6 +37,20 @@ def search_range(hint: np.ndarray, width: int) -> int:
     return max(16, min(n, 16 * ((width - 1) // 16)))
 
 
+@contextlib.contextmanager
+def opencv_threads(threads: int):
+    """OpenCV's thread count set to ``threads`` inside the block and restored after it (the setting is
+    process-wide); 0: left as it is."""
+    before = cv2.getNumThreads()
+    if threads:
+        cv2.setNumThreads(threads)
+    try:
+        yield
+    finally:
+        if threads:
+            cv2.setNumThreads(before)
+
+
 def candidate(left: np.ndarray, right: np.ndarray, hint: np.ndarray, threads: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """SGBM's filled disparity and its validity.
 
@@ -50,14 +65,8 @@ def candidate(left: np.ndarray, right: np.ndarray, hint: np.ndarray, threads: in
         the fill leaves a pixel empty (no valid pixel in its row and none above or below), the hint's value.
     """
     n = search_range(hint, left.shape[1])
-    before = cv2.getNumThreads()
-    if threads:
-        cv2.setNumThreads(threads)
-    try:
+    with opencv_threads(threads):
         raw, valid = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), left, right)
-    finally:
-        if threads:
-            cv2.setNumThreads(before)
     filled = interpolate_background(raw, valid)
     filled = np.where(filled < 0, np.asarray(hint, dtype=np.float32), filled).astype(np.float32)
     return filled, valid.astype(np.float32)

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .candidate import search_range
+from .candidate import opencv_threads, search_range, to_u8
 from .fill import interpolate_background
 from .sgbm import SGBMConfig, make_sgbm, sgbm_disparity
 
@@ -23,21 +23,32 @@ from .sgbm import SGBMConfig, make_sgbm, sgbm_disparity
 MAX_DIFFERENCE_PX = 2.0
 
 
-def right_view_disparity(left: np.ndarray, right: np.ndarray, hint: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def right_view_disparity(left: np.ndarray, right: np.ndarray, hint: np.ndarray,
+                         threads: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """SGBM's disparity of the right view (right pixel x matches left pixel x + d) and its validity, from the mirrored
     pair, with the engine's SGBM settings and its range read from ``hint`` (the left view's disparity, px).
 
     Args:
         left, right: (H, W, 3) uint8 BGR, W >= 17.
         hint: (H, W) px.
+        threads: OpenCV threads for SGBM (as :func:`.candidate.candidate`); 0: OpenCV's setting as it is.
 
     Returns:
         (disparity (H, W) float32 px, valid (H, W) bool), SGBM's holes not filled.
     """
     n = search_range(hint, left.shape[1])
-    d, v = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), np.ascontiguousarray(right[:, ::-1]),
-                          np.ascontiguousarray(left[:, ::-1]))
+    with opencv_threads(threads):
+        d, v = sgbm_disparity(make_sgbm(SGBMConfig(num_disparities=n)), np.ascontiguousarray(right[:, ::-1]),
+                              np.ascontiguousarray(left[:, ::-1]))
     return np.ascontiguousarray(d[:, ::-1]), np.ascontiguousarray(v[:, ::-1])
+
+
+def right_view_batch(left: np.ndarray, right: np.ndarray, hint: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`right_view_disparity` for each pair of a batch: left, right (B, 3, H, W) float BGR 0..255, hint
+    (B, 1, H, W) px -> (disparity, valid as float 0/1), each (B, 1, H, W) float32."""
+    pairs = [right_view_disparity(to_u8(left, i), to_u8(right, i), hint[i, 0]) for i in range(left.shape[0])]
+    return (np.stack([p[0] for p in pairs])[:, None].astype(np.float32),
+            np.stack([p[1] for p in pairs])[:, None].astype(np.float32))
 
 
 def inconsistent(disparity: np.ndarray, right_disparity: np.ndarray, right_valid: np.ndarray,
