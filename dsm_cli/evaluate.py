@@ -20,7 +20,7 @@ from .options import ENGINE_OPTIONS, check_json_target, dataclass_options, parse
                                            "middlebury"]), default="auto", show_default=True,
               help="Dataset layout of ROOT.")
 @click.option("--split", default="training", show_default=True, help="Dataset split to read.")
-@dataclass_options(EngineConfig, ENGINE_OPTIONS)
+@dataclass_options(EngineConfig, (*ENGINE_OPTIONS, "fill_occlusions"))
 @click.option("--limit", type=click.IntRange(min=1), default=None, help="Evaluate the first N samples only.")
 @click.option("--matchable-fraction", type=click.FloatRange(0.0, 1.0), default=DEFAULT_MATCHABLE_FRACTION,
               show_default=True,
@@ -30,7 +30,7 @@ from .options import ENGINE_OPTIONS, check_json_target, dataclass_options, parse
               help="Also write every group's pixel-weighted and per-image-mean metrics as JSON.")
 @click_errors
 def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: bool, threads: int,
-             provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int,
+             provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int, fill_occlusions: bool,
              limit: int | None, matchable_fraction: float, json_path: Path | None) -> None:
     """EPE, >1px, >3px and D1 over a dataset, split into matchable/unmatchable pixels (paper Table 3).
 
@@ -53,7 +53,8 @@ def eval_cmd(root: Path, kind: str, split: str, model_dir: Path | None, refine: 
         raise DatasetError(f"{root}: no samples in the {split} split")
     predictor = opts.make_predictor(EngineConfig(model_dir=model_dir, refine=refine, threads=threads,
                                                  provider=provider, precision=precision, max_memory=max_memory,
-                                                 scale=scale, auto_max_pixels=auto_max_pixels))
+                                                 scale=scale, auto_max_pixels=auto_max_pixels,
+                                                 fill_occlusions=fill_occlusions))
     sparsification = SparsificationScorer()
     with progressbar(n, "eval") as bar:
         report = evaluate(predictor, dataset, limit=limit, matchable_fraction=matchable_fraction,

@@ -40,7 +40,7 @@ def _color_range(ctx, param, value):
 @click.argument("right", type=click.Path(path_type=Path), required=False)
 @click.option("-o", "--output", "out", required=True, type=click.Path(path_type=Path),
               help="Output folder (created if needed).")
-@dataclass_options(EngineConfig, (*ENGINE_OPTIONS, "tile_pixels", "lr_check"))
+@dataclass_options(EngineConfig, (*ENGINE_OPTIONS, "tile_pixels", "lr_check", "fill_occlusions"))
 @click.option("--panel", is_flag=True,
               help="Also write S_panel.png: left | disparity | matchability, labelled, with colour bars.")
 @click.option("--color-range", default=DEFAULT_COLOR_RANGE, show_default=True, callback=_color_range,
@@ -64,7 +64,7 @@ def _color_range(ctx, param, value):
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
           provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int, tile_pixels: int,
-          lr_check: bool, panel: bool, color_range: str, pfm: bool, skip_existing: bool, report: bool,
+          lr_check: bool, fill_occlusions: bool, panel: bool, color_range: str, pfm: bool, skip_existing: bool, report: bool,
           ray_address: str | None, workers: int | None, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
@@ -85,7 +85,7 @@ def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bo
     video = video_request(left, right, geometry)  # a video is opened and checked before anything loads
     config = EngineConfig(model_dir=model_dir, refine=refine, threads=threads, provider=provider,
                           precision=precision, max_memory=max_memory, scale=scale, auto_max_pixels=auto_max_pixels,
-                          tile_pixels=tile_pixels, lr_check=lr_check)
+                          tile_pixels=tile_pixels, lr_check=lr_check, fill_occlusions=fill_occlusions)
     depth = DepthConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(DepthConfig) if f.name in geometry})
     validity = ValidityConfig(**{f.name: geometry[f.name] for f in dataclasses.fields(ValidityConfig)})
     preparer = rig_preparer(geometry, depth)  # a bad rig calibration fails before the model loads and OUT exists

@@ -95,6 +95,10 @@ class EngineConfig:
         max_memory: peak memory budget of a prediction in MB (the process's resident memory included):
             tiles are as large as fit it, from the model's memory per padded pixel (graph metadata, or
             measured at load); an image whose smallest tile cannot fit raises ``MemoryBudgetError``.
+        fill_occlusions: feed the refine graph SGBM's right-view disparity, against which a model with the
+            occlusion refill (``models/occlusion.py``) checks its disparity and refills the pixels it contradicts;
+            off, the graph is fed "nothing known" there (validity 0) and gives what it gave before the refill
+            existed, without the SGBM pass (stage 30b: the refill is better disparity, a worse ranking).
         lr_check: also run the mirrored pair (right view as the left one) for the right view's disparity,
             ``StereoResult.right_disparity``; the trusted-pixel mask then applies the left-right check
             (:mod:`dsm_infer.geometry.validity`). Twice the inference time.
@@ -137,6 +141,13 @@ class EngineConfig:
         "help": "Left-right check: a second pass on the mirrored pair; pixels whose right-view disparity "
                 "disagrees (occlusions, mismatches) are not trusted (S_valid.png, depth; see "
                 "--max-lr-difference, --invalid-zero). Twice the time."})
+    fill_occlusions: bool = field(default=False, metadata={
+        "help": "Check the disparity against SGBM's right-view disparity and refill the pixels it contradicts "
+                "(the left-only pixels beside foreground edges, which take the occluder's depth), inside the "
+                "refine graph, so the confidence describes the refilled value. Motorcycle: bad-2 9.4 -> 8.7 % "
+                "as given, 7.6 -> 7.1 % with --scale auto; one more SGBM pass; the confidence then ranks the "
+                "errors left less well against the optimal (docs/engine.md). Needs a model with the refill "
+                "(the default has it)."})
     tile_margin: int = 128
     tile_ramp: int = 32
     cpu_mem_arena: bool = False
@@ -174,7 +185,7 @@ class EngineConfig:
                 f"auto_max_pixels={self.auto_max_pixels} tile_pixels={self.tile_pixels} "
                 f"provider={self.provider} precision={self.precision} max_memory={self.max_memory} "
                 f"tile_margin={self.tile_margin} tile_ramp={self.tile_ramp}"
-                + (" lr_check" if self.lr_check else ""))
+                + (" lr_check" if self.lr_check else "") + (" fill_occlusions" if self.fill_occlusions else ""))
 
     @classmethod
     def default(cls, name: str):

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import contract as C
 from .config import EngineConfig, parse_scale
-from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
+from .errors import ConfigError, ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .runtime.memory import (FIT_MARGIN, IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
 from .classical.feeds import window_maps
@@ -136,6 +136,9 @@ class StereoEngine:
                 raise
             self._load(CPU_FP32)  # a graph that is bad for onnxruntime too raises here
             self._warn_fallback(backend, f"it cannot load the model: {exc}")
+        if self.config.fill_occlusions and not self.fills_occlusions:
+            raise ConfigError("--fill-occlusions needs a model with the occlusion refill (its refine graph takes "
+                              f"'{C.SGBM_RIGHT}'); this model has none")
         say_once(logging.INFO, f"backend: {self._backend.label} (provider {self.config.provider}, precision "
                                f"{self.config.precision})")
 
@@ -470,7 +473,8 @@ class StereoEngine:
         if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
-            classical = sgbm if sgbm is not None else window_maps(names, left, right, disp[0, 0], self.config.threads)
+            classical = sgbm if sgbm is not None else window_maps(names, left, right, disp[0, 0], self.config.threads,
+                                                                  right_view=self.config.fill_occlusions)
             if classical:  # SGBM's maps (fusion stage, occlusion refill), their range from our disparity
                 feeds |= {n: np.ascontiguousarray(v, dtype=np.float32)[None, None] for n, v in classical.items()}
                 t_sgbm = time.perf_counter()
@@ -670,6 +674,11 @@ class StereoEngine:
         return _MAPS + (("confidence",) if self.gives_confidence else ())
 
     @property
+    def fills_occlusions(self) -> bool:
+        """The model's refine graph can refill occlusions (``EngineConfig.fill_occlusions`` turns it on)."""
+        return self.config.refine and C.SGBM_RIGHT in self._info.inputs(C.REFINE)
+
+    @property
     def _reads_sgbm(self) -> bool:
         """The refine graph runs and reads SGBM's maps (a model with the fusion stage)."""
         return self.config.refine and C.SGBM in self._info.inputs(C.REFINE)
@@ -690,7 +699,8 @@ class StereoEngine:
                                     strip=strip, trim=trim, refine=False))
             hint.add(tile, firsts[-1])
         t0 = time.perf_counter()
-        classical = window_maps(self._info.inputs(C.REFINE), lp, rp, hint.result()["initial"], self.config.threads)
+        classical = window_maps(self._info.inputs(C.REFINE), lp, rp, hint.result()["initial"], self.config.threads,
+                                right_view=self.config.fill_occlusions)
         timings["sgbm"] = timings.get("sgbm", 0.0) + (time.perf_counter() - t0)
         blender = Blender(lp.shape[:2], self._maps)
         for i, (tile, first) in enumerate(zip(tiles, firsts)):

@@ -166,8 +166,8 @@ class DSMNet(nn.Module):
         """Stage 3: the CSPN, then the hypothesis selection, the fine, the fusion and the re-match stage where the
         config has them (which need ``right``, raw BGR like ``left``), then the occlusion refill. ``sgbm``,
         ``sgbm_valid``: the fusion stage's candidate (:mod:`dsm_infer.classical.candidate`); ``sgbm_right``,
-        ``sgbm_right_valid``: the refill's right view (:mod:`dsm_infer.classical.occlusion`); each computed here
-        from ``disparity`` when not given. Returns the refined disparity (B, 1, H, W); the input when all are off."""
+        ``sgbm_right_valid``: the refill's right view (:mod:`dsm_infer.classical.occlusion`); SGBM's maps are computed
+        here from ``disparity`` when not given, the right view's are not (no refill without them). Returns the refined disparity (B, 1, H, W); the input when all are off."""
         return self.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid, sgbm_right,
                                            sgbm_right_valid)[0]
 
@@ -192,10 +192,9 @@ class DSMNet(nn.Module):
                                      self.normalize(right) if self.fusion.zncc else None, with_logit=True)
         if self.rematch is not None:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
-        if self.cfg.occlusion_refill:
-            if sgbm_right is None or sgbm_right_valid is None:
-                sgbm_right, sgbm_right_valid = classical_maps((C.SGBM_RIGHT, C.SGBM_RIGHT_VALID), left, right,
-                                                              disparity)
+        if self.cfg.occlusion_refill and sgbm_right is not None and sgbm_right_valid is not None:
+            # only where the right view's maps are given (the engine's --fill-occlusions; the export's parity
+            # check): without them nothing is known, as the engine's zeros say, and nothing is refilled
             out, _ = occlusion_refill(out, sgbm_right, sgbm_right_valid)
         if self.confidence is None:
             return out, None

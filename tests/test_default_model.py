@@ -86,7 +86,8 @@ def test_refine_graph_runs_in_bf16_where_bf16_rounds_the_last_column_up():
     h, w = 64, 640
     feeds = {C.LEFT: rng.uniform(0, 255, (1, 3, h, w)), C.RIGHT: rng.uniform(0, 255, (1, 3, h, w)),
              C.DISPARITY: rng.uniform(0, 64, (1, 1, h, w)), C.MATCHABILITY: rng.uniform(-2, 0, (1, 1, h, w)),
-             C.SGBM: rng.uniform(0, 64, (1, 1, h, w)), C.SGBM_VALID: (rng.uniform(size=(1, 1, h, w)) > 0.2)}
+             C.SGBM: rng.uniform(0, 64, (1, 1, h, w)), C.SGBM_VALID: (rng.uniform(size=(1, 1, h, w)) > 0.2),
+             C.SGBM_RIGHT: rng.uniform(0, 64, (1, 1, h, w)), C.SGBM_RIGHT_VALID: (rng.uniform(size=(1, 1, h, w)) > 0.2)}
     feeds = {k: v.astype(np.float32) for k, v in feeds.items() if k in graph.input_names()}
     feeds[C.DISPARITY][..., -8:] = 0.1  # matches at x - d just left of the last column
     outs = graph.run(None, feeds)

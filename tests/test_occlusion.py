@@ -100,3 +100,51 @@ def test_exported_refill_equals_pytorch_at_a_size_other_than_the_traced_one(tmp_
     assert mask.sum() > 1000
     np.testing.assert_array_equal(mask, want_mask.numpy())
     np.testing.assert_allclose(got, want.numpy(), atol=1e-5)
+
+
+@pytest.fixture(scope="module")
+def default_engines():
+    from dsm_infer import contract as C
+    from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig
+    from dsm_infer.engine import StereoEngine
+
+    if not (DEFAULT_MODEL_DIR / C.REFINE.filename).is_file():
+        pytest.skip("no default model shipped")
+    return {fill: StereoEngine(EngineConfig(scale="1", fill_occlusions=fill)) for fill in (False, True)}
+
+
+def test_the_default_model_refills_the_left_only_band_when_asked(default_engines):
+    """--fill-occlusions on the default model: the band beside the square's left edge, which the network partly gives
+    the square's disparity, gets the background's; elsewhere the map stays as it is; off, nothing is refilled."""
+    left, right, truth, band = occluder_scene(seed=1)
+    rows = slice(8, -8)
+    results = {fill: e.predict(left, right) for fill, e in default_engines.items()}
+    assert default_engines[True].fills_occlusions and default_engines[False].fills_occlusions
+    err = {fill: np.abs(r.disparity - truth)[rows] for fill, r in results.items()}
+    in_band = {fill: float((e[band[rows]] > 2).mean()) for fill, e in err.items()}
+    assert in_band[True] <= min(in_band[False], 0.05)
+    elsewhere = ~band[rows] & (np.arange(truth.shape[1]) >= 40)[None, :]
+    assert abs(float((err[True][elsewhere] > 2).mean()) - float((err[False][elsewhere] > 2).mean())) < 0.001
+    assert results[True].timings["sgbm"] > 0 and 0.0 <= results[True].confidence.min() <= 1.0
+
+
+def test_fill_occlusions_is_refused_for_a_model_without_the_refill(onnx_model_dir, tmp_path):
+    from click.testing import CliRunner
+
+    from cli import main
+    from dsm_infer.config import EngineConfig
+    from dsm_infer.engine import StereoEngine
+    from dsm_infer.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="fill-occlusions needs a model with the occlusion refill"):
+        StereoEngine(EngineConfig(model_dir=onnx_model_dir, fill_occlusions=True))
+    left, right = textured_pair(64, 128)
+    import cv2
+
+    cv2.imwrite(str(tmp_path / "l.png"), left)
+    cv2.imwrite(str(tmp_path / "r.png"), right)
+    res = CliRunner().invoke(main, ["infer", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "-o",
+                                    str(tmp_path / "out"), "--model", str(onnx_model_dir), "--fill-occlusions"])
+    assert res.exit_code != 0 and "needs a model with the occlusion refill" in res.output
+    assert res.exception is None or isinstance(res.exception, SystemExit)
+    assert not (tmp_path / "out" / "l_disparity.png").exists()

@@ -18,14 +18,18 @@ from .occlusion import right_view_batch, right_view_disparity
 
 
 def window_maps(names: Collection[str], left: np.ndarray, right: np.ndarray, hint: np.ndarray,
-                threads: int = 0) -> dict[str, np.ndarray]:
+                threads: int = 0, right_view: bool = True) -> dict[str, np.ndarray]:
     """The maps among ``names`` for one window: left, right (H, W, 3) uint8 BGR, hint (H, W) px -> name -> (H, W)
-    float32 (validity as 0/1)."""
+    float32 (validity as 0/1). ``right_view`` False: the right-view maps say "nothing known" (zero disparity,
+    validity 0), so a graph's occlusion refill changes nothing, and SGBM does not run for them."""
     out: dict[str, np.ndarray] = {}
     if C.SGBM in names:
         out[C.SGBM], out[C.SGBM_VALID] = candidate(left, right, hint, threads)
     if C.SGBM_RIGHT in names:
-        d, v = right_view_disparity(left, right, hint, threads)
+        if right_view:
+            d, v = right_view_disparity(left, right, hint, threads)
+        else:
+            d = v = np.zeros(left.shape[:2], np.float32)
         out[C.SGBM_RIGHT], out[C.SGBM_RIGHT_VALID] = d.astype(np.float32), v.astype(np.float32)
     return out
 

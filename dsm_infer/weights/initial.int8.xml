@@ -288,7 +288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_6426" type="Const" version="opset1">
+		<layer id="18" name="Constant_6605" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="ShapeOf_6432" type="ShapeOf" version="opset3">
+		<layer id="19" name="ShapeOf_6611" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="ShapeOf_6424" type="ShapeOf" version="opset3">
+		<layer id="20" name="ShapeOf_6603" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_6425" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_6604" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_6427" type="Const" version="opset1">
+		<layer id="22" name="Constant_6606" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Subtract_6428" type="Subtract" version="opset1">
+		<layer id="23" name="Subtract_6607" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Broadcast_6429" type="Broadcast" version="opset3">
+		<layer id="24" name="Broadcast_6608" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Concat_6433" type="Concat" version="opset1">
+		<layer id="25" name="Concat_6612" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Reshape_6434" type="Reshape" version="opset1">
+		<layer id="26" name="Reshape_6613" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -503,7 +503,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_6442" type="Const" version="opset1">
+		<layer id="32" name="Constant_6621" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -511,7 +511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="ShapeOf_6448" type="ShapeOf" version="opset3">
+		<layer id="33" name="ShapeOf_6627" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -524,7 +524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="ShapeOf_6440" type="ShapeOf" version="opset3">
+		<layer id="34" name="ShapeOf_6619" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -540,7 +540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="ShapeOf_6441" type="ShapeOf" version="opset3">
+		<layer id="35" name="ShapeOf_6620" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -553,7 +553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_6443" type="Const" version="opset1">
+		<layer id="36" name="Constant_6622" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -561,7 +561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Subtract_6444" type="Subtract" version="opset1">
+		<layer id="37" name="Subtract_6623" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -577,7 +577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Broadcast_6445" type="Broadcast" version="opset3">
+		<layer id="38" name="Broadcast_6624" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -593,7 +593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Concat_6449" type="Concat" version="opset1">
+		<layer id="39" name="Concat_6628" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -612,7 +612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Reshape_6450" type="Reshape" version="opset1">
+		<layer id="40" name="Reshape_6629" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -718,7 +718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_6458" type="Const" version="opset1">
+		<layer id="46" name="Constant_6637" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -726,7 +726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_6464" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_6643" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -739,7 +739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_6456" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_6635" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -755,7 +755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_6457" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_6636" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -768,7 +768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_6459" type="Const" version="opset1">
+		<layer id="50" name="Constant_6638" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -776,7 +776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_6460" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_6639" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -792,7 +792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_6461" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_6640" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -808,7 +808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_6465" type="Concat" version="opset1">
+		<layer id="53" name="Concat_6644" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -827,7 +827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_6466" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_6645" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -958,7 +958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_6475" type="Const" version="opset1">
+		<layer id="61" name="Constant_6654" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -966,7 +966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="ShapeOf_6481" type="ShapeOf" version="opset3">
+		<layer id="62" name="ShapeOf_6660" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -979,7 +979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="ShapeOf_6473" type="ShapeOf" version="opset3">
+		<layer id="63" name="ShapeOf_6652" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -995,7 +995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="ShapeOf_6474" type="ShapeOf" version="opset3">
+		<layer id="64" name="ShapeOf_6653" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1008,7 +1008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_6476" type="Const" version="opset1">
+		<layer id="65" name="Constant_6655" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Subtract_6477" type="Subtract" version="opset1">
+		<layer id="66" name="Subtract_6656" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1032,7 +1032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Broadcast_6478" type="Broadcast" version="opset3">
+		<layer id="67" name="Broadcast_6657" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1048,7 +1048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Concat_6482" type="Concat" version="opset1">
+		<layer id="68" name="Concat_6661" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1067,7 +1067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Reshape_6483" type="Reshape" version="opset1">
+		<layer id="69" name="Reshape_6662" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1173,7 +1173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Constant_6491" type="Const" version="opset1">
+		<layer id="75" name="Constant_6670" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="ShapeOf_6497" type="ShapeOf" version="opset3">
+		<layer id="76" name="ShapeOf_6676" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1194,7 +1194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="ShapeOf_6489" type="ShapeOf" version="opset3">
+		<layer id="77" name="ShapeOf_6668" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="ShapeOf_6490" type="ShapeOf" version="opset3">
+		<layer id="78" name="ShapeOf_6669" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_6492" type="Const" version="opset1">
+		<layer id="79" name="Constant_6671" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1231,7 +1231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="80" name="Subtract_6493" type="Subtract" version="opset1">
+		<layer id="80" name="Subtract_6672" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1247,7 +1247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="81" name="Broadcast_6494" type="Broadcast" version="opset3">
+		<layer id="81" name="Broadcast_6673" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1263,7 +1263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="82" name="Concat_6498" type="Concat" version="opset1">
+		<layer id="82" name="Concat_6677" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1282,7 +1282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="83" name="Reshape_6499" type="Reshape" version="opset1">
+		<layer id="83" name="Reshape_6678" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1370,7 +1370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_6506" type="Const" version="opset1">
+		<layer id="88" name="Constant_6685" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1378,7 +1378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="ShapeOf_6512" type="ShapeOf" version="opset3">
+		<layer id="89" name="ShapeOf_6691" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="ShapeOf_6504" type="ShapeOf" version="opset3">
+		<layer id="90" name="ShapeOf_6683" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="ShapeOf_6505" type="ShapeOf" version="opset3">
+		<layer id="91" name="ShapeOf_6684" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_6507" type="Const" version="opset1">
+		<layer id="92" name="Constant_6686" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1428,7 +1428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Subtract_6508" type="Subtract" version="opset1">
+		<layer id="93" name="Subtract_6687" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1444,7 +1444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Broadcast_6509" type="Broadcast" version="opset3">
+		<layer id="94" name="Broadcast_6688" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Concat_6513" type="Concat" version="opset1">
+		<layer id="95" name="Concat_6692" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1479,7 +1479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Reshape_6514" type="Reshape" version="opset1">
+		<layer id="96" name="Reshape_6693" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1610,7 +1610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Constant_6523" type="Const" version="opset1">
+		<layer id="103" name="Constant_6702" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1618,7 +1618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="ShapeOf_6529" type="ShapeOf" version="opset3">
+		<layer id="104" name="ShapeOf_6708" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1631,7 +1631,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="105" name="ShapeOf_6521" type="ShapeOf" version="opset3">
+		<layer id="105" name="ShapeOf_6700" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1647,7 +1647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="ShapeOf_6522" type="ShapeOf" version="opset3">
+		<layer id="106" name="ShapeOf_6701" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1660,7 +1660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Constant_6524" type="Const" version="opset1">
+		<layer id="107" name="Constant_6703" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1668,7 +1668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Subtract_6525" type="Subtract" version="opset1">
+		<layer id="108" name="Subtract_6704" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1684,7 +1684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Broadcast_6526" type="Broadcast" version="opset3">
+		<layer id="109" name="Broadcast_6705" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Concat_6530" type="Concat" version="opset1">
+		<layer id="110" name="Concat_6709" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1719,7 +1719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Reshape_6531" type="Reshape" version="opset1">
+		<layer id="111" name="Reshape_6710" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1825,7 +1825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="Constant_6539" type="Const" version="opset1">
+		<layer id="117" name="Constant_6718" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1833,7 +1833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_6545" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_6724" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1846,7 +1846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_6537" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_6716" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1862,7 +1862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_6538" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_6717" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1875,7 +1875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_6540" type="Const" version="opset1">
+		<layer id="121" name="Constant_6719" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1883,7 +1883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Subtract_6541" type="Subtract" version="opset1">
+		<layer id="122" name="Subtract_6720" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1899,7 +1899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Broadcast_6542" type="Broadcast" version="opset3">
+		<layer id="123" name="Broadcast_6721" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1915,7 +1915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Concat_6546" type="Concat" version="opset1">
+		<layer id="124" name="Concat_6725" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1934,7 +1934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Reshape_6547" type="Reshape" version="opset1">
+		<layer id="125" name="Reshape_6726" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2022,7 +2022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Constant_6554" type="Const" version="opset1">
+		<layer id="130" name="Constant_6733" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2030,7 +2030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="ShapeOf_6560" type="ShapeOf" version="opset3">
+		<layer id="131" name="ShapeOf_6739" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2043,7 +2043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_6552" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_6731" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2059,7 +2059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_6553" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_6732" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2072,7 +2072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Constant_6555" type="Const" version="opset1">
+		<layer id="134" name="Constant_6734" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2080,7 +2080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Subtract_6556" type="Subtract" version="opset1">
+		<layer id="135" name="Subtract_6735" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2096,7 +2096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Broadcast_6557" type="Broadcast" version="opset3">
+		<layer id="136" name="Broadcast_6736" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2112,7 +2112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Concat_6561" type="Concat" version="opset1">
+		<layer id="137" name="Concat_6740" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2131,7 +2131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Reshape_6562" type="Reshape" version="opset1">
+		<layer id="138" name="Reshape_6741" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2262,7 +2262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Constant_6571" type="Const" version="opset1">
+		<layer id="145" name="Constant_6750" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2270,7 +2270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="ShapeOf_6577" type="ShapeOf" version="opset3">
+		<layer id="146" name="ShapeOf_6756" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2283,7 +2283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="ShapeOf_6569" type="ShapeOf" version="opset3">
+		<layer id="147" name="ShapeOf_6748" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2299,7 +2299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="148" name="ShapeOf_6570" type="ShapeOf" version="opset3">
+		<layer id="148" name="ShapeOf_6749" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2312,7 +2312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_6572" type="Const" version="opset1">
+		<layer id="149" name="Constant_6751" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2320,7 +2320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Subtract_6573" type="Subtract" version="opset1">
+		<layer id="150" name="Subtract_6752" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2336,7 +2336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Broadcast_6574" type="Broadcast" version="opset3">
+		<layer id="151" name="Broadcast_6753" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2352,7 +2352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Concat_6578" type="Concat" version="opset1">
+		<layer id="152" name="Concat_6757" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2371,7 +2371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Reshape_6579" type="Reshape" version="opset1">
+		<layer id="153" name="Reshape_6758" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2477,7 +2477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_6587" type="Const" version="opset1">
+		<layer id="159" name="Constant_6766" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2485,7 +2485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="ShapeOf_6593" type="ShapeOf" version="opset3">
+		<layer id="160" name="ShapeOf_6772" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2498,7 +2498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="ShapeOf_6585" type="ShapeOf" version="opset3">
+		<layer id="161" name="ShapeOf_6764" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2514,7 +2514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="ShapeOf_6586" type="ShapeOf" version="opset3">
+		<layer id="162" name="ShapeOf_6765" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2527,7 +2527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_6588" type="Const" version="opset1">
+		<layer id="163" name="Constant_6767" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2535,7 +2535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Subtract_6589" type="Subtract" version="opset1">
+		<layer id="164" name="Subtract_6768" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Broadcast_6590" type="Broadcast" version="opset3">
+		<layer id="165" name="Broadcast_6769" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Concat_6594" type="Concat" version="opset1">
+		<layer id="166" name="Concat_6773" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2586,7 +2586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Reshape_6595" type="Reshape" version="opset1">
+		<layer id="167" name="Reshape_6774" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2674,7 +2674,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_6602" type="Const" version="opset1">
+		<layer id="172" name="Constant_6781" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2682,7 +2682,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="ShapeOf_6608" type="ShapeOf" version="opset3">
+		<layer id="173" name="ShapeOf_6787" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2695,7 +2695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="ShapeOf_6600" type="ShapeOf" version="opset3">
+		<layer id="174" name="ShapeOf_6779" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2711,7 +2711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="175" name="ShapeOf_6601" type="ShapeOf" version="opset3">
+		<layer id="175" name="ShapeOf_6780" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2724,7 +2724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="176" name="Constant_6603" type="Const" version="opset1">
+		<layer id="176" name="Constant_6782" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2732,7 +2732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="177" name="Subtract_6604" type="Subtract" version="opset1">
+		<layer id="177" name="Subtract_6783" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Broadcast_6605" type="Broadcast" version="opset3">
+		<layer id="178" name="Broadcast_6784" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2764,7 +2764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Concat_6609" type="Concat" version="opset1">
+		<layer id="179" name="Concat_6788" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2783,7 +2783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Reshape_6610" type="Reshape" version="opset1">
+		<layer id="180" name="Reshape_6789" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2914,7 +2914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Constant_6619" type="Const" version="opset1">
+		<layer id="187" name="Constant_6798" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2922,7 +2922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_6625" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_6804" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2935,7 +2935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_6617" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_6796" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2951,7 +2951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_6618" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_6797" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_6620" type="Const" version="opset1">
+		<layer id="191" name="Constant_6799" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2972,7 +2972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Subtract_6621" type="Subtract" version="opset1">
+		<layer id="192" name="Subtract_6800" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2988,7 +2988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Broadcast_6622" type="Broadcast" version="opset3">
+		<layer id="193" name="Broadcast_6801" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3004,7 +3004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Concat_6626" type="Concat" version="opset1">
+		<layer id="194" name="Concat_6805" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3023,7 +3023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Reshape_6627" type="Reshape" version="opset1">
+		<layer id="195" name="Reshape_6806" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3129,7 +3129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Constant_6635" type="Const" version="opset1">
+		<layer id="201" name="Constant_6814" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3137,7 +3137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="ShapeOf_6641" type="ShapeOf" version="opset3">
+		<layer id="202" name="ShapeOf_6820" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3150,7 +3150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="ShapeOf_6633" type="ShapeOf" version="opset3">
+		<layer id="203" name="ShapeOf_6812" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3166,7 +3166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="ShapeOf_6634" type="ShapeOf" version="opset3">
+		<layer id="204" name="ShapeOf_6813" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3179,7 +3179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_6636" type="Const" version="opset1">
+		<layer id="205" name="Constant_6815" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3187,7 +3187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Subtract_6637" type="Subtract" version="opset1">
+		<layer id="206" name="Subtract_6816" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3203,7 +3203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="Broadcast_6638" type="Broadcast" version="opset3">
+		<layer id="207" name="Broadcast_6817" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3219,7 +3219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Concat_6642" type="Concat" version="opset1">
+		<layer id="208" name="Concat_6821" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3238,7 +3238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Reshape_6643" type="Reshape" version="opset1">
+		<layer id="209" name="Reshape_6822" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3326,7 +3326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_6650" type="Const" version="opset1">
+		<layer id="214" name="Constant_6829" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3334,7 +3334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="ShapeOf_6656" type="ShapeOf" version="opset3">
+		<layer id="215" name="ShapeOf_6835" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="ShapeOf_6648" type="ShapeOf" version="opset3">
+		<layer id="216" name="ShapeOf_6827" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3363,7 +3363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="ShapeOf_6649" type="ShapeOf" version="opset3">
+		<layer id="217" name="ShapeOf_6828" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3376,7 +3376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_6651" type="Const" version="opset1">
+		<layer id="218" name="Constant_6830" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3384,7 +3384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Subtract_6652" type="Subtract" version="opset1">
+		<layer id="219" name="Subtract_6831" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3400,7 +3400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Broadcast_6653" type="Broadcast" version="opset3">
+		<layer id="220" name="Broadcast_6832" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3416,7 +3416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Concat_6657" type="Concat" version="opset1">
+		<layer id="221" name="Concat_6836" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3435,7 +3435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Reshape_6658" type="Reshape" version="opset1">
+		<layer id="222" name="Reshape_6837" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3566,7 +3566,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="229" name="Constant_6667" type="Const" version="opset1">
+		<layer id="229" name="Constant_6846" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3574,7 +3574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="ShapeOf_6673" type="ShapeOf" version="opset3">
+		<layer id="230" name="ShapeOf_6852" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3587,7 +3587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="ShapeOf_6665" type="ShapeOf" version="opset3">
+		<layer id="231" name="ShapeOf_6844" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3603,7 +3603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="ShapeOf_6666" type="ShapeOf" version="opset3">
+		<layer id="232" name="ShapeOf_6845" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3616,7 +3616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Constant_6668" type="Const" version="opset1">
+		<layer id="233" name="Constant_6847" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3624,7 +3624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Subtract_6669" type="Subtract" version="opset1">
+		<layer id="234" name="Subtract_6848" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3640,7 +3640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Broadcast_6670" type="Broadcast" version="opset3">
+		<layer id="235" name="Broadcast_6849" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3656,7 +3656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Concat_6674" type="Concat" version="opset1">
+		<layer id="236" name="Concat_6853" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3675,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Reshape_6675" type="Reshape" version="opset1">
+		<layer id="237" name="Reshape_6854" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3781,7 +3781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="Constant_6683" type="Const" version="opset1">
+		<layer id="243" name="Constant_6862" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3789,7 +3789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_6689" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_6868" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3802,7 +3802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="ShapeOf_6681" type="ShapeOf" version="opset3">
+		<layer id="245" name="ShapeOf_6860" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3818,7 +3818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="ShapeOf_6682" type="ShapeOf" version="opset3">
+		<layer id="246" name="ShapeOf_6861" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3831,7 +3831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_6684" type="Const" version="opset1">
+		<layer id="247" name="Constant_6863" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3839,7 +3839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Subtract_6685" type="Subtract" version="opset1">
+		<layer id="248" name="Subtract_6864" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3855,7 +3855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Broadcast_6686" type="Broadcast" version="opset3">
+		<layer id="249" name="Broadcast_6865" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3871,7 +3871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Concat_6690" type="Concat" version="opset1">
+		<layer id="250" name="Concat_6869" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3890,7 +3890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Reshape_6691" type="Reshape" version="opset1">
+		<layer id="251" name="Reshape_6870" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3978,7 +3978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Constant_6698" type="Const" version="opset1">
+		<layer id="256" name="Constant_6877" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3986,7 +3986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="ShapeOf_6704" type="ShapeOf" version="opset3">
+		<layer id="257" name="ShapeOf_6883" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3999,7 +3999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_6696" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_6875" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4015,7 +4015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_6697" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_6876" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4028,7 +4028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_6699" type="Const" version="opset1">
+		<layer id="260" name="Constant_6878" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4036,7 +4036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Subtract_6700" type="Subtract" version="opset1">
+		<layer id="261" name="Subtract_6879" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4052,7 +4052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Broadcast_6701" type="Broadcast" version="opset3">
+		<layer id="262" name="Broadcast_6880" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4068,7 +4068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Concat_6705" type="Concat" version="opset1">
+		<layer id="263" name="Concat_6884" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4087,7 +4087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Reshape_6706" type="Reshape" version="opset1">
+		<layer id="264" name="Reshape_6885" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4315,7 +4315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="Constant_6721" type="Const" version="opset1">
+		<layer id="276" name="Constant_6900" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4323,7 +4323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="ShapeOf_6727" type="ShapeOf" version="opset3">
+		<layer id="277" name="ShapeOf_6906" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4336,7 +4336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="ShapeOf_6719" type="ShapeOf" version="opset3">
+		<layer id="278" name="ShapeOf_6898" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4352,7 +4352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="ShapeOf_6720" type="ShapeOf" version="opset3">
+		<layer id="279" name="ShapeOf_6899" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4365,7 +4365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_6722" type="Const" version="opset1">
+		<layer id="280" name="Constant_6901" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4373,7 +4373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="Subtract_6723" type="Subtract" version="opset1">
+		<layer id="281" name="Subtract_6902" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4389,7 +4389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="Broadcast_6724" type="Broadcast" version="opset3">
+		<layer id="282" name="Broadcast_6903" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4405,7 +4405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Concat_6728" type="Concat" version="opset1">
+		<layer id="283" name="Concat_6907" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Reshape_6729" type="Reshape" version="opset1">
+		<layer id="284" name="Reshape_6908" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4530,7 +4530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_6737" type="Const" version="opset1">
+		<layer id="290" name="Constant_6916" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4538,7 +4538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="ShapeOf_6743" type="ShapeOf" version="opset3">
+		<layer id="291" name="ShapeOf_6922" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4551,7 +4551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="ShapeOf_6735" type="ShapeOf" version="opset3">
+		<layer id="292" name="ShapeOf_6914" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4567,7 +4567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="293" name="ShapeOf_6736" type="ShapeOf" version="opset3">
+		<layer id="293" name="ShapeOf_6915" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4580,7 +4580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="294" name="Constant_6738" type="Const" version="opset1">
+		<layer id="294" name="Constant_6917" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4588,7 +4588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="295" name="Subtract_6739" type="Subtract" version="opset1">
+		<layer id="295" name="Subtract_6918" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4604,7 +4604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="296" name="Broadcast_6740" type="Broadcast" version="opset3">
+		<layer id="296" name="Broadcast_6919" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4620,7 +4620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Concat_6744" type="Concat" version="opset1">
+		<layer id="297" name="Concat_6923" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4639,7 +4639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="298" name="Reshape_6745" type="Reshape" version="opset1">
+		<layer id="298" name="Reshape_6924" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4867,7 +4867,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_6760" type="Const" version="opset1">
+		<layer id="310" name="Constant_6939" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4875,7 +4875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="311" name="ShapeOf_6766" type="ShapeOf" version="opset3">
+		<layer id="311" name="ShapeOf_6945" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4888,7 +4888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="ShapeOf_6758" type="ShapeOf" version="opset3">
+		<layer id="312" name="ShapeOf_6937" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4904,7 +4904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="ShapeOf_6759" type="ShapeOf" version="opset3">
+		<layer id="313" name="ShapeOf_6938" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4917,7 +4917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_6761" type="Const" version="opset1">
+		<layer id="314" name="Constant_6940" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4925,7 +4925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Subtract_6762" type="Subtract" version="opset1">
+		<layer id="315" name="Subtract_6941" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4941,7 +4941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="316" name="Broadcast_6763" type="Broadcast" version="opset3">
+		<layer id="316" name="Broadcast_6942" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4957,7 +4957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="317" name="Concat_6767" type="Concat" version="opset1">
+		<layer id="317" name="Concat_6946" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4976,7 +4976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Reshape_6768" type="Reshape" version="opset1">
+		<layer id="318" name="Reshape_6947" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5082,7 +5082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_6776" type="Const" version="opset1">
+		<layer id="324" name="Constant_6955" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5090,7 +5090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="ShapeOf_6782" type="ShapeOf" version="opset3">
+		<layer id="325" name="ShapeOf_6961" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5103,7 +5103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="ShapeOf_6774" type="ShapeOf" version="opset3">
+		<layer id="326" name="ShapeOf_6953" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5119,7 +5119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="327" name="ShapeOf_6775" type="ShapeOf" version="opset3">
+		<layer id="327" name="ShapeOf_6954" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5132,7 +5132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="328" name="Constant_6777" type="Const" version="opset1">
+		<layer id="328" name="Constant_6956" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5140,7 +5140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Subtract_6778" type="Subtract" version="opset1">
+		<layer id="329" name="Subtract_6957" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5156,7 +5156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="330" name="Broadcast_6779" type="Broadcast" version="opset3">
+		<layer id="330" name="Broadcast_6958" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5172,7 +5172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Concat_6783" type="Concat" version="opset1">
+		<layer id="331" name="Concat_6962" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5191,7 +5191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Reshape_6784" type="Reshape" version="opset1">
+		<layer id="332" name="Reshape_6963" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5419,7 +5419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_6799" type="Const" version="opset1">
+		<layer id="344" name="Constant_6978" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5427,7 +5427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="ShapeOf_6805" type="ShapeOf" version="opset3">
+		<layer id="345" name="ShapeOf_6984" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5440,7 +5440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_6797" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_6976" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="ShapeOf_6798" type="ShapeOf" version="opset3">
+		<layer id="347" name="ShapeOf_6977" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Constant_6800" type="Const" version="opset1">
+		<layer id="348" name="Constant_6979" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Subtract_6801" type="Subtract" version="opset1">
+		<layer id="349" name="Subtract_6980" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Broadcast_6802" type="Broadcast" version="opset3">
+		<layer id="350" name="Broadcast_6981" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Concat_6806" type="Concat" version="opset1">
+		<layer id="351" name="Concat_6985" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Reshape_6807" type="Reshape" version="opset1">
+		<layer id="352" name="Reshape_6986" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5634,7 +5634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="358" name="Constant_6815" type="Const" version="opset1">
+		<layer id="358" name="Constant_6994" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5642,7 +5642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="359" name="ShapeOf_6821" type="ShapeOf" version="opset3">
+		<layer id="359" name="ShapeOf_7000" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5655,7 +5655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="360" name="ShapeOf_6813" type="ShapeOf" version="opset3">
+		<layer id="360" name="ShapeOf_6992" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5671,7 +5671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="361" name="ShapeOf_6814" type="ShapeOf" version="opset3">
+		<layer id="361" name="ShapeOf_6993" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5684,7 +5684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_6816" type="Const" version="opset1">
+		<layer id="362" name="Constant_6995" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5692,7 +5692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Subtract_6817" type="Subtract" version="opset1">
+		<layer id="363" name="Subtract_6996" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5708,7 +5708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Broadcast_6818" type="Broadcast" version="opset3">
+		<layer id="364" name="Broadcast_6997" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5724,7 +5724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Concat_6822" type="Concat" version="opset1">
+		<layer id="365" name="Concat_7001" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5743,7 +5743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Reshape_6823" type="Reshape" version="opset1">
+		<layer id="366" name="Reshape_7002" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5890,7 +5890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="374" name="Constant_6832" type="Const" version="opset1">
+		<layer id="374" name="Constant_7011" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6009,7 +6009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_7012" type="Const" version="opset1">
+		<layer id="384" name="Constant_7191" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6017,7 +6017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="ShapeOf_7013" type="ShapeOf" version="opset3">
+		<layer id="385" name="ShapeOf_7192" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6030,7 +6030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Broadcast_7014" type="Broadcast" version="opset3">
+		<layer id="386" name="Broadcast_7193" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6076,7 +6076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_7185" type="Const" version="opset1">
+		<layer id="388" name="Constant_7364" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -6192,7 +6192,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_6841" type="Const" version="opset1">
+		<layer id="398" name="Constant_7020" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6200,7 +6200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="399" name="ShapeOf_6842" type="ShapeOf" version="opset3">
+		<layer id="399" name="ShapeOf_7021" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6213,7 +6213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Broadcast_6843" type="Broadcast" version="opset3">
+		<layer id="400" name="Broadcast_7022" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6259,7 +6259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="402" name="Constant_7181" type="Const" version="opset1">
+		<layer id="402" name="Constant_7360" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -23262,7 +23262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1730" name="Constant_7803" type="Const" version="opset1">
+		<layer id="1730" name="Constant_7982" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="1225336" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -23342,7 +23342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1737" name="Constant_38311" type="Const" version="opset1">
+		<layer id="1737" name="Constant_38490" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1225384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23354,7 +23354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1738" name="Convert_38312" type="Convert" version="opset1">
+		<layer id="1738" name="Convert_38491" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23375,7 +23375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1739" name="Constant_38313" type="Const" version="opset1">
+		<layer id="1739" name="Constant_38492" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1232296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23451,7 +23451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1743" name="Constant_7810" type="Const" version="opset1">
+		<layer id="1743" name="Constant_7989" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23459,7 +23459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1744" name="ShapeOf_7816" type="ShapeOf" version="opset3">
+		<layer id="1744" name="ShapeOf_7995" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23472,7 +23472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1745" name="ShapeOf_7808" type="ShapeOf" version="opset3">
+		<layer id="1745" name="ShapeOf_7987" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23489,7 +23489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1746" name="ShapeOf_7809" type="ShapeOf" version="opset3">
+		<layer id="1746" name="ShapeOf_7988" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23502,7 +23502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1747" name="Constant_7811" type="Const" version="opset1">
+		<layer id="1747" name="Constant_7990" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23510,7 +23510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1748" name="Subtract_7812" type="Subtract" version="opset1">
+		<layer id="1748" name="Subtract_7991" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23526,7 +23526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1749" name="Broadcast_7813" type="Broadcast" version="opset3">
+		<layer id="1749" name="Broadcast_7992" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23542,7 +23542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1750" name="Concat_7817" type="Concat" version="opset1">
+		<layer id="1750" name="Concat_7996" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23561,7 +23561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1751" name="Reshape_7818" type="Reshape" version="opset1">
+		<layer id="1751" name="Reshape_7997" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23678,7 +23678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1759" name="Constant_38315" type="Const" version="opset1">
+		<layer id="1759" name="Constant_38494" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1232428" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23690,7 +23690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1760" name="Convert_38316" type="Convert" version="opset1">
+		<layer id="1760" name="Convert_38495" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23711,7 +23711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1761" name="Constant_38317" type="Const" version="opset1">
+		<layer id="1761" name="Constant_38496" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1239340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23787,7 +23787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1765" name="Constant_7826" type="Const" version="opset1">
+		<layer id="1765" name="Constant_8005" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23795,7 +23795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1766" name="ShapeOf_7832" type="ShapeOf" version="opset3">
+		<layer id="1766" name="ShapeOf_8011" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23808,7 +23808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1767" name="ShapeOf_7824" type="ShapeOf" version="opset3">
+		<layer id="1767" name="ShapeOf_8003" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23825,7 +23825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1768" name="ShapeOf_7825" type="ShapeOf" version="opset3">
+		<layer id="1768" name="ShapeOf_8004" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23838,7 +23838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1769" name="Constant_7827" type="Const" version="opset1">
+		<layer id="1769" name="Constant_8006" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23846,7 +23846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1770" name="Subtract_7828" type="Subtract" version="opset1">
+		<layer id="1770" name="Subtract_8007" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23862,7 +23862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1771" name="Broadcast_7829" type="Broadcast" version="opset3">
+		<layer id="1771" name="Broadcast_8008" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23878,7 +23878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1772" name="Concat_7833" type="Concat" version="opset1">
+		<layer id="1772" name="Concat_8012" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23897,7 +23897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1773" name="Reshape_7834" type="Reshape" version="opset1">
+		<layer id="1773" name="Reshape_8013" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24014,7 +24014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1781" name="Constant_38319" type="Const" version="opset1">
+		<layer id="1781" name="Constant_38498" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1239472" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24026,7 +24026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Convert_38320" type="Convert" version="opset1">
+		<layer id="1782" name="Convert_38499" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24047,7 +24047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1783" name="Constant_38321" type="Const" version="opset1">
+		<layer id="1783" name="Constant_38500" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1246384" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24123,7 +24123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1787" name="Constant_7842" type="Const" version="opset1">
+		<layer id="1787" name="Constant_8021" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24131,7 +24131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1788" name="ShapeOf_7848" type="ShapeOf" version="opset3">
+		<layer id="1788" name="ShapeOf_8027" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24144,7 +24144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1789" name="ShapeOf_7840" type="ShapeOf" version="opset3">
+		<layer id="1789" name="ShapeOf_8019" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24161,7 +24161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1790" name="ShapeOf_7841" type="ShapeOf" version="opset3">
+		<layer id="1790" name="ShapeOf_8020" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24174,7 +24174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1791" name="Constant_7843" type="Const" version="opset1">
+		<layer id="1791" name="Constant_8022" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24182,7 +24182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1792" name="Subtract_7844" type="Subtract" version="opset1">
+		<layer id="1792" name="Subtract_8023" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24198,7 +24198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Broadcast_7845" type="Broadcast" version="opset3">
+		<layer id="1793" name="Broadcast_8024" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24214,7 +24214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1794" name="Concat_7849" type="Concat" version="opset1">
+		<layer id="1794" name="Concat_8028" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24233,7 +24233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Reshape_7850" type="Reshape" version="opset1">
+		<layer id="1795" name="Reshape_8029" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24427,7 +24427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1809" name="Constant_38323" type="Const" version="opset1">
+		<layer id="1809" name="Constant_38502" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1246528" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -24439,7 +24439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1810" name="Convert_38324" type="Convert" version="opset1">
+		<layer id="1810" name="Convert_38503" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24460,7 +24460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1811" name="Constant_38325" type="Const" version="opset1">
+		<layer id="1811" name="Constant_38504" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1260352" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24536,7 +24536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1815" name="Constant_7859" type="Const" version="opset1">
+		<layer id="1815" name="Constant_8038" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24544,7 +24544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1816" name="ShapeOf_7865" type="ShapeOf" version="opset3">
+		<layer id="1816" name="ShapeOf_8044" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24557,7 +24557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1817" name="ShapeOf_7857" type="ShapeOf" version="opset3">
+		<layer id="1817" name="ShapeOf_8036" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24574,7 +24574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1818" name="ShapeOf_7858" type="ShapeOf" version="opset3">
+		<layer id="1818" name="ShapeOf_8037" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24587,7 +24587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1819" name="Constant_7860" type="Const" version="opset1">
+		<layer id="1819" name="Constant_8039" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24595,7 +24595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1820" name="Subtract_7861" type="Subtract" version="opset1">
+		<layer id="1820" name="Subtract_8040" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24611,7 +24611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1821" name="Broadcast_7862" type="Broadcast" version="opset3">
+		<layer id="1821" name="Broadcast_8041" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24627,7 +24627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1822" name="Concat_7866" type="Concat" version="opset1">
+		<layer id="1822" name="Concat_8045" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24646,7 +24646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1823" name="Reshape_7867" type="Reshape" version="opset1">
+		<layer id="1823" name="Reshape_8046" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24763,7 +24763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1831" name="Constant_38327" type="Const" version="opset1">
+		<layer id="1831" name="Constant_38506" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1260612" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -24775,7 +24775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1832" name="Convert_38328" type="Convert" version="opset1">
+		<layer id="1832" name="Convert_38507" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24796,7 +24796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1833" name="Constant_38329" type="Const" version="opset1">
+		<layer id="1833" name="Constant_38508" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288260" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24872,7 +24872,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1837" name="Constant_7875" type="Const" version="opset1">
+		<layer id="1837" name="Constant_8054" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24880,7 +24880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1838" name="ShapeOf_7881" type="ShapeOf" version="opset3">
+		<layer id="1838" name="ShapeOf_8060" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24893,7 +24893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1839" name="ShapeOf_7873" type="ShapeOf" version="opset3">
+		<layer id="1839" name="ShapeOf_8052" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24910,7 +24910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1840" name="ShapeOf_7874" type="ShapeOf" version="opset3">
+		<layer id="1840" name="ShapeOf_8053" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24923,7 +24923,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1841" name="Constant_7876" type="Const" version="opset1">
+		<layer id="1841" name="Constant_8055" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24931,7 +24931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1842" name="Subtract_7877" type="Subtract" version="opset1">
+		<layer id="1842" name="Subtract_8056" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24947,7 +24947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1843" name="Broadcast_7878" type="Broadcast" version="opset3">
+		<layer id="1843" name="Broadcast_8057" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24963,7 +24963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1844" name="Concat_7882" type="Concat" version="opset1">
+		<layer id="1844" name="Concat_8061" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24982,7 +24982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1845" name="Reshape_7883" type="Reshape" version="opset1">
+		<layer id="1845" name="Reshape_8062" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25079,7 +25079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1852" name="Constant_38331" type="Const" version="opset1">
+		<layer id="1852" name="Constant_38510" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1, 1" offset="1288524" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -25091,7 +25091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1853" name="Convert_38332" type="Convert" version="opset1">
+		<layer id="1853" name="Convert_38511" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25112,7 +25112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1854" name="Constant_38333" type="Const" version="opset1">
+		<layer id="1854" name="Constant_38512" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1289036" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25188,7 +25188,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1858" name="Constant_7890" type="Const" version="opset1">
+		<layer id="1858" name="Constant_8069" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25196,7 +25196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1859" name="ShapeOf_7896" type="ShapeOf" version="opset3">
+		<layer id="1859" name="ShapeOf_8075" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25209,7 +25209,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1860" name="ShapeOf_7888" type="ShapeOf" version="opset3">
+		<layer id="1860" name="ShapeOf_8067" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25226,7 +25226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1861" name="ShapeOf_7889" type="ShapeOf" version="opset3">
+		<layer id="1861" name="ShapeOf_8068" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25239,7 +25239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1862" name="Constant_7891" type="Const" version="opset1">
+		<layer id="1862" name="Constant_8070" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25247,7 +25247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1863" name="Subtract_7892" type="Subtract" version="opset1">
+		<layer id="1863" name="Subtract_8071" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25263,7 +25263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1864" name="Broadcast_7893" type="Broadcast" version="opset3">
+		<layer id="1864" name="Broadcast_8072" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25279,7 +25279,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1865" name="Concat_7897" type="Concat" version="opset1">
+		<layer id="1865" name="Concat_8076" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25298,7 +25298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1866" name="Reshape_7898" type="Reshape" version="opset1">
+		<layer id="1866" name="Reshape_8077" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25492,7 +25492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1880" name="Constant_38335" type="Const" version="opset1">
+		<layer id="1880" name="Constant_38514" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1289308" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -25504,7 +25504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1881" name="Convert_38336" type="Convert" version="opset1">
+		<layer id="1881" name="Convert_38515" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25525,7 +25525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1882" name="Constant_38337" type="Const" version="opset1">
+		<layer id="1882" name="Constant_38516" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1330780" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25601,7 +25601,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_7907" type="Const" version="opset1">
+		<layer id="1886" name="Constant_8086" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25609,7 +25609,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1887" name="ShapeOf_7913" type="ShapeOf" version="opset3">
+		<layer id="1887" name="ShapeOf_8092" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25622,7 +25622,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="ShapeOf_7905" type="ShapeOf" version="opset3">
+		<layer id="1888" name="ShapeOf_8084" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25639,7 +25639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1889" name="ShapeOf_7906" type="ShapeOf" version="opset3">
+		<layer id="1889" name="ShapeOf_8085" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25652,7 +25652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1890" name="Constant_7908" type="Const" version="opset1">
+		<layer id="1890" name="Constant_8087" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25660,7 +25660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Subtract_7909" type="Subtract" version="opset1">
+		<layer id="1891" name="Subtract_8088" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25676,7 +25676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1892" name="Broadcast_7910" type="Broadcast" version="opset3">
+		<layer id="1892" name="Broadcast_8089" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25692,7 +25692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Concat_7914" type="Concat" version="opset1">
+		<layer id="1893" name="Concat_8093" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25711,7 +25711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1894" name="Reshape_7915" type="Reshape" version="opset1">
+		<layer id="1894" name="Reshape_8094" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25828,7 +25828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1902" name="Constant_38339" type="Const" version="opset1">
+		<layer id="1902" name="Constant_38518" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="1331168" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -25840,7 +25840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1903" name="Convert_38340" type="Convert" version="opset1">
+		<layer id="1903" name="Convert_38519" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25861,7 +25861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1904" name="Constant_38341" type="Const" version="opset1">
+		<layer id="1904" name="Constant_38520" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1393376" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25937,7 +25937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1908" name="Constant_7923" type="Const" version="opset1">
+		<layer id="1908" name="Constant_8102" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25945,7 +25945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1909" name="ShapeOf_7929" type="ShapeOf" version="opset3">
+		<layer id="1909" name="ShapeOf_8108" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25958,7 +25958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1910" name="ShapeOf_7921" type="ShapeOf" version="opset3">
+		<layer id="1910" name="ShapeOf_8100" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25975,7 +25975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1911" name="ShapeOf_7922" type="ShapeOf" version="opset3">
+		<layer id="1911" name="ShapeOf_8101" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25988,7 +25988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1912" name="Constant_7924" type="Const" version="opset1">
+		<layer id="1912" name="Constant_8103" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25996,7 +25996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1913" name="Subtract_7925" type="Subtract" version="opset1">
+		<layer id="1913" name="Subtract_8104" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26012,7 +26012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1914" name="Broadcast_7926" type="Broadcast" version="opset3">
+		<layer id="1914" name="Broadcast_8105" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26028,7 +26028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1915" name="Concat_7930" type="Concat" version="opset1">
+		<layer id="1915" name="Concat_8109" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26047,7 +26047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1916" name="Reshape_7931" type="Reshape" version="opset1">
+		<layer id="1916" name="Reshape_8110" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26144,7 +26144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1923" name="Constant_38343" type="Const" version="opset1">
+		<layer id="1923" name="Constant_38522" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 1, 1, 1" offset="1393768" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -26156,7 +26156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1924" name="Convert_38344" type="Convert" version="opset1">
+		<layer id="1924" name="Convert_38523" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26177,7 +26177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1925" name="Constant_38345" type="Const" version="opset1">
+		<layer id="1925" name="Constant_38524" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1395304" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26253,7 +26253,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1929" name="Constant_7938" type="Const" version="opset1">
+		<layer id="1929" name="Constant_8117" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26261,7 +26261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1930" name="ShapeOf_7944" type="ShapeOf" version="opset3">
+		<layer id="1930" name="ShapeOf_8123" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26274,7 +26274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1931" name="ShapeOf_7936" type="ShapeOf" version="opset3">
+		<layer id="1931" name="ShapeOf_8115" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26291,7 +26291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1932" name="ShapeOf_7937" type="ShapeOf" version="opset3">
+		<layer id="1932" name="ShapeOf_8116" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26304,7 +26304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1933" name="Constant_7939" type="Const" version="opset1">
+		<layer id="1933" name="Constant_8118" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26312,7 +26312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1934" name="Subtract_7940" type="Subtract" version="opset1">
+		<layer id="1934" name="Subtract_8119" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26328,7 +26328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1935" name="Broadcast_7941" type="Broadcast" version="opset3">
+		<layer id="1935" name="Broadcast_8120" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26344,7 +26344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1936" name="Concat_7945" type="Concat" version="opset1">
+		<layer id="1936" name="Concat_8124" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26363,7 +26363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1937" name="Reshape_7946" type="Reshape" version="opset1">
+		<layer id="1937" name="Reshape_8125" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26557,7 +26557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1951" name="Constant_38347" type="Const" version="opset1">
+		<layer id="1951" name="Constant_38526" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1395700" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -26569,7 +26569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1952" name="Convert_38348" type="Convert" version="opset1">
+		<layer id="1952" name="Convert_38527" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26590,7 +26590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1953" name="Constant_38349" type="Const" version="opset1">
+		<layer id="1953" name="Constant_38528" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1437172" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26735,7 +26735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1962" name="Constant_38351" type="Const" version="opset1">
+		<layer id="1962" name="Constant_38530" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 3, 3, 3" offset="1437300" size="55296" />
 			<output>
 				<port id="0" precision="I8">
@@ -26747,7 +26747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1963" name="Convert_38352" type="Convert" version="opset1">
+		<layer id="1963" name="Convert_38531" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26768,7 +26768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1964" name="Constant_38353" type="Const" version="opset1">
+		<layer id="1964" name="Constant_38532" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1492596" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26885,7 +26885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1972" name="Constant_38355" type="Const" version="opset1">
+		<layer id="1972" name="Constant_38534" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1492732" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -26897,7 +26897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1973" name="Convert_38356" type="Convert" version="opset1">
+		<layer id="1973" name="Convert_38535" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26918,7 +26918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1974" name="Constant_38357" type="Const" version="opset1">
+		<layer id="1974" name="Constant_38536" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1520380" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26994,7 +26994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1978" name="Constant_7961" type="Const" version="opset1">
+		<layer id="1978" name="Constant_8140" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27002,7 +27002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="ShapeOf_7967" type="ShapeOf" version="opset3">
+		<layer id="1979" name="ShapeOf_8146" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27015,7 +27015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1980" name="ShapeOf_7959" type="ShapeOf" version="opset3">
+		<layer id="1980" name="ShapeOf_8138" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27032,7 +27032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="ShapeOf_7960" type="ShapeOf" version="opset3">
+		<layer id="1981" name="ShapeOf_8139" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27045,7 +27045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1982" name="Constant_7962" type="Const" version="opset1">
+		<layer id="1982" name="Constant_8141" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27053,7 +27053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1983" name="Subtract_7963" type="Subtract" version="opset1">
+		<layer id="1983" name="Subtract_8142" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27069,7 +27069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Broadcast_7964" type="Broadcast" version="opset3">
+		<layer id="1984" name="Broadcast_8143" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27085,7 +27085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1985" name="Concat_7968" type="Concat" version="opset1">
+		<layer id="1985" name="Concat_8147" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27104,7 +27104,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Reshape_7969" type="Reshape" version="opset1">
+		<layer id="1986" name="Reshape_8148" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27221,7 +27221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1994" name="Constant_38359" type="Const" version="opset1">
+		<layer id="1994" name="Constant_38538" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1520640" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27233,7 +27233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1995" name="Convert_38360" type="Convert" version="opset1">
+		<layer id="1995" name="Convert_38539" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27254,7 +27254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1996" name="Constant_38361" type="Const" version="opset1">
+		<layer id="1996" name="Constant_38540" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1548288" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27330,7 +27330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2000" name="Constant_7977" type="Const" version="opset1">
+		<layer id="2000" name="Constant_8156" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27338,7 +27338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2001" name="ShapeOf_7983" type="ShapeOf" version="opset3">
+		<layer id="2001" name="ShapeOf_8162" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27351,7 +27351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2002" name="ShapeOf_7975" type="ShapeOf" version="opset3">
+		<layer id="2002" name="ShapeOf_8154" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27368,7 +27368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2003" name="ShapeOf_7976" type="ShapeOf" version="opset3">
+		<layer id="2003" name="ShapeOf_8155" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27381,7 +27381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2004" name="Constant_7978" type="Const" version="opset1">
+		<layer id="2004" name="Constant_8157" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27389,7 +27389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2005" name="Subtract_7979" type="Subtract" version="opset1">
+		<layer id="2005" name="Subtract_8158" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27405,7 +27405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2006" name="Broadcast_7980" type="Broadcast" version="opset3">
+		<layer id="2006" name="Broadcast_8159" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27421,7 +27421,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2007" name="Concat_7984" type="Concat" version="opset1">
+		<layer id="2007" name="Concat_8163" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27440,7 +27440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2008" name="Reshape_7985" type="Reshape" version="opset1">
+		<layer id="2008" name="Reshape_8164" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27634,7 +27634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2022" name="Constant_38363" type="Const" version="opset1">
+		<layer id="2022" name="Constant_38542" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1548556" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27646,7 +27646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2023" name="Convert_38364" type="Convert" version="opset1">
+		<layer id="2023" name="Convert_38543" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27667,7 +27667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2024" name="Constant_38365" type="Const" version="opset1">
+		<layer id="2024" name="Constant_38544" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1562380" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27812,7 +27812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2033" name="Constant_38367" type="Const" version="opset1">
+		<layer id="2033" name="Constant_38546" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3, 3" offset="1562444" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27824,7 +27824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2034" name="Convert_38368" type="Convert" version="opset1">
+		<layer id="2034" name="Convert_38547" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27845,7 +27845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2035" name="Constant_38369" type="Const" version="opset1">
+		<layer id="2035" name="Constant_38548" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1576268" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27962,7 +27962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2043" name="Constant_38371" type="Const" version="opset1">
+		<layer id="2043" name="Constant_38550" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1576340" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -27974,7 +27974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2044" name="Convert_38372" type="Convert" version="opset1">
+		<layer id="2044" name="Convert_38551" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27995,7 +27995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2045" name="Constant_38373" type="Const" version="opset1">
+		<layer id="2045" name="Constant_38552" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1583252" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28071,7 +28071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2049" name="Constant_8000" type="Const" version="opset1">
+		<layer id="2049" name="Constant_8179" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28079,7 +28079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2050" name="ShapeOf_8006" type="ShapeOf" version="opset3">
+		<layer id="2050" name="ShapeOf_8185" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28092,7 +28092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2051" name="ShapeOf_7998" type="ShapeOf" version="opset3">
+		<layer id="2051" name="ShapeOf_8177" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28109,7 +28109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2052" name="ShapeOf_7999" type="ShapeOf" version="opset3">
+		<layer id="2052" name="ShapeOf_8178" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28122,7 +28122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2053" name="Constant_8001" type="Const" version="opset1">
+		<layer id="2053" name="Constant_8180" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28130,7 +28130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2054" name="Subtract_8002" type="Subtract" version="opset1">
+		<layer id="2054" name="Subtract_8181" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28146,7 +28146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2055" name="Broadcast_8003" type="Broadcast" version="opset3">
+		<layer id="2055" name="Broadcast_8182" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28162,7 +28162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2056" name="Concat_8007" type="Concat" version="opset1">
+		<layer id="2056" name="Concat_8186" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28181,7 +28181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2057" name="Reshape_8008" type="Reshape" version="opset1">
+		<layer id="2057" name="Reshape_8187" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28298,7 +28298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2065" name="Constant_38375" type="Const" version="opset1">
+		<layer id="2065" name="Constant_38554" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1583384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28310,7 +28310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2066" name="Convert_38376" type="Convert" version="opset1">
+		<layer id="2066" name="Convert_38555" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28331,7 +28331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2067" name="Constant_38377" type="Const" version="opset1">
+		<layer id="2067" name="Constant_38556" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1590296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28407,7 +28407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2071" name="Constant_8016" type="Const" version="opset1">
+		<layer id="2071" name="Constant_8195" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28415,7 +28415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="ShapeOf_8022" type="ShapeOf" version="opset3">
+		<layer id="2072" name="ShapeOf_8201" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28428,7 +28428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2073" name="ShapeOf_8014" type="ShapeOf" version="opset3">
+		<layer id="2073" name="ShapeOf_8193" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28445,7 +28445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="ShapeOf_8015" type="ShapeOf" version="opset3">
+		<layer id="2074" name="ShapeOf_8194" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28458,7 +28458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2075" name="Constant_8017" type="Const" version="opset1">
+		<layer id="2075" name="Constant_8196" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28466,7 +28466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2076" name="Subtract_8018" type="Subtract" version="opset1">
+		<layer id="2076" name="Subtract_8197" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28482,7 +28482,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Broadcast_8019" type="Broadcast" version="opset3">
+		<layer id="2077" name="Broadcast_8198" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28498,7 +28498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2078" name="Concat_8023" type="Concat" version="opset1">
+		<layer id="2078" name="Concat_8202" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28517,7 +28517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Reshape_8024" type="Reshape" version="opset1">
+		<layer id="2079" name="Reshape_8203" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28832,7 +28832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2102" name="Constant_8038" type="Const" version="opset1">
+		<layer id="2102" name="Constant_8217" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28840,7 +28840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2103" name="ShapeOf_8039" type="ShapeOf" version="opset3">
+		<layer id="2103" name="ShapeOf_8218" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28853,7 +28853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2104" name="Broadcast_8040" type="Broadcast" version="opset3">
+		<layer id="2104" name="Broadcast_8219" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28869,7 +28869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2105" name="Constant_8044" type="Const" version="opset1">
+		<layer id="2105" name="Constant_8223" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28965,7 +28965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2113" name="Constant_8051" type="Const" version="opset1">
+		<layer id="2113" name="Constant_8230" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28973,7 +28973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2114" name="ShapeOf_8052" type="ShapeOf" version="opset3">
+		<layer id="2114" name="ShapeOf_8231" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28986,7 +28986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2115" name="Broadcast_8053" type="Broadcast" version="opset3">
+		<layer id="2115" name="Broadcast_8232" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29002,7 +29002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2116" name="Constant_8057" type="Const" version="opset1">
+		<layer id="2116" name="Constant_8236" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29079,7 +29079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2120" name="Constant_8062" type="Const" version="opset1">
+		<layer id="2120" name="Constant_8241" type="Const" version="opset1">
 			<data element_type="i64" shape="7" offset="1604296" size="56" />
 			<output>
 				<port id="0" precision="I64">
@@ -29149,7 +29149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2125" name="Constant_8068" type="Const" version="opset1">
+		<layer id="2125" name="Constant_8247" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29157,7 +29157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2126" name="ShapeOf_8069" type="ShapeOf" version="opset3">
+		<layer id="2126" name="ShapeOf_8248" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29170,7 +29170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2127" name="Broadcast_8070" type="Broadcast" version="opset3">
+		<layer id="2127" name="Broadcast_8249" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29303,7 +29303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2136" name="Constant_8082" type="Const" version="opset1">
+		<layer id="2136" name="Constant_8261" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29311,7 +29311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2137" name="ShapeOf_8083" type="ShapeOf" version="opset3">
+		<layer id="2137" name="ShapeOf_8262" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29324,7 +29324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2138" name="Broadcast_8084" type="Broadcast" version="opset3">
+		<layer id="2138" name="Broadcast_8263" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29396,7 +29396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2144" name="Constant_8092" type="Const" version="opset1">
+		<layer id="2144" name="Constant_8271" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29404,7 +29404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2145" name="ShapeOf_8093" type="ShapeOf" version="opset3">
+		<layer id="2145" name="ShapeOf_8272" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29417,7 +29417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2146" name="Broadcast_8094" type="Broadcast" version="opset3">
+		<layer id="2146" name="Broadcast_8273" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29542,7 +29542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_8106" type="Const" version="opset1">
+		<layer id="2154" name="Constant_8285" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29550,7 +29550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2155" name="ShapeOf_8107" type="ShapeOf" version="opset3">
+		<layer id="2155" name="ShapeOf_8286" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29563,7 +29563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Broadcast_8108" type="Broadcast" version="opset3">
+		<layer id="2156" name="Broadcast_8287" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29635,7 +29635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2162" name="Constant_8116" type="Const" version="opset1">
+		<layer id="2162" name="Constant_8295" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29643,7 +29643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="ShapeOf_8117" type="ShapeOf" version="opset3">
+		<layer id="2163" name="ShapeOf_8296" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29656,7 +29656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2164" name="Broadcast_8118" type="Broadcast" version="opset3">
+		<layer id="2164" name="Broadcast_8297" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29794,7 +29794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_8131" type="Const" version="opset1">
+		<layer id="2172" name="Constant_8310" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29802,7 +29802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2173" name="ShapeOf_8137" type="ShapeOf" version="opset3">
+		<layer id="2173" name="ShapeOf_8316" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29815,7 +29815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="ShapeOf_8129" type="ShapeOf" version="opset3">
+		<layer id="2174" name="ShapeOf_8308" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29832,7 +29832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2175" name="ShapeOf_8130" type="ShapeOf" version="opset3">
+		<layer id="2175" name="ShapeOf_8309" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29845,7 +29845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2176" name="Constant_8132" type="Const" version="opset1">
+		<layer id="2176" name="Constant_8311" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29853,7 +29853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2177" name="Subtract_8133" type="Subtract" version="opset1">
+		<layer id="2177" name="Subtract_8312" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29869,7 +29869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2178" name="Broadcast_8134" type="Broadcast" version="opset3">
+		<layer id="2178" name="Broadcast_8313" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29885,7 +29885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2179" name="Concat_8138" type="Concat" version="opset1">
+		<layer id="2179" name="Concat_8317" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -29904,7 +29904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2180" name="Reshape_8139" type="Reshape" version="opset1">
+		<layer id="2180" name="Reshape_8318" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -32628,7 +32628,7 @@
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 739.2, &quot;fixed_bytes&quot;: 39946507, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5669754}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 459.5, &quot;fixed_bytes&quot;: 84235}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 697.5, &quot;fixed_bytes&quot;: 103036661}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1031.4, &quot;fixed_bytes&quot;: 163841425, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 214.1, &quot;fixed_bytes&quot;: 178426212}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 18521}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 530.0, &quot;fixed_bytes&quot;: 176943104}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1308.0, &quot;fixed_bytes&quot;: 175448064, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 207.6, &quot;fixed_bytes&quot;: 216143249}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.5, &quot;fixed_bytes&quot;: 46659}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 627.2, &quot;fixed_bytes&quot;: 215482902}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 693.3, &quot;fixed_bytes&quot;: 79764970, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5659960}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 460.4, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 715.8, &quot;fixed_bytes&quot;: 52664053}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1154.4, &quot;fixed_bytes&quot;: 162802643, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 218.8, &quot;fixed_bytes&quot;: 187619239}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 10329}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 643.2, &quot;fixed_bytes&quot;: 187101718}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1298.8, &quot;fixed_bytes&quot;: 161127914, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 226.7, &quot;fixed_bytes&quot;: 196221017}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 252.7, &quot;fixed_bytes&quot;: 19411}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 658.2, &quot;fixed_bytes&quot;: 194650824}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />
