@@ -62,8 +62,8 @@ def main(argv: list[str] | None = None) -> int:
             for part, pairs in parts.items():
                 row = out["rows"].setdefault(f"{part}/{scale}", {})
                 row[model] = score(engine, pairs)
-                print(f"{part:18s} scale {scale:4s} {model:8s}", json.dumps({k: round(v, 4) for k, v in row[model].items()}),
-                      flush=True)
+                scores = json.dumps({k: round(v, 4) for k, v in row[model].items()})
+                print(f"{part:18s} scale {scale:4s} {model:8s}", scores, flush=True)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(out, indent=1) + "\n")
