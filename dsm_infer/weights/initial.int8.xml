@@ -288,7 +288,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_6605" type="Const" version="opset1">
+		<layer id="18" name="Constant_6999" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="ShapeOf_6611" type="ShapeOf" version="opset3">
+		<layer id="19" name="ShapeOf_7005" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="ShapeOf_6603" type="ShapeOf" version="opset3">
+		<layer id="20" name="ShapeOf_6997" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_6604" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_6998" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_6606" type="Const" version="opset1">
+		<layer id="22" name="Constant_7000" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Subtract_6607" type="Subtract" version="opset1">
+		<layer id="23" name="Subtract_7001" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Broadcast_6608" type="Broadcast" version="opset3">
+		<layer id="24" name="Broadcast_7002" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Concat_6612" type="Concat" version="opset1">
+		<layer id="25" name="Concat_7006" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Reshape_6613" type="Reshape" version="opset1">
+		<layer id="26" name="Reshape_7007" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -503,7 +503,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_6621" type="Const" version="opset1">
+		<layer id="32" name="Constant_7015" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -511,7 +511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="ShapeOf_6627" type="ShapeOf" version="opset3">
+		<layer id="33" name="ShapeOf_7021" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -524,7 +524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="ShapeOf_6619" type="ShapeOf" version="opset3">
+		<layer id="34" name="ShapeOf_7013" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -540,7 +540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="ShapeOf_6620" type="ShapeOf" version="opset3">
+		<layer id="35" name="ShapeOf_7014" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -553,7 +553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_6622" type="Const" version="opset1">
+		<layer id="36" name="Constant_7016" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -561,7 +561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Subtract_6623" type="Subtract" version="opset1">
+		<layer id="37" name="Subtract_7017" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -577,7 +577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Broadcast_6624" type="Broadcast" version="opset3">
+		<layer id="38" name="Broadcast_7018" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -593,7 +593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Concat_6628" type="Concat" version="opset1">
+		<layer id="39" name="Concat_7022" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -612,7 +612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Reshape_6629" type="Reshape" version="opset1">
+		<layer id="40" name="Reshape_7023" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -718,7 +718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_6637" type="Const" version="opset1">
+		<layer id="46" name="Constant_7031" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -726,7 +726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_6643" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_7037" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -739,7 +739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_6635" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_7029" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -755,7 +755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_6636" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_7030" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -768,7 +768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_6638" type="Const" version="opset1">
+		<layer id="50" name="Constant_7032" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -776,7 +776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_6639" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_7033" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -792,7 +792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_6640" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_7034" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -808,7 +808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_6644" type="Concat" version="opset1">
+		<layer id="53" name="Concat_7038" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -827,7 +827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_6645" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_7039" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -958,7 +958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_6654" type="Const" version="opset1">
+		<layer id="61" name="Constant_7048" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -966,7 +966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="ShapeOf_6660" type="ShapeOf" version="opset3">
+		<layer id="62" name="ShapeOf_7054" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -979,7 +979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="ShapeOf_6652" type="ShapeOf" version="opset3">
+		<layer id="63" name="ShapeOf_7046" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -995,7 +995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="ShapeOf_6653" type="ShapeOf" version="opset3">
+		<layer id="64" name="ShapeOf_7047" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1008,7 +1008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_6655" type="Const" version="opset1">
+		<layer id="65" name="Constant_7049" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Subtract_6656" type="Subtract" version="opset1">
+		<layer id="66" name="Subtract_7050" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1032,7 +1032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Broadcast_6657" type="Broadcast" version="opset3">
+		<layer id="67" name="Broadcast_7051" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1048,7 +1048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Concat_6661" type="Concat" version="opset1">
+		<layer id="68" name="Concat_7055" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1067,7 +1067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Reshape_6662" type="Reshape" version="opset1">
+		<layer id="69" name="Reshape_7056" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1173,7 +1173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Constant_6670" type="Const" version="opset1">
+		<layer id="75" name="Constant_7064" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="ShapeOf_6676" type="ShapeOf" version="opset3">
+		<layer id="76" name="ShapeOf_7070" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1194,7 +1194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="ShapeOf_6668" type="ShapeOf" version="opset3">
+		<layer id="77" name="ShapeOf_7062" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="ShapeOf_6669" type="ShapeOf" version="opset3">
+		<layer id="78" name="ShapeOf_7063" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_6671" type="Const" version="opset1">
+		<layer id="79" name="Constant_7065" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1231,7 +1231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="80" name="Subtract_6672" type="Subtract" version="opset1">
+		<layer id="80" name="Subtract_7066" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1247,7 +1247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="81" name="Broadcast_6673" type="Broadcast" version="opset3">
+		<layer id="81" name="Broadcast_7067" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1263,7 +1263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="82" name="Concat_6677" type="Concat" version="opset1">
+		<layer id="82" name="Concat_7071" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1282,7 +1282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="83" name="Reshape_6678" type="Reshape" version="opset1">
+		<layer id="83" name="Reshape_7072" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1370,7 +1370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_6685" type="Const" version="opset1">
+		<layer id="88" name="Constant_7079" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1378,7 +1378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="ShapeOf_6691" type="ShapeOf" version="opset3">
+		<layer id="89" name="ShapeOf_7085" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="ShapeOf_6683" type="ShapeOf" version="opset3">
+		<layer id="90" name="ShapeOf_7077" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="ShapeOf_6684" type="ShapeOf" version="opset3">
+		<layer id="91" name="ShapeOf_7078" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_6686" type="Const" version="opset1">
+		<layer id="92" name="Constant_7080" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1428,7 +1428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Subtract_6687" type="Subtract" version="opset1">
+		<layer id="93" name="Subtract_7081" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1444,7 +1444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Broadcast_6688" type="Broadcast" version="opset3">
+		<layer id="94" name="Broadcast_7082" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Concat_6692" type="Concat" version="opset1">
+		<layer id="95" name="Concat_7086" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1479,7 +1479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Reshape_6693" type="Reshape" version="opset1">
+		<layer id="96" name="Reshape_7087" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1610,7 +1610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Constant_6702" type="Const" version="opset1">
+		<layer id="103" name="Constant_7096" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1618,7 +1618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="ShapeOf_6708" type="ShapeOf" version="opset3">
+		<layer id="104" name="ShapeOf_7102" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1631,7 +1631,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="105" name="ShapeOf_6700" type="ShapeOf" version="opset3">
+		<layer id="105" name="ShapeOf_7094" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1647,7 +1647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="ShapeOf_6701" type="ShapeOf" version="opset3">
+		<layer id="106" name="ShapeOf_7095" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1660,7 +1660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Constant_6703" type="Const" version="opset1">
+		<layer id="107" name="Constant_7097" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1668,7 +1668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Subtract_6704" type="Subtract" version="opset1">
+		<layer id="108" name="Subtract_7098" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1684,7 +1684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Broadcast_6705" type="Broadcast" version="opset3">
+		<layer id="109" name="Broadcast_7099" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Concat_6709" type="Concat" version="opset1">
+		<layer id="110" name="Concat_7103" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1719,7 +1719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Reshape_6710" type="Reshape" version="opset1">
+		<layer id="111" name="Reshape_7104" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1825,7 +1825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="Constant_6718" type="Const" version="opset1">
+		<layer id="117" name="Constant_7112" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1833,7 +1833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_6724" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_7118" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1846,7 +1846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_6716" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_7110" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1862,7 +1862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_6717" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_7111" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1875,7 +1875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_6719" type="Const" version="opset1">
+		<layer id="121" name="Constant_7113" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1883,7 +1883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Subtract_6720" type="Subtract" version="opset1">
+		<layer id="122" name="Subtract_7114" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1899,7 +1899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Broadcast_6721" type="Broadcast" version="opset3">
+		<layer id="123" name="Broadcast_7115" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1915,7 +1915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Concat_6725" type="Concat" version="opset1">
+		<layer id="124" name="Concat_7119" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1934,7 +1934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Reshape_6726" type="Reshape" version="opset1">
+		<layer id="125" name="Reshape_7120" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2022,7 +2022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Constant_6733" type="Const" version="opset1">
+		<layer id="130" name="Constant_7127" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2030,7 +2030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="ShapeOf_6739" type="ShapeOf" version="opset3">
+		<layer id="131" name="ShapeOf_7133" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2043,7 +2043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_6731" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_7125" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2059,7 +2059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_6732" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_7126" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2072,7 +2072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Constant_6734" type="Const" version="opset1">
+		<layer id="134" name="Constant_7128" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2080,7 +2080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Subtract_6735" type="Subtract" version="opset1">
+		<layer id="135" name="Subtract_7129" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2096,7 +2096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Broadcast_6736" type="Broadcast" version="opset3">
+		<layer id="136" name="Broadcast_7130" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2112,7 +2112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Concat_6740" type="Concat" version="opset1">
+		<layer id="137" name="Concat_7134" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2131,7 +2131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Reshape_6741" type="Reshape" version="opset1">
+		<layer id="138" name="Reshape_7135" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2262,7 +2262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Constant_6750" type="Const" version="opset1">
+		<layer id="145" name="Constant_7144" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2270,7 +2270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="ShapeOf_6756" type="ShapeOf" version="opset3">
+		<layer id="146" name="ShapeOf_7150" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2283,7 +2283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="ShapeOf_6748" type="ShapeOf" version="opset3">
+		<layer id="147" name="ShapeOf_7142" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2299,7 +2299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="148" name="ShapeOf_6749" type="ShapeOf" version="opset3">
+		<layer id="148" name="ShapeOf_7143" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2312,7 +2312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_6751" type="Const" version="opset1">
+		<layer id="149" name="Constant_7145" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2320,7 +2320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Subtract_6752" type="Subtract" version="opset1">
+		<layer id="150" name="Subtract_7146" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2336,7 +2336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Broadcast_6753" type="Broadcast" version="opset3">
+		<layer id="151" name="Broadcast_7147" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2352,7 +2352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Concat_6757" type="Concat" version="opset1">
+		<layer id="152" name="Concat_7151" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2371,7 +2371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Reshape_6758" type="Reshape" version="opset1">
+		<layer id="153" name="Reshape_7152" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2477,7 +2477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_6766" type="Const" version="opset1">
+		<layer id="159" name="Constant_7160" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2485,7 +2485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="ShapeOf_6772" type="ShapeOf" version="opset3">
+		<layer id="160" name="ShapeOf_7166" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2498,7 +2498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="ShapeOf_6764" type="ShapeOf" version="opset3">
+		<layer id="161" name="ShapeOf_7158" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2514,7 +2514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="ShapeOf_6765" type="ShapeOf" version="opset3">
+		<layer id="162" name="ShapeOf_7159" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2527,7 +2527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_6767" type="Const" version="opset1">
+		<layer id="163" name="Constant_7161" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2535,7 +2535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Subtract_6768" type="Subtract" version="opset1">
+		<layer id="164" name="Subtract_7162" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Broadcast_6769" type="Broadcast" version="opset3">
+		<layer id="165" name="Broadcast_7163" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Concat_6773" type="Concat" version="opset1">
+		<layer id="166" name="Concat_7167" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2586,7 +2586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Reshape_6774" type="Reshape" version="opset1">
+		<layer id="167" name="Reshape_7168" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2674,7 +2674,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_6781" type="Const" version="opset1">
+		<layer id="172" name="Constant_7175" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2682,7 +2682,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="ShapeOf_6787" type="ShapeOf" version="opset3">
+		<layer id="173" name="ShapeOf_7181" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2695,7 +2695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="ShapeOf_6779" type="ShapeOf" version="opset3">
+		<layer id="174" name="ShapeOf_7173" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2711,7 +2711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="175" name="ShapeOf_6780" type="ShapeOf" version="opset3">
+		<layer id="175" name="ShapeOf_7174" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2724,7 +2724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="176" name="Constant_6782" type="Const" version="opset1">
+		<layer id="176" name="Constant_7176" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2732,7 +2732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="177" name="Subtract_6783" type="Subtract" version="opset1">
+		<layer id="177" name="Subtract_7177" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Broadcast_6784" type="Broadcast" version="opset3">
+		<layer id="178" name="Broadcast_7178" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2764,7 +2764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Concat_6788" type="Concat" version="opset1">
+		<layer id="179" name="Concat_7182" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2783,7 +2783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Reshape_6789" type="Reshape" version="opset1">
+		<layer id="180" name="Reshape_7183" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2914,7 +2914,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Constant_6798" type="Const" version="opset1">
+		<layer id="187" name="Constant_7192" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2922,7 +2922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_6804" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_7198" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2935,7 +2935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_6796" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_7190" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2951,7 +2951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_6797" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_7191" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_6799" type="Const" version="opset1">
+		<layer id="191" name="Constant_7193" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2972,7 +2972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Subtract_6800" type="Subtract" version="opset1">
+		<layer id="192" name="Subtract_7194" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2988,7 +2988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Broadcast_6801" type="Broadcast" version="opset3">
+		<layer id="193" name="Broadcast_7195" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3004,7 +3004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Concat_6805" type="Concat" version="opset1">
+		<layer id="194" name="Concat_7199" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3023,7 +3023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Reshape_6806" type="Reshape" version="opset1">
+		<layer id="195" name="Reshape_7200" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3129,7 +3129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Constant_6814" type="Const" version="opset1">
+		<layer id="201" name="Constant_7208" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3137,7 +3137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="ShapeOf_6820" type="ShapeOf" version="opset3">
+		<layer id="202" name="ShapeOf_7214" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3150,7 +3150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="ShapeOf_6812" type="ShapeOf" version="opset3">
+		<layer id="203" name="ShapeOf_7206" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3166,7 +3166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="ShapeOf_6813" type="ShapeOf" version="opset3">
+		<layer id="204" name="ShapeOf_7207" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3179,7 +3179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_6815" type="Const" version="opset1">
+		<layer id="205" name="Constant_7209" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3187,7 +3187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Subtract_6816" type="Subtract" version="opset1">
+		<layer id="206" name="Subtract_7210" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3203,7 +3203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="Broadcast_6817" type="Broadcast" version="opset3">
+		<layer id="207" name="Broadcast_7211" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3219,7 +3219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Concat_6821" type="Concat" version="opset1">
+		<layer id="208" name="Concat_7215" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3238,7 +3238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Reshape_6822" type="Reshape" version="opset1">
+		<layer id="209" name="Reshape_7216" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3326,7 +3326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_6829" type="Const" version="opset1">
+		<layer id="214" name="Constant_7223" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3334,7 +3334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="ShapeOf_6835" type="ShapeOf" version="opset3">
+		<layer id="215" name="ShapeOf_7229" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="ShapeOf_6827" type="ShapeOf" version="opset3">
+		<layer id="216" name="ShapeOf_7221" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3363,7 +3363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="ShapeOf_6828" type="ShapeOf" version="opset3">
+		<layer id="217" name="ShapeOf_7222" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3376,7 +3376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_6830" type="Const" version="opset1">
+		<layer id="218" name="Constant_7224" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3384,7 +3384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Subtract_6831" type="Subtract" version="opset1">
+		<layer id="219" name="Subtract_7225" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3400,7 +3400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Broadcast_6832" type="Broadcast" version="opset3">
+		<layer id="220" name="Broadcast_7226" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3416,7 +3416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Concat_6836" type="Concat" version="opset1">
+		<layer id="221" name="Concat_7230" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3435,7 +3435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Reshape_6837" type="Reshape" version="opset1">
+		<layer id="222" name="Reshape_7231" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3566,7 +3566,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="229" name="Constant_6846" type="Const" version="opset1">
+		<layer id="229" name="Constant_7240" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3574,7 +3574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="ShapeOf_6852" type="ShapeOf" version="opset3">
+		<layer id="230" name="ShapeOf_7246" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3587,7 +3587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="ShapeOf_6844" type="ShapeOf" version="opset3">
+		<layer id="231" name="ShapeOf_7238" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3603,7 +3603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="ShapeOf_6845" type="ShapeOf" version="opset3">
+		<layer id="232" name="ShapeOf_7239" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3616,7 +3616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Constant_6847" type="Const" version="opset1">
+		<layer id="233" name="Constant_7241" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3624,7 +3624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Subtract_6848" type="Subtract" version="opset1">
+		<layer id="234" name="Subtract_7242" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3640,7 +3640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Broadcast_6849" type="Broadcast" version="opset3">
+		<layer id="235" name="Broadcast_7243" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3656,7 +3656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Concat_6853" type="Concat" version="opset1">
+		<layer id="236" name="Concat_7247" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3675,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Reshape_6854" type="Reshape" version="opset1">
+		<layer id="237" name="Reshape_7248" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3781,7 +3781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="Constant_6862" type="Const" version="opset1">
+		<layer id="243" name="Constant_7256" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3789,7 +3789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_6868" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_7262" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3802,7 +3802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="ShapeOf_6860" type="ShapeOf" version="opset3">
+		<layer id="245" name="ShapeOf_7254" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3818,7 +3818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="ShapeOf_6861" type="ShapeOf" version="opset3">
+		<layer id="246" name="ShapeOf_7255" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3831,7 +3831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_6863" type="Const" version="opset1">
+		<layer id="247" name="Constant_7257" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3839,7 +3839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Subtract_6864" type="Subtract" version="opset1">
+		<layer id="248" name="Subtract_7258" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3855,7 +3855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Broadcast_6865" type="Broadcast" version="opset3">
+		<layer id="249" name="Broadcast_7259" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3871,7 +3871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Concat_6869" type="Concat" version="opset1">
+		<layer id="250" name="Concat_7263" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3890,7 +3890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Reshape_6870" type="Reshape" version="opset1">
+		<layer id="251" name="Reshape_7264" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3978,7 +3978,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Constant_6877" type="Const" version="opset1">
+		<layer id="256" name="Constant_7271" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3986,7 +3986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="ShapeOf_6883" type="ShapeOf" version="opset3">
+		<layer id="257" name="ShapeOf_7277" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3999,7 +3999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_6875" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_7269" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4015,7 +4015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_6876" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_7270" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4028,7 +4028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_6878" type="Const" version="opset1">
+		<layer id="260" name="Constant_7272" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4036,7 +4036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Subtract_6879" type="Subtract" version="opset1">
+		<layer id="261" name="Subtract_7273" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4052,7 +4052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Broadcast_6880" type="Broadcast" version="opset3">
+		<layer id="262" name="Broadcast_7274" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4068,7 +4068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Concat_6884" type="Concat" version="opset1">
+		<layer id="263" name="Concat_7278" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4087,7 +4087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Reshape_6885" type="Reshape" version="opset1">
+		<layer id="264" name="Reshape_7279" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4315,7 +4315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="Constant_6900" type="Const" version="opset1">
+		<layer id="276" name="Constant_7294" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4323,7 +4323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="ShapeOf_6906" type="ShapeOf" version="opset3">
+		<layer id="277" name="ShapeOf_7300" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4336,7 +4336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="ShapeOf_6898" type="ShapeOf" version="opset3">
+		<layer id="278" name="ShapeOf_7292" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4352,7 +4352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="ShapeOf_6899" type="ShapeOf" version="opset3">
+		<layer id="279" name="ShapeOf_7293" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4365,7 +4365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_6901" type="Const" version="opset1">
+		<layer id="280" name="Constant_7295" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4373,7 +4373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="Subtract_6902" type="Subtract" version="opset1">
+		<layer id="281" name="Subtract_7296" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4389,7 +4389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="Broadcast_6903" type="Broadcast" version="opset3">
+		<layer id="282" name="Broadcast_7297" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4405,7 +4405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Concat_6907" type="Concat" version="opset1">
+		<layer id="283" name="Concat_7301" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Reshape_6908" type="Reshape" version="opset1">
+		<layer id="284" name="Reshape_7302" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4530,7 +4530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_6916" type="Const" version="opset1">
+		<layer id="290" name="Constant_7310" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4538,7 +4538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="ShapeOf_6922" type="ShapeOf" version="opset3">
+		<layer id="291" name="ShapeOf_7316" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4551,7 +4551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="ShapeOf_6914" type="ShapeOf" version="opset3">
+		<layer id="292" name="ShapeOf_7308" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4567,7 +4567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="293" name="ShapeOf_6915" type="ShapeOf" version="opset3">
+		<layer id="293" name="ShapeOf_7309" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4580,7 +4580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="294" name="Constant_6917" type="Const" version="opset1">
+		<layer id="294" name="Constant_7311" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4588,7 +4588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="295" name="Subtract_6918" type="Subtract" version="opset1">
+		<layer id="295" name="Subtract_7312" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4604,7 +4604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="296" name="Broadcast_6919" type="Broadcast" version="opset3">
+		<layer id="296" name="Broadcast_7313" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4620,7 +4620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Concat_6923" type="Concat" version="opset1">
+		<layer id="297" name="Concat_7317" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4639,7 +4639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="298" name="Reshape_6924" type="Reshape" version="opset1">
+		<layer id="298" name="Reshape_7318" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4867,7 +4867,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_6939" type="Const" version="opset1">
+		<layer id="310" name="Constant_7333" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4875,7 +4875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="311" name="ShapeOf_6945" type="ShapeOf" version="opset3">
+		<layer id="311" name="ShapeOf_7339" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4888,7 +4888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="ShapeOf_6937" type="ShapeOf" version="opset3">
+		<layer id="312" name="ShapeOf_7331" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4904,7 +4904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="ShapeOf_6938" type="ShapeOf" version="opset3">
+		<layer id="313" name="ShapeOf_7332" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4917,7 +4917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_6940" type="Const" version="opset1">
+		<layer id="314" name="Constant_7334" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4925,7 +4925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Subtract_6941" type="Subtract" version="opset1">
+		<layer id="315" name="Subtract_7335" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4941,7 +4941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="316" name="Broadcast_6942" type="Broadcast" version="opset3">
+		<layer id="316" name="Broadcast_7336" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4957,7 +4957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="317" name="Concat_6946" type="Concat" version="opset1">
+		<layer id="317" name="Concat_7340" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4976,7 +4976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Reshape_6947" type="Reshape" version="opset1">
+		<layer id="318" name="Reshape_7341" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5082,7 +5082,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_6955" type="Const" version="opset1">
+		<layer id="324" name="Constant_7349" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5090,7 +5090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="ShapeOf_6961" type="ShapeOf" version="opset3">
+		<layer id="325" name="ShapeOf_7355" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5103,7 +5103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="ShapeOf_6953" type="ShapeOf" version="opset3">
+		<layer id="326" name="ShapeOf_7347" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5119,7 +5119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="327" name="ShapeOf_6954" type="ShapeOf" version="opset3">
+		<layer id="327" name="ShapeOf_7348" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5132,7 +5132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="328" name="Constant_6956" type="Const" version="opset1">
+		<layer id="328" name="Constant_7350" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5140,7 +5140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Subtract_6957" type="Subtract" version="opset1">
+		<layer id="329" name="Subtract_7351" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5156,7 +5156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="330" name="Broadcast_6958" type="Broadcast" version="opset3">
+		<layer id="330" name="Broadcast_7352" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5172,7 +5172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Concat_6962" type="Concat" version="opset1">
+		<layer id="331" name="Concat_7356" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5191,7 +5191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Reshape_6963" type="Reshape" version="opset1">
+		<layer id="332" name="Reshape_7357" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5419,7 +5419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_6978" type="Const" version="opset1">
+		<layer id="344" name="Constant_7372" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5427,7 +5427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="ShapeOf_6984" type="ShapeOf" version="opset3">
+		<layer id="345" name="ShapeOf_7378" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5440,7 +5440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_6976" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_7370" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="ShapeOf_6977" type="ShapeOf" version="opset3">
+		<layer id="347" name="ShapeOf_7371" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Constant_6979" type="Const" version="opset1">
+		<layer id="348" name="Constant_7373" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Subtract_6980" type="Subtract" version="opset1">
+		<layer id="349" name="Subtract_7374" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Broadcast_6981" type="Broadcast" version="opset3">
+		<layer id="350" name="Broadcast_7375" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Concat_6985" type="Concat" version="opset1">
+		<layer id="351" name="Concat_7379" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Reshape_6986" type="Reshape" version="opset1">
+		<layer id="352" name="Reshape_7380" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5634,7 +5634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="358" name="Constant_6994" type="Const" version="opset1">
+		<layer id="358" name="Constant_7388" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5642,7 +5642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="359" name="ShapeOf_7000" type="ShapeOf" version="opset3">
+		<layer id="359" name="ShapeOf_7394" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5655,7 +5655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="360" name="ShapeOf_6992" type="ShapeOf" version="opset3">
+		<layer id="360" name="ShapeOf_7386" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5671,7 +5671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="361" name="ShapeOf_6993" type="ShapeOf" version="opset3">
+		<layer id="361" name="ShapeOf_7387" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5684,7 +5684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_6995" type="Const" version="opset1">
+		<layer id="362" name="Constant_7389" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5692,7 +5692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Subtract_6996" type="Subtract" version="opset1">
+		<layer id="363" name="Subtract_7390" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5708,7 +5708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Broadcast_6997" type="Broadcast" version="opset3">
+		<layer id="364" name="Broadcast_7391" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5724,7 +5724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Concat_7001" type="Concat" version="opset1">
+		<layer id="365" name="Concat_7395" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5743,7 +5743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Reshape_7002" type="Reshape" version="opset1">
+		<layer id="366" name="Reshape_7396" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5890,7 +5890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="374" name="Constant_7011" type="Const" version="opset1">
+		<layer id="374" name="Constant_7405" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6009,7 +6009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_7191" type="Const" version="opset1">
+		<layer id="384" name="Constant_7585" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6017,7 +6017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="ShapeOf_7192" type="ShapeOf" version="opset3">
+		<layer id="385" name="ShapeOf_7586" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6030,7 +6030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Broadcast_7193" type="Broadcast" version="opset3">
+		<layer id="386" name="Broadcast_7587" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6076,7 +6076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_7364" type="Const" version="opset1">
+		<layer id="388" name="Constant_7758" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -6192,7 +6192,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_7020" type="Const" version="opset1">
+		<layer id="398" name="Constant_7414" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6200,7 +6200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="399" name="ShapeOf_7021" type="ShapeOf" version="opset3">
+		<layer id="399" name="ShapeOf_7415" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6213,7 +6213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Broadcast_7022" type="Broadcast" version="opset3">
+		<layer id="400" name="Broadcast_7416" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6259,7 +6259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="402" name="Constant_7360" type="Const" version="opset1">
+		<layer id="402" name="Constant_7754" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -23262,7 +23262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1730" name="Constant_7982" type="Const" version="opset1">
+		<layer id="1730" name="Constant_8376" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="1225336" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -23342,7 +23342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1737" name="Constant_38490" type="Const" version="opset1">
+		<layer id="1737" name="Constant_38884" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1225384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23354,7 +23354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1738" name="Convert_38491" type="Convert" version="opset1">
+		<layer id="1738" name="Convert_38885" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23375,7 +23375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1739" name="Constant_38492" type="Const" version="opset1">
+		<layer id="1739" name="Constant_38886" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1232296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23451,7 +23451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1743" name="Constant_7989" type="Const" version="opset1">
+		<layer id="1743" name="Constant_8383" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23459,7 +23459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1744" name="ShapeOf_7995" type="ShapeOf" version="opset3">
+		<layer id="1744" name="ShapeOf_8389" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23472,7 +23472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1745" name="ShapeOf_7987" type="ShapeOf" version="opset3">
+		<layer id="1745" name="ShapeOf_8381" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23489,7 +23489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1746" name="ShapeOf_7988" type="ShapeOf" version="opset3">
+		<layer id="1746" name="ShapeOf_8382" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23502,7 +23502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1747" name="Constant_7990" type="Const" version="opset1">
+		<layer id="1747" name="Constant_8384" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23510,7 +23510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1748" name="Subtract_7991" type="Subtract" version="opset1">
+		<layer id="1748" name="Subtract_8385" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23526,7 +23526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1749" name="Broadcast_7992" type="Broadcast" version="opset3">
+		<layer id="1749" name="Broadcast_8386" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23542,7 +23542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1750" name="Concat_7996" type="Concat" version="opset1">
+		<layer id="1750" name="Concat_8390" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23561,7 +23561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1751" name="Reshape_7997" type="Reshape" version="opset1">
+		<layer id="1751" name="Reshape_8391" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23678,7 +23678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1759" name="Constant_38494" type="Const" version="opset1">
+		<layer id="1759" name="Constant_38888" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1232428" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23690,7 +23690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1760" name="Convert_38495" type="Convert" version="opset1">
+		<layer id="1760" name="Convert_38889" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23711,7 +23711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1761" name="Constant_38496" type="Const" version="opset1">
+		<layer id="1761" name="Constant_38890" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1239340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23787,7 +23787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1765" name="Constant_8005" type="Const" version="opset1">
+		<layer id="1765" name="Constant_8399" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23795,7 +23795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1766" name="ShapeOf_8011" type="ShapeOf" version="opset3">
+		<layer id="1766" name="ShapeOf_8405" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23808,7 +23808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1767" name="ShapeOf_8003" type="ShapeOf" version="opset3">
+		<layer id="1767" name="ShapeOf_8397" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23825,7 +23825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1768" name="ShapeOf_8004" type="ShapeOf" version="opset3">
+		<layer id="1768" name="ShapeOf_8398" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23838,7 +23838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1769" name="Constant_8006" type="Const" version="opset1">
+		<layer id="1769" name="Constant_8400" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23846,7 +23846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1770" name="Subtract_8007" type="Subtract" version="opset1">
+		<layer id="1770" name="Subtract_8401" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23862,7 +23862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1771" name="Broadcast_8008" type="Broadcast" version="opset3">
+		<layer id="1771" name="Broadcast_8402" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23878,7 +23878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1772" name="Concat_8012" type="Concat" version="opset1">
+		<layer id="1772" name="Concat_8406" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23897,7 +23897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1773" name="Reshape_8013" type="Reshape" version="opset1">
+		<layer id="1773" name="Reshape_8407" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24014,7 +24014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1781" name="Constant_38498" type="Const" version="opset1">
+		<layer id="1781" name="Constant_38892" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1239472" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24026,7 +24026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Convert_38499" type="Convert" version="opset1">
+		<layer id="1782" name="Convert_38893" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24047,7 +24047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1783" name="Constant_38500" type="Const" version="opset1">
+		<layer id="1783" name="Constant_38894" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1246384" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24123,7 +24123,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1787" name="Constant_8021" type="Const" version="opset1">
+		<layer id="1787" name="Constant_8415" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24131,7 +24131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1788" name="ShapeOf_8027" type="ShapeOf" version="opset3">
+		<layer id="1788" name="ShapeOf_8421" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24144,7 +24144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1789" name="ShapeOf_8019" type="ShapeOf" version="opset3">
+		<layer id="1789" name="ShapeOf_8413" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24161,7 +24161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1790" name="ShapeOf_8020" type="ShapeOf" version="opset3">
+		<layer id="1790" name="ShapeOf_8414" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24174,7 +24174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1791" name="Constant_8022" type="Const" version="opset1">
+		<layer id="1791" name="Constant_8416" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24182,7 +24182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1792" name="Subtract_8023" type="Subtract" version="opset1">
+		<layer id="1792" name="Subtract_8417" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24198,7 +24198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Broadcast_8024" type="Broadcast" version="opset3">
+		<layer id="1793" name="Broadcast_8418" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24214,7 +24214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1794" name="Concat_8028" type="Concat" version="opset1">
+		<layer id="1794" name="Concat_8422" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24233,7 +24233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Reshape_8029" type="Reshape" version="opset1">
+		<layer id="1795" name="Reshape_8423" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24427,7 +24427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1809" name="Constant_38502" type="Const" version="opset1">
+		<layer id="1809" name="Constant_38896" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1246528" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -24439,7 +24439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1810" name="Convert_38503" type="Convert" version="opset1">
+		<layer id="1810" name="Convert_38897" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24460,7 +24460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1811" name="Constant_38504" type="Const" version="opset1">
+		<layer id="1811" name="Constant_38898" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1260352" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24536,7 +24536,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1815" name="Constant_8038" type="Const" version="opset1">
+		<layer id="1815" name="Constant_8432" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24544,7 +24544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1816" name="ShapeOf_8044" type="ShapeOf" version="opset3">
+		<layer id="1816" name="ShapeOf_8438" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24557,7 +24557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1817" name="ShapeOf_8036" type="ShapeOf" version="opset3">
+		<layer id="1817" name="ShapeOf_8430" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24574,7 +24574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1818" name="ShapeOf_8037" type="ShapeOf" version="opset3">
+		<layer id="1818" name="ShapeOf_8431" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24587,7 +24587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1819" name="Constant_8039" type="Const" version="opset1">
+		<layer id="1819" name="Constant_8433" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24595,7 +24595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1820" name="Subtract_8040" type="Subtract" version="opset1">
+		<layer id="1820" name="Subtract_8434" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24611,7 +24611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1821" name="Broadcast_8041" type="Broadcast" version="opset3">
+		<layer id="1821" name="Broadcast_8435" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24627,7 +24627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1822" name="Concat_8045" type="Concat" version="opset1">
+		<layer id="1822" name="Concat_8439" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24646,7 +24646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1823" name="Reshape_8046" type="Reshape" version="opset1">
+		<layer id="1823" name="Reshape_8440" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24763,7 +24763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1831" name="Constant_38506" type="Const" version="opset1">
+		<layer id="1831" name="Constant_38900" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1260612" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -24775,7 +24775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1832" name="Convert_38507" type="Convert" version="opset1">
+		<layer id="1832" name="Convert_38901" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24796,7 +24796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1833" name="Constant_38508" type="Const" version="opset1">
+		<layer id="1833" name="Constant_38902" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288260" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24872,7 +24872,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1837" name="Constant_8054" type="Const" version="opset1">
+		<layer id="1837" name="Constant_8448" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24880,7 +24880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1838" name="ShapeOf_8060" type="ShapeOf" version="opset3">
+		<layer id="1838" name="ShapeOf_8454" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24893,7 +24893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1839" name="ShapeOf_8052" type="ShapeOf" version="opset3">
+		<layer id="1839" name="ShapeOf_8446" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24910,7 +24910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1840" name="ShapeOf_8053" type="ShapeOf" version="opset3">
+		<layer id="1840" name="ShapeOf_8447" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24923,7 +24923,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1841" name="Constant_8055" type="Const" version="opset1">
+		<layer id="1841" name="Constant_8449" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24931,7 +24931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1842" name="Subtract_8056" type="Subtract" version="opset1">
+		<layer id="1842" name="Subtract_8450" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24947,7 +24947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1843" name="Broadcast_8057" type="Broadcast" version="opset3">
+		<layer id="1843" name="Broadcast_8451" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24963,7 +24963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1844" name="Concat_8061" type="Concat" version="opset1">
+		<layer id="1844" name="Concat_8455" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24982,7 +24982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1845" name="Reshape_8062" type="Reshape" version="opset1">
+		<layer id="1845" name="Reshape_8456" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25079,7 +25079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1852" name="Constant_38510" type="Const" version="opset1">
+		<layer id="1852" name="Constant_38904" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1, 1" offset="1288524" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -25091,7 +25091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1853" name="Convert_38511" type="Convert" version="opset1">
+		<layer id="1853" name="Convert_38905" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25112,7 +25112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1854" name="Constant_38512" type="Const" version="opset1">
+		<layer id="1854" name="Constant_38906" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1289036" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25188,7 +25188,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1858" name="Constant_8069" type="Const" version="opset1">
+		<layer id="1858" name="Constant_8463" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25196,7 +25196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1859" name="ShapeOf_8075" type="ShapeOf" version="opset3">
+		<layer id="1859" name="ShapeOf_8469" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25209,7 +25209,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1860" name="ShapeOf_8067" type="ShapeOf" version="opset3">
+		<layer id="1860" name="ShapeOf_8461" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25226,7 +25226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1861" name="ShapeOf_8068" type="ShapeOf" version="opset3">
+		<layer id="1861" name="ShapeOf_8462" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25239,7 +25239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1862" name="Constant_8070" type="Const" version="opset1">
+		<layer id="1862" name="Constant_8464" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25247,7 +25247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1863" name="Subtract_8071" type="Subtract" version="opset1">
+		<layer id="1863" name="Subtract_8465" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25263,7 +25263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1864" name="Broadcast_8072" type="Broadcast" version="opset3">
+		<layer id="1864" name="Broadcast_8466" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25279,7 +25279,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1865" name="Concat_8076" type="Concat" version="opset1">
+		<layer id="1865" name="Concat_8470" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25298,7 +25298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1866" name="Reshape_8077" type="Reshape" version="opset1">
+		<layer id="1866" name="Reshape_8471" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25492,7 +25492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1880" name="Constant_38514" type="Const" version="opset1">
+		<layer id="1880" name="Constant_38908" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1289308" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -25504,7 +25504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1881" name="Convert_38515" type="Convert" version="opset1">
+		<layer id="1881" name="Convert_38909" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25525,7 +25525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1882" name="Constant_38516" type="Const" version="opset1">
+		<layer id="1882" name="Constant_38910" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1330780" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25601,7 +25601,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_8086" type="Const" version="opset1">
+		<layer id="1886" name="Constant_8480" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25609,7 +25609,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1887" name="ShapeOf_8092" type="ShapeOf" version="opset3">
+		<layer id="1887" name="ShapeOf_8486" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25622,7 +25622,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="ShapeOf_8084" type="ShapeOf" version="opset3">
+		<layer id="1888" name="ShapeOf_8478" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25639,7 +25639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1889" name="ShapeOf_8085" type="ShapeOf" version="opset3">
+		<layer id="1889" name="ShapeOf_8479" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25652,7 +25652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1890" name="Constant_8087" type="Const" version="opset1">
+		<layer id="1890" name="Constant_8481" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25660,7 +25660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Subtract_8088" type="Subtract" version="opset1">
+		<layer id="1891" name="Subtract_8482" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25676,7 +25676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1892" name="Broadcast_8089" type="Broadcast" version="opset3">
+		<layer id="1892" name="Broadcast_8483" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25692,7 +25692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Concat_8093" type="Concat" version="opset1">
+		<layer id="1893" name="Concat_8487" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25711,7 +25711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1894" name="Reshape_8094" type="Reshape" version="opset1">
+		<layer id="1894" name="Reshape_8488" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25828,7 +25828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1902" name="Constant_38518" type="Const" version="opset1">
+		<layer id="1902" name="Constant_38912" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="1331168" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -25840,7 +25840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1903" name="Convert_38519" type="Convert" version="opset1">
+		<layer id="1903" name="Convert_38913" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25861,7 +25861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1904" name="Constant_38520" type="Const" version="opset1">
+		<layer id="1904" name="Constant_38914" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1393376" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25937,7 +25937,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1908" name="Constant_8102" type="Const" version="opset1">
+		<layer id="1908" name="Constant_8496" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25945,7 +25945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1909" name="ShapeOf_8108" type="ShapeOf" version="opset3">
+		<layer id="1909" name="ShapeOf_8502" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25958,7 +25958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1910" name="ShapeOf_8100" type="ShapeOf" version="opset3">
+		<layer id="1910" name="ShapeOf_8494" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25975,7 +25975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1911" name="ShapeOf_8101" type="ShapeOf" version="opset3">
+		<layer id="1911" name="ShapeOf_8495" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25988,7 +25988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1912" name="Constant_8103" type="Const" version="opset1">
+		<layer id="1912" name="Constant_8497" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25996,7 +25996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1913" name="Subtract_8104" type="Subtract" version="opset1">
+		<layer id="1913" name="Subtract_8498" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26012,7 +26012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1914" name="Broadcast_8105" type="Broadcast" version="opset3">
+		<layer id="1914" name="Broadcast_8499" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26028,7 +26028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1915" name="Concat_8109" type="Concat" version="opset1">
+		<layer id="1915" name="Concat_8503" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26047,7 +26047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1916" name="Reshape_8110" type="Reshape" version="opset1">
+		<layer id="1916" name="Reshape_8504" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26144,7 +26144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1923" name="Constant_38522" type="Const" version="opset1">
+		<layer id="1923" name="Constant_38916" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 1, 1, 1" offset="1393768" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -26156,7 +26156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1924" name="Convert_38523" type="Convert" version="opset1">
+		<layer id="1924" name="Convert_38917" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26177,7 +26177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1925" name="Constant_38524" type="Const" version="opset1">
+		<layer id="1925" name="Constant_38918" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1395304" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26253,7 +26253,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1929" name="Constant_8117" type="Const" version="opset1">
+		<layer id="1929" name="Constant_8511" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26261,7 +26261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1930" name="ShapeOf_8123" type="ShapeOf" version="opset3">
+		<layer id="1930" name="ShapeOf_8517" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26274,7 +26274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1931" name="ShapeOf_8115" type="ShapeOf" version="opset3">
+		<layer id="1931" name="ShapeOf_8509" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26291,7 +26291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1932" name="ShapeOf_8116" type="ShapeOf" version="opset3">
+		<layer id="1932" name="ShapeOf_8510" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26304,7 +26304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1933" name="Constant_8118" type="Const" version="opset1">
+		<layer id="1933" name="Constant_8512" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26312,7 +26312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1934" name="Subtract_8119" type="Subtract" version="opset1">
+		<layer id="1934" name="Subtract_8513" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26328,7 +26328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1935" name="Broadcast_8120" type="Broadcast" version="opset3">
+		<layer id="1935" name="Broadcast_8514" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26344,7 +26344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1936" name="Concat_8124" type="Concat" version="opset1">
+		<layer id="1936" name="Concat_8518" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26363,7 +26363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1937" name="Reshape_8125" type="Reshape" version="opset1">
+		<layer id="1937" name="Reshape_8519" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26557,7 +26557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1951" name="Constant_38526" type="Const" version="opset1">
+		<layer id="1951" name="Constant_38920" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1395700" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -26569,7 +26569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1952" name="Convert_38527" type="Convert" version="opset1">
+		<layer id="1952" name="Convert_38921" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26590,7 +26590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1953" name="Constant_38528" type="Const" version="opset1">
+		<layer id="1953" name="Constant_38922" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1437172" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26735,7 +26735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1962" name="Constant_38530" type="Const" version="opset1">
+		<layer id="1962" name="Constant_38924" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 3, 3, 3" offset="1437300" size="55296" />
 			<output>
 				<port id="0" precision="I8">
@@ -26747,7 +26747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1963" name="Convert_38531" type="Convert" version="opset1">
+		<layer id="1963" name="Convert_38925" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26768,7 +26768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1964" name="Constant_38532" type="Const" version="opset1">
+		<layer id="1964" name="Constant_38926" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1492596" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26885,7 +26885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1972" name="Constant_38534" type="Const" version="opset1">
+		<layer id="1972" name="Constant_38928" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1492732" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -26897,7 +26897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1973" name="Convert_38535" type="Convert" version="opset1">
+		<layer id="1973" name="Convert_38929" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26918,7 +26918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1974" name="Constant_38536" type="Const" version="opset1">
+		<layer id="1974" name="Constant_38930" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1520380" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26994,7 +26994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1978" name="Constant_8140" type="Const" version="opset1">
+		<layer id="1978" name="Constant_8534" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27002,7 +27002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="ShapeOf_8146" type="ShapeOf" version="opset3">
+		<layer id="1979" name="ShapeOf_8540" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27015,7 +27015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1980" name="ShapeOf_8138" type="ShapeOf" version="opset3">
+		<layer id="1980" name="ShapeOf_8532" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27032,7 +27032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="ShapeOf_8139" type="ShapeOf" version="opset3">
+		<layer id="1981" name="ShapeOf_8533" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27045,7 +27045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1982" name="Constant_8141" type="Const" version="opset1">
+		<layer id="1982" name="Constant_8535" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27053,7 +27053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1983" name="Subtract_8142" type="Subtract" version="opset1">
+		<layer id="1983" name="Subtract_8536" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27069,7 +27069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Broadcast_8143" type="Broadcast" version="opset3">
+		<layer id="1984" name="Broadcast_8537" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27085,7 +27085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1985" name="Concat_8147" type="Concat" version="opset1">
+		<layer id="1985" name="Concat_8541" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27104,7 +27104,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Reshape_8148" type="Reshape" version="opset1">
+		<layer id="1986" name="Reshape_8542" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27221,7 +27221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1994" name="Constant_38538" type="Const" version="opset1">
+		<layer id="1994" name="Constant_38932" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1520640" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27233,7 +27233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1995" name="Convert_38539" type="Convert" version="opset1">
+		<layer id="1995" name="Convert_38933" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27254,7 +27254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1996" name="Constant_38540" type="Const" version="opset1">
+		<layer id="1996" name="Constant_38934" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1548288" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27330,7 +27330,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2000" name="Constant_8156" type="Const" version="opset1">
+		<layer id="2000" name="Constant_8550" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27338,7 +27338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2001" name="ShapeOf_8162" type="ShapeOf" version="opset3">
+		<layer id="2001" name="ShapeOf_8556" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27351,7 +27351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2002" name="ShapeOf_8154" type="ShapeOf" version="opset3">
+		<layer id="2002" name="ShapeOf_8548" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27368,7 +27368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2003" name="ShapeOf_8155" type="ShapeOf" version="opset3">
+		<layer id="2003" name="ShapeOf_8549" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27381,7 +27381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2004" name="Constant_8157" type="Const" version="opset1">
+		<layer id="2004" name="Constant_8551" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27389,7 +27389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2005" name="Subtract_8158" type="Subtract" version="opset1">
+		<layer id="2005" name="Subtract_8552" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27405,7 +27405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2006" name="Broadcast_8159" type="Broadcast" version="opset3">
+		<layer id="2006" name="Broadcast_8553" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27421,7 +27421,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2007" name="Concat_8163" type="Concat" version="opset1">
+		<layer id="2007" name="Concat_8557" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27440,7 +27440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2008" name="Reshape_8164" type="Reshape" version="opset1">
+		<layer id="2008" name="Reshape_8558" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27634,7 +27634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2022" name="Constant_38542" type="Const" version="opset1">
+		<layer id="2022" name="Constant_38936" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1548556" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27646,7 +27646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2023" name="Convert_38543" type="Convert" version="opset1">
+		<layer id="2023" name="Convert_38937" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27667,7 +27667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2024" name="Constant_38544" type="Const" version="opset1">
+		<layer id="2024" name="Constant_38938" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1562380" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27812,7 +27812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2033" name="Constant_38546" type="Const" version="opset1">
+		<layer id="2033" name="Constant_38940" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3, 3" offset="1562444" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27824,7 +27824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2034" name="Convert_38547" type="Convert" version="opset1">
+		<layer id="2034" name="Convert_38941" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27845,7 +27845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2035" name="Constant_38548" type="Const" version="opset1">
+		<layer id="2035" name="Constant_38942" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1576268" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27962,7 +27962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2043" name="Constant_38550" type="Const" version="opset1">
+		<layer id="2043" name="Constant_38944" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1576340" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -27974,7 +27974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2044" name="Convert_38551" type="Convert" version="opset1">
+		<layer id="2044" name="Convert_38945" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27995,7 +27995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2045" name="Constant_38552" type="Const" version="opset1">
+		<layer id="2045" name="Constant_38946" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1583252" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28071,7 +28071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2049" name="Constant_8179" type="Const" version="opset1">
+		<layer id="2049" name="Constant_8573" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28079,7 +28079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2050" name="ShapeOf_8185" type="ShapeOf" version="opset3">
+		<layer id="2050" name="ShapeOf_8579" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28092,7 +28092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2051" name="ShapeOf_8177" type="ShapeOf" version="opset3">
+		<layer id="2051" name="ShapeOf_8571" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28109,7 +28109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2052" name="ShapeOf_8178" type="ShapeOf" version="opset3">
+		<layer id="2052" name="ShapeOf_8572" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28122,7 +28122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2053" name="Constant_8180" type="Const" version="opset1">
+		<layer id="2053" name="Constant_8574" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28130,7 +28130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2054" name="Subtract_8181" type="Subtract" version="opset1">
+		<layer id="2054" name="Subtract_8575" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28146,7 +28146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2055" name="Broadcast_8182" type="Broadcast" version="opset3">
+		<layer id="2055" name="Broadcast_8576" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28162,7 +28162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2056" name="Concat_8186" type="Concat" version="opset1">
+		<layer id="2056" name="Concat_8580" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28181,7 +28181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2057" name="Reshape_8187" type="Reshape" version="opset1">
+		<layer id="2057" name="Reshape_8581" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28298,7 +28298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2065" name="Constant_38554" type="Const" version="opset1">
+		<layer id="2065" name="Constant_38948" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1583384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28310,7 +28310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2066" name="Convert_38555" type="Convert" version="opset1">
+		<layer id="2066" name="Convert_38949" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28331,7 +28331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2067" name="Constant_38556" type="Const" version="opset1">
+		<layer id="2067" name="Constant_38950" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1590296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28407,7 +28407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2071" name="Constant_8195" type="Const" version="opset1">
+		<layer id="2071" name="Constant_8589" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28415,7 +28415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="ShapeOf_8201" type="ShapeOf" version="opset3">
+		<layer id="2072" name="ShapeOf_8595" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28428,7 +28428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2073" name="ShapeOf_8193" type="ShapeOf" version="opset3">
+		<layer id="2073" name="ShapeOf_8587" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28445,7 +28445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="ShapeOf_8194" type="ShapeOf" version="opset3">
+		<layer id="2074" name="ShapeOf_8588" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28458,7 +28458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2075" name="Constant_8196" type="Const" version="opset1">
+		<layer id="2075" name="Constant_8590" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28466,7 +28466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2076" name="Subtract_8197" type="Subtract" version="opset1">
+		<layer id="2076" name="Subtract_8591" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28482,7 +28482,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Broadcast_8198" type="Broadcast" version="opset3">
+		<layer id="2077" name="Broadcast_8592" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28498,7 +28498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2078" name="Concat_8202" type="Concat" version="opset1">
+		<layer id="2078" name="Concat_8596" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28517,7 +28517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Reshape_8203" type="Reshape" version="opset1">
+		<layer id="2079" name="Reshape_8597" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28832,7 +28832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2102" name="Constant_8217" type="Const" version="opset1">
+		<layer id="2102" name="Constant_8611" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28840,7 +28840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2103" name="ShapeOf_8218" type="ShapeOf" version="opset3">
+		<layer id="2103" name="ShapeOf_8612" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28853,7 +28853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2104" name="Broadcast_8219" type="Broadcast" version="opset3">
+		<layer id="2104" name="Broadcast_8613" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28869,7 +28869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2105" name="Constant_8223" type="Const" version="opset1">
+		<layer id="2105" name="Constant_8617" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28965,7 +28965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2113" name="Constant_8230" type="Const" version="opset1">
+		<layer id="2113" name="Constant_8624" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28973,7 +28973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2114" name="ShapeOf_8231" type="ShapeOf" version="opset3">
+		<layer id="2114" name="ShapeOf_8625" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28986,7 +28986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2115" name="Broadcast_8232" type="Broadcast" version="opset3">
+		<layer id="2115" name="Broadcast_8626" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29002,7 +29002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2116" name="Constant_8236" type="Const" version="opset1">
+		<layer id="2116" name="Constant_8630" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29079,7 +29079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2120" name="Constant_8241" type="Const" version="opset1">
+		<layer id="2120" name="Constant_8635" type="Const" version="opset1">
 			<data element_type="i64" shape="7" offset="1604296" size="56" />
 			<output>
 				<port id="0" precision="I64">
@@ -29149,7 +29149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2125" name="Constant_8247" type="Const" version="opset1">
+		<layer id="2125" name="Constant_8641" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29157,7 +29157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2126" name="ShapeOf_8248" type="ShapeOf" version="opset3">
+		<layer id="2126" name="ShapeOf_8642" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29170,7 +29170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2127" name="Broadcast_8249" type="Broadcast" version="opset3">
+		<layer id="2127" name="Broadcast_8643" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29303,7 +29303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2136" name="Constant_8261" type="Const" version="opset1">
+		<layer id="2136" name="Constant_8655" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29311,7 +29311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2137" name="ShapeOf_8262" type="ShapeOf" version="opset3">
+		<layer id="2137" name="ShapeOf_8656" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29324,7 +29324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2138" name="Broadcast_8263" type="Broadcast" version="opset3">
+		<layer id="2138" name="Broadcast_8657" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29396,7 +29396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2144" name="Constant_8271" type="Const" version="opset1">
+		<layer id="2144" name="Constant_8665" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29404,7 +29404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2145" name="ShapeOf_8272" type="ShapeOf" version="opset3">
+		<layer id="2145" name="ShapeOf_8666" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29417,7 +29417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2146" name="Broadcast_8273" type="Broadcast" version="opset3">
+		<layer id="2146" name="Broadcast_8667" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29542,7 +29542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_8285" type="Const" version="opset1">
+		<layer id="2154" name="Constant_8679" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29550,7 +29550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2155" name="ShapeOf_8286" type="ShapeOf" version="opset3">
+		<layer id="2155" name="ShapeOf_8680" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29563,7 +29563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Broadcast_8287" type="Broadcast" version="opset3">
+		<layer id="2156" name="Broadcast_8681" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29635,7 +29635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2162" name="Constant_8295" type="Const" version="opset1">
+		<layer id="2162" name="Constant_8689" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29643,7 +29643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="ShapeOf_8296" type="ShapeOf" version="opset3">
+		<layer id="2163" name="ShapeOf_8690" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29656,7 +29656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2164" name="Broadcast_8297" type="Broadcast" version="opset3">
+		<layer id="2164" name="Broadcast_8691" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29794,7 +29794,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_8310" type="Const" version="opset1">
+		<layer id="2172" name="Constant_8704" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29802,7 +29802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2173" name="ShapeOf_8316" type="ShapeOf" version="opset3">
+		<layer id="2173" name="ShapeOf_8710" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29815,7 +29815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="ShapeOf_8308" type="ShapeOf" version="opset3">
+		<layer id="2174" name="ShapeOf_8702" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29832,7 +29832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2175" name="ShapeOf_8309" type="ShapeOf" version="opset3">
+		<layer id="2175" name="ShapeOf_8703" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29845,7 +29845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2176" name="Constant_8311" type="Const" version="opset1">
+		<layer id="2176" name="Constant_8705" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29853,7 +29853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2177" name="Subtract_8312" type="Subtract" version="opset1">
+		<layer id="2177" name="Subtract_8706" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29869,7 +29869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2178" name="Broadcast_8313" type="Broadcast" version="opset3">
+		<layer id="2178" name="Broadcast_8707" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29885,7 +29885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2179" name="Concat_8317" type="Concat" version="opset1">
+		<layer id="2179" name="Concat_8711" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -29904,7 +29904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2180" name="Reshape_8318" type="Reshape" version="opset1">
+		<layer id="2180" name="Reshape_8712" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -32628,7 +32628,7 @@
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 693.3, &quot;fixed_bytes&quot;: 79764970, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5659960}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 460.4, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 715.8, &quot;fixed_bytes&quot;: 52664053}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1154.4, &quot;fixed_bytes&quot;: 162802643, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 218.8, &quot;fixed_bytes&quot;: 187619239}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 10329}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 643.2, &quot;fixed_bytes&quot;: 187101718}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1298.8, &quot;fixed_bytes&quot;: 161127914, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 226.7, &quot;fixed_bytes&quot;: 196221017}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 252.7, &quot;fixed_bytes&quot;: 19411}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 658.2, &quot;fixed_bytes&quot;: 194650824}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 690.5, &quot;fixed_bytes&quot;: 76083200, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5548477}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 459.4, &quot;fixed_bytes&quot;: 98126}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 733.0, &quot;fixed_bytes&quot;: 46926982}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1155.2, &quot;fixed_bytes&quot;: 168509974, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 241.0, &quot;fixed_bytes&quot;: 205089747}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 5521}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 676.6, &quot;fixed_bytes&quot;: 204235108}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1327.6, &quot;fixed_bytes&quot;: 179555818, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 215.1, &quot;fixed_bytes&quot;: 224890702}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 2315}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 639.6, &quot;fixed_bytes&quot;: 224400250}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />

@@ -266,10 +266,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="onnx::Conv_5221" type="Const" version="opset1">
+		<layer id="21" name="onnx::Conv_5655" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 5, 3, 3" offset="36" size="2880" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5221">
+				<port id="0" precision="FP32" names="onnx::Conv_5655">
 					<dim>16</dim>
 					<dim>5</dim>
 					<dim>3</dim>
@@ -302,15 +302,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="onnx::Conv_5222" type="Const" version="opset1">
+		<layer id="23" name="onnx::Conv_5656" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="2916" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5222">
+				<port id="0" precision="FP32" names="onnx::Conv_5656">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Constant_41730" type="Const" version="opset1">
+		<layer id="24" name="Constant_42124" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -318,7 +318,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="ShapeOf_41736" type="ShapeOf" version="opset3">
+		<layer id="25" name="ShapeOf_42130" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -331,7 +331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="ShapeOf_41728" type="ShapeOf" version="opset3">
+		<layer id="26" name="ShapeOf_42122" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -347,7 +347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="ShapeOf_41729" type="ShapeOf" version="opset3">
+		<layer id="27" name="ShapeOf_42123" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -360,7 +360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Constant_41731" type="Const" version="opset1">
+		<layer id="28" name="Constant_42125" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -368,7 +368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Subtract_41732" type="Subtract" version="opset1">
+		<layer id="29" name="Subtract_42126" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -384,7 +384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="30" name="Broadcast_41733" type="Broadcast" version="opset3">
+		<layer id="30" name="Broadcast_42127" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -400,7 +400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="31" name="Concat_41737" type="Concat" version="opset1">
+		<layer id="31" name="Concat_42131" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -419,7 +419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Reshape_41738" type="Reshape" version="opset1">
+		<layer id="32" name="Reshape_42132" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -528,7 +528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Constant_98448" type="Const" version="opset1">
+		<layer id="40" name="Constant_101590" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3004" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -539,7 +539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="41" name="Convert_98449" type="Convert" version="opset1">
+		<layer id="41" name="Convert_101591" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -558,7 +558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="42" name="Constant_98450" type="Const" version="opset1">
+		<layer id="42" name="Constant_101592" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="5308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -619,15 +619,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="onnx::Conv_5225" type="Const" version="opset1">
+		<layer id="45" name="onnx::Conv_5659" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="5372" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5225">
+				<port id="0" precision="FP32" names="onnx::Conv_5659">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_41746" type="Const" version="opset1">
+		<layer id="46" name="Constant_42140" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -635,7 +635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_41752" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_42146" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -648,7 +648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_41744" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_42138" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -664,7 +664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_41745" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_42139" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -677,7 +677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_41747" type="Const" version="opset1">
+		<layer id="50" name="Constant_42141" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -685,7 +685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_41748" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_42142" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -701,7 +701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_41749" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_42143" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -717,7 +717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_41753" type="Concat" version="opset1">
+		<layer id="53" name="Concat_42147" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -736,7 +736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_41754" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_42148" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -845,7 +845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_98452" type="Const" version="opset1">
+		<layer id="62" name="Constant_101594" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="5440" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -856,7 +856,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Convert_98453" type="Convert" version="opset1">
+		<layer id="63" name="Convert_101595" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -875,7 +875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_98454" type="Const" version="opset1">
+		<layer id="64" name="Constant_101596" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="7744" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -936,15 +936,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="onnx::Conv_5228" type="Const" version="opset1">
+		<layer id="67" name="onnx::Conv_5662" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="7808" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5228">
+				<port id="0" precision="FP32" names="onnx::Conv_5662">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Constant_41762" type="Const" version="opset1">
+		<layer id="68" name="Constant_42156" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -952,7 +952,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="ShapeOf_41768" type="ShapeOf" version="opset3">
+		<layer id="69" name="ShapeOf_42162" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -965,7 +965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="ShapeOf_41760" type="ShapeOf" version="opset3">
+		<layer id="70" name="ShapeOf_42154" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -981,7 +981,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="ShapeOf_41761" type="ShapeOf" version="opset3">
+		<layer id="71" name="ShapeOf_42155" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -994,7 +994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Constant_41763" type="Const" version="opset1">
+		<layer id="72" name="Constant_42157" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1002,7 +1002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Subtract_41764" type="Subtract" version="opset1">
+		<layer id="73" name="Subtract_42158" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1018,7 +1018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="Broadcast_41765" type="Broadcast" version="opset3">
+		<layer id="74" name="Broadcast_42159" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1034,7 +1034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Concat_41769" type="Concat" version="opset1">
+		<layer id="75" name="Concat_42163" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1053,7 +1053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Reshape_41770" type="Reshape" version="opset1">
+		<layer id="76" name="Reshape_42164" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1234,7 +1234,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="Constant_98456" type="Const" version="opset1">
+		<layer id="90" name="Constant_101598" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="7888" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1245,7 +1245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="Convert_98457" type="Convert" version="opset1">
+		<layer id="91" name="Convert_101599" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1264,7 +1264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_98458" type="Const" version="opset1">
+		<layer id="92" name="Constant_101600" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="12496" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1325,15 +1325,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="onnx::Conv_5231" type="Const" version="opset1">
+		<layer id="95" name="onnx::Conv_5665" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="12624" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5231">
+				<port id="0" precision="FP32" names="onnx::Conv_5665">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Constant_41779" type="Const" version="opset1">
+		<layer id="96" name="Constant_42173" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1341,7 +1341,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="ShapeOf_41785" type="ShapeOf" version="opset3">
+		<layer id="97" name="ShapeOf_42179" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1354,7 +1354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="ShapeOf_41777" type="ShapeOf" version="opset3">
+		<layer id="98" name="ShapeOf_42171" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1370,7 +1370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="ShapeOf_41778" type="ShapeOf" version="opset3">
+		<layer id="99" name="ShapeOf_42172" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1383,7 +1383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Constant_41780" type="Const" version="opset1">
+		<layer id="100" name="Constant_42174" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="101" name="Subtract_41781" type="Subtract" version="opset1">
+		<layer id="101" name="Subtract_42175" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="Broadcast_41782" type="Broadcast" version="opset3">
+		<layer id="102" name="Broadcast_42176" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1423,7 +1423,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Concat_41786" type="Concat" version="opset1">
+		<layer id="103" name="Concat_42180" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1442,7 +1442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="Reshape_41787" type="Reshape" version="opset1">
+		<layer id="104" name="Reshape_42181" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1551,7 +1551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Constant_98460" type="Const" version="opset1">
+		<layer id="112" name="Constant_101602" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="12756" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1562,7 +1562,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="113" name="Convert_98461" type="Convert" version="opset1">
+		<layer id="113" name="Convert_101603" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1581,7 +1581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="Constant_98462" type="Const" version="opset1">
+		<layer id="114" name="Constant_101604" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21972" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1642,15 +1642,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="onnx::Conv_5234" type="Const" version="opset1">
+		<layer id="117" name="onnx::Conv_5668" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22100" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5234">
+				<port id="0" precision="FP32" names="onnx::Conv_5668">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="Constant_41795" type="Const" version="opset1">
+		<layer id="118" name="Constant_42189" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1658,7 +1658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_41801" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_42195" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1671,7 +1671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_41793" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_42187" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1687,7 +1687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="ShapeOf_41794" type="ShapeOf" version="opset3">
+		<layer id="121" name="ShapeOf_42188" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Constant_41796" type="Const" version="opset1">
+		<layer id="122" name="Constant_42190" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1708,7 +1708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Subtract_41797" type="Subtract" version="opset1">
+		<layer id="123" name="Subtract_42191" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1724,7 +1724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Broadcast_41798" type="Broadcast" version="opset3">
+		<layer id="124" name="Broadcast_42192" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1740,7 +1740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Concat_41802" type="Concat" version="opset1">
+		<layer id="125" name="Concat_42196" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1759,7 +1759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="126" name="Reshape_41803" type="Reshape" version="opset1">
+		<layer id="126" name="Reshape_42197" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1850,7 +1850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="Constant_98464" type="Const" version="opset1">
+		<layer id="133" name="Constant_101606" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="22236" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1861,7 +1861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Convert_98465" type="Convert" version="opset1">
+		<layer id="134" name="Convert_101607" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1880,7 +1880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Constant_98466" type="Const" version="opset1">
+		<layer id="135" name="Constant_101608" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="22748" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1941,15 +1941,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="onnx::Conv_5237" type="Const" version="opset1">
+		<layer id="138" name="onnx::Conv_5671" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22876" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5237">
+				<port id="0" precision="FP32" names="onnx::Conv_5671">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_41810" type="Const" version="opset1">
+		<layer id="139" name="Constant_42204" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1957,7 +1957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="ShapeOf_41816" type="ShapeOf" version="opset3">
+		<layer id="140" name="ShapeOf_42210" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1970,7 +1970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="ShapeOf_41808" type="ShapeOf" version="opset3">
+		<layer id="141" name="ShapeOf_42202" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1986,7 +1986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="ShapeOf_41809" type="ShapeOf" version="opset3">
+		<layer id="142" name="ShapeOf_42203" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1999,7 +1999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Constant_41811" type="Const" version="opset1">
+		<layer id="143" name="Constant_42205" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2007,7 +2007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Subtract_41812" type="Subtract" version="opset1">
+		<layer id="144" name="Subtract_42206" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2023,7 +2023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Broadcast_41813" type="Broadcast" version="opset3">
+		<layer id="145" name="Broadcast_42207" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2039,7 +2039,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="Concat_41817" type="Concat" version="opset1">
+		<layer id="146" name="Concat_42211" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2058,7 +2058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="Reshape_41818" type="Reshape" version="opset1">
+		<layer id="147" name="Reshape_42212" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2239,7 +2239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="Constant_98468" type="Const" version="opset1">
+		<layer id="161" name="Constant_101610" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="23016" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2250,7 +2250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Convert_98469" type="Convert" version="opset1">
+		<layer id="162" name="Convert_101611" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2269,7 +2269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_98470" type="Const" version="opset1">
+		<layer id="163" name="Constant_101612" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="27624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2402,7 +2402,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_98472" type="Const" version="opset1">
+		<layer id="172" name="Constant_101614" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3" offset="27688" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2413,7 +2413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="Convert_98473" type="Convert" version="opset1">
+		<layer id="173" name="Convert_101615" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2432,7 +2432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="Constant_98474" type="Const" version="opset1">
+		<layer id="174" name="Constant_101616" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="32296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2540,7 +2540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_98476" type="Const" version="opset1">
+		<layer id="182" name="Constant_101618" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="32368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="183" name="Convert_98477" type="Convert" version="opset1">
+		<layer id="183" name="Convert_101619" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2570,7 +2570,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_98478" type="Const" version="opset1">
+		<layer id="184" name="Constant_101620" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="34672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2631,15 +2631,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="onnx::Conv_5240" type="Const" version="opset1">
+		<layer id="187" name="onnx::Conv_5674" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="34736" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5240">
+				<port id="0" precision="FP32" names="onnx::Conv_5674">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Constant_41833" type="Const" version="opset1">
+		<layer id="188" name="Constant_42227" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2647,7 +2647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_41839" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_42233" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2660,7 +2660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_41831" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_42225" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2676,7 +2676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="ShapeOf_41832" type="ShapeOf" version="opset3">
+		<layer id="191" name="ShapeOf_42226" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2689,7 +2689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Constant_41834" type="Const" version="opset1">
+		<layer id="192" name="Constant_42228" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2697,7 +2697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Subtract_41835" type="Subtract" version="opset1">
+		<layer id="193" name="Subtract_42229" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2713,7 +2713,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Broadcast_41836" type="Broadcast" version="opset3">
+		<layer id="194" name="Broadcast_42230" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2729,7 +2729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Concat_41840" type="Concat" version="opset1">
+		<layer id="195" name="Concat_42234" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="196" name="Reshape_41841" type="Reshape" version="opset1">
+		<layer id="196" name="Reshape_42235" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2857,7 +2857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_98480" type="Const" version="opset1">
+		<layer id="204" name="Constant_101622" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="34804" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2868,7 +2868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_98481" type="Convert" version="opset1">
+		<layer id="205" name="Convert_101623" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2887,7 +2887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_98482" type="Const" version="opset1">
+		<layer id="206" name="Constant_101624" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="37108" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2948,15 +2948,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="onnx::Conv_5243" type="Const" version="opset1">
+		<layer id="209" name="onnx::Conv_5677" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="37172" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5243">
+				<port id="0" precision="FP32" names="onnx::Conv_5677">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="Constant_41849" type="Const" version="opset1">
+		<layer id="210" name="Constant_42243" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="ShapeOf_41855" type="ShapeOf" version="opset3">
+		<layer id="211" name="ShapeOf_42249" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2977,7 +2977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="ShapeOf_41847" type="ShapeOf" version="opset3">
+		<layer id="212" name="ShapeOf_42241" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2993,7 +2993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="ShapeOf_41848" type="ShapeOf" version="opset3">
+		<layer id="213" name="ShapeOf_42242" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3006,7 +3006,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_41850" type="Const" version="opset1">
+		<layer id="214" name="Constant_42244" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3014,7 +3014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="Subtract_41851" type="Subtract" version="opset1">
+		<layer id="215" name="Subtract_42245" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3030,7 +3030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="Broadcast_41852" type="Broadcast" version="opset3">
+		<layer id="216" name="Broadcast_42246" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3046,7 +3046,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="Concat_41856" type="Concat" version="opset1">
+		<layer id="217" name="Concat_42250" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3065,7 +3065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Reshape_41857" type="Reshape" version="opset1">
+		<layer id="218" name="Reshape_42251" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3395,7 +3395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="239" name="Constant_1694" type="Const" version="opset1">
+		<layer id="239" name="Constant_1858" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" names="onnx::ReduceSum_411">
@@ -3738,7 +3738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Constant_41888" type="Const" version="opset1">
+		<layer id="261" name="Constant_42282" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -3865,7 +3865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="272" name="Constant_41898" type="Const" version="opset1">
+		<layer id="272" name="Constant_42292" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -3928,13 +3928,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_41906" type="Const" version="opset1">
+		<layer id="277" name="Constant_42300" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="278" name="Split_41907" type="Split" version="opset1">
+		<layer id="278" name="Split_42301" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -3951,7 +3951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_41905" type="Const" version="opset1">
+		<layer id="279" name="Constant_42299" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -5532,7 +5532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="389" name="Constant_42034" type="Const" version="opset1">
+		<layer id="389" name="Constant_42428" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -5659,7 +5659,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Constant_42044" type="Const" version="opset1">
+		<layer id="400" name="Constant_42438" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -5722,13 +5722,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_42052" type="Const" version="opset1">
+		<layer id="405" name="Constant_42446" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="406" name="Split_42053" type="Split" version="opset1">
+		<layer id="406" name="Split_42447" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -5745,7 +5745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_42051" type="Const" version="opset1">
+		<layer id="407" name="Constant_42445" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6892,7 +6892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="482" name="Constant_42135" type="Const" version="opset1">
+		<layer id="482" name="Constant_42529" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -7019,7 +7019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="493" name="Constant_42145" type="Const" version="opset1">
+		<layer id="493" name="Constant_42539" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -7082,13 +7082,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="498" name="Constant_42153" type="Const" version="opset1">
+		<layer id="498" name="Constant_42547" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="499" name="Split_42154" type="Split" version="opset1">
+		<layer id="499" name="Split_42548" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -7105,7 +7105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="500" name="Constant_42152" type="Const" version="opset1">
+		<layer id="500" name="Constant_42546" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -8252,7 +8252,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="575" name="Constant_42236" type="Const" version="opset1">
+		<layer id="575" name="Constant_42630" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -8379,7 +8379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="586" name="Constant_42246" type="Const" version="opset1">
+		<layer id="586" name="Constant_42640" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8442,13 +8442,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="Constant_42254" type="Const" version="opset1">
+		<layer id="591" name="Constant_42648" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="592" name="Split_42255" type="Split" version="opset1">
+		<layer id="592" name="Split_42649" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -8465,7 +8465,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="593" name="Constant_42253" type="Const" version="opset1">
+		<layer id="593" name="Constant_42647" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9612,7 +9612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_42337" type="Const" version="opset1">
+		<layer id="668" name="Constant_42731" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9739,7 +9739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_42347" type="Const" version="opset1">
+		<layer id="679" name="Constant_42741" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9802,13 +9802,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="Constant_42355" type="Const" version="opset1">
+		<layer id="684" name="Constant_42749" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="685" name="Split_42356" type="Split" version="opset1">
+		<layer id="685" name="Split_42750" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -9825,7 +9825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="686" name="Constant_42354" type="Const" version="opset1">
+		<layer id="686" name="Constant_42748" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10972,7 +10972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="761" name="Constant_42438" type="Const" version="opset1">
+		<layer id="761" name="Constant_42832" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -11099,7 +11099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="772" name="Constant_42448" type="Const" version="opset1">
+		<layer id="772" name="Constant_42842" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -11162,13 +11162,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_42456" type="Const" version="opset1">
+		<layer id="777" name="Constant_42850" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="778" name="Split_42457" type="Split" version="opset1">
+		<layer id="778" name="Split_42851" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -11185,7 +11185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="779" name="Constant_42455" type="Const" version="opset1">
+		<layer id="779" name="Constant_42849" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12332,7 +12332,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="854" name="Constant_42539" type="Const" version="opset1">
+		<layer id="854" name="Constant_42933" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12459,7 +12459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_42549" type="Const" version="opset1">
+		<layer id="865" name="Constant_42943" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -12522,13 +12522,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="Constant_42557" type="Const" version="opset1">
+		<layer id="870" name="Constant_42951" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="871" name="Split_42558" type="Split" version="opset1">
+		<layer id="871" name="Split_42952" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -12545,7 +12545,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="872" name="Constant_42556" type="Const" version="opset1">
+		<layer id="872" name="Constant_42950" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13692,7 +13692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="947" name="Constant_42640" type="Const" version="opset1">
+		<layer id="947" name="Constant_43034" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13819,7 +13819,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="958" name="Constant_42650" type="Const" version="opset1">
+		<layer id="958" name="Constant_43044" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13882,13 +13882,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_42658" type="Const" version="opset1">
+		<layer id="963" name="Constant_43052" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="964" name="Split_42659" type="Split" version="opset1">
+		<layer id="964" name="Split_43053" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13905,7 +13905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="965" name="Constant_42657" type="Const" version="opset1">
+		<layer id="965" name="Constant_43051" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15052,7 +15052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1040" name="Constant_42741" type="Const" version="opset1">
+		<layer id="1040" name="Constant_43135" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15179,7 +15179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1051" name="Constant_42751" type="Const" version="opset1">
+		<layer id="1051" name="Constant_43145" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -15242,13 +15242,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="Constant_42759" type="Const" version="opset1">
+		<layer id="1056" name="Constant_43153" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1057" name="Split_42760" type="Split" version="opset1">
+		<layer id="1057" name="Split_43154" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -15265,7 +15265,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Constant_42758" type="Const" version="opset1">
+		<layer id="1058" name="Constant_43152" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -16412,7 +16412,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1133" name="Constant_42842" type="Const" version="opset1">
+		<layer id="1133" name="Constant_43236" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -16539,7 +16539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1144" name="Constant_42852" type="Const" version="opset1">
+		<layer id="1144" name="Constant_43246" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -16602,13 +16602,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1149" name="Constant_42860" type="Const" version="opset1">
+		<layer id="1149" name="Constant_43254" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1150" name="Split_42861" type="Split" version="opset1">
+		<layer id="1150" name="Split_43255" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -16625,7 +16625,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1151" name="Constant_42859" type="Const" version="opset1">
+		<layer id="1151" name="Constant_43253" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -17772,7 +17772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1226" name="Constant_42943" type="Const" version="opset1">
+		<layer id="1226" name="Constant_43337" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -17899,7 +17899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1237" name="Constant_42953" type="Const" version="opset1">
+		<layer id="1237" name="Constant_43347" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -17962,13 +17962,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_42961" type="Const" version="opset1">
+		<layer id="1242" name="Constant_43355" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1243" name="Split_42962" type="Split" version="opset1">
+		<layer id="1243" name="Split_43356" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -17985,7 +17985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1244" name="Constant_42960" type="Const" version="opset1">
+		<layer id="1244" name="Constant_43354" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -19132,7 +19132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1319" name="Constant_43044" type="Const" version="opset1">
+		<layer id="1319" name="Constant_43438" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -19259,7 +19259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1330" name="Constant_43054" type="Const" version="opset1">
+		<layer id="1330" name="Constant_43448" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -19322,13 +19322,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Constant_43062" type="Const" version="opset1">
+		<layer id="1335" name="Constant_43456" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1336" name="Split_43063" type="Split" version="opset1">
+		<layer id="1336" name="Split_43457" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -19345,7 +19345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1337" name="Constant_43061" type="Const" version="opset1">
+		<layer id="1337" name="Constant_43455" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -20492,7 +20492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1412" name="Constant_43145" type="Const" version="opset1">
+		<layer id="1412" name="Constant_43539" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -20619,7 +20619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1423" name="Constant_43155" type="Const" version="opset1">
+		<layer id="1423" name="Constant_43549" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -20682,13 +20682,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_43163" type="Const" version="opset1">
+		<layer id="1428" name="Constant_43557" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1429" name="Split_43164" type="Split" version="opset1">
+		<layer id="1429" name="Split_43558" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -20705,7 +20705,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1430" name="Constant_43162" type="Const" version="opset1">
+		<layer id="1430" name="Constant_43556" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -21852,7 +21852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1505" name="Constant_43246" type="Const" version="opset1">
+		<layer id="1505" name="Constant_43640" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -21979,7 +21979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1516" name="Constant_43256" type="Const" version="opset1">
+		<layer id="1516" name="Constant_43650" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -22042,13 +22042,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1521" name="Constant_43264" type="Const" version="opset1">
+		<layer id="1521" name="Constant_43658" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1522" name="Split_43265" type="Split" version="opset1">
+		<layer id="1522" name="Split_43659" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -22065,7 +22065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1523" name="Constant_43263" type="Const" version="opset1">
+		<layer id="1523" name="Constant_43657" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -23212,7 +23212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1598" name="Constant_43347" type="Const" version="opset1">
+		<layer id="1598" name="Constant_43741" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -23339,7 +23339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1609" name="Constant_43357" type="Const" version="opset1">
+		<layer id="1609" name="Constant_43751" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -23402,13 +23402,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1614" name="Constant_43365" type="Const" version="opset1">
+		<layer id="1614" name="Constant_43759" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1615" name="Split_43366" type="Split" version="opset1">
+		<layer id="1615" name="Split_43760" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -23425,7 +23425,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1616" name="Constant_43364" type="Const" version="opset1">
+		<layer id="1616" name="Constant_43758" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -24572,7 +24572,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1691" name="Constant_43448" type="Const" version="opset1">
+		<layer id="1691" name="Constant_43842" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -24699,7 +24699,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1702" name="Constant_43458" type="Const" version="opset1">
+		<layer id="1702" name="Constant_43852" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -24762,13 +24762,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1707" name="Constant_43466" type="Const" version="opset1">
+		<layer id="1707" name="Constant_43860" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1708" name="Split_43467" type="Split" version="opset1">
+		<layer id="1708" name="Split_43861" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -24785,7 +24785,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1709" name="Constant_43465" type="Const" version="opset1">
+		<layer id="1709" name="Constant_43859" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -25932,7 +25932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1784" name="Constant_43549" type="Const" version="opset1">
+		<layer id="1784" name="Constant_43943" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -26059,7 +26059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Constant_43559" type="Const" version="opset1">
+		<layer id="1795" name="Constant_43953" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -26122,13 +26122,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1800" name="Constant_43567" type="Const" version="opset1">
+		<layer id="1800" name="Constant_43961" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1801" name="Split_43568" type="Split" version="opset1">
+		<layer id="1801" name="Split_43962" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -26145,7 +26145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1802" name="Constant_43566" type="Const" version="opset1">
+		<layer id="1802" name="Constant_43960" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -27292,7 +27292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1877" name="Constant_43650" type="Const" version="opset1">
+		<layer id="1877" name="Constant_44044" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -27419,7 +27419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="Constant_43660" type="Const" version="opset1">
+		<layer id="1888" name="Constant_44054" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -27482,13 +27482,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Constant_43668" type="Const" version="opset1">
+		<layer id="1893" name="Constant_44062" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1894" name="Split_43669" type="Split" version="opset1">
+		<layer id="1894" name="Split_44063" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -27505,7 +27505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1895" name="Constant_43667" type="Const" version="opset1">
+		<layer id="1895" name="Constant_44061" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -28652,7 +28652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1970" name="Constant_43751" type="Const" version="opset1">
+		<layer id="1970" name="Constant_44145" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -28779,7 +28779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="Constant_43761" type="Const" version="opset1">
+		<layer id="1981" name="Constant_44155" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -28842,13 +28842,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Constant_43769" type="Const" version="opset1">
+		<layer id="1986" name="Constant_44163" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1987" name="Split_43770" type="Split" version="opset1">
+		<layer id="1987" name="Split_44164" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -28865,7 +28865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1988" name="Constant_43768" type="Const" version="opset1">
+		<layer id="1988" name="Constant_44162" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -30012,7 +30012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2063" name="Constant_43852" type="Const" version="opset1">
+		<layer id="2063" name="Constant_44246" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -30139,7 +30139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="Constant_43862" type="Const" version="opset1">
+		<layer id="2074" name="Constant_44256" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -30202,13 +30202,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Constant_43870" type="Const" version="opset1">
+		<layer id="2079" name="Constant_44264" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2080" name="Split_43871" type="Split" version="opset1">
+		<layer id="2080" name="Split_44265" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -30225,7 +30225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2081" name="Constant_43869" type="Const" version="opset1">
+		<layer id="2081" name="Constant_44263" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -31372,7 +31372,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Constant_43953" type="Const" version="opset1">
+		<layer id="2156" name="Constant_44347" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -31499,7 +31499,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2167" name="Constant_43963" type="Const" version="opset1">
+		<layer id="2167" name="Constant_44357" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -31562,13 +31562,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_43971" type="Const" version="opset1">
+		<layer id="2172" name="Constant_44365" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2173" name="Split_43972" type="Split" version="opset1">
+		<layer id="2173" name="Split_44366" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -31585,7 +31585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="Constant_43970" type="Const" version="opset1">
+		<layer id="2174" name="Constant_44364" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -32732,7 +32732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2249" name="Constant_44054" type="Const" version="opset1">
+		<layer id="2249" name="Constant_44448" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -32859,7 +32859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2260" name="Constant_44064" type="Const" version="opset1">
+		<layer id="2260" name="Constant_44458" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -32922,13 +32922,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2265" name="Constant_44072" type="Const" version="opset1">
+		<layer id="2265" name="Constant_44466" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2266" name="Split_44073" type="Split" version="opset1">
+		<layer id="2266" name="Split_44467" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -32945,7 +32945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2267" name="Constant_44071" type="Const" version="opset1">
+		<layer id="2267" name="Constant_44465" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -34092,7 +34092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2342" name="Constant_44155" type="Const" version="opset1">
+		<layer id="2342" name="Constant_44549" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -34219,7 +34219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2353" name="Constant_44165" type="Const" version="opset1">
+		<layer id="2353" name="Constant_44559" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -34282,13 +34282,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2358" name="Constant_44173" type="Const" version="opset1">
+		<layer id="2358" name="Constant_44567" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2359" name="Split_44174" type="Split" version="opset1">
+		<layer id="2359" name="Split_44568" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -34305,7 +34305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2360" name="Constant_44172" type="Const" version="opset1">
+		<layer id="2360" name="Constant_44566" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -35452,7 +35452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2435" name="Constant_44256" type="Const" version="opset1">
+		<layer id="2435" name="Constant_44650" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -35579,7 +35579,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2446" name="Constant_44266" type="Const" version="opset1">
+		<layer id="2446" name="Constant_44660" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -35642,13 +35642,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2451" name="Constant_44274" type="Const" version="opset1">
+		<layer id="2451" name="Constant_44668" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2452" name="Split_44275" type="Split" version="opset1">
+		<layer id="2452" name="Split_44669" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -35665,7 +35665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2453" name="Constant_44273" type="Const" version="opset1">
+		<layer id="2453" name="Constant_44667" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -36779,7 +36779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2526" name="Maximum_44356" type="Maximum" version="opset1">
+		<layer id="2526" name="Maximum_44750" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36965,7 +36965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2538" name="Maximum_44375" type="Maximum" version="opset1">
+		<layer id="2538" name="Maximum_44769" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37095,7 +37095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2546" name="Constant_44370" type="Const" version="opset1">
+		<layer id="2546" name="Constant_44764" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37242,7 +37242,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2555" name="Constant_44385" type="Const" version="opset1">
+		<layer id="2555" name="Constant_44779" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37294,7 +37294,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="2559" name="Constant_44403" type="Const" version="opset1">
+		<layer id="2559" name="Constant_44797" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37417,7 +37417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2574" name="Constant_3912" type="Const" version="opset1">
+		<layer id="2574" name="Constant_4076" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Unsqueeze_3885">
@@ -37530,7 +37530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2581" name="Maximum_44426" type="Maximum" version="opset1">
+		<layer id="2581" name="Maximum_44820" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37607,7 +37607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2585" name="Maximum_44433" type="Maximum" version="opset1">
+		<layer id="2585" name="Maximum_44827" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37669,7 +37669,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_7_output_0" />
 			</output>
 		</layer>
-		<layer id="2589" name="Constant_44391" type="Const" version="opset1">
+		<layer id="2589" name="Constant_44785" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37731,7 +37731,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2595" name="Constant_44395" type="Const" version="opset1">
+		<layer id="2595" name="Constant_44789" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37793,7 +37793,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2601" name="Constant_44399" type="Const" version="opset1">
+		<layer id="2601" name="Constant_44793" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37900,7 +37900,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2610" name="Constant_44456" type="Const" version="opset1">
+		<layer id="2610" name="Constant_44850" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38078,7 +38078,7 @@
 				<port id="1" precision="I64" names="/fusion/Cast_11_output_0" />
 			</output>
 		</layer>
-		<layer id="2622" name="Constant_44440" type="Const" version="opset1">
+		<layer id="2622" name="Constant_44834" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38110,7 +38110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2625" name="Maximum_44441" type="Maximum" version="opset1">
+		<layer id="2625" name="Maximum_44835" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38280,7 +38280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2638" name="Constant_44487" type="Const" version="opset1">
+		<layer id="2638" name="Constant_44881" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38692,7 +38692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2661" name="Constant_44523" type="Const" version="opset1">
+		<layer id="2661" name="Constant_44917" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38787,7 +38787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2669" name="Constant_44532" type="Const" version="opset1">
+		<layer id="2669" name="Constant_44926" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38795,7 +38795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2670" name="ShapeOf_44533" type="ShapeOf" version="opset3">
+		<layer id="2670" name="ShapeOf_44927" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38808,7 +38808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2671" name="Broadcast_44534" type="Broadcast" version="opset3">
+		<layer id="2671" name="Broadcast_44928" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38948,7 +38948,7 @@
 				<port id="0" precision="FP32" names="/fusion/Constant_40_output_0" />
 			</output>
 		</layer>
-		<layer id="2678" name="Constant_44628" type="Const" version="opset1">
+		<layer id="2678" name="Constant_45022" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -38984,7 +38984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2682" name="Constant_44579" type="Const" version="opset1">
+		<layer id="2682" name="Constant_44973" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38992,7 +38992,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2683" name="ShapeOf_44580" type="ShapeOf" version="opset3">
+		<layer id="2683" name="ShapeOf_44974" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -39005,7 +39005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2684" name="Broadcast_44581" type="Broadcast" version="opset3">
+		<layer id="2684" name="Broadcast_44975" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39101,7 +39101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2688" name="Maximum_44629" type="Maximum" version="opset1">
+		<layer id="2688" name="Maximum_45023" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39141,7 +39141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2690" name="Constant_44635" type="Const" version="opset1">
+		<layer id="2690" name="Constant_45029" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -39266,7 +39266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2697" name="Maximum_44636" type="Maximum" version="opset1">
+		<layer id="2697" name="Maximum_45030" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39475,7 +39475,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2710" name="Maximum_44650" type="Maximum" version="opset1">
+		<layer id="2710" name="Maximum_45044" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39552,7 +39552,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2714" name="Maximum_44657" type="Maximum" version="opset1">
+		<layer id="2714" name="Maximum_45051" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39722,7 +39722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2727" name="Constant_44680" type="Const" version="opset1">
+		<layer id="2727" name="Constant_45074" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39900,7 +39900,7 @@
 				<port id="1" precision="I64" names="/fusion/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2739" name="Constant_44664" type="Const" version="opset1">
+		<layer id="2739" name="Constant_45058" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39932,7 +39932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2742" name="Maximum_44665" type="Maximum" version="opset1">
+		<layer id="2742" name="Maximum_45059" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40102,7 +40102,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2755" name="Constant_44711" type="Const" version="opset1">
+		<layer id="2755" name="Constant_45105" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -40488,7 +40488,7 @@
 				<port id="0" precision="FP32" names="/fusion/Constant_58_output_0" />
 			</output>
 		</layer>
-		<layer id="2776" name="Constant_44745" type="Const" version="opset1">
+		<layer id="2776" name="Constant_45139" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -40613,7 +40613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2783" name="Maximum_44746" type="Maximum" version="opset1">
+		<layer id="2783" name="Maximum_45140" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41023,7 +41023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2807" name="Constant_98484" type="Const" version="opset1">
+		<layer id="2807" name="Constant_101626" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 9, 3, 3" offset="52976" size="972" />
 			<output>
 				<port id="0" precision="I8">
@@ -41034,7 +41034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2808" name="Convert_98485" type="Convert" version="opset1">
+		<layer id="2808" name="Convert_101627" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41053,7 +41053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2809" name="Constant_98486" type="Const" version="opset1">
+		<layer id="2809" name="Constant_101628" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="53948" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41122,7 +41122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2813" name="Constant_44773" type="Const" version="opset1">
+		<layer id="2813" name="Constant_45167" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41130,7 +41130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2814" name="ShapeOf_44779" type="ShapeOf" version="opset3">
+		<layer id="2814" name="ShapeOf_45173" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41143,7 +41143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2815" name="ShapeOf_44771" type="ShapeOf" version="opset3">
+		<layer id="2815" name="ShapeOf_45165" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41159,7 +41159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2816" name="ShapeOf_44772" type="ShapeOf" version="opset3">
+		<layer id="2816" name="ShapeOf_45166" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41172,7 +41172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2817" name="Constant_44774" type="Const" version="opset1">
+		<layer id="2817" name="Constant_45168" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41180,7 +41180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2818" name="Subtract_44775" type="Subtract" version="opset1">
+		<layer id="2818" name="Subtract_45169" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41196,7 +41196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2819" name="Broadcast_44776" type="Broadcast" version="opset3">
+		<layer id="2819" name="Broadcast_45170" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41212,7 +41212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2820" name="Concat_44780" type="Concat" version="opset1">
+		<layer id="2820" name="Concat_45174" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41231,7 +41231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2821" name="Reshape_44781" type="Reshape" version="opset1">
+		<layer id="2821" name="Reshape_45175" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41275,7 +41275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2823" name="Constant_44783" type="Const" version="opset1">
+		<layer id="2823" name="Constant_45177" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41351,7 +41351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2830" name="Constant_98488" type="Const" version="opset1">
+		<layer id="2830" name="Constant_101630" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="54056" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41362,7 +41362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2831" name="Convert_98489" type="Convert" version="opset1">
+		<layer id="2831" name="Convert_101631" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41381,7 +41381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2832" name="Constant_98490" type="Const" version="opset1">
+		<layer id="2832" name="Constant_101632" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="55352" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41450,7 +41450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2836" name="Constant_44790" type="Const" version="opset1">
+		<layer id="2836" name="Constant_45184" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41458,7 +41458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2837" name="ShapeOf_44796" type="ShapeOf" version="opset3">
+		<layer id="2837" name="ShapeOf_45190" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41471,7 +41471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2838" name="ShapeOf_44788" type="ShapeOf" version="opset3">
+		<layer id="2838" name="ShapeOf_45182" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41487,7 +41487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2839" name="ShapeOf_44789" type="ShapeOf" version="opset3">
+		<layer id="2839" name="ShapeOf_45183" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41500,7 +41500,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2840" name="Constant_44791" type="Const" version="opset1">
+		<layer id="2840" name="Constant_45185" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41508,7 +41508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2841" name="Subtract_44792" type="Subtract" version="opset1">
+		<layer id="2841" name="Subtract_45186" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41524,7 +41524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2842" name="Broadcast_44793" type="Broadcast" version="opset3">
+		<layer id="2842" name="Broadcast_45187" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41540,7 +41540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2843" name="Concat_44797" type="Concat" version="opset1">
+		<layer id="2843" name="Concat_45191" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41559,7 +41559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2844" name="Reshape_44798" type="Reshape" version="opset1">
+		<layer id="2844" name="Reshape_45192" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41603,7 +41603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2846" name="Constant_44800" type="Const" version="opset1">
+		<layer id="2846" name="Constant_45194" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41679,7 +41679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2853" name="Constant_98492" type="Const" version="opset1">
+		<layer id="2853" name="Constant_101634" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="55456" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41690,7 +41690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2854" name="Convert_98493" type="Convert" version="opset1">
+		<layer id="2854" name="Convert_101635" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41709,7 +41709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2855" name="Constant_98494" type="Const" version="opset1">
+		<layer id="2855" name="Constant_101636" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="56752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41778,7 +41778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2859" name="Constant_44807" type="Const" version="opset1">
+		<layer id="2859" name="Constant_45201" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41786,7 +41786,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2860" name="ShapeOf_44813" type="ShapeOf" version="opset3">
+		<layer id="2860" name="ShapeOf_45207" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41799,7 +41799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2861" name="ShapeOf_44805" type="ShapeOf" version="opset3">
+		<layer id="2861" name="ShapeOf_45199" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41815,7 +41815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2862" name="ShapeOf_44806" type="ShapeOf" version="opset3">
+		<layer id="2862" name="ShapeOf_45200" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41828,7 +41828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2863" name="Constant_44808" type="Const" version="opset1">
+		<layer id="2863" name="Constant_45202" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41836,7 +41836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2864" name="Subtract_44809" type="Subtract" version="opset1">
+		<layer id="2864" name="Subtract_45203" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41852,7 +41852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2865" name="Broadcast_44810" type="Broadcast" version="opset3">
+		<layer id="2865" name="Broadcast_45204" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41868,7 +41868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2866" name="Concat_44814" type="Concat" version="opset1">
+		<layer id="2866" name="Concat_45208" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41887,7 +41887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2867" name="Reshape_44815" type="Reshape" version="opset1">
+		<layer id="2867" name="Reshape_45209" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41931,7 +41931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2869" name="Constant_44817" type="Const" version="opset1">
+		<layer id="2869" name="Constant_45211" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42007,7 +42007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2876" name="Constant_98496" type="Const" version="opset1">
+		<layer id="2876" name="Constant_101638" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="56856" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42018,7 +42018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2877" name="Convert_98497" type="Convert" version="opset1">
+		<layer id="2877" name="Convert_101639" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42037,7 +42037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2878" name="Constant_98498" type="Const" version="opset1">
+		<layer id="2878" name="Constant_101640" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="58152" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42106,7 +42106,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2882" name="Constant_44824" type="Const" version="opset1">
+		<layer id="2882" name="Constant_45218" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42114,7 +42114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2883" name="ShapeOf_44830" type="ShapeOf" version="opset3">
+		<layer id="2883" name="ShapeOf_45224" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42127,7 +42127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2884" name="ShapeOf_44822" type="ShapeOf" version="opset3">
+		<layer id="2884" name="ShapeOf_45216" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42143,7 +42143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2885" name="ShapeOf_44823" type="ShapeOf" version="opset3">
+		<layer id="2885" name="ShapeOf_45217" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42156,7 +42156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2886" name="Constant_44825" type="Const" version="opset1">
+		<layer id="2886" name="Constant_45219" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42164,7 +42164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2887" name="Subtract_44826" type="Subtract" version="opset1">
+		<layer id="2887" name="Subtract_45220" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42180,7 +42180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2888" name="Broadcast_44827" type="Broadcast" version="opset3">
+		<layer id="2888" name="Broadcast_45221" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42196,7 +42196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2889" name="Concat_44831" type="Concat" version="opset1">
+		<layer id="2889" name="Concat_45225" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42215,7 +42215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2890" name="Reshape_44832" type="Reshape" version="opset1">
+		<layer id="2890" name="Reshape_45226" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42259,7 +42259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2892" name="Constant_44834" type="Const" version="opset1">
+		<layer id="2892" name="Constant_45228" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42335,7 +42335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2899" name="Constant_98500" type="Const" version="opset1">
+		<layer id="2899" name="Constant_101642" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="58256" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42346,7 +42346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2900" name="Convert_98501" type="Convert" version="opset1">
+		<layer id="2900" name="Convert_101643" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42365,7 +42365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2901" name="Constant_98502" type="Const" version="opset1">
+		<layer id="2901" name="Constant_101644" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="59552" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42434,7 +42434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2905" name="Constant_44841" type="Const" version="opset1">
+		<layer id="2905" name="Constant_45235" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42442,7 +42442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2906" name="ShapeOf_44847" type="ShapeOf" version="opset3">
+		<layer id="2906" name="ShapeOf_45241" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42455,7 +42455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2907" name="ShapeOf_44839" type="ShapeOf" version="opset3">
+		<layer id="2907" name="ShapeOf_45233" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42471,7 +42471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2908" name="ShapeOf_44840" type="ShapeOf" version="opset3">
+		<layer id="2908" name="ShapeOf_45234" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42484,7 +42484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2909" name="Constant_44842" type="Const" version="opset1">
+		<layer id="2909" name="Constant_45236" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42492,7 +42492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2910" name="Subtract_44843" type="Subtract" version="opset1">
+		<layer id="2910" name="Subtract_45237" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42508,7 +42508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2911" name="Broadcast_44844" type="Broadcast" version="opset3">
+		<layer id="2911" name="Broadcast_45238" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42524,7 +42524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2912" name="Concat_44848" type="Concat" version="opset1">
+		<layer id="2912" name="Concat_45242" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42543,7 +42543,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2913" name="Reshape_44849" type="Reshape" version="opset1">
+		<layer id="2913" name="Reshape_45243" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42587,7 +42587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2915" name="Constant_44851" type="Const" version="opset1">
+		<layer id="2915" name="Constant_45245" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42660,7 +42660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2920" name="Constant_44858" type="Const" version="opset1">
+		<layer id="2920" name="Constant_45252" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42668,7 +42668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2921" name="ShapeOf_44864" type="ShapeOf" version="opset3">
+		<layer id="2921" name="ShapeOf_45258" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42681,7 +42681,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2922" name="ShapeOf_44856" type="ShapeOf" version="opset3">
+		<layer id="2922" name="ShapeOf_45250" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42697,7 +42697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2923" name="ShapeOf_44857" type="ShapeOf" version="opset3">
+		<layer id="2923" name="ShapeOf_45251" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42710,7 +42710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2924" name="Constant_44859" type="Const" version="opset1">
+		<layer id="2924" name="Constant_45253" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42718,7 +42718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2925" name="Subtract_44860" type="Subtract" version="opset1">
+		<layer id="2925" name="Subtract_45254" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42734,7 +42734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2926" name="Broadcast_44861" type="Broadcast" version="opset3">
+		<layer id="2926" name="Broadcast_45255" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42750,7 +42750,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2927" name="Concat_44865" type="Concat" version="opset1">
+		<layer id="2927" name="Concat_45259" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42769,7 +42769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2928" name="Reshape_44866" type="Reshape" version="opset1">
+		<layer id="2928" name="Reshape_45260" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42970,7 +42970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2941" name="Maximum_44878" type="Maximum" version="opset1">
+		<layer id="2941" name="Maximum_45272" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43047,7 +43047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2945" name="Maximum_44885" type="Maximum" version="opset1">
+		<layer id="2945" name="Maximum_45279" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43217,7 +43217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2958" name="Constant_44908" type="Const" version="opset1">
+		<layer id="2958" name="Constant_45302" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43395,7 +43395,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="2970" name="Constant_44892" type="Const" version="opset1">
+		<layer id="2970" name="Constant_45286" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43427,7 +43427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2973" name="Maximum_44893" type="Maximum" version="opset1">
+		<layer id="2973" name="Maximum_45287" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43597,7 +43597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2986" name="Constant_44939" type="Const" version="opset1">
+		<layer id="2986" name="Constant_45333" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43888,7 +43888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3005" name="Maximum_44965" type="Maximum" version="opset1">
+		<layer id="3005" name="Maximum_45359" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43965,7 +43965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3009" name="Maximum_44972" type="Maximum" version="opset1">
+		<layer id="3009" name="Maximum_45366" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44135,7 +44135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3022" name="Constant_44995" type="Const" version="opset1">
+		<layer id="3022" name="Constant_45389" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44313,7 +44313,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_11_output_0" />
 			</output>
 		</layer>
-		<layer id="3034" name="Constant_44979" type="Const" version="opset1">
+		<layer id="3034" name="Constant_45373" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44345,7 +44345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3037" name="Maximum_44980" type="Maximum" version="opset1">
+		<layer id="3037" name="Maximum_45374" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44515,7 +44515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3050" name="Constant_45026" type="Const" version="opset1">
+		<layer id="3050" name="Constant_45420" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44806,7 +44806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3069" name="Maximum_45052" type="Maximum" version="opset1">
+		<layer id="3069" name="Maximum_45446" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -44883,7 +44883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3073" name="Maximum_45059" type="Maximum" version="opset1">
+		<layer id="3073" name="Maximum_45453" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45053,7 +45053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3086" name="Constant_45082" type="Const" version="opset1">
+		<layer id="3086" name="Constant_45476" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45231,7 +45231,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="3098" name="Constant_45066" type="Const" version="opset1">
+		<layer id="3098" name="Constant_45460" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45263,7 +45263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3101" name="Maximum_45067" type="Maximum" version="opset1">
+		<layer id="3101" name="Maximum_45461" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45433,7 +45433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3114" name="Constant_45113" type="Const" version="opset1">
+		<layer id="3114" name="Constant_45507" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45724,7 +45724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3133" name="Maximum_45139" type="Maximum" version="opset1">
+		<layer id="3133" name="Maximum_45533" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -45801,7 +45801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3137" name="Maximum_45146" type="Maximum" version="opset1">
+		<layer id="3137" name="Maximum_45540" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45971,7 +45971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3150" name="Constant_45169" type="Const" version="opset1">
+		<layer id="3150" name="Constant_45563" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46149,7 +46149,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_21_output_0" />
 			</output>
 		</layer>
-		<layer id="3162" name="Constant_45153" type="Const" version="opset1">
+		<layer id="3162" name="Constant_45547" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46181,7 +46181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3165" name="Maximum_45154" type="Maximum" version="opset1">
+		<layer id="3165" name="Maximum_45548" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46351,7 +46351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3178" name="Constant_45200" type="Const" version="opset1">
+		<layer id="3178" name="Constant_45594" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46642,7 +46642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3197" name="Maximum_45226" type="Maximum" version="opset1">
+		<layer id="3197" name="Maximum_45620" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -46719,7 +46719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3201" name="Maximum_45233" type="Maximum" version="opset1">
+		<layer id="3201" name="Maximum_45627" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46889,7 +46889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3214" name="Constant_45256" type="Const" version="opset1">
+		<layer id="3214" name="Constant_45650" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47067,7 +47067,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_26_output_0" />
 			</output>
 		</layer>
-		<layer id="3226" name="Constant_45240" type="Const" version="opset1">
+		<layer id="3226" name="Constant_45634" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47099,7 +47099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3229" name="Maximum_45241" type="Maximum" version="opset1">
+		<layer id="3229" name="Maximum_45635" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47269,7 +47269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3242" name="Constant_45287" type="Const" version="opset1">
+		<layer id="3242" name="Constant_45681" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47560,7 +47560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3261" name="Maximum_45313" type="Maximum" version="opset1">
+		<layer id="3261" name="Maximum_45707" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47637,7 +47637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3265" name="Maximum_45320" type="Maximum" version="opset1">
+		<layer id="3265" name="Maximum_45714" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47807,7 +47807,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3278" name="Constant_45343" type="Const" version="opset1">
+		<layer id="3278" name="Constant_45737" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47985,7 +47985,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_31_output_0" />
 			</output>
 		</layer>
-		<layer id="3290" name="Constant_45327" type="Const" version="opset1">
+		<layer id="3290" name="Constant_45721" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48017,7 +48017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3293" name="Maximum_45328" type="Maximum" version="opset1">
+		<layer id="3293" name="Maximum_45722" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48187,7 +48187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3306" name="Constant_45374" type="Const" version="opset1">
+		<layer id="3306" name="Constant_45768" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48478,7 +48478,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3325" name="Maximum_45400" type="Maximum" version="opset1">
+		<layer id="3325" name="Maximum_45794" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -48555,7 +48555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3329" name="Maximum_45407" type="Maximum" version="opset1">
+		<layer id="3329" name="Maximum_45801" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48725,7 +48725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3342" name="Constant_45430" type="Const" version="opset1">
+		<layer id="3342" name="Constant_45824" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48903,7 +48903,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_36_output_0" />
 			</output>
 		</layer>
-		<layer id="3354" name="Constant_45414" type="Const" version="opset1">
+		<layer id="3354" name="Constant_45808" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48935,7 +48935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3357" name="Maximum_45415" type="Maximum" version="opset1">
+		<layer id="3357" name="Maximum_45809" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49105,7 +49105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3370" name="Constant_45461" type="Const" version="opset1">
+		<layer id="3370" name="Constant_45855" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49396,7 +49396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3389" name="Maximum_45487" type="Maximum" version="opset1">
+		<layer id="3389" name="Maximum_45881" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49473,7 +49473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3393" name="Maximum_45494" type="Maximum" version="opset1">
+		<layer id="3393" name="Maximum_45888" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49643,7 +49643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3406" name="Constant_45517" type="Const" version="opset1">
+		<layer id="3406" name="Constant_45911" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49821,7 +49821,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_41_output_0" />
 			</output>
 		</layer>
-		<layer id="3418" name="Constant_45501" type="Const" version="opset1">
+		<layer id="3418" name="Constant_45895" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49853,7 +49853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3421" name="Maximum_45502" type="Maximum" version="opset1">
+		<layer id="3421" name="Maximum_45896" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50023,7 +50023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3434" name="Constant_45548" type="Const" version="opset1">
+		<layer id="3434" name="Constant_45942" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50314,7 +50314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3453" name="Maximum_45574" type="Maximum" version="opset1">
+		<layer id="3453" name="Maximum_45968" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -50391,7 +50391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3457" name="Maximum_45581" type="Maximum" version="opset1">
+		<layer id="3457" name="Maximum_45975" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50561,7 +50561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3470" name="Constant_45604" type="Const" version="opset1">
+		<layer id="3470" name="Constant_45998" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50739,7 +50739,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_46_output_0" />
 			</output>
 		</layer>
-		<layer id="3482" name="Constant_45588" type="Const" version="opset1">
+		<layer id="3482" name="Constant_45982" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50771,7 +50771,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3485" name="Maximum_45589" type="Maximum" version="opset1">
+		<layer id="3485" name="Maximum_45983" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50941,7 +50941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3498" name="Constant_45635" type="Const" version="opset1">
+		<layer id="3498" name="Constant_46029" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51232,7 +51232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3517" name="Maximum_45661" type="Maximum" version="opset1">
+		<layer id="3517" name="Maximum_46055" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51309,7 +51309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3521" name="Maximum_45668" type="Maximum" version="opset1">
+		<layer id="3521" name="Maximum_46062" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -51479,7 +51479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3534" name="Constant_45691" type="Const" version="opset1">
+		<layer id="3534" name="Constant_46085" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51657,7 +51657,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_51_output_0" />
 			</output>
 		</layer>
-		<layer id="3546" name="Constant_45675" type="Const" version="opset1">
+		<layer id="3546" name="Constant_46069" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51689,7 +51689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3549" name="Maximum_45676" type="Maximum" version="opset1">
+		<layer id="3549" name="Maximum_46070" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -51859,7 +51859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3562" name="Constant_45722" type="Const" version="opset1">
+		<layer id="3562" name="Constant_46116" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52150,7 +52150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3581" name="Maximum_45748" type="Maximum" version="opset1">
+		<layer id="3581" name="Maximum_46142" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -52227,7 +52227,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3585" name="Maximum_45755" type="Maximum" version="opset1">
+		<layer id="3585" name="Maximum_46149" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -52397,7 +52397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3598" name="Constant_45778" type="Const" version="opset1">
+		<layer id="3598" name="Constant_46172" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52575,7 +52575,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_56_output_0" />
 			</output>
 		</layer>
-		<layer id="3610" name="Constant_45762" type="Const" version="opset1">
+		<layer id="3610" name="Constant_46156" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52607,7 +52607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3613" name="Maximum_45763" type="Maximum" version="opset1">
+		<layer id="3613" name="Maximum_46157" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -52777,7 +52777,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3626" name="Constant_45809" type="Const" version="opset1">
+		<layer id="3626" name="Constant_46203" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53068,7 +53068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3645" name="Maximum_45835" type="Maximum" version="opset1">
+		<layer id="3645" name="Maximum_46229" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -53145,7 +53145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3649" name="Maximum_45842" type="Maximum" version="opset1">
+		<layer id="3649" name="Maximum_46236" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -53315,7 +53315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3662" name="Constant_45865" type="Const" version="opset1">
+		<layer id="3662" name="Constant_46259" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53493,7 +53493,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_61_output_0" />
 			</output>
 		</layer>
-		<layer id="3674" name="Constant_45849" type="Const" version="opset1">
+		<layer id="3674" name="Constant_46243" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53525,7 +53525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3677" name="Maximum_45850" type="Maximum" version="opset1">
+		<layer id="3677" name="Maximum_46244" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -53695,7 +53695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3690" name="Constant_45896" type="Const" version="opset1">
+		<layer id="3690" name="Constant_46290" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53986,7 +53986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3709" name="Maximum_45922" type="Maximum" version="opset1">
+		<layer id="3709" name="Maximum_46316" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -54063,7 +54063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3713" name="Maximum_45929" type="Maximum" version="opset1">
+		<layer id="3713" name="Maximum_46323" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -54233,7 +54233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3726" name="Constant_45952" type="Const" version="opset1">
+		<layer id="3726" name="Constant_46346" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -54411,7 +54411,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_66_output_0" />
 			</output>
 		</layer>
-		<layer id="3738" name="Constant_45936" type="Const" version="opset1">
+		<layer id="3738" name="Constant_46330" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -54443,7 +54443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3741" name="Maximum_45937" type="Maximum" version="opset1">
+		<layer id="3741" name="Maximum_46331" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -54613,7 +54613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3754" name="Constant_45983" type="Const" version="opset1">
+		<layer id="3754" name="Constant_46377" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -55071,7 +55071,7 @@
 				<port id="0" precision="FP32" names="/rematch/Constant_209_output_0" />
 			</output>
 		</layer>
-		<layer id="3775" name="Constant_46017" type="Const" version="opset1">
+		<layer id="3775" name="Constant_46411" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -55196,7 +55196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3782" name="Maximum_46018" type="Maximum" version="opset1">
+		<layer id="3782" name="Maximum_46412" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -55441,7 +55441,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3797" name="Constant_98504" type="Const" version="opset1">
+		<layer id="3797" name="Constant_101646" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 14, 3, 3" offset="60136" size="2016" />
 			<output>
 				<port id="0" precision="I8">
@@ -55452,7 +55452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3798" name="Convert_98505" type="Convert" version="opset1">
+		<layer id="3798" name="Convert_101647" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -55471,7 +55471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3799" name="Constant_98506" type="Const" version="opset1">
+		<layer id="3799" name="Constant_101648" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="62152" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55540,7 +55540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3803" name="Constant_46035" type="Const" version="opset1">
+		<layer id="3803" name="Constant_46429" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55548,7 +55548,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3804" name="ShapeOf_46041" type="ShapeOf" version="opset3">
+		<layer id="3804" name="ShapeOf_46435" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55561,7 +55561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3805" name="ShapeOf_46033" type="ShapeOf" version="opset3">
+		<layer id="3805" name="ShapeOf_46427" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55577,7 +55577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3806" name="ShapeOf_46034" type="ShapeOf" version="opset3">
+		<layer id="3806" name="ShapeOf_46428" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -55590,7 +55590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3807" name="Constant_46036" type="Const" version="opset1">
+		<layer id="3807" name="Constant_46430" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55598,7 +55598,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3808" name="Subtract_46037" type="Subtract" version="opset1">
+		<layer id="3808" name="Subtract_46431" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55614,7 +55614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3809" name="Broadcast_46038" type="Broadcast" version="opset3">
+		<layer id="3809" name="Broadcast_46432" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55630,7 +55630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3810" name="Concat_46042" type="Concat" version="opset1">
+		<layer id="3810" name="Concat_46436" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -55649,7 +55649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3811" name="Reshape_46043" type="Reshape" version="opset1">
+		<layer id="3811" name="Reshape_46437" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55693,7 +55693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3813" name="Constant_46045" type="Const" version="opset1">
+		<layer id="3813" name="Constant_46439" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55769,7 +55769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3820" name="Constant_98508" type="Const" version="opset1">
+		<layer id="3820" name="Constant_101650" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="62288" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -55780,7 +55780,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3821" name="Convert_98509" type="Convert" version="opset1">
+		<layer id="3821" name="Convert_101651" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -55799,7 +55799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3822" name="Constant_98510" type="Const" version="opset1">
+		<layer id="3822" name="Constant_101652" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="64592" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55868,7 +55868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3826" name="Constant_46052" type="Const" version="opset1">
+		<layer id="3826" name="Constant_46446" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55876,7 +55876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3827" name="ShapeOf_46058" type="ShapeOf" version="opset3">
+		<layer id="3827" name="ShapeOf_46452" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55889,7 +55889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3828" name="ShapeOf_46050" type="ShapeOf" version="opset3">
+		<layer id="3828" name="ShapeOf_46444" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55905,7 +55905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3829" name="ShapeOf_46051" type="ShapeOf" version="opset3">
+		<layer id="3829" name="ShapeOf_46445" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -55918,7 +55918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3830" name="Constant_46053" type="Const" version="opset1">
+		<layer id="3830" name="Constant_46447" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55926,7 +55926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3831" name="Subtract_46054" type="Subtract" version="opset1">
+		<layer id="3831" name="Subtract_46448" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55942,7 +55942,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3832" name="Broadcast_46055" type="Broadcast" version="opset3">
+		<layer id="3832" name="Broadcast_46449" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55958,7 +55958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3833" name="Concat_46059" type="Concat" version="opset1">
+		<layer id="3833" name="Concat_46453" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -55977,7 +55977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3834" name="Reshape_46060" type="Reshape" version="opset1">
+		<layer id="3834" name="Reshape_46454" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56021,7 +56021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3836" name="Constant_46062" type="Const" version="opset1">
+		<layer id="3836" name="Constant_46456" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56097,7 +56097,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3843" name="Constant_98512" type="Const" version="opset1">
+		<layer id="3843" name="Constant_101654" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="64728" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -56108,7 +56108,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3844" name="Convert_98513" type="Convert" version="opset1">
+		<layer id="3844" name="Convert_101655" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -56127,7 +56127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3845" name="Constant_98514" type="Const" version="opset1">
+		<layer id="3845" name="Constant_101656" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="67032" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56196,7 +56196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3849" name="Constant_46069" type="Const" version="opset1">
+		<layer id="3849" name="Constant_46463" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56204,7 +56204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3850" name="ShapeOf_46075" type="ShapeOf" version="opset3">
+		<layer id="3850" name="ShapeOf_46469" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56217,7 +56217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3851" name="ShapeOf_46067" type="ShapeOf" version="opset3">
+		<layer id="3851" name="ShapeOf_46461" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56233,7 +56233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3852" name="ShapeOf_46068" type="ShapeOf" version="opset3">
+		<layer id="3852" name="ShapeOf_46462" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -56246,7 +56246,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3853" name="Constant_46070" type="Const" version="opset1">
+		<layer id="3853" name="Constant_46464" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56254,7 +56254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3854" name="Subtract_46071" type="Subtract" version="opset1">
+		<layer id="3854" name="Subtract_46465" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56270,7 +56270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3855" name="Broadcast_46072" type="Broadcast" version="opset3">
+		<layer id="3855" name="Broadcast_46466" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56286,7 +56286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3856" name="Concat_46076" type="Concat" version="opset1">
+		<layer id="3856" name="Concat_46470" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -56305,7 +56305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3857" name="Reshape_46077" type="Reshape" version="opset1">
+		<layer id="3857" name="Reshape_46471" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56349,7 +56349,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3859" name="Constant_46079" type="Const" version="opset1">
+		<layer id="3859" name="Constant_46473" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56422,7 +56422,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3864" name="Constant_46086" type="Const" version="opset1">
+		<layer id="3864" name="Constant_46480" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56430,7 +56430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3865" name="ShapeOf_46092" type="ShapeOf" version="opset3">
+		<layer id="3865" name="ShapeOf_46486" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56443,7 +56443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3866" name="ShapeOf_46084" type="ShapeOf" version="opset3">
+		<layer id="3866" name="ShapeOf_46478" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56459,7 +56459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3867" name="ShapeOf_46085" type="ShapeOf" version="opset3">
+		<layer id="3867" name="ShapeOf_46479" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -56472,7 +56472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3868" name="Constant_46087" type="Const" version="opset1">
+		<layer id="3868" name="Constant_46481" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56480,7 +56480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3869" name="Subtract_46088" type="Subtract" version="opset1">
+		<layer id="3869" name="Subtract_46482" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56496,7 +56496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3870" name="Broadcast_46089" type="Broadcast" version="opset3">
+		<layer id="3870" name="Broadcast_46483" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56512,7 +56512,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3871" name="Concat_46093" type="Concat" version="opset1">
+		<layer id="3871" name="Concat_46487" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -56531,7 +56531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3872" name="Reshape_46094" type="Reshape" version="opset1">
+		<layer id="3872" name="Reshape_46488" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56575,10 +56575,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3874" name="onnx::Mul_6509" type="Const" version="opset1">
+		<layer id="3874" name="onnx::Mul_6943" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="74700" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Mul_6509" />
+				<port id="0" precision="FP32" names="onnx::Mul_6943" />
 			</output>
 		</layer>
 		<layer id="3875" name="/rematch/Mul_45" type="Multiply" version="opset1">
@@ -56728,7 +56728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3882" name="Maximum_46106" type="Maximum" version="opset1">
+		<layer id="3882" name="Maximum_46500" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -56815,7 +56815,7 @@
 				<port id="0" precision="I64" names="/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="3888" name="Constant_46113" type="Const" version="opset1">
+		<layer id="3888" name="Constant_46507" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57112,7 +57112,7 @@
 				<port id="0" precision="I64" names="/Constant_15_output_0" />
 			</output>
 		</layer>
-		<layer id="3909" name="Constant_46155" type="Const" version="opset1">
+		<layer id="3909" name="Constant_46549" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57177,7 +57177,7 @@
 				<port id="0" precision="FP32" names="/Constant_17_output_0" />
 			</output>
 		</layer>
-		<layer id="3917" name="Maximum_46161" type="Maximum" version="opset1">
+		<layer id="3917" name="Maximum_46555" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -57236,7 +57236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3920" name="Maximum_46166" type="Maximum" version="opset1">
+		<layer id="3920" name="Maximum_46560" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -57393,7 +57393,7 @@
 				<port id="0" precision="I64" names="/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="3929" name="Constant_46139" type="Const" version="opset1">
+		<layer id="3929" name="Constant_46533" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57458,7 +57458,7 @@
 				<port id="0" precision="FP32" names="/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="3937" name="Maximum_46145" type="Maximum" version="opset1">
+		<layer id="3937" name="Maximum_46539" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -57517,7 +57517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3940" name="Maximum_46150" type="Maximum" version="opset1">
+		<layer id="3940" name="Maximum_46544" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -57850,14 +57850,14 @@
 			</output>
 		</layer>
 		<layer id="3959" name="/Constant_26" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="74792" size="16" />
+			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_26_output_0">
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3960" name="Constant_46191" type="Const" version="opset1">
+		<layer id="3960" name="Constant_46585" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57984,7 +57984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3971" name="Constant_46201" type="Const" version="opset1">
+		<layer id="3971" name="Constant_46595" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -58047,13 +58047,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3976" name="Constant_46207" type="Const" version="opset1">
+		<layer id="3976" name="Constant_46601" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3977" name="Split_46208" type="Split" version="opset1">
+		<layer id="3977" name="Split_46602" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -58102,157 +58102,116 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3980" name="/MaxPool" type="MaxPool" version="opset8">
-			<data strides="1, 1" dilations="1, 1" pads_begin="0, 0" pads_end="0, 0" kernel="1, 129" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
+		<layer id="3980" name="/Constant_35" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="1" precision="FP32" names="/MaxPool_output_0">
-					<dim>-1</dim>
+				<port id="0" precision="I64" names="/Constant_35_output_0">
 					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="2" precision="I64">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3981" name="/Constant_45" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="4" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/Constant_45_output_0" />
-			</output>
-		</layer>
-		<layer id="3982" name="/GreaterOrEqual_1" type="GreaterEqual" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32" />
-			</input>
-			<output>
-				<port id="2" precision="BOOL" names="/GreaterOrEqual_1_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3983" name="/Constant_34" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74808" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/Constant_34_output_0" />
-			</output>
-		</layer>
-		<layer id="3984" name="/Sub_6" type="Subtract" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32" />
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Sub_6_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3985" name="/Mul_2" type="Multiply" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Mul_2_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3986" name="/Constant_35" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74808" size="4" />
-			<output>
-				<port id="0" precision="FP32" names="/Constant_35_output_0" />
-			</output>
-		</layer>
-		<layer id="3987" name="/Sub_7" type="Subtract" version="opset1">
-			<data auto_broadcast="numpy" />
-			<input>
-				<port id="0" precision="FP32">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-				<port id="1" precision="FP32" />
-			</input>
-			<output>
-				<port id="2" precision="FP32" names="/Sub_7_output_0">
-					<dim>-1</dim>
-					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3988" name="/Constant_37" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="74816" size="16" />
-			<output>
-				<port id="0" precision="I64" names="/Constant_37_output_0">
-					<dim>2</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3989" name="Constant_46223" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="52768" size="8" />
-			<output>
-				<port id="0" precision="I64" />
-			</output>
-		</layer>
-		<layer id="3990" name="/Constant_36" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52896" size="8" />
+		<layer id="3981" name="/Constant_36" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_36_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3991" name="/ConstantOfShape_1" type="Broadcast" version="opset3">
+		<layer id="3982" name="/Constant_37" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_37_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3983" name="/Constant_34" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_34_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3984" name="/Slice_2" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3985" name="/Max" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3986" name="/Constant_39" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74792" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_39_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3987" name="Constant_46617" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="3988" name="/Constant_38" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_38_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3989" name="/ConstantOfShape_1" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58266,7 +58225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3992" name="/Concat_1" type="Concat" version="opset1">
+		<layer id="3990" name="/Concat_1" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -58282,15 +58241,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3993" name="/Constant_38" type="Const" version="opset1">
+		<layer id="3991" name="/Constant_40" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52816" size="16" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_38_output_0">
+				<port id="0" precision="I64" names="/Constant_40_output_0">
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3994" name="/Reshape_3" type="Reshape" version="opset1">
+		<layer id="3992" name="/Reshape_3" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -58307,23 +58266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3995" name="/Constant_40" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52832" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/Constant_40_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3996" name="/Constant_41" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52840" size="8" />
-			<output>
-				<port id="0" precision="I64" names="/Constant_41_output_0">
-					<dim>1</dim>
-				</port>
-			</output>
-		</layer>
-		<layer id="3997" name="/Constant_42" type="Const" version="opset1">
+		<layer id="3993" name="/Constant_42" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/Constant_42_output_0">
@@ -58331,15 +58274,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3998" name="/Constant_39" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="52768" size="8" />
+		<layer id="3994" name="/Constant_43" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_39_output_0">
+				<port id="0" precision="I64" names="/Constant_43_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3999" name="/Slice_2" type="Slice" version="opset8">
+		<layer id="3995" name="/Constant_44" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_44_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3996" name="/Constant_41" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_41_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3997" name="/Slice_3" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -58359,13 +58318,13 @@
 				</port>
 			</input>
 			<output>
-				<port id="5" precision="I64" names="/Slice_2_output_0">
+				<port id="5" precision="I64" names="/Slice_3_output_0">
 					<dim>4</dim>
 					<dim>2</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4000" name="Constant_46233" type="Const" version="opset1">
+		<layer id="3998" name="Constant_46627" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -58373,7 +58332,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4001" name="/Transpose_1" type="Transpose" version="opset1">
+		<layer id="3999" name="/Transpose_1" type="Transpose" version="opset1">
 			<input>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -58390,15 +58349,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4002" name="/Constant_43" type="Const" version="opset1">
+		<layer id="4000" name="/Constant_45" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_43_output_0">
+				<port id="0" precision="I64" names="/Constant_45_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4003" name="/Reshape_4" type="Reshape" version="opset1">
+		<layer id="4001" name="/Reshape_4" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -58415,7 +58374,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4004" name="/Cast_12" type="Convert" version="opset1">
+		<layer id="4002" name="/Cast_12" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -58428,13 +58387,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4005" name="Constant_46239" type="Const" version="opset1">
+		<layer id="4003" name="Constant_46633" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4006" name="Split_46240" type="Split" version="opset1">
+		<layer id="4004" name="Split_46634" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -58451,13 +58410,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4007" name="/Constant_44" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74832" size="4" />
+		<layer id="4005" name="/Constant_46" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/Constant_44_output_0" />
+				<port id="0" precision="FP32" names="/Constant_46_output_0" />
 			</output>
 		</layer>
-		<layer id="4008" name="/Pad_1" type="Pad" version="opset12">
+		<layer id="4006" name="/Pad_1" type="Pad" version="opset12">
 			<data pad_mode="constant" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58483,8 +58442,39 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4009" name="/MaxPool_1" type="MaxPool" version="opset8">
-			<data strides="1, 1" dilations="1, 1" pads_begin="0, 0" pads_end="0, 0" kernel="1, 129" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
+		<layer id="4007" name="/Constant_48" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_48_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4008" name="/Constant_49" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52864" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_49_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4009" name="/Constant_50" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_50_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4010" name="/Constant_47" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_47_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4011" name="/Slice_4" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -58492,15 +58482,21 @@
 					<dim>-1</dim>
 					<dim>-1</dim>
 				</port>
-			</input>
-			<output>
-				<port id="1" precision="FP32" names="/MaxPool_1_output_0">
-					<dim>-1</dim>
+				<port id="1" precision="I64">
 					<dim>1</dim>
-					<dim>-1</dim>
-					<dim>-1</dim>
 				</port>
 				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -58508,7 +58504,4215 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4010" name="/Neg_1" type="Negative" version="opset1">
+		<layer id="4012" name="/Max_1" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4013" name="/Constant_52" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74808" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_52_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4014" name="Constant_46649" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4015" name="/Constant_51" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_51_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4016" name="/ConstantOfShape_2" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_2_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4017" name="/Concat_2" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_2_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4018" name="/Constant_53" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_53_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4019" name="/Reshape_5" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_5_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4020" name="/Constant_55" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_55_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4021" name="/Constant_56" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_56_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4022" name="/Constant_57" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_57_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4023" name="/Constant_54" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_54_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4024" name="/Slice_5" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_5_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4025" name="Constant_46659" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4026" name="/Transpose_2" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_2_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4027" name="/Constant_58" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_58_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4028" name="/Reshape_6" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_6_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4029" name="/Cast_13" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_13_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4030" name="Constant_46665" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4031" name="Split_46666" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4032" name="/Constant_59" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_59_output_0" />
+			</output>
+		</layer>
+		<layer id="4033" name="/Pad_2" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4034" name="/Constant_61" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_61_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4035" name="/Constant_62" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="74824" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_62_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4036" name="/Constant_63" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_63_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4037" name="/Constant_60" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_60_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4038" name="/Slice_6" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4039" name="/Max_2" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4040" name="/Constant_65" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74832" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_65_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4041" name="Constant_46681" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4042" name="/Constant_64" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_64_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4043" name="/ConstantOfShape_3" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_3_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4044" name="/Concat_3" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_3_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4045" name="/Constant_66" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_66_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4046" name="/Reshape_7" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_7_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4047" name="/Constant_68" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_68_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4048" name="/Constant_69" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_69_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4049" name="/Constant_70" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_70_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4050" name="/Constant_67" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_67_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4051" name="/Slice_7" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_7_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4052" name="Constant_46691" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4053" name="/Transpose_3" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_3_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4054" name="/Constant_71" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_71_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4055" name="/Reshape_8" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_8_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4056" name="/Cast_14" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_14_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4057" name="Constant_46697" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4058" name="Split_46698" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4059" name="/Constant_72" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_72_output_0" />
+			</output>
+		</layer>
+		<layer id="4060" name="/Pad_3" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4061" name="/Constant_74" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_74_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4062" name="/Constant_75" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="74848" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_75_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4063" name="/Constant_76" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_76_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4064" name="/Constant_73" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_73_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4065" name="/Slice_8" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4066" name="/Max_3" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_3_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4067" name="/Constant_78" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74856" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_78_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4068" name="Constant_46713" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4069" name="/Constant_77" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_77_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4070" name="/ConstantOfShape_4" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_4_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4071" name="/Concat_4" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_4_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4072" name="/Constant_79" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_79_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4073" name="/Reshape_9" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_9_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4074" name="/Constant_81" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_81_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4075" name="/Constant_82" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_82_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4076" name="/Constant_83" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_83_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4077" name="/Constant_80" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_80_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4078" name="/Slice_9" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_9_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4079" name="Constant_46723" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4080" name="/Transpose_4" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_4_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4081" name="/Constant_84" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_84_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4082" name="/Reshape_10" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_10_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4083" name="/Cast_15" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_15_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4084" name="Constant_46729" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4085" name="Split_46730" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4086" name="/Constant_85" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_85_output_0" />
+			</output>
+		</layer>
+		<layer id="4087" name="/Pad_4" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4088" name="/Constant_87" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_87_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4089" name="/Constant_88" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="74872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_88_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4090" name="/Constant_89" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_89_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4091" name="/Constant_86" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_86_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4092" name="/Slice_10" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4093" name="/Max_4" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4094" name="/Constant_91" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74880" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_91_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4095" name="Constant_46745" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4096" name="/Constant_90" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_90_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4097" name="/ConstantOfShape_5" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_5_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4098" name="/Concat_5" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_5_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4099" name="/Constant_92" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_92_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4100" name="/Reshape_11" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_11_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4101" name="/Constant_94" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_94_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4102" name="/Constant_95" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_95_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4103" name="/Constant_96" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_96_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4104" name="/Constant_93" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_93_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4105" name="/Slice_11" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_11_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4106" name="Constant_46755" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4107" name="/Transpose_5" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_5_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4108" name="/Constant_97" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_97_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4109" name="/Reshape_12" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_12_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4110" name="/Cast_16" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_16_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4111" name="Constant_46761" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4112" name="Split_46762" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4113" name="/Constant_98" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_98_output_0" />
+			</output>
+		</layer>
+		<layer id="4114" name="/Pad_5" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4115" name="/Constant_100" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_100_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4116" name="/Constant_101" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="74896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_101_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4117" name="/Constant_102" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_102_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4118" name="/Constant_99" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_99_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4119" name="/Slice_12" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4120" name="/Max_5" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_5_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4121" name="/Constant_104" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74904" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_104_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4122" name="Constant_46777" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4123" name="/Constant_103" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_103_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4124" name="/ConstantOfShape_6" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_6_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4125" name="/Concat_6" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_6_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4126" name="/Constant_105" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_105_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4127" name="/Reshape_13" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_13_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4128" name="/Constant_107" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_107_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4129" name="/Constant_108" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_108_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4130" name="/Constant_109" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_109_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4131" name="/Constant_106" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_106_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4132" name="/Slice_13" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_13_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4133" name="Constant_46787" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4134" name="/Transpose_6" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_6_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4135" name="/Constant_110" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_110_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4136" name="/Reshape_14" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_14_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4137" name="/Cast_17" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_17_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4138" name="Constant_46793" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4139" name="Split_46794" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4140" name="/Constant_111" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="60100" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_111_output_0" />
+			</output>
+		</layer>
+		<layer id="4141" name="/Pad_6" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4142" name="/Constant_113" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_113_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4143" name="/Constant_114" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="74920" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_114_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4144" name="/Constant_115" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_115_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4145" name="/Constant_112" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_112_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4146" name="/Slice_14" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_14_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4147" name="/Max_6" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4148" name="/Constant_209" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_209_output_0" />
+			</output>
+		</layer>
+		<layer id="4149" name="/GreaterOrEqual_1" type="GreaterEqual" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="BOOL" names="/GreaterOrEqual_1_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4150" name="/Constant_116" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74928" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_116_output_0" />
+			</output>
+		</layer>
+		<layer id="4151" name="/Sub_6" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32" />
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Sub_6_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4152" name="/Mul_2" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_2_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4153" name="/Constant_117" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74928" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_117_output_0" />
+			</output>
+		</layer>
+		<layer id="4154" name="/Sub_7" type="Subtract" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Sub_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4155" name="/Constant_119" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74936" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_119_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4156" name="Constant_46814" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4157" name="/Constant_118" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_118_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4158" name="/ConstantOfShape_7" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_7_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4159" name="/Concat_7" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_7_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4160" name="/Constant_120" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_120_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4161" name="/Reshape_15" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_15_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4162" name="/Constant_122" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_122_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4163" name="/Constant_123" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_123_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4164" name="/Constant_124" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_124_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4165" name="/Constant_121" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_121_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4166" name="/Slice_15" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_15_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4167" name="Constant_46824" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4168" name="/Transpose_7" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_7_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4169" name="/Constant_125" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_125_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4170" name="/Reshape_16" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_16_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4171" name="/Cast_18" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_18_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4172" name="Constant_46830" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4173" name="Split_46831" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4174" name="/Constant_126" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_126_output_0" />
+			</output>
+		</layer>
+		<layer id="4175" name="/Pad_7" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4176" name="/Constant_128" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_128_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4177" name="/Constant_129" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_129_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4178" name="/Constant_130" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_130_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4179" name="/Constant_127" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_127_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4180" name="/Slice_16" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_16_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4181" name="/Max_7" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_7_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4182" name="/Constant_132" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74960" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_132_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4183" name="Constant_46846" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4184" name="/Constant_131" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_131_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4185" name="/ConstantOfShape_8" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_8_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4186" name="/Concat_8" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_8_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4187" name="/Constant_133" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_133_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4188" name="/Reshape_17" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_17_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4189" name="/Constant_135" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_135_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4190" name="/Constant_136" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_136_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4191" name="/Constant_137" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_137_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4192" name="/Constant_134" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_134_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4193" name="/Slice_17" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_17_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4194" name="Constant_46856" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4195" name="/Transpose_8" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_8_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4196" name="/Constant_138" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_138_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4197" name="/Reshape_18" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_18_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4198" name="/Cast_19" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_19_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4199" name="Constant_46862" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4200" name="Split_46863" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4201" name="/Constant_139" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_139_output_0" />
+			</output>
+		</layer>
+		<layer id="4202" name="/Pad_8" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4203" name="/Constant_141" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2992" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_141_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4204" name="/Constant_142" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_142_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4205" name="/Constant_143" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_143_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4206" name="/Constant_140" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_140_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4207" name="/Slice_18" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_18_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4208" name="/Max_8" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_8_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4209" name="/Constant_145" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74976" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_145_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4210" name="Constant_46878" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4211" name="/Constant_144" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_144_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4212" name="/ConstantOfShape_9" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_9_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4213" name="/Concat_9" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_9_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4214" name="/Constant_146" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_146_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4215" name="/Reshape_19" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_19_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4216" name="/Constant_148" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_148_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4217" name="/Constant_149" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_149_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4218" name="/Constant_150" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_150_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4219" name="/Constant_147" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_147_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4220" name="/Slice_19" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_19_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4221" name="Constant_46888" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4222" name="/Transpose_9" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_9_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4223" name="/Constant_151" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_151_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4224" name="/Reshape_20" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_20_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4225" name="/Cast_20" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_20_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4226" name="Constant_46894" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4227" name="Split_46895" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4228" name="/Constant_152" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_152_output_0" />
+			</output>
+		</layer>
+		<layer id="4229" name="/Pad_9" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_9_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4230" name="/Constant_154" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52808" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_154_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4231" name="/Constant_155" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_155_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4232" name="/Constant_156" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_156_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4233" name="/Constant_153" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_153_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4234" name="/Slice_20" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_20_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4235" name="/Max_9" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_9_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4236" name="/Constant_158" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="74992" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_158_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4237" name="Constant_46910" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4238" name="/Constant_157" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_157_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4239" name="/ConstantOfShape_10" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_10_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4240" name="/Concat_10" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_10_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4241" name="/Constant_159" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_159_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4242" name="/Reshape_21" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_21_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4243" name="/Constant_161" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_161_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4244" name="/Constant_162" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_162_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4245" name="/Constant_163" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_163_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4246" name="/Constant_160" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_160_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4247" name="/Slice_21" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_21_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4248" name="Constant_46920" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4249" name="/Transpose_10" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_10_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4250" name="/Constant_164" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_164_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4251" name="/Reshape_22" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_22_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4252" name="/Cast_21" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_21_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4253" name="Constant_46926" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4254" name="Split_46927" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4255" name="/Constant_165" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_165_output_0" />
+			</output>
+		</layer>
+		<layer id="4256" name="/Pad_10" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4257" name="/Constant_167" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52912" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_167_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4258" name="/Constant_168" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_168_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4259" name="/Constant_169" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_169_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4260" name="/Constant_166" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_166_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4261" name="/Slice_22" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_22_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4262" name="/Max_10" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_10_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4263" name="/Constant_171" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="75008" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_171_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4264" name="Constant_46942" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4265" name="/Constant_170" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_170_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4266" name="/ConstantOfShape_11" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_11_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4267" name="/Concat_11" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_11_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4268" name="/Constant_172" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_172_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4269" name="/Reshape_23" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_23_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4270" name="/Constant_174" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_174_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4271" name="/Constant_175" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_175_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4272" name="/Constant_176" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_176_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4273" name="/Constant_173" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_173_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4274" name="/Slice_23" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_23_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4275" name="Constant_46952" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4276" name="/Transpose_11" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_11_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4277" name="/Constant_177" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_177_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4278" name="/Reshape_24" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_24_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4279" name="/Cast_22" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_22_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4280" name="Constant_46958" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4281" name="Split_46959" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4282" name="/Constant_178" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_178_output_0" />
+			</output>
+		</layer>
+		<layer id="4283" name="/Pad_11" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_11_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4284" name="/Constant_180" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="75024" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_180_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4285" name="/Constant_181" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_181_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4286" name="/Constant_182" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_182_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4287" name="/Constant_179" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_179_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4288" name="/Slice_24" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_24_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4289" name="/Max_11" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_11_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4290" name="/Constant_184" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="75032" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_184_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4291" name="Constant_46974" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4292" name="/Constant_183" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_183_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4293" name="/ConstantOfShape_12" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_12_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4294" name="/Concat_12" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_12_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4295" name="/Constant_185" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_185_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4296" name="/Reshape_25" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_25_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4297" name="/Constant_187" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_187_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4298" name="/Constant_188" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_188_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4299" name="/Constant_189" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_189_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4300" name="/Constant_186" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_186_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4301" name="/Slice_25" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_25_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4302" name="Constant_46984" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4303" name="/Transpose_12" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_12_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4304" name="/Constant_190" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_190_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4305" name="/Reshape_26" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_26_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4306" name="/Cast_23" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_23_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4307" name="Constant_46990" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4308" name="Split_46991" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4309" name="/Constant_191" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_191_output_0" />
+			</output>
+		</layer>
+		<layer id="4310" name="/Pad_12" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4311" name="/Constant_193" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="75048" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_193_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4312" name="/Constant_194" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_194_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4313" name="/Constant_195" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_195_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4314" name="/Constant_192" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_192_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4315" name="/Slice_26" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_26_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4316" name="/Max_12" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_12_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4317" name="/Constant_197" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="75056" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_197_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4318" name="Constant_47006" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4319" name="/Constant_196" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52896" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_196_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4320" name="/ConstantOfShape_13" type="Broadcast" version="opset3">
+			<data mode="numpy" />
+			<input>
+				<port id="0" precision="I64" />
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/ConstantOfShape_13_output_0">
+					<dim>6</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4321" name="/Concat_13" type="Concat" version="opset1">
+			<data axis="0" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>6</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Concat_13_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4322" name="/Constant_198" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52816" size="16" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_198_output_0">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4323" name="/Reshape_27" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_27_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4324" name="/Constant_200" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_200_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4325" name="/Constant_201" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52840" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_201_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4326" name="/Constant_202" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_202_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4327" name="/Constant_199" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_199_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4328" name="/Slice_27" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="I64" names="/Slice_27_output_0">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4329" name="Constant_47016" type="Const" version="opset1">
+			<data element_type="i64" shape="2" offset="52848" size="16" />
+			<output>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4330" name="/Transpose_13" type="Transpose" version="opset1">
+			<input>
+				<port id="0" precision="I64">
+					<dim>4</dim>
+					<dim>2</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>2</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Transpose_13_output_0">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4331" name="/Constant_203" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52832" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_203_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4332" name="/Reshape_28" type="Reshape" version="opset1">
+			<data special_zero="true" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>2</dim>
+					<dim>4</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="I64" names="/Reshape_28_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4333" name="/Cast_24" type="Convert" version="opset1">
+			<data destination_type="i64" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+			</input>
+			<output>
+				<port id="1" precision="I64" names="/Cast_24_output_0">
+					<dim>8</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4334" name="Constant_47022" type="Const" version="opset1">
+			<data element_type="i64" shape="" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" />
+			</output>
+		</layer>
+		<layer id="4335" name="Split_47023" type="Split" version="opset1">
+			<data num_splits="2" />
+			<input>
+				<port id="0" precision="I64">
+					<dim>8</dim>
+				</port>
+				<port id="1" precision="I64" />
+			</input>
+			<output>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>4</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4336" name="/Constant_204" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74952" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_204_output_0" />
+			</output>
+		</layer>
+		<layer id="4337" name="/Pad_13" type="Pad" version="opset12">
+			<data pad_mode="constant" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>4</dim>
+				</port>
+				<port id="3" precision="FP32" />
+			</input>
+			<output>
+				<port id="4" precision="FP32" names="/Pad_13_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4338" name="/Constant_206" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="75072" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_206_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4339" name="/Constant_207" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52880" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_207_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4340" name="/Constant_208" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_208_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4341" name="/Constant_205" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52872" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_205_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4342" name="/Slice_28" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_28_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4343" name="/Max_13" type="Maximum" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Max_13_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="4344" name="/Neg_1" type="Negative" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -58526,13 +62730,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4011" name="/Constant_46" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74808" size="4" />
+		<layer id="4345" name="/Constant_210" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="74928" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/Constant_46_output_0" />
+				<port id="0" precision="FP32" names="/Constant_210_output_0" />
 			</output>
 		</layer>
-		<layer id="4012" name="/Less" type="Less" version="opset1">
+		<layer id="4346" name="/Less" type="Less" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58552,7 +62756,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4013" name="/Or" type="LogicalOr" version="opset1">
+		<layer id="4347" name="/Or" type="LogicalOr" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -58577,7 +62781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4014" name="/And_4" type="LogicalAnd" version="opset1">
+		<layer id="4348" name="/And_4" type="LogicalAnd" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -58602,7 +62806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4015" name="/Cast_19" type="Convert" version="opset1">
+		<layer id="4349" name="/Cast_31" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -58613,7 +62817,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/Cast_19_output_0">
+				<port id="1" precision="FP32" names="/Cast_31_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -58621,7 +62825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4016" name="/And_3" type="LogicalAnd" version="opset1">
+		<layer id="4350" name="/And_3" type="LogicalAnd" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -58646,13 +62850,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4017" name="/Constant_47" type="Const" version="opset1">
+		<layer id="4351" name="/Constant_211" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_47_output_0" />
+				<port id="0" precision="I64" names="/Constant_211_output_0" />
 			</output>
 		</layer>
-		<layer id="4018" name="/Sub_8" type="Subtract" version="opset1">
+		<layer id="4352" name="/Sub_8" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58662,37 +62866,37 @@
 				<port id="2" precision="I64" names="/Sub_8_output_0" />
 			</output>
 		</layer>
-		<layer id="4019" name="/Cast_15" type="Convert" version="opset1">
+		<layer id="4353" name="/Cast_27" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/Cast_15_output_0" />
+				<port id="1" precision="I64" names="/Cast_27_output_0" />
 			</output>
 		</layer>
-		<layer id="4020" name="/Constant_49" type="Const" version="opset1">
+		<layer id="4354" name="/Constant_213" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_49_output_0" />
+				<port id="0" precision="I64" names="/Constant_213_output_0" />
 			</output>
 		</layer>
-		<layer id="4021" name="/Cast_13" type="Convert" version="opset1">
+		<layer id="4355" name="/Cast_25" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/Cast_13_output_0" />
+				<port id="1" precision="FP32" names="/Cast_25_output_0" />
 			</output>
 		</layer>
-		<layer id="4022" name="/Constant_48" type="Const" version="opset1">
+		<layer id="4356" name="/Constant_212" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/Constant_48_output_0" />
+				<port id="0" precision="FP32" names="/Constant_212_output_0" />
 			</output>
 		</layer>
-		<layer id="4023" name="Maximum_46256" type="Maximum" version="opset1">
+		<layer id="4357" name="Maximum_47044" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -58712,7 +62916,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4024" name="/Clip_5" type="Minimum" version="opset1">
+		<layer id="4358" name="/Clip_5" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -58732,7 +62936,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4025" name="/Cast_14" type="Convert" version="opset1">
+		<layer id="4359" name="/Cast_26" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58743,7 +62947,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/Cast_14_output_0">
+				<port id="1" precision="I64" names="/Cast_26_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -58751,7 +62955,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4026" name="Maximum_46261" type="Maximum" version="opset1">
+		<layer id="4360" name="Maximum_47049" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58771,7 +62975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4027" name="/Clip_6" type="Minimum" version="opset1">
+		<layer id="4361" name="/Clip_6" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58791,7 +62995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4028" name="/GatherElements_2" type="GatherElements" version="opset6">
+		<layer id="4362" name="/GatherElements_2" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58816,37 +63020,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4029" name="/Cast_18" type="Convert" version="opset1">
+		<layer id="4363" name="/Cast_30" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/Cast_18_output_0" />
+				<port id="1" precision="I64" names="/Cast_30_output_0" />
 			</output>
 		</layer>
-		<layer id="4030" name="/Constant_51" type="Const" version="opset1">
+		<layer id="4364" name="/Constant_215" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/Constant_51_output_0" />
+				<port id="0" precision="I64" names="/Constant_215_output_0" />
 			</output>
 		</layer>
-		<layer id="4031" name="/Cast_16" type="Convert" version="opset1">
+		<layer id="4365" name="/Cast_28" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/Cast_16_output_0" />
+				<port id="1" precision="FP32" names="/Cast_28_output_0" />
 			</output>
 		</layer>
-		<layer id="4032" name="/Constant_50" type="Const" version="opset1">
+		<layer id="4366" name="/Constant_214" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/Constant_50_output_0" />
+				<port id="0" precision="FP32" names="/Constant_214_output_0" />
 			</output>
 		</layer>
-		<layer id="4033" name="Maximum_46266" type="Maximum" version="opset1">
+		<layer id="4367" name="Maximum_47054" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -58866,7 +63070,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4034" name="/Clip_7" type="Minimum" version="opset1">
+		<layer id="4368" name="/Clip_7" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -58886,7 +63090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4035" name="/Cast_17" type="Convert" version="opset1">
+		<layer id="4369" name="/Cast_29" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58897,7 +63101,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/Cast_17_output_0">
+				<port id="1" precision="I64" names="/Cast_29_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -58905,7 +63109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4036" name="Maximum_46271" type="Maximum" version="opset1">
+		<layer id="4370" name="Maximum_47059" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58925,7 +63129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4037" name="/Clip_8" type="Minimum" version="opset1">
+		<layer id="4371" name="/Clip_8" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -58945,7 +63149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4038" name="/GatherElements_3" type="GatherElements" version="opset6">
+		<layer id="4372" name="/GatherElements_3" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58970,7 +63174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4039" name="/Min" type="Minimum" version="opset1">
+		<layer id="4373" name="/Min" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -58995,7 +63199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4040" name="/Where" type="Select" version="opset1">
+		<layer id="4374" name="/Where" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -59026,7 +63230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4041" name="/Where_1" type="Select" version="opset1">
+		<layer id="4375" name="/Where_1" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -59057,7 +63261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4042" name="/Where_2" type="Select" version="opset1">
+		<layer id="4376" name="/Where_2" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -59088,7 +63292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4043" name="/Sub_9" type="Subtract" version="opset1">
+		<layer id="4377" name="/Sub_9" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59113,7 +63317,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4044" name="/Mul_3" type="Multiply" version="opset1">
+		<layer id="4378" name="/Mul_3" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59138,7 +63342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4045" name="refined" type="Add" version="opset1">
+		<layer id="4379" name="refined" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59163,7 +63367,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4046" name="/confidence/Cast" type="Convert" version="opset1">
+		<layer id="4380" name="/confidence/Cast" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59182,13 +63386,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4047" name="/confidence/Constant" type="Const" version="opset1">
+		<layer id="4381" name="/confidence/Constant" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52928" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="4048" name="/confidence/Div" type="Divide" version="opset1">
+		<layer id="4382" name="/confidence/Div" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59208,19 +63412,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4049" name="/confidence/Constant_2" type="Const" version="opset1">
+		<layer id="4383" name="/confidence/Constant_2" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="4050" name="/confidence/Constant_1" type="Const" version="opset1">
+		<layer id="4384" name="/confidence/Constant_1" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52936" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="4051" name="/confidence/Cast_1" type="Convert" version="opset1">
+		<layer id="4385" name="/confidence/Cast_1" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59239,7 +63443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4052" name="/confidence/Sub" type="Subtract" version="opset1">
+		<layer id="4386" name="/confidence/Sub" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59264,7 +63468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4053" name="Maximum_46292" type="Maximum" version="opset1">
+		<layer id="4387" name="Maximum_47080" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59284,7 +63488,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4054" name="/confidence/Clip" type="Minimum" version="opset1">
+		<layer id="4388" name="/confidence/Clip" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59304,13 +63508,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4055" name="/confidence/Constant_3" type="Const" version="opset1">
+		<layer id="4389" name="/confidence/Constant_3" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="4056" name="/confidence/Div_1" type="Divide" version="opset1">
+		<layer id="4390" name="/confidence/Div_1" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59330,19 +63534,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4057" name="/confidence/Constant_5" type="Const" version="opset1">
+		<layer id="4391" name="/confidence/Constant_5" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_5_output_0" />
 			</output>
 		</layer>
-		<layer id="4058" name="/confidence/Constant_4" type="Const" version="opset1">
+		<layer id="4392" name="/confidence/Constant_4" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52936" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_4_output_0" />
 			</output>
 		</layer>
-		<layer id="4059" name="/confidence/Cast_2" type="Convert" version="opset1">
+		<layer id="4393" name="/confidence/Cast_2" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59361,7 +63565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4060" name="/confidence/Sub_1" type="Subtract" version="opset1">
+		<layer id="4394" name="/confidence/Sub_1" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59386,7 +63590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4061" name="Maximum_46300" type="Maximum" version="opset1">
+		<layer id="4395" name="Maximum_47088" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59406,7 +63610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4062" name="/confidence/Clip_1" type="Minimum" version="opset1">
+		<layer id="4396" name="/confidence/Clip_1" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59426,13 +63630,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4063" name="/confidence/Constant_6" type="Const" version="opset1">
+		<layer id="4397" name="/confidence/Constant_6" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_6_output_0" />
 			</output>
 		</layer>
-		<layer id="4064" name="/confidence/Div_2" type="Divide" version="opset1">
+		<layer id="4398" name="/confidence/Div_2" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59452,7 +63656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4065" name="/confidence/Cast_3" type="Convert" version="opset1">
+		<layer id="4399" name="/confidence/Cast_3" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59471,19 +63675,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4066" name="/confidence/Constant_8" type="Const" version="opset1">
+		<layer id="4400" name="/confidence/Constant_8" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="4067" name="/confidence/Constant_7" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74836" size="4" />
+		<layer id="4401" name="/confidence/Constant_7" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75080" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_7_output_0" />
 			</output>
 		</layer>
-		<layer id="4068" name="/confidence/Cast_4" type="Convert" version="opset1">
+		<layer id="4402" name="/confidence/Cast_4" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59502,7 +63706,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4069" name="Maximum_46308" type="Maximum" version="opset1">
+		<layer id="4403" name="Maximum_47096" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59522,7 +63726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4070" name="/confidence/Clip_2" type="Minimum" version="opset1">
+		<layer id="4404" name="/confidence/Clip_2" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59542,13 +63746,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4071" name="/confidence/Constant_9" type="Const" version="opset1">
+		<layer id="4405" name="/confidence/Constant_9" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="4072" name="/confidence/Div_3" type="Divide" version="opset1">
+		<layer id="4406" name="/confidence/Div_3" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59568,7 +63772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4073" name="/confidence/Cast_5" type="Convert" version="opset1">
+		<layer id="4407" name="/confidence/Cast_5" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59587,13 +63791,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4074" name="/confidence/Constant_10" type="Const" version="opset1">
+		<layer id="4408" name="/confidence/Constant_10" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="4075" name="/confidence/Div_4" type="Divide" version="opset1">
+		<layer id="4409" name="/confidence/Div_4" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59613,7 +63817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4076" name="/confidence/Cast_8" type="Convert" version="opset1">
+		<layer id="4410" name="/confidence/Cast_8" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -59622,13 +63826,13 @@
 				<port id="1" precision="I64" names="/confidence/Cast_8_output_0" />
 			</output>
 		</layer>
-		<layer id="4077" name="/confidence/Constant_13" type="Const" version="opset1">
+		<layer id="4411" name="/confidence/Constant_13" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="4078" name="/confidence/Cast_6" type="Convert" version="opset1">
+		<layer id="4412" name="/confidence/Cast_6" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
@@ -59637,19 +63841,19 @@
 				<port id="1" precision="FP32" names="/confidence/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="4079" name="/confidence/Constant_12" type="Const" version="opset1">
+		<layer id="4413" name="/confidence/Constant_12" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_12_output_0" />
 			</output>
 		</layer>
-		<layer id="4080" name="/confidence/Constant_11" type="Const" version="opset1">
+		<layer id="4414" name="/confidence/Constant_11" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="4081" name="/confidence/Add" type="Add" version="opset1">
+		<layer id="4415" name="/confidence/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59669,7 +63873,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4082" name="/confidence/Sub_2" type="Subtract" version="opset1">
+		<layer id="4416" name="/confidence/Sub_2" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59694,7 +63898,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4083" name="Maximum_46320" type="Maximum" version="opset1">
+		<layer id="4417" name="Maximum_47108" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59714,7 +63918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4084" name="/confidence/Clip_3" type="Minimum" version="opset1">
+		<layer id="4418" name="/confidence/Clip_3" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -59734,7 +63938,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4085" name="/confidence/Floor" type="Floor" version="opset1">
+		<layer id="4419" name="/confidence/Floor" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -59752,7 +63956,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4086" name="/confidence/Cast_7" type="Convert" version="opset1">
+		<layer id="4420" name="/confidence/Cast_7" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -59771,7 +63975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4087" name="Maximum_46327" type="Maximum" version="opset1">
+		<layer id="4421" name="Maximum_47115" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -59791,7 +63995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4088" name="/confidence/Clip_4" type="Minimum" version="opset1">
+		<layer id="4422" name="/confidence/Clip_4" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -59811,7 +64015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4089" name="/confidence/Constant_15" type="Const" version="opset1">
+		<layer id="4423" name="/confidence/Constant_15" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_15_output_0">
@@ -59819,7 +64023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4090" name="/confidence/Unsqueeze" type="Unsqueeze" version="opset1">
+		<layer id="4424" name="/confidence/Unsqueeze" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -59832,7 +64036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4091" name="/confidence/Constant_16" type="Const" version="opset1">
+		<layer id="4425" name="/confidence/Constant_16" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_16_output_0">
@@ -59840,7 +64044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4092" name="/confidence/Unsqueeze_1" type="Unsqueeze" version="opset1">
+		<layer id="4426" name="/confidence/Unsqueeze_1" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -59853,7 +64057,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4093" name="/confidence/Constant_17" type="Const" version="opset1">
+		<layer id="4427" name="/confidence/Constant_17" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_17_output_0">
@@ -59861,7 +64065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4094" name="/confidence/Unsqueeze_2" type="Unsqueeze" version="opset1">
+		<layer id="4428" name="/confidence/Unsqueeze_2" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -59874,7 +64078,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4095" name="/confidence/Constant_18" type="Const" version="opset1">
+		<layer id="4429" name="/confidence/Constant_18" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_18_output_0">
@@ -59882,7 +64086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4096" name="/confidence/Unsqueeze_3" type="Unsqueeze" version="opset1">
+		<layer id="4430" name="/confidence/Unsqueeze_3" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -59895,7 +64099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4097" name="/confidence/Concat" type="Concat" version="opset1">
+		<layer id="4431" name="/confidence/Concat" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -59917,7 +64121,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4098" name="/confidence/Constant_19" type="Const" version="opset1">
+		<layer id="4432" name="/confidence/Constant_19" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_19_output_0">
@@ -59925,7 +64129,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4099" name="/confidence/Reshape" type="Reshape" version="opset1">
+		<layer id="4433" name="/confidence/Reshape" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -59941,13 +64145,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4100" name="Constant_46350" type="Const" version="opset1">
+		<layer id="4434" name="Constant_47138" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4101" name="/confidence/Shape" type="ShapeOf" version="opset3">
+		<layer id="4435" name="/confidence/Shape" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -59960,7 +64164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4102" name="/confidence/ConstantOfShape" type="Broadcast" version="opset3">
+		<layer id="4436" name="/confidence/ConstantOfShape" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -59974,13 +64178,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4103" name="/confidence/Constant_20" type="Const" version="opset1">
+		<layer id="4437" name="/confidence/Constant_20" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_20_output_0" />
 			</output>
 		</layer>
-		<layer id="4104" name="/confidence/Mul" type="Multiply" version="opset1">
+		<layer id="4438" name="/confidence/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -59994,7 +64198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4105" name="/confidence/Equal" type="Equal" version="opset1">
+		<layer id="4439" name="/confidence/Equal" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -60010,7 +64214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4106" name="/confidence/Where" type="Select" version="opset1">
+		<layer id="4440" name="/confidence/Where" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -60029,7 +64233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4107" name="/confidence/Expand" type="Broadcast" version="opset3">
+		<layer id="4441" name="/confidence/Expand" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -60051,7 +64255,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4108" name="/confidence/GatherElements" type="GatherElements" version="opset6">
+		<layer id="4442" name="/confidence/GatherElements" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60076,7 +64280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4109" name="/confidence/Sub_3" type="Subtract" version="opset1">
+		<layer id="4443" name="/confidence/Sub_3" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60101,7 +64305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4110" name="/confidence/Cast_9" type="Convert" version="opset1">
+		<layer id="4444" name="/confidence/Cast_9" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -60110,7 +64314,7 @@
 				<port id="1" precision="I64" names="/confidence/Cast_9_output_0" />
 			</output>
 		</layer>
-		<layer id="4111" name="/confidence/Cast_10" type="Convert" version="opset1">
+		<layer id="4445" name="/confidence/Cast_10" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
@@ -60119,19 +64323,19 @@
 				<port id="1" precision="I64" names="/confidence/Cast_10_output_0" />
 			</output>
 		</layer>
-		<layer id="4112" name="Constant_46334" type="Const" version="opset1">
+		<layer id="4446" name="Constant_47122" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4113" name="/confidence/Constant_14" type="Const" version="opset1">
+		<layer id="4447" name="/confidence/Constant_14" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_14_output_0" />
 			</output>
 		</layer>
-		<layer id="4114" name="/confidence/Add_1" type="Add" version="opset1">
+		<layer id="4448" name="/confidence/Add_1" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -60151,7 +64355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4115" name="Maximum_46335" type="Maximum" version="opset1">
+		<layer id="4449" name="Maximum_47123" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -60171,7 +64375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4116" name="/confidence/Clip_5" type="Minimum" version="opset1">
+		<layer id="4450" name="/confidence/Clip_5" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -60191,7 +64395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4117" name="/confidence/Constant_21" type="Const" version="opset1">
+		<layer id="4451" name="/confidence/Constant_21" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_21_output_0">
@@ -60199,7 +64403,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4118" name="/confidence/Unsqueeze_4" type="Unsqueeze" version="opset1">
+		<layer id="4452" name="/confidence/Unsqueeze_4" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -60212,7 +64416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4119" name="/confidence/Constant_22" type="Const" version="opset1">
+		<layer id="4453" name="/confidence/Constant_22" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_22_output_0">
@@ -60220,7 +64424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4120" name="/confidence/Unsqueeze_5" type="Unsqueeze" version="opset1">
+		<layer id="4454" name="/confidence/Unsqueeze_5" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -60233,7 +64437,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4121" name="/confidence/Constant_23" type="Const" version="opset1">
+		<layer id="4455" name="/confidence/Constant_23" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_23_output_0">
@@ -60241,7 +64445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4122" name="/confidence/Unsqueeze_6" type="Unsqueeze" version="opset1">
+		<layer id="4456" name="/confidence/Unsqueeze_6" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -60254,7 +64458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4123" name="/confidence/Constant_24" type="Const" version="opset1">
+		<layer id="4457" name="/confidence/Constant_24" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_24_output_0">
@@ -60262,7 +64466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4124" name="/confidence/Unsqueeze_7" type="Unsqueeze" version="opset1">
+		<layer id="4458" name="/confidence/Unsqueeze_7" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -60275,7 +64479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4125" name="/confidence/Concat_1" type="Concat" version="opset1">
+		<layer id="4459" name="/confidence/Concat_1" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -60297,7 +64501,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4126" name="/confidence/Constant_25" type="Const" version="opset1">
+		<layer id="4460" name="/confidence/Constant_25" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_25_output_0">
@@ -60305,7 +64509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4127" name="/confidence/Reshape_1" type="Reshape" version="opset1">
+		<layer id="4461" name="/confidence/Reshape_1" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -60321,13 +64525,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4128" name="Constant_46381" type="Const" version="opset1">
+		<layer id="4462" name="Constant_47169" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4129" name="/confidence/Shape_1" type="ShapeOf" version="opset3">
+		<layer id="4463" name="/confidence/Shape_1" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -60340,7 +64544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4130" name="/confidence/ConstantOfShape_1" type="Broadcast" version="opset3">
+		<layer id="4464" name="/confidence/ConstantOfShape_1" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -60354,13 +64558,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4131" name="/confidence/Constant_26" type="Const" version="opset1">
+		<layer id="4465" name="/confidence/Constant_26" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/confidence/Constant_26_output_0" />
 			</output>
 		</layer>
-		<layer id="4132" name="/confidence/Mul_1" type="Multiply" version="opset1">
+		<layer id="4466" name="/confidence/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -60374,7 +64578,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4133" name="/confidence/Equal_1" type="Equal" version="opset1">
+		<layer id="4467" name="/confidence/Equal_1" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -60390,7 +64594,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4134" name="/confidence/Where_1" type="Select" version="opset1">
+		<layer id="4468" name="/confidence/Where_1" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -60409,7 +64613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4135" name="/confidence/Expand_1" type="Broadcast" version="opset3">
+		<layer id="4469" name="/confidence/Expand_1" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -60431,7 +64635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4136" name="/confidence/GatherElements_1" type="GatherElements" version="opset6">
+		<layer id="4470" name="/confidence/GatherElements_1" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60456,7 +64660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4137" name="/confidence/Sub_4" type="Subtract" version="opset1">
+		<layer id="4471" name="/confidence/Sub_4" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60481,7 +64685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4138" name="/confidence/Mul_2" type="Multiply" version="opset1">
+		<layer id="4472" name="/confidence/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60506,7 +64710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4139" name="/confidence/Add_2" type="Add" version="opset1">
+		<layer id="4473" name="/confidence/Add_2" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60531,7 +64735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4140" name="/confidence/Concat_2" type="Concat" version="opset1">
+		<layer id="4474" name="/confidence/Concat_2" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60550,7 +64754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4141" name="/confidence/Mul_4" type="Multiply" version="opset1">
+		<layer id="4475" name="/confidence/Mul_4" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60575,7 +64779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4142" name="/confidence/AveragePool_4" type="AvgPool" version="opset1">
+		<layer id="4476" name="/confidence/AveragePool_4" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60594,7 +64798,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4143" name="/confidence/AveragePool_5" type="AvgPool" version="opset1">
+		<layer id="4477" name="/confidence/AveragePool_5" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60613,7 +64817,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4144" name="/confidence/AveragePool" type="AvgPool" version="opset1">
+		<layer id="4478" name="/confidence/AveragePool" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60632,7 +64836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4145" name="/confidence/AveragePool_1" type="AvgPool" version="opset1">
+		<layer id="4479" name="/confidence/AveragePool_1" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60651,7 +64855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4146" name="/confidence/Mul_6" type="Multiply" version="opset1">
+		<layer id="4480" name="/confidence/Mul_6" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60676,7 +64880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4147" name="/confidence/Sub_6" type="Subtract" version="opset1">
+		<layer id="4481" name="/confidence/Sub_6" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60701,25 +64905,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4148" name="/confidence/Constant_28" type="Const" version="opset1">
+		<layer id="4482" name="/confidence/Constant_28" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_28_output_0" />
 			</output>
 		</layer>
-		<layer id="4149" name="Constant_46415" type="Const" version="opset1">
+		<layer id="4483" name="Constant_47203" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4150" name="/confidence/Constant_27" type="Const" version="opset1">
+		<layer id="4484" name="/confidence/Constant_27" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_27_output_0" />
 			</output>
 		</layer>
-		<layer id="4151" name="/confidence/Mul_3" type="Multiply" version="opset1">
+		<layer id="4485" name="/confidence/Mul_3" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60744,7 +64948,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4152" name="/confidence/AveragePool_2" type="AvgPool" version="opset1">
+		<layer id="4486" name="/confidence/AveragePool_2" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60763,7 +64967,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4153" name="/confidence/AveragePool_3" type="AvgPool" version="opset1">
+		<layer id="4487" name="/confidence/AveragePool_3" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60782,7 +64986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4154" name="/confidence/Mul_5" type="Multiply" version="opset1">
+		<layer id="4488" name="/confidence/Mul_5" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60807,7 +65011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4155" name="/confidence/Sub_5" type="Subtract" version="opset1">
+		<layer id="4489" name="/confidence/Sub_5" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60832,7 +65036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4156" name="Maximum_46416" type="Maximum" version="opset1">
+		<layer id="4490" name="Maximum_47204" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -60852,7 +65056,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4157" name="/confidence/Clip_6" type="Minimum" version="opset1">
+		<layer id="4491" name="/confidence/Clip_6" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -60872,7 +65076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4158" name="/confidence/Mul_7" type="Multiply" version="opset1">
+		<layer id="4492" name="/confidence/Mul_7" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60897,7 +65101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4159" name="/confidence/Sqrt" type="Sqrt" version="opset1">
+		<layer id="4493" name="/confidence/Sqrt" type="Sqrt" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -60915,7 +65119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4160" name="/confidence/Div_5" type="Divide" version="opset1">
+		<layer id="4494" name="/confidence/Div_5" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -60935,7 +65139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4161" name="/confidence/Mul_8" type="Multiply" version="opset1">
+		<layer id="4495" name="/confidence/Mul_8" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60960,19 +65164,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4162" name="/confidence/Constant_29" type="Const" version="opset1">
+		<layer id="4496" name="/confidence/Constant_29" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_29_output_0" />
 			</output>
 		</layer>
-		<layer id="4163" name="Constant_46433" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74840" size="4" />
+		<layer id="4497" name="Constant_47221" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4164" name="/confidence/MaxPool" type="MaxPool" version="opset8">
+		<layer id="4498" name="/confidence/MaxPool" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="0, 2" pads_end="0, 2" kernel="1, 5" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -60997,7 +65201,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4165" name="/confidence/MaxPool_1" type="MaxPool" version="opset8">
+		<layer id="4499" name="/confidence/MaxPool_1" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 0" pads_end="2, 0" kernel="5, 1" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61022,7 +65226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4166" name="/confidence/Neg" type="Negative" version="opset1">
+		<layer id="4500" name="/confidence/Neg" type="Negative" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -61040,7 +65244,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4167" name="/confidence/MaxPool_2" type="MaxPool" version="opset8">
+		<layer id="4501" name="/confidence/MaxPool_2" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="0, 2" pads_end="0, 2" kernel="1, 5" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61065,7 +65269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4168" name="/confidence/MaxPool_3" type="MaxPool" version="opset8">
+		<layer id="4502" name="/confidence/MaxPool_3" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 0" pads_end="2, 0" kernel="5, 1" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61090,7 +65294,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4169" name="/confidence/Add_3" type="Add" version="opset1">
+		<layer id="4503" name="/confidence/Add_3" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61115,7 +65319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4170" name="Maximum_46434" type="Maximum" version="opset1">
+		<layer id="4504" name="Maximum_47222" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -61135,7 +65339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4171" name="/confidence/Clip_7" type="Minimum" version="opset1">
+		<layer id="4505" name="/confidence/Clip_7" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -61155,13 +65359,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4172" name="/confidence/Constant_30" type="Const" version="opset1">
+		<layer id="4506" name="/confidence/Constant_30" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="/confidence/Constant_30_output_0" />
 			</output>
 		</layer>
-		<layer id="4173" name="/confidence/Div_6" type="Divide" version="opset1">
+		<layer id="4507" name="/confidence/Div_6" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61181,7 +65385,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4174" name="/confidence/Concat_3" type="Concat" version="opset1">
+		<layer id="4508" name="/confidence/Concat_3" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61248,31 +65452,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4175" name="/confidence/Concat_3/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74844" size="4" />
+		<layer id="4509" name="/confidence/Concat_3/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4176" name="/confidence/Concat_3/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74848" size="4" />
+		<layer id="4510" name="/confidence/Concat_3/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4177" name="/confidence/Concat_3/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74844" size="4" />
+		<layer id="4511" name="/confidence/Concat_3/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4178" name="/confidence/Concat_3/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74848" size="4" />
+		<layer id="4512" name="/confidence/Concat_3/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4179" name="/confidence/Concat_3/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="4513" name="/confidence/Concat_3/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61295,8 +65499,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4180" name="Constant_98516" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 9, 3, 3" offset="74852" size="648" />
+		<layer id="4514" name="Constant_101658" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 9, 3, 3" offset="75096" size="648" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -61306,7 +65510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4181" name="Convert_98517" type="Convert" version="opset1">
+		<layer id="4515" name="Convert_101659" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -61325,8 +65529,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4182" name="Constant_98518" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="75500" size="32" />
+		<layer id="4516" name="Constant_101660" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="75744" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -61336,7 +65540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4183" name="/confidence/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="4517" name="/confidence/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61361,7 +65565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4184" name="/confidence/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4518" name="/confidence/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61386,15 +65590,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4185" name="net.confidence.body.0.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="8" offset="75532" size="32" />
+		<layer id="4519" name="net.confidence.body.0.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="8" offset="75776" size="32" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.body.0.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4186" name="Constant_46444" type="Const" version="opset1">
+		<layer id="4520" name="Constant_47232" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -61402,7 +65606,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4187" name="ShapeOf_46450" type="ShapeOf" version="opset3">
+		<layer id="4521" name="ShapeOf_47238" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61415,7 +65619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4188" name="ShapeOf_46442" type="ShapeOf" version="opset3">
+		<layer id="4522" name="ShapeOf_47230" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61431,7 +65635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4189" name="ShapeOf_46443" type="ShapeOf" version="opset3">
+		<layer id="4523" name="ShapeOf_47231" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -61444,7 +65648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4190" name="Constant_46445" type="Const" version="opset1">
+		<layer id="4524" name="Constant_47233" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -61452,7 +65656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4191" name="Subtract_46446" type="Subtract" version="opset1">
+		<layer id="4525" name="Subtract_47234" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -61468,7 +65672,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4192" name="Broadcast_46447" type="Broadcast" version="opset3">
+		<layer id="4526" name="Broadcast_47235" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -61484,7 +65688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4193" name="Concat_46451" type="Concat" version="opset1">
+		<layer id="4527" name="Concat_47239" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -61503,7 +65707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4194" name="Reshape_46452" type="Reshape" version="opset1">
+		<layer id="4528" name="Reshape_47240" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61522,7 +65726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4195" name="/confidence/body/body.0/Conv" type="Add" version="opset1">
+		<layer id="4529" name="/confidence/body/body.0/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61547,7 +65751,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4196" name="Constant_46454" type="Const" version="opset1">
+		<layer id="4530" name="Constant_47242" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -61555,7 +65759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4197" name="/confidence/body/body.1/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="4531" name="/confidence/body/body.1/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -61576,31 +65780,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4198" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75564" size="4" />
+		<layer id="4532" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75808" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4199" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75568" size="4" />
+		<layer id="4533" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75812" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4200" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75564" size="4" />
+		<layer id="4534" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75808" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4201" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75568" size="4" />
+		<layer id="4535" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="75812" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4202" name="/confidence/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="4536" name="/confidence/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61623,8 +65827,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4203" name="Constant_98520" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="75572" size="576" />
+		<layer id="4537" name="Constant_101662" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="75816" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -61634,7 +65838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4204" name="Convert_98521" type="Convert" version="opset1">
+		<layer id="4538" name="Convert_101663" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -61653,8 +65857,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4205" name="Constant_98522" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="76148" size="32" />
+		<layer id="4539" name="Constant_101664" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="76392" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -61664,7 +65868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4206" name="/confidence/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="4540" name="/confidence/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61689,7 +65893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4207" name="/confidence/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4541" name="/confidence/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="2, 2" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61714,15 +65918,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4208" name="net.confidence.body.2.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="8" offset="76180" size="32" />
+		<layer id="4542" name="net.confidence.body.2.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="8" offset="76424" size="32" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.body.2.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4209" name="Constant_46461" type="Const" version="opset1">
+		<layer id="4543" name="Constant_47249" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -61730,7 +65934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4210" name="ShapeOf_46467" type="ShapeOf" version="opset3">
+		<layer id="4544" name="ShapeOf_47255" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61743,7 +65947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4211" name="ShapeOf_46459" type="ShapeOf" version="opset3">
+		<layer id="4545" name="ShapeOf_47247" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61759,7 +65963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4212" name="ShapeOf_46460" type="ShapeOf" version="opset3">
+		<layer id="4546" name="ShapeOf_47248" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -61772,7 +65976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4213" name="Constant_46462" type="Const" version="opset1">
+		<layer id="4547" name="Constant_47250" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -61780,7 +65984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4214" name="Subtract_46463" type="Subtract" version="opset1">
+		<layer id="4548" name="Subtract_47251" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -61796,7 +66000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4215" name="Broadcast_46464" type="Broadcast" version="opset3">
+		<layer id="4549" name="Broadcast_47252" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -61812,7 +66016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4216" name="Concat_46468" type="Concat" version="opset1">
+		<layer id="4550" name="Concat_47256" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -61831,7 +66035,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4217" name="Reshape_46469" type="Reshape" version="opset1">
+		<layer id="4551" name="Reshape_47257" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61850,7 +66054,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4218" name="/confidence/body/body.2/Conv" type="Add" version="opset1">
+		<layer id="4552" name="/confidence/body/body.2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61875,7 +66079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4219" name="Constant_46471" type="Const" version="opset1">
+		<layer id="4553" name="Constant_47259" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -61883,7 +66087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4220" name="/confidence/body/body.3/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="4554" name="/confidence/body/body.3/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -61904,31 +66108,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4221" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76212" size="4" />
+		<layer id="4555" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="76456" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4222" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76216" size="4" />
+		<layer id="4556" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="76460" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4223" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76212" size="4" />
+		<layer id="4557" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="76456" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4224" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76216" size="4" />
+		<layer id="4558" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="76460" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4225" name="/confidence/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="4559" name="/confidence/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -61951,8 +66155,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4226" name="Constant_98524" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="76220" size="576" />
+		<layer id="4560" name="Constant_101666" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="76464" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -61962,7 +66166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4227" name="Convert_98525" type="Convert" version="opset1">
+		<layer id="4561" name="Convert_101667" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -61981,8 +66185,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4228" name="Constant_98526" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="76796" size="32" />
+		<layer id="4562" name="Constant_101668" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="77040" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -61992,7 +66196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4229" name="/confidence/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="4563" name="/confidence/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62017,7 +66221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4230" name="/confidence/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4564" name="/confidence/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="4, 4" pads_begin="4, 4" pads_end="4, 4" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62042,15 +66246,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4231" name="net.confidence.body.4.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="8" offset="76828" size="32" />
+		<layer id="4565" name="net.confidence.body.4.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="8" offset="77072" size="32" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.body.4.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4232" name="Constant_46478" type="Const" version="opset1">
+		<layer id="4566" name="Constant_47266" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62058,7 +66262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4233" name="ShapeOf_46484" type="ShapeOf" version="opset3">
+		<layer id="4567" name="ShapeOf_47272" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62071,7 +66275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4234" name="ShapeOf_46476" type="ShapeOf" version="opset3">
+		<layer id="4568" name="ShapeOf_47264" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62087,7 +66291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4235" name="ShapeOf_46477" type="ShapeOf" version="opset3">
+		<layer id="4569" name="ShapeOf_47265" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -62100,7 +66304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4236" name="Constant_46479" type="Const" version="opset1">
+		<layer id="4570" name="Constant_47267" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62108,7 +66312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4237" name="Subtract_46480" type="Subtract" version="opset1">
+		<layer id="4571" name="Subtract_47268" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62124,7 +66328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4238" name="Broadcast_46481" type="Broadcast" version="opset3">
+		<layer id="4572" name="Broadcast_47269" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62140,7 +66344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4239" name="Concat_46485" type="Concat" version="opset1">
+		<layer id="4573" name="Concat_47273" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -62159,7 +66363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4240" name="Reshape_46486" type="Reshape" version="opset1">
+		<layer id="4574" name="Reshape_47274" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62178,7 +66382,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4241" name="/confidence/body/body.4/Conv" type="Add" version="opset1">
+		<layer id="4575" name="/confidence/body/body.4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62203,7 +66407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4242" name="Constant_46488" type="Const" version="opset1">
+		<layer id="4576" name="Constant_47276" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -62211,7 +66415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4243" name="/confidence/body/body.5/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="4577" name="/confidence/body/body.5/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -62232,31 +66436,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4244" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76860" size="4" />
+		<layer id="4578" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77104" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4245" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76864" size="4" />
+		<layer id="4579" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77108" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4246" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76860" size="4" />
+		<layer id="4580" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77104" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4247" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="76864" size="4" />
+		<layer id="4581" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77108" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4248" name="/confidence/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="4582" name="/confidence/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62279,8 +66483,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4249" name="Constant_98528" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="76868" size="576" />
+		<layer id="4583" name="Constant_101670" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="77112" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -62290,7 +66494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4250" name="Convert_98529" type="Convert" version="opset1">
+		<layer id="4584" name="Convert_101671" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -62309,8 +66513,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4251" name="Constant_98530" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="77444" size="32" />
+		<layer id="4585" name="Constant_101672" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="77688" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -62320,7 +66524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4252" name="/confidence/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="4586" name="/confidence/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62345,7 +66549,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4253" name="/confidence/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4587" name="/confidence/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="8, 8" pads_begin="8, 8" pads_end="8, 8" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62370,15 +66574,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4254" name="net.confidence.body.6.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="8" offset="77476" size="32" />
+		<layer id="4588" name="net.confidence.body.6.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="8" offset="77720" size="32" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.body.6.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4255" name="Constant_46495" type="Const" version="opset1">
+		<layer id="4589" name="Constant_47283" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62386,7 +66590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4256" name="ShapeOf_46501" type="ShapeOf" version="opset3">
+		<layer id="4590" name="ShapeOf_47289" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62399,7 +66603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4257" name="ShapeOf_46493" type="ShapeOf" version="opset3">
+		<layer id="4591" name="ShapeOf_47281" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62415,7 +66619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4258" name="ShapeOf_46494" type="ShapeOf" version="opset3">
+		<layer id="4592" name="ShapeOf_47282" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -62428,7 +66632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4259" name="Constant_46496" type="Const" version="opset1">
+		<layer id="4593" name="Constant_47284" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62436,7 +66640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4260" name="Subtract_46497" type="Subtract" version="opset1">
+		<layer id="4594" name="Subtract_47285" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62452,7 +66656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4261" name="Broadcast_46498" type="Broadcast" version="opset3">
+		<layer id="4595" name="Broadcast_47286" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62468,7 +66672,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4262" name="Concat_46502" type="Concat" version="opset1">
+		<layer id="4596" name="Concat_47290" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -62487,7 +66691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4263" name="Reshape_46503" type="Reshape" version="opset1">
+		<layer id="4597" name="Reshape_47291" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62506,7 +66710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4264" name="/confidence/body/body.6/Conv" type="Add" version="opset1">
+		<layer id="4598" name="/confidence/body/body.6/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62531,7 +66735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4265" name="Constant_46505" type="Const" version="opset1">
+		<layer id="4599" name="Constant_47293" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -62539,7 +66743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4266" name="/confidence/body/body.7/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="4600" name="/confidence/body/body.7/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -62560,31 +66764,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4267" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="77508" size="4" />
+		<layer id="4601" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4268" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="77512" size="4" />
+		<layer id="4602" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4269" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="77508" size="4" />
+		<layer id="4603" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4270" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="77512" size="4" />
+		<layer id="4604" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="77756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="4271" name="/confidence/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="4605" name="/confidence/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62607,8 +66811,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4272" name="Constant_98532" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="77516" size="576" />
+		<layer id="4606" name="Constant_101674" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="77760" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -62618,7 +66822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4273" name="Convert_98533" type="Convert" version="opset1">
+		<layer id="4607" name="Convert_101675" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -62637,8 +66841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4274" name="Constant_98534" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="78092" size="32" />
+		<layer id="4608" name="Constant_101676" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="78336" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -62648,7 +66852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4275" name="/confidence/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="4609" name="/confidence/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62673,7 +66877,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4276" name="/confidence/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4610" name="/confidence/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62698,15 +66902,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4277" name="net.confidence.body.8.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="8" offset="78124" size="32" />
+		<layer id="4611" name="net.confidence.body.8.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="8" offset="78368" size="32" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.body.8.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4278" name="Constant_46512" type="Const" version="opset1">
+		<layer id="4612" name="Constant_47300" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62714,7 +66918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4279" name="ShapeOf_46518" type="ShapeOf" version="opset3">
+		<layer id="4613" name="ShapeOf_47306" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62727,7 +66931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4280" name="ShapeOf_46510" type="ShapeOf" version="opset3">
+		<layer id="4614" name="ShapeOf_47298" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62743,7 +66947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4281" name="ShapeOf_46511" type="ShapeOf" version="opset3">
+		<layer id="4615" name="ShapeOf_47299" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -62756,7 +66960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4282" name="Constant_46513" type="Const" version="opset1">
+		<layer id="4616" name="Constant_47301" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62764,7 +66968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4283" name="Subtract_46514" type="Subtract" version="opset1">
+		<layer id="4617" name="Subtract_47302" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62780,7 +66984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4284" name="Broadcast_46515" type="Broadcast" version="opset3">
+		<layer id="4618" name="Broadcast_47303" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -62796,7 +67000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4285" name="Concat_46519" type="Concat" version="opset1">
+		<layer id="4619" name="Concat_47307" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -62815,7 +67019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4286" name="Reshape_46520" type="Reshape" version="opset1">
+		<layer id="4620" name="Reshape_47308" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62834,7 +67038,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4287" name="/confidence/body/body.8/Conv" type="Add" version="opset1">
+		<layer id="4621" name="/confidence/body/body.8/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62859,7 +67063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4288" name="Constant_46522" type="Const" version="opset1">
+		<layer id="4622" name="Constant_47310" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -62867,7 +67071,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4289" name="/confidence/body/body.9/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="4623" name="/confidence/body/body.9/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -62888,8 +67092,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4290" name="net.confidence.head.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 8, 3, 3" offset="78156" size="288" />
+		<layer id="4624" name="net.confidence.head.weight" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 8, 3, 3" offset="78400" size="288" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.head.weight">
 					<dim>1</dim>
@@ -62899,7 +67103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4291" name="/confidence/head/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="4625" name="/confidence/head/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62924,15 +67128,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4292" name="net.confidence.head.bias" type="Const" version="opset1">
-			<data element_type="f32" shape="1" offset="78444" size="4" />
+		<layer id="4626" name="net.confidence.head.bias" type="Const" version="opset1">
+			<data element_type="f32" shape="1" offset="78688" size="4" />
 			<output>
 				<port id="0" precision="FP32" names="net.confidence.head.bias">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="4293" name="Constant_46529" type="Const" version="opset1">
+		<layer id="4627" name="Constant_47317" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62940,7 +67144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4294" name="ShapeOf_46535" type="ShapeOf" version="opset3">
+		<layer id="4628" name="ShapeOf_47323" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62953,7 +67157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4295" name="ShapeOf_46527" type="ShapeOf" version="opset3">
+		<layer id="4629" name="ShapeOf_47315" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -62969,7 +67173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4296" name="ShapeOf_46528" type="ShapeOf" version="opset3">
+		<layer id="4630" name="ShapeOf_47316" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -62982,7 +67186,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4297" name="Constant_46530" type="Const" version="opset1">
+		<layer id="4631" name="Constant_47318" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -62990,7 +67194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4298" name="Subtract_46531" type="Subtract" version="opset1">
+		<layer id="4632" name="Subtract_47319" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -63006,7 +67210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4299" name="Broadcast_46532" type="Broadcast" version="opset3">
+		<layer id="4633" name="Broadcast_47320" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -63022,7 +67226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4300" name="Concat_46536" type="Concat" version="opset1">
+		<layer id="4634" name="Concat_47324" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -63041,7 +67245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4301" name="Reshape_46537" type="Reshape" version="opset1">
+		<layer id="4635" name="Reshape_47325" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -63060,7 +67264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4302" name="/confidence/head/Conv" type="Add" version="opset1">
+		<layer id="4636" name="/confidence/head/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -63085,7 +67289,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4303" name="confidence" type="Sigmoid" version="opset1">
+		<layer id="4637" name="confidence" type="Sigmoid" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -63103,7 +67307,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4304" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
+		<layer id="4638" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -63113,7 +67317,7 @@
 				</port>
 			</input>
 		</layer>
-		<layer id="4305" name="confidence/sink_port_0" type="Result" version="opset1" output_names="confidence">
+		<layer id="4639" name="confidence/sink_port_0" type="Result" version="opset1" output_names="confidence">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -63151,8 +67355,8 @@
 		<edge from-layer="20" from-port="3" to-layer="235" to-port="1" />
 		<edge from-layer="20" from-port="3" to-layer="22" to-port="0" />
 		<edge from-layer="21" from-port="0" to-layer="22" to-port="1" />
-		<edge from-layer="22" from-port="2" to-layer="33" to-port="0" />
 		<edge from-layer="22" from-port="2" to-layer="26" to-port="0" />
+		<edge from-layer="22" from-port="2" to-layer="33" to-port="0" />
 		<edge from-layer="23" from-port="0" to-layer="32" to-port="0" />
 		<edge from-layer="23" from-port="0" to-layer="25" to-port="0" />
 		<edge from-layer="24" from-port="0" to-layer="31" to-port="0" />
@@ -63181,8 +67385,8 @@
 		<edge from-layer="44" from-port="2" to-layer="55" to-port="0" />
 		<edge from-layer="45" from-port="0" to-layer="54" to-port="0" />
 		<edge from-layer="45" from-port="0" to-layer="47" to-port="0" />
-		<edge from-layer="46" from-port="0" to-layer="52" to-port="0" />
 		<edge from-layer="46" from-port="0" to-layer="53" to-port="0" />
+		<edge from-layer="46" from-port="0" to-layer="52" to-port="0" />
 		<edge from-layer="47" from-port="1" to-layer="53" to-port="1" />
 		<edge from-layer="48" from-port="1" to-layer="49" to-port="0" />
 		<edge from-layer="49" from-port="1" to-layer="51" to-port="0" />
@@ -63202,12 +67406,12 @@
 		<edge from-layer="63" from-port="1" to-layer="65" to-port="0" />
 		<edge from-layer="64" from-port="0" to-layer="65" to-port="1" />
 		<edge from-layer="65" from-port="2" to-layer="66" to-port="1" />
-		<edge from-layer="66" from-port="2" to-layer="77" to-port="0" />
 		<edge from-layer="66" from-port="2" to-layer="70" to-port="0" />
-		<edge from-layer="67" from-port="0" to-layer="76" to-port="0" />
+		<edge from-layer="66" from-port="2" to-layer="77" to-port="0" />
 		<edge from-layer="67" from-port="0" to-layer="69" to-port="0" />
-		<edge from-layer="68" from-port="0" to-layer="75" to-port="0" />
+		<edge from-layer="67" from-port="0" to-layer="76" to-port="0" />
 		<edge from-layer="68" from-port="0" to-layer="74" to-port="0" />
+		<edge from-layer="68" from-port="0" to-layer="75" to-port="0" />
 		<edge from-layer="69" from-port="1" to-layer="75" to-port="1" />
 		<edge from-layer="70" from-port="1" to-layer="71" to-port="0" />
 		<edge from-layer="71" from-port="1" to-layer="73" to-port="0" />
@@ -63229,18 +67433,18 @@
 		<edge from-layer="87" from-port="0" to-layer="89" to-port="3" />
 		<edge from-layer="88" from-port="0" to-layer="89" to-port="4" />
 		<edge from-layer="89" from-port="5" to-layer="171" to-port="1" />
-		<edge from-layer="89" from-port="5" to-layer="137" to-port="0" />
 		<edge from-layer="89" from-port="5" to-layer="94" to-port="0" />
+		<edge from-layer="89" from-port="5" to-layer="137" to-port="0" />
 		<edge from-layer="90" from-port="0" to-layer="91" to-port="0" />
 		<edge from-layer="91" from-port="1" to-layer="93" to-port="0" />
 		<edge from-layer="92" from-port="0" to-layer="93" to-port="1" />
 		<edge from-layer="93" from-port="2" to-layer="94" to-port="1" />
 		<edge from-layer="94" from-port="2" to-layer="105" to-port="0" />
 		<edge from-layer="94" from-port="2" to-layer="98" to-port="0" />
-		<edge from-layer="95" from-port="0" to-layer="97" to-port="0" />
 		<edge from-layer="95" from-port="0" to-layer="104" to-port="0" />
-		<edge from-layer="96" from-port="0" to-layer="102" to-port="0" />
+		<edge from-layer="95" from-port="0" to-layer="97" to-port="0" />
 		<edge from-layer="96" from-port="0" to-layer="103" to-port="0" />
+		<edge from-layer="96" from-port="0" to-layer="102" to-port="0" />
 		<edge from-layer="97" from-port="1" to-layer="103" to-port="1" />
 		<edge from-layer="98" from-port="1" to-layer="99" to-port="0" />
 		<edge from-layer="99" from-port="1" to-layer="101" to-port="0" />
@@ -63260,10 +67464,10 @@
 		<edge from-layer="113" from-port="1" to-layer="115" to-port="0" />
 		<edge from-layer="114" from-port="0" to-layer="115" to-port="1" />
 		<edge from-layer="115" from-port="2" to-layer="116" to-port="1" />
-		<edge from-layer="116" from-port="2" to-layer="120" to-port="0" />
 		<edge from-layer="116" from-port="2" to-layer="127" to-port="0" />
-		<edge from-layer="117" from-port="0" to-layer="126" to-port="0" />
+		<edge from-layer="116" from-port="2" to-layer="120" to-port="0" />
 		<edge from-layer="117" from-port="0" to-layer="119" to-port="0" />
+		<edge from-layer="117" from-port="0" to-layer="126" to-port="0" />
 		<edge from-layer="118" from-port="0" to-layer="124" to-port="0" />
 		<edge from-layer="118" from-port="0" to-layer="125" to-port="0" />
 		<edge from-layer="119" from-port="1" to-layer="125" to-port="1" />
@@ -63337,12 +67541,12 @@
 		<edge from-layer="183" from-port="1" to-layer="185" to-port="0" />
 		<edge from-layer="184" from-port="0" to-layer="185" to-port="1" />
 		<edge from-layer="185" from-port="2" to-layer="186" to-port="1" />
-		<edge from-layer="186" from-port="2" to-layer="197" to-port="0" />
 		<edge from-layer="186" from-port="2" to-layer="190" to-port="0" />
-		<edge from-layer="187" from-port="0" to-layer="189" to-port="0" />
+		<edge from-layer="186" from-port="2" to-layer="197" to-port="0" />
 		<edge from-layer="187" from-port="0" to-layer="196" to-port="0" />
-		<edge from-layer="188" from-port="0" to-layer="195" to-port="0" />
+		<edge from-layer="187" from-port="0" to-layer="189" to-port="0" />
 		<edge from-layer="188" from-port="0" to-layer="194" to-port="0" />
+		<edge from-layer="188" from-port="0" to-layer="195" to-port="0" />
 		<edge from-layer="189" from-port="1" to-layer="195" to-port="1" />
 		<edge from-layer="190" from-port="1" to-layer="191" to-port="0" />
 		<edge from-layer="191" from-port="1" to-layer="193" to-port="0" />
@@ -63362,10 +67566,10 @@
 		<edge from-layer="205" from-port="1" to-layer="207" to-port="0" />
 		<edge from-layer="206" from-port="0" to-layer="207" to-port="1" />
 		<edge from-layer="207" from-port="2" to-layer="208" to-port="1" />
-		<edge from-layer="208" from-port="2" to-layer="219" to-port="0" />
 		<edge from-layer="208" from-port="2" to-layer="212" to-port="0" />
-		<edge from-layer="209" from-port="0" to-layer="218" to-port="0" />
+		<edge from-layer="208" from-port="2" to-layer="219" to-port="0" />
 		<edge from-layer="209" from-port="0" to-layer="211" to-port="0" />
+		<edge from-layer="209" from-port="0" to-layer="218" to-port="0" />
 		<edge from-layer="210" from-port="0" to-layer="216" to-port="0" />
 		<edge from-layer="210" from-port="0" to-layer="217" to-port="0" />
 		<edge from-layer="211" from-port="1" to-layer="217" to-port="1" />
@@ -63397,54 +67601,54 @@
 		<edge from-layer="237" from-port="2" to-layer="238" to-port="0" />
 		<edge from-layer="237" from-port="2" to-layer="243" to-port="0" />
 		<edge from-layer="238" from-port="1" to-layer="240" to-port="0" />
+		<edge from-layer="239" from-port="0" to-layer="3880" to-port="1" />
 		<edge from-layer="239" from-port="0" to-layer="244" to-port="1" />
 		<edge from-layer="239" from-port="0" to-layer="240" to-port="1" />
-		<edge from-layer="239" from-port="0" to-layer="3880" to-port="1" />
 		<edge from-layer="240" from-port="2" to-layer="242" to-port="0" />
 		<edge from-layer="241" from-port="0" to-layer="242" to-port="1" />
 		<edge from-layer="242" from-port="2" to-layer="243" to-port="1" />
-		<edge from-layer="243" from-port="2" to-layer="246" to-port="1" />
 		<edge from-layer="243" from-port="2" to-layer="244" to-port="0" />
+		<edge from-layer="243" from-port="2" to-layer="246" to-port="1" />
 		<edge from-layer="244" from-port="2" to-layer="245" to-port="1" />
 		<edge from-layer="245" from-port="2" to-layer="246" to-port="0" />
 		<edge from-layer="246" from-port="2" to-layer="247" to-port="0" />
-		<edge from-layer="247" from-port="1" to-layer="338" to-port="0" />
-		<edge from-layer="247" from-port="1" to-layer="297" to-port="0" />
-		<edge from-layer="247" from-port="1" to-layer="309" to-port="0" />
-		<edge from-layer="247" from-port="1" to-layer="379" to-port="0" />
 		<edge from-layer="247" from-port="1" to-layer="367" to-port="0" />
-		<edge from-layer="247" from-port="1" to-layer="321" to-port="0" />
 		<edge from-layer="247" from-port="1" to-layer="355" to-port="0" />
+		<edge from-layer="247" from-port="1" to-layer="338" to-port="0" />
+		<edge from-layer="247" from-port="1" to-layer="321" to-port="0" />
+		<edge from-layer="247" from-port="1" to-layer="309" to-port="0" />
+		<edge from-layer="247" from-port="1" to-layer="297" to-port="0" />
+		<edge from-layer="247" from-port="1" to-layer="379" to-port="0" />
 		<edge from-layer="247" from-port="1" to-layer="252" to-port="0" />
 		<edge from-layer="247" from-port="1" to-layer="259" to-port="0" />
 		<edge from-layer="248" from-port="0" to-layer="252" to-port="1" />
 		<edge from-layer="249" from-port="0" to-layer="252" to-port="2" />
 		<edge from-layer="250" from-port="0" to-layer="252" to-port="3" />
 		<edge from-layer="251" from-port="0" to-layer="252" to-port="4" />
-		<edge from-layer="252" from-port="5" to-layer="1689" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1038" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="2433" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="387" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="480" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="573" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="666" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="759" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="852" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="945" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="2340" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1131" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1224" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1317" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1410" to-port="0" />
 		<edge from-layer="252" from-port="5" to-layer="1503" to-port="0" />
 		<edge from-layer="252" from-port="5" to-layer="1596" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1410" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1317" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1224" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1131" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1038" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="945" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="254" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="852" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="759" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="666" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="573" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="480" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="387" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="2154" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="2433" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="2340" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="2247" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1689" to-port="0" />
 		<edge from-layer="252" from-port="5" to-layer="1782" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="2061" to-port="0" />
-		<edge from-layer="252" from-port="5" to-layer="1968" to-port="0" />
 		<edge from-layer="252" from-port="5" to-layer="1875" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="1968" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="2061" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="2154" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="2247" to-port="0" />
+		<edge from-layer="252" from-port="5" to-layer="254" to-port="0" />
 		<edge from-layer="253" from-port="1" to-layer="280" to-port="0" />
 		<edge from-layer="253" from-port="1" to-layer="254" to-port="1" />
 		<edge from-layer="254" from-port="2" to-layer="292" to-port="0" />
@@ -63452,30 +67656,30 @@
 		<edge from-layer="256" from-port="0" to-layer="259" to-port="2" />
 		<edge from-layer="257" from-port="0" to-layer="259" to-port="3" />
 		<edge from-layer="258" from-port="0" to-layer="259" to-port="4" />
-		<edge from-layer="259" from-port="5" to-layer="419" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1628" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="512" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1814" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2372" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="605" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1163" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2279" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="698" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1721" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="791" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2186" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="884" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="977" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2093" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1070" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2000" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1256" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1535" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1349" to-port="0" />
 		<edge from-layer="259" from-port="5" to-layer="1907" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="1442" to-port="0" />
-		<edge from-layer="259" from-port="5" to-layer="2465" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="977" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2000" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="884" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2093" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2186" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2279" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1070" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2372" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1163" to-port="0" />
 		<edge from-layer="259" from-port="5" to-layer="291" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1349" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1256" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="2465" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="419" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="791" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="512" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="698" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1814" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1442" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1535" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1628" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="605" to-port="0" />
+		<edge from-layer="259" from-port="5" to-layer="1721" to-port="0" />
 		<edge from-layer="260" from-port="0" to-layer="264" to-port="0" />
 		<edge from-layer="261" from-port="0" to-layer="263" to-port="0" />
 		<edge from-layer="262" from-port="0" to-layer="263" to-port="1" />
@@ -63497,15 +67701,15 @@
 		<edge from-layer="278" from-port="2" to-layer="280" to-port="1" />
 		<edge from-layer="278" from-port="3" to-layer="280" to-port="2" />
 		<edge from-layer="279" from-port="0" to-layer="280" to-port="3" />
+		<edge from-layer="280" from-port="4" to-layer="326" to-port="0" />
 		<edge from-layer="280" from-port="4" to-layer="343" to-port="0" />
 		<edge from-layer="280" from-port="4" to-layer="285" to-port="0" />
-		<edge from-layer="280" from-port="4" to-layer="326" to-port="0" />
 		<edge from-layer="281" from-port="0" to-layer="285" to-port="1" />
 		<edge from-layer="282" from-port="0" to-layer="285" to-port="2" />
 		<edge from-layer="283" from-port="0" to-layer="285" to-port="3" />
 		<edge from-layer="284" from-port="0" to-layer="285" to-port="4" />
-		<edge from-layer="285" from-port="5" to-layer="302" to-port="0" />
 		<edge from-layer="285" from-port="5" to-layer="314" to-port="0" />
+		<edge from-layer="285" from-port="5" to-layer="302" to-port="0" />
 		<edge from-layer="285" from-port="5" to-layer="290" to-port="0" />
 		<edge from-layer="286" from-port="0" to-layer="290" to-port="1" />
 		<edge from-layer="287" from-port="0" to-layer="290" to-port="2" />
@@ -63518,30 +67722,30 @@
 		<edge from-layer="294" from-port="0" to-layer="297" to-port="2" />
 		<edge from-layer="295" from-port="0" to-layer="297" to-port="3" />
 		<edge from-layer="296" from-port="0" to-layer="297" to-port="4" />
-		<edge from-layer="297" from-port="5" to-layer="426" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1542" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1635" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1449" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1356" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1263" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1170" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="1077" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="303" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="984" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="891" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="798" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="705" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="612" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="519" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="1728" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="2286" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="2379" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="705" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1635" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="612" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1542" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1449" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="426" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1263" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="1821" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="2472" to-port="0" />
-		<edge from-layer="297" from-port="5" to-layer="2193" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="798" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="1914" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="891" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="2007" to-port="0" />
 		<edge from-layer="297" from-port="5" to-layer="2100" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="984" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="2193" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="2286" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1077" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="2379" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1170" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="1356" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="2472" to-port="0" />
+		<edge from-layer="297" from-port="5" to-layer="303" to-port="0" />
 		<edge from-layer="298" from-port="0" to-layer="302" to-port="1" />
 		<edge from-layer="299" from-port="0" to-layer="302" to-port="2" />
 		<edge from-layer="300" from-port="0" to-layer="302" to-port="3" />
@@ -63553,30 +67757,30 @@
 		<edge from-layer="306" from-port="0" to-layer="309" to-port="2" />
 		<edge from-layer="307" from-port="0" to-layer="309" to-port="3" />
 		<edge from-layer="308" from-port="0" to-layer="309" to-port="4" />
-		<edge from-layer="309" from-port="5" to-layer="712" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="898" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="805" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="2386" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="433" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1549" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="1735" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="619" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="2293" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1921" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="526" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="315" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="2014" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1456" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1363" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="805" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="2107" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1270" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1921" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="2479" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1177" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1828" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="1084" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1363" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="2386" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="712" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="433" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1270" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="619" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="2200" to-port="0" />
-		<edge from-layer="309" from-port="5" to-layer="1642" to-port="0" />
 		<edge from-layer="309" from-port="5" to-layer="991" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1177" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1456" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1642" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="2293" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1549" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="1828" to-port="0" />
+		<edge from-layer="309" from-port="5" to-layer="898" to-port="0" />
 		<edge from-layer="310" from-port="0" to-layer="314" to-port="1" />
 		<edge from-layer="311" from-port="0" to-layer="314" to-port="2" />
 		<edge from-layer="312" from-port="0" to-layer="314" to-port="3" />
@@ -63588,30 +67792,30 @@
 		<edge from-layer="318" from-port="0" to-layer="321" to-port="2" />
 		<edge from-layer="319" from-port="0" to-layer="321" to-port="3" />
 		<edge from-layer="320" from-port="0" to-layer="321" to-port="4" />
-		<edge from-layer="321" from-port="5" to-layer="2398" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1468" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="2026" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="2491" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="2212" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="332" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="2119" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="817" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="724" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1003" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1561" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1282" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="910" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2305" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="538" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1375" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="445" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="1189" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1561" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="1654" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1933" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1096" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1282" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1468" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2212" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="1747" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="538" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1003" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="631" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1096" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2119" to-port="0" />
 		<edge from-layer="321" from-port="5" to-layer="1840" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="1375" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="2305" to-port="0" />
-		<edge from-layer="321" from-port="5" to-layer="910" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2026" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2491" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="817" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="1933" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="2398" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="724" to-port="0" />
+		<edge from-layer="321" from-port="5" to-layer="332" to-port="0" />
 		<edge from-layer="322" from-port="0" to-layer="326" to-port="1" />
 		<edge from-layer="323" from-port="0" to-layer="326" to-port="2" />
 		<edge from-layer="324" from-port="0" to-layer="326" to-port="3" />
@@ -63629,37 +67833,37 @@
 		<edge from-layer="335" from-port="0" to-layer="338" to-port="2" />
 		<edge from-layer="336" from-port="0" to-layer="338" to-port="3" />
 		<edge from-layer="337" from-port="0" to-layer="338" to-port="4" />
-		<edge from-layer="338" from-port="5" to-layer="1201" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="922" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1759" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="2131" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1294" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="1666" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1759" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="2038" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1108" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="922" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="550" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1015" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1480" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="2503" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="736" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="1852" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1945" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="1573" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="2410" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="643" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="2317" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="829" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="349" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="736" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="2503" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1294" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="2131" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1201" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="643" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1015" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1108" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="2410" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="457" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="1387" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="1480" to-port="0" />
+		<edge from-layer="338" from-port="5" to-layer="2317" to-port="0" />
 		<edge from-layer="338" from-port="5" to-layer="2224" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="349" to-port="0" />
-		<edge from-layer="338" from-port="5" to-layer="1945" to-port="0" />
 		<edge from-layer="339" from-port="0" to-layer="343" to-port="1" />
 		<edge from-layer="340" from-port="0" to-layer="343" to-port="2" />
 		<edge from-layer="341" from-port="0" to-layer="343" to-port="3" />
 		<edge from-layer="342" from-port="0" to-layer="343" to-port="4" />
-		<edge from-layer="343" from-port="5" to-layer="360" to-port="0" />
 		<edge from-layer="343" from-port="5" to-layer="348" to-port="0" />
 		<edge from-layer="343" from-port="5" to-layer="372" to-port="0" />
+		<edge from-layer="343" from-port="5" to-layer="360" to-port="0" />
 		<edge from-layer="344" from-port="0" to-layer="348" to-port="1" />
 		<edge from-layer="345" from-port="0" to-layer="348" to-port="2" />
 		<edge from-layer="346" from-port="0" to-layer="348" to-port="3" />
@@ -63671,30 +67875,30 @@
 		<edge from-layer="352" from-port="0" to-layer="355" to-port="2" />
 		<edge from-layer="353" from-port="0" to-layer="355" to-port="3" />
 		<edge from-layer="354" from-port="0" to-layer="355" to-port="4" />
-		<edge from-layer="355" from-port="5" to-layer="2231" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="2138" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1673" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="557" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="464" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1301" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="836" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1208" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1394" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="743" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="2510" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1580" to-port="0" />
 		<edge from-layer="355" from-port="5" to-layer="650" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="2417" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="2324" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1487" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="361" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1580" to-port="0" />
 		<edge from-layer="355" from-port="5" to-layer="929" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="2045" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="836" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="557" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="743" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1487" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="464" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1673" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1022" to-port="0" />
 		<edge from-layer="355" from-port="5" to-layer="1766" to-port="0" />
 		<edge from-layer="355" from-port="5" to-layer="1115" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1022" to-port="0" />
-		<edge from-layer="355" from-port="5" to-layer="1952" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="361" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2417" to-port="0" />
 		<edge from-layer="355" from-port="5" to-layer="1859" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2324" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1952" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2510" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1208" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2231" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2138" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="2045" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1301" to-port="0" />
+		<edge from-layer="355" from-port="5" to-layer="1394" to-port="0" />
 		<edge from-layer="356" from-port="0" to-layer="360" to-port="1" />
 		<edge from-layer="357" from-port="0" to-layer="360" to-port="2" />
 		<edge from-layer="358" from-port="0" to-layer="360" to-port="3" />
@@ -63706,30 +67910,30 @@
 		<edge from-layer="364" from-port="0" to-layer="367" to-port="2" />
 		<edge from-layer="365" from-port="0" to-layer="367" to-port="3" />
 		<edge from-layer="366" from-port="0" to-layer="367" to-port="4" />
-		<edge from-layer="367" from-port="5" to-layer="2238" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="750" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1122" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1866" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1773" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1215" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="2517" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1029" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1959" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1680" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1308" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="564" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1122" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="657" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="936" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="471" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1494" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="843" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="1587" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="2052" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="2331" to-port="0" />
-		<edge from-layer="367" from-port="5" to-layer="2145" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1029" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1308" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="2517" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1215" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="2424" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1680" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="843" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="936" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1773" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1866" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1587" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1959" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="1401" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="471" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="2052" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="1494" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="2145" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="2238" to-port="0" />
 		<edge from-layer="367" from-port="5" to-layer="373" to-port="0" />
+		<edge from-layer="367" from-port="5" to-layer="2331" to-port="0" />
 		<edge from-layer="368" from-port="0" to-layer="372" to-port="1" />
 		<edge from-layer="369" from-port="0" to-layer="372" to-port="2" />
 		<edge from-layer="370" from-port="0" to-layer="372" to-port="3" />
@@ -63741,38 +67945,38 @@
 		<edge from-layer="376" from-port="0" to-layer="379" to-port="2" />
 		<edge from-layer="377" from-port="0" to-layer="379" to-port="3" />
 		<edge from-layer="378" from-port="0" to-layer="379" to-port="4" />
-		<edge from-layer="379" from-port="5" to-layer="2524" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="757" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1780" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="2245" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="2431" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="664" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="2152" to-port="0" />
 		<edge from-layer="379" from-port="5" to-layer="2338" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="571" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1222" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1501" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1594" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1408" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="385" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1315" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1687" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="850" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1129" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1036" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1873" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="1966" to-port="0" />
-		<edge from-layer="379" from-port="5" to-layer="478" to-port="0" />
 		<edge from-layer="379" from-port="5" to-layer="943" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1873" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="571" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1687" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1315" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="2431" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1594" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="2524" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="478" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1036" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="2245" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1501" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="2152" to-port="0" />
 		<edge from-layer="379" from-port="5" to-layer="2059" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="664" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="850" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1408" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1966" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="757" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="385" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1129" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1222" to-port="0" />
+		<edge from-layer="379" from-port="5" to-layer="1780" to-port="0" />
 		<edge from-layer="380" from-port="0" to-layer="384" to-port="1" />
 		<edge from-layer="381" from-port="0" to-layer="384" to-port="2" />
 		<edge from-layer="382" from-port="0" to-layer="384" to-port="3" />
 		<edge from-layer="383" from-port="0" to-layer="384" to-port="4" />
 		<edge from-layer="384" from-port="5" to-layer="385" to-port="1" />
 		<edge from-layer="385" from-port="2" to-layer="386" to-port="1" />
-		<edge from-layer="386" from-port="2" to-layer="408" to-port="0" />
 		<edge from-layer="386" from-port="2" to-layer="387" to-port="1" />
+		<edge from-layer="386" from-port="2" to-layer="408" to-port="0" />
 		<edge from-layer="387" from-port="2" to-layer="420" to-port="0" />
 		<edge from-layer="388" from-port="0" to-layer="392" to-port="0" />
 		<edge from-layer="389" from-port="0" to-layer="391" to-port="0" />
@@ -63792,19 +67996,19 @@
 		<edge from-layer="403" from-port="2" to-layer="404" to-port="0" />
 		<edge from-layer="404" from-port="1" to-layer="406" to-port="0" />
 		<edge from-layer="405" from-port="0" to-layer="406" to-port="1" />
-		<edge from-layer="406" from-port="2" to-layer="408" to-port="1" />
 		<edge from-layer="406" from-port="3" to-layer="408" to-port="2" />
+		<edge from-layer="406" from-port="2" to-layer="408" to-port="1" />
 		<edge from-layer="407" from-port="0" to-layer="408" to-port="3" />
-		<edge from-layer="408" from-port="4" to-layer="439" to-port="0" />
-		<edge from-layer="408" from-port="4" to-layer="413" to-port="0" />
 		<edge from-layer="408" from-port="4" to-layer="451" to-port="0" />
+		<edge from-layer="408" from-port="4" to-layer="413" to-port="0" />
+		<edge from-layer="408" from-port="4" to-layer="439" to-port="0" />
 		<edge from-layer="409" from-port="0" to-layer="413" to-port="1" />
 		<edge from-layer="410" from-port="0" to-layer="413" to-port="2" />
 		<edge from-layer="411" from-port="0" to-layer="413" to-port="3" />
 		<edge from-layer="412" from-port="0" to-layer="413" to-port="4" />
 		<edge from-layer="413" from-port="5" to-layer="432" to-port="0" />
-		<edge from-layer="413" from-port="5" to-layer="418" to-port="0" />
 		<edge from-layer="413" from-port="5" to-layer="425" to-port="0" />
+		<edge from-layer="413" from-port="5" to-layer="418" to-port="0" />
 		<edge from-layer="414" from-port="0" to-layer="418" to-port="1" />
 		<edge from-layer="415" from-port="0" to-layer="418" to-port="2" />
 		<edge from-layer="416" from-port="0" to-layer="418" to-port="3" />
@@ -63843,9 +68047,9 @@
 		<edge from-layer="448" from-port="0" to-layer="451" to-port="2" />
 		<edge from-layer="449" from-port="0" to-layer="451" to-port="3" />
 		<edge from-layer="450" from-port="0" to-layer="451" to-port="4" />
+		<edge from-layer="451" from-port="5" to-layer="463" to-port="0" />
 		<edge from-layer="451" from-port="5" to-layer="470" to-port="0" />
 		<edge from-layer="451" from-port="5" to-layer="456" to-port="0" />
-		<edge from-layer="451" from-port="5" to-layer="463" to-port="0" />
 		<edge from-layer="452" from-port="0" to-layer="456" to-port="1" />
 		<edge from-layer="453" from-port="0" to-layer="456" to-port="2" />
 		<edge from-layer="454" from-port="0" to-layer="456" to-port="3" />
@@ -63873,8 +68077,8 @@
 		<edge from-layer="476" from-port="0" to-layer="477" to-port="4" />
 		<edge from-layer="477" from-port="5" to-layer="478" to-port="1" />
 		<edge from-layer="478" from-port="2" to-layer="479" to-port="1" />
-		<edge from-layer="479" from-port="2" to-layer="480" to-port="1" />
 		<edge from-layer="479" from-port="2" to-layer="501" to-port="0" />
+		<edge from-layer="479" from-port="2" to-layer="480" to-port="1" />
 		<edge from-layer="480" from-port="2" to-layer="513" to-port="0" />
 		<edge from-layer="481" from-port="0" to-layer="485" to-port="0" />
 		<edge from-layer="482" from-port="0" to-layer="484" to-port="0" />
@@ -63894,19 +68098,19 @@
 		<edge from-layer="496" from-port="2" to-layer="497" to-port="0" />
 		<edge from-layer="497" from-port="1" to-layer="499" to-port="0" />
 		<edge from-layer="498" from-port="0" to-layer="499" to-port="1" />
-		<edge from-layer="499" from-port="3" to-layer="501" to-port="2" />
 		<edge from-layer="499" from-port="2" to-layer="501" to-port="1" />
+		<edge from-layer="499" from-port="3" to-layer="501" to-port="2" />
 		<edge from-layer="500" from-port="0" to-layer="501" to-port="3" />
-		<edge from-layer="501" from-port="4" to-layer="544" to-port="0" />
 		<edge from-layer="501" from-port="4" to-layer="532" to-port="0" />
 		<edge from-layer="501" from-port="4" to-layer="506" to-port="0" />
+		<edge from-layer="501" from-port="4" to-layer="544" to-port="0" />
 		<edge from-layer="502" from-port="0" to-layer="506" to-port="1" />
 		<edge from-layer="503" from-port="0" to-layer="506" to-port="2" />
 		<edge from-layer="504" from-port="0" to-layer="506" to-port="3" />
 		<edge from-layer="505" from-port="0" to-layer="506" to-port="4" />
-		<edge from-layer="506" from-port="5" to-layer="511" to-port="0" />
-		<edge from-layer="506" from-port="5" to-layer="525" to-port="0" />
 		<edge from-layer="506" from-port="5" to-layer="518" to-port="0" />
+		<edge from-layer="506" from-port="5" to-layer="525" to-port="0" />
+		<edge from-layer="506" from-port="5" to-layer="511" to-port="0" />
 		<edge from-layer="507" from-port="0" to-layer="511" to-port="1" />
 		<edge from-layer="508" from-port="0" to-layer="511" to-port="2" />
 		<edge from-layer="509" from-port="0" to-layer="511" to-port="3" />
@@ -63946,8 +68150,8 @@
 		<edge from-layer="542" from-port="0" to-layer="544" to-port="3" />
 		<edge from-layer="543" from-port="0" to-layer="544" to-port="4" />
 		<edge from-layer="544" from-port="5" to-layer="556" to-port="0" />
-		<edge from-layer="544" from-port="5" to-layer="563" to-port="0" />
 		<edge from-layer="544" from-port="5" to-layer="549" to-port="0" />
+		<edge from-layer="544" from-port="5" to-layer="563" to-port="0" />
 		<edge from-layer="545" from-port="0" to-layer="549" to-port="1" />
 		<edge from-layer="546" from-port="0" to-layer="549" to-port="2" />
 		<edge from-layer="547" from-port="0" to-layer="549" to-port="3" />
@@ -63975,8 +68179,8 @@
 		<edge from-layer="569" from-port="0" to-layer="570" to-port="4" />
 		<edge from-layer="570" from-port="5" to-layer="571" to-port="1" />
 		<edge from-layer="571" from-port="2" to-layer="572" to-port="1" />
-		<edge from-layer="572" from-port="2" to-layer="594" to-port="0" />
 		<edge from-layer="572" from-port="2" to-layer="573" to-port="1" />
+		<edge from-layer="572" from-port="2" to-layer="594" to-port="0" />
 		<edge from-layer="573" from-port="2" to-layer="606" to-port="0" />
 		<edge from-layer="574" from-port="0" to-layer="578" to-port="0" />
 		<edge from-layer="575" from-port="0" to-layer="577" to-port="0" />
@@ -63996,19 +68200,19 @@
 		<edge from-layer="589" from-port="2" to-layer="590" to-port="0" />
 		<edge from-layer="590" from-port="1" to-layer="592" to-port="0" />
 		<edge from-layer="591" from-port="0" to-layer="592" to-port="1" />
-		<edge from-layer="592" from-port="3" to-layer="594" to-port="2" />
 		<edge from-layer="592" from-port="2" to-layer="594" to-port="1" />
+		<edge from-layer="592" from-port="3" to-layer="594" to-port="2" />
 		<edge from-layer="593" from-port="0" to-layer="594" to-port="3" />
 		<edge from-layer="594" from-port="4" to-layer="625" to-port="0" />
-		<edge from-layer="594" from-port="4" to-layer="599" to-port="0" />
 		<edge from-layer="594" from-port="4" to-layer="637" to-port="0" />
+		<edge from-layer="594" from-port="4" to-layer="599" to-port="0" />
 		<edge from-layer="595" from-port="0" to-layer="599" to-port="1" />
 		<edge from-layer="596" from-port="0" to-layer="599" to-port="2" />
 		<edge from-layer="597" from-port="0" to-layer="599" to-port="3" />
 		<edge from-layer="598" from-port="0" to-layer="599" to-port="4" />
+		<edge from-layer="599" from-port="5" to-layer="604" to-port="0" />
 		<edge from-layer="599" from-port="5" to-layer="611" to-port="0" />
 		<edge from-layer="599" from-port="5" to-layer="618" to-port="0" />
-		<edge from-layer="599" from-port="5" to-layer="604" to-port="0" />
 		<edge from-layer="600" from-port="0" to-layer="604" to-port="1" />
 		<edge from-layer="601" from-port="0" to-layer="604" to-port="2" />
 		<edge from-layer="602" from-port="0" to-layer="604" to-port="3" />
@@ -64048,8 +68252,8 @@
 		<edge from-layer="635" from-port="0" to-layer="637" to-port="3" />
 		<edge from-layer="636" from-port="0" to-layer="637" to-port="4" />
 		<edge from-layer="637" from-port="5" to-layer="656" to-port="0" />
-		<edge from-layer="637" from-port="5" to-layer="642" to-port="0" />
 		<edge from-layer="637" from-port="5" to-layer="649" to-port="0" />
+		<edge from-layer="637" from-port="5" to-layer="642" to-port="0" />
 		<edge from-layer="638" from-port="0" to-layer="642" to-port="1" />
 		<edge from-layer="639" from-port="0" to-layer="642" to-port="2" />
 		<edge from-layer="640" from-port="0" to-layer="642" to-port="3" />
@@ -64109,8 +68313,8 @@
 		<edge from-layer="690" from-port="0" to-layer="692" to-port="3" />
 		<edge from-layer="691" from-port="0" to-layer="692" to-port="4" />
 		<edge from-layer="692" from-port="5" to-layer="697" to-port="0" />
-		<edge from-layer="692" from-port="5" to-layer="704" to-port="0" />
 		<edge from-layer="692" from-port="5" to-layer="711" to-port="0" />
+		<edge from-layer="692" from-port="5" to-layer="704" to-port="0" />
 		<edge from-layer="693" from-port="0" to-layer="697" to-port="1" />
 		<edge from-layer="694" from-port="0" to-layer="697" to-port="2" />
 		<edge from-layer="695" from-port="0" to-layer="697" to-port="3" />
@@ -64179,8 +68383,8 @@
 		<edge from-layer="755" from-port="0" to-layer="756" to-port="4" />
 		<edge from-layer="756" from-port="5" to-layer="757" to-port="1" />
 		<edge from-layer="757" from-port="2" to-layer="758" to-port="1" />
-		<edge from-layer="758" from-port="2" to-layer="780" to-port="0" />
 		<edge from-layer="758" from-port="2" to-layer="759" to-port="1" />
+		<edge from-layer="758" from-port="2" to-layer="780" to-port="0" />
 		<edge from-layer="759" from-port="2" to-layer="792" to-port="0" />
 		<edge from-layer="760" from-port="0" to-layer="764" to-port="0" />
 		<edge from-layer="761" from-port="0" to-layer="763" to-port="0" />
@@ -64203,15 +68407,15 @@
 		<edge from-layer="778" from-port="2" to-layer="780" to-port="1" />
 		<edge from-layer="778" from-port="3" to-layer="780" to-port="2" />
 		<edge from-layer="779" from-port="0" to-layer="780" to-port="3" />
-		<edge from-layer="780" from-port="4" to-layer="785" to-port="0" />
-		<edge from-layer="780" from-port="4" to-layer="823" to-port="0" />
 		<edge from-layer="780" from-port="4" to-layer="811" to-port="0" />
+		<edge from-layer="780" from-port="4" to-layer="823" to-port="0" />
+		<edge from-layer="780" from-port="4" to-layer="785" to-port="0" />
 		<edge from-layer="781" from-port="0" to-layer="785" to-port="1" />
 		<edge from-layer="782" from-port="0" to-layer="785" to-port="2" />
 		<edge from-layer="783" from-port="0" to-layer="785" to-port="3" />
 		<edge from-layer="784" from-port="0" to-layer="785" to-port="4" />
-		<edge from-layer="785" from-port="5" to-layer="804" to-port="0" />
 		<edge from-layer="785" from-port="5" to-layer="797" to-port="0" />
+		<edge from-layer="785" from-port="5" to-layer="804" to-port="0" />
 		<edge from-layer="785" from-port="5" to-layer="790" to-port="0" />
 		<edge from-layer="786" from-port="0" to-layer="790" to-port="1" />
 		<edge from-layer="787" from-port="0" to-layer="790" to-port="2" />
@@ -64252,8 +68456,8 @@
 		<edge from-layer="821" from-port="0" to-layer="823" to-port="3" />
 		<edge from-layer="822" from-port="0" to-layer="823" to-port="4" />
 		<edge from-layer="823" from-port="5" to-layer="828" to-port="0" />
-		<edge from-layer="823" from-port="5" to-layer="842" to-port="0" />
 		<edge from-layer="823" from-port="5" to-layer="835" to-port="0" />
+		<edge from-layer="823" from-port="5" to-layer="842" to-port="0" />
 		<edge from-layer="824" from-port="0" to-layer="828" to-port="1" />
 		<edge from-layer="825" from-port="0" to-layer="828" to-port="2" />
 		<edge from-layer="826" from-port="0" to-layer="828" to-port="3" />
@@ -64281,8 +68485,8 @@
 		<edge from-layer="848" from-port="0" to-layer="849" to-port="4" />
 		<edge from-layer="849" from-port="5" to-layer="850" to-port="1" />
 		<edge from-layer="850" from-port="2" to-layer="851" to-port="1" />
-		<edge from-layer="851" from-port="2" to-layer="852" to-port="1" />
 		<edge from-layer="851" from-port="2" to-layer="873" to-port="0" />
+		<edge from-layer="851" from-port="2" to-layer="852" to-port="1" />
 		<edge from-layer="852" from-port="2" to-layer="885" to-port="0" />
 		<edge from-layer="853" from-port="0" to-layer="857" to-port="0" />
 		<edge from-layer="854" from-port="0" to-layer="856" to-port="0" />
@@ -64313,8 +68517,8 @@
 		<edge from-layer="876" from-port="0" to-layer="878" to-port="3" />
 		<edge from-layer="877" from-port="0" to-layer="878" to-port="4" />
 		<edge from-layer="878" from-port="5" to-layer="883" to-port="0" />
-		<edge from-layer="878" from-port="5" to-layer="897" to-port="0" />
 		<edge from-layer="878" from-port="5" to-layer="890" to-port="0" />
+		<edge from-layer="878" from-port="5" to-layer="897" to-port="0" />
 		<edge from-layer="879" from-port="0" to-layer="883" to-port="1" />
 		<edge from-layer="880" from-port="0" to-layer="883" to-port="2" />
 		<edge from-layer="881" from-port="0" to-layer="883" to-port="3" />
@@ -64353,8 +68557,8 @@
 		<edge from-layer="913" from-port="0" to-layer="916" to-port="2" />
 		<edge from-layer="914" from-port="0" to-layer="916" to-port="3" />
 		<edge from-layer="915" from-port="0" to-layer="916" to-port="4" />
-		<edge from-layer="916" from-port="5" to-layer="928" to-port="0" />
 		<edge from-layer="916" from-port="5" to-layer="935" to-port="0" />
+		<edge from-layer="916" from-port="5" to-layer="928" to-port="0" />
 		<edge from-layer="916" from-port="5" to-layer="921" to-port="0" />
 		<edge from-layer="917" from-port="0" to-layer="921" to-port="1" />
 		<edge from-layer="918" from-port="0" to-layer="921" to-port="2" />
@@ -64383,8 +68587,8 @@
 		<edge from-layer="941" from-port="0" to-layer="942" to-port="4" />
 		<edge from-layer="942" from-port="5" to-layer="943" to-port="1" />
 		<edge from-layer="943" from-port="2" to-layer="944" to-port="1" />
-		<edge from-layer="944" from-port="2" to-layer="945" to-port="1" />
 		<edge from-layer="944" from-port="2" to-layer="966" to-port="0" />
+		<edge from-layer="944" from-port="2" to-layer="945" to-port="1" />
 		<edge from-layer="945" from-port="2" to-layer="978" to-port="0" />
 		<edge from-layer="946" from-port="0" to-layer="950" to-port="0" />
 		<edge from-layer="947" from-port="0" to-layer="949" to-port="0" />
@@ -64404,19 +68608,19 @@
 		<edge from-layer="961" from-port="2" to-layer="962" to-port="0" />
 		<edge from-layer="962" from-port="1" to-layer="964" to-port="0" />
 		<edge from-layer="963" from-port="0" to-layer="964" to-port="1" />
-		<edge from-layer="964" from-port="3" to-layer="966" to-port="2" />
 		<edge from-layer="964" from-port="2" to-layer="966" to-port="1" />
+		<edge from-layer="964" from-port="3" to-layer="966" to-port="2" />
 		<edge from-layer="965" from-port="0" to-layer="966" to-port="3" />
-		<edge from-layer="966" from-port="4" to-layer="971" to-port="0" />
 		<edge from-layer="966" from-port="4" to-layer="1009" to-port="0" />
+		<edge from-layer="966" from-port="4" to-layer="971" to-port="0" />
 		<edge from-layer="966" from-port="4" to-layer="997" to-port="0" />
 		<edge from-layer="967" from-port="0" to-layer="971" to-port="1" />
 		<edge from-layer="968" from-port="0" to-layer="971" to-port="2" />
 		<edge from-layer="969" from-port="0" to-layer="971" to-port="3" />
 		<edge from-layer="970" from-port="0" to-layer="971" to-port="4" />
 		<edge from-layer="971" from-port="5" to-layer="983" to-port="0" />
-		<edge from-layer="971" from-port="5" to-layer="990" to-port="0" />
 		<edge from-layer="971" from-port="5" to-layer="976" to-port="0" />
+		<edge from-layer="971" from-port="5" to-layer="990" to-port="0" />
 		<edge from-layer="972" from-port="0" to-layer="976" to-port="1" />
 		<edge from-layer="973" from-port="0" to-layer="976" to-port="2" />
 		<edge from-layer="974" from-port="0" to-layer="976" to-port="3" />
@@ -64442,8 +68646,8 @@
 		<edge from-layer="994" from-port="0" to-layer="997" to-port="2" />
 		<edge from-layer="995" from-port="0" to-layer="997" to-port="3" />
 		<edge from-layer="996" from-port="0" to-layer="997" to-port="4" />
-		<edge from-layer="997" from-port="5" to-layer="1035" to-port="0" />
 		<edge from-layer="997" from-port="5" to-layer="1002" to-port="0" />
+		<edge from-layer="997" from-port="5" to-layer="1035" to-port="0" />
 		<edge from-layer="998" from-port="0" to-layer="1002" to-port="1" />
 		<edge from-layer="999" from-port="0" to-layer="1002" to-port="2" />
 		<edge from-layer="1000" from-port="0" to-layer="1002" to-port="3" />
@@ -64455,8 +68659,8 @@
 		<edge from-layer="1006" from-port="0" to-layer="1009" to-port="2" />
 		<edge from-layer="1007" from-port="0" to-layer="1009" to-port="3" />
 		<edge from-layer="1008" from-port="0" to-layer="1009" to-port="4" />
-		<edge from-layer="1009" from-port="5" to-layer="1028" to-port="0" />
 		<edge from-layer="1009" from-port="5" to-layer="1014" to-port="0" />
+		<edge from-layer="1009" from-port="5" to-layer="1028" to-port="0" />
 		<edge from-layer="1009" from-port="5" to-layer="1021" to-port="0" />
 		<edge from-layer="1010" from-port="0" to-layer="1014" to-port="1" />
 		<edge from-layer="1011" from-port="0" to-layer="1014" to-port="2" />
@@ -64510,15 +68714,15 @@
 		<edge from-layer="1057" from-port="2" to-layer="1059" to-port="1" />
 		<edge from-layer="1058" from-port="0" to-layer="1059" to-port="3" />
 		<edge from-layer="1059" from-port="4" to-layer="1102" to-port="0" />
-		<edge from-layer="1059" from-port="4" to-layer="1090" to-port="0" />
 		<edge from-layer="1059" from-port="4" to-layer="1064" to-port="0" />
+		<edge from-layer="1059" from-port="4" to-layer="1090" to-port="0" />
 		<edge from-layer="1060" from-port="0" to-layer="1064" to-port="1" />
 		<edge from-layer="1061" from-port="0" to-layer="1064" to-port="2" />
 		<edge from-layer="1062" from-port="0" to-layer="1064" to-port="3" />
 		<edge from-layer="1063" from-port="0" to-layer="1064" to-port="4" />
 		<edge from-layer="1064" from-port="5" to-layer="1069" to-port="0" />
-		<edge from-layer="1064" from-port="5" to-layer="1083" to-port="0" />
 		<edge from-layer="1064" from-port="5" to-layer="1076" to-port="0" />
+		<edge from-layer="1064" from-port="5" to-layer="1083" to-port="0" />
 		<edge from-layer="1065" from-port="0" to-layer="1069" to-port="1" />
 		<edge from-layer="1066" from-port="0" to-layer="1069" to-port="2" />
 		<edge from-layer="1067" from-port="0" to-layer="1069" to-port="3" />
@@ -64544,8 +68748,8 @@
 		<edge from-layer="1087" from-port="0" to-layer="1090" to-port="2" />
 		<edge from-layer="1088" from-port="0" to-layer="1090" to-port="3" />
 		<edge from-layer="1089" from-port="0" to-layer="1090" to-port="4" />
-		<edge from-layer="1090" from-port="5" to-layer="1128" to-port="0" />
 		<edge from-layer="1090" from-port="5" to-layer="1095" to-port="0" />
+		<edge from-layer="1090" from-port="5" to-layer="1128" to-port="0" />
 		<edge from-layer="1091" from-port="0" to-layer="1095" to-port="1" />
 		<edge from-layer="1092" from-port="0" to-layer="1095" to-port="2" />
 		<edge from-layer="1093" from-port="0" to-layer="1095" to-port="3" />
@@ -64557,9 +68761,9 @@
 		<edge from-layer="1099" from-port="0" to-layer="1102" to-port="2" />
 		<edge from-layer="1100" from-port="0" to-layer="1102" to-port="3" />
 		<edge from-layer="1101" from-port="0" to-layer="1102" to-port="4" />
-		<edge from-layer="1102" from-port="5" to-layer="1107" to-port="0" />
-		<edge from-layer="1102" from-port="5" to-layer="1114" to-port="0" />
 		<edge from-layer="1102" from-port="5" to-layer="1121" to-port="0" />
+		<edge from-layer="1102" from-port="5" to-layer="1114" to-port="0" />
+		<edge from-layer="1102" from-port="5" to-layer="1107" to-port="0" />
 		<edge from-layer="1103" from-port="0" to-layer="1107" to-port="1" />
 		<edge from-layer="1104" from-port="0" to-layer="1107" to-port="2" />
 		<edge from-layer="1105" from-port="0" to-layer="1107" to-port="3" />
@@ -64608,18 +68812,18 @@
 		<edge from-layer="1147" from-port="2" to-layer="1148" to-port="0" />
 		<edge from-layer="1148" from-port="1" to-layer="1150" to-port="0" />
 		<edge from-layer="1149" from-port="0" to-layer="1150" to-port="1" />
-		<edge from-layer="1150" from-port="2" to-layer="1152" to-port="1" />
 		<edge from-layer="1150" from-port="3" to-layer="1152" to-port="2" />
+		<edge from-layer="1150" from-port="2" to-layer="1152" to-port="1" />
 		<edge from-layer="1151" from-port="0" to-layer="1152" to-port="3" />
-		<edge from-layer="1152" from-port="4" to-layer="1157" to-port="0" />
 		<edge from-layer="1152" from-port="4" to-layer="1195" to-port="0" />
 		<edge from-layer="1152" from-port="4" to-layer="1183" to-port="0" />
+		<edge from-layer="1152" from-port="4" to-layer="1157" to-port="0" />
 		<edge from-layer="1153" from-port="0" to-layer="1157" to-port="1" />
 		<edge from-layer="1154" from-port="0" to-layer="1157" to-port="2" />
 		<edge from-layer="1155" from-port="0" to-layer="1157" to-port="3" />
 		<edge from-layer="1156" from-port="0" to-layer="1157" to-port="4" />
-		<edge from-layer="1157" from-port="5" to-layer="1176" to-port="0" />
 		<edge from-layer="1157" from-port="5" to-layer="1162" to-port="0" />
+		<edge from-layer="1157" from-port="5" to-layer="1176" to-port="0" />
 		<edge from-layer="1157" from-port="5" to-layer="1169" to-port="0" />
 		<edge from-layer="1158" from-port="0" to-layer="1162" to-port="1" />
 		<edge from-layer="1159" from-port="0" to-layer="1162" to-port="2" />
@@ -64659,8 +68863,8 @@
 		<edge from-layer="1192" from-port="0" to-layer="1195" to-port="2" />
 		<edge from-layer="1193" from-port="0" to-layer="1195" to-port="3" />
 		<edge from-layer="1194" from-port="0" to-layer="1195" to-port="4" />
-		<edge from-layer="1195" from-port="5" to-layer="1214" to-port="0" />
 		<edge from-layer="1195" from-port="5" to-layer="1207" to-port="0" />
+		<edge from-layer="1195" from-port="5" to-layer="1214" to-port="0" />
 		<edge from-layer="1195" from-port="5" to-layer="1200" to-port="0" />
 		<edge from-layer="1196" from-port="0" to-layer="1200" to-port="1" />
 		<edge from-layer="1197" from-port="0" to-layer="1200" to-port="2" />
@@ -64713,16 +68917,16 @@
 		<edge from-layer="1243" from-port="2" to-layer="1245" to-port="1" />
 		<edge from-layer="1243" from-port="3" to-layer="1245" to-port="2" />
 		<edge from-layer="1244" from-port="0" to-layer="1245" to-port="3" />
-		<edge from-layer="1245" from-port="4" to-layer="1250" to-port="0" />
 		<edge from-layer="1245" from-port="4" to-layer="1288" to-port="0" />
 		<edge from-layer="1245" from-port="4" to-layer="1276" to-port="0" />
+		<edge from-layer="1245" from-port="4" to-layer="1250" to-port="0" />
 		<edge from-layer="1246" from-port="0" to-layer="1250" to-port="1" />
 		<edge from-layer="1247" from-port="0" to-layer="1250" to-port="2" />
 		<edge from-layer="1248" from-port="0" to-layer="1250" to-port="3" />
 		<edge from-layer="1249" from-port="0" to-layer="1250" to-port="4" />
+		<edge from-layer="1250" from-port="5" to-layer="1269" to-port="0" />
 		<edge from-layer="1250" from-port="5" to-layer="1262" to-port="0" />
 		<edge from-layer="1250" from-port="5" to-layer="1255" to-port="0" />
-		<edge from-layer="1250" from-port="5" to-layer="1269" to-port="0" />
 		<edge from-layer="1251" from-port="0" to-layer="1255" to-port="1" />
 		<edge from-layer="1252" from-port="0" to-layer="1255" to-port="2" />
 		<edge from-layer="1253" from-port="0" to-layer="1255" to-port="3" />
@@ -64761,8 +68965,8 @@
 		<edge from-layer="1285" from-port="0" to-layer="1288" to-port="2" />
 		<edge from-layer="1286" from-port="0" to-layer="1288" to-port="3" />
 		<edge from-layer="1287" from-port="0" to-layer="1288" to-port="4" />
-		<edge from-layer="1288" from-port="5" to-layer="1307" to-port="0" />
 		<edge from-layer="1288" from-port="5" to-layer="1300" to-port="0" />
+		<edge from-layer="1288" from-port="5" to-layer="1307" to-port="0" />
 		<edge from-layer="1288" from-port="5" to-layer="1293" to-port="0" />
 		<edge from-layer="1289" from-port="0" to-layer="1293" to-port="1" />
 		<edge from-layer="1290" from-port="0" to-layer="1293" to-port="2" />
@@ -64815,16 +69019,16 @@
 		<edge from-layer="1336" from-port="2" to-layer="1338" to-port="1" />
 		<edge from-layer="1336" from-port="3" to-layer="1338" to-port="2" />
 		<edge from-layer="1337" from-port="0" to-layer="1338" to-port="3" />
-		<edge from-layer="1338" from-port="4" to-layer="1343" to-port="0" />
 		<edge from-layer="1338" from-port="4" to-layer="1369" to-port="0" />
+		<edge from-layer="1338" from-port="4" to-layer="1343" to-port="0" />
 		<edge from-layer="1338" from-port="4" to-layer="1381" to-port="0" />
 		<edge from-layer="1339" from-port="0" to-layer="1343" to-port="1" />
 		<edge from-layer="1340" from-port="0" to-layer="1343" to-port="2" />
 		<edge from-layer="1341" from-port="0" to-layer="1343" to-port="3" />
 		<edge from-layer="1342" from-port="0" to-layer="1343" to-port="4" />
+		<edge from-layer="1343" from-port="5" to-layer="1348" to-port="0" />
 		<edge from-layer="1343" from-port="5" to-layer="1362" to-port="0" />
 		<edge from-layer="1343" from-port="5" to-layer="1355" to-port="0" />
-		<edge from-layer="1343" from-port="5" to-layer="1348" to-port="0" />
 		<edge from-layer="1344" from-port="0" to-layer="1348" to-port="1" />
 		<edge from-layer="1345" from-port="0" to-layer="1348" to-port="2" />
 		<edge from-layer="1346" from-port="0" to-layer="1348" to-port="3" />
@@ -64863,9 +69067,9 @@
 		<edge from-layer="1378" from-port="0" to-layer="1381" to-port="2" />
 		<edge from-layer="1379" from-port="0" to-layer="1381" to-port="3" />
 		<edge from-layer="1380" from-port="0" to-layer="1381" to-port="4" />
-		<edge from-layer="1381" from-port="5" to-layer="1400" to-port="0" />
 		<edge from-layer="1381" from-port="5" to-layer="1386" to-port="0" />
 		<edge from-layer="1381" from-port="5" to-layer="1393" to-port="0" />
+		<edge from-layer="1381" from-port="5" to-layer="1400" to-port="0" />
 		<edge from-layer="1382" from-port="0" to-layer="1386" to-port="1" />
 		<edge from-layer="1383" from-port="0" to-layer="1386" to-port="2" />
 		<edge from-layer="1384" from-port="0" to-layer="1386" to-port="3" />
@@ -64893,8 +69097,8 @@
 		<edge from-layer="1406" from-port="0" to-layer="1407" to-port="4" />
 		<edge from-layer="1407" from-port="5" to-layer="1408" to-port="1" />
 		<edge from-layer="1408" from-port="2" to-layer="1409" to-port="1" />
-		<edge from-layer="1409" from-port="2" to-layer="1410" to-port="1" />
 		<edge from-layer="1409" from-port="2" to-layer="1431" to-port="0" />
+		<edge from-layer="1409" from-port="2" to-layer="1410" to-port="1" />
 		<edge from-layer="1410" from-port="2" to-layer="1443" to-port="0" />
 		<edge from-layer="1411" from-port="0" to-layer="1415" to-port="0" />
 		<edge from-layer="1412" from-port="0" to-layer="1414" to-port="0" />
@@ -64917,16 +69121,16 @@
 		<edge from-layer="1429" from-port="2" to-layer="1431" to-port="1" />
 		<edge from-layer="1429" from-port="3" to-layer="1431" to-port="2" />
 		<edge from-layer="1430" from-port="0" to-layer="1431" to-port="3" />
+		<edge from-layer="1431" from-port="4" to-layer="1474" to-port="0" />
 		<edge from-layer="1431" from-port="4" to-layer="1462" to-port="0" />
 		<edge from-layer="1431" from-port="4" to-layer="1436" to-port="0" />
-		<edge from-layer="1431" from-port="4" to-layer="1474" to-port="0" />
 		<edge from-layer="1432" from-port="0" to-layer="1436" to-port="1" />
 		<edge from-layer="1433" from-port="0" to-layer="1436" to-port="2" />
 		<edge from-layer="1434" from-port="0" to-layer="1436" to-port="3" />
 		<edge from-layer="1435" from-port="0" to-layer="1436" to-port="4" />
+		<edge from-layer="1436" from-port="5" to-layer="1441" to-port="0" />
 		<edge from-layer="1436" from-port="5" to-layer="1448" to-port="0" />
 		<edge from-layer="1436" from-port="5" to-layer="1455" to-port="0" />
-		<edge from-layer="1436" from-port="5" to-layer="1441" to-port="0" />
 		<edge from-layer="1437" from-port="0" to-layer="1441" to-port="1" />
 		<edge from-layer="1438" from-port="0" to-layer="1441" to-port="2" />
 		<edge from-layer="1439" from-port="0" to-layer="1441" to-port="3" />
@@ -64952,8 +69156,8 @@
 		<edge from-layer="1459" from-port="0" to-layer="1462" to-port="2" />
 		<edge from-layer="1460" from-port="0" to-layer="1462" to-port="3" />
 		<edge from-layer="1461" from-port="0" to-layer="1462" to-port="4" />
-		<edge from-layer="1462" from-port="5" to-layer="1500" to-port="0" />
 		<edge from-layer="1462" from-port="5" to-layer="1467" to-port="0" />
+		<edge from-layer="1462" from-port="5" to-layer="1500" to-port="0" />
 		<edge from-layer="1463" from-port="0" to-layer="1467" to-port="1" />
 		<edge from-layer="1464" from-port="0" to-layer="1467" to-port="2" />
 		<edge from-layer="1465" from-port="0" to-layer="1467" to-port="3" />
@@ -64965,8 +69169,8 @@
 		<edge from-layer="1471" from-port="0" to-layer="1474" to-port="2" />
 		<edge from-layer="1472" from-port="0" to-layer="1474" to-port="3" />
 		<edge from-layer="1473" from-port="0" to-layer="1474" to-port="4" />
-		<edge from-layer="1474" from-port="5" to-layer="1486" to-port="0" />
 		<edge from-layer="1474" from-port="5" to-layer="1479" to-port="0" />
+		<edge from-layer="1474" from-port="5" to-layer="1486" to-port="0" />
 		<edge from-layer="1474" from-port="5" to-layer="1493" to-port="0" />
 		<edge from-layer="1475" from-port="0" to-layer="1479" to-port="1" />
 		<edge from-layer="1476" from-port="0" to-layer="1479" to-port="2" />
@@ -65020,8 +69224,8 @@
 		<edge from-layer="1522" from-port="3" to-layer="1524" to-port="2" />
 		<edge from-layer="1523" from-port="0" to-layer="1524" to-port="3" />
 		<edge from-layer="1524" from-port="4" to-layer="1529" to-port="0" />
-		<edge from-layer="1524" from-port="4" to-layer="1567" to-port="0" />
 		<edge from-layer="1524" from-port="4" to-layer="1555" to-port="0" />
+		<edge from-layer="1524" from-port="4" to-layer="1567" to-port="0" />
 		<edge from-layer="1525" from-port="0" to-layer="1529" to-port="1" />
 		<edge from-layer="1526" from-port="0" to-layer="1529" to-port="2" />
 		<edge from-layer="1527" from-port="0" to-layer="1529" to-port="3" />
@@ -65067,9 +69271,9 @@
 		<edge from-layer="1564" from-port="0" to-layer="1567" to-port="2" />
 		<edge from-layer="1565" from-port="0" to-layer="1567" to-port="3" />
 		<edge from-layer="1566" from-port="0" to-layer="1567" to-port="4" />
-		<edge from-layer="1567" from-port="5" to-layer="1572" to-port="0" />
 		<edge from-layer="1567" from-port="5" to-layer="1579" to-port="0" />
 		<edge from-layer="1567" from-port="5" to-layer="1586" to-port="0" />
+		<edge from-layer="1567" from-port="5" to-layer="1572" to-port="0" />
 		<edge from-layer="1568" from-port="0" to-layer="1572" to-port="1" />
 		<edge from-layer="1569" from-port="0" to-layer="1572" to-port="2" />
 		<edge from-layer="1570" from-port="0" to-layer="1572" to-port="3" />
@@ -65118,19 +69322,19 @@
 		<edge from-layer="1612" from-port="2" to-layer="1613" to-port="0" />
 		<edge from-layer="1613" from-port="1" to-layer="1615" to-port="0" />
 		<edge from-layer="1614" from-port="0" to-layer="1615" to-port="1" />
-		<edge from-layer="1615" from-port="2" to-layer="1617" to-port="1" />
 		<edge from-layer="1615" from-port="3" to-layer="1617" to-port="2" />
+		<edge from-layer="1615" from-port="2" to-layer="1617" to-port="1" />
 		<edge from-layer="1616" from-port="0" to-layer="1617" to-port="3" />
-		<edge from-layer="1617" from-port="4" to-layer="1648" to-port="0" />
-		<edge from-layer="1617" from-port="4" to-layer="1660" to-port="0" />
 		<edge from-layer="1617" from-port="4" to-layer="1622" to-port="0" />
+		<edge from-layer="1617" from-port="4" to-layer="1660" to-port="0" />
+		<edge from-layer="1617" from-port="4" to-layer="1648" to-port="0" />
 		<edge from-layer="1618" from-port="0" to-layer="1622" to-port="1" />
 		<edge from-layer="1619" from-port="0" to-layer="1622" to-port="2" />
 		<edge from-layer="1620" from-port="0" to-layer="1622" to-port="3" />
 		<edge from-layer="1621" from-port="0" to-layer="1622" to-port="4" />
 		<edge from-layer="1622" from-port="5" to-layer="1627" to-port="0" />
-		<edge from-layer="1622" from-port="5" to-layer="1641" to-port="0" />
 		<edge from-layer="1622" from-port="5" to-layer="1634" to-port="0" />
+		<edge from-layer="1622" from-port="5" to-layer="1641" to-port="0" />
 		<edge from-layer="1623" from-port="0" to-layer="1627" to-port="1" />
 		<edge from-layer="1624" from-port="0" to-layer="1627" to-port="2" />
 		<edge from-layer="1625" from-port="0" to-layer="1627" to-port="3" />
@@ -65169,8 +69373,8 @@
 		<edge from-layer="1657" from-port="0" to-layer="1660" to-port="2" />
 		<edge from-layer="1658" from-port="0" to-layer="1660" to-port="3" />
 		<edge from-layer="1659" from-port="0" to-layer="1660" to-port="4" />
-		<edge from-layer="1660" from-port="5" to-layer="1665" to-port="0" />
 		<edge from-layer="1660" from-port="5" to-layer="1679" to-port="0" />
+		<edge from-layer="1660" from-port="5" to-layer="1665" to-port="0" />
 		<edge from-layer="1660" from-port="5" to-layer="1672" to-port="0" />
 		<edge from-layer="1661" from-port="0" to-layer="1665" to-port="1" />
 		<edge from-layer="1662" from-port="0" to-layer="1665" to-port="2" />
@@ -65220,12 +69424,12 @@
 		<edge from-layer="1705" from-port="2" to-layer="1706" to-port="0" />
 		<edge from-layer="1706" from-port="1" to-layer="1708" to-port="0" />
 		<edge from-layer="1707" from-port="0" to-layer="1708" to-port="1" />
-		<edge from-layer="1708" from-port="2" to-layer="1710" to-port="1" />
 		<edge from-layer="1708" from-port="3" to-layer="1710" to-port="2" />
+		<edge from-layer="1708" from-port="2" to-layer="1710" to-port="1" />
 		<edge from-layer="1709" from-port="0" to-layer="1710" to-port="3" />
+		<edge from-layer="1710" from-port="4" to-layer="1741" to-port="0" />
 		<edge from-layer="1710" from-port="4" to-layer="1715" to-port="0" />
 		<edge from-layer="1710" from-port="4" to-layer="1753" to-port="0" />
-		<edge from-layer="1710" from-port="4" to-layer="1741" to-port="0" />
 		<edge from-layer="1711" from-port="0" to-layer="1715" to-port="1" />
 		<edge from-layer="1712" from-port="0" to-layer="1715" to-port="2" />
 		<edge from-layer="1713" from-port="0" to-layer="1715" to-port="3" />
@@ -65271,9 +69475,9 @@
 		<edge from-layer="1750" from-port="0" to-layer="1753" to-port="2" />
 		<edge from-layer="1751" from-port="0" to-layer="1753" to-port="3" />
 		<edge from-layer="1752" from-port="0" to-layer="1753" to-port="4" />
-		<edge from-layer="1753" from-port="5" to-layer="1765" to-port="0" />
-		<edge from-layer="1753" from-port="5" to-layer="1772" to-port="0" />
 		<edge from-layer="1753" from-port="5" to-layer="1758" to-port="0" />
+		<edge from-layer="1753" from-port="5" to-layer="1772" to-port="0" />
+		<edge from-layer="1753" from-port="5" to-layer="1765" to-port="0" />
 		<edge from-layer="1754" from-port="0" to-layer="1758" to-port="1" />
 		<edge from-layer="1755" from-port="0" to-layer="1758" to-port="2" />
 		<edge from-layer="1756" from-port="0" to-layer="1758" to-port="3" />
@@ -65322,19 +69526,19 @@
 		<edge from-layer="1798" from-port="2" to-layer="1799" to-port="0" />
 		<edge from-layer="1799" from-port="1" to-layer="1801" to-port="0" />
 		<edge from-layer="1800" from-port="0" to-layer="1801" to-port="1" />
-		<edge from-layer="1801" from-port="2" to-layer="1803" to-port="1" />
 		<edge from-layer="1801" from-port="3" to-layer="1803" to-port="2" />
+		<edge from-layer="1801" from-port="2" to-layer="1803" to-port="1" />
 		<edge from-layer="1802" from-port="0" to-layer="1803" to-port="3" />
-		<edge from-layer="1803" from-port="4" to-layer="1808" to-port="0" />
 		<edge from-layer="1803" from-port="4" to-layer="1834" to-port="0" />
 		<edge from-layer="1803" from-port="4" to-layer="1846" to-port="0" />
+		<edge from-layer="1803" from-port="4" to-layer="1808" to-port="0" />
 		<edge from-layer="1804" from-port="0" to-layer="1808" to-port="1" />
 		<edge from-layer="1805" from-port="0" to-layer="1808" to-port="2" />
 		<edge from-layer="1806" from-port="0" to-layer="1808" to-port="3" />
 		<edge from-layer="1807" from-port="0" to-layer="1808" to-port="4" />
-		<edge from-layer="1808" from-port="5" to-layer="1827" to-port="0" />
 		<edge from-layer="1808" from-port="5" to-layer="1820" to-port="0" />
 		<edge from-layer="1808" from-port="5" to-layer="1813" to-port="0" />
+		<edge from-layer="1808" from-port="5" to-layer="1827" to-port="0" />
 		<edge from-layer="1809" from-port="0" to-layer="1813" to-port="1" />
 		<edge from-layer="1810" from-port="0" to-layer="1813" to-port="2" />
 		<edge from-layer="1811" from-port="0" to-layer="1813" to-port="3" />
@@ -65360,8 +69564,8 @@
 		<edge from-layer="1831" from-port="0" to-layer="1834" to-port="2" />
 		<edge from-layer="1832" from-port="0" to-layer="1834" to-port="3" />
 		<edge from-layer="1833" from-port="0" to-layer="1834" to-port="4" />
-		<edge from-layer="1834" from-port="5" to-layer="1872" to-port="0" />
 		<edge from-layer="1834" from-port="5" to-layer="1839" to-port="0" />
+		<edge from-layer="1834" from-port="5" to-layer="1872" to-port="0" />
 		<edge from-layer="1835" from-port="0" to-layer="1839" to-port="1" />
 		<edge from-layer="1836" from-port="0" to-layer="1839" to-port="2" />
 		<edge from-layer="1837" from-port="0" to-layer="1839" to-port="3" />
@@ -65373,9 +69577,9 @@
 		<edge from-layer="1843" from-port="0" to-layer="1846" to-port="2" />
 		<edge from-layer="1844" from-port="0" to-layer="1846" to-port="3" />
 		<edge from-layer="1845" from-port="0" to-layer="1846" to-port="4" />
+		<edge from-layer="1846" from-port="5" to-layer="1851" to-port="0" />
 		<edge from-layer="1846" from-port="5" to-layer="1865" to-port="0" />
 		<edge from-layer="1846" from-port="5" to-layer="1858" to-port="0" />
-		<edge from-layer="1846" from-port="5" to-layer="1851" to-port="0" />
 		<edge from-layer="1847" from-port="0" to-layer="1851" to-port="1" />
 		<edge from-layer="1848" from-port="0" to-layer="1851" to-port="2" />
 		<edge from-layer="1849" from-port="0" to-layer="1851" to-port="3" />
@@ -65403,8 +69607,8 @@
 		<edge from-layer="1871" from-port="0" to-layer="1872" to-port="4" />
 		<edge from-layer="1872" from-port="5" to-layer="1873" to-port="1" />
 		<edge from-layer="1873" from-port="2" to-layer="1874" to-port="1" />
-		<edge from-layer="1874" from-port="2" to-layer="1896" to-port="0" />
 		<edge from-layer="1874" from-port="2" to-layer="1875" to-port="1" />
+		<edge from-layer="1874" from-port="2" to-layer="1896" to-port="0" />
 		<edge from-layer="1875" from-port="2" to-layer="1908" to-port="0" />
 		<edge from-layer="1876" from-port="0" to-layer="1880" to-port="0" />
 		<edge from-layer="1877" from-port="0" to-layer="1879" to-port="0" />
@@ -65434,9 +69638,9 @@
 		<edge from-layer="1898" from-port="0" to-layer="1901" to-port="2" />
 		<edge from-layer="1899" from-port="0" to-layer="1901" to-port="3" />
 		<edge from-layer="1900" from-port="0" to-layer="1901" to-port="4" />
-		<edge from-layer="1901" from-port="5" to-layer="1913" to-port="0" />
-		<edge from-layer="1901" from-port="5" to-layer="1920" to-port="0" />
 		<edge from-layer="1901" from-port="5" to-layer="1906" to-port="0" />
+		<edge from-layer="1901" from-port="5" to-layer="1920" to-port="0" />
+		<edge from-layer="1901" from-port="5" to-layer="1913" to-port="0" />
 		<edge from-layer="1902" from-port="0" to-layer="1906" to-port="1" />
 		<edge from-layer="1903" from-port="0" to-layer="1906" to-port="2" />
 		<edge from-layer="1904" from-port="0" to-layer="1906" to-port="3" />
@@ -65462,8 +69666,8 @@
 		<edge from-layer="1924" from-port="0" to-layer="1927" to-port="2" />
 		<edge from-layer="1925" from-port="0" to-layer="1927" to-port="3" />
 		<edge from-layer="1926" from-port="0" to-layer="1927" to-port="4" />
-		<edge from-layer="1927" from-port="5" to-layer="1932" to-port="0" />
 		<edge from-layer="1927" from-port="5" to-layer="1965" to-port="0" />
+		<edge from-layer="1927" from-port="5" to-layer="1932" to-port="0" />
 		<edge from-layer="1928" from-port="0" to-layer="1932" to-port="1" />
 		<edge from-layer="1929" from-port="0" to-layer="1932" to-port="2" />
 		<edge from-layer="1930" from-port="0" to-layer="1932" to-port="3" />
@@ -65475,9 +69679,9 @@
 		<edge from-layer="1936" from-port="0" to-layer="1939" to-port="2" />
 		<edge from-layer="1937" from-port="0" to-layer="1939" to-port="3" />
 		<edge from-layer="1938" from-port="0" to-layer="1939" to-port="4" />
+		<edge from-layer="1939" from-port="5" to-layer="1958" to-port="0" />
 		<edge from-layer="1939" from-port="5" to-layer="1944" to-port="0" />
 		<edge from-layer="1939" from-port="5" to-layer="1951" to-port="0" />
-		<edge from-layer="1939" from-port="5" to-layer="1958" to-port="0" />
 		<edge from-layer="1940" from-port="0" to-layer="1944" to-port="1" />
 		<edge from-layer="1941" from-port="0" to-layer="1944" to-port="2" />
 		<edge from-layer="1942" from-port="0" to-layer="1944" to-port="3" />
@@ -65505,8 +69709,8 @@
 		<edge from-layer="1964" from-port="0" to-layer="1965" to-port="4" />
 		<edge from-layer="1965" from-port="5" to-layer="1966" to-port="1" />
 		<edge from-layer="1966" from-port="2" to-layer="1967" to-port="1" />
-		<edge from-layer="1967" from-port="2" to-layer="1968" to-port="1" />
 		<edge from-layer="1967" from-port="2" to-layer="1989" to-port="0" />
+		<edge from-layer="1967" from-port="2" to-layer="1968" to-port="1" />
 		<edge from-layer="1968" from-port="2" to-layer="2001" to-port="0" />
 		<edge from-layer="1969" from-port="0" to-layer="1973" to-port="0" />
 		<edge from-layer="1970" from-port="0" to-layer="1972" to-port="0" />
@@ -65526,12 +69730,12 @@
 		<edge from-layer="1984" from-port="2" to-layer="1985" to-port="0" />
 		<edge from-layer="1985" from-port="1" to-layer="1987" to-port="0" />
 		<edge from-layer="1986" from-port="0" to-layer="1987" to-port="1" />
-		<edge from-layer="1987" from-port="3" to-layer="1989" to-port="2" />
 		<edge from-layer="1987" from-port="2" to-layer="1989" to-port="1" />
+		<edge from-layer="1987" from-port="3" to-layer="1989" to-port="2" />
 		<edge from-layer="1988" from-port="0" to-layer="1989" to-port="3" />
-		<edge from-layer="1989" from-port="4" to-layer="1994" to-port="0" />
-		<edge from-layer="1989" from-port="4" to-layer="2020" to-port="0" />
 		<edge from-layer="1989" from-port="4" to-layer="2032" to-port="0" />
+		<edge from-layer="1989" from-port="4" to-layer="2020" to-port="0" />
+		<edge from-layer="1989" from-port="4" to-layer="1994" to-port="0" />
 		<edge from-layer="1990" from-port="0" to-layer="1994" to-port="1" />
 		<edge from-layer="1991" from-port="0" to-layer="1994" to-port="2" />
 		<edge from-layer="1992" from-port="0" to-layer="1994" to-port="3" />
@@ -65564,8 +69768,8 @@
 		<edge from-layer="2017" from-port="0" to-layer="2020" to-port="2" />
 		<edge from-layer="2018" from-port="0" to-layer="2020" to-port="3" />
 		<edge from-layer="2019" from-port="0" to-layer="2020" to-port="4" />
-		<edge from-layer="2020" from-port="5" to-layer="2058" to-port="0" />
 		<edge from-layer="2020" from-port="5" to-layer="2025" to-port="0" />
+		<edge from-layer="2020" from-port="5" to-layer="2058" to-port="0" />
 		<edge from-layer="2021" from-port="0" to-layer="2025" to-port="1" />
 		<edge from-layer="2022" from-port="0" to-layer="2025" to-port="2" />
 		<edge from-layer="2023" from-port="0" to-layer="2025" to-port="3" />
@@ -65578,8 +69782,8 @@
 		<edge from-layer="2030" from-port="0" to-layer="2032" to-port="3" />
 		<edge from-layer="2031" from-port="0" to-layer="2032" to-port="4" />
 		<edge from-layer="2032" from-port="5" to-layer="2051" to-port="0" />
-		<edge from-layer="2032" from-port="5" to-layer="2037" to-port="0" />
 		<edge from-layer="2032" from-port="5" to-layer="2044" to-port="0" />
+		<edge from-layer="2032" from-port="5" to-layer="2037" to-port="0" />
 		<edge from-layer="2033" from-port="0" to-layer="2037" to-port="1" />
 		<edge from-layer="2034" from-port="0" to-layer="2037" to-port="2" />
 		<edge from-layer="2035" from-port="0" to-layer="2037" to-port="3" />
@@ -65628,8 +69832,8 @@
 		<edge from-layer="2077" from-port="2" to-layer="2078" to-port="0" />
 		<edge from-layer="2078" from-port="1" to-layer="2080" to-port="0" />
 		<edge from-layer="2079" from-port="0" to-layer="2080" to-port="1" />
-		<edge from-layer="2080" from-port="2" to-layer="2082" to-port="1" />
 		<edge from-layer="2080" from-port="3" to-layer="2082" to-port="2" />
+		<edge from-layer="2080" from-port="2" to-layer="2082" to-port="1" />
 		<edge from-layer="2081" from-port="0" to-layer="2082" to-port="3" />
 		<edge from-layer="2082" from-port="4" to-layer="2125" to-port="0" />
 		<edge from-layer="2082" from-port="4" to-layer="2087" to-port="0" />
@@ -65638,8 +69842,8 @@
 		<edge from-layer="2084" from-port="0" to-layer="2087" to-port="2" />
 		<edge from-layer="2085" from-port="0" to-layer="2087" to-port="3" />
 		<edge from-layer="2086" from-port="0" to-layer="2087" to-port="4" />
-		<edge from-layer="2087" from-port="5" to-layer="2092" to-port="0" />
 		<edge from-layer="2087" from-port="5" to-layer="2099" to-port="0" />
+		<edge from-layer="2087" from-port="5" to-layer="2092" to-port="0" />
 		<edge from-layer="2087" from-port="5" to-layer="2106" to-port="0" />
 		<edge from-layer="2088" from-port="0" to-layer="2092" to-port="1" />
 		<edge from-layer="2089" from-port="0" to-layer="2092" to-port="2" />
@@ -65666,8 +69870,8 @@
 		<edge from-layer="2110" from-port="0" to-layer="2113" to-port="2" />
 		<edge from-layer="2111" from-port="0" to-layer="2113" to-port="3" />
 		<edge from-layer="2112" from-port="0" to-layer="2113" to-port="4" />
-		<edge from-layer="2113" from-port="5" to-layer="2151" to-port="0" />
 		<edge from-layer="2113" from-port="5" to-layer="2118" to-port="0" />
+		<edge from-layer="2113" from-port="5" to-layer="2151" to-port="0" />
 		<edge from-layer="2114" from-port="0" to-layer="2118" to-port="1" />
 		<edge from-layer="2115" from-port="0" to-layer="2118" to-port="2" />
 		<edge from-layer="2116" from-port="0" to-layer="2118" to-port="3" />
@@ -65734,15 +69938,15 @@
 		<edge from-layer="2173" from-port="3" to-layer="2175" to-port="2" />
 		<edge from-layer="2174" from-port="0" to-layer="2175" to-port="3" />
 		<edge from-layer="2175" from-port="4" to-layer="2218" to-port="0" />
-		<edge from-layer="2175" from-port="4" to-layer="2180" to-port="0" />
 		<edge from-layer="2175" from-port="4" to-layer="2206" to-port="0" />
+		<edge from-layer="2175" from-port="4" to-layer="2180" to-port="0" />
 		<edge from-layer="2176" from-port="0" to-layer="2180" to-port="1" />
 		<edge from-layer="2177" from-port="0" to-layer="2180" to-port="2" />
 		<edge from-layer="2178" from-port="0" to-layer="2180" to-port="3" />
 		<edge from-layer="2179" from-port="0" to-layer="2180" to-port="4" />
+		<edge from-layer="2180" from-port="5" to-layer="2199" to-port="0" />
 		<edge from-layer="2180" from-port="5" to-layer="2192" to-port="0" />
 		<edge from-layer="2180" from-port="5" to-layer="2185" to-port="0" />
-		<edge from-layer="2180" from-port="5" to-layer="2199" to-port="0" />
 		<edge from-layer="2181" from-port="0" to-layer="2185" to-port="1" />
 		<edge from-layer="2182" from-port="0" to-layer="2185" to-port="2" />
 		<edge from-layer="2183" from-port="0" to-layer="2185" to-port="3" />
@@ -65768,8 +69972,8 @@
 		<edge from-layer="2203" from-port="0" to-layer="2206" to-port="2" />
 		<edge from-layer="2204" from-port="0" to-layer="2206" to-port="3" />
 		<edge from-layer="2205" from-port="0" to-layer="2206" to-port="4" />
-		<edge from-layer="2206" from-port="5" to-layer="2211" to-port="0" />
 		<edge from-layer="2206" from-port="5" to-layer="2244" to-port="0" />
+		<edge from-layer="2206" from-port="5" to-layer="2211" to-port="0" />
 		<edge from-layer="2207" from-port="0" to-layer="2211" to-port="1" />
 		<edge from-layer="2208" from-port="0" to-layer="2211" to-port="2" />
 		<edge from-layer="2209" from-port="0" to-layer="2211" to-port="3" />
@@ -65781,9 +69985,9 @@
 		<edge from-layer="2215" from-port="0" to-layer="2218" to-port="2" />
 		<edge from-layer="2216" from-port="0" to-layer="2218" to-port="3" />
 		<edge from-layer="2217" from-port="0" to-layer="2218" to-port="4" />
-		<edge from-layer="2218" from-port="5" to-layer="2230" to-port="0" />
 		<edge from-layer="2218" from-port="5" to-layer="2223" to-port="0" />
 		<edge from-layer="2218" from-port="5" to-layer="2237" to-port="0" />
+		<edge from-layer="2218" from-port="5" to-layer="2230" to-port="0" />
 		<edge from-layer="2219" from-port="0" to-layer="2223" to-port="1" />
 		<edge from-layer="2220" from-port="0" to-layer="2223" to-port="2" />
 		<edge from-layer="2221" from-port="0" to-layer="2223" to-port="3" />
@@ -65832,19 +70036,19 @@
 		<edge from-layer="2263" from-port="2" to-layer="2264" to-port="0" />
 		<edge from-layer="2264" from-port="1" to-layer="2266" to-port="0" />
 		<edge from-layer="2265" from-port="0" to-layer="2266" to-port="1" />
-		<edge from-layer="2266" from-port="3" to-layer="2268" to-port="2" />
 		<edge from-layer="2266" from-port="2" to-layer="2268" to-port="1" />
+		<edge from-layer="2266" from-port="3" to-layer="2268" to-port="2" />
 		<edge from-layer="2267" from-port="0" to-layer="2268" to-port="3" />
-		<edge from-layer="2268" from-port="4" to-layer="2299" to-port="0" />
 		<edge from-layer="2268" from-port="4" to-layer="2273" to-port="0" />
+		<edge from-layer="2268" from-port="4" to-layer="2299" to-port="0" />
 		<edge from-layer="2268" from-port="4" to-layer="2311" to-port="0" />
 		<edge from-layer="2269" from-port="0" to-layer="2273" to-port="1" />
 		<edge from-layer="2270" from-port="0" to-layer="2273" to-port="2" />
 		<edge from-layer="2271" from-port="0" to-layer="2273" to-port="3" />
 		<edge from-layer="2272" from-port="0" to-layer="2273" to-port="4" />
-		<edge from-layer="2273" from-port="5" to-layer="2292" to-port="0" />
-		<edge from-layer="2273" from-port="5" to-layer="2285" to-port="0" />
 		<edge from-layer="2273" from-port="5" to-layer="2278" to-port="0" />
+		<edge from-layer="2273" from-port="5" to-layer="2285" to-port="0" />
+		<edge from-layer="2273" from-port="5" to-layer="2292" to-port="0" />
 		<edge from-layer="2274" from-port="0" to-layer="2278" to-port="1" />
 		<edge from-layer="2275" from-port="0" to-layer="2278" to-port="2" />
 		<edge from-layer="2276" from-port="0" to-layer="2278" to-port="3" />
@@ -65913,8 +70117,8 @@
 		<edge from-layer="2336" from-port="0" to-layer="2337" to-port="4" />
 		<edge from-layer="2337" from-port="5" to-layer="2338" to-port="1" />
 		<edge from-layer="2338" from-port="2" to-layer="2339" to-port="1" />
-		<edge from-layer="2339" from-port="2" to-layer="2340" to-port="1" />
 		<edge from-layer="2339" from-port="2" to-layer="2361" to-port="0" />
+		<edge from-layer="2339" from-port="2" to-layer="2340" to-port="1" />
 		<edge from-layer="2340" from-port="2" to-layer="2373" to-port="0" />
 		<edge from-layer="2341" from-port="0" to-layer="2345" to-port="0" />
 		<edge from-layer="2342" from-port="0" to-layer="2344" to-port="0" />
@@ -65937,16 +70141,16 @@
 		<edge from-layer="2359" from-port="3" to-layer="2361" to-port="2" />
 		<edge from-layer="2359" from-port="2" to-layer="2361" to-port="1" />
 		<edge from-layer="2360" from-port="0" to-layer="2361" to-port="3" />
-		<edge from-layer="2361" from-port="4" to-layer="2366" to-port="0" />
-		<edge from-layer="2361" from-port="4" to-layer="2392" to-port="0" />
 		<edge from-layer="2361" from-port="4" to-layer="2404" to-port="0" />
+		<edge from-layer="2361" from-port="4" to-layer="2392" to-port="0" />
+		<edge from-layer="2361" from-port="4" to-layer="2366" to-port="0" />
 		<edge from-layer="2362" from-port="0" to-layer="2366" to-port="1" />
 		<edge from-layer="2363" from-port="0" to-layer="2366" to-port="2" />
 		<edge from-layer="2364" from-port="0" to-layer="2366" to-port="3" />
 		<edge from-layer="2365" from-port="0" to-layer="2366" to-port="4" />
-		<edge from-layer="2366" from-port="5" to-layer="2378" to-port="0" />
-		<edge from-layer="2366" from-port="5" to-layer="2385" to-port="0" />
 		<edge from-layer="2366" from-port="5" to-layer="2371" to-port="0" />
+		<edge from-layer="2366" from-port="5" to-layer="2385" to-port="0" />
+		<edge from-layer="2366" from-port="5" to-layer="2378" to-port="0" />
 		<edge from-layer="2367" from-port="0" to-layer="2371" to-port="1" />
 		<edge from-layer="2368" from-port="0" to-layer="2371" to-port="2" />
 		<edge from-layer="2369" from-port="0" to-layer="2371" to-port="3" />
@@ -65972,8 +70176,8 @@
 		<edge from-layer="2389" from-port="0" to-layer="2392" to-port="2" />
 		<edge from-layer="2390" from-port="0" to-layer="2392" to-port="3" />
 		<edge from-layer="2391" from-port="0" to-layer="2392" to-port="4" />
-		<edge from-layer="2392" from-port="5" to-layer="2430" to-port="0" />
 		<edge from-layer="2392" from-port="5" to-layer="2397" to-port="0" />
+		<edge from-layer="2392" from-port="5" to-layer="2430" to-port="0" />
 		<edge from-layer="2393" from-port="0" to-layer="2397" to-port="1" />
 		<edge from-layer="2394" from-port="0" to-layer="2397" to-port="2" />
 		<edge from-layer="2395" from-port="0" to-layer="2397" to-port="3" />
@@ -65985,9 +70189,9 @@
 		<edge from-layer="2401" from-port="0" to-layer="2404" to-port="2" />
 		<edge from-layer="2402" from-port="0" to-layer="2404" to-port="3" />
 		<edge from-layer="2403" from-port="0" to-layer="2404" to-port="4" />
+		<edge from-layer="2404" from-port="5" to-layer="2423" to-port="0" />
 		<edge from-layer="2404" from-port="5" to-layer="2416" to-port="0" />
 		<edge from-layer="2404" from-port="5" to-layer="2409" to-port="0" />
-		<edge from-layer="2404" from-port="5" to-layer="2423" to-port="0" />
 		<edge from-layer="2405" from-port="0" to-layer="2409" to-port="1" />
 		<edge from-layer="2406" from-port="0" to-layer="2409" to-port="2" />
 		<edge from-layer="2407" from-port="0" to-layer="2409" to-port="3" />
@@ -66015,8 +70219,8 @@
 		<edge from-layer="2429" from-port="0" to-layer="2430" to-port="4" />
 		<edge from-layer="2430" from-port="5" to-layer="2431" to-port="1" />
 		<edge from-layer="2431" from-port="2" to-layer="2432" to-port="1" />
-		<edge from-layer="2432" from-port="2" to-layer="2454" to-port="0" />
 		<edge from-layer="2432" from-port="2" to-layer="2433" to-port="1" />
+		<edge from-layer="2432" from-port="2" to-layer="2454" to-port="0" />
 		<edge from-layer="2433" from-port="2" to-layer="2466" to-port="0" />
 		<edge from-layer="2434" from-port="0" to-layer="2438" to-port="0" />
 		<edge from-layer="2435" from-port="0" to-layer="2437" to-port="0" />
@@ -66036,8 +70240,8 @@
 		<edge from-layer="2449" from-port="2" to-layer="2450" to-port="0" />
 		<edge from-layer="2450" from-port="1" to-layer="2452" to-port="0" />
 		<edge from-layer="2451" from-port="0" to-layer="2452" to-port="1" />
-		<edge from-layer="2452" from-port="3" to-layer="2454" to-port="2" />
 		<edge from-layer="2452" from-port="2" to-layer="2454" to-port="1" />
+		<edge from-layer="2452" from-port="3" to-layer="2454" to-port="2" />
 		<edge from-layer="2453" from-port="0" to-layer="2454" to-port="3" />
 		<edge from-layer="2454" from-port="4" to-layer="2485" to-port="0" />
 		<edge from-layer="2454" from-port="4" to-layer="2497" to-port="0" />
@@ -66046,9 +70250,9 @@
 		<edge from-layer="2456" from-port="0" to-layer="2459" to-port="2" />
 		<edge from-layer="2457" from-port="0" to-layer="2459" to-port="3" />
 		<edge from-layer="2458" from-port="0" to-layer="2459" to-port="4" />
-		<edge from-layer="2459" from-port="5" to-layer="2478" to-port="0" />
-		<edge from-layer="2459" from-port="5" to-layer="2471" to-port="0" />
 		<edge from-layer="2459" from-port="5" to-layer="2464" to-port="0" />
+		<edge from-layer="2459" from-port="5" to-layer="2471" to-port="0" />
+		<edge from-layer="2459" from-port="5" to-layer="2478" to-port="0" />
 		<edge from-layer="2460" from-port="0" to-layer="2464" to-port="1" />
 		<edge from-layer="2461" from-port="0" to-layer="2464" to-port="2" />
 		<edge from-layer="2462" from-port="0" to-layer="2464" to-port="3" />
@@ -66120,21 +70324,21 @@
 		<edge from-layer="2525" from-port="2" to-layer="2526" to-port="1" />
 		<edge from-layer="2526" from-port="2" to-layer="2527" to-port="1" />
 		<edge from-layer="2527" from-port="2" to-layer="2528" to-port="0" />
-		<edge from-layer="2528" from-port="1" to-layer="2579" to-port="0" />
-		<edge from-layer="2528" from-port="1" to-layer="4051" to-port="0" />
 		<edge from-layer="2528" from-port="1" to-layer="2932" to-port="2" />
+		<edge from-layer="2528" from-port="1" to-layer="4385" to-port="0" />
+		<edge from-layer="2528" from-port="1" to-layer="2579" to-port="0" />
 		<edge from-layer="2528" from-port="1" to-layer="2530" to-port="0" />
 		<edge from-layer="2528" from-port="1" to-layer="2537" to-port="1" />
 		<edge from-layer="2529" from-port="0" to-layer="2530" to-port="1" />
 		<edge from-layer="2530" from-port="2" to-layer="2801" to-port="0" />
-		<edge from-layer="2531" from-port="1" to-layer="2932" to-port="1" />
 		<edge from-layer="2531" from-port="1" to-layer="2533" to-port="0" />
-		<edge from-layer="2531" from-port="1" to-layer="2537" to-port="0" />
-		<edge from-layer="2531" from-port="1" to-layer="4059" to-port="0" />
 		<edge from-layer="2531" from-port="1" to-layer="2708" to-port="0" />
+		<edge from-layer="2531" from-port="1" to-layer="2932" to-port="1" />
+		<edge from-layer="2531" from-port="1" to-layer="2537" to-port="0" />
+		<edge from-layer="2531" from-port="1" to-layer="4393" to-port="0" />
 		<edge from-layer="2532" from-port="0" to-layer="2533" to-port="1" />
 		<edge from-layer="2533" from-port="2" to-layer="2801" to-port="1" />
-		<edge from-layer="2534" from-port="1" to-layer="4065" to-port="0" />
+		<edge from-layer="2534" from-port="1" to-layer="4399" to-port="0" />
 		<edge from-layer="2534" from-port="1" to-layer="2801" to-port="2" />
 		<edge from-layer="2535" from-port="0" to-layer="2539" to-port="0" />
 		<edge from-layer="2536" from-port="0" to-layer="2538" to-port="0" />
@@ -66149,15 +70353,15 @@
 		<edge from-layer="2544" from-port="2" to-layer="2801" to-port="4" />
 		<edge from-layer="2545" from-port="1" to-layer="2547" to-port="0" />
 		<edge from-layer="2546" from-port="0" to-layer="2547" to-port="1" />
-		<edge from-layer="2547" from-port="2" to-layer="2654" to-port="1" />
+		<edge from-layer="2547" from-port="2" to-layer="2768" to-port="0" />
+		<edge from-layer="2547" from-port="2" to-layer="4475" to-port="0" />
+		<edge from-layer="2547" from-port="2" to-layer="2801" to-port="5" />
+		<edge from-layer="2547" from-port="2" to-layer="3767" to-port="0" />
 		<edge from-layer="2547" from-port="2" to-layer="2655" to-port="0" />
+		<edge from-layer="2547" from-port="2" to-layer="2654" to-port="1" />
 		<edge from-layer="2547" from-port="2" to-layer="2654" to-port="0" />
 		<edge from-layer="2547" from-port="2" to-layer="2651" to-port="0" />
-		<edge from-layer="2547" from-port="2" to-layer="4174" to-port="6" />
-		<edge from-layer="2547" from-port="2" to-layer="3767" to-port="0" />
-		<edge from-layer="2547" from-port="2" to-layer="4141" to-port="0" />
-		<edge from-layer="2547" from-port="2" to-layer="2801" to-port="5" />
-		<edge from-layer="2547" from-port="2" to-layer="2768" to-port="0" />
+		<edge from-layer="2547" from-port="2" to-layer="4508" to-port="6" />
 		<edge from-layer="2548" from-port="0" to-layer="2549" to-port="1" />
 		<edge from-layer="2549" from-port="2" to-layer="2551" to-port="0" />
 		<edge from-layer="2550" from-port="0" to-layer="2551" to-port="1" />
@@ -66166,129 +70370,129 @@
 		<edge from-layer="2553" from-port="2" to-layer="2554" to-port="0" />
 		<edge from-layer="2554" from-port="1" to-layer="2556" to-port="0" />
 		<edge from-layer="2555" from-port="0" to-layer="2556" to-port="1" />
-		<edge from-layer="2556" from-port="2" to-layer="2599" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3250" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3186" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3478" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3670" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3222" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="3698" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3094" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3122" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3158" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3250" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2966" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2618" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3542" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3762" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3286" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3058" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3314" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2557" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="3350" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="3734" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3186" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3762" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2557" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3478" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="4136" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3314" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3286" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3222" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2618" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="4108" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2646" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3506" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2763" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3442" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3542" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2966" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2735" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3570" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3414" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="3378" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="4470" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="2994" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3606" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="2587" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3058" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3634" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3506" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3414" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2646" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="3030" to-port="0" />
-		<edge from-layer="2556" from-port="2" to-layer="3670" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3442" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="4442" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2735" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3094" to-port="0" />
 		<edge from-layer="2556" from-port="2" to-layer="2593" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3122" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3634" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3570" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3606" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2599" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2587" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="2763" to-port="0" />
+		<edge from-layer="2556" from-port="2" to-layer="3158" to-port="0" />
 		<edge from-layer="2557" from-port="1" to-layer="2560" to-port="0" />
 		<edge from-layer="2558" from-port="0" to-layer="2560" to-port="1" />
 		<edge from-layer="2559" from-port="0" to-layer="2560" to-port="2" />
-		<edge from-layer="2560" from-port="3" to-layer="3658" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3082" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3302" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3110" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3274" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2954" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2751" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2634" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3238" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3146" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3046" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2982" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3174" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3210" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3018" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2723" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2606" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3594" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3622" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3558" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3366" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3686" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3530" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3402" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3722" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3494" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3750" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3466" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2575" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="4124" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="2568" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="4096" to-port="0" />
-		<edge from-layer="2560" from-port="3" to-layer="3430" to-port="0" />
 		<edge from-layer="2560" from-port="3" to-layer="3338" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3302" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2634" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3494" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3018" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3622" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2606" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2751" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3530" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="4458" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3594" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3366" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2575" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2568" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3046" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3402" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="4430" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3430" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2723" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3466" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3274" to-port="0" />
 		<edge from-layer="2560" from-port="3" to-layer="2562" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3750" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2982" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3110" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3174" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3146" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="2954" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3658" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3722" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3082" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3238" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3686" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3558" to-port="0" />
+		<edge from-layer="2560" from-port="3" to-layer="3210" to-port="0" />
 		<edge from-layer="2561" from-port="0" to-layer="2562" to-port="1" />
-		<edge from-layer="2562" from-port="2" to-layer="2936" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3576" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3416" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2968" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3574" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3382" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3384" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2705" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3544" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2934" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3512" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3510" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3512" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="4444" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3672" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2565" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="2737" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="2703" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2563" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3640" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3574" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3736" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3544" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3480" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3446" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3448" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3128" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3288" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="4110" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3608" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3638" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2968" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3704" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2705" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3702" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3576" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2936" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="4410" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="4412" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2934" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2998" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3000" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3032" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3320" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3318" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3288" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3352" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3062" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3064" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3382" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3384" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="2620" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3256" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3254" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3320" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="4078" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3224" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="4076" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3192" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3416" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3190" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3736" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3160" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3608" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3446" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3128" to-port="0" />
+		<edge from-layer="2562" from-port="2" to-layer="3448" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3126" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3352" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3704" to-port="0" />
 		<edge from-layer="2562" from-port="2" to-layer="3096" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3702" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3064" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3062" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3672" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3640" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3032" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3638" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="3000" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2998" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2620" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2563" to-port="0" />
-		<edge from-layer="2562" from-port="2" to-layer="2565" to-port="0" />
 		<edge from-layer="2563" from-port="1" to-layer="2586" to-port="0" />
 		<edge from-layer="2564" from-port="0" to-layer="2585" to-port="0" />
 		<edge from-layer="2565" from-port="1" to-layer="2582" to-port="0" />
@@ -66303,143 +70507,143 @@
 		<edge from-layer="2574" from-port="0" to-layer="2575" to-port="1" />
 		<edge from-layer="2575" from-port="2" to-layer="2576" to-port="3" />
 		<edge from-layer="2576" from-port="4" to-layer="2577" to-port="1" />
-		<edge from-layer="2577" from-port="2" to-layer="4082" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="4416" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3132" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3196" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3644" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3004" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3324" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="3516" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="2709" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3452" to-port="0" />
+		<edge from-layer="2577" from-port="2" to-layer="3580" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="2940" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="2580" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3196" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="2709" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="3388" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="3260" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3580" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3004" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3644" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="3068" to-port="0" />
 		<edge from-layer="2577" from-port="2" to-layer="3708" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3132" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3324" to-port="0" />
-		<edge from-layer="2577" from-port="2" to-layer="3452" to-port="0" />
 		<edge from-layer="2578" from-port="0" to-layer="2579" to-port="1" />
 		<edge from-layer="2579" from-port="2" to-layer="2580" to-port="1" />
 		<edge from-layer="2580" from-port="2" to-layer="2581" to-port="1" />
 		<edge from-layer="2581" from-port="2" to-layer="2582" to-port="1" />
-		<edge from-layer="2582" from-port="2" to-layer="2583" to-port="0" />
 		<edge from-layer="2582" from-port="2" to-layer="2619" to-port="0" />
-		<edge from-layer="2583" from-port="1" to-layer="2584" to-port="0" />
+		<edge from-layer="2582" from-port="2" to-layer="2583" to-port="0" />
 		<edge from-layer="2583" from-port="1" to-layer="2619" to-port="1" />
+		<edge from-layer="2583" from-port="1" to-layer="2584" to-port="0" />
 		<edge from-layer="2584" from-port="1" to-layer="2585" to-port="1" />
 		<edge from-layer="2585" from-port="2" to-layer="2586" to-port="1" />
-		<edge from-layer="2586" from-port="2" to-layer="2624" to-port="0" />
 		<edge from-layer="2586" from-port="2" to-layer="2617" to-port="0" />
+		<edge from-layer="2586" from-port="2" to-layer="2624" to-port="0" />
 		<edge from-layer="2587" from-port="1" to-layer="2590" to-port="0" />
 		<edge from-layer="2588" from-port="0" to-layer="2590" to-port="1" />
 		<edge from-layer="2589" from-port="0" to-layer="2590" to-port="2" />
-		<edge from-layer="2590" from-port="3" to-layer="2948" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3424" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3076" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3040" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="2976" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3488" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3460" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3012" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="2745" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3140" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3204" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3232" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3268" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="2628" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3296" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="4118" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3168" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="4090" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3332" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3744" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3396" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3716" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3360" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3680" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3652" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="2592" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3616" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3104" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3588" to-port="0" />
-		<edge from-layer="2590" from-port="3" to-layer="3552" to-port="0" />
 		<edge from-layer="2590" from-port="3" to-layer="3524" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3360" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="4452" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2745" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3332" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3296" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3104" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3268" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3012" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3488" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3168" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3396" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3232" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3552" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3076" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3204" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3680" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="4424" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3424" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3652" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3040" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3716" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3140" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2976" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3460" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2948" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3616" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3744" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="3588" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2592" to-port="0" />
 		<edge from-layer="2590" from-port="3" to-layer="2717" to-port="0" />
+		<edge from-layer="2590" from-port="3" to-layer="2628" to-port="0" />
 		<edge from-layer="2591" from-port="0" to-layer="2592" to-port="1" />
 		<edge from-layer="2592" from-port="2" to-layer="2607" to-port="0" />
 		<edge from-layer="2593" from-port="1" to-layer="2596" to-port="0" />
 		<edge from-layer="2594" from-port="0" to-layer="2596" to-port="1" />
 		<edge from-layer="2595" from-port="0" to-layer="2596" to-port="2" />
-		<edge from-layer="2596" from-port="3" to-layer="3170" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3398" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3298" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3526" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3554" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3590" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3106" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3618" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="4120" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3654" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3206" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="2598" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="4092" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3682" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3362" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3718" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3142" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3334" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3746" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="2719" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3014" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3234" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3042" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3426" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3462" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="2978" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3490" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3270" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="2747" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="2950" to-port="0" />
-		<edge from-layer="2596" from-port="3" to-layer="3078" to-port="0" />
 		<edge from-layer="2596" from-port="3" to-layer="2630" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2978" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3718" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3746" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3078" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3206" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3490" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3554" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3462" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3234" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3682" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3654" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3426" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3398" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3042" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2950" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3270" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3362" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3334" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3618" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3298" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3590" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3142" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3106" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="4454" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3170" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2747" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3014" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="4426" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2598" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="3526" to-port="0" />
+		<edge from-layer="2596" from-port="3" to-layer="2719" to-port="0" />
 		<edge from-layer="2597" from-port="0" to-layer="2598" to-port="1" />
 		<edge from-layer="2598" from-port="2" to-layer="2607" to-port="1" />
 		<edge from-layer="2599" from-port="1" to-layer="2602" to-port="0" />
 		<edge from-layer="2600" from-port="0" to-layer="2602" to-port="1" />
 		<edge from-layer="2601" from-port="0" to-layer="2602" to-port="2" />
-		<edge from-layer="2602" from-port="3" to-layer="3748" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3684" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3144" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="2604" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="2980" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3720" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3044" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="2952" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3016" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3364" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3400" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3428" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3656" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3464" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="2721" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3620" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3108" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3592" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3556" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3528" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3492" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3080" to-port="0" />
 		<edge from-layer="2602" from-port="3" to-layer="3336" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3236" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="2749" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3300" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3272" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="4122" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="3172" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3620" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3364" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="4456" to-port="0" />
 		<edge from-layer="2602" from-port="3" to-layer="2632" to-port="0" />
-		<edge from-layer="2602" from-port="3" to-layer="4094" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="2980" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3044" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="4428" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3400" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="2952" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3656" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3684" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3556" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3428" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3528" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3464" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3748" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3492" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3016" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3720" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3172" to-port="0" />
 		<edge from-layer="2602" from-port="3" to-layer="3208" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3236" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3080" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3592" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3272" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="2749" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="2604" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3144" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="2721" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3108" to-port="0" />
+		<edge from-layer="2602" from-port="3" to-layer="3300" to-port="0" />
 		<edge from-layer="2603" from-port="0" to-layer="2604" to-port="1" />
 		<edge from-layer="2604" from-port="2" to-layer="2607" to-port="2" />
 		<edge from-layer="2605" from-port="0" to-layer="2606" to-port="1" />
@@ -66447,19 +70651,19 @@
 		<edge from-layer="2607" from-port="4" to-layer="2609" to-port="0" />
 		<edge from-layer="2608" from-port="0" to-layer="2609" to-port="1" />
 		<edge from-layer="2609" from-port="2" to-layer="2615" to-port="0" />
-		<edge from-layer="2609" from-port="2" to-layer="2616" to-port="2" />
 		<edge from-layer="2609" from-port="2" to-layer="2611" to-port="0" />
+		<edge from-layer="2609" from-port="2" to-layer="2616" to-port="2" />
 		<edge from-layer="2610" from-port="0" to-layer="2612" to-port="0" />
 		<edge from-layer="2611" from-port="1" to-layer="2612" to-port="1" />
-		<edge from-layer="2612" from-port="2" to-layer="2616" to-port="1" />
 		<edge from-layer="2612" from-port="2" to-layer="2614" to-port="0" />
+		<edge from-layer="2612" from-port="2" to-layer="2616" to-port="1" />
 		<edge from-layer="2613" from-port="0" to-layer="2614" to-port="1" />
 		<edge from-layer="2614" from-port="2" to-layer="2615" to-port="1" />
 		<edge from-layer="2615" from-port="2" to-layer="2616" to-port="0" />
 		<edge from-layer="2616" from-port="3" to-layer="2617" to-port="1" />
 		<edge from-layer="2617" from-port="2" to-layer="2618" to-port="1" />
-		<edge from-layer="2618" from-port="2" to-layer="2647" to-port="1" />
 		<edge from-layer="2618" from-port="2" to-layer="2649" to-port="0" />
+		<edge from-layer="2618" from-port="2" to-layer="2647" to-port="1" />
 		<edge from-layer="2619" from-port="2" to-layer="2648" to-port="0" />
 		<edge from-layer="2620" from-port="1" to-layer="2621" to-port="0" />
 		<edge from-layer="2621" from-port="1" to-layer="2626" to-port="0" />
@@ -66479,8 +70683,8 @@
 		<edge from-layer="2635" from-port="4" to-layer="2637" to-port="0" />
 		<edge from-layer="2636" from-port="0" to-layer="2637" to-port="1" />
 		<edge from-layer="2637" from-port="2" to-layer="2639" to-port="0" />
-		<edge from-layer="2637" from-port="2" to-layer="2643" to-port="0" />
 		<edge from-layer="2637" from-port="2" to-layer="2644" to-port="2" />
+		<edge from-layer="2637" from-port="2" to-layer="2643" to-port="0" />
 		<edge from-layer="2638" from-port="0" to-layer="2640" to-port="0" />
 		<edge from-layer="2639" from-port="1" to-layer="2640" to-port="1" />
 		<edge from-layer="2640" from-port="2" to-layer="2644" to-port="1" />
@@ -66495,20 +70699,20 @@
 		<edge from-layer="2648" from-port="2" to-layer="2649" to-port="1" />
 		<edge from-layer="2649" from-port="2" to-layer="2650" to-port="0" />
 		<edge from-layer="2650" from-port="1" to-layer="2673" to-port="0" />
+		<edge from-layer="2650" from-port="1" to-layer="2692" to-port="0" />
 		<edge from-layer="2650" from-port="1" to-layer="2692" to-port="1" />
 		<edge from-layer="2650" from-port="1" to-layer="2651" to-port="1" />
-		<edge from-layer="2650" from-port="1" to-layer="2692" to-port="0" />
 		<edge from-layer="2651" from-port="2" to-layer="2652" to-port="0" />
 		<edge from-layer="2652" from-port="1" to-layer="2653" to-port="0" />
 		<edge from-layer="2653" from-port="1" to-layer="2676" to-port="0" />
 		<edge from-layer="2654" from-port="2" to-layer="2655" to-port="1" />
 		<edge from-layer="2655" from-port="2" to-layer="2656" to-port="0" />
 		<edge from-layer="2656" from-port="1" to-layer="2657" to-port="0" />
+		<edge from-layer="2657" from-port="1" to-layer="2685" to-port="0" />
 		<edge from-layer="2657" from-port="1" to-layer="2659" to-port="0" />
 		<edge from-layer="2657" from-port="1" to-layer="2672" to-port="0" />
-		<edge from-layer="2657" from-port="1" to-layer="2685" to-port="0" />
-		<edge from-layer="2658" from-port="0" to-layer="2670" to-port="0" />
 		<edge from-layer="2658" from-port="0" to-layer="2672" to-port="1" />
+		<edge from-layer="2658" from-port="0" to-layer="2670" to-port="0" />
 		<edge from-layer="2659" from-port="1" to-layer="2662" to-port="0" />
 		<edge from-layer="2660" from-port="0" to-layer="2662" to-port="1" />
 		<edge from-layer="2660" from-port="0" to-layer="2672" to-port="4" />
@@ -66518,8 +70722,8 @@
 		<edge from-layer="2663" from-port="0" to-layer="2664" to-port="1" />
 		<edge from-layer="2664" from-port="2" to-layer="2666" to-port="0" />
 		<edge from-layer="2665" from-port="0" to-layer="2666" to-port="1" />
-		<edge from-layer="2666" from-port="2" to-layer="2681" to-port="0" />
 		<edge from-layer="2666" from-port="2" to-layer="2668" to-port="0" />
+		<edge from-layer="2666" from-port="2" to-layer="2681" to-port="0" />
 		<edge from-layer="2667" from-port="0" to-layer="2668" to-port="1" />
 		<edge from-layer="2668" from-port="2" to-layer="2672" to-port="2" />
 		<edge from-layer="2668" from-port="2" to-layer="2683" to-port="0" />
@@ -66527,16 +70731,16 @@
 		<edge from-layer="2669" from-port="0" to-layer="2671" to-port="0" />
 		<edge from-layer="2670" from-port="1" to-layer="2671" to-port="1" />
 		<edge from-layer="2671" from-port="2" to-layer="2672" to-port="3" />
-		<edge from-layer="2672" from-port="5" to-layer="4146" to-port="0" />
+		<edge from-layer="2672" from-port="5" to-layer="2773" to-port="0" />
+		<edge from-layer="2672" from-port="5" to-layer="3772" to-port="0" />
 		<edge from-layer="2672" from-port="5" to-layer="2675" to-port="0" />
 		<edge from-layer="2672" from-port="5" to-layer="2686" to-port="0" />
 		<edge from-layer="2672" from-port="5" to-layer="2686" to-port="1" />
-		<edge from-layer="2672" from-port="5" to-layer="2773" to-port="0" />
-		<edge from-layer="2672" from-port="5" to-layer="3772" to-port="0" />
+		<edge from-layer="2672" from-port="5" to-layer="4480" to-port="0" />
 		<edge from-layer="2673" from-port="1" to-layer="2674" to-port="0" />
-		<edge from-layer="2674" from-port="1" to-layer="2695" to-port="0" />
-		<edge from-layer="2674" from-port="1" to-layer="2695" to-port="1" />
 		<edge from-layer="2674" from-port="1" to-layer="2675" to-port="1" />
+		<edge from-layer="2674" from-port="1" to-layer="2695" to-port="1" />
+		<edge from-layer="2674" from-port="1" to-layer="2695" to-port="0" />
 		<edge from-layer="2675" from-port="2" to-layer="2676" to-port="1" />
 		<edge from-layer="2676" from-port="2" to-layer="2702" to-port="0" />
 		<edge from-layer="2677" from-port="0" to-layer="2701" to-port="0" />
@@ -66551,10 +70755,10 @@
 		<edge from-layer="2686" from-port="2" to-layer="2687" to-port="1" />
 		<edge from-layer="2687" from-port="2" to-layer="2688" to-port="1" />
 		<edge from-layer="2688" from-port="2" to-layer="2689" to-port="1" />
-		<edge from-layer="2689" from-port="2" to-layer="3784" to-port="0" />
-		<edge from-layer="2689" from-port="2" to-layer="2785" to-port="0" />
 		<edge from-layer="2689" from-port="2" to-layer="2699" to-port="0" />
-		<edge from-layer="2689" from-port="2" to-layer="4158" to-port="0" />
+		<edge from-layer="2689" from-port="2" to-layer="2785" to-port="0" />
+		<edge from-layer="2689" from-port="2" to-layer="3784" to-port="0" />
+		<edge from-layer="2689" from-port="2" to-layer="4492" to-port="0" />
 		<edge from-layer="2690" from-port="0" to-layer="2698" to-port="0" />
 		<edge from-layer="2691" from-port="0" to-layer="2697" to-port="0" />
 		<edge from-layer="2692" from-port="2" to-layer="2693" to-port="0" />
@@ -66576,14 +70780,14 @@
 		<edge from-layer="2708" from-port="2" to-layer="2709" to-port="1" />
 		<edge from-layer="2709" from-port="2" to-layer="2710" to-port="1" />
 		<edge from-layer="2710" from-port="2" to-layer="2711" to-port="1" />
-		<edge from-layer="2711" from-port="2" to-layer="2712" to-port="0" />
 		<edge from-layer="2711" from-port="2" to-layer="2736" to-port="0" />
-		<edge from-layer="2712" from-port="1" to-layer="2736" to-port="1" />
+		<edge from-layer="2711" from-port="2" to-layer="2712" to-port="0" />
 		<edge from-layer="2712" from-port="1" to-layer="2713" to-port="0" />
+		<edge from-layer="2712" from-port="1" to-layer="2736" to-port="1" />
 		<edge from-layer="2713" from-port="1" to-layer="2714" to-port="1" />
 		<edge from-layer="2714" from-port="2" to-layer="2715" to-port="1" />
-		<edge from-layer="2715" from-port="2" to-layer="2734" to-port="0" />
 		<edge from-layer="2715" from-port="2" to-layer="2741" to-port="0" />
+		<edge from-layer="2715" from-port="2" to-layer="2734" to-port="0" />
 		<edge from-layer="2716" from-port="0" to-layer="2717" to-port="1" />
 		<edge from-layer="2717" from-port="2" to-layer="2724" to-port="0" />
 		<edge from-layer="2718" from-port="0" to-layer="2719" to-port="1" />
@@ -66594,20 +70798,20 @@
 		<edge from-layer="2723" from-port="2" to-layer="2724" to-port="3" />
 		<edge from-layer="2724" from-port="4" to-layer="2726" to-port="0" />
 		<edge from-layer="2725" from-port="0" to-layer="2726" to-port="1" />
+		<edge from-layer="2726" from-port="2" to-layer="2732" to-port="0" />
 		<edge from-layer="2726" from-port="2" to-layer="2728" to-port="0" />
 		<edge from-layer="2726" from-port="2" to-layer="2733" to-port="2" />
-		<edge from-layer="2726" from-port="2" to-layer="2732" to-port="0" />
 		<edge from-layer="2727" from-port="0" to-layer="2729" to-port="0" />
 		<edge from-layer="2728" from-port="1" to-layer="2729" to-port="1" />
-		<edge from-layer="2729" from-port="2" to-layer="2731" to-port="0" />
 		<edge from-layer="2729" from-port="2" to-layer="2733" to-port="1" />
+		<edge from-layer="2729" from-port="2" to-layer="2731" to-port="0" />
 		<edge from-layer="2730" from-port="0" to-layer="2731" to-port="1" />
 		<edge from-layer="2731" from-port="2" to-layer="2732" to-port="1" />
 		<edge from-layer="2732" from-port="2" to-layer="2733" to-port="0" />
 		<edge from-layer="2733" from-port="3" to-layer="2734" to-port="1" />
 		<edge from-layer="2734" from-port="2" to-layer="2735" to-port="1" />
-		<edge from-layer="2735" from-port="2" to-layer="2766" to-port="0" />
 		<edge from-layer="2735" from-port="2" to-layer="2764" to-port="1" />
+		<edge from-layer="2735" from-port="2" to-layer="2766" to-port="0" />
 		<edge from-layer="2736" from-port="2" to-layer="2765" to-port="0" />
 		<edge from-layer="2737" from-port="1" to-layer="2738" to-port="0" />
 		<edge from-layer="2738" from-port="1" to-layer="2743" to-port="0" />
@@ -66631,8 +70835,8 @@
 		<edge from-layer="2754" from-port="2" to-layer="2760" to-port="0" />
 		<edge from-layer="2755" from-port="0" to-layer="2757" to-port="0" />
 		<edge from-layer="2756" from-port="1" to-layer="2757" to-port="1" />
-		<edge from-layer="2757" from-port="2" to-layer="2759" to-port="0" />
 		<edge from-layer="2757" from-port="2" to-layer="2761" to-port="1" />
+		<edge from-layer="2757" from-port="2" to-layer="2759" to-port="0" />
 		<edge from-layer="2758" from-port="0" to-layer="2759" to-port="1" />
 		<edge from-layer="2759" from-port="2" to-layer="2760" to-port="1" />
 		<edge from-layer="2760" from-port="2" to-layer="2761" to-port="0" />
@@ -66642,10 +70846,10 @@
 		<edge from-layer="2764" from-port="2" to-layer="2765" to-port="1" />
 		<edge from-layer="2765" from-port="2" to-layer="2766" to-port="1" />
 		<edge from-layer="2766" from-port="2" to-layer="2767" to-port="0" />
+		<edge from-layer="2767" from-port="1" to-layer="2778" to-port="1" />
 		<edge from-layer="2767" from-port="1" to-layer="2768" to-port="1" />
 		<edge from-layer="2767" from-port="1" to-layer="2771" to-port="0" />
 		<edge from-layer="2767" from-port="1" to-layer="2778" to-port="0" />
-		<edge from-layer="2767" from-port="1" to-layer="2778" to-port="1" />
 		<edge from-layer="2768" from-port="2" to-layer="2769" to-port="0" />
 		<edge from-layer="2769" from-port="1" to-layer="2770" to-port="0" />
 		<edge from-layer="2770" from-port="1" to-layer="2774" to-port="0" />
@@ -66695,10 +70899,10 @@
 		<edge from-layer="2810" from-port="2" to-layer="2811" to-port="1" />
 		<edge from-layer="2811" from-port="2" to-layer="2815" to-port="0" />
 		<edge from-layer="2811" from-port="2" to-layer="2822" to-port="0" />
-		<edge from-layer="2812" from-port="0" to-layer="2821" to-port="0" />
 		<edge from-layer="2812" from-port="0" to-layer="2814" to-port="0" />
-		<edge from-layer="2813" from-port="0" to-layer="2820" to-port="0" />
+		<edge from-layer="2812" from-port="0" to-layer="2821" to-port="0" />
 		<edge from-layer="2813" from-port="0" to-layer="2819" to-port="0" />
+		<edge from-layer="2813" from-port="0" to-layer="2820" to-port="0" />
 		<edge from-layer="2814" from-port="1" to-layer="2820" to-port="1" />
 		<edge from-layer="2815" from-port="1" to-layer="2816" to-port="0" />
 		<edge from-layer="2816" from-port="1" to-layer="2818" to-port="0" />
@@ -66719,12 +70923,12 @@
 		<edge from-layer="2831" from-port="1" to-layer="2833" to-port="0" />
 		<edge from-layer="2832" from-port="0" to-layer="2833" to-port="1" />
 		<edge from-layer="2833" from-port="2" to-layer="2834" to-port="1" />
-		<edge from-layer="2834" from-port="2" to-layer="2838" to-port="0" />
 		<edge from-layer="2834" from-port="2" to-layer="2845" to-port="0" />
-		<edge from-layer="2835" from-port="0" to-layer="2844" to-port="0" />
+		<edge from-layer="2834" from-port="2" to-layer="2838" to-port="0" />
 		<edge from-layer="2835" from-port="0" to-layer="2837" to-port="0" />
-		<edge from-layer="2836" from-port="0" to-layer="2843" to-port="0" />
+		<edge from-layer="2835" from-port="0" to-layer="2844" to-port="0" />
 		<edge from-layer="2836" from-port="0" to-layer="2842" to-port="0" />
+		<edge from-layer="2836" from-port="0" to-layer="2843" to-port="0" />
 		<edge from-layer="2837" from-port="1" to-layer="2843" to-port="1" />
 		<edge from-layer="2838" from-port="1" to-layer="2839" to-port="0" />
 		<edge from-layer="2839" from-port="1" to-layer="2841" to-port="0" />
@@ -66745,12 +70949,12 @@
 		<edge from-layer="2854" from-port="1" to-layer="2856" to-port="0" />
 		<edge from-layer="2855" from-port="0" to-layer="2856" to-port="1" />
 		<edge from-layer="2856" from-port="2" to-layer="2857" to-port="1" />
-		<edge from-layer="2857" from-port="2" to-layer="2861" to-port="0" />
 		<edge from-layer="2857" from-port="2" to-layer="2868" to-port="0" />
-		<edge from-layer="2858" from-port="0" to-layer="2860" to-port="0" />
+		<edge from-layer="2857" from-port="2" to-layer="2861" to-port="0" />
 		<edge from-layer="2858" from-port="0" to-layer="2867" to-port="0" />
-		<edge from-layer="2859" from-port="0" to-layer="2866" to-port="0" />
+		<edge from-layer="2858" from-port="0" to-layer="2860" to-port="0" />
 		<edge from-layer="2859" from-port="0" to-layer="2865" to-port="0" />
+		<edge from-layer="2859" from-port="0" to-layer="2866" to-port="0" />
 		<edge from-layer="2860" from-port="1" to-layer="2866" to-port="1" />
 		<edge from-layer="2861" from-port="1" to-layer="2862" to-port="0" />
 		<edge from-layer="2862" from-port="1" to-layer="2864" to-port="0" />
@@ -66775,8 +70979,8 @@
 		<edge from-layer="2880" from-port="2" to-layer="2884" to-port="0" />
 		<edge from-layer="2881" from-port="0" to-layer="2890" to-port="0" />
 		<edge from-layer="2881" from-port="0" to-layer="2883" to-port="0" />
-		<edge from-layer="2882" from-port="0" to-layer="2888" to-port="0" />
 		<edge from-layer="2882" from-port="0" to-layer="2889" to-port="0" />
+		<edge from-layer="2882" from-port="0" to-layer="2888" to-port="0" />
 		<edge from-layer="2883" from-port="1" to-layer="2889" to-port="1" />
 		<edge from-layer="2884" from-port="1" to-layer="2885" to-port="0" />
 		<edge from-layer="2885" from-port="1" to-layer="2887" to-port="0" />
@@ -66799,8 +71003,8 @@
 		<edge from-layer="2902" from-port="2" to-layer="2903" to-port="1" />
 		<edge from-layer="2903" from-port="2" to-layer="2914" to-port="0" />
 		<edge from-layer="2903" from-port="2" to-layer="2907" to-port="0" />
-		<edge from-layer="2904" from-port="0" to-layer="2913" to-port="0" />
 		<edge from-layer="2904" from-port="0" to-layer="2906" to-port="0" />
+		<edge from-layer="2904" from-port="0" to-layer="2913" to-port="0" />
 		<edge from-layer="2905" from-port="0" to-layer="2911" to-port="0" />
 		<edge from-layer="2905" from-port="0" to-layer="2912" to-port="0" />
 		<edge from-layer="2906" from-port="1" to-layer="2912" to-port="1" />
@@ -66817,10 +71021,10 @@
 		<edge from-layer="2917" from-port="0" to-layer="2918" to-port="1" />
 		<edge from-layer="2918" from-port="2" to-layer="2922" to-port="0" />
 		<edge from-layer="2918" from-port="2" to-layer="2929" to-port="0" />
-		<edge from-layer="2919" from-port="0" to-layer="2921" to-port="0" />
 		<edge from-layer="2919" from-port="0" to-layer="2928" to-port="0" />
-		<edge from-layer="2920" from-port="0" to-layer="2926" to-port="0" />
+		<edge from-layer="2919" from-port="0" to-layer="2921" to-port="0" />
 		<edge from-layer="2920" from-port="0" to-layer="2927" to-port="0" />
+		<edge from-layer="2920" from-port="0" to-layer="2926" to-port="0" />
 		<edge from-layer="2921" from-port="1" to-layer="2927" to-port="1" />
 		<edge from-layer="2922" from-port="1" to-layer="2923" to-port="0" />
 		<edge from-layer="2923" from-port="1" to-layer="2925" to-port="0" />
@@ -66830,23 +71034,23 @@
 		<edge from-layer="2927" from-port="3" to-layer="2928" to-port="1" />
 		<edge from-layer="2928" from-port="2" to-layer="2929" to-port="1" />
 		<edge from-layer="2929" from-port="2" to-layer="2931" to-port="0" />
-		<edge from-layer="2929" from-port="2" to-layer="4068" to-port="0" />
+		<edge from-layer="2929" from-port="2" to-layer="4402" to-port="0" />
 		<edge from-layer="2930" from-port="0" to-layer="2931" to-port="1" />
 		<edge from-layer="2931" from-port="2" to-layer="2932" to-port="0" />
 		<edge from-layer="2932" from-port="3" to-layer="2933" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3451" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="2939" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3131" to-port="0" />
 		<edge from-layer="2933" from-port="1" to-layer="3707" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3579" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3323" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3387" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3881" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3515" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3003" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3643" to-port="0" />
-		<edge from-layer="2933" from-port="1" to-layer="3195" to-port="0" />
 		<edge from-layer="2933" from-port="1" to-layer="3259" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3131" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3387" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3195" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3451" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3881" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3323" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3643" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3515" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3579" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="3003" to-port="0" />
+		<edge from-layer="2933" from-port="1" to-layer="2939" to-port="0" />
 		<edge from-layer="2933" from-port="1" to-layer="3067" to-port="0" />
 		<edge from-layer="2934" from-port="1" to-layer="2946" to-port="0" />
 		<edge from-layer="2935" from-port="0" to-layer="2945" to-port="0" />
@@ -66856,14 +71060,14 @@
 		<edge from-layer="2939" from-port="2" to-layer="2940" to-port="1" />
 		<edge from-layer="2940" from-port="2" to-layer="2941" to-port="1" />
 		<edge from-layer="2941" from-port="2" to-layer="2942" to-port="1" />
-		<edge from-layer="2942" from-port="2" to-layer="2943" to-port="0" />
 		<edge from-layer="2942" from-port="2" to-layer="2967" to-port="0" />
-		<edge from-layer="2943" from-port="1" to-layer="2944" to-port="0" />
+		<edge from-layer="2942" from-port="2" to-layer="2943" to-port="0" />
 		<edge from-layer="2943" from-port="1" to-layer="2967" to-port="1" />
+		<edge from-layer="2943" from-port="1" to-layer="2944" to-port="0" />
 		<edge from-layer="2944" from-port="1" to-layer="2945" to-port="1" />
 		<edge from-layer="2945" from-port="2" to-layer="2946" to-port="1" />
-		<edge from-layer="2946" from-port="2" to-layer="2972" to-port="0" />
 		<edge from-layer="2946" from-port="2" to-layer="2965" to-port="0" />
+		<edge from-layer="2946" from-port="2" to-layer="2972" to-port="0" />
 		<edge from-layer="2947" from-port="0" to-layer="2948" to-port="1" />
 		<edge from-layer="2948" from-port="2" to-layer="2955" to-port="0" />
 		<edge from-layer="2949" from-port="0" to-layer="2950" to-port="1" />
@@ -66874,9 +71078,9 @@
 		<edge from-layer="2954" from-port="2" to-layer="2955" to-port="3" />
 		<edge from-layer="2955" from-port="4" to-layer="2957" to-port="0" />
 		<edge from-layer="2956" from-port="0" to-layer="2957" to-port="1" />
-		<edge from-layer="2957" from-port="2" to-layer="2964" to-port="2" />
-		<edge from-layer="2957" from-port="2" to-layer="2963" to-port="0" />
 		<edge from-layer="2957" from-port="2" to-layer="2959" to-port="0" />
+		<edge from-layer="2957" from-port="2" to-layer="2963" to-port="0" />
+		<edge from-layer="2957" from-port="2" to-layer="2964" to-port="2" />
 		<edge from-layer="2958" from-port="0" to-layer="2960" to-port="0" />
 		<edge from-layer="2959" from-port="1" to-layer="2960" to-port="1" />
 		<edge from-layer="2960" from-port="2" to-layer="2964" to-port="1" />
@@ -66911,8 +71115,8 @@
 		<edge from-layer="2985" from-port="2" to-layer="2992" to-port="2" />
 		<edge from-layer="2986" from-port="0" to-layer="2988" to-port="0" />
 		<edge from-layer="2987" from-port="1" to-layer="2988" to-port="1" />
-		<edge from-layer="2988" from-port="2" to-layer="2990" to-port="0" />
 		<edge from-layer="2988" from-port="2" to-layer="2992" to-port="1" />
+		<edge from-layer="2988" from-port="2" to-layer="2990" to-port="0" />
 		<edge from-layer="2989" from-port="0" to-layer="2990" to-port="1" />
 		<edge from-layer="2990" from-port="2" to-layer="2991" to-port="1" />
 		<edge from-layer="2991" from-port="2" to-layer="2992" to-port="0" />
@@ -66932,8 +71136,8 @@
 		<edge from-layer="3005" from-port="2" to-layer="3006" to-port="1" />
 		<edge from-layer="3006" from-port="2" to-layer="3007" to-port="0" />
 		<edge from-layer="3006" from-port="2" to-layer="3031" to-port="0" />
-		<edge from-layer="3007" from-port="1" to-layer="3008" to-port="0" />
 		<edge from-layer="3007" from-port="1" to-layer="3031" to-port="1" />
+		<edge from-layer="3007" from-port="1" to-layer="3008" to-port="0" />
 		<edge from-layer="3008" from-port="1" to-layer="3009" to-port="1" />
 		<edge from-layer="3009" from-port="2" to-layer="3010" to-port="1" />
 		<edge from-layer="3010" from-port="2" to-layer="3036" to-port="0" />
@@ -66948,13 +71152,13 @@
 		<edge from-layer="3018" from-port="2" to-layer="3019" to-port="3" />
 		<edge from-layer="3019" from-port="4" to-layer="3021" to-port="0" />
 		<edge from-layer="3020" from-port="0" to-layer="3021" to-port="1" />
+		<edge from-layer="3021" from-port="2" to-layer="3027" to-port="0" />
 		<edge from-layer="3021" from-port="2" to-layer="3023" to-port="0" />
 		<edge from-layer="3021" from-port="2" to-layer="3028" to-port="2" />
-		<edge from-layer="3021" from-port="2" to-layer="3027" to-port="0" />
 		<edge from-layer="3022" from-port="0" to-layer="3024" to-port="0" />
 		<edge from-layer="3023" from-port="1" to-layer="3024" to-port="1" />
-		<edge from-layer="3024" from-port="2" to-layer="3026" to-port="0" />
 		<edge from-layer="3024" from-port="2" to-layer="3028" to-port="1" />
+		<edge from-layer="3024" from-port="2" to-layer="3026" to-port="0" />
 		<edge from-layer="3025" from-port="0" to-layer="3026" to-port="1" />
 		<edge from-layer="3026" from-port="2" to-layer="3027" to-port="1" />
 		<edge from-layer="3027" from-port="2" to-layer="3028" to-port="0" />
@@ -67022,9 +71226,9 @@
 		<edge from-layer="3082" from-port="2" to-layer="3083" to-port="3" />
 		<edge from-layer="3083" from-port="4" to-layer="3085" to-port="0" />
 		<edge from-layer="3084" from-port="0" to-layer="3085" to-port="1" />
-		<edge from-layer="3085" from-port="2" to-layer="3087" to-port="0" />
 		<edge from-layer="3085" from-port="2" to-layer="3091" to-port="0" />
 		<edge from-layer="3085" from-port="2" to-layer="3092" to-port="2" />
+		<edge from-layer="3085" from-port="2" to-layer="3087" to-port="0" />
 		<edge from-layer="3086" from-port="0" to-layer="3088" to-port="0" />
 		<edge from-layer="3087" from-port="1" to-layer="3088" to-port="1" />
 		<edge from-layer="3088" from-port="2" to-layer="3092" to-port="1" />
@@ -67034,8 +71238,8 @@
 		<edge from-layer="3091" from-port="2" to-layer="3092" to-port="0" />
 		<edge from-layer="3092" from-port="3" to-layer="3093" to-port="1" />
 		<edge from-layer="3093" from-port="2" to-layer="3094" to-port="1" />
-		<edge from-layer="3094" from-port="2" to-layer="3125" to-port="0" />
 		<edge from-layer="3094" from-port="2" to-layer="3123" to-port="1" />
+		<edge from-layer="3094" from-port="2" to-layer="3125" to-port="0" />
 		<edge from-layer="3095" from-port="2" to-layer="3124" to-port="0" />
 		<edge from-layer="3096" from-port="1" to-layer="3097" to-port="0" />
 		<edge from-layer="3097" from-port="1" to-layer="3102" to-port="0" />
@@ -67054,13 +71258,13 @@
 		<edge from-layer="3110" from-port="2" to-layer="3111" to-port="3" />
 		<edge from-layer="3111" from-port="4" to-layer="3113" to-port="0" />
 		<edge from-layer="3112" from-port="0" to-layer="3113" to-port="1" />
-		<edge from-layer="3113" from-port="2" to-layer="3120" to-port="2" />
-		<edge from-layer="3113" from-port="2" to-layer="3119" to-port="0" />
 		<edge from-layer="3113" from-port="2" to-layer="3115" to-port="0" />
+		<edge from-layer="3113" from-port="2" to-layer="3119" to-port="0" />
+		<edge from-layer="3113" from-port="2" to-layer="3120" to-port="2" />
 		<edge from-layer="3114" from-port="0" to-layer="3116" to-port="0" />
 		<edge from-layer="3115" from-port="1" to-layer="3116" to-port="1" />
-		<edge from-layer="3116" from-port="2" to-layer="3118" to-port="0" />
 		<edge from-layer="3116" from-port="2" to-layer="3120" to-port="1" />
+		<edge from-layer="3116" from-port="2" to-layer="3118" to-port="0" />
 		<edge from-layer="3117" from-port="0" to-layer="3118" to-port="1" />
 		<edge from-layer="3118" from-port="2" to-layer="3119" to-port="1" />
 		<edge from-layer="3119" from-port="2" to-layer="3120" to-port="0" />
@@ -67078,10 +71282,10 @@
 		<edge from-layer="3131" from-port="2" to-layer="3132" to-port="1" />
 		<edge from-layer="3132" from-port="2" to-layer="3133" to-port="1" />
 		<edge from-layer="3133" from-port="2" to-layer="3134" to-port="1" />
-		<edge from-layer="3134" from-port="2" to-layer="3159" to-port="0" />
 		<edge from-layer="3134" from-port="2" to-layer="3135" to-port="0" />
-		<edge from-layer="3135" from-port="1" to-layer="3136" to-port="0" />
+		<edge from-layer="3134" from-port="2" to-layer="3159" to-port="0" />
 		<edge from-layer="3135" from-port="1" to-layer="3159" to-port="1" />
+		<edge from-layer="3135" from-port="1" to-layer="3136" to-port="0" />
 		<edge from-layer="3136" from-port="1" to-layer="3137" to-port="1" />
 		<edge from-layer="3137" from-port="2" to-layer="3138" to-port="1" />
 		<edge from-layer="3138" from-port="2" to-layer="3157" to-port="0" />
@@ -67096,8 +71300,8 @@
 		<edge from-layer="3146" from-port="2" to-layer="3147" to-port="3" />
 		<edge from-layer="3147" from-port="4" to-layer="3149" to-port="0" />
 		<edge from-layer="3148" from-port="0" to-layer="3149" to-port="1" />
-		<edge from-layer="3149" from-port="2" to-layer="3156" to-port="2" />
 		<edge from-layer="3149" from-port="2" to-layer="3155" to-port="0" />
+		<edge from-layer="3149" from-port="2" to-layer="3156" to-port="2" />
 		<edge from-layer="3149" from-port="2" to-layer="3151" to-port="0" />
 		<edge from-layer="3150" from-port="0" to-layer="3152" to-port="0" />
 		<edge from-layer="3151" from-port="1" to-layer="3152" to-port="1" />
@@ -67128,9 +71332,9 @@
 		<edge from-layer="3174" from-port="2" to-layer="3175" to-port="3" />
 		<edge from-layer="3175" from-port="4" to-layer="3177" to-port="0" />
 		<edge from-layer="3176" from-port="0" to-layer="3177" to-port="1" />
+		<edge from-layer="3177" from-port="2" to-layer="3179" to-port="0" />
 		<edge from-layer="3177" from-port="2" to-layer="3183" to-port="0" />
 		<edge from-layer="3177" from-port="2" to-layer="3184" to-port="2" />
-		<edge from-layer="3177" from-port="2" to-layer="3179" to-port="0" />
 		<edge from-layer="3178" from-port="0" to-layer="3180" to-port="0" />
 		<edge from-layer="3179" from-port="1" to-layer="3180" to-port="1" />
 		<edge from-layer="3180" from-port="2" to-layer="3182" to-port="0" />
@@ -67154,8 +71358,8 @@
 		<edge from-layer="3197" from-port="2" to-layer="3198" to-port="1" />
 		<edge from-layer="3198" from-port="2" to-layer="3223" to-port="0" />
 		<edge from-layer="3198" from-port="2" to-layer="3199" to-port="0" />
-		<edge from-layer="3199" from-port="1" to-layer="3200" to-port="0" />
 		<edge from-layer="3199" from-port="1" to-layer="3223" to-port="1" />
+		<edge from-layer="3199" from-port="1" to-layer="3200" to-port="0" />
 		<edge from-layer="3200" from-port="1" to-layer="3201" to-port="1" />
 		<edge from-layer="3201" from-port="2" to-layer="3202" to-port="1" />
 		<edge from-layer="3202" from-port="2" to-layer="3228" to-port="0" />
@@ -67170,13 +71374,13 @@
 		<edge from-layer="3210" from-port="2" to-layer="3211" to-port="3" />
 		<edge from-layer="3211" from-port="4" to-layer="3213" to-port="0" />
 		<edge from-layer="3212" from-port="0" to-layer="3213" to-port="1" />
-		<edge from-layer="3213" from-port="2" to-layer="3219" to-port="0" />
 		<edge from-layer="3213" from-port="2" to-layer="3220" to-port="2" />
 		<edge from-layer="3213" from-port="2" to-layer="3215" to-port="0" />
+		<edge from-layer="3213" from-port="2" to-layer="3219" to-port="0" />
 		<edge from-layer="3214" from-port="0" to-layer="3216" to-port="0" />
 		<edge from-layer="3215" from-port="1" to-layer="3216" to-port="1" />
-		<edge from-layer="3216" from-port="2" to-layer="3220" to-port="1" />
 		<edge from-layer="3216" from-port="2" to-layer="3218" to-port="0" />
+		<edge from-layer="3216" from-port="2" to-layer="3220" to-port="1" />
 		<edge from-layer="3217" from-port="0" to-layer="3218" to-port="1" />
 		<edge from-layer="3218" from-port="2" to-layer="3219" to-port="1" />
 		<edge from-layer="3219" from-port="2" to-layer="3220" to-port="0" />
@@ -67202,13 +71406,13 @@
 		<edge from-layer="3238" from-port="2" to-layer="3239" to-port="3" />
 		<edge from-layer="3239" from-port="4" to-layer="3241" to-port="0" />
 		<edge from-layer="3240" from-port="0" to-layer="3241" to-port="1" />
-		<edge from-layer="3241" from-port="2" to-layer="3243" to-port="0" />
 		<edge from-layer="3241" from-port="2" to-layer="3248" to-port="2" />
 		<edge from-layer="3241" from-port="2" to-layer="3247" to-port="0" />
+		<edge from-layer="3241" from-port="2" to-layer="3243" to-port="0" />
 		<edge from-layer="3242" from-port="0" to-layer="3244" to-port="0" />
 		<edge from-layer="3243" from-port="1" to-layer="3244" to-port="1" />
-		<edge from-layer="3244" from-port="2" to-layer="3248" to-port="1" />
 		<edge from-layer="3244" from-port="2" to-layer="3246" to-port="0" />
+		<edge from-layer="3244" from-port="2" to-layer="3248" to-port="1" />
 		<edge from-layer="3245" from-port="0" to-layer="3246" to-port="1" />
 		<edge from-layer="3246" from-port="2" to-layer="3247" to-port="1" />
 		<edge from-layer="3247" from-port="2" to-layer="3248" to-port="0" />
@@ -67226,14 +71430,14 @@
 		<edge from-layer="3259" from-port="2" to-layer="3260" to-port="1" />
 		<edge from-layer="3260" from-port="2" to-layer="3261" to-port="1" />
 		<edge from-layer="3261" from-port="2" to-layer="3262" to-port="1" />
-		<edge from-layer="3262" from-port="2" to-layer="3287" to-port="0" />
 		<edge from-layer="3262" from-port="2" to-layer="3263" to-port="0" />
+		<edge from-layer="3262" from-port="2" to-layer="3287" to-port="0" />
 		<edge from-layer="3263" from-port="1" to-layer="3287" to-port="1" />
 		<edge from-layer="3263" from-port="1" to-layer="3264" to-port="0" />
 		<edge from-layer="3264" from-port="1" to-layer="3265" to-port="1" />
 		<edge from-layer="3265" from-port="2" to-layer="3266" to-port="1" />
-		<edge from-layer="3266" from-port="2" to-layer="3292" to-port="0" />
 		<edge from-layer="3266" from-port="2" to-layer="3285" to-port="0" />
+		<edge from-layer="3266" from-port="2" to-layer="3292" to-port="0" />
 		<edge from-layer="3267" from-port="0" to-layer="3268" to-port="1" />
 		<edge from-layer="3268" from-port="2" to-layer="3275" to-port="0" />
 		<edge from-layer="3269" from-port="0" to-layer="3270" to-port="1" />
@@ -67244,9 +71448,9 @@
 		<edge from-layer="3274" from-port="2" to-layer="3275" to-port="3" />
 		<edge from-layer="3275" from-port="4" to-layer="3277" to-port="0" />
 		<edge from-layer="3276" from-port="0" to-layer="3277" to-port="1" />
-		<edge from-layer="3277" from-port="2" to-layer="3279" to-port="0" />
 		<edge from-layer="3277" from-port="2" to-layer="3284" to-port="2" />
 		<edge from-layer="3277" from-port="2" to-layer="3283" to-port="0" />
+		<edge from-layer="3277" from-port="2" to-layer="3279" to-port="0" />
 		<edge from-layer="3278" from-port="0" to-layer="3280" to-port="0" />
 		<edge from-layer="3279" from-port="1" to-layer="3280" to-port="1" />
 		<edge from-layer="3280" from-port="2" to-layer="3282" to-port="0" />
@@ -67256,8 +71460,8 @@
 		<edge from-layer="3283" from-port="2" to-layer="3284" to-port="0" />
 		<edge from-layer="3284" from-port="3" to-layer="3285" to-port="1" />
 		<edge from-layer="3285" from-port="2" to-layer="3286" to-port="1" />
-		<edge from-layer="3286" from-port="2" to-layer="3315" to-port="1" />
 		<edge from-layer="3286" from-port="2" to-layer="3317" to-port="0" />
+		<edge from-layer="3286" from-port="2" to-layer="3315" to-port="1" />
 		<edge from-layer="3287" from-port="2" to-layer="3316" to-port="0" />
 		<edge from-layer="3288" from-port="1" to-layer="3289" to-port="0" />
 		<edge from-layer="3289" from-port="1" to-layer="3294" to-port="0" />
@@ -67277,8 +71481,8 @@
 		<edge from-layer="3303" from-port="4" to-layer="3305" to-port="0" />
 		<edge from-layer="3304" from-port="0" to-layer="3305" to-port="1" />
 		<edge from-layer="3305" from-port="2" to-layer="3307" to-port="0" />
-		<edge from-layer="3305" from-port="2" to-layer="3311" to-port="0" />
 		<edge from-layer="3305" from-port="2" to-layer="3312" to-port="2" />
+		<edge from-layer="3305" from-port="2" to-layer="3311" to-port="0" />
 		<edge from-layer="3306" from-port="0" to-layer="3308" to-port="0" />
 		<edge from-layer="3307" from-port="1" to-layer="3308" to-port="1" />
 		<edge from-layer="3308" from-port="2" to-layer="3310" to-port="0" />
@@ -67323,15 +71527,15 @@
 		<edge from-layer="3341" from-port="2" to-layer="3348" to-port="2" />
 		<edge from-layer="3342" from-port="0" to-layer="3344" to-port="0" />
 		<edge from-layer="3343" from-port="1" to-layer="3344" to-port="1" />
-		<edge from-layer="3344" from-port="2" to-layer="3346" to-port="0" />
 		<edge from-layer="3344" from-port="2" to-layer="3348" to-port="1" />
+		<edge from-layer="3344" from-port="2" to-layer="3346" to-port="0" />
 		<edge from-layer="3345" from-port="0" to-layer="3346" to-port="1" />
 		<edge from-layer="3346" from-port="2" to-layer="3347" to-port="1" />
 		<edge from-layer="3347" from-port="2" to-layer="3348" to-port="0" />
 		<edge from-layer="3348" from-port="3" to-layer="3349" to-port="1" />
 		<edge from-layer="3349" from-port="2" to-layer="3350" to-port="1" />
-		<edge from-layer="3350" from-port="2" to-layer="3379" to-port="1" />
 		<edge from-layer="3350" from-port="2" to-layer="3381" to-port="0" />
+		<edge from-layer="3350" from-port="2" to-layer="3379" to-port="1" />
 		<edge from-layer="3351" from-port="2" to-layer="3380" to-port="0" />
 		<edge from-layer="3352" from-port="1" to-layer="3353" to-port="0" />
 		<edge from-layer="3353" from-port="1" to-layer="3358" to-port="0" />
@@ -67350,13 +71554,13 @@
 		<edge from-layer="3366" from-port="2" to-layer="3367" to-port="3" />
 		<edge from-layer="3367" from-port="4" to-layer="3369" to-port="0" />
 		<edge from-layer="3368" from-port="0" to-layer="3369" to-port="1" />
-		<edge from-layer="3369" from-port="2" to-layer="3371" to-port="0" />
 		<edge from-layer="3369" from-port="2" to-layer="3375" to-port="0" />
+		<edge from-layer="3369" from-port="2" to-layer="3371" to-port="0" />
 		<edge from-layer="3369" from-port="2" to-layer="3376" to-port="2" />
 		<edge from-layer="3370" from-port="0" to-layer="3372" to-port="0" />
 		<edge from-layer="3371" from-port="1" to-layer="3372" to-port="1" />
-		<edge from-layer="3372" from-port="2" to-layer="3374" to-port="0" />
 		<edge from-layer="3372" from-port="2" to-layer="3376" to-port="1" />
+		<edge from-layer="3372" from-port="2" to-layer="3374" to-port="0" />
 		<edge from-layer="3373" from-port="0" to-layer="3374" to-port="1" />
 		<edge from-layer="3374" from-port="2" to-layer="3375" to-port="1" />
 		<edge from-layer="3375" from-port="2" to-layer="3376" to-port="0" />
@@ -67374,14 +71578,14 @@
 		<edge from-layer="3387" from-port="2" to-layer="3388" to-port="1" />
 		<edge from-layer="3388" from-port="2" to-layer="3389" to-port="1" />
 		<edge from-layer="3389" from-port="2" to-layer="3390" to-port="1" />
-		<edge from-layer="3390" from-port="2" to-layer="3391" to-port="0" />
 		<edge from-layer="3390" from-port="2" to-layer="3415" to-port="0" />
-		<edge from-layer="3391" from-port="1" to-layer="3415" to-port="1" />
+		<edge from-layer="3390" from-port="2" to-layer="3391" to-port="0" />
 		<edge from-layer="3391" from-port="1" to-layer="3392" to-port="0" />
+		<edge from-layer="3391" from-port="1" to-layer="3415" to-port="1" />
 		<edge from-layer="3392" from-port="1" to-layer="3393" to-port="1" />
 		<edge from-layer="3393" from-port="2" to-layer="3394" to-port="1" />
-		<edge from-layer="3394" from-port="2" to-layer="3413" to-port="0" />
 		<edge from-layer="3394" from-port="2" to-layer="3420" to-port="0" />
+		<edge from-layer="3394" from-port="2" to-layer="3413" to-port="0" />
 		<edge from-layer="3395" from-port="0" to-layer="3396" to-port="1" />
 		<edge from-layer="3396" from-port="2" to-layer="3403" to-port="0" />
 		<edge from-layer="3397" from-port="0" to-layer="3398" to-port="1" />
@@ -67392,13 +71596,13 @@
 		<edge from-layer="3402" from-port="2" to-layer="3403" to-port="3" />
 		<edge from-layer="3403" from-port="4" to-layer="3405" to-port="0" />
 		<edge from-layer="3404" from-port="0" to-layer="3405" to-port="1" />
-		<edge from-layer="3405" from-port="2" to-layer="3407" to-port="0" />
-		<edge from-layer="3405" from-port="2" to-layer="3411" to-port="0" />
 		<edge from-layer="3405" from-port="2" to-layer="3412" to-port="2" />
+		<edge from-layer="3405" from-port="2" to-layer="3411" to-port="0" />
+		<edge from-layer="3405" from-port="2" to-layer="3407" to-port="0" />
 		<edge from-layer="3406" from-port="0" to-layer="3408" to-port="0" />
 		<edge from-layer="3407" from-port="1" to-layer="3408" to-port="1" />
-		<edge from-layer="3408" from-port="2" to-layer="3412" to-port="1" />
 		<edge from-layer="3408" from-port="2" to-layer="3410" to-port="0" />
+		<edge from-layer="3408" from-port="2" to-layer="3412" to-port="1" />
 		<edge from-layer="3409" from-port="0" to-layer="3410" to-port="1" />
 		<edge from-layer="3410" from-port="2" to-layer="3411" to-port="1" />
 		<edge from-layer="3411" from-port="2" to-layer="3412" to-port="0" />
@@ -67424,8 +71628,8 @@
 		<edge from-layer="3430" from-port="2" to-layer="3431" to-port="3" />
 		<edge from-layer="3431" from-port="4" to-layer="3433" to-port="0" />
 		<edge from-layer="3432" from-port="0" to-layer="3433" to-port="1" />
-		<edge from-layer="3433" from-port="2" to-layer="3440" to-port="2" />
 		<edge from-layer="3433" from-port="2" to-layer="3435" to-port="0" />
+		<edge from-layer="3433" from-port="2" to-layer="3440" to-port="2" />
 		<edge from-layer="3433" from-port="2" to-layer="3439" to-port="0" />
 		<edge from-layer="3434" from-port="0" to-layer="3436" to-port="0" />
 		<edge from-layer="3435" from-port="1" to-layer="3436" to-port="1" />
@@ -67448,8 +71652,8 @@
 		<edge from-layer="3451" from-port="2" to-layer="3452" to-port="1" />
 		<edge from-layer="3452" from-port="2" to-layer="3453" to-port="1" />
 		<edge from-layer="3453" from-port="2" to-layer="3454" to-port="1" />
-		<edge from-layer="3454" from-port="2" to-layer="3455" to-port="0" />
 		<edge from-layer="3454" from-port="2" to-layer="3479" to-port="0" />
+		<edge from-layer="3454" from-port="2" to-layer="3455" to-port="0" />
 		<edge from-layer="3455" from-port="1" to-layer="3479" to-port="1" />
 		<edge from-layer="3455" from-port="1" to-layer="3456" to-port="0" />
 		<edge from-layer="3456" from-port="1" to-layer="3457" to-port="1" />
@@ -67466,8 +71670,8 @@
 		<edge from-layer="3466" from-port="2" to-layer="3467" to-port="3" />
 		<edge from-layer="3467" from-port="4" to-layer="3469" to-port="0" />
 		<edge from-layer="3468" from-port="0" to-layer="3469" to-port="1" />
-		<edge from-layer="3469" from-port="2" to-layer="3471" to-port="0" />
 		<edge from-layer="3469" from-port="2" to-layer="3475" to-port="0" />
+		<edge from-layer="3469" from-port="2" to-layer="3471" to-port="0" />
 		<edge from-layer="3469" from-port="2" to-layer="3476" to-port="2" />
 		<edge from-layer="3470" from-port="0" to-layer="3472" to-port="0" />
 		<edge from-layer="3471" from-port="1" to-layer="3472" to-port="1" />
@@ -67478,8 +71682,8 @@
 		<edge from-layer="3475" from-port="2" to-layer="3476" to-port="0" />
 		<edge from-layer="3476" from-port="3" to-layer="3477" to-port="1" />
 		<edge from-layer="3477" from-port="2" to-layer="3478" to-port="1" />
-		<edge from-layer="3478" from-port="2" to-layer="3509" to-port="0" />
 		<edge from-layer="3478" from-port="2" to-layer="3507" to-port="1" />
+		<edge from-layer="3478" from-port="2" to-layer="3509" to-port="0" />
 		<edge from-layer="3479" from-port="2" to-layer="3508" to-port="0" />
 		<edge from-layer="3480" from-port="1" to-layer="3481" to-port="0" />
 		<edge from-layer="3481" from-port="1" to-layer="3486" to-port="0" />
@@ -67499,8 +71703,8 @@
 		<edge from-layer="3495" from-port="4" to-layer="3497" to-port="0" />
 		<edge from-layer="3496" from-port="0" to-layer="3497" to-port="1" />
 		<edge from-layer="3497" from-port="2" to-layer="3499" to-port="0" />
-		<edge from-layer="3497" from-port="2" to-layer="3504" to-port="2" />
 		<edge from-layer="3497" from-port="2" to-layer="3503" to-port="0" />
+		<edge from-layer="3497" from-port="2" to-layer="3504" to-port="2" />
 		<edge from-layer="3498" from-port="0" to-layer="3500" to-port="0" />
 		<edge from-layer="3499" from-port="1" to-layer="3500" to-port="1" />
 		<edge from-layer="3500" from-port="2" to-layer="3502" to-port="0" />
@@ -67522,14 +71726,14 @@
 		<edge from-layer="3515" from-port="2" to-layer="3516" to-port="1" />
 		<edge from-layer="3516" from-port="2" to-layer="3517" to-port="1" />
 		<edge from-layer="3517" from-port="2" to-layer="3518" to-port="1" />
-		<edge from-layer="3518" from-port="2" to-layer="3519" to-port="0" />
 		<edge from-layer="3518" from-port="2" to-layer="3543" to-port="0" />
+		<edge from-layer="3518" from-port="2" to-layer="3519" to-port="0" />
 		<edge from-layer="3519" from-port="1" to-layer="3543" to-port="1" />
 		<edge from-layer="3519" from-port="1" to-layer="3520" to-port="0" />
 		<edge from-layer="3520" from-port="1" to-layer="3521" to-port="1" />
 		<edge from-layer="3521" from-port="2" to-layer="3522" to-port="1" />
-		<edge from-layer="3522" from-port="2" to-layer="3548" to-port="0" />
 		<edge from-layer="3522" from-port="2" to-layer="3541" to-port="0" />
+		<edge from-layer="3522" from-port="2" to-layer="3548" to-port="0" />
 		<edge from-layer="3523" from-port="0" to-layer="3524" to-port="1" />
 		<edge from-layer="3524" from-port="2" to-layer="3531" to-port="0" />
 		<edge from-layer="3525" from-port="0" to-layer="3526" to-port="1" />
@@ -67540,13 +71744,13 @@
 		<edge from-layer="3530" from-port="2" to-layer="3531" to-port="3" />
 		<edge from-layer="3531" from-port="4" to-layer="3533" to-port="0" />
 		<edge from-layer="3532" from-port="0" to-layer="3533" to-port="1" />
-		<edge from-layer="3533" from-port="2" to-layer="3539" to-port="0" />
 		<edge from-layer="3533" from-port="2" to-layer="3540" to-port="2" />
+		<edge from-layer="3533" from-port="2" to-layer="3539" to-port="0" />
 		<edge from-layer="3533" from-port="2" to-layer="3535" to-port="0" />
 		<edge from-layer="3534" from-port="0" to-layer="3536" to-port="0" />
 		<edge from-layer="3535" from-port="1" to-layer="3536" to-port="1" />
-		<edge from-layer="3536" from-port="2" to-layer="3538" to-port="0" />
 		<edge from-layer="3536" from-port="2" to-layer="3540" to-port="1" />
+		<edge from-layer="3536" from-port="2" to-layer="3538" to-port="0" />
 		<edge from-layer="3537" from-port="0" to-layer="3538" to-port="1" />
 		<edge from-layer="3538" from-port="2" to-layer="3539" to-port="1" />
 		<edge from-layer="3539" from-port="2" to-layer="3540" to-port="0" />
@@ -67572,9 +71776,9 @@
 		<edge from-layer="3558" from-port="2" to-layer="3559" to-port="3" />
 		<edge from-layer="3559" from-port="4" to-layer="3561" to-port="0" />
 		<edge from-layer="3560" from-port="0" to-layer="3561" to-port="1" />
-		<edge from-layer="3561" from-port="2" to-layer="3568" to-port="2" />
-		<edge from-layer="3561" from-port="2" to-layer="3567" to-port="0" />
 		<edge from-layer="3561" from-port="2" to-layer="3563" to-port="0" />
+		<edge from-layer="3561" from-port="2" to-layer="3567" to-port="0" />
+		<edge from-layer="3561" from-port="2" to-layer="3568" to-port="2" />
 		<edge from-layer="3562" from-port="0" to-layer="3564" to-port="0" />
 		<edge from-layer="3563" from-port="1" to-layer="3564" to-port="1" />
 		<edge from-layer="3564" from-port="2" to-layer="3566" to-port="0" />
@@ -67596,8 +71800,8 @@
 		<edge from-layer="3579" from-port="2" to-layer="3580" to-port="1" />
 		<edge from-layer="3580" from-port="2" to-layer="3581" to-port="1" />
 		<edge from-layer="3581" from-port="2" to-layer="3582" to-port="1" />
-		<edge from-layer="3582" from-port="2" to-layer="3583" to-port="0" />
 		<edge from-layer="3582" from-port="2" to-layer="3607" to-port="0" />
+		<edge from-layer="3582" from-port="2" to-layer="3583" to-port="0" />
 		<edge from-layer="3583" from-port="1" to-layer="3607" to-port="1" />
 		<edge from-layer="3583" from-port="1" to-layer="3584" to-port="0" />
 		<edge from-layer="3584" from-port="1" to-layer="3585" to-port="1" />
@@ -67619,15 +71823,15 @@
 		<edge from-layer="3597" from-port="2" to-layer="3599" to-port="0" />
 		<edge from-layer="3598" from-port="0" to-layer="3600" to-port="0" />
 		<edge from-layer="3599" from-port="1" to-layer="3600" to-port="1" />
-		<edge from-layer="3600" from-port="2" to-layer="3602" to-port="0" />
 		<edge from-layer="3600" from-port="2" to-layer="3604" to-port="1" />
+		<edge from-layer="3600" from-port="2" to-layer="3602" to-port="0" />
 		<edge from-layer="3601" from-port="0" to-layer="3602" to-port="1" />
 		<edge from-layer="3602" from-port="2" to-layer="3603" to-port="1" />
 		<edge from-layer="3603" from-port="2" to-layer="3604" to-port="0" />
 		<edge from-layer="3604" from-port="3" to-layer="3605" to-port="1" />
 		<edge from-layer="3605" from-port="2" to-layer="3606" to-port="1" />
-		<edge from-layer="3606" from-port="2" to-layer="3635" to-port="1" />
 		<edge from-layer="3606" from-port="2" to-layer="3637" to-port="0" />
+		<edge from-layer="3606" from-port="2" to-layer="3635" to-port="1" />
 		<edge from-layer="3607" from-port="2" to-layer="3636" to-port="0" />
 		<edge from-layer="3608" from-port="1" to-layer="3609" to-port="0" />
 		<edge from-layer="3609" from-port="1" to-layer="3614" to-port="0" />
@@ -67651,8 +71855,8 @@
 		<edge from-layer="3625" from-port="2" to-layer="3631" to-port="0" />
 		<edge from-layer="3626" from-port="0" to-layer="3628" to-port="0" />
 		<edge from-layer="3627" from-port="1" to-layer="3628" to-port="1" />
-		<edge from-layer="3628" from-port="2" to-layer="3632" to-port="1" />
 		<edge from-layer="3628" from-port="2" to-layer="3630" to-port="0" />
+		<edge from-layer="3628" from-port="2" to-layer="3632" to-port="1" />
 		<edge from-layer="3629" from-port="0" to-layer="3630" to-port="1" />
 		<edge from-layer="3630" from-port="2" to-layer="3631" to-port="1" />
 		<edge from-layer="3631" from-port="2" to-layer="3632" to-port="0" />
@@ -67672,8 +71876,8 @@
 		<edge from-layer="3645" from-port="2" to-layer="3646" to-port="1" />
 		<edge from-layer="3646" from-port="2" to-layer="3647" to-port="0" />
 		<edge from-layer="3646" from-port="2" to-layer="3671" to-port="0" />
-		<edge from-layer="3647" from-port="1" to-layer="3671" to-port="1" />
 		<edge from-layer="3647" from-port="1" to-layer="3648" to-port="0" />
+		<edge from-layer="3647" from-port="1" to-layer="3671" to-port="1" />
 		<edge from-layer="3648" from-port="1" to-layer="3649" to-port="1" />
 		<edge from-layer="3649" from-port="2" to-layer="3650" to-port="1" />
 		<edge from-layer="3650" from-port="2" to-layer="3669" to-port="0" />
@@ -67693,8 +71897,8 @@
 		<edge from-layer="3661" from-port="2" to-layer="3667" to-port="0" />
 		<edge from-layer="3662" from-port="0" to-layer="3664" to-port="0" />
 		<edge from-layer="3663" from-port="1" to-layer="3664" to-port="1" />
-		<edge from-layer="3664" from-port="2" to-layer="3668" to-port="1" />
 		<edge from-layer="3664" from-port="2" to-layer="3666" to-port="0" />
+		<edge from-layer="3664" from-port="2" to-layer="3668" to-port="1" />
 		<edge from-layer="3665" from-port="0" to-layer="3666" to-port="1" />
 		<edge from-layer="3666" from-port="2" to-layer="3667" to-port="1" />
 		<edge from-layer="3667" from-port="2" to-layer="3668" to-port="0" />
@@ -67720,9 +71924,9 @@
 		<edge from-layer="3686" from-port="2" to-layer="3687" to-port="3" />
 		<edge from-layer="3687" from-port="4" to-layer="3689" to-port="0" />
 		<edge from-layer="3688" from-port="0" to-layer="3689" to-port="1" />
-		<edge from-layer="3689" from-port="2" to-layer="3696" to-port="2" />
 		<edge from-layer="3689" from-port="2" to-layer="3695" to-port="0" />
 		<edge from-layer="3689" from-port="2" to-layer="3691" to-port="0" />
+		<edge from-layer="3689" from-port="2" to-layer="3696" to-port="2" />
 		<edge from-layer="3690" from-port="0" to-layer="3692" to-port="0" />
 		<edge from-layer="3691" from-port="1" to-layer="3692" to-port="1" />
 		<edge from-layer="3692" from-port="2" to-layer="3694" to-port="0" />
@@ -67744,14 +71948,14 @@
 		<edge from-layer="3707" from-port="2" to-layer="3708" to-port="1" />
 		<edge from-layer="3708" from-port="2" to-layer="3709" to-port="1" />
 		<edge from-layer="3709" from-port="2" to-layer="3710" to-port="1" />
-		<edge from-layer="3710" from-port="2" to-layer="3711" to-port="0" />
 		<edge from-layer="3710" from-port="2" to-layer="3735" to-port="0" />
+		<edge from-layer="3710" from-port="2" to-layer="3711" to-port="0" />
 		<edge from-layer="3711" from-port="1" to-layer="3712" to-port="0" />
 		<edge from-layer="3711" from-port="1" to-layer="3735" to-port="1" />
 		<edge from-layer="3712" from-port="1" to-layer="3713" to-port="1" />
 		<edge from-layer="3713" from-port="2" to-layer="3714" to-port="1" />
-		<edge from-layer="3714" from-port="2" to-layer="3733" to-port="0" />
 		<edge from-layer="3714" from-port="2" to-layer="3740" to-port="0" />
+		<edge from-layer="3714" from-port="2" to-layer="3733" to-port="0" />
 		<edge from-layer="3715" from-port="0" to-layer="3716" to-port="1" />
 		<edge from-layer="3716" from-port="2" to-layer="3723" to-port="0" />
 		<edge from-layer="3717" from-port="0" to-layer="3718" to-port="1" />
@@ -67762,9 +71966,9 @@
 		<edge from-layer="3722" from-port="2" to-layer="3723" to-port="3" />
 		<edge from-layer="3723" from-port="4" to-layer="3725" to-port="0" />
 		<edge from-layer="3724" from-port="0" to-layer="3725" to-port="1" />
-		<edge from-layer="3725" from-port="2" to-layer="3727" to-port="0" />
 		<edge from-layer="3725" from-port="2" to-layer="3732" to-port="2" />
 		<edge from-layer="3725" from-port="2" to-layer="3731" to-port="0" />
+		<edge from-layer="3725" from-port="2" to-layer="3727" to-port="0" />
 		<edge from-layer="3726" from-port="0" to-layer="3728" to-port="0" />
 		<edge from-layer="3727" from-port="1" to-layer="3728" to-port="1" />
 		<edge from-layer="3728" from-port="2" to-layer="3732" to-port="1" />
@@ -67794,9 +71998,9 @@
 		<edge from-layer="3750" from-port="2" to-layer="3751" to-port="3" />
 		<edge from-layer="3751" from-port="4" to-layer="3753" to-port="0" />
 		<edge from-layer="3752" from-port="0" to-layer="3753" to-port="1" />
-		<edge from-layer="3753" from-port="2" to-layer="3760" to-port="2" />
-		<edge from-layer="3753" from-port="2" to-layer="3755" to-port="0" />
 		<edge from-layer="3753" from-port="2" to-layer="3759" to-port="0" />
+		<edge from-layer="3753" from-port="2" to-layer="3755" to-port="0" />
+		<edge from-layer="3753" from-port="2" to-layer="3760" to-port="2" />
 		<edge from-layer="3754" from-port="0" to-layer="3756" to-port="0" />
 		<edge from-layer="3755" from-port="1" to-layer="3756" to-port="1" />
 		<edge from-layer="3756" from-port="2" to-layer="3760" to-port="1" />
@@ -67810,17 +72014,17 @@
 		<edge from-layer="3763" from-port="2" to-layer="3764" to-port="1" />
 		<edge from-layer="3764" from-port="2" to-layer="3765" to-port="1" />
 		<edge from-layer="3765" from-port="2" to-layer="3766" to-port="12" />
-		<edge from-layer="3766" from-port="13" to-layer="3777" to-port="0" />
 		<edge from-layer="3766" from-port="13" to-layer="3767" to-port="1" />
 		<edge from-layer="3766" from-port="13" to-layer="3770" to-port="0" />
+		<edge from-layer="3766" from-port="13" to-layer="3777" to-port="0" />
 		<edge from-layer="3766" from-port="13" to-layer="3777" to-port="1" />
 		<edge from-layer="3767" from-port="2" to-layer="3768" to-port="0" />
 		<edge from-layer="3768" from-port="1" to-layer="3769" to-port="0" />
 		<edge from-layer="3769" from-port="1" to-layer="3773" to-port="0" />
 		<edge from-layer="3770" from-port="1" to-layer="3771" to-port="0" />
-		<edge from-layer="3771" from-port="1" to-layer="3780" to-port="1" />
 		<edge from-layer="3771" from-port="1" to-layer="3780" to-port="0" />
 		<edge from-layer="3771" from-port="1" to-layer="3772" to-port="1" />
+		<edge from-layer="3771" from-port="1" to-layer="3780" to-port="1" />
 		<edge from-layer="3772" from-port="2" to-layer="3773" to-port="1" />
 		<edge from-layer="3773" from-port="2" to-layer="3787" to-port="0" />
 		<edge from-layer="3774" from-port="0" to-layer="3786" to-port="0" />
@@ -67839,7 +72043,7 @@
 		<edge from-layer="3787" from-port="2" to-layer="3875" to-port="1" />
 		<edge from-layer="3787" from-port="2" to-layer="3791" to-port="0" />
 		<edge from-layer="3788" from-port="1" to-layer="3790" to-port="0" />
-		<edge from-layer="3788" from-port="1" to-layer="4073" to-port="0" />
+		<edge from-layer="3788" from-port="1" to-layer="4407" to-port="0" />
 		<edge from-layer="3789" from-port="0" to-layer="3790" to-port="1" />
 		<edge from-layer="3790" from-port="2" to-layer="3791" to-port="1" />
 		<edge from-layer="3791" from-port="2" to-layer="3796" to-port="0" />
@@ -67854,10 +72058,10 @@
 		<edge from-layer="3800" from-port="2" to-layer="3801" to-port="1" />
 		<edge from-layer="3801" from-port="2" to-layer="3812" to-port="0" />
 		<edge from-layer="3801" from-port="2" to-layer="3805" to-port="0" />
-		<edge from-layer="3802" from-port="0" to-layer="3804" to-port="0" />
 		<edge from-layer="3802" from-port="0" to-layer="3811" to-port="0" />
-		<edge from-layer="3803" from-port="0" to-layer="3809" to-port="0" />
+		<edge from-layer="3802" from-port="0" to-layer="3804" to-port="0" />
 		<edge from-layer="3803" from-port="0" to-layer="3810" to-port="0" />
+		<edge from-layer="3803" from-port="0" to-layer="3809" to-port="0" />
 		<edge from-layer="3804" from-port="1" to-layer="3810" to-port="1" />
 		<edge from-layer="3805" from-port="1" to-layer="3806" to-port="0" />
 		<edge from-layer="3806" from-port="1" to-layer="3808" to-port="0" />
@@ -67880,10 +72084,10 @@
 		<edge from-layer="3823" from-port="2" to-layer="3824" to-port="1" />
 		<edge from-layer="3824" from-port="2" to-layer="3835" to-port="0" />
 		<edge from-layer="3824" from-port="2" to-layer="3828" to-port="0" />
-		<edge from-layer="3825" from-port="0" to-layer="3834" to-port="0" />
 		<edge from-layer="3825" from-port="0" to-layer="3827" to-port="0" />
-		<edge from-layer="3826" from-port="0" to-layer="3833" to-port="0" />
+		<edge from-layer="3825" from-port="0" to-layer="3834" to-port="0" />
 		<edge from-layer="3826" from-port="0" to-layer="3832" to-port="0" />
+		<edge from-layer="3826" from-port="0" to-layer="3833" to-port="0" />
 		<edge from-layer="3827" from-port="1" to-layer="3833" to-port="1" />
 		<edge from-layer="3828" from-port="1" to-layer="3829" to-port="0" />
 		<edge from-layer="3829" from-port="1" to-layer="3831" to-port="0" />
@@ -67947,32 +72151,32 @@
 		<edge from-layer="3881" from-port="2" to-layer="3882" to-port="1" />
 		<edge from-layer="3882" from-port="2" to-layer="3883" to-port="1" />
 		<edge from-layer="3883" from-port="2" to-layer="3884" to-port="0" />
-		<edge from-layer="3884" from-port="1" to-layer="4045" to-port="0" />
-		<edge from-layer="3884" from-port="1" to-layer="4043" to-port="1" />
-		<edge from-layer="3884" from-port="1" to-layer="4040" to-port="2" />
-		<edge from-layer="3884" from-port="1" to-layer="4038" to-port="0" />
-		<edge from-layer="3884" from-port="1" to-layer="3952" to-port="0" />
+		<edge from-layer="3884" from-port="1" to-layer="4372" to-port="0" />
 		<edge from-layer="3884" from-port="1" to-layer="3943" to-port="1" />
-		<edge from-layer="3884" from-port="1" to-layer="4028" to-port="0" />
+		<edge from-layer="3884" from-port="1" to-layer="4362" to-port="0" />
+		<edge from-layer="3884" from-port="1" to-layer="4374" to-port="2" />
+		<edge from-layer="3884" from-port="1" to-layer="4377" to-port="1" />
+		<edge from-layer="3884" from-port="1" to-layer="4379" to-port="0" />
+		<edge from-layer="3884" from-port="1" to-layer="3952" to-port="0" />
 		<edge from-layer="3884" from-port="1" to-layer="3895" to-port="0" />
 		<edge from-layer="3884" from-port="1" to-layer="3886" to-port="0" />
 		<edge from-layer="3885" from-port="0" to-layer="3892" to-port="0" />
 		<edge from-layer="3886" from-port="1" to-layer="3889" to-port="0" />
 		<edge from-layer="3887" from-port="0" to-layer="3889" to-port="1" />
 		<edge from-layer="3888" from-port="0" to-layer="3889" to-port="2" />
+		<edge from-layer="3889" from-port="3" to-layer="4352" to-port="0" />
 		<edge from-layer="3889" from-port="3" to-layer="3890" to-port="0" />
-		<edge from-layer="3889" from-port="3" to-layer="4018" to-port="0" />
 		<edge from-layer="3890" from-port="1" to-layer="3892" to-port="1" />
 		<edge from-layer="3891" from-port="0" to-layer="3892" to-port="2" />
 		<edge from-layer="3892" from-port="3" to-layer="3894" to-port="0" />
 		<edge from-layer="3893" from-port="0" to-layer="3894" to-port="1" />
-		<edge from-layer="3894" from-port="2" to-layer="3903" to-port="0" />
 		<edge from-layer="3894" from-port="2" to-layer="3896" to-port="0" />
+		<edge from-layer="3894" from-port="2" to-layer="3903" to-port="0" />
 		<edge from-layer="3894" from-port="2" to-layer="3953" to-port="0" />
 		<edge from-layer="3895" from-port="1" to-layer="3896" to-port="1" />
-		<edge from-layer="3896" from-port="2" to-layer="3904" to-port="0" />
-		<edge from-layer="3896" from-port="2" to-layer="3917" to-port="1" />
 		<edge from-layer="3896" from-port="2" to-layer="3898" to-port="0" />
+		<edge from-layer="3896" from-port="2" to-layer="3917" to-port="1" />
+		<edge from-layer="3896" from-port="2" to-layer="3904" to-port="0" />
 		<edge from-layer="3896" from-port="2" to-layer="3937" to-port="1" />
 		<edge from-layer="3897" from-port="0" to-layer="3898" to-port="1" />
 		<edge from-layer="3898" from-port="2" to-layer="3905" to-port="0" />
@@ -68005,8 +72209,8 @@
 		<edge from-layer="3923" from-port="0" to-layer="3924" to-port="1" />
 		<edge from-layer="3924" from-port="2" to-layer="3925" to-port="1" />
 		<edge from-layer="3925" from-port="2" to-layer="3947" to-port="0" />
-		<edge from-layer="3926" from-port="1" to-layer="3927" to-port="0" />
 		<edge from-layer="3926" from-port="1" to-layer="3942" to-port="0" />
+		<edge from-layer="3926" from-port="1" to-layer="3927" to-port="0" />
 		<edge from-layer="3927" from-port="1" to-layer="3930" to-port="0" />
 		<edge from-layer="3928" from-port="0" to-layer="3930" to-port="1" />
 		<edge from-layer="3929" from-port="0" to-layer="3930" to-port="2" />
@@ -68028,20 +72232,21 @@
 		<edge from-layer="3944" from-port="1" to-layer="3946" to-port="0" />
 		<edge from-layer="3945" from-port="0" to-layer="3946" to-port="1" />
 		<edge from-layer="3946" from-port="2" to-layer="3947" to-port="1" />
-		<edge from-layer="3947" from-port="2" to-layer="4014" to-port="0" />
 		<edge from-layer="3947" from-port="2" to-layer="3949" to-port="0" />
+		<edge from-layer="3947" from-port="2" to-layer="4348" to-port="0" />
 		<edge from-layer="3948" from-port="0" to-layer="3950" to-port="0" />
 		<edge from-layer="3949" from-port="1" to-layer="3950" to-port="1" />
-		<edge from-layer="3950" from-port="2" to-layer="3985" to-port="0" />
 		<edge from-layer="3950" from-port="2" to-layer="3956" to-port="0" />
+		<edge from-layer="3950" from-port="2" to-layer="4152" to-port="0" />
 		<edge from-layer="3951" from-port="0" to-layer="3952" to-port="1" />
 		<edge from-layer="3952" from-port="2" to-layer="3953" to-port="1" />
+		<edge from-layer="3953" from-port="2" to-layer="4151" to-port="1" />
 		<edge from-layer="3953" from-port="2" to-layer="3955" to-port="0" />
-		<edge from-layer="3953" from-port="2" to-layer="3984" to-port="1" />
 		<edge from-layer="3954" from-port="0" to-layer="3955" to-port="1" />
 		<edge from-layer="3955" from-port="2" to-layer="3956" to-port="1" />
 		<edge from-layer="3956" from-port="2" to-layer="3958" to-port="0" />
 		<edge from-layer="3957" from-port="0" to-layer="3958" to-port="1" />
+		<edge from-layer="3958" from-port="2" to-layer="3985" to-port="0" />
 		<edge from-layer="3958" from-port="2" to-layer="3979" to-port="0" />
 		<edge from-layer="3959" from-port="0" to-layer="3963" to-port="0" />
 		<edge from-layer="3960" from-port="0" to-layer="3962" to-port="0" />
@@ -68064,382 +72269,741 @@
 		<edge from-layer="3977" from-port="2" to-layer="3979" to-port="1" />
 		<edge from-layer="3977" from-port="3" to-layer="3979" to-port="2" />
 		<edge from-layer="3978" from-port="0" to-layer="3979" to-port="3" />
-		<edge from-layer="3979" from-port="4" to-layer="3980" to-port="0" />
-		<edge from-layer="3980" from-port="1" to-layer="4023" to-port="1" />
-		<edge from-layer="3980" from-port="1" to-layer="3982" to-port="0" />
-		<edge from-layer="3981" from-port="0" to-layer="3982" to-port="1" />
-		<edge from-layer="3982" from-port="2" to-layer="4013" to-port="0" />
-		<edge from-layer="3982" from-port="2" to-layer="4016" to-port="0" />
-		<edge from-layer="3982" from-port="2" to-layer="4041" to-port="0" />
-		<edge from-layer="3983" from-port="0" to-layer="3984" to-port="0" />
-		<edge from-layer="3984" from-port="2" to-layer="3985" to-port="1" />
-		<edge from-layer="3985" from-port="2" to-layer="3987" to-port="0" />
-		<edge from-layer="3986" from-port="0" to-layer="3987" to-port="1" />
-		<edge from-layer="3987" from-port="2" to-layer="4008" to-port="0" />
-		<edge from-layer="3988" from-port="0" to-layer="3992" to-port="0" />
-		<edge from-layer="3989" from-port="0" to-layer="3991" to-port="0" />
-		<edge from-layer="3990" from-port="0" to-layer="3991" to-port="1" />
-		<edge from-layer="3991" from-port="2" to-layer="3992" to-port="1" />
-		<edge from-layer="3992" from-port="2" to-layer="3994" to-port="0" />
-		<edge from-layer="3993" from-port="0" to-layer="3994" to-port="1" />
-		<edge from-layer="3994" from-port="2" to-layer="3999" to-port="0" />
-		<edge from-layer="3995" from-port="0" to-layer="3999" to-port="1" />
-		<edge from-layer="3996" from-port="0" to-layer="3999" to-port="2" />
-		<edge from-layer="3997" from-port="0" to-layer="3999" to-port="3" />
-		<edge from-layer="3998" from-port="0" to-layer="3999" to-port="4" />
-		<edge from-layer="3999" from-port="5" to-layer="4001" to-port="0" />
+		<edge from-layer="3979" from-port="4" to-layer="3984" to-port="0" />
+		<edge from-layer="3980" from-port="0" to-layer="3984" to-port="1" />
+		<edge from-layer="3981" from-port="0" to-layer="3984" to-port="2" />
+		<edge from-layer="3982" from-port="0" to-layer="3984" to-port="3" />
+		<edge from-layer="3983" from-port="0" to-layer="3984" to-port="4" />
+		<edge from-layer="3984" from-port="5" to-layer="3985" to-port="1" />
+		<edge from-layer="3985" from-port="2" to-layer="4012" to-port="0" />
+		<edge from-layer="3985" from-port="2" to-layer="4006" to-port="0" />
+		<edge from-layer="3986" from-port="0" to-layer="3990" to-port="0" />
+		<edge from-layer="3987" from-port="0" to-layer="3989" to-port="0" />
+		<edge from-layer="3988" from-port="0" to-layer="3989" to-port="1" />
+		<edge from-layer="3989" from-port="2" to-layer="3990" to-port="1" />
+		<edge from-layer="3990" from-port="2" to-layer="3992" to-port="0" />
+		<edge from-layer="3991" from-port="0" to-layer="3992" to-port="1" />
+		<edge from-layer="3992" from-port="2" to-layer="3997" to-port="0" />
+		<edge from-layer="3993" from-port="0" to-layer="3997" to-port="1" />
+		<edge from-layer="3994" from-port="0" to-layer="3997" to-port="2" />
+		<edge from-layer="3995" from-port="0" to-layer="3997" to-port="3" />
+		<edge from-layer="3996" from-port="0" to-layer="3997" to-port="4" />
+		<edge from-layer="3997" from-port="5" to-layer="3999" to-port="0" />
+		<edge from-layer="3998" from-port="0" to-layer="3999" to-port="1" />
+		<edge from-layer="3999" from-port="2" to-layer="4001" to-port="0" />
 		<edge from-layer="4000" from-port="0" to-layer="4001" to-port="1" />
-		<edge from-layer="4001" from-port="2" to-layer="4003" to-port="0" />
-		<edge from-layer="4002" from-port="0" to-layer="4003" to-port="1" />
-		<edge from-layer="4003" from-port="2" to-layer="4004" to-port="0" />
-		<edge from-layer="4004" from-port="1" to-layer="4006" to-port="0" />
-		<edge from-layer="4005" from-port="0" to-layer="4006" to-port="1" />
-		<edge from-layer="4006" from-port="2" to-layer="4008" to-port="1" />
-		<edge from-layer="4006" from-port="3" to-layer="4008" to-port="2" />
-		<edge from-layer="4007" from-port="0" to-layer="4008" to-port="3" />
-		<edge from-layer="4008" from-port="4" to-layer="4009" to-port="0" />
-		<edge from-layer="4009" from-port="1" to-layer="4010" to-port="0" />
-		<edge from-layer="4010" from-port="1" to-layer="4033" to-port="1" />
-		<edge from-layer="4010" from-port="1" to-layer="4012" to-port="0" />
-		<edge from-layer="4011" from-port="0" to-layer="4012" to-port="1" />
-		<edge from-layer="4012" from-port="2" to-layer="4016" to-port="1" />
-		<edge from-layer="4012" from-port="2" to-layer="4040" to-port="0" />
-		<edge from-layer="4012" from-port="2" to-layer="4013" to-port="1" />
-		<edge from-layer="4013" from-port="2" to-layer="4014" to-port="1" />
-		<edge from-layer="4014" from-port="2" to-layer="4015" to-port="0" />
-		<edge from-layer="4015" from-port="1" to-layer="4044" to-port="0" />
-		<edge from-layer="4016" from-port="2" to-layer="4042" to-port="0" />
-		<edge from-layer="4017" from-port="0" to-layer="4018" to-port="1" />
-		<edge from-layer="4018" from-port="2" to-layer="4019" to-port="0" />
-		<edge from-layer="4018" from-port="2" to-layer="4031" to-port="0" />
-		<edge from-layer="4018" from-port="2" to-layer="4029" to-port="0" />
-		<edge from-layer="4018" from-port="2" to-layer="4021" to-port="0" />
-		<edge from-layer="4019" from-port="1" to-layer="4027" to-port="0" />
-		<edge from-layer="4020" from-port="0" to-layer="4026" to-port="0" />
-		<edge from-layer="4021" from-port="1" to-layer="4024" to-port="0" />
-		<edge from-layer="4022" from-port="0" to-layer="4023" to-port="0" />
-		<edge from-layer="4023" from-port="2" to-layer="4024" to-port="1" />
-		<edge from-layer="4024" from-port="2" to-layer="4025" to-port="0" />
-		<edge from-layer="4025" from-port="1" to-layer="4026" to-port="1" />
-		<edge from-layer="4026" from-port="2" to-layer="4027" to-port="1" />
-		<edge from-layer="4027" from-port="2" to-layer="4028" to-port="1" />
-		<edge from-layer="4028" from-port="2" to-layer="4039" to-port="0" />
-		<edge from-layer="4028" from-port="2" to-layer="4041" to-port="1" />
-		<edge from-layer="4029" from-port="1" to-layer="4037" to-port="0" />
-		<edge from-layer="4030" from-port="0" to-layer="4036" to-port="0" />
-		<edge from-layer="4031" from-port="1" to-layer="4034" to-port="0" />
-		<edge from-layer="4032" from-port="0" to-layer="4033" to-port="0" />
-		<edge from-layer="4033" from-port="2" to-layer="4034" to-port="1" />
-		<edge from-layer="4034" from-port="2" to-layer="4035" to-port="0" />
-		<edge from-layer="4035" from-port="1" to-layer="4036" to-port="1" />
-		<edge from-layer="4036" from-port="2" to-layer="4037" to-port="1" />
-		<edge from-layer="4037" from-port="2" to-layer="4038" to-port="1" />
-		<edge from-layer="4038" from-port="2" to-layer="4039" to-port="1" />
-		<edge from-layer="4038" from-port="2" to-layer="4040" to-port="1" />
-		<edge from-layer="4039" from-port="2" to-layer="4042" to-port="1" />
-		<edge from-layer="4040" from-port="3" to-layer="4041" to-port="2" />
-		<edge from-layer="4041" from-port="3" to-layer="4042" to-port="2" />
-		<edge from-layer="4042" from-port="3" to-layer="4043" to-port="0" />
+		<edge from-layer="4001" from-port="2" to-layer="4002" to-port="0" />
+		<edge from-layer="4002" from-port="1" to-layer="4004" to-port="0" />
+		<edge from-layer="4003" from-port="0" to-layer="4004" to-port="1" />
+		<edge from-layer="4004" from-port="2" to-layer="4006" to-port="1" />
+		<edge from-layer="4004" from-port="3" to-layer="4006" to-port="2" />
+		<edge from-layer="4005" from-port="0" to-layer="4006" to-port="3" />
+		<edge from-layer="4006" from-port="4" to-layer="4011" to-port="0" />
+		<edge from-layer="4007" from-port="0" to-layer="4011" to-port="1" />
+		<edge from-layer="4008" from-port="0" to-layer="4011" to-port="2" />
+		<edge from-layer="4009" from-port="0" to-layer="4011" to-port="3" />
+		<edge from-layer="4010" from-port="0" to-layer="4011" to-port="4" />
+		<edge from-layer="4011" from-port="5" to-layer="4012" to-port="1" />
+		<edge from-layer="4012" from-port="2" to-layer="4033" to-port="0" />
+		<edge from-layer="4012" from-port="2" to-layer="4039" to-port="0" />
+		<edge from-layer="4013" from-port="0" to-layer="4017" to-port="0" />
+		<edge from-layer="4014" from-port="0" to-layer="4016" to-port="0" />
+		<edge from-layer="4015" from-port="0" to-layer="4016" to-port="1" />
+		<edge from-layer="4016" from-port="2" to-layer="4017" to-port="1" />
+		<edge from-layer="4017" from-port="2" to-layer="4019" to-port="0" />
+		<edge from-layer="4018" from-port="0" to-layer="4019" to-port="1" />
+		<edge from-layer="4019" from-port="2" to-layer="4024" to-port="0" />
+		<edge from-layer="4020" from-port="0" to-layer="4024" to-port="1" />
+		<edge from-layer="4021" from-port="0" to-layer="4024" to-port="2" />
+		<edge from-layer="4022" from-port="0" to-layer="4024" to-port="3" />
+		<edge from-layer="4023" from-port="0" to-layer="4024" to-port="4" />
+		<edge from-layer="4024" from-port="5" to-layer="4026" to-port="0" />
+		<edge from-layer="4025" from-port="0" to-layer="4026" to-port="1" />
+		<edge from-layer="4026" from-port="2" to-layer="4028" to-port="0" />
+		<edge from-layer="4027" from-port="0" to-layer="4028" to-port="1" />
+		<edge from-layer="4028" from-port="2" to-layer="4029" to-port="0" />
+		<edge from-layer="4029" from-port="1" to-layer="4031" to-port="0" />
+		<edge from-layer="4030" from-port="0" to-layer="4031" to-port="1" />
+		<edge from-layer="4031" from-port="3" to-layer="4033" to-port="2" />
+		<edge from-layer="4031" from-port="2" to-layer="4033" to-port="1" />
+		<edge from-layer="4032" from-port="0" to-layer="4033" to-port="3" />
+		<edge from-layer="4033" from-port="4" to-layer="4038" to-port="0" />
+		<edge from-layer="4034" from-port="0" to-layer="4038" to-port="1" />
+		<edge from-layer="4035" from-port="0" to-layer="4038" to-port="2" />
+		<edge from-layer="4036" from-port="0" to-layer="4038" to-port="3" />
+		<edge from-layer="4037" from-port="0" to-layer="4038" to-port="4" />
+		<edge from-layer="4038" from-port="5" to-layer="4039" to-port="1" />
+		<edge from-layer="4039" from-port="2" to-layer="4066" to-port="0" />
+		<edge from-layer="4039" from-port="2" to-layer="4060" to-port="0" />
+		<edge from-layer="4040" from-port="0" to-layer="4044" to-port="0" />
+		<edge from-layer="4041" from-port="0" to-layer="4043" to-port="0" />
+		<edge from-layer="4042" from-port="0" to-layer="4043" to-port="1" />
 		<edge from-layer="4043" from-port="2" to-layer="4044" to-port="1" />
-		<edge from-layer="4044" from-port="2" to-layer="4045" to-port="1" />
-		<edge from-layer="4045" from-port="2" to-layer="4304" to-port="0" />
-		<edge from-layer="4045" from-port="2" to-layer="4046" to-port="0" />
-		<edge from-layer="4046" from-port="1" to-layer="4166" to-port="0" />
-		<edge from-layer="4046" from-port="1" to-layer="4164" to-port="0" />
-		<edge from-layer="4046" from-port="1" to-layer="4081" to-port="0" />
-		<edge from-layer="4046" from-port="1" to-layer="4060" to-port="1" />
-		<edge from-layer="4046" from-port="1" to-layer="4052" to-port="1" />
-		<edge from-layer="4046" from-port="1" to-layer="4048" to-port="0" />
-		<edge from-layer="4047" from-port="0" to-layer="4048" to-port="1" />
-		<edge from-layer="4048" from-port="2" to-layer="4174" to-port="0" />
-		<edge from-layer="4049" from-port="0" to-layer="4054" to-port="0" />
-		<edge from-layer="4050" from-port="0" to-layer="4053" to-port="0" />
-		<edge from-layer="4051" from-port="1" to-layer="4052" to-port="0" />
-		<edge from-layer="4052" from-port="2" to-layer="4053" to-port="1" />
-		<edge from-layer="4053" from-port="2" to-layer="4054" to-port="1" />
-		<edge from-layer="4054" from-port="2" to-layer="4056" to-port="0" />
-		<edge from-layer="4055" from-port="0" to-layer="4056" to-port="1" />
-		<edge from-layer="4056" from-port="2" to-layer="4174" to-port="1" />
-		<edge from-layer="4057" from-port="0" to-layer="4062" to-port="0" />
-		<edge from-layer="4058" from-port="0" to-layer="4061" to-port="0" />
-		<edge from-layer="4059" from-port="1" to-layer="4060" to-port="0" />
-		<edge from-layer="4060" from-port="2" to-layer="4061" to-port="1" />
-		<edge from-layer="4061" from-port="2" to-layer="4062" to-port="1" />
-		<edge from-layer="4062" from-port="2" to-layer="4064" to-port="0" />
-		<edge from-layer="4063" from-port="0" to-layer="4064" to-port="1" />
-		<edge from-layer="4064" from-port="2" to-layer="4174" to-port="2" />
-		<edge from-layer="4065" from-port="1" to-layer="4174" to-port="3" />
-		<edge from-layer="4066" from-port="0" to-layer="4070" to-port="0" />
-		<edge from-layer="4067" from-port="0" to-layer="4069" to-port="0" />
-		<edge from-layer="4068" from-port="1" to-layer="4069" to-port="1" />
-		<edge from-layer="4069" from-port="2" to-layer="4070" to-port="1" />
-		<edge from-layer="4070" from-port="2" to-layer="4072" to-port="0" />
-		<edge from-layer="4071" from-port="0" to-layer="4072" to-port="1" />
-		<edge from-layer="4072" from-port="2" to-layer="4174" to-port="4" />
-		<edge from-layer="4073" from-port="1" to-layer="4075" to-port="0" />
-		<edge from-layer="4074" from-port="0" to-layer="4075" to-port="1" />
-		<edge from-layer="4075" from-port="2" to-layer="4174" to-port="5" />
-		<edge from-layer="4076" from-port="1" to-layer="4088" to-port="0" />
-		<edge from-layer="4077" from-port="0" to-layer="4087" to-port="0" />
-		<edge from-layer="4078" from-port="1" to-layer="4084" to-port="0" />
-		<edge from-layer="4079" from-port="0" to-layer="4083" to-port="0" />
-		<edge from-layer="4080" from-port="0" to-layer="4081" to-port="1" />
-		<edge from-layer="4081" from-port="2" to-layer="4082" to-port="1" />
-		<edge from-layer="4082" from-port="2" to-layer="4083" to-port="1" />
-		<edge from-layer="4083" from-port="2" to-layer="4084" to-port="1" />
-		<edge from-layer="4084" from-port="2" to-layer="4085" to-port="0" />
-		<edge from-layer="4084" from-port="2" to-layer="4109" to-port="0" />
-		<edge from-layer="4085" from-port="1" to-layer="4109" to-port="1" />
-		<edge from-layer="4085" from-port="1" to-layer="4086" to-port="0" />
-		<edge from-layer="4086" from-port="1" to-layer="4087" to-port="1" />
-		<edge from-layer="4087" from-port="2" to-layer="4088" to-port="1" />
-		<edge from-layer="4088" from-port="2" to-layer="4107" to-port="0" />
-		<edge from-layer="4088" from-port="2" to-layer="4114" to-port="0" />
-		<edge from-layer="4089" from-port="0" to-layer="4090" to-port="1" />
-		<edge from-layer="4090" from-port="2" to-layer="4097" to-port="0" />
-		<edge from-layer="4091" from-port="0" to-layer="4092" to-port="1" />
-		<edge from-layer="4092" from-port="2" to-layer="4097" to-port="1" />
-		<edge from-layer="4093" from-port="0" to-layer="4094" to-port="1" />
-		<edge from-layer="4094" from-port="2" to-layer="4097" to-port="2" />
-		<edge from-layer="4095" from-port="0" to-layer="4096" to-port="1" />
-		<edge from-layer="4096" from-port="2" to-layer="4097" to-port="3" />
-		<edge from-layer="4097" from-port="4" to-layer="4099" to-port="0" />
-		<edge from-layer="4098" from-port="0" to-layer="4099" to-port="1" />
-		<edge from-layer="4099" from-port="2" to-layer="4101" to-port="0" />
-		<edge from-layer="4099" from-port="2" to-layer="4106" to-port="2" />
-		<edge from-layer="4099" from-port="2" to-layer="4105" to-port="0" />
-		<edge from-layer="4100" from-port="0" to-layer="4102" to-port="0" />
-		<edge from-layer="4101" from-port="1" to-layer="4102" to-port="1" />
-		<edge from-layer="4102" from-port="2" to-layer="4106" to-port="1" />
-		<edge from-layer="4102" from-port="2" to-layer="4104" to-port="0" />
-		<edge from-layer="4103" from-port="0" to-layer="4104" to-port="1" />
-		<edge from-layer="4104" from-port="2" to-layer="4105" to-port="1" />
-		<edge from-layer="4105" from-port="2" to-layer="4106" to-port="0" />
-		<edge from-layer="4106" from-port="3" to-layer="4107" to-port="1" />
-		<edge from-layer="4107" from-port="2" to-layer="4108" to-port="1" />
-		<edge from-layer="4108" from-port="2" to-layer="4137" to-port="1" />
-		<edge from-layer="4108" from-port="2" to-layer="4139" to-port="0" />
-		<edge from-layer="4109" from-port="2" to-layer="4138" to-port="0" />
-		<edge from-layer="4110" from-port="1" to-layer="4111" to-port="0" />
-		<edge from-layer="4111" from-port="1" to-layer="4116" to-port="0" />
-		<edge from-layer="4112" from-port="0" to-layer="4115" to-port="0" />
-		<edge from-layer="4113" from-port="0" to-layer="4114" to-port="1" />
-		<edge from-layer="4114" from-port="2" to-layer="4115" to-port="1" />
-		<edge from-layer="4115" from-port="2" to-layer="4116" to-port="1" />
-		<edge from-layer="4116" from-port="2" to-layer="4135" to-port="0" />
-		<edge from-layer="4117" from-port="0" to-layer="4118" to-port="1" />
-		<edge from-layer="4118" from-port="2" to-layer="4125" to-port="0" />
-		<edge from-layer="4119" from-port="0" to-layer="4120" to-port="1" />
-		<edge from-layer="4120" from-port="2" to-layer="4125" to-port="1" />
-		<edge from-layer="4121" from-port="0" to-layer="4122" to-port="1" />
-		<edge from-layer="4122" from-port="2" to-layer="4125" to-port="2" />
+		<edge from-layer="4044" from-port="2" to-layer="4046" to-port="0" />
+		<edge from-layer="4045" from-port="0" to-layer="4046" to-port="1" />
+		<edge from-layer="4046" from-port="2" to-layer="4051" to-port="0" />
+		<edge from-layer="4047" from-port="0" to-layer="4051" to-port="1" />
+		<edge from-layer="4048" from-port="0" to-layer="4051" to-port="2" />
+		<edge from-layer="4049" from-port="0" to-layer="4051" to-port="3" />
+		<edge from-layer="4050" from-port="0" to-layer="4051" to-port="4" />
+		<edge from-layer="4051" from-port="5" to-layer="4053" to-port="0" />
+		<edge from-layer="4052" from-port="0" to-layer="4053" to-port="1" />
+		<edge from-layer="4053" from-port="2" to-layer="4055" to-port="0" />
+		<edge from-layer="4054" from-port="0" to-layer="4055" to-port="1" />
+		<edge from-layer="4055" from-port="2" to-layer="4056" to-port="0" />
+		<edge from-layer="4056" from-port="1" to-layer="4058" to-port="0" />
+		<edge from-layer="4057" from-port="0" to-layer="4058" to-port="1" />
+		<edge from-layer="4058" from-port="2" to-layer="4060" to-port="1" />
+		<edge from-layer="4058" from-port="3" to-layer="4060" to-port="2" />
+		<edge from-layer="4059" from-port="0" to-layer="4060" to-port="3" />
+		<edge from-layer="4060" from-port="4" to-layer="4065" to-port="0" />
+		<edge from-layer="4061" from-port="0" to-layer="4065" to-port="1" />
+		<edge from-layer="4062" from-port="0" to-layer="4065" to-port="2" />
+		<edge from-layer="4063" from-port="0" to-layer="4065" to-port="3" />
+		<edge from-layer="4064" from-port="0" to-layer="4065" to-port="4" />
+		<edge from-layer="4065" from-port="5" to-layer="4066" to-port="1" />
+		<edge from-layer="4066" from-port="2" to-layer="4087" to-port="0" />
+		<edge from-layer="4066" from-port="2" to-layer="4093" to-port="0" />
+		<edge from-layer="4067" from-port="0" to-layer="4071" to-port="0" />
+		<edge from-layer="4068" from-port="0" to-layer="4070" to-port="0" />
+		<edge from-layer="4069" from-port="0" to-layer="4070" to-port="1" />
+		<edge from-layer="4070" from-port="2" to-layer="4071" to-port="1" />
+		<edge from-layer="4071" from-port="2" to-layer="4073" to-port="0" />
+		<edge from-layer="4072" from-port="0" to-layer="4073" to-port="1" />
+		<edge from-layer="4073" from-port="2" to-layer="4078" to-port="0" />
+		<edge from-layer="4074" from-port="0" to-layer="4078" to-port="1" />
+		<edge from-layer="4075" from-port="0" to-layer="4078" to-port="2" />
+		<edge from-layer="4076" from-port="0" to-layer="4078" to-port="3" />
+		<edge from-layer="4077" from-port="0" to-layer="4078" to-port="4" />
+		<edge from-layer="4078" from-port="5" to-layer="4080" to-port="0" />
+		<edge from-layer="4079" from-port="0" to-layer="4080" to-port="1" />
+		<edge from-layer="4080" from-port="2" to-layer="4082" to-port="0" />
+		<edge from-layer="4081" from-port="0" to-layer="4082" to-port="1" />
+		<edge from-layer="4082" from-port="2" to-layer="4083" to-port="0" />
+		<edge from-layer="4083" from-port="1" to-layer="4085" to-port="0" />
+		<edge from-layer="4084" from-port="0" to-layer="4085" to-port="1" />
+		<edge from-layer="4085" from-port="3" to-layer="4087" to-port="2" />
+		<edge from-layer="4085" from-port="2" to-layer="4087" to-port="1" />
+		<edge from-layer="4086" from-port="0" to-layer="4087" to-port="3" />
+		<edge from-layer="4087" from-port="4" to-layer="4092" to-port="0" />
+		<edge from-layer="4088" from-port="0" to-layer="4092" to-port="1" />
+		<edge from-layer="4089" from-port="0" to-layer="4092" to-port="2" />
+		<edge from-layer="4090" from-port="0" to-layer="4092" to-port="3" />
+		<edge from-layer="4091" from-port="0" to-layer="4092" to-port="4" />
+		<edge from-layer="4092" from-port="5" to-layer="4093" to-port="1" />
+		<edge from-layer="4093" from-port="2" to-layer="4120" to-port="0" />
+		<edge from-layer="4093" from-port="2" to-layer="4114" to-port="0" />
+		<edge from-layer="4094" from-port="0" to-layer="4098" to-port="0" />
+		<edge from-layer="4095" from-port="0" to-layer="4097" to-port="0" />
+		<edge from-layer="4096" from-port="0" to-layer="4097" to-port="1" />
+		<edge from-layer="4097" from-port="2" to-layer="4098" to-port="1" />
+		<edge from-layer="4098" from-port="2" to-layer="4100" to-port="0" />
+		<edge from-layer="4099" from-port="0" to-layer="4100" to-port="1" />
+		<edge from-layer="4100" from-port="2" to-layer="4105" to-port="0" />
+		<edge from-layer="4101" from-port="0" to-layer="4105" to-port="1" />
+		<edge from-layer="4102" from-port="0" to-layer="4105" to-port="2" />
+		<edge from-layer="4103" from-port="0" to-layer="4105" to-port="3" />
+		<edge from-layer="4104" from-port="0" to-layer="4105" to-port="4" />
+		<edge from-layer="4105" from-port="5" to-layer="4107" to-port="0" />
+		<edge from-layer="4106" from-port="0" to-layer="4107" to-port="1" />
+		<edge from-layer="4107" from-port="2" to-layer="4109" to-port="0" />
+		<edge from-layer="4108" from-port="0" to-layer="4109" to-port="1" />
+		<edge from-layer="4109" from-port="2" to-layer="4110" to-port="0" />
+		<edge from-layer="4110" from-port="1" to-layer="4112" to-port="0" />
+		<edge from-layer="4111" from-port="0" to-layer="4112" to-port="1" />
+		<edge from-layer="4112" from-port="3" to-layer="4114" to-port="2" />
+		<edge from-layer="4112" from-port="2" to-layer="4114" to-port="1" />
+		<edge from-layer="4113" from-port="0" to-layer="4114" to-port="3" />
+		<edge from-layer="4114" from-port="4" to-layer="4119" to-port="0" />
+		<edge from-layer="4115" from-port="0" to-layer="4119" to-port="1" />
+		<edge from-layer="4116" from-port="0" to-layer="4119" to-port="2" />
+		<edge from-layer="4117" from-port="0" to-layer="4119" to-port="3" />
+		<edge from-layer="4118" from-port="0" to-layer="4119" to-port="4" />
+		<edge from-layer="4119" from-port="5" to-layer="4120" to-port="1" />
+		<edge from-layer="4120" from-port="2" to-layer="4141" to-port="0" />
+		<edge from-layer="4120" from-port="2" to-layer="4147" to-port="0" />
+		<edge from-layer="4121" from-port="0" to-layer="4125" to-port="0" />
+		<edge from-layer="4122" from-port="0" to-layer="4124" to-port="0" />
 		<edge from-layer="4123" from-port="0" to-layer="4124" to-port="1" />
-		<edge from-layer="4124" from-port="2" to-layer="4125" to-port="3" />
-		<edge from-layer="4125" from-port="4" to-layer="4127" to-port="0" />
+		<edge from-layer="4124" from-port="2" to-layer="4125" to-port="1" />
+		<edge from-layer="4125" from-port="2" to-layer="4127" to-port="0" />
 		<edge from-layer="4126" from-port="0" to-layer="4127" to-port="1" />
-		<edge from-layer="4127" from-port="2" to-layer="4129" to-port="0" />
-		<edge from-layer="4127" from-port="2" to-layer="4134" to-port="2" />
-		<edge from-layer="4127" from-port="2" to-layer="4133" to-port="0" />
-		<edge from-layer="4128" from-port="0" to-layer="4130" to-port="0" />
-		<edge from-layer="4129" from-port="1" to-layer="4130" to-port="1" />
-		<edge from-layer="4130" from-port="2" to-layer="4132" to-port="0" />
-		<edge from-layer="4130" from-port="2" to-layer="4134" to-port="1" />
-		<edge from-layer="4131" from-port="0" to-layer="4132" to-port="1" />
-		<edge from-layer="4132" from-port="2" to-layer="4133" to-port="1" />
-		<edge from-layer="4133" from-port="2" to-layer="4134" to-port="0" />
-		<edge from-layer="4134" from-port="3" to-layer="4135" to-port="1" />
-		<edge from-layer="4135" from-port="2" to-layer="4136" to-port="1" />
+		<edge from-layer="4127" from-port="2" to-layer="4132" to-port="0" />
+		<edge from-layer="4128" from-port="0" to-layer="4132" to-port="1" />
+		<edge from-layer="4129" from-port="0" to-layer="4132" to-port="2" />
+		<edge from-layer="4130" from-port="0" to-layer="4132" to-port="3" />
+		<edge from-layer="4131" from-port="0" to-layer="4132" to-port="4" />
+		<edge from-layer="4132" from-port="5" to-layer="4134" to-port="0" />
+		<edge from-layer="4133" from-port="0" to-layer="4134" to-port="1" />
+		<edge from-layer="4134" from-port="2" to-layer="4136" to-port="0" />
+		<edge from-layer="4135" from-port="0" to-layer="4136" to-port="1" />
 		<edge from-layer="4136" from-port="2" to-layer="4137" to-port="0" />
-		<edge from-layer="4137" from-port="2" to-layer="4138" to-port="1" />
-		<edge from-layer="4138" from-port="2" to-layer="4139" to-port="1" />
-		<edge from-layer="4139" from-port="2" to-layer="4140" to-port="0" />
-		<edge from-layer="4140" from-port="1" to-layer="4151" to-port="1" />
-		<edge from-layer="4140" from-port="1" to-layer="4141" to-port="1" />
-		<edge from-layer="4140" from-port="1" to-layer="4144" to-port="0" />
-		<edge from-layer="4140" from-port="1" to-layer="4151" to-port="0" />
-		<edge from-layer="4141" from-port="2" to-layer="4142" to-port="0" />
-		<edge from-layer="4142" from-port="1" to-layer="4143" to-port="0" />
-		<edge from-layer="4143" from-port="1" to-layer="4147" to-port="0" />
-		<edge from-layer="4144" from-port="1" to-layer="4145" to-port="0" />
-		<edge from-layer="4145" from-port="1" to-layer="4154" to-port="1" />
-		<edge from-layer="4145" from-port="1" to-layer="4146" to-port="1" />
-		<edge from-layer="4145" from-port="1" to-layer="4154" to-port="0" />
-		<edge from-layer="4146" from-port="2" to-layer="4147" to-port="1" />
-		<edge from-layer="4147" from-port="2" to-layer="4161" to-port="0" />
-		<edge from-layer="4148" from-port="0" to-layer="4160" to-port="0" />
-		<edge from-layer="4149" from-port="0" to-layer="4157" to-port="0" />
-		<edge from-layer="4150" from-port="0" to-layer="4156" to-port="0" />
-		<edge from-layer="4151" from-port="2" to-layer="4152" to-port="0" />
-		<edge from-layer="4152" from-port="1" to-layer="4153" to-port="0" />
-		<edge from-layer="4153" from-port="1" to-layer="4155" to-port="0" />
-		<edge from-layer="4154" from-port="2" to-layer="4155" to-port="1" />
-		<edge from-layer="4155" from-port="2" to-layer="4156" to-port="1" />
-		<edge from-layer="4156" from-port="2" to-layer="4157" to-port="1" />
-		<edge from-layer="4157" from-port="2" to-layer="4158" to-port="1" />
-		<edge from-layer="4158" from-port="2" to-layer="4159" to-port="0" />
-		<edge from-layer="4159" from-port="1" to-layer="4160" to-port="1" />
-		<edge from-layer="4160" from-port="2" to-layer="4161" to-port="1" />
-		<edge from-layer="4161" from-port="2" to-layer="4174" to-port="7" />
-		<edge from-layer="4162" from-port="0" to-layer="4171" to-port="0" />
-		<edge from-layer="4163" from-port="0" to-layer="4170" to-port="0" />
-		<edge from-layer="4164" from-port="1" to-layer="4165" to-port="0" />
-		<edge from-layer="4165" from-port="1" to-layer="4169" to-port="0" />
-		<edge from-layer="4166" from-port="1" to-layer="4167" to-port="0" />
-		<edge from-layer="4167" from-port="1" to-layer="4168" to-port="0" />
-		<edge from-layer="4168" from-port="1" to-layer="4169" to-port="1" />
-		<edge from-layer="4169" from-port="2" to-layer="4170" to-port="1" />
-		<edge from-layer="4170" from-port="2" to-layer="4171" to-port="1" />
-		<edge from-layer="4171" from-port="2" to-layer="4173" to-port="0" />
+		<edge from-layer="4137" from-port="1" to-layer="4139" to-port="0" />
+		<edge from-layer="4138" from-port="0" to-layer="4139" to-port="1" />
+		<edge from-layer="4139" from-port="2" to-layer="4141" to-port="1" />
+		<edge from-layer="4139" from-port="3" to-layer="4141" to-port="2" />
+		<edge from-layer="4140" from-port="0" to-layer="4141" to-port="3" />
+		<edge from-layer="4141" from-port="4" to-layer="4146" to-port="0" />
+		<edge from-layer="4142" from-port="0" to-layer="4146" to-port="1" />
+		<edge from-layer="4143" from-port="0" to-layer="4146" to-port="2" />
+		<edge from-layer="4144" from-port="0" to-layer="4146" to-port="3" />
+		<edge from-layer="4145" from-port="0" to-layer="4146" to-port="4" />
+		<edge from-layer="4146" from-port="5" to-layer="4147" to-port="1" />
+		<edge from-layer="4147" from-port="2" to-layer="4357" to-port="1" />
+		<edge from-layer="4147" from-port="2" to-layer="4149" to-port="0" />
+		<edge from-layer="4148" from-port="0" to-layer="4149" to-port="1" />
+		<edge from-layer="4149" from-port="2" to-layer="4347" to-port="0" />
+		<edge from-layer="4149" from-port="2" to-layer="4375" to-port="0" />
+		<edge from-layer="4149" from-port="2" to-layer="4350" to-port="0" />
+		<edge from-layer="4150" from-port="0" to-layer="4151" to-port="0" />
+		<edge from-layer="4151" from-port="2" to-layer="4152" to-port="1" />
+		<edge from-layer="4152" from-port="2" to-layer="4154" to-port="0" />
+		<edge from-layer="4153" from-port="0" to-layer="4154" to-port="1" />
+		<edge from-layer="4154" from-port="2" to-layer="4181" to-port="0" />
+		<edge from-layer="4154" from-port="2" to-layer="4175" to-port="0" />
+		<edge from-layer="4155" from-port="0" to-layer="4159" to-port="0" />
+		<edge from-layer="4156" from-port="0" to-layer="4158" to-port="0" />
+		<edge from-layer="4157" from-port="0" to-layer="4158" to-port="1" />
+		<edge from-layer="4158" from-port="2" to-layer="4159" to-port="1" />
+		<edge from-layer="4159" from-port="2" to-layer="4161" to-port="0" />
+		<edge from-layer="4160" from-port="0" to-layer="4161" to-port="1" />
+		<edge from-layer="4161" from-port="2" to-layer="4166" to-port="0" />
+		<edge from-layer="4162" from-port="0" to-layer="4166" to-port="1" />
+		<edge from-layer="4163" from-port="0" to-layer="4166" to-port="2" />
+		<edge from-layer="4164" from-port="0" to-layer="4166" to-port="3" />
+		<edge from-layer="4165" from-port="0" to-layer="4166" to-port="4" />
+		<edge from-layer="4166" from-port="5" to-layer="4168" to-port="0" />
+		<edge from-layer="4167" from-port="0" to-layer="4168" to-port="1" />
+		<edge from-layer="4168" from-port="2" to-layer="4170" to-port="0" />
+		<edge from-layer="4169" from-port="0" to-layer="4170" to-port="1" />
+		<edge from-layer="4170" from-port="2" to-layer="4171" to-port="0" />
+		<edge from-layer="4171" from-port="1" to-layer="4173" to-port="0" />
 		<edge from-layer="4172" from-port="0" to-layer="4173" to-port="1" />
-		<edge from-layer="4173" from-port="2" to-layer="4174" to-port="8" />
-		<edge from-layer="4174" from-port="9" to-layer="4179" to-port="0" />
-		<edge from-layer="4175" from-port="0" to-layer="4179" to-port="1" />
-		<edge from-layer="4176" from-port="0" to-layer="4179" to-port="2" />
-		<edge from-layer="4177" from-port="0" to-layer="4179" to-port="3" />
-		<edge from-layer="4178" from-port="0" to-layer="4179" to-port="4" />
-		<edge from-layer="4179" from-port="5" to-layer="4184" to-port="0" />
-		<edge from-layer="4180" from-port="0" to-layer="4181" to-port="0" />
-		<edge from-layer="4181" from-port="1" to-layer="4183" to-port="0" />
-		<edge from-layer="4182" from-port="0" to-layer="4183" to-port="1" />
-		<edge from-layer="4183" from-port="2" to-layer="4184" to-port="1" />
-		<edge from-layer="4184" from-port="2" to-layer="4188" to-port="0" />
-		<edge from-layer="4184" from-port="2" to-layer="4195" to-port="0" />
-		<edge from-layer="4185" from-port="0" to-layer="4194" to-port="0" />
-		<edge from-layer="4185" from-port="0" to-layer="4187" to-port="0" />
-		<edge from-layer="4186" from-port="0" to-layer="4192" to-port="0" />
-		<edge from-layer="4186" from-port="0" to-layer="4193" to-port="0" />
-		<edge from-layer="4187" from-port="1" to-layer="4193" to-port="1" />
-		<edge from-layer="4188" from-port="1" to-layer="4189" to-port="0" />
-		<edge from-layer="4189" from-port="1" to-layer="4191" to-port="0" />
-		<edge from-layer="4190" from-port="0" to-layer="4191" to-port="1" />
-		<edge from-layer="4191" from-port="2" to-layer="4192" to-port="1" />
-		<edge from-layer="4192" from-port="2" to-layer="4193" to-port="2" />
-		<edge from-layer="4193" from-port="3" to-layer="4194" to-port="1" />
-		<edge from-layer="4194" from-port="2" to-layer="4195" to-port="1" />
+		<edge from-layer="4173" from-port="3" to-layer="4175" to-port="2" />
+		<edge from-layer="4173" from-port="2" to-layer="4175" to-port="1" />
+		<edge from-layer="4174" from-port="0" to-layer="4175" to-port="3" />
+		<edge from-layer="4175" from-port="4" to-layer="4180" to-port="0" />
+		<edge from-layer="4176" from-port="0" to-layer="4180" to-port="1" />
+		<edge from-layer="4177" from-port="0" to-layer="4180" to-port="2" />
+		<edge from-layer="4178" from-port="0" to-layer="4180" to-port="3" />
+		<edge from-layer="4179" from-port="0" to-layer="4180" to-port="4" />
+		<edge from-layer="4180" from-port="5" to-layer="4181" to-port="1" />
+		<edge from-layer="4181" from-port="2" to-layer="4208" to-port="0" />
+		<edge from-layer="4181" from-port="2" to-layer="4202" to-port="0" />
+		<edge from-layer="4182" from-port="0" to-layer="4186" to-port="0" />
+		<edge from-layer="4183" from-port="0" to-layer="4185" to-port="0" />
+		<edge from-layer="4184" from-port="0" to-layer="4185" to-port="1" />
+		<edge from-layer="4185" from-port="2" to-layer="4186" to-port="1" />
+		<edge from-layer="4186" from-port="2" to-layer="4188" to-port="0" />
+		<edge from-layer="4187" from-port="0" to-layer="4188" to-port="1" />
+		<edge from-layer="4188" from-port="2" to-layer="4193" to-port="0" />
+		<edge from-layer="4189" from-port="0" to-layer="4193" to-port="1" />
+		<edge from-layer="4190" from-port="0" to-layer="4193" to-port="2" />
+		<edge from-layer="4191" from-port="0" to-layer="4193" to-port="3" />
+		<edge from-layer="4192" from-port="0" to-layer="4193" to-port="4" />
+		<edge from-layer="4193" from-port="5" to-layer="4195" to-port="0" />
+		<edge from-layer="4194" from-port="0" to-layer="4195" to-port="1" />
 		<edge from-layer="4195" from-port="2" to-layer="4197" to-port="0" />
 		<edge from-layer="4196" from-port="0" to-layer="4197" to-port="1" />
-		<edge from-layer="4197" from-port="2" to-layer="4202" to-port="0" />
-		<edge from-layer="4198" from-port="0" to-layer="4202" to-port="1" />
-		<edge from-layer="4199" from-port="0" to-layer="4202" to-port="2" />
-		<edge from-layer="4200" from-port="0" to-layer="4202" to-port="3" />
-		<edge from-layer="4201" from-port="0" to-layer="4202" to-port="4" />
-		<edge from-layer="4202" from-port="5" to-layer="4207" to-port="0" />
-		<edge from-layer="4203" from-port="0" to-layer="4204" to-port="0" />
-		<edge from-layer="4204" from-port="1" to-layer="4206" to-port="0" />
-		<edge from-layer="4205" from-port="0" to-layer="4206" to-port="1" />
-		<edge from-layer="4206" from-port="2" to-layer="4207" to-port="1" />
-		<edge from-layer="4207" from-port="2" to-layer="4211" to-port="0" />
-		<edge from-layer="4207" from-port="2" to-layer="4218" to-port="0" />
-		<edge from-layer="4208" from-port="0" to-layer="4210" to-port="0" />
-		<edge from-layer="4208" from-port="0" to-layer="4217" to-port="0" />
-		<edge from-layer="4209" from-port="0" to-layer="4215" to-port="0" />
-		<edge from-layer="4209" from-port="0" to-layer="4216" to-port="0" />
-		<edge from-layer="4210" from-port="1" to-layer="4216" to-port="1" />
-		<edge from-layer="4211" from-port="1" to-layer="4212" to-port="0" />
-		<edge from-layer="4212" from-port="1" to-layer="4214" to-port="0" />
-		<edge from-layer="4213" from-port="0" to-layer="4214" to-port="1" />
-		<edge from-layer="4214" from-port="2" to-layer="4215" to-port="1" />
-		<edge from-layer="4215" from-port="2" to-layer="4216" to-port="2" />
-		<edge from-layer="4216" from-port="3" to-layer="4217" to-port="1" />
-		<edge from-layer="4217" from-port="2" to-layer="4218" to-port="1" />
-		<edge from-layer="4218" from-port="2" to-layer="4220" to-port="0" />
-		<edge from-layer="4219" from-port="0" to-layer="4220" to-port="1" />
-		<edge from-layer="4220" from-port="2" to-layer="4225" to-port="0" />
-		<edge from-layer="4221" from-port="0" to-layer="4225" to-port="1" />
-		<edge from-layer="4222" from-port="0" to-layer="4225" to-port="2" />
-		<edge from-layer="4223" from-port="0" to-layer="4225" to-port="3" />
-		<edge from-layer="4224" from-port="0" to-layer="4225" to-port="4" />
-		<edge from-layer="4225" from-port="5" to-layer="4230" to-port="0" />
-		<edge from-layer="4226" from-port="0" to-layer="4227" to-port="0" />
-		<edge from-layer="4227" from-port="1" to-layer="4229" to-port="0" />
-		<edge from-layer="4228" from-port="0" to-layer="4229" to-port="1" />
-		<edge from-layer="4229" from-port="2" to-layer="4230" to-port="1" />
-		<edge from-layer="4230" from-port="2" to-layer="4234" to-port="0" />
-		<edge from-layer="4230" from-port="2" to-layer="4241" to-port="0" />
-		<edge from-layer="4231" from-port="0" to-layer="4233" to-port="0" />
-		<edge from-layer="4231" from-port="0" to-layer="4240" to-port="0" />
-		<edge from-layer="4232" from-port="0" to-layer="4238" to-port="0" />
-		<edge from-layer="4232" from-port="0" to-layer="4239" to-port="0" />
-		<edge from-layer="4233" from-port="1" to-layer="4239" to-port="1" />
-		<edge from-layer="4234" from-port="1" to-layer="4235" to-port="0" />
-		<edge from-layer="4235" from-port="1" to-layer="4237" to-port="0" />
-		<edge from-layer="4236" from-port="0" to-layer="4237" to-port="1" />
-		<edge from-layer="4237" from-port="2" to-layer="4238" to-port="1" />
-		<edge from-layer="4238" from-port="2" to-layer="4239" to-port="2" />
-		<edge from-layer="4239" from-port="3" to-layer="4240" to-port="1" />
-		<edge from-layer="4240" from-port="2" to-layer="4241" to-port="1" />
-		<edge from-layer="4241" from-port="2" to-layer="4243" to-port="0" />
-		<edge from-layer="4242" from-port="0" to-layer="4243" to-port="1" />
-		<edge from-layer="4243" from-port="2" to-layer="4248" to-port="0" />
-		<edge from-layer="4244" from-port="0" to-layer="4248" to-port="1" />
-		<edge from-layer="4245" from-port="0" to-layer="4248" to-port="2" />
-		<edge from-layer="4246" from-port="0" to-layer="4248" to-port="3" />
-		<edge from-layer="4247" from-port="0" to-layer="4248" to-port="4" />
-		<edge from-layer="4248" from-port="5" to-layer="4253" to-port="0" />
-		<edge from-layer="4249" from-port="0" to-layer="4250" to-port="0" />
-		<edge from-layer="4250" from-port="1" to-layer="4252" to-port="0" />
-		<edge from-layer="4251" from-port="0" to-layer="4252" to-port="1" />
-		<edge from-layer="4252" from-port="2" to-layer="4253" to-port="1" />
-		<edge from-layer="4253" from-port="2" to-layer="4257" to-port="0" />
-		<edge from-layer="4253" from-port="2" to-layer="4264" to-port="0" />
-		<edge from-layer="4254" from-port="0" to-layer="4256" to-port="0" />
-		<edge from-layer="4254" from-port="0" to-layer="4263" to-port="0" />
-		<edge from-layer="4255" from-port="0" to-layer="4261" to-port="0" />
-		<edge from-layer="4255" from-port="0" to-layer="4262" to-port="0" />
-		<edge from-layer="4256" from-port="1" to-layer="4262" to-port="1" />
-		<edge from-layer="4257" from-port="1" to-layer="4258" to-port="0" />
-		<edge from-layer="4258" from-port="1" to-layer="4260" to-port="0" />
-		<edge from-layer="4259" from-port="0" to-layer="4260" to-port="1" />
-		<edge from-layer="4260" from-port="2" to-layer="4261" to-port="1" />
-		<edge from-layer="4261" from-port="2" to-layer="4262" to-port="2" />
-		<edge from-layer="4262" from-port="3" to-layer="4263" to-port="1" />
-		<edge from-layer="4263" from-port="2" to-layer="4264" to-port="1" />
-		<edge from-layer="4264" from-port="2" to-layer="4266" to-port="0" />
+		<edge from-layer="4197" from-port="2" to-layer="4198" to-port="0" />
+		<edge from-layer="4198" from-port="1" to-layer="4200" to-port="0" />
+		<edge from-layer="4199" from-port="0" to-layer="4200" to-port="1" />
+		<edge from-layer="4200" from-port="2" to-layer="4202" to-port="1" />
+		<edge from-layer="4200" from-port="3" to-layer="4202" to-port="2" />
+		<edge from-layer="4201" from-port="0" to-layer="4202" to-port="3" />
+		<edge from-layer="4202" from-port="4" to-layer="4207" to-port="0" />
+		<edge from-layer="4203" from-port="0" to-layer="4207" to-port="1" />
+		<edge from-layer="4204" from-port="0" to-layer="4207" to-port="2" />
+		<edge from-layer="4205" from-port="0" to-layer="4207" to-port="3" />
+		<edge from-layer="4206" from-port="0" to-layer="4207" to-port="4" />
+		<edge from-layer="4207" from-port="5" to-layer="4208" to-port="1" />
+		<edge from-layer="4208" from-port="2" to-layer="4229" to-port="0" />
+		<edge from-layer="4208" from-port="2" to-layer="4235" to-port="0" />
+		<edge from-layer="4209" from-port="0" to-layer="4213" to-port="0" />
+		<edge from-layer="4210" from-port="0" to-layer="4212" to-port="0" />
+		<edge from-layer="4211" from-port="0" to-layer="4212" to-port="1" />
+		<edge from-layer="4212" from-port="2" to-layer="4213" to-port="1" />
+		<edge from-layer="4213" from-port="2" to-layer="4215" to-port="0" />
+		<edge from-layer="4214" from-port="0" to-layer="4215" to-port="1" />
+		<edge from-layer="4215" from-port="2" to-layer="4220" to-port="0" />
+		<edge from-layer="4216" from-port="0" to-layer="4220" to-port="1" />
+		<edge from-layer="4217" from-port="0" to-layer="4220" to-port="2" />
+		<edge from-layer="4218" from-port="0" to-layer="4220" to-port="3" />
+		<edge from-layer="4219" from-port="0" to-layer="4220" to-port="4" />
+		<edge from-layer="4220" from-port="5" to-layer="4222" to-port="0" />
+		<edge from-layer="4221" from-port="0" to-layer="4222" to-port="1" />
+		<edge from-layer="4222" from-port="2" to-layer="4224" to-port="0" />
+		<edge from-layer="4223" from-port="0" to-layer="4224" to-port="1" />
+		<edge from-layer="4224" from-port="2" to-layer="4225" to-port="0" />
+		<edge from-layer="4225" from-port="1" to-layer="4227" to-port="0" />
+		<edge from-layer="4226" from-port="0" to-layer="4227" to-port="1" />
+		<edge from-layer="4227" from-port="2" to-layer="4229" to-port="1" />
+		<edge from-layer="4227" from-port="3" to-layer="4229" to-port="2" />
+		<edge from-layer="4228" from-port="0" to-layer="4229" to-port="3" />
+		<edge from-layer="4229" from-port="4" to-layer="4234" to-port="0" />
+		<edge from-layer="4230" from-port="0" to-layer="4234" to-port="1" />
+		<edge from-layer="4231" from-port="0" to-layer="4234" to-port="2" />
+		<edge from-layer="4232" from-port="0" to-layer="4234" to-port="3" />
+		<edge from-layer="4233" from-port="0" to-layer="4234" to-port="4" />
+		<edge from-layer="4234" from-port="5" to-layer="4235" to-port="1" />
+		<edge from-layer="4235" from-port="2" to-layer="4256" to-port="0" />
+		<edge from-layer="4235" from-port="2" to-layer="4262" to-port="0" />
+		<edge from-layer="4236" from-port="0" to-layer="4240" to-port="0" />
+		<edge from-layer="4237" from-port="0" to-layer="4239" to-port="0" />
+		<edge from-layer="4238" from-port="0" to-layer="4239" to-port="1" />
+		<edge from-layer="4239" from-port="2" to-layer="4240" to-port="1" />
+		<edge from-layer="4240" from-port="2" to-layer="4242" to-port="0" />
+		<edge from-layer="4241" from-port="0" to-layer="4242" to-port="1" />
+		<edge from-layer="4242" from-port="2" to-layer="4247" to-port="0" />
+		<edge from-layer="4243" from-port="0" to-layer="4247" to-port="1" />
+		<edge from-layer="4244" from-port="0" to-layer="4247" to-port="2" />
+		<edge from-layer="4245" from-port="0" to-layer="4247" to-port="3" />
+		<edge from-layer="4246" from-port="0" to-layer="4247" to-port="4" />
+		<edge from-layer="4247" from-port="5" to-layer="4249" to-port="0" />
+		<edge from-layer="4248" from-port="0" to-layer="4249" to-port="1" />
+		<edge from-layer="4249" from-port="2" to-layer="4251" to-port="0" />
+		<edge from-layer="4250" from-port="0" to-layer="4251" to-port="1" />
+		<edge from-layer="4251" from-port="2" to-layer="4252" to-port="0" />
+		<edge from-layer="4252" from-port="1" to-layer="4254" to-port="0" />
+		<edge from-layer="4253" from-port="0" to-layer="4254" to-port="1" />
+		<edge from-layer="4254" from-port="2" to-layer="4256" to-port="1" />
+		<edge from-layer="4254" from-port="3" to-layer="4256" to-port="2" />
+		<edge from-layer="4255" from-port="0" to-layer="4256" to-port="3" />
+		<edge from-layer="4256" from-port="4" to-layer="4261" to-port="0" />
+		<edge from-layer="4257" from-port="0" to-layer="4261" to-port="1" />
+		<edge from-layer="4258" from-port="0" to-layer="4261" to-port="2" />
+		<edge from-layer="4259" from-port="0" to-layer="4261" to-port="3" />
+		<edge from-layer="4260" from-port="0" to-layer="4261" to-port="4" />
+		<edge from-layer="4261" from-port="5" to-layer="4262" to-port="1" />
+		<edge from-layer="4262" from-port="2" to-layer="4289" to-port="0" />
+		<edge from-layer="4262" from-port="2" to-layer="4283" to-port="0" />
+		<edge from-layer="4263" from-port="0" to-layer="4267" to-port="0" />
+		<edge from-layer="4264" from-port="0" to-layer="4266" to-port="0" />
 		<edge from-layer="4265" from-port="0" to-layer="4266" to-port="1" />
-		<edge from-layer="4266" from-port="2" to-layer="4271" to-port="0" />
-		<edge from-layer="4267" from-port="0" to-layer="4271" to-port="1" />
-		<edge from-layer="4268" from-port="0" to-layer="4271" to-port="2" />
-		<edge from-layer="4269" from-port="0" to-layer="4271" to-port="3" />
-		<edge from-layer="4270" from-port="0" to-layer="4271" to-port="4" />
-		<edge from-layer="4271" from-port="5" to-layer="4276" to-port="0" />
-		<edge from-layer="4272" from-port="0" to-layer="4273" to-port="0" />
-		<edge from-layer="4273" from-port="1" to-layer="4275" to-port="0" />
-		<edge from-layer="4274" from-port="0" to-layer="4275" to-port="1" />
-		<edge from-layer="4275" from-port="2" to-layer="4276" to-port="1" />
-		<edge from-layer="4276" from-port="2" to-layer="4280" to-port="0" />
-		<edge from-layer="4276" from-port="2" to-layer="4287" to-port="0" />
-		<edge from-layer="4277" from-port="0" to-layer="4279" to-port="0" />
-		<edge from-layer="4277" from-port="0" to-layer="4286" to-port="0" />
-		<edge from-layer="4278" from-port="0" to-layer="4284" to-port="0" />
-		<edge from-layer="4278" from-port="0" to-layer="4285" to-port="0" />
-		<edge from-layer="4279" from-port="1" to-layer="4285" to-port="1" />
-		<edge from-layer="4280" from-port="1" to-layer="4281" to-port="0" />
-		<edge from-layer="4281" from-port="1" to-layer="4283" to-port="0" />
-		<edge from-layer="4282" from-port="0" to-layer="4283" to-port="1" />
-		<edge from-layer="4283" from-port="2" to-layer="4284" to-port="1" />
-		<edge from-layer="4284" from-port="2" to-layer="4285" to-port="2" />
-		<edge from-layer="4285" from-port="3" to-layer="4286" to-port="1" />
-		<edge from-layer="4286" from-port="2" to-layer="4287" to-port="1" />
-		<edge from-layer="4287" from-port="2" to-layer="4289" to-port="0" />
-		<edge from-layer="4288" from-port="0" to-layer="4289" to-port="1" />
-		<edge from-layer="4289" from-port="2" to-layer="4291" to-port="0" />
-		<edge from-layer="4290" from-port="0" to-layer="4291" to-port="1" />
-		<edge from-layer="4291" from-port="2" to-layer="4295" to-port="0" />
-		<edge from-layer="4291" from-port="2" to-layer="4302" to-port="0" />
-		<edge from-layer="4292" from-port="0" to-layer="4294" to-port="0" />
-		<edge from-layer="4292" from-port="0" to-layer="4301" to-port="0" />
-		<edge from-layer="4293" from-port="0" to-layer="4299" to-port="0" />
-		<edge from-layer="4293" from-port="0" to-layer="4300" to-port="0" />
-		<edge from-layer="4294" from-port="1" to-layer="4300" to-port="1" />
-		<edge from-layer="4295" from-port="1" to-layer="4296" to-port="0" />
-		<edge from-layer="4296" from-port="1" to-layer="4298" to-port="0" />
-		<edge from-layer="4297" from-port="0" to-layer="4298" to-port="1" />
-		<edge from-layer="4298" from-port="2" to-layer="4299" to-port="1" />
-		<edge from-layer="4299" from-port="2" to-layer="4300" to-port="2" />
-		<edge from-layer="4300" from-port="3" to-layer="4301" to-port="1" />
-		<edge from-layer="4301" from-port="2" to-layer="4302" to-port="1" />
-		<edge from-layer="4302" from-port="2" to-layer="4303" to-port="0" />
-		<edge from-layer="4303" from-port="1" to-layer="4305" to-port="0" />
+		<edge from-layer="4266" from-port="2" to-layer="4267" to-port="1" />
+		<edge from-layer="4267" from-port="2" to-layer="4269" to-port="0" />
+		<edge from-layer="4268" from-port="0" to-layer="4269" to-port="1" />
+		<edge from-layer="4269" from-port="2" to-layer="4274" to-port="0" />
+		<edge from-layer="4270" from-port="0" to-layer="4274" to-port="1" />
+		<edge from-layer="4271" from-port="0" to-layer="4274" to-port="2" />
+		<edge from-layer="4272" from-port="0" to-layer="4274" to-port="3" />
+		<edge from-layer="4273" from-port="0" to-layer="4274" to-port="4" />
+		<edge from-layer="4274" from-port="5" to-layer="4276" to-port="0" />
+		<edge from-layer="4275" from-port="0" to-layer="4276" to-port="1" />
+		<edge from-layer="4276" from-port="2" to-layer="4278" to-port="0" />
+		<edge from-layer="4277" from-port="0" to-layer="4278" to-port="1" />
+		<edge from-layer="4278" from-port="2" to-layer="4279" to-port="0" />
+		<edge from-layer="4279" from-port="1" to-layer="4281" to-port="0" />
+		<edge from-layer="4280" from-port="0" to-layer="4281" to-port="1" />
+		<edge from-layer="4281" from-port="3" to-layer="4283" to-port="2" />
+		<edge from-layer="4281" from-port="2" to-layer="4283" to-port="1" />
+		<edge from-layer="4282" from-port="0" to-layer="4283" to-port="3" />
+		<edge from-layer="4283" from-port="4" to-layer="4288" to-port="0" />
+		<edge from-layer="4284" from-port="0" to-layer="4288" to-port="1" />
+		<edge from-layer="4285" from-port="0" to-layer="4288" to-port="2" />
+		<edge from-layer="4286" from-port="0" to-layer="4288" to-port="3" />
+		<edge from-layer="4287" from-port="0" to-layer="4288" to-port="4" />
+		<edge from-layer="4288" from-port="5" to-layer="4289" to-port="1" />
+		<edge from-layer="4289" from-port="2" to-layer="4310" to-port="0" />
+		<edge from-layer="4289" from-port="2" to-layer="4316" to-port="0" />
+		<edge from-layer="4290" from-port="0" to-layer="4294" to-port="0" />
+		<edge from-layer="4291" from-port="0" to-layer="4293" to-port="0" />
+		<edge from-layer="4292" from-port="0" to-layer="4293" to-port="1" />
+		<edge from-layer="4293" from-port="2" to-layer="4294" to-port="1" />
+		<edge from-layer="4294" from-port="2" to-layer="4296" to-port="0" />
+		<edge from-layer="4295" from-port="0" to-layer="4296" to-port="1" />
+		<edge from-layer="4296" from-port="2" to-layer="4301" to-port="0" />
+		<edge from-layer="4297" from-port="0" to-layer="4301" to-port="1" />
+		<edge from-layer="4298" from-port="0" to-layer="4301" to-port="2" />
+		<edge from-layer="4299" from-port="0" to-layer="4301" to-port="3" />
+		<edge from-layer="4300" from-port="0" to-layer="4301" to-port="4" />
+		<edge from-layer="4301" from-port="5" to-layer="4303" to-port="0" />
+		<edge from-layer="4302" from-port="0" to-layer="4303" to-port="1" />
+		<edge from-layer="4303" from-port="2" to-layer="4305" to-port="0" />
+		<edge from-layer="4304" from-port="0" to-layer="4305" to-port="1" />
+		<edge from-layer="4305" from-port="2" to-layer="4306" to-port="0" />
+		<edge from-layer="4306" from-port="1" to-layer="4308" to-port="0" />
+		<edge from-layer="4307" from-port="0" to-layer="4308" to-port="1" />
+		<edge from-layer="4308" from-port="2" to-layer="4310" to-port="1" />
+		<edge from-layer="4308" from-port="3" to-layer="4310" to-port="2" />
+		<edge from-layer="4309" from-port="0" to-layer="4310" to-port="3" />
+		<edge from-layer="4310" from-port="4" to-layer="4315" to-port="0" />
+		<edge from-layer="4311" from-port="0" to-layer="4315" to-port="1" />
+		<edge from-layer="4312" from-port="0" to-layer="4315" to-port="2" />
+		<edge from-layer="4313" from-port="0" to-layer="4315" to-port="3" />
+		<edge from-layer="4314" from-port="0" to-layer="4315" to-port="4" />
+		<edge from-layer="4315" from-port="5" to-layer="4316" to-port="1" />
+		<edge from-layer="4316" from-port="2" to-layer="4337" to-port="0" />
+		<edge from-layer="4316" from-port="2" to-layer="4343" to-port="0" />
+		<edge from-layer="4317" from-port="0" to-layer="4321" to-port="0" />
+		<edge from-layer="4318" from-port="0" to-layer="4320" to-port="0" />
+		<edge from-layer="4319" from-port="0" to-layer="4320" to-port="1" />
+		<edge from-layer="4320" from-port="2" to-layer="4321" to-port="1" />
+		<edge from-layer="4321" from-port="2" to-layer="4323" to-port="0" />
+		<edge from-layer="4322" from-port="0" to-layer="4323" to-port="1" />
+		<edge from-layer="4323" from-port="2" to-layer="4328" to-port="0" />
+		<edge from-layer="4324" from-port="0" to-layer="4328" to-port="1" />
+		<edge from-layer="4325" from-port="0" to-layer="4328" to-port="2" />
+		<edge from-layer="4326" from-port="0" to-layer="4328" to-port="3" />
+		<edge from-layer="4327" from-port="0" to-layer="4328" to-port="4" />
+		<edge from-layer="4328" from-port="5" to-layer="4330" to-port="0" />
+		<edge from-layer="4329" from-port="0" to-layer="4330" to-port="1" />
+		<edge from-layer="4330" from-port="2" to-layer="4332" to-port="0" />
+		<edge from-layer="4331" from-port="0" to-layer="4332" to-port="1" />
+		<edge from-layer="4332" from-port="2" to-layer="4333" to-port="0" />
+		<edge from-layer="4333" from-port="1" to-layer="4335" to-port="0" />
+		<edge from-layer="4334" from-port="0" to-layer="4335" to-port="1" />
+		<edge from-layer="4335" from-port="2" to-layer="4337" to-port="1" />
+		<edge from-layer="4335" from-port="3" to-layer="4337" to-port="2" />
+		<edge from-layer="4336" from-port="0" to-layer="4337" to-port="3" />
+		<edge from-layer="4337" from-port="4" to-layer="4342" to-port="0" />
+		<edge from-layer="4338" from-port="0" to-layer="4342" to-port="1" />
+		<edge from-layer="4339" from-port="0" to-layer="4342" to-port="2" />
+		<edge from-layer="4340" from-port="0" to-layer="4342" to-port="3" />
+		<edge from-layer="4341" from-port="0" to-layer="4342" to-port="4" />
+		<edge from-layer="4342" from-port="5" to-layer="4343" to-port="1" />
+		<edge from-layer="4343" from-port="2" to-layer="4344" to-port="0" />
+		<edge from-layer="4344" from-port="1" to-layer="4367" to-port="1" />
+		<edge from-layer="4344" from-port="1" to-layer="4346" to-port="0" />
+		<edge from-layer="4345" from-port="0" to-layer="4346" to-port="1" />
+		<edge from-layer="4346" from-port="2" to-layer="4350" to-port="1" />
+		<edge from-layer="4346" from-port="2" to-layer="4347" to-port="1" />
+		<edge from-layer="4346" from-port="2" to-layer="4374" to-port="0" />
+		<edge from-layer="4347" from-port="2" to-layer="4348" to-port="1" />
+		<edge from-layer="4348" from-port="2" to-layer="4349" to-port="0" />
+		<edge from-layer="4349" from-port="1" to-layer="4378" to-port="0" />
+		<edge from-layer="4350" from-port="2" to-layer="4376" to-port="0" />
+		<edge from-layer="4351" from-port="0" to-layer="4352" to-port="1" />
+		<edge from-layer="4352" from-port="2" to-layer="4355" to-port="0" />
+		<edge from-layer="4352" from-port="2" to-layer="4365" to-port="0" />
+		<edge from-layer="4352" from-port="2" to-layer="4363" to-port="0" />
+		<edge from-layer="4352" from-port="2" to-layer="4353" to-port="0" />
+		<edge from-layer="4353" from-port="1" to-layer="4361" to-port="0" />
+		<edge from-layer="4354" from-port="0" to-layer="4360" to-port="0" />
+		<edge from-layer="4355" from-port="1" to-layer="4358" to-port="0" />
+		<edge from-layer="4356" from-port="0" to-layer="4357" to-port="0" />
+		<edge from-layer="4357" from-port="2" to-layer="4358" to-port="1" />
+		<edge from-layer="4358" from-port="2" to-layer="4359" to-port="0" />
+		<edge from-layer="4359" from-port="1" to-layer="4360" to-port="1" />
+		<edge from-layer="4360" from-port="2" to-layer="4361" to-port="1" />
+		<edge from-layer="4361" from-port="2" to-layer="4362" to-port="1" />
+		<edge from-layer="4362" from-port="2" to-layer="4373" to-port="0" />
+		<edge from-layer="4362" from-port="2" to-layer="4375" to-port="1" />
+		<edge from-layer="4363" from-port="1" to-layer="4371" to-port="0" />
+		<edge from-layer="4364" from-port="0" to-layer="4370" to-port="0" />
+		<edge from-layer="4365" from-port="1" to-layer="4368" to-port="0" />
+		<edge from-layer="4366" from-port="0" to-layer="4367" to-port="0" />
+		<edge from-layer="4367" from-port="2" to-layer="4368" to-port="1" />
+		<edge from-layer="4368" from-port="2" to-layer="4369" to-port="0" />
+		<edge from-layer="4369" from-port="1" to-layer="4370" to-port="1" />
+		<edge from-layer="4370" from-port="2" to-layer="4371" to-port="1" />
+		<edge from-layer="4371" from-port="2" to-layer="4372" to-port="1" />
+		<edge from-layer="4372" from-port="2" to-layer="4374" to-port="1" />
+		<edge from-layer="4372" from-port="2" to-layer="4373" to-port="1" />
+		<edge from-layer="4373" from-port="2" to-layer="4376" to-port="1" />
+		<edge from-layer="4374" from-port="3" to-layer="4375" to-port="2" />
+		<edge from-layer="4375" from-port="3" to-layer="4376" to-port="2" />
+		<edge from-layer="4376" from-port="3" to-layer="4377" to-port="0" />
+		<edge from-layer="4377" from-port="2" to-layer="4378" to-port="1" />
+		<edge from-layer="4378" from-port="2" to-layer="4379" to-port="1" />
+		<edge from-layer="4379" from-port="2" to-layer="4638" to-port="0" />
+		<edge from-layer="4379" from-port="2" to-layer="4380" to-port="0" />
+		<edge from-layer="4380" from-port="1" to-layer="4394" to-port="1" />
+		<edge from-layer="4380" from-port="1" to-layer="4498" to-port="0" />
+		<edge from-layer="4380" from-port="1" to-layer="4415" to-port="0" />
+		<edge from-layer="4380" from-port="1" to-layer="4500" to-port="0" />
+		<edge from-layer="4380" from-port="1" to-layer="4382" to-port="0" />
+		<edge from-layer="4380" from-port="1" to-layer="4386" to-port="1" />
+		<edge from-layer="4381" from-port="0" to-layer="4382" to-port="1" />
+		<edge from-layer="4382" from-port="2" to-layer="4508" to-port="0" />
+		<edge from-layer="4383" from-port="0" to-layer="4388" to-port="0" />
+		<edge from-layer="4384" from-port="0" to-layer="4387" to-port="0" />
+		<edge from-layer="4385" from-port="1" to-layer="4386" to-port="0" />
+		<edge from-layer="4386" from-port="2" to-layer="4387" to-port="1" />
+		<edge from-layer="4387" from-port="2" to-layer="4388" to-port="1" />
+		<edge from-layer="4388" from-port="2" to-layer="4390" to-port="0" />
+		<edge from-layer="4389" from-port="0" to-layer="4390" to-port="1" />
+		<edge from-layer="4390" from-port="2" to-layer="4508" to-port="1" />
+		<edge from-layer="4391" from-port="0" to-layer="4396" to-port="0" />
+		<edge from-layer="4392" from-port="0" to-layer="4395" to-port="0" />
+		<edge from-layer="4393" from-port="1" to-layer="4394" to-port="0" />
+		<edge from-layer="4394" from-port="2" to-layer="4395" to-port="1" />
+		<edge from-layer="4395" from-port="2" to-layer="4396" to-port="1" />
+		<edge from-layer="4396" from-port="2" to-layer="4398" to-port="0" />
+		<edge from-layer="4397" from-port="0" to-layer="4398" to-port="1" />
+		<edge from-layer="4398" from-port="2" to-layer="4508" to-port="2" />
+		<edge from-layer="4399" from-port="1" to-layer="4508" to-port="3" />
+		<edge from-layer="4400" from-port="0" to-layer="4404" to-port="0" />
+		<edge from-layer="4401" from-port="0" to-layer="4403" to-port="0" />
+		<edge from-layer="4402" from-port="1" to-layer="4403" to-port="1" />
+		<edge from-layer="4403" from-port="2" to-layer="4404" to-port="1" />
+		<edge from-layer="4404" from-port="2" to-layer="4406" to-port="0" />
+		<edge from-layer="4405" from-port="0" to-layer="4406" to-port="1" />
+		<edge from-layer="4406" from-port="2" to-layer="4508" to-port="4" />
+		<edge from-layer="4407" from-port="1" to-layer="4409" to-port="0" />
+		<edge from-layer="4408" from-port="0" to-layer="4409" to-port="1" />
+		<edge from-layer="4409" from-port="2" to-layer="4508" to-port="5" />
+		<edge from-layer="4410" from-port="1" to-layer="4422" to-port="0" />
+		<edge from-layer="4411" from-port="0" to-layer="4421" to-port="0" />
+		<edge from-layer="4412" from-port="1" to-layer="4418" to-port="0" />
+		<edge from-layer="4413" from-port="0" to-layer="4417" to-port="0" />
+		<edge from-layer="4414" from-port="0" to-layer="4415" to-port="1" />
+		<edge from-layer="4415" from-port="2" to-layer="4416" to-port="1" />
+		<edge from-layer="4416" from-port="2" to-layer="4417" to-port="1" />
+		<edge from-layer="4417" from-port="2" to-layer="4418" to-port="1" />
+		<edge from-layer="4418" from-port="2" to-layer="4419" to-port="0" />
+		<edge from-layer="4418" from-port="2" to-layer="4443" to-port="0" />
+		<edge from-layer="4419" from-port="1" to-layer="4420" to-port="0" />
+		<edge from-layer="4419" from-port="1" to-layer="4443" to-port="1" />
+		<edge from-layer="4420" from-port="1" to-layer="4421" to-port="1" />
+		<edge from-layer="4421" from-port="2" to-layer="4422" to-port="1" />
+		<edge from-layer="4422" from-port="2" to-layer="4441" to-port="0" />
+		<edge from-layer="4422" from-port="2" to-layer="4448" to-port="0" />
+		<edge from-layer="4423" from-port="0" to-layer="4424" to-port="1" />
+		<edge from-layer="4424" from-port="2" to-layer="4431" to-port="0" />
+		<edge from-layer="4425" from-port="0" to-layer="4426" to-port="1" />
+		<edge from-layer="4426" from-port="2" to-layer="4431" to-port="1" />
+		<edge from-layer="4427" from-port="0" to-layer="4428" to-port="1" />
+		<edge from-layer="4428" from-port="2" to-layer="4431" to-port="2" />
+		<edge from-layer="4429" from-port="0" to-layer="4430" to-port="1" />
+		<edge from-layer="4430" from-port="2" to-layer="4431" to-port="3" />
+		<edge from-layer="4431" from-port="4" to-layer="4433" to-port="0" />
+		<edge from-layer="4432" from-port="0" to-layer="4433" to-port="1" />
+		<edge from-layer="4433" from-port="2" to-layer="4439" to-port="0" />
+		<edge from-layer="4433" from-port="2" to-layer="4440" to-port="2" />
+		<edge from-layer="4433" from-port="2" to-layer="4435" to-port="0" />
+		<edge from-layer="4434" from-port="0" to-layer="4436" to-port="0" />
+		<edge from-layer="4435" from-port="1" to-layer="4436" to-port="1" />
+		<edge from-layer="4436" from-port="2" to-layer="4440" to-port="1" />
+		<edge from-layer="4436" from-port="2" to-layer="4438" to-port="0" />
+		<edge from-layer="4437" from-port="0" to-layer="4438" to-port="1" />
+		<edge from-layer="4438" from-port="2" to-layer="4439" to-port="1" />
+		<edge from-layer="4439" from-port="2" to-layer="4440" to-port="0" />
+		<edge from-layer="4440" from-port="3" to-layer="4441" to-port="1" />
+		<edge from-layer="4441" from-port="2" to-layer="4442" to-port="1" />
+		<edge from-layer="4442" from-port="2" to-layer="4473" to-port="0" />
+		<edge from-layer="4442" from-port="2" to-layer="4471" to-port="1" />
+		<edge from-layer="4443" from-port="2" to-layer="4472" to-port="0" />
+		<edge from-layer="4444" from-port="1" to-layer="4445" to-port="0" />
+		<edge from-layer="4445" from-port="1" to-layer="4450" to-port="0" />
+		<edge from-layer="4446" from-port="0" to-layer="4449" to-port="0" />
+		<edge from-layer="4447" from-port="0" to-layer="4448" to-port="1" />
+		<edge from-layer="4448" from-port="2" to-layer="4449" to-port="1" />
+		<edge from-layer="4449" from-port="2" to-layer="4450" to-port="1" />
+		<edge from-layer="4450" from-port="2" to-layer="4469" to-port="0" />
+		<edge from-layer="4451" from-port="0" to-layer="4452" to-port="1" />
+		<edge from-layer="4452" from-port="2" to-layer="4459" to-port="0" />
+		<edge from-layer="4453" from-port="0" to-layer="4454" to-port="1" />
+		<edge from-layer="4454" from-port="2" to-layer="4459" to-port="1" />
+		<edge from-layer="4455" from-port="0" to-layer="4456" to-port="1" />
+		<edge from-layer="4456" from-port="2" to-layer="4459" to-port="2" />
+		<edge from-layer="4457" from-port="0" to-layer="4458" to-port="1" />
+		<edge from-layer="4458" from-port="2" to-layer="4459" to-port="3" />
+		<edge from-layer="4459" from-port="4" to-layer="4461" to-port="0" />
+		<edge from-layer="4460" from-port="0" to-layer="4461" to-port="1" />
+		<edge from-layer="4461" from-port="2" to-layer="4467" to-port="0" />
+		<edge from-layer="4461" from-port="2" to-layer="4463" to-port="0" />
+		<edge from-layer="4461" from-port="2" to-layer="4468" to-port="2" />
+		<edge from-layer="4462" from-port="0" to-layer="4464" to-port="0" />
+		<edge from-layer="4463" from-port="1" to-layer="4464" to-port="1" />
+		<edge from-layer="4464" from-port="2" to-layer="4468" to-port="1" />
+		<edge from-layer="4464" from-port="2" to-layer="4466" to-port="0" />
+		<edge from-layer="4465" from-port="0" to-layer="4466" to-port="1" />
+		<edge from-layer="4466" from-port="2" to-layer="4467" to-port="1" />
+		<edge from-layer="4467" from-port="2" to-layer="4468" to-port="0" />
+		<edge from-layer="4468" from-port="3" to-layer="4469" to-port="1" />
+		<edge from-layer="4469" from-port="2" to-layer="4470" to-port="1" />
+		<edge from-layer="4470" from-port="2" to-layer="4471" to-port="0" />
+		<edge from-layer="4471" from-port="2" to-layer="4472" to-port="1" />
+		<edge from-layer="4472" from-port="2" to-layer="4473" to-port="1" />
+		<edge from-layer="4473" from-port="2" to-layer="4474" to-port="0" />
+		<edge from-layer="4474" from-port="1" to-layer="4478" to-port="0" />
+		<edge from-layer="4474" from-port="1" to-layer="4485" to-port="1" />
+		<edge from-layer="4474" from-port="1" to-layer="4475" to-port="1" />
+		<edge from-layer="4474" from-port="1" to-layer="4485" to-port="0" />
+		<edge from-layer="4475" from-port="2" to-layer="4476" to-port="0" />
+		<edge from-layer="4476" from-port="1" to-layer="4477" to-port="0" />
+		<edge from-layer="4477" from-port="1" to-layer="4481" to-port="0" />
+		<edge from-layer="4478" from-port="1" to-layer="4479" to-port="0" />
+		<edge from-layer="4479" from-port="1" to-layer="4488" to-port="0" />
+		<edge from-layer="4479" from-port="1" to-layer="4488" to-port="1" />
+		<edge from-layer="4479" from-port="1" to-layer="4480" to-port="1" />
+		<edge from-layer="4480" from-port="2" to-layer="4481" to-port="1" />
+		<edge from-layer="4481" from-port="2" to-layer="4495" to-port="0" />
+		<edge from-layer="4482" from-port="0" to-layer="4494" to-port="0" />
+		<edge from-layer="4483" from-port="0" to-layer="4491" to-port="0" />
+		<edge from-layer="4484" from-port="0" to-layer="4490" to-port="0" />
+		<edge from-layer="4485" from-port="2" to-layer="4486" to-port="0" />
+		<edge from-layer="4486" from-port="1" to-layer="4487" to-port="0" />
+		<edge from-layer="4487" from-port="1" to-layer="4489" to-port="0" />
+		<edge from-layer="4488" from-port="2" to-layer="4489" to-port="1" />
+		<edge from-layer="4489" from-port="2" to-layer="4490" to-port="1" />
+		<edge from-layer="4490" from-port="2" to-layer="4491" to-port="1" />
+		<edge from-layer="4491" from-port="2" to-layer="4492" to-port="1" />
+		<edge from-layer="4492" from-port="2" to-layer="4493" to-port="0" />
+		<edge from-layer="4493" from-port="1" to-layer="4494" to-port="1" />
+		<edge from-layer="4494" from-port="2" to-layer="4495" to-port="1" />
+		<edge from-layer="4495" from-port="2" to-layer="4508" to-port="7" />
+		<edge from-layer="4496" from-port="0" to-layer="4505" to-port="0" />
+		<edge from-layer="4497" from-port="0" to-layer="4504" to-port="0" />
+		<edge from-layer="4498" from-port="1" to-layer="4499" to-port="0" />
+		<edge from-layer="4499" from-port="1" to-layer="4503" to-port="0" />
+		<edge from-layer="4500" from-port="1" to-layer="4501" to-port="0" />
+		<edge from-layer="4501" from-port="1" to-layer="4502" to-port="0" />
+		<edge from-layer="4502" from-port="1" to-layer="4503" to-port="1" />
+		<edge from-layer="4503" from-port="2" to-layer="4504" to-port="1" />
+		<edge from-layer="4504" from-port="2" to-layer="4505" to-port="1" />
+		<edge from-layer="4505" from-port="2" to-layer="4507" to-port="0" />
+		<edge from-layer="4506" from-port="0" to-layer="4507" to-port="1" />
+		<edge from-layer="4507" from-port="2" to-layer="4508" to-port="8" />
+		<edge from-layer="4508" from-port="9" to-layer="4513" to-port="0" />
+		<edge from-layer="4509" from-port="0" to-layer="4513" to-port="1" />
+		<edge from-layer="4510" from-port="0" to-layer="4513" to-port="2" />
+		<edge from-layer="4511" from-port="0" to-layer="4513" to-port="3" />
+		<edge from-layer="4512" from-port="0" to-layer="4513" to-port="4" />
+		<edge from-layer="4513" from-port="5" to-layer="4518" to-port="0" />
+		<edge from-layer="4514" from-port="0" to-layer="4515" to-port="0" />
+		<edge from-layer="4515" from-port="1" to-layer="4517" to-port="0" />
+		<edge from-layer="4516" from-port="0" to-layer="4517" to-port="1" />
+		<edge from-layer="4517" from-port="2" to-layer="4518" to-port="1" />
+		<edge from-layer="4518" from-port="2" to-layer="4522" to-port="0" />
+		<edge from-layer="4518" from-port="2" to-layer="4529" to-port="0" />
+		<edge from-layer="4519" from-port="0" to-layer="4521" to-port="0" />
+		<edge from-layer="4519" from-port="0" to-layer="4528" to-port="0" />
+		<edge from-layer="4520" from-port="0" to-layer="4526" to-port="0" />
+		<edge from-layer="4520" from-port="0" to-layer="4527" to-port="0" />
+		<edge from-layer="4521" from-port="1" to-layer="4527" to-port="1" />
+		<edge from-layer="4522" from-port="1" to-layer="4523" to-port="0" />
+		<edge from-layer="4523" from-port="1" to-layer="4525" to-port="0" />
+		<edge from-layer="4524" from-port="0" to-layer="4525" to-port="1" />
+		<edge from-layer="4525" from-port="2" to-layer="4526" to-port="1" />
+		<edge from-layer="4526" from-port="2" to-layer="4527" to-port="2" />
+		<edge from-layer="4527" from-port="3" to-layer="4528" to-port="1" />
+		<edge from-layer="4528" from-port="2" to-layer="4529" to-port="1" />
+		<edge from-layer="4529" from-port="2" to-layer="4531" to-port="0" />
+		<edge from-layer="4530" from-port="0" to-layer="4531" to-port="1" />
+		<edge from-layer="4531" from-port="2" to-layer="4536" to-port="0" />
+		<edge from-layer="4532" from-port="0" to-layer="4536" to-port="1" />
+		<edge from-layer="4533" from-port="0" to-layer="4536" to-port="2" />
+		<edge from-layer="4534" from-port="0" to-layer="4536" to-port="3" />
+		<edge from-layer="4535" from-port="0" to-layer="4536" to-port="4" />
+		<edge from-layer="4536" from-port="5" to-layer="4541" to-port="0" />
+		<edge from-layer="4537" from-port="0" to-layer="4538" to-port="0" />
+		<edge from-layer="4538" from-port="1" to-layer="4540" to-port="0" />
+		<edge from-layer="4539" from-port="0" to-layer="4540" to-port="1" />
+		<edge from-layer="4540" from-port="2" to-layer="4541" to-port="1" />
+		<edge from-layer="4541" from-port="2" to-layer="4545" to-port="0" />
+		<edge from-layer="4541" from-port="2" to-layer="4552" to-port="0" />
+		<edge from-layer="4542" from-port="0" to-layer="4544" to-port="0" />
+		<edge from-layer="4542" from-port="0" to-layer="4551" to-port="0" />
+		<edge from-layer="4543" from-port="0" to-layer="4549" to-port="0" />
+		<edge from-layer="4543" from-port="0" to-layer="4550" to-port="0" />
+		<edge from-layer="4544" from-port="1" to-layer="4550" to-port="1" />
+		<edge from-layer="4545" from-port="1" to-layer="4546" to-port="0" />
+		<edge from-layer="4546" from-port="1" to-layer="4548" to-port="0" />
+		<edge from-layer="4547" from-port="0" to-layer="4548" to-port="1" />
+		<edge from-layer="4548" from-port="2" to-layer="4549" to-port="1" />
+		<edge from-layer="4549" from-port="2" to-layer="4550" to-port="2" />
+		<edge from-layer="4550" from-port="3" to-layer="4551" to-port="1" />
+		<edge from-layer="4551" from-port="2" to-layer="4552" to-port="1" />
+		<edge from-layer="4552" from-port="2" to-layer="4554" to-port="0" />
+		<edge from-layer="4553" from-port="0" to-layer="4554" to-port="1" />
+		<edge from-layer="4554" from-port="2" to-layer="4559" to-port="0" />
+		<edge from-layer="4555" from-port="0" to-layer="4559" to-port="1" />
+		<edge from-layer="4556" from-port="0" to-layer="4559" to-port="2" />
+		<edge from-layer="4557" from-port="0" to-layer="4559" to-port="3" />
+		<edge from-layer="4558" from-port="0" to-layer="4559" to-port="4" />
+		<edge from-layer="4559" from-port="5" to-layer="4564" to-port="0" />
+		<edge from-layer="4560" from-port="0" to-layer="4561" to-port="0" />
+		<edge from-layer="4561" from-port="1" to-layer="4563" to-port="0" />
+		<edge from-layer="4562" from-port="0" to-layer="4563" to-port="1" />
+		<edge from-layer="4563" from-port="2" to-layer="4564" to-port="1" />
+		<edge from-layer="4564" from-port="2" to-layer="4568" to-port="0" />
+		<edge from-layer="4564" from-port="2" to-layer="4575" to-port="0" />
+		<edge from-layer="4565" from-port="0" to-layer="4574" to-port="0" />
+		<edge from-layer="4565" from-port="0" to-layer="4567" to-port="0" />
+		<edge from-layer="4566" from-port="0" to-layer="4572" to-port="0" />
+		<edge from-layer="4566" from-port="0" to-layer="4573" to-port="0" />
+		<edge from-layer="4567" from-port="1" to-layer="4573" to-port="1" />
+		<edge from-layer="4568" from-port="1" to-layer="4569" to-port="0" />
+		<edge from-layer="4569" from-port="1" to-layer="4571" to-port="0" />
+		<edge from-layer="4570" from-port="0" to-layer="4571" to-port="1" />
+		<edge from-layer="4571" from-port="2" to-layer="4572" to-port="1" />
+		<edge from-layer="4572" from-port="2" to-layer="4573" to-port="2" />
+		<edge from-layer="4573" from-port="3" to-layer="4574" to-port="1" />
+		<edge from-layer="4574" from-port="2" to-layer="4575" to-port="1" />
+		<edge from-layer="4575" from-port="2" to-layer="4577" to-port="0" />
+		<edge from-layer="4576" from-port="0" to-layer="4577" to-port="1" />
+		<edge from-layer="4577" from-port="2" to-layer="4582" to-port="0" />
+		<edge from-layer="4578" from-port="0" to-layer="4582" to-port="1" />
+		<edge from-layer="4579" from-port="0" to-layer="4582" to-port="2" />
+		<edge from-layer="4580" from-port="0" to-layer="4582" to-port="3" />
+		<edge from-layer="4581" from-port="0" to-layer="4582" to-port="4" />
+		<edge from-layer="4582" from-port="5" to-layer="4587" to-port="0" />
+		<edge from-layer="4583" from-port="0" to-layer="4584" to-port="0" />
+		<edge from-layer="4584" from-port="1" to-layer="4586" to-port="0" />
+		<edge from-layer="4585" from-port="0" to-layer="4586" to-port="1" />
+		<edge from-layer="4586" from-port="2" to-layer="4587" to-port="1" />
+		<edge from-layer="4587" from-port="2" to-layer="4591" to-port="0" />
+		<edge from-layer="4587" from-port="2" to-layer="4598" to-port="0" />
+		<edge from-layer="4588" from-port="0" to-layer="4597" to-port="0" />
+		<edge from-layer="4588" from-port="0" to-layer="4590" to-port="0" />
+		<edge from-layer="4589" from-port="0" to-layer="4595" to-port="0" />
+		<edge from-layer="4589" from-port="0" to-layer="4596" to-port="0" />
+		<edge from-layer="4590" from-port="1" to-layer="4596" to-port="1" />
+		<edge from-layer="4591" from-port="1" to-layer="4592" to-port="0" />
+		<edge from-layer="4592" from-port="1" to-layer="4594" to-port="0" />
+		<edge from-layer="4593" from-port="0" to-layer="4594" to-port="1" />
+		<edge from-layer="4594" from-port="2" to-layer="4595" to-port="1" />
+		<edge from-layer="4595" from-port="2" to-layer="4596" to-port="2" />
+		<edge from-layer="4596" from-port="3" to-layer="4597" to-port="1" />
+		<edge from-layer="4597" from-port="2" to-layer="4598" to-port="1" />
+		<edge from-layer="4598" from-port="2" to-layer="4600" to-port="0" />
+		<edge from-layer="4599" from-port="0" to-layer="4600" to-port="1" />
+		<edge from-layer="4600" from-port="2" to-layer="4605" to-port="0" />
+		<edge from-layer="4601" from-port="0" to-layer="4605" to-port="1" />
+		<edge from-layer="4602" from-port="0" to-layer="4605" to-port="2" />
+		<edge from-layer="4603" from-port="0" to-layer="4605" to-port="3" />
+		<edge from-layer="4604" from-port="0" to-layer="4605" to-port="4" />
+		<edge from-layer="4605" from-port="5" to-layer="4610" to-port="0" />
+		<edge from-layer="4606" from-port="0" to-layer="4607" to-port="0" />
+		<edge from-layer="4607" from-port="1" to-layer="4609" to-port="0" />
+		<edge from-layer="4608" from-port="0" to-layer="4609" to-port="1" />
+		<edge from-layer="4609" from-port="2" to-layer="4610" to-port="1" />
+		<edge from-layer="4610" from-port="2" to-layer="4614" to-port="0" />
+		<edge from-layer="4610" from-port="2" to-layer="4621" to-port="0" />
+		<edge from-layer="4611" from-port="0" to-layer="4613" to-port="0" />
+		<edge from-layer="4611" from-port="0" to-layer="4620" to-port="0" />
+		<edge from-layer="4612" from-port="0" to-layer="4619" to-port="0" />
+		<edge from-layer="4612" from-port="0" to-layer="4618" to-port="0" />
+		<edge from-layer="4613" from-port="1" to-layer="4619" to-port="1" />
+		<edge from-layer="4614" from-port="1" to-layer="4615" to-port="0" />
+		<edge from-layer="4615" from-port="1" to-layer="4617" to-port="0" />
+		<edge from-layer="4616" from-port="0" to-layer="4617" to-port="1" />
+		<edge from-layer="4617" from-port="2" to-layer="4618" to-port="1" />
+		<edge from-layer="4618" from-port="2" to-layer="4619" to-port="2" />
+		<edge from-layer="4619" from-port="3" to-layer="4620" to-port="1" />
+		<edge from-layer="4620" from-port="2" to-layer="4621" to-port="1" />
+		<edge from-layer="4621" from-port="2" to-layer="4623" to-port="0" />
+		<edge from-layer="4622" from-port="0" to-layer="4623" to-port="1" />
+		<edge from-layer="4623" from-port="2" to-layer="4625" to-port="0" />
+		<edge from-layer="4624" from-port="0" to-layer="4625" to-port="1" />
+		<edge from-layer="4625" from-port="2" to-layer="4629" to-port="0" />
+		<edge from-layer="4625" from-port="2" to-layer="4636" to-port="0" />
+		<edge from-layer="4626" from-port="0" to-layer="4628" to-port="0" />
+		<edge from-layer="4626" from-port="0" to-layer="4635" to-port="0" />
+		<edge from-layer="4627" from-port="0" to-layer="4633" to-port="0" />
+		<edge from-layer="4627" from-port="0" to-layer="4634" to-port="0" />
+		<edge from-layer="4628" from-port="1" to-layer="4634" to-port="1" />
+		<edge from-layer="4629" from-port="1" to-layer="4630" to-port="0" />
+		<edge from-layer="4630" from-port="1" to-layer="4632" to-port="0" />
+		<edge from-layer="4631" from-port="0" to-layer="4632" to-port="1" />
+		<edge from-layer="4632" from-port="2" to-layer="4633" to-port="1" />
+		<edge from-layer="4633" from-port="2" to-layer="4634" to-port="2" />
+		<edge from-layer="4634" from-port="3" to-layer="4635" to-port="1" />
+		<edge from-layer="4635" from-port="2" to-layer="4636" to-port="1" />
+		<edge from-layer="4636" from-port="2" to-layer="4637" to-port="0" />
+		<edge from-layer="4637" from-port="1" to-layer="4639" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />

@@ -9,6 +9,8 @@ textured pair of the size (the engine's default backend: openvino-int8 where the
         /tmp/export27c/refine.int8.xml --rounds 8
     PYTHONPATH=. python bench/analysis/stage27/ab_refine.py dsm_infer/weights /tmp/export27c --engine \
         --height 375 --width 1242
+    PYTHONPATH=. python bench/analysis/stage27/ab_refine.py dsm_infer/weights dsm_infer/weights --engine \
+        --b-fills-occlusions --height 375 --width 1242
 """
 
 from __future__ import annotations
@@ -52,6 +54,9 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--engine", action="store_true", help="A and B are model folders: time whole predictions")
+    ap.add_argument("--b-fills-occlusions", action="store_true",
+                    help="with --engine: B runs with EngineConfig.fill_occlusions (A as B's folder without it: the "
+                         "option's cost)")
     args = ap.parse_args(argv)
     compiled, inputs = (engines if args.engine else graphs)(args)
     for c, x in zip(compiled, inputs):  # warm-up
@@ -63,7 +68,7 @@ def main(argv=None) -> int:
             c(x)
             times[i].append(time.perf_counter() - t0)
     diff = [b - a for a, b in zip(*times)]
-    res = {"a": str(args.a), "b": str(args.b), "engine": args.engine, "shape": [args.height, args.width],
+    res = {"a": str(args.a), "b": str(args.b), "engine": args.engine, "b_fills_occlusions": args.b_fills_occlusions, "shape": [args.height, args.width],
            "threads": args.threads, "rounds": args.rounds, "a_median_s": statistics.median(times[0]),
            "b_median_s": statistics.median(times[1]), "b_minus_a_median_s": statistics.median(diff)}
     print(json.dumps(res, indent=1))
@@ -83,8 +88,8 @@ def engines(args):
     left = np.repeat(texture[:, 9:, None], 3, axis=2)
     right = np.repeat(texture[:, :-9, None], 3, axis=2)
     calls = []
-    for folder in (args.a, args.b):
-        eng = StereoEngine(EngineConfig(model_dir=folder, scale="1x", threads=args.threads))
+    for folder, fill in ((args.a, False), (args.b, args.b_fills_occlusions)):
+        eng = StereoEngine(EngineConfig(model_dir=folder, scale="1x", threads=args.threads, fill_occlusions=fill))
         calls.append(lambda x, eng=eng: eng.predict(*x))
     return calls, [(left, right)] * 2
 
