@@ -99,11 +99,12 @@ def export_command(checkpoint: Path | None, random_init: bool, variant: str | No
     click.echo(f"parity {'ok' if report.ok else 'MISMATCH'}; graphs in {out_dir}")
     if int8:
         from export.int8 import quantize_model  # noqa: PLC0415 (nncf, openvino)
+        from dsm_infer.runtime.openvino import INT8_READERS  # noqa: PLC0415
         from export.export import store_memory_profile  # noqa: PLC0415
 
         q = quantize_model(out_dir, max_drop=int8_max_drop)  # Int8GateError: one line, nothing written
-        if measure_memory:
-            store_memory_profile(out_dir, labels=("openvino-int8",))
+        if measure_memory:  # the backends that now read the int8 graphs (bf16 where this CPU has it)
+            store_memory_profile(out_dir, labels=tuple(f"openvino-{p}" for p in INT8_READERS))
         for line in q.lines():
             click.echo(line)
         click.echo(f"int8 graphs in {out_dir}")

@@ -145,6 +145,11 @@ def graph_file(model_dir: Path, spec: C.GraphSpec, precision: str) -> Path:
     return Path(model_dir) / spec.filename
 
 
+#: The backend precisions that read a model folder's int8 IR: int8, and bf16 for a refine graph with a confidence
+#: (:func:`graph_precision`); their memory profiles are measured again once the int8 graphs are written.
+INT8_READERS = ("int8", "bf16")
+
+
 def graph_precision(model_dir: Path, spec: C.GraphSpec, precision: str) -> str:
     """The precision graph ``spec`` runs at on the backend ``precision``: the backend's own, except that on bf16 a
     refine graph with a confidence output runs its int8 IR where the folder has one (fp32 where not).
