@@ -205,9 +205,12 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
         session = contextlib.nullcontext()
     else:
         from dsm_infer import contract as C
-        from dsm_infer.runtime.session import check_model_dir, declared_outputs
+        from dsm_infer.classical.occlusion import check_fill_occlusions
+        from dsm_infer.runtime.session import check_model_dir, declared_inputs, declared_outputs
 
         check_model_dir(config.resolved_model_dir)
+        if config.fill_occlusions and config.refine:  # refused here, before a cluster starts
+            check_fill_occlusions(True, declared_inputs(config.resolved_model_dir / C.REFINE.filename))
         if validity.min_confidence is not None:  # refused here, before a cluster starts
             refine_outputs = declared_outputs(config.resolved_model_dir / C.REFINE.filename)
             check_confidence(validity, config.refine and C.CONFIDENCE in refine_outputs)

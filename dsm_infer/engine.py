@@ -19,10 +19,11 @@ import numpy as np
 
 from . import contract as C
 from .config import EngineConfig, parse_scale
-from .errors import ConfigError, ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
+from .errors import ContractError, ImageError, InferenceError, InputMismatchError, MemoryBudgetError
 from .runtime.memory import (FIT_MARGIN, IMAGE_BYTES_PER_PX, MB, MemoryProfile, free_bytes, measure, peak_since_reset,
                      release_free_memory, rss_bytes, strip_rows, window_budget_px)
 from .classical.feeds import window_maps
+from .classical.occlusion import check_fill_occlusions
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
 from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views, restore_map,
@@ -136,9 +137,7 @@ class StereoEngine:
                 raise
             self._load(CPU_FP32)  # a graph that is bad for onnxruntime too raises here
             self._warn_fallback(backend, f"it cannot load the model: {exc}")
-        if self.config.fill_occlusions and not self.fills_occlusions:
-            raise ConfigError("--fill-occlusions needs a model with the occlusion refill (its refine graph takes "
-                              f"'{C.SGBM_RIGHT}'); this model has none")
+        check_fill_occlusions(self.config.fill_occlusions and self.config.refine, self._info.inputs(C.REFINE))
         say_once(logging.INFO, f"backend: {self._backend.label} (provider {self.config.provider}, precision "
                                f"{self.config.precision})")
 

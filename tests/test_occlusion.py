@@ -146,5 +146,28 @@ def test_fill_occlusions_is_refused_for_a_model_without_the_refill(onnx_model_di
     res = CliRunner().invoke(main, ["infer", str(tmp_path / "l.png"), str(tmp_path / "r.png"), "-o",
                                     str(tmp_path / "out"), "--model", str(onnx_model_dir), "--fill-occlusions"])
     assert res.exit_code != 0 and "needs a model with the occlusion refill" in res.output
-    assert res.exception is None or isinstance(res.exception, SystemExit)
-    assert not (tmp_path / "out" / "l_disparity.png").exists()
+    assert "Traceback" not in res.output and not (tmp_path / "out").exists()
+    # folders on Ray: refused by the driver from the graph's declared inputs, before a cluster starts
+    for side, img in (("L", left), ("R", right)):
+        (tmp_path / side).mkdir()
+        cv2.imwrite(str(tmp_path / side / "p.png"), img)
+    res = CliRunner().invoke(main, ["infer", str(tmp_path / "L"), str(tmp_path / "R"), "-o", str(tmp_path / "out3"),
+                                    "--model", str(onnx_model_dir), "--fill-occlusions", "--ray", "--workers", "1"])
+    assert res.exit_code != 0 and "needs a model with the occlusion refill" in res.output
+    assert "Traceback" not in res.output and not (tmp_path / "out3").exists()
+
+
+def test_a_tiled_pair_refills_as_one_window_does(default_engines):
+    """A pair in several tiles: SGBM's right view runs once on the whole pair and each tile's refine graph reads its
+    cut, so the band is refilled as in one window."""
+    from dsm_infer.config import EngineConfig
+    from dsm_infer.engine import StereoEngine
+
+    left, right, truth, band = occluder_scene(h=160, w=640, x0=300, x1=420, seed=1)
+    tiled = StereoEngine(EngineConfig(scale="1", fill_occlusions=True, tile_pixels=160 * 384))
+    assert len(tiled.tile_plan(left.shape[:2])) > 1
+    whole = default_engines[True].predict(left, right).disparity
+    parts = tiled.predict(left, right).disparity
+    rows = slice(8, -8)
+    assert float((np.abs(parts - truth)[rows][band[rows]] > 2).mean()) <= 0.05
+    assert float(np.median(np.abs(parts - whole))) < 0.05

@@ -13,8 +13,12 @@ The same functions serve the engine and ``bench/analysis/stage30/occlusion_fill_
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 import numpy as np
 
+from .. import contract as C
+from ..errors import ConfigError
 from .candidate import opencv_threads, search_range, to_u8
 from .fill import interpolate_background
 from .sgbm import SGBMConfig, make_sgbm, sgbm_disparity
@@ -80,3 +84,11 @@ def refill_occluded(disparity: np.ndarray, right_disparity: np.ndarray, right_va
     filled = interpolate_background(d, ~bad)
     out = np.where(bad & (filled >= 0), filled, d).astype(np.float32)
     return out, bad & (filled >= 0)
+
+
+def check_fill_occlusions(wanted: bool, refine_inputs: Collection[str]) -> None:
+    """Raise ConfigError where ``EngineConfig.fill_occlusions`` is asked of a model whose refine graph has no occlusion
+    refill (it does not take ``contract.SGBM_RIGHT``); checked before a run, by the engine and by the Ray driver."""
+    if wanted and C.SGBM_RIGHT not in refine_inputs:
+        raise ConfigError("--fill-occlusions needs a model with the occlusion refill (its refine graph takes "
+                          f"'{C.SGBM_RIGHT}'); this model has none")

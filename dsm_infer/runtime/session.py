@@ -309,8 +309,14 @@ def declared_outputs(path: str | Path) -> tuple[str, ...]:
     Raises:
         ContractError: onnxruntime cannot load the file.
     """
-    session = make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
-    return tuple(o.name for o in session.get_outputs())
+    return tuple(o.name for o in make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
+                 .get_outputs())
+
+
+def declared_inputs(path: str | Path) -> tuple[str, ...]:
+    """The input names a graph file declares, as :func:`declared_outputs` reads its outputs."""
+    return tuple(i.name for i in make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
+                 .get_inputs())
 
 
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
