@@ -28,11 +28,19 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
 from bench.analysis.errors.motorcycle_errors import left_only  # noqa: E402
+from dsm_cli.options import write_json  # noqa: E402
 from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
 from dsm_infer.classical.occlusion import refill_occluded, right_view_disparity  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 from dsm_infer.runtime.scaling import resize_views, restore_map  # noqa: E402
+
+
+def write_result(path: Path | None, out: dict) -> None:
+    """The probe's JSON at ``path`` (its folder made), atomically; nothing where ``path`` is None."""
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_json(path, out)
 
 
 def refill(left, right, disparity):
@@ -124,9 +132,7 @@ def main(argv: list[str] | None = None) -> int:
         out["sets"][name] = res = run_set(engines, pairs, name == "motorcycle")
         print(name, json.dumps({k: ({q: round(x, 4) for q, x in v.items() if not q.startswith("curve")}
                                     if isinstance(v, dict) else round(v, 4)) for k, v in res.items()}), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 

@@ -24,6 +24,7 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
         sys.path.insert(0, str(p))
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
@@ -64,9 +65,7 @@ def main(argv: list[str] | None = None) -> int:
                 row[model] = score(engine, pairs)
                 scores = json.dumps({k: round(v, 4) for k, v in row[model].items()})
                 print(f"{part:18s} scale {scale:4s} {model:8s}", scores, flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 
