@@ -30,7 +30,11 @@ END = "<!-- table:end -->"
 
 #: Which results file feeds which part of the tables.
 SOURCES = {
-    "real": "real_pairs_default_auto_backend.json",  # python bench/real_pairs.py --scales 1 auto --repeats 3 (defaults)
+    # python bench/real_pairs.py --scales auto 1 --repeats 3 (defaults)
+    "real": "real_pairs_default_auto_backend.json",
+    # the same with --fill-occlusions on, in a process of its own: the engine's memory budget counts the process's
+    # resident memory, so an engine made after another one in the same process can run in the strip mode
+    "real_fill": "real_pairs_fill_occlusions.json",
     "accuracy": "accuracy.json",               # python bench/accuracy.py --n 50 --real --provider cpu ...
     # python bench/run.py --checkpoint ...default.pt --sizes 375x1242 --int8-from ... (benchmarks.md has the command)
     "speed": "speed_backends_amd_avx512.json",  # an AMD EPYC with AVX-512 and AVX-512-BF16 (auto: bf16)
@@ -86,9 +90,11 @@ def render(results: Path = RESULTS) -> str:
     """
     real, acc, speed, intel, avx2 = (_load(results, k) for k in ("real", "accuracy", "speed", "speed_intel",
                                                                   "speed_avx2"))
+    fill = _load(results, "real_fill") if (results / SOURCES["real_fill"]).is_file() else {"rows": []}
     by_method = {}
-    for row in real["rows"]:
-        kind = "sgbm" if row["backend"] == "opencv" else f"dsm@{row['scale']}"
+    for row in real["rows"] + [r for r in fill["rows"] if r.get("fill_occlusions")]:
+        kind = "sgbm" if row["backend"] == "opencv" else f"dsm@{row['scale']}" + ("+fill" if row.get("fill_occlusions")
+                                                                                 else "")
         by_method[kind] = row
     proc = acc["procedural"]["metrics"]
     proc_dsm, proc_sgbm = proc["dsm"]["all"]["pixel_weighted"], proc["sgbm"]["all"]["pixel_weighted"]
@@ -107,8 +113,11 @@ def render(results: Path = RESULTS) -> str:
         [f"**dsm**, default model, `--scale auto` (ran enlarged {1 / auto['scale_used']:g}×)", *motorcycle(auto),
          proc_dsm["epe"], proc_dsm["bad3"]],
         ["dsm, `--scale 1x` (as given)", *motorcycle(one), None, None],
-        ["OpenCV SGBM, holes filled", *motorcycle(sgbm), proc_sgbm["epe"], proc_sgbm["bad3"]],
     ]
+    for scale, label in (("auto", "`--fill-occlusions`"), ("1", "`--fill-occlusions --scale 1x`")):
+        if f"dsm@{scale}+fill" in by_method:  # the option's rows, where the run had them
+            rows.append([f"dsm, {label}", *motorcycle(by_method[f"dsm@{scale}+fill"]), None, None])
+    rows.append(["OpenCV SGBM, holes filled", *motorcycle(sgbm), proc_sgbm["epe"], proc_sgbm["bad3"]])
     def secs(v):
         return "–" if v is None else f"{v:.2f} s"
 
@@ -166,7 +175,8 @@ def render(results: Path = RESULTS) -> str:
         avx2_line,
         intel_line,
         "",
-        f"Sources: `bench/results/{SOURCES['real']}`, `{SOURCES['accuracy']}`, `{SOURCES['speed']}`.",
+        f"Sources: `bench/results/{SOURCES['real']}`, " + (f"`{SOURCES['real_fill']}`, " if fill["rows"] else "")
+        + f"`{SOURCES['accuracy']}`, `{SOURCES['speed']}`.",
         "",
         END,
     ]

@@ -102,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--precision", nargs="+", choices=PRECISIONS, default=[EngineConfig.default("precision")],
                     help="arithmetic (EngineConfig.precision); cpu x bf16 is skipped")
     ap.add_argument("--repeats", type=int, default=1, help="timed runs per row after one warm-up (median)")
+    ap.add_argument("--fill-occlusions", nargs="+", choices=("off", "on"), default=["off"],
+                    help="EngineConfig.fill_occlusions: each given setting is run (on: a model with the refill)")
     args = ap.parse_args(argv)
     backends = [(pv, pc) for pv in args.provider for pc in args.precision if not (pv == "cpu" and pc == "bf16")]
 
@@ -123,9 +125,10 @@ def main(argv: list[str] | None = None) -> int:
     vis_max = float(np.nanmax(gt)) * 1.1
     engine = None
     first: dict[str, np.ndarray] = {}
-    for (provider, precision), s in ((b, s) for b in backends for s in args.scales):
+    for (provider, precision), s, fill in ((b, s, f == "on") for b in backends for s in args.scales
+                                           for f in args.fill_occlusions):
         engine = StereoEngine(EngineConfig(model_dir=args.model_dir, threads=args.threads, scale=s,
-                                           provider=provider, precision=precision))
+                                           provider=provider, precision=precision, fill_occlusions=fill))
         times = []
         for k in range(args.repeats + (args.repeats > 1)):
             t0 = time.perf_counter()
@@ -137,20 +140,22 @@ def main(argv: list[str] | None = None) -> int:
                   "uncertainty": sparsify(disp, gt, known, -res.uncertainty)}
         if res.confidence is not None:
             sparse["confidence"] = sparsify(disp, gt, known, res.confidence)
-        row = {"method": f"dsm {engine.variant} {engine.backend.label}", "scale": s, "scale_used": res.scale,
+        row = {"method": f"dsm {engine.variant} {engine.backend.label}" + (" --fill-occlusions" if fill else ""),
+               "scale": s, "scale_used": res.scale, "fill_occlusions": fill,
                "backend": engine.backend.label, "provider": provider, "precision": precision,
                "seconds": dt, "first_run_s": times[0], **score(disp, gt),
                "sparsification": {k: v.to_dict() for k, v in sparse.items()}}
-        if s in first:  # the same scale on the first backend: what this backend changes
-            diff = np.abs(disp.astype(np.float64) - first[s])
+        if (s, fill) in first:  # the same scale on the first backend: what this backend changes
+            diff = np.abs(disp.astype(np.float64) - first[(s, fill)])
             row.update(vs_first_backend_mean_abs_px=float(diff.mean()),
                        vs_first_backend_over_1px_pct=float(100.0 * (diff > 1.0).mean()))
         else:
-            first[s] = disp.astype(np.float64)
+            first[(s, fill)] = disp.astype(np.float64)
         rows.append(row)
         if args.pictures:
             args.pictures.mkdir(parents=True, exist_ok=True)
-            tag = f"scale{s}" + (f"_{engine.backend.label}" if len(backends) > 1 else "")
+            tag = (f"scale{s}" + (f"_{engine.backend.label}" if len(backends) > 1 else "")
+                   + ("_fill" if fill else ""))
             write_png(args.pictures / f"motorcycle_disparity_{tag}.png", disparity_color(disp, vis_max))
             write_png(args.pictures / f"motorcycle_matchability_{tag}.png",
                       matchability_gray(match, engine.max_disparity))
