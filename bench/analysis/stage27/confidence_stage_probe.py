@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 
 ROOT = Path(__file__).resolve().parents[3]
 if str(ROOT) not in sys.path:
@@ -36,23 +37,34 @@ from bench.analysis.stage16.post_stage_probe import optimise, probe_lr, sample_w
 from bench.analysis.stage25.sgbm_fusion_probe import with_sgbm  # noqa: E402
 from dsm_eval.confidence import Sparsification, sparsify  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
+from dsm_infer.classical.occlusion import right_view_batch  # noqa: E402
 from models.confidence import ConfidenceStage  # noqa: E402
+from models.occlusion import refill  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
 SIGNALS = ("matchability", "agreement", "fusion_certainty", "stage")
 
 
-def hybrid(base, left, right, dc, m, ds, sv):
-    """The shipped fusion (hard choice) and re-match stages on cached CSPN output: (final, fusion logit, ln, rn)."""
+def hybrid(base, left, right, dc, m, ds, sv, right_view=None):
+    """The shipped fusion (hard choice) and re-match stages on cached CSPN output, then (``right_view``: SGBM's
+    right-view disparity and validity, stage 30c) the occlusion refill: (final, fusion logit, ln, rn)."""
     ln, rn = base.normalize(left.float()), base.normalize(right.float())
     with torch.no_grad():
         z = base.fusion.logit(ln, dc, ds, sv, m, rn)
         final = base.rematch(ln, rn, torch.where(z > 0, ds, dc), m).clamp(0, 256)
+        if right_view is not None:
+            final = refill(final, *right_view)[0]
     return final, z, ln, rn
 
 
-def signals(base, stage, left, right, dc, m, ds, sv):
-    final, z, ln, rn = hybrid(base, left, right, dc, m, ds, sv)
+def with_right_view(left, right, hint) -> tuple[torch.Tensor, torch.Tensor]:
+    """SGBM's right-view disparity and validity (the engine's function) for a (1, 3, H, W) pair, range from ``hint``."""
+    d, v = right_view_batch(left.float().numpy(), right.float().numpy(), hint.detach().float().numpy())
+    return torch.from_numpy(d), torch.from_numpy(v)
+
+
+def signals(base, stage, left, right, dc, m, ds, sv, right_view=None):
+    final, z, ln, rn = hybrid(base, left, right, dc, m, ds, sv, right_view)
     with torch.no_grad():
         c = stage(ln, rn, final, dc, ds, sv, z, m)
     return final, {"matchability": m, "agreement": -(ds - dc).abs(), "fusion_certainty": z.abs(), "stage": c}
@@ -82,7 +94,8 @@ def held_out(base, stage, held) -> dict:
         for it in its:
             f = it.get("full", it)
             h, w = it["gt"].shape[-2:]
-            final, sig = signals(base, stage, f["left"], f["right"], f["dcspn"], f["m"], f["ds"], f["sv"])
+            final, sig = signals(base, stage, f["left"], f["right"], f["dcspn"], f["m"], f["ds"], f["sv"],
+                                 (f["dr"], f["vr"]) if "dr" in f else None)
             items.append((np2(final, h, w), np2(it["gt"], h, w), np2(it["valid"], h, w) > 0,
                           {k: np2(v, h, w) for k, v in sig.items()}))
         res[name] = ranking(items)
@@ -91,7 +104,7 @@ def held_out(base, stage, held) -> dict:
     return res
 
 
-def motorcycle(base, stage, bf16: bool = False) -> dict:
+def motorcycle(base, stage, bf16: bool = False, refill_on: bool = False) -> dict:
     """Motorcycle at input scale 1 and 0.5 (enlarged 2x, as ``auto`` picks), maps restored to the input size;
     ``bf16``: also with the network's score and matchability under bf16 autocast (keys ``1.0_bf16``, ``0.5_bf16``)."""
     from bench.analysis.stage16 import cache_frozen
@@ -106,8 +119,13 @@ def motorcycle(base, stage, bf16: bool = False) -> dict:
     res = {}
     for scale, on in [(1.0, False), (0.5, False)] + ([(1.0, True), (0.5, True)] if bf16 else []):
         cache_frozen.BF16["on"] = on
-        lt, rt, dc, m, _, ds, sv, (hh, ww) = motorcycle_inputs(base, left, right, scale)
-        final, sig = signals(base, stage, lt, rt, dc, m, ds, sv)
+        lt, rt, dc, m, dr, ds, sv, (hh, ww) = motorcycle_inputs(base, left, right, scale)
+        right_view = None
+        if refill_on:  # on the unpadded pair, padded as SGBM's left maps are
+            d_r, v_r = with_right_view(lt[..., :hh, :ww], rt[..., :hh, :ww], dr[..., :hh, :ww])
+            pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
+            right_view = (F.pad(d_r, pad, mode="replicate"), F.pad(v_r, pad))
+        final, sig = signals(base, stage, lt, rt, dc, m, ds, sv, right_view)
         back = lambda t: restore_map(np2(t, hh, ww), (h, w), scale)  # noqa: E731
         res[str(scale) + ("_bf16" if on else "")] = ranking([(back(final), np.nan_to_num(gt), known,
                                                                 {k: back(v) for k, v in sig.items()})])
@@ -131,6 +149,8 @@ def main(argv=None) -> int:
     ap.add_argument("--load", type=Path, default=None, help="start from these weights (with --steps 0: score them)")
     ap.add_argument("--bf16-cache", type=Path, default=None,
                     help="a cache_frozen.py --bf16 twin of --cache: half the windows read its network outputs")
+    ap.add_argument("--refill", action="store_true",
+                    help="stage 30c: the occlusion refill (SGBM's right view per crop) before the confidence stage")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/confidence.py) to this "
                          "path; give the run's --steps and --width, which the checkpoint records")
@@ -164,7 +184,18 @@ def main(argv=None) -> int:
         for it in items:
             ds, sv = with_sgbm(it["left"], it["right"], it["drem"])
             it["ds"], it["sv"] = ds, sv
-    log = {"steps": args.steps, "width": args.width, "occlusion": args.occlusion,
+            if args.refill:
+                it["dr"], it["vr"] = with_right_view(it["left"], it["right"], it["drem"])
+    if args.refill:
+        rv = args.cache / "c_train_sgbm_right.pt"
+        if rv.exists():
+            cache["dr"], cache["vr"] = torch.load(rv)
+        else:
+            maps = [with_right_view(cache["left"][i:i + 1], cache["right"][i:i + 1], cache["dcspn"][i:i + 1])
+                    for i in range(cache["gt"].shape[0])]
+            cache["dr"], cache["vr"] = torch.cat([x[0] for x in maps]), torch.cat([x[1] for x in maps])
+            torch.save((cache["dr"], cache["vr"]), rv)
+    log = {"steps": args.steps, "width": args.width, "occlusion": args.occlusion, "refill": args.refill,
            "bf16_cache": str(args.bf16_cache) if args.bf16_cache else None,
            "scores": {"0": held_out(base, stage, held)}}
     g = torch.Generator().manual_seed(1)
@@ -176,7 +207,8 @@ def main(argv=None) -> int:
         win = sample_window(cache, g)
         src = twin if twin is not None and torch.rand((), generator=coin) < 0.5 else cache
         dc, m, ds = win(src["dcspn"]), win(src["m"]), win(cache["ds"])
-        final, z, ln, rn = hybrid(base, win(cache["left"]), win(cache["right"]), dc, m, ds, win(cache["sv"]))
+        final, z, ln, rn = hybrid(base, win(cache["left"]), win(cache["right"]), dc, m, ds, win(cache["sv"]),
+                                  (win(cache["dr"]), win(cache["vr"])) if args.refill else None)
         gt = win(cache["gt"])
         v = win(cache["valid"]) & (gt > 0) & (gt < 191)
         logit = stage(ln, rn, final, dc, ds, win(cache["sv"]), z, m)
@@ -185,7 +217,7 @@ def main(argv=None) -> int:
             log["scores"][str(step)] = held_out(base, stage, held)
     if args.save:
         torch.save(stage.state_dict(), args.save)
-    log["motorcycle"] = motorcycle(base, stage, bf16=twin is not None)
+    log["motorcycle"] = motorcycle(base, stage, bf16=twin is not None, refill_on=args.refill)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(log, indent=2) + "\n")
