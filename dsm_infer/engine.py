@@ -622,7 +622,8 @@ class StereoEngine:
                             matchability=restore_map(net.matchability, hw, 1.0),
                             uncertainty=restore_map(net.uncertainty, hw, scale),
                             refined=net.refined, timings=net.timings, scale=scale,
-                            confidence=None if net.confidence is None else restore_map(net.confidence, hw, 1.0))
+                            confidence=None if net.confidence is None else restore_map(net.confidence, hw, 1.0),
+                            occlusions_filled=net.occlusions_filled)
 
     def _predict(self, left: np.ndarray, right: np.ndarray, *, on_tile: Callable[[int, int], None] | None = None,
                  score: np.ndarray | None = None) -> StereoResult:
@@ -659,7 +660,8 @@ class StereoEngine:
         timings["total"] = time.perf_counter() - t_start
         return StereoResult(disparity=out["disparity"], initial=out["initial"],
                             matchability=out["matchability"], uncertainty=out["uncertainty"],
-                            refined=self.config.refine, timings=timings, confidence=out.get("confidence"))
+                            refined=self.config.refine, timings=timings, confidence=out.get("confidence"),
+                            occlusions_filled=self.config.fill_occlusions and self.fills_occlusions)
 
     @property
     def gives_confidence(self) -> bool:

@@ -31,6 +31,8 @@ class StereoResult:
         confidence: (H, W) float32 in [0, 1], the probability that ``disparity`` is within
             ``contract.CONFIDENCE_TAU_PX`` px of the truth (higher = more confident), from a model with a
             confidence stage (the refine graph's optional output); else None.
+        occlusions_filled: whether the refine graph checked the disparity against SGBM's right view and refilled
+            the pixels it contradicts (``EngineConfig.fill_occlusions``, a model with the refill).
 
     With a calibration the result also gives what ``dsm infer --calib ... --ply`` writes:
     :meth:`validity` (``S_valid.png``), :meth:`depth` (``S_depth.pfm``) and :meth:`points` (``S_points.ply``).
@@ -45,6 +47,7 @@ class StereoResult:
     scale: float = 1.0
     right_disparity: np.ndarray | None = None
     confidence: np.ndarray | None = None
+    occlusions_filled: bool = False
 
     def validity(self, config: "ValidityConfig | None" = None) -> np.ndarray:
         """(H, W) bool, the trusted pixels (criteria and default thresholds: :mod:`dsm_infer.geometry.validity`)."""

@@ -126,6 +126,7 @@ def test_the_default_model_refills_the_left_only_band_when_asked(default_engines
     elsewhere = ~band[rows] & (np.arange(truth.shape[1]) >= 40)[None, :]
     assert abs(float((err[True][elsewhere] > 2).mean()) - float((err[False][elsewhere] > 2).mean())) < 0.001
     assert results[True].timings["sgbm"] > 0 and 0.0 <= results[True].confidence.min() <= 1.0
+    assert results[True].occlusions_filled and not results[False].occlusions_filled
 
 
 def test_fill_occlusions_is_refused_for_a_model_without_the_refill(onnx_model_dir, tmp_path):

@@ -180,6 +180,7 @@ def write_outputs(result: StereoResult, out_dir: Path, stem: str, *, max_dispari
     lo, hi = (0.0, float(color_max)) if color_max else color_limits(result.disparity, color_range, max_disparity)
     color_text = {"disparity_range": f"{lo:.2f}:{hi:.2f} px", "colormap": "TURBO (OpenCV)"}
     record = {**(info or {}), "size": [w, h], "scale": result.scale, "refined": result.refined,
+              "occlusions_filled": result.occlusions_filled,
               "validity": validity.describe(lr_check=result.right_disparity is not None,
                                             confidence=result.confidence is not None),
               "invalid_zero": validity.invalid_zero, "color_range": [lo, hi],
