@@ -64,8 +64,8 @@ def _color_range(ctx, param, value):
 @click_errors
 def infer(left: Path, right: Path, out: Path, model_dir: Path | None, refine: bool, threads: int,
           provider: str, precision: str, max_memory: int, scale: str, auto_max_pixels: int, tile_pixels: int,
-          lr_check: bool, fill_occlusions: bool, panel: bool, color_range: str, pfm: bool, skip_existing: bool, report: bool,
-          ray_address: str | None, workers: int | None, **geometry) -> None:
+          lr_check: bool, fill_occlusions: bool, panel: bool, color_range: str, pfm: bool, skip_existing: bool,
+          report: bool, ray_address: str | None, workers: int | None, **geometry) -> None:
     """Disparity, matchability and uncertainty of a rectified stereo pair, or of two folders of pairs.
 
     LEFT and RIGHT are two image files, or two folders whose images are paired by identical file name.
@@ -206,14 +206,15 @@ def _infer_folders(config, left: Path, right: Path, out: Path, *, panel: bool, s
     else:
         from dsm_infer import contract as C
         from dsm_infer.classical.occlusion import check_fill_occlusions
-        from dsm_infer.runtime.session import check_model_dir, declared_inputs, declared_outputs
+        from dsm_infer.runtime.session import check_model_dir, declared_names
 
         check_model_dir(config.resolved_model_dir)
-        if config.fill_occlusions and config.refine:  # refused here, before a cluster starts
-            check_fill_occlusions(True, declared_inputs(config.resolved_model_dir / C.REFINE.filename))
-        if validity.min_confidence is not None:  # refused here, before a cluster starts
-            refine_outputs = declared_outputs(config.resolved_model_dir / C.REFINE.filename)
-            check_confidence(validity, config.refine and C.CONFIDENCE in refine_outputs)
+        # refused here, before a cluster starts, from what the refine graph declares (read only where asked)
+        asked = config.refine and (config.fill_occlusions or validity.min_confidence is not None)
+        refine_inputs, refine_outputs = (declared_names(config.resolved_model_dir / C.REFINE.filename) if asked
+                                         else ((), ()))
+        check_fill_occlusions(config.fill_occlusions and config.refine, refine_inputs)
+        check_confidence(validity, C.CONFIDENCE in refine_outputs)
         from dsm_infer.batch.ray_batch import ray_session, run_pairs_on_ray
 
         run = functools.partial(run_pairs_on_ray, config, pairs, out, ray_config, **options)

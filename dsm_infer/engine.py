@@ -327,16 +327,17 @@ class StereoEngine:
              strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
              score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
              first: dict[str, np.ndarray] | None = None,
-             sgbm: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+             classical: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window, turning onnxruntime failures into one-line InferenceErrors.
 
         On OpenVINO, a failure or a non-finite output switches the engine to onnxruntime's CPU provider
         (one warning line) and reruns the window there (its score too). ``strip``, ``trim``, ``probe``, ``score``,
-        ``score_only``, ``refine``, ``first``, ``sgbm``: see :meth:`_run_graphs`.
+        ``score_only``, ``refine``, ``first``, ``classical``: see :meth:`_run_graphs`.
         """
         try:
             maps = self._run_graphs(left, right, timings, strip=strip, trim=trim, probe=probe, score=score,
-                                    score_only=score_only, refine=refine, first=first, sgbm=sgbm)
+                                    score_only=score_only, refine=refine, first=first,
+                                    classical=classical)
             if self._backend.provider == "cpu" or all(np.isfinite(m).all() for m in maps.values()):
                 return maps
             why = f"it returned non-finite values on a {left.shape[1]}x{left.shape[0]} window"
@@ -356,7 +357,7 @@ class StereoEngine:
         self._load(CPU_FP32)
         self._warn_fallback(failed, why)
         return self._run(left, right, timings, trim=trim, probe=probe, score_only=score_only, refine=refine,
-                         first=first, sgbm=sgbm)
+                         first=first, classical=classical)
 
     def _graphs(self, hw: tuple[int, int], initial_only: bool = False,
                 wanted: tuple[C.GraphSpec, ...] | None = None) -> dict:
@@ -416,7 +417,7 @@ class StereoEngine:
                     strip: int | None = None, trim: bool = False, probe: dict[str, int | None] | None = None,
                     score: np.ndarray | None = None, score_only: bool = False, refine: bool = True,
                     first: dict[str, np.ndarray] | None = None,
-                    sgbm: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+                    classical: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
         """Run the graphs on one window: (h, w, 3) uint8 pair -> (h, w) float32 maps.
 
         Args:
@@ -432,8 +433,9 @@ class StereoEngine:
             refine: False: stop before the refine graph (the first pass of a tiled pair whose refine graph reads
                 SGBM, :meth:`_tiled_with_candidate`).
             first: this window's maps from such a first pass: run the refine graph alone on them.
-            sgbm: SGBM's maps the refine graph reads (:func:`dsm_infer.classical.feeds.window_maps`: name -> (h, w))
-                for this window, cut from the whole pair's; None: computed on the window where the graph reads them.
+            classical: SGBM's maps the refine graph reads (:func:`dsm_infer.classical.feeds.window_maps`: name ->
+                (h, w)) for this window, cut from the whole pair's; None: computed on the window where the graph
+                reads them.
         """
         lt, rt = _nchw(left), _nchw(right)
         sessions = self._graphs(left.shape[:2], initial_only=score_only)
@@ -472,8 +474,9 @@ class StereoEngine:
         if self.config.refine and refine:
             feeds = {C.LEFT: lt, C.RIGHT: rt, C.DISPARITY: disp, C.MATCHABILITY: match}
             names = self._info.inputs(C.REFINE)
-            classical = sgbm if sgbm is not None else window_maps(names, left, right, disp[0, 0], self.config.threads,
-                                                                  right_view=self.config.fill_occlusions)
+            if classical is None:
+                classical = window_maps(names, left, right, disp[0, 0], self.config.threads,
+                                        right_view=self.config.fill_occlusions)
             if classical:  # SGBM's maps (fusion stage, occlusion refill), their range from our disparity
                 feeds |= {n: np.ascontiguousarray(v, dtype=np.float32)[None, None] for n, v in classical.items()}
                 t_sgbm = time.perf_counter()
@@ -707,7 +710,7 @@ class StereoEngine:
         for i, (tile, first) in enumerate(zip(tiles, firsts)):
             win = tile.window
             blender.add(tile, self._run(np.ascontiguousarray(lp[win]), np.ascontiguousarray(rp[win]), timings,
-                                        trim=trim, first=first, sgbm={n: v[win] for n, v in classical.items()}))
+                                        trim=trim, first=first, classical={n: v[win] for n, v in classical.items()}))
             if on_tile is not None:
                 on_tile(i + 1, len(tiles))
         return blender.result()

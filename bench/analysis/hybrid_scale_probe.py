@@ -56,7 +56,7 @@ def refine_at_input(engine: StereoEngine, first, left, right, sgbm_enlarged: boo
     lp, rp, d, m, u, c, v = pad.pad(left, right, first.initial, first.matchability, first.uncertainty,
                                     cand.astype(np.float32), valid.astype(np.float32))
     maps = engine._run(lp, rp, {}, first={"initial": d, "matchability": m, "uncertainty": u},
-                       sgbm={C.SGBM: c, C.SGBM_VALID: v})
+                       classical={C.SGBM: c, C.SGBM_VALID: v})
     return pad.unpad(maps["disparity"])
 
 

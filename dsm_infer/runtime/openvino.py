@@ -312,8 +312,11 @@ class OpenVINOGraph:
 def load_graphs(model_dir: Path, precision: str, threads: int,
                 graphs: Sequence[C.GraphSpec] = C.GRAPHS) -> dict[str, OpenVINOGraph]:
     """One :class:`OpenVINOGraph` per graph of ``model_dir``, keyed by graph name (nothing compiled yet)."""
-    out = {}
-    for spec in graphs:
-        p = graph_precision(model_dir, spec, precision)
-        out[spec.name] = OpenVINOGraph(graph_file(model_dir, spec, p), p, threads)
-    return out
+    return {spec.name: open_graph(model_dir, spec, precision, threads) for spec in graphs}
+
+
+def open_graph(model_dir: Path, spec: C.GraphSpec, precision: str, threads: int) -> OpenVINOGraph:
+    """Graph ``spec`` of ``model_dir`` on the backend ``precision``: the file and the precision
+    :func:`graph_precision` gives it (nothing compiled yet)."""
+    p = graph_precision(model_dir, spec, precision)
+    return OpenVINOGraph(graph_file(model_dir, spec, p), p, threads)

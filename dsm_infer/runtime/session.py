@@ -259,11 +259,10 @@ def load_static(model_dir: Path, hw: tuple[int, int], max_disparity: int, *, bac
     Raises:
         ContractError: a graph cannot be compiled for this shape.
     """
-    from .openvino import OpenVINOGraph, graph_file, graph_precision, locale_kept  # noqa: PLC0415 (optional)
+    from .openvino import OpenVINOGraph, locale_kept, open_graph  # noqa: PLC0415 (optional dependency)
 
     def compiled(spec: C.GraphSpec) -> tuple[str, OpenVINOGraph]:
-        precision = graph_precision(model_dir, spec, backend.precision)
-        graph = OpenVINOGraph(graph_file(model_dir, spec, precision), precision, intra_op_threads)
+        graph = open_graph(model_dir, spec, backend.precision, intra_op_threads)
         graph.prepare(static_input_shapes(spec, hw, max_disparity, (inputs or {}).get(spec.name)))
         return spec.name, graph
 
@@ -302,21 +301,15 @@ def check_model_dir(model_dir: str | Path) -> Path:
     return model_dir
 
 
-def declared_outputs(path: str | Path) -> tuple[str, ...]:
-    """The output names a graph file declares, optional ones included, read by onnxruntime without running it (for a
-    caller that checks a model folder without loading an engine, as the Ray driver does).
+def declared_names(path: str | Path) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The (input, output) names a graph file declares, optional ones included, read by onnxruntime without running it
+    (for a caller that checks a model folder without loading an engine, as the Ray driver does).
 
     Raises:
         ContractError: onnxruntime cannot load the file.
     """
-    return tuple(o.name for o in make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
-                 .get_outputs())
-
-
-def declared_inputs(path: str | Path) -> tuple[str, ...]:
-    """The input names a graph file declares, as :func:`declared_outputs` reads its outputs."""
-    return tuple(i.name for i in make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
-                 .get_inputs())
+    session = make_session(path, providers=["CPUExecutionProvider"], intra_op_threads=1)
+    return tuple(i.name for i in session.get_inputs()), tuple(o.name for o in session.get_outputs())
 
 
 def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra_op_threads: int = 0,
