@@ -124,7 +124,7 @@ class EngineConfig:
         "choices": PRECISIONS,
         "help": "Arithmetic (bf16 and int8 need openvino): auto (bf16 on AMX / AVX-512-BF16 CPUs, else int8 "
                 "where the model has int8 graphs, else fp32), fp32, bf16, int8."})
-    max_memory: int = field(default=2_048, metadata={
+    max_memory: int = field(default=2_560, metadata={
         "min": 256, "help": "Memory budget in MB: the tile size is derived from it and the model's measured "
                             "memory per pixel."})
     tile_pixels: int = field(default=0, metadata={

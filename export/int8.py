@@ -48,7 +48,7 @@ MAX_DROP_POINTS = 0.3
 PAIR_HW = (256, 512)
 #: Memory budget of the gate's engines, MB. The gate measures accuracy, and its process holds NNCF, the calibration
 #: data and four engines' compiled graphs, which a user's budget (measured against the whole process) does not
-#: allow for: with the default 2,048 MB the enlarged Motorcycle pass found no tile small enough.
+#: allow for: with the default budget (2,048 MB then) the enlarged Motorcycle pass found no tile small enough.
 GATE_MAX_MEMORY_MB = 16384
 #: The gate's report beside the int8 graphs.
 REPORT_FILE = "int8.json"

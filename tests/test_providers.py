@@ -225,6 +225,17 @@ def test_a_window_planned_at_the_budget_edge_keeps_room_for_the_peak_measured_ab
     assert area < 1504 * 1024  # so Motorcycle enlarged 2x no longer runs as one plain window at this budget
 
 
+@pytest.mark.parametrize("label", ["openvino-bf16", "openvino-int8", "cpu-fp32"])
+def test_the_default_budget_leaves_a_process_room_beside_an_enlarged_small_pair(label):
+    # Motorcycle (741x500) under --scale auto runs enlarged 2x, padded 1504x1024. With the default budget that
+    # window must stay one plain window when the process holds 150 MB more than the loaded engine (193 MB measured):
+    # at the earlier 2,048 MB default, 150 MB more put it in the strip mode, 1.27 s instead of 0.97 s (openvino-bf16,
+    # docs/backends.md#memory; bf16 now keeps it whole up to ~400 MB more, int8 ~200 MB).
+    profile = StereoEngine(EngineConfig(provider="cpu")).info.memory[label]  # the shipped model's measured lines
+    baseline, image_px = (193 + 150) * 2**20, 1504 * 1024
+    assert window_budget_px(profile, EngineConfig().max_memory, baseline, image_px) >= image_px
+
+
 def test_export_stores_memory_profile(onnx_model_dir):
     eng = _engine(onnx_model_dir, "cpu")
     assert "cpu-fp32" in eng.info.memory
