@@ -39,6 +39,9 @@ SOURCES = {
     # python bench/run.py --checkpoint ...default.pt --sizes 375x1242 --int8-from ... (benchmarks.md has the command)
     "speed": "speed_backends_amd_avx512.json",  # an AMD EPYC with AVX-512 and AVX-512-BF16 (auto: bf16)
     "speed_avx2": "speed_backends_amd.json",  # the same on an AMD EPYC with AVX2 only (auto: int8), stage 26b
+    # the shipped weights on the AVX-512 machine with every library held to AVX2 (ONEDNN_MAX_CPU_ISA=AVX2 ...;
+    # docs/benchmarks.md, "The AVX2 path on the AVX-512 machine")
+    "speed_as_avx2": "speed_backends_amd_avx512_as_avx2.json",
     # the same on an Intel CPU with AMX, every backend (stage 2's weights: the same work per pixel but the
     # convex upsampling, which adds ~0.05 s on the CPU provider)
     "speed_intel": "speed_default_stage2.json",
@@ -88,8 +91,8 @@ def render(results: Path = RESULTS) -> str:
     Raises:
         FileNotFoundError, KeyError: a results file or a field the tables need is missing.
     """
-    real, acc, speed, intel, avx2 = (_load(results, k) for k in ("real", "accuracy", "speed", "speed_intel",
-                                                                  "speed_avx2"))
+    real, acc, speed, intel, avx2, as_avx2 = (_load(results, k) for k in ("real", "accuracy", "speed", "speed_intel",
+                                                                           "speed_avx2", "speed_as_avx2"))
     fill = _load(results, "real_fill") if (results / SOURCES["real_fill"]).is_file() else {"rows": []}
     by_method = {}
     for row in real["rows"] + [r for r in fill["rows"] if r.get("fill_occlusions")]:
@@ -152,6 +155,11 @@ def render(results: Path = RESULTS) -> str:
                  f"disparity, without the confidence stage), it took {ares['engine_s']:.3f} s on {ares['backend']} "
                  f"(what `auto` runs there), {ares['engine_s'] / ares['sgbm_s']:.1f}× SGBM's {ares['sgbm_s']:.3f} s "
                  f"(`{SOURCES['speed_avx2']}`).")
+    eres = as_avx2["results"][0]
+    e_int8 = eres["engine_s_by_backend"]["openvino-int8"]
+    avx2_line += (f" The shipped weights on the machine above held to AVX2 kernels (int8 without VNNI): "
+                  f"{e_int8:.3f} s on openvino-int8, {e_int8 / eres['sgbm_s']:.1f}× SGBM "
+                  f"(`{SOURCES['speed_as_avx2']}`).")
     sg_m = real["sgbm"]["num_disparities"]
     sg_p = acc["sgbm"]["num_disparities"]
     lines = [
