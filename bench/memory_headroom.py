@@ -73,7 +73,8 @@ def main(argv: list[str] | None = None) -> int:
                                   str(args.runs)], capture_output=True, text=True, check=True, cwd=ROOT)
             row = json.loads(out.stdout.strip().splitlines()[-1])
             rows.append(row)
-            print(f"{budget:>9} {held:>7} {row['backend']:>14} {row['tiles']:>5} {'strips' if row['strip_mode'] else 'plain':>6} {row['seconds']:>7.3f} "
+            mode = "strips" if row["strip_mode"] else "plain"
+            print(f"{budget:>9} {held:>7} {row['backend']:>14} {row['tiles']:>5} {mode:>6} {row['seconds']:>7.3f} "
                   f"{row['peak_rss_mb']:>8.0f}", flush=True)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)

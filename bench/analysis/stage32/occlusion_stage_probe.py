@@ -34,7 +34,7 @@ from models.checkpoint import load_model  # noqa: E402
 from models.confidence import occlusion_margin  # noqa: E402
 from models.fine import MATCHABILITY_SCALE, sample_along_x  # noqa: E402
 from models.fusion import DIFF_CLIP, DIFF_SCALE, DISPARITY_SCALE, ZNCC_WINDOW, dilated_body, zero_head  # noqa: E402
-from models.occlusion import contradicted, refill  # noqa: E402
+from models.occlusion import refill  # noqa: E402
 from models.rematch import zncc_scores  # noqa: E402
 
 INPUTS = 11
