@@ -30,6 +30,7 @@ from bench.analysis.stage30.refill_graph_ab import score  # noqa: E402
 from dsm_infer import contract as C  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.classical.candidate import candidate  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 
 
@@ -79,9 +80,7 @@ def main(argv: list[str] | None = None) -> int:
             out["rows"][f"{part}/{'halved' if on else 'enlarged'}"] = row
             print(part, "halved" if on else "enlarged", json.dumps({k: round(v, 4) for k, v in row.items()}),
                   flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 

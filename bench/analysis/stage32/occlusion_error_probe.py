@@ -34,6 +34,7 @@ from dsm_infer.classical.fill import interpolate_background  # noqa: E402
 from dsm_infer.classical.occlusion import inconsistent, refill_occluded, right_view_disparity  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from models.confidence import occlusion_margin  # noqa: E402
 
 
@@ -123,9 +124,7 @@ def main(argv: list[str] | None = None) -> int:
         n = acc.pop("valid")
         out["sets"][name] = {k: round(100 * v / n, 2) for k, v in acc.items()}
         print(name, json.dumps(out["sets"][name]), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 

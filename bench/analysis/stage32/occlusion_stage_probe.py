@@ -35,6 +35,7 @@ from models.confidence import occlusion_margin  # noqa: E402
 from models.fine import MATCHABILITY_SCALE, sample_along_x  # noqa: E402
 from models.fusion import DIFF_CLIP, DIFF_SCALE, DISPARITY_SCALE, ZNCC_WINDOW, dilated_body, zero_head  # noqa: E402
 from models.occlusion import refill  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from models.rematch import zncc_scores  # noqa: E402
 
 INPUTS = 11
@@ -169,9 +170,7 @@ def main(argv=None) -> int:
     if args.save:
         torch.save(stage.state_dict(), args.save)
     log["motorcycle"] = motorcycle(base, stage)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    write_result(args.json, log)
     return 0
 
 

@@ -27,6 +27,7 @@ from bench.analysis.stage25.sgbm_fusion_probe import with_sgbm  # noqa: E402
 from bench.analysis.stage27.confidence_stage_probe import CHECKPOINT, np2, with_right_view  # noqa: E402
 from dsm_eval.confidence import sparsify  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from models.occlusion import refill  # noqa: E402
 
 MARGINS = (0.0, 0.1, 0.2)
@@ -103,9 +104,7 @@ def main(argv: list[str] | None = None) -> int:
         key = f"motorcycle_{scale:g}"
         out[key] = scores([(np.nan_to_num(gt), np.isfinite(gt), {k: (back(a), back(b)) for k, (a, b) in vs.items()})])
         print(key, json.dumps(out[key]), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 

@@ -40,6 +40,7 @@ from dsm_infer import contract as C  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.classical.candidate import candidate  # noqa: E402
 from dsm_infer.classical.occlusion import inconsistent, right_view_disparity  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 
 SOURCES = ("mirror", "warp", "warp_gap", "union")
@@ -130,9 +131,7 @@ def main(argv: list[str] | None = None) -> int:
                     row["seconds_per_pair"] = (time.perf_counter() - t) / len(pairs)
                 out["rows"][f"{part}/{scale}/{mode}"] = row
                 print(f"{part:12s} {scale:4s} {mode:9s}", json.dumps(row), flush=True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=1) + "\n")
+    write_result(args.json, out)
     return 0
 
 
