@@ -10,8 +10,8 @@ import pytest
 from dsm_infer import contract as C
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig, ScaleError, parse_scale
 from dsm_infer.engine import StereoEngine
-from dsm_infer.runtime.scaling import (MIN_SCALE, choose_scale, coarse_scale, restore_map, saturated,
-                                      score_disparity)
+from dsm_infer.runtime.scaling import (BLOCK_SPREAD_PX, MIN_SCALE, choose_scale, coarse_scale, restore_enlarged,
+                                      restore_map, saturated, score_disparity)
 
 
 def test_parse_scale():
@@ -46,6 +46,26 @@ def test_saturation_and_restore():
     assert saturated(d, 192)
     up = restore_map(np.full((20, 30), 4.0, np.float32), (40, 60), 0.5)
     assert up.shape == (40, 60) and np.allclose(up, 2.0)
+
+
+def test_an_enlarged_map_comes_back_by_blocks_without_a_value_between_two_depths():
+    # network size 2x the input: each input pixel reads its 2x2 block; disparities in network px, times 0.5
+    rng = np.random.default_rng(0)
+    d = 40.0 + rng.random((40, 60), dtype=np.float32)  # smooth: blocks spread < 1 network px
+    c = rng.random((40, 60), dtype=np.float32)
+    out, conf = restore_enlarged(d, c, (20, 30), 0.5)
+    assert np.array_equal(out, restore_map(d, (20, 30), 0.5))  # smooth blocks: the average, as before
+    blocks = np.stack([c[0::2, 0::2], c[0::2, 1::2], c[1::2, 0::2], c[1::2, 1::2]])
+    assert np.array_equal(conf, blocks.min(axis=0))  # as sure as the least sure part
+    d[:, 31:] += 40.0  # a depth edge through the blocks of input column 15 (network columns 30 | 31)
+    c[:, 31] = 0.99  # its right half the surer one
+    c[:, 30] = 0.01
+    out, _ = restore_enlarged(d, c, (20, 30), 0.5)
+    mean = restore_map(d, (20, 30), 0.5)
+    assert np.all(np.abs(mean[:, 15] - 30.0) < 1.0)  # bilinear: halfway, a depth neither side has
+    assert np.allclose(out[:, 15], 0.5 * d[::2, 31], atol=0.5) and np.all(out[:, 15] > 40.0)  # the surer side's
+    assert np.array_equal(out[:, :15], mean[:, :15]) and np.array_equal(out[:, 16:], mean[:, 16:])
+    assert 2.0 * BLOCK_SPREAD_PX < 40.0  # the edge is one the rule sees
 
 
 def _shifted(h: int, w: int, shift: int) -> tuple[np.ndarray, np.ndarray]:

@@ -12,8 +12,11 @@ first runs a coarse pass at half size (or smaller for large pairs), reads the di
 actually has, and picks the finest scale at
 which (a) they stay inside the model's range with a margin, (b) the network sees at most
 ``max_pixels``, and (c) the pair is enlarged at most ``1 / MIN_SCALE`` times (or as the model's graphs say:
-``contract.META_AUTO_MIN_SCALE``, 1 for a model with a fine stage that does not need the enlargement). The same rule shrinks a pair
-whose disparities exceed the range (the saturation that otherwise returns wrong, clipped values).
+``contract.META_AUTO_MIN_SCALE``, 1 for a model with a fine stage that does not need the enlargement). The same
+rule shrinks a pair whose disparities exceed the range (the saturation that otherwise returns wrong, clipped values).
+
+An enlarged run's disparity and confidence come back by blocks (:func:`restore_enlarged`): a bilinear resize would
+average across depth edges; the other maps are resized (:func:`restore_map`).
 """
 
 from __future__ import annotations
@@ -88,6 +91,60 @@ def restore_map(a: np.ndarray, hw: tuple[int, int], factor: float) -> np.ndarray
         return a
     out = cv2.resize(a, (hw[1], hw[0]), interpolation=cv2.INTER_LINEAR) if a.shape != tuple(hw) else a
     return np.ascontiguousarray(out * np.float32(factor), dtype=np.float32)
+
+
+#: Largest spread (max - min, input px) of an input pixel's 2x2 network-size block that is still averaged when an
+#: enlarged disparity comes back (:func:`restore_enlarged`): a wider block straddles a depth edge (stage 33).
+BLOCK_SPREAD_PX = 2.0
+
+
+def restore_enlarged(disparity: np.ndarray, confidence: np.ndarray, hw: tuple[int, int], factor: float,
+                     spread_px: float = BLOCK_SPREAD_PX) -> tuple[np.ndarray, np.ndarray]:
+    """An enlarged run's disparity and confidence back at the input size ``hw`` (smaller than theirs), by blocks.
+
+    Each input pixel reads the 2x2 network pixels its bilinear resize would average (:func:`restore_map`). Where
+    their disparities (times ``factor``) differ by at most ``spread_px`` the pixel takes that average, as before;
+    where they differ by more, the block straddles a depth edge, its average is a value neither side has, and the
+    pixel takes the value of the block's most confident network pixel. The confidence is the block's lowest: an
+    input pixel is as sure as its least sure part (stage 33, docs/experiments/stages.md).
+
+    Args:
+        disparity, confidence: (h, w) float32 network-size maps, h >= H and w >= W.
+        hw: (H, W), the input size.
+        factor: what the disparity is multiplied by (the scale, input px per network px).
+
+    Returns:
+        (disparity, confidence), each (H, W) float32.
+    """
+    big_h, big_w = disparity.shape
+    h, w = hw
+    if (big_h, big_w) == (2 * h, 2 * w):  # the usual 2x: the blocks are strided views
+        rows, cols = (slice(0, 2 * h, 2), slice(1, 2 * h, 2)), (slice(0, 2 * w, 2), slice(1, 2 * w, 2))
+
+        def part(a, yi, xi):
+            return a[rows[yi], cols[xi]]
+    else:
+        def corners(n_big: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+            src = (np.arange(n) + 0.5) * (n_big / n) - 0.5
+            i0 = np.clip(np.floor(src).astype(np.int64), 0, n_big - 1)
+            return i0, np.minimum(i0 + 1, n_big - 1)
+
+        ys, xs = corners(big_h, h), corners(big_w, w)
+
+        def part(a, yi, xi):
+            return a[ys[yi]][:, xs[xi]]
+
+    lo = hi = surest = part(disparity, 0, 0)
+    least = best = part(confidence, 0, 0)
+    for yi, xi in ((0, 1), (1, 0), (1, 1)):
+        d, c = part(disparity, yi, xi), part(confidence, yi, xi)
+        lo, hi, least = np.minimum(lo, d), np.maximum(hi, d), np.minimum(least, c)
+        surer = c > best  # ties: the first, in raster order
+        surest, best = np.where(surer, d, surest), np.where(surer, c, best)
+    f = np.float32(factor)
+    edge = (hi - lo) * f > spread_px
+    return (np.ascontiguousarray(np.where(edge, surest * f, restore_map(disparity, hw, factor)), dtype=np.float32),
+            np.ascontiguousarray(least, dtype=np.float32))
 
 
 def coarse_scale(hw: tuple[int, int], max_pixels: int, min_side: int = 32) -> float:
