@@ -38,19 +38,21 @@ def linear(disparity, confidence, hw, factor):
     return restore_map(disparity, hw, factor), restore_map(confidence, hw, 1.0)
 
 
-def score(engine, pairs) -> dict:
+def score(engine, pairs, enlarged_only: bool = True) -> dict:
+    """bad-2 / EPE pooled and the confidence's AUC (over the optimal, and absolute) of ``pairs`` through ``engine``;
+    ``enlarged_only``: only the pairs it runs enlarged (elsewhere the block restore does not apply)."""
     bad = n = 0
     err = 0.0
     curves = []
     for left, right, gt, valid in pairs:
         r = engine.predict(left, right)
-        if r.scale >= 1.0:  # not enlarged: the restore does not apply
+        if enlarged_only and r.scale >= 1.0:
             continue
         e = np.abs(r.disparity - gt)[valid]
         bad, n, err = bad + int((e > 2).sum()), n + e.size, err + float(e.sum())
         curves.append(sparsify(r.disparity, np.where(valid, gt, np.nan), valid, r.confidence))
     m = mean_sparsification(curves)
-    return {"pairs_enlarged": len(curves), "bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
+    return {"pairs": len(curves), "bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
             "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
 
 

@@ -19,7 +19,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[3]
 for p in (ROOT, ROOT / "bench" / "analysis"):
@@ -27,8 +26,8 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
         sys.path.insert(0, str(p))
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
+from bench.analysis.stage33.block_restore_probe import score  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
-from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.runtime.scaling import restore_enlarged  # noqa: E402
@@ -73,17 +72,7 @@ def main(argv: list[str] | None = None) -> int:
         row = {}
         for mode in ("linear", "blocks"):
             blocks.on = mode == "blocks"
-            bad = n = 0
-            err = 0.0
-            curves = []
-            for left, right, gt, valid in pairs:
-                r = engine.predict(left, right)
-                e = np.abs(r.disparity - gt)[valid]
-                bad, n, err = bad + int((e > 2).sum()), n + e.size, err + float(e.sum())
-                curves.append(sparsify(r.disparity, np.where(valid, gt, np.nan), valid, r.confidence))
-            m = mean_sparsification(curves)
-            row[mode] = {"bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
-                         "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
+            row[mode] = score(engine, pairs, enlarged_only=False)
         out["sets"][name] = row
         print(name, json.dumps(row), flush=True)
     write_result(args.json, out)
