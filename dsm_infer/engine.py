@@ -27,7 +27,7 @@ from .classical.occlusion import check_fill_occlusions
 from .io.imageio import to_bgr8
 from .runtime.padding import Padder
 from .runtime.scaling import (DISPARITY_PERCENTILE, MIN_SCALE, choose_scale, coarse_scale, resize_views,
-                              restore_enlarged, restore_map, saturated, score_disparity, too_close)
+                              restore_blocks, restore_map, saturated, score_disparity, too_close)
 from .runtime.openvino import int8_graphs
 from .runtime.providers import CPU_FP32, Backend, resolve_backend, say_once
 from .runtime.session import ModelInfo, load_model, load_static, ort_errors
@@ -620,8 +620,8 @@ class StereoEngine:
             return self._predict(left, right, on_tile=on_tile, score=score)
         lv, rv = resize_views(left, right, scale)
         net = self._predict(lv, rv, on_tile=on_tile, score=score)
-        if net.confidence is not None and scale < 1.0:  # enlarged: by blocks, not averaged across depth edges
-            disparity, confidence = restore_enlarged(net.disparity, net.confidence, hw, scale)
+        if net.confidence is not None:  # by blocks, not interpolated across depth edges (scaling.restore_blocks)
+            disparity, confidence = restore_blocks(net.disparity, net.confidence, hw, scale)
         else:
             disparity = restore_map(net.disparity, hw, scale)
             confidence = None if net.confidence is None else restore_map(net.confidence, hw, 1.0)

@@ -10,7 +10,7 @@ import pytest
 from dsm_infer import contract as C
 from dsm_infer.config import DEFAULT_MODEL_DIR, EngineConfig, ScaleError, parse_scale
 from dsm_infer.engine import StereoEngine
-from dsm_infer.runtime.scaling import (BLOCK_SPREAD_PX, MIN_SCALE, choose_scale, coarse_scale, restore_enlarged,
+from dsm_infer.runtime.scaling import (BLOCK_SPREAD_PX, MIN_SCALE, choose_scale, coarse_scale, restore_blocks,
                                       restore_map, saturated, score_disparity)
 
 
@@ -53,19 +53,34 @@ def test_an_enlarged_map_comes_back_by_blocks_without_a_value_between_two_depths
     rng = np.random.default_rng(0)
     d = 40.0 + rng.random((40, 60), dtype=np.float32)  # smooth: blocks spread < 1 network px
     c = rng.random((40, 60), dtype=np.float32)
-    out, conf = restore_enlarged(d, c, (20, 30), 0.5)
+    out, conf = restore_blocks(d, c, (20, 30), 0.5)
     assert np.array_equal(out, restore_map(d, (20, 30), 0.5))  # smooth blocks: the average, as before
     blocks = np.stack([c[0::2, 0::2], c[0::2, 1::2], c[1::2, 0::2], c[1::2, 1::2]])
     assert np.array_equal(conf, blocks.min(axis=0))  # as sure as the least sure part
     d[:, 31:] += 40.0  # a depth edge through the blocks of input column 15 (network columns 30 | 31)
     c[:, 31] = 0.99  # its right half the surer one
     c[:, 30] = 0.01
-    out, _ = restore_enlarged(d, c, (20, 30), 0.5)
+    out, _ = restore_blocks(d, c, (20, 30), 0.5)
     mean = restore_map(d, (20, 30), 0.5)
     assert np.all(np.abs(mean[:, 15] - 30.0) < 1.0)  # bilinear: halfway, a depth neither side has
     assert np.allclose(out[:, 15], 0.5 * d[::2, 31], atol=0.5) and np.all(out[:, 15] > 40.0)  # the surer side's
     assert np.array_equal(out[:, :15], mean[:, :15]) and np.array_equal(out[:, 16:], mean[:, 16:])
     assert 2.0 * BLOCK_SPREAD_PX < 40.0  # the edge is one the rule sees
+
+
+def test_a_shrunk_map_comes_back_by_blocks_too():
+    # network size half the input: each input pixel interpolates between 2x2 network pixels; at an edge it takes one
+    d = np.full((10, 20), 30.0, np.float32)
+    d[:, 10:] = 60.0  # in network px: 60 -> 120 input px against 30 -> 60
+    c = np.full((10, 20), 0.5, np.float32)
+    c[:, 9] = 0.9  # the pixel left of the edge the surer
+    out, conf = restore_blocks(d, c, (20, 40), 2.0)
+    mean = restore_map(d, (20, 40), 2.0)
+    between = (mean > 61.0) & (mean < 119.0)  # what the bilinear resize gives across the edge
+    assert between.any() and not ((out > 61.0) & (out < 119.0)).any()
+    assert np.all(out[:, 19] == 60.0)  # the support of input column 19 is network columns 9 | 10: the surer one, 9
+    assert np.all(out[:, :17] == mean[:, :17]) and np.all(out[:, 23:] == mean[:, 23:])  # away from it: unchanged
+    assert np.all(conf == 0.5)  # every support holding the surer column holds a 0.5 one too: the lowest
 
 
 def _shifted(h: int, w: int, shift: int) -> tuple[np.ndarray, np.ndarray]:

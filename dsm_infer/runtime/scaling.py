@@ -15,8 +15,8 @@ which (a) they stay inside the model's range with a margin, (b) the network sees
 ``contract.META_AUTO_MIN_SCALE``, 1 for a model with a fine stage that does not need the enlargement). The same
 rule shrinks a pair whose disparities exceed the range (the saturation that otherwise returns wrong, clipped values).
 
-An enlarged run's disparity and confidence come back by blocks (:func:`restore_enlarged`): a bilinear resize would
-average across depth edges; the other maps are resized (:func:`restore_map`).
+A resized run's disparity and confidence come back by blocks (:func:`restore_blocks`): a bilinear resize would
+mix the two sides of a depth edge; the other maps are resized (:func:`restore_map`).
 """
 
 from __future__ import annotations
@@ -93,23 +93,24 @@ def restore_map(a: np.ndarray, hw: tuple[int, int], factor: float) -> np.ndarray
     return np.ascontiguousarray(out * np.float32(factor), dtype=np.float32)
 
 
-#: Largest spread (max - min, input px) of an input pixel's 2x2 network-size block that is still averaged when an
-#: enlarged disparity comes back (:func:`restore_enlarged`): a wider block straddles a depth edge (stage 33).
+#: Largest spread (max - min, input px) of an input pixel's 2x2 network-size block that is still interpolated when a
+#: resized run's disparity comes back (:func:`restore_blocks`): a wider block straddles a depth edge (stage 33).
 BLOCK_SPREAD_PX = 2.0
 
 
-def restore_enlarged(disparity: np.ndarray, confidence: np.ndarray, hw: tuple[int, int], factor: float,
-                     spread_px: float = BLOCK_SPREAD_PX) -> tuple[np.ndarray, np.ndarray]:
-    """An enlarged run's disparity and confidence back at the input size ``hw`` (smaller than theirs), by blocks.
+def restore_blocks(disparity: np.ndarray, confidence: np.ndarray, hw: tuple[int, int], factor: float,
+                   spread_px: float = BLOCK_SPREAD_PX) -> tuple[np.ndarray, np.ndarray]:
+    """A resized run's disparity and confidence back at the input size ``hw``, by blocks, not averaged across edges.
 
-    Each input pixel reads the 2x2 network pixels its bilinear resize would average (:func:`restore_map`). Where
-    their disparities (times ``factor``) differ by at most ``spread_px`` the pixel takes that average, as before;
-    where they differ by more, the block straddles a depth edge, its average is a value neither side has, and the
-    pixel takes the value of the block's most confident network pixel. The confidence is the block's lowest: an
-    input pixel is as sure as its least sure part (stage 33, docs/experiments/stages.md).
+    Each input pixel reads the 2x2 network pixels its bilinear resize would interpolate (:func:`restore_map`). Where
+    their disparities (times ``factor``) differ by at most ``spread_px`` the pixel takes that interpolation, as
+    before; where they differ by more, the block straddles a depth edge, the interpolation is a value neither side
+    has, and the pixel takes the value of the block's most confident network pixel. The confidence is the block's
+    lowest: an input pixel is as sure as its least sure part. For enlarged runs (the network's maps larger, stage 33)
+    and shrunk ones (smaller, stage 33b; docs/experiments/stages.md).
 
     Args:
-        disparity, confidence: (h, w) float32 network-size maps, h >= H and w >= W.
+        disparity, confidence: (h, w) float32 network-size maps.
         hw: (H, W), the input size.
         factor: what the disparity is multiplied by (the scale, input px per network px).
 
@@ -132,7 +133,7 @@ def restore_enlarged(disparity: np.ndarray, confidence: np.ndarray, hw: tuple[in
         ys, xs = corners(big_h, h), corners(big_w, w)
 
         def part(a, yi, xi):
-            return a[ys[yi]][:, xs[xi]]
+            return np.take(np.take(a, ys[yi], axis=0), xs[xi], axis=1)
 
     lo = hi = surest = part(disparity, 0, 0)
     least = best = part(confidence, 0, 0)

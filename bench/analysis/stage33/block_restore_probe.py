@@ -1,4 +1,4 @@
-"""Stage 33: an enlarged run's maps brought back to the input size by blocks (``runtime.scaling.restore_enlarged``)
+"""Stage 33: an enlarged run's maps brought back to the input size by blocks (``runtime.scaling.restore_blocks``)
 against the bilinear resize of both (what shipped before), through the engine.
 
 On ``auto``'s backend with ``--scale auto``, held-out generated photo pairs (sharp and default rendering, 256x512;
@@ -30,7 +30,7 @@ from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E4
 from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
-from dsm_infer.runtime.scaling import restore_enlarged, restore_map  # noqa: E402
+from dsm_infer.runtime.scaling import restore_blocks, restore_map  # noqa: E402
 
 
 def linear(disparity, confidence, hw, factor):
@@ -71,10 +71,10 @@ def main(argv: list[str] | None = None) -> int:
                  **{name: sets[name][args.first:args.last] for name in ("photo_sharp", "photo")}}
         for part, pairs in parts.items():
             row = out["rows"].setdefault(f"{part}/{'fill' if fill else 'off'}", {})
-            for name, fn in (("linear", linear), ("blocks", restore_enlarged)):
-                E.restore_enlarged = fn
+            for name, fn in (("linear", linear), ("blocks", restore_blocks)):
+                E.restore_blocks = fn
                 row[name] = score(engine, pairs)
-            E.restore_enlarged = restore_enlarged
+            E.restore_blocks = restore_blocks
             print(f"{part:12s} fill {'on ' if fill else 'off'}", json.dumps(row), flush=True)
     from bench.real_pairs import load_motorcycle  # noqa: PLC0415
 
@@ -92,7 +92,7 @@ def main(argv: list[str] | None = None) -> int:
     E.StereoEngine._predict = at_scale
     net = captured["net"]
     times = {}
-    for name, fn in (("linear", linear), ("blocks", restore_enlarged)):
+    for name, fn in (("linear", linear), ("blocks", restore_blocks)):
         ts = []
         for _ in range(20):
             t0 = time.perf_counter()

@@ -2,8 +2,8 @@
 the maps are enlarged back and a bilinear resize mixes the two sides of a depth edge too.
 
 Through the engine on ``auto``'s backend at a fixed ``--scale`` (2: half size), held-out generated photo pairs
-``--first``..``--last`` (sharp and default rendering, 256x512) and Motorcycle (a check): the shipped bilinear resize of
-the disparity and the confidence against ``runtime.scaling.restore_enlarged`` applied to the shrunk run (its 2x2
+``--first``..``--last`` (sharp and default rendering, 256x512) and Motorcycle (a check): the bilinear resize of the
+disparity and the confidence (before stage 33b) against ``runtime.scaling.restore_blocks`` on the shrunk run (its 2x2
 bilinear support: the average where it spans at most 2 px, else the most confident pixel's value; the confidence the
 support's lowest). bad-2 / EPE pooled, the confidence's AUC over the optimal (mean curve) and its absolute AUC.
 
@@ -14,7 +14,6 @@ support's lowest). bad-2 / EPE pooled, the confidence's AUC over the optimal (me
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -26,33 +25,27 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
         sys.path.insert(0, str(p))
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
-from bench.analysis.stage33.block_restore_probe import score  # noqa: E402
+from bench.analysis.stage33.block_restore_probe import linear, score  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
-from dsm_infer.runtime.scaling import restore_enlarged  # noqa: E402
+from dsm_infer.runtime.scaling import restore_blocks  # noqa: E402
 
 
 class Blocks:
-    """Wraps the engine so that a shrunk run's disparity and confidence come back by blocks while ``on``."""
+    """The engine's restore, with a shrunk run's disparity and confidence resized bilinearly while not ``on`` (what
+    shipped before stage 33b; enlarged runs keep stage 33's block restore either way)."""
 
     def __init__(self):
-        self.on, self.net = False, None
-        self._predict, self._at_scale = E.StereoEngine._predict, E.StereoEngine.predict_at_scale
+        self.on = False
         blocks = self
 
-        def keep(engine, left, right, **kw):
-            blocks.net = blocks._predict(engine, left, right, **kw)
-            return blocks.net
+        def restore(disparity, confidence, hw, factor):
+            if factor > 1.0 and not blocks.on:
+                return linear(disparity, confidence, hw, factor)
+            return restore_blocks(disparity, confidence, hw, factor)
 
-        def at_scale(engine, left, right, scale, **kw):
-            res = blocks._at_scale(engine, left, right, scale, **kw)
-            if blocks.on and scale > 1.0:
-                d, c = restore_enlarged(blocks.net.disparity, blocks.net.confidence, left.shape[:2], scale)
-                res = dataclasses.replace(res, disparity=d, confidence=c)
-            return res
-
-        E.StereoEngine._predict, E.StereoEngine.predict_at_scale = keep, at_scale
+        E.restore_blocks = restore
 
 
 def main(argv: list[str] | None = None) -> int:
