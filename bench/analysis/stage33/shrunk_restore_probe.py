@@ -47,6 +47,14 @@ class Blocks:
 
         E.restore_blocks = restore
 
+    def compare(self, engine, pairs) -> dict:
+        """``score`` of ``pairs`` with shrunk runs resized bilinearly and by blocks: {"linear": ..., "blocks": ...}."""
+        out = {}
+        for mode in ("linear", "blocks"):
+            self.on = mode == "blocks"
+            out[mode] = score(engine, pairs, enlarged_only=False)
+        return out
+
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -62,10 +70,7 @@ def main(argv: list[str] | None = None) -> int:
                  "sets": {}}
     for name in ("motorcycle", "photo_sharp", "photo"):
         pairs = sets[name] if name == "motorcycle" else sets[name][args.first:args.last]
-        row = {}
-        for mode in ("linear", "blocks"):
-            blocks.on = mode == "blocks"
-            row[mode] = score(engine, pairs, enlarged_only=False)
+        row = blocks.compare(engine, pairs)
         out["sets"][name] = row
         print(name, json.dumps(row), flush=True)
     write_result(args.json, out)

@@ -27,7 +27,6 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import _pair  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
-from bench.analysis.stage33.block_restore_probe import score  # noqa: E402
 from bench.analysis.stage33.shrunk_restore_probe import Blocks  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
@@ -58,10 +57,7 @@ def main(argv: list[str] | None = None) -> int:
                  "max_disparity": args.max_disparity, "size": args.size, "sets": {}}
     for name, pairs in sets.items():
         scales = Counter(engine.predict(left, right).scale for left, right, _, _ in pairs)
-        row = {"scales": {str(k): v for k, v in sorted(scales.items())}}
-        for mode in ("linear", "blocks"):
-            blocks.on = mode == "blocks"
-            row[mode] = score(engine, pairs, enlarged_only=False)
+        row = {"scales": {str(k): v for k, v in sorted(scales.items())}, **blocks.compare(engine, pairs)}
         out["sets"][name] = row
         print(name, json.dumps(row), flush=True)
     write_result(args.json, out)
