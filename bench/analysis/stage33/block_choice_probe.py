@@ -28,8 +28,7 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
-from bench.analysis.stage33.block_restore_probe import linear  # noqa: E402
-from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
+from bench.analysis.stage33.block_restore_probe import Pooled, linear  # noqa: E402
 from dsm_infer import engine as E  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 
@@ -79,24 +78,14 @@ def main(argv: list[str] | None = None) -> int:
     out: dict = {"backend": engine.backend.label, "first": args.first, "last": args.last, "sets": {}}
     for name in ("motorcycle", "photo_sharp", "photo"):
         pairs = sets[name] if name == "motorcycle" else sets[name][args.first:args.last]
-        acc: dict[str, list] = {}
+        acc: dict[str, Pooled] = {}
         for left, right, gt, valid in pairs:
             if engine.predict(left, right).scale != 0.5:
                 continue
-            truth = np.where(valid, gt, np.nan)
             net = captured["net"]
             for k, (d, c) in candidates(net.disparity, net.confidence, gt.shape).items():
-                e = np.abs(d - gt)[valid]
-                a = acc.setdefault(k, [0, 0, 0.0, []])
-                a[0] += int((e > 2).sum())
-                a[1] += e.size
-                a[2] += float(e.sum())
-                a[3].append(sparsify(d, truth, valid, c))
-        rows = {}
-        for k, (bad, n, err, curves) in acc.items():
-            m = mean_sparsification(curves)
-            rows[k] = {"pairs": len(curves), "bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
-                       "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
+                acc.setdefault(k, Pooled()).add(d, gt, valid, c)
+        rows = {k: a.result() for k, a in acc.items()}
         out["sets"][name] = rows
         print(name, json.dumps(rows), flush=True)
     write_result(args.json, out)

@@ -38,22 +38,35 @@ def linear(disparity, confidence, hw, factor):
     return restore_map(disparity, hw, factor), restore_map(confidence, hw, 1.0)
 
 
+class Pooled:
+    """One candidate's scores over a set's pairs: bad-2 and EPE pooled over the pixels, the confidence's bad-2
+    sparsification curve averaged over the pairs."""
+
+    def __init__(self):
+        self.bad = self.n = 0
+        self.err = 0.0
+        self.curves: list = []
+
+    def add(self, disparity, gt, valid, confidence) -> None:
+        e = np.abs(disparity - gt)[valid]
+        self.bad, self.n, self.err = self.bad + int((e > 2).sum()), self.n + e.size, self.err + float(e.sum())
+        self.curves.append(sparsify(disparity, np.where(valid, gt, np.nan), valid, confidence))
+
+    def result(self) -> dict:
+        m = mean_sparsification(self.curves)
+        return {"pairs": len(self.curves), "bad2": round(100 * self.bad / self.n, 3),
+                "epe": round(self.err / self.n, 4), "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
+
+
 def score(engine, pairs, enlarged_only: bool = True) -> dict:
-    """bad-2 / EPE pooled and the confidence's AUC (over the optimal, and absolute) of ``pairs`` through ``engine``;
-    ``enlarged_only``: only the pairs it runs enlarged (elsewhere the block restore does not apply)."""
-    bad = n = 0
-    err = 0.0
-    curves = []
+    """:class:`Pooled` scores of ``pairs`` through ``engine``; ``enlarged_only``: only the pairs it runs enlarged
+    (elsewhere the block restore does not apply)."""
+    pooled = Pooled()
     for left, right, gt, valid in pairs:
         r = engine.predict(left, right)
-        if enlarged_only and r.scale >= 1.0:
-            continue
-        e = np.abs(r.disparity - gt)[valid]
-        bad, n, err = bad + int((e > 2).sum()), n + e.size, err + float(e.sum())
-        curves.append(sparsify(r.disparity, np.where(valid, gt, np.nan), valid, r.confidence))
-    m = mean_sparsification(curves)
-    return {"pairs": len(curves), "bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
-            "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
+        if not (enlarged_only and r.scale >= 1.0):
+            pooled.add(r.disparity, gt, valid, r.confidence)
+    return pooled.result()
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -27,7 +27,7 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
-from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
+from bench.analysis.stage33.block_restore_probe import Pooled  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 
@@ -59,7 +59,7 @@ def main(argv: list[str] | None = None) -> int:
                  "sets": {}}
     for name in ("motorcycle", "photo_sharp", "photo"):
         pairs = sets[name] if name == "motorcycle" else sets[name][args.first:args.last]
-        acc: dict[str, list] = {}
+        acc: dict[str, Pooled] = {}
         for left, right, gt, valid in pairs:
             r = engine.predict(left, right)
             d, c = r.disparity, r.confidence
@@ -67,19 +67,9 @@ def main(argv: list[str] | None = None) -> int:
             for t in (2.0, 4.0):
                 cands[f"snap3_t{t:g}"] = snap(d, c, 3, t)
                 cands[f"snapH_t{t:g}"] = snap(d, c, 1, t)
-            truth = np.where(valid, gt, np.nan)
             for k, (dd, cc) in cands.items():
-                e = np.abs(dd - gt)[valid]
-                a = acc.setdefault(k, [0, 0, 0.0, []])
-                a[0] += int((e > 2).sum())
-                a[1] += e.size
-                a[2] += float(e.sum())
-                a[3].append(sparsify(dd, truth, valid, cc))
-        rows = {}
-        for k, (bad, n, err, curves) in acc.items():
-            m = mean_sparsification(curves)
-            rows[k] = {"bad2": round(100 * bad / n, 3), "epe": round(err / n, 4),
-                       "auc_ratio": round(m.auc / m.optimal, 3), "auc": round(m.auc, 5)}
+                acc.setdefault(k, Pooled()).add(dd, gt, valid, cc)
+        rows = {k: a.result() for k, a in acc.items()}
         out["sets"][name] = rows
         print(name, json.dumps(rows), flush=True)
     write_result(args.json, out)
