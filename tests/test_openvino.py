@@ -499,28 +499,3 @@ def test_bf16_runs_a_refine_graph_with_a_confidence_from_its_int8_file_else_in_f
     assert graphs[C.REFINE.name].path == openvino_runtime.int8_path(DEFAULT_MODEL_DIR, C.REFINE)
     assert graphs[C.REFINE.name].config()["INFERENCE_PRECISION_HINT"] == "f32"
     assert graphs[C.INITIAL.name].config()["INFERENCE_PRECISION_HINT"] == "bf16"
-
-
-@needs_openvino
-def test_bf16_wraps_only_the_int8_refine_graphs_float_output_layers():
-    """On bf16 the int8 refine graph's float CNN heads run in bf16 (explicit conversions; the CPU plugin ignores
-    single nodes' precision marks): exactly the four heads, no quantized convolution, and only on the bf16 backend."""
-    from dsm_infer.config import DEFAULT_MODEL_DIR
-
-    if not openvino_runtime.int8_path(DEFAULT_MODEL_DIR, C.REFINE).is_file():
-        pytest.skip("no default model with an int8 refine graph shipped")
-    graphs = {p: openvino_runtime.open_graph(DEFAULT_MODEL_DIR, C.REFINE, p, 1) for p in ("bf16", "int8", "fp32")}
-    assert graphs["bf16"].bf16_convs == openvino_runtime.BF16_CONVS
-    assert graphs["int8"].bf16_convs is None and graphs["fp32"].bf16_convs is None
-    model = openvino_runtime.core().read_model(str(graphs["bf16"].path))
-    assert openvino_runtime.bf16_convolutions(model, openvino_runtime.BF16_CONVS) == 4
-    wrapped = sorted(op.get_friendly_name() for op in model.get_ordered_ops()
-                     if op.get_friendly_name().endswith("/bf16"))
-    assert [n.split("/")[1] for n in wrapped] == ["confidence", "fusion", "refinement", "rematch"]
-    for op in model.get_ordered_ops():
-        if op.get_friendly_name().endswith("/bf16"):
-            assert op.get_type_name() == "Convolution"
-            assert all(op.input_value(i).get_node().get_type_name() == "Convert" for i in (0, 1))
-            assert op.get_output_element_type(0).get_type_name() == "bf16"
-    # a second pass finds nothing left to wrap
-    assert openvino_runtime.bf16_convolutions(model, openvino_runtime.BF16_CONVS) == 0

@@ -168,45 +168,6 @@ def graph_precision(model_dir: Path, spec: C.GraphSpec, precision: str) -> str:
     return "int8" if spec.name in int8_graphs(model_dir) else "fp32"
 
 
-#: The float convolutions an int8 refine graph runs in bf16 on a bf16 backend (node-name pattern): its CNNs' output
-#: layers, which the int8 IR keeps float (export/int8.py) and f32 ran at ~25 ms of its ~150 at 384x1248 (Zen 5).
-#: Everything else stays f32: the ZNCC statistics and the CSPN steps, and the kernel net's remaining float layers
-#: (in bf16 they moved the disparity by up to 0.8 px at the 99.9th percentile, against 0.05 px for the heads alone;
-#: docs/backends.md).
-BF16_CONVS = r"/head/"
-
-
-def bf16_convolutions(model, pattern: str) -> int:
-    """Wrap each float ``Convolution`` of ``model`` whose name matches ``pattern`` in bf16 conversions, in place.
-
-    The CPU plugin runs a node at the compile's ``INFERENCE_PRECISION_HINT`` and ignores the precision marks of single
-    nodes (``disable_fp16_compression``, ``precise``) under bf16, so the only way to run a chosen layer in bf16 in an
-    f32 graph is an explicit one: its input and weights converted to bf16, its output back to f32. Quantized
-    convolutions (fed by a ``FakeQuantize``) and bf16 ones are left as they are. Returns how many were wrapped."""
-    import re  # noqa: PLC0415
-
-    import openvino as ov  # noqa: PLC0415
-    import openvino.opset13 as ops  # noqa: PLC0415
-
-    wanted = re.compile(pattern)
-    wrapped = 0
-    for op in model.get_ordered_ops():
-        if (op.get_type_name() != "Convolution" or not wanted.search(op.get_friendly_name())
-                or op.input_value(0).get_node().get_type_name() == "FakeQuantize"
-                or op.get_input_element_type(0) == ov.Type.bf16):
-            continue
-        x, w = (ops.convert(op.input_value(i), ov.Type.bf16) for i in (0, 1))
-        conv = ops.convolution(x, w, op.get_strides(), op.get_pads_begin(), op.get_pads_end(), op.get_dilations())
-        conv.set_friendly_name(op.get_friendly_name() + "/bf16")
-        back = ops.convert(conv, ov.Type.f32)
-        for target in list(op.output(0).get_target_inputs()):
-            target.replace_source_output(back.output(0))
-        wrapped += 1
-    if wrapped:
-        model.validate_nodes_and_infer_types()
-    return wrapped
-
-
 @functools.lru_cache(maxsize=16)
 def _read(path: str, mtime: float):
     """The model read from ``path`` (cached per file version; callers reshape a clone)."""
@@ -274,7 +235,6 @@ class OpenVINOGraph:
         precision: ``fp32``, ``bf16`` or ``int8`` (the file decides what is quantized; int8 runs the rest f32).
         threads: ``INFERENCE_NUM_THREADS``; 0 leaves OpenVINO's default (all cores), or ``OMP_NUM_THREADS``
             where that is set (as onnxruntime's sessions honour it).
-        bf16_convs: a node-name pattern of float convolutions to run in bf16 (:func:`bf16_convolutions`), or None.
 
     ``run(names, feeds)`` follows ``onnxruntime.InferenceSession.run``: a list of arrays in ``names`` order,
     each a copy the caller owns.
@@ -283,11 +243,9 @@ class OpenVINOGraph:
         ContractError: (from :meth:`run`) OpenVINO cannot read or compile the graph for these shapes.
     """
 
-    def __init__(self, path: str | os.PathLike, precision: str = "fp32", threads: int = 0,
-                 bf16_convs: str | None = None) -> None:
+    def __init__(self, path: str | os.PathLike, precision: str = "fp32", threads: int = 0) -> None:
         self.path = Path(path)
         self.precision = precision
-        self.bf16_convs = bf16_convs
         if threads == 0 and os.environ.get("OMP_NUM_THREADS", "").strip().isdigit():
             threads = int(os.environ["OMP_NUM_THREADS"])
         self.threads = threads
@@ -313,8 +271,6 @@ class OpenVINOGraph:
         try:
             model = _read(str(self.path), self.path.stat().st_mtime).clone()
             model.reshape({name: list(dims) for name, dims in shapes.items()})
-            if self.bf16_convs:
-                bf16_convolutions(model, self.bf16_convs)
             compiled = core().compile_model(model, "CPU", self.config())
         except _error_types() as exc:
             raise ContractError(f"OpenVINO cannot compile {self.path.name} for "
@@ -363,5 +319,4 @@ def open_graph(model_dir: Path, spec: C.GraphSpec, precision: str, threads: int)
     """Graph ``spec`` of ``model_dir`` on the backend ``precision``: the file and the precision
     :func:`graph_precision` gives it (nothing compiled yet)."""
     p = graph_precision(model_dir, spec, precision)
-    return OpenVINOGraph(graph_file(model_dir, spec, p), p, threads,
-                         bf16_convs=BF16_CONVS if precision == "bf16" and p == "int8" else None)
+    return OpenVINOGraph(graph_file(model_dir, spec, p), p, threads)
