@@ -123,6 +123,31 @@ class FusionZNCC(Fusion):
         self.body[0] = nn.Conv2d(9, width, 3, padding=1)
 
 
+class FusionEvidence(FusionZNCC):
+    """:class:`FusionZNCC` with more matching evidence per candidate (stage 35): the ZNCC over 3x3 windows (an edge
+    straddles fewer of its pixels), and how much the 7x7 ZNCC at the candidate beats the better of its values 1 px
+    either side (a peak or a slope), each with the two candidates' difference: 15 input channels."""
+
+    def __init__(self, width: int = 24):
+        super().__init__(width)
+        self.body[0] = nn.Conv2d(15, width, 3, padding=1)
+
+    def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None):
+        from models.fusion import DIFF_CLIP, DIFF_SCALE, DISPARITY_SCALE, ZNCC_WINDOW
+        from models.rematch import zncc_scores
+
+        grey, rg = left_norm.mean(dim=1, keepdim=True), right_norm.mean(dim=1, keepdim=True)
+        diff = (sgbm - disparity).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE
+        maps = [disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff,
+                matchability / MATCHABILITY_SCALE, grey]
+        z7 = [zncc_scores(grey, rg, x, (-1.0, 0.0, 1.0), ZNCC_WINDOW) for x in (disparity, sgbm)]
+        z = torch.cat([a[:, 1:2] for a in z7], dim=1)
+        z3 = torch.cat([zncc_scores(grey, rg, x, (0.0,), 3) for x in (disparity, sgbm)], dim=1)
+        peak = torch.cat([a[:, 1:2] - torch.maximum(a[:, :1], a[:, 2:]) for a in z7], dim=1)
+        maps += [z, z[:, 1:] - z[:, :1], z3, z3[:, 1:] - z3[:, :1], peak, peak[:, 1:] - peak[:, :1]]
+        return self.head(self.body(torch.cat(maps, dim=1)))
+
+
 def with_sgbm(left, right, hint):
     ds, sv = sgbm_for(left, right, hint)
     return torch.from_numpy(ds)[None, None], torch.from_numpy(sv.astype("float32"))[None, None]
@@ -158,6 +183,8 @@ def main(argv=None) -> int:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--zncc", action="store_true",
                     help="also the ZNCC of each candidate (FusionZNCC: the classical evidence of which one matches)")
+    ap.add_argument("--evidence", action="store_true",
+                    help="FusionEvidence: the ZNCC evidence with 3x3 windows and the 7x7 peak at each candidate too")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/fusion.py) to this path")
     ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
@@ -169,8 +196,9 @@ def main(argv=None) -> int:
     for p in base.rematch.parameters():
         p.requires_grad_(False)
     fus = (FusionBackground(args.width, args.background) if args.background else
-           FusionZNCC(args.width) if args.zncc else Fusion(args.width))
-    name = (("fusion_background" if args.background else "fusion_zncc" if args.zncc else "fusion")
+           FusionEvidence(args.width) if args.evidence else FusionZNCC(args.width) if args.zncc else Fusion(args.width))
+    name = (("fusion_background" if args.background else "fusion_evidence" if args.evidence else
+             "fusion_zncc" if args.zncc else "fusion")
             + ("" if args.width == 24 else f"_w{args.width}") + ".pt")
     opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
