@@ -28,7 +28,7 @@ for p in (ROOT, ROOT / "bench" / "analysis"):
 
 from anisotropic_scale_probe import probe_sets  # noqa: E402
 from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
-from dsm_eval.confidence import mean_sparsification, sparsify  # noqa: E402
+from bench.analysis.stage33.block_restore_probe import Pooled  # noqa: E402
 from dsm_infer import contract as C  # noqa: E402
 from dsm_infer.classical.candidate import candidate  # noqa: E402
 from dsm_infer.config import EngineConfig  # noqa: E402
@@ -80,19 +80,13 @@ def main(argv: list[str] | None = None) -> int:
     out: dict = {"pairs": {k: len(v) for k, v in sets.items()}, "backend": engines["1x"].backend.label, "rows": {}}
     for name, pairs in sets.items():
         for mode, fn in MODES.items():
-            bad = n = 0
-            err = sec = 0.0
-            curves = []
+            pooled, sec = Pooled(), 0.0
             for left, right, gt, valid in pairs:
                 t0 = time.perf_counter()
                 d, c = fn(engines, left, right)
                 sec += time.perf_counter() - t0
-                e = np.abs(d - gt)[valid]
-                bad, n, err = bad + int((e > 2).sum()), n + e.size, err + float(e.sum())
-                curves.append(sparsify(d, np.where(valid, gt, np.nan), valid, c))
-            m = mean_sparsification(curves)
-            out["rows"][f"{name}/{mode}"] = r = {"bad2": 100 * bad / n, "epe": err / n, "auc_ratio": m.auc / m.optimal,
-                                                 "seconds": sec}
+                pooled.add(d, gt, valid, c)
+            out["rows"][f"{name}/{mode}"] = r = {**pooled.result(), "seconds": round(sec, 2)}
             print(f"{name:12s} {mode:16s} bad-2 {r['bad2']:6.2f} EPE {r['epe']:.3f} ratio {r['auc_ratio']:.2f} "
                   f"{sec:.1f} s", flush=True)
     write_result(args.json, out)
