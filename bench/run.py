@@ -253,7 +253,7 @@ def prepare_int8(model_dir: Path, gated: bool, source: Path | None = None) -> di
 
     if source is not None and int8_graphs(source) and _same_graph(source / C.INITIAL.filename,
                                                                   model_dir / C.INITIAL.filename):
-        for spec in C.GRAPHS:
+        for spec in C.GRAPHS + C.OPTIONAL_GRAPHS:
             if spec.name in int8_graphs(source):
                 for ext in (".bin", ".xml"):
                     shutil.copyfile(int8_path(source, spec).with_suffix(ext), int8_path(model_dir, spec).with_suffix(ext))

@@ -100,6 +100,12 @@ MATCH = GraphSpec("matchability", (SCORE,), (DISPARITY, MATCHABILITY, UNCERTAINT
 REFINE = GraphSpec("refine", (LEFT, DISPARITY, MATCHABILITY), (REFINED,),
                    optional_inputs=(RIGHT, SGBM, SGBM_VALID, SGBM_RIGHT, SGBM_RIGHT_VALID), optional_outputs=(CONFIDENCE,))
 GRAPHS: tuple[GraphSpec, ...] = (INITIAL, MATCH, REFINE)
+#: Optional: the refine graph the engine runs on a pass over an enlarged pair (scale < 1) where the model folder has
+#: it, the same tensors as ``refine``: the default model's without its re-match stage, which at 2x reads no more than
+#: the CSPN and the fusion already give and costs a third of the graph (docs/experiments/stages.md, stage 36).
+REFINE_ENLARGED = GraphSpec("refine_enlarged", REFINE.inputs, REFINE.outputs, REFINE.optional_inputs,
+                            REFINE.optional_outputs)
+OPTIONAL_GRAPHS: tuple[GraphSpec, ...] = (REFINE_ENLARGED,)
 
 #: Rank of every tensor; all are float32 with dims (batch, channels, [depth,] height, width).
 RANKS = {LEFT: 4, RIGHT: 4, SCORE: 4, DISPARITY: 4, MATCHABILITY: 4, UNCERTAINTY: 4, REFINED: 4, SGBM: 4,

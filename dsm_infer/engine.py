@@ -152,6 +152,7 @@ class StereoEngine:
         """
         self._sessions, self._by_shape = {}, OrderedDict()  # release the old sessions first
         self._released: set[tuple[int, int]] = set()  # kept shapes whose working buffers were handed back
+        self._enlarged = False  # a pass over an enlarged pair runs now (predict_at_scale): see _refine_spec
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
@@ -376,8 +377,9 @@ class StereoEngine:
                     inputs=self._info.graph_inputs)[C.INITIAL.name]
             return {C.INITIAL.name: graphs[COARSE_INITIAL]}
         if wanted is None:
-            wanted = (C.INITIAL,) if initial_only else tuple(g for g in C.GRAPHS
-                                                             if g is not C.REFINE or self.config.refine)
+            full = tuple(self._refine_spec if g is C.REFINE else g for g in C.GRAPHS
+                         if g is not C.REFINE or self.config.refine)
+            wanted = (C.INITIAL,) if initial_only else full
         if hw in self._by_shape:
             self._by_shape.move_to_end(hw)
             self._released.discard(hw)  # its next run allocates its buffers again
@@ -483,7 +485,7 @@ class StereoEngine:
                 timings["sgbm"] = timings.get("sgbm", 0.0) + (t_sgbm - t2)
                 t2 = t_sgbm
             wanted = self._info.outputs(C.REFINE)
-            outs = dict(zip(wanted, call("refine", lambda: sessions[C.REFINE.name].run(
+            outs = dict(zip(wanted, call("refine", lambda: sessions[self._refine_spec.name].run(
                 list(wanted), {n: feeds[n] for n in names}))))
             timings["refine"] = timings.get("refine", 0.0) + (time.perf_counter() - t2)
             final = outs[C.REFINED]
@@ -619,7 +621,11 @@ class StereoEngine:
         if scale == 1.0:
             return self._predict(left, right, on_tile=on_tile, score=score)
         lv, rv = resize_views(left, right, scale)
-        net = self._predict(lv, rv, on_tile=on_tile, score=score)
+        self._enlarged = scale < 1.0
+        try:
+            net = self._predict(lv, rv, on_tile=on_tile, score=score)
+        finally:
+            self._enlarged = False
         if net.confidence is not None:  # by blocks, not interpolated across depth edges (scaling.restore_blocks)
             disparity, confidence = restore_blocks(net.disparity, net.confidence, hw, scale)
         else:
@@ -668,6 +674,14 @@ class StereoEngine:
                             matchability=out["matchability"], uncertainty=out["uncertainty"],
                             refined=self.config.refine, timings=timings, confidence=out.get("confidence"),
                             occlusions_filled=self.config.fill_occlusions and self.fills_occlusions)
+
+    @property
+    def _refine_spec(self) -> C.GraphSpec:
+        """The refine graph of the pass running now: ``contract.REFINE_ENLARGED`` on an enlarged pair where the model
+        has it (without the re-match stage, stage 36), else ``contract.REFINE``."""
+        if self._enlarged and C.REFINE_ENLARGED.name in self._info.graph_inputs:
+            return C.REFINE_ENLARGED
+        return C.REFINE
 
     @property
     def gives_confidence(self) -> bool:

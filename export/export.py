@@ -104,7 +104,8 @@ def _metadata(net: DSMNet, spec: C.GraphSpec, variant: str, reach: int | None = 
 def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = None,
                   check: bool = True, parity_sizes=PARITY_SIZES, seed: int = 0,
                   measure_memory: bool = True) -> ParityReport:
-    """Write ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx`` to ``out_dir`` and check them.
+    """Write ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx`` to ``out_dir`` and check them, and for a
+    model with a re-match stage ``refine_enlarged.onnx`` (the refine graph without it, ``contract.REFINE_ENLARGED``).
 
     Args:
         net: the network (put in eval mode here).
@@ -143,8 +144,15 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
     examples = {C.INITIAL.name: (InitialGraph(net), (left, right)),
                 C.MATCH.name: (match, (score, left) if C.LEFT in match.inputs else (score,)),
                 C.REFINE.name: (refine, tuple(pool[n] for n in refine.inputs))}
+    specs = C.GRAPHS
+    enlarged = out_dir / C.REFINE_ENLARGED.filename
+    if net.rematch is not None:  # enlarged runs leave the re-match stage out (contract.REFINE_ENLARGED)
+        examples[C.REFINE_ENLARGED.name] = (RefineGraph(net, rematch=False), examples[C.REFINE.name][1])
+        specs += (C.REFINE_ENLARGED,)
+    elif enlarged.exists():  # an old model's: it would run with this model's other graphs
+        enlarged.unlink()
     reach = matchability_reach(net, seed=seed)
-    for spec in C.GRAPHS:
+    for spec in specs:
         module, args = examples[spec.name]
         # A fresh wrapper starts in training mode, and the exporter restores that mode on the whole
         # tree afterwards: put it in eval mode first so BatchNorm keeps using running statistics.
@@ -162,6 +170,7 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         diffs = parity(net, out_dir, hw, seed=seed)
         report.max_abs[f"{hw[0]}x{hw[1]}"] = diffs
         if (diffs[C.REFINED] > PARITY_ATOL_PX or diffs[C.DISPARITY] > PARITY_ATOL_PX
+                or diffs.get("refine_enlarged_graph_only", 0.0) > PARITY_ATOL_PX
                 or diffs.get(C.CONFIDENCE, 0.0) > PARITY_ATOL_CONFIDENCE):
             report.ok = False
     for line in report.lines():
@@ -238,8 +247,16 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
         t_ref_ort_in, t_conf_ort_in = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr,
                                                                  *sgbm)
     extra = {}
+    enlarged = model_dir / C.REFINE_ENLARGED.filename
+    if enlarged.exists():  # the refine graph of enlarged runs on the same inputs, against PyTorch without the stage
+        sess_e = ort.InferenceSession(str(enlarged), providers=["CPUExecutionProvider"])
+        ref_e = sess_e.run([C.REFINED], {a.name: refine_feeds[a.name] for a in sess_e.get_inputs()})[0]
+        with torch.no_grad():
+            t_ref_e, _ = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm,
+                                                    rematch=False)
+        extra["refine_enlarged_graph_only"] = float(np.abs(ref_e - t_ref_e.numpy()).max())
     if conf:  # the confidence stage (0..1); on the graph's own inputs: a moved disparity moves its input maps
-        extra = {C.CONFIDENCE: float(np.abs(conf[0] - t_conf_ort_in.sigmoid().numpy()).max())}
+        extra[C.CONFIDENCE] = float(np.abs(conf[0] - t_conf_ort_in.sigmoid().numpy()).max())
     return extra | {
         C.SCORE: float(np.abs(score - t_score.numpy()).max()),
         C.DISPARITY: float(np.abs(disp - t_disp.numpy()).max()),

@@ -52,7 +52,7 @@ PAIR_HW = (256, 512)
 GATE_MAX_MEMORY_MB = 16384
 #: The gate's report beside the int8 graphs.
 REPORT_FILE = "int8.json"
-QUANTIZABLE = (C.INITIAL.name, C.REFINE.name)
+QUANTIZABLE = (C.INITIAL.name, C.REFINE.name, C.REFINE_ENLARGED.name)
 #: Nodes of the initial graph kept in float (``nncf.IgnoredScope`` patterns): the feature network, whose
 #: outputs the cost volume compares by absolute differences, and the regulariser's output layers. Measured
 #: on the shipped dsm-fast (12 + 12 validation pairs of 256x512, 48 calibration pairs): everything quantized
@@ -69,9 +69,10 @@ FLOAT_SCOPE = (r".*/features/.*", r".*/regularizer/head/.*", r".*/regularizer/fi
 #: (docs/backends.md); stage 26 with the fusion's body quantized too: +0.02 / -0.07 (Motorcycle -0.04).
 REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/|/confidence/body/).*",)
 #: The float scope of each quantizable graph.
-FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE}
-#: The graph specs by name.
-SPECS = {s.name: s for s in C.GRAPHS}
+FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE,
+                C.REFINE_ENLARGED.name: REFINE_FLOAT_SCOPE}
+#: The graph specs by name (the optional ones included).
+SPECS = {s.name: s for s in C.GRAPHS + C.OPTIONAL_GRAPHS}
 #: Operations int8 speeds up; a graph with none of them outside its float scope is not quantized.
 WEIGHTED_OPS = ("Convolution", "GroupConvolution", "MatMul")
 
@@ -173,7 +174,7 @@ def _calibration_feeds(model_dir: Path, graph: str, samples: list) -> list[dict[
     if graph == C.INITIAL.name:
         return feeds
     sess = {spec.name: ort.InferenceSession(str(model_dir / spec.filename), providers=["CPUExecutionProvider"])
-            for spec in C.GRAPHS}
+            for spec in C.GRAPHS}  # the refine graph of enlarged runs takes what the refine graph does
     names = {k: [a.name for a in v.get_inputs()] for k, v in sess.items()}
     out = []
     for f in feeds:
@@ -219,6 +220,8 @@ def quantizable_graphs(model_dir: Path) -> tuple[str, ...]:
     float scope (the shipped dsm-fast: both; a model without a CSPN kernel net or re-match stage: the initial one)."""
     out = []
     for g in QUANTIZABLE:
+        if not (Path(model_dir) / SPECS[g].filename).is_file():  # an optional graph the model does not have
+            continue
         ops = ovr.core().read_model(str(Path(model_dir) / SPECS[g].filename)).get_ops()
         if any(op.get_type_name() in WEIGHTED_OPS and not any(re.fullmatch(p, op.get_friendly_name())
                                                                for p in FLOAT_SCOPES[g]) for op in ops):
@@ -333,8 +336,9 @@ def quantize_model(model_dir: str | Path, *, graphs: Sequence[str] | None = None
     report = Int8Report(graphs=tuple(graphs), calibration_pairs=len(calib), max_drop=max_drop)
     with tempfile.TemporaryDirectory(prefix=".int8-", dir=model_dir) as tmp:
         work = Path(tmp)
-        for spec in C.GRAPHS:  # the candidate folder: the fp32 graphs (linked) and the new int8 ones
-            (work / spec.filename).symlink_to((model_dir / spec.filename).resolve())
+        for spec in C.GRAPHS + C.OPTIONAL_GRAPHS:  # the candidate folder: the fp32 graphs (linked), new int8 ones
+            if (model_dir / spec.filename).is_file():
+                (work / spec.filename).symlink_to((model_dir / spec.filename).resolve())
         for g in graphs:
             spec = SPECS[g]
             logger.info("int8: quantizing %s on %d calibration pairs", g, len(calib))
@@ -367,7 +371,7 @@ def remove_int8(model_dir: Path) -> list[Path]:
     """Remove the int8 graphs of ``model_dir`` and their gate report (so a new set never mixes with an old one, and
     no int8 graph outlives the fp32 graphs it was quantized from); the files removed."""
     removed = []
-    for spec in C.GRAPHS:
+    for spec in C.GRAPHS + C.OPTIONAL_GRAPHS:
         xml = int8_path(model_dir, spec)
         removed += [p for p in (xml, xml.with_suffix(".bin")) if p.is_file()]
     report = Path(model_dir) / REPORT_FILE

@@ -172,9 +172,10 @@ class DSMNet(nn.Module):
                                            sgbm_right_valid)[0]
 
     def refine_with_confidence(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None,
-                               sgbm_right=None, sgbm_right_valid=None):
+                               sgbm_right=None, sgbm_right_valid=None, rematch: bool = True):
         """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W),
-        computed on the refilled disparity; (refined, None) without it."""
+        computed on the refilled disparity; (refined, None) without it. ``rematch`` False leaves the re-match stage
+        out (the refine graph of enlarged runs, ``contract.REFINE_ENLARGED``; stage 36)."""
         if self.refine_needs_right and right is None:
             raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
                              "refine stage")
@@ -190,7 +191,7 @@ class DSMNet(nn.Module):
             network = out
             out, logit = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
                                      self.normalize(right) if self.fusion.zncc else None, with_logit=True)
-        if self.rematch is not None:
+        if self.rematch is not None and rematch:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         if self.cfg.occlusion_refill and sgbm_right is not None and sgbm_right_valid is not None:
             # only where the right view's maps are given (the engine's --fill-occlusions; the export's parity

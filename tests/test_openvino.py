@@ -472,7 +472,8 @@ def test_refine_int8_scope_quantizes_only_the_two_cnn_bodies():
     for name in ("/rematch/head/Conv/WithoutBiases", "/refinement/kernel/head/Conv", "/rematch/Concat_27",
                  "/rematch/AveragePool_5", "/refinement/Mul_3", "Multiply_62549"):
         assert kept_float(name), name
-    assert set(FLOAT_SCOPES) == {C.INITIAL.name, C.REFINE.name}
+    assert set(FLOAT_SCOPES) == {C.INITIAL.name, C.REFINE.name, C.REFINE_ENLARGED.name}
+    assert FLOAT_SCOPES[C.REFINE_ENLARGED.name] == FLOAT_SCOPES[C.REFINE.name]
 
 
 @needs_openvino
@@ -485,7 +486,7 @@ def test_bf16_runs_a_refine_graph_with_a_confidence_from_its_int8_file_else_in_f
     precision = openvino_runtime.graph_precision
     if not (DEFAULT_MODEL_DIR / C.REFINE.filename).is_file():
         pytest.skip("no default model shipped")
-    assert openvino_runtime.int8_graphs(DEFAULT_MODEL_DIR) == (C.INITIAL.name, C.REFINE.name)
+    assert openvino_runtime.int8_graphs(DEFAULT_MODEL_DIR) == (C.INITIAL.name, C.REFINE.name, C.REFINE_ENLARGED.name)
     assert precision(DEFAULT_MODEL_DIR, C.REFINE, "bf16") == "int8"
     assert precision(DEFAULT_MODEL_DIR, C.INITIAL, "bf16") == precision(DEFAULT_MODEL_DIR, C.MATCH, "bf16") == "bf16"
     assert [precision(DEFAULT_MODEL_DIR, C.REFINE, p) for p in ("fp32", "int8")] == ["fp32", "int8"]

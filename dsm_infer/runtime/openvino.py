@@ -131,7 +131,7 @@ def int8_path(model_dir: Path, spec: C.GraphSpec) -> Path:
 def int8_graphs(model_dir: Path) -> tuple[str, ...]:
     """Names of the graphs of ``model_dir`` that have an int8 IR (its ``.xml`` and ``.bin`` both present)."""
     out = []
-    for spec in C.GRAPHS:
+    for spec in C.GRAPHS + C.OPTIONAL_GRAPHS:
         xml = int8_path(model_dir, spec)
         if xml.is_file() and xml.with_suffix(".bin").is_file():
             out.append(spec.name)
@@ -159,7 +159,7 @@ def graph_precision(model_dir: Path, spec: C.GraphSpec, precision: str) -> str:
     held-out sharp photo pairs 2.19x -> 2.49x, default photo pairs 2.29x -> 2.40x; the bf16 initial and
     matchability graphs change nothing there), while the int8 refine graph ranks as fp32 does (3.81x, 2.20x,
     2.30x) and runs as fast as bf16 (0.144 against 0.143 s at 384x1248; docs/backends.md)."""
-    if precision != "bf16" or spec is not C.REFINE:
+    if precision != "bf16" or spec not in (C.REFINE, C.REFINE_ENLARGED):
         return precision
     path = Path(model_dir) / spec.filename
     outputs = {name for port in _read(str(path), path.stat().st_mtime).outputs for name in port.get_names()}

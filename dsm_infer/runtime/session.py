@@ -338,8 +338,9 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     sessions: dict[str, ort.InferenceSession] = {}
     graphs: dict[str, GraphInfo] = {}
     metas: dict[str, dict[str, str]] = {}
-    for spec in C.GRAPHS:
-        if spec is C.REFINE and not need_refine:
+    optional = tuple(s for s in C.OPTIONAL_GRAPHS if (model_dir / s.filename).is_file())
+    for spec in C.GRAPHS + optional:
+        if spec in (C.REFINE, C.REFINE_ENLARGED) and not need_refine:
             continue
         if backend.provider == "openvino":
             from .openvino import describe  # noqa: PLC0415 (optional dependency)
@@ -357,9 +358,14 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
                 raise ContractError(f"graph '{name}' metadata '{key}' is '{meta[key]}' but graph 'initial' "
                                     f"says '{first[key]}': the three graphs come from different models")
     max_disparity = int(first[C.META_MAX_DISPARITY])
-    for spec in C.GRAPHS:
+    for spec in C.GRAPHS + optional:
         if spec.name in graphs:
             _check_tensors(graphs[spec.name], spec, max_disparity)
+    if C.REFINE_ENLARGED.name in graphs and (
+            [t.name for t in graphs[C.REFINE_ENLARGED.name].inputs] != [t.name for t in graphs[C.REFINE.name].inputs]
+            or [t.name for t in graphs[C.REFINE_ENLARGED.name].outputs]
+            != [t.name for t in graphs[C.REFINE.name].outputs]):
+        raise ContractError(f"graph '{C.REFINE_ENLARGED.name}' must take and give what '{C.REFINE.name}' does")
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
     reach = metas[C.MATCH.name].get(C.META_MATCH_REACH, "").strip()
     info = ModelInfo(variant=first[C.META_VARIANT], max_disparity=max_disparity,

@@ -1,0 +1,84 @@
+"""The refine graph of enlarged runs (``contract.REFINE_ENLARGED``, stage 36): the export writes it for a model with a
+re-match stage (the refine graph without that stage, checked against PyTorch) and only then, and the engine runs it
+on the passes over an enlarged pair, the refine graph everywhere else, on both backends."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dsm_infer import contract as C
+from dsm_infer.config import EngineConfig
+from dsm_infer.engine import StereoEngine
+from dsm_infer.runtime import openvino as openvino_runtime
+
+from test_providers import textured
+
+pytest.importorskip("torch")
+
+
+@pytest.fixture(scope="module")
+def rematch_model_dir(tmp_path_factory):
+    """dsm-test with a (random) re-match stage, exported with its parity check."""
+    from export.export import export_random_init
+
+    out = tmp_path_factory.mktemp("dsm_test_rematch")
+    report = export_random_init("dsm-test", out, seed=0, check=True, parity_sizes=((64, 128),), measure_memory=False,
+                                rematch_width=4)
+    assert report.ok and report.max_abs["64x128"]["refine_enlarged_graph_only"] < 1e-3
+    return out
+
+
+def test_the_export_writes_the_enlarged_refine_graph_only_for_a_model_with_a_rematch_stage(rematch_model_dir,
+                                                                                          onnx_model_dir, tmp_path):
+    import onnx
+
+    from dsm_infer.runtime.session import load_model
+    from export.export import export_random_init
+
+    assert (rematch_model_dir / C.REFINE_ENLARGED.filename).is_file()
+    assert not (onnx_model_dir / C.REFINE_ENLARGED.filename).exists()
+    full = {n.op_type for n in onnx.load(str(rematch_model_dir / C.REFINE.filename)).graph.node}
+    nodes = onnx.load(str(rematch_model_dir / C.REFINE_ENLARGED.filename)).graph.node
+    assert len(nodes) < len(onnx.load(str(rematch_model_dir / C.REFINE.filename)).graph.node)
+    assert "GatherElements" in full and not any(n.name.startswith("/rematch/") for n in nodes)
+    _, info = load_model(rematch_model_dir)
+    assert info.graph_inputs[C.REFINE_ENLARGED.name] == info.graph_inputs[C.REFINE.name]
+    # a model without the stage exported over a folder that had one: the old model's graph does not stay
+    folder = tmp_path / "m"
+    folder.mkdir()
+    (folder / C.REFINE_ENLARGED.filename).write_bytes((rematch_model_dir / C.REFINE_ENLARGED.filename).read_bytes())
+    export_random_init("dsm-test", folder, seed=0, check=False, parity_sizes=(), measure_memory=False)
+    assert not (folder / C.REFINE_ENLARGED.filename).exists()
+
+
+@pytest.mark.parametrize("provider", ["cpu", "openvino"])
+def test_the_engine_runs_the_enlarged_refine_graph_on_enlarged_passes_only(rematch_model_dir, provider, monkeypatch):
+    if provider == "openvino" and not openvino_runtime.status()[0]:
+        pytest.skip("OpenVINO unusable here")
+    eng = StereoEngine(EngineConfig(model_dir=rematch_model_dir, provider=provider, precision="fp32", scale="1"))
+    ran = []
+    if provider == "cpu":
+        real = type(next(iter(eng._sessions.values()))).run
+
+        def spy(self, *a, **k):
+            ran.append(next(n for n, s in eng._sessions.items() if s is self))
+            return real(self, *a, **k)
+        monkeypatch.setattr(type(next(iter(eng._sessions.values()))), "run", spy)
+    else:
+        real = openvino_runtime.OpenVINOGraph.run
+
+        def spy(self, names, feeds):
+            ran.append(self.path.stem)
+            return real(self, names, feeds)
+        monkeypatch.setattr(openvino_runtime.OpenVINOGraph, "run", spy)
+    left, right = textured(64, 128)
+    at_1 = eng.predict_at_scale(left, right, 1.0)
+    assert ran[-1] == C.REFINE.name
+    ran.clear()
+    enlarged = eng.predict_at_scale(left, right, 0.5)
+    assert ran[-1] == C.REFINE_ENLARGED.name and C.REFINE.name not in ran
+    ran.clear()
+    eng.predict_at_scale(left, right, 1.0)  # and back: the flag is the pass's, not the engine's
+    assert ran[-1] == C.REFINE.name
+    assert enlarged.disparity.shape == at_1.disparity.shape and np.isfinite(enlarged.disparity).all()
