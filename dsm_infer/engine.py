@@ -128,6 +128,7 @@ class StereoEngine:
 
     def __init__(self, config: EngineConfig | None = None) -> None:
         self.config = config or EngineConfig()
+        self._enlarged = False  # a pass over an enlarged pair runs now (predict_at_scale; kept across a fallback)
         backend = resolve_backend(self.config.provider, self.config.precision,
                                   int8_graphs=bool(int8_graphs(self.config.resolved_model_dir)))
         try:
@@ -152,7 +153,6 @@ class StereoEngine:
         """
         self._sessions, self._by_shape = {}, OrderedDict()  # release the old sessions first
         self._released: set[tuple[int, int]] = set()  # kept shapes whose working buffers were handed back
-        self._enlarged = False  # a pass over an enlarged pair runs now (predict_at_scale): see _refine_spec
         self._sessions, self._info = load_model(
             self.config.resolved_model_dir, providers=self.config.providers,
             intra_op_threads=self.config.threads, need_refine=self.config.refine,
