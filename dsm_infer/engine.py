@@ -377,9 +377,8 @@ class StereoEngine:
                     inputs=self._info.graph_inputs)[C.INITIAL.name]
             return {C.INITIAL.name: graphs[COARSE_INITIAL]}
         if wanted is None:
-            full = tuple(self._refine_spec if g is C.REFINE else g for g in C.GRAPHS
-                         if g is not C.REFINE or self.config.refine)
-            wanted = (C.INITIAL,) if initial_only else full
+            wanted = (C.INITIAL,) if initial_only else (C.INITIAL, C.MATCH) + (
+                (self._refine_spec,) if self.config.refine else ())
         if hw in self._by_shape:
             self._by_shape.move_to_end(hw)
             self._released.discard(hw)  # its next run allocates its buffers again

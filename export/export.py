@@ -226,7 +226,7 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
     left = np.ascontiguousarray(base[..., :-8])  # right(x) = left(x + 8): disparity +8
     right = np.ascontiguousarray(base[..., 8:])
     sess = {s.name: ort.InferenceSession(str(model_dir / s.filename), providers=["CPUExecutionProvider"])
-            for s in C.GRAPHS}
+            for s in C.GRAPHS + C.OPTIONAL_GRAPHS if (model_dir / s.filename).is_file()}
     (score,) = sess[C.INITIAL.name].run(None, {C.LEFT: left, C.RIGHT: right})
     match_inputs = [a.name for a in sess[C.MATCH.name].get_inputs()]
     disp, m, unc = sess[C.MATCH.name].run(None, {n: {C.SCORE: score, C.LEFT: left}[n] for n in match_inputs})
@@ -247,9 +247,8 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
         t_ref_ort_in, t_conf_ort_in = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr,
                                                                  *sgbm)
     extra = {}
-    enlarged = model_dir / C.REFINE_ENLARGED.filename
-    if enlarged.exists():  # the refine graph of enlarged runs on the same inputs, against PyTorch without the stage
-        sess_e = ort.InferenceSession(str(enlarged), providers=["CPUExecutionProvider"])
+    if C.REFINE_ENLARGED.name in sess:  # the refine graph of enlarged runs on the same inputs, against PyTorch without
+        sess_e = sess[C.REFINE_ENLARGED.name]  # the stage
         ref_e = sess_e.run([C.REFINED], {a.name: refine_feeds[a.name] for a in sess_e.get_inputs()})[0]
         with torch.no_grad():
             t_ref_e, _ = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm,

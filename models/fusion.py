@@ -56,6 +56,14 @@ def zero_head(width: int, bias: float) -> nn.Conv2d:
     return head
 
 
+def candidate_maps(grey, disparity, sgbm, sgbm_valid, matchability) -> list[torch.Tensor]:
+    """The stage's first six input maps: both disparities, SGBM's validity, their clipped difference, the
+    matchability and the grey image (each (B, 1, H, W), scaled as the CNN reads them)."""
+    diff = (sgbm - disparity).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE
+    return [disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff, matchability / MATCHABILITY_SCALE,
+            grey]
+
+
 class FusionStage(nn.Module):
     """Args: width: the CNN's channels; zncc: also read each candidate's ZNCC (then ``right_norm`` is needed)."""
 
@@ -70,9 +78,7 @@ class FusionStage(nn.Module):
     def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None) -> torch.Tensor:
         """(B, 1, H, W): positive where SGBM's value is the better one."""
         grey = left_norm.mean(dim=1, keepdim=True)
-        diff = (sgbm - disparity).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE
-        maps = [disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff,
-                matchability / MATCHABILITY_SCALE, grey]
+        maps = candidate_maps(grey, disparity, sgbm, sgbm_valid, matchability)
         if self.zncc:
             if right_norm is None:
                 raise ValueError("fusion stage with zncc: the right image is needed")

@@ -38,10 +38,10 @@ def test_the_export_writes_the_enlarged_refine_graph_only_for_a_model_with_a_rem
 
     assert (rematch_model_dir / C.REFINE_ENLARGED.filename).is_file()
     assert not (onnx_model_dir / C.REFINE_ENLARGED.filename).exists()
-    full = {n.op_type for n in onnx.load(str(rematch_model_dir / C.REFINE.filename)).graph.node}
+    full = onnx.load(str(rematch_model_dir / C.REFINE.filename)).graph.node
     nodes = onnx.load(str(rematch_model_dir / C.REFINE_ENLARGED.filename)).graph.node
-    assert len(nodes) < len(onnx.load(str(rematch_model_dir / C.REFINE.filename)).graph.node)
-    assert "GatherElements" in full and not any(n.name.startswith("/rematch/") for n in nodes)
+    assert len(nodes) < len(full)
+    assert "GatherElements" in {n.op_type for n in full} and not any(n.name.startswith("/rematch/") for n in nodes)
     _, info = load_model(rematch_model_dir)
     assert info.graph_inputs[C.REFINE_ENLARGED.name] == info.graph_inputs[C.REFINE.name]
     # a model without the stage exported over a folder that had one: the old model's graph does not stay
@@ -52,26 +52,33 @@ def test_the_export_writes_the_enlarged_refine_graph_only_for_a_model_with_a_rem
     assert not (folder / C.REFINE_ENLARGED.filename).exists()
 
 
+class _Named:
+    """An onnxruntime session that appends its graph's name to ``ran`` at each run."""
+
+    def __init__(self, session, name: str, ran: list):
+        self._session, self._name, self._ran = session, name, ran
+
+    def run(self, *args, **kwargs):
+        self._ran.append(self._name)
+        return self._session.run(*args, **kwargs)
+
+    def __getattr__(self, attr):
+        return getattr(self._session, attr)
+
+
 @pytest.mark.parametrize("provider", ["cpu", "openvino"])
 def test_the_engine_runs_the_enlarged_refine_graph_on_enlarged_passes_only(rematch_model_dir, provider, monkeypatch):
     if provider == "openvino" and not openvino_runtime.status()[0]:
         pytest.skip("OpenVINO unusable here")
     eng = StereoEngine(EngineConfig(model_dir=rematch_model_dir, provider=provider, precision="fp32", scale="1"))
     ran = []
-    if provider == "cpu":
-        real = type(next(iter(eng._sessions.values()))).run
-
-        def spy(self, *a, **k):
-            ran.append(next(n for n, s in eng._sessions.items() if s is self))
-            return real(self, *a, **k)
-        monkeypatch.setattr(type(next(iter(eng._sessions.values()))), "run", spy)
+    if provider == "cpu":  # onnxruntime: the engine's sessions, wrapped to say which graph ran
+        for name, session in list(eng._sessions.items()):
+            eng._sessions[name] = _Named(session, name, ran)
     else:
         real = openvino_runtime.OpenVINOGraph.run
-
-        def spy(self, names, feeds):
-            ran.append(self.path.stem)
-            return real(self, names, feeds)
-        monkeypatch.setattr(openvino_runtime.OpenVINOGraph, "run", spy)
+        monkeypatch.setattr(openvino_runtime.OpenVINOGraph, "run",
+                            lambda self, names, feeds: ran.append(self.path.stem) or real(self, names, feeds))
     left, right = textured(64, 128)
     at_1 = eng.predict_at_scale(left, right, 1.0)
     assert ran[-1] == C.REFINE.name

@@ -361,10 +361,10 @@ def load_model(model_dir: Path, *, providers: Sequence[str] | None = None, intra
     for spec in C.GRAPHS + optional:
         if spec.name in graphs:
             _check_tensors(graphs[spec.name], spec, max_disparity)
-    if C.REFINE_ENLARGED.name in graphs and (
-            [t.name for t in graphs[C.REFINE_ENLARGED.name].inputs] != [t.name for t in graphs[C.REFINE.name].inputs]
-            or [t.name for t in graphs[C.REFINE_ENLARGED.name].outputs]
-            != [t.name for t in graphs[C.REFINE.name].outputs]):
+    def names(g: GraphInfo) -> tuple:
+        return tuple(t.name for t in g.inputs), tuple(t.name for t in g.outputs)
+
+    if C.REFINE_ENLARGED.name in graphs and names(graphs[C.REFINE_ENLARGED.name]) != names(graphs[C.REFINE.name]):
         raise ContractError(f"graph '{C.REFINE_ENLARGED.name}' must take and give what '{C.REFINE.name}' does")
     iters = metas.get(C.REFINE.name, {}).get(C.META_REFINE_ITERATIONS)
     reach = metas[C.MATCH.name].get(C.META_MATCH_REACH, "").strip()

@@ -40,7 +40,8 @@ from bench.analysis.stage16.post_stage_probe import (optimise, probe_lr, sample_
 from bench.analysis.stage25.sgbm_oracle import sgbm_for  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from models.fine import MATCHABILITY_SCALE  # noqa: E402
-from models.fusion import FusionStage  # noqa: E402
+from models.fusion import ZNCC_WINDOW, FusionStage, candidate_maps  # noqa: E402
+from models.rematch import zncc_scores  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
 
@@ -133,13 +134,8 @@ class FusionEvidence(FusionZNCC):
         self.body[0] = nn.Conv2d(15, width, 3, padding=1)
 
     def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None):
-        from models.fusion import DIFF_CLIP, DIFF_SCALE, DISPARITY_SCALE, ZNCC_WINDOW
-        from models.rematch import zncc_scores
-
         grey, rg = left_norm.mean(dim=1, keepdim=True), right_norm.mean(dim=1, keepdim=True)
-        diff = (sgbm - disparity).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE
-        maps = [disparity / DISPARITY_SCALE, sgbm / DISPARITY_SCALE, sgbm_valid, diff,
-                matchability / MATCHABILITY_SCALE, grey]
+        maps = candidate_maps(grey, disparity, sgbm, sgbm_valid, matchability)
         z7 = [zncc_scores(grey, rg, x, (-1.0, 0.0, 1.0), ZNCC_WINDOW) for x in (disparity, sgbm)]
         z = torch.cat([a[:, 1:2] for a in z7], dim=1)
         z3 = torch.cat([zncc_scores(grey, rg, x, (0.0,), 3) for x in (disparity, sgbm)], dim=1)
