@@ -95,12 +95,16 @@ def sample_window(cache: dict, g: torch.Generator):
     return lambda t: t[idx][..., y:y + hh, x:x + ww]
 
 
-def window_l1(out: torch.Tensor, win, cache: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-    """(loss, valid mask, truth) on a window: L1 over the valid pixels with left-only ones counted twice."""
+def window_l1(out: torch.Tensor, win, cache: dict, cap: float | None = None
+              ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """(loss, valid mask, truth) on a window: L1 over the valid pixels with left-only ones counted twice (each pixel's
+    error capped at ``cap`` px where given)."""
     gt = win(cache["gt"])
     v = win(cache["valid"]) & (gt > 0) & (gt < 191)
     occ = v & ~win(cache["noc"])
     e = (out - gt).abs()
+    if cap is not None:
+        e = e.clamp(max=cap)
     return (e[v].sum() + e[occ].sum()) / v.sum().clamp(min=1), v, gt
 
 

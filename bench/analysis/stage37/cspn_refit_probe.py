@@ -131,6 +131,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--steps", type=int, default=1000)
     ap.add_argument("--lr", type=float, default=2e-4, help="peak learning rate")
     ap.add_argument("--eval-every", type=int, default=250)
+    ap.add_argument("--truncate", type=float, default=0.0,
+                    help="px: the L1 of each pixel capped at this (a loss that ignores errors beyond it, as bad-2 "
+                         "does); 0: plain L1")
     ap.add_argument("--save", type=Path, default=None, help="write the refit kernel net's state here")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
@@ -143,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     for p in kernel.parameters():
         p.requires_grad_(True)
     sets = held_out_inputs(args.cache)
-    log: dict = {"steps": args.steps, "lr": args.lr, "scores": {"shipped": evaluate(net, sets)}}
+    log: dict = {"steps": args.steps, "lr": args.lr, "truncate": args.truncate, "scores": {"shipped": evaluate(net, sets)}}
     cache = torch.load(args.cache / "c_train.pt")
     cache.update(torch.load(args.cache / "c_train_init.pt"))
     cache["ds"], cache["sv"] = torch.load(args.cache / "c_train_sgbm.pt")
@@ -158,7 +161,7 @@ def main(argv: list[str] | None = None) -> int:
         win = sample_window(cache, g)
         out, _ = final(net, win(cache["left"]).float(), win(cache["right"]).float(), win(cache["d0"]),
                        win(cache["m"]), win(cache["ds"]), win(cache["sv"]))
-        loss, _, _ = window_l1(out, win, cache)
+        loss, _, _ = window_l1(out, win, cache, cap=args.truncate or None)
         optimise(opt, loss, step, t0)
         if step % args.eval_every == 0 or step == args.steps:
             log["scores"][str(step)] = evaluate(net, sets)
