@@ -7,6 +7,8 @@ confidence's bad-2 sparsification AUC over the optimal, and the seconds each set
 
     PYTHONPATH=. python bench/analysis/stage37/refine_ab.py --model no_cspn=/tmp/exp37_0 --precision fp32 \
         --first 0 --last 32 --json bench/results/default_model/analysis_stage37/first_look.json
+    PYTHONPATH=. python bench/analysis/stage37/refine_ab.py --model thin=/tmp/exp37b --first 64 --last 128 --thin 24 \
+        --json bench/results/default_model/analysis_stage37/thin_new.json
 """
 
 from __future__ import annotations
@@ -29,6 +31,17 @@ from dsm_infer.config import EngineConfig  # noqa: E402
 from dsm_infer.engine import StereoEngine  # noqa: E402
 
 
+def thin_pairs(first: int, count: int) -> list:
+    """Held-out sharp photo pairs (256x512) with thin see-through structures in each, seeds ``first`` ..
+    ``first + count - 1``: [(left, right, gt, valid)]."""
+    from anisotropic_scale_probe import _pair  # noqa: PLC0415
+    from dsm_data.photo.thin import ThinConfig  # noqa: PLC0415
+    from models.dataset import photo_val_batch, sharp_photo_config  # noqa: PLC0415
+
+    batch = photo_val_batch(first + count, (256, 512), photo_cfg=sharp_photo_config(thin=ThinConfig(prob=1.0)))
+    return [_pair(b) for b in batch[first:]]
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--model", action="append", default=[], help="NAME=DIR, a model folder to compare")
@@ -37,9 +50,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scales", default="1,auto")
     ap.add_argument("--first", type=int, default=0)
     ap.add_argument("--last", type=int, default=32)
+    ap.add_argument("--thin", type=int, default=0,
+                    help="also this many held-out sharp photo pairs with thin see-through structures in each "
+                         "(seeds --first ..; stage 37b)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
     sets = {k: (v if k == "motorcycle" else v[args.first:]) for k, v in probe_sets(args.last, 1e9).items()}
+    if args.thin:
+        sets["thin"] = thin_pairs(args.first, args.thin)
     models = ([] if args.no_shipped else [("shipped", None)])
     models += [(name, Path(folder)) for name, folder in (m.split("=", 1) for m in args.model)]
     out: dict = {"first": args.first, "last": args.last, "precision": args.precision,
@@ -48,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
         for name, folder in models:
             engine = StereoEngine(EngineConfig(scale=scale, model_dir=folder, precision=args.precision))
             out["backend"] = engine.backend.label
-            for part in ("motorcycle", "photo_sharp", "photo"):
+            for part in sets:
                 t0 = time.perf_counter()
                 row = out["rows"].setdefault(f"{part}/{scale}", {})
                 row[name] = {**score(engine, sets[part]), "seconds": time.perf_counter() - t0}
