@@ -151,6 +151,9 @@ def main(argv=None) -> int:
                     help="a cache_frozen.py --bf16 twin of --cache: half the windows read its network outputs")
     ap.add_argument("--refill", action="store_true",
                     help="stage 30c: the occlusion refill (SGBM's right view per crop) before the confidence stage")
+    ap.add_argument("--rank", type=float, default=0.0,
+                    help="stage 37e: add this weight times a pairwise ranking loss (each window's bad-2 pixels against "
+                         "as many of its good ones, softplus of the logit difference) to the cross-entropy")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/confidence.py) to this "
                          "path; give the run's --steps and --width, which the checkpoint records")
@@ -196,10 +199,12 @@ def main(argv=None) -> int:
             cache["dr"], cache["vr"] = torch.cat([x[0] for x in maps]), torch.cat([x[1] for x in maps])
             torch.save((cache["dr"], cache["vr"]), rv)
     log = {"steps": args.steps, "width": args.width, "occlusion": args.occlusion, "refill": args.refill,
+           "rank": args.rank,
            "bf16_cache": str(args.bf16_cache) if args.bf16_cache else None,
            "scores": {"0": held_out(base, stage, held)}}
     g = torch.Generator().manual_seed(1)
     coin = torch.Generator().manual_seed(2)  # its own stream: the windows are 27c's
+    pairs_g = torch.Generator().manual_seed(3)  # the ranking loss's pairs: their own stream too
     t0 = time.time()
     for step in range(1, args.steps + 1):
         for pg in opt.param_groups:
@@ -212,7 +217,10 @@ def main(argv=None) -> int:
         gt = win(cache["gt"])
         v = win(cache["valid"]) & (gt > 0) & (gt < 191)
         logit = stage(ln, rn, final, dc, ds, win(cache["sv"]), z, m)
-        optimise(opt, ConfidenceStage.loss(logit, final, gt, v), step, t0)
+        loss = ConfidenceStage.loss(logit, final, gt, v)
+        if args.rank:
+            loss = loss + args.rank * ranking_loss(logit, final, gt, v, pairs_g)
+        optimise(opt, loss, step, t0)
         if step % args.eval_every == 0:
             log["scores"][str(step)] = held_out(base, stage, held)
     if args.save:
@@ -222,6 +230,23 @@ def main(argv=None) -> int:
         args.json.parent.mkdir(parents=True, exist_ok=True)
         args.json.write_text(json.dumps(log, indent=2) + "\n")
     return 0
+
+
+def ranking_loss(logit, final, truth, valid, g: torch.Generator, pairs: int = 2048) -> torch.Tensor:
+    """Mean over the windows of ``softplus(logit_bad - logit_good)`` for up to ``pairs`` random pairs of a bad-2 pixel
+    and a good one of the same window: the order the bad-2 sparsification curve reads, within each image."""
+    bad = valid & ((final - truth).abs() > 2.0)
+    good = valid & ~bad
+    terms = []
+    for b in range(logit.shape[0]):
+        lb, lg = logit[b][bad[b]], logit[b][good[b]]
+        k = min(pairs, lb.numel(), lg.numel())
+        if k == 0:
+            continue
+        ib = torch.randint(0, lb.numel(), (k,), generator=g)
+        ig = torch.randint(0, lg.numel(), (k,), generator=g)
+        terms.append(F.softplus(lb[ib] - lg[ig]).mean())
+    return torch.stack(terms).mean() if terms else logit.sum() * 0
 
 
 def attach(stage: ConfidenceStage, args) -> None:
