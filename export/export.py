@@ -105,7 +105,8 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
                   check: bool = True, parity_sizes=PARITY_SIZES, seed: int = 0,
                   measure_memory: bool = True) -> ParityReport:
     """Write ``initial.onnx``, ``matchability.onnx`` and ``refine.onnx`` to ``out_dir`` and check them, and for a
-    model with a re-match stage ``refine_enlarged.onnx`` (the refine graph without it, ``contract.REFINE_ENLARGED``).
+    model with a re-match stage or enlarged-run stages ``refine_enlarged.onnx`` (the refine graph of enlarged runs,
+    ``contract.REFINE_ENLARGED``).
 
     Args:
         net: the network (put in eval mode here).
@@ -146,8 +147,8 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
                 C.REFINE.name: (refine, tuple(pool[n] for n in refine.inputs))}
     specs = C.GRAPHS
     enlarged = out_dir / C.REFINE_ENLARGED.filename
-    if net.rematch is not None:  # enlarged runs leave the re-match stage out (contract.REFINE_ENLARGED)
-        examples[C.REFINE_ENLARGED.name] = (RefineGraph(net, rematch=False), examples[C.REFINE.name][1])
+    if net.rematch is not None or net.fusion_enlarged is not None:  # enlarged runs' own refine stages
+        examples[C.REFINE_ENLARGED.name] = (RefineGraph(net, enlarged=True), examples[C.REFINE.name][1])
         specs += (C.REFINE_ENLARGED,)
     elif enlarged.exists():  # an old model's: it would run with this model's other graphs
         enlarged.unlink()
@@ -171,7 +172,7 @@ def export_graphs(net: DSMNet, out_dir: str | Path, *, variant: str | None = Non
         report.max_abs[f"{hw[0]}x{hw[1]}"] = diffs
         if (diffs[C.REFINED] > PARITY_ATOL_PX or diffs[C.DISPARITY] > PARITY_ATOL_PX
                 or diffs.get("refine_enlarged_graph_only", 0.0) > PARITY_ATOL_PX
-                or diffs.get(C.CONFIDENCE, 0.0) > PARITY_ATOL_CONFIDENCE):
+                or max(diffs.get(C.CONFIDENCE, 0.0), diffs.get("confidence_enlarged", 0.0)) > PARITY_ATOL_CONFIDENCE):
             report.ok = False
     for line in report.lines():
         logger.info(line)
@@ -247,13 +248,16 @@ def parity(net: DSMNet, model_dir: Path, hw: tuple[int, int], seed: int = 0) -> 
         t_ref_ort_in, t_conf_ort_in = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr,
                                                                  *sgbm)
     extra = {}
-    if C.REFINE_ENLARGED.name in sess:  # the refine graph of enlarged runs on the same inputs, against PyTorch without
-        sess_e = sess[C.REFINE_ENLARGED.name]  # the stage
-        ref_e = sess_e.run([C.REFINED], {a.name: refine_feeds[a.name] for a in sess_e.get_inputs()})[0]
+    if C.REFINE_ENLARGED.name in sess:  # the refine graph of enlarged runs on the same inputs, against PyTorch's
+        sess_e = sess[C.REFINE_ENLARGED.name]  # enlarged-run stages
+        names = [o.name for o in sess_e.get_outputs()]
+        outs_e = sess_e.run(names, {a.name: refine_feeds[a.name] for a in sess_e.get_inputs()})
         with torch.no_grad():
-            t_ref_e, _ = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm,
-                                                    rematch=False)
-        extra["refine_enlarged_graph_only"] = float(np.abs(ref_e - t_ref_e.numpy()).max())
+            t_ref_e, t_conf_e = net.refine_with_confidence(tl, torch.from_numpy(disp), torch.from_numpy(m), tr, *sgbm,
+                                                           enlarged=True)
+        extra["refine_enlarged_graph_only"] = float(np.abs(outs_e[0] - t_ref_e.numpy()).max())
+        if t_conf_e is not None:
+            extra["confidence_enlarged"] = float(np.abs(outs_e[1] - t_conf_e.sigmoid().numpy()).max())
     if conf:  # the confidence stage (0..1); on the graph's own inputs: a moved disparity moves its input maps
         extra[C.CONFIDENCE] = float(np.abs(conf[0] - t_conf_ort_in.sigmoid().numpy()).max())
     return extra | {

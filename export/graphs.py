@@ -42,12 +42,13 @@ class RefineGraph(nn.Module):
     disparity [, confidence]; the right image is an input only where the network uses it (hypothesis selection, fine,
     fusion and re-match stages), SGBM's two maps only with the fusion stage, its right-view maps only with the
     occlusion refill; the confidence (sigmoid of the stage's logit, 0..1) only with the confidence
-    stage. ``rematch`` False: the re-match stage left out (``contract.REFINE_ENLARGED``)."""
+    stage. ``enlarged``: the refine stages of enlarged runs (``contract.REFINE_ENLARGED``: no re-match stage, the
+    model's enlarged-run fusion and confidence where it has them)."""
 
-    def __init__(self, net: DSMNet, rematch: bool = True):
+    def __init__(self, net: DSMNet, enlarged: bool = False):
         super().__init__()
         self.net = net
-        self.rematch = rematch
+        self.enlarged = enlarged
 
     @property
     def inputs(self) -> tuple[str, ...]:
@@ -62,14 +63,14 @@ class RefineGraph(nn.Module):
     def forward(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None, sgbm_right=None,
                 sgbm_right_valid=None):
         out, confidence = self.net.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid,
-                                                          sgbm_right, sgbm_right_valid, rematch=self.rematch)
+                                                          sgbm_right, sgbm_right_valid, enlarged=self.enlarged)
         # Keep every contract input in the graph (the exporter drops unused ones) for the ablation
         # variants whose refinement ignores some of them.
         if self.net.refinement is None:
             out = out + 0.0 * left[:, :1]
         if self.net.refinement is None or not self.net.cfg.refine_matchability:
             out = out + 0.0 * matchability
-        rematch = self.net.rematch if self.rematch else None
+        rematch = None if self.enlarged else self.net.rematch
         if right is not None and all(s is None for s in (self.net.select, self.net.fine, rematch)):
             out = out + 0.0 * right[:, :1]  # the fusion stage alone reads SGBM's maps, not the right image
         return out if confidence is None else (out, confidence.sigmoid())

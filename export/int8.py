@@ -67,7 +67,8 @@ FLOAT_SCOPE = (r".*/features/.*", r".*/regularizer/head/.*", r".*/regularizer/fi
 #: (procedural / photo; the ZNCC statistics and the CSPN products do not survive 8 bits), every convolution of the two
 #: nets +1.49 / +0.69, their bodies only +0.00 / -0.01, for 5 % of the whole pair's time at 375x1242
 #: (docs/backends.md); stage 26 with the fusion's body quantized too: +0.02 / -0.07 (Motorcycle -0.04).
-REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/|/confidence/body/).*",)
+REFINE_FLOAT_SCOPE = (r"^(?!/refinement/kernel/unet/|/rematch/body/|/fusion(_enlarged)?/body/"
+                      r"|/confidence(_enlarged)?/body/).*",)
 #: The float scope of each quantizable graph.
 FLOAT_SCOPES = {C.INITIAL.name: FLOAT_SCOPE, C.REFINE.name: REFINE_FLOAT_SCOPE,
                 C.REFINE_ENLARGED.name: REFINE_FLOAT_SCOPE}

@@ -106,6 +106,9 @@ class DSMConfig:
             channels; the refine graph then also outputs ``contract.CONFIDENCE``. Needs the fusion stage. 0: off.
         confidence_occlusion: the confidence stage also reads the occlusion margin of the refined disparity
             (:func:`models.confidence.occlusion_margin`; stage 27b).
+        enlarged_stages: the refine graph of enlarged runs (``contract.REFINE_ENLARGED``) has a fusion and a confidence
+            stage of its own (the same shapes), so the scale-1 ones can be fit for the input's own scale (stage 37f:
+            with thin structures and a ranking term) while enlarged runs keep theirs. Needs both stages.
         occlusion_refill: after the re-match stage, the disparity is checked against SGBM's right-view disparity
             and the pixels it contradicts are refilled (:mod:`models.occlusion`, stage 30b); the refine graph then
             also takes ``contract.SGBM_RIGHT`` and ``SGBM_RIGHT_VALID``. Needs the fusion stage.
@@ -165,6 +168,7 @@ class DSMConfig:
     fusion_zncc: bool = False
     confidence_width: int = 0
     confidence_occlusion: bool = False
+    enlarged_stages: bool = False
     occlusion_refill: bool = False
     upsample: str = "volume"
     upsample_width: int = 32
@@ -199,6 +203,8 @@ class DSMConfig:
                              f"width {self.confidence_width}, fusion_width {self.fusion_width}")
         if self.confidence_occlusion and not self.confidence_width:
             raise ValueError("confidence_occlusion needs the confidence stage (confidence_width >= 4)")
+        if self.enlarged_stages and not self.confidence_width:
+            raise ValueError("enlarged_stages needs the fusion and confidence stages (confidence_width >= 4)")
         if self.occlusion_refill and not self.fusion_width:
             raise ValueError("occlusion_refill needs the fusion stage (fusion_width >= 4)")
         if self.auto_min_scale not in AUTO_MIN_SCALES:

@@ -80,6 +80,10 @@ class DSMNet(nn.Module):
         self.fusion = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.fusion_width else None
         self.confidence = (ConfidenceStage(cfg.confidence_width, cfg.confidence_occlusion) if cfg.confidence_width
                            else None)
+        # the fusion and confidence of enlarged runs' refine graph, where they differ from the scale-1 ones (stage 37f)
+        self.fusion_enlarged = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.enlarged_stages else None
+        self.confidence_enlarged = (ConfidenceStage(cfg.confidence_width, cfg.confidence_occlusion)
+                                    if cfg.enlarged_stages else None)
         self.upsampler = (ConvexUpsampler(cfg.max_disparity // FEATURE_STRIDE, cfg.upsample_width)
                           if cfg.upsample == "convex" else None)
 
@@ -167,15 +171,17 @@ class DSMNet(nn.Module):
         config has them (which need ``right``, raw BGR like ``left``), then the occlusion refill. ``sgbm``,
         ``sgbm_valid``: the fusion stage's candidate (:mod:`dsm_infer.classical.candidate`); ``sgbm_right``,
         ``sgbm_right_valid``: the refill's right view (:mod:`dsm_infer.classical.occlusion`); SGBM's maps are computed
-        here from ``disparity`` when not given, the right view's are not (no refill without them). Returns the refined disparity (B, 1, H, W); the input when all are off."""
+        here from ``disparity`` when not given, the right view's are not (no refill without them). Returns the refined
+        disparity (B, 1, H, W); the input when all are off."""
         return self.refine_with_confidence(left, disparity, matchability, right, sgbm, sgbm_valid, sgbm_right,
                                            sgbm_right_valid)[0]
 
     def refine_with_confidence(self, left, disparity, matchability, right=None, sgbm=None, sgbm_valid=None,
-                               sgbm_right=None, sgbm_right_valid=None, rematch: bool = True):
+                               sgbm_right=None, sgbm_right_valid=None, enlarged: bool = False):
         """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W),
-        computed on the refilled disparity; (refined, None) without it. ``rematch`` False leaves the re-match stage
-        out (the refine graph of enlarged runs, ``contract.REFINE_ENLARGED``; stage 36)."""
+        computed on the refilled disparity; (refined, None) without it. ``enlarged``: the refine stages of enlarged
+        runs (``contract.REFINE_ENLARGED``): without the re-match stage (stage 36), and with the model's fusion and
+        confidence stages for enlarged runs where it has them (``enlarged_stages``, stage 37f)."""
         if self.refine_needs_right and right is None:
             raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
                              "refine stage")
@@ -185,22 +191,24 @@ class DSMNet(nn.Module):
             out = self.select(self.normalize(left), self.normalize(right), out)
         if self.fine is not None:
             out = self.fine(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
-        if self.fusion is not None:
+        own = enlarged and self.fusion_enlarged is not None
+        fusion, confidence = (self.fusion_enlarged, self.confidence_enlarged) if own else (self.fusion, self.confidence)
+        if fusion is not None:
             if sgbm is None or sgbm_valid is None:
                 sgbm, sgbm_valid = classical_maps((C.SGBM, C.SGBM_VALID), left, right, disparity)
             network = out
-            out, logit = self.fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
-                                     self.normalize(right) if self.fusion.zncc else None, with_logit=True)
-        if self.rematch is not None and rematch:
+            out, logit = fusion(self.normalize(left), out, sgbm, sgbm_valid, matchability,
+                                self.normalize(right) if fusion.zncc else None, with_logit=True)
+        if self.rematch is not None and not enlarged:
             out = self.rematch(self.normalize(left), self.normalize(right), out, matchability).clamp(*REFINED_CLAMP)
         if self.cfg.occlusion_refill and sgbm_right is not None and sgbm_right_valid is not None:
             # only where the right view's maps are given (the engine's --fill-occlusions; the export's parity
             # check): without them nothing is known, as the engine's zeros say, and nothing is refilled
             out, _ = occlusion_refill(out, sgbm_right, sgbm_right_valid)
-        if self.confidence is None:
+        if confidence is None:
             return out, None
         # Its inputs detached: the confidence's loss trains the stage alone, never the disparity it describes.
-        return out, self.confidence(self.normalize(left), self.normalize(right), *(t.detach() for t in (
+        return out, confidence(self.normalize(left), self.normalize(right), *(t.detach() for t in (
             out, network, sgbm, sgbm_valid, logit, matchability)))
 
     def forward(self, left, right, hold_windows: tuple[int, ...] = ()) -> DSMOutput:

@@ -75,7 +75,7 @@ def variant_of(cfg: DSMConfig) -> str:
                                **{k: plain[k].default for k in (
                                    "auto_min_scale", "select_windows", "select_width", "fine_width", "fine_radius",
                                    "fine_step", "rematch_width", "rematch_radius", "rematch_step", "rematch_window",
-                                   "fusion_width", "fusion_zncc", "confidence_width",
+                                   "fusion_width", "fusion_zncc", "confidence_width", "enlarged_stages",
                                    "confidence_occlusion", "occlusion_refill")})
     for name, v in VARIANTS.items():
         if v == base:

@@ -89,3 +89,29 @@ def test_the_engine_runs_the_enlarged_refine_graph_on_enlarged_passes_only(remat
     eng.predict_at_scale(left, right, 1.0)  # and back: the flag is the pass's, not the engine's
     assert ran[-1] == C.REFINE.name
     assert enlarged.disparity.shape == at_1.disparity.shape and np.isfinite(enlarged.disparity).all()
+
+
+def test_enlarged_stages_give_the_enlarged_graph_a_fusion_and_confidence_of_its_own(tmp_path):
+    """``enlarged_stages`` (stage 37f): the refine graph of enlarged runs reads the model's enlarged-run fusion and
+    confidence stages, the refine graph the scale-1 ones; both match PyTorch (the export's parity check covers the
+    enlarged graph's confidence too), even without a re-match stage."""
+    import onnx
+
+    from export.export import export_random_init
+    from models.config import DSMConfig
+
+    report = export_random_init("dsm-test", tmp_path, seed=0, check=True, parity_sizes=((64, 128),),
+                                measure_memory=False, fusion_width=4, confidence_width=4, enlarged_stages=True)
+    diffs = report.max_abs["64x128"]
+    assert report.ok and diffs["refine_enlarged_graph_only"] < 1e-3 and diffs["confidence_enlarged"] < 1e-3
+
+    def scopes(spec):
+        return {n.name.split("/")[1] for n in onnx.load(str(tmp_path / spec.filename)).graph.node
+                if n.name.startswith("/")}
+
+    assert {"fusion", "confidence"} <= scopes(C.REFINE) and not {"fusion_enlarged", "confidence_enlarged"} & scopes(
+        C.REFINE)
+    assert {"fusion_enlarged", "confidence_enlarged"} <= scopes(C.REFINE_ENLARGED)
+    assert not {"fusion", "confidence"} & scopes(C.REFINE_ENLARGED)
+    with pytest.raises(ValueError, match="enlarged_stages"):
+        DSMConfig(fusion_width=4, enlarged_stages=True)

@@ -84,7 +84,7 @@ def motorcycle_2x(net) -> dict:
     pad = (0, lt.shape[-1] - ww, 0, lt.shape[-2] - hh)
     with torch.no_grad():
         out, logit = net.refine_with_confidence(lt, d0, m, rt, sgbm=torch.nn.functional.pad(ds, pad, mode="replicate"),
-                                                sgbm_valid=torch.nn.functional.pad(sv, pad), rematch=False)
+                                                sgbm_valid=torch.nn.functional.pad(sv, pad), enlarged=True)
     d, c = restore_blocks(out[0, 0, :hh, :ww].numpy(), torch.sigmoid(logit)[0, 0, :hh, :ww].numpy(), gt.shape, 0.5)
     return score_maps([(d, c, np.nan_to_num(gt), np.isfinite(gt), None)])
 
