@@ -37,6 +37,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--confidence", type=Path, required=True)
     ap.add_argument("--enlarged", type=Path, required=True)
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--fit-cache", choices=("thin", "stage25"), default="thin",
+                    help="where the scale-1 stages were fit: stage 37b's union cache (its fusion and the confidence "
+                         "fit on it) or stage 25's (the shipped fusion kept, the confidence fit there: stage 37g)")
     args = ap.parse_args(argv)
     obj, old = read_checkpoint(args.scale1), read_checkpoint(args.enlarged)
     key = "model_config" if obj["format"] == TRAIN_FORMAT else "config"
@@ -46,11 +49,13 @@ def main(argv: list[str] | None = None) -> int:
     for stage in ("fusion", "confidence"):
         state.update({f"{stage}_enlarged.{k[len(stage) + 1:]}": v for k, v in old["model"].items()
                       if k.startswith(stage + ".")})
-    fusion_fit = {**obj["fusion_fit"], "cache": CACHE, "stage": "37b"}
-    confidence_fit = {**obj["confidence_fit"], "cache": CACHE, "stage": "37f", "ranking_term": 1.0,
-                      "frozen": "every other weight (the shipped model's, with stage 37b's fusion)"}
-    enlarged_fit = {"stage": "37f", "fusion": old["fusion_fit"], "confidence": old["confidence_fit"],
-                    "note": "the fusion and confidence stages shipped before stage 37f, unchanged"}
+    thin = args.fit_cache == "thin"
+    fusion_fit = {**obj["fusion_fit"], "cache": CACHE, "stage": "37b"} if thin else obj["fusion_fit"]
+    confidence_fit = {**obj["confidence_fit"], "stage": "37f" if thin else "37g", "ranking_term": 1.0}
+    if thin:
+        confidence_fit.update(cache=CACHE, frozen="every other weight (the shipped model's, with stage 37b's fusion)")
+    enlarged_fit = {"stage": confidence_fit["stage"], "fusion": old["fusion_fit"], "confidence": old["confidence_fit"],
+                    "note": "the fusion and confidence stages shipped before, unchanged"}
     save_state(args.out, {**obj, key: {**obj[key], "enlarged_stages": True}, "model": state,
                           "fusion_fit": fusion_fit, "confidence_fit": confidence_fit, "enlarged_fit": enlarged_fit})
     model = load_model(args.out)
