@@ -53,6 +53,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--thin", type=int, default=0,
                     help="also this many held-out sharp photo pairs with thin see-through structures in each "
                          "(seeds --first ..; stage 37b)")
+    ap.add_argument("--max-memory", type=int, default=EngineConfig.default("max_memory"),
+                    help="the engines' budget (MB; the process's resident memory, the generated pairs included, counts)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
     sets = {k: (v if k == "motorcycle" else v[args.first:]) for k, v in probe_sets(args.last, 1e9).items()}
@@ -64,7 +66,8 @@ def main(argv: list[str] | None = None) -> int:
                  "models": {k: str(v) for k, v in models}, "rows": {}}
     for scale in args.scales.split(","):
         for name, folder in models:
-            engine = StereoEngine(EngineConfig(scale=scale, model_dir=folder, precision=args.precision))
+            engine = StereoEngine(EngineConfig(scale=scale, model_dir=folder, precision=args.precision,
+                                               max_memory=args.max_memory))
             out["backend"] = engine.backend.label
             for part in sets:
                 t0 = time.perf_counter()
