@@ -244,10 +244,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="15" name="onnx::Conv_1674" type="Const" version="opset1">
+		<layer id="15" name="onnx::Conv_1698" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 3, 3, 3" offset="28" size="864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1674">
+				<port id="0" precision="FP32" names="onnx::Conv_1698">
 					<dim>8</dim>
 					<dim>3</dim>
 					<dim>3</dim>
@@ -280,15 +280,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="17" name="onnx::Conv_1675" type="Const" version="opset1">
+		<layer id="17" name="onnx::Conv_1699" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="892" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1675">
+				<port id="0" precision="FP32" names="onnx::Conv_1699">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="18" name="Constant_6999" type="Const" version="opset1">
+		<layer id="18" name="Constant_11001" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -296,7 +296,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="ShapeOf_7005" type="ShapeOf" version="opset3">
+		<layer id="19" name="ShapeOf_11007" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -309,7 +309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="ShapeOf_6997" type="ShapeOf" version="opset3">
+		<layer id="20" name="ShapeOf_10999" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -325,7 +325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="ShapeOf_6998" type="ShapeOf" version="opset3">
+		<layer id="21" name="ShapeOf_11000" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -338,7 +338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_7000" type="Const" version="opset1">
+		<layer id="22" name="Constant_11002" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -346,7 +346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="Subtract_7001" type="Subtract" version="opset1">
+		<layer id="23" name="Subtract_11003" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -362,7 +362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Broadcast_7002" type="Broadcast" version="opset3">
+		<layer id="24" name="Broadcast_11004" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -378,7 +378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="Concat_7006" type="Concat" version="opset1">
+		<layer id="25" name="Concat_11008" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -397,7 +397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Reshape_7007" type="Reshape" version="opset1">
+		<layer id="26" name="Reshape_11009" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -459,10 +459,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="onnx::Conv_1677" type="Const" version="opset1">
+		<layer id="29" name="onnx::Conv_1701" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="944" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1677">
+				<port id="0" precision="FP32" names="onnx::Conv_1701">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -495,15 +495,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="31" name="onnx::Conv_1678" type="Const" version="opset1">
+		<layer id="31" name="onnx::Conv_1702" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="3248" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1678">
+				<port id="0" precision="FP32" names="onnx::Conv_1702">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Constant_7015" type="Const" version="opset1">
+		<layer id="32" name="Constant_11017" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -511,7 +511,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="ShapeOf_7021" type="ShapeOf" version="opset3">
+		<layer id="33" name="ShapeOf_11023" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -524,7 +524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="ShapeOf_7013" type="ShapeOf" version="opset3">
+		<layer id="34" name="ShapeOf_11015" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -540,7 +540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="ShapeOf_7014" type="ShapeOf" version="opset3">
+		<layer id="35" name="ShapeOf_11016" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -553,7 +553,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="36" name="Constant_7016" type="Const" version="opset1">
+		<layer id="36" name="Constant_11018" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -561,7 +561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="37" name="Subtract_7017" type="Subtract" version="opset1">
+		<layer id="37" name="Subtract_11019" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -577,7 +577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Broadcast_7018" type="Broadcast" version="opset3">
+		<layer id="38" name="Broadcast_11020" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -593,7 +593,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Concat_7022" type="Concat" version="opset1">
+		<layer id="39" name="Concat_11024" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -612,7 +612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Reshape_7023" type="Reshape" version="opset1">
+		<layer id="40" name="Reshape_11025" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -674,10 +674,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="onnx::Conv_1680" type="Const" version="opset1">
+		<layer id="43" name="onnx::Conv_1704" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 8, 3, 3" offset="3280" size="2304" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1680">
+				<port id="0" precision="FP32" names="onnx::Conv_1704">
 					<dim>8</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -710,15 +710,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="onnx::Conv_1681" type="Const" version="opset1">
+		<layer id="45" name="onnx::Conv_1705" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="5584" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1681">
+				<port id="0" precision="FP32" names="onnx::Conv_1705">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_7031" type="Const" version="opset1">
+		<layer id="46" name="Constant_11033" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -726,7 +726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_7037" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_11039" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -739,7 +739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_7029" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_11031" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -755,7 +755,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_7030" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_11032" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -768,7 +768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_7032" type="Const" version="opset1">
+		<layer id="50" name="Constant_11034" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -776,7 +776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_7033" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_11035" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -792,7 +792,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_7034" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_11036" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -808,7 +808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_7038" type="Concat" version="opset1">
+		<layer id="53" name="Concat_11040" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -827,7 +827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_7039" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_11041" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -914,10 +914,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="58" name="onnx::Conv_1683" type="Const" version="opset1">
+		<layer id="58" name="onnx::Conv_1707" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 3, 3" offset="5616" size="4608" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1683">
+				<port id="0" precision="FP32" names="onnx::Conv_1707">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -950,15 +950,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="onnx::Conv_1684" type="Const" version="opset1">
+		<layer id="60" name="onnx::Conv_1708" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="10224" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1684">
+				<port id="0" precision="FP32" names="onnx::Conv_1708">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Constant_7048" type="Const" version="opset1">
+		<layer id="61" name="Constant_11050" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -966,7 +966,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="ShapeOf_7054" type="ShapeOf" version="opset3">
+		<layer id="62" name="ShapeOf_11056" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -979,7 +979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="ShapeOf_7046" type="ShapeOf" version="opset3">
+		<layer id="63" name="ShapeOf_11048" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -995,7 +995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="ShapeOf_7047" type="ShapeOf" version="opset3">
+		<layer id="64" name="ShapeOf_11049" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1008,7 +1008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_7049" type="Const" version="opset1">
+		<layer id="65" name="Constant_11051" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1016,7 +1016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Subtract_7050" type="Subtract" version="opset1">
+		<layer id="66" name="Subtract_11052" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1032,7 +1032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="Broadcast_7051" type="Broadcast" version="opset3">
+		<layer id="67" name="Broadcast_11053" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1048,7 +1048,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Concat_7055" type="Concat" version="opset1">
+		<layer id="68" name="Concat_11057" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1067,7 +1067,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="Reshape_7056" type="Reshape" version="opset1">
+		<layer id="69" name="Reshape_11058" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1129,10 +1129,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="onnx::Conv_1686" type="Const" version="opset1">
+		<layer id="72" name="onnx::Conv_1710" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="10288" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1686">
+				<port id="0" precision="FP32" names="onnx::Conv_1710">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1165,15 +1165,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="onnx::Conv_1687" type="Const" version="opset1">
+		<layer id="74" name="onnx::Conv_1711" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="19504" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1687">
+				<port id="0" precision="FP32" names="onnx::Conv_1711">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Constant_7064" type="Const" version="opset1">
+		<layer id="75" name="Constant_11066" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1181,7 +1181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="ShapeOf_7070" type="ShapeOf" version="opset3">
+		<layer id="76" name="ShapeOf_11072" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1194,7 +1194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="ShapeOf_7062" type="ShapeOf" version="opset3">
+		<layer id="77" name="ShapeOf_11064" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1210,7 +1210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="ShapeOf_7063" type="ShapeOf" version="opset3">
+		<layer id="78" name="ShapeOf_11065" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1223,7 +1223,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="79" name="Constant_7065" type="Const" version="opset1">
+		<layer id="79" name="Constant_11067" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1231,7 +1231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="80" name="Subtract_7066" type="Subtract" version="opset1">
+		<layer id="80" name="Subtract_11068" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1247,7 +1247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="81" name="Broadcast_7067" type="Broadcast" version="opset3">
+		<layer id="81" name="Broadcast_11069" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1263,7 +1263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="82" name="Concat_7071" type="Concat" version="opset1">
+		<layer id="82" name="Concat_11073" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1282,7 +1282,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="83" name="Reshape_7072" type="Reshape" version="opset1">
+		<layer id="83" name="Reshape_11074" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1326,10 +1326,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="85" name="onnx::Conv_1689" type="Const" version="opset1">
+		<layer id="85" name="onnx::Conv_1713" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 8, 1, 1" offset="19568" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1689">
+				<port id="0" precision="FP32" names="onnx::Conv_1713">
 					<dim>16</dim>
 					<dim>8</dim>
 					<dim>1</dim>
@@ -1362,15 +1362,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="87" name="onnx::Conv_1690" type="Const" version="opset1">
+		<layer id="87" name="onnx::Conv_1714" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="20080" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1690">
+				<port id="0" precision="FP32" names="onnx::Conv_1714">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_7079" type="Const" version="opset1">
+		<layer id="88" name="Constant_11081" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1378,7 +1378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="ShapeOf_7085" type="ShapeOf" version="opset3">
+		<layer id="89" name="ShapeOf_11087" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="ShapeOf_7077" type="ShapeOf" version="opset3">
+		<layer id="90" name="ShapeOf_11079" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="ShapeOf_7078" type="ShapeOf" version="opset3">
+		<layer id="91" name="ShapeOf_11080" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1420,7 +1420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_7080" type="Const" version="opset1">
+		<layer id="92" name="Constant_11082" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1428,7 +1428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Subtract_7081" type="Subtract" version="opset1">
+		<layer id="93" name="Subtract_11083" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1444,7 +1444,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Broadcast_7082" type="Broadcast" version="opset3">
+		<layer id="94" name="Broadcast_11084" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1460,7 +1460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Concat_7086" type="Concat" version="opset1">
+		<layer id="95" name="Concat_11088" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1479,7 +1479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Reshape_7087" type="Reshape" version="opset1">
+		<layer id="96" name="Reshape_11089" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1566,10 +1566,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="onnx::Conv_1692" type="Const" version="opset1">
+		<layer id="100" name="onnx::Conv_1716" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="20144" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1692">
+				<port id="0" precision="FP32" names="onnx::Conv_1716">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1602,15 +1602,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="onnx::Conv_1693" type="Const" version="opset1">
+		<layer id="102" name="onnx::Conv_1717" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="29360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1693">
+				<port id="0" precision="FP32" names="onnx::Conv_1717">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Constant_7096" type="Const" version="opset1">
+		<layer id="103" name="Constant_11098" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1618,7 +1618,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="ShapeOf_7102" type="ShapeOf" version="opset3">
+		<layer id="104" name="ShapeOf_11104" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1631,7 +1631,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="105" name="ShapeOf_7094" type="ShapeOf" version="opset3">
+		<layer id="105" name="ShapeOf_11096" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1647,7 +1647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="ShapeOf_7095" type="ShapeOf" version="opset3">
+		<layer id="106" name="ShapeOf_11097" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1660,7 +1660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Constant_7097" type="Const" version="opset1">
+		<layer id="107" name="Constant_11099" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1668,7 +1668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Subtract_7098" type="Subtract" version="opset1">
+		<layer id="108" name="Subtract_11100" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1684,7 +1684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="109" name="Broadcast_7099" type="Broadcast" version="opset3">
+		<layer id="109" name="Broadcast_11101" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Concat_7103" type="Concat" version="opset1">
+		<layer id="110" name="Concat_11105" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1719,7 +1719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Reshape_7104" type="Reshape" version="opset1">
+		<layer id="111" name="Reshape_11106" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1781,10 +1781,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="onnx::Conv_1695" type="Const" version="opset1">
+		<layer id="114" name="onnx::Conv_1719" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="29424" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1695">
+				<port id="0" precision="FP32" names="onnx::Conv_1719">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -1817,15 +1817,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="onnx::Conv_1696" type="Const" version="opset1">
+		<layer id="116" name="onnx::Conv_1720" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="38640" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1696">
+				<port id="0" precision="FP32" names="onnx::Conv_1720">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="Constant_7112" type="Const" version="opset1">
+		<layer id="117" name="Constant_11114" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1833,7 +1833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_7118" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_11120" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1846,7 +1846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_7110" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_11112" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1862,7 +1862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_7111" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_11113" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1875,7 +1875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_7113" type="Const" version="opset1">
+		<layer id="121" name="Constant_11115" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1883,7 +1883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Subtract_7114" type="Subtract" version="opset1">
+		<layer id="122" name="Subtract_11116" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1899,7 +1899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Broadcast_7115" type="Broadcast" version="opset3">
+		<layer id="123" name="Broadcast_11117" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1915,7 +1915,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Concat_7119" type="Concat" version="opset1">
+		<layer id="124" name="Concat_11121" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1934,7 +1934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Reshape_7120" type="Reshape" version="opset1">
+		<layer id="125" name="Reshape_11122" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1978,10 +1978,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="127" name="onnx::Conv_1698" type="Const" version="opset1">
+		<layer id="127" name="onnx::Conv_1722" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 1, 1" offset="38704" size="1024" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1698">
+				<port id="0" precision="FP32" names="onnx::Conv_1722">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2014,15 +2014,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="129" name="onnx::Conv_1699" type="Const" version="opset1">
+		<layer id="129" name="onnx::Conv_1723" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="39728" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1699">
+				<port id="0" precision="FP32" names="onnx::Conv_1723">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="130" name="Constant_7127" type="Const" version="opset1">
+		<layer id="130" name="Constant_11129" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2030,7 +2030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="ShapeOf_7133" type="ShapeOf" version="opset3">
+		<layer id="131" name="ShapeOf_11135" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2043,7 +2043,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="ShapeOf_7125" type="ShapeOf" version="opset3">
+		<layer id="132" name="ShapeOf_11127" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2059,7 +2059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="ShapeOf_7126" type="ShapeOf" version="opset3">
+		<layer id="133" name="ShapeOf_11128" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2072,7 +2072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Constant_7128" type="Const" version="opset1">
+		<layer id="134" name="Constant_11130" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2080,7 +2080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Subtract_7129" type="Subtract" version="opset1">
+		<layer id="135" name="Subtract_11131" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2096,7 +2096,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="Broadcast_7130" type="Broadcast" version="opset3">
+		<layer id="136" name="Broadcast_11132" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2112,7 +2112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Concat_7134" type="Concat" version="opset1">
+		<layer id="137" name="Concat_11136" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2131,7 +2131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Reshape_7135" type="Reshape" version="opset1">
+		<layer id="138" name="Reshape_11137" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2218,10 +2218,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="onnx::Conv_1701" type="Const" version="opset1">
+		<layer id="142" name="onnx::Conv_1725" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 3, 3" offset="39792" size="18432" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1701">
+				<port id="0" precision="FP32" names="onnx::Conv_1725">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -2254,15 +2254,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="onnx::Conv_1702" type="Const" version="opset1">
+		<layer id="144" name="onnx::Conv_1726" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="58224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1702">
+				<port id="0" precision="FP32" names="onnx::Conv_1726">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Constant_7144" type="Const" version="opset1">
+		<layer id="145" name="Constant_11146" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2270,7 +2270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="ShapeOf_7150" type="ShapeOf" version="opset3">
+		<layer id="146" name="ShapeOf_11152" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2283,7 +2283,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="ShapeOf_7142" type="ShapeOf" version="opset3">
+		<layer id="147" name="ShapeOf_11144" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2299,7 +2299,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="148" name="ShapeOf_7143" type="ShapeOf" version="opset3">
+		<layer id="148" name="ShapeOf_11145" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2312,7 +2312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_7145" type="Const" version="opset1">
+		<layer id="149" name="Constant_11147" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2320,7 +2320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Subtract_7146" type="Subtract" version="opset1">
+		<layer id="150" name="Subtract_11148" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2336,7 +2336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Broadcast_7147" type="Broadcast" version="opset3">
+		<layer id="151" name="Broadcast_11149" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2352,7 +2352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="152" name="Concat_7151" type="Concat" version="opset1">
+		<layer id="152" name="Concat_11153" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2371,7 +2371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="153" name="Reshape_7152" type="Reshape" version="opset1">
+		<layer id="153" name="Reshape_11154" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2433,10 +2433,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="156" name="onnx::Conv_1704" type="Const" version="opset1">
+		<layer id="156" name="onnx::Conv_1728" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="58352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1704">
+				<port id="0" precision="FP32" names="onnx::Conv_1728">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2469,15 +2469,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="158" name="onnx::Conv_1705" type="Const" version="opset1">
+		<layer id="158" name="onnx::Conv_1729" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="95216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1705">
+				<port id="0" precision="FP32" names="onnx::Conv_1729">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_7160" type="Const" version="opset1">
+		<layer id="159" name="Constant_11162" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2485,7 +2485,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="ShapeOf_7166" type="ShapeOf" version="opset3">
+		<layer id="160" name="ShapeOf_11168" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2498,7 +2498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="ShapeOf_7158" type="ShapeOf" version="opset3">
+		<layer id="161" name="ShapeOf_11160" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2514,7 +2514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="ShapeOf_7159" type="ShapeOf" version="opset3">
+		<layer id="162" name="ShapeOf_11161" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2527,7 +2527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_7161" type="Const" version="opset1">
+		<layer id="163" name="Constant_11163" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2535,7 +2535,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Subtract_7162" type="Subtract" version="opset1">
+		<layer id="164" name="Subtract_11164" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="165" name="Broadcast_7163" type="Broadcast" version="opset3">
+		<layer id="165" name="Broadcast_11165" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2567,7 +2567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="166" name="Concat_7167" type="Concat" version="opset1">
+		<layer id="166" name="Concat_11169" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2586,7 +2586,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="167" name="Reshape_7168" type="Reshape" version="opset1">
+		<layer id="167" name="Reshape_11170" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2630,10 +2630,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="169" name="onnx::Conv_1707" type="Const" version="opset1">
+		<layer id="169" name="onnx::Conv_1731" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 16, 1, 1" offset="95344" size="2048" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1707">
+				<port id="0" precision="FP32" names="onnx::Conv_1731">
 					<dim>32</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -2666,15 +2666,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="171" name="onnx::Conv_1708" type="Const" version="opset1">
+		<layer id="171" name="onnx::Conv_1732" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="97392" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1708">
+				<port id="0" precision="FP32" names="onnx::Conv_1732">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_7175" type="Const" version="opset1">
+		<layer id="172" name="Constant_11177" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2682,7 +2682,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="ShapeOf_7181" type="ShapeOf" version="opset3">
+		<layer id="173" name="ShapeOf_11183" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2695,7 +2695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="ShapeOf_7173" type="ShapeOf" version="opset3">
+		<layer id="174" name="ShapeOf_11175" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2711,7 +2711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="175" name="ShapeOf_7174" type="ShapeOf" version="opset3">
+		<layer id="175" name="ShapeOf_11176" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2724,7 +2724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="176" name="Constant_7176" type="Const" version="opset1">
+		<layer id="176" name="Constant_11178" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2732,7 +2732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="177" name="Subtract_7177" type="Subtract" version="opset1">
+		<layer id="177" name="Subtract_11179" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="178" name="Broadcast_7178" type="Broadcast" version="opset3">
+		<layer id="178" name="Broadcast_11180" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2764,7 +2764,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="179" name="Concat_7182" type="Concat" version="opset1">
+		<layer id="179" name="Concat_11184" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2783,7 +2783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Reshape_7183" type="Reshape" version="opset1">
+		<layer id="180" name="Reshape_11185" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2870,10 +2870,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="onnx::Conv_1710" type="Const" version="opset1">
+		<layer id="184" name="onnx::Conv_1734" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 3, 3" offset="97520" size="55296" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1710">
+				<port id="0" precision="FP32" names="onnx::Conv_1734">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -2906,15 +2906,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="onnx::Conv_1711" type="Const" version="opset1">
+		<layer id="186" name="onnx::Conv_1735" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="152816" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1711">
+				<port id="0" precision="FP32" names="onnx::Conv_1735">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="Constant_7192" type="Const" version="opset1">
+		<layer id="187" name="Constant_11194" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2922,7 +2922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_7198" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_11200" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2935,7 +2935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_7190" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_11192" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2951,7 +2951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_7191" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_11193" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_7193" type="Const" version="opset1">
+		<layer id="191" name="Constant_11195" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2972,7 +2972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Subtract_7194" type="Subtract" version="opset1">
+		<layer id="192" name="Subtract_11196" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2988,7 +2988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Broadcast_7195" type="Broadcast" version="opset3">
+		<layer id="193" name="Broadcast_11197" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3004,7 +3004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Concat_7199" type="Concat" version="opset1">
+		<layer id="194" name="Concat_11201" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3023,7 +3023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Reshape_7200" type="Reshape" version="opset1">
+		<layer id="195" name="Reshape_11202" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3085,10 +3085,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="198" name="onnx::Conv_1713" type="Const" version="opset1">
+		<layer id="198" name="onnx::Conv_1737" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="153008" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1713">
+				<port id="0" precision="FP32" names="onnx::Conv_1737">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3121,15 +3121,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="200" name="onnx::Conv_1714" type="Const" version="opset1">
+		<layer id="200" name="onnx::Conv_1738" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="235952" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1714">
+				<port id="0" precision="FP32" names="onnx::Conv_1738">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="201" name="Constant_7208" type="Const" version="opset1">
+		<layer id="201" name="Constant_11210" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3137,7 +3137,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="ShapeOf_7214" type="ShapeOf" version="opset3">
+		<layer id="202" name="ShapeOf_11216" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3150,7 +3150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="ShapeOf_7206" type="ShapeOf" version="opset3">
+		<layer id="203" name="ShapeOf_11208" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3166,7 +3166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="ShapeOf_7207" type="ShapeOf" version="opset3">
+		<layer id="204" name="ShapeOf_11209" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3179,7 +3179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Constant_7209" type="Const" version="opset1">
+		<layer id="205" name="Constant_11211" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3187,7 +3187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Subtract_7210" type="Subtract" version="opset1">
+		<layer id="206" name="Subtract_11212" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3203,7 +3203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="Broadcast_7211" type="Broadcast" version="opset3">
+		<layer id="207" name="Broadcast_11213" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3219,7 +3219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Concat_7215" type="Concat" version="opset1">
+		<layer id="208" name="Concat_11217" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3238,7 +3238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="Reshape_7216" type="Reshape" version="opset1">
+		<layer id="209" name="Reshape_11218" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3282,10 +3282,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="onnx::Conv_1716" type="Const" version="opset1">
+		<layer id="211" name="onnx::Conv_1740" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 32, 1, 1" offset="236144" size="6144" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1716">
+				<port id="0" precision="FP32" names="onnx::Conv_1740">
 					<dim>48</dim>
 					<dim>32</dim>
 					<dim>1</dim>
@@ -3318,15 +3318,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="onnx::Conv_1717" type="Const" version="opset1">
+		<layer id="213" name="onnx::Conv_1741" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="242288" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1717">
+				<port id="0" precision="FP32" names="onnx::Conv_1741">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_7223" type="Const" version="opset1">
+		<layer id="214" name="Constant_11225" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3334,7 +3334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="ShapeOf_7229" type="ShapeOf" version="opset3">
+		<layer id="215" name="ShapeOf_11231" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3347,7 +3347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="ShapeOf_7221" type="ShapeOf" version="opset3">
+		<layer id="216" name="ShapeOf_11223" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3363,7 +3363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="ShapeOf_7222" type="ShapeOf" version="opset3">
+		<layer id="217" name="ShapeOf_11224" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3376,7 +3376,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Constant_7224" type="Const" version="opset1">
+		<layer id="218" name="Constant_11226" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3384,7 +3384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="219" name="Subtract_7225" type="Subtract" version="opset1">
+		<layer id="219" name="Subtract_11227" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3400,7 +3400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="220" name="Broadcast_7226" type="Broadcast" version="opset3">
+		<layer id="220" name="Broadcast_11228" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3416,7 +3416,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Concat_7230" type="Concat" version="opset1">
+		<layer id="221" name="Concat_11232" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3435,7 +3435,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Reshape_7231" type="Reshape" version="opset1">
+		<layer id="222" name="Reshape_11233" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3522,10 +3522,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="226" name="onnx::Conv_1719" type="Const" version="opset1">
+		<layer id="226" name="onnx::Conv_1743" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 3, 3" offset="242480" size="110592" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1719">
+				<port id="0" precision="FP32" names="onnx::Conv_1743">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -3558,15 +3558,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="228" name="onnx::Conv_1720" type="Const" version="opset1">
+		<layer id="228" name="onnx::Conv_1744" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="353072" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1720">
+				<port id="0" precision="FP32" names="onnx::Conv_1744">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="229" name="Constant_7240" type="Const" version="opset1">
+		<layer id="229" name="Constant_11242" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3574,7 +3574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="230" name="ShapeOf_7246" type="ShapeOf" version="opset3">
+		<layer id="230" name="ShapeOf_11248" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3587,7 +3587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="231" name="ShapeOf_7238" type="ShapeOf" version="opset3">
+		<layer id="231" name="ShapeOf_11240" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3603,7 +3603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="232" name="ShapeOf_7239" type="ShapeOf" version="opset3">
+		<layer id="232" name="ShapeOf_11241" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3616,7 +3616,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="233" name="Constant_7241" type="Const" version="opset1">
+		<layer id="233" name="Constant_11243" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3624,7 +3624,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Subtract_7242" type="Subtract" version="opset1">
+		<layer id="234" name="Subtract_11244" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3640,7 +3640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Broadcast_7243" type="Broadcast" version="opset3">
+		<layer id="235" name="Broadcast_11245" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3656,7 +3656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Concat_7247" type="Concat" version="opset1">
+		<layer id="236" name="Concat_11249" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3675,7 +3675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Reshape_7248" type="Reshape" version="opset1">
+		<layer id="237" name="Reshape_11250" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3737,10 +3737,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="240" name="onnx::Conv_1722" type="Const" version="opset1">
+		<layer id="240" name="onnx::Conv_1746" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 64, 3, 3" offset="353328" size="147456" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1722">
+				<port id="0" precision="FP32" names="onnx::Conv_1746">
 					<dim>64</dim>
 					<dim>64</dim>
 					<dim>3</dim>
@@ -3773,15 +3773,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="242" name="onnx::Conv_1723" type="Const" version="opset1">
+		<layer id="242" name="onnx::Conv_1747" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="500784" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1723">
+				<port id="0" precision="FP32" names="onnx::Conv_1747">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="243" name="Constant_7256" type="Const" version="opset1">
+		<layer id="243" name="Constant_11258" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3789,7 +3789,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="244" name="ShapeOf_7262" type="ShapeOf" version="opset3">
+		<layer id="244" name="ShapeOf_11264" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3802,7 +3802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="245" name="ShapeOf_7254" type="ShapeOf" version="opset3">
+		<layer id="245" name="ShapeOf_11256" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3818,7 +3818,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="246" name="ShapeOf_7255" type="ShapeOf" version="opset3">
+		<layer id="246" name="ShapeOf_11257" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3831,7 +3831,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_7257" type="Const" version="opset1">
+		<layer id="247" name="Constant_11259" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3839,7 +3839,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Subtract_7258" type="Subtract" version="opset1">
+		<layer id="248" name="Subtract_11260" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3855,7 +3855,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Broadcast_7259" type="Broadcast" version="opset3">
+		<layer id="249" name="Broadcast_11261" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3871,7 +3871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="250" name="Concat_7263" type="Concat" version="opset1">
+		<layer id="250" name="Concat_11265" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3890,7 +3890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="251" name="Reshape_7264" type="Reshape" version="opset1">
+		<layer id="251" name="Reshape_11266" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3934,10 +3934,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="253" name="onnx::Conv_1725" type="Const" version="opset1">
+		<layer id="253" name="onnx::Conv_1749" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 48, 1, 1" offset="501040" size="12288" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1725">
+				<port id="0" precision="FP32" names="onnx::Conv_1749">
 					<dim>64</dim>
 					<dim>48</dim>
 					<dim>1</dim>
@@ -3970,15 +3970,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="255" name="onnx::Conv_1726" type="Const" version="opset1">
+		<layer id="255" name="onnx::Conv_1750" type="Const" version="opset1">
 			<data element_type="f32" shape="64" offset="513328" size="256" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1726">
+				<port id="0" precision="FP32" names="onnx::Conv_1750">
 					<dim>64</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="256" name="Constant_7271" type="Const" version="opset1">
+		<layer id="256" name="Constant_11273" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3986,7 +3986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="257" name="ShapeOf_7277" type="ShapeOf" version="opset3">
+		<layer id="257" name="ShapeOf_11279" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3999,7 +3999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="258" name="ShapeOf_7269" type="ShapeOf" version="opset3">
+		<layer id="258" name="ShapeOf_11271" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4015,7 +4015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="ShapeOf_7270" type="ShapeOf" version="opset3">
+		<layer id="259" name="ShapeOf_11272" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4028,7 +4028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="260" name="Constant_7272" type="Const" version="opset1">
+		<layer id="260" name="Constant_11274" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4036,7 +4036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Subtract_7273" type="Subtract" version="opset1">
+		<layer id="261" name="Subtract_11275" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4052,7 +4052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="262" name="Broadcast_7274" type="Broadcast" version="opset3">
+		<layer id="262" name="Broadcast_11276" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4068,7 +4068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="263" name="Concat_7278" type="Concat" version="opset1">
+		<layer id="263" name="Concat_11280" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4087,7 +4087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="264" name="Reshape_7279" type="Reshape" version="opset1">
+		<layer id="264" name="Reshape_11281" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4271,10 +4271,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="273" name="onnx::Conv_1728" type="Const" version="opset1">
+		<layer id="273" name="onnx::Conv_1752" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="790064" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1728">
+				<port id="0" precision="FP32" names="onnx::Conv_1752">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4307,15 +4307,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="onnx::Conv_1729" type="Const" version="opset1">
+		<layer id="275" name="onnx::Conv_1753" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="873008" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1729">
+				<port id="0" precision="FP32" names="onnx::Conv_1753">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="276" name="Constant_7294" type="Const" version="opset1">
+		<layer id="276" name="Constant_11296" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4323,7 +4323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="ShapeOf_7300" type="ShapeOf" version="opset3">
+		<layer id="277" name="ShapeOf_11302" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4336,7 +4336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="ShapeOf_7292" type="ShapeOf" version="opset3">
+		<layer id="278" name="ShapeOf_11294" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4352,7 +4352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="ShapeOf_7293" type="ShapeOf" version="opset3">
+		<layer id="279" name="ShapeOf_11295" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4365,7 +4365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="280" name="Constant_7295" type="Const" version="opset1">
+		<layer id="280" name="Constant_11297" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4373,7 +4373,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="281" name="Subtract_7296" type="Subtract" version="opset1">
+		<layer id="281" name="Subtract_11298" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4389,7 +4389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="282" name="Broadcast_7297" type="Broadcast" version="opset3">
+		<layer id="282" name="Broadcast_11299" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4405,7 +4405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="283" name="Concat_7301" type="Concat" version="opset1">
+		<layer id="283" name="Concat_11303" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4424,7 +4424,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="284" name="Reshape_7302" type="Reshape" version="opset1">
+		<layer id="284" name="Reshape_11304" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4486,10 +4486,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="287" name="onnx::Conv_1731" type="Const" version="opset1">
+		<layer id="287" name="onnx::Conv_1755" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 48, 3, 3" offset="873200" size="82944" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1731">
+				<port id="0" precision="FP32" names="onnx::Conv_1755">
 					<dim>48</dim>
 					<dim>48</dim>
 					<dim>3</dim>
@@ -4522,15 +4522,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="289" name="onnx::Conv_1732" type="Const" version="opset1">
+		<layer id="289" name="onnx::Conv_1756" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="956144" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1732">
+				<port id="0" precision="FP32" names="onnx::Conv_1756">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_7310" type="Const" version="opset1">
+		<layer id="290" name="Constant_11312" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4538,7 +4538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="ShapeOf_7316" type="ShapeOf" version="opset3">
+		<layer id="291" name="ShapeOf_11318" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4551,7 +4551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="ShapeOf_7308" type="ShapeOf" version="opset3">
+		<layer id="292" name="ShapeOf_11310" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4567,7 +4567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="293" name="ShapeOf_7309" type="ShapeOf" version="opset3">
+		<layer id="293" name="ShapeOf_11311" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4580,7 +4580,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="294" name="Constant_7311" type="Const" version="opset1">
+		<layer id="294" name="Constant_11313" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4588,7 +4588,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="295" name="Subtract_7312" type="Subtract" version="opset1">
+		<layer id="295" name="Subtract_11314" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4604,7 +4604,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="296" name="Broadcast_7313" type="Broadcast" version="opset3">
+		<layer id="296" name="Broadcast_11315" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4620,7 +4620,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="297" name="Concat_7317" type="Concat" version="opset1">
+		<layer id="297" name="Concat_11319" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4639,7 +4639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="298" name="Reshape_7318" type="Reshape" version="opset1">
+		<layer id="298" name="Reshape_11320" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4823,10 +4823,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="307" name="onnx::Conv_1734" type="Const" version="opset1">
+		<layer id="307" name="onnx::Conv_1758" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1085360" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1734">
+				<port id="0" precision="FP32" names="onnx::Conv_1758">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -4859,15 +4859,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="onnx::Conv_1735" type="Const" version="opset1">
+		<layer id="309" name="onnx::Conv_1759" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1122224" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1735">
+				<port id="0" precision="FP32" names="onnx::Conv_1759">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_7333" type="Const" version="opset1">
+		<layer id="310" name="Constant_11335" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4875,7 +4875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="311" name="ShapeOf_7339" type="ShapeOf" version="opset3">
+		<layer id="311" name="ShapeOf_11341" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4888,7 +4888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="312" name="ShapeOf_7331" type="ShapeOf" version="opset3">
+		<layer id="312" name="ShapeOf_11333" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -4904,7 +4904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="313" name="ShapeOf_7332" type="ShapeOf" version="opset3">
+		<layer id="313" name="ShapeOf_11334" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -4917,7 +4917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="314" name="Constant_7334" type="Const" version="opset1">
+		<layer id="314" name="Constant_11336" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -4925,7 +4925,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="315" name="Subtract_7335" type="Subtract" version="opset1">
+		<layer id="315" name="Subtract_11337" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4941,7 +4941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="316" name="Broadcast_7336" type="Broadcast" version="opset3">
+		<layer id="316" name="Broadcast_11338" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -4957,7 +4957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="317" name="Concat_7340" type="Concat" version="opset1">
+		<layer id="317" name="Concat_11342" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -4976,7 +4976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="318" name="Reshape_7341" type="Reshape" version="opset1">
+		<layer id="318" name="Reshape_11343" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5038,10 +5038,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="onnx::Conv_1737" type="Const" version="opset1">
+		<layer id="321" name="onnx::Conv_1761" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 32, 3, 3" offset="1122352" size="36864" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1737">
+				<port id="0" precision="FP32" names="onnx::Conv_1761">
 					<dim>32</dim>
 					<dim>32</dim>
 					<dim>3</dim>
@@ -5074,15 +5074,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="323" name="onnx::Conv_1738" type="Const" version="opset1">
+		<layer id="323" name="onnx::Conv_1762" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1159216" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1738">
+				<port id="0" precision="FP32" names="onnx::Conv_1762">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="324" name="Constant_7349" type="Const" version="opset1">
+		<layer id="324" name="Constant_11351" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5090,7 +5090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="325" name="ShapeOf_7355" type="ShapeOf" version="opset3">
+		<layer id="325" name="ShapeOf_11357" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5103,7 +5103,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="326" name="ShapeOf_7347" type="ShapeOf" version="opset3">
+		<layer id="326" name="ShapeOf_11349" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5119,7 +5119,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="327" name="ShapeOf_7348" type="ShapeOf" version="opset3">
+		<layer id="327" name="ShapeOf_11350" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5132,7 +5132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="328" name="Constant_7350" type="Const" version="opset1">
+		<layer id="328" name="Constant_11352" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5140,7 +5140,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="329" name="Subtract_7351" type="Subtract" version="opset1">
+		<layer id="329" name="Subtract_11353" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5156,7 +5156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="330" name="Broadcast_7352" type="Broadcast" version="opset3">
+		<layer id="330" name="Broadcast_11354" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5172,7 +5172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="331" name="Concat_7356" type="Concat" version="opset1">
+		<layer id="331" name="Concat_11358" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5191,7 +5191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Reshape_7357" type="Reshape" version="opset1">
+		<layer id="332" name="Reshape_11359" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5375,10 +5375,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="341" name="onnx::Conv_1740" type="Const" version="opset1">
+		<layer id="341" name="onnx::Conv_1764" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1196208" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1740">
+				<port id="0" precision="FP32" names="onnx::Conv_1764">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5411,15 +5411,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="343" name="onnx::Conv_1741" type="Const" version="opset1">
+		<layer id="343" name="onnx::Conv_1765" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1205424" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1741">
+				<port id="0" precision="FP32" names="onnx::Conv_1765">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="344" name="Constant_7372" type="Const" version="opset1">
+		<layer id="344" name="Constant_11374" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5427,7 +5427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="345" name="ShapeOf_7378" type="ShapeOf" version="opset3">
+		<layer id="345" name="ShapeOf_11380" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5440,7 +5440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="346" name="ShapeOf_7370" type="ShapeOf" version="opset3">
+		<layer id="346" name="ShapeOf_11372" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5456,7 +5456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="347" name="ShapeOf_7371" type="ShapeOf" version="opset3">
+		<layer id="347" name="ShapeOf_11373" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5469,7 +5469,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="348" name="Constant_7373" type="Const" version="opset1">
+		<layer id="348" name="Constant_11375" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5477,7 +5477,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Subtract_7374" type="Subtract" version="opset1">
+		<layer id="349" name="Subtract_11376" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5493,7 +5493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Broadcast_7375" type="Broadcast" version="opset3">
+		<layer id="350" name="Broadcast_11377" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5509,7 +5509,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Concat_7379" type="Concat" version="opset1">
+		<layer id="351" name="Concat_11381" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5528,7 +5528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="352" name="Reshape_7380" type="Reshape" version="opset1">
+		<layer id="352" name="Reshape_11382" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5590,10 +5590,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="355" name="onnx::Conv_1743" type="Const" version="opset1">
+		<layer id="355" name="onnx::Conv_1767" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 16, 3, 3" offset="1205488" size="9216" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1743">
+				<port id="0" precision="FP32" names="onnx::Conv_1767">
 					<dim>16</dim>
 					<dim>16</dim>
 					<dim>3</dim>
@@ -5626,15 +5626,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="357" name="onnx::Conv_1744" type="Const" version="opset1">
+		<layer id="357" name="onnx::Conv_1768" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1214704" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1744">
+				<port id="0" precision="FP32" names="onnx::Conv_1768">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="358" name="Constant_7388" type="Const" version="opset1">
+		<layer id="358" name="Constant_11390" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5642,7 +5642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="359" name="ShapeOf_7394" type="ShapeOf" version="opset3">
+		<layer id="359" name="ShapeOf_11396" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5655,7 +5655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="360" name="ShapeOf_7386" type="ShapeOf" version="opset3">
+		<layer id="360" name="ShapeOf_11388" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5671,7 +5671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="361" name="ShapeOf_7387" type="ShapeOf" version="opset3">
+		<layer id="361" name="ShapeOf_11389" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -5684,7 +5684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_7389" type="Const" version="opset1">
+		<layer id="362" name="Constant_11391" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -5692,7 +5692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Subtract_7390" type="Subtract" version="opset1">
+		<layer id="363" name="Subtract_11392" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5708,7 +5708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Broadcast_7391" type="Broadcast" version="opset3">
+		<layer id="364" name="Broadcast_11393" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -5724,7 +5724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="365" name="Concat_7395" type="Concat" version="opset1">
+		<layer id="365" name="Concat_11397" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -5743,7 +5743,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="366" name="Reshape_7396" type="Reshape" version="opset1">
+		<layer id="366" name="Reshape_11398" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -5890,7 +5890,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="374" name="Constant_7405" type="Const" version="opset1">
+		<layer id="374" name="Constant_11407" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -6009,7 +6009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="384" name="Constant_7585" type="Const" version="opset1">
+		<layer id="384" name="Constant_11587" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6017,7 +6017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="385" name="ShapeOf_7586" type="ShapeOf" version="opset3">
+		<layer id="385" name="ShapeOf_11588" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6030,7 +6030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="386" name="Broadcast_7587" type="Broadcast" version="opset3">
+		<layer id="386" name="Broadcast_11589" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6076,7 +6076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="388" name="Constant_7758" type="Const" version="opset1">
+		<layer id="388" name="Constant_11760" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -6192,7 +6192,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_7414" type="Const" version="opset1">
+		<layer id="398" name="Constant_11416" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -6200,7 +6200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="399" name="ShapeOf_7415" type="ShapeOf" version="opset3">
+		<layer id="399" name="ShapeOf_11417" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -6213,7 +6213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Broadcast_7416" type="Broadcast" version="opset3">
+		<layer id="400" name="Broadcast_11418" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -6259,7 +6259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="402" name="Constant_7754" type="Const" version="opset1">
+		<layer id="402" name="Constant_11756" type="Const" version="opset1">
 			<data element_type="i64" shape="4" offset="1223992" size="32" />
 			<output>
 				<port id="0" precision="I64">
@@ -23262,7 +23262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1730" name="Constant_8376" type="Const" version="opset1">
+		<layer id="1730" name="Constant_12378" type="Const" version="opset1">
 			<data element_type="i64" shape="5" offset="1225336" size="40" />
 			<output>
 				<port id="0" precision="I64">
@@ -23342,7 +23342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1737" name="Constant_38884" type="Const" version="opset1">
+		<layer id="1737" name="Constant_42886" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1225384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23354,7 +23354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1738" name="Convert_38885" type="Convert" version="opset1">
+		<layer id="1738" name="Convert_42887" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23375,7 +23375,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1739" name="Constant_38886" type="Const" version="opset1">
+		<layer id="1739" name="Constant_42888" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1232296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23443,15 +23443,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1742" name="onnx::Conv_1747" type="Const" version="opset1">
+		<layer id="1742" name="onnx::Conv_1771" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1232360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1747">
+				<port id="0" precision="FP32" names="onnx::Conv_1771">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1743" name="Constant_8383" type="Const" version="opset1">
+		<layer id="1743" name="Constant_12385" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23459,7 +23459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1744" name="ShapeOf_8389" type="ShapeOf" version="opset3">
+		<layer id="1744" name="ShapeOf_12391" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23472,7 +23472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1745" name="ShapeOf_8381" type="ShapeOf" version="opset3">
+		<layer id="1745" name="ShapeOf_12383" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23489,7 +23489,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1746" name="ShapeOf_8382" type="ShapeOf" version="opset3">
+		<layer id="1746" name="ShapeOf_12384" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23502,7 +23502,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1747" name="Constant_8384" type="Const" version="opset1">
+		<layer id="1747" name="Constant_12386" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23510,7 +23510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1748" name="Subtract_8385" type="Subtract" version="opset1">
+		<layer id="1748" name="Subtract_12387" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23526,7 +23526,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1749" name="Broadcast_8386" type="Broadcast" version="opset3">
+		<layer id="1749" name="Broadcast_12388" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23542,7 +23542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1750" name="Concat_8390" type="Concat" version="opset1">
+		<layer id="1750" name="Concat_12392" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23561,7 +23561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1751" name="Reshape_8391" type="Reshape" version="opset1">
+		<layer id="1751" name="Reshape_12393" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23678,7 +23678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1759" name="Constant_38888" type="Const" version="opset1">
+		<layer id="1759" name="Constant_42890" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1232428" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -23690,7 +23690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1760" name="Convert_38889" type="Convert" version="opset1">
+		<layer id="1760" name="Convert_42891" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -23711,7 +23711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1761" name="Constant_38890" type="Const" version="opset1">
+		<layer id="1761" name="Constant_42892" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1239340" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -23779,15 +23779,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1764" name="onnx::Conv_1750" type="Const" version="opset1">
+		<layer id="1764" name="onnx::Conv_1774" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1239404" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1750">
+				<port id="0" precision="FP32" names="onnx::Conv_1774">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1765" name="Constant_8399" type="Const" version="opset1">
+		<layer id="1765" name="Constant_12401" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23795,7 +23795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1766" name="ShapeOf_8405" type="ShapeOf" version="opset3">
+		<layer id="1766" name="ShapeOf_12407" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23808,7 +23808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1767" name="ShapeOf_8397" type="ShapeOf" version="opset3">
+		<layer id="1767" name="ShapeOf_12399" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -23825,7 +23825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1768" name="ShapeOf_8398" type="ShapeOf" version="opset3">
+		<layer id="1768" name="ShapeOf_12400" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -23838,7 +23838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1769" name="Constant_8400" type="Const" version="opset1">
+		<layer id="1769" name="Constant_12402" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -23846,7 +23846,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1770" name="Subtract_8401" type="Subtract" version="opset1">
+		<layer id="1770" name="Subtract_12403" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23862,7 +23862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1771" name="Broadcast_8402" type="Broadcast" version="opset3">
+		<layer id="1771" name="Broadcast_12404" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -23878,7 +23878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1772" name="Concat_8406" type="Concat" version="opset1">
+		<layer id="1772" name="Concat_12408" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -23897,7 +23897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1773" name="Reshape_8407" type="Reshape" version="opset1">
+		<layer id="1773" name="Reshape_12409" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24014,7 +24014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1781" name="Constant_38892" type="Const" version="opset1">
+		<layer id="1781" name="Constant_42894" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1239472" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -24026,7 +24026,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Convert_38893" type="Convert" version="opset1">
+		<layer id="1782" name="Convert_42895" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24047,7 +24047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1783" name="Constant_38894" type="Const" version="opset1">
+		<layer id="1783" name="Constant_42896" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1246384" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24115,15 +24115,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1786" name="onnx::Conv_1753" type="Const" version="opset1">
+		<layer id="1786" name="onnx::Conv_1777" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1246448" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1753">
+				<port id="0" precision="FP32" names="onnx::Conv_1777">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1787" name="Constant_8415" type="Const" version="opset1">
+		<layer id="1787" name="Constant_12417" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24131,7 +24131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1788" name="ShapeOf_8421" type="ShapeOf" version="opset3">
+		<layer id="1788" name="ShapeOf_12423" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24144,7 +24144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1789" name="ShapeOf_8413" type="ShapeOf" version="opset3">
+		<layer id="1789" name="ShapeOf_12415" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24161,7 +24161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1790" name="ShapeOf_8414" type="ShapeOf" version="opset3">
+		<layer id="1790" name="ShapeOf_12416" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24174,7 +24174,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1791" name="Constant_8416" type="Const" version="opset1">
+		<layer id="1791" name="Constant_12418" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24182,7 +24182,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1792" name="Subtract_8417" type="Subtract" version="opset1">
+		<layer id="1792" name="Subtract_12419" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24198,7 +24198,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Broadcast_8418" type="Broadcast" version="opset3">
+		<layer id="1793" name="Broadcast_12420" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24214,7 +24214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1794" name="Concat_8422" type="Concat" version="opset1">
+		<layer id="1794" name="Concat_12424" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24233,7 +24233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Reshape_8423" type="Reshape" version="opset1">
+		<layer id="1795" name="Reshape_12425" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24427,7 +24427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1809" name="Constant_38896" type="Const" version="opset1">
+		<layer id="1809" name="Constant_42898" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1246528" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -24439,7 +24439,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1810" name="Convert_38897" type="Convert" version="opset1">
+		<layer id="1810" name="Convert_42899" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24460,7 +24460,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1811" name="Constant_38898" type="Const" version="opset1">
+		<layer id="1811" name="Constant_42900" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1260352" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24528,15 +24528,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1814" name="onnx::Conv_1756" type="Const" version="opset1">
+		<layer id="1814" name="onnx::Conv_1780" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1260480" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1756">
+				<port id="0" precision="FP32" names="onnx::Conv_1780">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1815" name="Constant_8432" type="Const" version="opset1">
+		<layer id="1815" name="Constant_12434" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24544,7 +24544,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1816" name="ShapeOf_8438" type="ShapeOf" version="opset3">
+		<layer id="1816" name="ShapeOf_12440" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24557,7 +24557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1817" name="ShapeOf_8430" type="ShapeOf" version="opset3">
+		<layer id="1817" name="ShapeOf_12432" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24574,7 +24574,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1818" name="ShapeOf_8431" type="ShapeOf" version="opset3">
+		<layer id="1818" name="ShapeOf_12433" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24587,7 +24587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1819" name="Constant_8433" type="Const" version="opset1">
+		<layer id="1819" name="Constant_12435" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24595,7 +24595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1820" name="Subtract_8434" type="Subtract" version="opset1">
+		<layer id="1820" name="Subtract_12436" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24611,7 +24611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1821" name="Broadcast_8435" type="Broadcast" version="opset3">
+		<layer id="1821" name="Broadcast_12437" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24627,7 +24627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1822" name="Concat_8439" type="Concat" version="opset1">
+		<layer id="1822" name="Concat_12441" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24646,7 +24646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1823" name="Reshape_8440" type="Reshape" version="opset1">
+		<layer id="1823" name="Reshape_12442" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24763,7 +24763,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1831" name="Constant_38900" type="Const" version="opset1">
+		<layer id="1831" name="Constant_42902" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1260612" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -24775,7 +24775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1832" name="Convert_38901" type="Convert" version="opset1">
+		<layer id="1832" name="Convert_42903" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -24796,7 +24796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1833" name="Constant_38902" type="Const" version="opset1">
+		<layer id="1833" name="Constant_42904" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1288260" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -24864,15 +24864,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1836" name="onnx::Conv_1759" type="Const" version="opset1">
+		<layer id="1836" name="onnx::Conv_1783" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1288388" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1759">
+				<port id="0" precision="FP32" names="onnx::Conv_1783">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1837" name="Constant_8448" type="Const" version="opset1">
+		<layer id="1837" name="Constant_12450" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24880,7 +24880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1838" name="ShapeOf_8454" type="ShapeOf" version="opset3">
+		<layer id="1838" name="ShapeOf_12456" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24893,7 +24893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1839" name="ShapeOf_8446" type="ShapeOf" version="opset3">
+		<layer id="1839" name="ShapeOf_12448" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -24910,7 +24910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1840" name="ShapeOf_8447" type="ShapeOf" version="opset3">
+		<layer id="1840" name="ShapeOf_12449" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -24923,7 +24923,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1841" name="Constant_8449" type="Const" version="opset1">
+		<layer id="1841" name="Constant_12451" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -24931,7 +24931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1842" name="Subtract_8450" type="Subtract" version="opset1">
+		<layer id="1842" name="Subtract_12452" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24947,7 +24947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1843" name="Broadcast_8451" type="Broadcast" version="opset3">
+		<layer id="1843" name="Broadcast_12453" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -24963,7 +24963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1844" name="Concat_8455" type="Concat" version="opset1">
+		<layer id="1844" name="Concat_12457" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -24982,7 +24982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1845" name="Reshape_8456" type="Reshape" version="opset1">
+		<layer id="1845" name="Reshape_12458" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25079,7 +25079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1852" name="Constant_38904" type="Const" version="opset1">
+		<layer id="1852" name="Constant_42906" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1, 1" offset="1288524" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -25091,7 +25091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1853" name="Convert_38905" type="Convert" version="opset1">
+		<layer id="1853" name="Convert_42907" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25112,7 +25112,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1854" name="Constant_38906" type="Const" version="opset1">
+		<layer id="1854" name="Constant_42908" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1289036" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25180,15 +25180,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1857" name="onnx::Conv_1762" type="Const" version="opset1">
+		<layer id="1857" name="onnx::Conv_1786" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1289164" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1762">
+				<port id="0" precision="FP32" names="onnx::Conv_1786">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1858" name="Constant_8463" type="Const" version="opset1">
+		<layer id="1858" name="Constant_12465" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25196,7 +25196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1859" name="ShapeOf_8469" type="ShapeOf" version="opset3">
+		<layer id="1859" name="ShapeOf_12471" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25209,7 +25209,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1860" name="ShapeOf_8461" type="ShapeOf" version="opset3">
+		<layer id="1860" name="ShapeOf_12463" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25226,7 +25226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1861" name="ShapeOf_8462" type="ShapeOf" version="opset3">
+		<layer id="1861" name="ShapeOf_12464" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25239,7 +25239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1862" name="Constant_8464" type="Const" version="opset1">
+		<layer id="1862" name="Constant_12466" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25247,7 +25247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1863" name="Subtract_8465" type="Subtract" version="opset1">
+		<layer id="1863" name="Subtract_12467" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25263,7 +25263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1864" name="Broadcast_8466" type="Broadcast" version="opset3">
+		<layer id="1864" name="Broadcast_12468" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25279,7 +25279,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1865" name="Concat_8470" type="Concat" version="opset1">
+		<layer id="1865" name="Concat_12472" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25298,7 +25298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1866" name="Reshape_8471" type="Reshape" version="opset1">
+		<layer id="1866" name="Reshape_12473" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25492,7 +25492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1880" name="Constant_38908" type="Const" version="opset1">
+		<layer id="1880" name="Constant_42910" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1289308" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -25504,7 +25504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1881" name="Convert_38909" type="Convert" version="opset1">
+		<layer id="1881" name="Convert_42911" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25525,7 +25525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1882" name="Constant_38910" type="Const" version="opset1">
+		<layer id="1882" name="Constant_42912" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1330780" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25593,15 +25593,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1885" name="onnx::Conv_1765" type="Const" version="opset1">
+		<layer id="1885" name="onnx::Conv_1789" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1330972" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1765">
+				<port id="0" precision="FP32" names="onnx::Conv_1789">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_8480" type="Const" version="opset1">
+		<layer id="1886" name="Constant_12482" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25609,7 +25609,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1887" name="ShapeOf_8486" type="ShapeOf" version="opset3">
+		<layer id="1887" name="ShapeOf_12488" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25622,7 +25622,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="ShapeOf_8478" type="ShapeOf" version="opset3">
+		<layer id="1888" name="ShapeOf_12480" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25639,7 +25639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1889" name="ShapeOf_8479" type="ShapeOf" version="opset3">
+		<layer id="1889" name="ShapeOf_12481" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25652,7 +25652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1890" name="Constant_8481" type="Const" version="opset1">
+		<layer id="1890" name="Constant_12483" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25660,7 +25660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Subtract_8482" type="Subtract" version="opset1">
+		<layer id="1891" name="Subtract_12484" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25676,7 +25676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1892" name="Broadcast_8483" type="Broadcast" version="opset3">
+		<layer id="1892" name="Broadcast_12485" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -25692,7 +25692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Concat_8487" type="Concat" version="opset1">
+		<layer id="1893" name="Concat_12489" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -25711,7 +25711,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1894" name="Reshape_8488" type="Reshape" version="opset1">
+		<layer id="1894" name="Reshape_12490" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25828,7 +25828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1902" name="Constant_38912" type="Const" version="opset1">
+		<layer id="1902" name="Constant_42914" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 48, 3, 3, 3" offset="1331168" size="62208" />
 			<output>
 				<port id="0" precision="I8">
@@ -25840,7 +25840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1903" name="Convert_38913" type="Convert" version="opset1">
+		<layer id="1903" name="Convert_42915" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -25861,7 +25861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1904" name="Constant_38914" type="Const" version="opset1">
+		<layer id="1904" name="Constant_42916" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1393376" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -25929,15 +25929,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1907" name="onnx::Conv_1768" type="Const" version="opset1">
+		<layer id="1907" name="onnx::Conv_1792" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1393568" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1768">
+				<port id="0" precision="FP32" names="onnx::Conv_1792">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1908" name="Constant_8496" type="Const" version="opset1">
+		<layer id="1908" name="Constant_12498" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25945,7 +25945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1909" name="ShapeOf_8502" type="ShapeOf" version="opset3">
+		<layer id="1909" name="ShapeOf_12504" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25958,7 +25958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1910" name="ShapeOf_8494" type="ShapeOf" version="opset3">
+		<layer id="1910" name="ShapeOf_12496" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -25975,7 +25975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1911" name="ShapeOf_8495" type="ShapeOf" version="opset3">
+		<layer id="1911" name="ShapeOf_12497" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -25988,7 +25988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1912" name="Constant_8497" type="Const" version="opset1">
+		<layer id="1912" name="Constant_12499" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -25996,7 +25996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1913" name="Subtract_8498" type="Subtract" version="opset1">
+		<layer id="1913" name="Subtract_12500" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26012,7 +26012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1914" name="Broadcast_8499" type="Broadcast" version="opset3">
+		<layer id="1914" name="Broadcast_12501" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26028,7 +26028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1915" name="Concat_8503" type="Concat" version="opset1">
+		<layer id="1915" name="Concat_12505" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26047,7 +26047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1916" name="Reshape_8504" type="Reshape" version="opset1">
+		<layer id="1916" name="Reshape_12506" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26144,7 +26144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1923" name="Constant_38916" type="Const" version="opset1">
+		<layer id="1923" name="Constant_42918" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 1, 1, 1" offset="1393768" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -26156,7 +26156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1924" name="Convert_38917" type="Convert" version="opset1">
+		<layer id="1924" name="Convert_42919" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26177,7 +26177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1925" name="Constant_38918" type="Const" version="opset1">
+		<layer id="1925" name="Constant_42920" type="Const" version="opset1">
 			<data element_type="f32" shape="48, 1, 1, 1, 1" offset="1395304" size="192" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26245,15 +26245,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1928" name="onnx::Conv_1771" type="Const" version="opset1">
+		<layer id="1928" name="onnx::Conv_1795" type="Const" version="opset1">
 			<data element_type="f32" shape="48" offset="1395496" size="192" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1771">
+				<port id="0" precision="FP32" names="onnx::Conv_1795">
 					<dim>48</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1929" name="Constant_8511" type="Const" version="opset1">
+		<layer id="1929" name="Constant_12513" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26261,7 +26261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1930" name="ShapeOf_8517" type="ShapeOf" version="opset3">
+		<layer id="1930" name="ShapeOf_12519" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26274,7 +26274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1931" name="ShapeOf_8509" type="ShapeOf" version="opset3">
+		<layer id="1931" name="ShapeOf_12511" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26291,7 +26291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1932" name="ShapeOf_8510" type="ShapeOf" version="opset3">
+		<layer id="1932" name="ShapeOf_12512" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -26304,7 +26304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1933" name="Constant_8512" type="Const" version="opset1">
+		<layer id="1933" name="Constant_12514" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -26312,7 +26312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1934" name="Subtract_8513" type="Subtract" version="opset1">
+		<layer id="1934" name="Subtract_12515" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26328,7 +26328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1935" name="Broadcast_8514" type="Broadcast" version="opset3">
+		<layer id="1935" name="Broadcast_12516" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -26344,7 +26344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1936" name="Concat_8518" type="Concat" version="opset1">
+		<layer id="1936" name="Concat_12520" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -26363,7 +26363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1937" name="Reshape_8519" type="Reshape" version="opset1">
+		<layer id="1937" name="Reshape_12521" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -26557,7 +26557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1951" name="Constant_38920" type="Const" version="opset1">
+		<layer id="1951" name="Constant_42922" type="Const" version="opset1">
 			<data element_type="i8" shape="48, 32, 3, 3, 3" offset="1395700" size="41472" />
 			<output>
 				<port id="0" precision="I8">
@@ -26569,7 +26569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1952" name="Convert_38921" type="Convert" version="opset1">
+		<layer id="1952" name="Convert_42923" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26590,7 +26590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1953" name="Constant_38922" type="Const" version="opset1">
+		<layer id="1953" name="Constant_42924" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 32, 1, 1, 1" offset="1437172" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26735,7 +26735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1962" name="Constant_38924" type="Const" version="opset1">
+		<layer id="1962" name="Constant_42926" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 3, 3, 3" offset="1437300" size="55296" />
 			<output>
 				<port id="0" precision="I8">
@@ -26747,7 +26747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1963" name="Convert_38925" type="Convert" version="opset1">
+		<layer id="1963" name="Convert_42927" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26768,7 +26768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1964" name="Constant_38926" type="Const" version="opset1">
+		<layer id="1964" name="Constant_42928" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1492596" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26885,7 +26885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1972" name="Constant_38928" type="Const" version="opset1">
+		<layer id="1972" name="Constant_42930" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1492732" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -26897,7 +26897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1973" name="Convert_38929" type="Convert" version="opset1">
+		<layer id="1973" name="Convert_42931" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -26918,7 +26918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1974" name="Constant_38930" type="Const" version="opset1">
+		<layer id="1974" name="Constant_42932" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1520380" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -26986,15 +26986,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1977" name="onnx::Conv_1774" type="Const" version="opset1">
+		<layer id="1977" name="onnx::Conv_1798" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1520508" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1774">
+				<port id="0" precision="FP32" names="onnx::Conv_1798">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1978" name="Constant_8534" type="Const" version="opset1">
+		<layer id="1978" name="Constant_12536" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27002,7 +27002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="ShapeOf_8540" type="ShapeOf" version="opset3">
+		<layer id="1979" name="ShapeOf_12542" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27015,7 +27015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1980" name="ShapeOf_8532" type="ShapeOf" version="opset3">
+		<layer id="1980" name="ShapeOf_12534" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27032,7 +27032,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="ShapeOf_8533" type="ShapeOf" version="opset3">
+		<layer id="1981" name="ShapeOf_12535" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27045,7 +27045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1982" name="Constant_8535" type="Const" version="opset1">
+		<layer id="1982" name="Constant_12537" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27053,7 +27053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1983" name="Subtract_8536" type="Subtract" version="opset1">
+		<layer id="1983" name="Subtract_12538" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27069,7 +27069,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Broadcast_8537" type="Broadcast" version="opset3">
+		<layer id="1984" name="Broadcast_12539" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27085,7 +27085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1985" name="Concat_8541" type="Concat" version="opset1">
+		<layer id="1985" name="Concat_12543" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27104,7 +27104,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Reshape_8542" type="Reshape" version="opset1">
+		<layer id="1986" name="Reshape_12544" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27221,7 +27221,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1994" name="Constant_38932" type="Const" version="opset1">
+		<layer id="1994" name="Constant_42934" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3, 3" offset="1520640" size="27648" />
 			<output>
 				<port id="0" precision="I8">
@@ -27233,7 +27233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1995" name="Convert_38933" type="Convert" version="opset1">
+		<layer id="1995" name="Convert_42935" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27254,7 +27254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1996" name="Constant_38934" type="Const" version="opset1">
+		<layer id="1996" name="Constant_42936" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1, 1" offset="1548288" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27322,15 +27322,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1999" name="onnx::Conv_1777" type="Const" version="opset1">
+		<layer id="1999" name="onnx::Conv_1801" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="1548416" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1777">
+				<port id="0" precision="FP32" names="onnx::Conv_1801">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2000" name="Constant_8550" type="Const" version="opset1">
+		<layer id="2000" name="Constant_12552" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27338,7 +27338,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2001" name="ShapeOf_8556" type="ShapeOf" version="opset3">
+		<layer id="2001" name="ShapeOf_12558" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27351,7 +27351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2002" name="ShapeOf_8548" type="ShapeOf" version="opset3">
+		<layer id="2002" name="ShapeOf_12550" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27368,7 +27368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2003" name="ShapeOf_8549" type="ShapeOf" version="opset3">
+		<layer id="2003" name="ShapeOf_12551" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -27381,7 +27381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2004" name="Constant_8551" type="Const" version="opset1">
+		<layer id="2004" name="Constant_12553" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -27389,7 +27389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2005" name="Subtract_8552" type="Subtract" version="opset1">
+		<layer id="2005" name="Subtract_12554" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27405,7 +27405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2006" name="Broadcast_8553" type="Broadcast" version="opset3">
+		<layer id="2006" name="Broadcast_12555" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -27421,7 +27421,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2007" name="Concat_8557" type="Concat" version="opset1">
+		<layer id="2007" name="Concat_12559" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -27440,7 +27440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2008" name="Reshape_8558" type="Reshape" version="opset1">
+		<layer id="2008" name="Reshape_12560" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -27634,7 +27634,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2022" name="Constant_38936" type="Const" version="opset1">
+		<layer id="2022" name="Constant_42938" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3, 3" offset="1548556" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27646,7 +27646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2023" name="Convert_38937" type="Convert" version="opset1">
+		<layer id="2023" name="Convert_42939" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27667,7 +27667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2024" name="Constant_38938" type="Const" version="opset1">
+		<layer id="2024" name="Constant_42940" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1, 1" offset="1562380" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27812,7 +27812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2033" name="Constant_38940" type="Const" version="opset1">
+		<layer id="2033" name="Constant_42942" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3, 3" offset="1562444" size="13824" />
 			<output>
 				<port id="0" precision="I8">
@@ -27824,7 +27824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2034" name="Convert_38941" type="Convert" version="opset1">
+		<layer id="2034" name="Convert_42943" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27845,7 +27845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2035" name="Constant_38942" type="Const" version="opset1">
+		<layer id="2035" name="Constant_42944" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1576268" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -27962,7 +27962,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2043" name="Constant_38944" type="Const" version="opset1">
+		<layer id="2043" name="Constant_42946" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1576340" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -27974,7 +27974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2044" name="Convert_38945" type="Convert" version="opset1">
+		<layer id="2044" name="Convert_42947" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -27995,7 +27995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2045" name="Constant_38946" type="Const" version="opset1">
+		<layer id="2045" name="Constant_42948" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1583252" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28063,15 +28063,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2048" name="onnx::Conv_1780" type="Const" version="opset1">
+		<layer id="2048" name="onnx::Conv_1804" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1583316" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1780">
+				<port id="0" precision="FP32" names="onnx::Conv_1804">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2049" name="Constant_8573" type="Const" version="opset1">
+		<layer id="2049" name="Constant_12575" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28079,7 +28079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2050" name="ShapeOf_8579" type="ShapeOf" version="opset3">
+		<layer id="2050" name="ShapeOf_12581" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28092,7 +28092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2051" name="ShapeOf_8571" type="ShapeOf" version="opset3">
+		<layer id="2051" name="ShapeOf_12573" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28109,7 +28109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2052" name="ShapeOf_8572" type="ShapeOf" version="opset3">
+		<layer id="2052" name="ShapeOf_12574" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28122,7 +28122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2053" name="Constant_8574" type="Const" version="opset1">
+		<layer id="2053" name="Constant_12576" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28130,7 +28130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2054" name="Subtract_8575" type="Subtract" version="opset1">
+		<layer id="2054" name="Subtract_12577" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28146,7 +28146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2055" name="Broadcast_8576" type="Broadcast" version="opset3">
+		<layer id="2055" name="Broadcast_12578" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28162,7 +28162,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2056" name="Concat_8580" type="Concat" version="opset1">
+		<layer id="2056" name="Concat_12582" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28181,7 +28181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2057" name="Reshape_8581" type="Reshape" version="opset1">
+		<layer id="2057" name="Reshape_12583" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28298,7 +28298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2065" name="Constant_38948" type="Const" version="opset1">
+		<layer id="2065" name="Constant_42950" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3, 3" offset="1583384" size="6912" />
 			<output>
 				<port id="0" precision="I8">
@@ -28310,7 +28310,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2066" name="Convert_38949" type="Convert" version="opset1">
+		<layer id="2066" name="Convert_42951" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -28331,7 +28331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2067" name="Constant_38950" type="Const" version="opset1">
+		<layer id="2067" name="Constant_42952" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1, 1" offset="1590296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -28399,15 +28399,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2070" name="onnx::Conv_1783" type="Const" version="opset1">
+		<layer id="2070" name="onnx::Conv_1807" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="1590360" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1783">
+				<port id="0" precision="FP32" names="onnx::Conv_1807">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2071" name="Constant_8589" type="Const" version="opset1">
+		<layer id="2071" name="Constant_12591" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28415,7 +28415,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="ShapeOf_8595" type="ShapeOf" version="opset3">
+		<layer id="2072" name="ShapeOf_12597" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28428,7 +28428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2073" name="ShapeOf_8587" type="ShapeOf" version="opset3">
+		<layer id="2073" name="ShapeOf_12589" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28445,7 +28445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="ShapeOf_8588" type="ShapeOf" version="opset3">
+		<layer id="2074" name="ShapeOf_12590" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28458,7 +28458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2075" name="Constant_8590" type="Const" version="opset1">
+		<layer id="2075" name="Constant_12592" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28466,7 +28466,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2076" name="Subtract_8591" type="Subtract" version="opset1">
+		<layer id="2076" name="Subtract_12593" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28482,7 +28482,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Broadcast_8592" type="Broadcast" version="opset3">
+		<layer id="2077" name="Broadcast_12594" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28498,7 +28498,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2078" name="Concat_8596" type="Concat" version="opset1">
+		<layer id="2078" name="Concat_12598" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -28517,7 +28517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Reshape_8597" type="Reshape" version="opset1">
+		<layer id="2079" name="Reshape_12599" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -28832,7 +28832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2102" name="Constant_8611" type="Const" version="opset1">
+		<layer id="2102" name="Constant_12613" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28840,7 +28840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2103" name="ShapeOf_8612" type="ShapeOf" version="opset3">
+		<layer id="2103" name="ShapeOf_12614" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28853,7 +28853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2104" name="Broadcast_8613" type="Broadcast" version="opset3">
+		<layer id="2104" name="Broadcast_12615" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -28869,7 +28869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2105" name="Constant_8617" type="Const" version="opset1">
+		<layer id="2105" name="Constant_12619" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28965,7 +28965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2113" name="Constant_8624" type="Const" version="opset1">
+		<layer id="2113" name="Constant_12626" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -28973,7 +28973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2114" name="ShapeOf_8625" type="ShapeOf" version="opset3">
+		<layer id="2114" name="ShapeOf_12627" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -28986,7 +28986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2115" name="Broadcast_8626" type="Broadcast" version="opset3">
+		<layer id="2115" name="Broadcast_12628" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29002,7 +29002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2116" name="Constant_8630" type="Const" version="opset1">
+		<layer id="2116" name="Constant_12632" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="1223984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29079,7 +29079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2120" name="Constant_8635" type="Const" version="opset1">
+		<layer id="2120" name="Constant_12637" type="Const" version="opset1">
 			<data element_type="i64" shape="7" offset="1604296" size="56" />
 			<output>
 				<port id="0" precision="I64">
@@ -29149,7 +29149,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2125" name="Constant_8641" type="Const" version="opset1">
+		<layer id="2125" name="Constant_12643" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29157,7 +29157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2126" name="ShapeOf_8642" type="ShapeOf" version="opset3">
+		<layer id="2126" name="ShapeOf_12644" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29170,7 +29170,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2127" name="Broadcast_8643" type="Broadcast" version="opset3">
+		<layer id="2127" name="Broadcast_12645" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29303,7 +29303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2136" name="Constant_8655" type="Const" version="opset1">
+		<layer id="2136" name="Constant_12657" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29311,7 +29311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2137" name="ShapeOf_8656" type="ShapeOf" version="opset3">
+		<layer id="2137" name="ShapeOf_12658" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29324,7 +29324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2138" name="Broadcast_8657" type="Broadcast" version="opset3">
+		<layer id="2138" name="Broadcast_12659" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29396,7 +29396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2144" name="Constant_8665" type="Const" version="opset1">
+		<layer id="2144" name="Constant_12667" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29404,7 +29404,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2145" name="ShapeOf_8666" type="ShapeOf" version="opset3">
+		<layer id="2145" name="ShapeOf_12668" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29417,7 +29417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2146" name="Broadcast_8667" type="Broadcast" version="opset3">
+		<layer id="2146" name="Broadcast_12669" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29542,7 +29542,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_8679" type="Const" version="opset1">
+		<layer id="2154" name="Constant_12681" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29550,7 +29550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2155" name="ShapeOf_8680" type="ShapeOf" version="opset3">
+		<layer id="2155" name="ShapeOf_12682" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29563,7 +29563,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Broadcast_8681" type="Broadcast" version="opset3">
+		<layer id="2156" name="Broadcast_12683" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29635,7 +29635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2162" name="Constant_8689" type="Const" version="opset1">
+		<layer id="2162" name="Constant_12691" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29643,7 +29643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2163" name="ShapeOf_8690" type="ShapeOf" version="opset3">
+		<layer id="2163" name="ShapeOf_12692" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29656,7 +29656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2164" name="Broadcast_8691" type="Broadcast" version="opset3">
+		<layer id="2164" name="Broadcast_12693" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29746,10 +29746,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2169" name="onnx::Conv_1785" type="Const" version="opset1">
+		<layer id="2169" name="onnx::Conv_1809" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 16, 1, 1, 1" offset="1604352" size="512" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1785">
+				<port id="0" precision="FP32" names="onnx::Conv_1809">
 					<dim>8</dim>
 					<dim>16</dim>
 					<dim>1</dim>
@@ -29786,15 +29786,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2171" name="onnx::Conv_1786" type="Const" version="opset1">
+		<layer id="2171" name="onnx::Conv_1810" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="1604864" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_1786">
+				<port id="0" precision="FP32" names="onnx::Conv_1810">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_8704" type="Const" version="opset1">
+		<layer id="2172" name="Constant_12706" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="928" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29802,7 +29802,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2173" name="ShapeOf_8710" type="ShapeOf" version="opset3">
+		<layer id="2173" name="ShapeOf_12712" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29815,7 +29815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="ShapeOf_8702" type="ShapeOf" version="opset3">
+		<layer id="2174" name="ShapeOf_12704" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -29832,7 +29832,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2175" name="ShapeOf_8703" type="ShapeOf" version="opset3">
+		<layer id="2175" name="ShapeOf_12705" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -29845,7 +29845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2176" name="Constant_8705" type="Const" version="opset1">
+		<layer id="2176" name="Constant_12707" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="936" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -29853,7 +29853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2177" name="Subtract_8706" type="Subtract" version="opset1">
+		<layer id="2177" name="Subtract_12708" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29869,7 +29869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2178" name="Broadcast_8707" type="Broadcast" version="opset3">
+		<layer id="2178" name="Broadcast_12709" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -29885,7 +29885,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2179" name="Concat_8711" type="Concat" version="opset1">
+		<layer id="2179" name="Concat_12713" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -29904,7 +29904,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2180" name="Reshape_8712" type="Reshape" version="opset1">
+		<layer id="2180" name="Reshape_12714" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -32628,7 +32628,7 @@
 			<dsm.input_range value="0..255" />
 			<dsm.matchability_lowpass value="1" />
 			<dsm.max_disparity value="192" />
-			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 690.5, &quot;fixed_bytes&quot;: 76083200, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 5548477}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 459.4, &quot;fixed_bytes&quot;: 98126}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 733.0, &quot;fixed_bytes&quot;: 46926982}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1155.2, &quot;fixed_bytes&quot;: 168509974, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 241.0, &quot;fixed_bytes&quot;: 205089747}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 5521}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 676.6, &quot;fixed_bytes&quot;: 204235108}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1327.6, &quot;fixed_bytes&quot;: 179555818, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 215.1, &quot;fixed_bytes&quot;: 224890702}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 256.7, &quot;fixed_bytes&quot;: 2315}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 639.6, &quot;fixed_bytes&quot;: 224400250}}}}" />
+			<dsm.memory value="{&quot;cpu-fp32&quot;: {&quot;bytes_per_px&quot;: 721.2, &quot;fixed_bytes&quot;: 58259011, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 39.0, &quot;fixed_bytes&quot;: 6140616}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 461.1, &quot;fixed_bytes&quot;: 0}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 785.8, &quot;fixed_bytes&quot;: 22876338}}}, &quot;openvino-bf16&quot;: {&quot;bytes_per_px&quot;: 1157.8, &quot;fixed_bytes&quot;: 167070319, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 212.8, &quot;fixed_bytes&quot;: 202866154}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 251.1, &quot;fixed_bytes&quot;: 820447}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 642.9, &quot;fixed_bytes&quot;: 202092188}}}, &quot;openvino-fp32&quot;: {&quot;bytes_per_px&quot;: 1323.5, &quot;fixed_bytes&quot;: 184539403, &quot;phases&quot;: {&quot;held&quot;: {&quot;bytes_per_px&quot;: 193.0, &quot;fixed_bytes&quot;: 231651773}, &quot;match&quot;: {&quot;bytes_per_px&quot;: 244.7, &quot;fixed_bytes&quot;: 35974}, &quot;other&quot;: {&quot;bytes_per_px&quot;: 626.9, &quot;fixed_bytes&quot;: 228556622}}}}" />
 			<dsm.normalisation value="(x/256 - mean_bgr(0.406, 0.456, 0.485)) / (std_bgr(0.225, 0.224, 0.229) + 1e-08)" />
 			<dsm.refine_iterations value="24" />
 			<dsm.softargmin_window value="12" />

@@ -266,10 +266,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="onnx::Conv_5655" type="Const" version="opset1">
+		<layer id="21" name="onnx::Conv_5679" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 5, 3, 3" offset="36" size="2880" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5655">
+				<port id="0" precision="FP32" names="onnx::Conv_5679">
 					<dim>16</dim>
 					<dim>5</dim>
 					<dim>3</dim>
@@ -302,15 +302,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="onnx::Conv_5656" type="Const" version="opset1">
+		<layer id="23" name="onnx::Conv_5680" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="2916" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5656">
+				<port id="0" precision="FP32" names="onnx::Conv_5680">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="Constant_42124" type="Const" version="opset1">
+		<layer id="24" name="Constant_46126" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -318,7 +318,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="ShapeOf_42130" type="ShapeOf" version="opset3">
+		<layer id="25" name="ShapeOf_46132" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -331,7 +331,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="ShapeOf_42122" type="ShapeOf" version="opset3">
+		<layer id="26" name="ShapeOf_46124" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -347,7 +347,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="ShapeOf_42123" type="ShapeOf" version="opset3">
+		<layer id="27" name="ShapeOf_46125" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -360,7 +360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Constant_42125" type="Const" version="opset1">
+		<layer id="28" name="Constant_46127" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -368,7 +368,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Subtract_42126" type="Subtract" version="opset1">
+		<layer id="29" name="Subtract_46128" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -384,7 +384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="30" name="Broadcast_42127" type="Broadcast" version="opset3">
+		<layer id="30" name="Broadcast_46129" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -400,7 +400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="31" name="Concat_42131" type="Concat" version="opset1">
+		<layer id="31" name="Concat_46133" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -419,7 +419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="32" name="Reshape_42132" type="Reshape" version="opset1">
+		<layer id="32" name="Reshape_46134" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -528,7 +528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Constant_101590" type="Const" version="opset1">
+		<layer id="40" name="Constant_105592" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3004" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -539,7 +539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="41" name="Convert_101591" type="Convert" version="opset1">
+		<layer id="41" name="Convert_105593" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -558,7 +558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="42" name="Constant_101592" type="Const" version="opset1">
+		<layer id="42" name="Constant_105594" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="5308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -619,15 +619,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="onnx::Conv_5659" type="Const" version="opset1">
+		<layer id="45" name="onnx::Conv_5683" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="5372" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5659">
+				<port id="0" precision="FP32" names="onnx::Conv_5683">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="Constant_42140" type="Const" version="opset1">
+		<layer id="46" name="Constant_46142" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -635,7 +635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_42146" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_46148" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -648,7 +648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="ShapeOf_42138" type="ShapeOf" version="opset3">
+		<layer id="48" name="ShapeOf_46140" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -664,7 +664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="ShapeOf_42139" type="ShapeOf" version="opset3">
+		<layer id="49" name="ShapeOf_46141" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -677,7 +677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Constant_42141" type="Const" version="opset1">
+		<layer id="50" name="Constant_46143" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -685,7 +685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Subtract_42142" type="Subtract" version="opset1">
+		<layer id="51" name="Subtract_46144" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -701,7 +701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Broadcast_42143" type="Broadcast" version="opset3">
+		<layer id="52" name="Broadcast_46145" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -717,7 +717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Concat_42147" type="Concat" version="opset1">
+		<layer id="53" name="Concat_46149" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -736,7 +736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Reshape_42148" type="Reshape" version="opset1">
+		<layer id="54" name="Reshape_46150" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -845,7 +845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_101594" type="Const" version="opset1">
+		<layer id="62" name="Constant_105596" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="5440" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -856,7 +856,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Convert_101595" type="Convert" version="opset1">
+		<layer id="63" name="Convert_105597" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -875,7 +875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Constant_101596" type="Const" version="opset1">
+		<layer id="64" name="Constant_105598" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="7744" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -936,15 +936,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="onnx::Conv_5662" type="Const" version="opset1">
+		<layer id="67" name="onnx::Conv_5686" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="7808" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5662">
+				<port id="0" precision="FP32" names="onnx::Conv_5686">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="Constant_42156" type="Const" version="opset1">
+		<layer id="68" name="Constant_46158" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -952,7 +952,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="ShapeOf_42162" type="ShapeOf" version="opset3">
+		<layer id="69" name="ShapeOf_46164" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -965,7 +965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="ShapeOf_42154" type="ShapeOf" version="opset3">
+		<layer id="70" name="ShapeOf_46156" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -981,7 +981,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="ShapeOf_42155" type="ShapeOf" version="opset3">
+		<layer id="71" name="ShapeOf_46157" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -994,7 +994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Constant_42157" type="Const" version="opset1">
+		<layer id="72" name="Constant_46159" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1002,7 +1002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Subtract_42158" type="Subtract" version="opset1">
+		<layer id="73" name="Subtract_46160" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1018,7 +1018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="Broadcast_42159" type="Broadcast" version="opset3">
+		<layer id="74" name="Broadcast_46161" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1034,7 +1034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="75" name="Concat_42163" type="Concat" version="opset1">
+		<layer id="75" name="Concat_46165" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1053,7 +1053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Reshape_42164" type="Reshape" version="opset1">
+		<layer id="76" name="Reshape_46166" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1234,7 +1234,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="Constant_101598" type="Const" version="opset1">
+		<layer id="90" name="Constant_105600" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="7888" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1245,7 +1245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="91" name="Convert_101599" type="Convert" version="opset1">
+		<layer id="91" name="Convert_105601" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1264,7 +1264,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="92" name="Constant_101600" type="Const" version="opset1">
+		<layer id="92" name="Constant_105602" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="12496" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1325,15 +1325,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="onnx::Conv_5665" type="Const" version="opset1">
+		<layer id="95" name="onnx::Conv_5689" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="12624" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5665">
+				<port id="0" precision="FP32" names="onnx::Conv_5689">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="Constant_42173" type="Const" version="opset1">
+		<layer id="96" name="Constant_46175" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1341,7 +1341,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="ShapeOf_42179" type="ShapeOf" version="opset3">
+		<layer id="97" name="ShapeOf_46181" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1354,7 +1354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="ShapeOf_42171" type="ShapeOf" version="opset3">
+		<layer id="98" name="ShapeOf_46173" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1370,7 +1370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="ShapeOf_42172" type="ShapeOf" version="opset3">
+		<layer id="99" name="ShapeOf_46174" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1383,7 +1383,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Constant_42174" type="Const" version="opset1">
+		<layer id="100" name="Constant_46176" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1391,7 +1391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="101" name="Subtract_42175" type="Subtract" version="opset1">
+		<layer id="101" name="Subtract_46177" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1407,7 +1407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="Broadcast_42176" type="Broadcast" version="opset3">
+		<layer id="102" name="Broadcast_46178" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1423,7 +1423,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="103" name="Concat_42180" type="Concat" version="opset1">
+		<layer id="103" name="Concat_46182" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1442,7 +1442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="104" name="Reshape_42181" type="Reshape" version="opset1">
+		<layer id="104" name="Reshape_46183" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1551,7 +1551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Constant_101602" type="Const" version="opset1">
+		<layer id="112" name="Constant_105604" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="12756" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1562,7 +1562,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="113" name="Convert_101603" type="Convert" version="opset1">
+		<layer id="113" name="Convert_105605" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1581,7 +1581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="114" name="Constant_101604" type="Const" version="opset1">
+		<layer id="114" name="Constant_105606" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21972" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1642,15 +1642,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="onnx::Conv_5668" type="Const" version="opset1">
+		<layer id="117" name="onnx::Conv_5692" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22100" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5668">
+				<port id="0" precision="FP32" names="onnx::Conv_5692">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="Constant_42189" type="Const" version="opset1">
+		<layer id="118" name="Constant_46191" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1658,7 +1658,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_42195" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_46197" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1671,7 +1671,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="ShapeOf_42187" type="ShapeOf" version="opset3">
+		<layer id="120" name="ShapeOf_46189" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1687,7 +1687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="ShapeOf_42188" type="ShapeOf" version="opset3">
+		<layer id="121" name="ShapeOf_46190" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1700,7 +1700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Constant_42190" type="Const" version="opset1">
+		<layer id="122" name="Constant_46192" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1708,7 +1708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Subtract_42191" type="Subtract" version="opset1">
+		<layer id="123" name="Subtract_46193" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1724,7 +1724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Broadcast_42192" type="Broadcast" version="opset3">
+		<layer id="124" name="Broadcast_46194" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1740,7 +1740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="125" name="Concat_42196" type="Concat" version="opset1">
+		<layer id="125" name="Concat_46198" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1759,7 +1759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="126" name="Reshape_42197" type="Reshape" version="opset1">
+		<layer id="126" name="Reshape_46199" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1850,7 +1850,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="Constant_101606" type="Const" version="opset1">
+		<layer id="133" name="Constant_105608" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="22236" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1861,7 +1861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="134" name="Convert_101607" type="Convert" version="opset1">
+		<layer id="134" name="Convert_105609" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1880,7 +1880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="135" name="Constant_101608" type="Const" version="opset1">
+		<layer id="135" name="Constant_105610" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="22748" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1941,15 +1941,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="onnx::Conv_5671" type="Const" version="opset1">
+		<layer id="138" name="onnx::Conv_5695" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22876" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5671">
+				<port id="0" precision="FP32" names="onnx::Conv_5695">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Constant_42204" type="Const" version="opset1">
+		<layer id="139" name="Constant_46206" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1957,7 +1957,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="ShapeOf_42210" type="ShapeOf" version="opset3">
+		<layer id="140" name="ShapeOf_46212" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1970,7 +1970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="ShapeOf_42202" type="ShapeOf" version="opset3">
+		<layer id="141" name="ShapeOf_46204" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1986,7 +1986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="ShapeOf_42203" type="ShapeOf" version="opset3">
+		<layer id="142" name="ShapeOf_46205" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1999,7 +1999,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Constant_42205" type="Const" version="opset1">
+		<layer id="143" name="Constant_46207" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2007,7 +2007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Subtract_42206" type="Subtract" version="opset1">
+		<layer id="144" name="Subtract_46208" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2023,7 +2023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Broadcast_42207" type="Broadcast" version="opset3">
+		<layer id="145" name="Broadcast_46209" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2039,7 +2039,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="146" name="Concat_42211" type="Concat" version="opset1">
+		<layer id="146" name="Concat_46213" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2058,7 +2058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="147" name="Reshape_42212" type="Reshape" version="opset1">
+		<layer id="147" name="Reshape_46214" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2239,7 +2239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="Constant_101610" type="Const" version="opset1">
+		<layer id="161" name="Constant_105612" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="23016" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2250,7 +2250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Convert_101611" type="Convert" version="opset1">
+		<layer id="162" name="Convert_105613" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2269,7 +2269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Constant_101612" type="Const" version="opset1">
+		<layer id="163" name="Constant_105614" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="27624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2402,7 +2402,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_101614" type="Const" version="opset1">
+		<layer id="172" name="Constant_105616" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3" offset="27688" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2413,7 +2413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="173" name="Convert_101615" type="Convert" version="opset1">
+		<layer id="173" name="Convert_105617" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2432,7 +2432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="174" name="Constant_101616" type="Const" version="opset1">
+		<layer id="174" name="Constant_105618" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="32296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2540,7 +2540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_101618" type="Const" version="opset1">
+		<layer id="182" name="Constant_105620" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="32368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2551,7 +2551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="183" name="Convert_101619" type="Convert" version="opset1">
+		<layer id="183" name="Convert_105621" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2570,7 +2570,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="184" name="Constant_101620" type="Const" version="opset1">
+		<layer id="184" name="Constant_105622" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="34672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2631,15 +2631,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="onnx::Conv_5674" type="Const" version="opset1">
+		<layer id="187" name="onnx::Conv_5698" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="34736" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5674">
+				<port id="0" precision="FP32" names="onnx::Conv_5698">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="Constant_42227" type="Const" version="opset1">
+		<layer id="188" name="Constant_46229" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2647,7 +2647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_42233" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_46235" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2660,7 +2660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="ShapeOf_42225" type="ShapeOf" version="opset3">
+		<layer id="190" name="ShapeOf_46227" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2676,7 +2676,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="ShapeOf_42226" type="ShapeOf" version="opset3">
+		<layer id="191" name="ShapeOf_46228" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2689,7 +2689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Constant_42228" type="Const" version="opset1">
+		<layer id="192" name="Constant_46230" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2697,7 +2697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Subtract_42229" type="Subtract" version="opset1">
+		<layer id="193" name="Subtract_46231" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2713,7 +2713,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Broadcast_42230" type="Broadcast" version="opset3">
+		<layer id="194" name="Broadcast_46232" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2729,7 +2729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="195" name="Concat_42234" type="Concat" version="opset1">
+		<layer id="195" name="Concat_46236" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2748,7 +2748,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="196" name="Reshape_42235" type="Reshape" version="opset1">
+		<layer id="196" name="Reshape_46237" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2857,7 +2857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_101622" type="Const" version="opset1">
+		<layer id="204" name="Constant_105624" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="34804" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2868,7 +2868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_101623" type="Convert" version="opset1">
+		<layer id="205" name="Convert_105625" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2887,7 +2887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_101624" type="Const" version="opset1">
+		<layer id="206" name="Constant_105626" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="37108" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2948,15 +2948,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="onnx::Conv_5677" type="Const" version="opset1">
+		<layer id="209" name="onnx::Conv_5701" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="37172" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_5677">
+				<port id="0" precision="FP32" names="onnx::Conv_5701">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="Constant_42243" type="Const" version="opset1">
+		<layer id="210" name="Constant_46245" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2964,7 +2964,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="ShapeOf_42249" type="ShapeOf" version="opset3">
+		<layer id="211" name="ShapeOf_46251" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2977,7 +2977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="ShapeOf_42241" type="ShapeOf" version="opset3">
+		<layer id="212" name="ShapeOf_46243" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2993,7 +2993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="ShapeOf_42242" type="ShapeOf" version="opset3">
+		<layer id="213" name="ShapeOf_46244" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -3006,7 +3006,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Constant_42244" type="Const" version="opset1">
+		<layer id="214" name="Constant_46246" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3014,7 +3014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="Subtract_42245" type="Subtract" version="opset1">
+		<layer id="215" name="Subtract_46247" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3030,7 +3030,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="Broadcast_42246" type="Broadcast" version="opset3">
+		<layer id="216" name="Broadcast_46248" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3046,7 +3046,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="217" name="Concat_42250" type="Concat" version="opset1">
+		<layer id="217" name="Concat_46252" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3065,7 +3065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="218" name="Reshape_42251" type="Reshape" version="opset1">
+		<layer id="218" name="Reshape_46253" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3398,7 +3398,7 @@
 		<layer id="239" name="Constant_1858" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="onnx::ReduceSum_411">
+				<port id="0" precision="I64" names="onnx::ReduceSum_435">
 					<dim>1</dim>
 				</port>
 			</output>
@@ -3738,7 +3738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="261" name="Constant_42282" type="Const" version="opset1">
+		<layer id="261" name="Constant_46284" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -3865,7 +3865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="272" name="Constant_42292" type="Const" version="opset1">
+		<layer id="272" name="Constant_46294" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -3928,13 +3928,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_42300" type="Const" version="opset1">
+		<layer id="277" name="Constant_46302" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="278" name="Split_42301" type="Split" version="opset1">
+		<layer id="278" name="Split_46303" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -3951,7 +3951,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_42299" type="Const" version="opset1">
+		<layer id="279" name="Constant_46301" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -5532,7 +5532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="389" name="Constant_42428" type="Const" version="opset1">
+		<layer id="389" name="Constant_46430" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -5659,7 +5659,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="400" name="Constant_42438" type="Const" version="opset1">
+		<layer id="400" name="Constant_46440" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -5722,13 +5722,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_42446" type="Const" version="opset1">
+		<layer id="405" name="Constant_46448" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="406" name="Split_42447" type="Split" version="opset1">
+		<layer id="406" name="Split_46449" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -5745,7 +5745,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_42445" type="Const" version="opset1">
+		<layer id="407" name="Constant_46447" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6892,7 +6892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="482" name="Constant_42529" type="Const" version="opset1">
+		<layer id="482" name="Constant_46531" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -7019,7 +7019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="493" name="Constant_42539" type="Const" version="opset1">
+		<layer id="493" name="Constant_46541" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -7082,13 +7082,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="498" name="Constant_42547" type="Const" version="opset1">
+		<layer id="498" name="Constant_46549" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="499" name="Split_42548" type="Split" version="opset1">
+		<layer id="499" name="Split_46550" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -7105,7 +7105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="500" name="Constant_42546" type="Const" version="opset1">
+		<layer id="500" name="Constant_46548" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -8252,7 +8252,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="575" name="Constant_42630" type="Const" version="opset1">
+		<layer id="575" name="Constant_46632" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -8379,7 +8379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="586" name="Constant_42640" type="Const" version="opset1">
+		<layer id="586" name="Constant_46642" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8442,13 +8442,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="Constant_42648" type="Const" version="opset1">
+		<layer id="591" name="Constant_46650" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="592" name="Split_42649" type="Split" version="opset1">
+		<layer id="592" name="Split_46651" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -8465,7 +8465,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="593" name="Constant_42647" type="Const" version="opset1">
+		<layer id="593" name="Constant_46649" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9612,7 +9612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_42731" type="Const" version="opset1">
+		<layer id="668" name="Constant_46733" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9739,7 +9739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_42741" type="Const" version="opset1">
+		<layer id="679" name="Constant_46743" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9802,13 +9802,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="Constant_42749" type="Const" version="opset1">
+		<layer id="684" name="Constant_46751" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="685" name="Split_42750" type="Split" version="opset1">
+		<layer id="685" name="Split_46752" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -9825,7 +9825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="686" name="Constant_42748" type="Const" version="opset1">
+		<layer id="686" name="Constant_46750" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10972,7 +10972,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="761" name="Constant_42832" type="Const" version="opset1">
+		<layer id="761" name="Constant_46834" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -11099,7 +11099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="772" name="Constant_42842" type="Const" version="opset1">
+		<layer id="772" name="Constant_46844" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -11162,13 +11162,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_42850" type="Const" version="opset1">
+		<layer id="777" name="Constant_46852" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="778" name="Split_42851" type="Split" version="opset1">
+		<layer id="778" name="Split_46853" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -11185,7 +11185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="779" name="Constant_42849" type="Const" version="opset1">
+		<layer id="779" name="Constant_46851" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12332,7 +12332,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="854" name="Constant_42933" type="Const" version="opset1">
+		<layer id="854" name="Constant_46935" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12459,7 +12459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_42943" type="Const" version="opset1">
+		<layer id="865" name="Constant_46945" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -12522,13 +12522,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="Constant_42951" type="Const" version="opset1">
+		<layer id="870" name="Constant_46953" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="871" name="Split_42952" type="Split" version="opset1">
+		<layer id="871" name="Split_46954" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -12545,7 +12545,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="872" name="Constant_42950" type="Const" version="opset1">
+		<layer id="872" name="Constant_46952" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13692,7 +13692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="947" name="Constant_43034" type="Const" version="opset1">
+		<layer id="947" name="Constant_47036" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13819,7 +13819,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="958" name="Constant_43044" type="Const" version="opset1">
+		<layer id="958" name="Constant_47046" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13882,13 +13882,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_43052" type="Const" version="opset1">
+		<layer id="963" name="Constant_47054" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="964" name="Split_43053" type="Split" version="opset1">
+		<layer id="964" name="Split_47055" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13905,7 +13905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="965" name="Constant_43051" type="Const" version="opset1">
+		<layer id="965" name="Constant_47053" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15052,7 +15052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1040" name="Constant_43135" type="Const" version="opset1">
+		<layer id="1040" name="Constant_47137" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15179,7 +15179,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1051" name="Constant_43145" type="Const" version="opset1">
+		<layer id="1051" name="Constant_47147" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -15242,13 +15242,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="Constant_43153" type="Const" version="opset1">
+		<layer id="1056" name="Constant_47155" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1057" name="Split_43154" type="Split" version="opset1">
+		<layer id="1057" name="Split_47156" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -15265,7 +15265,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Constant_43152" type="Const" version="opset1">
+		<layer id="1058" name="Constant_47154" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -16412,7 +16412,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1133" name="Constant_43236" type="Const" version="opset1">
+		<layer id="1133" name="Constant_47238" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -16539,7 +16539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1144" name="Constant_43246" type="Const" version="opset1">
+		<layer id="1144" name="Constant_47248" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -16602,13 +16602,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1149" name="Constant_43254" type="Const" version="opset1">
+		<layer id="1149" name="Constant_47256" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1150" name="Split_43255" type="Split" version="opset1">
+		<layer id="1150" name="Split_47257" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -16625,7 +16625,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1151" name="Constant_43253" type="Const" version="opset1">
+		<layer id="1151" name="Constant_47255" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -17772,7 +17772,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1226" name="Constant_43337" type="Const" version="opset1">
+		<layer id="1226" name="Constant_47339" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -17899,7 +17899,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1237" name="Constant_43347" type="Const" version="opset1">
+		<layer id="1237" name="Constant_47349" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -17962,13 +17962,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_43355" type="Const" version="opset1">
+		<layer id="1242" name="Constant_47357" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1243" name="Split_43356" type="Split" version="opset1">
+		<layer id="1243" name="Split_47358" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -17985,7 +17985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1244" name="Constant_43354" type="Const" version="opset1">
+		<layer id="1244" name="Constant_47356" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -19132,7 +19132,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1319" name="Constant_43438" type="Const" version="opset1">
+		<layer id="1319" name="Constant_47440" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -19259,7 +19259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1330" name="Constant_43448" type="Const" version="opset1">
+		<layer id="1330" name="Constant_47450" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -19322,13 +19322,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Constant_43456" type="Const" version="opset1">
+		<layer id="1335" name="Constant_47458" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1336" name="Split_43457" type="Split" version="opset1">
+		<layer id="1336" name="Split_47459" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -19345,7 +19345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1337" name="Constant_43455" type="Const" version="opset1">
+		<layer id="1337" name="Constant_47457" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -20492,7 +20492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1412" name="Constant_43539" type="Const" version="opset1">
+		<layer id="1412" name="Constant_47541" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -20619,7 +20619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1423" name="Constant_43549" type="Const" version="opset1">
+		<layer id="1423" name="Constant_47551" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -20682,13 +20682,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_43557" type="Const" version="opset1">
+		<layer id="1428" name="Constant_47559" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1429" name="Split_43558" type="Split" version="opset1">
+		<layer id="1429" name="Split_47560" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -20705,7 +20705,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1430" name="Constant_43556" type="Const" version="opset1">
+		<layer id="1430" name="Constant_47558" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -21852,7 +21852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1505" name="Constant_43640" type="Const" version="opset1">
+		<layer id="1505" name="Constant_47642" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -21979,7 +21979,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1516" name="Constant_43650" type="Const" version="opset1">
+		<layer id="1516" name="Constant_47652" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -22042,13 +22042,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1521" name="Constant_43658" type="Const" version="opset1">
+		<layer id="1521" name="Constant_47660" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1522" name="Split_43659" type="Split" version="opset1">
+		<layer id="1522" name="Split_47661" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -22065,7 +22065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1523" name="Constant_43657" type="Const" version="opset1">
+		<layer id="1523" name="Constant_47659" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -23212,7 +23212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1598" name="Constant_43741" type="Const" version="opset1">
+		<layer id="1598" name="Constant_47743" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -23339,7 +23339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1609" name="Constant_43751" type="Const" version="opset1">
+		<layer id="1609" name="Constant_47753" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -23402,13 +23402,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1614" name="Constant_43759" type="Const" version="opset1">
+		<layer id="1614" name="Constant_47761" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1615" name="Split_43760" type="Split" version="opset1">
+		<layer id="1615" name="Split_47762" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -23425,7 +23425,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1616" name="Constant_43758" type="Const" version="opset1">
+		<layer id="1616" name="Constant_47760" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -24572,7 +24572,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1691" name="Constant_43842" type="Const" version="opset1">
+		<layer id="1691" name="Constant_47844" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -24699,7 +24699,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1702" name="Constant_43852" type="Const" version="opset1">
+		<layer id="1702" name="Constant_47854" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -24762,13 +24762,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1707" name="Constant_43860" type="Const" version="opset1">
+		<layer id="1707" name="Constant_47862" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1708" name="Split_43861" type="Split" version="opset1">
+		<layer id="1708" name="Split_47863" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -24785,7 +24785,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1709" name="Constant_43859" type="Const" version="opset1">
+		<layer id="1709" name="Constant_47861" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -25932,7 +25932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1784" name="Constant_43943" type="Const" version="opset1">
+		<layer id="1784" name="Constant_47945" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -26059,7 +26059,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1795" name="Constant_43953" type="Const" version="opset1">
+		<layer id="1795" name="Constant_47955" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -26122,13 +26122,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1800" name="Constant_43961" type="Const" version="opset1">
+		<layer id="1800" name="Constant_47963" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1801" name="Split_43962" type="Split" version="opset1">
+		<layer id="1801" name="Split_47964" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -26145,7 +26145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1802" name="Constant_43960" type="Const" version="opset1">
+		<layer id="1802" name="Constant_47962" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -27292,7 +27292,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1877" name="Constant_44044" type="Const" version="opset1">
+		<layer id="1877" name="Constant_48046" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -27419,7 +27419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1888" name="Constant_44054" type="Const" version="opset1">
+		<layer id="1888" name="Constant_48056" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -27482,13 +27482,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Constant_44062" type="Const" version="opset1">
+		<layer id="1893" name="Constant_48064" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1894" name="Split_44063" type="Split" version="opset1">
+		<layer id="1894" name="Split_48065" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -27505,7 +27505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1895" name="Constant_44061" type="Const" version="opset1">
+		<layer id="1895" name="Constant_48063" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -28652,7 +28652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1970" name="Constant_44145" type="Const" version="opset1">
+		<layer id="1970" name="Constant_48147" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -28779,7 +28779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1981" name="Constant_44155" type="Const" version="opset1">
+		<layer id="1981" name="Constant_48157" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -28842,13 +28842,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Constant_44163" type="Const" version="opset1">
+		<layer id="1986" name="Constant_48165" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1987" name="Split_44164" type="Split" version="opset1">
+		<layer id="1987" name="Split_48166" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -28865,7 +28865,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1988" name="Constant_44162" type="Const" version="opset1">
+		<layer id="1988" name="Constant_48164" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -30012,7 +30012,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2063" name="Constant_44246" type="Const" version="opset1">
+		<layer id="2063" name="Constant_48248" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -30139,7 +30139,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2074" name="Constant_44256" type="Const" version="opset1">
+		<layer id="2074" name="Constant_48258" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -30202,13 +30202,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Constant_44264" type="Const" version="opset1">
+		<layer id="2079" name="Constant_48266" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2080" name="Split_44265" type="Split" version="opset1">
+		<layer id="2080" name="Split_48267" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -30225,7 +30225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2081" name="Constant_44263" type="Const" version="opset1">
+		<layer id="2081" name="Constant_48265" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -31372,7 +31372,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2156" name="Constant_44347" type="Const" version="opset1">
+		<layer id="2156" name="Constant_48349" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -31499,7 +31499,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2167" name="Constant_44357" type="Const" version="opset1">
+		<layer id="2167" name="Constant_48359" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -31562,13 +31562,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_44365" type="Const" version="opset1">
+		<layer id="2172" name="Constant_48367" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2173" name="Split_44366" type="Split" version="opset1">
+		<layer id="2173" name="Split_48368" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -31585,7 +31585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2174" name="Constant_44364" type="Const" version="opset1">
+		<layer id="2174" name="Constant_48366" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -32732,7 +32732,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2249" name="Constant_44448" type="Const" version="opset1">
+		<layer id="2249" name="Constant_48450" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -32859,7 +32859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2260" name="Constant_44458" type="Const" version="opset1">
+		<layer id="2260" name="Constant_48460" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -32922,13 +32922,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2265" name="Constant_44466" type="Const" version="opset1">
+		<layer id="2265" name="Constant_48468" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2266" name="Split_44467" type="Split" version="opset1">
+		<layer id="2266" name="Split_48469" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -32945,7 +32945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2267" name="Constant_44465" type="Const" version="opset1">
+		<layer id="2267" name="Constant_48467" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -34092,7 +34092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2342" name="Constant_44549" type="Const" version="opset1">
+		<layer id="2342" name="Constant_48551" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -34219,7 +34219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2353" name="Constant_44559" type="Const" version="opset1">
+		<layer id="2353" name="Constant_48561" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -34282,13 +34282,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2358" name="Constant_44567" type="Const" version="opset1">
+		<layer id="2358" name="Constant_48569" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2359" name="Split_44568" type="Split" version="opset1">
+		<layer id="2359" name="Split_48570" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -34305,7 +34305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2360" name="Constant_44566" type="Const" version="opset1">
+		<layer id="2360" name="Constant_48568" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -35452,7 +35452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2435" name="Constant_44650" type="Const" version="opset1">
+		<layer id="2435" name="Constant_48652" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -35579,7 +35579,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2446" name="Constant_44660" type="Const" version="opset1">
+		<layer id="2446" name="Constant_48662" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -35642,13 +35642,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2451" name="Constant_44668" type="Const" version="opset1">
+		<layer id="2451" name="Constant_48670" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2452" name="Split_44669" type="Split" version="opset1">
+		<layer id="2452" name="Split_48671" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -35665,7 +35665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2453" name="Constant_44667" type="Const" version="opset1">
+		<layer id="2453" name="Constant_48669" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -36779,7 +36779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2526" name="Maximum_44750" type="Maximum" version="opset1">
+		<layer id="2526" name="Maximum_48752" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36965,7 +36965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2538" name="Maximum_44769" type="Maximum" version="opset1">
+		<layer id="2538" name="Maximum_48771" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37095,7 +37095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2546" name="Constant_44764" type="Const" version="opset1">
+		<layer id="2546" name="Constant_48766" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37242,7 +37242,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2555" name="Constant_44779" type="Const" version="opset1">
+		<layer id="2555" name="Constant_48781" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37294,7 +37294,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="2559" name="Constant_44797" type="Const" version="opset1">
+		<layer id="2559" name="Constant_48799" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37420,7 +37420,7 @@
 		<layer id="2574" name="Constant_4076" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="onnx::Unsqueeze_3885">
+				<port id="0" precision="I64" names="onnx::Unsqueeze_3909">
 					<dim>1</dim>
 				</port>
 			</output>
@@ -37530,7 +37530,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2581" name="Maximum_44820" type="Maximum" version="opset1">
+		<layer id="2581" name="Maximum_48822" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37607,7 +37607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2585" name="Maximum_44827" type="Maximum" version="opset1">
+		<layer id="2585" name="Maximum_48829" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37669,7 +37669,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_7_output_0" />
 			</output>
 		</layer>
-		<layer id="2589" name="Constant_44785" type="Const" version="opset1">
+		<layer id="2589" name="Constant_48787" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37731,7 +37731,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2595" name="Constant_44789" type="Const" version="opset1">
+		<layer id="2595" name="Constant_48791" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37793,7 +37793,7 @@
 				<port id="0" precision="I64" names="/fusion/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2601" name="Constant_44793" type="Const" version="opset1">
+		<layer id="2601" name="Constant_48795" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -37900,7 +37900,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2610" name="Constant_44850" type="Const" version="opset1">
+		<layer id="2610" name="Constant_48852" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38078,7 +38078,7 @@
 				<port id="1" precision="I64" names="/fusion/Cast_11_output_0" />
 			</output>
 		</layer>
-		<layer id="2622" name="Constant_44834" type="Const" version="opset1">
+		<layer id="2622" name="Constant_48836" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38110,7 +38110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2625" name="Maximum_44835" type="Maximum" version="opset1">
+		<layer id="2625" name="Maximum_48837" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38280,7 +38280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2638" name="Constant_44881" type="Const" version="opset1">
+		<layer id="2638" name="Constant_48883" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38692,7 +38692,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2661" name="Constant_44917" type="Const" version="opset1">
+		<layer id="2661" name="Constant_48919" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -38787,7 +38787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2669" name="Constant_44926" type="Const" version="opset1">
+		<layer id="2669" name="Constant_48928" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38795,7 +38795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2670" name="ShapeOf_44927" type="ShapeOf" version="opset3">
+		<layer id="2670" name="ShapeOf_48929" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38808,7 +38808,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2671" name="Broadcast_44928" type="Broadcast" version="opset3">
+		<layer id="2671" name="Broadcast_48930" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38948,7 +38948,7 @@
 				<port id="0" precision="FP32" names="/fusion/Constant_40_output_0" />
 			</output>
 		</layer>
-		<layer id="2678" name="Constant_45022" type="Const" version="opset1">
+		<layer id="2678" name="Constant_49024" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -38984,7 +38984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2682" name="Constant_44973" type="Const" version="opset1">
+		<layer id="2682" name="Constant_48975" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38992,7 +38992,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2683" name="ShapeOf_44974" type="ShapeOf" version="opset3">
+		<layer id="2683" name="ShapeOf_48976" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -39005,7 +39005,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2684" name="Broadcast_44975" type="Broadcast" version="opset3">
+		<layer id="2684" name="Broadcast_48977" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39101,7 +39101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2688" name="Maximum_45023" type="Maximum" version="opset1">
+		<layer id="2688" name="Maximum_49025" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39141,7 +39141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2690" name="Constant_45029" type="Const" version="opset1">
+		<layer id="2690" name="Constant_49031" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -39266,7 +39266,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2697" name="Maximum_45030" type="Maximum" version="opset1">
+		<layer id="2697" name="Maximum_49032" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39475,7 +39475,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2710" name="Maximum_45044" type="Maximum" version="opset1">
+		<layer id="2710" name="Maximum_49046" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39552,7 +39552,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2714" name="Maximum_45051" type="Maximum" version="opset1">
+		<layer id="2714" name="Maximum_49053" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39722,7 +39722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2727" name="Constant_45074" type="Const" version="opset1">
+		<layer id="2727" name="Constant_49076" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39900,7 +39900,7 @@
 				<port id="1" precision="I64" names="/fusion/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2739" name="Constant_45058" type="Const" version="opset1">
+		<layer id="2739" name="Constant_49060" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -39932,7 +39932,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2742" name="Maximum_45059" type="Maximum" version="opset1">
+		<layer id="2742" name="Maximum_49061" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40102,7 +40102,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2755" name="Constant_45105" type="Const" version="opset1">
+		<layer id="2755" name="Constant_49107" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -40488,7 +40488,7 @@
 				<port id="0" precision="FP32" names="/fusion/Constant_58_output_0" />
 			</output>
 		</layer>
-		<layer id="2776" name="Constant_45139" type="Const" version="opset1">
+		<layer id="2776" name="Constant_49141" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -40613,7 +40613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2783" name="Maximum_45140" type="Maximum" version="opset1">
+		<layer id="2783" name="Maximum_49142" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -41023,7 +41023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2807" name="Constant_101626" type="Const" version="opset1">
+		<layer id="2807" name="Constant_105628" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 9, 3, 3" offset="52976" size="972" />
 			<output>
 				<port id="0" precision="I8">
@@ -41034,7 +41034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2808" name="Convert_101627" type="Convert" version="opset1">
+		<layer id="2808" name="Convert_105629" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41053,7 +41053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2809" name="Constant_101628" type="Const" version="opset1">
+		<layer id="2809" name="Constant_105630" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="53948" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41122,7 +41122,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2813" name="Constant_45167" type="Const" version="opset1">
+		<layer id="2813" name="Constant_49169" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41130,7 +41130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2814" name="ShapeOf_45173" type="ShapeOf" version="opset3">
+		<layer id="2814" name="ShapeOf_49175" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41143,7 +41143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2815" name="ShapeOf_45165" type="ShapeOf" version="opset3">
+		<layer id="2815" name="ShapeOf_49167" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41159,7 +41159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2816" name="ShapeOf_45166" type="ShapeOf" version="opset3">
+		<layer id="2816" name="ShapeOf_49168" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41172,7 +41172,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2817" name="Constant_45168" type="Const" version="opset1">
+		<layer id="2817" name="Constant_49170" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41180,7 +41180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2818" name="Subtract_45169" type="Subtract" version="opset1">
+		<layer id="2818" name="Subtract_49171" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41196,7 +41196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2819" name="Broadcast_45170" type="Broadcast" version="opset3">
+		<layer id="2819" name="Broadcast_49172" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41212,7 +41212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2820" name="Concat_45174" type="Concat" version="opset1">
+		<layer id="2820" name="Concat_49176" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41231,7 +41231,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2821" name="Reshape_45175" type="Reshape" version="opset1">
+		<layer id="2821" name="Reshape_49177" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41275,7 +41275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2823" name="Constant_45177" type="Const" version="opset1">
+		<layer id="2823" name="Constant_49179" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41351,7 +41351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2830" name="Constant_101630" type="Const" version="opset1">
+		<layer id="2830" name="Constant_105632" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="54056" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41362,7 +41362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2831" name="Convert_101631" type="Convert" version="opset1">
+		<layer id="2831" name="Convert_105633" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41381,7 +41381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2832" name="Constant_101632" type="Const" version="opset1">
+		<layer id="2832" name="Constant_105634" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="55352" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41450,7 +41450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2836" name="Constant_45184" type="Const" version="opset1">
+		<layer id="2836" name="Constant_49186" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41458,7 +41458,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2837" name="ShapeOf_45190" type="ShapeOf" version="opset3">
+		<layer id="2837" name="ShapeOf_49192" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41471,7 +41471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2838" name="ShapeOf_45182" type="ShapeOf" version="opset3">
+		<layer id="2838" name="ShapeOf_49184" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41487,7 +41487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2839" name="ShapeOf_45183" type="ShapeOf" version="opset3">
+		<layer id="2839" name="ShapeOf_49185" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41500,7 +41500,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2840" name="Constant_45185" type="Const" version="opset1">
+		<layer id="2840" name="Constant_49187" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41508,7 +41508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2841" name="Subtract_45186" type="Subtract" version="opset1">
+		<layer id="2841" name="Subtract_49188" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41524,7 +41524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2842" name="Broadcast_45187" type="Broadcast" version="opset3">
+		<layer id="2842" name="Broadcast_49189" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41540,7 +41540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2843" name="Concat_45191" type="Concat" version="opset1">
+		<layer id="2843" name="Concat_49193" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41559,7 +41559,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2844" name="Reshape_45192" type="Reshape" version="opset1">
+		<layer id="2844" name="Reshape_49194" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41603,7 +41603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2846" name="Constant_45194" type="Const" version="opset1">
+		<layer id="2846" name="Constant_49196" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41679,7 +41679,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2853" name="Constant_101634" type="Const" version="opset1">
+		<layer id="2853" name="Constant_105636" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="55456" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41690,7 +41690,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2854" name="Convert_101635" type="Convert" version="opset1">
+		<layer id="2854" name="Convert_105637" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41709,7 +41709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2855" name="Constant_101636" type="Const" version="opset1">
+		<layer id="2855" name="Constant_105638" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="56752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41778,7 +41778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2859" name="Constant_45201" type="Const" version="opset1">
+		<layer id="2859" name="Constant_49203" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41786,7 +41786,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2860" name="ShapeOf_45207" type="ShapeOf" version="opset3">
+		<layer id="2860" name="ShapeOf_49209" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41799,7 +41799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2861" name="ShapeOf_45199" type="ShapeOf" version="opset3">
+		<layer id="2861" name="ShapeOf_49201" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41815,7 +41815,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2862" name="ShapeOf_45200" type="ShapeOf" version="opset3">
+		<layer id="2862" name="ShapeOf_49202" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41828,7 +41828,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2863" name="Constant_45202" type="Const" version="opset1">
+		<layer id="2863" name="Constant_49204" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41836,7 +41836,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2864" name="Subtract_45203" type="Subtract" version="opset1">
+		<layer id="2864" name="Subtract_49205" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41852,7 +41852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2865" name="Broadcast_45204" type="Broadcast" version="opset3">
+		<layer id="2865" name="Broadcast_49206" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41868,7 +41868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2866" name="Concat_45208" type="Concat" version="opset1">
+		<layer id="2866" name="Concat_49210" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41887,7 +41887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2867" name="Reshape_45209" type="Reshape" version="opset1">
+		<layer id="2867" name="Reshape_49211" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41931,7 +41931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2869" name="Constant_45211" type="Const" version="opset1">
+		<layer id="2869" name="Constant_49213" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42007,7 +42007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2876" name="Constant_101638" type="Const" version="opset1">
+		<layer id="2876" name="Constant_105640" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="56856" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42018,7 +42018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2877" name="Convert_101639" type="Convert" version="opset1">
+		<layer id="2877" name="Convert_105641" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42037,7 +42037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2878" name="Constant_101640" type="Const" version="opset1">
+		<layer id="2878" name="Constant_105642" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="58152" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42106,7 +42106,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2882" name="Constant_45218" type="Const" version="opset1">
+		<layer id="2882" name="Constant_49220" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42114,7 +42114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2883" name="ShapeOf_45224" type="ShapeOf" version="opset3">
+		<layer id="2883" name="ShapeOf_49226" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42127,7 +42127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2884" name="ShapeOf_45216" type="ShapeOf" version="opset3">
+		<layer id="2884" name="ShapeOf_49218" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42143,7 +42143,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2885" name="ShapeOf_45217" type="ShapeOf" version="opset3">
+		<layer id="2885" name="ShapeOf_49219" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42156,7 +42156,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2886" name="Constant_45219" type="Const" version="opset1">
+		<layer id="2886" name="Constant_49221" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42164,7 +42164,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2887" name="Subtract_45220" type="Subtract" version="opset1">
+		<layer id="2887" name="Subtract_49222" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42180,7 +42180,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2888" name="Broadcast_45221" type="Broadcast" version="opset3">
+		<layer id="2888" name="Broadcast_49223" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42196,7 +42196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2889" name="Concat_45225" type="Concat" version="opset1">
+		<layer id="2889" name="Concat_49227" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42215,7 +42215,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2890" name="Reshape_45226" type="Reshape" version="opset1">
+		<layer id="2890" name="Reshape_49228" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42259,7 +42259,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2892" name="Constant_45228" type="Const" version="opset1">
+		<layer id="2892" name="Constant_49230" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42335,7 +42335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2899" name="Constant_101642" type="Const" version="opset1">
+		<layer id="2899" name="Constant_105644" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="58256" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42346,7 +42346,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2900" name="Convert_101643" type="Convert" version="opset1">
+		<layer id="2900" name="Convert_105645" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42365,7 +42365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2901" name="Constant_101644" type="Const" version="opset1">
+		<layer id="2901" name="Constant_105646" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="59552" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42434,7 +42434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2905" name="Constant_45235" type="Const" version="opset1">
+		<layer id="2905" name="Constant_49237" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42442,7 +42442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2906" name="ShapeOf_45241" type="ShapeOf" version="opset3">
+		<layer id="2906" name="ShapeOf_49243" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42455,7 +42455,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2907" name="ShapeOf_45233" type="ShapeOf" version="opset3">
+		<layer id="2907" name="ShapeOf_49235" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42471,7 +42471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2908" name="ShapeOf_45234" type="ShapeOf" version="opset3">
+		<layer id="2908" name="ShapeOf_49236" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42484,7 +42484,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2909" name="Constant_45236" type="Const" version="opset1">
+		<layer id="2909" name="Constant_49238" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42492,7 +42492,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2910" name="Subtract_45237" type="Subtract" version="opset1">
+		<layer id="2910" name="Subtract_49239" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42508,7 +42508,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2911" name="Broadcast_45238" type="Broadcast" version="opset3">
+		<layer id="2911" name="Broadcast_49240" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42524,7 +42524,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2912" name="Concat_45242" type="Concat" version="opset1">
+		<layer id="2912" name="Concat_49244" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42543,7 +42543,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2913" name="Reshape_45243" type="Reshape" version="opset1">
+		<layer id="2913" name="Reshape_49245" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42587,7 +42587,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2915" name="Constant_45245" type="Const" version="opset1">
+		<layer id="2915" name="Constant_49247" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42660,7 +42660,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2920" name="Constant_45252" type="Const" version="opset1">
+		<layer id="2920" name="Constant_49254" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42668,7 +42668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2921" name="ShapeOf_45258" type="ShapeOf" version="opset3">
+		<layer id="2921" name="ShapeOf_49260" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42681,7 +42681,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2922" name="ShapeOf_45250" type="ShapeOf" version="opset3">
+		<layer id="2922" name="ShapeOf_49252" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42697,7 +42697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2923" name="ShapeOf_45251" type="ShapeOf" version="opset3">
+		<layer id="2923" name="ShapeOf_49253" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42710,7 +42710,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2924" name="Constant_45253" type="Const" version="opset1">
+		<layer id="2924" name="Constant_49255" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42718,7 +42718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2925" name="Subtract_45254" type="Subtract" version="opset1">
+		<layer id="2925" name="Subtract_49256" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42734,7 +42734,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2926" name="Broadcast_45255" type="Broadcast" version="opset3">
+		<layer id="2926" name="Broadcast_49257" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42750,7 +42750,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2927" name="Concat_45259" type="Concat" version="opset1">
+		<layer id="2927" name="Concat_49261" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42769,7 +42769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2928" name="Reshape_45260" type="Reshape" version="opset1">
+		<layer id="2928" name="Reshape_49262" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42970,7 +42970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2941" name="Maximum_45272" type="Maximum" version="opset1">
+		<layer id="2941" name="Maximum_49274" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43047,7 +43047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2945" name="Maximum_45279" type="Maximum" version="opset1">
+		<layer id="2945" name="Maximum_49281" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43217,7 +43217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2958" name="Constant_45302" type="Const" version="opset1">
+		<layer id="2958" name="Constant_49304" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43395,7 +43395,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="2970" name="Constant_45286" type="Const" version="opset1">
+		<layer id="2970" name="Constant_49288" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43427,7 +43427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2973" name="Maximum_45287" type="Maximum" version="opset1">
+		<layer id="2973" name="Maximum_49289" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43597,7 +43597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2986" name="Constant_45333" type="Const" version="opset1">
+		<layer id="2986" name="Constant_49335" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43888,7 +43888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3005" name="Maximum_45359" type="Maximum" version="opset1">
+		<layer id="3005" name="Maximum_49361" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43965,7 +43965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3009" name="Maximum_45366" type="Maximum" version="opset1">
+		<layer id="3009" name="Maximum_49368" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44135,7 +44135,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3022" name="Constant_45389" type="Const" version="opset1">
+		<layer id="3022" name="Constant_49391" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44313,7 +44313,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_11_output_0" />
 			</output>
 		</layer>
-		<layer id="3034" name="Constant_45373" type="Const" version="opset1">
+		<layer id="3034" name="Constant_49375" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44345,7 +44345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3037" name="Maximum_45374" type="Maximum" version="opset1">
+		<layer id="3037" name="Maximum_49376" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -44515,7 +44515,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3050" name="Constant_45420" type="Const" version="opset1">
+		<layer id="3050" name="Constant_49422" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44806,7 +44806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3069" name="Maximum_45446" type="Maximum" version="opset1">
+		<layer id="3069" name="Maximum_49448" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -44883,7 +44883,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3073" name="Maximum_45453" type="Maximum" version="opset1">
+		<layer id="3073" name="Maximum_49455" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45053,7 +45053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3086" name="Constant_45476" type="Const" version="opset1">
+		<layer id="3086" name="Constant_49478" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45231,7 +45231,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="3098" name="Constant_45460" type="Const" version="opset1">
+		<layer id="3098" name="Constant_49462" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45263,7 +45263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3101" name="Maximum_45461" type="Maximum" version="opset1">
+		<layer id="3101" name="Maximum_49463" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45433,7 +45433,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3114" name="Constant_45507" type="Const" version="opset1">
+		<layer id="3114" name="Constant_49509" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45724,7 +45724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3133" name="Maximum_45533" type="Maximum" version="opset1">
+		<layer id="3133" name="Maximum_49535" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -45801,7 +45801,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3137" name="Maximum_45540" type="Maximum" version="opset1">
+		<layer id="3137" name="Maximum_49542" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -45971,7 +45971,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3150" name="Constant_45563" type="Const" version="opset1">
+		<layer id="3150" name="Constant_49565" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46149,7 +46149,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_21_output_0" />
 			</output>
 		</layer>
-		<layer id="3162" name="Constant_45547" type="Const" version="opset1">
+		<layer id="3162" name="Constant_49549" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46181,7 +46181,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3165" name="Maximum_45548" type="Maximum" version="opset1">
+		<layer id="3165" name="Maximum_49550" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46351,7 +46351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3178" name="Constant_45594" type="Const" version="opset1">
+		<layer id="3178" name="Constant_49596" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46642,7 +46642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3197" name="Maximum_45620" type="Maximum" version="opset1">
+		<layer id="3197" name="Maximum_49622" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -46719,7 +46719,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3201" name="Maximum_45627" type="Maximum" version="opset1">
+		<layer id="3201" name="Maximum_49629" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -46889,7 +46889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3214" name="Constant_45650" type="Const" version="opset1">
+		<layer id="3214" name="Constant_49652" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47067,7 +47067,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_26_output_0" />
 			</output>
 		</layer>
-		<layer id="3226" name="Constant_45634" type="Const" version="opset1">
+		<layer id="3226" name="Constant_49636" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47099,7 +47099,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3229" name="Maximum_45635" type="Maximum" version="opset1">
+		<layer id="3229" name="Maximum_49637" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47269,7 +47269,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3242" name="Constant_45681" type="Const" version="opset1">
+		<layer id="3242" name="Constant_49683" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47560,7 +47560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3261" name="Maximum_45707" type="Maximum" version="opset1">
+		<layer id="3261" name="Maximum_49709" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -47637,7 +47637,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3265" name="Maximum_45714" type="Maximum" version="opset1">
+		<layer id="3265" name="Maximum_49716" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -47807,7 +47807,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3278" name="Constant_45737" type="Const" version="opset1">
+		<layer id="3278" name="Constant_49739" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47985,7 +47985,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_31_output_0" />
 			</output>
 		</layer>
-		<layer id="3290" name="Constant_45721" type="Const" version="opset1">
+		<layer id="3290" name="Constant_49723" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48017,7 +48017,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3293" name="Maximum_45722" type="Maximum" version="opset1">
+		<layer id="3293" name="Maximum_49724" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48187,7 +48187,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3306" name="Constant_45768" type="Const" version="opset1">
+		<layer id="3306" name="Constant_49770" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48478,7 +48478,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3325" name="Maximum_45794" type="Maximum" version="opset1">
+		<layer id="3325" name="Maximum_49796" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -48555,7 +48555,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3329" name="Maximum_45801" type="Maximum" version="opset1">
+		<layer id="3329" name="Maximum_49803" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -48725,7 +48725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3342" name="Constant_45824" type="Const" version="opset1">
+		<layer id="3342" name="Constant_49826" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48903,7 +48903,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_36_output_0" />
 			</output>
 		</layer>
-		<layer id="3354" name="Constant_45808" type="Const" version="opset1">
+		<layer id="3354" name="Constant_49810" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48935,7 +48935,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3357" name="Maximum_45809" type="Maximum" version="opset1">
+		<layer id="3357" name="Maximum_49811" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49105,7 +49105,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3370" name="Constant_45855" type="Const" version="opset1">
+		<layer id="3370" name="Constant_49857" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49396,7 +49396,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3389" name="Maximum_45881" type="Maximum" version="opset1">
+		<layer id="3389" name="Maximum_49883" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49473,7 +49473,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3393" name="Maximum_45888" type="Maximum" version="opset1">
+		<layer id="3393" name="Maximum_49890" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49643,7 +49643,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3406" name="Constant_45911" type="Const" version="opset1">
+		<layer id="3406" name="Constant_49913" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49821,7 +49821,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_41_output_0" />
 			</output>
 		</layer>
-		<layer id="3418" name="Constant_45895" type="Const" version="opset1">
+		<layer id="3418" name="Constant_49897" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -49853,7 +49853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3421" name="Maximum_45896" type="Maximum" version="opset1">
+		<layer id="3421" name="Maximum_49898" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50023,7 +50023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3434" name="Constant_45942" type="Const" version="opset1">
+		<layer id="3434" name="Constant_49944" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50314,7 +50314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3453" name="Maximum_45968" type="Maximum" version="opset1">
+		<layer id="3453" name="Maximum_49970" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -50391,7 +50391,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3457" name="Maximum_45975" type="Maximum" version="opset1">
+		<layer id="3457" name="Maximum_49977" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50561,7 +50561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3470" name="Constant_45998" type="Const" version="opset1">
+		<layer id="3470" name="Constant_50000" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50739,7 +50739,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_46_output_0" />
 			</output>
 		</layer>
-		<layer id="3482" name="Constant_45982" type="Const" version="opset1">
+		<layer id="3482" name="Constant_49984" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -50771,7 +50771,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3485" name="Maximum_45983" type="Maximum" version="opset1">
+		<layer id="3485" name="Maximum_49985" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50941,7 +50941,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3498" name="Constant_46029" type="Const" version="opset1">
+		<layer id="3498" name="Constant_50031" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51232,7 +51232,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3517" name="Maximum_46055" type="Maximum" version="opset1">
+		<layer id="3517" name="Maximum_50057" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51309,7 +51309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3521" name="Maximum_46062" type="Maximum" version="opset1">
+		<layer id="3521" name="Maximum_50064" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -51479,7 +51479,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3534" name="Constant_46085" type="Const" version="opset1">
+		<layer id="3534" name="Constant_50087" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51657,7 +51657,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_51_output_0" />
 			</output>
 		</layer>
-		<layer id="3546" name="Constant_46069" type="Const" version="opset1">
+		<layer id="3546" name="Constant_50071" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -51689,7 +51689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3549" name="Maximum_46070" type="Maximum" version="opset1">
+		<layer id="3549" name="Maximum_50072" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -51859,7 +51859,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3562" name="Constant_46116" type="Const" version="opset1">
+		<layer id="3562" name="Constant_50118" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52150,7 +52150,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3581" name="Maximum_46142" type="Maximum" version="opset1">
+		<layer id="3581" name="Maximum_50144" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -52227,7 +52227,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3585" name="Maximum_46149" type="Maximum" version="opset1">
+		<layer id="3585" name="Maximum_50151" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -52397,7 +52397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3598" name="Constant_46172" type="Const" version="opset1">
+		<layer id="3598" name="Constant_50174" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52575,7 +52575,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_56_output_0" />
 			</output>
 		</layer>
-		<layer id="3610" name="Constant_46156" type="Const" version="opset1">
+		<layer id="3610" name="Constant_50158" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -52607,7 +52607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3613" name="Maximum_46157" type="Maximum" version="opset1">
+		<layer id="3613" name="Maximum_50159" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -52777,7 +52777,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3626" name="Constant_46203" type="Const" version="opset1">
+		<layer id="3626" name="Constant_50205" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53068,7 +53068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3645" name="Maximum_46229" type="Maximum" version="opset1">
+		<layer id="3645" name="Maximum_50231" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -53145,7 +53145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3649" name="Maximum_46236" type="Maximum" version="opset1">
+		<layer id="3649" name="Maximum_50238" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -53315,7 +53315,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3662" name="Constant_46259" type="Const" version="opset1">
+		<layer id="3662" name="Constant_50261" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53493,7 +53493,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_61_output_0" />
 			</output>
 		</layer>
-		<layer id="3674" name="Constant_46243" type="Const" version="opset1">
+		<layer id="3674" name="Constant_50245" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53525,7 +53525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3677" name="Maximum_46244" type="Maximum" version="opset1">
+		<layer id="3677" name="Maximum_50246" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -53695,7 +53695,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3690" name="Constant_46290" type="Const" version="opset1">
+		<layer id="3690" name="Constant_50292" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -53986,7 +53986,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3709" name="Maximum_46316" type="Maximum" version="opset1">
+		<layer id="3709" name="Maximum_50318" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -54063,7 +54063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3713" name="Maximum_46323" type="Maximum" version="opset1">
+		<layer id="3713" name="Maximum_50325" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -54233,7 +54233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3726" name="Constant_46346" type="Const" version="opset1">
+		<layer id="3726" name="Constant_50348" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -54411,7 +54411,7 @@
 				<port id="1" precision="I64" names="/rematch/Cast_66_output_0" />
 			</output>
 		</layer>
-		<layer id="3738" name="Constant_46330" type="Const" version="opset1">
+		<layer id="3738" name="Constant_50332" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -54443,7 +54443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3741" name="Maximum_46331" type="Maximum" version="opset1">
+		<layer id="3741" name="Maximum_50333" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -54613,7 +54613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3754" name="Constant_46377" type="Const" version="opset1">
+		<layer id="3754" name="Constant_50379" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -55071,7 +55071,7 @@
 				<port id="0" precision="FP32" names="/rematch/Constant_209_output_0" />
 			</output>
 		</layer>
-		<layer id="3775" name="Constant_46411" type="Const" version="opset1">
+		<layer id="3775" name="Constant_50413" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -55196,7 +55196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3782" name="Maximum_46412" type="Maximum" version="opset1">
+		<layer id="3782" name="Maximum_50414" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -55441,7 +55441,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3797" name="Constant_101646" type="Const" version="opset1">
+		<layer id="3797" name="Constant_105648" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 14, 3, 3" offset="60136" size="2016" />
 			<output>
 				<port id="0" precision="I8">
@@ -55452,7 +55452,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3798" name="Convert_101647" type="Convert" version="opset1">
+		<layer id="3798" name="Convert_105649" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -55471,7 +55471,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3799" name="Constant_101648" type="Const" version="opset1">
+		<layer id="3799" name="Constant_105650" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="62152" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55540,7 +55540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3803" name="Constant_46429" type="Const" version="opset1">
+		<layer id="3803" name="Constant_50431" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55548,7 +55548,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3804" name="ShapeOf_46435" type="ShapeOf" version="opset3">
+		<layer id="3804" name="ShapeOf_50437" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55561,7 +55561,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3805" name="ShapeOf_46427" type="ShapeOf" version="opset3">
+		<layer id="3805" name="ShapeOf_50429" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55577,7 +55577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3806" name="ShapeOf_46428" type="ShapeOf" version="opset3">
+		<layer id="3806" name="ShapeOf_50430" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -55590,7 +55590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3807" name="Constant_46430" type="Const" version="opset1">
+		<layer id="3807" name="Constant_50432" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55598,7 +55598,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3808" name="Subtract_46431" type="Subtract" version="opset1">
+		<layer id="3808" name="Subtract_50433" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55614,7 +55614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3809" name="Broadcast_46432" type="Broadcast" version="opset3">
+		<layer id="3809" name="Broadcast_50434" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55630,7 +55630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3810" name="Concat_46436" type="Concat" version="opset1">
+		<layer id="3810" name="Concat_50438" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -55649,7 +55649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3811" name="Reshape_46437" type="Reshape" version="opset1">
+		<layer id="3811" name="Reshape_50439" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55693,7 +55693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3813" name="Constant_46439" type="Const" version="opset1">
+		<layer id="3813" name="Constant_50441" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55769,7 +55769,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3820" name="Constant_101650" type="Const" version="opset1">
+		<layer id="3820" name="Constant_105652" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="62288" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -55780,7 +55780,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3821" name="Convert_101651" type="Convert" version="opset1">
+		<layer id="3821" name="Convert_105653" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -55799,7 +55799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3822" name="Constant_101652" type="Const" version="opset1">
+		<layer id="3822" name="Constant_105654" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="64592" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -55868,7 +55868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3826" name="Constant_46446" type="Const" version="opset1">
+		<layer id="3826" name="Constant_50448" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55876,7 +55876,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3827" name="ShapeOf_46452" type="ShapeOf" version="opset3">
+		<layer id="3827" name="ShapeOf_50454" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55889,7 +55889,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3828" name="ShapeOf_46444" type="ShapeOf" version="opset3">
+		<layer id="3828" name="ShapeOf_50446" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -55905,7 +55905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3829" name="ShapeOf_46445" type="ShapeOf" version="opset3">
+		<layer id="3829" name="ShapeOf_50447" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -55918,7 +55918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3830" name="Constant_46447" type="Const" version="opset1">
+		<layer id="3830" name="Constant_50449" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -55926,7 +55926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3831" name="Subtract_46448" type="Subtract" version="opset1">
+		<layer id="3831" name="Subtract_50450" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55942,7 +55942,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3832" name="Broadcast_46449" type="Broadcast" version="opset3">
+		<layer id="3832" name="Broadcast_50451" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -55958,7 +55958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3833" name="Concat_46453" type="Concat" version="opset1">
+		<layer id="3833" name="Concat_50455" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -55977,7 +55977,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3834" name="Reshape_46454" type="Reshape" version="opset1">
+		<layer id="3834" name="Reshape_50456" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56021,7 +56021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3836" name="Constant_46456" type="Const" version="opset1">
+		<layer id="3836" name="Constant_50458" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56097,7 +56097,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3843" name="Constant_101654" type="Const" version="opset1">
+		<layer id="3843" name="Constant_105656" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="64728" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -56108,7 +56108,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3844" name="Convert_101655" type="Convert" version="opset1">
+		<layer id="3844" name="Convert_105657" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -56127,7 +56127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3845" name="Constant_101656" type="Const" version="opset1">
+		<layer id="3845" name="Constant_105658" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="67032" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56196,7 +56196,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3849" name="Constant_46463" type="Const" version="opset1">
+		<layer id="3849" name="Constant_50465" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56204,7 +56204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3850" name="ShapeOf_46469" type="ShapeOf" version="opset3">
+		<layer id="3850" name="ShapeOf_50471" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56217,7 +56217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3851" name="ShapeOf_46461" type="ShapeOf" version="opset3">
+		<layer id="3851" name="ShapeOf_50463" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56233,7 +56233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3852" name="ShapeOf_46462" type="ShapeOf" version="opset3">
+		<layer id="3852" name="ShapeOf_50464" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -56246,7 +56246,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3853" name="Constant_46464" type="Const" version="opset1">
+		<layer id="3853" name="Constant_50466" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56254,7 +56254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3854" name="Subtract_46465" type="Subtract" version="opset1">
+		<layer id="3854" name="Subtract_50467" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56270,7 +56270,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3855" name="Broadcast_46466" type="Broadcast" version="opset3">
+		<layer id="3855" name="Broadcast_50468" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56286,7 +56286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3856" name="Concat_46470" type="Concat" version="opset1">
+		<layer id="3856" name="Concat_50472" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -56305,7 +56305,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3857" name="Reshape_46471" type="Reshape" version="opset1">
+		<layer id="3857" name="Reshape_50473" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56349,7 +56349,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3859" name="Constant_46473" type="Const" version="opset1">
+		<layer id="3859" name="Constant_50475" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -56422,7 +56422,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3864" name="Constant_46480" type="Const" version="opset1">
+		<layer id="3864" name="Constant_50482" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56430,7 +56430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3865" name="ShapeOf_46486" type="ShapeOf" version="opset3">
+		<layer id="3865" name="ShapeOf_50488" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56443,7 +56443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3866" name="ShapeOf_46478" type="ShapeOf" version="opset3">
+		<layer id="3866" name="ShapeOf_50480" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56459,7 +56459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3867" name="ShapeOf_46479" type="ShapeOf" version="opset3">
+		<layer id="3867" name="ShapeOf_50481" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -56472,7 +56472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3868" name="Constant_46481" type="Const" version="opset1">
+		<layer id="3868" name="Constant_50483" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -56480,7 +56480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3869" name="Subtract_46482" type="Subtract" version="opset1">
+		<layer id="3869" name="Subtract_50484" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56496,7 +56496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3870" name="Broadcast_46483" type="Broadcast" version="opset3">
+		<layer id="3870" name="Broadcast_50485" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -56512,7 +56512,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3871" name="Concat_46487" type="Concat" version="opset1">
+		<layer id="3871" name="Concat_50489" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -56531,7 +56531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3872" name="Reshape_46488" type="Reshape" version="opset1">
+		<layer id="3872" name="Reshape_50490" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -56575,10 +56575,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3874" name="onnx::Mul_6943" type="Const" version="opset1">
+		<layer id="3874" name="onnx::Mul_6967" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="74700" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Mul_6943" />
+				<port id="0" precision="FP32" names="onnx::Mul_6967" />
 			</output>
 		</layer>
 		<layer id="3875" name="/rematch/Mul_45" type="Multiply" version="opset1">
@@ -56728,7 +56728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3882" name="Maximum_46500" type="Maximum" version="opset1">
+		<layer id="3882" name="Maximum_50502" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -56815,7 +56815,7 @@
 				<port id="0" precision="I64" names="/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="3888" name="Constant_46507" type="Const" version="opset1">
+		<layer id="3888" name="Constant_50509" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57112,7 +57112,7 @@
 				<port id="0" precision="I64" names="/Constant_15_output_0" />
 			</output>
 		</layer>
-		<layer id="3909" name="Constant_46549" type="Const" version="opset1">
+		<layer id="3909" name="Constant_50551" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57177,7 +57177,7 @@
 				<port id="0" precision="FP32" names="/Constant_17_output_0" />
 			</output>
 		</layer>
-		<layer id="3917" name="Maximum_46555" type="Maximum" version="opset1">
+		<layer id="3917" name="Maximum_50557" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -57236,7 +57236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3920" name="Maximum_46560" type="Maximum" version="opset1">
+		<layer id="3920" name="Maximum_50562" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -57393,7 +57393,7 @@
 				<port id="0" precision="I64" names="/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="3929" name="Constant_46533" type="Const" version="opset1">
+		<layer id="3929" name="Constant_50535" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57458,7 +57458,7 @@
 				<port id="0" precision="FP32" names="/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="3937" name="Maximum_46539" type="Maximum" version="opset1">
+		<layer id="3937" name="Maximum_50541" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -57517,7 +57517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3940" name="Maximum_46544" type="Maximum" version="opset1">
+		<layer id="3940" name="Maximum_50546" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -57857,7 +57857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3960" name="Constant_46585" type="Const" version="opset1">
+		<layer id="3960" name="Constant_50587" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -57984,7 +57984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3971" name="Constant_46595" type="Const" version="opset1">
+		<layer id="3971" name="Constant_50597" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -58047,13 +58047,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3976" name="Constant_46601" type="Const" version="opset1">
+		<layer id="3976" name="Constant_50603" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3977" name="Split_46602" type="Split" version="opset1">
+		<layer id="3977" name="Split_50604" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -58197,7 +58197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3987" name="Constant_46617" type="Const" version="opset1">
+		<layer id="3987" name="Constant_50619" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -58324,7 +58324,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3998" name="Constant_46627" type="Const" version="opset1">
+		<layer id="3998" name="Constant_50629" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -58387,13 +58387,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4003" name="Constant_46633" type="Const" version="opset1">
+		<layer id="4003" name="Constant_50635" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4004" name="Split_46634" type="Split" version="opset1">
+		<layer id="4004" name="Split_50636" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -58537,7 +58537,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4014" name="Constant_46649" type="Const" version="opset1">
+		<layer id="4014" name="Constant_50651" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -58664,7 +58664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4025" name="Constant_46659" type="Const" version="opset1">
+		<layer id="4025" name="Constant_50661" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -58727,13 +58727,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4030" name="Constant_46665" type="Const" version="opset1">
+		<layer id="4030" name="Constant_50667" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4031" name="Split_46666" type="Split" version="opset1">
+		<layer id="4031" name="Split_50668" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -58877,7 +58877,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4041" name="Constant_46681" type="Const" version="opset1">
+		<layer id="4041" name="Constant_50683" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -59004,7 +59004,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4052" name="Constant_46691" type="Const" version="opset1">
+		<layer id="4052" name="Constant_50693" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -59067,13 +59067,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4057" name="Constant_46697" type="Const" version="opset1">
+		<layer id="4057" name="Constant_50699" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4058" name="Split_46698" type="Split" version="opset1">
+		<layer id="4058" name="Split_50700" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -59217,7 +59217,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4068" name="Constant_46713" type="Const" version="opset1">
+		<layer id="4068" name="Constant_50715" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -59344,7 +59344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4079" name="Constant_46723" type="Const" version="opset1">
+		<layer id="4079" name="Constant_50725" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -59407,13 +59407,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4084" name="Constant_46729" type="Const" version="opset1">
+		<layer id="4084" name="Constant_50731" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4085" name="Split_46730" type="Split" version="opset1">
+		<layer id="4085" name="Split_50732" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -59557,7 +59557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4095" name="Constant_46745" type="Const" version="opset1">
+		<layer id="4095" name="Constant_50747" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -59684,7 +59684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4106" name="Constant_46755" type="Const" version="opset1">
+		<layer id="4106" name="Constant_50757" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -59747,13 +59747,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4111" name="Constant_46761" type="Const" version="opset1">
+		<layer id="4111" name="Constant_50763" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4112" name="Split_46762" type="Split" version="opset1">
+		<layer id="4112" name="Split_50764" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -59897,7 +59897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4122" name="Constant_46777" type="Const" version="opset1">
+		<layer id="4122" name="Constant_50779" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -60024,7 +60024,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4133" name="Constant_46787" type="Const" version="opset1">
+		<layer id="4133" name="Constant_50789" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -60087,13 +60087,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4138" name="Constant_46793" type="Const" version="opset1">
+		<layer id="4138" name="Constant_50795" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4139" name="Split_46794" type="Split" version="opset1">
+		<layer id="4139" name="Split_50796" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -60340,7 +60340,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4156" name="Constant_46814" type="Const" version="opset1">
+		<layer id="4156" name="Constant_50816" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -60467,7 +60467,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4167" name="Constant_46824" type="Const" version="opset1">
+		<layer id="4167" name="Constant_50826" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -60530,13 +60530,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4172" name="Constant_46830" type="Const" version="opset1">
+		<layer id="4172" name="Constant_50832" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4173" name="Split_46831" type="Split" version="opset1">
+		<layer id="4173" name="Split_50833" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -60680,7 +60680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4183" name="Constant_46846" type="Const" version="opset1">
+		<layer id="4183" name="Constant_50848" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -60807,7 +60807,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4194" name="Constant_46856" type="Const" version="opset1">
+		<layer id="4194" name="Constant_50858" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -60870,13 +60870,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4199" name="Constant_46862" type="Const" version="opset1">
+		<layer id="4199" name="Constant_50864" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4200" name="Split_46863" type="Split" version="opset1">
+		<layer id="4200" name="Split_50865" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -61020,7 +61020,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4210" name="Constant_46878" type="Const" version="opset1">
+		<layer id="4210" name="Constant_50880" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -61147,7 +61147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4221" name="Constant_46888" type="Const" version="opset1">
+		<layer id="4221" name="Constant_50890" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -61210,13 +61210,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4226" name="Constant_46894" type="Const" version="opset1">
+		<layer id="4226" name="Constant_50896" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4227" name="Split_46895" type="Split" version="opset1">
+		<layer id="4227" name="Split_50897" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -61360,7 +61360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4237" name="Constant_46910" type="Const" version="opset1">
+		<layer id="4237" name="Constant_50912" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -61487,7 +61487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4248" name="Constant_46920" type="Const" version="opset1">
+		<layer id="4248" name="Constant_50922" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -61550,13 +61550,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4253" name="Constant_46926" type="Const" version="opset1">
+		<layer id="4253" name="Constant_50928" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4254" name="Split_46927" type="Split" version="opset1">
+		<layer id="4254" name="Split_50929" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -61700,7 +61700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4264" name="Constant_46942" type="Const" version="opset1">
+		<layer id="4264" name="Constant_50944" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -61827,7 +61827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4275" name="Constant_46952" type="Const" version="opset1">
+		<layer id="4275" name="Constant_50954" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -61890,13 +61890,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4280" name="Constant_46958" type="Const" version="opset1">
+		<layer id="4280" name="Constant_50960" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4281" name="Split_46959" type="Split" version="opset1">
+		<layer id="4281" name="Split_50961" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -62040,7 +62040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4291" name="Constant_46974" type="Const" version="opset1">
+		<layer id="4291" name="Constant_50976" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -62167,7 +62167,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4302" name="Constant_46984" type="Const" version="opset1">
+		<layer id="4302" name="Constant_50986" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -62230,13 +62230,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4307" name="Constant_46990" type="Const" version="opset1">
+		<layer id="4307" name="Constant_50992" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4308" name="Split_46991" type="Split" version="opset1">
+		<layer id="4308" name="Split_50993" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -62380,7 +62380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4318" name="Constant_47006" type="Const" version="opset1">
+		<layer id="4318" name="Constant_51008" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -62507,7 +62507,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4329" name="Constant_47016" type="Const" version="opset1">
+		<layer id="4329" name="Constant_51018" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -62570,13 +62570,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4334" name="Constant_47022" type="Const" version="opset1">
+		<layer id="4334" name="Constant_51024" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="4335" name="Split_47023" type="Split" version="opset1">
+		<layer id="4335" name="Split_51025" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -62896,7 +62896,7 @@
 				<port id="0" precision="FP32" names="/Constant_212_output_0" />
 			</output>
 		</layer>
-		<layer id="4357" name="Maximum_47044" type="Maximum" version="opset1">
+		<layer id="4357" name="Maximum_51046" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -62955,7 +62955,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4360" name="Maximum_47049" type="Maximum" version="opset1">
+		<layer id="4360" name="Maximum_51051" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -63050,7 +63050,7 @@
 				<port id="0" precision="FP32" names="/Constant_214_output_0" />
 			</output>
 		</layer>
-		<layer id="4367" name="Maximum_47054" type="Maximum" version="opset1">
+		<layer id="4367" name="Maximum_51056" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -63109,7 +63109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4370" name="Maximum_47059" type="Maximum" version="opset1">
+		<layer id="4370" name="Maximum_51061" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -63468,7 +63468,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4387" name="Maximum_47080" type="Maximum" version="opset1">
+		<layer id="4387" name="Maximum_51082" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -63590,7 +63590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4395" name="Maximum_47088" type="Maximum" version="opset1">
+		<layer id="4395" name="Maximum_51090" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -63706,7 +63706,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4403" name="Maximum_47096" type="Maximum" version="opset1">
+		<layer id="4403" name="Maximum_51098" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -63898,7 +63898,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4417" name="Maximum_47108" type="Maximum" version="opset1">
+		<layer id="4417" name="Maximum_51110" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -63975,7 +63975,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4421" name="Maximum_47115" type="Maximum" version="opset1">
+		<layer id="4421" name="Maximum_51117" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -64145,7 +64145,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4434" name="Constant_47138" type="Const" version="opset1">
+		<layer id="4434" name="Constant_51140" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -64323,7 +64323,7 @@
 				<port id="1" precision="I64" names="/confidence/Cast_10_output_0" />
 			</output>
 		</layer>
-		<layer id="4446" name="Constant_47122" type="Const" version="opset1">
+		<layer id="4446" name="Constant_51124" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -64355,7 +64355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4449" name="Maximum_47123" type="Maximum" version="opset1">
+		<layer id="4449" name="Maximum_51125" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -64525,7 +64525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4462" name="Constant_47169" type="Const" version="opset1">
+		<layer id="4462" name="Constant_51171" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -64911,7 +64911,7 @@
 				<port id="0" precision="FP32" names="/confidence/Constant_28_output_0" />
 			</output>
 		</layer>
-		<layer id="4483" name="Constant_47203" type="Const" version="opset1">
+		<layer id="4483" name="Constant_51205" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -65036,7 +65036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4490" name="Maximum_47204" type="Maximum" version="opset1">
+		<layer id="4490" name="Maximum_51206" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -65170,7 +65170,7 @@
 				<port id="0" precision="FP32" names="/confidence/Constant_29_output_0" />
 			</output>
 		</layer>
-		<layer id="4497" name="Constant_47221" type="Const" version="opset1">
+		<layer id="4497" name="Constant_51223" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="75084" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -65319,7 +65319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4504" name="Maximum_47222" type="Maximum" version="opset1">
+		<layer id="4504" name="Maximum_51224" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -65499,7 +65499,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4514" name="Constant_101658" type="Const" version="opset1">
+		<layer id="4514" name="Constant_105660" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 9, 3, 3" offset="75096" size="648" />
 			<output>
 				<port id="0" precision="I8">
@@ -65510,7 +65510,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4515" name="Convert_101659" type="Convert" version="opset1">
+		<layer id="4515" name="Convert_105661" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -65529,7 +65529,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4516" name="Constant_101660" type="Const" version="opset1">
+		<layer id="4516" name="Constant_105662" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="75744" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -65598,7 +65598,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4520" name="Constant_47232" type="Const" version="opset1">
+		<layer id="4520" name="Constant_51234" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -65606,7 +65606,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4521" name="ShapeOf_47238" type="ShapeOf" version="opset3">
+		<layer id="4521" name="ShapeOf_51240" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -65619,7 +65619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4522" name="ShapeOf_47230" type="ShapeOf" version="opset3">
+		<layer id="4522" name="ShapeOf_51232" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -65635,7 +65635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4523" name="ShapeOf_47231" type="ShapeOf" version="opset3">
+		<layer id="4523" name="ShapeOf_51233" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -65648,7 +65648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4524" name="Constant_47233" type="Const" version="opset1">
+		<layer id="4524" name="Constant_51235" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -65656,7 +65656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4525" name="Subtract_47234" type="Subtract" version="opset1">
+		<layer id="4525" name="Subtract_51236" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -65672,7 +65672,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4526" name="Broadcast_47235" type="Broadcast" version="opset3">
+		<layer id="4526" name="Broadcast_51237" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -65688,7 +65688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4527" name="Concat_47239" type="Concat" version="opset1">
+		<layer id="4527" name="Concat_51241" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -65707,7 +65707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4528" name="Reshape_47240" type="Reshape" version="opset1">
+		<layer id="4528" name="Reshape_51242" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -65751,7 +65751,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4530" name="Constant_47242" type="Const" version="opset1">
+		<layer id="4530" name="Constant_51244" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -65827,7 +65827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4537" name="Constant_101662" type="Const" version="opset1">
+		<layer id="4537" name="Constant_105664" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="75816" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -65838,7 +65838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4538" name="Convert_101663" type="Convert" version="opset1">
+		<layer id="4538" name="Convert_105665" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -65857,7 +65857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4539" name="Constant_101664" type="Const" version="opset1">
+		<layer id="4539" name="Constant_105666" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="76392" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -65926,7 +65926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4543" name="Constant_47249" type="Const" version="opset1">
+		<layer id="4543" name="Constant_51251" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -65934,7 +65934,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4544" name="ShapeOf_47255" type="ShapeOf" version="opset3">
+		<layer id="4544" name="ShapeOf_51257" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -65947,7 +65947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4545" name="ShapeOf_47247" type="ShapeOf" version="opset3">
+		<layer id="4545" name="ShapeOf_51249" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -65963,7 +65963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4546" name="ShapeOf_47248" type="ShapeOf" version="opset3">
+		<layer id="4546" name="ShapeOf_51250" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -65976,7 +65976,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4547" name="Constant_47250" type="Const" version="opset1">
+		<layer id="4547" name="Constant_51252" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -65984,7 +65984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4548" name="Subtract_47251" type="Subtract" version="opset1">
+		<layer id="4548" name="Subtract_51253" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66000,7 +66000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4549" name="Broadcast_47252" type="Broadcast" version="opset3">
+		<layer id="4549" name="Broadcast_51254" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66016,7 +66016,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4550" name="Concat_47256" type="Concat" version="opset1">
+		<layer id="4550" name="Concat_51258" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -66035,7 +66035,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4551" name="Reshape_47257" type="Reshape" version="opset1">
+		<layer id="4551" name="Reshape_51259" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66079,7 +66079,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4553" name="Constant_47259" type="Const" version="opset1">
+		<layer id="4553" name="Constant_51261" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66155,7 +66155,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4560" name="Constant_101666" type="Const" version="opset1">
+		<layer id="4560" name="Constant_105668" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="76464" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -66166,7 +66166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4561" name="Convert_101667" type="Convert" version="opset1">
+		<layer id="4561" name="Convert_105669" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -66185,7 +66185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4562" name="Constant_101668" type="Const" version="opset1">
+		<layer id="4562" name="Constant_105670" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="77040" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66254,7 +66254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4566" name="Constant_47266" type="Const" version="opset1">
+		<layer id="4566" name="Constant_51268" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66262,7 +66262,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4567" name="ShapeOf_47272" type="ShapeOf" version="opset3">
+		<layer id="4567" name="ShapeOf_51274" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66275,7 +66275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4568" name="ShapeOf_47264" type="ShapeOf" version="opset3">
+		<layer id="4568" name="ShapeOf_51266" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66291,7 +66291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4569" name="ShapeOf_47265" type="ShapeOf" version="opset3">
+		<layer id="4569" name="ShapeOf_51267" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -66304,7 +66304,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4570" name="Constant_47267" type="Const" version="opset1">
+		<layer id="4570" name="Constant_51269" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66312,7 +66312,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4571" name="Subtract_47268" type="Subtract" version="opset1">
+		<layer id="4571" name="Subtract_51270" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66328,7 +66328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4572" name="Broadcast_47269" type="Broadcast" version="opset3">
+		<layer id="4572" name="Broadcast_51271" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66344,7 +66344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4573" name="Concat_47273" type="Concat" version="opset1">
+		<layer id="4573" name="Concat_51275" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -66363,7 +66363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4574" name="Reshape_47274" type="Reshape" version="opset1">
+		<layer id="4574" name="Reshape_51276" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66407,7 +66407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4576" name="Constant_47276" type="Const" version="opset1">
+		<layer id="4576" name="Constant_51278" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66483,7 +66483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4583" name="Constant_101670" type="Const" version="opset1">
+		<layer id="4583" name="Constant_105672" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="77112" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -66494,7 +66494,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4584" name="Convert_101671" type="Convert" version="opset1">
+		<layer id="4584" name="Convert_105673" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -66513,7 +66513,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4585" name="Constant_101672" type="Const" version="opset1">
+		<layer id="4585" name="Constant_105674" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="77688" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66582,7 +66582,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4589" name="Constant_47283" type="Const" version="opset1">
+		<layer id="4589" name="Constant_51285" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66590,7 +66590,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4590" name="ShapeOf_47289" type="ShapeOf" version="opset3">
+		<layer id="4590" name="ShapeOf_51291" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66603,7 +66603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4591" name="ShapeOf_47281" type="ShapeOf" version="opset3">
+		<layer id="4591" name="ShapeOf_51283" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66619,7 +66619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4592" name="ShapeOf_47282" type="ShapeOf" version="opset3">
+		<layer id="4592" name="ShapeOf_51284" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -66632,7 +66632,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4593" name="Constant_47284" type="Const" version="opset1">
+		<layer id="4593" name="Constant_51286" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66640,7 +66640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4594" name="Subtract_47285" type="Subtract" version="opset1">
+		<layer id="4594" name="Subtract_51287" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66656,7 +66656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4595" name="Broadcast_47286" type="Broadcast" version="opset3">
+		<layer id="4595" name="Broadcast_51288" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66672,7 +66672,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4596" name="Concat_47290" type="Concat" version="opset1">
+		<layer id="4596" name="Concat_51292" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -66691,7 +66691,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4597" name="Reshape_47291" type="Reshape" version="opset1">
+		<layer id="4597" name="Reshape_51293" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66735,7 +66735,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4599" name="Constant_47293" type="Const" version="opset1">
+		<layer id="4599" name="Constant_51295" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66811,7 +66811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4606" name="Constant_101674" type="Const" version="opset1">
+		<layer id="4606" name="Constant_105676" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="77760" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -66822,7 +66822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4607" name="Convert_101675" type="Convert" version="opset1">
+		<layer id="4607" name="Convert_105677" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -66841,7 +66841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4608" name="Constant_101676" type="Const" version="opset1">
+		<layer id="4608" name="Constant_105678" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="78336" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -66910,7 +66910,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4612" name="Constant_47300" type="Const" version="opset1">
+		<layer id="4612" name="Constant_51302" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66918,7 +66918,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4613" name="ShapeOf_47306" type="ShapeOf" version="opset3">
+		<layer id="4613" name="ShapeOf_51308" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66931,7 +66931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4614" name="ShapeOf_47298" type="ShapeOf" version="opset3">
+		<layer id="4614" name="ShapeOf_51300" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -66947,7 +66947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4615" name="ShapeOf_47299" type="ShapeOf" version="opset3">
+		<layer id="4615" name="ShapeOf_51301" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -66960,7 +66960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4616" name="Constant_47301" type="Const" version="opset1">
+		<layer id="4616" name="Constant_51303" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -66968,7 +66968,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4617" name="Subtract_47302" type="Subtract" version="opset1">
+		<layer id="4617" name="Subtract_51304" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -66984,7 +66984,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4618" name="Broadcast_47303" type="Broadcast" version="opset3">
+		<layer id="4618" name="Broadcast_51305" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -67000,7 +67000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4619" name="Concat_47307" type="Concat" version="opset1">
+		<layer id="4619" name="Concat_51309" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -67019,7 +67019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4620" name="Reshape_47308" type="Reshape" version="opset1">
+		<layer id="4620" name="Reshape_51310" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -67063,7 +67063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4622" name="Constant_47310" type="Const" version="opset1">
+		<layer id="4622" name="Constant_51312" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -67136,7 +67136,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4627" name="Constant_47317" type="Const" version="opset1">
+		<layer id="4627" name="Constant_51319" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -67144,7 +67144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4628" name="ShapeOf_47323" type="ShapeOf" version="opset3">
+		<layer id="4628" name="ShapeOf_51325" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -67157,7 +67157,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4629" name="ShapeOf_47315" type="ShapeOf" version="opset3">
+		<layer id="4629" name="ShapeOf_51317" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -67173,7 +67173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4630" name="ShapeOf_47316" type="ShapeOf" version="opset3">
+		<layer id="4630" name="ShapeOf_51318" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -67186,7 +67186,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4631" name="Constant_47318" type="Const" version="opset1">
+		<layer id="4631" name="Constant_51320" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -67194,7 +67194,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4632" name="Subtract_47319" type="Subtract" version="opset1">
+		<layer id="4632" name="Subtract_51321" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -67210,7 +67210,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4633" name="Broadcast_47320" type="Broadcast" version="opset3">
+		<layer id="4633" name="Broadcast_51322" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -67226,7 +67226,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4634" name="Concat_47324" type="Concat" version="opset1">
+		<layer id="4634" name="Concat_51326" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -67245,7 +67245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="4635" name="Reshape_47325" type="Reshape" version="opset1">
+		<layer id="4635" name="Reshape_51327" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -73028,7 +73028,7 @@
 				<advanced_parameters value="{'overflow_fix': 'enable', 'quantize_outputs': False, 'inplace_statistics': True, 'disable_channel_alignment': True, 'disable_bias_correction': False, 'batchwise_statistics': None, 'activations_quantization_params': None, 'weights_quantization_params': None, 'quantizer_propagation_rule': '3', 'activations_range_estimator_params': {'min': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}, 'max': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}}, 'weights_range_estimator_params': {'min': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}, 'max': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}}, 'bias_correction_params': {'apply_for_all_nodes': False, 'threshold': None}, 'smooth_quant_alphas': {'convolution': -1, 'matmul': 0.95}, 'smooth_quant_alpha': None, 'backend_params': {}}" />
 				<fast_bias_correction value="True" />
 				<ignored_scope>
-					<patterns value="['^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/|/confidence/body/).*']" />
+					<patterns value="['^(?!/refinement/kernel/unet/|/rematch/body/|/fusion(_enlarged)?/body/|/confidence(_enlarged)?/body/).*']" />
 				</ignored_scope>
 				<model_type value="None" />
 				<preset value="mixed" />

@@ -254,10 +254,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="19" name="onnx::Conv_4842" type="Const" version="opset1">
+		<layer id="19" name="onnx::Conv_4878" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 5, 3, 3" offset="36" size="2880" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4842">
+				<port id="0" precision="FP32" names="onnx::Conv_4878">
 					<dim>16</dim>
 					<dim>5</dim>
 					<dim>3</dim>
@@ -290,15 +290,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="onnx::Conv_4843" type="Const" version="opset1">
+		<layer id="21" name="onnx::Conv_4879" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="2916" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4843">
+				<port id="0" precision="FP32" names="onnx::Conv_4879">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_111735" type="Const" version="opset1">
+		<layer id="22" name="Constant_111743" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -306,7 +306,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="23" name="ShapeOf_111741" type="ShapeOf" version="opset3">
+		<layer id="23" name="ShapeOf_111749" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -319,7 +319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="24" name="ShapeOf_111733" type="ShapeOf" version="opset3">
+		<layer id="24" name="ShapeOf_111741" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -335,7 +335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="25" name="ShapeOf_111734" type="ShapeOf" version="opset3">
+		<layer id="25" name="ShapeOf_111742" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -348,7 +348,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="26" name="Constant_111736" type="Const" version="opset1">
+		<layer id="26" name="Constant_111744" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -356,7 +356,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="27" name="Subtract_111737" type="Subtract" version="opset1">
+		<layer id="27" name="Subtract_111745" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -372,7 +372,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="28" name="Broadcast_111738" type="Broadcast" version="opset3">
+		<layer id="28" name="Broadcast_111746" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -388,7 +388,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="29" name="Concat_111742" type="Concat" version="opset1">
+		<layer id="29" name="Concat_111750" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -407,7 +407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="30" name="Reshape_111743" type="Reshape" version="opset1">
+		<layer id="30" name="Reshape_111751" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -516,7 +516,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="38" name="Constant_160881" type="Const" version="opset1">
+		<layer id="38" name="Constant_161005" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="3004" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -527,7 +527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="39" name="Convert_160882" type="Convert" version="opset1">
+		<layer id="39" name="Convert_161006" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -546,7 +546,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="40" name="Constant_160883" type="Const" version="opset1">
+		<layer id="40" name="Constant_161007" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="5308" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -607,15 +607,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="43" name="onnx::Conv_4846" type="Const" version="opset1">
+		<layer id="43" name="onnx::Conv_4882" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="5372" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4846">
+				<port id="0" precision="FP32" names="onnx::Conv_4882">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="44" name="Constant_111751" type="Const" version="opset1">
+		<layer id="44" name="Constant_111759" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -623,7 +623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="45" name="ShapeOf_111757" type="ShapeOf" version="opset3">
+		<layer id="45" name="ShapeOf_111765" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -636,7 +636,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="46" name="ShapeOf_111749" type="ShapeOf" version="opset3">
+		<layer id="46" name="ShapeOf_111757" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -652,7 +652,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="47" name="ShapeOf_111750" type="ShapeOf" version="opset3">
+		<layer id="47" name="ShapeOf_111758" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -665,7 +665,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="48" name="Constant_111752" type="Const" version="opset1">
+		<layer id="48" name="Constant_111760" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -673,7 +673,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="49" name="Subtract_111753" type="Subtract" version="opset1">
+		<layer id="49" name="Subtract_111761" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -689,7 +689,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="50" name="Broadcast_111754" type="Broadcast" version="opset3">
+		<layer id="50" name="Broadcast_111762" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -705,7 +705,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="51" name="Concat_111758" type="Concat" version="opset1">
+		<layer id="51" name="Concat_111766" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -724,7 +724,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Reshape_111759" type="Reshape" version="opset1">
+		<layer id="52" name="Reshape_111767" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -833,7 +833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="60" name="Constant_160885" type="Const" version="opset1">
+		<layer id="60" name="Constant_161009" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="5440" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -844,7 +844,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="61" name="Convert_160886" type="Convert" version="opset1">
+		<layer id="61" name="Convert_161010" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -863,7 +863,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="62" name="Constant_160887" type="Const" version="opset1">
+		<layer id="62" name="Constant_161011" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="7744" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -924,15 +924,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="onnx::Conv_4849" type="Const" version="opset1">
+		<layer id="65" name="onnx::Conv_4885" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="7808" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4849">
+				<port id="0" precision="FP32" names="onnx::Conv_4885">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="66" name="Constant_111767" type="Const" version="opset1">
+		<layer id="66" name="Constant_111775" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -940,7 +940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="67" name="ShapeOf_111773" type="ShapeOf" version="opset3">
+		<layer id="67" name="ShapeOf_111781" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -953,7 +953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="68" name="ShapeOf_111765" type="ShapeOf" version="opset3">
+		<layer id="68" name="ShapeOf_111773" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -969,7 +969,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="69" name="ShapeOf_111766" type="ShapeOf" version="opset3">
+		<layer id="69" name="ShapeOf_111774" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -982,7 +982,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="70" name="Constant_111768" type="Const" version="opset1">
+		<layer id="70" name="Constant_111776" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -990,7 +990,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="71" name="Subtract_111769" type="Subtract" version="opset1">
+		<layer id="71" name="Subtract_111777" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1006,7 +1006,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="72" name="Broadcast_111770" type="Broadcast" version="opset3">
+		<layer id="72" name="Broadcast_111778" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1022,7 +1022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="73" name="Concat_111774" type="Concat" version="opset1">
+		<layer id="73" name="Concat_111782" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1041,7 +1041,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="74" name="Reshape_111775" type="Reshape" version="opset1">
+		<layer id="74" name="Reshape_111783" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1222,7 +1222,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="88" name="Constant_160889" type="Const" version="opset1">
+		<layer id="88" name="Constant_161013" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="7888" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -1233,7 +1233,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="89" name="Convert_160890" type="Convert" version="opset1">
+		<layer id="89" name="Convert_161014" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1252,7 +1252,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="90" name="Constant_160891" type="Const" version="opset1">
+		<layer id="90" name="Constant_161015" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="12496" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1313,15 +1313,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="onnx::Conv_4852" type="Const" version="opset1">
+		<layer id="93" name="onnx::Conv_4888" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="12624" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4852">
+				<port id="0" precision="FP32" names="onnx::Conv_4888">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Constant_111784" type="Const" version="opset1">
+		<layer id="94" name="Constant_111792" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1329,7 +1329,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="ShapeOf_111790" type="ShapeOf" version="opset3">
+		<layer id="95" name="ShapeOf_111798" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1342,7 +1342,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="96" name="ShapeOf_111782" type="ShapeOf" version="opset3">
+		<layer id="96" name="ShapeOf_111790" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1358,7 +1358,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="97" name="ShapeOf_111783" type="ShapeOf" version="opset3">
+		<layer id="97" name="ShapeOf_111791" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1371,7 +1371,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="98" name="Constant_111785" type="Const" version="opset1">
+		<layer id="98" name="Constant_111793" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1379,7 +1379,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="99" name="Subtract_111786" type="Subtract" version="opset1">
+		<layer id="99" name="Subtract_111794" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1395,7 +1395,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="100" name="Broadcast_111787" type="Broadcast" version="opset3">
+		<layer id="100" name="Broadcast_111795" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1411,7 +1411,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="101" name="Concat_111791" type="Concat" version="opset1">
+		<layer id="101" name="Concat_111799" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1430,7 +1430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="102" name="Reshape_111792" type="Reshape" version="opset1">
+		<layer id="102" name="Reshape_111800" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1539,7 +1539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="110" name="Constant_160893" type="Const" version="opset1">
+		<layer id="110" name="Constant_161017" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="12756" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -1550,7 +1550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="111" name="Convert_160894" type="Convert" version="opset1">
+		<layer id="111" name="Convert_161018" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1569,7 +1569,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="112" name="Constant_160895" type="Const" version="opset1">
+		<layer id="112" name="Constant_161019" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="21972" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1630,15 +1630,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="115" name="onnx::Conv_4855" type="Const" version="opset1">
+		<layer id="115" name="onnx::Conv_4891" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22100" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4855">
+				<port id="0" precision="FP32" names="onnx::Conv_4891">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="116" name="Constant_111800" type="Const" version="opset1">
+		<layer id="116" name="Constant_111808" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1646,7 +1646,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="117" name="ShapeOf_111806" type="ShapeOf" version="opset3">
+		<layer id="117" name="ShapeOf_111814" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1659,7 +1659,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="118" name="ShapeOf_111798" type="ShapeOf" version="opset3">
+		<layer id="118" name="ShapeOf_111806" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1675,7 +1675,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="ShapeOf_111799" type="ShapeOf" version="opset3">
+		<layer id="119" name="ShapeOf_111807" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1688,7 +1688,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Constant_111801" type="Const" version="opset1">
+		<layer id="120" name="Constant_111809" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1696,7 +1696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Subtract_111802" type="Subtract" version="opset1">
+		<layer id="121" name="Subtract_111810" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1712,7 +1712,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="122" name="Broadcast_111803" type="Broadcast" version="opset3">
+		<layer id="122" name="Broadcast_111811" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -1728,7 +1728,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="123" name="Concat_111807" type="Concat" version="opset1">
+		<layer id="123" name="Concat_111815" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -1747,7 +1747,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="124" name="Reshape_111808" type="Reshape" version="opset1">
+		<layer id="124" name="Reshape_111816" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1838,7 +1838,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="131" name="Constant_160897" type="Const" version="opset1">
+		<layer id="131" name="Constant_161021" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="22236" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1849,7 +1849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="132" name="Convert_160898" type="Convert" version="opset1">
+		<layer id="132" name="Convert_161022" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1868,7 +1868,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="133" name="Constant_160899" type="Const" version="opset1">
+		<layer id="133" name="Constant_161023" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="22748" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1929,15 +1929,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="136" name="onnx::Conv_4858" type="Const" version="opset1">
+		<layer id="136" name="onnx::Conv_4894" type="Const" version="opset1">
 			<data element_type="f32" shape="32" offset="22876" size="128" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4858">
+				<port id="0" precision="FP32" names="onnx::Conv_4894">
 					<dim>32</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="137" name="Constant_111815" type="Const" version="opset1">
+		<layer id="137" name="Constant_111823" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1945,7 +1945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="ShapeOf_111821" type="ShapeOf" version="opset3">
+		<layer id="138" name="ShapeOf_111829" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1958,7 +1958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="ShapeOf_111813" type="ShapeOf" version="opset3">
+		<layer id="139" name="ShapeOf_111821" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -1974,7 +1974,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="ShapeOf_111814" type="ShapeOf" version="opset3">
+		<layer id="140" name="ShapeOf_111822" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -1987,7 +1987,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="141" name="Constant_111816" type="Const" version="opset1">
+		<layer id="141" name="Constant_111824" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -1995,7 +1995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="142" name="Subtract_111817" type="Subtract" version="opset1">
+		<layer id="142" name="Subtract_111825" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2011,7 +2011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="143" name="Broadcast_111818" type="Broadcast" version="opset3">
+		<layer id="143" name="Broadcast_111826" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2027,7 +2027,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="144" name="Concat_111822" type="Concat" version="opset1">
+		<layer id="144" name="Concat_111830" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2046,7 +2046,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="145" name="Reshape_111823" type="Reshape" version="opset1">
+		<layer id="145" name="Reshape_111831" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2227,7 +2227,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="159" name="Constant_160901" type="Const" version="opset1">
+		<layer id="159" name="Constant_161025" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="23016" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2238,7 +2238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="160" name="Convert_160902" type="Convert" version="opset1">
+		<layer id="160" name="Convert_161026" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2257,7 +2257,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="161" name="Constant_160903" type="Const" version="opset1">
+		<layer id="161" name="Constant_161027" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 16, 1, 1" offset="27624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2390,7 +2390,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="170" name="Constant_160905" type="Const" version="opset1">
+		<layer id="170" name="Constant_161029" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 3, 3" offset="27688" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -2401,7 +2401,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="171" name="Convert_160906" type="Convert" version="opset1">
+		<layer id="171" name="Convert_161030" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2420,7 +2420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="172" name="Constant_160907" type="Const" version="opset1">
+		<layer id="172" name="Constant_161031" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="32296" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2528,7 +2528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_160909" type="Const" version="opset1">
+		<layer id="180" name="Constant_161033" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="32368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2539,7 +2539,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_160910" type="Convert" version="opset1">
+		<layer id="181" name="Convert_161034" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2558,7 +2558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_160911" type="Const" version="opset1">
+		<layer id="182" name="Constant_161035" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="34672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2619,15 +2619,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="185" name="onnx::Conv_4861" type="Const" version="opset1">
+		<layer id="185" name="onnx::Conv_4897" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="34736" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4861">
+				<port id="0" precision="FP32" names="onnx::Conv_4897">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="186" name="Constant_111838" type="Const" version="opset1">
+		<layer id="186" name="Constant_111846" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2635,7 +2635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="187" name="ShapeOf_111844" type="ShapeOf" version="opset3">
+		<layer id="187" name="ShapeOf_111852" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2648,7 +2648,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="188" name="ShapeOf_111836" type="ShapeOf" version="opset3">
+		<layer id="188" name="ShapeOf_111844" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2664,7 +2664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="189" name="ShapeOf_111837" type="ShapeOf" version="opset3">
+		<layer id="189" name="ShapeOf_111845" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2677,7 +2677,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="190" name="Constant_111839" type="Const" version="opset1">
+		<layer id="190" name="Constant_111847" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2685,7 +2685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Subtract_111840" type="Subtract" version="opset1">
+		<layer id="191" name="Subtract_111848" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2701,7 +2701,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Broadcast_111841" type="Broadcast" version="opset3">
+		<layer id="192" name="Broadcast_111849" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -2717,7 +2717,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Concat_111845" type="Concat" version="opset1">
+		<layer id="193" name="Concat_111853" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -2736,7 +2736,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="194" name="Reshape_111846" type="Reshape" version="opset1">
+		<layer id="194" name="Reshape_111854" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2845,7 +2845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="202" name="Constant_160913" type="Const" version="opset1">
+		<layer id="202" name="Constant_161037" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="34804" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -2856,7 +2856,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="203" name="Convert_160914" type="Convert" version="opset1">
+		<layer id="203" name="Convert_161038" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2875,7 +2875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_160915" type="Const" version="opset1">
+		<layer id="204" name="Constant_161039" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="37108" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2936,15 +2936,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="207" name="onnx::Conv_4864" type="Const" version="opset1">
+		<layer id="207" name="onnx::Conv_4900" type="Const" version="opset1">
 			<data element_type="f32" shape="16" offset="37172" size="64" />
 			<output>
-				<port id="0" precision="FP32" names="onnx::Conv_4864">
+				<port id="0" precision="FP32" names="onnx::Conv_4900">
 					<dim>16</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="208" name="Constant_111854" type="Const" version="opset1">
+		<layer id="208" name="Constant_111862" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -2952,7 +2952,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="209" name="ShapeOf_111860" type="ShapeOf" version="opset3">
+		<layer id="209" name="ShapeOf_111868" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2965,7 +2965,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="210" name="ShapeOf_111852" type="ShapeOf" version="opset3">
+		<layer id="210" name="ShapeOf_111860" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -2981,7 +2981,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="211" name="ShapeOf_111853" type="ShapeOf" version="opset3">
+		<layer id="211" name="ShapeOf_111861" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -2994,7 +2994,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="212" name="Constant_111855" type="Const" version="opset1">
+		<layer id="212" name="Constant_111863" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -3002,7 +3002,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="213" name="Subtract_111856" type="Subtract" version="opset1">
+		<layer id="213" name="Subtract_111864" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3018,7 +3018,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="214" name="Broadcast_111857" type="Broadcast" version="opset3">
+		<layer id="214" name="Broadcast_111865" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -3034,7 +3034,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="215" name="Concat_111861" type="Concat" version="opset1">
+		<layer id="215" name="Concat_111869" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -3053,7 +3053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="216" name="Reshape_111862" type="Reshape" version="opset1">
+		<layer id="216" name="Reshape_111870" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -3383,10 +3383,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="237" name="Constant_1644" type="Const" version="opset1">
+		<layer id="237" name="Constant_1649" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="onnx::ReduceSum_411">
+				<port id="0" precision="I64" names="onnx::ReduceSum_435">
 					<dim>1</dim>
 				</port>
 			</output>
@@ -3726,7 +3726,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="259" name="Constant_111893" type="Const" version="opset1">
+		<layer id="259" name="Constant_111901" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -3853,7 +3853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="270" name="Constant_111903" type="Const" version="opset1">
+		<layer id="270" name="Constant_111911" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -3916,13 +3916,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="275" name="Constant_111911" type="Const" version="opset1">
+		<layer id="275" name="Constant_111919" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="276" name="Split_111912" type="Split" version="opset1">
+		<layer id="276" name="Split_111920" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -3939,7 +3939,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_111910" type="Const" version="opset1">
+		<layer id="277" name="Constant_111918" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -5520,7 +5520,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="387" name="Constant_112039" type="Const" version="opset1">
+		<layer id="387" name="Constant_112047" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -5647,7 +5647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="398" name="Constant_112049" type="Const" version="opset1">
+		<layer id="398" name="Constant_112057" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -5710,13 +5710,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="403" name="Constant_112057" type="Const" version="opset1">
+		<layer id="403" name="Constant_112065" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="404" name="Split_112058" type="Split" version="opset1">
+		<layer id="404" name="Split_112066" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -5733,7 +5733,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_112056" type="Const" version="opset1">
+		<layer id="405" name="Constant_112064" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -6880,7 +6880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="480" name="Constant_112140" type="Const" version="opset1">
+		<layer id="480" name="Constant_112148" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -7007,7 +7007,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Constant_112150" type="Const" version="opset1">
+		<layer id="491" name="Constant_112158" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -7070,13 +7070,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="496" name="Constant_112158" type="Const" version="opset1">
+		<layer id="496" name="Constant_112166" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="497" name="Split_112159" type="Split" version="opset1">
+		<layer id="497" name="Split_112167" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -7093,7 +7093,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="498" name="Constant_112157" type="Const" version="opset1">
+		<layer id="498" name="Constant_112165" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -8240,7 +8240,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="573" name="Constant_112241" type="Const" version="opset1">
+		<layer id="573" name="Constant_112249" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -8367,7 +8367,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="584" name="Constant_112251" type="Const" version="opset1">
+		<layer id="584" name="Constant_112259" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -8430,13 +8430,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Constant_112259" type="Const" version="opset1">
+		<layer id="589" name="Constant_112267" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="590" name="Split_112260" type="Split" version="opset1">
+		<layer id="590" name="Split_112268" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -8453,7 +8453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="591" name="Constant_112258" type="Const" version="opset1">
+		<layer id="591" name="Constant_112266" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -9600,7 +9600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_112342" type="Const" version="opset1">
+		<layer id="666" name="Constant_112350" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -9727,7 +9727,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="677" name="Constant_112352" type="Const" version="opset1">
+		<layer id="677" name="Constant_112360" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -9790,13 +9790,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="682" name="Constant_112360" type="Const" version="opset1">
+		<layer id="682" name="Constant_112368" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="683" name="Split_112361" type="Split" version="opset1">
+		<layer id="683" name="Split_112369" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -9813,7 +9813,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="684" name="Constant_112359" type="Const" version="opset1">
+		<layer id="684" name="Constant_112367" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -10960,7 +10960,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Constant_112443" type="Const" version="opset1">
+		<layer id="759" name="Constant_112451" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -11087,7 +11087,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="770" name="Constant_112453" type="Const" version="opset1">
+		<layer id="770" name="Constant_112461" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -11150,13 +11150,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_112461" type="Const" version="opset1">
+		<layer id="775" name="Constant_112469" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="776" name="Split_112462" type="Split" version="opset1">
+		<layer id="776" name="Split_112470" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -11173,7 +11173,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_112460" type="Const" version="opset1">
+		<layer id="777" name="Constant_112468" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -12320,7 +12320,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="852" name="Constant_112544" type="Const" version="opset1">
+		<layer id="852" name="Constant_112552" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -12447,7 +12447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_112554" type="Const" version="opset1">
+		<layer id="863" name="Constant_112562" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -12510,13 +12510,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="868" name="Constant_112562" type="Const" version="opset1">
+		<layer id="868" name="Constant_112570" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="869" name="Split_112563" type="Split" version="opset1">
+		<layer id="869" name="Split_112571" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -12533,7 +12533,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="870" name="Constant_112561" type="Const" version="opset1">
+		<layer id="870" name="Constant_112569" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -13680,7 +13680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="945" name="Constant_112645" type="Const" version="opset1">
+		<layer id="945" name="Constant_112653" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -13807,7 +13807,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="956" name="Constant_112655" type="Const" version="opset1">
+		<layer id="956" name="Constant_112663" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -13870,13 +13870,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_112663" type="Const" version="opset1">
+		<layer id="961" name="Constant_112671" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="962" name="Split_112664" type="Split" version="opset1">
+		<layer id="962" name="Split_112672" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -13893,7 +13893,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_112662" type="Const" version="opset1">
+		<layer id="963" name="Constant_112670" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -15040,7 +15040,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1038" name="Constant_112746" type="Const" version="opset1">
+		<layer id="1038" name="Constant_112754" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -15167,7 +15167,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1049" name="Constant_112756" type="Const" version="opset1">
+		<layer id="1049" name="Constant_112764" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -15230,13 +15230,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1054" name="Constant_112764" type="Const" version="opset1">
+		<layer id="1054" name="Constant_112772" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1055" name="Split_112765" type="Split" version="opset1">
+		<layer id="1055" name="Split_112773" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -15253,7 +15253,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1056" name="Constant_112763" type="Const" version="opset1">
+		<layer id="1056" name="Constant_112771" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -16400,7 +16400,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1131" name="Constant_112847" type="Const" version="opset1">
+		<layer id="1131" name="Constant_112855" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -16527,7 +16527,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1142" name="Constant_112857" type="Const" version="opset1">
+		<layer id="1142" name="Constant_112865" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -16590,13 +16590,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1147" name="Constant_112865" type="Const" version="opset1">
+		<layer id="1147" name="Constant_112873" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1148" name="Split_112866" type="Split" version="opset1">
+		<layer id="1148" name="Split_112874" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -16613,7 +16613,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1149" name="Constant_112864" type="Const" version="opset1">
+		<layer id="1149" name="Constant_112872" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -17760,7 +17760,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1224" name="Constant_112948" type="Const" version="opset1">
+		<layer id="1224" name="Constant_112956" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -17887,7 +17887,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1235" name="Constant_112958" type="Const" version="opset1">
+		<layer id="1235" name="Constant_112966" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -17950,13 +17950,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1240" name="Constant_112966" type="Const" version="opset1">
+		<layer id="1240" name="Constant_112974" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1241" name="Split_112967" type="Split" version="opset1">
+		<layer id="1241" name="Split_112975" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -17973,7 +17973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1242" name="Constant_112965" type="Const" version="opset1">
+		<layer id="1242" name="Constant_112973" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -19120,7 +19120,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1317" name="Constant_113049" type="Const" version="opset1">
+		<layer id="1317" name="Constant_113057" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -19247,7 +19247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1328" name="Constant_113059" type="Const" version="opset1">
+		<layer id="1328" name="Constant_113067" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -19310,13 +19310,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1333" name="Constant_113067" type="Const" version="opset1">
+		<layer id="1333" name="Constant_113075" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1334" name="Split_113068" type="Split" version="opset1">
+		<layer id="1334" name="Split_113076" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -19333,7 +19333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1335" name="Constant_113066" type="Const" version="opset1">
+		<layer id="1335" name="Constant_113074" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -20480,7 +20480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1410" name="Constant_113150" type="Const" version="opset1">
+		<layer id="1410" name="Constant_113158" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -20607,7 +20607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1421" name="Constant_113160" type="Const" version="opset1">
+		<layer id="1421" name="Constant_113168" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -20670,13 +20670,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1426" name="Constant_113168" type="Const" version="opset1">
+		<layer id="1426" name="Constant_113176" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1427" name="Split_113169" type="Split" version="opset1">
+		<layer id="1427" name="Split_113177" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -20693,7 +20693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1428" name="Constant_113167" type="Const" version="opset1">
+		<layer id="1428" name="Constant_113175" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -21840,7 +21840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1503" name="Constant_113251" type="Const" version="opset1">
+		<layer id="1503" name="Constant_113259" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -21967,7 +21967,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1514" name="Constant_113261" type="Const" version="opset1">
+		<layer id="1514" name="Constant_113269" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -22030,13 +22030,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1519" name="Constant_113269" type="Const" version="opset1">
+		<layer id="1519" name="Constant_113277" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1520" name="Split_113270" type="Split" version="opset1">
+		<layer id="1520" name="Split_113278" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -22053,7 +22053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1521" name="Constant_113268" type="Const" version="opset1">
+		<layer id="1521" name="Constant_113276" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -23200,7 +23200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1596" name="Constant_113352" type="Const" version="opset1">
+		<layer id="1596" name="Constant_113360" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -23327,7 +23327,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1607" name="Constant_113362" type="Const" version="opset1">
+		<layer id="1607" name="Constant_113370" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -23390,13 +23390,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1612" name="Constant_113370" type="Const" version="opset1">
+		<layer id="1612" name="Constant_113378" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1613" name="Split_113371" type="Split" version="opset1">
+		<layer id="1613" name="Split_113379" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -23413,7 +23413,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1614" name="Constant_113369" type="Const" version="opset1">
+		<layer id="1614" name="Constant_113377" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -24560,7 +24560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1689" name="Constant_113453" type="Const" version="opset1">
+		<layer id="1689" name="Constant_113461" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -24687,7 +24687,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1700" name="Constant_113463" type="Const" version="opset1">
+		<layer id="1700" name="Constant_113471" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -24750,13 +24750,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1705" name="Constant_113471" type="Const" version="opset1">
+		<layer id="1705" name="Constant_113479" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1706" name="Split_113472" type="Split" version="opset1">
+		<layer id="1706" name="Split_113480" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -24773,7 +24773,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1707" name="Constant_113470" type="Const" version="opset1">
+		<layer id="1707" name="Constant_113478" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -25920,7 +25920,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1782" name="Constant_113554" type="Const" version="opset1">
+		<layer id="1782" name="Constant_113562" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -26047,7 +26047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1793" name="Constant_113564" type="Const" version="opset1">
+		<layer id="1793" name="Constant_113572" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -26110,13 +26110,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1798" name="Constant_113572" type="Const" version="opset1">
+		<layer id="1798" name="Constant_113580" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1799" name="Split_113573" type="Split" version="opset1">
+		<layer id="1799" name="Split_113581" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -26133,7 +26133,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1800" name="Constant_113571" type="Const" version="opset1">
+		<layer id="1800" name="Constant_113579" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -27280,7 +27280,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1875" name="Constant_113655" type="Const" version="opset1">
+		<layer id="1875" name="Constant_113663" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -27407,7 +27407,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1886" name="Constant_113665" type="Const" version="opset1">
+		<layer id="1886" name="Constant_113673" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -27470,13 +27470,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1891" name="Constant_113673" type="Const" version="opset1">
+		<layer id="1891" name="Constant_113681" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1892" name="Split_113674" type="Split" version="opset1">
+		<layer id="1892" name="Split_113682" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -27493,7 +27493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1893" name="Constant_113672" type="Const" version="opset1">
+		<layer id="1893" name="Constant_113680" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -28640,7 +28640,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1968" name="Constant_113756" type="Const" version="opset1">
+		<layer id="1968" name="Constant_113764" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -28767,7 +28767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1979" name="Constant_113766" type="Const" version="opset1">
+		<layer id="1979" name="Constant_113774" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -28830,13 +28830,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1984" name="Constant_113774" type="Const" version="opset1">
+		<layer id="1984" name="Constant_113782" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="1985" name="Split_113775" type="Split" version="opset1">
+		<layer id="1985" name="Split_113783" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -28853,7 +28853,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1986" name="Constant_113773" type="Const" version="opset1">
+		<layer id="1986" name="Constant_113781" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -30000,7 +30000,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2061" name="Constant_113857" type="Const" version="opset1">
+		<layer id="2061" name="Constant_113865" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -30127,7 +30127,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2072" name="Constant_113867" type="Const" version="opset1">
+		<layer id="2072" name="Constant_113875" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -30190,13 +30190,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2077" name="Constant_113875" type="Const" version="opset1">
+		<layer id="2077" name="Constant_113883" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2078" name="Split_113876" type="Split" version="opset1">
+		<layer id="2078" name="Split_113884" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -30213,7 +30213,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2079" name="Constant_113874" type="Const" version="opset1">
+		<layer id="2079" name="Constant_113882" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -31360,7 +31360,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2154" name="Constant_113958" type="Const" version="opset1">
+		<layer id="2154" name="Constant_113966" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -31487,7 +31487,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2165" name="Constant_113968" type="Const" version="opset1">
+		<layer id="2165" name="Constant_113976" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -31550,13 +31550,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2170" name="Constant_113976" type="Const" version="opset1">
+		<layer id="2170" name="Constant_113984" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2171" name="Split_113977" type="Split" version="opset1">
+		<layer id="2171" name="Split_113985" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -31573,7 +31573,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2172" name="Constant_113975" type="Const" version="opset1">
+		<layer id="2172" name="Constant_113983" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -32720,7 +32720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2247" name="Constant_114059" type="Const" version="opset1">
+		<layer id="2247" name="Constant_114067" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -32847,7 +32847,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2258" name="Constant_114069" type="Const" version="opset1">
+		<layer id="2258" name="Constant_114077" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -32910,13 +32910,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2263" name="Constant_114077" type="Const" version="opset1">
+		<layer id="2263" name="Constant_114085" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2264" name="Split_114078" type="Split" version="opset1">
+		<layer id="2264" name="Split_114086" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -32933,7 +32933,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2265" name="Constant_114076" type="Const" version="opset1">
+		<layer id="2265" name="Constant_114084" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -34080,7 +34080,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2340" name="Constant_114160" type="Const" version="opset1">
+		<layer id="2340" name="Constant_114168" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -34207,7 +34207,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2351" name="Constant_114170" type="Const" version="opset1">
+		<layer id="2351" name="Constant_114178" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -34270,13 +34270,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2356" name="Constant_114178" type="Const" version="opset1">
+		<layer id="2356" name="Constant_114186" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2357" name="Split_114179" type="Split" version="opset1">
+		<layer id="2357" name="Split_114187" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -34293,7 +34293,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2358" name="Constant_114177" type="Const" version="opset1">
+		<layer id="2358" name="Constant_114185" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -35440,7 +35440,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2433" name="Constant_114261" type="Const" version="opset1">
+		<layer id="2433" name="Constant_114269" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -35567,7 +35567,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2444" name="Constant_114271" type="Const" version="opset1">
+		<layer id="2444" name="Constant_114279" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -35630,13 +35630,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2449" name="Constant_114279" type="Const" version="opset1">
+		<layer id="2449" name="Constant_114287" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2450" name="Split_114280" type="Split" version="opset1">
+		<layer id="2450" name="Split_114288" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -35653,7 +35653,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2451" name="Constant_114278" type="Const" version="opset1">
+		<layer id="2451" name="Constant_114286" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
@@ -36767,7 +36767,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2524" name="Maximum_114361" type="Maximum" version="opset1">
+		<layer id="2524" name="Maximum_114369" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36807,7 +36807,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2526" name="/fusion/Cast" type="Convert" version="opset1">
+		<layer id="2526" name="/fusion_enlarged/Cast" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36818,7 +36818,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36826,13 +36826,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2527" name="/fusion/Constant_3" type="Const" version="opset1">
+		<layer id="2527" name="/fusion_enlarged/Constant_3" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52928" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_3_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="2528" name="/fusion/Div_1" type="Divide" version="opset1">
+		<layer id="2528" name="/fusion_enlarged/Div_1" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36844,7 +36844,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_1_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36852,7 +36852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2529" name="/fusion/Cast_1" type="Convert" version="opset1">
+		<layer id="2529" name="/fusion_enlarged/Cast_1" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36863,7 +36863,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_1_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36871,13 +36871,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2530" name="/fusion/Constant_4" type="Const" version="opset1">
+		<layer id="2530" name="/fusion_enlarged/Constant_4" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52928" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_4_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_4_output_0" />
 			</output>
 		</layer>
-		<layer id="2531" name="/fusion/Div_2" type="Divide" version="opset1">
+		<layer id="2531" name="/fusion_enlarged/Div_2" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36889,7 +36889,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_2_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36897,7 +36897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2532" name="/fusion/Cast_3" type="Convert" version="opset1">
+		<layer id="2532" name="/fusion_enlarged/Cast_3" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36908,7 +36908,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_3_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36916,19 +36916,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2533" name="/fusion/Constant_1" type="Const" version="opset1">
+		<layer id="2533" name="/fusion_enlarged/Constant_1" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_1_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="2534" name="/fusion/Constant" type="Const" version="opset1">
+		<layer id="2534" name="/fusion_enlarged/Constant" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52936" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="2535" name="/fusion/Sub" type="Subtract" version="opset1">
+		<layer id="2535" name="/fusion_enlarged/Sub" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -36945,7 +36945,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36953,7 +36953,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2536" name="Maximum_114380" type="Maximum" version="opset1">
+		<layer id="2536" name="Maximum_114388" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36973,7 +36973,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2537" name="/fusion/Clip" type="Minimum" version="opset1">
+		<layer id="2537" name="/fusion_enlarged/Clip" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -36985,7 +36985,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -36993,13 +36993,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2538" name="/fusion/Constant_2" type="Const" version="opset1">
+		<layer id="2538" name="/fusion_enlarged/Constant_2" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_2_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2539" name="/fusion/Div" type="Divide" version="opset1">
+		<layer id="2539" name="/fusion_enlarged/Div" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37011,7 +37011,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37019,7 +37019,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2540" name="/fusion/Cast_4" type="Convert" version="opset1">
+		<layer id="2540" name="/fusion_enlarged/Cast_4" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37030,7 +37030,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_4_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37038,13 +37038,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2541" name="/fusion/Constant_5" type="Const" version="opset1">
+		<layer id="2541" name="/fusion_enlarged/Constant_5" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_5_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_5_output_0" />
 			</output>
 		</layer>
-		<layer id="2542" name="/fusion/Div_3" type="Divide" version="opset1">
+		<layer id="2542" name="/fusion_enlarged/Div_3" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37056,7 +37056,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_3_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37064,7 +37064,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2543" name="/fusion/Cast_2" type="Convert" version="opset1">
+		<layer id="2543" name="/fusion_enlarged/Cast_2" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37075,7 +37075,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_2_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_2_output_0">
 					<dim>-1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -37083,7 +37083,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2544" name="Constant_114375" type="Const" version="opset1">
+		<layer id="2544" name="Constant_114383" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37091,7 +37091,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2545" name="/fusion/ReduceMean" type="ReduceMean" version="opset1">
+		<layer id="2545" name="/fusion_enlarged/ReduceMean" type="ReduceMean" version="opset1">
 			<data keep_dims="true" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37105,7 +37105,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/ReduceMean_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/ReduceMean_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37211,7 +37211,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2552" name="/fusion/Cast_5" type="Convert" version="opset1">
+		<layer id="2552" name="/fusion_enlarged/Cast_5" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37222,7 +37222,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_5_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_5_output_0">
 					<dim>-1</dim>
 					<dim>3</dim>
 					<dim>-1</dim>
@@ -37230,7 +37230,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2553" name="Constant_114390" type="Const" version="opset1">
+		<layer id="2553" name="Constant_114398" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -37238,7 +37238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2554" name="/fusion/ReduceMean_1" type="ReduceMean" version="opset1">
+		<layer id="2554" name="/fusion_enlarged/ReduceMean_1" type="ReduceMean" version="opset1">
 			<data keep_dims="true" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37252,7 +37252,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/ReduceMean_1_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/ReduceMean_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37260,7 +37260,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2555" name="/fusion/Shape_3" type="ShapeOf" version="opset3">
+		<layer id="2555" name="/fusion_enlarged/Shape_3" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37271,24 +37271,24 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_3_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2556" name="/fusion/Constant_10" type="Const" version="opset1">
+		<layer id="2556" name="/fusion_enlarged/Constant_10" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52872" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_10_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="2557" name="Constant_114408" type="Const" version="opset1">
+		<layer id="2557" name="Constant_114416" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2558" name="/fusion/Gather_3" type="Gather" version="opset8">
+		<layer id="2558" name="/fusion_enlarged/Gather_3" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37298,77 +37298,77 @@
 				<port id="2" precision="I64" />
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Gather_3_output_0" />
+				<port id="3" precision="I64" names="/fusion_enlarged/Gather_3_output_0" />
 			</output>
 		</layer>
-		<layer id="2559" name="/fusion/Constant_16" type="Const" version="opset1">
+		<layer id="2559" name="/fusion_enlarged/Constant_16" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_16_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2560" name="/fusion/Sub_2" type="Subtract" version="opset1">
+		<layer id="2560" name="/fusion_enlarged/Sub_2" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Sub_2_output_0" />
+				<port id="2" precision="I64" names="/fusion_enlarged/Sub_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2561" name="/fusion/Cast_9" type="Convert" version="opset1">
+		<layer id="2561" name="/fusion_enlarged/Cast_9" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_9_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2562" name="/fusion/Constant_18" type="Const" version="opset1">
+		<layer id="2562" name="/fusion_enlarged/Constant_18" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_18_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_18_output_0" />
 			</output>
 		</layer>
-		<layer id="2563" name="/fusion/Cast_7" type="Convert" version="opset1">
+		<layer id="2563" name="/fusion_enlarged/Cast_7" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_7_output_0" />
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_7_output_0" />
 			</output>
 		</layer>
-		<layer id="2564" name="/fusion/Constant_17" type="Const" version="opset1">
+		<layer id="2564" name="/fusion_enlarged/Constant_17" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_17_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_17_output_0" />
 			</output>
 		</layer>
-		<layer id="2565" name="/fusion/Constant_11" type="Const" version="opset1">
+		<layer id="2565" name="/fusion_enlarged/Constant_11" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_11_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="2566" name="/fusion/Cast_6" type="Convert" version="opset1">
+		<layer id="2566" name="/fusion_enlarged/Cast_6" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_6_output_0" />
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="2567" name="/fusion/Constant_12" type="Const" version="opset1">
+		<layer id="2567" name="/fusion_enlarged/Constant_12" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_12_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_12_output_0" />
 			</output>
 		</layer>
-		<layer id="2568" name="/fusion/Range" type="Range" version="opset4">
+		<layer id="2568" name="/fusion_enlarged/Range" type="Range" version="opset4">
 			<data output_type="f32" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37376,44 +37376,44 @@
 				<port id="2" precision="FP32" />
 			</input>
 			<output>
-				<port id="3" precision="FP32" names="/fusion/Range_output_0">
+				<port id="3" precision="FP32" names="/fusion_enlarged/Range_output_0">
 					<dim>-1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2569" name="/fusion/Constant_13" type="Const" version="opset1">
+		<layer id="2569" name="/fusion_enlarged/Constant_13" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_13_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_13_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2570" name="/fusion/Constant_14" type="Const" version="opset1">
+		<layer id="2570" name="/fusion_enlarged/Constant_14" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_14_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_14_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2571" name="/fusion/Constant_15" type="Const" version="opset1">
+		<layer id="2571" name="/fusion_enlarged/Constant_15" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_15_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_15_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2572" name="Constant_3862" type="Const" version="opset1">
+		<layer id="2572" name="Constant_3867" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="onnx::Unsqueeze_3885">
+				<port id="0" precision="I64" names="onnx::Unsqueeze_3909">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2573" name="/fusion/Unsqueeze" type="Unsqueeze" version="opset1">
+		<layer id="2573" name="/fusion_enlarged/Unsqueeze" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -37421,12 +37421,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2574" name="/fusion/Concat" type="Concat" version="opset1">
+		<layer id="2574" name="/fusion_enlarged/Concat" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37443,12 +37443,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/fusion/Concat_output_0">
+				<port id="4" precision="I64" names="/fusion_enlarged/Concat_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2575" name="/fusion/Reshape" type="Reshape" version="opset1">
+		<layer id="2575" name="/fusion_enlarged/Reshape" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37459,7 +37459,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Reshape_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Reshape_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>1</dim>
@@ -37467,13 +37467,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2576" name="/fusion/Constant_6" type="Const" version="opset1">
+		<layer id="2576" name="/fusion_enlarged/Constant_6" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_6_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_6_output_0" />
 			</output>
 		</layer>
-		<layer id="2577" name="/fusion/Add" type="Add" version="opset1">
+		<layer id="2577" name="/fusion_enlarged/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37485,7 +37485,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Add_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Add_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37493,7 +37493,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2578" name="/fusion/Sub_1" type="Subtract" version="opset1">
+		<layer id="2578" name="/fusion_enlarged/Sub_1" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37510,7 +37510,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_1_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37518,7 +37518,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2579" name="Maximum_114431" type="Maximum" version="opset1">
+		<layer id="2579" name="Maximum_114439" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37538,7 +37538,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2580" name="/fusion/Clip_1" type="Minimum" version="opset1">
+		<layer id="2580" name="/fusion_enlarged/Clip_1" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -37550,7 +37550,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_1_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37558,7 +37558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2581" name="/fusion/Floor" type="Floor" version="opset1">
+		<layer id="2581" name="/fusion_enlarged/Floor" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -37568,7 +37568,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Floor_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Floor_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37576,7 +37576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2582" name="/fusion/Cast_8" type="Convert" version="opset1">
+		<layer id="2582" name="/fusion_enlarged/Cast_8" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37587,7 +37587,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_8_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37595,7 +37595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2583" name="Maximum_114438" type="Maximum" version="opset1">
+		<layer id="2583" name="Maximum_114446" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37615,7 +37615,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2584" name="/fusion/Clip_2" type="Minimum" version="opset1">
+		<layer id="2584" name="/fusion_enlarged/Clip_2" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37627,7 +37627,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Clip_2_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Clip_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37635,7 +37635,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2585" name="/fusion/Shape" type="ShapeOf" version="opset3">
+		<layer id="2585" name="/fusion_enlarged/Shape" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37646,24 +37646,24 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2586" name="/fusion/Constant_7" type="Const" version="opset1">
+		<layer id="2586" name="/fusion_enlarged/Constant_7" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_7_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_7_output_0" />
 			</output>
 		</layer>
-		<layer id="2587" name="Constant_114396" type="Const" version="opset1">
+		<layer id="2587" name="Constant_114404" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2588" name="/fusion/Gather" type="Gather" version="opset8">
+		<layer id="2588" name="/fusion_enlarged/Gather" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37673,18 +37673,18 @@
 				<port id="2" precision="I64" />
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Gather_output_0" />
+				<port id="3" precision="I64" names="/fusion_enlarged/Gather_output_0" />
 			</output>
 		</layer>
-		<layer id="2589" name="/fusion/Constant_20" type="Const" version="opset1">
+		<layer id="2589" name="/fusion_enlarged/Constant_20" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_20_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_20_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2590" name="/fusion/Unsqueeze_1" type="Unsqueeze" version="opset1">
+		<layer id="2590" name="/fusion_enlarged/Unsqueeze_1" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -37692,12 +37692,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_1_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2591" name="/fusion/Shape_1" type="ShapeOf" version="opset3">
+		<layer id="2591" name="/fusion_enlarged/Shape_1" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37708,24 +37708,24 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_1_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2592" name="/fusion/Constant_8" type="Const" version="opset1">
+		<layer id="2592" name="/fusion_enlarged/Constant_8" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_8_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="2593" name="Constant_114400" type="Const" version="opset1">
+		<layer id="2593" name="Constant_114408" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2594" name="/fusion/Gather_1" type="Gather" version="opset8">
+		<layer id="2594" name="/fusion_enlarged/Gather_1" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37735,18 +37735,18 @@
 				<port id="2" precision="I64" />
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Gather_1_output_0" />
+				<port id="3" precision="I64" names="/fusion_enlarged/Gather_1_output_0" />
 			</output>
 		</layer>
-		<layer id="2595" name="/fusion/Constant_21" type="Const" version="opset1">
+		<layer id="2595" name="/fusion_enlarged/Constant_21" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_21_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_21_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2596" name="/fusion/Unsqueeze_2" type="Unsqueeze" version="opset1">
+		<layer id="2596" name="/fusion_enlarged/Unsqueeze_2" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -37754,12 +37754,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_2_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_2_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2597" name="/fusion/Shape_2" type="ShapeOf" version="opset3">
+		<layer id="2597" name="/fusion_enlarged/Shape_2" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -37770,24 +37770,24 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_2_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2598" name="/fusion/Constant_9" type="Const" version="opset1">
+		<layer id="2598" name="/fusion_enlarged/Constant_9" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2992" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_9_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2599" name="Constant_114404" type="Const" version="opset1">
+		<layer id="2599" name="Constant_114412" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2600" name="/fusion/Gather_2" type="Gather" version="opset8">
+		<layer id="2600" name="/fusion_enlarged/Gather_2" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37797,18 +37797,18 @@
 				<port id="2" precision="I64" />
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Gather_2_output_0" />
+				<port id="3" precision="I64" names="/fusion_enlarged/Gather_2_output_0" />
 			</output>
 		</layer>
-		<layer id="2601" name="/fusion/Constant_22" type="Const" version="opset1">
+		<layer id="2601" name="/fusion_enlarged/Constant_22" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_22_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_22_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2602" name="/fusion/Unsqueeze_3" type="Unsqueeze" version="opset1">
+		<layer id="2602" name="/fusion_enlarged/Unsqueeze_3" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -37816,20 +37816,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_3_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2603" name="/fusion/Constant_23" type="Const" version="opset1">
+		<layer id="2603" name="/fusion_enlarged/Constant_23" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_23_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_23_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2604" name="/fusion/Unsqueeze_4" type="Unsqueeze" version="opset1">
+		<layer id="2604" name="/fusion_enlarged/Unsqueeze_4" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -37837,12 +37837,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_4_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2605" name="/fusion/Concat_1" type="Concat" version="opset1">
+		<layer id="2605" name="/fusion_enlarged/Concat_1" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -37859,20 +37859,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/fusion/Concat_1_output_0">
+				<port id="4" precision="I64" names="/fusion_enlarged/Concat_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2606" name="/fusion/Constant_24" type="Const" version="opset1">
+		<layer id="2606" name="/fusion_enlarged/Constant_24" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_24_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_24_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2607" name="/fusion/Reshape_1" type="Reshape" version="opset1">
+		<layer id="2607" name="/fusion_enlarged/Reshape_1" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -37883,18 +37883,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Reshape_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Reshape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2608" name="Constant_114461" type="Const" version="opset1">
+		<layer id="2608" name="Constant_114469" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2609" name="/fusion/Shape_4" type="ShapeOf" version="opset3">
+		<layer id="2609" name="/fusion_enlarged/Shape_4" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -37902,12 +37902,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_4_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2610" name="/fusion/ConstantOfShape" type="Broadcast" version="opset3">
+		<layer id="2610" name="/fusion_enlarged/ConstantOfShape" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -37916,18 +37916,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/ConstantOfShape_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/ConstantOfShape_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2611" name="/fusion/Constant_25" type="Const" version="opset1">
+		<layer id="2611" name="/fusion_enlarged/Constant_25" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_25_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_25_output_0" />
 			</output>
 		</layer>
-		<layer id="2612" name="/fusion/Mul" type="Multiply" version="opset1">
+		<layer id="2612" name="/fusion_enlarged/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37936,12 +37936,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2613" name="/fusion/Equal" type="Equal" version="opset1">
+		<layer id="2613" name="/fusion_enlarged/Equal" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -37952,12 +37952,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/fusion/Equal_output_0">
+				<port id="2" precision="BOOL" names="/fusion_enlarged/Equal_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2614" name="/fusion/Where" type="Select" version="opset1">
+		<layer id="2614" name="/fusion_enlarged/Where" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -37971,12 +37971,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Where_output_0">
+				<port id="3" precision="I64" names="/fusion_enlarged/Where_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2615" name="/fusion/Expand" type="Broadcast" version="opset3">
+		<layer id="2615" name="/fusion_enlarged/Expand" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -37990,7 +37990,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Expand_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Expand_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -37998,7 +37998,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2616" name="/fusion/GatherElements" type="GatherElements" version="opset6">
+		<layer id="2616" name="/fusion_enlarged/GatherElements" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38015,7 +38015,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/GatherElements_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/GatherElements_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38023,7 +38023,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2617" name="/fusion/Sub_3" type="Subtract" version="opset1">
+		<layer id="2617" name="/fusion_enlarged/Sub_3" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38040,7 +38040,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_3_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38048,37 +38048,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2618" name="/fusion/Cast_10" type="Convert" version="opset1">
+		<layer id="2618" name="/fusion_enlarged/Cast_10" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_10_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_10_output_0" />
 			</output>
 		</layer>
-		<layer id="2619" name="/fusion/Cast_11" type="Convert" version="opset1">
+		<layer id="2619" name="/fusion_enlarged/Cast_11" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_11_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_11_output_0" />
 			</output>
 		</layer>
-		<layer id="2620" name="Constant_114445" type="Const" version="opset1">
+		<layer id="2620" name="Constant_114453" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2621" name="/fusion/Constant_19" type="Const" version="opset1">
+		<layer id="2621" name="/fusion_enlarged/Constant_19" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_19_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_19_output_0" />
 			</output>
 		</layer>
-		<layer id="2622" name="/fusion/Add_1" type="Add" version="opset1">
+		<layer id="2622" name="/fusion_enlarged/Add_1" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38090,7 +38090,7 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Add_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Add_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38098,7 +38098,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2623" name="Maximum_114446" type="Maximum" version="opset1">
+		<layer id="2623" name="Maximum_114454" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38118,7 +38118,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2624" name="/fusion/Clip_3" type="Minimum" version="opset1">
+		<layer id="2624" name="/fusion_enlarged/Clip_3" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38130,7 +38130,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Clip_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Clip_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38138,15 +38138,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2625" name="/fusion/Constant_26" type="Const" version="opset1">
+		<layer id="2625" name="/fusion_enlarged/Constant_26" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_26_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_26_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2626" name="/fusion/Unsqueeze_5" type="Unsqueeze" version="opset1">
+		<layer id="2626" name="/fusion_enlarged/Unsqueeze_5" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -38154,20 +38154,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_5_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_5_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2627" name="/fusion/Constant_27" type="Const" version="opset1">
+		<layer id="2627" name="/fusion_enlarged/Constant_27" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_27_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_27_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2628" name="/fusion/Unsqueeze_6" type="Unsqueeze" version="opset1">
+		<layer id="2628" name="/fusion_enlarged/Unsqueeze_6" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -38175,20 +38175,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_6_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_6_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2629" name="/fusion/Constant_28" type="Const" version="opset1">
+		<layer id="2629" name="/fusion_enlarged/Constant_28" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_28_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_28_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2630" name="/fusion/Unsqueeze_7" type="Unsqueeze" version="opset1">
+		<layer id="2630" name="/fusion_enlarged/Unsqueeze_7" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -38196,20 +38196,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_7_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2631" name="/fusion/Constant_29" type="Const" version="opset1">
+		<layer id="2631" name="/fusion_enlarged/Constant_29" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_29_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_29_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2632" name="/fusion/Unsqueeze_8" type="Unsqueeze" version="opset1">
+		<layer id="2632" name="/fusion_enlarged/Unsqueeze_8" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -38217,12 +38217,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_8_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_8_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2633" name="/fusion/Concat_2" type="Concat" version="opset1">
+		<layer id="2633" name="/fusion_enlarged/Concat_2" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38239,20 +38239,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/fusion/Concat_2_output_0">
+				<port id="4" precision="I64" names="/fusion_enlarged/Concat_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2634" name="/fusion/Constant_30" type="Const" version="opset1">
+		<layer id="2634" name="/fusion_enlarged/Constant_30" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_30_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_30_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2635" name="/fusion/Reshape_2" type="Reshape" version="opset1">
+		<layer id="2635" name="/fusion_enlarged/Reshape_2" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -38263,18 +38263,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Reshape_2_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Reshape_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2636" name="Constant_114492" type="Const" version="opset1">
+		<layer id="2636" name="Constant_114500" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2637" name="/fusion/Shape_5" type="ShapeOf" version="opset3">
+		<layer id="2637" name="/fusion_enlarged/Shape_5" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38282,12 +38282,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_5_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_5_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2638" name="/fusion/ConstantOfShape_1" type="Broadcast" version="opset3">
+		<layer id="2638" name="/fusion_enlarged/ConstantOfShape_1" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -38296,18 +38296,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/ConstantOfShape_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/ConstantOfShape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2639" name="/fusion/Constant_31" type="Const" version="opset1">
+		<layer id="2639" name="/fusion_enlarged/Constant_31" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_31_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_31_output_0" />
 			</output>
 		</layer>
-		<layer id="2640" name="/fusion/Mul_1" type="Multiply" version="opset1">
+		<layer id="2640" name="/fusion_enlarged/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38316,12 +38316,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2641" name="/fusion/Equal_1" type="Equal" version="opset1">
+		<layer id="2641" name="/fusion_enlarged/Equal_1" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38332,12 +38332,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/fusion/Equal_1_output_0">
+				<port id="2" precision="BOOL" names="/fusion_enlarged/Equal_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2642" name="/fusion/Where_1" type="Select" version="opset1">
+		<layer id="2642" name="/fusion_enlarged/Where_1" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -38351,12 +38351,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Where_1_output_0">
+				<port id="3" precision="I64" names="/fusion_enlarged/Where_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2643" name="/fusion/Expand_1" type="Broadcast" version="opset3">
+		<layer id="2643" name="/fusion_enlarged/Expand_1" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -38370,7 +38370,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Expand_1_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Expand_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38378,7 +38378,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2644" name="/fusion/GatherElements_1" type="GatherElements" version="opset6">
+		<layer id="2644" name="/fusion_enlarged/GatherElements_1" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38395,7 +38395,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/GatherElements_1_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/GatherElements_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38403,7 +38403,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2645" name="/fusion/Sub_4" type="Subtract" version="opset1">
+		<layer id="2645" name="/fusion_enlarged/Sub_4" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38420,7 +38420,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_4_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38428,7 +38428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2646" name="/fusion/Mul_2" type="Multiply" version="opset1">
+		<layer id="2646" name="/fusion_enlarged/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38445,7 +38445,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_2_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38453,7 +38453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2647" name="/fusion/Add_2" type="Add" version="opset1">
+		<layer id="2647" name="/fusion_enlarged/Add_2" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38470,7 +38470,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Add_2_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Add_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38478,7 +38478,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2648" name="/fusion/Concat_3" type="Concat" version="opset1">
+		<layer id="2648" name="/fusion_enlarged/Concat_3" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38489,7 +38489,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Concat_3_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Concat_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38497,7 +38497,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2649" name="/fusion/Mul_4" type="Multiply" version="opset1">
+		<layer id="2649" name="/fusion_enlarged/Mul_4" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38514,7 +38514,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_4_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38522,7 +38522,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2650" name="/fusion/AveragePool_4" type="AvgPool" version="opset1">
+		<layer id="2650" name="/fusion_enlarged/AveragePool_4" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38533,7 +38533,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_4_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38541,7 +38541,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2651" name="/fusion/AveragePool_5" type="AvgPool" version="opset1">
+		<layer id="2651" name="/fusion_enlarged/AveragePool_5" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38552,7 +38552,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_5_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38560,7 +38560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2652" name="/fusion/Mul_5" type="Multiply" version="opset1">
+		<layer id="2652" name="/fusion_enlarged/Mul_5" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38577,7 +38577,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_5_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38585,7 +38585,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2653" name="/fusion/Concat_4" type="Concat" version="opset1">
+		<layer id="2653" name="/fusion_enlarged/Concat_4" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38602,7 +38602,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Concat_4_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Concat_4_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>-1</dim>
@@ -38610,7 +38610,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2654" name="/fusion/AveragePool_6" type="AvgPool" version="opset1">
+		<layer id="2654" name="/fusion_enlarged/AveragePool_6" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38621,7 +38621,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_6_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_6_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>-1</dim>
@@ -38629,7 +38629,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2655" name="/fusion/AveragePool_7" type="AvgPool" version="opset1">
+		<layer id="2655" name="/fusion_enlarged/AveragePool_7" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38640,7 +38640,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_7_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_7_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>-1</dim>
@@ -38648,15 +38648,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2656" name="/fusion/Constant_33" type="Const" version="opset1">
+		<layer id="2656" name="/fusion_enlarged/Constant_33" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_33_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_33_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2657" name="/fusion/Shape_6" type="ShapeOf" version="opset3">
+		<layer id="2657" name="/fusion_enlarged/Shape_6" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38667,26 +38667,26 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_6_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_6_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2658" name="/fusion/Constant_32" type="Const" version="opset1">
+		<layer id="2658" name="/fusion_enlarged/Constant_32" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_32_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_32_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2659" name="Constant_114528" type="Const" version="opset1">
+		<layer id="2659" name="Constant_114536" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2660" name="/fusion/Gather_4" type="Gather" version="opset8">
+		<layer id="2660" name="/fusion_enlarged/Gather_4" type="Gather" version="opset8">
 			<data batch_dims="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -38698,20 +38698,20 @@
 				<port id="2" precision="I64" />
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Gather_4_output_0">
+				<port id="3" precision="I64" names="/fusion_enlarged/Gather_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2661" name="/fusion/Constant_34" type="Const" version="opset1">
+		<layer id="2661" name="/fusion_enlarged/Constant_34" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_34_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_34_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2662" name="/fusion/Add_3" type="Add" version="opset1">
+		<layer id="2662" name="/fusion_enlarged/Add_3" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38722,20 +38722,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Add_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Add_3_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2663" name="/fusion/Constant_35" type="Const" version="opset1">
+		<layer id="2663" name="/fusion_enlarged/Constant_35" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_35_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_35_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2664" name="/fusion/Div_4" type="Divide" version="opset1">
+		<layer id="2664" name="/fusion_enlarged/Div_4" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="I64">
@@ -38746,20 +38746,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Div_4_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Div_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2665" name="/fusion/Constant_36" type="Const" version="opset1">
+		<layer id="2665" name="/fusion_enlarged/Constant_36" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_36_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_36_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2666" name="/fusion/Mul_6" type="Multiply" version="opset1">
+		<layer id="2666" name="/fusion_enlarged/Mul_6" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38770,12 +38770,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_6_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_6_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2667" name="Constant_114537" type="Const" version="opset1">
+		<layer id="2667" name="Constant_114545" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38783,7 +38783,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2668" name="ShapeOf_114538" type="ShapeOf" version="opset3">
+		<layer id="2668" name="ShapeOf_114546" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38796,7 +38796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2669" name="Broadcast_114539" type="Broadcast" version="opset3">
+		<layer id="2669" name="Broadcast_114547" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38812,7 +38812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2670" name="/fusion/Slice" type="Slice" version="opset8">
+		<layer id="2670" name="/fusion_enlarged/Slice" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -38834,7 +38834,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="5" precision="FP32" names="/fusion/Slice_output_0">
+				<port id="5" precision="FP32" names="/fusion_enlarged/Slice_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38842,7 +38842,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2671" name="/fusion/AveragePool" type="AvgPool" version="opset1">
+		<layer id="2671" name="/fusion_enlarged/AveragePool" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38853,7 +38853,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38861,7 +38861,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2672" name="/fusion/AveragePool_1" type="AvgPool" version="opset1">
+		<layer id="2672" name="/fusion_enlarged/AveragePool_1" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38872,7 +38872,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_1_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38880,7 +38880,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2673" name="/fusion/Mul_10" type="Multiply" version="opset1">
+		<layer id="2673" name="/fusion_enlarged/Mul_10" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38897,7 +38897,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_10_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_10_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38905,7 +38905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2674" name="/fusion/Sub_7" type="Subtract" version="opset1">
+		<layer id="2674" name="/fusion_enlarged/Sub_7" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -38922,7 +38922,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_7_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -38930,33 +38930,33 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2675" name="/fusion/Constant_40" type="Const" version="opset1">
+		<layer id="2675" name="/fusion_enlarged/Constant_40" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_40_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_40_output_0" />
 			</output>
 		</layer>
-		<layer id="2676" name="Constant_114633" type="Const" version="opset1">
+		<layer id="2676" name="Constant_114641" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2677" name="/fusion/Constant_38" type="Const" version="opset1">
+		<layer id="2677" name="/fusion_enlarged/Constant_38" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_38_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_38_output_0" />
 			</output>
 		</layer>
-		<layer id="2678" name="/fusion/Constant_37" type="Const" version="opset1">
+		<layer id="2678" name="/fusion_enlarged/Constant_37" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_37_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_37_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2679" name="/fusion/Mul_7" type="Multiply" version="opset1">
+		<layer id="2679" name="/fusion_enlarged/Mul_7" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -38967,12 +38967,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_7_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2680" name="Constant_114584" type="Const" version="opset1">
+		<layer id="2680" name="Constant_114592" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -38980,7 +38980,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2681" name="ShapeOf_114585" type="ShapeOf" version="opset3">
+		<layer id="2681" name="ShapeOf_114593" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -38993,7 +38993,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2682" name="Broadcast_114586" type="Broadcast" version="opset3">
+		<layer id="2682" name="Broadcast_114594" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39009,7 +39009,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2683" name="/fusion/Slice_1" type="Slice" version="opset8">
+		<layer id="2683" name="/fusion_enlarged/Slice_1" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -39031,7 +39031,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="5" precision="FP32" names="/fusion/Slice_1_output_0">
+				<port id="5" precision="FP32" names="/fusion_enlarged/Slice_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39039,7 +39039,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2684" name="/fusion/Mul_8" type="Multiply" version="opset1">
+		<layer id="2684" name="/fusion_enlarged/Mul_8" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39056,7 +39056,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_8_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39064,7 +39064,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2685" name="/fusion/Sub_5" type="Subtract" version="opset1">
+		<layer id="2685" name="/fusion_enlarged/Sub_5" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39081,7 +39081,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_5_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39089,7 +39089,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2686" name="Maximum_114634" type="Maximum" version="opset1">
+		<layer id="2686" name="Maximum_114642" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39109,7 +39109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2687" name="/fusion/Clip_4" type="Minimum" version="opset1">
+		<layer id="2687" name="/fusion_enlarged/Clip_4" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39121,7 +39121,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_4_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39129,19 +39129,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2688" name="Constant_114640" type="Const" version="opset1">
+		<layer id="2688" name="Constant_114648" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2689" name="/fusion/Constant_39" type="Const" version="opset1">
+		<layer id="2689" name="/fusion_enlarged/Constant_39" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_39_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_39_output_0" />
 			</output>
 		</layer>
-		<layer id="2690" name="/fusion/Mul_3" type="Multiply" version="opset1">
+		<layer id="2690" name="/fusion_enlarged/Mul_3" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39158,7 +39158,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_3_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39166,7 +39166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2691" name="/fusion/AveragePool_2" type="AvgPool" version="opset1">
+		<layer id="2691" name="/fusion_enlarged/AveragePool_2" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39177,7 +39177,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_2_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39185,7 +39185,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2692" name="/fusion/AveragePool_3" type="AvgPool" version="opset1">
+		<layer id="2692" name="/fusion_enlarged/AveragePool_3" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39196,7 +39196,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_3_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39204,7 +39204,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2693" name="/fusion/Mul_9" type="Multiply" version="opset1">
+		<layer id="2693" name="/fusion_enlarged/Mul_9" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39221,7 +39221,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_9_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_9_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39229,7 +39229,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2694" name="/fusion/Sub_6" type="Subtract" version="opset1">
+		<layer id="2694" name="/fusion_enlarged/Sub_6" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39246,7 +39246,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_6_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39254,7 +39254,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2695" name="Maximum_114641" type="Maximum" version="opset1">
+		<layer id="2695" name="Maximum_114649" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39274,7 +39274,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2696" name="/fusion/Clip_5" type="Minimum" version="opset1">
+		<layer id="2696" name="/fusion_enlarged/Clip_5" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39286,7 +39286,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_5_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39294,7 +39294,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2697" name="/fusion/Mul_11" type="Multiply" version="opset1">
+		<layer id="2697" name="/fusion_enlarged/Mul_11" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39311,7 +39311,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_11_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_11_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39319,7 +39319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2698" name="/fusion/Sqrt" type="Sqrt" version="opset1">
+		<layer id="2698" name="/fusion_enlarged/Sqrt" type="Sqrt" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -39329,7 +39329,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Sqrt_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Sqrt_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39337,7 +39337,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2699" name="/fusion/Div_5" type="Divide" version="opset1">
+		<layer id="2699" name="/fusion_enlarged/Div_5" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39349,7 +39349,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_5_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39357,7 +39357,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2700" name="/fusion/Mul_12" type="Multiply" version="opset1">
+		<layer id="2700" name="/fusion_enlarged/Mul_12" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39374,7 +39374,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_12_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_12_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39382,43 +39382,43 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2701" name="/fusion/Cast_14" type="Convert" version="opset1">
+		<layer id="2701" name="/fusion_enlarged/Cast_14" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_14_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_14_output_0" />
 			</output>
 		</layer>
-		<layer id="2702" name="/fusion/Constant_43" type="Const" version="opset1">
+		<layer id="2702" name="/fusion_enlarged/Constant_43" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_43_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_43_output_0" />
 			</output>
 		</layer>
-		<layer id="2703" name="/fusion/Cast_12" type="Convert" version="opset1">
+		<layer id="2703" name="/fusion_enlarged/Cast_12" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Cast_12_output_0" />
+				<port id="1" precision="FP32" names="/fusion_enlarged/Cast_12_output_0" />
 			</output>
 		</layer>
-		<layer id="2704" name="/fusion/Constant_42" type="Const" version="opset1">
+		<layer id="2704" name="/fusion_enlarged/Constant_42" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_42_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_42_output_0" />
 			</output>
 		</layer>
-		<layer id="2705" name="/fusion/Constant_41" type="Const" version="opset1">
+		<layer id="2705" name="/fusion_enlarged/Constant_41" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_41_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_41_output_0" />
 			</output>
 		</layer>
-		<layer id="2706" name="/fusion/Add_4" type="Add" version="opset1">
+		<layer id="2706" name="/fusion_enlarged/Add_4" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39430,7 +39430,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Add_4_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Add_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39438,7 +39438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2707" name="/fusion/Sub_8" type="Subtract" version="opset1">
+		<layer id="2707" name="/fusion_enlarged/Sub_8" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39455,7 +39455,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_8_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39463,7 +39463,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2708" name="Maximum_114655" type="Maximum" version="opset1">
+		<layer id="2708" name="Maximum_114663" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39483,7 +39483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2709" name="/fusion/Clip_6" type="Minimum" version="opset1">
+		<layer id="2709" name="/fusion_enlarged/Clip_6" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -39495,7 +39495,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_6_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39503,7 +39503,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2710" name="/fusion/Floor_1" type="Floor" version="opset1">
+		<layer id="2710" name="/fusion_enlarged/Floor_1" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -39513,7 +39513,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Floor_1_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Floor_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39521,7 +39521,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2711" name="/fusion/Cast_13" type="Convert" version="opset1">
+		<layer id="2711" name="/fusion_enlarged/Cast_13" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39532,7 +39532,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_13_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_13_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39540,7 +39540,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2712" name="Maximum_114662" type="Maximum" version="opset1">
+		<layer id="2712" name="Maximum_114670" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39560,7 +39560,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2713" name="/fusion/Clip_7" type="Minimum" version="opset1">
+		<layer id="2713" name="/fusion_enlarged/Clip_7" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39572,7 +39572,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Clip_7_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Clip_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39580,15 +39580,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2714" name="/fusion/Constant_45" type="Const" version="opset1">
+		<layer id="2714" name="/fusion_enlarged/Constant_45" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_45_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_45_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2715" name="/fusion/Unsqueeze_9" type="Unsqueeze" version="opset1">
+		<layer id="2715" name="/fusion_enlarged/Unsqueeze_9" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39596,20 +39596,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_9_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_9_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2716" name="/fusion/Constant_46" type="Const" version="opset1">
+		<layer id="2716" name="/fusion_enlarged/Constant_46" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_46_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_46_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2717" name="/fusion/Unsqueeze_10" type="Unsqueeze" version="opset1">
+		<layer id="2717" name="/fusion_enlarged/Unsqueeze_10" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39617,20 +39617,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_10_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_10_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2718" name="/fusion/Constant_47" type="Const" version="opset1">
+		<layer id="2718" name="/fusion_enlarged/Constant_47" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_47_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_47_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2719" name="/fusion/Unsqueeze_11" type="Unsqueeze" version="opset1">
+		<layer id="2719" name="/fusion_enlarged/Unsqueeze_11" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39638,20 +39638,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_11_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_11_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2720" name="/fusion/Constant_48" type="Const" version="opset1">
+		<layer id="2720" name="/fusion_enlarged/Constant_48" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_48_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_48_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2721" name="/fusion/Unsqueeze_12" type="Unsqueeze" version="opset1">
+		<layer id="2721" name="/fusion_enlarged/Unsqueeze_12" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39659,12 +39659,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_12_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_12_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2722" name="/fusion/Concat_5" type="Concat" version="opset1">
+		<layer id="2722" name="/fusion_enlarged/Concat_5" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -39681,20 +39681,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/fusion/Concat_5_output_0">
+				<port id="4" precision="I64" names="/fusion_enlarged/Concat_5_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2723" name="/fusion/Constant_49" type="Const" version="opset1">
+		<layer id="2723" name="/fusion_enlarged/Constant_49" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_49_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_49_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2724" name="/fusion/Reshape_3" type="Reshape" version="opset1">
+		<layer id="2724" name="/fusion_enlarged/Reshape_3" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -39705,18 +39705,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Reshape_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Reshape_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2725" name="Constant_114685" type="Const" version="opset1">
+		<layer id="2725" name="Constant_114693" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2726" name="/fusion/Shape_7" type="ShapeOf" version="opset3">
+		<layer id="2726" name="/fusion_enlarged/Shape_7" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -39724,12 +39724,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_7_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2727" name="/fusion/ConstantOfShape_2" type="Broadcast" version="opset3">
+		<layer id="2727" name="/fusion_enlarged/ConstantOfShape_2" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39738,18 +39738,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/ConstantOfShape_2_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/ConstantOfShape_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2728" name="/fusion/Constant_50" type="Const" version="opset1">
+		<layer id="2728" name="/fusion_enlarged/Constant_50" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_50_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_50_output_0" />
 			</output>
 		</layer>
-		<layer id="2729" name="/fusion/Mul_13" type="Multiply" version="opset1">
+		<layer id="2729" name="/fusion_enlarged/Mul_13" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39758,12 +39758,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_13_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_13_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2730" name="/fusion/Equal_2" type="Equal" version="opset1">
+		<layer id="2730" name="/fusion_enlarged/Equal_2" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39774,12 +39774,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/fusion/Equal_2_output_0">
+				<port id="2" precision="BOOL" names="/fusion_enlarged/Equal_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2731" name="/fusion/Where_2" type="Select" version="opset1">
+		<layer id="2731" name="/fusion_enlarged/Where_2" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -39793,12 +39793,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Where_2_output_0">
+				<port id="3" precision="I64" names="/fusion_enlarged/Where_2_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2732" name="/fusion/Expand_2" type="Broadcast" version="opset3">
+		<layer id="2732" name="/fusion_enlarged/Expand_2" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -39812,7 +39812,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Expand_2_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Expand_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39820,7 +39820,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2733" name="/fusion/GatherElements_2" type="GatherElements" version="opset6">
+		<layer id="2733" name="/fusion_enlarged/GatherElements_2" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39837,7 +39837,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/GatherElements_2_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/GatherElements_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39845,7 +39845,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2734" name="/fusion/Sub_9" type="Subtract" version="opset1">
+		<layer id="2734" name="/fusion_enlarged/Sub_9" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -39862,7 +39862,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_9_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_9_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39870,37 +39870,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2735" name="/fusion/Cast_15" type="Convert" version="opset1">
+		<layer id="2735" name="/fusion_enlarged/Cast_15" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_15_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_15_output_0" />
 			</output>
 		</layer>
-		<layer id="2736" name="/fusion/Cast_16" type="Convert" version="opset1">
+		<layer id="2736" name="/fusion_enlarged/Cast_16" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Cast_16_output_0" />
+				<port id="1" precision="I64" names="/fusion_enlarged/Cast_16_output_0" />
 			</output>
 		</layer>
-		<layer id="2737" name="Constant_114669" type="Const" version="opset1">
+		<layer id="2737" name="Constant_114677" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2738" name="/fusion/Constant_44" type="Const" version="opset1">
+		<layer id="2738" name="/fusion_enlarged/Constant_44" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_44_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_44_output_0" />
 			</output>
 		</layer>
-		<layer id="2739" name="/fusion/Add_5" type="Add" version="opset1">
+		<layer id="2739" name="/fusion_enlarged/Add_5" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -39912,7 +39912,7 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Add_5_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Add_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39920,7 +39920,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2740" name="Maximum_114670" type="Maximum" version="opset1">
+		<layer id="2740" name="Maximum_114678" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39940,7 +39940,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2741" name="/fusion/Clip_8" type="Minimum" version="opset1">
+		<layer id="2741" name="/fusion_enlarged/Clip_8" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -39952,7 +39952,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Clip_8_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Clip_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -39960,15 +39960,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2742" name="/fusion/Constant_51" type="Const" version="opset1">
+		<layer id="2742" name="/fusion_enlarged/Constant_51" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_51_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_51_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2743" name="/fusion/Unsqueeze_13" type="Unsqueeze" version="opset1">
+		<layer id="2743" name="/fusion_enlarged/Unsqueeze_13" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39976,20 +39976,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_13_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_13_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2744" name="/fusion/Constant_52" type="Const" version="opset1">
+		<layer id="2744" name="/fusion_enlarged/Constant_52" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_52_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_52_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2745" name="/fusion/Unsqueeze_14" type="Unsqueeze" version="opset1">
+		<layer id="2745" name="/fusion_enlarged/Unsqueeze_14" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -39997,20 +39997,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_14_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_14_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2746" name="/fusion/Constant_53" type="Const" version="opset1">
+		<layer id="2746" name="/fusion_enlarged/Constant_53" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_53_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_53_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2747" name="/fusion/Unsqueeze_15" type="Unsqueeze" version="opset1">
+		<layer id="2747" name="/fusion_enlarged/Unsqueeze_15" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40018,20 +40018,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_15_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_15_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2748" name="/fusion/Constant_54" type="Const" version="opset1">
+		<layer id="2748" name="/fusion_enlarged/Constant_54" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_54_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_54_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2749" name="/fusion/Unsqueeze_16" type="Unsqueeze" version="opset1">
+		<layer id="2749" name="/fusion_enlarged/Unsqueeze_16" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -40039,12 +40039,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Unsqueeze_16_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Unsqueeze_16_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2750" name="/fusion/Concat_6" type="Concat" version="opset1">
+		<layer id="2750" name="/fusion_enlarged/Concat_6" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -40061,20 +40061,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/fusion/Concat_6_output_0">
+				<port id="4" precision="I64" names="/fusion_enlarged/Concat_6_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2751" name="/fusion/Constant_55" type="Const" version="opset1">
+		<layer id="2751" name="/fusion_enlarged/Constant_55" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_55_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_55_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2752" name="/fusion/Reshape_4" type="Reshape" version="opset1">
+		<layer id="2752" name="/fusion_enlarged/Reshape_4" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -40085,18 +40085,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Reshape_4_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Reshape_4_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2753" name="Constant_114716" type="Const" version="opset1">
+		<layer id="2753" name="Constant_114724" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="2754" name="/fusion/Shape_8" type="ShapeOf" version="opset3">
+		<layer id="2754" name="/fusion_enlarged/Shape_8" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -40104,12 +40104,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/fusion/Shape_8_output_0">
+				<port id="1" precision="I64" names="/fusion_enlarged/Shape_8_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2755" name="/fusion/ConstantOfShape_3" type="Broadcast" version="opset3">
+		<layer id="2755" name="/fusion_enlarged/ConstantOfShape_3" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -40118,18 +40118,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/ConstantOfShape_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/ConstantOfShape_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2756" name="/fusion/Constant_56" type="Const" version="opset1">
+		<layer id="2756" name="/fusion_enlarged/Constant_56" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_56_output_0" />
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_56_output_0" />
 			</output>
 		</layer>
-		<layer id="2757" name="/fusion/Mul_14" type="Multiply" version="opset1">
+		<layer id="2757" name="/fusion_enlarged/Mul_14" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40138,12 +40138,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Mul_14_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Mul_14_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2758" name="/fusion/Equal_3" type="Equal" version="opset1">
+		<layer id="2758" name="/fusion_enlarged/Equal_3" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -40154,12 +40154,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/fusion/Equal_3_output_0">
+				<port id="2" precision="BOOL" names="/fusion_enlarged/Equal_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2759" name="/fusion/Where_3" type="Select" version="opset1">
+		<layer id="2759" name="/fusion_enlarged/Where_3" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -40173,12 +40173,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/fusion/Where_3_output_0">
+				<port id="3" precision="I64" names="/fusion_enlarged/Where_3_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2760" name="/fusion/Expand_3" type="Broadcast" version="opset3">
+		<layer id="2760" name="/fusion_enlarged/Expand_3" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -40192,7 +40192,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/fusion/Expand_3_output_0">
+				<port id="2" precision="I64" names="/fusion_enlarged/Expand_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40200,7 +40200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2761" name="/fusion/GatherElements_3" type="GatherElements" version="opset6">
+		<layer id="2761" name="/fusion_enlarged/GatherElements_3" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40217,7 +40217,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/GatherElements_3_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/GatherElements_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40225,7 +40225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2762" name="/fusion/Sub_10" type="Subtract" version="opset1">
+		<layer id="2762" name="/fusion_enlarged/Sub_10" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40242,7 +40242,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_10_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_10_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40250,7 +40250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2763" name="/fusion/Mul_15" type="Multiply" version="opset1">
+		<layer id="2763" name="/fusion_enlarged/Mul_15" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40267,7 +40267,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_15_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_15_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40275,7 +40275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2764" name="/fusion/Add_6" type="Add" version="opset1">
+		<layer id="2764" name="/fusion_enlarged/Add_6" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40292,7 +40292,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Add_6_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Add_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40300,7 +40300,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2765" name="/fusion/Concat_7" type="Concat" version="opset1">
+		<layer id="2765" name="/fusion_enlarged/Concat_7" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40311,7 +40311,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Concat_7_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Concat_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40319,7 +40319,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2766" name="/fusion/Mul_17" type="Multiply" version="opset1">
+		<layer id="2766" name="/fusion_enlarged/Mul_17" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40336,7 +40336,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_17_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_17_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40344,7 +40344,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2767" name="/fusion/AveragePool_12" type="AvgPool" version="opset1">
+		<layer id="2767" name="/fusion_enlarged/AveragePool_12" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40355,7 +40355,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_12_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_12_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40363,7 +40363,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2768" name="/fusion/AveragePool_13" type="AvgPool" version="opset1">
+		<layer id="2768" name="/fusion_enlarged/AveragePool_13" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40374,7 +40374,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_13_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_13_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40382,7 +40382,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2769" name="/fusion/AveragePool_8" type="AvgPool" version="opset1">
+		<layer id="2769" name="/fusion_enlarged/AveragePool_8" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40393,7 +40393,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_8_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40401,7 +40401,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2770" name="/fusion/AveragePool_9" type="AvgPool" version="opset1">
+		<layer id="2770" name="/fusion_enlarged/AveragePool_9" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40412,7 +40412,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_9_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_9_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40420,7 +40420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2771" name="/fusion/Mul_19" type="Multiply" version="opset1">
+		<layer id="2771" name="/fusion_enlarged/Mul_19" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40437,7 +40437,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_19_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_19_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40445,7 +40445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2772" name="/fusion/Sub_12" type="Subtract" version="opset1">
+		<layer id="2772" name="/fusion_enlarged/Sub_12" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40462,7 +40462,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_12_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_12_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40470,25 +40470,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2773" name="/fusion/Constant_58" type="Const" version="opset1">
+		<layer id="2773" name="/fusion_enlarged/Constant_58" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_58_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_58_output_0" />
 			</output>
 		</layer>
-		<layer id="2774" name="Constant_114750" type="Const" version="opset1">
+		<layer id="2774" name="Constant_114758" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2775" name="/fusion/Constant_57" type="Const" version="opset1">
+		<layer id="2775" name="/fusion_enlarged/Constant_57" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_57_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_57_output_0" />
 			</output>
 		</layer>
-		<layer id="2776" name="/fusion/Mul_16" type="Multiply" version="opset1">
+		<layer id="2776" name="/fusion_enlarged/Mul_16" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40505,7 +40505,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_16_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_16_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40513,7 +40513,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2777" name="/fusion/AveragePool_10" type="AvgPool" version="opset1">
+		<layer id="2777" name="/fusion_enlarged/AveragePool_10" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40524,7 +40524,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_10_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_10_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40532,7 +40532,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2778" name="/fusion/AveragePool_11" type="AvgPool" version="opset1">
+		<layer id="2778" name="/fusion_enlarged/AveragePool_11" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40543,7 +40543,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/AveragePool_11_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/AveragePool_11_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40551,7 +40551,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2779" name="/fusion/Mul_18" type="Multiply" version="opset1">
+		<layer id="2779" name="/fusion_enlarged/Mul_18" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40568,7 +40568,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_18_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_18_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40576,7 +40576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2780" name="/fusion/Sub_11" type="Subtract" version="opset1">
+		<layer id="2780" name="/fusion_enlarged/Sub_11" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40593,7 +40593,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_11_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_11_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40601,7 +40601,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2781" name="Maximum_114751" type="Maximum" version="opset1">
+		<layer id="2781" name="Maximum_114759" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40621,7 +40621,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2782" name="/fusion/Clip_9" type="Minimum" version="opset1">
+		<layer id="2782" name="/fusion_enlarged/Clip_9" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40633,7 +40633,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Clip_9_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Clip_9_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40641,7 +40641,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2783" name="/fusion/Mul_20" type="Multiply" version="opset1">
+		<layer id="2783" name="/fusion_enlarged/Mul_20" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40658,7 +40658,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_20_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_20_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40666,7 +40666,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2784" name="/fusion/Sqrt_1" type="Sqrt" version="opset1">
+		<layer id="2784" name="/fusion_enlarged/Sqrt_1" type="Sqrt" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -40676,7 +40676,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/fusion/Sqrt_1_output_0">
+				<port id="1" precision="FP32" names="/fusion_enlarged/Sqrt_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40684,7 +40684,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2785" name="/fusion/Div_6" type="Divide" version="opset1">
+		<layer id="2785" name="/fusion_enlarged/Div_6" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -40696,7 +40696,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Div_6_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Div_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40704,7 +40704,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2786" name="/fusion/Mul_21" type="Multiply" version="opset1">
+		<layer id="2786" name="/fusion_enlarged/Mul_21" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40721,7 +40721,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Mul_21_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Mul_21_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40729,7 +40729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2787" name="/fusion/Concat_8" type="Concat" version="opset1">
+		<layer id="2787" name="/fusion_enlarged/Concat_8" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40746,7 +40746,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Concat_8_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Concat_8_output_0">
 					<dim>-1</dim>
 					<dim>2</dim>
 					<dim>-1</dim>
@@ -40754,39 +40754,39 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2788" name="/fusion/Constant_60" type="Const" version="opset1">
+		<layer id="2788" name="/fusion_enlarged/Constant_60" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_60_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_60_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2789" name="/fusion/Constant_61" type="Const" version="opset1">
+		<layer id="2789" name="/fusion_enlarged/Constant_61" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52880" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_61_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_61_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2790" name="/fusion/Constant_62" type="Const" version="opset1">
+		<layer id="2790" name="/fusion_enlarged/Constant_62" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_62_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_62_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2791" name="/fusion/Constant_59" type="Const" version="opset1">
+		<layer id="2791" name="/fusion_enlarged/Constant_59" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_59_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_59_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2792" name="/fusion/Slice_2" type="Slice" version="opset8">
+		<layer id="2792" name="/fusion_enlarged/Slice_2" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -40808,7 +40808,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="5" precision="FP32" names="/fusion/Slice_2_output_0">
+				<port id="5" precision="FP32" names="/fusion_enlarged/Slice_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40816,39 +40816,39 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2793" name="/fusion/Constant_64" type="Const" version="opset1">
+		<layer id="2793" name="/fusion_enlarged/Constant_64" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_64_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_64_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2794" name="/fusion/Constant_65" type="Const" version="opset1">
+		<layer id="2794" name="/fusion_enlarged/Constant_65" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_65_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_65_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2795" name="/fusion/Constant_66" type="Const" version="opset1">
+		<layer id="2795" name="/fusion_enlarged/Constant_66" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_66_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_66_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2796" name="/fusion/Constant_63" type="Const" version="opset1">
+		<layer id="2796" name="/fusion_enlarged/Constant_63" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/fusion/Constant_63_output_0">
+				<port id="0" precision="I64" names="/fusion_enlarged/Constant_63_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2797" name="/fusion/Slice_3" type="Slice" version="opset8">
+		<layer id="2797" name="/fusion_enlarged/Slice_3" type="Slice" version="opset8">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -40870,7 +40870,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="5" precision="FP32" names="/fusion/Slice_3_output_0">
+				<port id="5" precision="FP32" names="/fusion_enlarged/Slice_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40878,7 +40878,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2798" name="/fusion/Sub_13" type="Subtract" version="opset1">
+		<layer id="2798" name="/fusion_enlarged/Sub_13" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40895,7 +40895,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/Sub_13_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/Sub_13_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -40903,7 +40903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2799" name="/fusion/Concat_9" type="Concat" version="opset1">
+		<layer id="2799" name="/fusion_enlarged/Concat_9" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -40956,7 +40956,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="8" precision="FP32" names="/fusion/Concat_9_output_0">
+				<port id="8" precision="FP32" names="/fusion_enlarged/Concat_9_output_0">
 					<dim>-1</dim>
 					<dim>9</dim>
 					<dim>-1</dim>
@@ -40964,31 +40964,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2800" name="/fusion/Concat_9/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="2800" name="/fusion_enlarged/Concat_9/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2801" name="/fusion/Concat_9/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="2801" name="/fusion_enlarged/Concat_9/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52972" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2802" name="/fusion/Concat_9/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="2802" name="/fusion_enlarged/Concat_9/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52968" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2803" name="/fusion/Concat_9/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="2803" name="/fusion_enlarged/Concat_9/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52972" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2804" name="/fusion/Concat_9/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2804" name="/fusion_enlarged/Concat_9/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41011,7 +41011,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2805" name="Constant_160917" type="Const" version="opset1">
+		<layer id="2805" name="Constant_161041" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 9, 3, 3" offset="52976" size="972" />
 			<output>
 				<port id="0" precision="I8">
@@ -41022,7 +41022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2806" name="Convert_160918" type="Convert" version="opset1">
+		<layer id="2806" name="Convert_161042" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41041,7 +41041,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2807" name="Constant_160919" type="Const" version="opset1">
+		<layer id="2807" name="Constant_161043" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="53948" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41052,7 +41052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2808" name="/fusion/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2808" name="/fusion_enlarged/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41077,7 +41077,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2809" name="/fusion/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2809" name="/fusion_enlarged/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41102,15 +41102,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2810" name="net.fusion.body.0.bias" type="Const" version="opset1">
+		<layer id="2810" name="net.fusion_enlarged.body.0.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="12" offset="53996" size="48" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.body.0.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.body.0.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2811" name="Constant_114778" type="Const" version="opset1">
+		<layer id="2811" name="Constant_114786" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41118,7 +41118,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2812" name="ShapeOf_114784" type="ShapeOf" version="opset3">
+		<layer id="2812" name="ShapeOf_114792" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41131,7 +41131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2813" name="ShapeOf_114776" type="ShapeOf" version="opset3">
+		<layer id="2813" name="ShapeOf_114784" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41147,7 +41147,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2814" name="ShapeOf_114777" type="ShapeOf" version="opset3">
+		<layer id="2814" name="ShapeOf_114785" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41160,7 +41160,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2815" name="Constant_114779" type="Const" version="opset1">
+		<layer id="2815" name="Constant_114787" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41168,7 +41168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2816" name="Subtract_114780" type="Subtract" version="opset1">
+		<layer id="2816" name="Subtract_114788" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41184,7 +41184,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2817" name="Broadcast_114781" type="Broadcast" version="opset3">
+		<layer id="2817" name="Broadcast_114789" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41200,7 +41200,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2818" name="Concat_114785" type="Concat" version="opset1">
+		<layer id="2818" name="Concat_114793" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41219,7 +41219,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2819" name="Reshape_114786" type="Reshape" version="opset1">
+		<layer id="2819" name="Reshape_114794" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41238,7 +41238,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2820" name="/fusion/body/body.0/Conv" type="Add" version="opset1">
+		<layer id="2820" name="/fusion_enlarged/body/body.0/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41255,7 +41255,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.0/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.0/Conv_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41263,7 +41263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2821" name="Constant_114788" type="Const" version="opset1">
+		<layer id="2821" name="Constant_114796" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41271,7 +41271,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2822" name="/fusion/body/body.1/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2822" name="/fusion_enlarged/body/body.1/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -41284,7 +41284,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.1/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.1/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41292,31 +41292,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2823" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="2823" name="/fusion_enlarged/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="54048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2824" name="/fusion/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="2824" name="/fusion_enlarged/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="54052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2825" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="2825" name="/fusion_enlarged/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="54048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2826" name="/fusion/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="2826" name="/fusion_enlarged/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="54052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2827" name="/fusion/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2827" name="/fusion_enlarged/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41339,7 +41339,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2828" name="Constant_160921" type="Const" version="opset1">
+		<layer id="2828" name="Constant_161045" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="54056" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41350,7 +41350,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2829" name="Convert_160922" type="Convert" version="opset1">
+		<layer id="2829" name="Convert_161046" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41369,7 +41369,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2830" name="Constant_160923" type="Const" version="opset1">
+		<layer id="2830" name="Constant_161047" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="55352" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41380,7 +41380,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2831" name="/fusion/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2831" name="/fusion_enlarged/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41405,7 +41405,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2832" name="/fusion/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2832" name="/fusion_enlarged/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="2, 2" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41430,15 +41430,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2833" name="net.fusion.body.2.bias" type="Const" version="opset1">
+		<layer id="2833" name="net.fusion_enlarged.body.2.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="12" offset="55400" size="48" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.body.2.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.body.2.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2834" name="Constant_114795" type="Const" version="opset1">
+		<layer id="2834" name="Constant_114803" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41446,7 +41446,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2835" name="ShapeOf_114801" type="ShapeOf" version="opset3">
+		<layer id="2835" name="ShapeOf_114809" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41459,7 +41459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2836" name="ShapeOf_114793" type="ShapeOf" version="opset3">
+		<layer id="2836" name="ShapeOf_114801" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41475,7 +41475,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2837" name="ShapeOf_114794" type="ShapeOf" version="opset3">
+		<layer id="2837" name="ShapeOf_114802" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41488,7 +41488,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2838" name="Constant_114796" type="Const" version="opset1">
+		<layer id="2838" name="Constant_114804" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41496,7 +41496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2839" name="Subtract_114797" type="Subtract" version="opset1">
+		<layer id="2839" name="Subtract_114805" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41512,7 +41512,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2840" name="Broadcast_114798" type="Broadcast" version="opset3">
+		<layer id="2840" name="Broadcast_114806" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41528,7 +41528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2841" name="Concat_114802" type="Concat" version="opset1">
+		<layer id="2841" name="Concat_114810" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41547,7 +41547,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2842" name="Reshape_114803" type="Reshape" version="opset1">
+		<layer id="2842" name="Reshape_114811" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41566,7 +41566,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2843" name="/fusion/body/body.2/Conv" type="Add" version="opset1">
+		<layer id="2843" name="/fusion_enlarged/body/body.2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41583,7 +41583,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.2/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.2/Conv_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41591,7 +41591,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2844" name="Constant_114805" type="Const" version="opset1">
+		<layer id="2844" name="Constant_114813" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41599,7 +41599,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2845" name="/fusion/body/body.3/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2845" name="/fusion_enlarged/body/body.3/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -41612,7 +41612,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.3/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.3/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41620,31 +41620,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2846" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="2846" name="/fusion_enlarged/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="55448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2847" name="/fusion/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="2847" name="/fusion_enlarged/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="55452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2848" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="2848" name="/fusion_enlarged/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="55448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2849" name="/fusion/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="2849" name="/fusion_enlarged/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="55452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2850" name="/fusion/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2850" name="/fusion_enlarged/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41667,7 +41667,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2851" name="Constant_160925" type="Const" version="opset1">
+		<layer id="2851" name="Constant_161049" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="55456" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -41678,7 +41678,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2852" name="Convert_160926" type="Convert" version="opset1">
+		<layer id="2852" name="Convert_161050" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -41697,7 +41697,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2853" name="Constant_160927" type="Const" version="opset1">
+		<layer id="2853" name="Constant_161051" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="56752" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41708,7 +41708,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2854" name="/fusion/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2854" name="/fusion_enlarged/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41733,7 +41733,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2855" name="/fusion/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2855" name="/fusion_enlarged/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="4, 4" pads_begin="4, 4" pads_end="4, 4" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41758,15 +41758,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2856" name="net.fusion.body.4.bias" type="Const" version="opset1">
+		<layer id="2856" name="net.fusion_enlarged.body.4.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="12" offset="56800" size="48" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.body.4.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.body.4.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2857" name="Constant_114812" type="Const" version="opset1">
+		<layer id="2857" name="Constant_114820" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41774,7 +41774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2858" name="ShapeOf_114818" type="ShapeOf" version="opset3">
+		<layer id="2858" name="ShapeOf_114826" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41787,7 +41787,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2859" name="ShapeOf_114810" type="ShapeOf" version="opset3">
+		<layer id="2859" name="ShapeOf_114818" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41803,7 +41803,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2860" name="ShapeOf_114811" type="ShapeOf" version="opset3">
+		<layer id="2860" name="ShapeOf_114819" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -41816,7 +41816,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2861" name="Constant_114813" type="Const" version="opset1">
+		<layer id="2861" name="Constant_114821" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -41824,7 +41824,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2862" name="Subtract_114814" type="Subtract" version="opset1">
+		<layer id="2862" name="Subtract_114822" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41840,7 +41840,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2863" name="Broadcast_114815" type="Broadcast" version="opset3">
+		<layer id="2863" name="Broadcast_114823" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -41856,7 +41856,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2864" name="Concat_114819" type="Concat" version="opset1">
+		<layer id="2864" name="Concat_114827" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -41875,7 +41875,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2865" name="Reshape_114820" type="Reshape" version="opset1">
+		<layer id="2865" name="Reshape_114828" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41894,7 +41894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2866" name="/fusion/body/body.4/Conv" type="Add" version="opset1">
+		<layer id="2866" name="/fusion_enlarged/body/body.4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41911,7 +41911,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.4/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.4/Conv_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41919,7 +41919,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2867" name="Constant_114822" type="Const" version="opset1">
+		<layer id="2867" name="Constant_114830" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -41927,7 +41927,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2868" name="/fusion/body/body.5/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2868" name="/fusion_enlarged/body/body.5/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -41940,7 +41940,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.5/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.5/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -41948,31 +41948,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2869" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="2869" name="/fusion_enlarged/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="56848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2870" name="/fusion/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="2870" name="/fusion_enlarged/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="56852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2871" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="2871" name="/fusion_enlarged/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="56848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2872" name="/fusion/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="2872" name="/fusion_enlarged/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="56852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2873" name="/fusion/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2873" name="/fusion_enlarged/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -41995,7 +41995,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2874" name="Constant_160929" type="Const" version="opset1">
+		<layer id="2874" name="Constant_161053" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="56856" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42006,7 +42006,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2875" name="Convert_160930" type="Convert" version="opset1">
+		<layer id="2875" name="Convert_161054" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42025,7 +42025,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2876" name="Constant_160931" type="Const" version="opset1">
+		<layer id="2876" name="Constant_161055" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="58152" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42036,7 +42036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2877" name="/fusion/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2877" name="/fusion_enlarged/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42061,7 +42061,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2878" name="/fusion/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2878" name="/fusion_enlarged/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="8, 8" pads_begin="8, 8" pads_end="8, 8" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42086,15 +42086,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2879" name="net.fusion.body.6.bias" type="Const" version="opset1">
+		<layer id="2879" name="net.fusion_enlarged.body.6.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="12" offset="58200" size="48" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.body.6.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.body.6.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2880" name="Constant_114829" type="Const" version="opset1">
+		<layer id="2880" name="Constant_114837" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42102,7 +42102,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2881" name="ShapeOf_114835" type="ShapeOf" version="opset3">
+		<layer id="2881" name="ShapeOf_114843" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42115,7 +42115,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2882" name="ShapeOf_114827" type="ShapeOf" version="opset3">
+		<layer id="2882" name="ShapeOf_114835" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42131,7 +42131,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2883" name="ShapeOf_114828" type="ShapeOf" version="opset3">
+		<layer id="2883" name="ShapeOf_114836" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42144,7 +42144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2884" name="Constant_114830" type="Const" version="opset1">
+		<layer id="2884" name="Constant_114838" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42152,7 +42152,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2885" name="Subtract_114831" type="Subtract" version="opset1">
+		<layer id="2885" name="Subtract_114839" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42168,7 +42168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2886" name="Broadcast_114832" type="Broadcast" version="opset3">
+		<layer id="2886" name="Broadcast_114840" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42184,7 +42184,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2887" name="Concat_114836" type="Concat" version="opset1">
+		<layer id="2887" name="Concat_114844" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42203,7 +42203,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2888" name="Reshape_114837" type="Reshape" version="opset1">
+		<layer id="2888" name="Reshape_114845" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42222,7 +42222,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2889" name="/fusion/body/body.6/Conv" type="Add" version="opset1">
+		<layer id="2889" name="/fusion_enlarged/body/body.6/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42239,7 +42239,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.6/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.6/Conv_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -42247,7 +42247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2890" name="Constant_114839" type="Const" version="opset1">
+		<layer id="2890" name="Constant_114847" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42255,7 +42255,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2891" name="/fusion/body/body.7/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2891" name="/fusion_enlarged/body/body.7/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -42268,7 +42268,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.7/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.7/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -42276,31 +42276,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2892" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="2892" name="/fusion_enlarged/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="58248" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2893" name="/fusion/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="2893" name="/fusion_enlarged/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="58252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2894" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="2894" name="/fusion_enlarged/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="58248" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2895" name="/fusion/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="2895" name="/fusion_enlarged/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="58252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="2896" name="/fusion/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="2896" name="/fusion_enlarged/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42323,7 +42323,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2897" name="Constant_160933" type="Const" version="opset1">
+		<layer id="2897" name="Constant_161057" type="Const" version="opset1">
 			<data element_type="i8" shape="12, 12, 3, 3" offset="58256" size="1296" />
 			<output>
 				<port id="0" precision="I8">
@@ -42334,7 +42334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2898" name="Convert_160934" type="Convert" version="opset1">
+		<layer id="2898" name="Convert_161058" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -42353,7 +42353,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2899" name="Constant_160935" type="Const" version="opset1">
+		<layer id="2899" name="Constant_161059" type="Const" version="opset1">
 			<data element_type="f32" shape="12, 1, 1, 1" offset="59552" size="48" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42364,7 +42364,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2900" name="/fusion/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="2900" name="/fusion_enlarged/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42389,7 +42389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2901" name="/fusion/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2901" name="/fusion_enlarged/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42414,15 +42414,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2902" name="net.fusion.body.8.bias" type="Const" version="opset1">
+		<layer id="2902" name="net.fusion_enlarged.body.8.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="12" offset="59600" size="48" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.body.8.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.body.8.bias">
 					<dim>12</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2903" name="Constant_114846" type="Const" version="opset1">
+		<layer id="2903" name="Constant_114854" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42430,7 +42430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2904" name="ShapeOf_114852" type="ShapeOf" version="opset3">
+		<layer id="2904" name="ShapeOf_114860" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42443,7 +42443,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2905" name="ShapeOf_114844" type="ShapeOf" version="opset3">
+		<layer id="2905" name="ShapeOf_114852" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42459,7 +42459,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2906" name="ShapeOf_114845" type="ShapeOf" version="opset3">
+		<layer id="2906" name="ShapeOf_114853" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42472,7 +42472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2907" name="Constant_114847" type="Const" version="opset1">
+		<layer id="2907" name="Constant_114855" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42480,7 +42480,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2908" name="Subtract_114848" type="Subtract" version="opset1">
+		<layer id="2908" name="Subtract_114856" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42496,7 +42496,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2909" name="Broadcast_114849" type="Broadcast" version="opset3">
+		<layer id="2909" name="Broadcast_114857" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42512,7 +42512,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2910" name="Concat_114853" type="Concat" version="opset1">
+		<layer id="2910" name="Concat_114861" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42531,7 +42531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2911" name="Reshape_114854" type="Reshape" version="opset1">
+		<layer id="2911" name="Reshape_114862" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42550,7 +42550,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2912" name="/fusion/body/body.8/Conv" type="Add" version="opset1">
+		<layer id="2912" name="/fusion_enlarged/body/body.8/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42567,7 +42567,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.8/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.8/Conv_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -42575,7 +42575,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2913" name="Constant_114856" type="Const" version="opset1">
+		<layer id="2913" name="Constant_114864" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -42583,7 +42583,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2914" name="/fusion/body/body.9/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="2914" name="/fusion_enlarged/body/body.9/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -42596,7 +42596,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/body/body.9/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/body/body.9/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>12</dim>
 					<dim>-1</dim>
@@ -42604,10 +42604,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2915" name="net.fusion.head.weight" type="Const" version="opset1">
+		<layer id="2915" name="net.fusion_enlarged.head.weight" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 12, 3, 3" offset="59648" size="432" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.head.weight">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.head.weight">
 					<dim>1</dim>
 					<dim>12</dim>
 					<dim>3</dim>
@@ -42615,7 +42615,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2916" name="/fusion/head/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="2916" name="/fusion_enlarged/head/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42640,15 +42640,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2917" name="net.fusion.head.bias" type="Const" version="opset1">
+		<layer id="2917" name="net.fusion_enlarged.head.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="60080" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="net.fusion.head.bias">
+				<port id="0" precision="FP32" names="net.fusion_enlarged.head.bias">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="2918" name="Constant_114863" type="Const" version="opset1">
+		<layer id="2918" name="Constant_114871" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42656,7 +42656,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2919" name="ShapeOf_114869" type="ShapeOf" version="opset3">
+		<layer id="2919" name="ShapeOf_114877" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42669,7 +42669,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2920" name="ShapeOf_114861" type="ShapeOf" version="opset3">
+		<layer id="2920" name="ShapeOf_114869" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42685,7 +42685,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2921" name="ShapeOf_114862" type="ShapeOf" version="opset3">
+		<layer id="2921" name="ShapeOf_114870" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -42698,7 +42698,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2922" name="Constant_114864" type="Const" version="opset1">
+		<layer id="2922" name="Constant_114872" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -42706,7 +42706,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2923" name="Subtract_114865" type="Subtract" version="opset1">
+		<layer id="2923" name="Subtract_114873" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42722,7 +42722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2924" name="Broadcast_114866" type="Broadcast" version="opset3">
+		<layer id="2924" name="Broadcast_114874" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -42738,7 +42738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2925" name="Concat_114870" type="Concat" version="opset1">
+		<layer id="2925" name="Concat_114878" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -42757,7 +42757,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2926" name="Reshape_114871" type="Reshape" version="opset1">
+		<layer id="2926" name="Reshape_114879" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42776,7 +42776,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2927" name="/fusion/head/Conv" type="Add" version="opset1">
+		<layer id="2927" name="/fusion_enlarged/head/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42793,7 +42793,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/fusion/head/Conv_output_0">
+				<port id="2" precision="FP32" names="/fusion_enlarged/head/Conv_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42801,13 +42801,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2928" name="/fusion/Constant_67" type="Const" version="opset1">
+		<layer id="2928" name="/fusion_enlarged/Constant_67" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/fusion/Constant_67_output_0" />
+				<port id="0" precision="FP32" names="/fusion_enlarged/Constant_67_output_0" />
 			</output>
 		</layer>
-		<layer id="2929" name="/fusion/Greater" type="Greater" version="opset1">
+		<layer id="2929" name="/fusion_enlarged/Greater" type="Greater" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -42819,7 +42819,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/fusion/Greater_output_0">
+				<port id="2" precision="BOOL" names="/fusion_enlarged/Greater_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42827,7 +42827,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2930" name="/fusion/Where_4" type="Select" version="opset1">
+		<layer id="2930" name="/fusion_enlarged/Where_4" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -42850,7 +42850,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="FP32" names="/fusion/Where_4_output_0">
+				<port id="3" precision="FP32" names="/fusion_enlarged/Where_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -42905,7 +42905,7 @@
 				<port id="0" precision="I64" names="/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="2935" name="Constant_114881" type="Const" version="opset1">
+		<layer id="2935" name="Constant_114889" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43202,7 +43202,7 @@
 				<port id="0" precision="I64" names="/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="2956" name="Constant_114923" type="Const" version="opset1">
+		<layer id="2956" name="Constant_114931" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43267,7 +43267,7 @@
 				<port id="0" precision="FP32" names="/Constant_15_output_0" />
 			</output>
 		</layer>
-		<layer id="2964" name="Maximum_114929" type="Maximum" version="opset1">
+		<layer id="2964" name="Maximum_114937" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43326,7 +43326,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2967" name="Maximum_114934" type="Maximum" version="opset1">
+		<layer id="2967" name="Maximum_114942" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43483,7 +43483,7 @@
 				<port id="0" precision="I64" names="/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="2976" name="Constant_114907" type="Const" version="opset1">
+		<layer id="2976" name="Constant_114915" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -43548,7 +43548,7 @@
 				<port id="0" precision="FP32" names="/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="2984" name="Maximum_114913" type="Maximum" version="opset1">
+		<layer id="2984" name="Maximum_114921" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -43607,7 +43607,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="2987" name="Maximum_114918" type="Maximum" version="opset1">
+		<layer id="2987" name="Maximum_114926" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -43947,7 +43947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3007" name="Constant_114959" type="Const" version="opset1">
+		<layer id="3007" name="Constant_114967" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44074,7 +44074,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3018" name="Constant_114969" type="Const" version="opset1">
+		<layer id="3018" name="Constant_114977" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -44137,13 +44137,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3023" name="Constant_114975" type="Const" version="opset1">
+		<layer id="3023" name="Constant_114983" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3024" name="Split_114976" type="Split" version="opset1">
+		<layer id="3024" name="Split_114984" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -44287,7 +44287,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3034" name="Constant_114991" type="Const" version="opset1">
+		<layer id="3034" name="Constant_114999" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44414,7 +44414,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3045" name="Constant_115001" type="Const" version="opset1">
+		<layer id="3045" name="Constant_115009" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -44477,13 +44477,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3050" name="Constant_115007" type="Const" version="opset1">
+		<layer id="3050" name="Constant_115015" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3051" name="Split_115008" type="Split" version="opset1">
+		<layer id="3051" name="Split_115016" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -44627,7 +44627,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3061" name="Constant_115023" type="Const" version="opset1">
+		<layer id="3061" name="Constant_115031" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -44754,7 +44754,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3072" name="Constant_115033" type="Const" version="opset1">
+		<layer id="3072" name="Constant_115041" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -44817,13 +44817,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3077" name="Constant_115039" type="Const" version="opset1">
+		<layer id="3077" name="Constant_115047" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3078" name="Split_115040" type="Split" version="opset1">
+		<layer id="3078" name="Split_115048" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -44967,7 +44967,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3088" name="Constant_115055" type="Const" version="opset1">
+		<layer id="3088" name="Constant_115063" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45094,7 +45094,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3099" name="Constant_115065" type="Const" version="opset1">
+		<layer id="3099" name="Constant_115073" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -45157,13 +45157,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3104" name="Constant_115071" type="Const" version="opset1">
+		<layer id="3104" name="Constant_115079" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3105" name="Split_115072" type="Split" version="opset1">
+		<layer id="3105" name="Split_115080" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -45307,7 +45307,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3115" name="Constant_115087" type="Const" version="opset1">
+		<layer id="3115" name="Constant_115095" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45434,7 +45434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3126" name="Constant_115097" type="Const" version="opset1">
+		<layer id="3126" name="Constant_115105" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -45497,13 +45497,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3131" name="Constant_115103" type="Const" version="opset1">
+		<layer id="3131" name="Constant_115111" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3132" name="Split_115104" type="Split" version="opset1">
+		<layer id="3132" name="Split_115112" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -45647,7 +45647,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3142" name="Constant_115119" type="Const" version="opset1">
+		<layer id="3142" name="Constant_115127" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -45774,7 +45774,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3153" name="Constant_115129" type="Const" version="opset1">
+		<layer id="3153" name="Constant_115137" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -45837,13 +45837,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3158" name="Constant_115135" type="Const" version="opset1">
+		<layer id="3158" name="Constant_115143" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3159" name="Split_115136" type="Split" version="opset1">
+		<layer id="3159" name="Split_115144" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -45987,7 +45987,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3169" name="Constant_115151" type="Const" version="opset1">
+		<layer id="3169" name="Constant_115159" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46114,7 +46114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3180" name="Constant_115161" type="Const" version="opset1">
+		<layer id="3180" name="Constant_115169" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -46177,13 +46177,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3185" name="Constant_115167" type="Const" version="opset1">
+		<layer id="3185" name="Constant_115175" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3186" name="Split_115168" type="Split" version="opset1">
+		<layer id="3186" name="Split_115176" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -46430,7 +46430,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3203" name="Constant_115188" type="Const" version="opset1">
+		<layer id="3203" name="Constant_115196" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46557,7 +46557,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3214" name="Constant_115198" type="Const" version="opset1">
+		<layer id="3214" name="Constant_115206" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -46620,13 +46620,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3219" name="Constant_115204" type="Const" version="opset1">
+		<layer id="3219" name="Constant_115212" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3220" name="Split_115205" type="Split" version="opset1">
+		<layer id="3220" name="Split_115213" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -46770,7 +46770,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3230" name="Constant_115220" type="Const" version="opset1">
+		<layer id="3230" name="Constant_115228" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -46897,7 +46897,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3241" name="Constant_115230" type="Const" version="opset1">
+		<layer id="3241" name="Constant_115238" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -46960,13 +46960,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3246" name="Constant_115236" type="Const" version="opset1">
+		<layer id="3246" name="Constant_115244" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3247" name="Split_115237" type="Split" version="opset1">
+		<layer id="3247" name="Split_115245" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -47110,7 +47110,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3257" name="Constant_115252" type="Const" version="opset1">
+		<layer id="3257" name="Constant_115260" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47237,7 +47237,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3268" name="Constant_115262" type="Const" version="opset1">
+		<layer id="3268" name="Constant_115270" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -47300,13 +47300,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3273" name="Constant_115268" type="Const" version="opset1">
+		<layer id="3273" name="Constant_115276" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3274" name="Split_115269" type="Split" version="opset1">
+		<layer id="3274" name="Split_115277" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -47450,7 +47450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3284" name="Constant_115284" type="Const" version="opset1">
+		<layer id="3284" name="Constant_115292" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47577,7 +47577,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3295" name="Constant_115294" type="Const" version="opset1">
+		<layer id="3295" name="Constant_115302" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -47640,13 +47640,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3300" name="Constant_115300" type="Const" version="opset1">
+		<layer id="3300" name="Constant_115308" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3301" name="Split_115301" type="Split" version="opset1">
+		<layer id="3301" name="Split_115309" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -47790,7 +47790,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3311" name="Constant_115316" type="Const" version="opset1">
+		<layer id="3311" name="Constant_115324" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -47917,7 +47917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3322" name="Constant_115326" type="Const" version="opset1">
+		<layer id="3322" name="Constant_115334" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -47980,13 +47980,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3327" name="Constant_115332" type="Const" version="opset1">
+		<layer id="3327" name="Constant_115340" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3328" name="Split_115333" type="Split" version="opset1">
+		<layer id="3328" name="Split_115341" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -48130,7 +48130,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3338" name="Constant_115348" type="Const" version="opset1">
+		<layer id="3338" name="Constant_115356" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48257,7 +48257,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3349" name="Constant_115358" type="Const" version="opset1">
+		<layer id="3349" name="Constant_115366" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -48320,13 +48320,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3354" name="Constant_115364" type="Const" version="opset1">
+		<layer id="3354" name="Constant_115372" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3355" name="Split_115365" type="Split" version="opset1">
+		<layer id="3355" name="Split_115373" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -48470,7 +48470,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3365" name="Constant_115380" type="Const" version="opset1">
+		<layer id="3365" name="Constant_115388" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
@@ -48597,7 +48597,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3376" name="Constant_115390" type="Const" version="opset1">
+		<layer id="3376" name="Constant_115398" type="Const" version="opset1">
 			<data element_type="i64" shape="2" offset="52848" size="16" />
 			<output>
 				<port id="0" precision="I64">
@@ -48660,13 +48660,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3381" name="Constant_115396" type="Const" version="opset1">
+		<layer id="3381" name="Constant_115404" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3382" name="Split_115397" type="Split" version="opset1">
+		<layer id="3382" name="Split_115405" type="Split" version="opset1">
 			<data num_splits="2" />
 			<input>
 				<port id="0" precision="I64">
@@ -48986,7 +48986,7 @@
 				<port id="0" precision="FP32" names="/Constant_210_output_0" />
 			</output>
 		</layer>
-		<layer id="3404" name="Maximum_115418" type="Maximum" version="opset1">
+		<layer id="3404" name="Maximum_115426" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49045,7 +49045,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3407" name="Maximum_115423" type="Maximum" version="opset1">
+		<layer id="3407" name="Maximum_115431" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49140,7 +49140,7 @@
 				<port id="0" precision="FP32" names="/Constant_212_output_0" />
 			</output>
 		</layer>
-		<layer id="3414" name="Maximum_115428" type="Maximum" version="opset1">
+		<layer id="3414" name="Maximum_115436" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49199,7 +49199,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3417" name="Maximum_115433" type="Maximum" version="opset1">
+		<layer id="3417" name="Maximum_115441" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -49432,7 +49432,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3426" name="refined" type="Add" version="opset1">
+		<layer id="3426" name="/Add_2" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49449,7 +49449,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="refined">
+				<port id="2" precision="FP32" names="/Add_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49457,7 +49457,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3427" name="/confidence/Cast" type="Convert" version="opset1">
+		<layer id="3427" name="/confidence_enlarged/Cast" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49468,7 +49468,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49476,13 +49476,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3428" name="/confidence/Constant" type="Const" version="opset1">
+		<layer id="3428" name="/confidence_enlarged/Constant" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52928" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_output_0" />
 			</output>
 		</layer>
-		<layer id="3429" name="/confidence/Div" type="Divide" version="opset1">
+		<layer id="3429" name="/confidence_enlarged/Div" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49494,7 +49494,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49502,19 +49502,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3430" name="/confidence/Constant_2" type="Const" version="opset1">
+		<layer id="3430" name="/confidence_enlarged/Constant_2" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_2_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_2_output_0" />
 			</output>
 		</layer>
-		<layer id="3431" name="/confidence/Constant_1" type="Const" version="opset1">
+		<layer id="3431" name="/confidence_enlarged/Constant_1" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52936" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_1_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_1_output_0" />
 			</output>
 		</layer>
-		<layer id="3432" name="/confidence/Cast_1" type="Convert" version="opset1">
+		<layer id="3432" name="/confidence_enlarged/Cast_1" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49525,7 +49525,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_1_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49533,7 +49533,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3433" name="/confidence/Sub" type="Subtract" version="opset1">
+		<layer id="3433" name="/confidence_enlarged/Sub" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49550,7 +49550,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49558,7 +49558,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3434" name="Maximum_115454" type="Maximum" version="opset1">
+		<layer id="3434" name="Maximum_115462" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49578,7 +49578,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3435" name="/confidence/Clip" type="Minimum" version="opset1">
+		<layer id="3435" name="/confidence_enlarged/Clip" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49590,7 +49590,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49598,13 +49598,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3436" name="/confidence/Constant_3" type="Const" version="opset1">
+		<layer id="3436" name="/confidence_enlarged/Constant_3" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_3_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_3_output_0" />
 			</output>
 		</layer>
-		<layer id="3437" name="/confidence/Div_1" type="Divide" version="opset1">
+		<layer id="3437" name="/confidence_enlarged/Div_1" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49616,7 +49616,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_1_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49624,19 +49624,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3438" name="/confidence/Constant_5" type="Const" version="opset1">
+		<layer id="3438" name="/confidence_enlarged/Constant_5" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_5_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_5_output_0" />
 			</output>
 		</layer>
-		<layer id="3439" name="/confidence/Constant_4" type="Const" version="opset1">
+		<layer id="3439" name="/confidence_enlarged/Constant_4" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52936" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_4_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_4_output_0" />
 			</output>
 		</layer>
-		<layer id="3440" name="/confidence/Cast_2" type="Convert" version="opset1">
+		<layer id="3440" name="/confidence_enlarged/Cast_2" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49647,7 +49647,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_2_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49655,7 +49655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3441" name="/confidence/Sub_1" type="Subtract" version="opset1">
+		<layer id="3441" name="/confidence_enlarged/Sub_1" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49672,7 +49672,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_1_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49680,7 +49680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3442" name="Maximum_115462" type="Maximum" version="opset1">
+		<layer id="3442" name="Maximum_115470" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49700,7 +49700,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3443" name="/confidence/Clip_1" type="Minimum" version="opset1">
+		<layer id="3443" name="/confidence_enlarged/Clip_1" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49712,7 +49712,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_1_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49720,13 +49720,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3444" name="/confidence/Constant_6" type="Const" version="opset1">
+		<layer id="3444" name="/confidence_enlarged/Constant_6" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_6_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_6_output_0" />
 			</output>
 		</layer>
-		<layer id="3445" name="/confidence/Div_2" type="Divide" version="opset1">
+		<layer id="3445" name="/confidence_enlarged/Div_2" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49738,7 +49738,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_2_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49746,7 +49746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3446" name="/confidence/Cast_3" type="Convert" version="opset1">
+		<layer id="3446" name="/confidence_enlarged/Cast_3" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49757,7 +49757,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_3_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49765,19 +49765,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3447" name="/confidence/Constant_8" type="Const" version="opset1">
+		<layer id="3447" name="/confidence_enlarged/Constant_8" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_8_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_8_output_0" />
 			</output>
 		</layer>
-		<layer id="3448" name="/confidence/Constant_7" type="Const" version="opset1">
+		<layer id="3448" name="/confidence_enlarged/Constant_7" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60424" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_7_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_7_output_0" />
 			</output>
 		</layer>
-		<layer id="3449" name="/confidence/Cast_4" type="Convert" version="opset1">
+		<layer id="3449" name="/confidence_enlarged/Cast_4" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49788,7 +49788,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_4_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49796,7 +49796,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3450" name="Maximum_115470" type="Maximum" version="opset1">
+		<layer id="3450" name="Maximum_115478" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49816,7 +49816,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3451" name="/confidence/Clip_2" type="Minimum" version="opset1">
+		<layer id="3451" name="/confidence_enlarged/Clip_2" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -49828,7 +49828,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_2_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49836,13 +49836,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3452" name="/confidence/Constant_9" type="Const" version="opset1">
+		<layer id="3452" name="/confidence_enlarged/Constant_9" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_9_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_9_output_0" />
 			</output>
 		</layer>
-		<layer id="3453" name="/confidence/Div_3" type="Divide" version="opset1">
+		<layer id="3453" name="/confidence_enlarged/Div_3" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49854,7 +49854,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_3_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49862,7 +49862,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3454" name="/confidence/Cast_5" type="Convert" version="opset1">
+		<layer id="3454" name="/confidence_enlarged/Cast_5" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49873,7 +49873,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_5_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49881,13 +49881,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3455" name="/confidence/Constant_10" type="Const" version="opset1">
+		<layer id="3455" name="/confidence_enlarged/Constant_10" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52944" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_10_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_10_output_0" />
 			</output>
 		</layer>
-		<layer id="3456" name="/confidence/Div_4" type="Divide" version="opset1">
+		<layer id="3456" name="/confidence_enlarged/Div_4" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49899,7 +49899,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_4_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49907,43 +49907,43 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3457" name="/confidence/Cast_8" type="Convert" version="opset1">
+		<layer id="3457" name="/confidence_enlarged/Cast_8" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Cast_8_output_0" />
+				<port id="1" precision="I64" names="/confidence_enlarged/Cast_8_output_0" />
 			</output>
 		</layer>
-		<layer id="3458" name="/confidence/Constant_13" type="Const" version="opset1">
+		<layer id="3458" name="/confidence_enlarged/Constant_13" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_13_output_0" />
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_13_output_0" />
 			</output>
 		</layer>
-		<layer id="3459" name="/confidence/Cast_6" type="Convert" version="opset1">
+		<layer id="3459" name="/confidence_enlarged/Cast_6" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Cast_6_output_0" />
+				<port id="1" precision="FP32" names="/confidence_enlarged/Cast_6_output_0" />
 			</output>
 		</layer>
-		<layer id="3460" name="/confidence/Constant_12" type="Const" version="opset1">
+		<layer id="3460" name="/confidence_enlarged/Constant_12" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_12_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_12_output_0" />
 			</output>
 		</layer>
-		<layer id="3461" name="/confidence/Constant_11" type="Const" version="opset1">
+		<layer id="3461" name="/confidence_enlarged/Constant_11" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="4" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_11_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_11_output_0" />
 			</output>
 		</layer>
-		<layer id="3462" name="/confidence/Add" type="Add" version="opset1">
+		<layer id="3462" name="/confidence_enlarged/Add" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49955,7 +49955,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Add_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Add_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49963,7 +49963,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3463" name="/confidence/Sub_2" type="Subtract" version="opset1">
+		<layer id="3463" name="/confidence_enlarged/Sub_2" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -49980,7 +49980,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_2_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -49988,7 +49988,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3464" name="Maximum_115482" type="Maximum" version="opset1">
+		<layer id="3464" name="Maximum_115490" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -50008,7 +50008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3465" name="/confidence/Clip_3" type="Minimum" version="opset1">
+		<layer id="3465" name="/confidence_enlarged/Clip_3" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -50020,7 +50020,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_3_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50028,7 +50028,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3466" name="/confidence/Floor" type="Floor" version="opset1">
+		<layer id="3466" name="/confidence_enlarged/Floor" type="Floor" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -50038,7 +50038,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Floor_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Floor_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50046,7 +50046,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3467" name="/confidence/Cast_7" type="Convert" version="opset1">
+		<layer id="3467" name="/confidence_enlarged/Cast_7" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50057,7 +50057,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Cast_7_output_0">
+				<port id="1" precision="I64" names="/confidence_enlarged/Cast_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50065,7 +50065,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3468" name="Maximum_115489" type="Maximum" version="opset1">
+		<layer id="3468" name="Maximum_115497" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50085,7 +50085,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3469" name="/confidence/Clip_4" type="Minimum" version="opset1">
+		<layer id="3469" name="/confidence_enlarged/Clip_4" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50097,7 +50097,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Clip_4_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Clip_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50105,15 +50105,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3470" name="/confidence/Constant_15" type="Const" version="opset1">
+		<layer id="3470" name="/confidence_enlarged/Constant_15" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_15_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_15_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3471" name="/confidence/Unsqueeze" type="Unsqueeze" version="opset1">
+		<layer id="3471" name="/confidence_enlarged/Unsqueeze" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50121,20 +50121,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3472" name="/confidence/Constant_16" type="Const" version="opset1">
+		<layer id="3472" name="/confidence_enlarged/Constant_16" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_16_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_16_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3473" name="/confidence/Unsqueeze_1" type="Unsqueeze" version="opset1">
+		<layer id="3473" name="/confidence_enlarged/Unsqueeze_1" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50142,20 +50142,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_1_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3474" name="/confidence/Constant_17" type="Const" version="opset1">
+		<layer id="3474" name="/confidence_enlarged/Constant_17" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_17_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_17_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3475" name="/confidence/Unsqueeze_2" type="Unsqueeze" version="opset1">
+		<layer id="3475" name="/confidence_enlarged/Unsqueeze_2" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50163,20 +50163,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_2_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_2_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3476" name="/confidence/Constant_18" type="Const" version="opset1">
+		<layer id="3476" name="/confidence_enlarged/Constant_18" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_18_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_18_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3477" name="/confidence/Unsqueeze_3" type="Unsqueeze" version="opset1">
+		<layer id="3477" name="/confidence_enlarged/Unsqueeze_3" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50184,12 +50184,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_3_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_3_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3478" name="/confidence/Concat" type="Concat" version="opset1">
+		<layer id="3478" name="/confidence_enlarged/Concat" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50206,20 +50206,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/confidence/Concat_output_0">
+				<port id="4" precision="I64" names="/confidence_enlarged/Concat_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3479" name="/confidence/Constant_19" type="Const" version="opset1">
+		<layer id="3479" name="/confidence_enlarged/Constant_19" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_19_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_19_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3480" name="/confidence/Reshape" type="Reshape" version="opset1">
+		<layer id="3480" name="/confidence_enlarged/Reshape" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -50230,18 +50230,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Reshape_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Reshape_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3481" name="Constant_115512" type="Const" version="opset1">
+		<layer id="3481" name="Constant_115520" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3482" name="/confidence/Shape" type="ShapeOf" version="opset3">
+		<layer id="3482" name="/confidence_enlarged/Shape" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50249,12 +50249,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Shape_output_0">
+				<port id="1" precision="I64" names="/confidence_enlarged/Shape_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3483" name="/confidence/ConstantOfShape" type="Broadcast" version="opset3">
+		<layer id="3483" name="/confidence_enlarged/ConstantOfShape" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50263,18 +50263,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/ConstantOfShape_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/ConstantOfShape_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3484" name="/confidence/Constant_20" type="Const" version="opset1">
+		<layer id="3484" name="/confidence_enlarged/Constant_20" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_20_output_0" />
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_20_output_0" />
 			</output>
 		</layer>
-		<layer id="3485" name="/confidence/Mul" type="Multiply" version="opset1">
+		<layer id="3485" name="/confidence_enlarged/Mul" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50283,12 +50283,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Mul_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Mul_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3486" name="/confidence/Equal" type="Equal" version="opset1">
+		<layer id="3486" name="/confidence_enlarged/Equal" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50299,12 +50299,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/confidence/Equal_output_0">
+				<port id="2" precision="BOOL" names="/confidence_enlarged/Equal_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3487" name="/confidence/Where" type="Select" version="opset1">
+		<layer id="3487" name="/confidence_enlarged/Where" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -50318,12 +50318,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/confidence/Where_output_0">
+				<port id="3" precision="I64" names="/confidence_enlarged/Where_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3488" name="/confidence/Expand" type="Broadcast" version="opset3">
+		<layer id="3488" name="/confidence_enlarged/Expand" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -50337,7 +50337,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Expand_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Expand_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50345,7 +50345,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3489" name="/confidence/GatherElements" type="GatherElements" version="opset6">
+		<layer id="3489" name="/confidence_enlarged/GatherElements" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50362,7 +50362,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/GatherElements_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/GatherElements_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50370,7 +50370,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3490" name="/confidence/Sub_3" type="Subtract" version="opset1">
+		<layer id="3490" name="/confidence_enlarged/Sub_3" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50387,7 +50387,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_3_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50395,37 +50395,37 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3491" name="/confidence/Cast_9" type="Convert" version="opset1">
+		<layer id="3491" name="/confidence_enlarged/Cast_9" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Cast_9_output_0" />
+				<port id="1" precision="I64" names="/confidence_enlarged/Cast_9_output_0" />
 			</output>
 		</layer>
-		<layer id="3492" name="/confidence/Cast_10" type="Convert" version="opset1">
+		<layer id="3492" name="/confidence_enlarged/Cast_10" type="Convert" version="opset1">
 			<data destination_type="i64" />
 			<input>
 				<port id="0" precision="I64" />
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Cast_10_output_0" />
+				<port id="1" precision="I64" names="/confidence_enlarged/Cast_10_output_0" />
 			</output>
 		</layer>
-		<layer id="3493" name="Constant_115496" type="Const" version="opset1">
+		<layer id="3493" name="Constant_115504" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52952" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3494" name="/confidence/Constant_14" type="Const" version="opset1">
+		<layer id="3494" name="/confidence_enlarged/Constant_14" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_14_output_0" />
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_14_output_0" />
 			</output>
 		</layer>
-		<layer id="3495" name="/confidence/Add_1" type="Add" version="opset1">
+		<layer id="3495" name="/confidence_enlarged/Add_1" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50437,7 +50437,7 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Add_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Add_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50445,7 +50445,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3496" name="Maximum_115497" type="Maximum" version="opset1">
+		<layer id="3496" name="Maximum_115505" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50465,7 +50465,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3497" name="/confidence/Clip_5" type="Minimum" version="opset1">
+		<layer id="3497" name="/confidence_enlarged/Clip_5" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50477,7 +50477,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Clip_5_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Clip_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50485,15 +50485,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3498" name="/confidence/Constant_21" type="Const" version="opset1">
+		<layer id="3498" name="/confidence_enlarged/Constant_21" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_21_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_21_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3499" name="/confidence/Unsqueeze_4" type="Unsqueeze" version="opset1">
+		<layer id="3499" name="/confidence_enlarged/Unsqueeze_4" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50501,20 +50501,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_4_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_4_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3500" name="/confidence/Constant_22" type="Const" version="opset1">
+		<layer id="3500" name="/confidence_enlarged/Constant_22" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_22_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_22_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3501" name="/confidence/Unsqueeze_5" type="Unsqueeze" version="opset1">
+		<layer id="3501" name="/confidence_enlarged/Unsqueeze_5" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50522,20 +50522,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_5_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_5_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3502" name="/confidence/Constant_23" type="Const" version="opset1">
+		<layer id="3502" name="/confidence_enlarged/Constant_23" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_23_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_23_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3503" name="/confidence/Unsqueeze_6" type="Unsqueeze" version="opset1">
+		<layer id="3503" name="/confidence_enlarged/Unsqueeze_6" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50543,20 +50543,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_6_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_6_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3504" name="/confidence/Constant_24" type="Const" version="opset1">
+		<layer id="3504" name="/confidence_enlarged/Constant_24" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52768" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_24_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_24_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3505" name="/confidence/Unsqueeze_7" type="Unsqueeze" version="opset1">
+		<layer id="3505" name="/confidence_enlarged/Unsqueeze_7" type="Unsqueeze" version="opset1">
 			<input>
 				<port id="0" precision="I64" />
 				<port id="1" precision="I64">
@@ -50564,12 +50564,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Unsqueeze_7_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Unsqueeze_7_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3506" name="/confidence/Concat_1" type="Concat" version="opset1">
+		<layer id="3506" name="/confidence_enlarged/Concat_1" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -50586,20 +50586,20 @@
 				</port>
 			</input>
 			<output>
-				<port id="4" precision="I64" names="/confidence/Concat_1_output_0">
+				<port id="4" precision="I64" names="/confidence_enlarged/Concat_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3507" name="/confidence/Constant_25" type="Const" version="opset1">
+		<layer id="3507" name="/confidence_enlarged/Constant_25" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_25_output_0">
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_25_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3508" name="/confidence/Reshape_1" type="Reshape" version="opset1">
+		<layer id="3508" name="/confidence_enlarged/Reshape_1" type="Reshape" version="opset1">
 			<data special_zero="true" />
 			<input>
 				<port id="0" precision="I64">
@@ -50610,18 +50610,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Reshape_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Reshape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3509" name="Constant_115543" type="Const" version="opset1">
+		<layer id="3509" name="Constant_115551" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
-		<layer id="3510" name="/confidence/Shape_1" type="ShapeOf" version="opset3">
+		<layer id="3510" name="/confidence_enlarged/Shape_1" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -50629,12 +50629,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="I64" names="/confidence/Shape_1_output_0">
+				<port id="1" precision="I64" names="/confidence_enlarged/Shape_1_output_0">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3511" name="/confidence/ConstantOfShape_1" type="Broadcast" version="opset3">
+		<layer id="3511" name="/confidence_enlarged/ConstantOfShape_1" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64" />
@@ -50643,18 +50643,18 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/ConstantOfShape_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/ConstantOfShape_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3512" name="/confidence/Constant_26" type="Const" version="opset1">
+		<layer id="3512" name="/confidence_enlarged/Constant_26" type="Const" version="opset1">
 			<data element_type="i64" shape="" offset="52832" size="8" />
 			<output>
-				<port id="0" precision="I64" names="/confidence/Constant_26_output_0" />
+				<port id="0" precision="I64" names="/confidence_enlarged/Constant_26_output_0" />
 			</output>
 		</layer>
-		<layer id="3513" name="/confidence/Mul_1" type="Multiply" version="opset1">
+		<layer id="3513" name="/confidence_enlarged/Mul_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50663,12 +50663,12 @@
 				<port id="1" precision="I64" />
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Mul_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Mul_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3514" name="/confidence/Equal_1" type="Equal" version="opset1">
+		<layer id="3514" name="/confidence_enlarged/Equal_1" type="Equal" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -50679,12 +50679,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="BOOL" names="/confidence/Equal_1_output_0">
+				<port id="2" precision="BOOL" names="/confidence_enlarged/Equal_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3515" name="/confidence/Where_1" type="Select" version="opset1">
+		<layer id="3515" name="/confidence_enlarged/Where_1" type="Select" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="BOOL">
@@ -50698,12 +50698,12 @@
 				</port>
 			</input>
 			<output>
-				<port id="3" precision="I64" names="/confidence/Where_1_output_0">
+				<port id="3" precision="I64" names="/confidence_enlarged/Where_1_output_0">
 					<dim>4</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3516" name="/confidence/Expand_1" type="Broadcast" version="opset3">
+		<layer id="3516" name="/confidence_enlarged/Expand_1" type="Broadcast" version="opset3">
 			<data mode="bidirectional" />
 			<input>
 				<port id="0" precision="I64">
@@ -50717,7 +50717,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="I64" names="/confidence/Expand_1_output_0">
+				<port id="2" precision="I64" names="/confidence_enlarged/Expand_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50725,7 +50725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3517" name="/confidence/GatherElements_1" type="GatherElements" version="opset6">
+		<layer id="3517" name="/confidence_enlarged/GatherElements_1" type="GatherElements" version="opset6">
 			<data axis="3" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50742,7 +50742,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/GatherElements_1_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/GatherElements_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50750,7 +50750,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3518" name="/confidence/Sub_4" type="Subtract" version="opset1">
+		<layer id="3518" name="/confidence_enlarged/Sub_4" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50767,7 +50767,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_4_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50775,7 +50775,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3519" name="/confidence/Mul_2" type="Multiply" version="opset1">
+		<layer id="3519" name="/confidence_enlarged/Mul_2" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50792,7 +50792,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_2_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50800,7 +50800,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3520" name="/confidence/Add_2" type="Add" version="opset1">
+		<layer id="3520" name="/confidence_enlarged/Add_2" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50817,7 +50817,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Add_2_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Add_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50825,7 +50825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3521" name="/confidence/Concat_2" type="Concat" version="opset1">
+		<layer id="3521" name="/confidence_enlarged/Concat_2" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50836,7 +50836,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Concat_2_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Concat_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50844,7 +50844,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3522" name="/confidence/Mul_4" type="Multiply" version="opset1">
+		<layer id="3522" name="/confidence_enlarged/Mul_4" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50861,7 +50861,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_4_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50869,7 +50869,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3523" name="/confidence/AveragePool_4" type="AvgPool" version="opset1">
+		<layer id="3523" name="/confidence_enlarged/AveragePool_4" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50880,7 +50880,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_4_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_4_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50888,7 +50888,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3524" name="/confidence/AveragePool_5" type="AvgPool" version="opset1">
+		<layer id="3524" name="/confidence_enlarged/AveragePool_5" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50899,7 +50899,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_5_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50907,7 +50907,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3525" name="/confidence/AveragePool" type="AvgPool" version="opset1">
+		<layer id="3525" name="/confidence_enlarged/AveragePool" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50918,7 +50918,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50926,7 +50926,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3526" name="/confidence/AveragePool_1" type="AvgPool" version="opset1">
+		<layer id="3526" name="/confidence_enlarged/AveragePool_1" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50937,7 +50937,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_1_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50945,7 +50945,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3527" name="/confidence/Mul_6" type="Multiply" version="opset1">
+		<layer id="3527" name="/confidence_enlarged/Mul_6" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50962,7 +50962,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_6_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50970,7 +50970,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3528" name="/confidence/Sub_6" type="Subtract" version="opset1">
+		<layer id="3528" name="/confidence_enlarged/Sub_6" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -50987,7 +50987,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_6_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -50995,25 +50995,25 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3529" name="/confidence/Constant_28" type="Const" version="opset1">
+		<layer id="3529" name="/confidence_enlarged/Constant_28" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="8" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_28_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_28_output_0" />
 			</output>
 		</layer>
-		<layer id="3530" name="Constant_115577" type="Const" version="opset1">
+		<layer id="3530" name="Constant_115585" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52960" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3531" name="/confidence/Constant_27" type="Const" version="opset1">
+		<layer id="3531" name="/confidence_enlarged/Constant_27" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52964" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_27_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_27_output_0" />
 			</output>
 		</layer>
-		<layer id="3532" name="/confidence/Mul_3" type="Multiply" version="opset1">
+		<layer id="3532" name="/confidence_enlarged/Mul_3" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51030,7 +51030,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_3_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51038,7 +51038,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3533" name="/confidence/AveragePool_2" type="AvgPool" version="opset1">
+		<layer id="3533" name="/confidence_enlarged/AveragePool_2" type="AvgPool" version="opset1">
 			<data kernel="7, 1" strides="1, 1" pads_begin="3, 0" pads_end="3, 0" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51049,7 +51049,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_2_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51057,7 +51057,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3534" name="/confidence/AveragePool_3" type="AvgPool" version="opset1">
+		<layer id="3534" name="/confidence_enlarged/AveragePool_3" type="AvgPool" version="opset1">
 			<data kernel="1, 7" strides="1, 1" pads_begin="0, 3" pads_end="0, 3" exclude-pad="true" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51068,7 +51068,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/AveragePool_3_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/AveragePool_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51076,7 +51076,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3535" name="/confidence/Mul_5" type="Multiply" version="opset1">
+		<layer id="3535" name="/confidence_enlarged/Mul_5" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51093,7 +51093,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_5_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51101,7 +51101,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3536" name="/confidence/Sub_5" type="Subtract" version="opset1">
+		<layer id="3536" name="/confidence_enlarged/Sub_5" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51118,7 +51118,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Sub_5_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Sub_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51126,7 +51126,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3537" name="Maximum_115578" type="Maximum" version="opset1">
+		<layer id="3537" name="Maximum_115586" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51146,7 +51146,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3538" name="/confidence/Clip_6" type="Minimum" version="opset1">
+		<layer id="3538" name="/confidence_enlarged/Clip_6" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51158,7 +51158,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_6_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51166,7 +51166,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3539" name="/confidence/Mul_7" type="Multiply" version="opset1">
+		<layer id="3539" name="/confidence_enlarged/Mul_7" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51183,7 +51183,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_7_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51191,7 +51191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3540" name="/confidence/Sqrt" type="Sqrt" version="opset1">
+		<layer id="3540" name="/confidence_enlarged/Sqrt" type="Sqrt" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -51201,7 +51201,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Sqrt_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Sqrt_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51209,7 +51209,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3541" name="/confidence/Div_5" type="Divide" version="opset1">
+		<layer id="3541" name="/confidence_enlarged/Div_5" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51221,7 +51221,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_5_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_5_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51229,7 +51229,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3542" name="/confidence/Mul_8" type="Multiply" version="opset1">
+		<layer id="3542" name="/confidence_enlarged/Mul_8" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51246,7 +51246,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Mul_8_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Mul_8_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51254,19 +51254,19 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3543" name="/confidence/Constant_29" type="Const" version="opset1">
+		<layer id="3543" name="/confidence_enlarged/Constant_29" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52932" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_29_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_29_output_0" />
 			</output>
 		</layer>
-		<layer id="3544" name="Constant_115595" type="Const" version="opset1">
+		<layer id="3544" name="Constant_115603" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60428" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3545" name="/confidence/MaxPool" type="MaxPool" version="opset8">
+		<layer id="3545" name="/confidence_enlarged/MaxPool" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="0, 2" pads_end="0, 2" kernel="1, 5" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51277,7 +51277,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/MaxPool_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/MaxPool_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51291,7 +51291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3546" name="/confidence/MaxPool_1" type="MaxPool" version="opset8">
+		<layer id="3546" name="/confidence_enlarged/MaxPool_1" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 0" pads_end="2, 0" kernel="5, 1" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51302,7 +51302,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/MaxPool_1_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/MaxPool_1_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51316,7 +51316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3547" name="/confidence/Neg" type="Negative" version="opset1">
+		<layer id="3547" name="/confidence_enlarged/Neg" type="Negative" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -51326,7 +51326,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/Neg_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/Neg_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51334,7 +51334,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3548" name="/confidence/MaxPool_2" type="MaxPool" version="opset8">
+		<layer id="3548" name="/confidence_enlarged/MaxPool_2" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="0, 2" pads_end="0, 2" kernel="1, 5" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51345,7 +51345,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/MaxPool_2_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/MaxPool_2_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51359,7 +51359,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3549" name="/confidence/MaxPool_3" type="MaxPool" version="opset8">
+		<layer id="3549" name="/confidence_enlarged/MaxPool_3" type="MaxPool" version="opset8">
 			<data strides="1, 1" dilations="1, 1" pads_begin="2, 0" pads_end="2, 0" kernel="5, 1" rounding_type="floor" auto_pad="explicit" index_element_type="i64" axis="0" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51370,7 +51370,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="1" precision="FP32" names="/confidence/MaxPool_3_output_0">
+				<port id="1" precision="FP32" names="/confidence_enlarged/MaxPool_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51384,7 +51384,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3550" name="/confidence/Add_3" type="Add" version="opset1">
+		<layer id="3550" name="/confidence_enlarged/Add_3" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51401,7 +51401,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Add_3_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Add_3_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51409,7 +51409,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3551" name="Maximum_115596" type="Maximum" version="opset1">
+		<layer id="3551" name="Maximum_115604" type="Maximum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51429,7 +51429,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3552" name="/confidence/Clip_7" type="Minimum" version="opset1">
+		<layer id="3552" name="/confidence_enlarged/Clip_7" type="Minimum" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32" />
@@ -51441,7 +51441,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Clip_7_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Clip_7_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51449,13 +51449,13 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3553" name="/confidence/Constant_30" type="Const" version="opset1">
+		<layer id="3553" name="/confidence_enlarged/Constant_30" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="52940" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="/confidence/Constant_30_output_0" />
+				<port id="0" precision="FP32" names="/confidence_enlarged/Constant_30_output_0" />
 			</output>
 		</layer>
-		<layer id="3554" name="/confidence/Div_6" type="Divide" version="opset1">
+		<layer id="3554" name="/confidence_enlarged/Div_6" type="Divide" version="opset1">
 			<data auto_broadcast="numpy" m_pythondiv="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51467,7 +51467,7 @@
 				<port id="1" precision="FP32" />
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/Div_6_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/Div_6_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -51475,7 +51475,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3555" name="/confidence/Concat_3" type="Concat" version="opset1">
+		<layer id="3555" name="/confidence_enlarged/Concat_3" type="Concat" version="opset1">
 			<data axis="1" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51534,7 +51534,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="9" precision="FP32" names="/confidence/Concat_3_output_0">
+				<port id="9" precision="FP32" names="/confidence_enlarged/Concat_3_output_0">
 					<dim>-1</dim>
 					<dim>9</dim>
 					<dim>-1</dim>
@@ -51542,31 +51542,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3556" name="/confidence/Concat_3/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="3556" name="/confidence_enlarged/Concat_3/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3557" name="/confidence/Concat_3/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="3557" name="/confidence_enlarged/Concat_3/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60436" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3558" name="/confidence/Concat_3/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="3558" name="/confidence_enlarged/Concat_3/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3559" name="/confidence/Concat_3/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="3559" name="/confidence_enlarged/Concat_3/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="60436" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3560" name="/confidence/Concat_3/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3560" name="/confidence_enlarged/Concat_3/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51589,7 +51589,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3561" name="Constant_160937" type="Const" version="opset1">
+		<layer id="3561" name="Constant_161061" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 9, 3, 3" offset="60440" size="648" />
 			<output>
 				<port id="0" precision="I8">
@@ -51600,7 +51600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3562" name="Convert_160938" type="Convert" version="opset1">
+		<layer id="3562" name="Convert_161062" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -51619,7 +51619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3563" name="Constant_160939" type="Const" version="opset1">
+		<layer id="3563" name="Constant_161063" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="61088" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -51630,7 +51630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3564" name="/confidence/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3564" name="/confidence_enlarged/body/body.0/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51655,7 +51655,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3565" name="/confidence/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3565" name="/confidence_enlarged/body/body.0/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51680,15 +51680,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3566" name="net.confidence.body.0.bias" type="Const" version="opset1">
+		<layer id="3566" name="net.confidence_enlarged.body.0.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="61120" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.body.0.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.body.0.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3567" name="Constant_115606" type="Const" version="opset1">
+		<layer id="3567" name="Constant_115614" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -51696,7 +51696,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3568" name="ShapeOf_115612" type="ShapeOf" version="opset3">
+		<layer id="3568" name="ShapeOf_115620" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51709,7 +51709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3569" name="ShapeOf_115604" type="ShapeOf" version="opset3">
+		<layer id="3569" name="ShapeOf_115612" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51725,7 +51725,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3570" name="ShapeOf_115605" type="ShapeOf" version="opset3">
+		<layer id="3570" name="ShapeOf_115613" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -51738,7 +51738,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3571" name="Constant_115607" type="Const" version="opset1">
+		<layer id="3571" name="Constant_115615" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -51746,7 +51746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3572" name="Subtract_115608" type="Subtract" version="opset1">
+		<layer id="3572" name="Subtract_115616" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -51762,7 +51762,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3573" name="Broadcast_115609" type="Broadcast" version="opset3">
+		<layer id="3573" name="Broadcast_115617" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -51778,7 +51778,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3574" name="Concat_115613" type="Concat" version="opset1">
+		<layer id="3574" name="Concat_115621" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -51797,7 +51797,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3575" name="Reshape_115614" type="Reshape" version="opset1">
+		<layer id="3575" name="Reshape_115622" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51816,7 +51816,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3576" name="/confidence/body/body.0/Conv" type="Add" version="opset1">
+		<layer id="3576" name="/confidence_enlarged/body/body.0/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51833,7 +51833,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.0/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.0/Conv_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -51841,7 +51841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3577" name="Constant_115616" type="Const" version="opset1">
+		<layer id="3577" name="Constant_115624" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -51849,7 +51849,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3578" name="/confidence/body/body.1/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3578" name="/confidence_enlarged/body/body.1/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -51862,7 +51862,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.1/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.1/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -51870,31 +51870,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3579" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="3579" name="/confidence_enlarged/body/body.1/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3580" name="/confidence/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="3580" name="/confidence_enlarged/body/body.1/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3581" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="3581" name="/confidence_enlarged/body/body.1/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3582" name="/confidence/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="3582" name="/confidence_enlarged/body/body.1/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3583" name="/confidence/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3583" name="/confidence_enlarged/body/body.1/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51917,7 +51917,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3584" name="Constant_160941" type="Const" version="opset1">
+		<layer id="3584" name="Constant_161065" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="61160" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -51928,7 +51928,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3585" name="Convert_160942" type="Convert" version="opset1">
+		<layer id="3585" name="Convert_161066" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -51947,7 +51947,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3586" name="Constant_160943" type="Const" version="opset1">
+		<layer id="3586" name="Constant_161067" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="61736" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -51958,7 +51958,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3587" name="/confidence/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3587" name="/confidence_enlarged/body/body.2/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -51983,7 +51983,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3588" name="/confidence/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3588" name="/confidence_enlarged/body/body.2/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="2, 2" pads_begin="2, 2" pads_end="2, 2" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52008,15 +52008,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3589" name="net.confidence.body.2.bias" type="Const" version="opset1">
+		<layer id="3589" name="net.confidence_enlarged.body.2.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="61768" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.body.2.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.body.2.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3590" name="Constant_115623" type="Const" version="opset1">
+		<layer id="3590" name="Constant_115631" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52024,7 +52024,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3591" name="ShapeOf_115629" type="ShapeOf" version="opset3">
+		<layer id="3591" name="ShapeOf_115637" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52037,7 +52037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3592" name="ShapeOf_115621" type="ShapeOf" version="opset3">
+		<layer id="3592" name="ShapeOf_115629" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52053,7 +52053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3593" name="ShapeOf_115622" type="ShapeOf" version="opset3">
+		<layer id="3593" name="ShapeOf_115630" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52066,7 +52066,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3594" name="Constant_115624" type="Const" version="opset1">
+		<layer id="3594" name="Constant_115632" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52074,7 +52074,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3595" name="Subtract_115625" type="Subtract" version="opset1">
+		<layer id="3595" name="Subtract_115633" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52090,7 +52090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3596" name="Broadcast_115626" type="Broadcast" version="opset3">
+		<layer id="3596" name="Broadcast_115634" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52106,7 +52106,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3597" name="Concat_115630" type="Concat" version="opset1">
+		<layer id="3597" name="Concat_115638" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52125,7 +52125,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3598" name="Reshape_115631" type="Reshape" version="opset1">
+		<layer id="3598" name="Reshape_115639" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52144,7 +52144,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3599" name="/confidence/body/body.2/Conv" type="Add" version="opset1">
+		<layer id="3599" name="/confidence_enlarged/body/body.2/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52161,7 +52161,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.2/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.2/Conv_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52169,7 +52169,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3600" name="Constant_115633" type="Const" version="opset1">
+		<layer id="3600" name="Constant_115641" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52177,7 +52177,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3601" name="/confidence/body/body.3/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3601" name="/confidence_enlarged/body/body.3/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52190,7 +52190,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.3/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.3/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52198,31 +52198,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3602" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="3602" name="/confidence_enlarged/body/body.3/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61800" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3603" name="/confidence/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="3603" name="/confidence_enlarged/body/body.3/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61804" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3604" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="3604" name="/confidence_enlarged/body/body.3/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61800" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3605" name="/confidence/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="3605" name="/confidence_enlarged/body/body.3/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="61804" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3606" name="/confidence/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3606" name="/confidence_enlarged/body/body.3/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52245,7 +52245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3607" name="Constant_160945" type="Const" version="opset1">
+		<layer id="3607" name="Constant_161069" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="61808" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -52256,7 +52256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3608" name="Convert_160946" type="Convert" version="opset1">
+		<layer id="3608" name="Convert_161070" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -52275,7 +52275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3609" name="Constant_160947" type="Const" version="opset1">
+		<layer id="3609" name="Constant_161071" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="62384" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52286,7 +52286,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3610" name="/confidence/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3610" name="/confidence_enlarged/body/body.4/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52311,7 +52311,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3611" name="/confidence/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3611" name="/confidence_enlarged/body/body.4/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="4, 4" pads_begin="4, 4" pads_end="4, 4" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52336,15 +52336,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3612" name="net.confidence.body.4.bias" type="Const" version="opset1">
+		<layer id="3612" name="net.confidence_enlarged.body.4.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="62416" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.body.4.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.body.4.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3613" name="Constant_115640" type="Const" version="opset1">
+		<layer id="3613" name="Constant_115648" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52352,7 +52352,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3614" name="ShapeOf_115646" type="ShapeOf" version="opset3">
+		<layer id="3614" name="ShapeOf_115654" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52365,7 +52365,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3615" name="ShapeOf_115638" type="ShapeOf" version="opset3">
+		<layer id="3615" name="ShapeOf_115646" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52381,7 +52381,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3616" name="ShapeOf_115639" type="ShapeOf" version="opset3">
+		<layer id="3616" name="ShapeOf_115647" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52394,7 +52394,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3617" name="Constant_115641" type="Const" version="opset1">
+		<layer id="3617" name="Constant_115649" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52402,7 +52402,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3618" name="Subtract_115642" type="Subtract" version="opset1">
+		<layer id="3618" name="Subtract_115650" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52418,7 +52418,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3619" name="Broadcast_115643" type="Broadcast" version="opset3">
+		<layer id="3619" name="Broadcast_115651" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52434,7 +52434,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3620" name="Concat_115647" type="Concat" version="opset1">
+		<layer id="3620" name="Concat_115655" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52453,7 +52453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3621" name="Reshape_115648" type="Reshape" version="opset1">
+		<layer id="3621" name="Reshape_115656" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52472,7 +52472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3622" name="/confidence/body/body.4/Conv" type="Add" version="opset1">
+		<layer id="3622" name="/confidence_enlarged/body/body.4/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52489,7 +52489,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.4/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.4/Conv_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52497,7 +52497,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3623" name="Constant_115650" type="Const" version="opset1">
+		<layer id="3623" name="Constant_115658" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52505,7 +52505,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3624" name="/confidence/body/body.5/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3624" name="/confidence_enlarged/body/body.5/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52518,7 +52518,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.5/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.5/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52526,31 +52526,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3625" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="3625" name="/confidence_enlarged/body/body.5/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="62448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3626" name="/confidence/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="3626" name="/confidence_enlarged/body/body.5/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="62452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3627" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="3627" name="/confidence_enlarged/body/body.5/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="62448" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3628" name="/confidence/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="3628" name="/confidence_enlarged/body/body.5/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="62452" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3629" name="/confidence/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3629" name="/confidence_enlarged/body/body.5/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52573,7 +52573,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3630" name="Constant_160949" type="Const" version="opset1">
+		<layer id="3630" name="Constant_161073" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="62456" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -52584,7 +52584,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3631" name="Convert_160950" type="Convert" version="opset1">
+		<layer id="3631" name="Convert_161074" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -52603,7 +52603,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3632" name="Constant_160951" type="Const" version="opset1">
+		<layer id="3632" name="Constant_161075" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="63032" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52614,7 +52614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3633" name="/confidence/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3633" name="/confidence_enlarged/body/body.6/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52639,7 +52639,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3634" name="/confidence/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3634" name="/confidence_enlarged/body/body.6/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="8, 8" pads_begin="8, 8" pads_end="8, 8" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52664,15 +52664,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3635" name="net.confidence.body.6.bias" type="Const" version="opset1">
+		<layer id="3635" name="net.confidence_enlarged.body.6.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="63064" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.body.6.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.body.6.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3636" name="Constant_115657" type="Const" version="opset1">
+		<layer id="3636" name="Constant_115665" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52680,7 +52680,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3637" name="ShapeOf_115663" type="ShapeOf" version="opset3">
+		<layer id="3637" name="ShapeOf_115671" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52693,7 +52693,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3638" name="ShapeOf_115655" type="ShapeOf" version="opset3">
+		<layer id="3638" name="ShapeOf_115663" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52709,7 +52709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3639" name="ShapeOf_115656" type="ShapeOf" version="opset3">
+		<layer id="3639" name="ShapeOf_115664" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -52722,7 +52722,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3640" name="Constant_115658" type="Const" version="opset1">
+		<layer id="3640" name="Constant_115666" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -52730,7 +52730,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3641" name="Subtract_115659" type="Subtract" version="opset1">
+		<layer id="3641" name="Subtract_115667" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52746,7 +52746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3642" name="Broadcast_115660" type="Broadcast" version="opset3">
+		<layer id="3642" name="Broadcast_115668" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -52762,7 +52762,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3643" name="Concat_115664" type="Concat" version="opset1">
+		<layer id="3643" name="Concat_115672" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -52781,7 +52781,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3644" name="Reshape_115665" type="Reshape" version="opset1">
+		<layer id="3644" name="Reshape_115673" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52800,7 +52800,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3645" name="/confidence/body/body.6/Conv" type="Add" version="opset1">
+		<layer id="3645" name="/confidence_enlarged/body/body.6/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52817,7 +52817,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.6/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.6/Conv_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52825,7 +52825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3646" name="Constant_115667" type="Const" version="opset1">
+		<layer id="3646" name="Constant_115675" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52833,7 +52833,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3647" name="/confidence/body/body.7/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3647" name="/confidence_enlarged/body/body.7/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -52846,7 +52846,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.7/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.7/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -52854,31 +52854,31 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3648" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
+		<layer id="3648" name="/confidence_enlarged/body/body.7/LeakyRelu/fq_output_0/input_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="63096" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3649" name="/confidence/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
+		<layer id="3649" name="/confidence_enlarged/body/body.7/LeakyRelu/fq_output_0/input_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="63100" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3650" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
+		<layer id="3650" name="/confidence_enlarged/body/body.7/LeakyRelu/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="63096" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3651" name="/confidence/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
+		<layer id="3651" name="/confidence_enlarged/body/body.7/LeakyRelu/fq_output_0/output_high" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="63100" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
-		<layer id="3652" name="/confidence/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
+		<layer id="3652" name="/confidence_enlarged/body/body.7/LeakyRelu/fq_output_0" type="FakeQuantize" version="opset1">
 			<data levels="256" auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52901,7 +52901,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3653" name="Constant_160953" type="Const" version="opset1">
+		<layer id="3653" name="Constant_161077" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="63104" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -52912,7 +52912,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3654" name="Convert_160954" type="Convert" version="opset1">
+		<layer id="3654" name="Convert_161078" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -52931,7 +52931,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3655" name="Constant_160955" type="Const" version="opset1">
+		<layer id="3655" name="Constant_161079" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="63680" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -52942,7 +52942,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3656" name="/confidence/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
+		<layer id="3656" name="/confidence_enlarged/body/body.8/Conv/WithoutBiases/fq_weights_1" type="Multiply" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52967,7 +52967,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3657" name="/confidence/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3657" name="/confidence_enlarged/body/body.8/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -52992,15 +52992,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3658" name="net.confidence.body.8.bias" type="Const" version="opset1">
+		<layer id="3658" name="net.confidence_enlarged.body.8.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="8" offset="63712" size="32" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.body.8.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.body.8.bias">
 					<dim>8</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3659" name="Constant_115674" type="Const" version="opset1">
+		<layer id="3659" name="Constant_115682" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -53008,7 +53008,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3660" name="ShapeOf_115680" type="ShapeOf" version="opset3">
+		<layer id="3660" name="ShapeOf_115688" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53021,7 +53021,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3661" name="ShapeOf_115672" type="ShapeOf" version="opset3">
+		<layer id="3661" name="ShapeOf_115680" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53037,7 +53037,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3662" name="ShapeOf_115673" type="ShapeOf" version="opset3">
+		<layer id="3662" name="ShapeOf_115681" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -53050,7 +53050,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3663" name="Constant_115675" type="Const" version="opset1">
+		<layer id="3663" name="Constant_115683" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -53058,7 +53058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3664" name="Subtract_115676" type="Subtract" version="opset1">
+		<layer id="3664" name="Subtract_115684" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -53074,7 +53074,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3665" name="Broadcast_115677" type="Broadcast" version="opset3">
+		<layer id="3665" name="Broadcast_115685" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -53090,7 +53090,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3666" name="Concat_115681" type="Concat" version="opset1">
+		<layer id="3666" name="Concat_115689" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -53109,7 +53109,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3667" name="Reshape_115682" type="Reshape" version="opset1">
+		<layer id="3667" name="Reshape_115690" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53128,7 +53128,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3668" name="/confidence/body/body.8/Conv" type="Add" version="opset1">
+		<layer id="3668" name="/confidence_enlarged/body/body.8/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53145,7 +53145,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.8/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.8/Conv_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -53153,7 +53153,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3669" name="Constant_115684" type="Const" version="opset1">
+		<layer id="3669" name="Constant_115692" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="54044" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -53161,7 +53161,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3670" name="/confidence/body/body.9/LeakyRelu" type="PReLU" version="opset1">
+		<layer id="3670" name="/confidence_enlarged/body/body.9/LeakyRelu" type="PReLU" version="opset1">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -53174,7 +53174,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/body/body.9/LeakyRelu_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/body/body.9/LeakyRelu_output_0">
 					<dim>-1</dim>
 					<dim>8</dim>
 					<dim>-1</dim>
@@ -53182,10 +53182,10 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3671" name="net.confidence.head.weight" type="Const" version="opset1">
+		<layer id="3671" name="net.confidence_enlarged.head.weight" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 8, 3, 3" offset="63744" size="288" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.head.weight">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.head.weight">
 					<dim>1</dim>
 					<dim>8</dim>
 					<dim>3</dim>
@@ -53193,7 +53193,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3672" name="/confidence/head/Conv/WithoutBiases" type="Convolution" version="opset1">
+		<layer id="3672" name="/confidence_enlarged/head/Conv/WithoutBiases" type="Convolution" version="opset1">
 			<data strides="1, 1" dilations="1, 1" pads_begin="1, 1" pads_end="1, 1" auto_pad="explicit" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53218,15 +53218,15 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3673" name="net.confidence.head.bias" type="Const" version="opset1">
+		<layer id="3673" name="net.confidence_enlarged.head.bias" type="Const" version="opset1">
 			<data element_type="f32" shape="1" offset="64032" size="4" />
 			<output>
-				<port id="0" precision="FP32" names="net.confidence.head.bias">
+				<port id="0" precision="FP32" names="net.confidence_enlarged.head.bias">
 					<dim>1</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="3674" name="Constant_115691" type="Const" version="opset1">
+		<layer id="3674" name="Constant_115699" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2984" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -53234,7 +53234,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3675" name="ShapeOf_115697" type="ShapeOf" version="opset3">
+		<layer id="3675" name="ShapeOf_115705" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53247,7 +53247,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3676" name="ShapeOf_115689" type="ShapeOf" version="opset3">
+		<layer id="3676" name="ShapeOf_115697" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53263,7 +53263,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3677" name="ShapeOf_115690" type="ShapeOf" version="opset3">
+		<layer id="3677" name="ShapeOf_115698" type="ShapeOf" version="opset3">
 			<data output_type="i64" />
 			<input>
 				<port id="0" precision="I64">
@@ -53276,7 +53276,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3678" name="Constant_115692" type="Const" version="opset1">
+		<layer id="3678" name="Constant_115700" type="Const" version="opset1">
 			<data element_type="i64" shape="1" offset="2992" size="8" />
 			<output>
 				<port id="0" precision="I64">
@@ -53284,7 +53284,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3679" name="Subtract_115693" type="Subtract" version="opset1">
+		<layer id="3679" name="Subtract_115701" type="Subtract" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -53300,7 +53300,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3680" name="Broadcast_115694" type="Broadcast" version="opset3">
+		<layer id="3680" name="Broadcast_115702" type="Broadcast" version="opset3">
 			<data mode="numpy" />
 			<input>
 				<port id="0" precision="I64">
@@ -53316,7 +53316,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3681" name="Concat_115698" type="Concat" version="opset1">
+		<layer id="3681" name="Concat_115706" type="Concat" version="opset1">
 			<data axis="0" />
 			<input>
 				<port id="0" precision="I64">
@@ -53335,7 +53335,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3682" name="Reshape_115699" type="Reshape" version="opset1">
+		<layer id="3682" name="Reshape_115707" type="Reshape" version="opset1">
 			<data special_zero="false" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53354,7 +53354,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3683" name="/confidence/head/Conv" type="Add" version="opset1">
+		<layer id="3683" name="/confidence_enlarged/head/Conv" type="Add" version="opset1">
 			<data auto_broadcast="numpy" />
 			<input>
 				<port id="0" precision="FP32">
@@ -53371,7 +53371,7 @@
 				</port>
 			</input>
 			<output>
-				<port id="2" precision="FP32" names="/confidence/head/Conv_output_0">
+				<port id="2" precision="FP32" names="/confidence_enlarged/head/Conv_output_0">
 					<dim>-1</dim>
 					<dim>1</dim>
 					<dim>-1</dim>
@@ -53397,7 +53397,120 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="3685" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
+		<layer id="3685" name="/Constant_215" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="52768" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_215_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3686" name="/Constant_216" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_216_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3687" name="/Constant_217" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_217_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3688" name="/Constant_214" type="Const" version="opset1">
+			<data element_type="i64" shape="1" offset="2984" size="8" />
+			<output>
+				<port id="0" precision="I64" names="/Constant_214_output_0">
+					<dim>1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3689" name="/Slice_29" type="Slice" version="opset8">
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>3</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="2" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="3" precision="I64">
+					<dim>1</dim>
+				</port>
+				<port id="4" precision="I64">
+					<dim>1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="5" precision="FP32" names="/Slice_29_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3690" name="/Constant_218" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="4" size="4" />
+			<output>
+				<port id="0" precision="FP32" names="/Constant_218_output_0" />
+			</output>
+		</layer>
+		<layer id="3691" name="/Mul_4" type="Multiply" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32" />
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="/Mul_4_output_0">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3692" name="refined" type="Add" version="opset1">
+			<data auto_broadcast="numpy" />
+			<input>
+				<port id="0" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+				<port id="1" precision="FP32">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</input>
+			<output>
+				<port id="2" precision="FP32" names="refined">
+					<dim>-1</dim>
+					<dim>1</dim>
+					<dim>-1</dim>
+					<dim>-1</dim>
+				</port>
+			</output>
+		</layer>
+		<layer id="3693" name="refined/sink_port_0" type="Result" version="opset1" output_names="refined">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -53407,7 +53520,7 @@
 				</port>
 			</input>
 		</layer>
-		<layer id="3686" name="confidence/sink_port_0" type="Result" version="opset1" output_names="confidence">
+		<layer id="3694" name="confidence/sink_port_0" type="Result" version="opset1" output_names="confidence">
 			<input>
 				<port id="0" precision="FP32">
 					<dim>-1</dim>
@@ -53424,6 +53537,7 @@
 		<edge from-layer="1" from-port="0" to-layer="18" to-port="1" />
 		<edge from-layer="2" from-port="0" to-layer="17" to-port="0" />
 		<edge from-layer="2" from-port="0" to-layer="2540" to-port="0" />
+		<edge from-layer="3" from-port="0" to-layer="3689" to-port="0" />
 		<edge from-layer="3" from-port="0" to-layer="2547" to-port="0" />
 		<edge from-layer="4" from-port="0" to-layer="2529" to-port="0" />
 		<edge from-layer="5" from-port="0" to-layer="2532" to-port="0" />
@@ -53443,12 +53557,12 @@
 		<edge from-layer="18" from-port="3" to-layer="233" to-port="1" />
 		<edge from-layer="18" from-port="3" to-layer="20" to-port="0" />
 		<edge from-layer="19" from-port="0" to-layer="20" to-port="1" />
-		<edge from-layer="20" from-port="2" to-layer="24" to-port="0" />
 		<edge from-layer="20" from-port="2" to-layer="31" to-port="0" />
-		<edge from-layer="21" from-port="0" to-layer="30" to-port="0" />
+		<edge from-layer="20" from-port="2" to-layer="24" to-port="0" />
 		<edge from-layer="21" from-port="0" to-layer="23" to-port="0" />
-		<edge from-layer="22" from-port="0" to-layer="29" to-port="0" />
+		<edge from-layer="21" from-port="0" to-layer="30" to-port="0" />
 		<edge from-layer="22" from-port="0" to-layer="28" to-port="0" />
+		<edge from-layer="22" from-port="0" to-layer="29" to-port="0" />
 		<edge from-layer="23" from-port="1" to-layer="29" to-port="1" />
 		<edge from-layer="24" from-port="1" to-layer="25" to-port="0" />
 		<edge from-layer="25" from-port="1" to-layer="27" to-port="0" />
@@ -53463,18 +53577,18 @@
 		<edge from-layer="34" from-port="0" to-layer="37" to-port="2" />
 		<edge from-layer="35" from-port="0" to-layer="37" to-port="3" />
 		<edge from-layer="36" from-port="0" to-layer="37" to-port="4" />
-		<edge from-layer="37" from-port="5" to-layer="81" to-port="1" />
 		<edge from-layer="37" from-port="5" to-layer="42" to-port="0" />
+		<edge from-layer="37" from-port="5" to-layer="81" to-port="1" />
 		<edge from-layer="38" from-port="0" to-layer="39" to-port="0" />
 		<edge from-layer="39" from-port="1" to-layer="41" to-port="0" />
 		<edge from-layer="40" from-port="0" to-layer="41" to-port="1" />
 		<edge from-layer="41" from-port="2" to-layer="42" to-port="1" />
 		<edge from-layer="42" from-port="2" to-layer="53" to-port="0" />
 		<edge from-layer="42" from-port="2" to-layer="46" to-port="0" />
-		<edge from-layer="43" from-port="0" to-layer="45" to-port="0" />
 		<edge from-layer="43" from-port="0" to-layer="52" to-port="0" />
-		<edge from-layer="44" from-port="0" to-layer="50" to-port="0" />
+		<edge from-layer="43" from-port="0" to-layer="45" to-port="0" />
 		<edge from-layer="44" from-port="0" to-layer="51" to-port="0" />
+		<edge from-layer="44" from-port="0" to-layer="50" to-port="0" />
 		<edge from-layer="45" from-port="1" to-layer="51" to-port="1" />
 		<edge from-layer="46" from-port="1" to-layer="47" to-port="0" />
 		<edge from-layer="47" from-port="1" to-layer="49" to-port="0" />
@@ -53496,8 +53610,8 @@
 		<edge from-layer="63" from-port="2" to-layer="64" to-port="1" />
 		<edge from-layer="64" from-port="2" to-layer="68" to-port="0" />
 		<edge from-layer="64" from-port="2" to-layer="75" to-port="0" />
-		<edge from-layer="65" from-port="0" to-layer="67" to-port="0" />
 		<edge from-layer="65" from-port="0" to-layer="74" to-port="0" />
+		<edge from-layer="65" from-port="0" to-layer="67" to-port="0" />
 		<edge from-layer="66" from-port="0" to-layer="73" to-port="0" />
 		<edge from-layer="66" from-port="0" to-layer="72" to-port="0" />
 		<edge from-layer="67" from-port="1" to-layer="73" to-port="1" />
@@ -53520,8 +53634,8 @@
 		<edge from-layer="84" from-port="0" to-layer="87" to-port="2" />
 		<edge from-layer="85" from-port="0" to-layer="87" to-port="3" />
 		<edge from-layer="86" from-port="0" to-layer="87" to-port="4" />
-		<edge from-layer="87" from-port="5" to-layer="169" to-port="1" />
 		<edge from-layer="87" from-port="5" to-layer="92" to-port="0" />
+		<edge from-layer="87" from-port="5" to-layer="169" to-port="1" />
 		<edge from-layer="87" from-port="5" to-layer="135" to-port="0" />
 		<edge from-layer="88" from-port="0" to-layer="89" to-port="0" />
 		<edge from-layer="89" from-port="1" to-layer="91" to-port="0" />
@@ -53529,10 +53643,10 @@
 		<edge from-layer="91" from-port="2" to-layer="92" to-port="1" />
 		<edge from-layer="92" from-port="2" to-layer="96" to-port="0" />
 		<edge from-layer="92" from-port="2" to-layer="103" to-port="0" />
-		<edge from-layer="93" from-port="0" to-layer="102" to-port="0" />
 		<edge from-layer="93" from-port="0" to-layer="95" to-port="0" />
-		<edge from-layer="94" from-port="0" to-layer="101" to-port="0" />
+		<edge from-layer="93" from-port="0" to-layer="102" to-port="0" />
 		<edge from-layer="94" from-port="0" to-layer="100" to-port="0" />
+		<edge from-layer="94" from-port="0" to-layer="101" to-port="0" />
 		<edge from-layer="95" from-port="1" to-layer="101" to-port="1" />
 		<edge from-layer="96" from-port="1" to-layer="97" to-port="0" />
 		<edge from-layer="97" from-port="1" to-layer="99" to-port="0" />
@@ -53554,8 +53668,8 @@
 		<edge from-layer="113" from-port="2" to-layer="114" to-port="1" />
 		<edge from-layer="114" from-port="2" to-layer="125" to-port="0" />
 		<edge from-layer="114" from-port="2" to-layer="118" to-port="0" />
-		<edge from-layer="115" from-port="0" to-layer="117" to-port="0" />
 		<edge from-layer="115" from-port="0" to-layer="124" to-port="0" />
+		<edge from-layer="115" from-port="0" to-layer="117" to-port="0" />
 		<edge from-layer="116" from-port="0" to-layer="123" to-port="0" />
 		<edge from-layer="116" from-port="0" to-layer="122" to-port="0" />
 		<edge from-layer="117" from-port="1" to-layer="123" to-port="1" />
@@ -53578,8 +53692,8 @@
 		<edge from-layer="134" from-port="2" to-layer="135" to-port="1" />
 		<edge from-layer="135" from-port="2" to-layer="146" to-port="0" />
 		<edge from-layer="135" from-port="2" to-layer="139" to-port="0" />
-		<edge from-layer="136" from-port="0" to-layer="145" to-port="0" />
 		<edge from-layer="136" from-port="0" to-layer="138" to-port="0" />
+		<edge from-layer="136" from-port="0" to-layer="145" to-port="0" />
 		<edge from-layer="137" from-port="0" to-layer="143" to-port="0" />
 		<edge from-layer="137" from-port="0" to-layer="144" to-port="0" />
 		<edge from-layer="138" from-port="1" to-layer="144" to-port="1" />
@@ -53623,16 +53737,16 @@
 		<edge from-layer="176" from-port="0" to-layer="179" to-port="2" />
 		<edge from-layer="177" from-port="0" to-layer="179" to-port="3" />
 		<edge from-layer="178" from-port="0" to-layer="179" to-port="4" />
-		<edge from-layer="179" from-port="5" to-layer="184" to-port="0" />
 		<edge from-layer="179" from-port="5" to-layer="223" to-port="1" />
+		<edge from-layer="179" from-port="5" to-layer="184" to-port="0" />
 		<edge from-layer="180" from-port="0" to-layer="181" to-port="0" />
 		<edge from-layer="181" from-port="1" to-layer="183" to-port="0" />
 		<edge from-layer="182" from-port="0" to-layer="183" to-port="1" />
 		<edge from-layer="183" from-port="2" to-layer="184" to-port="1" />
 		<edge from-layer="184" from-port="2" to-layer="188" to-port="0" />
 		<edge from-layer="184" from-port="2" to-layer="195" to-port="0" />
-		<edge from-layer="185" from-port="0" to-layer="187" to-port="0" />
 		<edge from-layer="185" from-port="0" to-layer="194" to-port="0" />
+		<edge from-layer="185" from-port="0" to-layer="187" to-port="0" />
 		<edge from-layer="186" from-port="0" to-layer="192" to-port="0" />
 		<edge from-layer="186" from-port="0" to-layer="193" to-port="0" />
 		<edge from-layer="187" from-port="1" to-layer="193" to-port="1" />
@@ -53654,12 +53768,12 @@
 		<edge from-layer="203" from-port="1" to-layer="205" to-port="0" />
 		<edge from-layer="204" from-port="0" to-layer="205" to-port="1" />
 		<edge from-layer="205" from-port="2" to-layer="206" to-port="1" />
-		<edge from-layer="206" from-port="2" to-layer="217" to-port="0" />
 		<edge from-layer="206" from-port="2" to-layer="210" to-port="0" />
-		<edge from-layer="207" from-port="0" to-layer="216" to-port="0" />
+		<edge from-layer="206" from-port="2" to-layer="217" to-port="0" />
 		<edge from-layer="207" from-port="0" to-layer="209" to-port="0" />
-		<edge from-layer="208" from-port="0" to-layer="215" to-port="0" />
+		<edge from-layer="207" from-port="0" to-layer="216" to-port="0" />
 		<edge from-layer="208" from-port="0" to-layer="214" to-port="0" />
+		<edge from-layer="208" from-port="0" to-layer="215" to-port="0" />
 		<edge from-layer="209" from-port="1" to-layer="215" to-port="1" />
 		<edge from-layer="210" from-port="1" to-layer="211" to-port="0" />
 		<edge from-layer="211" from-port="1" to-layer="213" to-port="0" />
@@ -53686,11 +53800,11 @@
 		<edge from-layer="232" from-port="1" to-layer="233" to-port="0" />
 		<edge from-layer="233" from-port="2" to-layer="235" to-port="0" />
 		<edge from-layer="234" from-port="0" to-layer="235" to-port="1" />
-		<edge from-layer="235" from-port="2" to-layer="236" to-port="0" />
 		<edge from-layer="235" from-port="2" to-layer="241" to-port="0" />
+		<edge from-layer="235" from-port="2" to-layer="236" to-port="0" />
 		<edge from-layer="236" from-port="1" to-layer="238" to-port="0" />
-		<edge from-layer="237" from-port="0" to-layer="238" to-port="1" />
 		<edge from-layer="237" from-port="0" to-layer="242" to-port="1" />
+		<edge from-layer="237" from-port="0" to-layer="238" to-port="1" />
 		<edge from-layer="238" from-port="2" to-layer="240" to-port="0" />
 		<edge from-layer="239" from-port="0" to-layer="240" to-port="1" />
 		<edge from-layer="240" from-port="2" to-layer="241" to-port="1" />
@@ -53699,74 +53813,74 @@
 		<edge from-layer="242" from-port="2" to-layer="243" to-port="1" />
 		<edge from-layer="243" from-port="2" to-layer="244" to-port="0" />
 		<edge from-layer="244" from-port="2" to-layer="245" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="353" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="295" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="377" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="319" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="307" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="336" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="365" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="295" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="319" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="377" to-port="0" />
-		<edge from-layer="245" from-port="1" to-layer="257" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="353" to-port="0" />
 		<edge from-layer="245" from-port="1" to-layer="250" to-port="0" />
+		<edge from-layer="245" from-port="1" to-layer="257" to-port="0" />
 		<edge from-layer="246" from-port="0" to-layer="250" to-port="1" />
 		<edge from-layer="247" from-port="0" to-layer="250" to-port="2" />
 		<edge from-layer="248" from-port="0" to-layer="250" to-port="3" />
 		<edge from-layer="249" from-port="0" to-layer="250" to-port="4" />
-		<edge from-layer="250" from-port="5" to-layer="1780" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="385" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2245" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="1594" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2338" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1687" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="1501" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2431" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="571" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="478" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="252" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1873" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1315" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="664" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="757" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1966" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1687" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="850" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2059" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1780" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1966" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="252" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="943" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1036" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1129" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="2152" to-port="0" />
-		<edge from-layer="250" from-port="5" to-layer="1222" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2059" to-port="0" />
 		<edge from-layer="250" from-port="5" to-layer="1408" to-port="0" />
-		<edge from-layer="251" from-port="1" to-layer="278" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1873" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1036" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="664" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2431" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="478" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2152" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2338" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1315" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1222" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="1129" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="2245" to-port="0" />
+		<edge from-layer="250" from-port="5" to-layer="571" to-port="0" />
 		<edge from-layer="251" from-port="1" to-layer="252" to-port="1" />
+		<edge from-layer="251" from-port="1" to-layer="278" to-port="0" />
 		<edge from-layer="252" from-port="2" to-layer="290" to-port="0" />
 		<edge from-layer="253" from-port="0" to-layer="257" to-port="1" />
 		<edge from-layer="254" from-port="0" to-layer="257" to-port="2" />
 		<edge from-layer="255" from-port="0" to-layer="257" to-port="3" />
 		<edge from-layer="256" from-port="0" to-layer="257" to-port="4" />
-		<edge from-layer="257" from-port="5" to-layer="2370" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2091" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2277" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1998" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="2184" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1905" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1347" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="696" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1254" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="882" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="789" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="417" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="882" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1998" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="975" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2091" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="1068" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1161" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1254" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2370" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2184" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1905" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="2277" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="2463" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1440" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1533" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1626" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1161" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="603" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1719" to-port="0" />
-		<edge from-layer="257" from-port="5" to-layer="1812" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="510" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1347" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1812" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1440" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1719" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1626" to-port="0" />
 		<edge from-layer="257" from-port="5" to-layer="289" to-port="0" />
+		<edge from-layer="257" from-port="5" to-layer="1533" to-port="0" />
 		<edge from-layer="258" from-port="0" to-layer="262" to-port="0" />
 		<edge from-layer="259" from-port="0" to-layer="261" to-port="0" />
 		<edge from-layer="260" from-port="0" to-layer="261" to-port="1" />
@@ -53789,15 +53903,15 @@
 		<edge from-layer="276" from-port="2" to-layer="278" to-port="1" />
 		<edge from-layer="277" from-port="0" to-layer="278" to-port="3" />
 		<edge from-layer="278" from-port="4" to-layer="341" to-port="0" />
-		<edge from-layer="278" from-port="4" to-layer="324" to-port="0" />
 		<edge from-layer="278" from-port="4" to-layer="283" to-port="0" />
+		<edge from-layer="278" from-port="4" to-layer="324" to-port="0" />
 		<edge from-layer="279" from-port="0" to-layer="283" to-port="1" />
 		<edge from-layer="280" from-port="0" to-layer="283" to-port="2" />
 		<edge from-layer="281" from-port="0" to-layer="283" to-port="3" />
 		<edge from-layer="282" from-port="0" to-layer="283" to-port="4" />
-		<edge from-layer="283" from-port="5" to-layer="300" to-port="0" />
 		<edge from-layer="283" from-port="5" to-layer="312" to-port="0" />
 		<edge from-layer="283" from-port="5" to-layer="288" to-port="0" />
+		<edge from-layer="283" from-port="5" to-layer="300" to-port="0" />
 		<edge from-layer="284" from-port="0" to-layer="288" to-port="1" />
 		<edge from-layer="285" from-port="0" to-layer="288" to-port="2" />
 		<edge from-layer="286" from-port="0" to-layer="288" to-port="3" />
@@ -53809,30 +53923,30 @@
 		<edge from-layer="292" from-port="0" to-layer="295" to-port="2" />
 		<edge from-layer="293" from-port="0" to-layer="295" to-port="3" />
 		<edge from-layer="294" from-port="0" to-layer="295" to-port="4" />
+		<edge from-layer="295" from-port="5" to-layer="1168" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1540" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1633" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1447" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1726" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="301" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="1819" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="1354" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="889" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1168" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1075" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1726" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="703" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1633" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1540" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1261" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="796" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="982" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1447" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2098" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="1912" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2005" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="610" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2191" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2377" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2470" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="517" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="301" to-port="0" />
-		<edge from-layer="295" from-port="5" to-layer="2284" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2377" to-port="0" />
 		<edge from-layer="295" from-port="5" to-layer="424" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2284" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="703" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="796" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2005" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2470" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1261" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1075" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="889" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="610" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2098" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="982" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="1912" to-port="0" />
+		<edge from-layer="295" from-port="5" to-layer="2191" to-port="0" />
 		<edge from-layer="296" from-port="0" to-layer="300" to-port="1" />
 		<edge from-layer="297" from-port="0" to-layer="300" to-port="2" />
 		<edge from-layer="298" from-port="0" to-layer="300" to-port="3" />
@@ -53844,30 +53958,30 @@
 		<edge from-layer="304" from-port="0" to-layer="307" to-port="2" />
 		<edge from-layer="305" from-port="0" to-layer="307" to-port="3" />
 		<edge from-layer="306" from-port="0" to-layer="307" to-port="4" />
-		<edge from-layer="307" from-port="5" to-layer="2105" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1175" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="313" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1361" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="803" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1082" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2012" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="1919" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2105" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="989" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="431" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="896" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1454" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1733" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="617" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2477" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1640" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="710" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1547" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2384" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="2291" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="2198" to-port="0" />
-		<edge from-layer="307" from-port="5" to-layer="1826" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1082" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="896" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2291" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="617" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1175" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2384" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="1268" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1547" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="803" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1454" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1640" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1733" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="431" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1361" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="1826" to-port="0" />
 		<edge from-layer="307" from-port="5" to-layer="524" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2012" to-port="0" />
+		<edge from-layer="307" from-port="5" to-layer="2477" to-port="0" />
 		<edge from-layer="308" from-port="0" to-layer="312" to-port="1" />
 		<edge from-layer="309" from-port="0" to-layer="312" to-port="2" />
 		<edge from-layer="310" from-port="0" to-layer="312" to-port="3" />
@@ -53879,29 +53993,29 @@
 		<edge from-layer="316" from-port="0" to-layer="319" to-port="2" />
 		<edge from-layer="317" from-port="0" to-layer="319" to-port="3" />
 		<edge from-layer="318" from-port="0" to-layer="319" to-port="4" />
+		<edge from-layer="319" from-port="5" to-layer="629" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="536" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="722" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1931" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="443" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2024" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2117" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="536" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2210" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2303" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="2396" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="2489" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="629" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="908" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1838" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1745" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1652" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1559" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="722" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1466" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1652" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1745" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1373" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1838" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2489" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1280" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1187" to-port="0" />
-		<edge from-layer="319" from-port="5" to-layer="1094" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="815" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1187" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2303" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2210" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="1094" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2117" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="1001" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="2024" to-port="0" />
+		<edge from-layer="319" from-port="5" to-layer="908" to-port="0" />
 		<edge from-layer="319" from-port="5" to-layer="330" to-port="0" />
 		<edge from-layer="320" from-port="0" to-layer="324" to-port="1" />
 		<edge from-layer="321" from-port="0" to-layer="324" to-port="2" />
@@ -53920,30 +54034,30 @@
 		<edge from-layer="333" from-port="0" to-layer="336" to-port="2" />
 		<edge from-layer="334" from-port="0" to-layer="336" to-port="3" />
 		<edge from-layer="335" from-port="0" to-layer="336" to-port="4" />
-		<edge from-layer="336" from-port="5" to-layer="1199" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2501" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1850" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2408" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="548" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="347" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1757" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2036" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1571" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2315" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2222" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1664" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="548" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1199" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="641" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="2129" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="2036" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1385" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1013" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1757" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1850" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2222" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2501" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2408" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="347" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="2315" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="1292" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1106" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="920" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="827" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1943" to-port="0" />
-		<edge from-layer="336" from-port="5" to-layer="1478" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="734" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="827" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1385" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="920" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1013" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1106" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1478" to-port="0" />
 		<edge from-layer="336" from-port="5" to-layer="455" to-port="0" />
+		<edge from-layer="336" from-port="5" to-layer="1943" to-port="0" />
 		<edge from-layer="337" from-port="0" to-layer="341" to-port="1" />
 		<edge from-layer="338" from-port="0" to-layer="341" to-port="2" />
 		<edge from-layer="339" from-port="0" to-layer="341" to-port="3" />
@@ -53962,30 +54076,30 @@
 		<edge from-layer="350" from-port="0" to-layer="353" to-port="2" />
 		<edge from-layer="351" from-port="0" to-layer="353" to-port="3" />
 		<edge from-layer="352" from-port="0" to-layer="353" to-port="4" />
-		<edge from-layer="353" from-port="5" to-layer="741" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2043" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2508" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1299" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="648" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2415" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="555" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1950" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2229" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1113" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="834" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2322" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="2136" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1020" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1206" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="927" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1392" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1485" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="359" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="462" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1578" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1671" to-port="0" />
-		<edge from-layer="353" from-port="5" to-layer="1764" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="741" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2415" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="834" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2508" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1299" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2229" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2136" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1020" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="927" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1392" to-port="0" />
 		<edge from-layer="353" from-port="5" to-layer="1857" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1113" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1671" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="555" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1764" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2043" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="648" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1485" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1950" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1578" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="1206" to-port="0" />
+		<edge from-layer="353" from-port="5" to-layer="2322" to-port="0" />
 		<edge from-layer="354" from-port="0" to-layer="358" to-port="1" />
 		<edge from-layer="355" from-port="0" to-layer="358" to-port="2" />
 		<edge from-layer="356" from-port="0" to-layer="358" to-port="3" />
@@ -53997,30 +54111,30 @@
 		<edge from-layer="362" from-port="0" to-layer="365" to-port="2" />
 		<edge from-layer="363" from-port="0" to-layer="365" to-port="3" />
 		<edge from-layer="364" from-port="0" to-layer="365" to-port="4" />
-		<edge from-layer="365" from-port="5" to-layer="841" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="2050" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="371" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1213" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2236" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1678" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1027" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="934" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="469" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1213" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="748" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="655" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="841" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2143" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="934" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1027" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="2050" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1120" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1957" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1306" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="562" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1678" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1585" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1864" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="1771" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="371" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2515" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1492" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1957" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="748" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="2422" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="655" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="2329" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1120" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="562" to-port="0" />
 		<edge from-layer="365" from-port="5" to-layer="1399" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1306" to-port="0" />
-		<edge from-layer="365" from-port="5" to-layer="1771" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="469" to-port="0" />
+		<edge from-layer="365" from-port="5" to-layer="2329" to-port="0" />
 		<edge from-layer="366" from-port="0" to-layer="370" to-port="1" />
 		<edge from-layer="367" from-port="0" to-layer="370" to-port="2" />
 		<edge from-layer="368" from-port="0" to-layer="370" to-port="3" />
@@ -54032,30 +54146,30 @@
 		<edge from-layer="374" from-port="0" to-layer="377" to-port="2" />
 		<edge from-layer="375" from-port="0" to-layer="377" to-port="3" />
 		<edge from-layer="376" from-port="0" to-layer="377" to-port="4" />
-		<edge from-layer="377" from-port="5" to-layer="1406" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2522" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="383" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="569" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1034" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1871" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="1964" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1499" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1127" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="941" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2429" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="662" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1778" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1313" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2336" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1220" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="755" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="476" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2243" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="1685" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="848" to-port="0" />
-		<edge from-layer="377" from-port="5" to-layer="2150" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="383" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="1592" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1499" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="569" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1127" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="755" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="848" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1034" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1406" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="941" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1685" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1220" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2336" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1313" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2243" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2429" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2522" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="662" to-port="0" />
 		<edge from-layer="377" from-port="5" to-layer="2057" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1871" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="2150" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="476" to-port="0" />
+		<edge from-layer="377" from-port="5" to-layer="1778" to-port="0" />
 		<edge from-layer="378" from-port="0" to-layer="382" to-port="1" />
 		<edge from-layer="379" from-port="0" to-layer="382" to-port="2" />
 		<edge from-layer="380" from-port="0" to-layer="382" to-port="3" />
@@ -54121,8 +54235,8 @@
 		<edge from-layer="434" from-port="0" to-layer="437" to-port="2" />
 		<edge from-layer="435" from-port="0" to-layer="437" to-port="3" />
 		<edge from-layer="436" from-port="0" to-layer="437" to-port="4" />
-		<edge from-layer="437" from-port="5" to-layer="475" to-port="0" />
 		<edge from-layer="437" from-port="5" to-layer="442" to-port="0" />
+		<edge from-layer="437" from-port="5" to-layer="475" to-port="0" />
 		<edge from-layer="438" from-port="0" to-layer="442" to-port="1" />
 		<edge from-layer="439" from-port="0" to-layer="442" to-port="2" />
 		<edge from-layer="440" from-port="0" to-layer="442" to-port="3" />
@@ -54135,8 +54249,8 @@
 		<edge from-layer="447" from-port="0" to-layer="449" to-port="3" />
 		<edge from-layer="448" from-port="0" to-layer="449" to-port="4" />
 		<edge from-layer="449" from-port="5" to-layer="454" to-port="0" />
-		<edge from-layer="449" from-port="5" to-layer="468" to-port="0" />
 		<edge from-layer="449" from-port="5" to-layer="461" to-port="0" />
+		<edge from-layer="449" from-port="5" to-layer="468" to-port="0" />
 		<edge from-layer="450" from-port="0" to-layer="454" to-port="1" />
 		<edge from-layer="451" from-port="0" to-layer="454" to-port="2" />
 		<edge from-layer="452" from-port="0" to-layer="454" to-port="3" />
@@ -54185,12 +54299,12 @@
 		<edge from-layer="494" from-port="2" to-layer="495" to-port="0" />
 		<edge from-layer="495" from-port="1" to-layer="497" to-port="0" />
 		<edge from-layer="496" from-port="0" to-layer="497" to-port="1" />
-		<edge from-layer="497" from-port="2" to-layer="499" to-port="1" />
 		<edge from-layer="497" from-port="3" to-layer="499" to-port="2" />
+		<edge from-layer="497" from-port="2" to-layer="499" to-port="1" />
 		<edge from-layer="498" from-port="0" to-layer="499" to-port="3" />
 		<edge from-layer="499" from-port="4" to-layer="504" to-port="0" />
-		<edge from-layer="499" from-port="4" to-layer="530" to-port="0" />
 		<edge from-layer="499" from-port="4" to-layer="542" to-port="0" />
+		<edge from-layer="499" from-port="4" to-layer="530" to-port="0" />
 		<edge from-layer="500" from-port="0" to-layer="504" to-port="1" />
 		<edge from-layer="501" from-port="0" to-layer="504" to-port="2" />
 		<edge from-layer="502" from-port="0" to-layer="504" to-port="3" />
@@ -54236,8 +54350,8 @@
 		<edge from-layer="539" from-port="0" to-layer="542" to-port="2" />
 		<edge from-layer="540" from-port="0" to-layer="542" to-port="3" />
 		<edge from-layer="541" from-port="0" to-layer="542" to-port="4" />
-		<edge from-layer="542" from-port="5" to-layer="554" to-port="0" />
 		<edge from-layer="542" from-port="5" to-layer="561" to-port="0" />
+		<edge from-layer="542" from-port="5" to-layer="554" to-port="0" />
 		<edge from-layer="542" from-port="5" to-layer="547" to-port="0" />
 		<edge from-layer="543" from-port="0" to-layer="547" to-port="1" />
 		<edge from-layer="544" from-port="0" to-layer="547" to-port="2" />
@@ -54266,8 +54380,8 @@
 		<edge from-layer="567" from-port="0" to-layer="568" to-port="4" />
 		<edge from-layer="568" from-port="5" to-layer="569" to-port="1" />
 		<edge from-layer="569" from-port="2" to-layer="570" to-port="1" />
-		<edge from-layer="570" from-port="2" to-layer="592" to-port="0" />
 		<edge from-layer="570" from-port="2" to-layer="571" to-port="1" />
+		<edge from-layer="570" from-port="2" to-layer="592" to-port="0" />
 		<edge from-layer="571" from-port="2" to-layer="604" to-port="0" />
 		<edge from-layer="572" from-port="0" to-layer="576" to-port="0" />
 		<edge from-layer="573" from-port="0" to-layer="575" to-port="0" />
@@ -54287,12 +54401,12 @@
 		<edge from-layer="587" from-port="2" to-layer="588" to-port="0" />
 		<edge from-layer="588" from-port="1" to-layer="590" to-port="0" />
 		<edge from-layer="589" from-port="0" to-layer="590" to-port="1" />
-		<edge from-layer="590" from-port="3" to-layer="592" to-port="2" />
 		<edge from-layer="590" from-port="2" to-layer="592" to-port="1" />
+		<edge from-layer="590" from-port="3" to-layer="592" to-port="2" />
 		<edge from-layer="591" from-port="0" to-layer="592" to-port="3" />
+		<edge from-layer="592" from-port="4" to-layer="623" to-port="0" />
 		<edge from-layer="592" from-port="4" to-layer="597" to-port="0" />
 		<edge from-layer="592" from-port="4" to-layer="635" to-port="0" />
-		<edge from-layer="592" from-port="4" to-layer="623" to-port="0" />
 		<edge from-layer="593" from-port="0" to-layer="597" to-port="1" />
 		<edge from-layer="594" from-port="0" to-layer="597" to-port="2" />
 		<edge from-layer="595" from-port="0" to-layer="597" to-port="3" />
@@ -54338,9 +54452,9 @@
 		<edge from-layer="632" from-port="0" to-layer="635" to-port="2" />
 		<edge from-layer="633" from-port="0" to-layer="635" to-port="3" />
 		<edge from-layer="634" from-port="0" to-layer="635" to-port="4" />
+		<edge from-layer="635" from-port="5" to-layer="647" to-port="0" />
 		<edge from-layer="635" from-port="5" to-layer="640" to-port="0" />
 		<edge from-layer="635" from-port="5" to-layer="654" to-port="0" />
-		<edge from-layer="635" from-port="5" to-layer="647" to-port="0" />
 		<edge from-layer="636" from-port="0" to-layer="640" to-port="1" />
 		<edge from-layer="637" from-port="0" to-layer="640" to-port="2" />
 		<edge from-layer="638" from-port="0" to-layer="640" to-port="3" />
@@ -54368,8 +54482,8 @@
 		<edge from-layer="660" from-port="0" to-layer="661" to-port="4" />
 		<edge from-layer="661" from-port="5" to-layer="662" to-port="1" />
 		<edge from-layer="662" from-port="2" to-layer="663" to-port="1" />
-		<edge from-layer="663" from-port="2" to-layer="664" to-port="1" />
 		<edge from-layer="663" from-port="2" to-layer="685" to-port="0" />
+		<edge from-layer="663" from-port="2" to-layer="664" to-port="1" />
 		<edge from-layer="664" from-port="2" to-layer="697" to-port="0" />
 		<edge from-layer="665" from-port="0" to-layer="669" to-port="0" />
 		<edge from-layer="666" from-port="0" to-layer="668" to-port="0" />
@@ -54389,19 +54503,19 @@
 		<edge from-layer="680" from-port="2" to-layer="681" to-port="0" />
 		<edge from-layer="681" from-port="1" to-layer="683" to-port="0" />
 		<edge from-layer="682" from-port="0" to-layer="683" to-port="1" />
-		<edge from-layer="683" from-port="2" to-layer="685" to-port="1" />
 		<edge from-layer="683" from-port="3" to-layer="685" to-port="2" />
+		<edge from-layer="683" from-port="2" to-layer="685" to-port="1" />
 		<edge from-layer="684" from-port="0" to-layer="685" to-port="3" />
+		<edge from-layer="685" from-port="4" to-layer="690" to-port="0" />
 		<edge from-layer="685" from-port="4" to-layer="728" to-port="0" />
 		<edge from-layer="685" from-port="4" to-layer="716" to-port="0" />
-		<edge from-layer="685" from-port="4" to-layer="690" to-port="0" />
 		<edge from-layer="686" from-port="0" to-layer="690" to-port="1" />
 		<edge from-layer="687" from-port="0" to-layer="690" to-port="2" />
 		<edge from-layer="688" from-port="0" to-layer="690" to-port="3" />
 		<edge from-layer="689" from-port="0" to-layer="690" to-port="4" />
+		<edge from-layer="690" from-port="5" to-layer="702" to-port="0" />
 		<edge from-layer="690" from-port="5" to-layer="695" to-port="0" />
 		<edge from-layer="690" from-port="5" to-layer="709" to-port="0" />
-		<edge from-layer="690" from-port="5" to-layer="702" to-port="0" />
 		<edge from-layer="691" from-port="0" to-layer="695" to-port="1" />
 		<edge from-layer="692" from-port="0" to-layer="695" to-port="2" />
 		<edge from-layer="693" from-port="0" to-layer="695" to-port="3" />
@@ -54440,9 +54554,9 @@
 		<edge from-layer="725" from-port="0" to-layer="728" to-port="2" />
 		<edge from-layer="726" from-port="0" to-layer="728" to-port="3" />
 		<edge from-layer="727" from-port="0" to-layer="728" to-port="4" />
-		<edge from-layer="728" from-port="5" to-layer="747" to-port="0" />
-		<edge from-layer="728" from-port="5" to-layer="740" to-port="0" />
 		<edge from-layer="728" from-port="5" to-layer="733" to-port="0" />
+		<edge from-layer="728" from-port="5" to-layer="740" to-port="0" />
+		<edge from-layer="728" from-port="5" to-layer="747" to-port="0" />
 		<edge from-layer="729" from-port="0" to-layer="733" to-port="1" />
 		<edge from-layer="730" from-port="0" to-layer="733" to-port="2" />
 		<edge from-layer="731" from-port="0" to-layer="733" to-port="3" />
@@ -54470,8 +54584,8 @@
 		<edge from-layer="753" from-port="0" to-layer="754" to-port="4" />
 		<edge from-layer="754" from-port="5" to-layer="755" to-port="1" />
 		<edge from-layer="755" from-port="2" to-layer="756" to-port="1" />
-		<edge from-layer="756" from-port="2" to-layer="757" to-port="1" />
 		<edge from-layer="756" from-port="2" to-layer="778" to-port="0" />
+		<edge from-layer="756" from-port="2" to-layer="757" to-port="1" />
 		<edge from-layer="757" from-port="2" to-layer="790" to-port="0" />
 		<edge from-layer="758" from-port="0" to-layer="762" to-port="0" />
 		<edge from-layer="759" from-port="0" to-layer="761" to-port="0" />
@@ -54494,16 +54608,16 @@
 		<edge from-layer="776" from-port="3" to-layer="778" to-port="2" />
 		<edge from-layer="776" from-port="2" to-layer="778" to-port="1" />
 		<edge from-layer="777" from-port="0" to-layer="778" to-port="3" />
-		<edge from-layer="778" from-port="4" to-layer="821" to-port="0" />
 		<edge from-layer="778" from-port="4" to-layer="783" to-port="0" />
+		<edge from-layer="778" from-port="4" to-layer="821" to-port="0" />
 		<edge from-layer="778" from-port="4" to-layer="809" to-port="0" />
 		<edge from-layer="779" from-port="0" to-layer="783" to-port="1" />
 		<edge from-layer="780" from-port="0" to-layer="783" to-port="2" />
 		<edge from-layer="781" from-port="0" to-layer="783" to-port="3" />
 		<edge from-layer="782" from-port="0" to-layer="783" to-port="4" />
-		<edge from-layer="783" from-port="5" to-layer="788" to-port="0" />
-		<edge from-layer="783" from-port="5" to-layer="795" to-port="0" />
 		<edge from-layer="783" from-port="5" to-layer="802" to-port="0" />
+		<edge from-layer="783" from-port="5" to-layer="795" to-port="0" />
+		<edge from-layer="783" from-port="5" to-layer="788" to-port="0" />
 		<edge from-layer="784" from-port="0" to-layer="788" to-port="1" />
 		<edge from-layer="785" from-port="0" to-layer="788" to-port="2" />
 		<edge from-layer="786" from-port="0" to-layer="788" to-port="3" />
@@ -54543,8 +54657,8 @@
 		<edge from-layer="819" from-port="0" to-layer="821" to-port="3" />
 		<edge from-layer="820" from-port="0" to-layer="821" to-port="4" />
 		<edge from-layer="821" from-port="5" to-layer="826" to-port="0" />
-		<edge from-layer="821" from-port="5" to-layer="833" to-port="0" />
 		<edge from-layer="821" from-port="5" to-layer="840" to-port="0" />
+		<edge from-layer="821" from-port="5" to-layer="833" to-port="0" />
 		<edge from-layer="822" from-port="0" to-layer="826" to-port="1" />
 		<edge from-layer="823" from-port="0" to-layer="826" to-port="2" />
 		<edge from-layer="824" from-port="0" to-layer="826" to-port="3" />
@@ -54572,8 +54686,8 @@
 		<edge from-layer="846" from-port="0" to-layer="847" to-port="4" />
 		<edge from-layer="847" from-port="5" to-layer="848" to-port="1" />
 		<edge from-layer="848" from-port="2" to-layer="849" to-port="1" />
-		<edge from-layer="849" from-port="2" to-layer="850" to-port="1" />
 		<edge from-layer="849" from-port="2" to-layer="871" to-port="0" />
+		<edge from-layer="849" from-port="2" to-layer="850" to-port="1" />
 		<edge from-layer="850" from-port="2" to-layer="883" to-port="0" />
 		<edge from-layer="851" from-port="0" to-layer="855" to-port="0" />
 		<edge from-layer="852" from-port="0" to-layer="854" to-port="0" />
@@ -54596,9 +54710,9 @@
 		<edge from-layer="869" from-port="2" to-layer="871" to-port="1" />
 		<edge from-layer="869" from-port="3" to-layer="871" to-port="2" />
 		<edge from-layer="870" from-port="0" to-layer="871" to-port="3" />
+		<edge from-layer="871" from-port="4" to-layer="876" to-port="0" />
 		<edge from-layer="871" from-port="4" to-layer="902" to-port="0" />
 		<edge from-layer="871" from-port="4" to-layer="914" to-port="0" />
-		<edge from-layer="871" from-port="4" to-layer="876" to-port="0" />
 		<edge from-layer="872" from-port="0" to-layer="876" to-port="1" />
 		<edge from-layer="873" from-port="0" to-layer="876" to-port="2" />
 		<edge from-layer="874" from-port="0" to-layer="876" to-port="3" />
@@ -54645,8 +54759,8 @@
 		<edge from-layer="912" from-port="0" to-layer="914" to-port="3" />
 		<edge from-layer="913" from-port="0" to-layer="914" to-port="4" />
 		<edge from-layer="914" from-port="5" to-layer="919" to-port="0" />
-		<edge from-layer="914" from-port="5" to-layer="926" to-port="0" />
 		<edge from-layer="914" from-port="5" to-layer="933" to-port="0" />
+		<edge from-layer="914" from-port="5" to-layer="926" to-port="0" />
 		<edge from-layer="915" from-port="0" to-layer="919" to-port="1" />
 		<edge from-layer="916" from-port="0" to-layer="919" to-port="2" />
 		<edge from-layer="917" from-port="0" to-layer="919" to-port="3" />
@@ -54698,15 +54812,15 @@
 		<edge from-layer="962" from-port="2" to-layer="964" to-port="1" />
 		<edge from-layer="962" from-port="3" to-layer="964" to-port="2" />
 		<edge from-layer="963" from-port="0" to-layer="964" to-port="3" />
+		<edge from-layer="964" from-port="4" to-layer="1007" to-port="0" />
 		<edge from-layer="964" from-port="4" to-layer="969" to-port="0" />
 		<edge from-layer="964" from-port="4" to-layer="995" to-port="0" />
-		<edge from-layer="964" from-port="4" to-layer="1007" to-port="0" />
 		<edge from-layer="965" from-port="0" to-layer="969" to-port="1" />
 		<edge from-layer="966" from-port="0" to-layer="969" to-port="2" />
 		<edge from-layer="967" from-port="0" to-layer="969" to-port="3" />
 		<edge from-layer="968" from-port="0" to-layer="969" to-port="4" />
-		<edge from-layer="969" from-port="5" to-layer="974" to-port="0" />
 		<edge from-layer="969" from-port="5" to-layer="988" to-port="0" />
+		<edge from-layer="969" from-port="5" to-layer="974" to-port="0" />
 		<edge from-layer="969" from-port="5" to-layer="981" to-port="0" />
 		<edge from-layer="970" from-port="0" to-layer="974" to-port="1" />
 		<edge from-layer="971" from-port="0" to-layer="974" to-port="2" />
@@ -54733,8 +54847,8 @@
 		<edge from-layer="992" from-port="0" to-layer="995" to-port="2" />
 		<edge from-layer="993" from-port="0" to-layer="995" to-port="3" />
 		<edge from-layer="994" from-port="0" to-layer="995" to-port="4" />
-		<edge from-layer="995" from-port="5" to-layer="1033" to-port="0" />
 		<edge from-layer="995" from-port="5" to-layer="1000" to-port="0" />
+		<edge from-layer="995" from-port="5" to-layer="1033" to-port="0" />
 		<edge from-layer="996" from-port="0" to-layer="1000" to-port="1" />
 		<edge from-layer="997" from-port="0" to-layer="1000" to-port="2" />
 		<edge from-layer="998" from-port="0" to-layer="1000" to-port="3" />
@@ -54746,8 +54860,8 @@
 		<edge from-layer="1004" from-port="0" to-layer="1007" to-port="2" />
 		<edge from-layer="1005" from-port="0" to-layer="1007" to-port="3" />
 		<edge from-layer="1006" from-port="0" to-layer="1007" to-port="4" />
-		<edge from-layer="1007" from-port="5" to-layer="1012" to-port="0" />
 		<edge from-layer="1007" from-port="5" to-layer="1019" to-port="0" />
+		<edge from-layer="1007" from-port="5" to-layer="1012" to-port="0" />
 		<edge from-layer="1007" from-port="5" to-layer="1026" to-port="0" />
 		<edge from-layer="1008" from-port="0" to-layer="1012" to-port="1" />
 		<edge from-layer="1009" from-port="0" to-layer="1012" to-port="2" />
@@ -54800,15 +54914,15 @@
 		<edge from-layer="1055" from-port="2" to-layer="1057" to-port="1" />
 		<edge from-layer="1055" from-port="3" to-layer="1057" to-port="2" />
 		<edge from-layer="1056" from-port="0" to-layer="1057" to-port="3" />
-		<edge from-layer="1057" from-port="4" to-layer="1062" to-port="0" />
 		<edge from-layer="1057" from-port="4" to-layer="1088" to-port="0" />
+		<edge from-layer="1057" from-port="4" to-layer="1062" to-port="0" />
 		<edge from-layer="1057" from-port="4" to-layer="1100" to-port="0" />
 		<edge from-layer="1058" from-port="0" to-layer="1062" to-port="1" />
 		<edge from-layer="1059" from-port="0" to-layer="1062" to-port="2" />
 		<edge from-layer="1060" from-port="0" to-layer="1062" to-port="3" />
 		<edge from-layer="1061" from-port="0" to-layer="1062" to-port="4" />
-		<edge from-layer="1062" from-port="5" to-layer="1081" to-port="0" />
 		<edge from-layer="1062" from-port="5" to-layer="1067" to-port="0" />
+		<edge from-layer="1062" from-port="5" to-layer="1081" to-port="0" />
 		<edge from-layer="1062" from-port="5" to-layer="1074" to-port="0" />
 		<edge from-layer="1063" from-port="0" to-layer="1067" to-port="1" />
 		<edge from-layer="1064" from-port="0" to-layer="1067" to-port="2" />
@@ -54835,8 +54949,8 @@
 		<edge from-layer="1085" from-port="0" to-layer="1088" to-port="2" />
 		<edge from-layer="1086" from-port="0" to-layer="1088" to-port="3" />
 		<edge from-layer="1087" from-port="0" to-layer="1088" to-port="4" />
-		<edge from-layer="1088" from-port="5" to-layer="1126" to-port="0" />
 		<edge from-layer="1088" from-port="5" to-layer="1093" to-port="0" />
+		<edge from-layer="1088" from-port="5" to-layer="1126" to-port="0" />
 		<edge from-layer="1089" from-port="0" to-layer="1093" to-port="1" />
 		<edge from-layer="1090" from-port="0" to-layer="1093" to-port="2" />
 		<edge from-layer="1091" from-port="0" to-layer="1093" to-port="3" />
@@ -54849,8 +54963,8 @@
 		<edge from-layer="1098" from-port="0" to-layer="1100" to-port="3" />
 		<edge from-layer="1099" from-port="0" to-layer="1100" to-port="4" />
 		<edge from-layer="1100" from-port="5" to-layer="1119" to-port="0" />
-		<edge from-layer="1100" from-port="5" to-layer="1112" to-port="0" />
 		<edge from-layer="1100" from-port="5" to-layer="1105" to-port="0" />
+		<edge from-layer="1100" from-port="5" to-layer="1112" to-port="0" />
 		<edge from-layer="1101" from-port="0" to-layer="1105" to-port="1" />
 		<edge from-layer="1102" from-port="0" to-layer="1105" to-port="2" />
 		<edge from-layer="1103" from-port="0" to-layer="1105" to-port="3" />
@@ -54878,8 +54992,8 @@
 		<edge from-layer="1125" from-port="0" to-layer="1126" to-port="4" />
 		<edge from-layer="1126" from-port="5" to-layer="1127" to-port="1" />
 		<edge from-layer="1127" from-port="2" to-layer="1128" to-port="1" />
-		<edge from-layer="1128" from-port="2" to-layer="1150" to-port="0" />
 		<edge from-layer="1128" from-port="2" to-layer="1129" to-port="1" />
+		<edge from-layer="1128" from-port="2" to-layer="1150" to-port="0" />
 		<edge from-layer="1129" from-port="2" to-layer="1162" to-port="0" />
 		<edge from-layer="1130" from-port="0" to-layer="1134" to-port="0" />
 		<edge from-layer="1131" from-port="0" to-layer="1133" to-port="0" />
@@ -54937,8 +55051,8 @@
 		<edge from-layer="1178" from-port="0" to-layer="1181" to-port="2" />
 		<edge from-layer="1179" from-port="0" to-layer="1181" to-port="3" />
 		<edge from-layer="1180" from-port="0" to-layer="1181" to-port="4" />
-		<edge from-layer="1181" from-port="5" to-layer="1219" to-port="0" />
 		<edge from-layer="1181" from-port="5" to-layer="1186" to-port="0" />
+		<edge from-layer="1181" from-port="5" to-layer="1219" to-port="0" />
 		<edge from-layer="1182" from-port="0" to-layer="1186" to-port="1" />
 		<edge from-layer="1183" from-port="0" to-layer="1186" to-port="2" />
 		<edge from-layer="1184" from-port="0" to-layer="1186" to-port="3" />
@@ -54950,9 +55064,9 @@
 		<edge from-layer="1190" from-port="0" to-layer="1193" to-port="2" />
 		<edge from-layer="1191" from-port="0" to-layer="1193" to-port="3" />
 		<edge from-layer="1192" from-port="0" to-layer="1193" to-port="4" />
+		<edge from-layer="1193" from-port="5" to-layer="1198" to-port="0" />
 		<edge from-layer="1193" from-port="5" to-layer="1212" to-port="0" />
 		<edge from-layer="1193" from-port="5" to-layer="1205" to-port="0" />
-		<edge from-layer="1193" from-port="5" to-layer="1198" to-port="0" />
 		<edge from-layer="1194" from-port="0" to-layer="1198" to-port="1" />
 		<edge from-layer="1195" from-port="0" to-layer="1198" to-port="2" />
 		<edge from-layer="1196" from-port="0" to-layer="1198" to-port="3" />
@@ -54980,8 +55094,8 @@
 		<edge from-layer="1218" from-port="0" to-layer="1219" to-port="4" />
 		<edge from-layer="1219" from-port="5" to-layer="1220" to-port="1" />
 		<edge from-layer="1220" from-port="2" to-layer="1221" to-port="1" />
-		<edge from-layer="1221" from-port="2" to-layer="1222" to-port="1" />
 		<edge from-layer="1221" from-port="2" to-layer="1243" to-port="0" />
+		<edge from-layer="1221" from-port="2" to-layer="1222" to-port="1" />
 		<edge from-layer="1222" from-port="2" to-layer="1255" to-port="0" />
 		<edge from-layer="1223" from-port="0" to-layer="1227" to-port="0" />
 		<edge from-layer="1224" from-port="0" to-layer="1226" to-port="0" />
@@ -55001,18 +55115,18 @@
 		<edge from-layer="1238" from-port="2" to-layer="1239" to-port="0" />
 		<edge from-layer="1239" from-port="1" to-layer="1241" to-port="0" />
 		<edge from-layer="1240" from-port="0" to-layer="1241" to-port="1" />
-		<edge from-layer="1241" from-port="3" to-layer="1243" to-port="2" />
 		<edge from-layer="1241" from-port="2" to-layer="1243" to-port="1" />
+		<edge from-layer="1241" from-port="3" to-layer="1243" to-port="2" />
 		<edge from-layer="1242" from-port="0" to-layer="1243" to-port="3" />
-		<edge from-layer="1243" from-port="4" to-layer="1248" to-port="0" />
 		<edge from-layer="1243" from-port="4" to-layer="1274" to-port="0" />
+		<edge from-layer="1243" from-port="4" to-layer="1248" to-port="0" />
 		<edge from-layer="1243" from-port="4" to-layer="1286" to-port="0" />
 		<edge from-layer="1244" from-port="0" to-layer="1248" to-port="1" />
 		<edge from-layer="1245" from-port="0" to-layer="1248" to-port="2" />
 		<edge from-layer="1246" from-port="0" to-layer="1248" to-port="3" />
 		<edge from-layer="1247" from-port="0" to-layer="1248" to-port="4" />
-		<edge from-layer="1248" from-port="5" to-layer="1253" to-port="0" />
 		<edge from-layer="1248" from-port="5" to-layer="1267" to-port="0" />
+		<edge from-layer="1248" from-port="5" to-layer="1253" to-port="0" />
 		<edge from-layer="1248" from-port="5" to-layer="1260" to-port="0" />
 		<edge from-layer="1249" from-port="0" to-layer="1253" to-port="1" />
 		<edge from-layer="1250" from-port="0" to-layer="1253" to-port="2" />
@@ -55039,8 +55153,8 @@
 		<edge from-layer="1271" from-port="0" to-layer="1274" to-port="2" />
 		<edge from-layer="1272" from-port="0" to-layer="1274" to-port="3" />
 		<edge from-layer="1273" from-port="0" to-layer="1274" to-port="4" />
-		<edge from-layer="1274" from-port="5" to-layer="1312" to-port="0" />
 		<edge from-layer="1274" from-port="5" to-layer="1279" to-port="0" />
+		<edge from-layer="1274" from-port="5" to-layer="1312" to-port="0" />
 		<edge from-layer="1275" from-port="0" to-layer="1279" to-port="1" />
 		<edge from-layer="1276" from-port="0" to-layer="1279" to-port="2" />
 		<edge from-layer="1277" from-port="0" to-layer="1279" to-port="3" />
@@ -55052,9 +55166,9 @@
 		<edge from-layer="1283" from-port="0" to-layer="1286" to-port="2" />
 		<edge from-layer="1284" from-port="0" to-layer="1286" to-port="3" />
 		<edge from-layer="1285" from-port="0" to-layer="1286" to-port="4" />
-		<edge from-layer="1286" from-port="5" to-layer="1305" to-port="0" />
-		<edge from-layer="1286" from-port="5" to-layer="1291" to-port="0" />
 		<edge from-layer="1286" from-port="5" to-layer="1298" to-port="0" />
+		<edge from-layer="1286" from-port="5" to-layer="1291" to-port="0" />
+		<edge from-layer="1286" from-port="5" to-layer="1305" to-port="0" />
 		<edge from-layer="1287" from-port="0" to-layer="1291" to-port="1" />
 		<edge from-layer="1288" from-port="0" to-layer="1291" to-port="2" />
 		<edge from-layer="1289" from-port="0" to-layer="1291" to-port="3" />
@@ -55106,8 +55220,8 @@
 		<edge from-layer="1334" from-port="2" to-layer="1336" to-port="1" />
 		<edge from-layer="1334" from-port="3" to-layer="1336" to-port="2" />
 		<edge from-layer="1335" from-port="0" to-layer="1336" to-port="3" />
-		<edge from-layer="1336" from-port="4" to-layer="1341" to-port="0" />
 		<edge from-layer="1336" from-port="4" to-layer="1379" to-port="0" />
+		<edge from-layer="1336" from-port="4" to-layer="1341" to-port="0" />
 		<edge from-layer="1336" from-port="4" to-layer="1367" to-port="0" />
 		<edge from-layer="1337" from-port="0" to-layer="1341" to-port="1" />
 		<edge from-layer="1338" from-port="0" to-layer="1341" to-port="2" />
@@ -55141,8 +55255,8 @@
 		<edge from-layer="1364" from-port="0" to-layer="1367" to-port="2" />
 		<edge from-layer="1365" from-port="0" to-layer="1367" to-port="3" />
 		<edge from-layer="1366" from-port="0" to-layer="1367" to-port="4" />
-		<edge from-layer="1367" from-port="5" to-layer="1372" to-port="0" />
 		<edge from-layer="1367" from-port="5" to-layer="1405" to-port="0" />
+		<edge from-layer="1367" from-port="5" to-layer="1372" to-port="0" />
 		<edge from-layer="1368" from-port="0" to-layer="1372" to-port="1" />
 		<edge from-layer="1369" from-port="0" to-layer="1372" to-port="2" />
 		<edge from-layer="1370" from-port="0" to-layer="1372" to-port="3" />
@@ -55208,16 +55322,16 @@
 		<edge from-layer="1427" from-port="2" to-layer="1429" to-port="1" />
 		<edge from-layer="1427" from-port="3" to-layer="1429" to-port="2" />
 		<edge from-layer="1428" from-port="0" to-layer="1429" to-port="3" />
-		<edge from-layer="1429" from-port="4" to-layer="1460" to-port="0" />
 		<edge from-layer="1429" from-port="4" to-layer="1472" to-port="0" />
+		<edge from-layer="1429" from-port="4" to-layer="1460" to-port="0" />
 		<edge from-layer="1429" from-port="4" to-layer="1434" to-port="0" />
 		<edge from-layer="1430" from-port="0" to-layer="1434" to-port="1" />
 		<edge from-layer="1431" from-port="0" to-layer="1434" to-port="2" />
 		<edge from-layer="1432" from-port="0" to-layer="1434" to-port="3" />
 		<edge from-layer="1433" from-port="0" to-layer="1434" to-port="4" />
 		<edge from-layer="1434" from-port="5" to-layer="1439" to-port="0" />
-		<edge from-layer="1434" from-port="5" to-layer="1446" to-port="0" />
 		<edge from-layer="1434" from-port="5" to-layer="1453" to-port="0" />
+		<edge from-layer="1434" from-port="5" to-layer="1446" to-port="0" />
 		<edge from-layer="1435" from-port="0" to-layer="1439" to-port="1" />
 		<edge from-layer="1436" from-port="0" to-layer="1439" to-port="2" />
 		<edge from-layer="1437" from-port="0" to-layer="1439" to-port="3" />
@@ -55307,8 +55421,8 @@
 		<edge from-layer="1517" from-port="2" to-layer="1518" to-port="0" />
 		<edge from-layer="1518" from-port="1" to-layer="1520" to-port="0" />
 		<edge from-layer="1519" from-port="0" to-layer="1520" to-port="1" />
-		<edge from-layer="1520" from-port="3" to-layer="1522" to-port="2" />
 		<edge from-layer="1520" from-port="2" to-layer="1522" to-port="1" />
+		<edge from-layer="1520" from-port="3" to-layer="1522" to-port="2" />
 		<edge from-layer="1521" from-port="0" to-layer="1522" to-port="3" />
 		<edge from-layer="1522" from-port="4" to-layer="1553" to-port="0" />
 		<edge from-layer="1522" from-port="4" to-layer="1527" to-port="0" />
@@ -55358,9 +55472,9 @@
 		<edge from-layer="1562" from-port="0" to-layer="1565" to-port="2" />
 		<edge from-layer="1563" from-port="0" to-layer="1565" to-port="3" />
 		<edge from-layer="1564" from-port="0" to-layer="1565" to-port="4" />
-		<edge from-layer="1565" from-port="5" to-layer="1577" to-port="0" />
-		<edge from-layer="1565" from-port="5" to-layer="1584" to-port="0" />
 		<edge from-layer="1565" from-port="5" to-layer="1570" to-port="0" />
+		<edge from-layer="1565" from-port="5" to-layer="1584" to-port="0" />
+		<edge from-layer="1565" from-port="5" to-layer="1577" to-port="0" />
 		<edge from-layer="1566" from-port="0" to-layer="1570" to-port="1" />
 		<edge from-layer="1567" from-port="0" to-layer="1570" to-port="2" />
 		<edge from-layer="1568" from-port="0" to-layer="1570" to-port="3" />
@@ -55388,8 +55502,8 @@
 		<edge from-layer="1590" from-port="0" to-layer="1591" to-port="4" />
 		<edge from-layer="1591" from-port="5" to-layer="1592" to-port="1" />
 		<edge from-layer="1592" from-port="2" to-layer="1593" to-port="1" />
-		<edge from-layer="1593" from-port="2" to-layer="1615" to-port="0" />
 		<edge from-layer="1593" from-port="2" to-layer="1594" to-port="1" />
+		<edge from-layer="1593" from-port="2" to-layer="1615" to-port="0" />
 		<edge from-layer="1594" from-port="2" to-layer="1627" to-port="0" />
 		<edge from-layer="1595" from-port="0" to-layer="1599" to-port="0" />
 		<edge from-layer="1596" from-port="0" to-layer="1598" to-port="0" />
@@ -55412,16 +55526,16 @@
 		<edge from-layer="1613" from-port="2" to-layer="1615" to-port="1" />
 		<edge from-layer="1613" from-port="3" to-layer="1615" to-port="2" />
 		<edge from-layer="1614" from-port="0" to-layer="1615" to-port="3" />
-		<edge from-layer="1615" from-port="4" to-layer="1646" to-port="0" />
 		<edge from-layer="1615" from-port="4" to-layer="1620" to-port="0" />
 		<edge from-layer="1615" from-port="4" to-layer="1658" to-port="0" />
+		<edge from-layer="1615" from-port="4" to-layer="1646" to-port="0" />
 		<edge from-layer="1616" from-port="0" to-layer="1620" to-port="1" />
 		<edge from-layer="1617" from-port="0" to-layer="1620" to-port="2" />
 		<edge from-layer="1618" from-port="0" to-layer="1620" to-port="3" />
 		<edge from-layer="1619" from-port="0" to-layer="1620" to-port="4" />
-		<edge from-layer="1620" from-port="5" to-layer="1625" to-port="0" />
-		<edge from-layer="1620" from-port="5" to-layer="1632" to-port="0" />
 		<edge from-layer="1620" from-port="5" to-layer="1639" to-port="0" />
+		<edge from-layer="1620" from-port="5" to-layer="1632" to-port="0" />
+		<edge from-layer="1620" from-port="5" to-layer="1625" to-port="0" />
 		<edge from-layer="1621" from-port="0" to-layer="1625" to-port="1" />
 		<edge from-layer="1622" from-port="0" to-layer="1625" to-port="2" />
 		<edge from-layer="1623" from-port="0" to-layer="1625" to-port="3" />
@@ -55460,9 +55574,9 @@
 		<edge from-layer="1655" from-port="0" to-layer="1658" to-port="2" />
 		<edge from-layer="1656" from-port="0" to-layer="1658" to-port="3" />
 		<edge from-layer="1657" from-port="0" to-layer="1658" to-port="4" />
+		<edge from-layer="1658" from-port="5" to-layer="1677" to-port="0" />
 		<edge from-layer="1658" from-port="5" to-layer="1663" to-port="0" />
 		<edge from-layer="1658" from-port="5" to-layer="1670" to-port="0" />
-		<edge from-layer="1658" from-port="5" to-layer="1677" to-port="0" />
 		<edge from-layer="1659" from-port="0" to-layer="1663" to-port="1" />
 		<edge from-layer="1660" from-port="0" to-layer="1663" to-port="2" />
 		<edge from-layer="1661" from-port="0" to-layer="1663" to-port="3" />
@@ -55514,16 +55628,16 @@
 		<edge from-layer="1706" from-port="2" to-layer="1708" to-port="1" />
 		<edge from-layer="1706" from-port="3" to-layer="1708" to-port="2" />
 		<edge from-layer="1707" from-port="0" to-layer="1708" to-port="3" />
-		<edge from-layer="1708" from-port="4" to-layer="1739" to-port="0" />
 		<edge from-layer="1708" from-port="4" to-layer="1713" to-port="0" />
 		<edge from-layer="1708" from-port="4" to-layer="1751" to-port="0" />
+		<edge from-layer="1708" from-port="4" to-layer="1739" to-port="0" />
 		<edge from-layer="1709" from-port="0" to-layer="1713" to-port="1" />
 		<edge from-layer="1710" from-port="0" to-layer="1713" to-port="2" />
 		<edge from-layer="1711" from-port="0" to-layer="1713" to-port="3" />
 		<edge from-layer="1712" from-port="0" to-layer="1713" to-port="4" />
-		<edge from-layer="1713" from-port="5" to-layer="1718" to-port="0" />
-		<edge from-layer="1713" from-port="5" to-layer="1732" to-port="0" />
 		<edge from-layer="1713" from-port="5" to-layer="1725" to-port="0" />
+		<edge from-layer="1713" from-port="5" to-layer="1732" to-port="0" />
+		<edge from-layer="1713" from-port="5" to-layer="1718" to-port="0" />
 		<edge from-layer="1714" from-port="0" to-layer="1718" to-port="1" />
 		<edge from-layer="1715" from-port="0" to-layer="1718" to-port="2" />
 		<edge from-layer="1716" from-port="0" to-layer="1718" to-port="3" />
@@ -55562,9 +55676,9 @@
 		<edge from-layer="1748" from-port="0" to-layer="1751" to-port="2" />
 		<edge from-layer="1749" from-port="0" to-layer="1751" to-port="3" />
 		<edge from-layer="1750" from-port="0" to-layer="1751" to-port="4" />
-		<edge from-layer="1751" from-port="5" to-layer="1763" to-port="0" />
-		<edge from-layer="1751" from-port="5" to-layer="1756" to-port="0" />
 		<edge from-layer="1751" from-port="5" to-layer="1770" to-port="0" />
+		<edge from-layer="1751" from-port="5" to-layer="1756" to-port="0" />
+		<edge from-layer="1751" from-port="5" to-layer="1763" to-port="0" />
 		<edge from-layer="1752" from-port="0" to-layer="1756" to-port="1" />
 		<edge from-layer="1753" from-port="0" to-layer="1756" to-port="2" />
 		<edge from-layer="1754" from-port="0" to-layer="1756" to-port="3" />
@@ -55613,12 +55727,12 @@
 		<edge from-layer="1796" from-port="2" to-layer="1797" to-port="0" />
 		<edge from-layer="1797" from-port="1" to-layer="1799" to-port="0" />
 		<edge from-layer="1798" from-port="0" to-layer="1799" to-port="1" />
-		<edge from-layer="1799" from-port="2" to-layer="1801" to-port="1" />
 		<edge from-layer="1799" from-port="3" to-layer="1801" to-port="2" />
+		<edge from-layer="1799" from-port="2" to-layer="1801" to-port="1" />
 		<edge from-layer="1800" from-port="0" to-layer="1801" to-port="3" />
-		<edge from-layer="1801" from-port="4" to-layer="1844" to-port="0" />
-		<edge from-layer="1801" from-port="4" to-layer="1806" to-port="0" />
 		<edge from-layer="1801" from-port="4" to-layer="1832" to-port="0" />
+		<edge from-layer="1801" from-port="4" to-layer="1806" to-port="0" />
+		<edge from-layer="1801" from-port="4" to-layer="1844" to-port="0" />
 		<edge from-layer="1802" from-port="0" to-layer="1806" to-port="1" />
 		<edge from-layer="1803" from-port="0" to-layer="1806" to-port="2" />
 		<edge from-layer="1804" from-port="0" to-layer="1806" to-port="3" />
@@ -55664,8 +55778,8 @@
 		<edge from-layer="1841" from-port="0" to-layer="1844" to-port="2" />
 		<edge from-layer="1842" from-port="0" to-layer="1844" to-port="3" />
 		<edge from-layer="1843" from-port="0" to-layer="1844" to-port="4" />
-		<edge from-layer="1844" from-port="5" to-layer="1849" to-port="0" />
 		<edge from-layer="1844" from-port="5" to-layer="1863" to-port="0" />
+		<edge from-layer="1844" from-port="5" to-layer="1849" to-port="0" />
 		<edge from-layer="1844" from-port="5" to-layer="1856" to-port="0" />
 		<edge from-layer="1845" from-port="0" to-layer="1849" to-port="1" />
 		<edge from-layer="1846" from-port="0" to-layer="1849" to-port="2" />
@@ -55718,8 +55832,8 @@
 		<edge from-layer="1892" from-port="2" to-layer="1894" to-port="1" />
 		<edge from-layer="1892" from-port="3" to-layer="1894" to-port="2" />
 		<edge from-layer="1893" from-port="0" to-layer="1894" to-port="3" />
-		<edge from-layer="1894" from-port="4" to-layer="1937" to-port="0" />
 		<edge from-layer="1894" from-port="4" to-layer="1925" to-port="0" />
+		<edge from-layer="1894" from-port="4" to-layer="1937" to-port="0" />
 		<edge from-layer="1894" from-port="4" to-layer="1899" to-port="0" />
 		<edge from-layer="1895" from-port="0" to-layer="1899" to-port="1" />
 		<edge from-layer="1896" from-port="0" to-layer="1899" to-port="2" />
@@ -55767,8 +55881,8 @@
 		<edge from-layer="1935" from-port="0" to-layer="1937" to-port="3" />
 		<edge from-layer="1936" from-port="0" to-layer="1937" to-port="4" />
 		<edge from-layer="1937" from-port="5" to-layer="1942" to-port="0" />
-		<edge from-layer="1937" from-port="5" to-layer="1956" to-port="0" />
 		<edge from-layer="1937" from-port="5" to-layer="1949" to-port="0" />
+		<edge from-layer="1937" from-port="5" to-layer="1956" to-port="0" />
 		<edge from-layer="1938" from-port="0" to-layer="1942" to-port="1" />
 		<edge from-layer="1939" from-port="0" to-layer="1942" to-port="2" />
 		<edge from-layer="1940" from-port="0" to-layer="1942" to-port="3" />
@@ -55796,8 +55910,8 @@
 		<edge from-layer="1962" from-port="0" to-layer="1963" to-port="4" />
 		<edge from-layer="1963" from-port="5" to-layer="1964" to-port="1" />
 		<edge from-layer="1964" from-port="2" to-layer="1965" to-port="1" />
-		<edge from-layer="1965" from-port="2" to-layer="1987" to-port="0" />
 		<edge from-layer="1965" from-port="2" to-layer="1966" to-port="1" />
+		<edge from-layer="1965" from-port="2" to-layer="1987" to-port="0" />
 		<edge from-layer="1966" from-port="2" to-layer="1999" to-port="0" />
 		<edge from-layer="1967" from-port="0" to-layer="1971" to-port="0" />
 		<edge from-layer="1968" from-port="0" to-layer="1970" to-port="0" />
@@ -55821,15 +55935,15 @@
 		<edge from-layer="1985" from-port="3" to-layer="1987" to-port="2" />
 		<edge from-layer="1986" from-port="0" to-layer="1987" to-port="3" />
 		<edge from-layer="1987" from-port="4" to-layer="1992" to-port="0" />
-		<edge from-layer="1987" from-port="4" to-layer="2030" to-port="0" />
 		<edge from-layer="1987" from-port="4" to-layer="2018" to-port="0" />
+		<edge from-layer="1987" from-port="4" to-layer="2030" to-port="0" />
 		<edge from-layer="1988" from-port="0" to-layer="1992" to-port="1" />
 		<edge from-layer="1989" from-port="0" to-layer="1992" to-port="2" />
 		<edge from-layer="1990" from-port="0" to-layer="1992" to-port="3" />
 		<edge from-layer="1991" from-port="0" to-layer="1992" to-port="4" />
-		<edge from-layer="1992" from-port="5" to-layer="1997" to-port="0" />
 		<edge from-layer="1992" from-port="5" to-layer="2004" to-port="0" />
 		<edge from-layer="1992" from-port="5" to-layer="2011" to-port="0" />
+		<edge from-layer="1992" from-port="5" to-layer="1997" to-port="0" />
 		<edge from-layer="1993" from-port="0" to-layer="1997" to-port="1" />
 		<edge from-layer="1994" from-port="0" to-layer="1997" to-port="2" />
 		<edge from-layer="1995" from-port="0" to-layer="1997" to-port="3" />
@@ -55868,8 +55982,8 @@
 		<edge from-layer="2027" from-port="0" to-layer="2030" to-port="2" />
 		<edge from-layer="2028" from-port="0" to-layer="2030" to-port="3" />
 		<edge from-layer="2029" from-port="0" to-layer="2030" to-port="4" />
-		<edge from-layer="2030" from-port="5" to-layer="2042" to-port="0" />
 		<edge from-layer="2030" from-port="5" to-layer="2049" to-port="0" />
+		<edge from-layer="2030" from-port="5" to-layer="2042" to-port="0" />
 		<edge from-layer="2030" from-port="5" to-layer="2035" to-port="0" />
 		<edge from-layer="2031" from-port="0" to-layer="2035" to-port="1" />
 		<edge from-layer="2032" from-port="0" to-layer="2035" to-port="2" />
@@ -55922,16 +56036,16 @@
 		<edge from-layer="2078" from-port="2" to-layer="2080" to-port="1" />
 		<edge from-layer="2078" from-port="3" to-layer="2080" to-port="2" />
 		<edge from-layer="2079" from-port="0" to-layer="2080" to-port="3" />
+		<edge from-layer="2080" from-port="4" to-layer="2123" to-port="0" />
 		<edge from-layer="2080" from-port="4" to-layer="2085" to-port="0" />
 		<edge from-layer="2080" from-port="4" to-layer="2111" to-port="0" />
-		<edge from-layer="2080" from-port="4" to-layer="2123" to-port="0" />
 		<edge from-layer="2081" from-port="0" to-layer="2085" to-port="1" />
 		<edge from-layer="2082" from-port="0" to-layer="2085" to-port="2" />
 		<edge from-layer="2083" from-port="0" to-layer="2085" to-port="3" />
 		<edge from-layer="2084" from-port="0" to-layer="2085" to-port="4" />
-		<edge from-layer="2085" from-port="5" to-layer="2090" to-port="0" />
 		<edge from-layer="2085" from-port="5" to-layer="2097" to-port="0" />
 		<edge from-layer="2085" from-port="5" to-layer="2104" to-port="0" />
+		<edge from-layer="2085" from-port="5" to-layer="2090" to-port="0" />
 		<edge from-layer="2086" from-port="0" to-layer="2090" to-port="1" />
 		<edge from-layer="2087" from-port="0" to-layer="2090" to-port="2" />
 		<edge from-layer="2088" from-port="0" to-layer="2090" to-port="3" />
@@ -55970,9 +56084,9 @@
 		<edge from-layer="2120" from-port="0" to-layer="2123" to-port="2" />
 		<edge from-layer="2121" from-port="0" to-layer="2123" to-port="3" />
 		<edge from-layer="2122" from-port="0" to-layer="2123" to-port="4" />
-		<edge from-layer="2123" from-port="5" to-layer="2135" to-port="0" />
-		<edge from-layer="2123" from-port="5" to-layer="2128" to-port="0" />
 		<edge from-layer="2123" from-port="5" to-layer="2142" to-port="0" />
+		<edge from-layer="2123" from-port="5" to-layer="2128" to-port="0" />
+		<edge from-layer="2123" from-port="5" to-layer="2135" to-port="0" />
 		<edge from-layer="2124" from-port="0" to-layer="2128" to-port="1" />
 		<edge from-layer="2125" from-port="0" to-layer="2128" to-port="2" />
 		<edge from-layer="2126" from-port="0" to-layer="2128" to-port="3" />
@@ -56021,8 +56135,8 @@
 		<edge from-layer="2168" from-port="2" to-layer="2169" to-port="0" />
 		<edge from-layer="2169" from-port="1" to-layer="2171" to-port="0" />
 		<edge from-layer="2170" from-port="0" to-layer="2171" to-port="1" />
-		<edge from-layer="2171" from-port="3" to-layer="2173" to-port="2" />
 		<edge from-layer="2171" from-port="2" to-layer="2173" to-port="1" />
+		<edge from-layer="2171" from-port="3" to-layer="2173" to-port="2" />
 		<edge from-layer="2172" from-port="0" to-layer="2173" to-port="3" />
 		<edge from-layer="2173" from-port="4" to-layer="2204" to-port="0" />
 		<edge from-layer="2173" from-port="4" to-layer="2216" to-port="0" />
@@ -56032,8 +56146,8 @@
 		<edge from-layer="2176" from-port="0" to-layer="2178" to-port="3" />
 		<edge from-layer="2177" from-port="0" to-layer="2178" to-port="4" />
 		<edge from-layer="2178" from-port="5" to-layer="2197" to-port="0" />
-		<edge from-layer="2178" from-port="5" to-layer="2183" to-port="0" />
 		<edge from-layer="2178" from-port="5" to-layer="2190" to-port="0" />
+		<edge from-layer="2178" from-port="5" to-layer="2183" to-port="0" />
 		<edge from-layer="2179" from-port="0" to-layer="2183" to-port="1" />
 		<edge from-layer="2180" from-port="0" to-layer="2183" to-port="2" />
 		<edge from-layer="2181" from-port="0" to-layer="2183" to-port="3" />
@@ -56073,8 +56187,8 @@
 		<edge from-layer="2214" from-port="0" to-layer="2216" to-port="3" />
 		<edge from-layer="2215" from-port="0" to-layer="2216" to-port="4" />
 		<edge from-layer="2216" from-port="5" to-layer="2235" to-port="0" />
-		<edge from-layer="2216" from-port="5" to-layer="2228" to-port="0" />
 		<edge from-layer="2216" from-port="5" to-layer="2221" to-port="0" />
+		<edge from-layer="2216" from-port="5" to-layer="2228" to-port="0" />
 		<edge from-layer="2217" from-port="0" to-layer="2221" to-port="1" />
 		<edge from-layer="2218" from-port="0" to-layer="2221" to-port="2" />
 		<edge from-layer="2219" from-port="0" to-layer="2221" to-port="3" />
@@ -56126,16 +56240,16 @@
 		<edge from-layer="2264" from-port="2" to-layer="2266" to-port="1" />
 		<edge from-layer="2264" from-port="3" to-layer="2266" to-port="2" />
 		<edge from-layer="2265" from-port="0" to-layer="2266" to-port="3" />
-		<edge from-layer="2266" from-port="4" to-layer="2297" to-port="0" />
 		<edge from-layer="2266" from-port="4" to-layer="2271" to-port="0" />
 		<edge from-layer="2266" from-port="4" to-layer="2309" to-port="0" />
+		<edge from-layer="2266" from-port="4" to-layer="2297" to-port="0" />
 		<edge from-layer="2267" from-port="0" to-layer="2271" to-port="1" />
 		<edge from-layer="2268" from-port="0" to-layer="2271" to-port="2" />
 		<edge from-layer="2269" from-port="0" to-layer="2271" to-port="3" />
 		<edge from-layer="2270" from-port="0" to-layer="2271" to-port="4" />
 		<edge from-layer="2271" from-port="5" to-layer="2276" to-port="0" />
-		<edge from-layer="2271" from-port="5" to-layer="2283" to-port="0" />
 		<edge from-layer="2271" from-port="5" to-layer="2290" to-port="0" />
+		<edge from-layer="2271" from-port="5" to-layer="2283" to-port="0" />
 		<edge from-layer="2272" from-port="0" to-layer="2276" to-port="1" />
 		<edge from-layer="2273" from-port="0" to-layer="2276" to-port="2" />
 		<edge from-layer="2274" from-port="0" to-layer="2276" to-port="3" />
@@ -56175,8 +56289,8 @@
 		<edge from-layer="2307" from-port="0" to-layer="2309" to-port="3" />
 		<edge from-layer="2308" from-port="0" to-layer="2309" to-port="4" />
 		<edge from-layer="2309" from-port="5" to-layer="2328" to-port="0" />
-		<edge from-layer="2309" from-port="5" to-layer="2321" to-port="0" />
 		<edge from-layer="2309" from-port="5" to-layer="2314" to-port="0" />
+		<edge from-layer="2309" from-port="5" to-layer="2321" to-port="0" />
 		<edge from-layer="2310" from-port="0" to-layer="2314" to-port="1" />
 		<edge from-layer="2311" from-port="0" to-layer="2314" to-port="2" />
 		<edge from-layer="2312" from-port="0" to-layer="2314" to-port="3" />
@@ -56225,19 +56339,19 @@
 		<edge from-layer="2354" from-port="2" to-layer="2355" to-port="0" />
 		<edge from-layer="2355" from-port="1" to-layer="2357" to-port="0" />
 		<edge from-layer="2356" from-port="0" to-layer="2357" to-port="1" />
-		<edge from-layer="2357" from-port="2" to-layer="2359" to-port="1" />
 		<edge from-layer="2357" from-port="3" to-layer="2359" to-port="2" />
+		<edge from-layer="2357" from-port="2" to-layer="2359" to-port="1" />
 		<edge from-layer="2358" from-port="0" to-layer="2359" to-port="3" />
-		<edge from-layer="2359" from-port="4" to-layer="2364" to-port="0" />
-		<edge from-layer="2359" from-port="4" to-layer="2390" to-port="0" />
 		<edge from-layer="2359" from-port="4" to-layer="2402" to-port="0" />
+		<edge from-layer="2359" from-port="4" to-layer="2390" to-port="0" />
+		<edge from-layer="2359" from-port="4" to-layer="2364" to-port="0" />
 		<edge from-layer="2360" from-port="0" to-layer="2364" to-port="1" />
 		<edge from-layer="2361" from-port="0" to-layer="2364" to-port="2" />
 		<edge from-layer="2362" from-port="0" to-layer="2364" to-port="3" />
 		<edge from-layer="2363" from-port="0" to-layer="2364" to-port="4" />
+		<edge from-layer="2364" from-port="5" to-layer="2369" to-port="0" />
 		<edge from-layer="2364" from-port="5" to-layer="2383" to-port="0" />
 		<edge from-layer="2364" from-port="5" to-layer="2376" to-port="0" />
-		<edge from-layer="2364" from-port="5" to-layer="2369" to-port="0" />
 		<edge from-layer="2365" from-port="0" to-layer="2369" to-port="1" />
 		<edge from-layer="2366" from-port="0" to-layer="2369" to-port="2" />
 		<edge from-layer="2367" from-port="0" to-layer="2369" to-port="3" />
@@ -56327,19 +56441,19 @@
 		<edge from-layer="2447" from-port="2" to-layer="2448" to-port="0" />
 		<edge from-layer="2448" from-port="1" to-layer="2450" to-port="0" />
 		<edge from-layer="2449" from-port="0" to-layer="2450" to-port="1" />
-		<edge from-layer="2450" from-port="2" to-layer="2452" to-port="1" />
 		<edge from-layer="2450" from-port="3" to-layer="2452" to-port="2" />
+		<edge from-layer="2450" from-port="2" to-layer="2452" to-port="1" />
 		<edge from-layer="2451" from-port="0" to-layer="2452" to-port="3" />
-		<edge from-layer="2452" from-port="4" to-layer="2495" to-port="0" />
 		<edge from-layer="2452" from-port="4" to-layer="2457" to-port="0" />
+		<edge from-layer="2452" from-port="4" to-layer="2495" to-port="0" />
 		<edge from-layer="2452" from-port="4" to-layer="2483" to-port="0" />
 		<edge from-layer="2453" from-port="0" to-layer="2457" to-port="1" />
 		<edge from-layer="2454" from-port="0" to-layer="2457" to-port="2" />
 		<edge from-layer="2455" from-port="0" to-layer="2457" to-port="3" />
 		<edge from-layer="2456" from-port="0" to-layer="2457" to-port="4" />
-		<edge from-layer="2457" from-port="5" to-layer="2469" to-port="0" />
 		<edge from-layer="2457" from-port="5" to-layer="2462" to-port="0" />
 		<edge from-layer="2457" from-port="5" to-layer="2476" to-port="0" />
+		<edge from-layer="2457" from-port="5" to-layer="2469" to-port="0" />
 		<edge from-layer="2458" from-port="0" to-layer="2462" to-port="1" />
 		<edge from-layer="2459" from-port="0" to-layer="2462" to-port="2" />
 		<edge from-layer="2460" from-port="0" to-layer="2462" to-port="3" />
@@ -56365,8 +56479,8 @@
 		<edge from-layer="2480" from-port="0" to-layer="2483" to-port="2" />
 		<edge from-layer="2481" from-port="0" to-layer="2483" to-port="3" />
 		<edge from-layer="2482" from-port="0" to-layer="2483" to-port="4" />
-		<edge from-layer="2483" from-port="5" to-layer="2488" to-port="0" />
 		<edge from-layer="2483" from-port="5" to-layer="2521" to-port="0" />
+		<edge from-layer="2483" from-port="5" to-layer="2488" to-port="0" />
 		<edge from-layer="2484" from-port="0" to-layer="2488" to-port="1" />
 		<edge from-layer="2485" from-port="0" to-layer="2488" to-port="2" />
 		<edge from-layer="2486" from-port="0" to-layer="2488" to-port="3" />
@@ -56411,10 +56525,10 @@
 		<edge from-layer="2523" from-port="2" to-layer="2524" to-port="1" />
 		<edge from-layer="2524" from-port="2" to-layer="2525" to-port="1" />
 		<edge from-layer="2525" from-port="2" to-layer="2526" to-port="0" />
-		<edge from-layer="2526" from-port="1" to-layer="2930" to-port="2" />
-		<edge from-layer="2526" from-port="1" to-layer="2528" to-port="0" />
 		<edge from-layer="2526" from-port="1" to-layer="2535" to-port="1" />
 		<edge from-layer="2526" from-port="1" to-layer="3432" to-port="0" />
+		<edge from-layer="2526" from-port="1" to-layer="2930" to-port="2" />
+		<edge from-layer="2526" from-port="1" to-layer="2528" to-port="0" />
 		<edge from-layer="2526" from-port="1" to-layer="2577" to-port="0" />
 		<edge from-layer="2527" from-port="0" to-layer="2528" to-port="1" />
 		<edge from-layer="2528" from-port="2" to-layer="2799" to-port="0" />
@@ -56425,8 +56539,8 @@
 		<edge from-layer="2529" from-port="1" to-layer="2535" to-port="0" />
 		<edge from-layer="2530" from-port="0" to-layer="2531" to-port="1" />
 		<edge from-layer="2531" from-port="2" to-layer="2799" to-port="1" />
-		<edge from-layer="2532" from-port="1" to-layer="3446" to-port="0" />
 		<edge from-layer="2532" from-port="1" to-layer="2799" to-port="2" />
+		<edge from-layer="2532" from-port="1" to-layer="3446" to-port="0" />
 		<edge from-layer="2533" from-port="0" to-layer="2537" to-port="0" />
 		<edge from-layer="2534" from-port="0" to-layer="2536" to-port="0" />
 		<edge from-layer="2535" from-port="2" to-layer="2536" to-port="1" />
@@ -56434,20 +56548,20 @@
 		<edge from-layer="2537" from-port="2" to-layer="2539" to-port="0" />
 		<edge from-layer="2538" from-port="0" to-layer="2539" to-port="1" />
 		<edge from-layer="2539" from-port="2" to-layer="2799" to-port="3" />
-		<edge from-layer="2540" from-port="1" to-layer="3454" to-port="0" />
 		<edge from-layer="2540" from-port="1" to-layer="2542" to-port="0" />
+		<edge from-layer="2540" from-port="1" to-layer="3454" to-port="0" />
 		<edge from-layer="2541" from-port="0" to-layer="2542" to-port="1" />
 		<edge from-layer="2542" from-port="2" to-layer="2799" to-port="4" />
 		<edge from-layer="2543" from-port="1" to-layer="2545" to-port="0" />
 		<edge from-layer="2544" from-port="0" to-layer="2545" to-port="1" />
 		<edge from-layer="2545" from-port="2" to-layer="3522" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="3555" to-port="6" />
+		<edge from-layer="2545" from-port="2" to-layer="2766" to-port="0" />
+		<edge from-layer="2545" from-port="2" to-layer="2799" to-port="5" />
 		<edge from-layer="2545" from-port="2" to-layer="2649" to-port="0" />
 		<edge from-layer="2545" from-port="2" to-layer="2652" to-port="0" />
 		<edge from-layer="2545" from-port="2" to-layer="2652" to-port="1" />
 		<edge from-layer="2545" from-port="2" to-layer="2653" to-port="0" />
-		<edge from-layer="2545" from-port="2" to-layer="2766" to-port="0" />
-		<edge from-layer="2545" from-port="2" to-layer="3555" to-port="6" />
-		<edge from-layer="2545" from-port="2" to-layer="2799" to-port="5" />
 		<edge from-layer="2546" from-port="0" to-layer="2547" to-port="1" />
 		<edge from-layer="2547" from-port="2" to-layer="2549" to-port="0" />
 		<edge from-layer="2548" from-port="0" to-layer="2549" to-port="1" />
@@ -56456,38 +56570,38 @@
 		<edge from-layer="2551" from-port="2" to-layer="2552" to-port="0" />
 		<edge from-layer="2552" from-port="1" to-layer="2554" to-port="0" />
 		<edge from-layer="2553" from-port="0" to-layer="2554" to-port="1" />
-		<edge from-layer="2554" from-port="2" to-layer="2585" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="2616" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="2644" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="2597" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="2591" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="3517" to-port="0" />
 		<edge from-layer="2554" from-port="2" to-layer="2733" to-port="0" />
 		<edge from-layer="2554" from-port="2" to-layer="2761" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="3517" to-port="0" />
-		<edge from-layer="2554" from-port="2" to-layer="2555" to-port="0" />
 		<edge from-layer="2554" from-port="2" to-layer="3489" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2644" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2616" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2597" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2591" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2585" to-port="0" />
+		<edge from-layer="2554" from-port="2" to-layer="2555" to-port="0" />
 		<edge from-layer="2555" from-port="1" to-layer="2558" to-port="0" />
 		<edge from-layer="2556" from-port="0" to-layer="2558" to-port="1" />
 		<edge from-layer="2557" from-port="0" to-layer="2558" to-port="2" />
-		<edge from-layer="2558" from-port="3" to-layer="2566" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="2632" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="2560" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="3477" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="2721" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="2604" to-port="0" />
-		<edge from-layer="2558" from-port="3" to-layer="2749" to-port="0" />
 		<edge from-layer="2558" from-port="3" to-layer="3505" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2566" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2604" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2721" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2560" to-port="0" />
 		<edge from-layer="2558" from-port="3" to-layer="2573" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="3477" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2749" to-port="0" />
+		<edge from-layer="2558" from-port="3" to-layer="2632" to-port="0" />
 		<edge from-layer="2559" from-port="0" to-layer="2560" to-port="1" />
-		<edge from-layer="2560" from-port="2" to-layer="2618" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="2563" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="3457" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="3459" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="2701" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="2703" to-port="0" />
 		<edge from-layer="2560" from-port="2" to-layer="2735" to-port="0" />
-		<edge from-layer="2560" from-port="2" to-layer="3491" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2618" to-port="0" />
 		<edge from-layer="2560" from-port="2" to-layer="2561" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2563" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3491" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2703" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="2701" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3459" to-port="0" />
+		<edge from-layer="2560" from-port="2" to-layer="3457" to-port="0" />
 		<edge from-layer="2561" from-port="1" to-layer="2584" to-port="0" />
 		<edge from-layer="2562" from-port="0" to-layer="2583" to-port="0" />
 		<edge from-layer="2563" from-port="1" to-layer="2580" to-port="0" />
@@ -56502,52 +56616,52 @@
 		<edge from-layer="2572" from-port="0" to-layer="2573" to-port="1" />
 		<edge from-layer="2573" from-port="2" to-layer="2574" to-port="3" />
 		<edge from-layer="2574" from-port="4" to-layer="2575" to-port="1" />
-		<edge from-layer="2575" from-port="2" to-layer="2578" to-port="0" />
 		<edge from-layer="2575" from-port="2" to-layer="2707" to-port="0" />
 		<edge from-layer="2575" from-port="2" to-layer="3463" to-port="0" />
+		<edge from-layer="2575" from-port="2" to-layer="2578" to-port="0" />
 		<edge from-layer="2576" from-port="0" to-layer="2577" to-port="1" />
 		<edge from-layer="2577" from-port="2" to-layer="2578" to-port="1" />
 		<edge from-layer="2578" from-port="2" to-layer="2579" to-port="1" />
 		<edge from-layer="2579" from-port="2" to-layer="2580" to-port="1" />
-		<edge from-layer="2580" from-port="2" to-layer="2581" to-port="0" />
 		<edge from-layer="2580" from-port="2" to-layer="2617" to-port="0" />
-		<edge from-layer="2581" from-port="1" to-layer="2617" to-port="1" />
+		<edge from-layer="2580" from-port="2" to-layer="2581" to-port="0" />
 		<edge from-layer="2581" from-port="1" to-layer="2582" to-port="0" />
+		<edge from-layer="2581" from-port="1" to-layer="2617" to-port="1" />
 		<edge from-layer="2582" from-port="1" to-layer="2583" to-port="1" />
 		<edge from-layer="2583" from-port="2" to-layer="2584" to-port="1" />
-		<edge from-layer="2584" from-port="2" to-layer="2622" to-port="0" />
 		<edge from-layer="2584" from-port="2" to-layer="2615" to-port="0" />
+		<edge from-layer="2584" from-port="2" to-layer="2622" to-port="0" />
 		<edge from-layer="2585" from-port="1" to-layer="2588" to-port="0" />
 		<edge from-layer="2586" from-port="0" to-layer="2588" to-port="1" />
 		<edge from-layer="2587" from-port="0" to-layer="2588" to-port="2" />
-		<edge from-layer="2588" from-port="3" to-layer="2590" to-port="0" />
 		<edge from-layer="2588" from-port="3" to-layer="2743" to-port="0" />
-		<edge from-layer="2588" from-port="3" to-layer="3471" to-port="0" />
-		<edge from-layer="2588" from-port="3" to-layer="2626" to-port="0" />
+		<edge from-layer="2588" from-port="3" to-layer="2590" to-port="0" />
 		<edge from-layer="2588" from-port="3" to-layer="3499" to-port="0" />
+		<edge from-layer="2588" from-port="3" to-layer="3471" to-port="0" />
 		<edge from-layer="2588" from-port="3" to-layer="2715" to-port="0" />
+		<edge from-layer="2588" from-port="3" to-layer="2626" to-port="0" />
 		<edge from-layer="2589" from-port="0" to-layer="2590" to-port="1" />
 		<edge from-layer="2590" from-port="2" to-layer="2605" to-port="0" />
 		<edge from-layer="2591" from-port="1" to-layer="2594" to-port="0" />
 		<edge from-layer="2592" from-port="0" to-layer="2594" to-port="1" />
 		<edge from-layer="2593" from-port="0" to-layer="2594" to-port="2" />
-		<edge from-layer="2594" from-port="3" to-layer="2745" to-port="0" />
-		<edge from-layer="2594" from-port="3" to-layer="2628" to-port="0" />
-		<edge from-layer="2594" from-port="3" to-layer="3501" to-port="0" />
-		<edge from-layer="2594" from-port="3" to-layer="2717" to-port="0" />
 		<edge from-layer="2594" from-port="3" to-layer="3473" to-port="0" />
 		<edge from-layer="2594" from-port="3" to-layer="2596" to-port="0" />
+		<edge from-layer="2594" from-port="3" to-layer="3501" to-port="0" />
+		<edge from-layer="2594" from-port="3" to-layer="2628" to-port="0" />
+		<edge from-layer="2594" from-port="3" to-layer="2745" to-port="0" />
+		<edge from-layer="2594" from-port="3" to-layer="2717" to-port="0" />
 		<edge from-layer="2595" from-port="0" to-layer="2596" to-port="1" />
 		<edge from-layer="2596" from-port="2" to-layer="2605" to-port="1" />
 		<edge from-layer="2597" from-port="1" to-layer="2600" to-port="0" />
 		<edge from-layer="2598" from-port="0" to-layer="2600" to-port="1" />
 		<edge from-layer="2599" from-port="0" to-layer="2600" to-port="2" />
+		<edge from-layer="2600" from-port="3" to-layer="3475" to-port="0" />
 		<edge from-layer="2600" from-port="3" to-layer="2719" to-port="0" />
 		<edge from-layer="2600" from-port="3" to-layer="2747" to-port="0" />
-		<edge from-layer="2600" from-port="3" to-layer="2602" to-port="0" />
 		<edge from-layer="2600" from-port="3" to-layer="2630" to-port="0" />
+		<edge from-layer="2600" from-port="3" to-layer="2602" to-port="0" />
 		<edge from-layer="2600" from-port="3" to-layer="3503" to-port="0" />
-		<edge from-layer="2600" from-port="3" to-layer="3475" to-port="0" />
 		<edge from-layer="2601" from-port="0" to-layer="2602" to-port="1" />
 		<edge from-layer="2602" from-port="2" to-layer="2605" to-port="2" />
 		<edge from-layer="2603" from-port="0" to-layer="2604" to-port="1" />
@@ -56555,12 +56669,12 @@
 		<edge from-layer="2605" from-port="4" to-layer="2607" to-port="0" />
 		<edge from-layer="2606" from-port="0" to-layer="2607" to-port="1" />
 		<edge from-layer="2607" from-port="2" to-layer="2613" to-port="0" />
-		<edge from-layer="2607" from-port="2" to-layer="2609" to-port="0" />
 		<edge from-layer="2607" from-port="2" to-layer="2614" to-port="2" />
+		<edge from-layer="2607" from-port="2" to-layer="2609" to-port="0" />
 		<edge from-layer="2608" from-port="0" to-layer="2610" to-port="0" />
 		<edge from-layer="2609" from-port="1" to-layer="2610" to-port="1" />
-		<edge from-layer="2610" from-port="2" to-layer="2614" to-port="1" />
 		<edge from-layer="2610" from-port="2" to-layer="2612" to-port="0" />
+		<edge from-layer="2610" from-port="2" to-layer="2614" to-port="1" />
 		<edge from-layer="2611" from-port="0" to-layer="2612" to-port="1" />
 		<edge from-layer="2612" from-port="2" to-layer="2613" to-port="1" />
 		<edge from-layer="2613" from-port="2" to-layer="2614" to-port="0" />
@@ -56587,8 +56701,8 @@
 		<edge from-layer="2633" from-port="4" to-layer="2635" to-port="0" />
 		<edge from-layer="2634" from-port="0" to-layer="2635" to-port="1" />
 		<edge from-layer="2635" from-port="2" to-layer="2642" to-port="2" />
-		<edge from-layer="2635" from-port="2" to-layer="2637" to-port="0" />
 		<edge from-layer="2635" from-port="2" to-layer="2641" to-port="0" />
+		<edge from-layer="2635" from-port="2" to-layer="2637" to-port="0" />
 		<edge from-layer="2636" from-port="0" to-layer="2638" to-port="0" />
 		<edge from-layer="2637" from-port="1" to-layer="2638" to-port="1" />
 		<edge from-layer="2638" from-port="2" to-layer="2642" to-port="1" />
@@ -56604,46 +56718,46 @@
 		<edge from-layer="2647" from-port="2" to-layer="2648" to-port="0" />
 		<edge from-layer="2648" from-port="1" to-layer="2671" to-port="0" />
 		<edge from-layer="2648" from-port="1" to-layer="2649" to-port="1" />
-		<edge from-layer="2648" from-port="1" to-layer="2690" to-port="1" />
 		<edge from-layer="2648" from-port="1" to-layer="2690" to-port="0" />
+		<edge from-layer="2648" from-port="1" to-layer="2690" to-port="1" />
 		<edge from-layer="2649" from-port="2" to-layer="2650" to-port="0" />
 		<edge from-layer="2650" from-port="1" to-layer="2651" to-port="0" />
 		<edge from-layer="2651" from-port="1" to-layer="2674" to-port="0" />
 		<edge from-layer="2652" from-port="2" to-layer="2653" to-port="1" />
 		<edge from-layer="2653" from-port="2" to-layer="2654" to-port="0" />
 		<edge from-layer="2654" from-port="1" to-layer="2655" to-port="0" />
+		<edge from-layer="2655" from-port="1" to-layer="2657" to-port="0" />
 		<edge from-layer="2655" from-port="1" to-layer="2683" to-port="0" />
 		<edge from-layer="2655" from-port="1" to-layer="2670" to-port="0" />
-		<edge from-layer="2655" from-port="1" to-layer="2657" to-port="0" />
 		<edge from-layer="2656" from-port="0" to-layer="2670" to-port="1" />
 		<edge from-layer="2656" from-port="0" to-layer="2668" to-port="0" />
 		<edge from-layer="2657" from-port="1" to-layer="2660" to-port="0" />
-		<edge from-layer="2658" from-port="0" to-layer="2670" to-port="4" />
 		<edge from-layer="2658" from-port="0" to-layer="2660" to-port="1" />
+		<edge from-layer="2658" from-port="0" to-layer="2670" to-port="4" />
 		<edge from-layer="2658" from-port="0" to-layer="2683" to-port="4" />
 		<edge from-layer="2659" from-port="0" to-layer="2660" to-port="2" />
 		<edge from-layer="2660" from-port="3" to-layer="2662" to-port="0" />
 		<edge from-layer="2661" from-port="0" to-layer="2662" to-port="1" />
 		<edge from-layer="2662" from-port="2" to-layer="2664" to-port="0" />
 		<edge from-layer="2663" from-port="0" to-layer="2664" to-port="1" />
-		<edge from-layer="2664" from-port="2" to-layer="2666" to-port="0" />
 		<edge from-layer="2664" from-port="2" to-layer="2679" to-port="0" />
+		<edge from-layer="2664" from-port="2" to-layer="2666" to-port="0" />
 		<edge from-layer="2665" from-port="0" to-layer="2666" to-port="1" />
-		<edge from-layer="2666" from-port="2" to-layer="2681" to-port="0" />
 		<edge from-layer="2666" from-port="2" to-layer="2683" to-port="1" />
+		<edge from-layer="2666" from-port="2" to-layer="2681" to-port="0" />
 		<edge from-layer="2666" from-port="2" to-layer="2670" to-port="2" />
 		<edge from-layer="2667" from-port="0" to-layer="2669" to-port="0" />
 		<edge from-layer="2668" from-port="1" to-layer="2669" to-port="1" />
 		<edge from-layer="2669" from-port="2" to-layer="2670" to-port="3" />
 		<edge from-layer="2670" from-port="5" to-layer="2684" to-port="0" />
+		<edge from-layer="2670" from-port="5" to-layer="3527" to-port="0" />
 		<edge from-layer="2670" from-port="5" to-layer="2673" to-port="0" />
 		<edge from-layer="2670" from-port="5" to-layer="2771" to-port="0" />
-		<edge from-layer="2670" from-port="5" to-layer="3527" to-port="0" />
 		<edge from-layer="2670" from-port="5" to-layer="2684" to-port="1" />
 		<edge from-layer="2671" from-port="1" to-layer="2672" to-port="0" />
 		<edge from-layer="2672" from-port="1" to-layer="2693" to-port="0" />
-		<edge from-layer="2672" from-port="1" to-layer="2693" to-port="1" />
 		<edge from-layer="2672" from-port="1" to-layer="2673" to-port="1" />
+		<edge from-layer="2672" from-port="1" to-layer="2693" to-port="1" />
 		<edge from-layer="2673" from-port="2" to-layer="2674" to-port="1" />
 		<edge from-layer="2674" from-port="2" to-layer="2700" to-port="0" />
 		<edge from-layer="2675" from-port="0" to-layer="2699" to-port="0" />
@@ -56658,9 +56772,9 @@
 		<edge from-layer="2684" from-port="2" to-layer="2685" to-port="1" />
 		<edge from-layer="2685" from-port="2" to-layer="2686" to-port="1" />
 		<edge from-layer="2686" from-port="2" to-layer="2687" to-port="1" />
-		<edge from-layer="2687" from-port="2" to-layer="3539" to-port="0" />
-		<edge from-layer="2687" from-port="2" to-layer="2697" to-port="0" />
 		<edge from-layer="2687" from-port="2" to-layer="2783" to-port="0" />
+		<edge from-layer="2687" from-port="2" to-layer="2697" to-port="0" />
+		<edge from-layer="2687" from-port="2" to-layer="3539" to-port="0" />
 		<edge from-layer="2688" from-port="0" to-layer="2696" to-port="0" />
 		<edge from-layer="2689" from-port="0" to-layer="2695" to-port="0" />
 		<edge from-layer="2690" from-port="2" to-layer="2691" to-port="0" />
@@ -56688,8 +56802,8 @@
 		<edge from-layer="2710" from-port="1" to-layer="2711" to-port="0" />
 		<edge from-layer="2711" from-port="1" to-layer="2712" to-port="1" />
 		<edge from-layer="2712" from-port="2" to-layer="2713" to-port="1" />
-		<edge from-layer="2713" from-port="2" to-layer="2732" to-port="0" />
 		<edge from-layer="2713" from-port="2" to-layer="2739" to-port="0" />
+		<edge from-layer="2713" from-port="2" to-layer="2732" to-port="0" />
 		<edge from-layer="2714" from-port="0" to-layer="2715" to-port="1" />
 		<edge from-layer="2715" from-port="2" to-layer="2722" to-port="0" />
 		<edge from-layer="2716" from-port="0" to-layer="2717" to-port="1" />
@@ -56700,13 +56814,13 @@
 		<edge from-layer="2721" from-port="2" to-layer="2722" to-port="3" />
 		<edge from-layer="2722" from-port="4" to-layer="2724" to-port="0" />
 		<edge from-layer="2723" from-port="0" to-layer="2724" to-port="1" />
-		<edge from-layer="2724" from-port="2" to-layer="2730" to-port="0" />
 		<edge from-layer="2724" from-port="2" to-layer="2726" to-port="0" />
 		<edge from-layer="2724" from-port="2" to-layer="2731" to-port="2" />
+		<edge from-layer="2724" from-port="2" to-layer="2730" to-port="0" />
 		<edge from-layer="2725" from-port="0" to-layer="2727" to-port="0" />
 		<edge from-layer="2726" from-port="1" to-layer="2727" to-port="1" />
-		<edge from-layer="2727" from-port="2" to-layer="2731" to-port="1" />
 		<edge from-layer="2727" from-port="2" to-layer="2729" to-port="0" />
+		<edge from-layer="2727" from-port="2" to-layer="2731" to-port="1" />
 		<edge from-layer="2728" from-port="0" to-layer="2729" to-port="1" />
 		<edge from-layer="2729" from-port="2" to-layer="2730" to-port="1" />
 		<edge from-layer="2730" from-port="2" to-layer="2731" to-port="0" />
@@ -56732,9 +56846,9 @@
 		<edge from-layer="2749" from-port="2" to-layer="2750" to-port="3" />
 		<edge from-layer="2750" from-port="4" to-layer="2752" to-port="0" />
 		<edge from-layer="2751" from-port="0" to-layer="2752" to-port="1" />
-		<edge from-layer="2752" from-port="2" to-layer="2754" to-port="0" />
 		<edge from-layer="2752" from-port="2" to-layer="2759" to-port="2" />
 		<edge from-layer="2752" from-port="2" to-layer="2758" to-port="0" />
+		<edge from-layer="2752" from-port="2" to-layer="2754" to-port="0" />
 		<edge from-layer="2753" from-port="0" to-layer="2755" to-port="0" />
 		<edge from-layer="2754" from-port="1" to-layer="2755" to-port="1" />
 		<edge from-layer="2755" from-port="2" to-layer="2759" to-port="1" />
@@ -56748,17 +56862,17 @@
 		<edge from-layer="2762" from-port="2" to-layer="2763" to-port="1" />
 		<edge from-layer="2763" from-port="2" to-layer="2764" to-port="1" />
 		<edge from-layer="2764" from-port="2" to-layer="2765" to-port="0" />
+		<edge from-layer="2765" from-port="1" to-layer="2776" to-port="1" />
+		<edge from-layer="2765" from-port="1" to-layer="2776" to-port="0" />
 		<edge from-layer="2765" from-port="1" to-layer="2769" to-port="0" />
 		<edge from-layer="2765" from-port="1" to-layer="2766" to-port="1" />
-		<edge from-layer="2765" from-port="1" to-layer="2776" to-port="0" />
-		<edge from-layer="2765" from-port="1" to-layer="2776" to-port="1" />
 		<edge from-layer="2766" from-port="2" to-layer="2767" to-port="0" />
 		<edge from-layer="2767" from-port="1" to-layer="2768" to-port="0" />
 		<edge from-layer="2768" from-port="1" to-layer="2772" to-port="0" />
 		<edge from-layer="2769" from-port="1" to-layer="2770" to-port="0" />
+		<edge from-layer="2770" from-port="1" to-layer="2771" to-port="1" />
 		<edge from-layer="2770" from-port="1" to-layer="2779" to-port="0" />
 		<edge from-layer="2770" from-port="1" to-layer="2779" to-port="1" />
-		<edge from-layer="2770" from-port="1" to-layer="2771" to-port="1" />
 		<edge from-layer="2771" from-port="2" to-layer="2772" to-port="1" />
 		<edge from-layer="2772" from-port="2" to-layer="2786" to-port="0" />
 		<edge from-layer="2773" from-port="0" to-layer="2785" to-port="0" />
@@ -56776,8 +56890,8 @@
 		<edge from-layer="2785" from-port="2" to-layer="2786" to-port="1" />
 		<edge from-layer="2786" from-port="2" to-layer="2787" to-port="1" />
 		<edge from-layer="2787" from-port="2" to-layer="2792" to-port="0" />
-		<edge from-layer="2787" from-port="2" to-layer="2797" to-port="0" />
 		<edge from-layer="2787" from-port="2" to-layer="2799" to-port="6" />
+		<edge from-layer="2787" from-port="2" to-layer="2797" to-port="0" />
 		<edge from-layer="2788" from-port="0" to-layer="2792" to-port="1" />
 		<edge from-layer="2789" from-port="0" to-layer="2792" to-port="2" />
 		<edge from-layer="2790" from-port="0" to-layer="2792" to-port="3" />
@@ -56799,10 +56913,10 @@
 		<edge from-layer="2806" from-port="1" to-layer="2808" to-port="0" />
 		<edge from-layer="2807" from-port="0" to-layer="2808" to-port="1" />
 		<edge from-layer="2808" from-port="2" to-layer="2809" to-port="1" />
-		<edge from-layer="2809" from-port="2" to-layer="2813" to-port="0" />
 		<edge from-layer="2809" from-port="2" to-layer="2820" to-port="0" />
-		<edge from-layer="2810" from-port="0" to-layer="2819" to-port="0" />
+		<edge from-layer="2809" from-port="2" to-layer="2813" to-port="0" />
 		<edge from-layer="2810" from-port="0" to-layer="2812" to-port="0" />
+		<edge from-layer="2810" from-port="0" to-layer="2819" to-port="0" />
 		<edge from-layer="2811" from-port="0" to-layer="2818" to-port="0" />
 		<edge from-layer="2811" from-port="0" to-layer="2817" to-port="0" />
 		<edge from-layer="2812" from-port="1" to-layer="2818" to-port="1" />
@@ -56827,10 +56941,10 @@
 		<edge from-layer="2831" from-port="2" to-layer="2832" to-port="1" />
 		<edge from-layer="2832" from-port="2" to-layer="2836" to-port="0" />
 		<edge from-layer="2832" from-port="2" to-layer="2843" to-port="0" />
-		<edge from-layer="2833" from-port="0" to-layer="2842" to-port="0" />
 		<edge from-layer="2833" from-port="0" to-layer="2835" to-port="0" />
-		<edge from-layer="2834" from-port="0" to-layer="2841" to-port="0" />
+		<edge from-layer="2833" from-port="0" to-layer="2842" to-port="0" />
 		<edge from-layer="2834" from-port="0" to-layer="2840" to-port="0" />
+		<edge from-layer="2834" from-port="0" to-layer="2841" to-port="0" />
 		<edge from-layer="2835" from-port="1" to-layer="2841" to-port="1" />
 		<edge from-layer="2836" from-port="1" to-layer="2837" to-port="0" />
 		<edge from-layer="2837" from-port="1" to-layer="2839" to-port="0" />
@@ -56853,8 +56967,8 @@
 		<edge from-layer="2854" from-port="2" to-layer="2855" to-port="1" />
 		<edge from-layer="2855" from-port="2" to-layer="2859" to-port="0" />
 		<edge from-layer="2855" from-port="2" to-layer="2866" to-port="0" />
-		<edge from-layer="2856" from-port="0" to-layer="2865" to-port="0" />
 		<edge from-layer="2856" from-port="0" to-layer="2858" to-port="0" />
+		<edge from-layer="2856" from-port="0" to-layer="2865" to-port="0" />
 		<edge from-layer="2857" from-port="0" to-layer="2863" to-port="0" />
 		<edge from-layer="2857" from-port="0" to-layer="2864" to-port="0" />
 		<edge from-layer="2858" from-port="1" to-layer="2864" to-port="1" />
@@ -56879,10 +56993,10 @@
 		<edge from-layer="2877" from-port="2" to-layer="2878" to-port="1" />
 		<edge from-layer="2878" from-port="2" to-layer="2889" to-port="0" />
 		<edge from-layer="2878" from-port="2" to-layer="2882" to-port="0" />
-		<edge from-layer="2879" from-port="0" to-layer="2881" to-port="0" />
 		<edge from-layer="2879" from-port="0" to-layer="2888" to-port="0" />
-		<edge from-layer="2880" from-port="0" to-layer="2886" to-port="0" />
+		<edge from-layer="2879" from-port="0" to-layer="2881" to-port="0" />
 		<edge from-layer="2880" from-port="0" to-layer="2887" to-port="0" />
+		<edge from-layer="2880" from-port="0" to-layer="2886" to-port="0" />
 		<edge from-layer="2881" from-port="1" to-layer="2887" to-port="1" />
 		<edge from-layer="2882" from-port="1" to-layer="2883" to-port="0" />
 		<edge from-layer="2883" from-port="1" to-layer="2885" to-port="0" />
@@ -56905,10 +57019,10 @@
 		<edge from-layer="2900" from-port="2" to-layer="2901" to-port="1" />
 		<edge from-layer="2901" from-port="2" to-layer="2912" to-port="0" />
 		<edge from-layer="2901" from-port="2" to-layer="2905" to-port="0" />
-		<edge from-layer="2902" from-port="0" to-layer="2911" to-port="0" />
 		<edge from-layer="2902" from-port="0" to-layer="2904" to-port="0" />
-		<edge from-layer="2903" from-port="0" to-layer="2910" to-port="0" />
+		<edge from-layer="2902" from-port="0" to-layer="2911" to-port="0" />
 		<edge from-layer="2903" from-port="0" to-layer="2909" to-port="0" />
+		<edge from-layer="2903" from-port="0" to-layer="2910" to-port="0" />
 		<edge from-layer="2904" from-port="1" to-layer="2910" to-port="1" />
 		<edge from-layer="2905" from-port="1" to-layer="2906" to-port="0" />
 		<edge from-layer="2906" from-port="1" to-layer="2908" to-port="0" />
@@ -56921,8 +57035,8 @@
 		<edge from-layer="2913" from-port="0" to-layer="2914" to-port="1" />
 		<edge from-layer="2914" from-port="2" to-layer="2916" to-port="0" />
 		<edge from-layer="2915" from-port="0" to-layer="2916" to-port="1" />
-		<edge from-layer="2916" from-port="2" to-layer="2927" to-port="0" />
 		<edge from-layer="2916" from-port="2" to-layer="2920" to-port="0" />
+		<edge from-layer="2916" from-port="2" to-layer="2927" to-port="0" />
 		<edge from-layer="2917" from-port="0" to-layer="2926" to-port="0" />
 		<edge from-layer="2917" from-port="0" to-layer="2919" to-port="0" />
 		<edge from-layer="2918" from-port="0" to-layer="2924" to-port="0" />
@@ -56935,38 +57049,38 @@
 		<edge from-layer="2924" from-port="2" to-layer="2925" to-port="2" />
 		<edge from-layer="2925" from-port="3" to-layer="2926" to-port="1" />
 		<edge from-layer="2926" from-port="2" to-layer="2927" to-port="1" />
-		<edge from-layer="2927" from-port="2" to-layer="2929" to-port="0" />
 		<edge from-layer="2927" from-port="2" to-layer="3449" to-port="0" />
+		<edge from-layer="2927" from-port="2" to-layer="2929" to-port="0" />
 		<edge from-layer="2928" from-port="0" to-layer="2929" to-port="1" />
 		<edge from-layer="2929" from-port="2" to-layer="2930" to-port="0" />
 		<edge from-layer="2930" from-port="3" to-layer="2931" to-port="0" />
-		<edge from-layer="2931" from-port="1" to-layer="2990" to-port="1" />
-		<edge from-layer="2931" from-port="1" to-layer="2999" to-port="0" />
-		<edge from-layer="2931" from-port="1" to-layer="3409" to-port="0" />
-		<edge from-layer="2931" from-port="1" to-layer="3419" to-port="0" />
-		<edge from-layer="2931" from-port="1" to-layer="3421" to-port="2" />
 		<edge from-layer="2931" from-port="1" to-layer="3424" to-port="1" />
-		<edge from-layer="2931" from-port="1" to-layer="3426" to-port="0" />
 		<edge from-layer="2931" from-port="1" to-layer="2933" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="3419" to-port="0" />
 		<edge from-layer="2931" from-port="1" to-layer="2942" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="3409" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="3421" to-port="2" />
+		<edge from-layer="2931" from-port="1" to-layer="3426" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="2999" to-port="0" />
+		<edge from-layer="2931" from-port="1" to-layer="2990" to-port="1" />
 		<edge from-layer="2932" from-port="0" to-layer="2939" to-port="0" />
 		<edge from-layer="2933" from-port="1" to-layer="2936" to-port="0" />
 		<edge from-layer="2934" from-port="0" to-layer="2936" to-port="1" />
 		<edge from-layer="2935" from-port="0" to-layer="2936" to-port="2" />
-		<edge from-layer="2936" from-port="3" to-layer="2937" to-port="0" />
 		<edge from-layer="2936" from-port="3" to-layer="3399" to-port="0" />
+		<edge from-layer="2936" from-port="3" to-layer="2937" to-port="0" />
 		<edge from-layer="2937" from-port="1" to-layer="2939" to-port="1" />
 		<edge from-layer="2938" from-port="0" to-layer="2939" to-port="2" />
 		<edge from-layer="2939" from-port="3" to-layer="2941" to-port="0" />
 		<edge from-layer="2940" from-port="0" to-layer="2941" to-port="1" />
 		<edge from-layer="2941" from-port="2" to-layer="2943" to-port="0" />
-		<edge from-layer="2941" from-port="2" to-layer="3000" to-port="0" />
 		<edge from-layer="2941" from-port="2" to-layer="2950" to-port="0" />
+		<edge from-layer="2941" from-port="2" to-layer="3000" to-port="0" />
 		<edge from-layer="2942" from-port="1" to-layer="2943" to-port="1" />
-		<edge from-layer="2943" from-port="2" to-layer="2945" to-port="0" />
-		<edge from-layer="2943" from-port="2" to-layer="2964" to-port="1" />
-		<edge from-layer="2943" from-port="2" to-layer="2951" to-port="0" />
 		<edge from-layer="2943" from-port="2" to-layer="2984" to-port="1" />
+		<edge from-layer="2943" from-port="2" to-layer="2951" to-port="0" />
+		<edge from-layer="2943" from-port="2" to-layer="2964" to-port="1" />
+		<edge from-layer="2943" from-port="2" to-layer="2945" to-port="0" />
 		<edge from-layer="2944" from-port="0" to-layer="2945" to-port="1" />
 		<edge from-layer="2945" from-port="2" to-layer="2952" to-port="0" />
 		<edge from-layer="2946" from-port="0" to-layer="2950" to-port="1" />
@@ -56983,8 +57097,8 @@
 		<edge from-layer="2956" from-port="0" to-layer="2957" to-port="2" />
 		<edge from-layer="2957" from-port="3" to-layer="2959" to-port="0" />
 		<edge from-layer="2958" from-port="0" to-layer="2959" to-port="1" />
-		<edge from-layer="2959" from-port="2" to-layer="2960" to-port="0" />
 		<edge from-layer="2959" from-port="2" to-layer="2962" to-port="0" />
+		<edge from-layer="2959" from-port="2" to-layer="2960" to-port="0" />
 		<edge from-layer="2960" from-port="1" to-layer="2968" to-port="0" />
 		<edge from-layer="2961" from-port="0" to-layer="2967" to-port="0" />
 		<edge from-layer="2962" from-port="1" to-layer="2965" to-port="0" />
@@ -57025,8 +57139,8 @@
 		<edge from-layer="2994" from-port="2" to-layer="2996" to-port="0" />
 		<edge from-layer="2995" from-port="0" to-layer="2997" to-port="0" />
 		<edge from-layer="2996" from-port="1" to-layer="2997" to-port="1" />
-		<edge from-layer="2997" from-port="2" to-layer="3003" to-port="0" />
 		<edge from-layer="2997" from-port="2" to-layer="3199" to-port="0" />
+		<edge from-layer="2997" from-port="2" to-layer="3003" to-port="0" />
 		<edge from-layer="2998" from-port="0" to-layer="2999" to-port="1" />
 		<edge from-layer="2999" from-port="2" to-layer="3000" to-port="1" />
 		<edge from-layer="3000" from-port="2" to-layer="3198" to-port="1" />
@@ -57055,8 +57169,8 @@
 		<edge from-layer="3021" from-port="2" to-layer="3022" to-port="0" />
 		<edge from-layer="3022" from-port="1" to-layer="3024" to-port="0" />
 		<edge from-layer="3023" from-port="0" to-layer="3024" to-port="1" />
-		<edge from-layer="3024" from-port="3" to-layer="3026" to-port="2" />
 		<edge from-layer="3024" from-port="2" to-layer="3026" to-port="1" />
+		<edge from-layer="3024" from-port="3" to-layer="3026" to-port="2" />
 		<edge from-layer="3025" from-port="0" to-layer="3026" to-port="3" />
 		<edge from-layer="3026" from-port="4" to-layer="3031" to-port="0" />
 		<edge from-layer="3027" from-port="0" to-layer="3031" to-port="1" />
@@ -57084,8 +57198,8 @@
 		<edge from-layer="3048" from-port="2" to-layer="3049" to-port="0" />
 		<edge from-layer="3049" from-port="1" to-layer="3051" to-port="0" />
 		<edge from-layer="3050" from-port="0" to-layer="3051" to-port="1" />
-		<edge from-layer="3051" from-port="2" to-layer="3053" to-port="1" />
 		<edge from-layer="3051" from-port="3" to-layer="3053" to-port="2" />
+		<edge from-layer="3051" from-port="2" to-layer="3053" to-port="1" />
 		<edge from-layer="3052" from-port="0" to-layer="3053" to-port="3" />
 		<edge from-layer="3053" from-port="4" to-layer="3058" to-port="0" />
 		<edge from-layer="3054" from-port="0" to-layer="3058" to-port="1" />
@@ -57093,8 +57207,8 @@
 		<edge from-layer="3056" from-port="0" to-layer="3058" to-port="3" />
 		<edge from-layer="3057" from-port="0" to-layer="3058" to-port="4" />
 		<edge from-layer="3058" from-port="5" to-layer="3059" to-port="1" />
-		<edge from-layer="3059" from-port="2" to-layer="3086" to-port="0" />
 		<edge from-layer="3059" from-port="2" to-layer="3080" to-port="0" />
+		<edge from-layer="3059" from-port="2" to-layer="3086" to-port="0" />
 		<edge from-layer="3060" from-port="0" to-layer="3064" to-port="0" />
 		<edge from-layer="3061" from-port="0" to-layer="3063" to-port="0" />
 		<edge from-layer="3062" from-port="0" to-layer="3063" to-port="1" />
@@ -57142,8 +57256,8 @@
 		<edge from-layer="3102" from-port="2" to-layer="3103" to-port="0" />
 		<edge from-layer="3103" from-port="1" to-layer="3105" to-port="0" />
 		<edge from-layer="3104" from-port="0" to-layer="3105" to-port="1" />
-		<edge from-layer="3105" from-port="2" to-layer="3107" to-port="1" />
 		<edge from-layer="3105" from-port="3" to-layer="3107" to-port="2" />
+		<edge from-layer="3105" from-port="2" to-layer="3107" to-port="1" />
 		<edge from-layer="3106" from-port="0" to-layer="3107" to-port="3" />
 		<edge from-layer="3107" from-port="4" to-layer="3112" to-port="0" />
 		<edge from-layer="3108" from-port="0" to-layer="3112" to-port="1" />
@@ -57171,8 +57285,8 @@
 		<edge from-layer="3129" from-port="2" to-layer="3130" to-port="0" />
 		<edge from-layer="3130" from-port="1" to-layer="3132" to-port="0" />
 		<edge from-layer="3131" from-port="0" to-layer="3132" to-port="1" />
-		<edge from-layer="3132" from-port="3" to-layer="3134" to-port="2" />
 		<edge from-layer="3132" from-port="2" to-layer="3134" to-port="1" />
+		<edge from-layer="3132" from-port="3" to-layer="3134" to-port="2" />
 		<edge from-layer="3133" from-port="0" to-layer="3134" to-port="3" />
 		<edge from-layer="3134" from-port="4" to-layer="3139" to-port="0" />
 		<edge from-layer="3135" from-port="0" to-layer="3139" to-port="1" />
@@ -57200,8 +57314,8 @@
 		<edge from-layer="3156" from-port="2" to-layer="3157" to-port="0" />
 		<edge from-layer="3157" from-port="1" to-layer="3159" to-port="0" />
 		<edge from-layer="3158" from-port="0" to-layer="3159" to-port="1" />
-		<edge from-layer="3159" from-port="3" to-layer="3161" to-port="2" />
 		<edge from-layer="3159" from-port="2" to-layer="3161" to-port="1" />
+		<edge from-layer="3159" from-port="3" to-layer="3161" to-port="2" />
 		<edge from-layer="3160" from-port="0" to-layer="3161" to-port="3" />
 		<edge from-layer="3161" from-port="4" to-layer="3166" to-port="0" />
 		<edge from-layer="3162" from-port="0" to-layer="3166" to-port="1" />
@@ -57241,15 +57355,15 @@
 		<edge from-layer="3194" from-port="2" to-layer="3404" to-port="1" />
 		<edge from-layer="3194" from-port="2" to-layer="3196" to-port="0" />
 		<edge from-layer="3195" from-port="0" to-layer="3196" to-port="1" />
-		<edge from-layer="3196" from-port="2" to-layer="3394" to-port="0" />
 		<edge from-layer="3196" from-port="2" to-layer="3397" to-port="0" />
 		<edge from-layer="3196" from-port="2" to-layer="3422" to-port="0" />
+		<edge from-layer="3196" from-port="2" to-layer="3394" to-port="0" />
 		<edge from-layer="3197" from-port="0" to-layer="3198" to-port="0" />
 		<edge from-layer="3198" from-port="2" to-layer="3199" to-port="1" />
 		<edge from-layer="3199" from-port="2" to-layer="3201" to-port="0" />
 		<edge from-layer="3200" from-port="0" to-layer="3201" to-port="1" />
-		<edge from-layer="3201" from-port="2" to-layer="3222" to-port="0" />
 		<edge from-layer="3201" from-port="2" to-layer="3228" to-port="0" />
+		<edge from-layer="3201" from-port="2" to-layer="3222" to-port="0" />
 		<edge from-layer="3202" from-port="0" to-layer="3206" to-port="0" />
 		<edge from-layer="3203" from-port="0" to-layer="3205" to-port="0" />
 		<edge from-layer="3204" from-port="0" to-layer="3205" to-port="1" />
@@ -57277,8 +57391,8 @@
 		<edge from-layer="3225" from-port="0" to-layer="3227" to-port="3" />
 		<edge from-layer="3226" from-port="0" to-layer="3227" to-port="4" />
 		<edge from-layer="3227" from-port="5" to-layer="3228" to-port="1" />
-		<edge from-layer="3228" from-port="2" to-layer="3255" to-port="0" />
 		<edge from-layer="3228" from-port="2" to-layer="3249" to-port="0" />
+		<edge from-layer="3228" from-port="2" to-layer="3255" to-port="0" />
 		<edge from-layer="3229" from-port="0" to-layer="3233" to-port="0" />
 		<edge from-layer="3230" from-port="0" to-layer="3232" to-port="0" />
 		<edge from-layer="3231" from-port="0" to-layer="3232" to-port="1" />
@@ -57306,8 +57420,8 @@
 		<edge from-layer="3252" from-port="0" to-layer="3254" to-port="3" />
 		<edge from-layer="3253" from-port="0" to-layer="3254" to-port="4" />
 		<edge from-layer="3254" from-port="5" to-layer="3255" to-port="1" />
-		<edge from-layer="3255" from-port="2" to-layer="3282" to-port="0" />
 		<edge from-layer="3255" from-port="2" to-layer="3276" to-port="0" />
+		<edge from-layer="3255" from-port="2" to-layer="3282" to-port="0" />
 		<edge from-layer="3256" from-port="0" to-layer="3260" to-port="0" />
 		<edge from-layer="3257" from-port="0" to-layer="3259" to-port="0" />
 		<edge from-layer="3258" from-port="0" to-layer="3259" to-port="1" />
@@ -57335,8 +57449,8 @@
 		<edge from-layer="3279" from-port="0" to-layer="3281" to-port="3" />
 		<edge from-layer="3280" from-port="0" to-layer="3281" to-port="4" />
 		<edge from-layer="3281" from-port="5" to-layer="3282" to-port="1" />
-		<edge from-layer="3282" from-port="2" to-layer="3303" to-port="0" />
 		<edge from-layer="3282" from-port="2" to-layer="3309" to-port="0" />
+		<edge from-layer="3282" from-port="2" to-layer="3303" to-port="0" />
 		<edge from-layer="3283" from-port="0" to-layer="3287" to-port="0" />
 		<edge from-layer="3284" from-port="0" to-layer="3286" to-port="0" />
 		<edge from-layer="3285" from-port="0" to-layer="3286" to-port="1" />
@@ -57364,8 +57478,8 @@
 		<edge from-layer="3306" from-port="0" to-layer="3308" to-port="3" />
 		<edge from-layer="3307" from-port="0" to-layer="3308" to-port="4" />
 		<edge from-layer="3308" from-port="5" to-layer="3309" to-port="1" />
-		<edge from-layer="3309" from-port="2" to-layer="3330" to-port="0" />
 		<edge from-layer="3309" from-port="2" to-layer="3336" to-port="0" />
+		<edge from-layer="3309" from-port="2" to-layer="3330" to-port="0" />
 		<edge from-layer="3310" from-port="0" to-layer="3314" to-port="0" />
 		<edge from-layer="3311" from-port="0" to-layer="3313" to-port="0" />
 		<edge from-layer="3312" from-port="0" to-layer="3313" to-port="1" />
@@ -57455,17 +57569,17 @@
 		<edge from-layer="3391" from-port="1" to-layer="3414" to-port="1" />
 		<edge from-layer="3391" from-port="1" to-layer="3393" to-port="0" />
 		<edge from-layer="3392" from-port="0" to-layer="3393" to-port="1" />
-		<edge from-layer="3393" from-port="2" to-layer="3394" to-port="1" />
 		<edge from-layer="3393" from-port="2" to-layer="3421" to-port="0" />
+		<edge from-layer="3393" from-port="2" to-layer="3394" to-port="1" />
 		<edge from-layer="3393" from-port="2" to-layer="3397" to-port="1" />
 		<edge from-layer="3394" from-port="2" to-layer="3395" to-port="1" />
 		<edge from-layer="3395" from-port="2" to-layer="3396" to-port="0" />
 		<edge from-layer="3396" from-port="1" to-layer="3425" to-port="0" />
 		<edge from-layer="3397" from-port="2" to-layer="3423" to-port="0" />
 		<edge from-layer="3398" from-port="0" to-layer="3399" to-port="1" />
+		<edge from-layer="3399" from-port="2" to-layer="3410" to-port="0" />
 		<edge from-layer="3399" from-port="2" to-layer="3400" to-port="0" />
 		<edge from-layer="3399" from-port="2" to-layer="3402" to-port="0" />
-		<edge from-layer="3399" from-port="2" to-layer="3410" to-port="0" />
 		<edge from-layer="3399" from-port="2" to-layer="3412" to-port="0" />
 		<edge from-layer="3400" from-port="1" to-layer="3408" to-port="0" />
 		<edge from-layer="3401" from-port="0" to-layer="3407" to-port="0" />
@@ -57487,22 +57601,22 @@
 		<edge from-layer="3416" from-port="1" to-layer="3417" to-port="1" />
 		<edge from-layer="3417" from-port="2" to-layer="3418" to-port="1" />
 		<edge from-layer="3418" from-port="2" to-layer="3419" to-port="1" />
-		<edge from-layer="3419" from-port="2" to-layer="3420" to-port="1" />
 		<edge from-layer="3419" from-port="2" to-layer="3421" to-port="1" />
+		<edge from-layer="3419" from-port="2" to-layer="3420" to-port="1" />
 		<edge from-layer="3420" from-port="2" to-layer="3423" to-port="1" />
 		<edge from-layer="3421" from-port="3" to-layer="3422" to-port="2" />
 		<edge from-layer="3422" from-port="3" to-layer="3423" to-port="2" />
 		<edge from-layer="3423" from-port="3" to-layer="3424" to-port="0" />
 		<edge from-layer="3424" from-port="2" to-layer="3425" to-port="1" />
 		<edge from-layer="3425" from-port="2" to-layer="3426" to-port="1" />
-		<edge from-layer="3426" from-port="2" to-layer="3685" to-port="0" />
+		<edge from-layer="3426" from-port="2" to-layer="3692" to-port="0" />
 		<edge from-layer="3426" from-port="2" to-layer="3427" to-port="0" />
-		<edge from-layer="3427" from-port="1" to-layer="3429" to-port="0" />
-		<edge from-layer="3427" from-port="1" to-layer="3441" to-port="1" />
-		<edge from-layer="3427" from-port="1" to-layer="3462" to-port="0" />
-		<edge from-layer="3427" from-port="1" to-layer="3545" to-port="0" />
-		<edge from-layer="3427" from-port="1" to-layer="3547" to-port="0" />
 		<edge from-layer="3427" from-port="1" to-layer="3433" to-port="1" />
+		<edge from-layer="3427" from-port="1" to-layer="3545" to-port="0" />
+		<edge from-layer="3427" from-port="1" to-layer="3462" to-port="0" />
+		<edge from-layer="3427" from-port="1" to-layer="3547" to-port="0" />
+		<edge from-layer="3427" from-port="1" to-layer="3441" to-port="1" />
+		<edge from-layer="3427" from-port="1" to-layer="3429" to-port="0" />
 		<edge from-layer="3428" from-port="0" to-layer="3429" to-port="1" />
 		<edge from-layer="3429" from-port="2" to-layer="3555" to-port="0" />
 		<edge from-layer="3430" from-port="0" to-layer="3435" to-port="0" />
@@ -57558,9 +57672,9 @@
 		<edge from-layer="3477" from-port="2" to-layer="3478" to-port="3" />
 		<edge from-layer="3478" from-port="4" to-layer="3480" to-port="0" />
 		<edge from-layer="3479" from-port="0" to-layer="3480" to-port="1" />
-		<edge from-layer="3480" from-port="2" to-layer="3482" to-port="0" />
 		<edge from-layer="3480" from-port="2" to-layer="3487" to-port="2" />
 		<edge from-layer="3480" from-port="2" to-layer="3486" to-port="0" />
+		<edge from-layer="3480" from-port="2" to-layer="3482" to-port="0" />
 		<edge from-layer="3481" from-port="0" to-layer="3483" to-port="0" />
 		<edge from-layer="3482" from-port="1" to-layer="3483" to-port="1" />
 		<edge from-layer="3483" from-port="2" to-layer="3487" to-port="1" />
@@ -57570,8 +57684,8 @@
 		<edge from-layer="3486" from-port="2" to-layer="3487" to-port="0" />
 		<edge from-layer="3487" from-port="3" to-layer="3488" to-port="1" />
 		<edge from-layer="3488" from-port="2" to-layer="3489" to-port="1" />
-		<edge from-layer="3489" from-port="2" to-layer="3520" to-port="0" />
 		<edge from-layer="3489" from-port="2" to-layer="3518" to-port="1" />
+		<edge from-layer="3489" from-port="2" to-layer="3520" to-port="0" />
 		<edge from-layer="3490" from-port="2" to-layer="3519" to-port="0" />
 		<edge from-layer="3491" from-port="1" to-layer="3492" to-port="0" />
 		<edge from-layer="3492" from-port="1" to-layer="3497" to-port="0" />
@@ -57590,9 +57704,9 @@
 		<edge from-layer="3505" from-port="2" to-layer="3506" to-port="3" />
 		<edge from-layer="3506" from-port="4" to-layer="3508" to-port="0" />
 		<edge from-layer="3507" from-port="0" to-layer="3508" to-port="1" />
-		<edge from-layer="3508" from-port="2" to-layer="3510" to-port="0" />
-		<edge from-layer="3508" from-port="2" to-layer="3515" to-port="2" />
 		<edge from-layer="3508" from-port="2" to-layer="3514" to-port="0" />
+		<edge from-layer="3508" from-port="2" to-layer="3515" to-port="2" />
+		<edge from-layer="3508" from-port="2" to-layer="3510" to-port="0" />
 		<edge from-layer="3509" from-port="0" to-layer="3511" to-port="0" />
 		<edge from-layer="3510" from-port="1" to-layer="3511" to-port="1" />
 		<edge from-layer="3511" from-port="2" to-layer="3513" to-port="0" />
@@ -57606,17 +57720,17 @@
 		<edge from-layer="3518" from-port="2" to-layer="3519" to-port="1" />
 		<edge from-layer="3519" from-port="2" to-layer="3520" to-port="1" />
 		<edge from-layer="3520" from-port="2" to-layer="3521" to-port="0" />
-		<edge from-layer="3521" from-port="1" to-layer="3525" to-port="0" />
-		<edge from-layer="3521" from-port="1" to-layer="3522" to-port="1" />
 		<edge from-layer="3521" from-port="1" to-layer="3532" to-port="1" />
 		<edge from-layer="3521" from-port="1" to-layer="3532" to-port="0" />
+		<edge from-layer="3521" from-port="1" to-layer="3525" to-port="0" />
+		<edge from-layer="3521" from-port="1" to-layer="3522" to-port="1" />
 		<edge from-layer="3522" from-port="2" to-layer="3523" to-port="0" />
 		<edge from-layer="3523" from-port="1" to-layer="3524" to-port="0" />
 		<edge from-layer="3524" from-port="1" to-layer="3528" to-port="0" />
 		<edge from-layer="3525" from-port="1" to-layer="3526" to-port="0" />
 		<edge from-layer="3526" from-port="1" to-layer="3535" to-port="1" />
-		<edge from-layer="3526" from-port="1" to-layer="3535" to-port="0" />
 		<edge from-layer="3526" from-port="1" to-layer="3527" to-port="1" />
+		<edge from-layer="3526" from-port="1" to-layer="3535" to-port="0" />
 		<edge from-layer="3527" from-port="2" to-layer="3528" to-port="1" />
 		<edge from-layer="3528" from-port="2" to-layer="3542" to-port="0" />
 		<edge from-layer="3529" from-port="0" to-layer="3541" to-port="0" />
@@ -57683,8 +57797,8 @@
 		<edge from-layer="3587" from-port="2" to-layer="3588" to-port="1" />
 		<edge from-layer="3588" from-port="2" to-layer="3592" to-port="0" />
 		<edge from-layer="3588" from-port="2" to-layer="3599" to-port="0" />
-		<edge from-layer="3589" from-port="0" to-layer="3598" to-port="0" />
 		<edge from-layer="3589" from-port="0" to-layer="3591" to-port="0" />
+		<edge from-layer="3589" from-port="0" to-layer="3598" to-port="0" />
 		<edge from-layer="3590" from-port="0" to-layer="3596" to-port="0" />
 		<edge from-layer="3590" from-port="0" to-layer="3597" to-port="0" />
 		<edge from-layer="3591" from-port="1" to-layer="3597" to-port="1" />
@@ -57707,12 +57821,12 @@
 		<edge from-layer="3608" from-port="1" to-layer="3610" to-port="0" />
 		<edge from-layer="3609" from-port="0" to-layer="3610" to-port="1" />
 		<edge from-layer="3610" from-port="2" to-layer="3611" to-port="1" />
-		<edge from-layer="3611" from-port="2" to-layer="3622" to-port="0" />
 		<edge from-layer="3611" from-port="2" to-layer="3615" to-port="0" />
+		<edge from-layer="3611" from-port="2" to-layer="3622" to-port="0" />
 		<edge from-layer="3612" from-port="0" to-layer="3621" to-port="0" />
 		<edge from-layer="3612" from-port="0" to-layer="3614" to-port="0" />
-		<edge from-layer="3613" from-port="0" to-layer="3619" to-port="0" />
 		<edge from-layer="3613" from-port="0" to-layer="3620" to-port="0" />
+		<edge from-layer="3613" from-port="0" to-layer="3619" to-port="0" />
 		<edge from-layer="3614" from-port="1" to-layer="3620" to-port="1" />
 		<edge from-layer="3615" from-port="1" to-layer="3616" to-port="0" />
 		<edge from-layer="3616" from-port="1" to-layer="3618" to-port="0" />
@@ -57735,10 +57849,10 @@
 		<edge from-layer="3633" from-port="2" to-layer="3634" to-port="1" />
 		<edge from-layer="3634" from-port="2" to-layer="3638" to-port="0" />
 		<edge from-layer="3634" from-port="2" to-layer="3645" to-port="0" />
-		<edge from-layer="3635" from-port="0" to-layer="3644" to-port="0" />
 		<edge from-layer="3635" from-port="0" to-layer="3637" to-port="0" />
-		<edge from-layer="3636" from-port="0" to-layer="3642" to-port="0" />
+		<edge from-layer="3635" from-port="0" to-layer="3644" to-port="0" />
 		<edge from-layer="3636" from-port="0" to-layer="3643" to-port="0" />
+		<edge from-layer="3636" from-port="0" to-layer="3642" to-port="0" />
 		<edge from-layer="3637" from-port="1" to-layer="3643" to-port="1" />
 		<edge from-layer="3638" from-port="1" to-layer="3639" to-port="0" />
 		<edge from-layer="3639" from-port="1" to-layer="3641" to-port="0" />
@@ -57792,7 +57906,15 @@
 		<edge from-layer="3681" from-port="3" to-layer="3682" to-port="1" />
 		<edge from-layer="3682" from-port="2" to-layer="3683" to-port="1" />
 		<edge from-layer="3683" from-port="2" to-layer="3684" to-port="0" />
-		<edge from-layer="3684" from-port="1" to-layer="3686" to-port="0" />
+		<edge from-layer="3684" from-port="1" to-layer="3694" to-port="0" />
+		<edge from-layer="3685" from-port="0" to-layer="3689" to-port="1" />
+		<edge from-layer="3686" from-port="0" to-layer="3689" to-port="2" />
+		<edge from-layer="3687" from-port="0" to-layer="3689" to-port="3" />
+		<edge from-layer="3688" from-port="0" to-layer="3689" to-port="4" />
+		<edge from-layer="3689" from-port="5" to-layer="3691" to-port="0" />
+		<edge from-layer="3690" from-port="0" to-layer="3691" to-port="1" />
+		<edge from-layer="3691" from-port="2" to-layer="3692" to-port="1" />
+		<edge from-layer="3692" from-port="2" to-layer="3693" to-port="0" />
 	</edges>
 	<rt_info>
 		<info name="OpenVINO Runtime" value="2026.5.1-23908-ab249a03430-releases/2026/5.1" />
@@ -57817,7 +57939,7 @@
 				<advanced_parameters value="{'overflow_fix': 'enable', 'quantize_outputs': False, 'inplace_statistics': True, 'disable_channel_alignment': True, 'disable_bias_correction': False, 'batchwise_statistics': None, 'activations_quantization_params': None, 'weights_quantization_params': None, 'quantizer_propagation_rule': '3', 'activations_range_estimator_params': {'min': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}, 'max': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}}, 'weights_range_estimator_params': {'min': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}, 'max': {'statistics_type': None, 'aggregator_type': None, 'clipping_value': None, 'quantile_outlier_prob': 0.0001}}, 'bias_correction_params': {'apply_for_all_nodes': False, 'threshold': None}, 'smooth_quant_alphas': {'convolution': -1, 'matmul': 0.95}, 'smooth_quant_alpha': None, 'backend_params': {}}" />
 				<fast_bias_correction value="True" />
 				<ignored_scope>
-					<patterns value="['^(?!/refinement/kernel/unet/|/rematch/body/|/fusion/body/|/confidence/body/).*']" />
+					<patterns value="['^(?!/refinement/kernel/unet/|/rematch/body/|/fusion(_enlarged)?/body/|/confidence(_enlarged)?/body/).*']" />
 				</ignored_scope>
 				<model_type value="None" />
 				<preset value="mixed" />
