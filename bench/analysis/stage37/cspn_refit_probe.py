@@ -146,7 +146,8 @@ def main(argv: list[str] | None = None) -> int:
     for p in kernel.parameters():
         p.requires_grad_(True)
     sets = held_out_inputs(args.cache)
-    log: dict = {"steps": args.steps, "lr": args.lr, "truncate": args.truncate, "scores": {"shipped": evaluate(net, sets)}}
+    log: dict = {"steps": args.steps, "lr": args.lr, "truncate": args.truncate,
+                 "scores": {"shipped": evaluate(net, sets)}}
     cache = torch.load(args.cache / "c_train.pt")
     cache.update(torch.load(args.cache / "c_train_init.pt"))
     cache["ds"], cache["sv"] = torch.load(args.cache / "c_train_sgbm.pt")

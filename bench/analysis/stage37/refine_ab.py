@@ -54,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="also this many held-out sharp photo pairs with thin see-through structures in each "
                          "(seeds --first ..; stage 37b)")
     ap.add_argument("--max-memory", type=int, default=EngineConfig.default("max_memory"),
-                    help="the engines' budget (MB; the process's resident memory, the generated pairs included, counts)")
+                    help="the engines' budget (MB; the process's resident memory counts, the generated pairs too)")
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
     sets = {k: (v if k == "motorcycle" else v[args.first:]) for k, v in probe_sets(args.last, 1e9).items()}
