@@ -107,8 +107,9 @@ class DSMConfig:
         confidence_occlusion: the confidence stage also reads the occlusion margin of the refined disparity
             (:func:`models.confidence.occlusion_margin`; stage 27b).
         enlarged_stages: the refine graph of enlarged runs (``contract.REFINE_ENLARGED``) has a fusion and a confidence
-            stage of its own (the same shapes), so the scale-1 ones can be fit for the input's own scale (stage 37f:
-            with thin structures and a ranking term) while enlarged runs keep theirs. Needs both stages.
+            stage of its own (the same shapes), so the scale-1 ones can be fit for the input's own scale while enlarged
+            runs keep theirs (the default's since stage 37h: a scale-1 confidence fit with a ranking term). Needs
+            both stages.
         occlusion_refill: after the re-match stage, the disparity is checked against SGBM's right-view disparity
             and the pixels it contradicts are refilled (:mod:`models.occlusion`, stage 30b); the refine graph then
             also takes ``contract.SGBM_RIGHT`` and ``SGBM_RIGHT_VALID``. Needs the fusion stage.

@@ -80,7 +80,7 @@ class DSMNet(nn.Module):
         self.fusion = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.fusion_width else None
         self.confidence = (ConfidenceStage(cfg.confidence_width, cfg.confidence_occlusion) if cfg.confidence_width
                            else None)
-        # the fusion and confidence of enlarged runs' refine graph, where they differ from the scale-1 ones (stage 37f)
+        # the fusion and confidence of enlarged runs' refine graph, where they differ from the scale-1 ones (stage 37h)
         self.fusion_enlarged = FusionStage(cfg.fusion_width, cfg.fusion_zncc) if cfg.enlarged_stages else None
         self.confidence_enlarged = (ConfidenceStage(cfg.confidence_width, cfg.confidence_occlusion)
                                     if cfg.enlarged_stages else None)
@@ -181,7 +181,7 @@ class DSMNet(nn.Module):
         """:meth:`refine` and, with the confidence stage, its logit of "|refined - truth| <= 2 px" (B, 1, H, W),
         computed on the refilled disparity; (refined, None) without it. ``enlarged``: the refine stages of enlarged
         runs (``contract.REFINE_ENLARGED``): without the re-match stage (stage 36), and with the model's fusion and
-        confidence stages for enlarged runs where it has them (``enlarged_stages``, stage 37f)."""
+        confidence stages for enlarged runs where it has them (``enlarged_stages``, stage 37h)."""
         if self.refine_needs_right and right is None:
             raise ValueError("select_windows and the fine, fusion and re-match stages need the right image in the "
                              "refine stage")
