@@ -84,8 +84,10 @@ def padded_tensor(image: np.ndarray) -> torch.Tensor:
     return F.pad(t, (0, (-w) % 32, 0, (-h) % 32), mode="replicate")
 
 
-def train_cache(model, n: int, seed: int) -> dict[str, torch.Tensor]:
-    ds = make_train_set(train_config(RECIPE, seed_offset=seed))
+def train_cache(model, n: int, seed: int, **overrides) -> dict[str, torch.Tensor]:
+    """``n`` crops of stage 15's mix from data seed ``seed`` (``overrides``: further TrainConfig fields of the mix,
+    e.g. ``photo_thin_prob``) with the frozen model's maps."""
+    ds = make_train_set(train_config(RECIPE, seed_offset=seed, **overrides))
     buf: dict[str, list] = {k: [] for k in ("left", "right", "dcspn", "m", "drem", "gt", "valid", "noc")}
     t0 = time.time()
     for i0 in range(0, n, 4):

@@ -27,7 +27,6 @@ from bench.analysis.stage25.sgbm_fusion_probe import with_sgbm  # noqa: E402
 from dsm_data.photo.thin import ThinConfig  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from models.dataset import photo_val_batch, sharp_photo_config  # noqa: E402
-from models.recipe import train_config  # noqa: E402
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -49,9 +48,7 @@ def main(argv: list[str] | None = None) -> int:
                           valid=b["valid"].bool(), noc=b["noc"].bool()))
     held["thin"] = items
     torch.save(held, args.out / "c_eval.pt")
-    # the same mix with thin structures in every photo pair
-    cf.train_config = lambda recipe, seed_offset: train_config(recipe, seed_offset=seed_offset, photo_thin_prob=1.0)
-    new = cf.train_cache(model, args.train, args.seed)
+    new = cf.train_cache(model, args.train, args.seed, photo_thin_prob=1.0)  # thin structures in every photo pair
     t0 = time.time()
     sg = [with_sgbm(new["left"][i:i + 1], new["right"][i:i + 1], new["dcspn"][i:i + 1]) for i in range(args.train)]
     print(f"SGBM on {args.train} crops: {time.time() - t0:.0f} s", flush=True)
