@@ -74,10 +74,17 @@ class ConfidenceStage(nn.Module):
         self.head = zero_head(width, INITIAL_BIAS)
 
     def forward(self, left_norm, right_norm, final, network, sgbm, sgbm_valid, fusion_logit, matchability):
-        """Args: left_norm, right_norm (B, 3, H, W) normalised images; final (B, 1, H, W) px, the disparity the model
+        """Args: see :meth:`inputs`. Returns the logit (B, 1, H, W) of "|final - truth| <= TAU_PX", in fp32."""
+        x = self.inputs(left_norm, right_norm, final, network, sgbm, sgbm_valid, fusion_logit, matchability)
+        with torch.autocast(device_type=final.device.type, enabled=False):
+            return self.head(self.body(x))
+
+    def inputs(self, left_norm, right_norm, final, network, sgbm, sgbm_valid, fusion_logit, matchability):
+        """The CNN's input maps, concatenated (B, INPUTS [+ 1 with ``occlusion``], H, W), fp32.
+
+        Args: left_norm, right_norm (B, 3, H, W) normalised images; final (B, 1, H, W) px, the disparity the model
         gives; network, sgbm (B, 1, H, W) px, the two candidates the fusion chose between; sgbm_valid (B, 1, H, W) 0/1;
-        fusion_logit (B, 1, H, W), positive where SGBM's value was taken; matchability (B, 1, H, W) nats.
-        Returns the logit (B, 1, H, W) of "|final - truth| <= TAU_PX"."""
+        fusion_logit (B, 1, H, W), positive where SGBM's value was taken; matchability (B, 1, H, W) nats."""
         with torch.autocast(device_type=final.device.type, enabled=False):
             grey, rg = left_norm.float().mean(dim=1, keepdim=True), right_norm.float().mean(dim=1, keepdim=True)
             d = final.float()
@@ -92,7 +99,7 @@ class ConfidenceStage(nn.Module):
                     local_range(d).clamp(max=DIFF_CLIP) / DIFF_SCALE]
             if self.occlusion:
                 maps.append(occlusion_margin(d).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE)
-            return self.head(self.body(torch.cat(maps, dim=1)))
+            return torch.cat(maps, dim=1)
 
     @staticmethod
     def loss(logit: torch.Tensor, final: torch.Tensor, truth: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:

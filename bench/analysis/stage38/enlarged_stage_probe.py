@@ -133,6 +133,8 @@ def fit_fusion(base, cache, held, steps: int) -> torch.nn.Module:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cache", type=Path, required=True)
+    ap.add_argument("--extra-cache", type=Path, default=None,
+                    help="a second cache_enlarged.py cache (other seeds) whose training crops join --cache's")
     ap.add_argument("--checkpoint", type=Path, default=CHECKPOINT)
     ap.add_argument("--steps", type=int, default=2000, help="the confidence stage's steps")
     ap.add_argument("--fusion-steps", type=int, default=0, help="refit the fusion first for this many steps")
@@ -151,6 +153,11 @@ def main(argv: list[str] | None = None) -> int:
     for p in base.parameters():
         p.requires_grad_(False)
     cache = torch.load(args.cache / "c_train.pt")
+    if args.extra_cache:
+        more = torch.load(args.extra_cache / "c_train.pt")
+        for k in list(cache):  # key by key, so that the two caches and their union are not all held at once
+            cache[k] = torch.cat([cache[k], more.pop(k)])
+        del more
     held = torch.load(args.cache / "c_eval.pt")
     log: dict = {k: (str(v) if isinstance(v, Path) else v) for k, v in vars(args).items()}
     fusion = base.fusion_enlarged
