@@ -144,9 +144,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--save", type=Path, default=None, help="write the confidence stage's weights here")
     ap.add_argument("--save-fusion", type=Path, default=None, help="write the refit fusion's weights here")
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument("--seed", type=int, default=0,
+                    help="offsets the stage's initial weights and its window and ranking-pair streams (fit-to-fit "
+                         "spread)")
     args = ap.parse_args(argv)
     torch.set_num_threads(2)
-    torch.manual_seed(0)
+    torch.manual_seed(args.seed)
     base = load_model(args.checkpoint).eval()
     if base.fusion_enlarged is None:
         raise SystemExit(f"{args.checkpoint}: no refine stages of enlarged runs (DSMConfig.enlarged_stages)")
@@ -170,7 +173,8 @@ def main(argv: list[str] | None = None) -> int:
     k = 1 / SCALE if args.threshold == "input" else 1.0
     stage = ConfidenceStage(args.width)
     opt = torch.optim.Adam(stage.parameters(), lr=1e-3)
-    g, pairs_g, t0 = torch.Generator().manual_seed(1), torch.Generator().manual_seed(3), time.time()
+    g, pairs_g = torch.Generator().manual_seed(1 + 10 * args.seed), torch.Generator().manual_seed(3 + 10 * args.seed)
+    t0 = time.time()
     for step in range(1, args.steps + 1):
         for pg in opt.param_groups:
             pg["lr"] = probe_lr(step, args.steps)
