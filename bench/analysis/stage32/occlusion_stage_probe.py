@@ -64,6 +64,22 @@ class OcclusionCorrection(nn.Module):
         return d + self.head(self.body(torch.cat(maps, dim=1)))
 
 
+def refill_cache(path: Path) -> tuple[dict, dict]:
+    """Stage 25's cache at ``path`` with SGBM's left and right views (``c_train_sgbm.pt``, ``c_train_sgbm_right.pt``:
+    ``confidence_stage_probe.py --refill``) on the training crops and on each held-out item (Motorcycle left out):
+    (training cache, held-out sets)."""
+    cache = torch.load(path / "c_train.pt")
+    cache["ds"], cache["sv"] = torch.load(path / "c_train_sgbm.pt")
+    cache["dr"], cache["vr"] = torch.load(path / "c_train_sgbm_right.pt")
+    held = torch.load(path / "c_eval.pt")
+    held.pop("moto")
+    for items in held.values():
+        for it in items:
+            it["ds"], it["sv"] = with_sgbm(it["left"], it["right"], it["drem"])
+            it["dr"], it["vr"] = with_right_view(it["left"], it["right"], it["drem"])
+    return cache, held
+
+
 def hybrid(base, left, right, dc, m, ds, sv, dr, vr):
     """(before the refill, after it, refilled mask, ln, rn) from the cached CSPN output."""
     ln, rn = base.normalize(left.float()), base.normalize(right.float())
@@ -142,15 +158,7 @@ def main(argv=None) -> int:
         p.requires_grad_(False)
     stage = OcclusionCorrection(args.width)
     opt = torch.optim.Adam(stage.parameters(), lr=1e-3)
-    cache = torch.load(args.cache / "c_train.pt")
-    cache["ds"], cache["sv"] = torch.load(args.cache / "c_train_sgbm.pt")
-    cache["dr"], cache["vr"] = torch.load(args.cache / "c_train_sgbm_right.pt")
-    held = torch.load(args.cache / "c_eval.pt")
-    held.pop("moto")
-    for items in held.values():
-        for it in items:
-            it["ds"], it["sv"] = with_sgbm(it["left"], it["right"], it["drem"])
-            it["dr"], it["vr"] = with_right_view(it["left"], it["right"], it["drem"])
+    cache, held = refill_cache(args.cache)
     log = {"steps": args.steps, "width": args.width, "scores": {}}
     g = torch.Generator().manual_seed(1)
     t0 = time.time()

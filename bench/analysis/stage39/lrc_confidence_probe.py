@@ -32,8 +32,9 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.analysis.stage16.post_stage_probe import optimise, probe_lr, sample_window  # noqa: E402
-from bench.analysis.stage25.sgbm_fusion_probe import motorcycle_inputs, with_sgbm  # noqa: E402
+from bench.analysis.stage25.sgbm_fusion_probe import motorcycle_inputs  # noqa: E402
 from bench.analysis.stage27.confidence_stage_probe import CHECKPOINT, ranking_loss, with_right_view  # noqa: E402
+from bench.analysis.stage32.occlusion_stage_probe import refill_cache  # noqa: E402
 from bench.analysis.stage38.enlarged_stage_probe import pooled  # noqa: E402
 from bench.real_pairs import load_motorcycle  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
@@ -124,15 +125,7 @@ def main(argv: list[str] | None = None) -> int:
     for p in base.parameters():
         p.requires_grad_(False)
     stage = LRCConfidence(args.width) if args.lrc else ConfidenceStage(args.width)
-    cache = torch.load(args.cache / "c_train.pt")
-    cache["ds"], cache["sv"] = torch.load(args.cache / "c_train_sgbm.pt")
-    cache["dr"], cache["vr"] = torch.load(args.cache / "c_train_sgbm_right.pt")
-    held = torch.load(args.cache / "c_eval.pt")
-    held.pop("moto")
-    for its in held.values():
-        for it in its:
-            it["ds"], it["sv"] = with_sgbm(it["left"], it["right"], it["drem"])
-            it["dr"], it["vr"] = with_right_view(it["left"], it["right"], it["drem"])
+    cache, held = refill_cache(args.cache)
     moto = [motorcycle_item(base)]
     opt = torch.optim.Adam(stage.parameters(), lr=1e-3)
     g, coin, pairs_g = (torch.Generator().manual_seed(s) for s in (1, 2, 3))
