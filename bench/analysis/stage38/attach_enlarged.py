@@ -31,6 +31,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--confidence", type=Path, required=True)
     ap.add_argument("--fusion", type=Path, default=None)
     ap.add_argument("--threshold", choices=("input", "network"), default="input")
+    ap.add_argument("--steps", type=int, default=2000, help="the confidence fit's steps, recorded")
+    ap.add_argument("--fusion-steps", type=int, default=1200, help="the fusion refit's steps, recorded")
     ap.add_argument("--stage", default="38a", help="the stage's name, recorded in the checkpoint")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
@@ -44,8 +46,10 @@ def main(argv: list[str] | None = None) -> int:
     old = obj["enlarged_fit"]
     fit = {"stage": args.stage, "script": "bench/analysis/stage38/enlarged_stage_probe.py", "cache": CACHE,
            "fusion": (old["fusion"] if not args.fusion else
-                      {"steps": 1200, "from": "the fusion shipped before", "width": 12, "zncc": True}),
-           "confidence": {"steps": 2000, "width": 8, "ranking_term": 1.0, "torch_seed": 0, "window_seed": 1,
+                      {"steps": args.fusion_steps, "from": "the fusion shipped before",
+                       "width": int(new["fusion_enlarged"]["head.weight"].shape[1]), "zncc": True}),
+           "confidence": {"steps": args.steps, "width": int(new["confidence_enlarged"]["head.weight"].shape[1]),
+                          "ranking_term": 1.0, "torch_seed": 0, "window_seed": 1,
                           "threshold": "bad-2 in input px (4 network px)" if args.threshold == "input"
                           else "2 network px"},
            "frozen": "every other weight (the shipped model's)"}

@@ -40,6 +40,7 @@ from bench.analysis.stage16.cache_frozen import CHECKPOINT, padded_tensor  # noq
 from bench.analysis.stage16.post_stage_probe import optimise, probe_lr, sample_window, window_l1  # noqa: E402
 from bench.analysis.stage25.sgbm_fusion_probe import FusionZNCC  # noqa: E402
 from bench.analysis.stage27.confidence_stage_probe import ranking_loss  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from bench.analysis.stage38.cache_enlarged import frozen_enlarged  # noqa: E402
 from bench.real_pairs import load_motorcycle  # noqa: E402
 from dsm_eval.confidence import Sparsification, sparsify  # noqa: E402
@@ -110,7 +111,7 @@ def motorcycle(base, fusion, stage) -> dict:
     return res
 
 
-def fit_fusion(base, cache, held, steps: int) -> torch.nn.Module:
+def fit_fusion(base, cache, steps: int) -> torch.nn.Module:
     """The fusion of enlarged runs refit on the cache from its shipped weights; returns the model's stage with them."""
     fus = FusionZNCC(base.fusion_enlarged.head.weight.shape[1])
     fus.load_state_dict(base.fusion_enlarged.state_dict())
@@ -166,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     fusion = base.fusion_enlarged
     log["shipped"] = {"held_out": held_out(base, fusion, None, held), "motorcycle": motorcycle(base, fusion, None)}
     if args.fusion_steps:
-        fusion = fit_fusion(base, cache, held, args.fusion_steps)
+        fusion = fit_fusion(base, cache, args.fusion_steps)
         if args.save_fusion:
             torch.save(fusion.state_dict(), args.save_fusion)
         log["fusion"] = {"held_out": held_out(base, fusion, None, held), "motorcycle": motorcycle(base, fusion, None)}
@@ -191,9 +192,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.save:
         torch.save(stage.state_dict(), args.save)
     log["stage"] = {"held_out": held_out(base, fusion, stage, held), "motorcycle": motorcycle(base, fusion, stage)}
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    write_result(args.json, log)
     return 0
 
 

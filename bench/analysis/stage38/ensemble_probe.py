@@ -5,13 +5,13 @@ saved fit (``enlarged_stage_probe.py --save``) and the mean of their logits, thr
 runs on ``cache_enlarged.py``'s held-out sets and on Motorcycle enlarged 2x (a check), as the probe scores.
 
     PYTHONPATH=. python bench/analysis/stage38/ensemble_probe.py --cache /tmp/probe_enl \
-        --weights /tmp/probe_enl/confidence_b.pt /tmp/probe_enl/confidence_b_seed1.pt /tmp/probe_enl/confidence_b_seed2.pt
+        --weights /tmp/probe_enl/confidence_b.pt /tmp/probe_enl/confidence_b_seed1.pt \
+        /tmp/probe_enl/confidence_b_seed2.pt
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
@@ -23,6 +23,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from bench.analysis.stage16.cache_frozen import CHECKPOINT  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from bench.analysis.stage38.enlarged_stage_probe import held_out, motorcycle  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from models.confidence import ConfidenceStage  # noqa: E402
@@ -59,9 +60,7 @@ def main(argv: list[str] | None = None) -> int:
         print(name, flush=True)
         log[name] = {"held_out": held_out(base, base.fusion_enlarged, stage, held),
                      "motorcycle": motorcycle(base, base.fusion_enlarged, stage)}
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    write_result(args.json, log)
     return 0
 
 

@@ -34,6 +34,7 @@ if str(ROOT) not in sys.path:
 from bench.analysis.stage16.post_stage_probe import optimise, probe_lr, sample_window  # noqa: E402
 from bench.analysis.stage25.sgbm_fusion_probe import motorcycle_inputs  # noqa: E402
 from bench.analysis.stage27.confidence_stage_probe import CHECKPOINT, ranking_loss, with_right_view  # noqa: E402
+from bench.analysis.stage30.occlusion_fill_probe import write_result  # noqa: E402
 from bench.analysis.stage32.occlusion_stage_probe import refill_cache  # noqa: E402
 from bench.analysis.stage38.enlarged_stage_probe import pooled  # noqa: E402
 from bench.real_pairs import load_motorcycle  # noqa: E402
@@ -151,9 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     log["with_right_view"] = score(base, stage, held, moto, False)
     if args.mixed:
         log["withheld"] = score(base, stage, held, moto, True)
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(log, indent=2) + "\n")
+    write_result(args.json, log)
     return 0
 
 
