@@ -144,6 +144,44 @@ class FusionEvidence(FusionZNCC):
         return self.head(self.body(torch.cat(maps, dim=1)))
 
 
+#: Windows (px) of the region evidence of :class:`FusionAggregate` (stage 41).
+AGG_WINDOWS = (15, 41)
+
+
+class FusionAggregate(FusionZNCC):
+    """:class:`FusionZNCC` with the region's evidence (stage 41, ``agg``): box means over each of :data:`AGG_WINDOWS`
+    of the candidates' ZNCC difference, SGBM's validity and their clipped disagreement (15 input channels). With
+    ``context`` (``ctx``) a second dilated CNN runs on the 15 maps average-pooled 4x, its output brought back
+    bilinearly and read by the head beside the full-resolution body's."""
+
+    def __init__(self, width: int = 24, context: int = 0):
+        super().__init__(width)
+        self.body[0] = nn.Conv2d(9 + 3 * len(AGG_WINDOWS), width, 3, padding=1)
+        self.context = None
+        if context:
+            from models.fusion import dilated_body
+            self.context = dilated_body(9 + 3 * len(AGG_WINDOWS), context)
+            self.head = nn.Conv2d(width + context, 1, 3, padding=1)
+            nn.init.zeros_(self.head.weight)
+            nn.init.constant_(self.head.bias, -2.0)
+
+    def logit(self, left_norm, disparity, sgbm, sgbm_valid, matchability, right_norm=None):
+        from models.rematch import box_mean
+        grey, rg = left_norm.mean(dim=1, keepdim=True), right_norm.mean(dim=1, keepdim=True)
+        maps = candidate_maps(grey, disparity, sgbm, sgbm_valid, matchability)
+        z = torch.cat([zncc_scores(grey, rg, x, (0.0,), ZNCC_WINDOW) for x in (disparity, sgbm)], dim=1)
+        zd = z[:, 1:] - z[:, :1]
+        region = torch.cat([zd, sgbm_valid, maps[3].abs()], dim=1)
+        maps += [z, zd] + [box_mean(region, w) for w in AGG_WINDOWS]
+        x = torch.cat(maps, dim=1)
+        hidden = self.body(x)
+        if self.context is not None:
+            c = self.context(F.avg_pool2d(x, 4, ceil_mode=True))
+            hidden = torch.cat([hidden, F.interpolate(c, scale_factor=4, mode="bilinear",
+                                                      align_corners=False)[..., :x.shape[-2], :x.shape[-1]]], dim=1)
+        return self.head(hidden)
+
+
 def with_sgbm(left, right, hint):
     ds, sv = sgbm_for(left, right, hint)
     return torch.from_numpy(ds)[None, None], torch.from_numpy(sv.astype("float32"))[None, None]
@@ -181,21 +219,26 @@ def main(argv=None) -> int:
                     help="also the ZNCC of each candidate (FusionZNCC: the classical evidence of which one matches)")
     ap.add_argument("--evidence", action="store_true",
                     help="FusionEvidence: the ZNCC evidence with 3x3 windows and the 7x7 peak at each candidate too")
+    ap.add_argument("--context", choices=("agg", "ctx"), default=None,
+                    help="stage 41: FusionAggregate, the region's evidence (agg), with a 1/4-resolution CNN (ctx)")
+    ap.add_argument("--seed", type=int, default=0, help="offsets the torch and window seeds (0: 26b's own)")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/fusion.py) to this path")
     ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
-    torch.manual_seed(0)
+    torch.manual_seed(args.seed)
     base = load_model(CHECKPOINT)
     base.rematch.eval()
     for p in base.rematch.parameters():
         p.requires_grad_(False)
-    fus = (FusionBackground(args.width, args.background) if args.background else
+    fus = (FusionAggregate(args.width, 16 if args.context == "ctx" else 0) if args.context else
+           FusionBackground(args.width, args.background) if args.background else
            FusionEvidence(args.width) if args.evidence else FusionZNCC(args.width) if args.zncc else Fusion(args.width))
-    name = (("fusion_background" if args.background else "fusion_evidence" if args.evidence else
+    name = ((f"fusion_{args.context}" if args.context else "fusion_background" if args.background else
+             "fusion_evidence" if args.evidence else
              "fusion_zncc" if args.zncc else "fusion")
-            + ("" if args.width == 24 else f"_w{args.width}") + ".pt")
+            + ("" if args.width == 24 else f"_w{args.width}") + (f"_seed{args.seed}" if args.seed else "") + ".pt")
     opt = torch.optim.Adam(fus.parameters(), lr=1e-3)
     cache = torch.load(args.cache / "c_train.pt")
     sg = args.cache / "c_train_sgbm.pt"
@@ -239,7 +282,7 @@ def main(argv=None) -> int:
             args.json.write_text(json.dumps(log, indent=2) + "\n")
         return 0
     log = {"steps": args.steps, "scores": {"0": evaluate()}}
-    g = torch.Generator().manual_seed(1)
+    g = torch.Generator().manual_seed(1 + args.seed)
     t0 = time.time()
     for step in range(1, args.steps + 1):
         for pg in opt.param_groups:
