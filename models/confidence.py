@@ -50,6 +50,19 @@ def occlusion_margin(d: torch.Tensor, reach: int = OCCLUSION_REACH) -> torch.Ten
     return F.max_pool2d(g, (1, reach), 1)[..., :w] + x - d
 
 
+def fattening_margin(d: torch.Tensor, reach: int = OCCLUSION_REACH) -> torch.Tensor:
+    """(B, 1, H, W): ``d(x) - min_{k=1..reach} (d(x - k) + k)``, px: the mirror of :func:`occlusion_margin`. Where it
+    is >= 0, a pixel up to ``reach`` px to the left has a disparity lower by at least its distance, so the two cannot
+    both be seen by the right camera: this pixel lies in the band right of a foreground edge, as wide as the jump,
+    where a foreground fattened over the left-only background sits (stage 42). One min-pool of ``d(x') - x'`` over
+    the ``reach`` columns left of x (columns before the image never count)."""
+    w = d.shape[-1]
+    x = torch.arange(w, dtype=d.dtype, device=d.device).view(1, 1, 1, w)
+    h = d - x
+    p = F.pad(-h, (reach, 0), value=-1e4)  # -h(x - reach) .. -h(x - 1) under the window at x
+    return h + F.max_pool2d(p, (1, reach), 1)[..., :w]
+
+
 def local_range(d: torch.Tensor, window: int = RANGE_WINDOW) -> torch.Tensor:
     """(B, 1, H, W): max - min of ``d`` over a ``window`` x ``window`` neighbourhood (edge pixels: the part inside).
     Separable (a row max, then a column max: the same values; OpenVINO runs the two 5-tap pools in under half the
@@ -63,14 +76,16 @@ def local_range(d: torch.Tensor, window: int = RANGE_WINDOW) -> torch.Tensor:
 
 
 class ConfidenceStage(nn.Module):
-    """Args: width: the CNN's channels; occlusion: also read :func:`occlusion_margin` of the final disparity."""
+    """Args: width: the CNN's channels; occlusion: also read :func:`occlusion_margin` of the final disparity; band:
+    also read its :func:`fattening_margin`."""
 
-    def __init__(self, width: int = 12, occlusion: bool = False):
+    def __init__(self, width: int = 12, occlusion: bool = False, band: bool = False):
         super().__init__()
         if width < 4:
             raise ValueError(f"confidence stage: width >= 4, got {width}")
         self.occlusion = occlusion
-        self.body = dilated_body(INPUTS + occlusion, width)
+        self.band = band
+        self.body = dilated_body(INPUTS + occlusion + band, width)
         self.head = zero_head(width, INITIAL_BIAS)
 
     def forward(self, left_norm, right_norm, final, network, sgbm, sgbm_valid, fusion_logit, matchability):
@@ -80,7 +95,7 @@ class ConfidenceStage(nn.Module):
             return self.head(self.body(x))
 
     def inputs(self, left_norm, right_norm, final, network, sgbm, sgbm_valid, fusion_logit, matchability):
-        """The CNN's input maps, concatenated (B, INPUTS [+ 1 with ``occlusion``], H, W), fp32.
+        """The CNN's input maps, concatenated (B, INPUTS [+ 1 with ``occlusion``, + 1 with ``band``], H, W), fp32.
 
         Args: left_norm, right_norm (B, 3, H, W) normalised images; final (B, 1, H, W) px, the disparity the model
         gives; network, sgbm (B, 1, H, W) px, the two candidates the fusion chose between; sgbm_valid (B, 1, H, W) 0/1;
@@ -99,6 +114,8 @@ class ConfidenceStage(nn.Module):
                     local_range(d).clamp(max=DIFF_CLIP) / DIFF_SCALE]
             if self.occlusion:
                 maps.append(occlusion_margin(d).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE)
+            if self.band:
+                maps.append(fattening_margin(d).clamp(-DIFF_CLIP, DIFF_CLIP) / DIFF_SCALE)
             return torch.cat(maps, dim=1)
 
     @staticmethod

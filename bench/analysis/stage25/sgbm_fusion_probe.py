@@ -224,7 +224,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="offsets the torch and window seeds (0: 26b's own)")
     ap.add_argument("--attach", type=Path, default=None,
                     help="write the shipped checkpoint with this stage in it (models/fusion.py) to this path")
-    ap.add_argument("--checks-only", action="store_true", help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
+    ap.add_argument("--checks-only", action="store_true",
+                    help="load the saved stage (DIR/fusion.pt, or fusion_background.pt) and run the final checks")
     args = ap.parse_args(argv)
     torch.set_num_threads(args.threads)
     torch.manual_seed(args.seed)

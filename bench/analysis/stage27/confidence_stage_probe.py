@@ -38,7 +38,7 @@ from bench.analysis.stage25.sgbm_fusion_probe import with_sgbm  # noqa: E402
 from dsm_eval.confidence import Sparsification, sparsify  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from dsm_infer.classical.occlusion import right_view_batch  # noqa: E402
-from models.confidence import ConfidenceStage  # noqa: E402
+from models.confidence import TAU_PX, ConfidenceStage  # noqa: E402
 from models.occlusion import refill  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
@@ -144,6 +144,10 @@ def main(argv=None) -> int:
     ap.add_argument("--eval-every", type=int, default=500)
     ap.add_argument("--width", type=int, default=12)
     ap.add_argument("--occlusion", action="store_true", help="the stage also reads the occlusion margin (stage 27b)")
+    ap.add_argument("--band", action="store_true", help="the stage also reads the fattening margin (stage 42)")
+    ap.add_argument("--left-only-weight", type=float, default=1.0,
+                    help="stage 42: the cross-entropy of the left-only pixels (the generators' exact masks) counted "
+                         "this many times")
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--save", type=Path, default=None, help="write the stage's weights here")
     ap.add_argument("--load", type=Path, default=None, help="start from these weights (with --steps 0: score them)")
@@ -163,7 +167,7 @@ def main(argv=None) -> int:
     base = load_model(args.checkpoint).eval()
     for p in base.parameters():
         p.requires_grad_(False)
-    stage = ConfidenceStage(args.width, args.occlusion)
+    stage = ConfidenceStage(args.width, args.occlusion, args.band)
     if args.load:
         stage.load_state_dict(torch.load(args.load))
     if args.attach:
@@ -198,7 +202,8 @@ def main(argv=None) -> int:
                     for i in range(cache["gt"].shape[0])]
             cache["dr"], cache["vr"] = torch.cat([x[0] for x in maps]), torch.cat([x[1] for x in maps])
             torch.save((cache["dr"], cache["vr"]), rv)
-    log = {"steps": args.steps, "width": args.width, "occlusion": args.occlusion, "refill": args.refill,
+    log = {"steps": args.steps, "width": args.width, "occlusion": args.occlusion, "band": args.band,
+           "left_only_weight": args.left_only_weight, "refill": args.refill,
            "rank": args.rank,
            "bf16_cache": str(args.bf16_cache) if args.bf16_cache else None,
            "scores": {"0": held_out(base, stage, held)}}
@@ -217,7 +222,13 @@ def main(argv=None) -> int:
         gt = win(cache["gt"])
         v = win(cache["valid"]) & (gt > 0) & (gt < 191)
         logit = stage(ln, rn, final, dc, ds, win(cache["sv"]), z, m)
-        loss = ConfidenceStage.loss(logit, final, gt, v)
+        if args.left_only_weight != 1.0:
+            weight = 1.0 + (args.left_only_weight - 1.0) * (~win(cache["noc"])).float()
+            target = ((final - gt).abs() <= TAU_PX).float()
+            bce = F.binary_cross_entropy_with_logits(logit, target, reduction="none")
+            loss = (bce * weight)[v].sum() / weight[v].sum()
+        else:
+            loss = ConfidenceStage.loss(logit, final, gt, v)
         if args.rank:
             loss = loss + args.rank * ranking_loss(logit, final, gt, v, pairs_g)
         optimise(opt, loss, step, t0)
