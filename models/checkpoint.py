@@ -131,8 +131,8 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
 
     Raises:
         FileNotFoundError: no such file.
-        RuntimeError: the keys or shapes do not match the model (``load_state_dict(strict=True)``), or,
-            with ``partial``, no entry matches at all.
+        CheckpointError: the keys or shapes do not match the model (one line: how many, the first few, and the
+            ``partial`` way out), or, with ``partial``, no entry matches at all.
     """
     obj = torch.load(Path(path), map_location="cpu", weights_only=True)
     if isinstance(obj, dict) and isinstance(obj.get("model"), dict):
@@ -141,6 +141,10 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
         obj = obj["state_dict"]
     state = clean_state_dict(obj)
     if not partial:
+        mismatch = _mismatch(model.state_dict(), state)
+        if mismatch:
+            raise CheckpointError(f"{path}: its weights do not fit this model ({mismatch}); finetune_partial "
+                                  "(--finetune-partial) loads only the entries that match by name and shape")
         model.load_state_dict(state, strict=True)
         return len(state), 0
     if hasattr(model, "adapt_state"):
@@ -148,6 +152,17 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
     own = model.state_dict()
     match = {k: v for k, v in state.items() if k in own and own[k].shape == v.shape}
     if not match:
-        raise RuntimeError(f"no entry of {path} matches the model by name and shape")
+        raise CheckpointError(f"no entry of {path} matches the model by name and shape")
     model.load_state_dict(match, strict=False)
     return len(match), len(own) - len(match)
+
+
+def _mismatch(own: dict[str, torch.Tensor], state: dict[str, torch.Tensor], shown: int = 3) -> str:
+    """What keeps ``state`` from loading strictly into a model with ``own`` entries, in a few words ('' if nothing)."""
+    parts = []
+    for what, keys in (("unexpected", [k for k in state if k not in own]),
+                       ("missing", [k for k in own if k not in state]),
+                       ("of another shape", [k for k in state if k in own and own[k].shape != state[k].shape])):
+        if keys:
+            parts.append(f"{len(keys)} {what}: {', '.join(keys[:shown])}{', ...' if len(keys) > shown else ''}")
+    return "; ".join(parts)

@@ -230,9 +230,6 @@ class Trainer:
         # The data first: a dataset that cannot be opened leaves no run folder behind.
         self.dataset = train_set if train_set is not None else make_train_set(cfg)
         self.total = cfg.total_steps(len(self.dataset))
-        self.out.mkdir(parents=True, exist_ok=True)
-        with atomic_path(self.out / "config.json") as tmp:
-            tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
         torch.manual_seed(cfg.seed)
         upsample = {} if cfg.upsample == "variant" else {"upsample": cfg.upsample}
         self.model = build_model(cfg.variant, refine=cfg.refine, refine_matchability=cfg.refine_matchability,
@@ -263,6 +260,10 @@ class Trainer:
                     raise TrainConfigError(f"{self.last_path} lacks the weight average its run keeps (ema_decay)")
                 self.ema.load_state_dict(ckpt[EMA_ENTRY])
         self.train_mode()
+        # the run folder once the weights are in: a warm start that does not fit leaves none behind either
+        self.out.mkdir(parents=True, exist_ok=True)
+        with atomic_path(self.out / "config.json") as tmp:
+            tmp.write_text(json.dumps(cfg.to_dict(), indent=2) + "\n")
 
         self.log = RunLog(self.out / "log.csv", self.step_count if ckpt is not None else None)
         self.batches = self._stream()
@@ -322,6 +323,7 @@ class Trainer:
             raise TrainConfigError(str(exc)) from exc
         record |= {"fit": result.to_dict(), "after": self._val_metrics(self.model)}
         logger.info("head fit: validation %s", json.dumps({k: record[k] for k in ("teacher", "before", "after")}))
+        self.out.mkdir(parents=True, exist_ok=True)
         with atomic_path(self.out / "head_fit.json") as tmp:
             tmp.write_text(json.dumps(record, indent=2) + "\n")
 

@@ -125,3 +125,18 @@ def test_procedural_split_for_eval(tmp_path, onnx_model_dir):
 def test_procedural_bad_size(tmp_path):
     result = _invoke("procedural", tmp_path / "v", "--size", "64by128")
     assert result.exit_code == 2 and "expected HxW" in result.output
+
+
+def test_train_warm_start_that_does_not_fit_is_one_line_and_leaves_no_run(tmp_path):
+    torch = pytest.importorskip("torch")
+    from models.registry import build_model
+
+    path = tmp_path / "test.pt"
+    torch.save(build_model("dsm-test").state_dict(), path)
+    result = _invoke("train", "--variant", "dsm-small", "--finetune-from", path, "--steps", "1", "--val-pairs", "0",
+                     "--procedural-length", "4", "--out-dir", tmp_path / "rk")
+    assert result.exit_code == 1, result.output
+    line = result.output.strip()
+    assert "\n" not in line and "Traceback" not in line, result.output
+    assert "do not fit this model" in line and "--finetune-partial" in line, line
+    assert not (tmp_path / "rk").exists()

@@ -238,6 +238,8 @@ def test_default_clipping_keeps_adam_from_freezing_the_cspn_head(tmp_path):
 
 
 def test_finetune_loads_weights_strictly(tmp_path):
+    from models.checkpoint import CheckpointError
+
     res = train(tiny_cfg(tmp_path / "a", steps=1), train_set=ShiftSet())
     trained = torch.load(res.checkpoint, weights_only=True)["model"]
     bare = tmp_path / "bare.pt"
@@ -247,13 +249,14 @@ def test_finetune_loads_weights_strictly(tmp_path):
     tuned = torch.load(res.checkpoint, weights_only=True)["model"]
     conv = next(k for k in trained if k.endswith("conv.weight"))
     assert torch.equal(trained[conv], tuned[conv])  # lr 0: only BN statistics move
-    with pytest.raises(RuntimeError):
+    with pytest.raises(CheckpointError, match="do not fit this model"):
         train(dataclasses.replace(cfg, variant="dsm-small", out_dir=str(tmp_path / "c")), train_set=ShiftSet())
 
 
 def test_partial_finetune_warm_starts_another_variant(tmp_path):
     from models.config import UNetConfig
     from models.registry import VARIANTS, build_model
+    from models.checkpoint import CheckpointError
     from models.train import load_weights
 
     src = build_model("dsm-test")
@@ -261,7 +264,7 @@ def test_partial_finetune_warm_starts_another_variant(tmp_path):
     torch.save(src.state_dict(), path)
     other = build_model(dataclasses.replace(VARIANTS["dsm-test"], reg_stride=2,
                                             reg_unet=UNetConfig(1, 1, (), (4, 8, 8), 4, "3d")))
-    with pytest.raises(RuntimeError):
+    with pytest.raises(CheckpointError, match="do not fit this model.*of another shape.*finetune_partial"):
         load_weights(other, path)  # strict by default
     loaded, left = load_weights(other, path, partial=True)
     own = other.state_dict()
