@@ -173,3 +173,27 @@ def test_occlusion_margin_marks_exactly_the_band_a_nearer_surface_hides():
     # a slanted background hides nothing from itself; past the image's right edge nothing counts
     ramp = torch.linspace(5, 20, 120).view(1, 1, 1, 120)
     assert not (occlusion_margin(ramp) >= 0).any()
+
+
+@pytest.mark.torch
+def test_fattening_margin_marks_the_band_right_of_a_foreground_edge_as_wide_as_the_jump():
+    """Background at 10 px, a box at 30 px over columns 50..99: its first 20 columns (50..69) lie within the jump
+    (20 px) of the background left of it; the box fattened 5 px to the left moves the band with its edge; the
+    background (and anything past the image's left edge) is never marked; it agrees with the definition."""
+    from models.confidence import fattening_margin
+
+    d = torch.full((1, 1, 3, 120), 10.0)
+    d[..., 50:100] = 30.0
+    band = (fattening_margin(d) >= 0)[0, 0, 0]
+    expected = torch.zeros(120, dtype=torch.bool)
+    expected[50:70] = True
+    assert torch.equal(band, expected)
+    d[..., 45:50] = 30.0
+    assert torch.equal((fattening_margin(d) >= 0)[0, 0, 0].nonzero().flatten(), torch.arange(45, 65))
+    g = torch.Generator().manual_seed(0)
+    r = (torch.rand(1, 1, 2, 40, generator=g) * 30).round()
+    m = fattening_margin(r, 8)
+    for x in range(1, 40):
+        ks = range(1, min(8, x) + 1)
+        want = torch.stack([r[..., x] - r[..., x - k] - k for k in ks]).amax(0)
+        assert torch.equal(m[..., x], want), x
