@@ -130,11 +130,10 @@ def load_weights(model: torch.nn.Module, path: str | os.PathLike, *, partial: bo
         (entries loaded, model entries left as initialised).
 
     Raises:
-        FileNotFoundError: no such file.
-        CheckpointError: the keys or shapes do not match the model (one line: how many, the first few, and the
-            ``partial`` way out), or, with ``partial``, no entry matches at all.
+        CheckpointError: no such file, not a readable PyTorch file, the keys or shapes do not match the model (one
+            line: how many, the first few, and the ``partial`` way out), or, with ``partial``, no entry matches.
     """
-    obj = torch.load(Path(path), map_location="cpu", weights_only=True)
+    obj = torch_load(path)
     if isinstance(obj, dict) and isinstance(obj.get("model"), dict):
         obj = obj["model"]
     elif isinstance(obj, dict) and isinstance(obj.get("state_dict"), dict):

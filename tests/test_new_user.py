@@ -140,3 +140,14 @@ def test_train_warm_start_that_does_not_fit_is_one_line_and_leaves_no_run(tmp_pa
     assert "\n" not in line and "Traceback" not in line, result.output
     assert "do not fit this model" in line and "--finetune-partial" in line, line
     assert not (tmp_path / "rk").exists()
+
+
+def test_train_warm_start_from_a_file_that_is_no_checkpoint_is_one_line(tmp_path):
+    pytest.importorskip("torch")
+    (tmp_path / "junk.pt").write_bytes(b"garbage")
+    result = _invoke("train", "--finetune-from", tmp_path / "junk.pt", "--steps", "1", "--val-pairs", "0",
+                     "--procedural-length", "4", "--out-dir", tmp_path / "rk")
+    assert result.exit_code == 1, result.output
+    junk = tmp_path / "junk.pt"
+    assert result.output.strip() == f"Error: {junk}: not a readable PyTorch checkpoint (UnpicklingError)"
+    assert not (tmp_path / "rk").exists()
