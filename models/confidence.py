@@ -119,9 +119,14 @@ class ConfidenceStage(nn.Module):
             return torch.cat(maps, dim=1)
 
     @staticmethod
-    def loss(logit: torch.Tensor, final: torch.Tensor, truth: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
-        """Binary cross-entropy towards ``|final - truth| <= TAU_PX`` over the ``valid`` pixels."""
+    def loss(logit: torch.Tensor, final: torch.Tensor, truth: torch.Tensor, valid: torch.Tensor,
+             weight: torch.Tensor | None = None) -> torch.Tensor:
+        """Binary cross-entropy towards ``|final - truth| <= TAU_PX`` over the ``valid`` pixels; with ``weight``
+        (B, 1, H, W) their weighted mean."""
         if not valid.any():
             return logit.sum() * 0
         target = ((final - truth).abs() <= TAU_PX).float()
-        return F.binary_cross_entropy_with_logits(logit[valid], target[valid])
+        if weight is None:
+            return F.binary_cross_entropy_with_logits(logit[valid], target[valid])
+        bce = F.binary_cross_entropy_with_logits(logit[valid], target[valid], reduction="none")
+        return (bce * weight[valid]).sum() / weight[valid].sum()

@@ -38,7 +38,7 @@ from bench.analysis.stage25.sgbm_fusion_probe import with_sgbm  # noqa: E402
 from dsm_eval.confidence import Sparsification, sparsify  # noqa: E402
 from models.checkpoint import load_model  # noqa: E402
 from dsm_infer.classical.occlusion import right_view_batch  # noqa: E402
-from models.confidence import TAU_PX, ConfidenceStage  # noqa: E402
+from models.confidence import ConfidenceStage  # noqa: E402
 from models.occlusion import refill  # noqa: E402
 
 CHECKPOINT = ROOT / "models/checkpoints/dsm-fast-default.pt"
@@ -222,13 +222,9 @@ def main(argv=None) -> int:
         gt = win(cache["gt"])
         v = win(cache["valid"]) & (gt > 0) & (gt < 191)
         logit = stage(ln, rn, final, dc, ds, win(cache["sv"]), z, m)
-        if args.left_only_weight != 1.0:
-            weight = 1.0 + (args.left_only_weight - 1.0) * (~win(cache["noc"])).float()
-            target = ((final - gt).abs() <= TAU_PX).float()
-            bce = F.binary_cross_entropy_with_logits(logit, target, reduction="none")
-            loss = (bce * weight)[v].sum() / weight[v].sum()
-        else:
-            loss = ConfidenceStage.loss(logit, final, gt, v)
+        weight = (1.0 + (args.left_only_weight - 1.0) * (~win(cache["noc"])).float()
+                  if args.left_only_weight != 1.0 else None)
+        loss = ConfidenceStage.loss(logit, final, gt, v, weight)
         if args.rank:
             loss = loss + args.rank * ranking_loss(logit, final, gt, v, pairs_g)
         optimise(opt, loss, step, t0)
